@@ -1,0 +1,16 @@
+//! Pure numerics of the model: no I/O, no async, no parsing of user input.
+//!
+//! One file per concept, in pipeline order: the beam [`element`], the [`track`] assembly and its
+//! [`damper`]s, the first-order [`modal`] basis and the [`receptance`]; the independent
+//! [`analytic`] receptance used to check them; one-third-octave [`bands`], rail [`roughness`]
+//! profiles and the band [`spectrum`] estimator.
+
+pub mod analytic;
+pub mod bands;
+pub mod damper;
+pub mod element;
+pub mod modal;
+pub mod receptance;
+pub mod roughness;
+pub mod spectrum;
+pub mod track;

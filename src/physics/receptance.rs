@@ -1,0 +1,328 @@
+//! Track receptance by two routes, and the pinned–pinned antiresonance (MODEL.md §3).
+//!
+//! * Direct: solve (K + iωC − ω²M + Σ_b k_b·iωτ_b/(1+iωτ_b) B_b B_bᵀ) u = F at each
+//!   frequency, exact for the FE model. The Maxwell elements enter through their exact complex
+//!   stiffness. The matrix is banded; it is factorised with faer's sparse LU, whose symbolic
+//!   analysis (fill-reducing ordering) is done once and reused for every frequency.
+//! * Modal: from the truncated first-order modal basis with its static residual
+//!   ([`super::modal::ModalBasis`]).
+
+use std::collections::BTreeMap;
+
+use faer::linalg::solvers::Solve;
+use faer::prelude::*;
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use num_complex::Complex64;
+
+use super::modal::ModalBasis;
+use super::track::TrackModel;
+
+/// Why a receptance could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReceptanceError {
+    /// The dynamic stiffness is singular at this frequency.
+    #[error("dynamic stiffness is singular at {frequency_hz} Hz")]
+    Singular {
+        /// Frequency, Hz.
+        frequency_hz: f64,
+    },
+    /// The sparse structure could not be analysed.
+    #[error("sparse factorisation failed: {0}")]
+    Sparse(String),
+    /// A response or force position is not on the free rail.
+    #[error("position {x_m} m is not on a free rail node")]
+    NotOnRail {
+        /// Position, m.
+        x_m: f64,
+    },
+}
+
+/// Direct (exact FE) frequency-response solver.
+pub struct DirectSolver {
+    n: usize,
+    symbolic: SymbolicSparseColMat<usize>,
+    lu: SymbolicLu<usize>,
+    k: Vec<f64>,
+    m: Vec<f64>,
+    c: Vec<f64>,
+    /// (slot, sign, branch index)
+    branch_slots: Vec<(usize, f64, usize)>,
+    branch_params: Vec<(f64, f64)>,
+}
+
+impl DirectSolver {
+    /// Prepares the solver for `model` (pattern and symbolic LU).
+    pub fn new(model: &TrackModel) -> Result<Self, ReceptanceError> {
+        let n = model.ndof();
+        let mut pattern: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+        let mut branch_entries = Vec::new();
+        for (bi, b) in model.branches.iter().enumerate() {
+            let d = b.damper_dof;
+            branch_entries.push((d, d, 1.0, bi));
+            if let Some(r) = b.rail_dof {
+                branch_entries.push((r, r, 1.0, bi));
+                branch_entries.push((r, d, -1.0, bi));
+                branch_entries.push((d, r, -1.0, bi));
+            }
+        }
+        // Column-major key (col, row) so that the BTreeMap order is CSC order.
+        for &(i, j, _) in model
+            .stiffness
+            .entries
+            .iter()
+            .chain(&model.mass.entries)
+            .chain(&model.damping.entries)
+        {
+            pattern.insert((j, i), 0);
+        }
+        for &(i, j, _, _) in &branch_entries {
+            pattern.insert((j, i), 0);
+        }
+        let mut col_ptr = vec![0usize; n + 1];
+        let mut row_idx = Vec::with_capacity(pattern.len());
+        for (slot, ((j, i), v)) in pattern.iter_mut().enumerate() {
+            *v = slot;
+            col_ptr[*j + 1] += 1;
+            row_idx.push(*i);
+        }
+        for j in 0..n {
+            col_ptr[j + 1] += col_ptr[j];
+        }
+        let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let nnz = pattern.len();
+        let mut k = vec![0.0; nnz];
+        let mut m = vec![0.0; nnz];
+        let mut c = vec![0.0; nnz];
+        for (dst, src) in [
+            (&mut k, &model.stiffness),
+            (&mut m, &model.mass),
+            (&mut c, &model.damping),
+        ] {
+            for &(i, j, v) in &src.entries {
+                dst[pattern[&(j, i)]] += v;
+            }
+        }
+        let branch_slots = branch_entries
+            .iter()
+            .map(|&(i, j, sign, bi)| (pattern[&(j, i)], sign, bi))
+            .collect();
+        let branch_params = model
+            .branches
+            .iter()
+            .map(|b| {
+                (
+                    b.stiffness_n_per_m,
+                    b.damping_n_s_per_m / b.stiffness_n_per_m,
+                )
+            })
+            .collect();
+        let lu = SymbolicLu::try_new(symbolic.as_ref())
+            .map_err(|e| ReceptanceError::Sparse(format!("{e:?}")))?;
+        Ok(Self {
+            n,
+            symbolic,
+            lu,
+            k,
+            m,
+            c,
+            branch_slots,
+            branch_params,
+        })
+    }
+
+    /// Number of DOFs.
+    pub fn ndof(&self) -> usize {
+        self.n
+    }
+
+    /// Solves D(ω) U = RHS for the columns of `rhs` (n × k).
+    pub fn solve(&self, omega: f64, rhs: MatRef<'_, c64>) -> Result<Mat<c64>, ReceptanceError> {
+        let w2 = omega * omega;
+        let mut vals: Vec<c64> = (0..self.k.len())
+            .map(|s| c64::new(self.k[s] - w2 * self.m[s], omega * self.c[s]))
+            .collect();
+        let kb: Vec<Complex64> = self
+            .branch_params
+            .iter()
+            .map(|&(k, tau)| {
+                let iwt = c64::new(0.0, omega * tau);
+                k * iwt / (1.0 + iwt)
+            })
+            .collect();
+        for &(slot, sign, bi) in &self.branch_slots {
+            vals[slot] += kb[bi] * sign;
+        }
+        let mat = SparseColMatRef::new(self.symbolic.as_ref(), &vals);
+        let lu = Lu::try_new_with_symbolic(self.lu.clone(), mat).map_err(|_| {
+            ReceptanceError::Singular {
+                frequency_hz: omega / (2.0 * std::f64::consts::PI),
+            }
+        })?;
+        let mut out = rhs.to_owned();
+        lu.solve_in_place(out.as_mut());
+        Ok(out)
+    }
+
+    /// Point and cross receptances among unit forces at `dofs`: H[a][b] = u_{dofs[a]} for a
+    /// unit force at dofs[b], m/N.
+    pub fn receptance_matrix(
+        &self,
+        omega: f64,
+        dofs: &[usize],
+    ) -> Result<Mat<c64>, ReceptanceError> {
+        let mut rhs = Mat::<c64>::zeros(self.n, dofs.len());
+        for (c, &d) in dofs.iter().enumerate() {
+            rhs[(d, c)] = c64::new(1.0, 0.0);
+        }
+        let u = self.solve(omega, rhs.as_ref())?;
+        let mut h = Mat::<c64>::zeros(dofs.len(), dofs.len());
+        for (a, &da) in dofs.iter().enumerate() {
+            for b in 0..dofs.len() {
+                h[(a, b)] = u[(da, b)];
+            }
+        }
+        Ok(h)
+    }
+}
+
+/// Which route computes a receptance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Exact FE frequency response.
+    Direct,
+    /// Truncated modal basis with residual correction.
+    Modal,
+}
+
+impl Method {
+    /// Name on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Direct => "direct",
+            Method::Modal => "modal",
+        }
+    }
+}
+
+/// Point receptances at a set of rail nodes over a set of frequencies.
+#[derive(Clone, Debug)]
+pub struct PointReceptances {
+    /// Frequencies, Hz.
+    pub frequency_hz: Vec<f64>,
+    /// One curve per requested node: H(f) (m/N, complex).
+    pub curves: Vec<Vec<c64>>,
+}
+
+/// Point receptances (force and response at the same rail node w DOF) at `nodes`.
+pub fn point_receptances(
+    model: &TrackModel,
+    route: Route<'_>,
+    nodes: &[usize],
+    frequency_hz: &[f64],
+) -> Result<PointReceptances, ReceptanceError> {
+    let dofs: Vec<usize> = nodes
+        .iter()
+        .map(|&i| {
+            model.rail_w[i].ok_or(ReceptanceError::NotOnRail {
+                x_m: model.node_x_m(i),
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut curves = vec![Vec::with_capacity(frequency_hz.len()); nodes.len()];
+    match route {
+        Route::Direct(solver) => {
+            for &f in frequency_hz {
+                let h = solver.receptance_matrix(2.0 * std::f64::consts::PI * f, &dofs)?;
+                for (a, curve) in curves.iter_mut().enumerate() {
+                    curve.push(h[(a, a)]);
+                }
+            }
+        }
+        Route::Modal(basis) => {
+            let idx: Vec<usize> = dofs
+                .iter()
+                .zip(nodes)
+                .map(|(&d, &i)| {
+                    basis.index_of(d).ok_or(ReceptanceError::NotOnRail {
+                        x_m: model.node_x_m(i),
+                    })
+                })
+                .collect::<Result<_, _>>()?;
+            for &f in frequency_hz {
+                let w = 2.0 * std::f64::consts::PI * f;
+                for (a, curve) in curves.iter_mut().enumerate() {
+                    curve.push(basis.receptance_at(w, idx[a], idx[a]));
+                }
+            }
+        }
+    }
+    Ok(PointReceptances {
+        frequency_hz: frequency_hz.to_vec(),
+        curves,
+    })
+}
+
+/// A prepared route for receptance computations.
+#[derive(Clone, Copy)]
+pub enum Route<'a> {
+    /// Direct solve.
+    Direct(&'a DirectSolver),
+    /// Modal basis.
+    Modal(&'a ModalBasis),
+}
+
+/// `count` frequencies log-spaced from `from_hz` to `to_hz` inclusive.
+pub fn log_frequencies(from_hz: f64, to_hz: f64, count: usize) -> Vec<f64> {
+    if count == 1 {
+        return vec![from_hz];
+    }
+    let (a, b) = (from_hz.ln(), to_hz.ln());
+    (0..count)
+        .map(|i| (a + (b - a) * i as f64 / (count - 1) as f64).exp())
+        .collect()
+}
+
+/// The pinned–pinned antiresonance (MODEL.md §3 definition).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PinnedPinned {
+    /// Frequency of the most prominent minimum, Hz.
+    pub frequency_hz: f64,
+    /// Its level 20·log10|H|, dB re 1 m/N.
+    pub level_db: f64,
+    /// Its prominence (highest level in the 100 Hz below minus its level), dB.
+    pub prominence_db: f64,
+}
+
+/// Search grid of the pinned–pinned definition: 1 Hz steps from 500 to 1400 Hz.
+pub fn pinned_pinned_grid() -> Vec<f64> {
+    (500..=1400).map(f64::from).collect()
+}
+
+/// Finds the pinned–pinned antiresonance from an above-sleeper receptance sampled on
+/// [`pinned_pinned_grid`] (or any uniform 1 Hz grid): the local minimum of 20·log10|H| with the
+/// greatest prominence, prominence = highest level in the 100 Hz below it minus its level.
+pub fn find_pinned_pinned(frequency_hz: &[f64], h: &[c64]) -> Option<PinnedPinned> {
+    let level: Vec<f64> = h.iter().map(|v| 20.0 * v.norm().log10()).collect();
+    let mut best: Option<PinnedPinned> = None;
+    for i in 1..level.len().saturating_sub(1) {
+        if !(level[i] < level[i - 1] && level[i] <= level[i + 1]) {
+            continue;
+        }
+        let f = frequency_hz[i];
+        let peak = (0..i)
+            .filter(|&j| frequency_hz[j] >= f - 100.0)
+            .map(|j| level[j])
+            .fold(f64::NEG_INFINITY, f64::max);
+        let prominence = peak - level[i];
+        if best.is_none_or(|b| prominence > b.prominence_db) {
+            best = Some(PinnedPinned {
+                frequency_hz: f,
+                level_db: level[i],
+                prominence_db: prominence,
+            });
+        }
+    }
+    best
+}

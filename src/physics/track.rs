@@ -1,0 +1,769 @@
+//! Track assembly: the finite element model of MODEL.md §1 with the dampers of §2.
+//!
+//! A UIC60 rail of Timoshenko elements, clamped (w = θ = 0) at both ends, on half-sleepers
+//! (point masses) joined to the rail by pads and to the ground by ballast, each a spring and a
+//! dashpot in parallel. DOFs are numbered along the track (rail node, its sleeper, the damper
+//! parts above it), so every matrix is banded with a half-bandwidth of a few DOFs.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use super::damper::{DamperBody, DamperParams, LayoutError, MaxwellFormulation};
+use super::element::{BeamSection, displacement_shape};
+
+/// The rail's material and section (UIC60, MODEL.md §1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RailParams {
+    /// Young's modulus E, Pa.
+    pub youngs_modulus_pa: f64,
+    /// Poisson ratio ν (G = E/(2(1+ν))).
+    pub poisson: f64,
+    /// Timoshenko shear coefficient κ.
+    pub shear_coefficient: f64,
+    /// Density ρ, kg/m³.
+    pub density_kg_m3: f64,
+    /// Cross-section area A, m².
+    pub area_m2: f64,
+    /// Second moment of area for vertical bending I, m⁴.
+    pub second_moment_m4: f64,
+    /// Rail loss factor η_r, applied as stiffness-proportional damping C_r = β K_r with
+    /// β = η_r / (2π f_ref) (**choice**, MODEL.md §1): the loss factor is η_r at f_ref and grows
+    /// in proportion to frequency.
+    pub loss_factor: f64,
+    /// Reference frequency f_ref of the rail damping, Hz.
+    pub loss_reference_hz: f64,
+}
+
+impl Default for RailParams {
+    fn default() -> Self {
+        Self {
+            youngs_modulus_pa: 2.1e11,
+            poisson: 0.3,
+            shear_coefficient: 0.4,
+            density_kg_m3: 7850.0,
+            area_m2: 7.687e-3,
+            second_moment_m4: 3.055e-5,
+            loss_factor: 0.02,
+            loss_reference_hz: 1000.0,
+        }
+    }
+}
+
+impl RailParams {
+    /// The rail's beam section.
+    pub fn section(&self) -> BeamSection {
+        BeamSection::from_material(
+            self.youngs_modulus_pa,
+            self.poisson,
+            self.shear_coefficient,
+            self.density_kg_m3,
+            self.area_m2,
+            self.second_moment_m4,
+        )
+    }
+
+    /// Stiffness-proportional damping coefficient β = η_r/(2π f_ref), s.
+    pub fn damping_beta_s(&self) -> f64 {
+        self.loss_factor / (2.0 * std::f64::consts::PI * self.loss_reference_hz)
+    }
+}
+
+/// A spring and a dashpot in parallel.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpringDamper {
+    /// Stiffness, N/m.
+    pub stiffness_n_per_m: f64,
+    /// Viscous damping, N s/m.
+    pub damping_n_s_per_m: f64,
+}
+
+/// The paper's two rail pads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Pads {
+    /// k_p = 2e8 N/m.
+    #[default]
+    Soft,
+    /// k_p = 8e8 N/m.
+    Stiff,
+}
+
+impl Pads {
+    /// Both pads.
+    pub const ALL: [Pads; 2] = [Pads::Soft, Pads::Stiff];
+
+    /// The pad as spring and dashpot (c_p = 5e3 N s/m for both).
+    pub fn spring(self) -> SpringDamper {
+        let k = match self {
+            Pads::Soft => 2e8,
+            Pads::Stiff => 8e8,
+        };
+        SpringDamper {
+            stiffness_n_per_m: k,
+            damping_n_s_per_m: 5e3,
+        }
+    }
+
+    /// Name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Pads::Soft => "soft",
+            Pads::Stiff => "stiff",
+        }
+    }
+
+    /// Parses a name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+}
+
+/// Every parameter of the track model. `Default` is the paper's track with soft pads and no
+/// dampers (MODEL.md §1); [`TrackParams::canonical`] picks pads and damper design.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrackParams {
+    /// Rail material and section.
+    pub rail: RailParams,
+    /// Sleeper spacing, m.
+    pub sleeper_spacing_m: f64,
+    /// Number of bays (rail length = bays × spacing).
+    pub bays: usize,
+    /// Rail elements per bay.
+    pub elements_per_bay: usize,
+    /// Half-sleeper mass, kg.
+    pub sleeper_mass_kg: f64,
+    /// Rail pad.
+    pub pad: SpringDamper,
+    /// Ballast under each half-sleeper.
+    pub ballast: SpringDamper,
+    /// Dampers.
+    pub damper: DamperParams,
+    /// Clamp both rail ends (w = θ = 0). `false` leaves them free (used to check the mass).
+    pub clamped_ends: bool,
+}
+
+impl Default for TrackParams {
+    fn default() -> Self {
+        Self {
+            rail: RailParams::default(),
+            sleeper_spacing_m: 0.6,
+            bays: 50,
+            elements_per_bay: 4,
+            sleeper_mass_kg: 147.0,
+            pad: Pads::Soft.spring(),
+            ballast: SpringDamper {
+                stiffness_n_per_m: 5e7,
+                damping_n_s_per_m: 1e5,
+            },
+            damper: DamperParams::default(),
+            clamped_ends: true,
+        }
+    }
+}
+
+impl TrackParams {
+    /// The canonical track with the given pads and damper design.
+    pub fn canonical(pads: Pads, design: super::damper::DamperDesign) -> Self {
+        Self {
+            pad: pads.spring(),
+            damper: DamperParams::with_design(design),
+            ..Self::default()
+        }
+    }
+
+    /// Rail length, m.
+    pub fn rail_length_m(&self) -> f64 {
+        self.bays as f64 * self.sleeper_spacing_m
+    }
+
+    /// Rail element length, m.
+    pub fn element_length_m(&self) -> f64 {
+        self.sleeper_spacing_m / self.elements_per_bay as f64
+    }
+}
+
+/// What a DOF of the assembled model is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DofKind {
+    /// Rail vertical displacement at a rail node.
+    RailW(usize),
+    /// Rail rotation at a rail node.
+    RailTheta(usize),
+    /// Half-sleeper under a rail node.
+    Sleeper(usize),
+    /// Vertical displacement of a damper body node above a rail node.
+    DamperW(usize),
+    /// Rotation of a damper beam node above a rail node.
+    DamperTheta(usize),
+    /// Internal node of a Maxwell element (second-order formulation) at a rail node.
+    MaxwellInternal(usize),
+}
+
+/// A symmetric sparse matrix stored as triplets of both triangles (duplicates add up).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SymTriplets {
+    /// Dimension.
+    pub n: usize,
+    /// (row, column, value) entries; (i, j) and (j, i) are both present for i ≠ j.
+    pub entries: Vec<(usize, usize, f64)>,
+}
+
+impl SymTriplets {
+    fn new(n: usize) -> Self {
+        Self {
+            n,
+            entries: Vec::new(),
+        }
+    }
+
+    fn add(&mut self, i: usize, j: usize, v: f64) {
+        if v != 0.0 {
+            self.entries.push((i, j, v));
+        }
+    }
+
+    /// Adds a two-point spring-like term v·(e_a − e_b)(e_a − e_b)ᵀ; `None` is the ground.
+    fn add_link(&mut self, a: Option<usize>, b: Option<usize>, v: f64) {
+        if let Some(a) = a {
+            self.add(a, a, v);
+        }
+        if let Some(b) = b {
+            self.add(b, b, v);
+        }
+        if let (Some(a), Some(b)) = (a, b) {
+            self.add(a, b, -v);
+            self.add(b, a, -v);
+        }
+    }
+
+    fn add_element(&mut self, dofs: &[Option<usize>; 4], m: &nalgebra::Matrix4<f64>) {
+        for (r, dr) in dofs.iter().enumerate() {
+            let Some(i) = *dr else { continue };
+            for (c, dc) in dofs.iter().enumerate() {
+                let Some(j) = *dc else { continue };
+                self.add(i, j, m[(r, c)]);
+            }
+        }
+    }
+
+    /// y = A x.
+    pub fn mul_vec(&self, x: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; self.n];
+        for &(i, j, v) in &self.entries {
+            y[i] += v * x[j];
+        }
+        y
+    }
+
+    /// Dense copy (faer).
+    pub fn to_dense(&self) -> faer::Mat<f64> {
+        let mut m = faer::Mat::<f64>::zeros(self.n, self.n);
+        for &(i, j, v) in &self.entries {
+            m[(i, j)] += v;
+        }
+        m
+    }
+
+    /// Largest |i − j| over the entries (half-bandwidth).
+    pub fn half_bandwidth(&self) -> usize {
+        self.entries
+            .iter()
+            .map(|&(i, j, _)| i.abs_diff(j))
+            .max()
+            .unwrap_or(0)
+    }
+}
+
+/// A Maxwell element in first-order form: a spring `stiffness` in series with a dashpot
+/// `damping` between a rail DOF (`None` = a clamped rail node) and a damper DOF.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaxwellBranch {
+    /// Rail side DOF.
+    pub rail_dof: Option<usize>,
+    /// Damper side DOF.
+    pub damper_dof: usize,
+    /// Spring k_i, N/m.
+    pub stiffness_n_per_m: f64,
+    /// Dashpot c_i, N s/m.
+    pub damping_n_s_per_m: f64,
+}
+
+/// Why a track model cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TrackError {
+    /// A parameter is outside its physical range.
+    #[error("{field} = {value} is out of range: {allowed}")]
+    OutOfRange {
+        /// Parameter path.
+        field: &'static str,
+        /// Value given.
+        value: f64,
+        /// Allowed range.
+        allowed: &'static str,
+    },
+    /// The damper layout does not fit the mesh.
+    #[error(transparent)]
+    Layout(#[from] LayoutError),
+}
+
+/// The assembled finite element track: M q̈ + C q̇ + K q + Σ (Maxwell forces) = F.
+#[derive(Clone, Debug)]
+pub struct TrackModel {
+    /// The parameters it was built from.
+    pub params: TrackParams,
+    /// Mass matrix, kg.
+    pub mass: SymTriplets,
+    /// Viscous damping matrix (rail βK, pads, ballast; second-order Maxwell dashpots), N s/m.
+    pub damping: SymTriplets,
+    /// Stiffness matrix (rail, pads, ballast, damper beams, k_d; second-order Maxwell springs),
+    /// N/m. Maxwell elements in first-order form are not in it (they carry no static force).
+    pub stiffness: SymTriplets,
+    /// First-order Maxwell elements.
+    pub branches: Vec<MaxwellBranch>,
+    /// What each DOF is.
+    pub kinds: Vec<DofKind>,
+    /// Rail vertical DOF of each rail node (`None` where clamped).
+    pub rail_w: Vec<Option<usize>>,
+    /// Rail rotation DOF of each rail node (`None` where clamped).
+    pub rail_theta: Vec<Option<usize>>,
+    /// Sleeper DOF under each rail node, if any.
+    pub sleeper: Vec<Option<usize>>,
+    /// The rail's section.
+    pub rail_section: BeamSection,
+    /// Rail element length, m.
+    pub element_length_m: f64,
+    /// Total mass of every body (rail, sleepers, dampers, internal masses), kg.
+    pub total_mass_kg: f64,
+}
+
+fn check_positive(field: &'static str, value: f64) -> Result<(), TrackError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(TrackError::OutOfRange {
+            field,
+            value,
+            allowed: "finite and > 0",
+        })
+    }
+}
+
+fn check_non_negative(field: &'static str, value: f64) -> Result<(), TrackError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(TrackError::OutOfRange {
+            field,
+            value,
+            allowed: "finite and ≥ 0",
+        })
+    }
+}
+
+impl TrackParams {
+    /// Checks every physical parameter (positive stiffness and mass, sensible mesh).
+    pub fn validate(&self) -> Result<(), TrackError> {
+        let r = &self.rail;
+        check_positive("rail.youngs_modulus_pa", r.youngs_modulus_pa)?;
+        if !(r.poisson > -1.0 && r.poisson < 0.5) {
+            return Err(TrackError::OutOfRange {
+                field: "rail.poisson",
+                value: r.poisson,
+                allowed: "-1 < ν < 0.5",
+            });
+        }
+        check_positive("rail.shear_coefficient", r.shear_coefficient)?;
+        check_positive("rail.density_kg_m3", r.density_kg_m3)?;
+        check_positive("rail.area_m2", r.area_m2)?;
+        check_positive("rail.second_moment_m4", r.second_moment_m4)?;
+        check_non_negative("rail.loss_factor", r.loss_factor)?;
+        check_positive("rail.loss_reference_hz", r.loss_reference_hz)?;
+        check_positive("sleeper_spacing_m", self.sleeper_spacing_m)?;
+        if !(2..=400).contains(&self.bays) {
+            return Err(TrackError::OutOfRange {
+                field: "bays",
+                value: self.bays as f64,
+                allowed: "2 to 400",
+            });
+        }
+        if !(1..=32).contains(&self.elements_per_bay) {
+            return Err(TrackError::OutOfRange {
+                field: "elements_per_bay",
+                value: self.elements_per_bay as f64,
+                allowed: "1 to 32",
+            });
+        }
+        check_positive("sleeper_mass_kg", self.sleeper_mass_kg)?;
+        check_positive("pad.stiffness_n_per_m", self.pad.stiffness_n_per_m)?;
+        check_non_negative("pad.damping_n_s_per_m", self.pad.damping_n_s_per_m)?;
+        check_positive("ballast.stiffness_n_per_m", self.ballast.stiffness_n_per_m)?;
+        check_non_negative("ballast.damping_n_s_per_m", self.ballast.damping_n_s_per_m)?;
+        let d = &self.damper;
+        let e = &d.elastomer;
+        check_positive(
+            "damper.elastomer.static_stiffness_n_per_m",
+            e.static_stiffness_n_per_m,
+        )?;
+        for m in &e.maxwell {
+            check_positive(
+                "damper.elastomer.maxwell.stiffness_n_per_m",
+                m.stiffness_n_per_m,
+            )?;
+            check_positive(
+                "damper.elastomer.maxwell.damping_n_s_per_m",
+                m.damping_n_s_per_m,
+            )?;
+        }
+        if let Some(f) = d.tuning_hz {
+            check_positive("damper.tuning_hz", f)?;
+        }
+        check_positive("damper.lumped_mass_kg", d.lumped_mass_kg)?;
+        check_non_negative("damper.lumped_position_m", d.lumped_position_m)?;
+        check_positive("damper.discrete_beam_length_m", d.discrete_beam_length_m)?;
+        check_non_negative("damper.discrete_beam_start_m", d.discrete_beam_start_m)?;
+        for (name, b) in [
+            ("discrete_beam", &d.discrete_beam),
+            ("continuous_beam", &d.continuous_beam),
+        ] {
+            let _ = name;
+            check_positive("damper.beam.mass_per_length_kg_m", b.mass_per_length_kg_m)?;
+            check_positive(
+                "damper.beam.bending_stiffness_n_m2",
+                b.bending_stiffness_n_m2,
+            )?;
+            check_positive("damper.beam.shear_stiffness_n", b.shear_stiffness_n)?;
+            check_non_negative("damper.beam.radius_of_gyration_m", b.radius_of_gyration_m)?;
+        }
+        if let MaxwellFormulation::InternalMass { mass_per_bay_kg } = d.formulation {
+            check_positive("damper.formulation.mass_per_bay_kg", mass_per_bay_kg)?;
+        }
+        Ok(())
+    }
+}
+
+struct DofAllocator {
+    kinds: Vec<DofKind>,
+}
+
+impl DofAllocator {
+    fn next(&mut self, kind: DofKind) -> usize {
+        self.kinds.push(kind);
+        self.kinds.len() - 1
+    }
+}
+
+impl TrackModel {
+    /// Assembles the model. Fails on out-of-range parameters or a damper layout off the mesh.
+    pub fn new(params: &TrackParams) -> Result<Self, TrackError> {
+        params.validate()?;
+        let epb = params.elements_per_bay;
+        let n_el = params.bays * epb;
+        let le = params.element_length_m();
+        let layout = params.damper.layout(params.bays, epb, le)?;
+        let elastomer = params.damper.tuned_elastomer();
+        let formulation = params.damper.formulation;
+
+        // --- DOF numbering, node by node along the track.
+        let mut alloc = DofAllocator { kinds: Vec::new() };
+        let mut rail_w = vec![None; n_el + 1];
+        let mut rail_theta = vec![None; n_el + 1];
+        let mut sleeper = vec![None; n_el + 1];
+        // (body, rail node) → (w dof, θ dof if a beam)
+        let mut body_dofs: BTreeMap<(usize, usize), (usize, Option<usize>)> = BTreeMap::new();
+        // (attachment, branch) → internal DOF (second-order formulation)
+        let mut internal: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+        for node in 0..=n_el {
+            let clamped = params.clamped_ends && (node == 0 || node == n_el);
+            if !clamped {
+                rail_w[node] = Some(alloc.next(DofKind::RailW(node)));
+                rail_theta[node] = Some(alloc.next(DofKind::RailTheta(node)));
+            }
+            if node % epb == 0 && node != 0 && node != n_el {
+                sleeper[node] = Some(alloc.next(DofKind::Sleeper(node)));
+            }
+            for (b, body) in layout.bodies.iter().enumerate() {
+                match *body {
+                    DamperBody::Mass { node: at, .. } if at == node => {
+                        body_dofs.insert((b, node), (alloc.next(DofKind::DamperW(node)), None));
+                    }
+                    DamperBody::Beam {
+                        first_node,
+                        last_node,
+                        ..
+                    } if (first_node..=last_node).contains(&node) => {
+                        let w = alloc.next(DofKind::DamperW(node));
+                        let t = alloc.next(DofKind::DamperTheta(node));
+                        body_dofs.insert((b, node), (w, Some(t)));
+                    }
+                    _ => {}
+                }
+            }
+            if matches!(formulation, MaxwellFormulation::InternalMass { .. }) {
+                for (a, att) in layout.attachments.iter().enumerate() {
+                    if att.rail_node == node {
+                        for branch in 0..elastomer.maxwell.len() {
+                            internal
+                                .insert((a, branch), alloc.next(DofKind::MaxwellInternal(node)));
+                        }
+                    }
+                }
+            }
+        }
+        let n = alloc.kinds.len();
+        let mut mass = SymTriplets::new(n);
+        let mut damping = SymTriplets::new(n);
+        let mut stiffness = SymTriplets::new(n);
+        let mut total_mass = 0.0;
+
+        // --- Rail.
+        let rail = params.rail.section();
+        let ke = rail.stiffness(le);
+        let me = rail.mass(le);
+        let beta = params.rail.damping_beta_s();
+        for e in 0..n_el {
+            let dofs = [rail_w[e], rail_theta[e], rail_w[e + 1], rail_theta[e + 1]];
+            stiffness.add_element(&dofs, &ke);
+            mass.add_element(&dofs, &me);
+            damping.add_element(&dofs, &(ke * beta));
+        }
+        total_mass += rail.mass_per_length_kg_m * params.rail_length_m();
+
+        // --- Sleepers, pads, ballast.
+        for node in 0..=n_el {
+            if let Some(s) = sleeper[node] {
+                mass.add(s, s, params.sleeper_mass_kg);
+                total_mass += params.sleeper_mass_kg;
+                stiffness.add_link(rail_w[node], Some(s), params.pad.stiffness_n_per_m);
+                damping.add_link(rail_w[node], Some(s), params.pad.damping_n_s_per_m);
+                stiffness.add_link(Some(s), None, params.ballast.stiffness_n_per_m);
+                damping.add_link(Some(s), None, params.ballast.damping_n_s_per_m);
+            }
+        }
+
+        // --- Damper bodies.
+        for (b, body) in layout.bodies.iter().enumerate() {
+            match *body {
+                DamperBody::Mass { node, mass_kg } => {
+                    let (w, _) = body_dofs[&(b, node)];
+                    mass.add(w, w, mass_kg);
+                    total_mass += mass_kg;
+                }
+                DamperBody::Beam {
+                    first_node,
+                    last_node,
+                    section,
+                } => {
+                    let kb = section.stiffness(le);
+                    let mb = section.mass(le);
+                    for node in first_node..last_node {
+                        let (w1, t1) = body_dofs[&(b, node)];
+                        let (w2, t2) = body_dofs[&(b, node + 1)];
+                        let dofs = [Some(w1), t1, Some(w2), t2];
+                        stiffness.add_element(&dofs, &kb);
+                        mass.add_element(&dofs, &mb);
+                    }
+                    total_mass +=
+                        section.mass_per_length_kg_m * le * (last_node - first_node) as f64;
+                }
+            }
+        }
+
+        // --- Elastomer joints.
+        let mut branches = Vec::new();
+        for (a, att) in layout.attachments.iter().enumerate() {
+            let (d, _) = body_dofs[&(att.body, att.body_node)];
+            let r = rail_w[att.rail_node];
+            let f = att.fraction;
+            stiffness.add_link(r, Some(d), f * elastomer.static_stiffness_n_per_m);
+            for (i, m) in elastomer.maxwell.iter().enumerate() {
+                let k = f * m.stiffness_n_per_m;
+                let c = f * m.damping_n_s_per_m;
+                match formulation {
+                    MaxwellFormulation::FirstOrder => branches.push(MaxwellBranch {
+                        rail_dof: r,
+                        damper_dof: d,
+                        stiffness_n_per_m: k,
+                        damping_n_s_per_m: c,
+                    }),
+                    MaxwellFormulation::InternalMass { mass_per_bay_kg } => {
+                        let z = internal[&(a, i)];
+                        mass.add(z, z, f * mass_per_bay_kg);
+                        total_mass += f * mass_per_bay_kg;
+                        stiffness.add_link(r, Some(z), k);
+                        damping.add_link(Some(z), Some(d), c);
+                    }
+                }
+            }
+        }
+
+        Ok(Self {
+            params: *params,
+            mass,
+            damping,
+            stiffness,
+            branches,
+            kinds: alloc.kinds,
+            rail_w,
+            rail_theta,
+            sleeper,
+            rail_section: rail,
+            element_length_m: le,
+            total_mass_kg: total_mass,
+        })
+    }
+
+    /// Number of second-order DOFs.
+    pub fn ndof(&self) -> usize {
+        self.kinds.len()
+    }
+
+    /// Number of rail nodes.
+    pub fn rail_nodes(&self) -> usize {
+        self.rail_w.len()
+    }
+
+    /// Position of rail node `i`, m.
+    pub fn node_x_m(&self, i: usize) -> f64 {
+        i as f64 * self.element_length_m
+    }
+
+    /// Nearest rail node to position `x_m`.
+    pub fn nearest_node(&self, x_m: f64) -> usize {
+        let i = (x_m / self.element_length_m).round();
+        (i.max(0.0) as usize).min(self.rail_nodes() - 1)
+    }
+
+    /// The rail element holding `x_m` and the local coordinate s ∈ [0, 1] (clamped to the rail).
+    pub fn element_at(&self, x_m: f64) -> (usize, f64) {
+        let n_el = self.rail_nodes() - 1;
+        let t = (x_m / self.element_length_m).clamp(0.0, n_el as f64);
+        let e = (t.floor() as usize).min(n_el - 1);
+        (e, t - e as f64)
+    }
+
+    /// DOFs of rail element `e` in (w₁, θ₁, w₂, θ₂) order.
+    pub fn element_dofs(&self, e: usize) -> [Option<usize>; 4] {
+        [
+            self.rail_w[e],
+            self.rail_theta[e],
+            self.rail_w[e + 1],
+            self.rail_theta[e + 1],
+        ]
+    }
+
+    /// Rail displacement interpolation at `x_m`: the element DOFs and the shape-function values,
+    /// so that w(x) = Σ N_i u[dof_i].
+    pub fn rail_interpolation(&self, x_m: f64) -> ([Option<usize>; 4], [f64; 4]) {
+        let (e, s) = self.element_at(x_m);
+        let p = self.rail_section.shear_parameter(self.element_length_m);
+        let nv = displacement_shape(p, self.element_length_m, s);
+        (self.element_dofs(e), [nv[0], nv[1], nv[2], nv[3]])
+    }
+
+    /// Local static flexibility under a point load at `x_m` inside its element, m/N
+    /// (see [`BeamSection::local_static_flexibility`]).
+    pub fn local_flexibility(&self, x_m: f64) -> f64 {
+        let (_, s) = self.element_at(x_m);
+        self.rail_section
+            .local_static_flexibility(self.element_length_m, s)
+    }
+
+    /// Static stiffness (Maxwell elements relaxed: they carry no static force), dense.
+    pub fn static_stiffness_dense(&self) -> faer::Mat<f64> {
+        self.stiffness.to_dense()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::damper::DamperDesign;
+
+    #[test]
+    fn mass_sums_to_total_under_rigid_motion() {
+        // Free ends so that the rigid vertical motion is admissible: uᵀMu = total mass
+        // (rail + sleepers + dampers + internal masses), to rounding.
+        for design in DamperDesign::ALL {
+            for formulation in [
+                MaxwellFormulation::FirstOrder,
+                MaxwellFormulation::InternalMass {
+                    mass_per_bay_kg: 0.2,
+                },
+            ] {
+                let mut p = TrackParams::canonical(Pads::Soft, design);
+                p.damper.formulation = formulation;
+                p.clamped_ends = false;
+                let t = TrackModel::new(&p).expect("model");
+                let u: Vec<f64> = t
+                    .kinds
+                    .iter()
+                    .map(|k| match k {
+                        DofKind::RailTheta(_) | DofKind::DamperTheta(_) => 0.0,
+                        _ => 1.0,
+                    })
+                    .collect();
+                let mu = t.mass.mul_vec(&u);
+                let m: f64 = u.iter().zip(&mu).map(|(a, b)| a * b).sum();
+                let expect = 60.34 * 30.0 // ρA·L, UIC60 (7850 × 7.687e-3 = 60.34 kg/m)
+                    + 49.0 * 147.0
+                    + match design {
+                        DamperDesign::None => 0.0,
+                        DamperDesign::LumpedMass | DamperDesign::DiscreteBeam => 50.0 * 18.0,
+                        DamperDesign::ContinuousBeam => 30.0 * 30.0,
+                    }
+                    + match (design, formulation) {
+                        (DamperDesign::None, _) | (_, MaxwellFormulation::FirstOrder) => 0.0,
+                        _ => 50.0 * 2.0 * 0.2 * if design == DamperDesign::ContinuousBeam { 201.0 / 200.0 } else { 1.0 },
+                    };
+                assert!(
+                    (m - t.total_mass_kg).abs() < 1e-9 * m,
+                    "{design:?}: {m} vs {}",
+                    t.total_mass_kg
+                );
+                assert!(
+                    (m - expect).abs() < 0.01 * 60.34,
+                    "{design:?} {formulation:?}: {m} vs {expect}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn banded_numbering() {
+        let t = TrackModel::new(&TrackParams::canonical(
+            Pads::Soft,
+            DamperDesign::ContinuousBeam,
+        ))
+        .expect("model");
+        assert!(
+            t.stiffness.half_bandwidth() <= 8,
+            "{}",
+            t.stiffness.half_bandwidth()
+        );
+        assert_eq!(t.rail_w.iter().filter(|d| d.is_some()).count(), 199);
+        assert_eq!(t.sleeper.iter().filter(|d| d.is_some()).count(), 49);
+    }
+
+    #[test]
+    fn rejects_bad_parameters() {
+        let mut p = TrackParams::default();
+        p.pad.stiffness_n_per_m = -1.0;
+        assert!(matches!(
+            TrackModel::new(&p),
+            Err(TrackError::OutOfRange {
+                field: "pad.stiffness_n_per_m",
+                ..
+            })
+        ));
+        let mut p = TrackParams::default();
+        p.rail.area_m2 = f64::NAN;
+        assert!(TrackModel::new(&p).is_err());
+        let mut p = TrackParams::canonical(Pads::Soft, DamperDesign::LumpedMass);
+        p.elements_per_bay = 3;
+        assert!(matches!(TrackModel::new(&p), Err(TrackError::Layout(_))));
+    }
+}
