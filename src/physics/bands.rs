@@ -1,1 +1,236 @@
+//! One-third-octave wavelength bands (MODEL.md §5).
+//!
+//! The model uses the 20 one-third-octave bands with exact centre wavelengths
+//! λ_c = 10^(−n/10) m for band numbers n = 6 ..= 25 (0.25 m down to 0.00315 m nominal), ordered
+//! **longest wavelength first**: array position `i` holds band number `n = i + 6`.
+//!
+//! Edges (MODEL.md §5): λ_lower = λ_c·2^(−1/6), λ_upper = λ_c·2^(+1/6). Because the centres are
+//! base-10 (ratio 10^(1/10) = 1.2589) but the edges are base-2 (ratio 2^(1/3) = 1.2599), the
+//! nominal edges of neighbouring bands overlap by a factor 10^(−1/10)·2^(1/3) = 1.00079 (0.08 %).
+//! A wavelength must belong to exactly one band, so for *assignment* (used by
+//! [`band_index_of_wavelength`], the spectrum estimator and the roughness synthesis) every overlap
+//! is split at its geometric midpoint, which is the base-10 edge √(λ_c,n · λ_c,n+1) =
+//! 10^(−(2n+1)/20) m. The outer edges (upper edge of 0.25 m, lower edge of 0.00315 m) are the
+//! nominal base-2 edges. See [`band_assignment_edges_m`].
+//!
+//! Powers of ten are evaluated with `libm::pow` (pure Rust) so that band edges, and therefore the
+//! synthesised profiles that depend on them, are bit-identical on every platform.
 
+/// Number of one-third-octave bands in the model (band numbers 6 ..= 25).
+pub const BAND_COUNT: usize = 20;
+
+/// Band number n of the longest band (0.25 m): centre 10^(−6/10) m.
+pub const FIRST_BAND_NUMBER: u32 = 6;
+
+/// Band number n of the shortest band (0.00315 m): centre 10^(−25/10) m.
+pub const LAST_BAND_NUMBER: u32 = 25;
+
+/// Nominal centre wavelengths, m, longest first (the labels of the bands; MODEL.md §5).
+const NOMINAL_CENTRES_M: [f64; BAND_COUNT] = [
+    0.25, 0.2, 0.16, 0.125, 0.1, 0.08, 0.063, 0.05, 0.04, 0.0315, 0.025, 0.02, 0.016, 0.0125, 0.01,
+    0.008, 0.0063, 0.005, 0.004, 0.00315,
+];
+
+/// ISO 3095:2013 / TSI rail roughness limit, dB re 1 µm rms, per band, longest wavelength first
+/// (0.25 m … 0.00315 m), as listed in MODEL.md §5. Served as a reference curve.
+pub const ISO3095_LIMIT_DB: [f64; BAND_COUNT] = [
+    13.0, 11.0, 9.0, 7.0, 4.9, 2.9, 0.9, -1.1, -3.2, -5.0, -5.6, -6.2, -6.8, -7.4, -8.0, -8.6,
+    -9.2, -9.8, -10.4, -11.0,
+];
+
+/// Offset of the default initial spectrum below the ISO 3095 limit, dB (MODEL.md §5 **choice**).
+pub const DEFAULT_INITIAL_OFFSET_DB: f64 = -5.0;
+
+/// One one-third-octave wavelength band.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// Band number n (6 ..= 25); exact centre wavelength 10^(−n/10) m.
+    pub n: u32,
+    /// Exact centre wavelength λ_c = 10^(−n/10), m.
+    pub centre_m: f64,
+    /// Nominal label of the band, m (0.25, 0.2, …, 0.00315).
+    pub nominal_m: f64,
+    /// Nominal lower (short-wavelength) edge λ_c·2^(−1/6), m.
+    pub lower_m: f64,
+    /// Nominal upper (long-wavelength) edge λ_c·2^(+1/6), m.
+    pub upper_m: f64,
+}
+
+impl Band {
+    /// Position of this band in [`bands`] (0 = 0.25 m … 19 = 0.00315 m): `n − 6`.
+    pub const fn array_index(&self) -> usize {
+        (self.n - FIRST_BAND_NUMBER) as usize
+    }
+
+    /// Exact centre wavenumber 2π/λ_c, rad/m.
+    pub fn centre_wavenumber_rad_per_m(&self) -> f64 {
+        core::f64::consts::TAU / self.centre_m
+    }
+}
+
+/// 10^(e), evaluated with the portable `libm::pow`.
+fn pow10(e: f64) -> f64 {
+    libm::pow(10.0, e)
+}
+
+/// 2^(1/6): half a one-third octave in base 2.
+fn two_pow_sixth() -> f64 {
+    libm::pow(2.0, 1.0 / 6.0)
+}
+
+/// All 20 bands, longest wavelength first (position i ↔ band number n = i + 6).
+///
+/// centre_m = 10^(−n/10), lower_m = centre_m·2^(−1/6), upper_m = centre_m·2^(+1/6) (m).
+pub fn bands() -> [Band; BAND_COUNT] {
+    let half = two_pow_sixth();
+    core::array::from_fn(|i| {
+        let n = FIRST_BAND_NUMBER + i as u32;
+        let centre_m = pow10(-(n as f64) / 10.0);
+        Band {
+            n,
+            centre_m,
+            nominal_m: NOMINAL_CENTRES_M[i],
+            lower_m: centre_m / half,
+            upper_m: centre_m * half,
+        }
+    })
+}
+
+/// Nominal centre wavelengths (band labels), m, longest first: 0.25, 0.2, …, 0.00315.
+pub fn nominal_centres_m() -> [f64; BAND_COUNT] {
+    NOMINAL_CENTRES_M
+}
+
+/// Default initial roughness spectrum, dB re 1 µm rms per band (longest first):
+/// `L_k = ISO3095_LIMIT_DB[k] − 5` dB (MODEL.md §5 **choice**).
+pub fn default_initial_spectrum_db() -> [f64; BAND_COUNT] {
+    core::array::from_fn(|i| ISO3095_LIMIT_DB[i] + DEFAULT_INITIAL_OFFSET_DB)
+}
+
+/// Wavelength boundaries used to assign a wavelength to exactly one band, m, decreasing.
+///
+/// `edges[0]` is the nominal upper edge of the 0.25 m band (10^(−0.6)·2^(1/6)); `edges[BAND_COUNT]`
+/// the nominal lower edge of the 0.00315 m band (10^(−2.5)·2^(−1/6)); the inner boundary between
+/// band numbers n and n+1 is `edges[n − 5]` = 10^(−(2n+1)/20), the geometric midpoint of the
+/// 0.08 % overlap of their nominal edges. Band at position i owns
+/// `edges[i + 1] <= λ < edges[i]` (the 0.25 m band also owns `λ == edges[0]`).
+pub fn band_assignment_edges_m() -> [f64; BAND_COUNT + 1] {
+    let half = two_pow_sixth();
+    core::array::from_fn(|j| {
+        if j == 0 {
+            pow10(-(FIRST_BAND_NUMBER as f64) / 10.0) * half
+        } else if j == BAND_COUNT {
+            pow10(-(LAST_BAND_NUMBER as f64) / 10.0) / half
+        } else {
+            // boundary between band numbers n = 5 + j and n + 1: 10^(−(2n+1)/20)
+            let n = FIRST_BAND_NUMBER as f64 + j as f64 - 1.0;
+            pow10(-(2.0 * n + 1.0) / 20.0)
+        }
+    })
+}
+
+/// Band position (0 = 0.25 m … 19 = 0.00315 m) of wavelength `lambda_m` (m) using precomputed
+/// `edges` from [`band_assignment_edges_m`]; `None` outside `[edges[20], edges[0]]` or for a
+/// non-finite / non-positive wavelength. Rule: position i ⇔ `edges[i+1] ≤ λ < edges[i]`
+/// (`λ == edges[0]` belongs to position 0).
+pub fn band_index_with_edges(edges: &[f64; BAND_COUNT + 1], lambda_m: f64) -> Option<usize> {
+    if !lambda_m.is_finite() || lambda_m <= 0.0 {
+        return None;
+    }
+    if lambda_m > edges[0] || lambda_m < edges[BAND_COUNT] {
+        return None;
+    }
+    if lambda_m == edges[0] {
+        return Some(0);
+    }
+    (0..BAND_COUNT).find(|&i| lambda_m >= edges[i + 1] && lambda_m < edges[i])
+}
+
+/// Band position (0 = 0.25 m … 19 = 0.00315 m) containing wavelength `lambda_m` (m), or `None`
+/// if it lies outside all bands (or is not finite and positive). Overlapping nominal edges are
+/// resolved as described in [`band_assignment_edges_m`]. For many look-ups precompute the edges
+/// and use [`band_index_with_edges`].
+pub fn band_index_of_wavelength(lambda_m: f64) -> Option<usize> {
+    band_index_with_edges(&band_assignment_edges_m(), lambda_m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn centres_are_exact_powers_of_ten_and_labels_match() {
+        let b = bands();
+        for (i, band) in b.iter().enumerate() {
+            assert_eq!(band.n as usize, i + 6);
+            assert_eq!(band.array_index(), i);
+            // independent truth: 10^(-n/10) from std powf; libm::pow and powf are both correctly
+            // rounded to < 1 ulp, so they agree to 1e-15 relative.
+            let truth = 10f64.powf(-(band.n as f64) / 10.0);
+            assert!((band.centre_m / truth - 1.0).abs() < 1e-15);
+            // the nominal label is the exact centre rounded to the preferred number: within 1.5 %
+            // (largest case 0.0315 vs 0.031623 and 0.063 vs 0.063096, both < 0.4 %).
+            assert!((band.nominal_m / band.centre_m - 1.0).abs() < 0.015);
+            // edges: centre·2^(∓1/6), ratio upper/lower = 2^(1/3) to rounding (1e-14).
+            assert!((band.upper_m / band.lower_m - 2f64.powf(1.0 / 3.0)).abs() < 1e-14);
+            assert!((band.upper_m / band.centre_m - 2f64.powf(1.0 / 6.0)).abs() < 1e-14);
+        }
+        assert_eq!(b[0].nominal_m, 0.25);
+        assert_eq!(b[19].nominal_m, 0.00315);
+        assert_eq!(nominal_centres_m()[9], 0.0315);
+    }
+
+    #[test]
+    fn default_spectrum_is_limit_minus_5() {
+        let d = default_initial_spectrum_db();
+        assert_eq!(d[0], 8.0);
+        assert_eq!(d[19], -16.0);
+        for i in 0..BAND_COUNT {
+            // exact up to one rounding of the subtraction
+            assert!((d[i] - (ISO3095_LIMIT_DB[i] - 5.0)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn wavelength_lookup() {
+        let b = bands();
+        for (i, band) in b.iter().enumerate() {
+            assert_eq!(band_index_of_wavelength(band.centre_m), Some(i));
+            assert_eq!(band_index_of_wavelength(band.nominal_m), Some(i));
+            // 0.1 % inside the nominal edges is beyond the 0.04 % half-overlap: unambiguous.
+            assert_eq!(band_index_of_wavelength(band.lower_m * 1.001), Some(i));
+            assert_eq!(band_index_of_wavelength(band.upper_m / 1.001), Some(i));
+        }
+        assert_eq!(band_index_of_wavelength(b[0].upper_m), Some(0));
+        assert_eq!(band_index_of_wavelength(b[0].upper_m * 1.0001), None);
+        assert_eq!(band_index_of_wavelength(b[19].lower_m), Some(19));
+        assert_eq!(band_index_of_wavelength(b[19].lower_m * 0.9999), None);
+        assert_eq!(band_index_of_wavelength(0.0), None);
+        assert_eq!(band_index_of_wavelength(-0.1), None);
+        assert_eq!(band_index_of_wavelength(f64::NAN), None);
+        assert_eq!(band_index_of_wavelength(f64::INFINITY), None);
+    }
+
+    #[test]
+    fn assignment_edges_split_overlaps_at_midpoint_and_tile() {
+        let b = bands();
+        let e = band_assignment_edges_m();
+        for i in 0..BAND_COUNT - 1 {
+            // the nominal edges overlap: upper edge of the shorter band > lower edge of the longer
+            assert!(b[i + 1].upper_m > b[i].lower_m);
+            // the assignment boundary is the geometric midpoint of the overlap (1e-14 relative)
+            let mid = (b[i + 1].upper_m * b[i].lower_m).sqrt();
+            assert!((e[i + 1] / mid - 1.0).abs() < 1e-14);
+            // both sides of the boundary resolve to neighbouring bands
+            // (a wavelength exactly on the boundary belongs to the longer band)
+            assert_eq!(band_index_with_edges(&e, e[i + 1]), Some(i));
+            assert_eq!(
+                band_index_with_edges(&e, e[i + 1] * (1.0 - 1e-12)),
+                Some(i + 1)
+            );
+        }
+        for w in e.windows(2) {
+            assert!(w[0] > w[1]);
+        }
+    }
+}

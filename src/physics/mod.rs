@@ -7,10 +7,13 @@
 
 pub mod analytic;
 pub mod bands;
+pub mod contact;
 pub mod damper;
 pub mod element;
+pub mod interaction;
 pub mod modal;
 pub mod receptance;
 pub mod roughness;
 pub mod spectrum;
 pub mod track;
+pub mod vehicle;

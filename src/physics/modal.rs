@@ -44,8 +44,9 @@ pub struct ModalParams {
     /// paper used, so the dip and the band up to 2.5 kHz are modal, with the residual
     /// correction covering the rest).
     pub cutoff_hz: f64,
-    /// Real modes of the mass-carrying DOFs kept for the reduction, Hz. Default 10 kHz
-    /// (twice the cutoff, so the retained complex roots are converged).
+    /// Real modes of the mass-carrying DOFs kept for the reduction, Hz. Default 7 kHz
+    /// (**choice**, measured: 10 kHz changes the 50–2500 Hz receptances by < 0.3 dB but costs
+    /// 1.6× the time; 6 kHz lets the lumped-mass error reach 1.2 dB).
     pub reduction_cutoff_hz: f64,
     /// Apply the static residual correction (default true).
     pub residual_correction: bool,
@@ -55,7 +56,7 @@ impl Default for ModalParams {
     fn default() -> Self {
         Self {
             cutoff_hz: 5000.0,
-            reduction_cutoff_hz: 10_000.0,
+            reduction_cutoff_hz: 7_000.0,
             residual_correction: true,
         }
     }
@@ -102,8 +103,10 @@ pub struct ModalBasis {
     pub dofs: Vec<usize>,
     /// Output shapes φ_j at `dofs` (row = entry of `dofs`, column = root).
     pub output_shapes: Mat<c64>,
-    /// Input shapes ψ_j at `dofs`.
+    /// Input shapes ψ_j at `dofs` (= output shape × `input_scale[j]`).
     pub input_shapes: Mat<c64>,
+    /// 1/n_j: ψ_j = φ_j / n_j (reciprocity of the symmetric pencil).
+    pub input_scale: Vec<c64>,
     /// Static residual flexibility R at `dofs`, m/N (zero if the correction is off).
     pub residual: Mat<f64>,
     /// Number of real modes in the reduction basis.
@@ -220,13 +223,38 @@ impl ModalBasis {
             });
         }
         let x = eig.U();
-        // Rows of X⁻¹ restricted to the v block: solve X Z = E_v.
-        let mut ev = Mat::<c64>::zeros(ns, nm);
-        for i in 0..nm {
-            ev[(o_v + i, i)] = c64::new(1.0, 0.0);
+
+        // --- Left eigenvectors from the symmetry of the pencil. In the scaled states the
+        // system is B̃ s' = Ã s + f with symmetric B̃ = [[Ω⁻¹CΩ⁻¹, 0, Ω⁻¹], [0, diag(c/k), 0],
+        // [Ω⁻¹, 0, 0]] and symmetric Ã, so the left eigenvector of root j is B̃x_j / n_j with
+        // n_j = x_jᵀ B̃ x_j (transpose, not conjugate). The input row of root j on the v block
+        // is then (Ω⁻¹ x_j,η̃)ᵀ / n_j: the input shape is the output shape divided by n_j
+        // (reciprocity), and no inverse of X is needed.
+        let nr = retained.len();
+        let mut xo = Mat::<c64>::zeros(nm, nr); // a_j = Ω⁻¹ x_j,η̃
+        for (col, &j) in retained.iter().enumerate() {
+            for i in 0..nm {
+                xo[(i, col)] = x[(i, j)] / omega[i];
+            }
         }
-        let lu = x.partial_piv_lu();
-        let z = lu.solve(&ev);
+        let c_scaled = Mat::<c64>::from_fn(nm, nm, |i, j| c64::new(cr[(i, j)], 0.0));
+        let ca = &c_scaled * &xo;
+        let mut xi = Mat::<c64>::zeros(nm, nr);
+        let mut input_scale = Vec::with_capacity(nr);
+        for (col, &j) in retained.iter().enumerate() {
+            let mut nj = c64::new(0.0, 0.0);
+            for i in 0..nm {
+                nj += xo[(i, col)] * ca[(i, col)] + 2.0 * xo[(i, col)] * x[(o_v + i, j)];
+            }
+            for (bi, b) in model.branches.iter().enumerate() {
+                let xb = x[(o_y + bi, j)];
+                nj += xb * xb * (b.damping_n_s_per_m / b.stiffness_n_per_m);
+            }
+            input_scale.push(1.0 / nj);
+            for i in 0..nm {
+                xi[(i, col)] = xo[(i, col)] / nj;
+            }
+        }
 
         // --- Shapes at the rail DOFs.
         let mut dofs = Vec::new();
@@ -235,19 +263,10 @@ impl ModalBasis {
             dofs.extend(model.rail_theta[node]);
         }
         let nd = dofs.len();
-        let nr = retained.len();
         let mut phi_rail = Mat::<c64>::zeros(nd, nm);
         for (r, &d) in dofs.iter().enumerate() {
             for i in 0..nm {
                 phi_rail[(r, i)] = c64::new(phi[(d, i)], 0.0);
-            }
-        }
-        let mut xo = Mat::<c64>::zeros(nm, nr); // Ω⁻¹ X_η̃j
-        let mut xi = Mat::<c64>::zeros(nm, nr); // (X⁻¹)_{j,v}ᵀ
-        for (col, &j) in retained.iter().enumerate() {
-            for i in 0..nm {
-                xo[(i, col)] = x[(i, j)] / omega[i];
-                xi[(i, col)] = z[(j, i)];
             }
         }
         let output_shapes = &phi_rail * &xo;
@@ -290,6 +309,7 @@ impl ModalBasis {
             dofs,
             output_shapes,
             input_shapes,
+            input_scale,
             residual,
             real_modes: nm,
             states: ns,

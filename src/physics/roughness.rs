@@ -1,1 +1,1104 @@
+//! Rail roughness profiles: synthesis from a band spectrum, the Hertz contact filter, and the Hertz
+//! line-contact semi-length (MODEL.md §5, §7).
+//!
+//! A [`Profile`] holds the rail surface height r(x) above its mean (m, positive = a bump) sampled
+//! at x_i = x0 + i·dx.
 
+use core::f64::consts::{PI, SQRT_2, TAU};
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha20Rng;
+use rustfft::FftPlanner;
+use rustfft::num_complex::Complex;
+
+use super::bands::{BAND_COUNT, Band, band_assignment_edges_m, band_index_with_edges, bands};
+
+/// Largest number of samples [`synthesize`] will allocate (10⁸ samples = 800 MB); larger requests
+/// return [`RoughnessError::TooManySamples`] instead of aborting on allocation failure.
+pub const MAX_SAMPLES: usize = 100_000_000;
+
+/// Largest accepted `sines_per_band` ([`RoughnessError::TooManySines`] above it).
+pub const MAX_SINES_PER_BAND: usize = 100_000;
+
+/// Samples between exact re-evaluations of a sine's phase in the synthesis recurrence.
+const ANCHOR_SPACING: usize = 256;
+
+/// Invalid arguments to the roughness functions.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RoughnessError {
+    /// Rail length not finite or not > 0.
+    #[error("rail length must be finite and > 0 m, got {0} m")]
+    InvalidRailLength(f64),
+    /// Sample spacing not finite or not > 0.
+    #[error("sample spacing must be finite and > 0 m, got {0} m")]
+    InvalidSpacing(f64),
+    /// Profile start position not finite.
+    #[error("profile start position must be finite, got {0} m")]
+    InvalidStart(f64),
+    /// A profile height is not finite.
+    #[error("profile height {index} is not finite ({value})")]
+    NonFiniteHeight {
+        /// Sample index.
+        index: usize,
+        /// The offending value, m.
+        value: f64,
+    },
+    /// `sines_per_band` is zero.
+    #[error("sines_per_band must be at least 1")]
+    ZeroSinesPerBand,
+    /// `sines_per_band` exceeds [`MAX_SINES_PER_BAND`].
+    #[error("sines_per_band {0} exceeds the limit {MAX_SINES_PER_BAND}")]
+    TooManySines(usize),
+    /// A band level is not finite, or so large that its amplitude overflows.
+    #[error(
+        "level of band {band} ({nominal_m} m) must be finite and representable, got {level_db} dB"
+    )]
+    InvalidLevel {
+        /// Band position (0 = 0.25 m).
+        band: usize,
+        /// Nominal band wavelength, m.
+        nominal_m: f64,
+        /// The offending level, dB re 1 µm.
+        level_db: f64,
+    },
+    /// The profile would need more than [`MAX_SAMPLES`] samples.
+    #[error("rail length / dx needs {requested} samples, more than the limit {limit}")]
+    TooManySamples {
+        /// Samples the request needs (saturating).
+        requested: usize,
+        /// [`MAX_SAMPLES`].
+        limit: usize,
+    },
+    /// No whole multiple of 1/rail_length falls inside the band below the Nyquist wavenumber, so
+    /// the band's target rms cannot be represented.
+    #[error(
+        "band {band} ({nominal_m} m) holds no wavenumber m/L with L = {rail_length_m} m and \
+         wavelength > 2 dx = {min_wavelength_m} m"
+    )]
+    EmptyBand {
+        /// Band position (0 = 0.25 m).
+        band: usize,
+        /// Nominal band wavelength, m.
+        nominal_m: f64,
+        /// Rail length, m.
+        rail_length_m: f64,
+        /// Shortest representable wavelength 2·dx, m.
+        min_wavelength_m: f64,
+    },
+}
+
+/// Rail surface height r(x) above its mean, m (positive = bump), sampled at x_i = x0 + i·dx.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Profile {
+    /// Position of sample 0, m.
+    pub x0_m: f64,
+    /// Sample spacing, m (> 0).
+    pub dx_m: f64,
+    /// Heights r(x_i), m.
+    pub heights_m: Vec<f64>,
+}
+
+impl Profile {
+    /// Checked constructor: `x0_m` finite, `dx_m` finite and > 0, all heights finite.
+    pub fn new(x0_m: f64, dx_m: f64, heights_m: Vec<f64>) -> Result<Self, RoughnessError> {
+        if !x0_m.is_finite() {
+            return Err(RoughnessError::InvalidStart(x0_m));
+        }
+        if !dx_m.is_finite() || dx_m <= 0.0 {
+            return Err(RoughnessError::InvalidSpacing(dx_m));
+        }
+        if let Some((index, &value)) = heights_m.iter().enumerate().find(|(_, h)| !h.is_finite()) {
+            return Err(RoughnessError::NonFiniteHeight { index, value });
+        }
+        Ok(Self {
+            x0_m,
+            dx_m,
+            heights_m,
+        })
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.heights_m.len()
+    }
+
+    /// `true` if the profile has no samples.
+    pub fn is_empty(&self) -> bool {
+        self.heights_m.is_empty()
+    }
+
+    /// Position of sample `i`: x_i = x0 + i·dx, m (also defined for i ≥ len).
+    pub fn x_at(&self, i: usize) -> f64 {
+        self.x0_m + i as f64 * self.dx_m
+    }
+
+    /// Height at position `x_m` (m) by linear interpolation between neighbouring samples:
+    /// r(x) = (1 − t) r_i + t r_{i+1}, i = ⌊(x − x0)/dx⌋, t = (x − x0)/dx − i; clamped to the first /
+    /// last sample outside [x_0, x_{len−1}]. Returns NaN for an empty profile or a NaN position
+    /// (and for a profile whose `dx_m` is not finite and positive).
+    pub fn height_at(&self, x_m: f64) -> f64 {
+        let n = self.heights_m.len();
+        if n == 0 || !self.dx_m.is_finite() || self.dx_m <= 0.0 {
+            return f64::NAN;
+        }
+        let t = (x_m - self.x0_m) / self.dx_m;
+        if t.is_nan() {
+            return f64::NAN;
+        }
+        if t <= 0.0 {
+            return self.heights_m[0];
+        }
+        let last = (n - 1) as f64;
+        if t >= last {
+            return self.heights_m[n - 1];
+        }
+        // 0 < t < n − 1, so 0 ≤ i ≤ n − 2 and i + 1 is in bounds.
+        let i = t.floor() as usize;
+        let frac = t - i as f64;
+        let (a, b) = (self.heights_m[i], self.heights_m[i + 1]);
+        a + frac * (b - a)
+    }
+
+    /// Index range of the samples with x in [x_start, x_end) (m). A sample counts as inside when
+    /// x_start − ε ≤ x_i < x_end − ε with ε = 1e-6·dx, which absorbs the rounding of x0 + i·dx
+    /// so that, e.g., [12, 18) at dx = 0.5 mm gives exactly 12000 samples starting at x = 12 m.
+    /// Empty for x_end ≤ x_start, NaN bounds, or a profile whose dx is not finite and positive.
+    pub fn window_range(&self, x_start_m: f64, x_end_m: f64) -> core::ops::Range<usize> {
+        let n = self.heights_m.len();
+        let dx = self.dx_m;
+        if !dx.is_finite() || dx <= 0.0 || x_start_m.is_nan() || x_end_m.is_nan() {
+            return 0..0;
+        }
+        if x_end_m <= x_start_m {
+            return 0..0;
+        }
+        let eps = 1e-6 * dx;
+        let first_at_or_after = |bound: f64| -> usize {
+            // smallest i with x_i ≥ bound − ε, clamped to [0, n]
+            let t = ((bound - eps - self.x0_m) / dx).ceil();
+            let mut i = if t <= 0.0 {
+                0
+            } else if t >= n as f64 {
+                n
+            } else {
+                t as usize
+            };
+            // correct the estimate against the exact definition of x_i (at most a step or two)
+            while i > 0 && self.x_at(i - 1) >= bound - eps {
+                i -= 1;
+            }
+            while i < n && self.x_at(i) < bound - eps {
+                i += 1;
+            }
+            i
+        };
+        let start = first_at_or_after(x_start_m);
+        let end = first_at_or_after(x_end_m).max(start);
+        start..end
+    }
+
+    /// Heights of the samples with x in [x_start, x_end) (m); see [`Profile::window_range`].
+    pub fn window(&self, x_start_m: f64, x_end_m: f64) -> &[f64] {
+        &self.heights_m[self.window_range(x_start_m, x_end_m)]
+    }
+}
+
+/// Parameters of the random-phase synthesis (MODEL.md §5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SynthesisParams {
+    /// Candidate sines per band before rounding to whole wavenumber multiples (default 30).
+    pub sines_per_band: usize,
+    /// Sample spacing, m (default 0.5e-3 m).
+    pub dx_m: f64,
+}
+
+impl Default for SynthesisParams {
+    fn default() -> Self {
+        Self {
+            sines_per_band: 30,
+            dx_m: 0.5e-3,
+        }
+    }
+}
+
+/// Wavenumber multiples m (wavenumber m/L cycles/m, wavelength L/m) that the synthesis uses in
+/// `band` for a rail of length `rail_length_m`, ascending (longest wavelength first), distinct.
+///
+/// Admissible multiples are those with L/m assigned to this band
+/// ([`super::bands::band_index_of_wavelength`]) and L/m > 2·dx (below Nyquist). With S =
+/// `sines_per_band`:
+/// - if the band holds at most S admissible multiples, all of them are used ("use all that fit",
+///   MODEL.md §5: the 0.25 m band holds 28 on a 30 m rail);
+/// - otherwise candidate j = 0 … S−1 has wavelength λ_j = λ_upper·(λ_lower/λ_upper)^((j + ½)/S)
+///   (uniform in log-wavelength across the band's nominal edges λ_c·2^(±1/6)) and is rounded to
+///   m_j = round(L/λ_j); admissible, distinct m_j are kept (with more than S admissible multiples
+///   the candidates are more than one multiple apart, so normally all S are kept).
+///
+/// Empty if the arguments are invalid (including `sines_per_band` > [`MAX_SINES_PER_BAND`]) or
+/// the band holds no admissible multiple.
+pub fn band_wavenumber_multiples(
+    band: &Band,
+    rail_length_m: f64,
+    params: &SynthesisParams,
+) -> Vec<u64> {
+    let edges = band_assignment_edges_m();
+    band_multiples_with_edges(&edges, band, rail_length_m, params)
+}
+
+fn band_multiples_with_edges(
+    edges: &[f64; BAND_COUNT + 1],
+    band: &Band,
+    rail_length_m: f64,
+    params: &SynthesisParams,
+) -> Vec<u64> {
+    let s = params.sines_per_band;
+    let dx = params.dx_m;
+    if !rail_length_m.is_finite()
+        || rail_length_m <= 0.0
+        || !dx.is_finite()
+        || dx <= 0.0
+        || s > MAX_SINES_PER_BAND
+    {
+        return Vec::new();
+    }
+    let position = band.array_index();
+    let admissible = |m: u64| -> bool {
+        let lambda_m = rail_length_m / m as f64;
+        m >= 1 && lambda_m > 2.0 * dx && band_index_with_edges(edges, lambda_m) == Some(position)
+    };
+    // Admissible multiples form one contiguous run (band ∩ below Nyquist) inside
+    // [⌊L/edge_long⌋, min(⌈L/edge_short⌉, ⌊L/(2dx)⌋) + 1]; the bounds are widened by one against
+    // rounding and then filtered exactly by `admissible`.
+    let lo = (rail_length_m / edges[position]).floor().max(1.0);
+    let hi = (rail_length_m / edges[position + 1])
+        .ceil()
+        .min((rail_length_m / (2.0 * dx)).floor())
+        + 1.0;
+    if hi.is_nan() || hi >= 1e15 {
+        // out of reach for inputs that pass the sample-count limit (L/dx < 1e8); guards the cast
+        return Vec::new();
+    }
+    let (lo, hi) = (lo as u64, hi as u64);
+    // The run is contiguous, so `take` stops after at most a couple of rejected leading values
+    // plus S + 1 accepted ones.
+    let count = (lo..=hi).filter(|&m| admissible(m)).take(s + 1).count();
+    if count <= s {
+        return (lo..=hi).filter(|&m| admissible(m)).collect();
+    }
+    let ratio = band.lower_m / band.upper_m;
+    let mut kept: Vec<u64> = Vec::with_capacity(s);
+    for j in 0..s {
+        let lambda = band.upper_m * libm::pow(ratio, (j as f64 + 0.5) / s as f64);
+        // 1 ≤ L/λ < 1e15 here (λ within the band's nominal edges, L/edge < hi)
+        let m = (rail_length_m / lambda).round() as u64;
+        if admissible(m) && !kept.contains(&m) {
+            kept.push(m);
+        }
+    }
+    kept.sort_unstable();
+    kept
+}
+
+/// Synthesise a rail roughness profile from band levels, with 30 sines per band and spacing
+/// `dx_m` (see [`synthesize_with_params`] for the equations).
+///
+/// `levels_db`: target band rms, dB re 1 µm, longest band first; `rail_length_m`: L, m; `dx_m`:
+/// sample spacing, m; `seed`: seed of the ChaCha20 phase generator.
+pub fn synthesize(
+    levels_db: &[f64; BAND_COUNT],
+    rail_length_m: f64,
+    dx_m: f64,
+    seed: u64,
+) -> Result<Profile, RoughnessError> {
+    let params = SynthesisParams {
+        dx_m,
+        ..SynthesisParams::default()
+    };
+    synthesize_with_params(levels_db, rail_length_m, &params, seed)
+}
+
+/// Synthesise a rail roughness profile from band levels (MODEL.md §5, paper §3):
+///
+/// r(x) = Σ_bands Σ_{m ∈ M_b} a_b sin(2π m x / L + φ_{b,m}),
+/// a_b = √2 · A_b / √|M_b|, A_b = 1e-6 m · 10^(L_b/20),
+///
+/// where M_b are the distinct wavenumber multiples of band b from [`band_wavenumber_multiples`]
+/// (whole multiples of 1/L, so the profile is periodic in L and leakage-free over the whole rail;
+/// the band rms over [0, L) is exactly A_b whatever |M_b| ≤ S is), and the phases are
+/// φ = 2π·u, u = (next_u64 ≫ 11)·2⁻⁵³ ∈ [0, 1) drawn from `ChaCha20Rng::seed_from_u64(seed)`:
+/// exactly S = `sines_per_band` draws per band in band order (longest first); the first |M_b|
+/// draws go to the multiples in ascending order, the rest are discarded, so each band's phases do
+/// not depend on how many multiples other bands kept.
+///
+/// Over the whole rail the band rms is exact. Over a shorter window the lines of a long band are
+/// not resolved (spacing 1/L against the window's resolution 1/T) and their random phases beat,
+/// so one profile's windowed band levels scatter about the target: measured with the default
+/// estimator over x ∈ [12, 18) m of a 30 m rail (40 seeds), 3.4 dB rms in the 0.25 m band,
+/// 1.0–2.6 dB rms in 0.2–0.063 m, ≤ 0.66 dB rms from 0.05 m down and ≤ 0.01 dB from 0.016 m down.
+///
+/// The profile starts at x0 = 0 and has n + 1 samples x_i = i·dx, n = round(L/dx) if L/dx is
+/// within 1e-9 (relative) of an integer, else ⌈L/dx⌉, so it covers [0, L] inclusive of both ends.
+///
+/// Each sine is evaluated by exact rotation recurrence (sin, cos of θ + k·dx from sin, cos of θ)
+/// restarted from `libm::sincos` every 256 samples; sines are accumulated in a fixed order and
+/// all transcendental functions are from the pure-Rust `libm`, so the same inputs give
+/// bit-identical output on every platform.
+///
+/// Errors: non-finite or non-positive `rail_length_m` or `params.dx_m`; `sines_per_band` zero or
+/// above [`MAX_SINES_PER_BAND`]; a non-finite level (or one whose amplitude overflows); more than
+/// [`MAX_SAMPLES`] samples; a band with no admissible wavenumber ([`RoughnessError::EmptyBand`], e.g. L shorter than the band's
+/// wavelengths or 2·dx longer than them).
+pub fn synthesize_with_params(
+    levels_db: &[f64; BAND_COUNT],
+    rail_length_m: f64,
+    params: &SynthesisParams,
+    seed: u64,
+) -> Result<Profile, RoughnessError> {
+    let dx = params.dx_m;
+    if !rail_length_m.is_finite() || rail_length_m <= 0.0 {
+        return Err(RoughnessError::InvalidRailLength(rail_length_m));
+    }
+    if !dx.is_finite() || dx <= 0.0 {
+        return Err(RoughnessError::InvalidSpacing(dx));
+    }
+    if params.sines_per_band == 0 {
+        return Err(RoughnessError::ZeroSinesPerBand);
+    }
+    if params.sines_per_band > MAX_SINES_PER_BAND {
+        return Err(RoughnessError::TooManySines(params.sines_per_band));
+    }
+    let all_bands = bands();
+    let mut band_rms = [0.0_f64; BAND_COUNT];
+    for (b, (&level_db, band)) in levels_db.iter().zip(all_bands.iter()).enumerate() {
+        let rms = 1e-6 * libm::pow(10.0, level_db / 20.0);
+        if !level_db.is_finite() || !rms.is_finite() {
+            return Err(RoughnessError::InvalidLevel {
+                band: b,
+                nominal_m: band.nominal_m,
+                level_db,
+            });
+        }
+        band_rms[b] = rms;
+    }
+
+    // Sample count: n intervals covering [0, L].
+    let t = rail_length_m / dx;
+    let limit_f = MAX_SAMPLES as f64;
+    if t.is_nan() || t >= limit_f {
+        return Err(RoughnessError::TooManySamples {
+            requested: if t.is_finite() {
+                t as usize
+            } else {
+                usize::MAX
+            },
+            limit: MAX_SAMPLES,
+        });
+    }
+    let tr = t.round();
+    let intervals = if (t - tr).abs() <= 1e-9 * t.max(1.0) {
+        tr
+    } else {
+        t.ceil()
+    } as usize; // 0 ≤ t < 1e8, exact in usize
+    let n = intervals + 1;
+    if n > MAX_SAMPLES {
+        return Err(RoughnessError::TooManySamples {
+            requested: n,
+            limit: MAX_SAMPLES,
+        });
+    }
+
+    // Lines: (wavenumber rad/m, amplitude m, phase rad), fixed order.
+    let edges = band_assignment_edges_m();
+    let mut rng = ChaCha20Rng::seed_from_u64(seed);
+    let mut sines: Vec<Line> = Vec::new();
+    for (b, band) in all_bands.iter().enumerate() {
+        let multiples = band_multiples_with_edges(&edges, band, rail_length_m, params);
+        if multiples.is_empty() {
+            return Err(RoughnessError::EmptyBand {
+                band: b,
+                nominal_m: band.nominal_m,
+                rail_length_m,
+                min_wavelength_m: 2.0 * dx,
+            });
+        }
+        let amp = SQRT_2 * band_rms[b] / (multiples.len() as f64).sqrt();
+        // Exactly S draws per band (see doc); the first |M_b| go to the multiples in order.
+        let mut draws = (0..params.sines_per_band)
+            .map(|_| TAU * ((rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)));
+        for &m in &multiples {
+            // |M_b| ≤ S by construction, so a draw is always available; 0 is a safe fallback.
+            let phase = draws.next().unwrap_or(0.0);
+            sines.push((TAU * m as f64 / rail_length_m, amp, phase));
+        }
+        // consume the remaining draws so the next band's stream position is fixed
+        draws.for_each(drop);
+    }
+
+    let mut heights = vec![0.0_f64; n];
+    add_sines(&mut heights, dx, &sines);
+    Ok(Profile {
+        x0_m: 0.0,
+        dx_m: dx,
+        heights_m: heights,
+    })
+}
+
+/// Lines of the synthesis: (wavenumber k rad/m, amplitude m, phase rad).
+type Line = (f64, f64, f64);
+
+/// `heights[i] += Σ_j amp_j·sin(k_j·(i·dx) + phase_j)`, summed in the order of `lines` for every
+/// sample. Lines are processed four at a time (independent recurrences, for instruction-level
+/// parallelism) with the per-sample additions still in line order, so the result is
+/// bit-identical to calling [`add_sine`] for each line in turn.
+fn add_sines(heights: &mut [f64], dx: f64, lines: &[Line]) {
+    let mut groups = lines.chunks_exact(4);
+    for group in groups.by_ref() {
+        add_sine_group(heights, dx, [group[0], group[1], group[2], group[3]]);
+    }
+    for &(k, amp, phase) in groups.remainder() {
+        add_sine(heights, dx, k, amp, phase);
+    }
+}
+
+/// Four lines at once; same recurrence and anchoring as [`add_sine`].
+fn add_sine_group(heights: &mut [f64], dx: f64, group: [Line; 4]) {
+    let step: [(f64, f64); 4] = core::array::from_fn(|j| libm::sincos(group[j].0 * dx));
+    let amp: [f64; 4] = core::array::from_fn(|j| group[j].1);
+    for (block, chunk) in heights.chunks_mut(ANCHOR_SPACING).enumerate() {
+        let x0 = (block * ANCHOR_SPACING) as f64 * dx;
+        let mut s = [0.0_f64; 4];
+        let mut c = [0.0_f64; 4];
+        for j in 0..4 {
+            (s[j], c[j]) = libm::sincos(group[j].0 * x0 + group[j].2);
+        }
+        for h in chunk {
+            let mut acc = *h;
+            for j in 0..4 {
+                acc += amp[j] * s[j];
+            }
+            *h = acc;
+            for j in 0..4 {
+                let (step_s, step_c) = step[j];
+                let s_next = s[j] * step_c + c[j] * step_s;
+                c[j] = c[j] * step_c - s[j] * step_s;
+                s[j] = s_next;
+            }
+        }
+    }
+}
+
+/// `heights[i] += amp·sin(k·(i·dx) + phase)`, by the rotation recurrence
+/// (s, c) ← (s·C + c·S, c·C − s·S), (S, C) = (sin k·dx, cos k·dx), restarted exactly from
+/// `libm::sincos(k·(i₀·dx) + phase)` every [`ANCHOR_SPACING`] samples so rounding drift stays
+/// below ~1e-13 of the amplitude.
+fn add_sine(heights: &mut [f64], dx: f64, k: f64, amp: f64, phase: f64) {
+    let (step_s, step_c) = libm::sincos(k * dx);
+    for (block, chunk) in heights.chunks_mut(ANCHOR_SPACING).enumerate() {
+        let x0 = (block * ANCHOR_SPACING) as f64 * dx;
+        let (mut s, mut c) = libm::sincos(k * x0 + phase);
+        for h in chunk {
+            *h += amp * s;
+            let s_next = s * step_c + c * step_s;
+            c = c * step_c - s * step_s;
+            s = s_next;
+        }
+    }
+}
+
+/// Contact filter transfer function H(z) = 2 J₁(z)/z with z = k·a₀ (k in rad/m); H(0) = 1.
+/// For |z| < 1e-4 the series 1 − z²/8 + z⁴/192 is used (error < 1e-20).
+pub fn contact_filter_gain(z: f64) -> f64 {
+    if z.abs() < 1e-4 {
+        let z2 = z * z;
+        1.0 - z2 / 8.0 + z2 * z2 / 192.0
+    } else {
+        2.0 * libm::j1(z) / z
+    }
+}
+
+/// Contact filter (MODEL.md §5 **choice**): the roughness the wheel feels, averaged over the
+/// contact patch with the elliptical Hertz pressure of semi-length a₀ (m):
+///
+/// r_f(x) = ∫ r(x + ξ) √(1 − ξ²/a₀²) dξ / (π a₀/2), |ξ| ≤ a₀,
+///
+/// i.e. in wavenumber H(k) = 2 J₁(k a₀)/(k a₀) (k in rad/m, H(0) = 1, so a constant passes
+/// unchanged).
+///
+/// Implementation: the N samples are extended evenly to the 2(N−1)-periodic sequence
+/// r_0 … r_{N−1}, r_{N−2} … r_1 (mirror about both end samples), which is continuous at the
+/// ends, so the FFT's implied periodicity introduces no jump (wrap-around discontinuity) — only a
+/// slope kink at the ends whose effect is confined to within a₀ of them (measured on sines:
+/// < 0.1 % of |H|·amplitude from a₀ on, < 1e-4 from 1.5 a₀ on). The extension is
+/// transformed with rustfft, bin j (wavenumber k_j = 2π min(j, M−j)/(M dx), M = 2(N−1)) multiplied by
+/// H(k_j a₀), transformed back and the first N samples kept. Because the extension and H are even,
+/// the result is real to rounding. Within a₀ of the ends the result is the average of the
+/// mirrored profile, not of the (unknown) rail beyond the ends.
+///
+/// Profiles with fewer than 2 samples, and a₀ = 0, are returned unchanged; H is even in a₀, so a
+/// negative a₀ acts like |a₀|. A non-finite a₀ or a profile whose dx is not finite and positive
+/// gives NaN heights (no panic).
+pub fn contact_filter(profile: &Profile, a0_m: f64) -> Profile {
+    contact_filter_upsampled(profile, a0_m, 1)
+}
+
+/// [`contact_filter`] returning the filtered profile on a grid `factor` times finer
+/// (dx/factor), by band-limited (spectral, zero-padding) interpolation of the mirrored
+/// extension. The samples at the original positions equal those of [`contact_filter`] (to
+/// rounding); the ones between are the exact trigonometric interpolant, so a moving wheel that
+/// reads the profile by linear interpolation on the fine grid sees sines down to 3.15 mm with
+/// a loss below 0.07 dB (midpoint of a 0.125 mm interval) instead of the 1.1 dB of linear
+/// interpolation between 0.5 mm samples. `factor` = 0 is treated as 1.
+pub fn contact_filter_upsampled(profile: &Profile, a0_m: f64, factor: usize) -> Profile {
+    let factor = factor.max(1);
+    let n = profile.len();
+    let dx = profile.dx_m;
+    if !a0_m.is_finite() || !dx.is_finite() || dx <= 0.0 {
+        return Profile {
+            heights_m: vec![f64::NAN; n],
+            ..profile.clone()
+        };
+    }
+    if n < 2 || (a0_m == 0.0 && factor == 1) {
+        return profile.clone();
+    }
+    let m = 2 * (n - 1);
+    let mut buffer: Vec<Complex<f64>> = Vec::with_capacity(m);
+    buffer.extend(profile.heights_m.iter().map(|&h| Complex::new(h, 0.0)));
+    buffer.extend(
+        profile.heights_m[1..n - 1]
+            .iter()
+            .rev()
+            .map(|&h| Complex::new(h, 0.0)),
+    );
+    let mut planner = FftPlanner::<f64>::new();
+    let forward = planner.plan_fft_forward(m);
+    let mut scratch = vec![Complex::new(0.0, 0.0); forward.get_inplace_scratch_len()];
+    forward.process_with_scratch(&mut buffer, &mut scratch);
+    let dk = TAU / (m as f64 * dx);
+    for (j, value) in buffer.iter_mut().enumerate() {
+        let jj = j.min(m - j);
+        let gain = contact_filter_gain(jj as f64 * dk * a0_m);
+        *value *= gain;
+    }
+    let mf = m * factor;
+    let mut fine = if factor == 1 {
+        buffer
+    } else {
+        // Zero-pad: bins 0..m/2 stay at the front, m/2+1..m go to the end; the Nyquist bin
+        // (m is even) is split between +m/2 and −m/2 so that the result stays real.
+        let mut fine = vec![Complex::new(0.0, 0.0); mf];
+        let half = m / 2;
+        fine[..half].copy_from_slice(&buffer[..half]);
+        fine[mf - half + 1..].copy_from_slice(&buffer[half + 1..]);
+        fine[half] = buffer[half] * 0.5;
+        fine[mf - half] = buffer[half] * 0.5;
+        fine
+    };
+    let inverse = planner.plan_fft_inverse(mf);
+    let mut scratch = vec![Complex::new(0.0, 0.0); inverse.get_inplace_scratch_len()];
+    inverse.process_with_scratch(&mut fine, &mut scratch);
+    let scale = 1.0 / m as f64;
+    let count = (n - 1) * factor + 1;
+    Profile {
+        x0_m: profile.x0_m,
+        dx_m: dx / factor as f64,
+        heights_m: fine[..count].iter().map(|c| c.re * scale).collect(),
+    }
+}
+
+/// Hertz line-contact semi-length (MODEL.md §7), m:
+///
+/// a = √(4 N R / (π E*)), N = F / w (load per unit width, N/m), E* = E / (2 (1 − ν²)),
+///
+/// with `load_n` F (N), `contact_width_m` w = 2b (m), `wheel_radius_m` R (m),
+/// `youngs_modulus_pa` E (Pa, both bodies), `poisson` ν. Example: F = 100 kN, w = 8 mm,
+/// R = 0.46 m, E = 2.1e11 Pa, ν = 0.3 → a = 7.97 mm.
+///
+/// A load F ≤ 0 (loss of contact) gives 0. Non-finite arguments, w ≤ 0, R ≤ 0, E ≤ 0 or ν outside
+/// (−1, 0.5] give NaN.
+pub fn hertz_line_contact_semi_length_m(
+    load_n: f64,
+    contact_width_m: f64,
+    wheel_radius_m: f64,
+    youngs_modulus_pa: f64,
+    poisson: f64,
+) -> f64 {
+    let finite = [
+        load_n,
+        contact_width_m,
+        wheel_radius_m,
+        youngs_modulus_pa,
+        poisson,
+    ]
+    .iter()
+    .all(|v| v.is_finite());
+    if !finite
+        || contact_width_m <= 0.0
+        || wheel_radius_m <= 0.0
+        || youngs_modulus_pa <= 0.0
+        || poisson <= -1.0
+        || poisson > 0.5
+    {
+        return f64::NAN;
+    }
+    if load_n <= 0.0 {
+        return 0.0;
+    }
+    let n_per_m = load_n / contact_width_m;
+    let e_star = youngs_modulus_pa / (2.0 * (1.0 - poisson * poisson));
+    (4.0 * n_per_m * wheel_radius_m / (PI * e_star)).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::bands::{band_index_of_wavelength, default_initial_spectrum_db};
+    use super::super::spectrum::{Window, band_levels_db, band_mean_square_windowed};
+    use super::*;
+
+    const L: f64 = 30.0;
+    const DX: f64 = 0.5e-3;
+
+    fn default_profile(seed: u64) -> Profile {
+        match synthesize(&default_initial_spectrum_db(), L, DX, seed) {
+            Ok(p) => p,
+            Err(e) => panic!("synthesis failed: {e}"),
+        }
+    }
+
+    #[test]
+    fn profile_covers_rail_inclusive() {
+        let p = default_profile(1);
+        assert_eq!(p.len(), 60_001);
+        assert_eq!(p.x_at(0), 0.0);
+        assert!((p.x_at(p.len() - 1) - L).abs() < 1e-12);
+        // periodic in L: r(0) = r(L) up to the recurrence/rounding error (1e-12 of the ~5 µm rms)
+        let h = &p.heights_m;
+        assert!(
+            (h[0] - h[h.len() - 1]).abs() < 1e-17,
+            "{} {}",
+            h[0],
+            h[h.len() - 1]
+        );
+    }
+
+    /// MODEL.md §5: the 0.25 m band on a 30 m rail holds 28 distinct multiples of 1/L
+    /// (independent count: wavelengths 0.2227…0.2806 m ⇔ m = 30/λ ∈ [106.9, 134.7] → 107..=134).
+    #[test]
+    fn distinct_wavenumbers_in_longest_band() {
+        let b = bands();
+        let params = SynthesisParams::default();
+        let m0 = band_wavenumber_multiples(&b[0], L, &params);
+        assert_eq!(m0.len(), 28);
+        assert_eq!(m0.iter().min(), Some(&107));
+        assert_eq!(m0.iter().max(), Some(&134));
+        // every kept multiple lies in its band
+        for (i, band) in b.iter().enumerate() {
+            for &m in &band_wavenumber_multiples(band, L, &params) {
+                assert_eq!(band_index_of_wavelength(L / m as f64), Some(i));
+            }
+        }
+        // short bands keep all 30
+        assert_eq!(band_wavenumber_multiples(&b[19], L, &params).len(), 30);
+    }
+
+    /// Level deviation (dB) of band power `p` from the target level `target_db`.
+    fn deviation_db(p: f64, target_db: f64) -> f64 {
+        10.0 * (p / 1e-12).log10() - target_db
+    }
+
+    /// Full 30 m rail, x ∈ [0, L) = 60000 samples: every synthesis line completes a whole number of
+    /// periods, so the rectangular-window DFT is an exact orthogonal decomposition and must return
+    /// each band's target rms. Only the least-squares trend removal takes out the lines'
+    /// projection on a ramp (relative power ~3/(π m)² ≲ 3e-5 for m ≥ 107), so the tolerance is
+    /// ±0.05 dB, well inside the brief's ±0.5 dB; measured |deviation| < 0.005 dB (seeds 1–3).
+    ///
+    /// With the default Hann estimator the lines of a band are no longer orthogonal when they are
+    /// fewer than 3 bins apart (w² has Fourier components at ±1 and ±2 bins, relative −2/3 and
+    /// 1/6), so random phases beat: measured up to ±0.74 dB in the 0.25–0.125 m bands for seeds
+    /// 1–3 (−2.5 dB worst, 0.96 dB rms in the 0.25 m band over 40 seeds). Where all lines are ≥ 3
+    /// bins apart the Hann estimate is exact too, apart from 1/6 of an edge line spilling across a
+    /// band edge (≤ 2·(1/6)/28 of the band power, 0.03 dB): asserted ±0.05 dB for those bands.
+    #[test]
+    fn synthesis_reproduces_target_over_full_rail() {
+        let target = default_initial_spectrum_db();
+        let params = SynthesisParams::default();
+        let all = bands();
+        let mut worst_rect: f64 = 0.0;
+        let mut hann_checked = 0;
+        for seed in 1..=3 {
+            let p = default_profile(seed);
+            let record = &p.heights_m[..60_000];
+            let rect = band_mean_square_windowed(record, DX, Window::Rectangular);
+            let hann = band_levels_db(record, DX, 1e-6);
+            for b in 0..BAND_COUNT {
+                let d = deviation_db(rect[b], target[b]);
+                worst_rect = worst_rect.max(d.abs());
+                assert!(d.abs() <= 0.05, "rect: seed {seed} band {b}: {d:+.3} dB");
+                let m = band_wavenumber_multiples(&all[b], L, &params);
+                let min_gap = m.windows(2).map(|w| w[1] - w[0]).min().unwrap_or(u64::MAX);
+                if min_gap >= 3 {
+                    hann_checked += 1;
+                    let d = hann[b] - target[b];
+                    assert!(d.abs() <= 0.05, "hann: seed {seed} band {b}: {d:+.3} dB");
+                }
+            }
+        }
+        // bands 0.063 m and shorter have all lines ≥ 3 bins apart on a 30 m rail
+        assert!(hann_checked >= 3 * 14, "{hann_checked}");
+        println!("full rail, rectangular: worst |deviation| {worst_rect:.4} dB");
+    }
+
+    /// Middle window x ∈ [12, 18) m (MODEL.md default result window), default Hann estimator.
+    /// The synthesis lines are 1/30 cycles/m apart, i.e. 0.2 bins of the 6 m window, so a band's
+    /// lines are not resolved and their random phases beat: the estimate of one profile behaves
+    /// like a χ² variable with ν ≈ 2·W/1.5 degrees of freedom (W = band width in bins of the
+    /// window, 1.5 = Hann noise bandwidth), i.e. ν ≈ 7 in the 0.25 m band. Assertions, per seed 1–3:
+    /// - bands 0.0315 m and shorter (≥ 44 bins wide; lines ≥ 1.5 bins apart): ±1.5 dB (brief);
+    ///   measured worst 0.78 dB (seeds 1–3), 1.36 dB over seeds 0–39;
+    /// - bands 0.25 … 0.04 m: the two-sided 99.9 % range of χ²_ν/ν (Wilson–Hilferty) widened by
+    ///   1 dB for the power the 0.25 m band loses across its unpopulated long-wavelength edge
+    ///   (measured −0.96 dB mean over 40 seeds); e.g. −11.9 / +6.3 dB for the 0.25 m band.
+    ///   Measured for seeds 1–3: worst −3.07 dB (0.25 m, seed 1), −3.12 dB (0.2 m, seed 2);
+    ///   rms scatter over 40 seeds 3.4 dB (0.25 m), 2.6 (0.2 m), 1.2–2.3 (0.16–0.08 m).
+    #[test]
+    fn synthesis_in_middle_window() {
+        let target = default_initial_spectrum_db();
+        let edges = band_assignment_edges_m();
+        let window_m = 6.0;
+        let mut worst_short: f64 = 0.0;
+        for seed in 1..=3 {
+            let p = default_profile(seed);
+            let w = p.window(12.0, 18.0);
+            assert_eq!(w.len(), 12_000);
+            let lv = band_levels_db(w, DX, 1e-6);
+            for b in 0..BAND_COUNT {
+                let d = lv[b] - target[b];
+                if b >= 9 {
+                    worst_short = worst_short.max(d.abs());
+                    assert!(d.abs() <= 1.5, "seed {seed} band {b}: {d:+.3} dB");
+                } else {
+                    let bins = window_m * (1.0 / edges[b + 1] - 1.0 / edges[b]);
+                    let nu = 2.0 * bins / 1.5;
+                    let c = 2.0 / (9.0 * nu);
+                    let z = 3.09; // 99.9 % two-sided → 0.05 % per tail
+                    let lo = 10.0 * (1.0 - c - z * c.sqrt()).max(1e-6).powi(3).log10() - 1.0;
+                    let hi = 10.0 * (1.0 - c + z * c.sqrt()).powi(3).log10() + 1.0;
+                    assert!(
+                        d >= lo && d <= hi,
+                        "seed {seed} band {b}: {d:+.3} dB not in [{lo:.1}, {hi:.1}]"
+                    );
+                }
+            }
+        }
+        println!("window [12,18), bands ≤ 0.0315 m: worst |deviation| {worst_short:.3} dB");
+    }
+
+    #[test]
+    fn deterministic_and_seed_dependent() {
+        let a = default_profile(42);
+        let b = default_profile(42);
+        let c = default_profile(43);
+        let bits = |p: &Profile| p.heights_m.iter().map(|h| h.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b));
+        assert_ne!(bits(&a), bits(&c));
+        // different seeds differ substantially, not in a few samples: rms difference > 1 µm
+        let diff: f64 = a
+            .heights_m
+            .iter()
+            .zip(&c.heights_m)
+            .map(|(x, y)| (x - y) * (x - y))
+            .sum::<f64>()
+            / a.len() as f64;
+        assert!(diff.sqrt() > 1e-6);
+    }
+
+    /// Golden values (seed 1, default spectrum, 30 m, 0.5 mm), recorded on x86_64 Linux. The
+    /// synthesis uses only IEEE-754 basic operations and pure-Rust `libm`, so these bits must be
+    /// the same on every platform; a failure here means the synthesis changed (update the values
+    /// only for an intended change of the algorithm).
+    #[test]
+    fn golden_values() {
+        let p = default_profile(1);
+        assert_eq!(p.heights_m[0].to_bits(), 0x3ee4_d2fd_7983_253f);
+        assert_eq!(p.heights_m[12_345].to_bits(), 0x3e73_5e80_36f7_83f8);
+        assert_eq!(p.heights_m[60_000].to_bits(), 0x3ee4_d2fd_7983_2413);
+    }
+
+    /// Recurrence accuracy: compare with direct `sin` for a single 0.00315 m sine (≈ 9500 periods,
+    /// the worst case for drift).
+    #[test]
+    fn recurrence_matches_direct_sine() {
+        let n = 60_001;
+        let mut h = vec![0.0; n];
+        let k = TAU * 9524.0 / L;
+        add_sine(&mut h, DX, k, 1.0, 0.7);
+        let worst = (0..n)
+            .map(|i| (h[i] - (k * (i as f64 * DX) + 0.7).sin()).abs())
+            .fold(0.0, f64::max);
+        // Both sides round the ~6e4 rad argument differently (k·(i·dx) vs the recurrence's
+        // accumulated k·dx steps): |θ|·ε ≈ 6e4·2.2e-16 ≈ 1.3e-11 rad each, so allow 5e-11.
+        assert!(worst < 5e-11, "{worst}");
+    }
+
+    /// The grouped evaluation must be bit-identical to one line at a time (fixed summation order).
+    #[test]
+    fn grouped_lines_match_sequential_bitwise() {
+        let lines: Vec<Line> = (0..7)
+            .map(|j| {
+                (
+                    TAU * (107 + 37 * j) as f64 / L,
+                    1e-6 * (1.0 + j as f64),
+                    0.3 * j as f64,
+                )
+            })
+            .collect();
+        let mut grouped = vec![0.0; 3001];
+        add_sines(&mut grouped, DX, &lines);
+        let mut sequential = vec![0.0; 3001];
+        for &(k, a, p) in &lines {
+            add_sine(&mut sequential, DX, k, a, p);
+        }
+        let bits = |v: &[f64]| v.iter().map(|h| h.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&grouped), bits(&sequential));
+    }
+
+    #[test]
+    fn bad_arguments_give_err() {
+        let lv = default_initial_spectrum_db();
+        assert!(matches!(
+            synthesize(&lv, 0.0, DX, 0),
+            Err(RoughnessError::InvalidRailLength(_))
+        ));
+        assert!(synthesize(&lv, -1.0, DX, 0).is_err());
+        assert!(synthesize(&lv, f64::NAN, DX, 0).is_err());
+        assert!(synthesize(&lv, f64::INFINITY, DX, 0).is_err());
+        assert!(matches!(
+            synthesize(&lv, L, 0.0, 0),
+            Err(RoughnessError::InvalidSpacing(_))
+        ));
+        assert!(synthesize(&lv, L, -DX, 0).is_err());
+        assert!(synthesize(&lv, L, f64::NAN, 0).is_err());
+        let mut bad = lv;
+        bad[3] = f64::NAN;
+        assert!(matches!(
+            synthesize(&bad, L, DX, 0),
+            Err(RoughnessError::InvalidLevel { band: 3, .. })
+        ));
+        bad[3] = 1e6; // 10^(50000) overflows
+        assert!(synthesize(&bad, L, DX, 0).is_err());
+        let zero = SynthesisParams {
+            sines_per_band: 0,
+            ..SynthesisParams::default()
+        };
+        assert_eq!(
+            synthesize_with_params(&lv, L, &zero, 0),
+            Err(RoughnessError::ZeroSinesPerBand)
+        );
+        let huge = SynthesisParams {
+            sines_per_band: usize::MAX,
+            ..SynthesisParams::default()
+        };
+        assert!(matches!(
+            synthesize_with_params(&lv, L, &huge, 0),
+            Err(RoughnessError::TooManySines(_))
+        ));
+        assert!(band_wavenumber_multiples(&bands()[0], L, &huge).is_empty());
+        assert!(
+            band_wavenumber_multiples(&bands()[0], f64::NAN, &SynthesisParams::default())
+                .is_empty()
+        );
+        assert!(
+            band_wavenumber_multiples(&bands()[0], 1e300, &SynthesisParams::default()).is_empty()
+        );
+        assert!(matches!(
+            synthesize(&lv, 1e6, 1e-6, 0),
+            Err(RoughnessError::TooManySamples { .. })
+        ));
+        // rail too short for the 0.25 m band
+        assert!(matches!(
+            synthesize(&lv, 0.1, DX, 0),
+            Err(RoughnessError::EmptyBand { band: 0, .. })
+        ));
+        // dx too coarse for the 0.00315 m band (Nyquist 4 mm)
+        assert!(matches!(
+            synthesize(&lv, L, 2e-3, 0),
+            Err(RoughnessError::EmptyBand { band: 19, .. })
+        ));
+        assert!(Profile::new(f64::NAN, DX, vec![]).is_err());
+        assert!(Profile::new(0.0, 0.0, vec![]).is_err());
+        assert!(Profile::new(0.0, DX, vec![0.0, f64::INFINITY]).is_err());
+        // non-multiple length: ceil, covering [0, L]
+        let p = synthesize(&lv, 30.0003, DX, 0);
+        assert!(matches!(&p, Ok(p) if p.len() == 60_002));
+    }
+
+    #[test]
+    fn interpolation_and_windows() {
+        let p = Profile {
+            x0_m: 1.0,
+            dx_m: 0.5,
+            heights_m: vec![0.0, 2.0, 4.0, 1.0],
+        };
+        assert_eq!(p.height_at(1.25), 1.0);
+        assert_eq!(p.height_at(2.0), 4.0);
+        assert_eq!(p.height_at(2.25), 2.5);
+        assert_eq!(p.height_at(-10.0), 0.0);
+        assert_eq!(p.height_at(10.0), 1.0);
+        assert!(p.height_at(f64::NAN).is_nan());
+        assert_eq!(p.height_at(f64::INFINITY), 1.0);
+        assert_eq!(p.window(1.5, 2.5), &[2.0, 4.0]);
+        assert_eq!(p.window(1.4, 2.6), &[2.0, 4.0, 1.0]);
+        assert_eq!(p.window(-5.0, 1.0), &[] as &[f64]);
+        assert_eq!(p.window(0.0, 100.0).len(), 4);
+        assert_eq!(p.window(2.0, 1.0).len(), 0);
+        assert_eq!(p.window(f64::NAN, 1.0).len(), 0);
+        let e = Profile {
+            x0_m: 0.0,
+            dx_m: 1.0,
+            heights_m: vec![],
+        };
+        assert!(e.is_empty());
+        assert!(e.height_at(0.0).is_nan());
+        assert_eq!(e.window(0.0, 1.0).len(), 0);
+        let bad = Profile {
+            x0_m: 0.0,
+            dx_m: 0.0,
+            heights_m: vec![1.0],
+        };
+        assert!(bad.height_at(0.0).is_nan());
+        assert_eq!(bad.window(0.0, 1.0).len(), 0);
+    }
+
+    /// Hertz semi-length, MODEL.md §7: 7.97 mm at 100 kN, 8 mm width, R = 0.46 m, E = 2.1e11,
+    /// ν = 0.3. Independent hand value: N = 1.25e7 N/m, E* = 1.1538e11 Pa,
+    /// a = √(4·1.25e7·0.46/(π·1.1538e11)) = 7.966 mm. Tolerance ±0.01 mm (the MODEL.md figure is
+    /// quoted to 0.01 mm).
+    #[test]
+    fn hertz_semi_length() {
+        let a = hertz_line_contact_semi_length_m(100e3, 8e-3, 0.46, 2.1e11, 0.3);
+        assert!((a - 7.97e-3).abs() <= 0.01e-3, "{a}");
+        assert_eq!(
+            hertz_line_contact_semi_length_m(0.0, 8e-3, 0.46, 2.1e11, 0.3),
+            0.0
+        );
+        assert_eq!(
+            hertz_line_contact_semi_length_m(-5.0, 8e-3, 0.46, 2.1e11, 0.3),
+            0.0
+        );
+        assert!(hertz_line_contact_semi_length_m(1e5, 0.0, 0.46, 2.1e11, 0.3).is_nan());
+        assert!(hertz_line_contact_semi_length_m(1e5, 8e-3, 0.46, 2.1e11, 1.0).is_nan());
+        assert!(hertz_line_contact_semi_length_m(f64::NAN, 8e-3, 0.46, 2.1e11, 0.3).is_nan());
+        // a ∝ √F: quadrupling the load doubles a (1e-12 relative: one sqrt rounding each)
+        let a4 = hertz_line_contact_semi_length_m(400e3, 8e-3, 0.46, 2.1e11, 0.3);
+        assert!((a4 / a - 2.0).abs() < 1e-12);
+    }
+
+    /// Gain function against tabulated J₁ (Abramowitz & Stegun table 9.1): J₁(1) = 0.4400505857,
+    /// J₁(5) = −0.3275791376; H(1) = 0.8801011714, H(5) = −0.1310316550 (1e-9: table digits).
+    #[test]
+    fn gain_matches_table() {
+        assert_eq!(contact_filter_gain(0.0), 1.0);
+        assert!((contact_filter_gain(1.0) - 0.880_101_171_4).abs() < 1e-9);
+        assert!((contact_filter_gain(5.0) + 0.131_031_655_0).abs() < 1e-9);
+        // series / libm branch continuity at the switch (|z| = 1e-4): the series is exact there
+        // to 1e-20, libm j1 to ~1 ulp, so the two agree to 1e-14.
+        let z = 1e-4;
+        assert!((2.0 * libm::j1(z) / z - contact_filter_gain(z * 0.999_999)).abs() < 1e-14);
+    }
+
+    /// Contact filter on a sine of wavelength λ over 6 m: more than 2a₀ = 16 mm from the ends (the
+    /// averaging patch reaches a₀ past a point, so the mirror kink at the ends affects only the
+    /// first and last a₀) the output equals H(2π a₀/λ)·input within 1 % of |H|·a (brief
+    /// tolerance); λ chosen so that H spans 0.99 … −0.13 … 0.06, the sines deliberately not
+    /// periodic in the record length. Measured: worst error / (|H| a) 2e-7 (λ = 0.2 m) to 2e-5
+    /// (λ = 0.01 m) at 16 mm from the ends, 1e-10 … 6e-8 beyond 0.5 m.
+    #[test]
+    fn contact_filter_scales_sines() {
+        let a0 = hertz_line_contact_semi_length_m(100e3, 8e-3, 0.46, 2.1e11, 0.3);
+        let n = 12_001;
+        for lambda in [0.2, 0.1, 0.04, 0.02, 0.01, 0.0063] {
+            let k = TAU / lambda;
+            let amp = 1e-6;
+            let p = Profile {
+                x0_m: 0.0,
+                dx_m: DX,
+                heights_m: (0..n)
+                    .map(|i| amp * (k * i as f64 * DX + 0.3).sin())
+                    .collect(),
+            };
+            let f = contact_filter(&p, a0);
+            let h = contact_filter_gain(k * a0);
+            let mut worst: f64 = 0.0;
+            for i in 32..n - 32 {
+                let expect = h * p.heights_m[i];
+                worst = worst.max((f.heights_m[i] - expect).abs());
+            }
+            println!(
+                "λ={lambda}: H={h:.4}, worst error / (|H| a) = {:.2e}",
+                worst / (h.abs() * amp)
+            );
+            assert!(
+                worst <= 0.01 * h.abs() * amp,
+                "λ={lambda}: H={h}, worst {worst:e}"
+            );
+        }
+    }
+
+    /// A constant (plus nothing else) passes unchanged: H(0) = 1 exactly and the even extension has
+    /// no jump; tolerance 1e-12 relative (FFT rounding of length 2(N−1)).
+    #[test]
+    fn contact_filter_passes_constant() {
+        let p = Profile {
+            x0_m: 3.0,
+            dx_m: DX,
+            heights_m: vec![25e-6; 5000],
+        };
+        let f = contact_filter(&p, 8e-3);
+        assert_eq!(f.len(), p.len());
+        assert_eq!(f.x0_m, 3.0);
+        for &h in &f.heights_m {
+            assert!((h / 25e-6 - 1.0).abs() < 1e-12);
+        }
+        // degenerate inputs: no panic
+        let one = Profile {
+            x0_m: 0.0,
+            dx_m: DX,
+            heights_m: vec![1.0],
+        };
+        assert_eq!(contact_filter(&one, 8e-3), one);
+        assert!(
+            contact_filter(&p, f64::NAN)
+                .heights_m
+                .iter()
+                .all(|h| h.is_nan())
+        );
+        assert_eq!(contact_filter(&p, 0.0), p);
+    }
+
+    #[test]
+    fn upsampled_filter_agrees_on_the_coarse_grid_and_interpolates_sines() {
+        // A 3.5 mm sine (7 samples per wavelength at 0.5 mm) filtered and upsampled ×4: the
+        // coarse-grid samples equal the plain filter's (1e-12 of the amplitude: rounding), and
+        // every fine sample 5 cm or more from the ends equals the filtered sine H·a·sin(kx).
+        let (dx, n) = (0.5e-3, 4001);
+        let (k, a, a0) = (TAU / 3.5e-3, 1e-6, 2e-3);
+        let heights: Vec<f64> = (0..n).map(|i| a * (k * i as f64 * dx).sin()).collect();
+        let p = Profile::new(0.0, dx, heights).expect("profile");
+        let coarse = contact_filter(&p, a0);
+        let fine = contact_filter_upsampled(&p, a0, 4);
+        assert_eq!(fine.len(), 4 * (n - 1) + 1);
+        for i in 0..n {
+            assert!((fine.heights_m[4 * i] - coarse.heights_m[i]).abs() < 1e-12 * a);
+        }
+        let g = contact_filter_gain(k * a0);
+        let mut worst = 0.0f64;
+        for i in 400..fine.len() - 400 {
+            let x = fine.x_at(i);
+            worst = worst.max((fine.heights_m[i] - g * a * (k * x).sin()).abs());
+        }
+        // The slope kinks of the mirrored extension at the ends ring slowly in the trigonometric
+        // interpolant; 5 cm in, they are below 1e-3 of the amplitude (measured in the message).
+        assert!(worst < 1e-3 * a, "worst {}", worst / a);
+    }
+}
