@@ -8,4 +8,5 @@
 //! Data flows one way: [`physics`] (pure numerics) ← [`cli`] (the command line).
 
 pub mod cli;
+pub mod engine;
 pub mod physics;

@@ -17,3 +17,4 @@ pub mod roughness;
 pub mod spectrum;
 pub mod track;
 pub mod vehicle;
+pub mod wear;

@@ -1,0 +1,5 @@
+//! The evolution engine: a validated job specification and the iteration loop that repeats
+//! forces → wear → new profile. Depends on [`crate::physics`]; knows nothing of I/O.
+
+pub mod evolution;
+pub mod spec;

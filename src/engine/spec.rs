@@ -1,0 +1,529 @@
+//! Job specification (JSON, every field optional) and its validation into a [`Scenario`].
+//!
+//! "Parse, don't validate": [`parse_spec`] turns JSON into a [`JobSpec`] (unknown fields are
+//! rejected with their path), [`JobSpec::validate`] checks every range once and yields the
+//! [`Scenario`] the engine runs. Defaults are the paper's mixed-traffic case on soft pads
+//! without dampers.
+
+use serde::{Deserialize, Serialize};
+
+use crate::physics::bands::{BAND_COUNT, default_initial_spectrum_db};
+use crate::physics::contact::{ContactKind, PAPER_CONTACT_STIFFNESS_N_PER_M};
+use crate::physics::damper::{
+    DamperBeam, DamperDesign, DamperParams, Elastomer, MaxwellFormulation,
+};
+use crate::physics::interaction::InteractionParams;
+use crate::physics::modal::ModalParams;
+use crate::physics::track::{Pads, RailParams, SpringDamper, TrackParams};
+use crate::physics::vehicle::{Train, TrainKind};
+use crate::physics::wear::WearParams;
+
+/// A validation failure: the JSON path of the offending field and what is allowed.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error, Serialize)]
+#[error("{field}: {message}")]
+pub struct SpecError {
+    /// Path of the field, e.g. `traffic[1].share` (empty for the whole document).
+    pub field: String,
+    /// What is wrong and the allowed range.
+    pub message: String,
+}
+
+fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
+    SpecError { field: field.into(), message: message.into() }
+}
+
+/// The track of a job: pads and damper presets plus any parameter override.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrackSpec {
+    /// Pad preset: `soft` (2e8 N/m) or `stiff` (8e8 N/m), unless `pad` is given.
+    pub pads: Pads,
+    /// Damper design: `none`, `lumped_mass`, `discrete_beam` or `continuous_beam`.
+    pub damper: DamperDesign,
+    /// Explicit pad (overrides `pads`).
+    pub pad: Option<SpringDamper>,
+    /// Rail material and section (any field may be given; the rest default to UIC60).
+    pub rail: RailParams,
+    /// Sleeper spacing, m (0.1 to 2).
+    pub sleeper_spacing_m: f64,
+    /// Number of bays (20 to 400; the rail must hold the run).
+    pub bays: usize,
+    /// Rail elements per bay (2 to 16, even; the damper positions must fall on nodes).
+    pub elements_per_bay: usize,
+    /// Half-sleeper mass, kg (> 0).
+    pub sleeper_mass_kg: f64,
+    /// Ballast spring and dashpot under each half-sleeper.
+    pub ballast: SpringDamper,
+    /// Per-bay damper elastomer (k_d and two Maxwell elements).
+    pub elastomer: Elastomer,
+    /// Tuning frequency, Hz: elastomer constants × (f/1050 Hz)² (null: canonical).
+    pub tuning_hz: Option<f64>,
+    /// Lumped damper mass per bay, kg.
+    pub lumped_mass_kg: f64,
+    /// Discrete damper beam.
+    pub discrete_beam: DamperBeam,
+    /// Continuous damper beam.
+    pub continuous_beam: DamperBeam,
+    /// Maxwell formulation (first order by default).
+    pub maxwell_formulation: MaxwellFormulation,
+}
+
+impl Default for TrackSpec {
+    fn default() -> Self {
+        let t = TrackParams::default();
+        let d = DamperParams::default();
+        Self {
+            pads: Pads::Soft,
+            damper: DamperDesign::None,
+            pad: None,
+            rail: t.rail,
+            sleeper_spacing_m: t.sleeper_spacing_m,
+            bays: t.bays,
+            elements_per_bay: t.elements_per_bay,
+            sleeper_mass_kg: t.sleeper_mass_kg,
+            ballast: t.ballast,
+            elastomer: d.elastomer,
+            tuning_hz: d.tuning_hz,
+            lumped_mass_kg: d.lumped_mass_kg,
+            discrete_beam: d.discrete_beam,
+            continuous_beam: d.continuous_beam,
+            maxwell_formulation: d.formulation,
+        }
+    }
+}
+
+impl TrackSpec {
+    /// The track parameters this spec describes.
+    pub fn params(&self) -> TrackParams {
+        TrackParams {
+            rail: self.rail,
+            sleeper_spacing_m: self.sleeper_spacing_m,
+            bays: self.bays,
+            elements_per_bay: self.elements_per_bay,
+            sleeper_mass_kg: self.sleeper_mass_kg,
+            pad: self.pad.unwrap_or(self.pads.spring()),
+            ballast: self.ballast,
+            damper: DamperParams {
+                design: self.damper,
+                elastomer: self.elastomer,
+                tuning_hz: self.tuning_hz,
+                lumped_mass_kg: self.lumped_mass_kg,
+                discrete_beam: self.discrete_beam,
+                continuous_beam: self.continuous_beam,
+                formulation: self.maxwell_formulation,
+                ..DamperParams::default()
+            },
+            clamped_ends: true,
+        }
+    }
+}
+
+/// A train of the traffic mix: one of the paper's by name, or custom.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum TrainRef {
+    /// `"freight"`, `"regional"` or `"ice"`.
+    Named(TrainKind),
+    /// A custom train with its Table-1 fields.
+    Custom(Train),
+}
+
+impl TrainRef {
+    /// The train's parameters.
+    pub fn train(&self) -> Train {
+        match self {
+            TrainRef::Named(k) => k.train(),
+            TrainRef::Custom(t) => *t,
+        }
+    }
+
+    /// A display name (`custom` for custom trains).
+    pub fn name(&self) -> String {
+        match self {
+            TrainRef::Named(k) => k.name().to_string(),
+            TrainRef::Custom(_) => "custom".to_string(),
+        }
+    }
+}
+
+/// One entry of the traffic mix.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrafficEntry {
+    /// The train.
+    pub train: TrainRef,
+    /// Share of the wheel passages (0 to 1; the shares sum to 1).
+    pub share: f64,
+    /// Optional label (defaults to the train's name).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
+}
+
+/// The named initial spectra.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SpectrumKind {
+    /// ISO 3095:2013 / TSI limit minus 5 dB (MODEL.md §5 default).
+    #[default]
+    Iso3095Minus5db,
+}
+
+/// The initial rail roughness.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RoughnessSpec {
+    /// A named spectrum (used unless `levels_db` is given).
+    pub spectrum: SpectrumKind,
+    /// Explicit band levels, dB re 1 µm, 20 values from the 0.25 m band to the 0.00315 m band
+    /// (each −60 to +40 dB).
+    pub levels_db: Option<Vec<f64>>,
+    /// Seed of the random phases (ChaCha20).
+    pub seed: u64,
+}
+
+impl Default for RoughnessSpec {
+    fn default() -> Self {
+        Self { spectrum: SpectrumKind::Iso3095Minus5db, levels_db: None, seed: 1 }
+    }
+}
+
+/// The wear and result window.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WindowSpec {
+    /// Start, m (default 12: the middle 10 bays).
+    pub start_m: f64,
+    /// End, m (default 18).
+    pub end_m: f64,
+    /// Raised-cosine taper at each end of the wear window, m (default 0.1 m, **choice**):
+    /// the fluctuating wear is faded in and out so no step or kink appears at the ends.
+    pub taper_m: f64,
+}
+
+impl Default for WindowSpec {
+    fn default() -> Self {
+        Self { start_m: 12.0, end_m: 18.0, taper_m: 0.1 }
+    }
+}
+
+/// A job: track, traffic, iterations and model choices. Every field is optional.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct JobSpec {
+    /// Free-text name (at most 200 characters).
+    pub name: String,
+    /// The track.
+    pub track: TrackSpec,
+    /// The traffic mix by wheel passages (default freight 0.44, regional 0.22, ICE 0.34).
+    pub traffic: Vec<TrafficEntry>,
+    /// Number of iterations (1 to 10 000).
+    pub iterations: u32,
+    /// Wheel passages represented by each iteration (1 to 1e8).
+    pub passes_per_iteration: f64,
+    /// Initial roughness.
+    pub initial_roughness: RoughnessSpec,
+    /// Contact law: `linear` (default) or `hertz`.
+    pub contact: ContactKind,
+    /// Contact stiffness k_H at the static load, N/m (1e7 to 1e11).
+    pub contact_stiffness_n_per_m: f64,
+    /// Wear model.
+    pub wear: WearParams,
+    /// Distance per interaction time step, m (1e-4 to 1e-3; must divide 0.5 mm).
+    pub step_m: f64,
+    /// Wear and result window.
+    pub window: WindowSpec,
+    /// Modal basis controls.
+    pub modal: ModalParams,
+}
+
+impl Default for JobSpec {
+    fn default() -> Self {
+        Self {
+            name: "railwear job".to_string(),
+            track: TrackSpec::default(),
+            traffic: vec![
+                TrafficEntry { train: TrainRef::Named(TrainKind::Freight), share: 0.44, label: None },
+                TrafficEntry { train: TrainRef::Named(TrainKind::Regional), share: 0.22, label: None },
+                TrafficEntry { train: TrainRef::Named(TrainKind::Ice), share: 0.34, label: None },
+            ],
+            iterations: 10,
+            passes_per_iteration: 20_000.0,
+            initial_roughness: RoughnessSpec::default(),
+            contact: ContactKind::Linear,
+            contact_stiffness_n_per_m: PAPER_CONTACT_STIFFNESS_N_PER_M,
+            wear: WearParams::default(),
+            step_m: 0.5e-3,
+            window: WindowSpec::default(),
+            modal: ModalParams::default(),
+        }
+    }
+}
+
+/// One train of a validated scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenarioTrain {
+    /// Label used in results.
+    pub label: String,
+    /// Parameters.
+    pub train: Train,
+    /// Share of wheel passages.
+    pub share: f64,
+}
+
+/// A validated job, ready for the engine.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// The normalised spec (defaults filled in).
+    pub spec: JobSpec,
+    /// Track parameters.
+    pub track: TrackParams,
+    /// Trains and shares.
+    pub trains: Vec<ScenarioTrain>,
+    /// Initial band levels, dB re 1 µm.
+    pub initial_levels_db: [f64; BAND_COUNT],
+    /// Interaction controls.
+    pub interaction: InteractionParams,
+}
+
+/// Rail length of every job's profile grid, and its sampling (MODEL.md §5 **choice**).
+pub const PROFILE_DX_M: f64 = 0.5e-3;
+
+/// Parses JSON into a [`JobSpec`], naming the path of any malformed or unknown field.
+pub fn parse_spec(json: &str) -> Result<JobSpec, SpecError> {
+    let de = &mut serde_json::Deserializer::from_str(json);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path == "." || path == "?" { String::new() } else { path };
+        err(field, e.into_inner().to_string())
+    })
+}
+
+fn finite_in(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), SpecError> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(err(field, format!("must be a finite number from {lo} to {hi} {unit} (got {v})")))
+    }
+}
+
+fn positive(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(err(field, format!("must be a finite number > 0 {unit} (got {v})")))
+    }
+}
+
+fn non_negative(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(err(field, format!("must be a finite number ≥ 0 {unit} (got {v})")))
+    }
+}
+
+impl JobSpec {
+    /// Checks every field and builds the [`Scenario`].
+    pub fn validate(&self) -> Result<Scenario, SpecError> {
+        if self.name.chars().count() > 200 {
+            return Err(err("name", "at most 200 characters"));
+        }
+        let t = &self.track;
+        let r = &t.rail;
+        positive("track.rail.youngs_modulus_pa", r.youngs_modulus_pa, "Pa")?;
+        finite_in("track.rail.poisson", r.poisson, 0.0, 0.49, "")?;
+        positive("track.rail.shear_coefficient", r.shear_coefficient, "")?;
+        positive("track.rail.density_kg_m3", r.density_kg_m3, "kg/m³")?;
+        positive("track.rail.area_m2", r.area_m2, "m²")?;
+        positive("track.rail.second_moment_m4", r.second_moment_m4, "m⁴")?;
+        finite_in("track.rail.loss_factor", r.loss_factor, 0.0, 1.0, "")?;
+        positive("track.rail.loss_reference_hz", r.loss_reference_hz, "Hz")?;
+        finite_in("track.sleeper_spacing_m", t.sleeper_spacing_m, 0.1, 2.0, "m")?;
+        if !(20..=400).contains(&t.bays) {
+            return Err(err("track.bays", format!("must be from 20 to 400 (got {})", t.bays)));
+        }
+        if !(2..=16).contains(&t.elements_per_bay) || t.elements_per_bay % 2 != 0 {
+            return Err(err(
+                "track.elements_per_bay",
+                format!("must be an even number from 2 to 16 (got {})", t.elements_per_bay),
+            ));
+        }
+        positive("track.sleeper_mass_kg", t.sleeper_mass_kg, "kg")?;
+        if let Some(p) = &t.pad {
+            positive("track.pad.stiffness_n_per_m", p.stiffness_n_per_m, "N/m")?;
+            non_negative("track.pad.damping_n_s_per_m", p.damping_n_s_per_m, "N s/m")?;
+        }
+        positive("track.ballast.stiffness_n_per_m", t.ballast.stiffness_n_per_m, "N/m")?;
+        non_negative("track.ballast.damping_n_s_per_m", t.ballast.damping_n_s_per_m, "N s/m")?;
+        positive(
+            "track.elastomer.static_stiffness_n_per_m",
+            t.elastomer.static_stiffness_n_per_m,
+            "N/m",
+        )?;
+        for (i, m) in t.elastomer.maxwell.iter().enumerate() {
+            positive(&format!("track.elastomer.maxwell[{i}].stiffness_n_per_m"), m.stiffness_n_per_m, "N/m")?;
+            positive(&format!("track.elastomer.maxwell[{i}].damping_n_s_per_m"), m.damping_n_s_per_m, "N s/m")?;
+        }
+        if let Some(f) = t.tuning_hz {
+            finite_in("track.tuning_hz", f, 100.0, 5000.0, "Hz")?;
+        }
+        positive("track.lumped_mass_kg", t.lumped_mass_kg, "kg")?;
+        for (name, b) in [("discrete_beam", &t.discrete_beam), ("continuous_beam", &t.continuous_beam)] {
+            positive(&format!("track.{name}.mass_per_length_kg_m"), b.mass_per_length_kg_m, "kg/m")?;
+            positive(&format!("track.{name}.bending_stiffness_n_m2"), b.bending_stiffness_n_m2, "N m²")?;
+            positive(&format!("track.{name}.shear_stiffness_n"), b.shear_stiffness_n, "N")?;
+            non_negative(&format!("track.{name}.radius_of_gyration_m"), b.radius_of_gyration_m, "m")?;
+        }
+        if let MaxwellFormulation::InternalMass { mass_per_bay_kg } = t.maxwell_formulation {
+            finite_in("track.maxwell_formulation.mass_per_bay_kg", mass_per_bay_kg, 1e-4, 10.0, "kg")?;
+        }
+        let track = t.params();
+        if let Err(e) = track.validate() {
+            return Err(err("track", e.to_string()));
+        }
+        let rail_length = track.rail_length_m();
+
+        if self.traffic.is_empty() || self.traffic.len() > 10 {
+            return Err(err("traffic", "must list 1 to 10 trains"));
+        }
+        let mut trains = Vec::new();
+        let mut total = 0.0;
+        for (i, e) in self.traffic.iter().enumerate() {
+            let train = e.train.train();
+            let f = |name: &str| format!("traffic[{i}].train.{name}");
+            finite_in(&f("speed_m_s"), train.speed_m_s, 1.0, 150.0, "m/s")?;
+            finite_in(&f("unsprung_mass_kg"), train.unsprung_mass_kg, 10.0, 10_000.0, "kg")?;
+            finite_in(&f("static_load_n"), train.static_load_n, 1e3, 5e5, "N")?;
+            finite_in(&f("wheel_spacing_m"), train.wheel_spacing_m, 0.5, 5.0, "m")?;
+            finite_in(&f("wheel_radius_m"), train.wheel_radius_m, 0.2, 1.0, "m")?;
+            finite_in(&format!("traffic[{i}].share"), e.share, 0.0, 1.0, "")?;
+            total += e.share;
+            let label = e.label.clone().unwrap_or_else(|| e.train.name());
+            if label.is_empty() || label.chars().count() > 50 {
+                return Err(err(format!("traffic[{i}].label"), "1 to 50 characters"));
+            }
+            if trains.iter().any(|t: &ScenarioTrain| t.label == label) {
+                return Err(err(
+                    format!("traffic[{i}].label"),
+                    format!("duplicate train label {label:?}: give each entry a distinct label"),
+                ));
+            }
+            trains.push(ScenarioTrain { label, train, share: e.share });
+        }
+        if (total - 1.0).abs() > 1e-6 {
+            return Err(err("traffic", format!("the shares must sum to 1 (got {total})")));
+        }
+        if !(1..=10_000).contains(&self.iterations) {
+            return Err(err("iterations", format!("must be from 1 to 10000 (got {})", self.iterations)));
+        }
+        finite_in("passes_per_iteration", self.passes_per_iteration, 1.0, 1e8, "wheel passages")?;
+        let initial_levels_db = match &self.initial_roughness.levels_db {
+            None => match self.initial_roughness.spectrum {
+                SpectrumKind::Iso3095Minus5db => default_initial_spectrum_db(),
+            },
+            Some(levels) => {
+                if levels.len() != BAND_COUNT {
+                    return Err(err(
+                        "initial_roughness.levels_db",
+                        format!("must hold {BAND_COUNT} band levels, 0.25 m to 0.00315 m (got {})", levels.len()),
+                    ));
+                }
+                let mut out = [0.0; BAND_COUNT];
+                for (i, v) in levels.iter().enumerate() {
+                    finite_in(&format!("initial_roughness.levels_db[{i}]"), *v, -60.0, 40.0, "dB re 1 µm")?;
+                    out[i] = *v;
+                }
+                out
+            }
+        };
+        finite_in("contact_stiffness_n_per_m", self.contact_stiffness_n_per_m, 1e7, 1e11, "N/m")?;
+        let w = &self.wear;
+        finite_in("wear.coefficient", w.coefficient, 0.0, 1e-6, "kg/(N m)")?;
+        finite_in("wear.creepage", w.creepage, 0.0, 0.1, "")?;
+        finite_in("wear.friction", w.friction, 0.01, 1.0, "")?;
+        finite_in("wear.contact_width_m", w.contact_width_m, 1e-3, 0.05, "m")?;
+        positive("wear.rail_density_kg_m3", w.rail_density_kg_m3, "kg/m³")?;
+        positive("wear.youngs_modulus_pa", w.youngs_modulus_pa, "Pa")?;
+        finite_in("wear.poisson", w.poisson, 0.0, 0.49, "")?;
+        finite_in("wear.quadrature_step_m", w.quadrature_step_m, 1e-6, 1e-3, "m")?;
+        finite_in("step_m", self.step_m, 1e-4, 1e-3, "m")?;
+        let ratio = PROFILE_DX_M / self.step_m;
+        if (ratio - ratio.round()).abs() > 1e-6 {
+            return Err(err("step_m", "must divide 0.5 mm into a whole number of steps (0.5, 0.25, 0.125 … mm)"));
+        }
+        let win = &self.window;
+        finite_in("window.start_m", win.start_m, 4.9, rail_length, "m")?;
+        finite_in("window.end_m", win.end_m, win.start_m + 0.5, rail_length, "m")?;
+        finite_in("window.taper_m", win.taper_m, 0.0, 0.25 * (win.end_m - win.start_m), "m")?;
+        finite_in("modal.cutoff_hz", self.modal.cutoff_hz, 500.0, 20_000.0, "Hz")?;
+        finite_in("modal.reduction_cutoff_hz", self.modal.reduction_cutoff_hz, self.modal.cutoff_hz, 40_000.0, "Hz")?;
+        let interaction = InteractionParams {
+            start_m: (win.start_m - 7.2).max(0.6),
+            end_m: win.end_m,
+            overrun_m: 0.02,
+            step_m: self.step_m,
+            window_start_m: win.start_m,
+            window_end_m: win.end_m,
+            contact_stiffness_n_per_m: self.contact_stiffness_n_per_m,
+            contact: self.contact,
+            ..InteractionParams::default()
+        };
+        for (i, t) in trains.iter().enumerate() {
+            if let Err(e) = interaction.validate(rail_length, &t.train) {
+                return Err(err(format!("traffic[{i}].train"), format!("does not fit the track: {e}")));
+            }
+        }
+        Ok(Scenario { spec: self.clone(), track, trains, initial_levels_db, interaction })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn field_of(json: &str) -> String {
+        match parse_spec(json).and_then(|s| s.validate().map(|_| ())) {
+            Ok(()) => "ok".to_string(),
+            Err(e) => e.field,
+        }
+    }
+
+    #[test]
+    fn defaults_are_the_paper_mixed_traffic_case() {
+        let s = parse_spec("{}").expect("parse").validate().expect("valid");
+        assert_eq!(s.trains.len(), 3);
+        assert_eq!(s.trains[0].share, 0.44);
+        assert_eq!(s.track, TrackParams::default());
+        assert_eq!(s.interaction.start_m, 4.8);
+        // The normalised spec round-trips.
+        let json = serde_json::to_string(&s.spec).expect("json");
+        assert_eq!(parse_spec(&json).expect("parse"), s.spec);
+    }
+
+    #[test]
+    fn every_rule_names_its_field() {
+        assert_eq!(field_of(r#"{"iterations": 0}"#), "iterations");
+        assert_eq!(field_of(r#"{"iterations": 10001}"#), "iterations");
+        assert_eq!(field_of(r#"{"passes_per_iteration": 0.5}"#), "passes_per_iteration");
+        assert_eq!(field_of(r#"{"passes_per_iteration": 2e8}"#), "passes_per_iteration");
+        assert_eq!(field_of(r#"{"bogus": 1}"#), "bogus");
+        assert_eq!(field_of(r#"{"track": {"padz": "soft"}}"#), "track.padz");
+        assert_eq!(field_of(r#"{"track": {"pads": "medium"}}"#), "track.pads");
+        assert_eq!(field_of(r#"{"track": {"sleeper_mass_kg": -1}}"#), "track.sleeper_mass_kg");
+        assert_eq!(field_of(r#"{"track": {"ballast": {"stiffness_n_per_m": 0, "damping_n_s_per_m": 1}}}"#), "track.ballast.stiffness_n_per_m");
+        assert_eq!(field_of(r#"{"traffic": [{"train": "freight", "share": 0.5}]}"#), "traffic");
+        assert_eq!(field_of(r#"{"traffic": [{"train": "freight", "share": -0.5}, {"train": "ice", "share": 1.5}]}"#), "traffic[0].share");
+        assert_eq!(
+            field_of(r#"{"traffic": [{"train": {"speed_m_s": -3, "unsprung_mass_kg": 500, "static_load_n": 1e5, "wheel_spacing_m": 2}, "share": 1}]}"#),
+            "traffic[0].train.speed_m_s"
+        );
+        assert_eq!(field_of(r#"{"initial_roughness": {"levels_db": [1, 2, 3]}}"#), "initial_roughness.levels_db");
+        assert_eq!(field_of(r#"{"iterations": "ten"}"#), "iterations");
+        assert_eq!(field_of(r#"{"step_m": 3e-4}"#), "step_m");
+        assert_eq!(field_of(r#"{"contact": "soft"}"#), "contact");
+        assert_eq!(field_of(r#"{"wear": {"friction": 5}}"#), "wear.friction");
+        assert_eq!(field_of(r#"{"passes_per_iteration": 1e400}"#), "passes_per_iteration");
+        assert_eq!(field_of(r#"{"track": {"damper": "lumped_mass"}}"#), "ok");
+        assert_eq!(field_of("{"), "");
+    }
+}

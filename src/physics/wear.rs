@@ -1,0 +1,325 @@
+//! Frictional-work wear of one wheel passage (MODEL.md §7, the paper's Eq. 3).
+//!
+//! 2D Hertz line contact of constant width 2b under the instantaneous force F: load per width
+//! N = F/(2b), E* = E/(2(1−ν²)), semi-length a = √(4NR/(πE*)), pressure
+//! p(ξ) = p₀√(1−ξ²/a²), p₀ = 2N/(πa). Carter's stick/slip with longitudinal creepage ξ_c and
+//! friction μ: stick half-length c = a(1 − ξ_c R/(μa)) (full slip when ≤ 0), stick zone at the
+//! leading edge, slip zone ξ ∈ [−a, a − 2c] at the trailing edge (ξ measured forward from the
+//! contact centre), traction q = μp, slip velocity s = V(μ/R)√((ξ − (a−c))² − c²) (full slip:
+//! s = V(ξ_c − μξ/R), the same formula's continuation, which keeps frictional power equal to
+//! creep power). A rail point inside the slip zone loses (K/ρ)|q s| dt of height.
+
+use serde::{Deserialize, Serialize};
+
+/// Wear and contact-mechanics parameters. `Default`: MODEL.md §7 (**choices** 2b = 8 mm,
+/// ξ_c = 0.001, μ = 0.3; K = 2.5e-9 kg/(N m), ρ = 7850 kg/m³).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WearParams {
+    /// Wear coefficient K, kg/(N m).
+    pub coefficient: f64,
+    /// Longitudinal creepage ξ_c (dimensionless).
+    pub creepage: f64,
+    /// Friction coefficient μ.
+    pub friction: f64,
+    /// Contact width 2b, m.
+    pub contact_width_m: f64,
+    /// Rail density ρ, kg/m³ (mass loss → height loss).
+    pub rail_density_kg_m3: f64,
+    /// Young's modulus of wheel and rail, Pa.
+    pub youngs_modulus_pa: f64,
+    /// Poisson ratio of wheel and rail.
+    pub poisson: f64,
+    /// Quadrature sub-step: distance travelled with the force held at its interpolated
+    /// mid-sub-step value, m (default 0.125 mm). Within a sub-step the wear of every rail
+    /// sample is integrated exactly over the slip zone (see [`wheel_wear`]), so the sub-step
+    /// only has to follow the force; halving it changes the Δz band levels by < 0.1 dB (tests).
+    pub quadrature_step_m: f64,
+}
+
+impl Default for WearParams {
+    fn default() -> Self {
+        Self {
+            coefficient: 2.5e-9,
+            creepage: 0.001,
+            friction: 0.3,
+            contact_width_m: 0.008,
+            rail_density_kg_m3: 7850.0,
+            youngs_modulus_pa: 2.1e11,
+            poisson: 0.3,
+            quadrature_step_m: 0.125e-3,
+        }
+    }
+}
+
+/// The contact patch and its Carter stick/slip split under one force.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CarterContact {
+    /// Semi-length a, m.
+    pub semi_length_m: f64,
+    /// Peak pressure p₀, Pa.
+    pub peak_pressure_pa: f64,
+    /// Stick half-length c, m (0 in full slip).
+    pub stick_half_length_m: f64,
+    /// Tangential force per width Q′ = μN(1 − (c/a)²), N/m.
+    pub traction_per_width_n_m: f64,
+}
+
+impl WearParams {
+    /// The contact under wheel force `force_n` on a wheel of radius `radius_m`.
+    pub fn contact(&self, force_n: f64, radius_m: f64) -> CarterContact {
+        if force_n <= 0.0 {
+            return CarterContact {
+                semi_length_m: 0.0,
+                peak_pressure_pa: 0.0,
+                stick_half_length_m: 0.0,
+                traction_per_width_n_m: 0.0,
+            };
+        }
+        let n = force_n / self.contact_width_m;
+        let e_star = self.youngs_modulus_pa / (2.0 * (1.0 - self.poisson * self.poisson));
+        let a = (4.0 * n * radius_m / (std::f64::consts::PI * e_star)).sqrt();
+        let p0 = 2.0 * n / (std::f64::consts::PI * a);
+        let c = (a * (1.0 - self.creepage * radius_m / (self.friction * a))).max(0.0);
+        CarterContact {
+            semi_length_m: a,
+            peak_pressure_pa: p0,
+            stick_half_length_m: c,
+            traction_per_width_n_m: self.friction * n * (1.0 - (c / a).powi(2)),
+        }
+    }
+
+    /// Frictional power density |q s| at ξ (m from the contact centre, positive forward), W/m²,
+    /// for speed `speed_m_s`; zero outside the slip zone.
+    pub fn frictional_power_density(
+        &self,
+        contact: &CarterContact,
+        xi_m: f64,
+        speed_m_s: f64,
+        radius_m: f64,
+    ) -> f64 {
+        let a = contact.semi_length_m;
+        let c = contact.stick_half_length_m;
+        if a <= 0.0 || xi_m <= -a || xi_m >= a - 2.0 * c {
+            return 0.0;
+        }
+        let p = contact.peak_pressure_pa * (1.0 - (xi_m / a).powi(2)).max(0.0).sqrt();
+        let q = self.friction * p;
+        let s = if c > 0.0 {
+            let d = xi_m - (a - c);
+            speed_m_s * self.friction / radius_m * (d * d - c * c).max(0.0).sqrt()
+        } else {
+            speed_m_s * (self.creepage - self.friction * xi_m / radius_m)
+        };
+        (q * s).abs()
+    }
+
+    /// Height lost per second by a rail point at ξ, m/s: (K/ρ)|q s|.
+    pub fn wear_rate(&self, contact: &CarterContact, xi_m: f64, speed_m_s: f64, radius_m: f64) -> f64 {
+        self.coefficient / self.rail_density_kg_m3
+            * self.frictional_power_density(contact, xi_m, speed_m_s, radius_m)
+    }
+}
+
+/// The frictional power density over the slip zone in the form |q s| = (α + βu)√(r² − u²),
+/// u = ξ − m, u ∈ [−r, r] (W/m²):
+/// * partial slip: m = −c, r = a − c, α = C(a + c), β = −C, C = μ²p₀V/(Ra), since
+///   √(1−ξ²/a²)·√((ξ−(a−c))² − c²) = (a − ξ)√((a + ξ)(a − 2c − ξ))/a;
+/// * full slip: m = 0, r = a, α = μp₀Vξ_c/a, β = −μ²p₀V/(Ra).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlipZone {
+    /// Centre m of the slip zone, m from the contact centre.
+    pub centre_m: f64,
+    /// Half-width r, m.
+    pub half_width_m: f64,
+    /// α, W/m³·m (constant term).
+    pub alpha: f64,
+    /// β, W/m⁴·m (slope).
+    pub beta: f64,
+}
+
+impl SlipZone {
+    /// ∫_{−r}^{u} (α + βs)√(r² − s²) ds (W/m), u clamped to [−r, r]:
+    /// α(u√(r²−u²) + r² asin(u/r))/2 − β((r²−u²)^{3/2} − 0)/3 evaluated from −r.
+    pub fn cumulative(&self, u: f64) -> f64 {
+        let r = self.half_width_m;
+        let u = u.clamp(-r, r);
+        let root = (r * r - u * u).max(0.0).sqrt();
+        let asin = (u / r).clamp(-1.0, 1.0).asin();
+        let base = self.alpha * 0.5 * (u * root + r * r * (asin + std::f64::consts::FRAC_PI_2));
+        base - self.beta * root * root * root / 3.0
+    }
+}
+
+impl WearParams {
+    /// The slip zone of `contact` at speed `speed_m_s` (None without contact).
+    pub fn slip_zone(&self, contact: &CarterContact, speed_m_s: f64, radius_m: f64) -> Option<SlipZone> {
+        let a = contact.semi_length_m;
+        if a <= 0.0 {
+            return None;
+        }
+        let c = contact.stick_half_length_m;
+        if a - c <= 0.0 {
+            return None; // full stick (zero creepage): no slip, no wear
+        }
+        let p0 = contact.peak_pressure_pa;
+        let mu = self.friction;
+        if c > 0.0 {
+            let cc = mu * mu * p0 * speed_m_s / (radius_m * a);
+            Some(SlipZone { centre_m: -c, half_width_m: a - c, alpha: cc * (a + c), beta: -cc })
+        } else {
+            Some(SlipZone {
+                centre_m: 0.0,
+                half_width_m: a,
+                alpha: mu * p0 * speed_m_s * self.creepage / a,
+                beta: -mu * mu * p0 * speed_m_s / (radius_m * a),
+            })
+        }
+    }
+}
+
+/// Wear depth Δz (m, positive = material removed) on rail samples x = x0 + i·dx, i < count,
+/// caused by one wheel moving from `start_m` with the contact force `force_n[n]` at
+/// start_m + n·step_m (linear in between), at `speed_m_s`.
+///
+/// Quadrature: the passage is cut into sub-steps of `quadrature_step_m`, the force held at its
+/// mid-sub-step value. During a sub-step the contact advances by δ and a rail sample at x sees
+/// ξ run from x − x_w to x − x_w − δ; its wear (K/ρ)∫|q s| dt = (K/(ρV))∫|q s| dξ over that
+/// range is integrated exactly with [`SlipZone::cumulative`]. (Point evaluation of the
+/// integrand, with its √ edges at both ends of the slip zone, left quadrature noise of several
+/// dB in the short-wavelength bands of Δz even at 8 µm sub-steps.)
+#[allow(clippy::too_many_arguments)]
+pub fn wheel_wear(
+    params: &WearParams,
+    force_n: &[f64],
+    start_m: f64,
+    step_m: f64,
+    speed_m_s: f64,
+    radius_m: f64,
+    x0_m: f64,
+    dx_m: f64,
+    count: usize,
+) -> Vec<f64> {
+    let mut dz = vec![0.0; count];
+    if force_n.len() < 2 || count == 0 {
+        return dz;
+    }
+    let sub = (step_m / params.quadrature_step_m).ceil().max(1.0) as usize;
+    let ds = step_m / sub as f64;
+    let scale = params.coefficient / (params.rail_density_kg_m3 * speed_m_s);
+    let x_last = x0_m + (count - 1) as f64 * dx_m;
+    // Only the steps whose contact can touch the samples (a < 2 cm for any load allowed).
+    let reach = 0.02;
+    let n0 = (((x0_m - reach - start_m) / step_m).floor().max(0.0) as usize).min(force_n.len() - 1);
+    let n1 = (((x_last + reach - start_m) / step_m).ceil().max(0.0) as usize).min(force_n.len() - 1);
+    for n in n0..n1 {
+        for k in 0..sub {
+            let frac = (k as f64 + 0.5) / sub as f64;
+            let f = force_n[n] + (force_n[n + 1] - force_n[n]) * frac;
+            let contact = params.contact(f, radius_m);
+            let Some(zone) = params.slip_zone(&contact, speed_m_s, radius_m) else { continue };
+            let xa = start_m + n as f64 * step_m + k as f64 * ds; // contact centre, start
+            let xb = xa + ds; // end of the sub-step
+            // Samples whose ξ range [x − xb, x − xa] meets the zone [m − r, m + r].
+            let lo = xa + zone.centre_m - zone.half_width_m;
+            let hi = xb + zone.centre_m + zone.half_width_m;
+            let i0 = ((lo - x0_m) / dx_m).ceil().max(0.0) as usize;
+            let i1 = (((hi - x0_m) / dx_m).floor() + 1.0).max(0.0) as usize;
+            for (i, d) in dz.iter_mut().enumerate().take(i1.min(count)).skip(i0) {
+                let x = x0_m + i as f64 * dx_m;
+                let u_hi = x - xa - zone.centre_m;
+                let u_lo = x - xb - zone.centre_m;
+                *d += scale * (zone.cumulative(u_hi) - zone.cumulative(u_lo));
+            }
+        }
+    }
+    dz
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn integral(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
+        // Composite Simpson, 20000 intervals (the integrand has √ end behaviour: error ~ h^1.5,
+        // < 1e-5 relative here).
+        let n = 20000;
+        let h = (hi - lo) / n as f64;
+        let mut s = f(lo) + f(hi);
+        for i in 1..n {
+            s += f(lo + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        s * h / 3.0
+    }
+
+    #[test]
+    fn contact_figures_of_model_md() {
+        // MODEL.md §7 at 100 kN: a = 7.97 mm, slip zone 2(a−c) = 3.07 mm, Q/F = 0.104.
+        let p = WearParams::default();
+        let c = p.contact(100e3, 0.46);
+        assert!((c.semi_length_m * 1e3 - 7.97).abs() < 0.01, "{}", c.semi_length_m);
+        let slip = 2.0 * (c.semi_length_m - c.stick_half_length_m);
+        assert!((slip * 1e3 - 3.07).abs() < 0.01, "{slip}");
+        let q_over_f = c.traction_per_width_n_m * p.contact_width_m / 100e3;
+        assert!((q_over_f - 0.104).abs() < 0.001, "{q_over_f}");
+    }
+
+    #[test]
+    fn frictional_power_equals_creep_power() {
+        // ∫ q s dξ = V Q′ ξ_c, partial and full slip (1e-4 relative: quadrature).
+        let v = 30.0;
+        for (force, creep) in [(100e3, 0.001), (60e3, 0.001), (20e3, 0.004), (100e3, 0.01)] {
+            let p = WearParams { creepage: creep, ..WearParams::default() };
+            let c = p.contact(force, 0.46);
+            let a = c.semi_length_m;
+            let power = integral(|xi| p.frictional_power_density(&c, xi, v, 0.46), -a, a);
+            let creep_power = v * c.traction_per_width_n_m * creep;
+            println!("F {force} ξ {creep}: c/a {:.3}, {power:.4} vs {creep_power:.4}", c.stick_half_length_m / a);
+            assert!((power / creep_power - 1.0).abs() < 1e-4, "{power} vs {creep_power}");
+        }
+    }
+
+    #[test]
+    fn slip_zone_closed_form_matches_the_power_density() {
+        // The cumulative integral over the whole zone equals the numerical integral of
+        // |q s| and the creep power V Q′ ξ_c (1e-4: the reference quadrature).
+        for (force, creep) in [(100e3, 0.001), (20e3, 0.004), (100e3, 0.01)] {
+            let p = WearParams { creepage: creep, ..WearParams::default() };
+            let c = p.contact(force, 0.46);
+            let z = p.slip_zone(&c, 30.0, 0.46).expect("contact");
+            let total = z.cumulative(z.half_width_m);
+            let a = c.semi_length_m;
+            let numeric = integral(|xi| p.frictional_power_density(&c, xi, 30.0, 0.46), -a, a);
+            assert!((total / numeric - 1.0).abs() < 1e-4, "{total} vs {numeric}");
+            assert!((total / (30.0 * c.traction_per_width_n_m * creep) - 1.0).abs() < 1e-9);
+            // Partial integrals too: up to the zone centre.
+            let half = z.cumulative(0.0);
+            let lo = z.centre_m - z.half_width_m;
+            let numeric_half = integral(|xi| p.frictional_power_density(&c, xi, 30.0, 0.46), lo, z.centre_m);
+            assert!((half / numeric_half - 1.0).abs() < 1e-4, "{half} vs {numeric_half}");
+        }
+    }
+
+    #[test]
+    fn constant_force_gives_uniform_wear_of_the_closed_form() {
+        // Steady rolling at constant force: every sample loses (K/ρ)·Q′·ξ_c per passage
+        // (≈ 4.2e-10 m at 100 kN); the quadrature is exact here (1e-9: rounding).
+        let p = WearParams::default();
+        let f = vec![100e3; 401];
+        let dz = wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.05, 0.5e-3, 200);
+        let c = p.contact(100e3, 0.46);
+        let expect = p.coefficient / p.rail_density_kg_m3 * c.traction_per_width_n_m * p.creepage;
+        assert!((expect - 4.2e-10).abs() < 0.05e-10, "{expect}");
+        for d in &dz {
+            assert!((d / expect - 1.0).abs() < 1e-9, "{d} vs {expect}");
+        }
+    }
+
+    #[test]
+    fn zero_creepage_gives_zero_wear() {
+        let p = WearParams { creepage: 0.0, ..WearParams::default() };
+        let f = vec![100e3; 101];
+        let dz = wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.01, 0.5e-3, 40);
+        assert!(dz.iter().all(|d| *d == 0.0));
+    }
+}
