@@ -2,18 +2,31 @@
 
 use std::io::Write;
 use std::process::ExitCode;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use clap::{Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
-use crate::physics::damper::DamperDesign;
-use crate::physics::modal::{ModalBasis, ModalParams};
-use crate::physics::receptance::{
-    DirectSolver, Method, Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid,
-    point_receptances,
+use crate::engine::evolution::{Engine, IterationResult};
+use crate::engine::receptance::{
+    ReceptanceReport, ReceptanceReportError, ReceptanceRequest, receptance_report,
 };
+use crate::engine::spec::{JobSpec, PROFILE_DX_M, Scenario, parse_spec};
+use crate::physics::bands::{ISO3095_LIMIT_DB, default_initial_spectrum_db, nominal_centres_m};
+use crate::physics::contact::ContactKind;
+use crate::physics::damper::DamperDesign;
+use crate::physics::interaction::{
+    InteractionParams, InteractionResult, MovingLoadModel, felt_roughness, run,
+};
+use crate::physics::modal::{ModalBasis, ModalParams};
+use crate::physics::receptance::Method;
+use crate::physics::roughness::synthesize;
+use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_levels_db};
 use crate::physics::track::{Pads, TrackModel, TrackParams};
+use crate::physics::vehicle::TrainKind;
+use crate::physics::wear::WearParams;
 
 /// railwear: rail roughness growth under traffic, with and without rail dampers.
 #[derive(Parser, Debug)]
@@ -27,6 +40,12 @@ pub struct Cli {
 enum Command {
     /// Track receptance above a sleeper (x = 15.0 m) and at mid-span (x = 15.3 m).
     Receptance(ReceptanceArgs),
+    /// Wheel–rail interaction forces of one train over the default initial roughness.
+    Forces(ForcesArgs),
+    /// Run an evolution job (JSON spec) with a progress bar; print the result as JSON.
+    Run(RunArgs),
+    /// Print an example job specification, or validate one.
+    Spec(SpecArgs),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -103,125 +122,60 @@ struct ReceptanceArgs {
     format: FormatArg,
 }
 
-#[derive(Serialize)]
-struct Curve {
-    x_m: f64,
-    magnitude_m_per_n: Vec<f64>,
-    phase_rad: Vec<f64>,
-}
-
-#[derive(Serialize)]
-struct ReceptanceOutput {
-    method: &'static str,
-    pads: &'static str,
-    damper: &'static str,
-    frequency_hz: Vec<f64>,
-    above_sleeper: Curve,
-    mid_span: Curve,
-    pinned_pinned_hz: f64,
-    pinned_pinned_level_db: f64,
-    modes: usize,
-    elapsed_s: f64,
-}
-
 /// A one-line usage error: printed to stderr, exit status 2.
 fn usage_error(message: &str) -> ExitCode {
     eprintln!("railwear: error: {message}");
     ExitCode::from(2)
 }
 
-fn run_receptance(args: &ReceptanceArgs) -> ExitCode {
-    if !(args.from.is_finite() && args.from > 0.0) {
-        return usage_error(&format!(
-            "--from must be a finite frequency > 0 Hz (got {})",
-            args.from
-        ));
-    }
-    if !(args.to.is_finite() && args.to > args.from) {
-        return usage_error(&format!(
-            "--to must be finite and greater than --from = {} Hz (got {})",
-            args.from, args.to
-        ));
-    }
-    if !(1..=100_000).contains(&args.points) {
-        return usage_error(&format!(
-            "--points must be between 1 and 100000 (got {})",
-            args.points
-        ));
-    }
-    let start = Instant::now();
-    let pads: Pads = args.pads.into();
-    let design: DamperDesign = args.damper.into();
-    let params = TrackParams::canonical(pads, design);
-    let result = (|| -> Result<ReceptanceOutput, String> {
-        let model = TrackModel::new(&params).map_err(|e| e.to_string())?;
-        let above = model.nearest_node(15.0);
-        let mid = model.nearest_node(15.3);
-        let freqs = log_frequencies(args.from, args.to, args.points as usize);
-        let grid = pinned_pinned_grid();
-        let (curves, pp, modes, method) = match args.method {
-            MethodArg::Direct => {
-                let solver = DirectSolver::new(&model).map_err(|e| e.to_string())?;
-                let c = point_receptances(&model, Route::Direct(&solver), &[above, mid], &freqs)
-                    .map_err(|e| e.to_string())?;
-                let g = point_receptances(&model, Route::Direct(&solver), &[above], &grid)
-                    .map_err(|e| e.to_string())?;
-                (c, g, 0, Method::Direct)
-            }
-            MethodArg::Modal => {
-                let basis =
-                    ModalBasis::new(&model, &ModalParams::default()).map_err(|e| e.to_string())?;
-                let c = point_receptances(&model, Route::Modal(&basis), &[above, mid], &freqs)
-                    .map_err(|e| e.to_string())?;
-                let g = point_receptances(&model, Route::Modal(&basis), &[above], &grid)
-                    .map_err(|e| e.to_string())?;
-                (c, g, basis.modes(), Method::Modal)
-            }
-        };
-        let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0])
-            .ok_or_else(|| "no antiresonance found between 500 and 1400 Hz".to_string())?;
-        let curve = |node: usize, h: &[faer::c64]| Curve {
-            x_m: model.node_x_m(node),
-            magnitude_m_per_n: h.iter().map(|v| v.norm()).collect(),
-            phase_rad: h.iter().map(|v| v.arg()).collect(),
-        };
-        Ok(ReceptanceOutput {
-            method: method.name(),
-            pads: pads.name(),
-            damper: design.name(),
-            frequency_hz: freqs,
-            above_sleeper: curve(above, &curves.curves[0]),
-            mid_span: curve(mid, &curves.curves[1]),
-            pinned_pinned_hz: pinned.frequency_hz,
-            pinned_pinned_level_db: pinned.level_db,
-            modes,
-            elapsed_s: start.elapsed().as_secs_f64(),
-        })
-    })();
-    let out = match result {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("railwear: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
-    let mut stdout = std::io::stdout().lock();
-    let written = match args.format {
-        FormatArg::Json => serde_json::to_writer(&mut stdout, &out)
-            .map_err(std::io::Error::other)
-            .and_then(|_| writeln!(stdout)),
-        FormatArg::Csv => write_receptance_csv(&mut stdout, &out),
-    };
+/// A run-time failure: printed to stderr, exit status 1.
+fn failure(message: &str) -> ExitCode {
+    eprintln!("railwear: {message}");
+    ExitCode::FAILURE
+}
+
+fn write_json(out: &mut impl Write, value: &impl Serialize) -> std::io::Result<()> {
+    serde_json::to_writer(&mut *out, value).map_err(std::io::Error::other)?;
+    writeln!(out)
+}
+
+fn finish(written: std::io::Result<()>) -> ExitCode {
     match written {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("railwear: cannot write output: {e}");
-            ExitCode::FAILURE
-        }
+        Err(e) => failure(&format!("cannot write output: {e}")),
     }
 }
 
-fn write_receptance_csv(w: &mut impl Write, o: &ReceptanceOutput) -> std::io::Result<()> {
+fn run_receptance(args: &ReceptanceArgs) -> ExitCode {
+    if args.points < 1 {
+        return usage_error(&format!("--points must be between 1 and 100000 (got {})", args.points));
+    }
+    let req = ReceptanceRequest {
+        pads: args.pads.into(),
+        damper: args.damper.into(),
+        method: match args.method {
+            MethodArg::Direct => Method::Direct,
+            MethodArg::Modal => Method::Modal,
+        },
+        from_hz: args.from,
+        to_hz: args.to,
+        points: args.points as usize,
+    };
+    let out = match receptance_report(&req) {
+        Ok(o) => o,
+        Err(ReceptanceReportError::Invalid { field, message }) => {
+            return usage_error(&format!("--{field} {message}"));
+        }
+        Err(e) => return failure(&e.to_string()),
+    };
+    let mut stdout = std::io::stdout().lock();
+    finish(match args.format {
+        FormatArg::Json => write_json(&mut stdout, &out),
+        FormatArg::Csv => write_receptance_csv(&mut stdout, &out),
+    })
+}
+
+fn write_receptance_csv(w: &mut impl Write, o: &ReceptanceReport) -> std::io::Result<()> {
     writeln!(
         w,
         "frequency_hz,above_sleeper_magnitude_m_per_n,above_sleeper_phase_rad,mid_span_magnitude_m_per_n,mid_span_phase_rad"
@@ -240,17 +194,317 @@ fn write_receptance_csv(w: &mut impl Write, o: &ReceptanceOutput) -> std::io::Re
     Ok(())
 }
 
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum TrainArg {
+    Freight,
+    Regional,
+    Ice,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum ContactArg {
+    Linear,
+    Hertz,
+}
+
+#[derive(clap::Args, Debug)]
+struct ForcesArgs {
+    /// Train (the paper's Table 1).
+    #[arg(long, value_enum, default_value = "freight")]
+    train: TrainArg,
+    /// Rail pads: soft (2e8 N/m) or stiff (8e8 N/m).
+    #[arg(long, value_enum, default_value = "soft")]
+    pads: PadsArg,
+    /// Rail damper design.
+    #[arg(long, value_enum, default_value = "none")]
+    damper: DamperArg,
+    /// Seed of the initial roughness (default spectrum: ISO 3095 limit − 5 dB).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Contact law.
+    #[arg(long, value_enum, default_value = "linear")]
+    contact: ContactArg,
+    /// Write t (s), x (m) and the force (N) of each wheel at every step to this CSV file.
+    #[arg(long)]
+    history: Option<std::path::PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    format: FormatArg,
+}
+
+#[derive(Serialize)]
+struct ForceLevels {
+    leading: Vec<f64>,
+    trailing: Vec<f64>,
+}
+
+#[derive(Serialize)]
+struct ForcesOutput {
+    train: &'static str,
+    pads: &'static str,
+    damper: &'static str,
+    seed: u64,
+    band_centre_m: Vec<f64>,
+    roughness_level_db: Vec<f64>,
+    force_level_db: ForceLevels,
+    static_load_n: f64,
+    max_force_n: f64,
+    min_force_n: f64,
+    contact_lost: bool,
+    steps: usize,
+    modal_states: usize,
+    elapsed_s: f64,
+}
+
+fn run_forces(args: &ForcesArgs) -> ExitCode {
+    let start = Instant::now();
+    let kind = match args.train {
+        TrainArg::Freight => TrainKind::Freight,
+        TrainArg::Regional => TrainKind::Regional,
+        TrainArg::Ice => TrainKind::Ice,
+    };
+    let train = kind.train();
+    let pads: Pads = args.pads.into();
+    let design: DamperDesign = args.damper.into();
+    let params = TrackParams::canonical(pads, design);
+    let computed = (|| -> Result<(ForcesOutput, InteractionResult), String> {
+        let model = TrackModel::new(&params).map_err(|e| e.to_string())?;
+        let basis = ModalBasis::new(&model, &ModalParams::default()).map_err(|e| e.to_string())?;
+        let moving = MovingLoadModel::new(&model, &basis);
+        let rough = synthesize(&default_initial_spectrum_db(), params.rail_length_m(), PROFILE_DX_M, args.seed)
+            .map_err(|e| e.to_string())?;
+        let wear = WearParams::default();
+        let felt = felt_roughness(&rough, &train, wear.contact_width_m, wear.youngs_modulus_pa, wear.poisson);
+        let ip = InteractionParams {
+            contact: match args.contact {
+                ContactArg::Linear => ContactKind::Linear,
+                ContactArg::Hertz => ContactKind::Hertz,
+            },
+            ..InteractionParams::default()
+        };
+        let r = run(&moving, &train, &felt, &ip).map_err(|e| e.to_string())?;
+        let window = rough.window(ip.window_start_m, ip.window_end_m);
+        let out = ForcesOutput {
+            train: kind.name(),
+            pads: pads.name(),
+            damper: design.name(),
+            seed: args.seed,
+            band_centre_m: nominal_centres_m().to_vec(),
+            roughness_level_db: band_levels_db(window, PROFILE_DX_M, ROUGHNESS_REFERENCE_M).to_vec(),
+            force_level_db: ForceLevels {
+                leading: r.band_levels_db(1).to_vec(),
+                trailing: r.band_levels_db(0).to_vec(),
+            },
+            static_load_n: train.static_load_n,
+            max_force_n: r.max_force_n(),
+            min_force_n: r.min_force_n(),
+            contact_lost: r.contact_lost,
+            steps: r.steps(),
+            modal_states: moving.states(),
+            elapsed_s: start.elapsed().as_secs_f64(),
+        };
+        Ok((out, r))
+    })();
+    let (out, result) = match computed {
+        Ok(v) => v,
+        Err(e) => return failure(&e),
+    };
+    if let Some(path) = &args.history {
+        let written = std::fs::File::create(path).and_then(|f| {
+            let mut w = std::io::BufWriter::new(f);
+            writeln!(w, "t_s,x_trailing_m,force_trailing_n,x_leading_m,force_leading_n")?;
+            for n in 0..result.force_n[0].len() {
+                writeln!(
+                    w,
+                    "{:e},{},{},{},{}",
+                    n as f64 * result.dt_s,
+                    result.position_m(0, n),
+                    result.force_n[0][n],
+                    result.position_m(1, n),
+                    result.force_n[1][n]
+                )?;
+            }
+            w.flush()
+        });
+        if let Err(e) = written {
+            return failure(&format!("cannot write {}: {e}", path.display()));
+        }
+    }
+    let mut stdout = std::io::stdout().lock();
+    finish(match args.format {
+        FormatArg::Json => write_json(&mut stdout, &out),
+        FormatArg::Csv => (|| {
+            writeln!(stdout, "band_centre_m,roughness_level_db,force_trailing_db,force_leading_db")?;
+            for i in 0..out.band_centre_m.len() {
+                writeln!(
+                    stdout,
+                    "{},{},{},{}",
+                    out.band_centre_m[i],
+                    out.roughness_level_db[i],
+                    out.force_level_db.trailing[i],
+                    out.force_level_db.leading[i]
+                )?;
+            }
+            Ok(())
+        })(),
+    })
+}
+
+#[derive(clap::Args, Debug)]
+struct RunArgs {
+    /// Job specification (JSON; `railwear spec --example` prints one).
+    job: std::path::PathBuf,
+    /// Write the full result here instead of standard output.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+    /// Trains computed in parallel (1 to 64).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=64))]
+    threads: u16,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+#[derive(Serialize)]
+struct RunOutput<'a> {
+    spec: &'a JobSpec,
+    band_centre_m: Vec<f64>,
+    initial_roughness_level_db: Vec<f64>,
+    iso3095_limit_db: Vec<f64>,
+    iterations: Vec<IterationResult>,
+}
+
+fn read_spec(path: &std::path::Path) -> Result<Scenario, ExitCode> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| usage_error(&format!("cannot read {}: {e}", path.display())))?;
+    parse_spec(&text)
+        .and_then(|s| s.validate())
+        .map_err(|e| usage_error(&format!("{}: {}", if e.field.is_empty() { "(document)" } else { &e.field }, e.message)))
+}
+
+fn run_job(args: &RunArgs) -> ExitCode {
+    let scenario = match read_spec(&args.job) {
+        Ok(s) => s,
+        Err(code) => return code,
+    };
+    let start = Instant::now();
+    let iterations = scenario.spec.iterations;
+    let passes = scenario.spec.passes_per_iteration;
+    let engine = match Engine::new(scenario) {
+        Ok(e) => e,
+        Err(e) => return failure(&e.to_string()),
+    };
+    let bar = if args.quiet {
+        ProgressBar::hidden()
+    } else {
+        let bar = ProgressBar::new(u64::from(iterations));
+        let style = ProgressStyle::with_template(
+            "{spinner} iteration {pos}/{len} [{bar:30}] {msg} elapsed {elapsed_precise} eta {eta_precise}",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+        bar.set_style(style);
+        bar
+    };
+    let cancel = AtomicBool::new(false);
+    let mut results = Vec::with_capacity(iterations as usize);
+    let outcome = engine.run(engine.initial_state(), iterations, usize::from(args.threads), &cancel, |r, _| {
+        bar.set_position(u64::from(r.iteration));
+        bar.set_message(format!("{:.3e} passes", r.cumulative_passes));
+        results.push(r.clone());
+    });
+    bar.finish_and_clear();
+    if let Err(e) = outcome {
+        return failure(&e.to_string());
+    }
+    let centres = nominal_centres_m();
+    if let Some(last) = results.last() {
+        let mut order: Vec<usize> = (0..centres.len()).collect();
+        order.sort_by(|&a, &b| last.growth_rate_per_pass[b].total_cmp(&last.growth_rate_per_pass[a]));
+        eprintln!(
+            "{} iterations of {passes:.3e} wheel passages in {:.1} s; fastest-growing bands:",
+            results.len(),
+            start.elapsed().as_secs_f64()
+        );
+        eprintln!("  band (m)   growth per passage   level (dB re 1 µm)");
+        for &i in order.iter().take(5) {
+            eprintln!(
+                "  {:<9}  {:>+18.3e}   {:>8.2}",
+                centres[i], last.growth_rate_per_pass[i], last.roughness_level_db[i]
+            );
+        }
+    }
+    let out = RunOutput {
+        spec: &engine.scenario().spec,
+        band_centre_m: centres.to_vec(),
+        initial_roughness_level_db: engine.initial_levels_db(),
+        iso3095_limit_db: ISO3095_LIMIT_DB.to_vec(),
+        iterations: results,
+    };
+    let written = match &args.out {
+        Some(path) => std::fs::File::create(path)
+            .and_then(|f| {
+                let mut w = std::io::BufWriter::new(f);
+                write_json(&mut w, &out)?;
+                w.flush()
+            })
+            .map_err(|e| std::io::Error::other(format!("{}: {e}", path.display()))),
+        None => write_json(&mut std::io::stdout().lock(), &out),
+    };
+    finish(written)
+}
+
+#[derive(clap::Args, Debug)]
+struct SpecArgs {
+    /// Print a complete example specification with every default filled in.
+    #[arg(long)]
+    example: bool,
+    /// Validate this specification and print it normalised (defaults filled in).
+    file: Option<std::path::PathBuf>,
+}
+
+fn run_spec(args: &SpecArgs) -> ExitCode {
+    let spec = match (&args.file, args.example) {
+        (Some(path), _) => match read_spec(path) {
+            Ok(s) => s.spec,
+            Err(code) => return code,
+        },
+        (None, true) => JobSpec::default(),
+        (None, false) => return usage_error("give --example or a FILE to validate"),
+    };
+    let mut stdout = std::io::stdout().lock();
+    finish(
+        serde_json::to_writer_pretty(&mut stdout, &spec)
+            .map_err(std::io::Error::other)
+            .and_then(|_| writeln!(stdout)),
+    )
+}
+
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
-        Err(e) => {
-            let code = if e.use_stderr() { 2 } else { 0 };
+        Err(e) if !e.use_stderr() => {
+            // --help and --version.
             let _ = e.print();
-            return ExitCode::from(code);
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            // One line: the error and the allowed values, without the usage block.
+            let rendered = e.render().to_string();
+            let line: Vec<&str> = rendered
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty() && !l.starts_with("For more information") && !l.starts_with("Usage:"))
+                .collect();
+            eprintln!("railwear: {}", line.join(" "));
+            return ExitCode::from(2);
         }
     };
     match cli.command {
         Command::Receptance(args) => run_receptance(&args),
+        Command::Forces(args) => run_forces(&args),
+        Command::Run(args) => run_job(&args),
+        Command::Spec(args) => run_spec(&args),
     }
 }

@@ -2,4 +2,5 @@
 //! forces → wear → new profile. Depends on [`crate::physics`]; knows nothing of I/O.
 
 pub mod evolution;
+pub mod receptance;
 pub mod spec;

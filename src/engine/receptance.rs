@@ -1,0 +1,163 @@
+//! The receptance report shared by the command line and the HTTP API: above-sleeper and
+//! mid-span point receptances of a canonical track, with its pinned–pinned antiresonance.
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use crate::physics::damper::DamperDesign;
+use crate::physics::modal::{ModalBasis, ModalParams};
+use crate::physics::receptance::{
+    DirectSolver, Method, Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid,
+    point_receptances,
+};
+use crate::physics::track::{Pads, TrackModel, TrackParams};
+
+/// What to compute.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReceptanceRequest {
+    /// Pads.
+    pub pads: Pads,
+    /// Damper design.
+    pub damper: DamperDesign,
+    /// Route.
+    pub method: Method,
+    /// Lowest frequency, Hz (> 0).
+    pub from_hz: f64,
+    /// Highest frequency, Hz (> from_hz, ≤ 20 kHz).
+    pub to_hz: f64,
+    /// Number of log-spaced frequencies (1 to 100 000).
+    pub points: usize,
+}
+
+impl Default for ReceptanceRequest {
+    fn default() -> Self {
+        Self {
+            pads: Pads::Soft,
+            damper: DamperDesign::None,
+            method: Method::Direct,
+            from_hz: 50.0,
+            to_hz: 5000.0,
+            points: 400,
+        }
+    }
+}
+
+/// Why a receptance report could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReceptanceReportError {
+    /// A request field is out of range.
+    #[error("{field}: {message}")]
+    Invalid {
+        /// Field name.
+        field: &'static str,
+        /// Allowed range.
+        message: String,
+    },
+    /// The computation failed.
+    #[error("{0}")]
+    Failed(String),
+}
+
+/// One receptance curve.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Curve {
+    /// Position of force and response, m.
+    pub x_m: f64,
+    /// |H|, m/N.
+    pub magnitude_m_per_n: Vec<f64>,
+    /// arg H, rad.
+    pub phase_rad: Vec<f64>,
+}
+
+/// The report (the CLI's JSON).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ReceptanceReport {
+    /// `direct` or `modal`.
+    pub method: String,
+    /// `soft` or `stiff`.
+    pub pads: String,
+    /// Damper design name.
+    pub damper: String,
+    /// Frequencies, Hz.
+    pub frequency_hz: Vec<f64>,
+    /// Point receptance above a sleeper (x = 15.0 m).
+    pub above_sleeper: Curve,
+    /// Point receptance at the neighbouring mid-span (x = 15.3 m).
+    pub mid_span: Curve,
+    /// Pinned–pinned frequency (MODEL.md §3 definition), Hz.
+    pub pinned_pinned_hz: f64,
+    /// Its level, dB re 1 m/N.
+    pub pinned_pinned_level_db: f64,
+    /// Retained modal roots (0 for the direct route).
+    pub modes: usize,
+    /// Wall-clock time, s.
+    pub elapsed_s: f64,
+}
+
+impl ReceptanceRequest {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), ReceptanceReportError> {
+        let invalid = |field, message: String| Err(ReceptanceReportError::Invalid { field, message });
+        if !(self.from_hz.is_finite() && self.from_hz > 0.0) {
+            return invalid("from", format!("must be a finite frequency > 0 Hz (got {})", self.from_hz));
+        }
+        if !(self.to_hz.is_finite() && self.to_hz > self.from_hz && self.to_hz <= 20_000.0) {
+            return invalid(
+                "to",
+                format!("must be finite, greater than from = {} Hz and at most 20000 Hz (got {})", self.from_hz, self.to_hz),
+            );
+        }
+        if !(1..=100_000).contains(&self.points) {
+            return invalid("points", format!("must be between 1 and 100000 (got {})", self.points));
+        }
+        Ok(())
+    }
+}
+
+/// Computes the report for the canonical track with the requested pads and damper.
+pub fn receptance_report(req: &ReceptanceRequest) -> Result<ReceptanceReport, ReceptanceReportError> {
+    req.validate()?;
+    let start = Instant::now();
+    let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
+    let model = TrackModel::new(&TrackParams::canonical(req.pads, req.damper)).map_err(|e| failed(&e))?;
+    let above = model.nearest_node(15.0);
+    let mid = model.nearest_node(15.3);
+    let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
+    let grid = pinned_pinned_grid();
+    let solver;
+    let basis;
+    let (route, modes) = match req.method {
+        Method::Direct => {
+            solver = DirectSolver::new(&model).map_err(|e| failed(&e))?;
+            (Route::Direct(&solver), 0)
+        }
+        Method::Modal => {
+            basis = ModalBasis::new(&model, &ModalParams::default()).map_err(|e| failed(&e))?;
+            let m = basis.modes();
+            (Route::Modal(&basis), m)
+        }
+    };
+    let curves = point_receptances(&model, route, &[above, mid], &freqs).map_err(|e| failed(&e))?;
+    let pp = point_receptances(&model, route, &[above], &grid).map_err(|e| failed(&e))?;
+    let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0])
+        .ok_or_else(|| ReceptanceReportError::Failed("no antiresonance between 500 and 1400 Hz".into()))?;
+    let curve = |node: usize, h: &[faer::c64]| Curve {
+        x_m: model.node_x_m(node),
+        magnitude_m_per_n: h.iter().map(|v| v.norm()).collect(),
+        phase_rad: h.iter().map(|v| v.arg()).collect(),
+    };
+    Ok(ReceptanceReport {
+        method: req.method.name().to_string(),
+        pads: req.pads.name().to_string(),
+        damper: req.damper.name().to_string(),
+        frequency_hz: freqs,
+        above_sleeper: curve(above, &curves.curves[0]),
+        mid_span: curve(mid, &curves.curves[1]),
+        pinned_pinned_hz: pinned.frequency_hz,
+        pinned_pinned_level_db: pinned.level_db,
+        modes,
+        elapsed_s: start.elapsed().as_secs_f64(),
+    })
+}
