@@ -8,7 +8,8 @@
 //! explicit thread budget without changing any result (each train is computed alone and the
 //! combination is done in a fixed order).
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use serde::{Deserialize, Serialize};
 
@@ -60,13 +61,23 @@ pub struct State {
 impl State {
     /// The profile as little-endian f64 bytes (exact).
     pub fn profile_bytes(&self) -> Vec<u8> {
-        self.heights_m.iter().flat_map(|h| h.to_le_bytes()).collect()
+        self.heights_m
+            .iter()
+            .flat_map(|h| h.to_le_bytes())
+            .collect()
     }
 
     /// Rebuilds a state from its parts (`bytes` from [`State::profile_bytes`]).
-    pub fn from_parts(iteration: u32, cumulative_passes: f64, bytes: &[u8]) -> Result<Self, EngineError> {
+    pub fn from_parts(
+        iteration: u32,
+        cumulative_passes: f64,
+        bytes: &[u8],
+    ) -> Result<Self, EngineError> {
         if bytes.len() % 8 != 0 {
-            return Err(EngineError::BadState(format!("profile blob of {} bytes", bytes.len())));
+            return Err(EngineError::BadState(format!(
+                "profile blob of {} bytes",
+                bytes.len()
+            )));
         }
         let heights_m = bytes
             .chunks_exact(8)
@@ -76,7 +87,11 @@ impl State {
                 f64::from_le_bytes(b)
             })
             .collect();
-        Ok(Self { iteration, cumulative_passes, heights_m })
+        Ok(Self {
+            iteration,
+            cumulative_passes,
+            heights_m,
+        })
     }
 }
 
@@ -157,7 +172,11 @@ pub fn growth_rates(initial_rms: &[f64], rms: &[f64], passes: f64) -> Vec<f64> {
         .iter()
         .zip(rms)
         .map(|(a0, an)| {
-            if passes > 0.0 && *a0 > 0.0 && *an > 0.0 { (an / a0).ln() / passes } else { 0.0 }
+            if passes > 0.0 && *a0 > 0.0 && *an > 0.0 {
+                (an / a0).ln() / passes
+            } else {
+                0.0
+            }
         })
         .collect()
 }
@@ -178,7 +197,13 @@ impl Engine {
         let range = initial.window_range(w.start_m, w.end_m);
         let window = (range.start, range.end);
         let initial_rms = window_rms(&initial.heights_m, window);
-        Ok(Self { scenario, moving, initial, initial_rms, window })
+        Ok(Self {
+            scenario,
+            moving,
+            initial,
+            initial_rms,
+            window,
+        })
     }
 
     /// The scenario.
@@ -193,16 +218,27 @@ impl Engine {
 
     /// Roughness band levels of the initial profile over the window, dB re 1 µm.
     pub fn initial_levels_db(&self) -> Vec<f64> {
-        self.initial_rms.iter().map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M)).collect()
+        self.initial_rms
+            .iter()
+            .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
+            .collect()
     }
 
     /// The state before the first iteration.
     pub fn initial_state(&self) -> State {
-        State { iteration: 0, cumulative_passes: 0.0, heights_m: self.initial.heights_m.clone() }
+        State {
+            iteration: 0,
+            cumulative_passes: 0.0,
+            heights_m: self.initial.heights_m.clone(),
+        }
     }
 
     /// One iteration from `state`, with at most `threads` trains computed at once.
-    pub fn step(&self, state: &State, threads: usize) -> Result<(IterationResult, State), EngineError> {
+    pub fn step(
+        &self,
+        state: &State,
+        threads: usize,
+    ) -> Result<(IterationResult, State), EngineError> {
         if state.heights_m.len() != self.initial.heights_m.len() {
             return Err(EngineError::BadState(format!(
                 "profile of {} samples, expected {}",
@@ -210,16 +246,16 @@ impl Engine {
                 self.initial.heights_m.len()
             )));
         }
-        let profile = Profile { heights_m: state.heights_m.clone(), ..self.initial.clone() };
+        let profile = Profile {
+            heights_m: state.heights_m.clone(),
+            ..self.initial.clone()
+        };
         let trains = &self.scenario.trains;
-        let mut outcomes: Vec<Option<Result<(TrainIteration, Vec<f64>), EngineError>>> =
-            (0..trains.len()).map(|_| None).collect();
-        let threads = threads.clamp(1, trains.len().max(1));
-        let next = std::sync::atomic::AtomicUsize::new(0);
-        let slots: Vec<std::sync::Mutex<Option<Result<(TrainIteration, Vec<f64>), EngineError>>>> =
-            (0..trains.len()).map(|_| std::sync::Mutex::new(None)).collect();
+        type Outcome = Result<(TrainIteration, Vec<f64>), EngineError>;
+        let slots: Vec<Mutex<Option<Outcome>>> = trains.iter().map(|_| Mutex::new(None)).collect();
+        let next = AtomicUsize::new(0);
         std::thread::scope(|scope| {
-            for _ in 0..threads {
+            for _ in 0..threads.clamp(1, trains.len().max(1)) {
                 scope.spawn(|| {
                     loop {
                         let i = next.fetch_add(1, Ordering::SeqCst);
@@ -234,16 +270,16 @@ impl Engine {
                 });
             }
         });
-        for (o, s) in outcomes.iter_mut().zip(slots) {
-            *o = s.into_inner().ok().flatten();
-        }
         let (w0, w1) = self.window;
         let n = w1 - w0;
         let mut dz = vec![0.0; n];
         let mut results = Vec::with_capacity(trains.len());
-        for (i, o) in outcomes.into_iter().enumerate() {
-            let (res, wear) = o.unwrap_or_else(|| {
-                Err(EngineError::BadState(format!("train {} produced no result", trains[i].label)))
+        for (i, slot) in slots.into_iter().enumerate() {
+            let (res, wear) = slot.into_inner().ok().flatten().unwrap_or_else(|| {
+                Err(EngineError::BadState(format!(
+                    "train {} produced no result",
+                    trains[i].label
+                )))
             })?;
             for (d, w) in dz.iter_mut().zip(&wear) {
                 *d += trains[i].share * w;
@@ -272,7 +308,10 @@ impl Engine {
         let result = IterationResult {
             iteration: state.iteration + 1,
             cumulative_passes: cumulative,
-            roughness_level_db: rms.iter().map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M)).collect(),
+            roughness_level_db: rms
+                .iter()
+                .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
+                .collect(),
             growth_rate_per_pass: growth_rates(&self.initial_rms, &rms, cumulative),
             trains: results,
             wear: WearStats {
@@ -281,17 +320,36 @@ impl Engine {
                 max_fluctuation_m: maxabs,
             },
         };
-        let next = State { iteration: state.iteration + 1, cumulative_passes: cumulative, heights_m: heights };
+        let next = State {
+            iteration: state.iteration + 1,
+            cumulative_passes: cumulative,
+            heights_m: heights,
+        };
         Ok((result, next))
     }
 
     /// Forces and per-wheel-passage wear (window samples) of train `i` on `profile`.
-    fn train_wear(&self, profile: &Profile, i: usize) -> Result<(TrainIteration, Vec<f64>), EngineError> {
+    fn train_wear(
+        &self,
+        profile: &Profile,
+        i: usize,
+    ) -> Result<(TrainIteration, Vec<f64>), EngineError> {
         let st = &self.scenario.trains[i];
         let wear = &self.scenario.spec.wear;
-        let felt = felt_roughness(profile, &st.train, wear.contact_width_m, wear.youngs_modulus_pa, wear.poisson);
-        let r = run(&self.moving, &st.train, &felt, &self.scenario.interaction)
-            .map_err(|source| EngineError::Interaction { train: st.label.clone(), source })?;
+        let felt = felt_roughness(
+            profile,
+            &st.train,
+            wear.contact_width_m,
+            wear.youngs_modulus_pa,
+            wear.poisson,
+        );
+        let r =
+            run(&self.moving, &st.train, &felt, &self.scenario.interaction).map_err(|source| {
+                EngineError::Interaction {
+                    train: st.label.clone(),
+                    source,
+                }
+            })?;
         let (w0, w1) = self.window;
         let x0 = w0 as f64 * PROFILE_DX_M;
         let mut dz = vec![0.0; w1 - w0];
