@@ -90,7 +90,8 @@ impl WearParams {
     }
 
     /// Frictional power density |q s| at ξ (m from the contact centre, positive forward), W/m²,
-    /// for speed `speed_m_s`; zero outside the slip zone.
+    /// for speed `speed_m_s`; zero outside the slip zone. (Point form of the integrand that
+    /// [`SlipZone::cumulative`] integrates in closed form; kept as its independent check.)
     pub fn frictional_power_density(
         &self,
         contact: &CarterContact,
@@ -113,12 +114,6 @@ impl WearParams {
         };
         (q * s).abs()
     }
-
-    /// Height lost per second by a rail point at ξ, m/s: (K/ρ)|q s|.
-    pub fn wear_rate(&self, contact: &CarterContact, xi_m: f64, speed_m_s: f64, radius_m: f64) -> f64 {
-        self.coefficient / self.rail_density_kg_m3
-            * self.frictional_power_density(contact, xi_m, speed_m_s, radius_m)
-    }
 }
 
 /// The frictional power density over the slip zone in the form |q s| = (α + βu)√(r² − u²),
@@ -132,15 +127,15 @@ pub struct SlipZone {
     pub centre_m: f64,
     /// Half-width r, m.
     pub half_width_m: f64,
-    /// α, W/m³·m (constant term).
+    /// α, W/m³ (constant term).
     pub alpha: f64,
-    /// β, W/m⁴·m (slope).
+    /// β, W/m⁴ (slope).
     pub beta: f64,
 }
 
 impl SlipZone {
     /// ∫_{−r}^{u} (α + βs)√(r² − s²) ds (W/m), u clamped to [−r, r]:
-    /// α(u√(r²−u²) + r² asin(u/r))/2 − β((r²−u²)^{3/2} − 0)/3 evaluated from −r.
+    /// α(u√(r²−u²) + r²(asin(u/r) + π/2))/2 − β(r²−u²)^{3/2}/3.
     pub fn cumulative(&self, u: f64) -> f64 {
         let r = self.half_width_m;
         let u = u.clamp(-r, r);
@@ -153,7 +148,12 @@ impl SlipZone {
 
 impl WearParams {
     /// The slip zone of `contact` at speed `speed_m_s` (None without contact).
-    pub fn slip_zone(&self, contact: &CarterContact, speed_m_s: f64, radius_m: f64) -> Option<SlipZone> {
+    pub fn slip_zone(
+        &self,
+        contact: &CarterContact,
+        speed_m_s: f64,
+        radius_m: f64,
+    ) -> Option<SlipZone> {
         let a = contact.semi_length_m;
         if a <= 0.0 {
             return None;
@@ -166,7 +166,12 @@ impl WearParams {
         let mu = self.friction;
         if c > 0.0 {
             let cc = mu * mu * p0 * speed_m_s / (radius_m * a);
-            Some(SlipZone { centre_m: -c, half_width_m: a - c, alpha: cc * (a + c), beta: -cc })
+            Some(SlipZone {
+                centre_m: -c,
+                half_width_m: a - c,
+                alpha: cc * (a + c),
+                beta: -cc,
+            })
         } else {
             Some(SlipZone {
                 centre_m: 0.0,
@@ -211,13 +216,16 @@ pub fn wheel_wear(
     // Only the steps whose contact can touch the samples (a < 2 cm for any load allowed).
     let reach = 0.02;
     let n0 = (((x0_m - reach - start_m) / step_m).floor().max(0.0) as usize).min(force_n.len() - 1);
-    let n1 = (((x_last + reach - start_m) / step_m).ceil().max(0.0) as usize).min(force_n.len() - 1);
+    let n1 =
+        (((x_last + reach - start_m) / step_m).ceil().max(0.0) as usize).min(force_n.len() - 1);
     for n in n0..n1 {
         for k in 0..sub {
             let frac = (k as f64 + 0.5) / sub as f64;
             let f = force_n[n] + (force_n[n + 1] - force_n[n]) * frac;
             let contact = params.contact(f, radius_m);
-            let Some(zone) = params.slip_zone(&contact, speed_m_s, radius_m) else { continue };
+            let Some(zone) = params.slip_zone(&contact, speed_m_s, radius_m) else {
+                continue;
+            };
             let xa = start_m + n as f64 * step_m + k as f64 * ds; // contact centre, start
             let xb = xa + ds; // end of the sub-step
             // Samples whose ξ range [x − xb, x − xa] meets the zone [m − r, m + r].
@@ -257,7 +265,11 @@ mod tests {
         // MODEL.md §7 at 100 kN: a = 7.97 mm, slip zone 2(a−c) = 3.07 mm, Q/F = 0.104.
         let p = WearParams::default();
         let c = p.contact(100e3, 0.46);
-        assert!((c.semi_length_m * 1e3 - 7.97).abs() < 0.01, "{}", c.semi_length_m);
+        assert!(
+            (c.semi_length_m * 1e3 - 7.97).abs() < 0.01,
+            "{}",
+            c.semi_length_m
+        );
         let slip = 2.0 * (c.semi_length_m - c.stick_half_length_m);
         assert!((slip * 1e3 - 3.07).abs() < 0.01, "{slip}");
         let q_over_f = c.traction_per_width_n_m * p.contact_width_m / 100e3;
@@ -269,13 +281,22 @@ mod tests {
         // ∫ q s dξ = V Q′ ξ_c, partial and full slip (1e-4 relative: quadrature).
         let v = 30.0;
         for (force, creep) in [(100e3, 0.001), (60e3, 0.001), (20e3, 0.004), (100e3, 0.01)] {
-            let p = WearParams { creepage: creep, ..WearParams::default() };
+            let p = WearParams {
+                creepage: creep,
+                ..WearParams::default()
+            };
             let c = p.contact(force, 0.46);
             let a = c.semi_length_m;
             let power = integral(|xi| p.frictional_power_density(&c, xi, v, 0.46), -a, a);
             let creep_power = v * c.traction_per_width_n_m * creep;
-            println!("F {force} ξ {creep}: c/a {:.3}, {power:.4} vs {creep_power:.4}", c.stick_half_length_m / a);
-            assert!((power / creep_power - 1.0).abs() < 1e-4, "{power} vs {creep_power}");
+            println!(
+                "F {force} ξ {creep}: c/a {:.3}, {power:.4} vs {creep_power:.4}",
+                c.stick_half_length_m / a
+            );
+            assert!(
+                (power / creep_power - 1.0).abs() < 1e-4,
+                "{power} vs {creep_power}"
+            );
         }
     }
 
@@ -284,7 +305,10 @@ mod tests {
         // The cumulative integral over the whole zone equals the numerical integral of
         // |q s| and the creep power V Q′ ξ_c (1e-4: the reference quadrature).
         for (force, creep) in [(100e3, 0.001), (20e3, 0.004), (100e3, 0.01)] {
-            let p = WearParams { creepage: creep, ..WearParams::default() };
+            let p = WearParams {
+                creepage: creep,
+                ..WearParams::default()
+            };
             let c = p.contact(force, 0.46);
             let z = p.slip_zone(&c, 30.0, 0.46).expect("contact");
             let total = z.cumulative(z.half_width_m);
@@ -295,8 +319,15 @@ mod tests {
             // Partial integrals too: up to the zone centre.
             let half = z.cumulative(0.0);
             let lo = z.centre_m - z.half_width_m;
-            let numeric_half = integral(|xi| p.frictional_power_density(&c, xi, 30.0, 0.46), lo, z.centre_m);
-            assert!((half / numeric_half - 1.0).abs() < 1e-4, "{half} vs {numeric_half}");
+            let numeric_half = integral(
+                |xi| p.frictional_power_density(&c, xi, 30.0, 0.46),
+                lo,
+                z.centre_m,
+            );
+            assert!(
+                (half / numeric_half - 1.0).abs() < 1e-4,
+                "{half} vs {numeric_half}"
+            );
         }
     }
 
@@ -317,7 +348,10 @@ mod tests {
 
     #[test]
     fn zero_creepage_gives_zero_wear() {
-        let p = WearParams { creepage: 0.0, ..WearParams::default() };
+        let p = WearParams {
+            creepage: 0.0,
+            ..WearParams::default()
+        };
         let f = vec![100e3; 101];
         let dz = wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.01, 0.5e-3, 40);
         assert!(dz.iter().all(|d| *d == 0.0));
