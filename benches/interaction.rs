@@ -23,9 +23,16 @@ fn benches(c: &mut Criterion) {
         let basis = ModalBasis::new(&model, &ModalParams::default()).expect("basis");
         let moving = MovingLoadModel::new(&model, &basis);
         let steps = run(&moving, &train, &felt, &params).expect("run").steps();
-        eprintln!("{}: {} modal states, {} steps", design.name(), moving.states(), steps);
+        eprintln!(
+            "{}: {} modal states, {} steps",
+            design.name(),
+            moving.states(),
+            steps
+        );
         let mut g = c.benchmark_group("interaction");
-        g.sample_size(10).measurement_time(Duration::from_secs(10)).warm_up_time(Duration::from_secs(1));
+        g.sample_size(10)
+            .measurement_time(Duration::from_secs(10))
+            .warm_up_time(Duration::from_secs(1));
         g.bench_function(format!("freight_pass/{}", design.name()), |b| {
             b.iter(|| run(&moving, &train, black_box(&felt), &params).expect("run"))
         });

@@ -46,6 +46,10 @@ enum Command {
     Run(RunArgs),
     /// Print an example job specification, or validate one.
     Spec(SpecArgs),
+    /// Reproduce the seed paper: figures (SVG), data (JSON) and a claim-by-claim REPORT.md.
+    Paper(crate::report::PaperArgs),
+    /// Run the HTTP job service (SQLite queue, REST API under /v1, live progress).
+    Serve(crate::service::config::ServeArgs),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -148,7 +152,10 @@ fn finish(written: std::io::Result<()>) -> ExitCode {
 
 fn run_receptance(args: &ReceptanceArgs) -> ExitCode {
     if args.points < 1 {
-        return usage_error(&format!("--points must be between 1 and 100000 (got {})", args.points));
+        return usage_error(&format!(
+            "--points must be between 1 and 100000 (got {})",
+            args.points
+        ));
     }
     let req = ReceptanceRequest {
         pads: args.pads.into(),
@@ -271,10 +278,21 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
         let model = TrackModel::new(&params).map_err(|e| e.to_string())?;
         let basis = ModalBasis::new(&model, &ModalParams::default()).map_err(|e| e.to_string())?;
         let moving = MovingLoadModel::new(&model, &basis);
-        let rough = synthesize(&default_initial_spectrum_db(), params.rail_length_m(), PROFILE_DX_M, args.seed)
-            .map_err(|e| e.to_string())?;
+        let rough = synthesize(
+            &default_initial_spectrum_db(),
+            params.rail_length_m(),
+            PROFILE_DX_M,
+            args.seed,
+        )
+        .map_err(|e| e.to_string())?;
         let wear = WearParams::default();
-        let felt = felt_roughness(&rough, &train, wear.contact_width_m, wear.youngs_modulus_pa, wear.poisson);
+        let felt = felt_roughness(
+            &rough,
+            &train,
+            wear.contact_width_m,
+            wear.youngs_modulus_pa,
+            wear.poisson,
+        );
         let ip = InteractionParams {
             contact: match args.contact {
                 ContactArg::Linear => ContactKind::Linear,
@@ -290,7 +308,8 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
             damper: design.name(),
             seed: args.seed,
             band_centre_m: nominal_centres_m().to_vec(),
-            roughness_level_db: band_levels_db(window, PROFILE_DX_M, ROUGHNESS_REFERENCE_M).to_vec(),
+            roughness_level_db: band_levels_db(window, PROFILE_DX_M, ROUGHNESS_REFERENCE_M)
+                .to_vec(),
             force_level_db: ForceLevels {
                 leading: r.band_levels_db(1).to_vec(),
                 trailing: r.band_levels_db(0).to_vec(),
@@ -312,7 +331,10 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
     if let Some(path) = &args.history {
         let written = std::fs::File::create(path).and_then(|f| {
             let mut w = std::io::BufWriter::new(f);
-            writeln!(w, "t_s,x_trailing_m,force_trailing_n,x_leading_m,force_leading_n")?;
+            writeln!(
+                w,
+                "t_s,x_trailing_m,force_trailing_n,x_leading_m,force_leading_n"
+            )?;
             for n in 0..result.force_n[0].len() {
                 writeln!(
                     w,
@@ -334,7 +356,10 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
     finish(match args.format {
         FormatArg::Json => write_json(&mut stdout, &out),
         FormatArg::Csv => (|| {
-            writeln!(stdout, "band_centre_m,roughness_level_db,force_trailing_db,force_leading_db")?;
+            writeln!(
+                stdout,
+                "band_centre_m,roughness_level_db,force_trailing_db,force_leading_db"
+            )?;
             for i in 0..out.band_centre_m.len() {
                 writeln!(
                     stdout,
@@ -377,9 +402,17 @@ struct RunOutput<'a> {
 fn read_spec(path: &std::path::Path) -> Result<Scenario, ExitCode> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| usage_error(&format!("cannot read {}: {e}", path.display())))?;
-    parse_spec(&text)
-        .and_then(|s| s.validate())
-        .map_err(|e| usage_error(&format!("{}: {}", if e.field.is_empty() { "(document)" } else { &e.field }, e.message)))
+    parse_spec(&text).and_then(|s| s.validate()).map_err(|e| {
+        usage_error(&format!(
+            "{}: {}",
+            if e.field.is_empty() {
+                "(document)"
+            } else {
+                &e.field
+            },
+            e.message
+        ))
+    })
 }
 
 fn run_job(args: &RunArgs) -> ExitCode {
@@ -408,11 +441,17 @@ fn run_job(args: &RunArgs) -> ExitCode {
     };
     let cancel = AtomicBool::new(false);
     let mut results = Vec::with_capacity(iterations as usize);
-    let outcome = engine.run(engine.initial_state(), iterations, usize::from(args.threads), &cancel, |r, _| {
-        bar.set_position(u64::from(r.iteration));
-        bar.set_message(format!("{:.3e} passes", r.cumulative_passes));
-        results.push(r.clone());
-    });
+    let outcome = engine.run(
+        engine.initial_state(),
+        iterations,
+        usize::from(args.threads),
+        &cancel,
+        |r, _| {
+            bar.set_position(u64::from(r.iteration));
+            bar.set_message(format!("{:.3e} passes", r.cumulative_passes));
+            results.push(r.clone());
+        },
+    );
     bar.finish_and_clear();
     if let Err(e) = outcome {
         return failure(&e.to_string());
@@ -420,7 +459,9 @@ fn run_job(args: &RunArgs) -> ExitCode {
     let centres = nominal_centres_m();
     if let Some(last) = results.last() {
         let mut order: Vec<usize> = (0..centres.len()).collect();
-        order.sort_by(|&a, &b| last.growth_rate_per_pass[b].total_cmp(&last.growth_rate_per_pass[a]));
+        order.sort_by(|&a, &b| {
+            last.growth_rate_per_pass[b].total_cmp(&last.growth_rate_per_pass[a])
+        });
         eprintln!(
             "{} iterations of {passes:.3e} wheel passages in {:.1} s; fastest-growing bands:",
             results.len(),
@@ -495,7 +536,11 @@ pub fn main() -> ExitCode {
             let line: Vec<&str> = rendered
                 .lines()
                 .map(str::trim)
-                .filter(|l| !l.is_empty() && !l.starts_with("For more information") && !l.starts_with("Usage:"))
+                .filter(|l| {
+                    !l.is_empty()
+                        && !l.starts_with("For more information")
+                        && !l.starts_with("Usage:")
+                })
                 .collect();
             eprintln!("railwear: {}", line.join(" "));
             return ExitCode::from(2);
@@ -506,5 +551,7 @@ pub fn main() -> ExitCode {
         Command::Forces(args) => run_forces(&args),
         Command::Run(args) => run_job(&args),
         Command::Spec(args) => run_spec(&args),
+        Command::Paper(args) => crate::report::run(args),
+        Command::Serve(args) => crate::service::run(args),
     }
 }

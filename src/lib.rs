@@ -10,3 +10,5 @@
 pub mod cli;
 pub mod engine;
 pub mod physics;
+pub mod report;
+pub mod service;

@@ -3,11 +3,18 @@
 use std::process::Command;
 
 fn railwear(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_railwear")).args(args).output().expect("binary runs")
+    Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .args(args)
+        .output()
+        .expect("binary runs")
 }
 
 fn json(out: &std::process::Output) -> serde_json::Value {
-    assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).expect("JSON on stdout")
 }
 
@@ -22,7 +29,13 @@ fn receptance_json_has_the_documented_shape() {
     let pp = v["pinned_pinned_hz"].as_f64().unwrap_or(0.0);
     assert!((1090.0..1120.0).contains(&pp), "{pp}");
     assert_eq!(v["modes"], 0);
-    let modal = json(&railwear(&["receptance", "--method", "modal", "--points", "5"]));
+    let modal = json(&railwear(&[
+        "receptance",
+        "--method",
+        "modal",
+        "--points",
+        "5",
+    ]));
     assert!(modal["modes"].as_u64().unwrap_or(0) > 100);
     let csv = railwear(&["receptance", "--points", "3", "--format", "csv"]);
     assert!(csv.status.success());
@@ -45,7 +58,8 @@ fn bad_options_give_one_line_and_status_2() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
     }
-    let err = String::from_utf8_lossy(&railwear(&["receptance", "--pads", "medium"]).stderr).to_string();
+    let err =
+        String::from_utf8_lossy(&railwear(&["receptance", "--pads", "medium"]).stderr).to_string();
     assert!(err.contains("soft") && err.contains("stiff"), "{err}");
 }
 
@@ -54,13 +68,25 @@ fn forces_json_and_history() {
     let dir = std::env::temp_dir().join(format!("railwear-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("tmp");
     let history = dir.join("h.csv");
-    let out = railwear(&["forces", "--train", "ice", "--history", history.to_str().expect("utf8")]);
+    let out = railwear(&[
+        "forces",
+        "--train",
+        "ice",
+        "--history",
+        history.to_str().expect("utf8"),
+    ]);
     let v = json(&out);
     assert_eq!(v["train"], "ice");
     assert_eq!(v["static_load_n"], 60000.0);
-    assert_eq!(v["force_level_db"]["leading"].as_array().map(Vec::len), Some(20));
+    assert_eq!(
+        v["force_level_db"]["leading"].as_array().map(Vec::len),
+        Some(20)
+    );
     assert_eq!(v["band_centre_m"][0], 0.25);
-    let lines = std::fs::read_to_string(&history).expect("history").lines().count();
+    let lines = std::fs::read_to_string(&history)
+        .expect("history")
+        .lines()
+        .count();
     assert_eq!(lines as u64, v["steps"].as_u64().unwrap_or(0) + 2);
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -76,8 +102,18 @@ fn spec_example_runs_and_a_bad_spec_names_its_field() {
     std::fs::write(&job, r#"{"iterations": 2, "passes_per_iteration": 1e4, "traffic": [{"train": "freight", "share": 1}]}"#)
         .expect("write");
     let out_file = dir.join("result.json");
-    let out = railwear(&["run", job.to_str().expect("utf8"), "--quiet", "--out", out_file.to_str().expect("utf8")]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = railwear(&[
+        "run",
+        job.to_str().expect("utf8"),
+        "--quiet",
+        "--out",
+        out_file.to_str().expect("utf8"),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let result: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out_file).expect("result")).expect("json");
     assert_eq!(result["iterations"].as_array().map(Vec::len), Some(2));
@@ -85,12 +121,25 @@ fn spec_example_runs_and_a_bad_spec_names_its_field() {
     assert_eq!(result["spec"]["traffic"][0]["share"], 1.0);
     // Determinism through the binary: a second run writes the same bytes.
     let again = dir.join("again.json");
-    let out = railwear(&["run", job.to_str().expect("utf8"), "--quiet", "--out", again.to_str().expect("utf8")]);
+    let out = railwear(&[
+        "run",
+        job.to_str().expect("utf8"),
+        "--quiet",
+        "--out",
+        again.to_str().expect("utf8"),
+    ]);
     assert!(out.status.success());
-    assert_eq!(std::fs::read(&out_file).expect("a"), std::fs::read(&again).expect("b"));
+    assert_eq!(
+        std::fs::read(&out_file).expect("a"),
+        std::fs::read(&again).expect("b")
+    );
     std::fs::write(&job, r#"{"traffic": [{"train": "freight", "share": 0.4}]}"#).expect("write");
     let bad = railwear(&["run", job.to_str().expect("utf8")]);
     assert_eq!(bad.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("traffic"), "{}", String::from_utf8_lossy(&bad.stderr));
+    assert!(
+        String::from_utf8_lossy(&bad.stderr).contains("traffic"),
+        "{}",
+        String::from_utf8_lossy(&bad.stderr)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -30,15 +30,38 @@ fn refining_the_wear_quadrature_changes_the_wear_spectrum_by_less_than_a_tenth_o
     let felt = felt_roughness(&rough, &train, 0.008, 2.1e11, 0.3);
     let r = run(&moving, &train, &felt, &InteractionParams::default()).expect("run");
     let levels = |q: f64| {
-        let p = WearParams { quadrature_step_m: q, ..WearParams::default() };
-        let dz = wheel_wear(&p, &r.force_n[0], r.start_m, r.step_m, train.speed_m_s, 0.46, 12.0, PROFILE_DX_M, 12_000);
+        let p = WearParams {
+            quadrature_step_m: q,
+            ..WearParams::default()
+        };
+        let dz = wheel_wear(
+            &p,
+            &r.force_n[0],
+            r.start_m,
+            r.step_m,
+            train.speed_m_s,
+            0.46,
+            12.0,
+            PROFILE_DX_M,
+            12_000,
+        );
         band_levels_db(&dz, PROFILE_DX_M, 1e-12)
     };
     let (a, b) = (levels(0.125e-3), levels(0.0625e-3));
-    let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
     let coarse = levels(0.5e-3);
-    let worst_coarse = coarse.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-    println!("wear quadrature: worst band change {worst:.4} dB (force held per 0.5 mm step: {worst_coarse:.2} dB)");
+    let worst_coarse = coarse
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    println!(
+        "wear quadrature: worst band change {worst:.4} dB (force held per 0.5 mm step: {worst_coarse:.2} dB)"
+    );
     assert!(worst < 0.1, "{worst}");
 }
 
@@ -48,11 +71,18 @@ fn growth_rate_of_a_known_amplitude_change() {
     // (the same before and after) returns γ to 1e-9 relative, since A_n/A_0 is exact.
     let k = 2.0 * std::f64::consts::PI / 0.04;
     let (gamma, n): (f64, f64) = (3e-6, 2e5);
-    let sine = |a: f64| (0..12_000).map(|i| a * (k * i as f64 * PROFILE_DX_M).sin()).collect::<Vec<_>>();
+    let sine = |a: f64| {
+        (0..12_000)
+            .map(|i| a * (k * i as f64 * PROFILE_DX_M).sin())
+            .collect::<Vec<_>>()
+    };
     let a0 = band_rms(&sine(1e-6), PROFILE_DX_M);
     let an = band_rms(&sine(1e-6 * (gamma * n).exp()), PROFILE_DX_M);
     let g = growth_rates(&a0, &an, n);
-    let band = bands().iter().position(|b| (b.nominal_m - 0.04).abs() < 1e-9).expect("band");
+    let band = bands()
+        .iter()
+        .position(|b| (b.nominal_m - 0.04).abs() < 1e-9)
+        .expect("band");
     assert!((g[band] / gamma - 1.0).abs() < 1e-9, "{}", g[band]);
 }
 
@@ -66,11 +96,20 @@ fn mixed_traffic_wear_is_the_share_weighted_sum() {
     )))
     .expect("engine");
     let one = |t: &str| {
-        let e = Engine::new(scenario(&format!(r#"{{{base}, "traffic": [{{"train": "{t}", "share": 1}}]}}"#)))
-            .expect("engine");
+        let e = Engine::new(scenario(&format!(
+            r#"{{{base}, "traffic": [{{"train": "{t}", "share": 1}}]}}"#
+        )))
+        .expect("engine");
         let s0 = e.initial_state();
         let (r, s1) = e.step(&s0, 1).expect("step");
-        (r, s1.heights_m.iter().zip(&s0.heights_m).map(|(a, b)| a - b).collect::<Vec<_>>())
+        (
+            r,
+            s1.heights_m
+                .iter()
+                .zip(&s0.heights_m)
+                .map(|(a, b)| a - b)
+                .collect::<Vec<_>>(),
+        )
     };
     let (rf, df) = one("freight");
     let (ri, di) = one("ice");
@@ -81,42 +120,69 @@ fn mixed_traffic_wear_is_the_share_weighted_sum() {
     for i in 0..s0.heights_m.len() {
         let got = s1.heights_m[i] - s0.heights_m[i];
         let expect = 0.3 * df[i] + 0.7 * di[i];
-        assert!((got - expect).abs() <= 1e-12 * scale, "{i}: {got} vs {expect}");
+        assert!(
+            (got - expect).abs() <= 1e-12 * scale,
+            "{i}: {got} vs {expect}"
+        );
     }
     let mean = 0.3 * rf.wear.mean_depth_m + 0.7 * ri.wear.mean_depth_m;
     assert!((rm.wear.mean_depth_m / mean - 1.0).abs() < 1e-12);
 }
 
-fn bytes_of(results: &[railwear::engine::evolution::IterationResult], state: &State) -> (Vec<u8>, Vec<u8>) {
-    (serde_json::to_vec(results).expect("json"), state.profile_bytes())
+fn bytes_of(
+    results: &[railwear::engine::evolution::IterationResult],
+    state: &State,
+) -> (Vec<u8>, Vec<u8>) {
+    (
+        serde_json::to_vec(results).expect("json"),
+        state.profile_bytes(),
+    )
 }
 
 #[test]
 fn deterministic_resumable_and_cancellable() {
-    let json = r#"{"iterations": 3, "passes_per_iteration": 30000, "track": {"damper": "lumped_mass"}}"#;
+    let json =
+        r#"{"iterations": 3, "passes_per_iteration": 30000, "track": {"damper": "lumped_mass"}}"#;
     let run_all = |threads: usize| {
         let e = Engine::new(scenario(json)).expect("engine");
         let mut results = Vec::new();
         let cancel = AtomicBool::new(false);
-        let end = e.run(e.initial_state(), 3, threads, &cancel, |r, _| results.push(r.clone())).expect("run");
+        let end = e
+            .run(e.initial_state(), 3, threads, &cancel, |r, _| {
+                results.push(r.clone())
+            })
+            .expect("run");
         bytes_of(&results, &end)
     };
     let a = run_all(1);
     let b = run_all(2);
-    assert_eq!(a, b, "same spec → identical bytes, whatever the thread budget");
+    assert_eq!(
+        a, b,
+        "same spec → identical bytes, whatever the thread budget"
+    );
 
     // Resume: stop after 1 iteration, keep only (spec, iteration, cumulative passes, profile
     // bytes), rebuild everything and continue.
     let e = Engine::new(scenario(json)).expect("engine");
     let cancel = AtomicBool::new(false);
     let mut results = Vec::new();
-    let s1 = e.run(e.initial_state(), 1, 2, &cancel, |r, _| results.push(r.clone())).expect("run");
+    let s1 = e
+        .run(e.initial_state(), 1, 2, &cancel, |r, _| {
+            results.push(r.clone())
+        })
+        .expect("run");
     let stored = (s1.iteration, s1.cumulative_passes, s1.profile_bytes());
     drop(e);
     let e = Engine::new(scenario(json)).expect("engine");
     let resumed = State::from_parts(stored.0, stored.1, &stored.2).expect("state");
-    let end = e.run(resumed, 3, 2, &cancel, |r, _| results.push(r.clone())).expect("run");
-    assert_eq!(bytes_of(&results, &end), a, "resumed run equals the uninterrupted one bit for bit");
+    let end = e
+        .run(resumed, 3, 2, &cancel, |r, _| results.push(r.clone()))
+        .expect("run");
+    assert_eq!(
+        bytes_of(&results, &end),
+        a,
+        "resumed run equals the uninterrupted one bit for bit"
+    );
 
     // Cancellation between iterations.
     let cancel = AtomicBool::new(false);
@@ -143,6 +209,9 @@ fn freight_without_dampers_grows_fastest_near_the_pinned_pinned_wavelength() {
     let g = &r.growth_rate_per_pass;
     let peak = (0..g.len()).fold(0, |b, i| if g[i] > g[b] { i } else { b });
     let centre = bands()[peak].nominal_m;
-    println!("peak growth {:.2e} per pass at {centre} m; rates {:?}", g[peak], g);
+    println!(
+        "peak growth {:.2e} per pass at {centre} m; rates {:?}",
+        g[peak], g
+    );
     assert!((0.02..=0.0315).contains(&centre), "{centre}");
 }

@@ -73,7 +73,7 @@ impl State {
         cumulative_passes: f64,
         bytes: &[u8],
     ) -> Result<Self, EngineError> {
-        if bytes.len() % 8 != 0 {
+        if !bytes.len().is_multiple_of(8) {
             return Err(EngineError::BadState(format!(
                 "profile blob of {} bytes",
                 bytes.len()

@@ -99,29 +99,42 @@ pub struct ReceptanceReport {
 impl ReceptanceRequest {
     /// Checks the ranges.
     pub fn validate(&self) -> Result<(), ReceptanceReportError> {
-        let invalid = |field, message: String| Err(ReceptanceReportError::Invalid { field, message });
+        let invalid =
+            |field, message: String| Err(ReceptanceReportError::Invalid { field, message });
         if !(self.from_hz.is_finite() && self.from_hz > 0.0) {
-            return invalid("from", format!("must be a finite frequency > 0 Hz (got {})", self.from_hz));
+            return invalid(
+                "from",
+                format!("must be a finite frequency > 0 Hz (got {})", self.from_hz),
+            );
         }
         if !(self.to_hz.is_finite() && self.to_hz > self.from_hz && self.to_hz <= 20_000.0) {
             return invalid(
                 "to",
-                format!("must be finite, greater than from = {} Hz and at most 20000 Hz (got {})", self.from_hz, self.to_hz),
+                format!(
+                    "must be finite, greater than from = {} Hz and at most 20000 Hz (got {})",
+                    self.from_hz, self.to_hz
+                ),
             );
         }
         if !(1..=100_000).contains(&self.points) {
-            return invalid("points", format!("must be between 1 and 100000 (got {})", self.points));
+            return invalid(
+                "points",
+                format!("must be between 1 and 100000 (got {})", self.points),
+            );
         }
         Ok(())
     }
 }
 
 /// Computes the report for the canonical track with the requested pads and damper.
-pub fn receptance_report(req: &ReceptanceRequest) -> Result<ReceptanceReport, ReceptanceReportError> {
+pub fn receptance_report(
+    req: &ReceptanceRequest,
+) -> Result<ReceptanceReport, ReceptanceReportError> {
     req.validate()?;
     let start = Instant::now();
     let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
-    let model = TrackModel::new(&TrackParams::canonical(req.pads, req.damper)).map_err(|e| failed(&e))?;
+    let model =
+        TrackModel::new(&TrackParams::canonical(req.pads, req.damper)).map_err(|e| failed(&e))?;
     let above = model.nearest_node(15.0);
     let mid = model.nearest_node(15.3);
     let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
@@ -141,8 +154,9 @@ pub fn receptance_report(req: &ReceptanceRequest) -> Result<ReceptanceReport, Re
     };
     let curves = point_receptances(&model, route, &[above, mid], &freqs).map_err(|e| failed(&e))?;
     let pp = point_receptances(&model, route, &[above], &grid).map_err(|e| failed(&e))?;
-    let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0])
-        .ok_or_else(|| ReceptanceReportError::Failed("no antiresonance between 500 and 1400 Hz".into()))?;
+    let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0]).ok_or_else(|| {
+        ReceptanceReportError::Failed("no antiresonance between 500 and 1400 Hz".into())
+    })?;
     let curve = |node: usize, h: &[faer::c64]| Curve {
         x_m: model.node_x_m(node),
         magnitude_m_per_n: h.iter().map(|v| v.norm()).collect(),

@@ -29,7 +29,10 @@ pub struct SpecError {
 }
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
-    SpecError { field: field.into(), message: message.into() }
+    SpecError {
+        field: field.into(),
+        message: message.into(),
+    }
 }
 
 /// The track of a job: pads and damper presets plus any parameter override.
@@ -183,7 +186,11 @@ pub struct RoughnessSpec {
 
 impl Default for RoughnessSpec {
     fn default() -> Self {
-        Self { spectrum: SpectrumKind::Iso3095Minus5db, levels_db: None, seed: 1 }
+        Self {
+            spectrum: SpectrumKind::Iso3095Minus5db,
+            levels_db: None,
+            seed: 1,
+        }
     }
 }
 
@@ -202,7 +209,11 @@ pub struct WindowSpec {
 
 impl Default for WindowSpec {
     fn default() -> Self {
-        Self { start_m: 12.0, end_m: 18.0, taper_m: 0.1 }
+        Self {
+            start_m: 12.0,
+            end_m: 18.0,
+            taper_m: 0.1,
+        }
     }
 }
 
@@ -242,9 +253,21 @@ impl Default for JobSpec {
             name: "railwear job".to_string(),
             track: TrackSpec::default(),
             traffic: vec![
-                TrafficEntry { train: TrainRef::Named(TrainKind::Freight), share: 0.44, label: None },
-                TrafficEntry { train: TrainRef::Named(TrainKind::Regional), share: 0.22, label: None },
-                TrafficEntry { train: TrainRef::Named(TrainKind::Ice), share: 0.34, label: None },
+                TrafficEntry {
+                    train: TrainRef::Named(TrainKind::Freight),
+                    share: 0.44,
+                    label: None,
+                },
+                TrafficEntry {
+                    train: TrainRef::Named(TrainKind::Regional),
+                    share: 0.22,
+                    label: None,
+                },
+                TrafficEntry {
+                    train: TrainRef::Named(TrainKind::Ice),
+                    share: 0.34,
+                    label: None,
+                },
             ],
             iterations: 10,
             passes_per_iteration: 20_000.0,
@@ -293,7 +316,11 @@ pub fn parse_spec(json: &str) -> Result<JobSpec, SpecError> {
     let de = &mut serde_json::Deserializer::from_str(json);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let field = if path == "." || path == "?" { String::new() } else { path };
+        let field = if path == "." || path == "?" {
+            String::new()
+        } else {
+            path
+        };
         err(field, e.into_inner().to_string())
     })
 }
@@ -302,7 +329,10 @@ fn finite_in(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), Sp
     if v.is_finite() && v >= lo && v <= hi {
         Ok(())
     } else {
-        Err(err(field, format!("must be a finite number from {lo} to {hi} {unit} (got {v})")))
+        Err(err(
+            field,
+            format!("must be a finite number from {lo} to {hi} {unit} (got {v})"),
+        ))
     }
 }
 
@@ -310,7 +340,10 @@ fn positive(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(err(field, format!("must be a finite number > 0 {unit} (got {v})")))
+        Err(err(
+            field,
+            format!("must be a finite number > 0 {unit} (got {v})"),
+        ))
     }
 }
 
@@ -318,7 +351,10 @@ fn non_negative(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
     if v.is_finite() && v >= 0.0 {
         Ok(())
     } else {
-        Err(err(field, format!("must be a finite number ≥ 0 {unit} (got {v})")))
+        Err(err(
+            field,
+            format!("must be a finite number ≥ 0 {unit} (got {v})"),
+        ))
     }
 }
 
@@ -338,14 +374,26 @@ impl JobSpec {
         positive("track.rail.second_moment_m4", r.second_moment_m4, "m⁴")?;
         finite_in("track.rail.loss_factor", r.loss_factor, 0.0, 1.0, "")?;
         positive("track.rail.loss_reference_hz", r.loss_reference_hz, "Hz")?;
-        finite_in("track.sleeper_spacing_m", t.sleeper_spacing_m, 0.1, 2.0, "m")?;
+        finite_in(
+            "track.sleeper_spacing_m",
+            t.sleeper_spacing_m,
+            0.1,
+            2.0,
+            "m",
+        )?;
         if !(20..=400).contains(&t.bays) {
-            return Err(err("track.bays", format!("must be from 20 to 400 (got {})", t.bays)));
+            return Err(err(
+                "track.bays",
+                format!("must be from 20 to 400 (got {})", t.bays),
+            ));
         }
-        if !(2..=16).contains(&t.elements_per_bay) || t.elements_per_bay % 2 != 0 {
+        if !(2..=16).contains(&t.elements_per_bay) || !t.elements_per_bay.is_multiple_of(2) {
             return Err(err(
                 "track.elements_per_bay",
-                format!("must be an even number from 2 to 16 (got {})", t.elements_per_bay),
+                format!(
+                    "must be an even number from 2 to 16 (got {})",
+                    t.elements_per_bay
+                ),
             ));
         }
         positive("track.sleeper_mass_kg", t.sleeper_mass_kg, "kg")?;
@@ -353,29 +401,70 @@ impl JobSpec {
             positive("track.pad.stiffness_n_per_m", p.stiffness_n_per_m, "N/m")?;
             non_negative("track.pad.damping_n_s_per_m", p.damping_n_s_per_m, "N s/m")?;
         }
-        positive("track.ballast.stiffness_n_per_m", t.ballast.stiffness_n_per_m, "N/m")?;
-        non_negative("track.ballast.damping_n_s_per_m", t.ballast.damping_n_s_per_m, "N s/m")?;
+        positive(
+            "track.ballast.stiffness_n_per_m",
+            t.ballast.stiffness_n_per_m,
+            "N/m",
+        )?;
+        non_negative(
+            "track.ballast.damping_n_s_per_m",
+            t.ballast.damping_n_s_per_m,
+            "N s/m",
+        )?;
         positive(
             "track.elastomer.static_stiffness_n_per_m",
             t.elastomer.static_stiffness_n_per_m,
             "N/m",
         )?;
         for (i, m) in t.elastomer.maxwell.iter().enumerate() {
-            positive(&format!("track.elastomer.maxwell[{i}].stiffness_n_per_m"), m.stiffness_n_per_m, "N/m")?;
-            positive(&format!("track.elastomer.maxwell[{i}].damping_n_s_per_m"), m.damping_n_s_per_m, "N s/m")?;
+            positive(
+                &format!("track.elastomer.maxwell[{i}].stiffness_n_per_m"),
+                m.stiffness_n_per_m,
+                "N/m",
+            )?;
+            positive(
+                &format!("track.elastomer.maxwell[{i}].damping_n_s_per_m"),
+                m.damping_n_s_per_m,
+                "N s/m",
+            )?;
         }
         if let Some(f) = t.tuning_hz {
             finite_in("track.tuning_hz", f, 100.0, 5000.0, "Hz")?;
         }
         positive("track.lumped_mass_kg", t.lumped_mass_kg, "kg")?;
-        for (name, b) in [("discrete_beam", &t.discrete_beam), ("continuous_beam", &t.continuous_beam)] {
-            positive(&format!("track.{name}.mass_per_length_kg_m"), b.mass_per_length_kg_m, "kg/m")?;
-            positive(&format!("track.{name}.bending_stiffness_n_m2"), b.bending_stiffness_n_m2, "N m²")?;
-            positive(&format!("track.{name}.shear_stiffness_n"), b.shear_stiffness_n, "N")?;
-            non_negative(&format!("track.{name}.radius_of_gyration_m"), b.radius_of_gyration_m, "m")?;
+        for (name, b) in [
+            ("discrete_beam", &t.discrete_beam),
+            ("continuous_beam", &t.continuous_beam),
+        ] {
+            positive(
+                &format!("track.{name}.mass_per_length_kg_m"),
+                b.mass_per_length_kg_m,
+                "kg/m",
+            )?;
+            positive(
+                &format!("track.{name}.bending_stiffness_n_m2"),
+                b.bending_stiffness_n_m2,
+                "N m²",
+            )?;
+            positive(
+                &format!("track.{name}.shear_stiffness_n"),
+                b.shear_stiffness_n,
+                "N",
+            )?;
+            non_negative(
+                &format!("track.{name}.radius_of_gyration_m"),
+                b.radius_of_gyration_m,
+                "m",
+            )?;
         }
         if let MaxwellFormulation::InternalMass { mass_per_bay_kg } = t.maxwell_formulation {
-            finite_in("track.maxwell_formulation.mass_per_bay_kg", mass_per_bay_kg, 1e-4, 10.0, "kg")?;
+            finite_in(
+                "track.maxwell_formulation.mass_per_bay_kg",
+                mass_per_bay_kg,
+                1e-4,
+                10.0,
+                "kg",
+            )?;
         }
         let track = t.params();
         if let Err(e) = track.validate() {
@@ -392,7 +481,13 @@ impl JobSpec {
             let train = e.train.train();
             let f = |name: &str| format!("traffic[{i}].train.{name}");
             finite_in(&f("speed_m_s"), train.speed_m_s, 1.0, 150.0, "m/s")?;
-            finite_in(&f("unsprung_mass_kg"), train.unsprung_mass_kg, 10.0, 10_000.0, "kg")?;
+            finite_in(
+                &f("unsprung_mass_kg"),
+                train.unsprung_mass_kg,
+                10.0,
+                10_000.0,
+                "kg",
+            )?;
             finite_in(&f("static_load_n"), train.static_load_n, 1e3, 5e5, "N")?;
             finite_in(&f("wheel_spacing_m"), train.wheel_spacing_m, 0.5, 5.0, "m")?;
             finite_in(&f("wheel_radius_m"), train.wheel_radius_m, 0.2, 1.0, "m")?;
@@ -408,15 +503,31 @@ impl JobSpec {
                     format!("duplicate train label {label:?}: give each entry a distinct label"),
                 ));
             }
-            trains.push(ScenarioTrain { label, train, share: e.share });
+            trains.push(ScenarioTrain {
+                label,
+                train,
+                share: e.share,
+            });
         }
         if (total - 1.0).abs() > 1e-6 {
-            return Err(err("traffic", format!("the shares must sum to 1 (got {total})")));
+            return Err(err(
+                "traffic",
+                format!("the shares must sum to 1 (got {total})"),
+            ));
         }
         if !(1..=10_000).contains(&self.iterations) {
-            return Err(err("iterations", format!("must be from 1 to 10000 (got {})", self.iterations)));
+            return Err(err(
+                "iterations",
+                format!("must be from 1 to 10000 (got {})", self.iterations),
+            ));
         }
-        finite_in("passes_per_iteration", self.passes_per_iteration, 1.0, 1e8, "wheel passages")?;
+        finite_in(
+            "passes_per_iteration",
+            self.passes_per_iteration,
+            1.0,
+            1e8,
+            "wheel passages",
+        )?;
         let initial_levels_db = match &self.initial_roughness.levels_db {
             None => match self.initial_roughness.spectrum {
                 SpectrumKind::Iso3095Minus5db => default_initial_spectrum_db(),
@@ -425,18 +536,33 @@ impl JobSpec {
                 if levels.len() != BAND_COUNT {
                     return Err(err(
                         "initial_roughness.levels_db",
-                        format!("must hold {BAND_COUNT} band levels, 0.25 m to 0.00315 m (got {})", levels.len()),
+                        format!(
+                            "must hold {BAND_COUNT} band levels, 0.25 m to 0.00315 m (got {})",
+                            levels.len()
+                        ),
                     ));
                 }
                 let mut out = [0.0; BAND_COUNT];
                 for (i, v) in levels.iter().enumerate() {
-                    finite_in(&format!("initial_roughness.levels_db[{i}]"), *v, -60.0, 40.0, "dB re 1 µm")?;
+                    finite_in(
+                        &format!("initial_roughness.levels_db[{i}]"),
+                        *v,
+                        -60.0,
+                        40.0,
+                        "dB re 1 µm",
+                    )?;
                     out[i] = *v;
                 }
                 out
             }
         };
-        finite_in("contact_stiffness_n_per_m", self.contact_stiffness_n_per_m, 1e7, 1e11, "N/m")?;
+        finite_in(
+            "contact_stiffness_n_per_m",
+            self.contact_stiffness_n_per_m,
+            1e7,
+            1e11,
+            "N/m",
+        )?;
         let w = &self.wear;
         finite_in("wear.coefficient", w.coefficient, 0.0, 1e-6, "kg/(N m)")?;
         finite_in("wear.creepage", w.creepage, 0.0, 0.1, "")?;
@@ -445,18 +571,51 @@ impl JobSpec {
         positive("wear.rail_density_kg_m3", w.rail_density_kg_m3, "kg/m³")?;
         positive("wear.youngs_modulus_pa", w.youngs_modulus_pa, "Pa")?;
         finite_in("wear.poisson", w.poisson, 0.0, 0.49, "")?;
-        finite_in("wear.quadrature_step_m", w.quadrature_step_m, 1e-6, 1e-3, "m")?;
+        finite_in(
+            "wear.quadrature_step_m",
+            w.quadrature_step_m,
+            1e-6,
+            1e-3,
+            "m",
+        )?;
         finite_in("step_m", self.step_m, 1e-4, 1e-3, "m")?;
         let ratio = PROFILE_DX_M / self.step_m;
         if (ratio - ratio.round()).abs() > 1e-6 {
-            return Err(err("step_m", "must divide 0.5 mm into a whole number of steps (0.5, 0.25, 0.125 … mm)"));
+            return Err(err(
+                "step_m",
+                "must divide 0.5 mm into a whole number of steps (0.5, 0.25, 0.125 … mm)",
+            ));
         }
         let win = &self.window;
         finite_in("window.start_m", win.start_m, 4.9, rail_length, "m")?;
-        finite_in("window.end_m", win.end_m, win.start_m + 0.5, rail_length, "m")?;
-        finite_in("window.taper_m", win.taper_m, 0.0, 0.25 * (win.end_m - win.start_m), "m")?;
-        finite_in("modal.cutoff_hz", self.modal.cutoff_hz, 500.0, 20_000.0, "Hz")?;
-        finite_in("modal.reduction_cutoff_hz", self.modal.reduction_cutoff_hz, self.modal.cutoff_hz, 40_000.0, "Hz")?;
+        finite_in(
+            "window.end_m",
+            win.end_m,
+            win.start_m + 0.5,
+            rail_length,
+            "m",
+        )?;
+        finite_in(
+            "window.taper_m",
+            win.taper_m,
+            0.0,
+            0.25 * (win.end_m - win.start_m),
+            "m",
+        )?;
+        finite_in(
+            "modal.cutoff_hz",
+            self.modal.cutoff_hz,
+            500.0,
+            20_000.0,
+            "Hz",
+        )?;
+        finite_in(
+            "modal.reduction_cutoff_hz",
+            self.modal.reduction_cutoff_hz,
+            self.modal.cutoff_hz,
+            40_000.0,
+            "Hz",
+        )?;
         let interaction = InteractionParams {
             start_m: (win.start_m - 7.2).max(0.6),
             end_m: win.end_m,
@@ -470,10 +629,19 @@ impl JobSpec {
         };
         for (i, t) in trains.iter().enumerate() {
             if let Err(e) = interaction.validate(rail_length, &t.train) {
-                return Err(err(format!("traffic[{i}].train"), format!("does not fit the track: {e}")));
+                return Err(err(
+                    format!("traffic[{i}].train"),
+                    format!("does not fit the track: {e}"),
+                ));
             }
         }
-        Ok(Scenario { spec: self.clone(), track, trains, initial_levels_db, interaction })
+        Ok(Scenario {
+            spec: self.clone(),
+            track,
+            trains,
+            initial_levels_db,
+            interaction,
+        })
     }
 }
 
@@ -504,25 +672,53 @@ mod tests {
     fn every_rule_names_its_field() {
         assert_eq!(field_of(r#"{"iterations": 0}"#), "iterations");
         assert_eq!(field_of(r#"{"iterations": 10001}"#), "iterations");
-        assert_eq!(field_of(r#"{"passes_per_iteration": 0.5}"#), "passes_per_iteration");
-        assert_eq!(field_of(r#"{"passes_per_iteration": 2e8}"#), "passes_per_iteration");
+        assert_eq!(
+            field_of(r#"{"passes_per_iteration": 0.5}"#),
+            "passes_per_iteration"
+        );
+        assert_eq!(
+            field_of(r#"{"passes_per_iteration": 2e8}"#),
+            "passes_per_iteration"
+        );
         assert_eq!(field_of(r#"{"bogus": 1}"#), "bogus");
         assert_eq!(field_of(r#"{"track": {"padz": "soft"}}"#), "track.padz");
         assert_eq!(field_of(r#"{"track": {"pads": "medium"}}"#), "track.pads");
-        assert_eq!(field_of(r#"{"track": {"sleeper_mass_kg": -1}}"#), "track.sleeper_mass_kg");
-        assert_eq!(field_of(r#"{"track": {"ballast": {"stiffness_n_per_m": 0, "damping_n_s_per_m": 1}}}"#), "track.ballast.stiffness_n_per_m");
-        assert_eq!(field_of(r#"{"traffic": [{"train": "freight", "share": 0.5}]}"#), "traffic");
-        assert_eq!(field_of(r#"{"traffic": [{"train": "freight", "share": -0.5}, {"train": "ice", "share": 1.5}]}"#), "traffic[0].share");
         assert_eq!(
-            field_of(r#"{"traffic": [{"train": {"speed_m_s": -3, "unsprung_mass_kg": 500, "static_load_n": 1e5, "wheel_spacing_m": 2}, "share": 1}]}"#),
+            field_of(r#"{"track": {"sleeper_mass_kg": -1}}"#),
+            "track.sleeper_mass_kg"
+        );
+        assert_eq!(
+            field_of(r#"{"track": {"ballast": {"stiffness_n_per_m": 0, "damping_n_s_per_m": 1}}}"#),
+            "track.ballast.stiffness_n_per_m"
+        );
+        assert_eq!(
+            field_of(r#"{"traffic": [{"train": "freight", "share": 0.5}]}"#),
+            "traffic"
+        );
+        assert_eq!(
+            field_of(
+                r#"{"traffic": [{"train": "freight", "share": -0.5}, {"train": "ice", "share": 1.5}]}"#
+            ),
+            "traffic[0].share"
+        );
+        assert_eq!(
+            field_of(
+                r#"{"traffic": [{"train": {"speed_m_s": -3, "unsprung_mass_kg": 500, "static_load_n": 1e5, "wheel_spacing_m": 2}, "share": 1}]}"#
+            ),
             "traffic[0].train.speed_m_s"
         );
-        assert_eq!(field_of(r#"{"initial_roughness": {"levels_db": [1, 2, 3]}}"#), "initial_roughness.levels_db");
+        assert_eq!(
+            field_of(r#"{"initial_roughness": {"levels_db": [1, 2, 3]}}"#),
+            "initial_roughness.levels_db"
+        );
         assert_eq!(field_of(r#"{"iterations": "ten"}"#), "iterations");
         assert_eq!(field_of(r#"{"step_m": 3e-4}"#), "step_m");
         assert_eq!(field_of(r#"{"contact": "soft"}"#), "contact");
         assert_eq!(field_of(r#"{"wear": {"friction": 5}}"#), "wear.friction");
-        assert_eq!(field_of(r#"{"passes_per_iteration": 1e400}"#), "passes_per_iteration");
+        assert_eq!(
+            field_of(r#"{"passes_per_iteration": 1e400}"#),
+            "passes_per_iteration"
+        );
         assert_eq!(field_of(r#"{"track": {"damper": "lumped_mass"}}"#), "ok");
         assert_eq!(field_of("{"), "");
     }

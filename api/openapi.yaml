@@ -1,0 +1,566 @@
+openapi: 3.1.0
+info:
+  title: railwear job service
+  version: 0.1.0
+  summary: Queue rail roughness growth jobs, follow their progress, read their spectra.
+  description: |
+    `railwear serve` queues evolution jobs in SQLite, runs them iteration by iteration and
+    stores every iteration exactly once. All bodies are JSON. Every error is an RFC 9457
+    `application/problem+json` document (`Problem`).
+
+    Numbers: JSON cannot carry NaN or infinity. In requests, `NaN`/`Infinity` tokens are
+    malformed JSON (400) and overflowing literals such as `1e400` are out of range (422, with
+    the field path). In responses, a non-finite value (for example the level of an empty
+    band) is written as `null`; fields where this can happen allow `null` in their schema.
+  license:
+    name: MIT
+servers:
+  - url: http://127.0.0.1:8080
+tags:
+  - name: jobs
+  - name: results
+  - name: reference
+  - name: operations
+paths:
+  /v1/jobs:
+    post:
+      tags: [jobs]
+      operationId: submitJob
+      summary: Queue a job.
+      description: |
+        The body is a job spec (every field optional; defaults are the paper's mixed-traffic
+        case). It is validated once; the normalised spec is stored and returned. With an
+        `Idempotency-Key`, the same key and the same normalised spec return the existing job
+        (200); the same key with another spec is a 409.
+      parameters:
+        - name: Idempotency-Key
+          in: header
+          required: false
+          schema: { type: string, minLength: 1, maxLength: 255 }
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: '#/components/schemas/JobSpec' }
+      responses:
+        '201':
+          description: Queued.
+          headers:
+            Location:
+              schema: { type: string }
+              description: The job's URL.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Job' }
+        '200':
+          description: The job created earlier with this Idempotency-Key and body.
+          headers:
+            Location:
+              schema: { type: string }
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Job' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '409': { $ref: '#/components/responses/Problem' }
+        '413': { $ref: '#/components/responses/Problem' }
+        '415': { $ref: '#/components/responses/Problem' }
+        '422': { $ref: '#/components/responses/Problem' }
+    get:
+      tags: [jobs]
+      operationId: listJobs
+      summary: List jobs, newest first.
+      parameters:
+        - name: status
+          in: query
+          schema: { $ref: '#/components/schemas/JobStatus' }
+        - name: limit
+          in: query
+          schema: { type: integer, minimum: 1, maximum: 100, default: 20 }
+        - name: cursor
+          in: query
+          description: The `next_cursor` of the previous page (opaque).
+          schema: { type: string }
+      responses:
+        '200':
+          description: A page of jobs (without their specs).
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/JobPage' }
+        '400': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [jobs]
+      operationId: getJob
+      summary: One job with its progress and normalised spec.
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Job' }
+        '404': { $ref: '#/components/responses/Problem' }
+    delete:
+      tags: [jobs]
+      operationId: deleteJob
+      summary: Delete a finished job and everything stored for it.
+      responses:
+        '204': { description: Deleted. }
+        '404': { $ref: '#/components/responses/Problem' }
+        '409': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/cancel:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    post:
+      tags: [jobs]
+      operationId: cancelJob
+      summary: Cancel a job.
+      description: A queued job is cancelled at once (200); a running job stops before its next iteration (202).
+      responses:
+        '200':
+          description: Cancelled (or already cancelled).
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Job' }
+        '202':
+          description: Cancellation requested; the job stops before its next iteration.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Job' }
+        '404': { $ref: '#/components/responses/Problem' }
+        '409': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/events:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [jobs]
+      operationId: jobEvents
+      summary: Live progress as Server-Sent Events.
+      description: |
+        One `iteration` event per stored iteration (`id` = iteration number, `data` = an
+        `IterationSummary`), then one `end` event (`data` = the final `Job`) and the stream
+        closes. Reconnect with `Last-Event-ID` to resume after that iteration. Streams end when
+        the service shuts down.
+      parameters:
+        - name: Last-Event-ID
+          in: header
+          schema: { type: integer, minimum: 0 }
+      responses:
+        '200':
+          description: An event stream.
+          content:
+            text/event-stream:
+              schema: { type: string }
+        '400': { $ref: '#/components/responses/Problem' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/iterations:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [results]
+      operationId: listIterations
+      summary: Stored iterations, in order (summaries).
+      parameters:
+        - name: limit
+          in: query
+          schema: { type: integer, minimum: 1, maximum: 1000, default: 100 }
+        - name: cursor
+          in: query
+          schema: { type: string }
+      responses:
+        '200':
+          description: A page of iteration summaries.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/IterationPage' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/iterations/{n}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+      - name: n
+        in: path
+        required: true
+        schema: { type: integer, minimum: 1 }
+    get:
+      tags: [results]
+      operationId: getIteration
+      summary: Everything the engine produced in one iteration.
+      responses:
+        '200':
+          description: The iteration result, exactly as stored.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/IterationResult' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/spectra:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [results]
+      operationId: getSpectra
+      summary: A band × iteration matrix for a heat map or waterfall chart.
+      parameters:
+        - name: quantity
+          in: query
+          schema: { type: string, enum: [roughness, growth, force], default: roughness }
+        - name: train
+          in: query
+          description: Train label (quantity=force; required when the job has several trains).
+          schema: { type: string }
+        - name: wheel
+          in: query
+          description: Wheel of the pair (quantity=force).
+          schema: { type: string, enum: [leading, trailing], default: leading }
+      responses:
+        '200':
+          description: The matrix.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/SpectraMatrix' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/profile:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [results]
+      operationId: getProfile
+      summary: The rail profile over the result window after an iteration.
+      parameters:
+        - name: iteration
+          in: query
+          description: Iteration (default the last stored).
+          schema: { type: integer, minimum: 1 }
+        - name: decimate
+          in: query
+          description: Return every k-th sample.
+          schema: { type: integer, minimum: 1, maximum: 10000, default: 1 }
+      responses:
+        '200':
+          description: The profile.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Profile' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/receptance:
+    get:
+      tags: [reference]
+      operationId: getReceptance
+      summary: Point receptances of the canonical track (same JSON as `railwear receptance`).
+      parameters:
+        - name: pads
+          in: query
+          schema: { type: string, enum: [soft, stiff], default: soft }
+        - name: damper
+          in: query
+          schema: { type: string, enum: [none, lumped_mass, discrete_beam, continuous_beam], default: none }
+        - name: method
+          in: query
+          schema: { type: string, enum: [direct, modal], default: direct }
+        - name: from
+          in: query
+          description: Lowest frequency, Hz (finite, > 0).
+          schema: { type: number, default: 50 }
+        - name: to
+          in: query
+          description: Highest frequency, Hz (finite, > from, ≤ 20000).
+          schema: { type: number, default: 5000 }
+        - name: points
+          in: query
+          schema: { type: integer, minimum: 1, maximum: 100000, default: 400 }
+      responses:
+        '200':
+          description: The receptance report.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Receptance' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '422': { $ref: '#/components/responses/Problem' }
+  /v1/reference/roughness-limit:
+    get:
+      tags: [reference]
+      operationId: getRoughnessLimit
+      summary: The ISO 3095:2013 rail roughness limit.
+      responses:
+        '200':
+          description: The limit spectrum.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/RoughnessLimit' }
+  /healthz:
+    get:
+      tags: [operations]
+      operationId: healthz
+      summary: The process is alive.
+      responses:
+        '200':
+          description: Alive.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Health' }
+  /readyz:
+    get:
+      tags: [operations]
+      operationId: readyz
+      summary: The store answers and every worker runs.
+      responses:
+        '200':
+          description: Ready.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Health' }
+        '503': { $ref: '#/components/responses/Problem' }
+  /openapi.yaml:
+    get:
+      tags: [operations]
+      operationId: openapi
+      summary: This document.
+      responses:
+        '200':
+          description: OpenAPI 3.1 (YAML).
+          content:
+            application/yaml:
+              schema: { type: string }
+components:
+  parameters:
+    JobId:
+      name: id
+      in: path
+      required: true
+      schema: { type: string }
+  responses:
+    Problem:
+      description: An RFC 9457 problem.
+      content:
+        application/problem+json:
+          schema: { $ref: '#/components/schemas/Problem' }
+  schemas:
+    Problem:
+      type: object
+      required: [type, title, status, detail]
+      properties:
+        type: { type: string, description: 'A URI naming the problem type (urn:railwear:problem:…).' }
+        title: { type: string }
+        status: { type: integer, minimum: 400, maximum: 599 }
+        detail: { type: string }
+        field:
+          type: string
+          description: For 422 validation problems, the JSON path of the field (e.g. `traffic[1].share`; empty for the whole document).
+    JobStatus:
+      type: string
+      enum: [queued, running, succeeded, failed, cancelled]
+    JobSpec:
+      type: object
+      description: |
+        A job: track, traffic, iterations and model choices. Every field is optional and
+        unknown fields are refused (422, naming the path). The main fields are listed; the
+        nested objects follow `railwear spec` and the engine's `JobSpec` documentation.
+      additionalProperties: false
+      properties:
+        name: { type: string, maxLength: 200 }
+        track: { type: object }
+        traffic:
+          type: array
+          minItems: 1
+          maxItems: 10
+          items:
+            type: object
+            required: [train, share]
+            properties:
+              train: { oneOf: [ { type: string, enum: [freight, regional, ice] }, { type: object } ] }
+              share: { type: number, minimum: 0, maximum: 1 }
+              label: { type: string, minLength: 1, maxLength: 50 }
+        iterations: { type: integer, minimum: 1, maximum: 10000 }
+        passes_per_iteration: { type: number, minimum: 1, maximum: 100000000 }
+        initial_roughness: { type: object }
+        contact: { type: string, enum: [linear, hertz] }
+        contact_stiffness_n_per_m: { type: number, minimum: 10000000, maximum: 100000000000 }
+        wear: { type: object }
+        step_m: { type: number, minimum: 0.0001, maximum: 0.001 }
+        window: { type: object }
+        modal: { type: object }
+    Progress:
+      type: object
+      required: [iteration, iterations, cumulative_passes, total_passes, fraction]
+      properties:
+        iteration: { type: integer, minimum: 0, description: Last stored iteration. }
+        iterations: { type: integer, minimum: 1 }
+        cumulative_passes: { type: number, description: Wheel passages represented by the stored iterations. }
+        total_passes: { type: number }
+        fraction: { type: number, minimum: 0, maximum: 1 }
+    Job:
+      type: object
+      required: [id, name, status, progress, attempts, max_attempts, cancel_requested, error,
+                 created_at, updated_at, started_at, finished_at, links]
+      properties:
+        id: { type: string }
+        name: { type: string }
+        status: { $ref: '#/components/schemas/JobStatus' }
+        progress: { $ref: '#/components/schemas/Progress' }
+        attempts: { type: integer, minimum: 0, description: Claims by a worker so far. }
+        max_attempts: { type: integer, minimum: 1 }
+        cancel_requested: { type: boolean }
+        error: { type: [string, 'null'] }
+        created_at: { type: string, format: date-time }
+        updated_at: { type: string, format: date-time }
+        started_at: { type: [string, 'null'], format: date-time }
+        finished_at: { type: [string, 'null'], format: date-time }
+        links:
+          type: object
+          required: [self, iterations, events, spectra, profile]
+          properties:
+            self: { type: string }
+            iterations: { type: string }
+            events: { type: string }
+            spectra: { type: string }
+            profile: { type: string }
+        spec:
+          type: object
+          description: The normalised spec (defaults filled in); in single-job responses only.
+    JobPage:
+      type: object
+      required: [items, next_cursor]
+      properties:
+        items:
+          type: array
+          items: { $ref: '#/components/schemas/Job' }
+        next_cursor: { type: [string, 'null'] }
+    BandLevels:
+      type: array
+      description: 20 one-third-octave bands, 0.25 m to 0.00315 m (null where non-finite).
+      minItems: 20
+      maxItems: 20
+      items: { type: [number, 'null'] }
+    IterationSummary:
+      type: object
+      required: [iteration, cumulative_passes, mean_depth_m, rms_fluctuation_m,
+                 max_fluctuation_m, contact_lost, roughness_level_db, stored_at]
+      properties:
+        iteration: { type: integer, minimum: 1 }
+        cumulative_passes: { type: number }
+        mean_depth_m: { type: [number, 'null'], description: Uniform wear depth of this iteration, m. }
+        rms_fluctuation_m: { type: [number, 'null'], description: Rms of the applied fluctuating wear, m. }
+        max_fluctuation_m: { type: [number, 'null'], description: Largest applied fluctuating wear, m. }
+        contact_lost: { type: boolean }
+        roughness_level_db: { $ref: '#/components/schemas/BandLevels' }
+        stored_at: { type: string, format: date-time }
+    IterationPage:
+      type: object
+      required: [job_id, items, next_cursor]
+      properties:
+        job_id: { type: string }
+        items:
+          type: array
+          items: { $ref: '#/components/schemas/IterationSummary' }
+        next_cursor: { type: [string, 'null'] }
+    IterationResult:
+      type: object
+      required: [iteration, cumulative_passes, roughness_level_db, growth_rate_per_pass, trains, wear]
+      properties:
+        iteration: { type: integer, minimum: 1 }
+        cumulative_passes: { type: number }
+        roughness_level_db: { $ref: '#/components/schemas/BandLevels' }
+        growth_rate_per_pass: { $ref: '#/components/schemas/BandLevels' }
+        trains:
+          type: array
+          items:
+            type: object
+            required: [train, share, force_level_db, max_force_n, min_force_n, contact_lost, mean_wear_per_pass_m]
+            properties:
+              train: { type: string }
+              share: { type: number }
+              force_level_db:
+                type: object
+                required: [leading, trailing]
+                properties:
+                  leading: { $ref: '#/components/schemas/BandLevels' }
+                  trailing: { $ref: '#/components/schemas/BandLevels' }
+              max_force_n: { type: [number, 'null'] }
+              min_force_n: { type: [number, 'null'] }
+              contact_lost: { type: boolean }
+              mean_wear_per_pass_m: { type: [number, 'null'] }
+        wear:
+          type: object
+          required: [mean_depth_m, rms_fluctuation_m, max_fluctuation_m]
+          properties:
+            mean_depth_m: { type: [number, 'null'] }
+            rms_fluctuation_m: { type: [number, 'null'] }
+            max_fluctuation_m: { type: [number, 'null'] }
+    SpectraMatrix:
+      type: object
+      required: [job_id, quantity, unit, wavelength_m, iterations, cumulative_passes, values]
+      properties:
+        job_id: { type: string }
+        quantity: { type: string, enum: [roughness, growth, force] }
+        unit: { type: string }
+        train: { type: string }
+        wheel: { type: string, enum: [leading, trailing] }
+        wavelength_m:
+          type: array
+          description: Row labels, band centre wavelengths, m.
+          items: { type: number }
+        iterations:
+          type: array
+          description: Column labels.
+          items: { type: integer }
+        cumulative_passes:
+          type: array
+          items: { type: number }
+        values:
+          type: array
+          description: values[band][column] (null where non-finite).
+          items:
+            type: array
+            items: { type: [number, 'null'] }
+    Profile:
+      type: object
+      required: [job_id, iteration, x0_m, dx_m, decimate, heights_m]
+      properties:
+        job_id: { type: string }
+        iteration: { type: integer, minimum: 1 }
+        x0_m: { type: number, description: Position of the first sample, m. }
+        dx_m: { type: number, description: Spacing of the returned samples, m. }
+        decimate: { type: integer, minimum: 1 }
+        heights_m:
+          type: array
+          items: { type: [number, 'null'] }
+    Curve:
+      type: object
+      required: [x_m, magnitude_m_per_n, phase_rad]
+      properties:
+        x_m: { type: number }
+        magnitude_m_per_n: { type: array, items: { type: [number, 'null'] } }
+        phase_rad: { type: array, items: { type: [number, 'null'] } }
+    Receptance:
+      type: object
+      required: [method, pads, damper, frequency_hz, above_sleeper, mid_span, pinned_pinned_hz,
+                 pinned_pinned_level_db, modes, elapsed_s]
+      properties:
+        method: { type: string, enum: [direct, modal] }
+        pads: { type: string }
+        damper: { type: string }
+        frequency_hz: { type: array, items: { type: number } }
+        above_sleeper: { $ref: '#/components/schemas/Curve' }
+        mid_span: { $ref: '#/components/schemas/Curve' }
+        pinned_pinned_hz: { type: number }
+        pinned_pinned_level_db: { type: [number, 'null'] }
+        modes: { type: integer, minimum: 0 }
+        elapsed_s: { type: number }
+    RoughnessLimit:
+      type: object
+      required: [standard, unit, wavelength_m, level_db]
+      properties:
+        standard: { type: string }
+        unit: { type: string }
+        wavelength_m: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
+        level_db: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
+    Health:
+      type: object
+      required: [status]
+      properties:
+        status: { type: string }
+        workers: { type: integer }

@@ -1,0 +1,719 @@
+//! The figures: each a set of panels drawn as SVG with plotters, and the same series written as
+//! JSON next to it (`figNN_*.svg` + `figNN_*.json`).
+
+use std::path::Path;
+
+use plotters::prelude::*;
+use serde::Serialize;
+
+use super::compute::{PaperData, TrackCase};
+use super::{ReportError, write_json};
+use crate::physics::bands::BAND_COUNT;
+use crate::physics::damper::DamperDesign;
+use crate::physics::track::Pads;
+use crate::physics::vehicle::TrainKind;
+
+/// How a panel's x values are drawn.
+#[derive(Debug, Clone, Copy, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum XAxis {
+    /// One-third-octave wavelength band position (0 = 0.25 m … 19 = 0.00315 m): log
+    /// wavelength decreasing to the right; x values are band positions.
+    Wavelength,
+    /// log10 of frequency in Hz.
+    LogFrequency,
+    /// Plain linear axis.
+    Linear,
+}
+
+/// One curve.
+#[derive(Debug, Clone, Serialize)]
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// (x, y) points in the panel's units.
+    pub points: Vec<(f64, f64)>,
+    /// Colour index into the palette.
+    #[serde(skip)]
+    pub colour: usize,
+}
+
+/// A vertical marker line (e.g. a pinned–pinned wavelength).
+#[derive(Debug, Clone, Serialize)]
+pub struct Marker {
+    /// Position in the panel's x units.
+    pub x: f64,
+    /// Text drawn beside it.
+    pub label: String,
+    /// Colour index into the palette.
+    #[serde(skip)]
+    pub colour: usize,
+}
+
+/// One panel of a figure.
+#[derive(Debug, Clone, Serialize)]
+pub struct Panel {
+    /// Panel caption, e.g. "(a) soft pads".
+    pub caption: String,
+    /// X axis kind.
+    pub x_axis: XAxis,
+    /// X axis description with unit.
+    pub x_desc: String,
+    /// Y axis description with unit.
+    pub y_desc: String,
+    /// Curves.
+    pub series: Vec<Series>,
+    /// Vertical markers.
+    pub markers: Vec<Marker>,
+    /// Lowest y drawn (values below are clipped), if any.
+    #[serde(skip)]
+    pub y_floor: Option<f64>,
+}
+
+/// A figure: a title and panels side by side.
+#[derive(Debug, Clone, Serialize)]
+pub struct Figure {
+    /// File stem, e.g. `fig05_elastomer`.
+    pub name: String,
+    /// Title drawn on top.
+    pub title: String,
+    /// Panels, left to right.
+    pub panels: Vec<Panel>,
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(0, 0, 0),
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(127, 127, 127),
+];
+
+/// Band position of a wavelength `lambda_m` on the [`XAxis::Wavelength`] axis (centre of band n
+/// is 10^(−n/10) m; position = n − 6).
+pub fn wavelength_position(lambda_m: f64) -> f64 {
+    -10.0 * lambda_m.log10() - 6.0
+}
+
+fn label_x(axis: XAxis, nominal: &[f64], v: f64) -> String {
+    match axis {
+        XAxis::Wavelength => {
+            let i = v.round();
+            if (v - i).abs() < 1e-6
+                && i >= 0.0
+                && (i as usize) < nominal.len()
+                && (i as usize).is_multiple_of(2)
+            {
+                format!("{}", nominal[i as usize])
+            } else {
+                String::new()
+            }
+        }
+        XAxis::LogFrequency => {
+            let f = 10f64.powf(v);
+            let mag = 10f64.powf(f.log10().floor());
+            format!("{}", (f / mag).round() * mag)
+        }
+        XAxis::Linear => format!("{v:.3}"),
+    }
+}
+
+fn finite_range(values: impl Iterator<Item = f64>, floor: Option<f64>) -> Option<(f64, f64)> {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for v in values.filter(|v| v.is_finite()) {
+        let v = floor.map_or(v, |f| v.max(f));
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+fn draw_panel(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    panel: &Panel,
+    nominal: &[f64],
+) -> Result<(), String> {
+    let e = |e: &dyn std::fmt::Display| e.to_string();
+    let xs = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0));
+    let (x0, x1) = match panel.x_axis {
+        XAxis::Wavelength => (-0.5, BAND_COUNT as f64 - 0.5),
+        _ => finite_range(xs, None).unwrap_or((0.0, 1.0)),
+    };
+    let ys = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1));
+    let (mut y0, mut y1) = finite_range(ys, None).unwrap_or((0.0, 1.0));
+    if let Some(f) = panel.y_floor {
+        y0 = y0.max(f);
+    }
+    if y1 - y0 < 1e-12 {
+        y1 = y0 + 1.0;
+    }
+    let pad = 0.05 * (y1 - y0);
+    let (y0, y1) = (y0 - pad, y1 + pad);
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.caption, ("sans-serif", 16))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|x| e(&x))?;
+    let axis = panel.x_axis;
+    let fmt = move |v: &f64| label_x(axis, nominal, *v);
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(panel.x_desc.as_str())
+        .y_desc(panel.y_desc.as_str())
+        .x_label_formatter(&fmt);
+    if matches!(axis, XAxis::Wavelength) {
+        mesh.x_labels(BAND_COUNT + 1);
+    }
+    mesh.draw().map_err(|x| e(&x))?;
+    for m in &panel.markers {
+        let c = PALETTE[m.colour % PALETTE.len()];
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(m.x, y0), (m.x, y1)],
+                c.mix(0.6).stroke_width(1),
+            )))
+            .map_err(|x| e(&x))?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                m.label.clone(),
+                (m.x, y1 - 0.04 * (y1 - y0)),
+                ("sans-serif", 13).into_font().color(&c),
+            )))
+            .map_err(|x| e(&x))?;
+    }
+    for s in &panel.series {
+        let c = PALETTE[s.colour % PALETTE.len()];
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .map(|p| (p.0, p.1.max(y0)))
+            .collect();
+        let style = c.stroke_width(2);
+        chart
+            .draw_series(LineSeries::new(pts.clone(), style))
+            .map_err(|x| e(&x))?
+            .label(s.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        if pts.len() <= 40 {
+            chart
+                .draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))
+                .map_err(|x| e(&x))?;
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font(("sans-serif", 12))
+        .draw()
+        .map_err(|x| e(&x))?;
+    Ok(())
+}
+
+/// Draws `fig` into `dir/NAME.svg` and writes its series to `dir/NAME.json`.
+fn write_figure(dir: &Path, fig: &Figure, nominal: &[f64]) -> Result<Vec<String>, ReportError> {
+    let svg = format!("{}.svg", fig.name);
+    let path = dir.join(&svg);
+    let width = 560 * fig.panels.len().max(1) as u32;
+    let draw = || -> Result<(), String> {
+        let root = SVGBackend::new(&path, (width, 480)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let root = root
+            .titled(&fig.title, ("sans-serif", 18))
+            .map_err(|e| e.to_string())?;
+        let areas = root.split_evenly((1, fig.panels.len().max(1)));
+        for (a, p) in areas.iter().zip(&fig.panels) {
+            draw_panel(a, p, nominal)?;
+        }
+        root.present().map_err(|e| e.to_string())
+    };
+    draw().map_err(|message| ReportError::Draw {
+        path: path.clone(),
+        message,
+    })?;
+    let json = format!("{}.json", fig.name);
+    write_json(dir, &json, fig)?;
+    Ok(vec![svg, json])
+}
+
+fn band_points(values: &[f64]) -> Vec<(f64, f64)> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (i as f64, *v))
+        .collect()
+}
+
+fn design_label(d: DamperDesign) -> &'static str {
+    match d {
+        DamperDesign::None => "without rail dampers",
+        DamperDesign::LumpedMass => "lumped mass dampers",
+        DamperDesign::DiscreteBeam => "discrete beam dampers",
+        DamperDesign::ContinuousBeam => "continuous beam dampers",
+    }
+}
+
+fn pads_caption(p: Pads) -> &'static str {
+    match p {
+        Pads::Soft => "soft pads (2e8 N/m)",
+        Pads::Stiff => "stiff pads (8e8 N/m)",
+    }
+}
+
+const PANEL_LETTERS: [&str; 3] = ["(a)", "(b)", "(c)"];
+const GROWTH_UNIT: f64 = 1e-6;
+const WAVELENGTH_DESC: &str = "Wavelength (m), one-third-octave bands";
+
+fn tracks_of(data: &PaperData, pads: Pads) -> Vec<(DamperDesign, &TrackCase)> {
+    DamperDesign::ALL
+        .iter()
+        .filter_map(|d| data.track(pads, *d).map(|t| (*d, t)))
+        .collect()
+}
+
+/// Builds every figure from `data`, draws it and writes its JSON; returns the file names.
+pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportError> {
+    let nominal = data.band_nominal_m.clone();
+    let mut figs = Vec::new();
+    let fig5 = &data.fig5;
+    let logf: Vec<f64> = fig5.frequency_hz.iter().map(|f| f.log10()).collect();
+    figs.push(Figure {
+        name: "fig05_elastomer".into(),
+        title:
+            "Fig. 5 — damper elastomer: k_d + two Maxwell elements (canonical, tuned to 1050 Hz)"
+                .into(),
+        panels: vec![
+            Panel {
+                caption: "(a) equivalent loss factor Im k*/k_d".into(),
+                x_axis: XAxis::LogFrequency,
+                x_desc: "Frequency (Hz)".into(),
+                y_desc: "Im k* / k_d (–)".into(),
+                series: vec![
+                    Series {
+                        label: "as modelled".into(),
+                        points: logf
+                            .iter()
+                            .copied()
+                            .zip(fig5.loss_factor.iter().copied())
+                            .collect(),
+                        colour: 0,
+                    },
+                    Series {
+                        label: "nominal 0.34".into(),
+                        points: logf
+                            .iter()
+                            .map(|x| (*x, fig5.nominal_loss_factor))
+                            .collect(),
+                        colour: 1,
+                    },
+                ],
+                markers: vec![],
+                y_floor: None,
+            },
+            Panel {
+                caption: "(b) stiffness Re k*/k_d".into(),
+                x_axis: XAxis::LogFrequency,
+                x_desc: "Frequency (Hz)".into(),
+                y_desc: "Re k* / k_d (–)".into(),
+                series: vec![Series {
+                    label: "as modelled".into(),
+                    points: logf
+                        .iter()
+                        .copied()
+                        .zip(fig5.stiffness_ratio.iter().copied())
+                        .collect(),
+                    colour: 0,
+                }],
+                markers: vec![],
+                y_floor: None,
+            },
+        ],
+    });
+
+    let mut panels = Vec::new();
+    for (i, pads) in Pads::ALL.iter().enumerate() {
+        let series = tracks_of(data, *pads)
+            .iter()
+            .enumerate()
+            .map(|(c, (d, t))| Series {
+                label: format!("{} (f_pp {:.0} Hz)", design_label(*d), t.pinned_pinned_hz),
+                points: t
+                    .frequency_hz
+                    .iter()
+                    .map(|f| f.log10())
+                    .zip(t.receptance_db.iter().copied())
+                    .collect(),
+                colour: c,
+            })
+            .collect();
+        panels.push(Panel {
+            caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(*pads)),
+            x_axis: XAxis::LogFrequency,
+            x_desc: "Frequency (Hz)".into(),
+            y_desc: "Receptance |H| (dB re 1 m/N)".into(),
+            series,
+            markers: vec![],
+            y_floor: None,
+        });
+    }
+    figs.push(Figure {
+        name: "fig06_receptance".into(),
+        title: "Fig. 6 — vertical point receptance above a sleeper (x = 15.0 m), modal route"
+            .into(),
+        panels,
+    });
+
+    for (num, pads) in [(7, Pads::Soft), (8, Pads::Stiff)] {
+        let mut panels = Vec::new();
+        for (i, kind) in TrainKind::ALL.iter().enumerate() {
+            let mut series = Vec::new();
+            let mut markers = Vec::new();
+            for (c, (d, t)) in tracks_of(data, pads).iter().enumerate() {
+                if let Some(tc) = t.train(*kind) {
+                    series.push(Series {
+                        label: design_label(*d).into(),
+                        points: band_points(&tc.force_leading_db),
+                        colour: c,
+                    });
+                    if matches!(d, DamperDesign::None | DamperDesign::LumpedMass) {
+                        let n = if *d == DamperDesign::None { 1 } else { 2 };
+                        markers.push(Marker {
+                            x: wavelength_position(tc.pinned_pinned_wavelength_m),
+                            label: format!("{n}: {:.3} m", tc.pinned_pinned_wavelength_m),
+                            colour: c,
+                        });
+                    }
+                }
+            }
+            if series.is_empty() {
+                continue;
+            }
+            panels.push(Panel {
+                caption: format!(
+                    "{} {} ({:.2} m/s)",
+                    PANEL_LETTERS[i],
+                    kind.name(),
+                    kind.train().speed_m_s
+                ),
+                x_axis: XAxis::Wavelength,
+                x_desc: WAVELENGTH_DESC.into(),
+                y_desc: "Dynamic force, leading wheel (dB re 1 N)".into(),
+                series,
+                markers,
+                y_floor: Some(40.0),
+            });
+        }
+        figs.push(Figure {
+            name: format!("fig{num:02}_forces_{}", pads.name()),
+            title: format!(
+                "Fig. {num} — wheel–rail dynamic force band spectra, {}; markers: pinned–pinned wavelength V/f_pp (1 without, 2 with lumped-mass dampers)",
+                pads_caption(pads)
+            ),
+            panels,
+        });
+    }
+
+    let growth_panel = |i: usize, pads: Pads, series: Vec<Series>| Panel {
+        caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(pads)),
+        x_axis: XAxis::Wavelength,
+        x_desc: WAVELENGTH_DESC.into(),
+        y_desc: "Growth rate γ (1e-6 per wheel passage)".into(),
+        series,
+        markers: vec![],
+        y_floor: None,
+    };
+    let scaled = |g: &[f64]| band_points(&g.iter().map(|v| v / GROWTH_UNIT).collect::<Vec<_>>());
+    let mut panels = Vec::new();
+    for (i, pads) in Pads::ALL.iter().enumerate() {
+        let mut series = Vec::new();
+        if let Some(t) = data.track(*pads, DamperDesign::None) {
+            for (c, kind) in TrainKind::ALL.iter().enumerate() {
+                if let Some(tc) = t.train(*kind) {
+                    series.push(Series {
+                        label: kind.name().into(),
+                        points: scaled(&tc.growth_rate_per_pass),
+                        colour: c,
+                    });
+                }
+            }
+        }
+        panels.push(growth_panel(i, *pads, series));
+    }
+    figs.push(Figure {
+        name: "fig10_growth_undamped".into(),
+        title: "Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step)".into(),
+        panels,
+    });
+
+    let mut panels = Vec::new();
+    for (i, pads) in Pads::ALL.iter().enumerate() {
+        let series = tracks_of(data, *pads)
+            .iter()
+            .enumerate()
+            .filter_map(|(c, (d, t))| {
+                t.train(TrainKind::Freight).map(|tc| Series {
+                    label: design_label(*d).into(),
+                    points: scaled(&tc.growth_rate_per_pass),
+                    colour: c,
+                })
+            })
+            .collect();
+        panels.push(growth_panel(i, *pads, series));
+    }
+    figs.push(Figure {
+        name: "fig11_growth_freight_dampers".into(),
+        title: "Fig. 11 — freight roughness growth rate, four damper options (2e5 wheel passages)"
+            .into(),
+        panels,
+    });
+
+    let spectrum_panel = |i: usize, pads: Pads, mut series: Vec<Series>| {
+        series.insert(
+            0,
+            Series {
+                label: "initial roughness".into(),
+                points: band_points(&data.initial_levels_db),
+                colour: 0,
+            },
+        );
+        series.push(Series {
+            label: "ISO 3095 / TSI limit".into(),
+            points: band_points(&data.iso3095_limit_db),
+            colour: 7,
+        });
+        Panel {
+            caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(pads)),
+            x_axis: XAxis::Wavelength,
+            x_desc: WAVELENGTH_DESC.into(),
+            y_desc: "Roughness level (dB re 1 µm)".into(),
+            series,
+            markers: vec![],
+            y_floor: Some(-30.0),
+        }
+    };
+    let mut panels = Vec::new();
+    for (i, pads) in Pads::ALL.iter().enumerate() {
+        let mut series = Vec::new();
+        for (c, d) in [(1, DamperDesign::None), (3, DamperDesign::DiscreteBeam)] {
+            if let Some(tc) = data
+                .track(*pads, d)
+                .and_then(|t| t.train(TrainKind::Freight))
+            {
+                series.push(Series {
+                    label: format!("after 2e5 passages, {}", design_label(d)),
+                    points: band_points(&tc.final_levels_db),
+                    colour: c,
+                });
+            }
+        }
+        panels.push(spectrum_panel(i, *pads, series));
+    }
+    figs.push(Figure {
+        name: "fig12_roughness_freight".into(),
+        title: "Fig. 12 — rail roughness spectrum after 2e5 freight wheel passages".into(),
+        panels,
+    });
+
+    let mut panels = Vec::new();
+    for (i, d) in [DamperDesign::None, DamperDesign::DiscreteBeam]
+        .iter()
+        .enumerate()
+    {
+        if let Some(tc) = data
+            .track(Pads::Soft, *d)
+            .and_then(|t| t.train(TrainKind::Freight))
+        {
+            let x: Vec<f64> = data.bay_x_m.clone();
+            panels.push(Panel {
+                caption: format!("{} soft pads, {}", PANEL_LETTERS[i], design_label(*d)),
+                x_axis: XAxis::Linear,
+                x_desc: "Position along the rail x (m); sleepers at 15.0 and 15.6 m".into(),
+                y_desc: "Rail surface height r(x) (µm)".into(),
+                series: vec![
+                    Series {
+                        label: "initial profile".into(),
+                        points: x
+                            .iter()
+                            .copied()
+                            .zip(data.bay_initial_um.iter().copied())
+                            .collect(),
+                        colour: 0,
+                    },
+                    Series {
+                        label: "after 2e5 freight passages".into(),
+                        points: x
+                            .iter()
+                            .copied()
+                            .zip(tc.bay_final_um.iter().copied())
+                            .collect(),
+                        colour: 1,
+                    },
+                ],
+                markers: vec![],
+                y_floor: None,
+            });
+        }
+    }
+    figs.push(Figure {
+        name: "fig13_bay_profile".into(),
+        title: "Fig. 13 — roughness profile of one sleeper bay before and after 2e5 freight wheel passages".into(),
+        panels,
+    });
+
+    let mut g14 = Vec::new();
+    let mut g15 = Vec::new();
+    for (i, pads) in Pads::ALL.iter().enumerate() {
+        let mut gs = Vec::new();
+        let mut ls = Vec::new();
+        for (c, d) in [(0, DamperDesign::None), (1, DamperDesign::LumpedMass)] {
+            if let Some(m) = data.mixed(*pads, d) {
+                gs.push(Series {
+                    label: design_label(d).into(),
+                    points: scaled(&m.growth_rate_per_pass),
+                    colour: c,
+                });
+                ls.push(Series {
+                    label: format!("after 2e5 passages, {}", design_label(d)),
+                    points: band_points(&m.final_levels_db),
+                    colour: c + 1,
+                });
+            }
+        }
+        if !gs.is_empty() {
+            g14.push(growth_panel(i, *pads, gs));
+            g15.push(spectrum_panel(i, *pads, ls));
+        }
+    }
+    figs.push(Figure {
+        name: "fig14_growth_mixed".into(),
+        title: "Fig. 14 — mixed traffic (44 % freight, 22 % regional, 34 % ICE) growth rate, engine, one step of 2e5".into(),
+        panels: g14,
+    });
+    figs.push(Figure {
+        name: "fig15_roughness_mixed".into(),
+        title: "Fig. 15 — mixed traffic roughness spectrum after 2e5 wheel passages".into(),
+        panels: g15,
+    });
+
+    let mut e16 = Vec::new();
+    let mut e17 = Vec::new();
+    let tracked = [0.04, 0.025];
+    for (i, pads) in Pads::ALL.iter().enumerate() {
+        let mut s16 = Vec::new();
+        let mut s17 = Vec::new();
+        for (di, d) in [DamperDesign::None, DamperDesign::LumpedMass]
+            .iter()
+            .enumerate()
+        {
+            let Some(m) = data.mixed(*pads, *d) else {
+                continue;
+            };
+            for (bi, lambda) in tracked.iter().enumerate() {
+                let Some(k) = nominal.iter().position(|n| (n - lambda).abs() < 1e-9) else {
+                    continue;
+                };
+                let c = 1 + 2 * di + bi;
+                s16.push(Series {
+                    label: format!(
+                        "{lambda} m, {}, {}×{:.0e}",
+                        design_label(*d),
+                        m.iterations,
+                        m.passes_per_iteration
+                    ),
+                    points: m
+                        .passes
+                        .iter()
+                        .zip(&m.levels_db)
+                        .map(|(n, l)| (*n, l[k]))
+                        .collect(),
+                    colour: c,
+                });
+                s16.push(Series {
+                    label: format!("{lambda} m, {}, one step", design_label(*d)),
+                    points: vec![
+                        (0.0, data.initial_levels_db[k]),
+                        (data.passes, m.final_levels_db[k]),
+                    ],
+                    colour: c,
+                });
+            }
+            if let Some(last) = m.levels_db.last() {
+                s17.push(Series {
+                    label: format!(
+                        "{}, {}×{:.0e}",
+                        design_label(*d),
+                        m.iterations,
+                        m.passes_per_iteration
+                    ),
+                    points: band_points(last),
+                    colour: 1 + 2 * di,
+                });
+            }
+            s17.push(Series {
+                label: format!("{}, one step 2e5", design_label(*d)),
+                points: band_points(&m.final_levels_db),
+                colour: 2 + 2 * di,
+            });
+        }
+        if !s16.is_empty() {
+            e16.push(Panel {
+                caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(*pads)),
+                x_axis: XAxis::Linear,
+                x_desc: "Wheel passages".into(),
+                y_desc: "Band roughness level (dB re 1 µm)".into(),
+                series: s16,
+                markers: vec![],
+                y_floor: None,
+            });
+            let mut with_initial = vec![Series {
+                label: "initial roughness".into(),
+                points: band_points(&data.initial_levels_db),
+                colour: 0,
+            }];
+            with_initial.extend(s17);
+            e17.push(Panel {
+                caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(*pads)),
+                x_axis: XAxis::Wavelength,
+                x_desc: WAVELENGTH_DESC.into(),
+                y_desc: "Roughness level (dB re 1 µm)".into(),
+                series: with_initial,
+                markers: vec![],
+                y_floor: Some(-30.0),
+            });
+        }
+    }
+    figs.push(Figure {
+        name: "fig16_evolution_bands".into(),
+        title: "Beyond the paper — mixed traffic: band level vs passages, multi-iteration evolution vs the single-step extrapolation".into(),
+        panels: e16,
+    });
+    figs.push(Figure {
+        name: "fig17_evolution_spectra".into(),
+        title: "Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step".into(),
+        panels: e17,
+    });
+
+    let mut files = Vec::new();
+    for f in &figs {
+        if f.panels.is_empty() {
+            continue;
+        }
+        files.extend(write_figure(dir, f, &nominal)?);
+    }
+    write_json(dir, "paper_data.json", data)?;
+    files.push("paper_data.json".into());
+    Ok(files)
+}

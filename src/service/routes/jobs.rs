@@ -1,0 +1,382 @@
+//! `/v1/jobs`: submit (with `Idempotency-Key`), list (status filter, cursor pages), show,
+//! cancel and delete.
+
+use axum::Router;
+use axum::body::Bytes;
+use axum::extract::State;
+use axum::extract::rejection::BytesRejection;
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use serde::{Deserialize, Serialize};
+use serde_json::value::RawValue;
+
+use super::{ApiPath, ApiQuery};
+use crate::engine::spec::parse_spec;
+use crate::service::AppState;
+use crate::service::error::ApiError;
+use crate::service::store::{Cancelled, Inserted, JobRow, JobStatus, NewJob, rfc3339};
+
+/// Routes of this resource.
+pub fn routes() -> Router<AppState> {
+    Router::new()
+        .route("/v1/jobs", post(submit).get(list))
+        .route("/v1/jobs/{id}", get(show).delete(remove))
+        .route("/v1/jobs/{id}/cancel", post(cancel))
+}
+
+/// Progress of a job.
+#[derive(Serialize)]
+pub struct Progress {
+    /// Last stored iteration.
+    pub iteration: i64,
+    /// Iterations requested.
+    pub iterations: i64,
+    /// Wheel passages represented by the stored iterations.
+    pub cumulative_passes: f64,
+    /// Wheel passages of the whole job.
+    pub total_passes: f64,
+    /// iteration / iterations (0 to 1).
+    pub fraction: f64,
+}
+
+/// Links of a job.
+#[derive(Serialize)]
+pub struct Links {
+    #[serde(rename = "self")]
+    this: String,
+    iterations: String,
+    events: String,
+    spectra: String,
+    profile: String,
+}
+
+/// A job as the API shows it.
+#[derive(Serialize)]
+pub struct JobView {
+    id: String,
+    name: String,
+    status: JobStatus,
+    progress: Progress,
+    attempts: i64,
+    max_attempts: i64,
+    cancel_requested: bool,
+    error: Option<String>,
+    created_at: String,
+    updated_at: String,
+    started_at: Option<String>,
+    finished_at: Option<String>,
+    links: Links,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spec: Option<Box<RawValue>>,
+}
+
+impl JobView {
+    /// The view of a row, with its normalised spec when `with_spec`.
+    pub fn of(row: &JobRow, with_spec: bool) -> Self {
+        let base = format!("/v1/jobs/{}", row.id);
+        let spec = if with_spec {
+            RawValue::from_string(row.spec_json.clone()).ok()
+        } else {
+            None
+        };
+        JobView {
+            id: row.id.clone(),
+            name: row.name.clone(),
+            status: row.status,
+            progress: Progress {
+                iteration: row.iterations_done,
+                iterations: row.iterations,
+                cumulative_passes: row.cumulative_passes,
+                total_passes: row.passes_per_iteration * row.iterations as f64,
+                fraction: row.iterations_done as f64 / (row.iterations.max(1)) as f64,
+            },
+            attempts: row.attempts,
+            max_attempts: row.max_attempts,
+            cancel_requested: row.cancel_requested,
+            error: row.error.clone(),
+            created_at: rfc3339(row.created_ms),
+            updated_at: rfc3339(row.updated_ms),
+            started_at: row.started_ms.map(rfc3339),
+            finished_at: row.finished_ms.map(rfc3339),
+            links: Links {
+                iterations: format!("{base}/iterations"),
+                events: format!("{base}/events"),
+                spectra: format!("{base}/spectra"),
+                profile: format!("{base}/profile"),
+                this: base,
+            },
+            spec,
+        }
+    }
+}
+
+fn json_response(status: StatusCode, body: &impl Serialize) -> Response {
+    match serde_json::to_vec(body) {
+        Ok(bytes) => (
+            status,
+            [(
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("application/json"),
+            )],
+            bytes,
+        )
+            .into_response(),
+        Err(e) => ApiError::Internal(format!("serialise: {e}")).into_response(),
+    }
+}
+
+/// Whether a Content-Type is JSON (`application/json` or `application/*+json`, any params).
+fn is_json(content_type: &str) -> bool {
+    let essence = content_type
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_ascii_lowercase();
+    essence == "application/json"
+        || (essence.starts_with("application/") && essence.ends_with("+json"))
+}
+
+/// The largest accepted Idempotency-Key, bytes.
+const MAX_KEY_LEN: usize = 255;
+
+fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
+    let Some(v) = headers.get("idempotency-key") else {
+        return Ok(None);
+    };
+    let bad = || {
+        ApiError::BadRequest(format!(
+            "Idempotency-Key must be 1 to {MAX_KEY_LEN} visible ASCII characters"
+        ))
+    };
+    let s = v.to_str().map_err(|_| bad())?.trim();
+    if s.is_empty() || s.len() > MAX_KEY_LEN || !s.bytes().all(|b| b.is_ascii_graphic()) {
+        return Err(bad());
+    }
+    Ok(Some(s.to_string()))
+}
+
+/// Parses and validates a job body: 400 if it is not JSON at all, 422 naming the field path
+/// otherwise. Non-finite numbers cannot be written in JSON: `NaN`/`Infinity` tokens are
+/// malformed JSON (400) and overflowing literals such as `1e400` are rejected as out of range
+/// (422) by their field.
+pub fn parse_job_body(body: &[u8]) -> Result<crate::engine::spec::Scenario, ApiError> {
+    let text = std::str::from_utf8(body)
+        .map_err(|e| ApiError::MalformedJson(format!("the body is not UTF-8: {e}")))?;
+    if !text.trim_start().starts_with('{') {
+        return match serde_json::from_str::<serde::de::IgnoredAny>(text) {
+            Err(syntax) => Err(ApiError::MalformedJson(syntax.to_string())),
+            Ok(_) => Err(ApiError::Validation {
+                field: String::new(),
+                message: "the job spec must be a JSON object".to_string(),
+            }),
+        };
+    }
+    match parse_spec(text) {
+        Ok(spec) => spec.validate().map_err(|e| ApiError::Validation {
+            field: e.field,
+            message: e.message,
+        }),
+        Err(e) => {
+            // Syntax (not a JSON document) or data (a field of the wrong type or range)?
+            match serde_json::from_str::<serde::de::IgnoredAny>(text) {
+                Err(syntax) => Err(ApiError::MalformedJson(syntax.to_string())),
+                Ok(_) => Err(ApiError::Validation {
+                    field: e.field,
+                    message: e.message,
+                }),
+            }
+        }
+    }
+}
+
+async fn submit(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Response, ApiError> {
+    let content_type = headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("");
+    if !is_json(content_type) {
+        let shown = if content_type.is_empty() {
+            "no Content-Type"
+        } else {
+            content_type
+        };
+        return Err(ApiError::UnsupportedMediaType(shown.to_string()));
+    }
+    let body = body?;
+    let key = idempotency_key(&headers)?;
+    let scenario = parse_job_body(&body)?;
+    let spec_json =
+        serde_json::to_string(&scenario.spec).map_err(|e| ApiError::Internal(e.to_string()))?;
+    let labels: Vec<&str> = scenario.trains.iter().map(|t| t.label.as_str()).collect();
+    let train_labels_json =
+        serde_json::to_string(&labels).map_err(|e| ApiError::Internal(e.to_string()))?;
+    let new = NewJob {
+        name: scenario.spec.name.clone(),
+        spec_json,
+        train_labels_json,
+        iterations: scenario.spec.iterations,
+        passes_per_iteration: scenario.spec.passes_per_iteration,
+        max_attempts: state.config.max_attempts,
+        idempotency_key: key,
+    };
+    let (status, row) = match state.store.insert_job(new).await? {
+        Inserted::Created(row) => {
+            tracing::info!(job = %row.id, "job queued");
+            state.hub.job_submitted();
+            (StatusCode::CREATED, row)
+        }
+        Inserted::Existing(row) => (StatusCode::OK, row),
+    };
+    let mut resp = json_response(status, &JobView::of(&row, true));
+    if let Ok(loc) = HeaderValue::from_str(&format!("/v1/jobs/{}", row.id)) {
+        resp.headers_mut().insert(header::LOCATION, loc);
+    }
+    Ok(resp)
+}
+
+/// Query of `GET /v1/jobs`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ListQuery {
+    status: Option<JobStatus>,
+    limit: Option<u32>,
+    cursor: Option<String>,
+}
+
+/// A page of jobs.
+#[derive(Serialize)]
+struct JobPage {
+    items: Vec<JobView>,
+    next_cursor: Option<String>,
+}
+
+/// The largest page.
+const MAX_PAGE: u32 = 100;
+
+async fn list(
+    State(state): State<AppState>,
+    ApiQuery(q): ApiQuery<ListQuery>,
+) -> Result<Response, ApiError> {
+    let limit = q.limit.unwrap_or(20);
+    if !(1..=MAX_PAGE).contains(&limit) {
+        return Err(ApiError::BadRequest(format!(
+            "limit must be from 1 to {MAX_PAGE} (got {limit})"
+        )));
+    }
+    let before = match q.cursor.as_deref() {
+        None | Some("") => None,
+        Some(c) => Some(c.parse::<i64>().ok().filter(|v| *v > 0).ok_or_else(|| {
+            ApiError::BadRequest("cursor is not one this service issued".to_string())
+        })?),
+    };
+    let rows = state.store.list_jobs(q.status, before, limit).await?;
+    let next_cursor = if rows.len() == limit as usize {
+        rows.last().map(|r| r.seq.to_string())
+    } else {
+        None
+    };
+    let items = rows.iter().map(|r| JobView::of(r, false)).collect();
+    Ok(json_response(
+        StatusCode::OK,
+        &JobPage { items, next_cursor },
+    ))
+}
+
+/// The job `id` or 404.
+pub async fn find_job(state: &AppState, id: &str) -> Result<JobRow, ApiError> {
+    state
+        .store
+        .get_job(id)
+        .await?
+        .ok_or_else(|| ApiError::NotFound(format!("job {id}")))
+}
+
+async fn show(
+    State(state): State<AppState>,
+    ApiPath(id): ApiPath<String>,
+) -> Result<Response, ApiError> {
+    let row = find_job(&state, &id).await?;
+    Ok(json_response(StatusCode::OK, &JobView::of(&row, true)))
+}
+
+async fn cancel(
+    State(state): State<AppState>,
+    ApiPath(id): ApiPath<String>,
+) -> Result<Response, ApiError> {
+    let out = state
+        .store
+        .cancel_job(&id)
+        .await?
+        .ok_or_else(|| ApiError::NotFound(format!("job {id}")))?;
+    state.hub.job_changed(&id);
+    match out {
+        Cancelled::Now(row) => Ok(json_response(StatusCode::OK, &JobView::of(&row, false))),
+        Cancelled::Requested(row) => Ok(json_response(
+            StatusCode::ACCEPTED,
+            &JobView::of(&row, false),
+        )),
+        Cancelled::AlreadyFinished(row) if row.status == JobStatus::Cancelled => {
+            Ok(json_response(StatusCode::OK, &JobView::of(&row, false)))
+        }
+        Cancelled::AlreadyFinished(row) => Err(ApiError::Conflict(format!(
+            "job {id} has already {}",
+            row.status.as_str()
+        ))),
+    }
+}
+
+async fn remove(
+    State(state): State<AppState>,
+    ApiPath(id): ApiPath<String>,
+) -> Result<Response, ApiError> {
+    match state.store.delete_job(&id).await? {
+        None => Err(ApiError::NotFound(format!("job {id}"))),
+        Some(false) => Err(ApiError::Conflict(format!(
+            "job {id} is not finished: cancel it first"
+        ))),
+        Some(true) => {
+            state.hub.job_changed(&id);
+            Ok(StatusCode::NO_CONTENT.into_response())
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_content_types() {
+        assert!(is_json("application/json"));
+        assert!(is_json("Application/JSON; charset=utf-8"));
+        assert!(is_json("application/merge-patch+json"));
+        assert!(!is_json("text/plain"));
+        assert!(!is_json(""));
+    }
+
+    #[test]
+    fn non_finite_inputs_are_refused() {
+        assert!(matches!(
+            parse_job_body(br#"{"passes_per_iteration": NaN}"#),
+            Err(ApiError::MalformedJson(_))
+        ));
+        assert!(matches!(
+            parse_job_body(br#"{"passes_per_iteration": Infinity}"#),
+            Err(ApiError::MalformedJson(_))
+        ));
+        match parse_job_body(br#"{"passes_per_iteration": 1e400}"#) {
+            Err(ApiError::Validation { field, .. }) => assert_eq!(field, "passes_per_iteration"),
+            other => panic!("expected 422, got {other:?}"),
+        }
+        match parse_job_body(br#"{"passes_per_iteration": "inf"}"#) {
+            Err(ApiError::Validation { field, .. }) => assert_eq!(field, "passes_per_iteration"),
+            other => panic!("expected 422, got {other:?}"),
+        }
+    }
+}

@@ -1,0 +1,195 @@
+//! `GET /v1/jobs/{id}/spectra?quantity=roughness|growth|force&train=…&wheel=leading|trailing`:
+//! a band × iteration matrix for heat maps and waterfall charts, decoded from the exact BLOBs.
+//! Non-finite values (e.g. the level of an empty band) are sent as JSON `null`.
+
+use axum::Router;
+use axum::extract::State;
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+use serde::{Deserialize, Serialize};
+
+use super::jobs::find_job;
+use super::{ApiPath, ApiQuery};
+use crate::physics::bands::{BAND_COUNT, nominal_centres_m};
+use crate::service::AppState;
+use crate::service::error::ApiError;
+use crate::service::store::SpectraRow;
+
+/// Routes of this resource.
+pub fn routes() -> Router<AppState> {
+    Router::new().route("/v1/jobs/{id}/spectra", get(spectra))
+}
+
+/// Which spectrum.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    /// Roughness band levels, dB re 1 µm.
+    #[default]
+    Roughness,
+    /// Growth rates since the start, per wheel passage.
+    Growth,
+    /// Dynamic contact force band levels, dB re 1 N.
+    Force,
+}
+
+/// Which wheel of a train's wheel pair.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Wheel {
+    /// The leading wheel.
+    #[default]
+    Leading,
+    /// The trailing wheel.
+    Trailing,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SpectraQuery {
+    quantity: Option<Quantity>,
+    train: Option<String>,
+    wheel: Option<Wheel>,
+}
+
+/// A band × iteration matrix.
+#[derive(Serialize, Debug)]
+pub struct Matrix {
+    job_id: String,
+    quantity: Quantity,
+    unit: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    train: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wheel: Option<Wheel>,
+    /// Row labels: nominal band centre wavelengths, m (longest first).
+    wavelength_m: Vec<f64>,
+    /// Column labels: iteration numbers.
+    iterations: Vec<i64>,
+    /// Wheel passages after each iteration.
+    cumulative_passes: Vec<f64>,
+    /// `values[band][column]`; non-finite values are `null`.
+    values: Vec<Vec<Option<f64>>>,
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+/// Builds the matrix: `pick(row)` returns the 20 band values of one iteration.
+pub fn matrix(
+    rows: &[SpectraRow],
+    pick: impl Fn(&SpectraRow) -> Option<&[f64]>,
+) -> (Vec<i64>, Vec<f64>, Vec<Vec<Option<f64>>>) {
+    let mut values: Vec<Vec<Option<f64>>> = (0..BAND_COUNT)
+        .map(|_| Vec::with_capacity(rows.len()))
+        .collect();
+    let mut iterations = Vec::with_capacity(rows.len());
+    let mut passes = Vec::with_capacity(rows.len());
+    for r in rows {
+        let bands = pick(r);
+        iterations.push(r.iteration);
+        passes.push(r.cumulative_passes);
+        for (b, col) in values.iter_mut().enumerate() {
+            col.push(bands.and_then(|v| v.get(b)).copied().and_then(finite));
+        }
+    }
+    (iterations, passes, values)
+}
+
+async fn spectra(
+    State(state): State<AppState>,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<SpectraQuery>,
+) -> Result<Response, ApiError> {
+    let job = find_job(&state, &id).await?;
+    let quantity = q.quantity.unwrap_or_default();
+    let (train, wheel, unit) = match quantity {
+        Quantity::Roughness | Quantity::Growth => {
+            if q.train.is_some() || q.wheel.is_some() {
+                return Err(ApiError::BadRequest(
+                    "train and wheel apply to quantity=force only".to_string(),
+                ));
+            }
+            let unit = if quantity == Quantity::Roughness {
+                "dB re 1 µm"
+            } else {
+                "1/wheel passage"
+            };
+            (None, None, unit)
+        }
+        Quantity::Force => {
+            let labels: Vec<String> = serde_json::from_str(&job.train_labels_json)
+                .map_err(|e| ApiError::Internal(e.to_string()))?;
+            let index = match &q.train {
+                Some(t) => labels.iter().position(|l| l == t).ok_or_else(|| {
+                    ApiError::BadRequest(format!(
+                        "train {t:?} is not in this job (trains: {})",
+                        labels.join(", ")
+                    ))
+                })?,
+                None if labels.len() == 1 => 0,
+                None => {
+                    return Err(ApiError::BadRequest(format!(
+                        "quantity=force needs train= (one of: {})",
+                        labels.join(", ")
+                    )));
+                }
+            };
+            (
+                Some((index, labels[index].clone())),
+                Some(q.wheel.unwrap_or_default()),
+                "dB re 1 N",
+            )
+        }
+    };
+    let rows = state.store.spectra(&id).await?;
+    let (iterations, cumulative_passes, values) = match (&train, wheel) {
+        (Some((t, _)), Some(w)) => {
+            let offset = (t * 2 + usize::from(w == Wheel::Trailing)) * BAND_COUNT;
+            matrix(&rows, |r| r.force_db.get(offset..offset + BAND_COUNT))
+        }
+        _ if quantity == Quantity::Growth => matrix(&rows, |r| Some(r.growth_per_pass.as_slice())),
+        _ => matrix(&rows, |r| Some(r.roughness_db.as_slice())),
+    };
+    Ok(axum::Json(Matrix {
+        job_id: id,
+        quantity,
+        unit,
+        train: train.map(|(_, l)| l),
+        wheel,
+        wavelength_m: nominal_centres_m().to_vec(),
+        iterations,
+        cumulative_passes,
+        values,
+    })
+    .into_response())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_values_become_null() {
+        let mut r = vec![1.0; BAND_COUNT];
+        r[3] = f64::NEG_INFINITY;
+        r[4] = f64::NAN;
+        let rows = vec![SpectraRow {
+            iteration: 1,
+            cumulative_passes: 1e4,
+            roughness_db: r,
+            growth_per_pass: vec![],
+            force_db: vec![],
+        }];
+        let (_, _, values) = matrix(&rows, |r| Some(r.roughness_db.as_slice()));
+        assert_eq!(values[2], vec![Some(1.0)]);
+        assert_eq!(values[3], vec![None]);
+        assert_eq!(values[4], vec![None]);
+        let json = serde_json::to_string(&values[3]).expect("json");
+        assert_eq!(json, "[null]");
+        // A missing spectrum (short BLOB) is null too, never a panic.
+        let (_, _, values) = matrix(&rows, |r| Some(r.growth_per_pass.as_slice()));
+        assert_eq!(values[0], vec![None]);
+    }
+}

@@ -1,0 +1,328 @@
+//! Workers: claim a job, build its engine and run its iterations on blocking threads (at most
+//! `--workers` CPU tasks at once, shared with receptance requests), storing each iteration
+//! through the fenced queue. Cancellation and shutdown are cooperative, between iterations.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use tokio::sync::Semaphore;
+use tokio_util::sync::CancellationToken;
+use tracing::Instrument;
+
+use super::AppState;
+use super::queue::{self, AfterStore, Claimed, IterationRecord, QueueError};
+use crate::engine::evolution::{Engine, IterationResult, State};
+use crate::engine::spec::{PROFILE_DX_M, Scenario, parse_spec};
+use crate::physics::roughness::Profile;
+
+/// Why a CPU task did not return a value.
+#[derive(Debug, thiserror::Error)]
+pub enum CpuError {
+    /// The CPU pool is closed (shutting down).
+    #[error("the CPU pool is closed")]
+    Closed,
+    /// The task panicked.
+    #[error("the computation panicked")]
+    Panicked,
+}
+
+/// Runs `f` on the blocking pool once one of the `--workers` CPU permits is free, inside the
+/// caller's tracing span.
+pub async fn run_cpu<T, F>(cpu: &Arc<Semaphore>, f: F) -> Result<T, CpuError>
+where
+    T: Send + 'static,
+    F: FnOnce() -> T + Send + 'static,
+{
+    let permit = cpu
+        .clone()
+        .acquire_owned()
+        .await
+        .map_err(|_| CpuError::Closed)?;
+    let span = tracing::Span::current();
+    tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        span.in_scope(f)
+    })
+    .await
+    .map_err(|_| CpuError::Panicked)
+}
+
+/// Keeps `alive` counting the running worker loops (for `/readyz`).
+struct AliveGuard(Arc<AtomicUsize>);
+
+impl Drop for AliveGuard {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+/// One worker loop: claim, run, repeat, until `shutdown`.
+pub async fn worker_loop(state: AppState, index: u32) {
+    state.workers_alive.fetch_add(1, Ordering::SeqCst);
+    let _alive = AliveGuard(state.workers_alive.clone());
+    let notify = state.hub.submitted();
+    let poll = Duration::from_millis(state.config.poll_ms.max(10));
+    let lease_ms = state.config.lease_ms();
+    tracing::info!(worker = index, "worker started");
+    while !state.shutdown.is_cancelled() {
+        let notified = notify.notified();
+        tokio::pin!(notified);
+        notified.as_mut().enable();
+        let owner = format!("w{index}-{}", uuid::Uuid::new_v4());
+        match queue::claim(&state.store, &owner, lease_ms).await {
+            Ok(Some(claim)) => {
+                let span = tracing::info_span!("job", job = %claim.id, attempt = claim.attempt);
+                run_job(&state, claim).instrument(span).await;
+                continue;
+            }
+            Ok(None) => {}
+            Err(e) => tracing::error!(error = %e, "claim failed"),
+        }
+        tokio::select! {
+            _ = state.shutdown.cancelled() => break,
+            _ = &mut notified => {}
+            _ = tokio::time::sleep(poll) => {}
+        }
+    }
+    tracing::info!(worker = index, "worker stopped");
+}
+
+/// The reaper loop: re-queues expired leases and applies retention, until `shutdown`.
+pub async fn reaper_loop(state: AppState) {
+    let period = Duration::from_millis((state.config.lease_ms() / 2).clamp(200, 60_000) as u64);
+    let retention = match state.config.retention_hours {
+        0 => None,
+        h => Some(i64::try_from(h.saturating_mul(3_600_000)).unwrap_or(i64::MAX)),
+    };
+    loop {
+        match queue::reap(&state.store, retention).await {
+            Ok(r) if r != queue::Reaped::default() => {
+                tracing::info!(
+                    requeued = r.requeued,
+                    ended = r.ended,
+                    purged = r.purged,
+                    "reaper"
+                );
+                state.hub.job_submitted();
+            }
+            Ok(_) => {}
+            Err(e) => tracing::error!(error = %e, "reaper failed"),
+        }
+        tokio::select! {
+            _ = state.shutdown.cancelled() => break,
+            _ = tokio::time::sleep(period) => {}
+        }
+    }
+}
+
+async fn heartbeat_loop(
+    state: AppState,
+    claim: Claimed,
+    stop: CancellationToken,
+    lost: CancellationToken,
+) {
+    let lease_ms = state.config.lease_ms();
+    let period = Duration::from_millis((lease_ms / 3).max(100) as u64);
+    loop {
+        tokio::select! {
+            _ = stop.cancelled() => return,
+            _ = tokio::time::sleep(period) => {}
+        }
+        match queue::heartbeat(&state.store, &claim.id, &claim.owner, lease_ms).await {
+            Ok(()) => {}
+            Err(QueueError::LeaseLost) => {
+                tracing::warn!("lease lost; stopping this job");
+                lost.cancel();
+                return;
+            }
+            Err(e) => tracing::warn!(error = %e, "heartbeat failed"),
+        }
+    }
+}
+
+/// How a job run ended (for the log).
+#[derive(Debug)]
+enum Ended {
+    Succeeded,
+    Cancelled,
+    HandedBack,
+    Failed(String),
+    LeaseLost,
+    Store(sqlx::Error),
+}
+
+async fn run_job(state: &AppState, claim: Claimed) {
+    tracing::info!(
+        from = claim.iterations_done,
+        of = claim.iterations,
+        "job claimed"
+    );
+    state.hub.job_changed(&claim.id);
+    let stop = CancellationToken::new();
+    let lost = CancellationToken::new();
+    let hb = tokio::spawn(
+        heartbeat_loop(state.clone(), claim.clone(), stop.clone(), lost.clone())
+            .instrument(tracing::Span::current()),
+    );
+    let ended = drive(state, &claim, &lost).await;
+    stop.cancel();
+    let _ = hb.await;
+    let written = match &ended {
+        Ended::Failed(msg) => queue::fail(&state.store, &claim, msg.clone()).await,
+        Ended::Cancelled => queue::finish_cancelled(&state.store, &claim).await,
+        Ended::HandedBack => queue::hand_back(&state.store, &claim).await,
+        Ended::Succeeded | Ended::LeaseLost | Ended::Store(_) => Ok(()),
+    };
+    match (&ended, written) {
+        (Ended::Store(e), _) => {
+            tracing::error!(error = %e, "store failed; the lease will expire and the job be retried")
+        }
+        (_, Err(e)) => tracing::warn!(error = %e, ?ended, "could not record the job's end"),
+        (_, Ok(())) => tracing::info!(?ended, "job run ended"),
+    }
+    state.hub.job_changed(&claim.id);
+    if matches!(ended, Ended::HandedBack) {
+        state.hub.job_submitted();
+    }
+}
+
+fn record(
+    result: &IterationResult,
+    next: &State,
+    window: (usize, usize),
+) -> Result<IterationRecord, String> {
+    let result_json =
+        serde_json::to_string(result).map_err(|e| format!("cannot serialise the result: {e}"))?;
+    let mut force_db = Vec::with_capacity(result.trains.len() * 40);
+    for t in &result.trains {
+        force_db.extend_from_slice(&t.force_level_db.leading);
+        force_db.extend_from_slice(&t.force_level_db.trailing);
+    }
+    let (w0, w1) = window;
+    let window_profile = next
+        .heights_m
+        .get(w0..w1)
+        .map(<[f64]>::to_vec)
+        .unwrap_or_default();
+    Ok(IterationRecord {
+        iteration: result.iteration,
+        cumulative_passes: result.cumulative_passes,
+        result_json,
+        roughness_db: result.roughness_level_db.clone(),
+        growth_per_pass: result.growth_rate_per_pass.clone(),
+        force_db,
+        mean_depth_m: result.wear.mean_depth_m,
+        rms_fluctuation_m: result.wear.rms_fluctuation_m,
+        max_fluctuation_m: result.wear.max_fluctuation_m,
+        contact_lost: result.trains.iter().any(|t| t.contact_lost),
+        window_x0_m: w0 as f64 * PROFILE_DX_M,
+        dx_m: PROFILE_DX_M,
+        window_profile,
+        resume_profile: next.profile_bytes(),
+    })
+}
+
+/// The sample range of the result window on the whole-rail profile grid (x0 = 0).
+fn window_of(scenario: &Scenario, heights: &[f64]) -> (usize, usize) {
+    let p = Profile {
+        x0_m: 0.0,
+        dx_m: PROFILE_DX_M,
+        heights_m: heights.to_vec(),
+    };
+    let r = p.window_range(scenario.spec.window.start_m, scenario.spec.window.end_m);
+    (r.start, r.end)
+}
+
+async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> Ended {
+    let scenario = match parse_spec(&claim.spec_json).and_then(|s| s.validate()) {
+        Ok(s) => s,
+        Err(e) => return Ended::Failed(format!("stored spec is invalid: {e}")),
+    };
+    match queue::cancel_requested(&state.store, &claim.id, &claim.owner).await {
+        Ok(true) => return Ended::Cancelled,
+        Ok(false) => {}
+        Err(QueueError::LeaseLost) => return Ended::LeaseLost,
+        Err(QueueError::Database(e)) => return Ended::Store(e),
+    }
+    let built = Instant::now();
+    let engine = {
+        let scenario = scenario.clone();
+        let span = tracing::info_span!("build_engine");
+        match run_cpu(&state.cpu, move || Engine::new(scenario))
+            .instrument(span)
+            .await
+        {
+            Ok(Ok(e)) => Arc::new(e),
+            Ok(Err(e)) => return Ended::Failed(format!("engine: {e}")),
+            Err(e) => return Ended::Failed(e.to_string()),
+        }
+    };
+    tracing::info!(ms = built.elapsed().as_millis() as u64, "engine built");
+    let mut current = if claim.iterations_done == 0 {
+        engine.initial_state()
+    } else {
+        match queue::load_state(&state.store, &claim.id).await {
+            Ok(Some((i, passes, bytes))) if i == claim.iterations_done => {
+                match State::from_parts(i, passes, &bytes) {
+                    Ok(s) => s,
+                    Err(e) => return Ended::Failed(format!("resume state: {e}")),
+                }
+            }
+            Ok(_) => return Ended::Failed("resume state missing or stale".to_string()),
+            Err(e) => return Ended::Store(e),
+        }
+    };
+    let window = window_of(&scenario, &current.heights_m);
+    let lease_ms = state.config.lease_ms();
+    while current.iteration < claim.iterations {
+        if lost.is_cancelled() {
+            return Ended::LeaseLost;
+        }
+        if state.shutdown.is_cancelled() {
+            return Ended::HandedBack;
+        }
+        let n = current.iteration + 1;
+        let span = tracing::info_span!("iteration", n);
+        let t0 = Instant::now();
+        let eng = engine.clone();
+        let from = current;
+        let stepped = run_cpu(&state.cpu, move || eng.step(&from, 1))
+            .instrument(span.clone())
+            .await;
+        let (result, next) = match stepped {
+            Ok(Ok(r)) => r,
+            Ok(Err(e)) => return Ended::Failed(format!("engine, iteration {n}: {e}")),
+            Err(e) => return Ended::Failed(format!("iteration {n}: {e}")),
+        };
+        let compute = t0.elapsed();
+        let t1 = Instant::now();
+        let rec = match record(&result, &next, window) {
+            Ok(r) => r,
+            Err(e) => return Ended::Failed(e),
+        };
+        let after = queue::store_iteration(&state.store, claim, &rec, lease_ms)
+            .instrument(span.clone())
+            .await;
+        let store = t1.elapsed();
+        span.in_scope(|| {
+            tracing::debug!(
+                compute_ms = compute.as_secs_f64() * 1e3,
+                store_ms = store.as_secs_f64() * 1e3,
+                "iteration stored"
+            )
+        });
+        state.hub.job_changed(&claim.id);
+        match after {
+            Ok(AfterStore::Continue) => {}
+            Ok(AfterStore::Finished) => return Ended::Succeeded,
+            Ok(AfterStore::CancelRequested) => return Ended::Cancelled,
+            Err(QueueError::LeaseLost) => return Ended::LeaseLost,
+            Err(QueueError::Database(e)) => return Ended::Store(e),
+        }
+        current = next;
+    }
+    // Nothing left to compute (e.g. all iterations stored before a crash): the fenced
+    // progress update already marked the job succeeded, unless it was not ours any more.
+    Ended::Succeeded
+}

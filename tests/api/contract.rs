@@ -1,0 +1,330 @@
+//! The OpenAPI contract: every served route is documented, every documented operation is
+//! served, and the main responses validate against the document's schemas (a small JSON
+//! Schema subset: $ref, type, enum, required, properties, additionalProperties: false, items,
+//! minItems/maxItems, minimum/maximum, oneOf).
+
+use serde_json::{Value, json};
+
+use crate::helpers::{TestApp, small_job, status};
+
+/// Every route the router serves, by hand next to `railwear::service::routes::router`.
+const SERVED: &[(&str, &str)] = &[
+    ("post", "/v1/jobs"),
+    ("get", "/v1/jobs"),
+    ("get", "/v1/jobs/{id}"),
+    ("delete", "/v1/jobs/{id}"),
+    ("post", "/v1/jobs/{id}/cancel"),
+    ("get", "/v1/jobs/{id}/events"),
+    ("get", "/v1/jobs/{id}/iterations"),
+    ("get", "/v1/jobs/{id}/iterations/{n}"),
+    ("get", "/v1/jobs/{id}/spectra"),
+    ("get", "/v1/jobs/{id}/profile"),
+    ("get", "/v1/receptance"),
+    ("get", "/v1/reference/roughness-limit"),
+    ("get", "/healthz"),
+    ("get", "/readyz"),
+    ("get", "/openapi.yaml"),
+];
+
+fn document() -> Value {
+    let text = include_str!("../../api/openapi.yaml");
+    let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str(text).expect("openapi.yaml parses");
+    serde_json::to_value(yaml).expect("as JSON")
+}
+
+fn resolve<'a>(doc: &'a Value, schema: &'a Value) -> &'a Value {
+    match schema.get("$ref").and_then(Value::as_str) {
+        Some(r) => {
+            let ptr = r.trim_start_matches('#');
+            let target = doc
+                .pointer(ptr)
+                .unwrap_or_else(|| panic!("dangling $ref {r}"));
+            resolve(doc, target)
+        }
+        None => schema,
+    }
+}
+
+fn type_ok(t: &str, v: &Value) -> bool {
+    match t {
+        "null" => v.is_null(),
+        "boolean" => v.is_boolean(),
+        "integer" => v.is_i64() || v.is_u64(),
+        "number" => v.is_number(),
+        "string" => v.is_string(),
+        "array" => v.is_array(),
+        "object" => v.is_object(),
+        other => panic!("unknown type {other}"),
+    }
+}
+
+/// Errors of `v` against `schema`, with JSON paths.
+fn validate(doc: &Value, schema: &Value, v: &Value, path: &str, errors: &mut Vec<String>) {
+    let s = resolve(doc, schema);
+    if let Some(one) = s.get("oneOf").and_then(Value::as_array) {
+        let ok = one.iter().filter(|alt| {
+            let mut e = Vec::new();
+            validate(doc, alt, v, path, &mut e);
+            e.is_empty()
+        });
+        if ok.count() != 1 {
+            errors.push(format!("{path}: matches not exactly one of oneOf"));
+        }
+    }
+    match s.get("type") {
+        Some(Value::String(t)) if !type_ok(t, v) => errors.push(format!("{path}: {v} is not {t}")),
+        Some(Value::Array(ts)) if !ts.iter().filter_map(Value::as_str).any(|t| type_ok(t, v)) => {
+            errors.push(format!("{path}: {v} is none of {ts:?}"))
+        }
+        _ => {}
+    }
+    if let Some(e) = s.get("enum").and_then(Value::as_array)
+        && !e.contains(v)
+    {
+        errors.push(format!("{path}: {v} not in {e:?}"));
+    }
+    if let (Some(x), Some(min)) = (v.as_f64(), s.get("minimum").and_then(Value::as_f64))
+        && x < min
+    {
+        errors.push(format!("{path}: {x} < {min}"));
+    }
+    if let (Some(x), Some(max)) = (v.as_f64(), s.get("maximum").and_then(Value::as_f64))
+        && x > max
+    {
+        errors.push(format!("{path}: {x} > {max}"));
+    }
+    if let Some(obj) = v.as_object() {
+        for r in s
+            .get("required")
+            .and_then(Value::as_array)
+            .into_iter()
+            .flatten()
+        {
+            let k = r.as_str().unwrap_or("");
+            if !obj.contains_key(k) {
+                errors.push(format!("{path}: missing {k}"));
+            }
+        }
+        let props = s.get("properties").and_then(Value::as_object);
+        for (k, val) in obj {
+            match props.and_then(|p| p.get(k)) {
+                Some(ps) => validate(doc, ps, val, &format!("{path}.{k}"), errors),
+                None if s.get("additionalProperties") == Some(&Value::Bool(false)) => {
+                    errors.push(format!("{path}: undocumented property {k}"))
+                }
+                None if props.is_some() => {
+                    errors.push(format!("{path}: undocumented property {k}"))
+                }
+                None => {}
+            }
+        }
+    }
+    if let Some(arr) = v.as_array() {
+        if let Some(min) = s.get("minItems").and_then(Value::as_u64)
+            && (arr.len() as u64) < min
+        {
+            errors.push(format!("{path}: {} items < {min}", arr.len()));
+        }
+        if let Some(max) = s.get("maxItems").and_then(Value::as_u64)
+            && (arr.len() as u64) > max
+        {
+            errors.push(format!("{path}: {} items > {max}", arr.len()));
+        }
+        if let Some(items) = s.get("items") {
+            for (i, x) in arr.iter().enumerate() {
+                validate(doc, items, x, &format!("{path}[{i}]"), errors);
+            }
+        }
+    }
+}
+
+/// Checks a response against the documented schema of (method, path template, status).
+fn check(doc: &Value, method: &str, template: &str, code: u16, content_type: &str, body: &Value) {
+    let op = &doc["paths"][template][method];
+    assert!(op.is_object(), "{method} {template} is not documented");
+    let resp = resolve(doc, &op["responses"][code.to_string()]);
+    assert!(
+        resp.is_object(),
+        "{method} {template}: status {code} is not documented"
+    );
+    let media = content_type.split(';').next().unwrap_or("").trim();
+    let schema = &resp["content"][media]["schema"];
+    assert!(
+        schema.is_object(),
+        "{method} {template} {code}: media type {media} is not documented"
+    );
+    let mut errors = Vec::new();
+    validate(doc, schema, body, "$", &mut errors);
+    assert!(
+        errors.is_empty(),
+        "{method} {template} {code}: {errors:#?}\n{body}"
+    );
+}
+
+#[test]
+fn every_route_is_documented_and_every_documented_operation_is_served() {
+    let doc = document();
+    assert_eq!(doc["openapi"], "3.1.0");
+    let mut documented = Vec::new();
+    for (path, item) in doc["paths"].as_object().expect("paths") {
+        for m in ["get", "post", "put", "patch", "delete"] {
+            if item.get(m).is_some() {
+                documented.push((m.to_string(), path.clone()));
+            }
+        }
+    }
+    let mut served: Vec<(String, String)> = SERVED
+        .iter()
+        .map(|(m, p)| (m.to_string(), p.to_string()))
+        .collect();
+    documented.sort();
+    served.sort();
+    assert_eq!(documented, served);
+    // The validator itself works.
+    let mut e = Vec::new();
+    validate(
+        &doc,
+        &json!({ "$ref": "#/components/schemas/Problem" }),
+        &json!({ "type": 1 }),
+        "$",
+        &mut e,
+    );
+    assert!(e.len() >= 4, "{e:?}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn responses_match_the_documented_schemas() {
+    let doc = document();
+    let app = TestApp::spawn().await;
+
+    // Every documented operation is served: none answers with the router's fallback or 405.
+    let id = app.submit_ok(&small_job(2)).await;
+    for (method, template) in SERVED {
+        let path = template.replace("{id}", &id).replace("{n}", "1");
+        let m = reqwest::Method::from_bytes(method.to_uppercase().as_bytes()).expect("method");
+        let req = app.client.request(m, app.url(&path));
+        // Do not really delete or cancel the job here.
+        let req = if *method == "delete" || template.ends_with("/cancel") {
+            app.client.request(
+                reqwest::Method::from_bytes(method.to_uppercase().as_bytes()).expect("m"),
+                app.url(&template.replace("{id}", "unknown")),
+            )
+        } else if *template == "/v1/jobs/{id}/events" {
+            req.header("Last-Event-ID", "999999")
+        } else if *method == "post" {
+            req.json(&small_job(1))
+        } else {
+            req
+        };
+        let r = if *template == "/v1/jobs/{id}/events" {
+            // The stream stays open: only look at the head.
+            let r = req.send().await.expect("send");
+            assert_eq!(r.status(), 200);
+            assert!(
+                r.headers()["content-type"]
+                    .to_str()
+                    .unwrap_or("")
+                    .starts_with("text/event-stream")
+            );
+            continue;
+        } else {
+            req.send().await.expect("send")
+        };
+        let (code, _, body) = crate::helpers::split(r).await;
+        assert_ne!(code, 405, "{method} {template}");
+        if code == 404 {
+            assert_ne!(
+                body["detail"], "route not found",
+                "{method} {template} is not served"
+            );
+        }
+    }
+
+    // Main responses against their schemas.
+    let (code, ct, job) = app.submit(&small_job(2)).await;
+    check(&doc, "post", "/v1/jobs", code, &ct, &job);
+    let id2 = job["id"].as_str().expect("id").to_string();
+    app.wait_job(&id, |j| status(j) == "succeeded").await;
+    app.wait_job(&id2, |j| status(j) == "succeeded").await;
+    let cases = [
+        ("/v1/jobs/{id}", format!("/v1/jobs/{id}")),
+        ("/v1/jobs", "/v1/jobs?limit=2".to_string()),
+        (
+            "/v1/jobs/{id}/iterations",
+            format!("/v1/jobs/{id}/iterations"),
+        ),
+        (
+            "/v1/jobs/{id}/iterations/{n}",
+            format!("/v1/jobs/{id}/iterations/2"),
+        ),
+        ("/v1/jobs/{id}/spectra", format!("/v1/jobs/{id}/spectra")),
+        (
+            "/v1/jobs/{id}/spectra",
+            format!("/v1/jobs/{id}/spectra?quantity=force&wheel=trailing"),
+        ),
+        (
+            "/v1/jobs/{id}/spectra",
+            format!("/v1/jobs/{id}/spectra?quantity=growth"),
+        ),
+        (
+            "/v1/jobs/{id}/profile",
+            format!("/v1/jobs/{id}/profile?decimate=100"),
+        ),
+        (
+            "/v1/reference/roughness-limit",
+            "/v1/reference/roughness-limit".to_string(),
+        ),
+        ("/v1/receptance", "/v1/receptance?points=50".to_string()),
+        (
+            "/v1/receptance",
+            "/v1/receptance?points=50&pads=stiff&damper=lumped_mass".to_string(),
+        ),
+        ("/healthz", "/healthz".to_string()),
+        ("/readyz", "/readyz".to_string()),
+        ("/v1/jobs/{id}", "/v1/jobs/nope".to_string()),
+        (
+            "/v1/jobs/{id}/iterations/{n}",
+            format!("/v1/jobs/{id}/iterations/7"),
+        ),
+        ("/v1/receptance", "/v1/receptance?to=inf".to_string()),
+    ];
+    for (template, path) in cases {
+        let (code, ct, body) = app.get(&path).await;
+        check(&doc, "get", template, code, &ct, &body);
+    }
+    // A cached receptance answers the same JSON.
+    let (_, _, a) = app.get("/v1/receptance?points=50").await;
+    let (_, _, b) = app.get("/v1/receptance?points=50").await;
+    assert_eq!(a, b);
+    assert_eq!(a["pads"], "soft");
+    assert_eq!(a["frequency_hz"].as_array().map(Vec::len), Some(50));
+
+    let r = app
+        .client
+        .post(app.url(&format!("/v1/jobs/{id}/cancel")))
+        .send()
+        .await
+        .expect("cancel");
+    let (code, ct, body) = crate::helpers::split(r).await;
+    check(&doc, "post", "/v1/jobs/{id}/cancel", code, &ct, &body);
+    let (code, ct, body) = app
+        .post_raw(
+            "/v1/jobs",
+            Some("application/json"),
+            b"{\"iterations\": -1}".to_vec(),
+        )
+        .await;
+    check(&doc, "post", "/v1/jobs", code, &ct, &body);
+    let r = app
+        .client
+        .get(app.url("/openapi.yaml"))
+        .send()
+        .await
+        .expect("yaml");
+    assert_eq!(r.status(), 200);
+    assert_eq!(
+        r.text().await.expect("text"),
+        include_str!("../../api/openapi.yaml")
+    );
+    app.stop().await;
+}

@@ -1,0 +1,443 @@
+//! The test harness: `TestApp` runs the real router and workers on 127.0.0.1:0 with a temp
+//! SQLite file; `Binary` runs the real `railwear serve` process for crash and SIGTERM tests.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use railwear::engine::evolution::{Engine, IterationResult};
+use railwear::engine::spec::parse_spec;
+use railwear::service::config::ServeArgs;
+use railwear::service::{Service, launch};
+use serde_json::{Value, json};
+use sqlx::sqlite::{SqliteConnectOptions, SqlitePool, SqlitePoolOptions};
+use tokio_util::sync::CancellationToken;
+
+/// Generous bound for anything a test waits for.
+pub const WAIT: Duration = Duration::from_secs(90);
+
+/// A small, fast job: one train, `iterations` iterations of 1e4 passages.
+pub fn small_job(iterations: u32) -> Value {
+    json!({
+        "name": "test job",
+        "traffic": [{ "train": "regional", "share": 1.0 }],
+        "iterations": iterations,
+        "passes_per_iteration": 1e4
+    })
+}
+
+/// A running in-process service.
+pub struct TestApp {
+    /// `http://127.0.0.1:PORT`.
+    pub base: String,
+    /// HTTP client.
+    pub client: reqwest::Client,
+    /// The SQLite file.
+    pub db_path: PathBuf,
+    /// Cancels the service.
+    pub shutdown: CancellationToken,
+    service: Option<Service>,
+    _dir: tempfile::TempDir,
+}
+
+impl TestApp {
+    /// Starts a service with the default settings (1 worker).
+    pub async fn spawn() -> Self {
+        Self::spawn_with(|_| {}).await
+    }
+
+    /// Starts a service with adjusted settings.
+    pub async fn spawn_with(adjust: impl FnOnce(&mut ServeArgs)) -> Self {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let db_path = dir.path().join("railwear.db");
+        let mut cfg = ServeArgs::with_db(format!("sqlite://{}", db_path.display()));
+        cfg.poll_ms = 100;
+        adjust(&mut cfg);
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+            .await
+            .expect("bind");
+        let shutdown = CancellationToken::new();
+        let service = launch(listener, cfg, shutdown.clone())
+            .await
+            .expect("launch");
+        let base = format!("http://{}", service.addr());
+        Self {
+            base,
+            client: reqwest::Client::new(),
+            db_path,
+            shutdown,
+            service: Some(service),
+            _dir: dir,
+        }
+    }
+
+    /// `base + path`.
+    pub fn url(&self, path: &str) -> String {
+        format!("{}{}", self.base, path)
+    }
+
+    /// GET, returning (status, content type, JSON body or Null).
+    pub async fn get(&self, path: &str) -> (u16, String, Value) {
+        let r = self.client.get(self.url(path)).send().await.expect("GET");
+        split(r).await
+    }
+
+    /// POST a JSON job.
+    pub async fn submit(&self, body: &Value) -> (u16, String, Value) {
+        let r = self
+            .client
+            .post(self.url("/v1/jobs"))
+            .json(body)
+            .send()
+            .await
+            .expect("POST");
+        split(r).await
+    }
+
+    /// POST a raw body with a content type.
+    pub async fn post_raw(
+        &self,
+        path: &str,
+        content_type: Option<&str>,
+        body: Vec<u8>,
+    ) -> (u16, String, Value) {
+        let mut req = self.client.post(self.url(path)).body(body);
+        if let Some(ct) = content_type {
+            req = req.header("content-type", ct);
+        }
+        split(req.send().await.expect("POST")).await
+    }
+
+    /// Submits and returns the new job's id.
+    pub async fn submit_ok(&self, body: &Value) -> String {
+        let (status, _, job) = self.submit(body).await;
+        assert_eq!(status, 201, "{job}");
+        job["id"].as_str().expect("id").to_string()
+    }
+
+    /// Polls the job until `pred` holds (bounded by [`WAIT`]); returns every state seen.
+    pub async fn wait_job(&self, id: &str, pred: impl Fn(&Value) -> bool) -> Vec<Value> {
+        let start = Instant::now();
+        let mut seen = Vec::new();
+        loop {
+            let (status, _, job) = self.get(&format!("/v1/jobs/{id}")).await;
+            assert_eq!(status, 200, "{job}");
+            let done = pred(&job);
+            seen.push(job);
+            if done {
+                return seen;
+            }
+            assert!(
+                start.elapsed() < WAIT,
+                "timed out waiting on job {id}: last {}",
+                seen[seen.len() - 1]
+            );
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    }
+
+    /// Number of rows in `jobs`, read straight from the file.
+    pub async fn job_rows(&self) -> i64 {
+        let pool = open_pool(&self.db_path).await;
+        let n: i64 = sqlx::query_scalar("SELECT COUNT(*) FROM jobs")
+            .fetch_one(&pool)
+            .await
+            .expect("count");
+        pool.close().await;
+        n
+    }
+
+    /// Cancels the service and waits for it to stop (bounded); returns the temp directory
+    /// holding the database (deleted when dropped).
+    pub async fn stop(mut self) -> tempfile::TempDir {
+        self.shutdown.cancel();
+        if let Some(s) = self.service.take() {
+            tokio::time::timeout(WAIT, s.wait())
+                .await
+                .expect("service stops");
+        }
+        self._dir
+    }
+}
+
+/// Status, content type and JSON body (Null if not JSON) of a response.
+pub async fn split(r: reqwest::Response) -> (u16, String, Value) {
+    let status = r.status().as_u16();
+    let ct = r
+        .headers()
+        .get("content-type")
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("")
+        .to_string();
+    let bytes = r.bytes().await.expect("body");
+    let v = serde_json::from_slice(&bytes).unwrap_or(Value::Null);
+    (status, ct, v)
+}
+
+/// A pool on a database file (for inspecting what was stored).
+pub async fn open_pool(path: &Path) -> SqlitePool {
+    let opts = SqliteConnectOptions::new()
+        .filename(path)
+        .busy_timeout(Duration::from_secs(10));
+    SqlitePoolOptions::new()
+        .max_connections(1)
+        .connect_with(opts)
+        .await
+        .expect("open db")
+}
+
+/// What an uninterrupted run produces: every iteration's result and window profile bytes.
+pub struct Reference {
+    /// Results 1..=N.
+    pub results: Vec<IterationResult>,
+    /// Whole-rail profile bytes after each iteration.
+    pub profiles: Vec<Vec<u8>>,
+}
+
+/// Runs the engine directly (independent of the service) on the spec.
+pub fn reference_run(spec: &Value) -> Reference {
+    let scenario = parse_spec(&spec.to_string())
+        .expect("spec")
+        .validate()
+        .expect("valid");
+    // The service runs the *normalised* spec; it must be the same scenario.
+    let normalised = serde_json::to_string(&scenario.spec).expect("json");
+    let again = parse_spec(&normalised)
+        .expect("spec")
+        .validate()
+        .expect("valid");
+    assert_eq!(
+        again.spec, scenario.spec,
+        "the normalised spec round-trips exactly"
+    );
+    let n = scenario.spec.iterations;
+    let engine = Engine::new(again).expect("engine");
+    let mut state = engine.initial_state();
+    let mut results = Vec::new();
+    let mut profiles = Vec::new();
+    for _ in 0..n {
+        let (r, next) = engine.step(&state, 1).expect("step");
+        results.push(r);
+        profiles.push(next.profile_bytes());
+        state = next;
+    }
+    Reference { results, profiles }
+}
+
+/// (iteration, result JSON, roughness, growth, force BLOBs, window x0, dx, window profile).
+type StoredRow = (i64, String, Vec<u8>, Vec<u8>, Vec<u8>, f64, f64, Vec<u8>);
+
+/// Checks the stored iterations of `job_id` in the file against the reference, bit for bit;
+/// no duplicate or missing iteration; `PRAGMA integrity_check` is ok.
+pub async fn assert_stored_matches(db: &Path, job_id: &str, reference: &Reference) {
+    let pool = open_pool(db).await;
+    let integrity: String = sqlx::query_scalar("PRAGMA integrity_check")
+        .fetch_one(&pool)
+        .await
+        .expect("pragma");
+    assert_eq!(integrity, "ok");
+    let rows: Vec<StoredRow> = sqlx::query_as(
+        "SELECT iteration, result_json, roughness_db, growth_per_pass, force_db, window_x0_m, dx_m, \
+         window_profile FROM iterations WHERE job_id = ? ORDER BY iteration",
+    )
+    .bind(job_id)
+    .fetch_all(&pool)
+    .await
+    .expect("rows");
+    pool.close().await;
+    let numbers: Vec<i64> = rows.iter().map(|r| r.0).collect();
+    let expected: Vec<i64> = (1..=reference.results.len() as i64).collect();
+    assert_eq!(
+        numbers, expected,
+        "iterations 1..N, none missing or duplicated"
+    );
+    let le = |v: &[f64]| -> Vec<u8> { v.iter().flat_map(|x| x.to_le_bytes()).collect() };
+    for (row, (want, profile)) in rows
+        .iter()
+        .zip(reference.results.iter().zip(&reference.profiles))
+    {
+        let (n, json, rough, growth, force, x0, dx, window) = row;
+        assert_eq!(
+            json,
+            &serde_json::to_string(want).expect("json"),
+            "iteration {n} result"
+        );
+        assert_eq!(
+            rough,
+            &le(&want.roughness_level_db),
+            "iteration {n} roughness bits"
+        );
+        assert_eq!(
+            growth,
+            &le(&want.growth_rate_per_pass),
+            "iteration {n} growth bits"
+        );
+        let mut f = Vec::new();
+        for t in &want.trains {
+            f.extend_from_slice(&t.force_level_db.leading);
+            f.extend_from_slice(&t.force_level_db.trailing);
+        }
+        assert_eq!(force, &le(&f), "iteration {n} force bits");
+        let w0 = (x0 / dx).round() as usize * 8;
+        assert_eq!(
+            &profile[w0..w0 + window.len()],
+            window.as_slice(),
+            "iteration {n} profile bits"
+        );
+    }
+}
+
+/// The real `railwear serve` process on a database file.
+pub struct Binary {
+    /// The child process.
+    pub child: Child,
+    /// `http://127.0.0.1:PORT`.
+    pub base: String,
+}
+
+impl Binary {
+    /// Starts the binary on `db` (port 0) with `extra` flags and waits for its address.
+    // The child is handed to the returned `Binary`, whose `kill`/`wait_exit` reap it.
+    #[allow(clippy::zombie_processes)]
+    pub fn start(db: &Path, log: &Path, extra: &[&str]) -> Self {
+        let log_file = std::fs::File::create(log).expect("log file");
+        let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
+            .arg("serve")
+            .arg("--db")
+            .arg(db)
+            .args([
+                "--bind",
+                "127.0.0.1:0",
+                "--lease-secs",
+                "2",
+                "--poll-ms",
+                "100",
+                "--log",
+                "warn",
+            ])
+            .args(extra)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::from(log_file))
+            .spawn()
+            .expect("spawn railwear serve");
+        let start = Instant::now();
+        loop {
+            let text = std::fs::read_to_string(log).unwrap_or_default();
+            if let Some(line) = text
+                .lines()
+                .find(|l| l.starts_with("railwear: listening on "))
+            {
+                let base = line
+                    .trim_start_matches("railwear: listening on ")
+                    .trim()
+                    .to_string();
+                return Self { child, base };
+            }
+            if start.elapsed() > WAIT {
+                let _ = child.kill();
+                let _ = child.wait();
+                panic!("railwear serve did not start: {text}");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// SIGKILL and reap.
+    pub fn kill(mut self) {
+        self.child.kill().expect("kill");
+        self.child.wait().expect("wait");
+    }
+
+    /// SIGTERM (through `kill -TERM`).
+    pub fn terminate(&self) {
+        let status = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status()
+            .expect("kill -TERM");
+        assert!(status.success());
+    }
+
+    /// Waits for the process to exit (bounded); returns its status and how long it took.
+    pub fn wait_exit(&mut self, bound: Duration) -> (std::process::ExitStatus, Duration) {
+        let start = Instant::now();
+        loop {
+            if let Some(s) = self.child.try_wait().expect("try_wait") {
+                return (s, start.elapsed());
+            }
+            if start.elapsed() > bound {
+                let _ = self.child.kill();
+                panic!("railwear serve did not exit within {bound:?}");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+}
+
+/// A blocking-free client for a [`Binary`].
+pub struct Remote {
+    /// Base URL.
+    pub base: String,
+    /// Client.
+    pub client: reqwest::Client,
+}
+
+impl Remote {
+    /// A client of `bin`.
+    pub fn of(bin: &Binary) -> Self {
+        Self {
+            base: bin.base.clone(),
+            client: reqwest::Client::new(),
+        }
+    }
+
+    /// GET JSON.
+    pub async fn get(&self, path: &str) -> (u16, Value) {
+        let r = self
+            .client
+            .get(format!("{}{path}", self.base))
+            .send()
+            .await
+            .expect("GET");
+        let (s, _, v) = split(r).await;
+        (s, v)
+    }
+
+    /// Submits a job, returns its id.
+    pub async fn submit(&self, body: &Value) -> String {
+        let r = self
+            .client
+            .post(format!("{}/v1/jobs", self.base))
+            .json(body)
+            .send()
+            .await
+            .expect("POST");
+        let (s, _, v) = split(r).await;
+        assert_eq!(s, 201, "{v}");
+        v["id"].as_str().expect("id").to_string()
+    }
+
+    /// Polls the job until `pred` (bounded).
+    pub async fn wait_job(&self, id: &str, pred: impl Fn(&Value) -> bool) -> Value {
+        let start = Instant::now();
+        loop {
+            let (s, job) = self.get(&format!("/v1/jobs/{id}")).await;
+            assert_eq!(s, 200, "{job}");
+            if pred(&job) {
+                return job;
+            }
+            assert!(start.elapsed() < WAIT, "timed out on job {id}: {job}");
+            tokio::time::sleep(Duration::from_millis(30)).await;
+        }
+    }
+}
+
+/// `job.progress.iteration`.
+pub fn done(job: &Value) -> i64 {
+    job["progress"]["iteration"].as_i64().unwrap_or(-1)
+}
+
+/// `job.status`.
+pub fn status(job: &Value) -> &str {
+    job["status"].as_str().unwrap_or("")
+}

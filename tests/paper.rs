@@ -1,0 +1,78 @@
+//! `railwear paper --quick`: every figure is written as SVG (with a title) and JSON, and
+//! REPORT.md carries the claim table. Release mode (`cargo test --release`), under a minute.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+fn temp_dir() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("railwear-paper-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+#[test]
+fn quick_paper_run_writes_figures_data_and_the_claim_table() {
+    let dir = temp_dir();
+    let start = Instant::now();
+    let generated = railwear::report::generate(&dir, true).expect("paper --quick");
+    let elapsed = start.elapsed().as_secs_f64();
+    println!(
+        "paper --quick: {} files in {elapsed:.1} s",
+        generated.files.len()
+    );
+
+    let expected = [
+        "fig05_elastomer",
+        "fig06_receptance",
+        "fig07_forces_soft",
+        "fig08_forces_stiff",
+        "fig10_growth_undamped",
+        "fig11_growth_freight_dampers",
+        "fig12_roughness_freight",
+        "fig13_bay_profile",
+        "fig14_growth_mixed",
+        "fig15_roughness_mixed",
+        "fig16_evolution_bands",
+        "fig17_evolution_spectra",
+    ];
+    for name in expected {
+        let svg = std::fs::read_to_string(dir.join(format!("{name}.svg"))).expect("svg");
+        assert!(
+            svg.trim_start().starts_with("<svg") || svg.trim_start().starts_with("<?xml"),
+            "{name}: not SVG"
+        );
+        assert!(
+            svg.trim_end().ends_with("</svg>"),
+            "{name}: unterminated SVG"
+        );
+        assert!(svg.contains("<text"), "{name}: no text");
+        assert!(
+            svg.contains("Fig. ") || svg.contains("Beyond the paper"),
+            "{name}: no title"
+        );
+        assert_eq!(svg.matches("<svg").count(), 1, "{name}");
+        let json = std::fs::read_to_string(dir.join(format!("{name}.json"))).expect("json");
+        let v: serde_json::Value = serde_json::from_str(&json).expect("json parses");
+        assert!(
+            v["panels"].as_array().is_some_and(|p| !p.is_empty()),
+            "{name}: no panels"
+        );
+    }
+    let data = std::fs::read_to_string(dir.join("paper_data.json")).expect("data");
+    let _: serde_json::Value = serde_json::from_str(&data).expect("data parses");
+
+    let report = std::fs::read_to_string(dir.join("REPORT.md")).expect("report");
+    assert!(report.contains("## Claim table"));
+    assert!(report.contains("| # | where | paper | this model | verdict | reason |"));
+    let rows = report
+        .lines()
+        .filter(|l| {
+            l.contains("| **agree**") || l.contains("| **partly**") || l.contains("| **disagree**")
+        })
+        .count();
+    assert!(rows >= 10, "only {rows} judged claims");
+    assert!(report.contains("Parameter choices"));
+    assert!(report.contains("Run time"));
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(elapsed < 60.0, "quick run took {elapsed:.1} s");
+}
