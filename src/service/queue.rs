@@ -133,11 +133,7 @@ pub async fn heartbeat(
     .execute(&store.writer)
     .await?
     .rows_affected();
-    if n == 1 {
-        Ok(())
-    } else {
-        Err(QueueError::LeaseLost)
-    }
+    fenced(n)
 }
 
 /// Whether a client asked to cancel the job (fenced read: `Err(LeaseLost)` if not ours).
@@ -273,11 +269,7 @@ async fn finish(
     .execute(&store.writer)
     .await?
     .rows_affected();
-    if n == 1 {
-        Ok(())
-    } else {
-        Err(QueueError::LeaseLost)
-    }
+    fenced(n)
 }
 
 /// Marks the job cancelled (fenced).
@@ -304,11 +296,7 @@ pub async fn hand_back(store: &Store, claim: &Claimed) -> Result<(), QueueError>
     .execute(&store.writer)
     .await?
     .rows_affected();
-    if n == 1 {
-        Ok(())
-    } else {
-        Err(QueueError::LeaseLost)
-    }
+    fenced(n)
 }
 
 /// What one reaper pass did.
@@ -366,4 +354,13 @@ pub async fn reap(store: &Store, retention_ms: Option<i64>) -> Result<Reaped, sq
         ended,
         purged,
     })
+}
+
+/// The outcome of a write fenced on the lease owner: exactly one row, or the lease was lost.
+fn fenced(rows_affected: u64) -> Result<(), QueueError> {
+    if rows_affected == 1 {
+        Ok(())
+    } else {
+        Err(QueueError::LeaseLost)
+    }
 }
