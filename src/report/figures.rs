@@ -413,7 +413,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 y_desc: "Dynamic force, leading wheel (dB re 1 N)".into(),
                 series,
                 markers,
-                y_floor: Some(40.0),
+                y_floor: Some(10.0),
             });
         }
         figs.push(Figure {
