@@ -7,6 +7,7 @@
 //!
 //! Data flows one way: [`physics`] (pure numerics) ← [`cli`] (the command line).
 
+pub mod chart;
 pub mod cli;
 pub mod engine;
 pub mod physics;

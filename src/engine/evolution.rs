@@ -165,6 +165,31 @@ fn window_rms(heights: &[f64], window: (usize, usize)) -> [f64; BAND_COUNT] {
     band_rms(&heights[window.0..window.1], PROFILE_DX_M)
 }
 
+/// The synthesised initial rail profile of `scenario` and the sample range of its result
+/// window (cheap: no track model is built).
+fn initial_profile(scenario: &Scenario) -> Result<(Profile, (usize, usize)), EngineError> {
+    let initial = synthesize(
+        &scenario.initial_levels_db,
+        scenario.track.rail_length_m(),
+        PROFILE_DX_M,
+        scenario.spec.initial_roughness.seed,
+    )?;
+    let w = &scenario.spec.window;
+    let range = initial.window_range(w.start_m, w.end_m);
+    Ok((initial, (range.start, range.end)))
+}
+
+/// Roughness band levels of the initial profile of `scenario` over its result window,
+/// dB re 1 µm — the same values as [`Engine::initial_levels_db`], without building the track
+/// model or the modal basis (the dashboard draws them before the first iteration).
+pub fn initial_levels_db(scenario: &Scenario) -> Result<Vec<f64>, EngineError> {
+    let (initial, window) = initial_profile(scenario)?;
+    Ok(window_rms(&initial.heights_m, window)
+        .iter()
+        .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
+        .collect())
+}
+
 /// Global growth rate per band, paper Eq. (4): γ_k = (1/n) ln(A_{k,n}/A_{k,0}), per wheel
 /// passage; 0 before any passage or where a band is empty.
 pub fn growth_rates(initial_rms: &[f64], rms: &[f64], passes: f64) -> Vec<f64> {
@@ -187,15 +212,7 @@ impl Engine {
         let model = TrackModel::new(&scenario.track)?;
         let basis = ModalBasis::new(&model, &scenario.spec.modal)?;
         let moving = MovingLoadModel::new(&model, &basis);
-        let initial = synthesize(
-            &scenario.initial_levels_db,
-            scenario.track.rail_length_m(),
-            PROFILE_DX_M,
-            scenario.spec.initial_roughness.seed,
-        )?;
-        let w = &scenario.spec.window;
-        let range = initial.window_range(w.start_m, w.end_m);
-        let window = (range.start, range.end);
+        let (initial, window) = initial_profile(&scenario)?;
         let initial_rms = window_rms(&initial.heights_m, window);
         Ok(Self {
             scenario,

@@ -126,22 +126,43 @@ impl ReceptanceRequest {
     }
 }
 
-/// Computes the report for the canonical track with the requested pads and damper.
-pub fn receptance_report(
-    req: &ReceptanceRequest,
-) -> Result<ReceptanceReport, ReceptanceReportError> {
-    req.validate()?;
-    let start = Instant::now();
+/// Receptances of an arbitrary track: above the sleeper nearest the rail's middle and at the
+/// neighbouring mid-span, with the pinned–pinned antiresonance when the MODEL.md search
+/// (500–1400 Hz, for 0.6 m bays) finds one.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrackReceptance {
+    /// `direct` or `modal`.
+    pub method: String,
+    /// Frequencies, Hz.
+    pub frequency_hz: Vec<f64>,
+    /// Point receptance above the middle sleeper.
+    pub above_sleeper: Curve,
+    /// Point receptance at the neighbouring mid-span.
+    pub mid_span: Curve,
+    /// Pinned–pinned frequency, Hz (None: no antiresonance in the search range).
+    pub pinned_pinned_hz: Option<f64>,
+    /// Its level, dB re 1 m/N.
+    pub pinned_pinned_level_db: Option<f64>,
+    /// Retained modal roots (0 for the direct route).
+    pub modes: usize,
+}
+
+/// Computes the receptances of the track `params` at `freqs` by `method`.
+pub fn track_receptance(
+    params: &TrackParams,
+    method: Method,
+    freqs: &[f64],
+) -> Result<TrackReceptance, ReceptanceReportError> {
     let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
-    let model =
-        TrackModel::new(&TrackParams::canonical(req.pads, req.damper)).map_err(|e| failed(&e))?;
-    let above = model.nearest_node(15.0);
-    let mid = model.nearest_node(15.3);
-    let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
+    let model = TrackModel::new(params).map_err(|e| failed(&e))?;
+    let spacing = params.sleeper_spacing_m;
+    let x_sleeper = (params.bays / 2) as f64 * spacing;
+    let above = model.nearest_node(x_sleeper);
+    let mid = model.nearest_node(x_sleeper + 0.5 * spacing);
     let grid = pinned_pinned_grid();
     let solver;
     let basis;
-    let (route, modes) = match req.method {
+    let (route, modes) = match method {
         Method::Direct => {
             solver = DirectSolver::new(&model).map_err(|e| failed(&e))?;
             (Route::Direct(&solver), 0)
@@ -152,26 +173,51 @@ pub fn receptance_report(
             (Route::Modal(&basis), m)
         }
     };
-    let curves = point_receptances(&model, route, &[above, mid], &freqs).map_err(|e| failed(&e))?;
+    let curves = point_receptances(&model, route, &[above, mid], freqs).map_err(|e| failed(&e))?;
     let pp = point_receptances(&model, route, &[above], &grid).map_err(|e| failed(&e))?;
-    let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0]).ok_or_else(|| {
-        ReceptanceReportError::Failed("no antiresonance between 500 and 1400 Hz".into())
-    })?;
+    let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0]);
     let curve = |node: usize, h: &[faer::c64]| Curve {
         x_m: model.node_x_m(node),
         magnitude_m_per_n: h.iter().map(|v| v.norm()).collect(),
         phase_rad: h.iter().map(|v| v.arg()).collect(),
     };
-    Ok(ReceptanceReport {
-        method: req.method.name().to_string(),
-        pads: req.pads.name().to_string(),
-        damper: req.damper.name().to_string(),
-        frequency_hz: freqs,
+    Ok(TrackReceptance {
+        method: method.name().to_string(),
+        frequency_hz: freqs.to_vec(),
         above_sleeper: curve(above, &curves.curves[0]),
         mid_span: curve(mid, &curves.curves[1]),
-        pinned_pinned_hz: pinned.frequency_hz,
-        pinned_pinned_level_db: pinned.level_db,
+        pinned_pinned_hz: pinned.as_ref().map(|p| p.frequency_hz),
+        pinned_pinned_level_db: pinned.as_ref().map(|p| p.level_db),
         modes,
+    })
+}
+
+/// Computes the report for the canonical track with the requested pads and damper.
+pub fn receptance_report(
+    req: &ReceptanceRequest,
+) -> Result<ReceptanceReport, ReceptanceReportError> {
+    req.validate()?;
+    let start = Instant::now();
+    let params = TrackParams::canonical(req.pads, req.damper);
+    let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
+    let r = track_receptance(&params, req.method, &freqs)?;
+    let (Some(pinned_pinned_hz), Some(pinned_pinned_level_db)) =
+        (r.pinned_pinned_hz, r.pinned_pinned_level_db)
+    else {
+        return Err(ReceptanceReportError::Failed(
+            "no antiresonance between 500 and 1400 Hz".into(),
+        ));
+    };
+    Ok(ReceptanceReport {
+        method: r.method,
+        pads: req.pads.name().to_string(),
+        damper: req.damper.name().to_string(),
+        frequency_hz: r.frequency_hz,
+        above_sleeper: r.above_sleeper,
+        mid_span: r.mid_span,
+        pinned_pinned_hz,
+        pinned_pinned_level_db,
+        modes: r.modes,
         elapsed_s: start.elapsed().as_secs_f64(),
     })
 }

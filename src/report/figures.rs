@@ -3,247 +3,24 @@
 
 use std::path::Path;
 
-use plotters::prelude::*;
-use serde::Serialize;
-
 use super::compute::{PaperData, TrackCase};
-use super::{ReportError, write_json};
-use crate::physics::bands::BAND_COUNT;
+use super::{ReportError, write_file, write_json};
+use crate::chart::{
+    Figure, LegendCorner, Marker, Panel, Series, XAxis, render_svg, wavelength_position,
+};
 use crate::physics::damper::DamperDesign;
 use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;
-
-/// How a panel's x values are drawn.
-#[derive(Debug, Clone, Copy, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum XAxis {
-    /// One-third-octave wavelength band position (0 = 0.25 m … 19 = 0.00315 m): log
-    /// wavelength decreasing to the right; x values are band positions.
-    Wavelength,
-    /// log10 of frequency in Hz.
-    LogFrequency,
-    /// Plain linear axis.
-    Linear,
-}
-
-/// One curve.
-#[derive(Debug, Clone, Serialize)]
-pub struct Series {
-    /// Legend text.
-    pub label: String,
-    /// (x, y) points in the panel's units.
-    pub points: Vec<(f64, f64)>,
-    /// Colour index into the palette.
-    #[serde(skip)]
-    pub colour: usize,
-}
-
-/// A vertical marker line (e.g. a pinned–pinned wavelength).
-#[derive(Debug, Clone, Serialize)]
-pub struct Marker {
-    /// Position in the panel's x units.
-    pub x: f64,
-    /// Text drawn beside it.
-    pub label: String,
-    /// Colour index into the palette.
-    #[serde(skip)]
-    pub colour: usize,
-}
-
-/// One panel of a figure.
-#[derive(Debug, Clone, Serialize)]
-pub struct Panel {
-    /// Panel caption, e.g. "(a) soft pads".
-    pub caption: String,
-    /// X axis kind.
-    pub x_axis: XAxis,
-    /// X axis description with unit.
-    pub x_desc: String,
-    /// Y axis description with unit.
-    pub y_desc: String,
-    /// Curves.
-    pub series: Vec<Series>,
-    /// Vertical markers.
-    pub markers: Vec<Marker>,
-    /// Lowest y drawn (values below are clipped), if any.
-    #[serde(skip)]
-    pub y_floor: Option<f64>,
-}
-
-/// A figure: a title and panels side by side.
-#[derive(Debug, Clone, Serialize)]
-pub struct Figure {
-    /// File stem, e.g. `fig05_elastomer`.
-    pub name: String,
-    /// Title drawn on top.
-    pub title: String,
-    /// Panels, left to right.
-    pub panels: Vec<Panel>,
-}
-
-const PALETTE: [RGBColor; 8] = [
-    RGBColor(0, 0, 0),
-    RGBColor(214, 39, 40),
-    RGBColor(31, 119, 180),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(140, 86, 75),
-    RGBColor(127, 127, 127),
-];
-
-/// Band position of a wavelength `lambda_m` on the [`XAxis::Wavelength`] axis (centre of band n
-/// is 10^(−n/10) m; position = n − 6).
-pub fn wavelength_position(lambda_m: f64) -> f64 {
-    -10.0 * lambda_m.log10() - 6.0
-}
-
-fn label_x(axis: XAxis, nominal: &[f64], v: f64) -> String {
-    match axis {
-        XAxis::Wavelength => {
-            let i = v.round();
-            if (v - i).abs() < 1e-6
-                && i >= 0.0
-                && (i as usize) < nominal.len()
-                && (i as usize).is_multiple_of(2)
-            {
-                format!("{}", nominal[i as usize])
-            } else {
-                String::new()
-            }
-        }
-        XAxis::LogFrequency => {
-            let f = 10f64.powf(v);
-            let mag = 10f64.powf(f.log10().floor());
-            format!("{}", (f / mag).round() * mag)
-        }
-        XAxis::Linear => format!("{v:.3}"),
-    }
-}
-
-fn finite_range(values: impl Iterator<Item = f64>, floor: Option<f64>) -> Option<(f64, f64)> {
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for v in values.filter(|v| v.is_finite()) {
-        let v = floor.map_or(v, |f| v.max(f));
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    (lo <= hi).then_some((lo, hi))
-}
-
-fn draw_panel(
-    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
-    panel: &Panel,
-    nominal: &[f64],
-) -> Result<(), String> {
-    let e = |e: &dyn std::fmt::Display| e.to_string();
-    let xs = panel
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.0));
-    let (x0, x1) = match panel.x_axis {
-        XAxis::Wavelength => (-0.5, BAND_COUNT as f64 - 0.5),
-        _ => finite_range(xs, None).unwrap_or((0.0, 1.0)),
-    };
-    let ys = panel
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1));
-    let (mut y0, mut y1) = finite_range(ys, None).unwrap_or((0.0, 1.0));
-    if let Some(f) = panel.y_floor {
-        y0 = y0.max(f);
-    }
-    if y1 - y0 < 1e-12 {
-        y1 = y0 + 1.0;
-    }
-    let pad = 0.05 * (y1 - y0);
-    let (y0, y1) = (y0 - pad, y1 + pad);
-    let mut chart = ChartBuilder::on(area)
-        .caption(&panel.caption, ("sans-serif", 16))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|x| e(&x))?;
-    let axis = panel.x_axis;
-    let fmt = move |v: &f64| label_x(axis, nominal, *v);
-    let mut mesh = chart.configure_mesh();
-    mesh.x_desc(panel.x_desc.as_str())
-        .y_desc(panel.y_desc.as_str())
-        .x_label_formatter(&fmt);
-    if matches!(axis, XAxis::Wavelength) {
-        mesh.x_labels(BAND_COUNT + 1);
-    }
-    mesh.draw().map_err(|x| e(&x))?;
-    for m in &panel.markers {
-        let c = PALETTE[m.colour % PALETTE.len()];
-        chart
-            .draw_series(std::iter::once(PathElement::new(
-                vec![(m.x, y0), (m.x, y1)],
-                c.mix(0.6).stroke_width(1),
-            )))
-            .map_err(|x| e(&x))?;
-        chart
-            .draw_series(std::iter::once(Text::new(
-                m.label.clone(),
-                (m.x, y1 - 0.04 * (y1 - y0)),
-                ("sans-serif", 13).into_font().color(&c),
-            )))
-            .map_err(|x| e(&x))?;
-    }
-    for s in &panel.series {
-        let c = PALETTE[s.colour % PALETTE.len()];
-        let pts: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .map(|p| (p.0, p.1.max(y0)))
-            .collect();
-        let style = c.stroke_width(2);
-        chart
-            .draw_series(LineSeries::new(pts.clone(), style))
-            .map_err(|x| e(&x))?
-            .label(s.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-        if pts.len() <= 40 {
-            chart
-                .draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))
-                .map_err(|x| e(&x))?;
-        }
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font(("sans-serif", 12))
-        .draw()
-        .map_err(|x| e(&x))?;
-    Ok(())
-}
 
 /// Draws `fig` into `dir/NAME.svg` and writes its series to `dir/NAME.json`.
 fn write_figure(dir: &Path, fig: &Figure, nominal: &[f64]) -> Result<Vec<String>, ReportError> {
     let svg = format!("{}.svg", fig.name);
     let path = dir.join(&svg);
-    let width = 560 * fig.panels.len().max(1) as u32;
-    let draw = || -> Result<(), String> {
-        let root = SVGBackend::new(&path, (width, 480)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let root = root
-            .titled(&fig.title, ("sans-serif", 18))
-            .map_err(|e| e.to_string())?;
-        let areas = root.split_evenly((1, fig.panels.len().max(1)));
-        for (a, p) in areas.iter().zip(&fig.panels) {
-            draw_panel(a, p, nominal)?;
-        }
-        root.present().map_err(|e| e.to_string())
-    };
-    draw().map_err(|message| ReportError::Draw {
+    let text = render_svg(fig, nominal, 560, 480).map_err(|message| ReportError::Draw {
         path: path.clone(),
         message,
     })?;
+    write_file(&path, text.as_bytes())?;
     let json = format!("{}.json", fig.name);
     write_json(dir, &json, fig)?;
     Ok(vec![svg, json])
@@ -322,6 +99,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 ],
                 markers: vec![],
                 y_floor: None,
+                legend: LegendCorner::UpperRight,
             },
             Panel {
                 caption: "(b) stiffness Re k*/k_d".into(),
@@ -339,6 +117,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 }],
                 markers: vec![],
                 y_floor: None,
+                legend: LegendCorner::UpperRight,
             },
         ],
     });
@@ -367,6 +146,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             series,
             markers: vec![],
             y_floor: None,
+            legend: LegendCorner::UpperRight,
         });
     }
     figs.push(Figure {
@@ -414,6 +194,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 series,
                 markers,
                 y_floor: Some(10.0),
+                legend: LegendCorner::UpperRight,
             });
         }
         figs.push(Figure {
@@ -434,6 +215,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         series,
         markers: vec![],
         y_floor: None,
+        legend: LegendCorner::UpperRight,
     };
     let scaled = |g: &[f64]| band_points(&g.iter().map(|v| v / GROWTH_UNIT).collect::<Vec<_>>());
     let mut panels = Vec::new();
@@ -502,6 +284,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             series,
             markers: vec![],
             y_floor: Some(-30.0),
+            legend: LegendCorner::UpperRight,
         }
     };
     let mut panels = Vec::new();
@@ -564,6 +347,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 ],
                 markers: vec![],
                 y_floor: None,
+                legend: LegendCorner::UpperRight,
             });
         }
     }
@@ -677,6 +461,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 series: s16,
                 markers: vec![],
                 y_floor: None,
+                legend: LegendCorner::UpperRight,
             });
             let mut with_initial = vec![Series {
                 label: "initial roughness".into(),
@@ -692,6 +477,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 series: with_initial,
                 markers: vec![],
                 y_floor: Some(-30.0),
+                legend: LegendCorner::UpperRight,
             });
         }
     }

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use super::ReportError;
 use super::compute::{MIX, PaperData, TrackCase, TrainCase};
-use super::figures::wavelength_position;
+use crate::chart::wavelength_position;
 use crate::physics::damper::DamperDesign;
 use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;

@@ -11,6 +11,7 @@
 //! (problem+json).
 
 pub mod config;
+pub mod dashboard;
 pub mod error;
 pub mod events;
 pub mod queue;

@@ -61,6 +61,7 @@ pub fn router(state: AppState) -> Router {
         .merge(receptance::routes())
         .merge(reference::routes())
         .merge(health::routes())
+        .merge(crate::service::dashboard::routes())
         .fallback(|| async { ApiError::NotFound("route".to_string()) })
         .layer(axum::extract::DefaultBodyLimit::max(limit))
         .layer(TimeoutLayer::with_status_code(

@@ -1,0 +1,377 @@
+//! Line charts as SVG (plotters' SVG backend, rendered into a string): the paper report
+//! writes them to files and the dashboard serves them over HTTP. Pure presentation: no I/O.
+//!
+//! Why server-side SVG rather than a JavaScript chart library: one chart code path for the
+//! report and the dashboard, nothing to vendor or keep up to date in the browser, the same
+//! picture for every client (a `curl` or a report gets what the page shows), and the charts
+//! are tested in Rust next to the data they draw. plotters escapes every text it writes, so a
+//! user-chosen label cannot inject markup.
+
+use plotters::prelude::*;
+use serde::Serialize;
+
+use crate::physics::bands::BAND_COUNT;
+
+/// How a panel's x values are drawn.
+#[derive(Debug, Clone, Copy, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum XAxis {
+    /// One-third-octave wavelength band position (0 = 0.25 m … 19 = 0.00315 m): log
+    /// wavelength decreasing to the right; x values are band positions.
+    Wavelength,
+    /// log10 of frequency in Hz.
+    LogFrequency,
+    /// Plain linear axis.
+    Linear,
+}
+
+/// One curve.
+#[derive(Debug, Clone, Serialize)]
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// (x, y) points in the panel's units.
+    pub points: Vec<(f64, f64)>,
+    /// Colour index into the palette.
+    #[serde(skip)]
+    pub colour: usize,
+}
+
+/// A vertical marker line (e.g. a pinned–pinned wavelength).
+#[derive(Debug, Clone, Serialize)]
+pub struct Marker {
+    /// Position in the panel's x units.
+    pub x: f64,
+    /// Text drawn beside it.
+    pub label: String,
+    /// Colour index into the palette.
+    #[serde(skip)]
+    pub colour: usize,
+}
+
+/// One panel of a figure.
+#[derive(Debug, Clone, Serialize)]
+pub struct Panel {
+    /// Panel caption, e.g. "(a) soft pads".
+    pub caption: String,
+    /// X axis kind.
+    pub x_axis: XAxis,
+    /// X axis description with unit.
+    pub x_desc: String,
+    /// Y axis description with unit.
+    pub y_desc: String,
+    /// Curves.
+    pub series: Vec<Series>,
+    /// Vertical markers.
+    pub markers: Vec<Marker>,
+    /// Lowest y drawn (values below are clipped), if any.
+    #[serde(skip)]
+    pub y_floor: Option<f64>,
+    /// Corner of the legend.
+    #[serde(skip)]
+    pub legend: LegendCorner,
+}
+
+/// Where a panel's legend is drawn.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum LegendCorner {
+    /// Top right (the default).
+    #[default]
+    UpperRight,
+    /// Top left.
+    UpperLeft,
+    /// Bottom left.
+    LowerLeft,
+    /// Bottom right.
+    LowerRight,
+}
+
+/// A figure: a title and panels side by side.
+#[derive(Debug, Clone, Serialize)]
+pub struct Figure {
+    /// File stem, e.g. `fig05_elastomer`.
+    pub name: String,
+    /// Title drawn on top.
+    pub title: String,
+    /// Panels, left to right.
+    pub panels: Vec<Panel>,
+}
+
+/// First colour index of the gradient: `GRADIENT + k` for k in 0..=1000 is position k/1000
+/// on a blue → red ramp (see [`gradient`]); smaller indices pick from an 8-colour palette.
+pub const GRADIENT: usize = 1_000_000;
+
+/// The colour index of position `t` ∈ [0, 1] on the blue → red ramp (clamped).
+pub fn gradient(t: f64) -> usize {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    GRADIENT + (t * 1000.0).round() as usize
+}
+
+fn colour(index: usize) -> RGBColor {
+    if index >= GRADIENT {
+        let t = ((index - GRADIENT).min(1000)) as f64 / 1000.0;
+        let lerp = |a: f64, b: f64| (a + (b - a) * t).round().clamp(0.0, 255.0) as u8;
+        RGBColor(lerp(49.0, 215.0), lerp(130.0, 48.0), lerp(189.0, 39.0))
+    } else {
+        PALETTE[index % PALETTE.len()]
+    }
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(0, 0, 0),
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(127, 127, 127),
+];
+
+/// Band position of a wavelength `lambda_m` on the [`XAxis::Wavelength`] axis (centre of band n
+/// is 10^(−n/10) m; position = n − 6).
+pub fn wavelength_position(lambda_m: f64) -> f64 {
+    -10.0 * lambda_m.log10() - 6.0
+}
+
+fn label_x(axis: XAxis, nominal: &[f64], v: f64) -> String {
+    match axis {
+        XAxis::Wavelength => {
+            let i = v.round();
+            if (v - i).abs() < 1e-6
+                && i >= 0.0
+                && (i as usize) < nominal.len()
+                && (i as usize).is_multiple_of(2)
+            {
+                format!("{}", nominal[i as usize])
+            } else {
+                String::new()
+            }
+        }
+        XAxis::LogFrequency => {
+            let f = 10f64.powf(v);
+            let mag = 10f64.powf(f.log10().floor());
+            format!("{}", (f / mag).round() * mag)
+        }
+        XAxis::Linear => format!("{v:.3}"),
+    }
+}
+
+fn finite_range(values: impl Iterator<Item = f64>, floor: Option<f64>) -> Option<(f64, f64)> {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for v in values.filter(|v| v.is_finite()) {
+        let v = floor.map_or(v, |f| v.max(f));
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+fn draw_panel(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    panel: &Panel,
+    nominal: &[f64],
+) -> Result<(), String> {
+    let e = |e: &dyn std::fmt::Display| e.to_string();
+    let xs = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0));
+    let (x0, x1) = match panel.x_axis {
+        XAxis::Wavelength => (-0.5, BAND_COUNT as f64 - 0.5),
+        _ => finite_range(xs, None).unwrap_or((0.0, 1.0)),
+    };
+    let ys = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1));
+    let (mut y0, mut y1) = finite_range(ys, None).unwrap_or((0.0, 1.0));
+    if let Some(f) = panel.y_floor {
+        y0 = y0.max(f);
+    }
+    if y1 - y0 < 1e-12 {
+        y1 = y0 + 1.0;
+    }
+    let pad = 0.05 * (y1 - y0);
+    let (y0, y1) = (y0 - pad, y1 + pad);
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.caption, ("sans-serif", 16))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|x| e(&x))?;
+    let axis = panel.x_axis;
+    let fmt = move |v: &f64| label_x(axis, nominal, *v);
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(panel.x_desc.as_str())
+        .y_desc(panel.y_desc.as_str())
+        .x_label_formatter(&fmt);
+    if matches!(axis, XAxis::Wavelength) {
+        mesh.x_labels(BAND_COUNT + 1);
+    }
+    mesh.draw().map_err(|x| e(&x))?;
+    for m in &panel.markers {
+        let c = colour(m.colour);
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(m.x, y0), (m.x, y1)],
+                c.mix(0.6).stroke_width(1),
+            )))
+            .map_err(|x| e(&x))?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                m.label.clone(),
+                (m.x, y1 - 0.04 * (y1 - y0)),
+                ("sans-serif", 13).into_font().color(&c),
+            )))
+            .map_err(|x| e(&x))?;
+    }
+    for s in &panel.series {
+        let c = colour(s.colour);
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .map(|p| (p.0, p.1.max(y0)))
+            .collect();
+        let style = c.stroke_width(2);
+        chart
+            .draw_series(LineSeries::new(pts.clone(), style))
+            .map_err(|x| e(&x))?
+            .label(s.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        if pts.len() <= 40 {
+            chart
+                .draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))
+                .map_err(|x| e(&x))?;
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(match panel.legend {
+            LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
+            LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
+            LegendCorner::LowerLeft => SeriesLabelPosition::LowerLeft,
+            LegendCorner::LowerRight => SeriesLabelPosition::LowerRight,
+        })
+        .label_font(("sans-serif", 12))
+        .draw()
+        .map_err(|x| e(&x))?;
+    Ok(())
+}
+
+/// Draws `fig` (panels side by side, each `panel_width` × `height` px) as an SVG document.
+/// `nominal` holds the band centre wavelengths used as labels of a [`XAxis::Wavelength`] axis.
+pub fn render_svg(
+    fig: &Figure,
+    nominal: &[f64],
+    panel_width: u32,
+    height: u32,
+) -> Result<String, String> {
+    let mut out = String::new();
+    {
+        let width = panel_width * fig.panels.len().max(1) as u32;
+        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let root = if fig.title.is_empty() {
+            root
+        } else {
+            root.titled(&fig.title, ("sans-serif", 18))
+                .map_err(|e| e.to_string())?
+        };
+        let areas = root.split_evenly((1, fig.panels.len().max(1)));
+        for (a, p) in areas.iter().zip(&fig.panels) {
+            draw_panel(a, p, nominal)?;
+        }
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn panel(series: Vec<Series>) -> Panel {
+        Panel {
+            caption: "caption <&>".into(),
+            x_axis: XAxis::Wavelength,
+            x_desc: "Wavelength (m)".into(),
+            y_desc: "Level (dB)".into(),
+            series,
+            markers: vec![Marker {
+                x: 3.0,
+                label: "pp".into(),
+                colour: 1,
+            }],
+            y_floor: None,
+            legend: LegendCorner::default(),
+        }
+    }
+
+    /// Curves and their legend samples are the 2 px polylines (axes and ticks are 1 px).
+    fn curve_lines(svg: &str) -> usize {
+        svg.split("<polyline")
+            .skip(1)
+            .filter(|p| {
+                p.split('>')
+                    .next()
+                    .is_some_and(|tag| tag.contains("stroke-width=\"2\""))
+            })
+            .count()
+    }
+
+    #[test]
+    fn renders_one_polyline_per_series_and_escapes_text() {
+        let series = (0..3)
+            .map(|k| Series {
+                label: format!("s{k} <script>"),
+                points: (0..BAND_COUNT)
+                    .map(|i| (i as f64, (i + k) as f64))
+                    .collect(),
+                colour: gradient(k as f64 / 2.0),
+            })
+            .collect();
+        let fig = Figure {
+            name: "t".into(),
+            title: "title".into(),
+            panels: vec![panel(series)],
+        };
+        let nominal: Vec<f64> = (0..BAND_COUNT)
+            .map(|i| 0.25 * 10f64.powf(-0.1 * i as f64))
+            .collect();
+        let svg = render_svg(&fig, &nominal, 500, 400).expect("renders");
+        assert!(svg.starts_with("<svg"), "{}", &svg[..40.min(svg.len())]);
+        assert_eq!(curve_lines(&svg), 3 + 3, "3 curves + 3 legend lines");
+        assert!(!svg.contains("<script>"));
+        assert!(svg.contains("&lt;script&gt;"));
+    }
+
+    #[test]
+    fn gradient_ends_and_clamps() {
+        assert_eq!(colour(gradient(0.0)), RGBColor(49, 130, 189));
+        assert_eq!(colour(gradient(1.0)), RGBColor(215, 48, 39));
+        assert_eq!(gradient(2.0), gradient(1.0));
+        assert_eq!(gradient(f64::NAN), gradient(0.0));
+        assert_eq!(colour(3), PALETTE[3]);
+    }
+
+    #[test]
+    fn empty_panel_renders() {
+        let fig = Figure {
+            name: "e".into(),
+            title: String::new(),
+            panels: vec![panel(vec![])],
+        };
+        let svg = render_svg(&fig, &[], 400, 300).expect("renders");
+        assert!(svg.contains("caption &lt;&amp;&gt;"));
+    }
+}

@@ -1,0 +1,439 @@
+// railwear dashboard. Plain JavaScript, no dependencies: the job list and submit form on `/`,
+// the job page with live progress and server-rendered SVG charts on `/ui/jobs/{id}`.
+// Every API call carries the bearer token typed into the header (kept in sessionStorage).
+"use strict";
+
+const TOKEN_KEY = "railwear.token";
+const TRAINS = ["freight", "regional", "ice"];
+const TERMINAL = new Set(["succeeded", "failed", "cancelled"]);
+
+function token() {
+  return sessionStorage.getItem(TOKEN_KEY) || "";
+}
+
+function authHeaders(extra) {
+  const h = Object.assign({}, extra || {});
+  const t = token();
+  if (t) h["Authorization"] = "Bearer " + t;
+  return h;
+}
+
+/** A failed API call, carrying the problem+json document when there is one. */
+class ApiProblem extends Error {
+  constructor(status, problem) {
+    super((problem && (problem.detail || problem.title)) || "HTTP " + status);
+    this.status = status;
+    this.problem = problem || {};
+  }
+}
+
+async function request(path, options) {
+  const opts = Object.assign({}, options || {});
+  opts.headers = authHeaders(opts.headers);
+  const res = await fetch(path, opts);
+  if (!res.ok) {
+    let problem = null;
+    try { problem = await res.json(); } catch (_) { problem = null; }
+    if (res.status === 401) showAuthError(problem);
+    throw new ApiProblem(res.status, problem);
+  }
+  hideAuthError();
+  return res;
+}
+
+async function getJson(path) {
+  return (await request(path)).json();
+}
+
+function showAuthError(problem) {
+  const el = document.getElementById("auth-error");
+  if (!el) return;
+  el.textContent = "The service needs an API token: " +
+    ((problem && problem.detail) || "enter it in the header field.");
+  el.hidden = false;
+}
+
+function hideAuthError() {
+  const el = document.getElementById("auth-error");
+  if (el) el.hidden = true;
+}
+
+function setupToken(onChange) {
+  const input = document.getElementById("token");
+  if (!input) return;
+  input.value = token();
+  input.addEventListener("change", () => {
+    const v = input.value.trim();
+    if (v) sessionStorage.setItem(TOKEN_KEY, v); else sessionStorage.removeItem(TOKEN_KEY);
+    if (onChange) onChange();
+  });
+}
+
+function el(tag, attrs, children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs || {})) {
+    if (k === "text") e.textContent = v;
+    else if (k === "class") e.className = v;
+    else e.setAttribute(k, v);
+  }
+  for (const c of children || []) e.append(c);
+  return e;
+}
+
+function statusBadge(status) {
+  return el("span", { class: "status " + status, text: status });
+}
+
+function fmtPasses(p) {
+  return p >= 1e4 ? p.toExponential(1) : String(Math.round(p));
+}
+
+function fmtTime(iso) {
+  if (!iso) return "";
+  const d = new Date(iso);
+  return isNaN(d) ? iso : d.toLocaleString();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Job list and submit form
+// ---------------------------------------------------------------------------------------------
+
+const form = {
+  // traffic[i] of the last submitted spec → the train whose share input it came from.
+  trafficTrains: [],
+};
+
+function fieldInput(path) {
+  // A validation problem names a JSON path of the spec; map it to the input it came from.
+  let m = /^traffic\[(\d+)\]\.share$/.exec(path);
+  if (m) {
+    const train = form.trafficTrains[Number(m[1])];
+    return train ? { input: document.getElementById("f-share-" + train), key: "share-" + train } : null;
+  }
+  m = /^traffic(\[\d+\].*)?$/.exec(path);
+  if (m) return { input: null, key: "traffic" };
+  const input = document.querySelector('[data-field="' + CSS.escape(path) + '"]');
+  return input ? { input, key: path } : null;
+}
+
+function clearErrors() {
+  for (const e of document.querySelectorAll(".field-error")) e.textContent = "";
+  for (const i of document.querySelectorAll("[aria-invalid]")) i.removeAttribute("aria-invalid");
+}
+
+function showFieldError(path, message) {
+  const target = fieldInput(path || "");
+  const key = target ? target.key : "";
+  const slot = document.querySelector('[data-error-for="' + CSS.escape(key) + '"]') ||
+    document.getElementById("form-error");
+  slot.textContent = (target ? "" : (path ? path + ": " : "")) + message;
+  if (target && target.input) {
+    target.input.setAttribute("aria-invalid", "true");
+    target.input.focus();
+  }
+}
+
+async function loadDefaults() {
+  const d = await getJson("/ui/defaults.json");
+  document.getElementById("f-name").value = d.name;
+  document.getElementById("f-pads").value = d.track.pads;
+  document.getElementById("f-damper").value = d.track.damper;
+  for (const t of TRAINS) document.getElementById("f-share-" + t).value = 0;
+  for (const entry of d.traffic) {
+    if (typeof entry.train === "string") {
+      const input = document.getElementById("f-share-" + entry.train);
+      if (input) input.value = entry.share;
+    }
+  }
+  document.getElementById("f-iterations").value = d.iterations;
+  document.getElementById("f-passes").value = d.passes_per_iteration;
+}
+
+function numberOf(id) {
+  const raw = document.getElementById(id).value.trim();
+  // An empty or non-numeric field is sent as text so the service names it in its answer.
+  if (raw === "") return null;
+  const n = Number(raw);
+  return Number.isFinite(n) ? n : raw;
+}
+
+function buildSpec() {
+  const traffic = [];
+  form.trafficTrains = [];
+  for (const t of TRAINS) {
+    const share = numberOf("f-share-" + t);
+    if (share === 0) continue;
+    traffic.push({ train: t, share });
+    form.trafficTrains.push(t);
+  }
+  const spec = {
+    name: document.getElementById("f-name").value,
+    track: {
+      pads: document.getElementById("f-pads").value,
+      damper: document.getElementById("f-damper").value,
+    },
+    traffic,
+    iterations: numberOf("f-iterations"),
+    passes_per_iteration: numberOf("f-passes"),
+  };
+  return spec;
+}
+
+async function submitJob(event) {
+  event.preventDefault();
+  clearErrors();
+  const button = document.getElementById("submit");
+  const spec = buildSpec();
+  if (spec.traffic.length === 0) {
+    showFieldError("traffic", "give at least one train a share above 0");
+    return;
+  }
+  button.disabled = true;
+  try {
+    const res = await request("/v1/jobs", {
+      method: "POST",
+      headers: { "Content-Type": "application/json" },
+      body: JSON.stringify(spec),
+    });
+    const job = await res.json();
+    window.location.assign("/ui/jobs/" + encodeURIComponent(job.id));
+  } catch (e) {
+    if (e instanceof ApiProblem) {
+      showFieldError(e.problem.field !== undefined ? e.problem.field : "", e.message);
+    } else {
+      showFieldError("", "could not reach the service: " + e.message);
+    }
+  } finally {
+    button.disabled = false;
+  }
+}
+
+function jobRow(job) {
+  const p = job.progress;
+  const bar = el("progress", { max: "1", value: String(p.fraction) });
+  const link = el("a", { href: "/ui/jobs/" + encodeURIComponent(job.id), text: job.name });
+  return el("tr", { "data-job-id": job.id, "data-status": job.status }, [
+    el("td", {}, [link]),
+    el("td", {}, [statusBadge(job.status)]),
+    el("td", {}, [bar, el("span", { class: "muted", text: " " + p.iteration + " / " + p.iterations })]),
+    el("td", { class: "muted", text: fmtTime(job.created_at) }),
+  ]);
+}
+
+async function refreshJobs() {
+  const errorEl = document.getElementById("jobs-error");
+  try {
+    const page = await getJson("/v1/jobs?limit=50");
+    const body = document.querySelector("#job-table tbody");
+    body.replaceChildren(...page.items.map(jobRow));
+    document.getElementById("jobs-empty").hidden = page.items.length > 0;
+    document.body.dataset.jobsLoaded = String(page.items.length);
+    errorEl.hidden = true;
+  } catch (e) {
+    errorEl.textContent = "Cannot list jobs: " + e.message;
+    errorEl.hidden = false;
+  }
+}
+
+function jobsPage() {
+  setupToken(refreshJobs);
+  document.getElementById("job-form").addEventListener("submit", submitJob);
+  loadDefaults().catch((e) => showFieldError("", "cannot load the defaults: " + e.message));
+  refreshJobs();
+  setInterval(refreshJobs, 2000);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Job page
+// ---------------------------------------------------------------------------------------------
+
+/**
+ * Reads a Server-Sent Events stream with fetch (EventSource cannot send the Authorization
+ * header). Calls onEvent(type, data, id) per event; resolves when the stream ends.
+ */
+async function readEvents(url, lastId, onEvent) {
+  const headers = { Accept: "text/event-stream" };
+  if (lastId !== null) headers["Last-Event-ID"] = String(lastId);
+  const res = await request(url, { headers });
+  const reader = res.body.getReader();
+  const decoder = new TextDecoder();
+  let buffer = "";
+  for (;;) {
+    const { value, done } = await reader.read();
+    if (done) break;
+    buffer += decoder.decode(value, { stream: true }).replace(/\r\n?/g, "\n");
+    let cut;
+    while ((cut = buffer.indexOf("\n\n")) >= 0) {
+      const block = buffer.slice(0, cut);
+      buffer = buffer.slice(cut + 2);
+      let type = "message", data = [], id = null;
+      for (const line of block.split("\n")) {
+        if (line === "" || line.startsWith(":")) continue;
+        const colon = line.indexOf(":");
+        const field = colon < 0 ? line : line.slice(0, colon);
+        let v = colon < 0 ? "" : line.slice(colon + 1);
+        if (v.startsWith(" ")) v = v.slice(1);
+        if (field === "event") type = v;
+        else if (field === "data") data.push(v);
+        else if (field === "id") id = v;
+      }
+      if (data.length) onEvent(type, data.join("\n"), id);
+    }
+  }
+}
+
+const job = {
+  id: null,
+  status: null,
+  iteration: 0,
+  chartsBusy: false,
+  chartsAgain: false,
+};
+
+function showJob(j) {
+  job.status = j.status;
+  job.iteration = j.progress.iteration;
+  document.title = "railwear — " + j.name;
+  document.getElementById("job-name").textContent = j.name;
+  const badge = document.getElementById("job-status");
+  badge.textContent = j.status;
+  badge.className = "status " + j.status;
+  const p = j.progress;
+  document.getElementById("job-progress").value = p.fraction;
+  document.getElementById("job-progress-text").textContent =
+    "iteration " + p.iteration + " of " + p.iterations + " · " +
+    fmtPasses(p.cumulative_passes) + " of " + fmtPasses(p.total_passes) + " wheel passages";
+  const err = document.getElementById("job-error");
+  err.hidden = !j.error;
+  err.textContent = j.error || "";
+  document.getElementById("cancel").hidden = TERMINAL.has(j.status) || j.cancel_requested;
+  document.getElementById("delete").hidden = !TERMINAL.has(j.status);
+  document.body.dataset.status = j.status;
+  document.body.dataset.iteration = String(p.iteration);
+}
+
+function showSpec(spec) {
+  if (!spec) return;
+  const dl = document.getElementById("job-spec");
+  const traffic = spec.traffic
+    .map((t) => (t.label || (typeof t.train === "string" ? t.train : "custom")) + " " +
+      Math.round(t.share * 100) + " %")
+    .join(", ");
+  const rows = [
+    ["Pads", spec.track.pads],
+    ["Damper", spec.track.damper.replace(/_/g, " ")],
+    ["Traffic", traffic],
+    ["Passages per iteration", fmtPasses(spec.passes_per_iteration)],
+    ["Contact", spec.contact],
+  ];
+  dl.replaceChildren(...rows.flatMap(([k, v]) => [el("dt", { text: k }), el("dd", { text: String(v) })]));
+}
+
+async function loadChart(figure) {
+  const plot = figure.querySelector(".plot");
+  const iteration = job.iteration;
+  try {
+    const res = await request("/v1/jobs/" + encodeURIComponent(job.id) + "/charts/" + figure.dataset.chart);
+    const text = await res.text();
+    const doc = new DOMParser().parseFromString(text, "image/svg+xml");
+    const svg = doc.documentElement;
+    if (svg.nodeName !== "svg") throw new Error("not an SVG document");
+    plot.replaceChildren(document.importNode(svg, true));
+    figure.dataset.iteration = String(iteration);
+    figure.dataset.rendered = "1";
+  } catch (e) {
+    plot.replaceChildren(el("p", { class: "error", text: "Chart unavailable: " + e.message }));
+    figure.dataset.rendered = "error";
+  }
+}
+
+/** Reloads the live charts; calls made while a reload runs are merged into one more. */
+async function refreshCharts(includeStatic) {
+  if (job.chartsBusy) { job.chartsAgain = true; return; }
+  job.chartsBusy = true;
+  try {
+    do {
+      job.chartsAgain = false;
+      const figures = [...document.querySelectorAll("figure.chart")]
+        .filter((f) => includeStatic || f.dataset.live === "1");
+      includeStatic = false;
+      await Promise.all(figures.map(loadChart));
+    } while (job.chartsAgain);
+  } finally {
+    job.chartsBusy = false;
+  }
+  if (TERMINAL.has(job.status)) document.body.dataset.finished = job.status;
+}
+
+async function follow() {
+  let lastId = job.iteration > 0 ? job.iteration : null;
+  let delay = 1000;
+  while (!TERMINAL.has(job.status)) {
+    try {
+      await readEvents("/v1/jobs/" + encodeURIComponent(job.id) + "/events", lastId, (type, data, id) => {
+        const payload = JSON.parse(data);
+        if (type === "iteration") {
+          lastId = Number(id);
+          job.iteration = payload.iteration;
+          document.body.dataset.iteration = String(payload.iteration);
+          getJson("/v1/jobs/" + encodeURIComponent(job.id)).then(showJob).catch(() => {});
+          refreshCharts(false);
+        } else if (type === "end") {
+          if (payload.deleted) { job.status = "deleted"; window.location.assign("/"); return; }
+          showJob(payload);
+        }
+      });
+      delay = 1000;
+    } catch (e) {
+      if (e instanceof ApiProblem && e.status === 404) return;
+    }
+    if (!TERMINAL.has(job.status)) {
+      await new Promise((r) => setTimeout(r, delay));
+      delay = Math.min(delay * 2, 15000);
+    }
+  }
+  await refreshCharts(false);
+}
+
+async function jobPage() {
+  job.id = decodeURIComponent(window.location.pathname.split("/").pop());
+  const base = "/v1/jobs/" + encodeURIComponent(job.id);
+  document.getElementById("json-link").href = base;
+  const start = async () => {
+    try {
+      const j = await getJson(base);
+      showJob(j);
+      showSpec(j.spec);
+      await refreshCharts(true);
+      if (!TERMINAL.has(j.status)) await follow();
+    } catch (e) {
+      const err = document.getElementById("job-error");
+      err.textContent = e instanceof ApiProblem && e.status === 404 ? "No such job." : "Cannot load the job: " + e.message;
+      err.hidden = false;
+    }
+  };
+  setupToken(start);
+  document.getElementById("cancel").addEventListener("click", async () => {
+    try {
+      showJob(await (await request(base + "/cancel", { method: "POST" })).json());
+    } catch (e) {
+      document.getElementById("job-error").textContent = "Cancel failed: " + e.message;
+      document.getElementById("job-error").hidden = false;
+    }
+  });
+  document.getElementById("delete").addEventListener("click", async () => {
+    try {
+      await request(base, { method: "DELETE" });
+      window.location.assign("/");
+    } catch (e) {
+      document.getElementById("job-error").textContent = "Delete failed: " + e.message;
+      document.getElementById("job-error").hidden = false;
+    }
+  });
+  start();
+}
+
+document.addEventListener("DOMContentLoaded", () => {
+  if (document.body.dataset.page === "jobs") jobsPage();
+  else if (document.body.dataset.page === "job") jobPage();
+});

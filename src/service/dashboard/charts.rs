@@ -1,0 +1,424 @@
+//! The dashboard's charts as figures ([`crate::chart`]) built from a job's stored iterations,
+//! and `GET /v1/jobs/{id}/charts/{chart}.svg` serving them as SVG:
+//!
+//! - `roughness.svg`: roughness band levels (dB re 1 µm) of the initial profile and of up to
+//!   [`MAX_CURVES`] stored iterations (evenly spaced, always the last), with the ISO 3095 limit;
+//! - `growth.svg`: growth rates per band (Eq. 4, 10⁻⁶ per wheel passage) of the same iterations;
+//! - `force.svg`: contact-force band levels (dB re 1 N) of each train's leading and trailing
+//!   wheel in the last stored iteration;
+//! - `receptance.svg`: point receptance (dB re 1 m/N) of the job's track above a sleeper and at
+//!   mid-span, 50 Hz to 5 kHz, with the pinned–pinned frequency marked.
+//!
+//! Wavelength axes are logarithmic (one-third-octave band positions, longest wavelength on
+//! the left), the frequency axis is log10 f.
+
+use axum::Router;
+use axum::extract::State;
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+
+use crate::chart::{Figure, LegendCorner, Marker, Panel, Series, XAxis, gradient, render_svg};
+use crate::engine::evolution::initial_levels_db;
+use crate::engine::receptance::TrackReceptance;
+use crate::engine::spec::parse_spec;
+use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
+use crate::service::AppState;
+use crate::service::error::ApiError;
+use crate::service::routes::ApiPath;
+use crate::service::routes::jobs::find_job;
+use crate::service::routes::receptance::job_receptance_json;
+use crate::service::store::SpectraRow;
+
+/// Most iteration curves drawn in one panel (more would be unreadable).
+pub const MAX_CURVES: usize = 8;
+
+/// Width and height of a chart, px.
+const SIZE: (u32, u32) = (640, 420);
+
+/// Growth rates are drawn in units of 10⁻⁶ per wheel passage.
+const GROWTH_UNIT: f64 = 1e-6;
+
+const WAVELENGTH_DESC: &str = "Wavelength (m), one-third-octave bands";
+
+/// A chart of the job page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ChartKind {
+    /// Roughness band levels per iteration.
+    Roughness,
+    /// Growth rates per iteration.
+    Growth,
+    /// Force band levels per train (last iteration).
+    Force,
+    /// Receptance of the job's track.
+    Receptance,
+}
+
+impl ChartKind {
+    /// Every chart, in page order.
+    pub const ALL: [ChartKind; 4] = [
+        ChartKind::Roughness,
+        ChartKind::Growth,
+        ChartKind::Force,
+        ChartKind::Receptance,
+    ];
+
+    /// The file name in the URL (`roughness.svg`, …).
+    pub fn file_name(self) -> &'static str {
+        match self {
+            ChartKind::Roughness => "roughness.svg",
+            ChartKind::Growth => "growth.svg",
+            ChartKind::Force => "force.svg",
+            ChartKind::Receptance => "receptance.svg",
+        }
+    }
+
+    /// The chart of a file name.
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.file_name() == name)
+    }
+}
+
+/// Routes of the charts.
+pub fn routes() -> Router<AppState> {
+    Router::new().route("/v1/jobs/{id}/charts/{chart}", get(chart))
+}
+
+/// Indices of at most `max` of `n` items, evenly spaced, first and last included.
+pub fn pick(n: usize, max: usize) -> Vec<usize> {
+    if n <= max || max < 2 {
+        return (0..n).rev().take(max.max(1).min(n)).rev().collect();
+    }
+    let mut out: Vec<usize> = (0..max)
+        .map(|k| ((k * (n - 1)) as f64 / (max - 1) as f64).round() as usize)
+        .collect();
+    out.dedup();
+    out
+}
+
+fn band_points(values: &[f64], scale: f64) -> Vec<(f64, f64)> {
+    values
+        .iter()
+        .take(BAND_COUNT)
+        .enumerate()
+        .map(|(i, v)| (i as f64, v * scale))
+        .collect()
+}
+
+/// "1.0e5" style count of wheel passages.
+fn passes_label(p: f64) -> String {
+    if p >= 1e4 {
+        format!("{p:.1e}")
+    } else {
+        format!("{p:.0}")
+    }
+}
+
+fn iteration_series(
+    rows: &[SpectraRow],
+    scale: f64,
+    pick_values: impl Fn(&SpectraRow) -> &[f64],
+) -> Vec<Series> {
+    let chosen = pick(rows.len(), MAX_CURVES);
+    let last = chosen.len().saturating_sub(1).max(1) as f64;
+    chosen
+        .iter()
+        .enumerate()
+        .map(|(k, &i)| {
+            let r = &rows[i];
+            Series {
+                label: format!(
+                    "iteration {} ({} passes)",
+                    r.iteration,
+                    passes_label(r.cumulative_passes)
+                ),
+                points: band_points(pick_values(r), scale),
+                colour: gradient(if chosen.len() == 1 {
+                    1.0
+                } else {
+                    k as f64 / last
+                }),
+            }
+        })
+        .collect()
+}
+
+fn wavelength_panel(caption: String, y_desc: &str, series: Vec<Series>) -> Panel {
+    Panel {
+        caption,
+        x_axis: XAxis::Wavelength,
+        x_desc: WAVELENGTH_DESC.into(),
+        y_desc: y_desc.into(),
+        series,
+        markers: vec![],
+        y_floor: None,
+        legend: LegendCorner::UpperRight,
+    }
+}
+
+fn figure(name: &str, panel: Panel) -> Figure {
+    Figure {
+        name: name.into(),
+        title: String::new(),
+        panels: vec![panel],
+    }
+}
+
+/// Roughness levels: initial, ISO 3095 limit, and the chosen iterations.
+pub fn roughness_figure(initial_db: &[f64], rows: &[SpectraRow]) -> Figure {
+    let mut series = vec![
+        Series {
+            label: "initial".into(),
+            points: band_points(initial_db, 1.0),
+            colour: 0,
+        },
+        Series {
+            label: "ISO 3095 limit".into(),
+            points: band_points(&ISO3095_LIMIT_DB, 1.0),
+            colour: 7,
+        },
+    ];
+    series.extend(iteration_series(rows, 1.0, |r| &r.roughness_db));
+    let caption = match rows.last() {
+        Some(r) => format!("Rail roughness after {} iterations", r.iteration),
+        None => "Rail roughness (initial; no iteration stored yet)".into(),
+    };
+    figure(
+        "roughness",
+        wavelength_panel(caption, "Roughness level (dB re 1 µm)", series),
+    )
+}
+
+/// Growth rates of the chosen iterations.
+pub fn growth_figure(rows: &[SpectraRow]) -> Figure {
+    let series = iteration_series(rows, 1.0 / GROWTH_UNIT, |r| &r.growth_per_pass);
+    let caption = if rows.is_empty() {
+        "Growth rate (no iteration stored yet)".into()
+    } else {
+        "Growth rate since the start, Eq. (4)".into()
+    };
+    figure(
+        "growth",
+        wavelength_panel(caption, "Growth rate (10⁻⁶ per wheel passage)", series),
+    )
+}
+
+/// Force levels of each train's two wheels in the last iteration.
+pub fn force_figure(labels: &[String], rows: &[SpectraRow]) -> Figure {
+    let mut series = Vec::new();
+    let caption = match rows.last() {
+        Some(r) => {
+            for (t, label) in labels.iter().enumerate() {
+                for (w, wheel) in ["leading", "trailing"].iter().enumerate() {
+                    let offset = (2 * t + w) * BAND_COUNT;
+                    if let Some(v) = r.force_db.get(offset..offset + BAND_COUNT) {
+                        series.push(Series {
+                            label: format!("{label}, {wheel} wheel"),
+                            points: band_points(v, 1.0),
+                            colour: 2 * t + w + 1,
+                        });
+                    }
+                }
+            }
+            format!("Contact force per train, iteration {}", r.iteration)
+        }
+        None => "Contact force (no iteration stored yet)".into(),
+    };
+    figure(
+        "force",
+        wavelength_panel(caption, "Force level (dB re 1 N)", series),
+    )
+}
+
+fn db(magnitude: &[f64]) -> impl Iterator<Item = f64> + '_ {
+    magnitude.iter().map(|m| 20.0 * m.log10())
+}
+
+/// Receptance magnitudes of the job's track with the pinned–pinned frequency marked.
+pub fn receptance_figure(r: &TrackReceptance) -> Figure {
+    let logf: Vec<f64> = r.frequency_hz.iter().map(|f| f.log10()).collect();
+    let curve = |label: String, mags: &[f64], colour| Series {
+        label,
+        points: logf.iter().copied().zip(db(mags)).collect(),
+        colour,
+    };
+    let markers = r
+        .pinned_pinned_hz
+        .map(|f| Marker {
+            x: f.log10(),
+            label: format!("pinned–pinned {f:.0} Hz"),
+            colour: 1,
+        })
+        .into_iter()
+        .collect();
+    figure(
+        "receptance",
+        Panel {
+            caption: "Track receptance (direct)".into(),
+            x_axis: XAxis::LogFrequency,
+            x_desc: "Frequency (Hz)".into(),
+            y_desc: "Receptance (dB re 1 m/N)".into(),
+            series: vec![
+                curve(
+                    format!("above sleeper, x = {:.2} m", r.above_sleeper.x_m),
+                    &r.above_sleeper.magnitude_m_per_n,
+                    3,
+                ),
+                curve(
+                    format!("mid-span, x = {:.2} m", r.mid_span.x_m),
+                    &r.mid_span.magnitude_m_per_n,
+                    2,
+                ),
+            ],
+            markers,
+            y_floor: None,
+            legend: LegendCorner::LowerLeft,
+        },
+    )
+}
+
+/// The figure `kind` of job `id`.
+async fn build(state: &AppState, id: &str, kind: ChartKind) -> Result<Figure, ApiError> {
+    let job = find_job(state, id).await?;
+    match kind {
+        ChartKind::Receptance => {
+            let json = job_receptance_json(state, id, None, None, None, None).await?;
+            let r: TrackReceptance =
+                serde_json::from_str(&json).map_err(|e| ApiError::Internal(e.to_string()))?;
+            Ok(receptance_figure(&r))
+        }
+        ChartKind::Roughness => {
+            let scenario = parse_spec(&job.spec_json)
+                .and_then(|s| s.validate())
+                .map_err(|e| ApiError::Internal(format!("stored spec of job {id}: {e}")))?;
+            let initial = initial_levels_db(&scenario)
+                .map_err(|e| ApiError::Internal(format!("initial roughness: {e}")))?;
+            let rows = state.store.spectra(id).await?;
+            Ok(roughness_figure(&initial, &rows))
+        }
+        ChartKind::Growth => Ok(growth_figure(&state.store.spectra(id).await?)),
+        ChartKind::Force => {
+            let labels: Vec<String> = serde_json::from_str(&job.train_labels_json)
+                .map_err(|e| ApiError::Internal(e.to_string()))?;
+            Ok(force_figure(&labels, &state.store.spectra(id).await?))
+        }
+    }
+}
+
+async fn chart(
+    State(state): State<AppState>,
+    ApiPath((id, name)): ApiPath<(String, String)>,
+) -> Result<Response, ApiError> {
+    let kind = ChartKind::parse(&name).ok_or_else(|| {
+        let names: Vec<&str> = ChartKind::ALL.iter().map(|k| k.file_name()).collect();
+        ApiError::NotFound(format!("chart {name:?} (charts: {})", names.join(", ")))
+    })?;
+    let fig = build(&state, &id, kind).await?;
+    let nominal = nominal_centres_m();
+    let svg = render_svg(&fig, &nominal, SIZE.0, SIZE.1)
+        .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?;
+    Ok((
+        StatusCode::OK,
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("image/svg+xml"),
+            ),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
+        ],
+        svg,
+    )
+        .into_response())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(i: i64, level: f64) -> SpectraRow {
+        SpectraRow {
+            iteration: i,
+            cumulative_passes: 1e5 * i as f64,
+            roughness_db: vec![level; BAND_COUNT],
+            growth_per_pass: vec![1e-6 * level; BAND_COUNT],
+            force_db: vec![level; 2 * 2 * BAND_COUNT],
+        }
+    }
+
+    #[test]
+    fn pick_spaces_evenly_and_keeps_the_ends() {
+        assert_eq!(pick(0, 8), Vec::<usize>::new());
+        assert_eq!(pick(3, 8), vec![0, 1, 2]);
+        assert_eq!(pick(8, 8), (0..8).collect::<Vec<_>>());
+        let p = pick(100, 8);
+        assert_eq!(p.len(), 8);
+        assert_eq!((p[0], p[7]), (0, 99));
+        assert!(p.windows(2).all(|w| w[1] > w[0]));
+        assert_eq!(pick(5, 1), vec![4], "one curve: the last");
+    }
+
+    #[test]
+    fn roughness_has_initial_limit_and_iterations() {
+        let rows: Vec<_> = (1..=20).map(|i| row(i, i as f64)).collect();
+        let fig = roughness_figure(&[0.0; BAND_COUNT], &rows);
+        let s = &fig.panels[0].series;
+        assert_eq!(s.len(), 2 + MAX_CURVES);
+        assert_eq!(s[1].points[0].1, ISO3095_LIMIT_DB[0]);
+        assert!(
+            s.last()
+                .is_some_and(|l| l.label.starts_with("iteration 20 "))
+        );
+        let svg = render_svg(&fig, &nominal_centres_m(), 640, 420).expect("svg");
+        let curves = svg
+            .split("<polyline")
+            .skip(1)
+            .filter(|p| {
+                p.split('>')
+                    .next()
+                    .is_some_and(|t| t.contains("stroke-width=\"2\""))
+            })
+            .count();
+        assert_eq!(
+            curves,
+            2 * (2 + MAX_CURVES),
+            "curve + legend sample per series"
+        );
+    }
+
+    #[test]
+    fn growth_is_scaled_and_force_has_two_wheels_per_train() {
+        let rows = vec![row(1, 2.0), row(2, 3.0)];
+        let g = growth_figure(&rows);
+        assert!((g.panels[0].series[1].points[4].1 - 3.0).abs() < 1e-12);
+        let f = force_figure(&["freight".into(), "ice".into()], &rows);
+        let labels: Vec<&str> = f.panels[0]
+            .series
+            .iter()
+            .map(|s| s.label.as_str())
+            .collect();
+        assert_eq!(
+            labels,
+            [
+                "freight, leading wheel",
+                "freight, trailing wheel",
+                "ice, leading wheel",
+                "ice, trailing wheel"
+            ]
+        );
+        // A short force blob (fewer trains stored than labels) drops the missing curves.
+        let f = force_figure(&["a".into(), "b".into(), "c".into()], &rows);
+        assert_eq!(f.panels[0].series.len(), 4);
+    }
+
+    #[test]
+    fn empty_job_charts_render() {
+        for fig in [
+            roughness_figure(&[0.0; BAND_COUNT], &[]),
+            growth_figure(&[]),
+            force_figure(&["x".into()], &[]),
+        ] {
+            let svg = render_svg(&fig, &nominal_centres_m(), 640, 420).expect("svg");
+            assert!(svg.contains("no iteration stored yet") || svg.contains("initial"));
+        }
+    }
+}

@@ -1,0 +1,114 @@
+//! The dashboard served at `/`: a job list with a submit form, and a job page
+//! (`/ui/jobs/{id}`) with live progress and charts. Everything is embedded in the binary (no
+//! CDN, works offline); the charts are SVG rendered on the server ([`charts`]).
+//!
+//! The HTML shells, the stylesheet, the script and the form defaults under `/ui/` carry no job
+//! data, so they stay public under `--protect-reads`; the script sends the bearer token the
+//! user typed in (kept in the tab's `sessionStorage`) with every API request, and reads the
+//! event stream with `fetch` so it can send it there too.
+
+pub mod charts;
+
+use axum::Router;
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+
+use super::AppState;
+use super::routes::ApiPath;
+use crate::engine::spec::JobSpec;
+use crate::service::error::ApiError;
+
+const INDEX_HTML: &str = include_str!("assets/index.html");
+const JOB_HTML: &str = include_str!("assets/job.html");
+const APP_JS: &str = include_str!("assets/app.js");
+const STYLE_CSS: &str = include_str!("assets/style.css");
+
+/// Content Security Policy of the pages: only this origin's script, style and requests.
+const CSP: &str = "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; \
+                   connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'";
+
+/// Routes of the dashboard and its charts.
+pub fn routes() -> Router<AppState> {
+    Router::new()
+        .route("/", get(|| async { page(INDEX_HTML) }))
+        .route("/ui/jobs/{id}", get(job_page))
+        .route(
+            "/ui/app.js",
+            get(|| async { asset("text/javascript; charset=utf-8", APP_JS) }),
+        )
+        .route(
+            "/ui/style.css",
+            get(|| async { asset("text/css; charset=utf-8", STYLE_CSS) }),
+        )
+        .route("/ui/defaults.json", get(defaults))
+        .merge(charts::routes())
+}
+
+fn page(html: &'static str) -> Response {
+    (
+        StatusCode::OK,
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/html; charset=utf-8"),
+            ),
+            (
+                header::CONTENT_SECURITY_POLICY,
+                HeaderValue::from_static(CSP),
+            ),
+            (
+                header::X_CONTENT_TYPE_OPTIONS,
+                HeaderValue::from_static("nosniff"),
+            ),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
+        ],
+        html,
+    )
+        .into_response()
+}
+
+fn asset(content_type: &'static str, body: &'static str) -> Response {
+    (
+        StatusCode::OK,
+        [
+            (header::CONTENT_TYPE, HeaderValue::from_static(content_type)),
+            (
+                header::X_CONTENT_TYPE_OPTIONS,
+                HeaderValue::from_static("nosniff"),
+            ),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
+        ],
+        body,
+    )
+        .into_response()
+}
+
+/// The job page shell; the script reads the id from the URL. Ids are UUIDs: anything else is
+/// refused here rather than by the API calls the page would make.
+async fn job_page(ApiPath(id): ApiPath<String>) -> Result<Response, ApiError> {
+    if id.is_empty() || id.len() > 64 || !id.chars().all(|c| c.is_ascii_hexdigit() || c == '-') {
+        return Err(ApiError::NotFound(format!("job {id}")));
+    }
+    Ok(page(JOB_HTML))
+}
+
+/// The form's defaults: the engine's default job spec (the paper's mixed traffic), so the
+/// page never drifts from the engine.
+async fn defaults() -> Response {
+    match serde_json::to_string(&JobSpec::default()) {
+        Ok(json) => (
+            StatusCode::OK,
+            [
+                (
+                    header::CONTENT_TYPE,
+                    HeaderValue::from_static("application/json"),
+                ),
+                (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
+            ],
+            json,
+        )
+            .into_response(),
+        Err(e) => ApiError::Internal(format!("default spec: {e}")).into_response(),
+    }
+}

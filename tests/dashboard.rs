@@ -1,0 +1,473 @@
+//! The dashboard: its pages, the job receptance and chart endpoints over HTTP, and the whole
+//! page flow in a real headless Chromium (submit from the form with a field error first, watch
+//! the job page until the job finishes, check every chart rendered, no console errors).
+//!
+//! The browser test needs Debian's `chromium` (`.ci/run` installs it). It looks for
+//! `$RAILWEAR_CHROMIUM`, then `/usr/bin/chromium`, then `chromium` on `PATH`; without one it
+//! is skipped with a message, unless `RAILWEAR_REQUIRE_BROWSER=1` (set by `.ci/run`), where a
+//! missing browser fails the test.
+
+use std::ffi::OsStr;
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use headless_chrome::protocol::cdp::Log::LogEntryLevel;
+use headless_chrome::protocol::cdp::Page::CaptureScreenshotFormatOption;
+use headless_chrome::protocol::cdp::Runtime::ConsoleAPICalledEventTypeOption;
+use headless_chrome::protocol::cdp::types::Event;
+use headless_chrome::{Browser, LaunchOptions, Tab};
+use railwear::service::config::ServeArgs;
+use railwear::service::{Service, launch};
+use serde_json::{Value, json};
+use tokio::runtime::Runtime;
+use tokio_util::sync::CancellationToken;
+
+/// Bound for anything a test waits for (jobs here take about a second; the bound only
+/// matters on a very slow machine).
+const WAIT: Duration = Duration::from_secs(120);
+
+/// A service on 127.0.0.1:0 with a temporary SQLite file, on its own runtime so a blocking
+/// browser driver can run on the test thread.
+struct App {
+    rt: Runtime,
+    base: String,
+    shutdown: CancellationToken,
+    service: Option<Service>,
+    _dir: tempfile::TempDir,
+}
+
+impl App {
+    fn start() -> Self {
+        let rt = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .enable_all()
+            .build()
+            .expect("runtime");
+        let dir = tempfile::tempdir().expect("temp dir");
+        let mut cfg = ServeArgs::with_db(format!(
+            "sqlite://{}",
+            dir.path().join("railwear.db").display()
+        ));
+        cfg.poll_ms = 100;
+        let shutdown = CancellationToken::new();
+        let service = rt.block_on(async {
+            let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+                .await
+                .expect("bind");
+            launch(listener, cfg, shutdown.clone())
+                .await
+                .expect("launch")
+        });
+        let base = format!("http://{}", service.addr());
+        Self {
+            rt,
+            base,
+            shutdown,
+            service: Some(service),
+            _dir: dir,
+        }
+    }
+
+    fn get(&self, path: &str) -> (u16, String, String) {
+        let url = format!("{}{}", self.base, path);
+        self.rt.block_on(async {
+            let r = reqwest::get(&url).await.expect("GET");
+            let status = r.status().as_u16();
+            let ct = r
+                .headers()
+                .get("content-type")
+                .and_then(|v| v.to_str().ok())
+                .unwrap_or("")
+                .to_string();
+            (status, ct, r.text().await.expect("body"))
+        })
+    }
+
+    fn submit(&self, body: &Value) -> String {
+        let url = format!("{}/v1/jobs", self.base);
+        self.rt.block_on(async {
+            let r = reqwest::Client::new()
+                .post(&url)
+                .json(body)
+                .send()
+                .await
+                .expect("POST");
+            assert_eq!(r.status().as_u16(), 201);
+            let v: Value = r.json().await.expect("json");
+            v["id"].as_str().expect("id").to_string()
+        })
+    }
+
+    fn wait_finished(&self, id: &str) -> Value {
+        let start = Instant::now();
+        loop {
+            let (status, _, body) = self.get(&format!("/v1/jobs/{id}"));
+            assert_eq!(status, 200, "{body}");
+            let job: Value = serde_json::from_str(&body).expect("json");
+            if job["status"] == "succeeded" {
+                return job;
+            }
+            assert!(
+                !matches!(job["status"].as_str(), Some("failed" | "cancelled")),
+                "{job}"
+            );
+            assert!(start.elapsed() < WAIT, "job {id} did not finish: {job}");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+}
+
+impl Drop for App {
+    fn drop(&mut self) {
+        self.shutdown.cancel();
+        if let Some(s) = self.service.take() {
+            self.rt.block_on(s.wait());
+        }
+    }
+}
+
+fn small_job(name: &str, iterations: u32) -> Value {
+    json!({
+        "name": name,
+        "traffic": [{ "train": "regional", "share": 1.0 }],
+        "iterations": iterations,
+        "passes_per_iteration": 1e4
+    })
+}
+
+#[test]
+fn pages_and_assets_are_served_with_their_types() {
+    let app = App::start();
+    let (s, ct, body) = app.get("/");
+    assert_eq!(s, 200);
+    assert!(ct.starts_with("text/html"), "{ct}");
+    assert!(body.contains("/ui/app.js") && body.contains("job-form"));
+    let (s, ct, _) = app.get("/ui/app.js");
+    assert_eq!((s, ct.starts_with("text/javascript")), (200, true), "{ct}");
+    let (s, ct, _) = app.get("/ui/style.css");
+    assert_eq!((s, ct.starts_with("text/css")), (200, true), "{ct}");
+    // The form defaults are the engine's default spec.
+    let (s, _, body) = app.get("/ui/defaults.json");
+    assert_eq!(s, 200);
+    let d: Value = serde_json::from_str(&body).expect("json");
+    assert_eq!(d["iterations"], 10);
+    assert_eq!(d["traffic"][0]["share"], 0.44);
+    // A job page for any well-formed id is the shell (the script reports a missing job); a
+    // malformed id is a 404 problem.
+    let (s, ct, _) = app.get("/ui/jobs/0000-abcd");
+    assert_eq!((s, ct.starts_with("text/html")), (200, true));
+    let (s, ct, _) = app.get("/ui/jobs/not%20an%20id");
+    assert_eq!((s, ct.as_str()), (404, "application/problem+json"));
+}
+
+#[test]
+fn job_receptance_and_charts_follow_the_job() {
+    let app = App::start();
+    // A non-canonical track: stiff pads, 0.65 m bays. The receptance is that track's.
+    let mut spec = small_job("charts", 2);
+    spec["track"] = json!({ "pads": "stiff", "sleeper_spacing_m": 0.65 });
+    let id = app.submit(&spec);
+    let (s, _, body) = app.get(&format!("/v1/jobs/{id}/receptance?points=50"));
+    assert_eq!(s, 200, "{body}");
+    let r: Value = serde_json::from_str(&body).expect("json");
+    assert_eq!(r["frequency_hz"].as_array().map(Vec::len), Some(50));
+    let x_above = r["above_sleeper"]["x_m"].as_f64().expect("x");
+    let x_mid = r["mid_span"]["x_m"].as_f64().expect("x");
+    // 50 bays of 0.65 m: the middle sleeper is at 25 × 0.65 m, mid-span 0.325 m further.
+    assert!((x_above - 16.25).abs() < 1e-9, "{x_above}");
+    assert!((x_mid - 16.575).abs() < 0.65 / 8.0, "{x_mid}");
+    // Stiff pads stiffen the track: its static-end receptance is below the canonical soft one.
+    let (_, _, canon) = app.get("/v1/receptance?points=50");
+    let canon: Value = serde_json::from_str(&canon).expect("json");
+    let low = |v: &Value| {
+        v["above_sleeper"]["magnitude_m_per_n"][0]
+            .as_f64()
+            .expect("m")
+    };
+    assert!(low(&r) < low(&canon), "{} vs {}", low(&r), low(&canon));
+    // Out-of-range frequencies are refused by name.
+    let (s, ct, body) = app.get(&format!("/v1/jobs/{id}/receptance?to=1e9"));
+    assert_eq!(
+        (s, ct.as_str()),
+        (422, "application/problem+json"),
+        "{body}"
+    );
+    assert!(body.contains("\"field\":\"to\""), "{body}");
+
+    app.wait_finished(&id);
+    for (chart, min_curves) in [
+        ("roughness", 2 + 2),
+        ("growth", 2),
+        ("force", 2),
+        ("receptance", 2),
+    ] {
+        let (s, ct, svg) = app.get(&format!("/v1/jobs/{id}/charts/{chart}.svg"));
+        assert_eq!((s, ct.as_str()), (200, "image/svg+xml"), "{chart}");
+        assert!(svg.starts_with("<svg"), "{chart}");
+        // Each curve is one 2 px polyline, and its legend sample another (axes are 1 px).
+        let lines = svg
+            .split("<polyline")
+            .skip(1)
+            .filter(|p| {
+                p.split('>')
+                    .next()
+                    .is_some_and(|t| t.contains("stroke-width=\"2\""))
+            })
+            .count();
+        assert_eq!(lines, 2 * min_curves, "{chart}: {lines} polylines");
+    }
+    let (_, _, svg) = app.get(&format!("/v1/jobs/{id}/charts/roughness.svg"));
+    assert!(svg.contains("iteration 2 (2.0e4 passes)"));
+    assert!(svg.contains("ISO 3095 limit"));
+    let (s, _, body) = app.get(&format!("/v1/jobs/{id}/charts/nope.svg"));
+    assert_eq!(s, 404, "{body}");
+    assert!(body.contains("roughness.svg"), "lists the charts: {body}");
+    let (s, _, _) = app.get("/v1/jobs/no-such-job/charts/roughness.svg");
+    assert_eq!(s, 404);
+}
+
+fn chromium() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("RAILWEAR_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    let debian = PathBuf::from("/usr/bin/chromium");
+    if debian.exists() {
+        return Some(debian);
+    }
+    std::env::var_os("PATH").and_then(|paths| {
+        std::env::split_paths(&paths)
+            .map(|d| d.join("chromium"))
+            .find(|p| p.exists())
+    })
+}
+
+/// Evaluates `js` (an expression giving a string) in the page.
+fn eval_string(tab: &Tab, js: &str) -> String {
+    let v = tab.evaluate(js, false).expect("evaluate");
+    match v.value {
+        Some(Value::String(s)) => s,
+        other => panic!("{js} gave {other:?}"),
+    }
+}
+
+/// Waits until the expression `js` is true in the page.
+fn wait_true(tab: &Tab, js: &str, what: &str) {
+    let start = Instant::now();
+    loop {
+        let v = tab.evaluate(js, false).expect("evaluate");
+        if v.value == Some(Value::Bool(true)) {
+            return;
+        }
+        assert!(start.elapsed() < WAIT, "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+#[test]
+fn dashboard_in_a_real_browser() {
+    let Some(path) = chromium() else {
+        let required = std::env::var("RAILWEAR_REQUIRE_BROWSER").is_ok_and(|v| v == "1");
+        assert!(
+            !required,
+            "RAILWEAR_REQUIRE_BROWSER=1 but no chromium found (apt-get install chromium, or set RAILWEAR_CHROMIUM)"
+        );
+        eprintln!("SKIPPED: no chromium (install Debian's chromium or set RAILWEAR_CHROMIUM)");
+        return;
+    };
+    let app = App::start();
+    // A job that is already running when the browser arrives, and one submitted from the form.
+    let profile = tempfile::tempdir().expect("profile dir");
+    let args: Vec<&OsStr> = [
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+    ]
+    .iter()
+    .map(OsStr::new)
+    .collect();
+    let options = LaunchOptions::default_builder()
+        .path(Some(path))
+        .headless(true)
+        .sandbox(false)
+        .window_size(Some((1300, 1500)))
+        .user_data_dir(Some(profile.path().to_path_buf()))
+        .args(args)
+        .idle_browser_timeout(WAIT)
+        .build()
+        .expect("launch options");
+    let browser = Browser::new(options).expect("chromium starts");
+    let tab = browser.new_tab().expect("tab");
+    tab.set_default_timeout(WAIT);
+    let problems: Arc<Mutex<Vec<String>>> = Arc::new(Mutex::new(Vec::new()));
+    let sink = problems.clone();
+    tab.enable_log().expect("log domain");
+    tab.enable_runtime().expect("runtime domain");
+    tab.add_event_listener(Arc::new(move |event: &Event| {
+        let text = match event {
+            Event::RuntimeConsoleAPICalled(e)
+                if matches!(
+                    e.params.Type,
+                    ConsoleAPICalledEventTypeOption::Error
+                        | ConsoleAPICalledEventTypeOption::Assert
+                ) =>
+            {
+                Some(format!("console.{:?}: {:?}", e.params.Type, e.params.args))
+            }
+            Event::RuntimeExceptionThrown(e) => {
+                Some(format!("exception: {:?}", e.params.exception_details))
+            }
+            Event::LogEntryAdded(e) if matches!(e.params.entry.level, LogEntryLevel::Error) => {
+                Some(format!(
+                    "log {:?}: {} ({:?})",
+                    e.params.entry.source, e.params.entry.text, e.params.entry.url
+                ))
+            }
+            _ => None,
+        };
+        if let Some(t) = text
+            && let Ok(mut p) = sink.lock()
+        {
+            p.push(t);
+        }
+    }))
+    .expect("listener");
+
+    // The job list with the form, filled with the engine's defaults.
+    tab.navigate_to(&format!("{}/", app.base))
+        .expect("navigate")
+        .wait_until_navigated()
+        .expect("loaded");
+    wait_true(
+        &tab,
+        "document.body.dataset.jobsLoaded === '0' && document.getElementById('f-iterations').value === '10'",
+        "the job list and the form defaults",
+    );
+    assert_eq!(
+        eval_string(&tab, "document.getElementById('f-share-freight').value"),
+        "0.44"
+    );
+
+    // A wrong value: the service's 422 is shown next to the field it names.
+    tab.evaluate(
+        "document.getElementById('f-iterations').value = '0';
+         document.getElementById('submit').click(); 'ok'",
+        false,
+    )
+    .expect("submit");
+    wait_true(
+        &tab,
+        "document.getElementById('f-iterations').getAttribute('aria-invalid') === 'true'",
+        "the iterations field error",
+    );
+    let message = eval_string(
+        &tab,
+        "document.querySelector('[data-error-for=\"iterations\"]').textContent",
+    );
+    assert!(
+        message.contains("10000"),
+        "names the allowed range: {message}"
+    );
+    assert_eq!(
+        tab.get_url(),
+        format!("{}/", app.base),
+        "stayed on the form"
+    );
+    // The browser logs the refused request itself; that is the only error allowed here.
+    let expected_422 = {
+        let mut p = problems.lock().expect("lock");
+        let n = p.len();
+        p.retain(|t| !(t.contains("422") && t.contains("/v1/jobs")));
+        n - p.len()
+    };
+    assert!(expected_422 <= 1);
+
+    // A correct job from the form: regional traffic only, 3 short iterations.
+    tab.evaluate(
+        "document.getElementById('f-name').value = 'from the browser';
+         document.getElementById('f-share-freight').value = '0';
+         document.getElementById('f-share-regional').value = '1';
+         document.getElementById('f-share-ice').value = '0';
+         document.getElementById('f-iterations').value = '3';
+         document.getElementById('f-passes').value = '10000';
+         document.getElementById('submit').click(); 'ok'",
+        false,
+    )
+    .expect("submit");
+    wait_true(
+        &tab,
+        "document.body.dataset.page === 'job'",
+        "the job page after submitting",
+    );
+    wait_true(
+        &tab,
+        "document.body.dataset.finished === 'succeeded'",
+        "the job to finish on its page",
+    );
+    let id = tab.get_url().rsplit('/').next().expect("id").to_string();
+    let job = app.wait_finished(&id);
+    assert_eq!(job["name"], "from the browser");
+    assert_eq!(job["progress"]["iteration"], 3);
+
+    // Every chart rendered as inline SVG, the live ones at the final iteration.
+    let charts: Value = serde_json::from_str(&eval_string(
+        &tab,
+        "JSON.stringify([...document.querySelectorAll('figure.chart')].map(f => ({
+            id: f.id, rendered: f.dataset.rendered, iteration: f.dataset.iteration,
+            lines: f.querySelectorAll('.plot svg polyline[stroke-width=\"2\"]').length,
+            width: f.querySelector('.plot svg') ? f.querySelector('.plot svg').getBoundingClientRect().width : 0
+        })))",
+    ))
+    .expect("json");
+    let charts = charts.as_array().expect("array");
+    assert_eq!(charts.len(), 4, "{charts:?}");
+    for (c, curves) in charts.iter().zip([2 + 3, 3, 2, 2]) {
+        assert_eq!(c["rendered"], "1", "{c}");
+        assert_eq!(c["lines"], 2 * curves, "{c}");
+        assert!(
+            c["width"].as_f64().unwrap_or(0.0) > 300.0,
+            "drawn at size: {c}"
+        );
+        if c["id"] != "chart-receptance" {
+            assert_eq!(c["iteration"], "3", "{c}");
+        }
+    }
+    assert_eq!(
+        eval_string(&tab, "document.getElementById('job-status').textContent"),
+        "succeeded"
+    );
+    if let Ok(png) = tab.capture_screenshot(CaptureScreenshotFormatOption::Png, None, None, true) {
+        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("dashboard-job.png");
+        let _ = std::fs::write(&out, png);
+        eprintln!("screenshot: {}", out.display());
+    }
+
+    // A job followed live from its page while it runs: progress arrives over the event
+    // stream and the charts end at its last iteration.
+    let live = app.submit(&small_job("followed live", 4));
+    tab.navigate_to(&format!("{}/ui/jobs/{live}", app.base))
+        .expect("navigate")
+        .wait_until_navigated()
+        .expect("loaded");
+    wait_true(
+        &tab,
+        "document.body.dataset.finished === 'succeeded' && document.getElementById('chart-roughness').dataset.iteration === '4'",
+        "the live job to finish with its charts",
+    );
+
+    // Back on the list, both jobs show as succeeded.
+    tab.navigate_to(&format!("{}/", app.base))
+        .expect("navigate")
+        .wait_until_navigated()
+        .expect("loaded");
+    wait_true(
+        &tab,
+        "document.querySelectorAll('#job-table tr[data-status=\"succeeded\"]').length === 2",
+        "the list to show both jobs succeeded",
+    );
+    let problems = problems.lock().expect("lock").clone();
+    assert!(problems.is_empty(), "browser errors: {problems:#?}");
+}
