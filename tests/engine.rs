@@ -215,3 +215,16 @@ fn freight_without_dampers_grows_fastest_near_the_pinned_pinned_wavelength() {
     );
     assert!((0.02..=0.0315).contains(&centre), "{centre}");
 }
+
+#[test]
+fn initial_levels_without_the_engine_match_the_engine() {
+    // The dashboard draws the initial spectrum from the spec alone; it must be the engine's.
+    let s = scenario(
+        r#"{"traffic":[{"train":"regional","share":1.0}],"initial_roughness":{"seed":7}}"#,
+    );
+    let cheap = railwear::engine::evolution::initial_levels_db(&s).expect("levels");
+    let engine = Engine::new(s).expect("engine");
+    assert_eq!(cheap, engine.initial_levels_db(), "bit-identical");
+    assert_eq!(cheap.len(), 20);
+    assert!(cheap.iter().all(|v| v.is_finite()));
+}
