@@ -27,7 +27,7 @@ use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::routes::ApiPath;
 use crate::service::routes::jobs::find_job;
-use crate::service::routes::receptance::job_receptance_json;
+use crate::service::routes::receptance::{cached, job_receptance_json, remember};
 use crate::service::store::SpectraRow;
 
 /// Most iteration curves drawn in one panel (more would be unreadable).
@@ -277,6 +277,23 @@ pub fn receptance_figure(r: &TrackReceptance) -> Figure {
     )
 }
 
+/// The initial band levels of job `id` (synthesised from its spec once, then kept in the
+/// service's report cache as JSON, as the receptance is).
+fn initial_levels(state: &AppState, id: &str, spec_json: &str) -> Result<Vec<f64>, ApiError> {
+    let key = format!("initial:{id}");
+    if let Some(levels) = cached(state, &key).and_then(|json| serde_json::from_str(&json).ok()) {
+        return Ok(levels);
+    }
+    let scenario = parse_spec(spec_json)
+        .and_then(|s| s.validate())
+        .map_err(|e| ApiError::Internal(format!("stored spec of job {id}: {e}")))?;
+    let levels = initial_levels_db(&scenario)
+        .map_err(|e| ApiError::Internal(format!("initial roughness: {e}")))?;
+    // A non-finite level (written as null) would not parse back: it is then recomputed.
+    remember(state, key, &levels)?;
+    Ok(levels)
+}
+
 /// The figure `kind` of job `id`.
 async fn build(state: &AppState, id: &str, kind: ChartKind) -> Result<Figure, ApiError> {
     let job = find_job(state, id).await?;
@@ -288,11 +305,7 @@ async fn build(state: &AppState, id: &str, kind: ChartKind) -> Result<Figure, Ap
             Ok(receptance_figure(&r))
         }
         ChartKind::Roughness => {
-            let scenario = parse_spec(&job.spec_json)
-                .and_then(|s| s.validate())
-                .map_err(|e| ApiError::Internal(format!("stored spec of job {id}: {e}")))?;
-            let initial = initial_levels_db(&scenario)
-                .map_err(|e| ApiError::Internal(format!("initial roughness: {e}")))?;
+            let initial = initial_levels(state, id, &job.spec_json)?;
             let rows = state.store.spectra(id).await?;
             Ok(roughness_figure(&initial, &rows))
         }

@@ -90,7 +90,8 @@ async fn receptance(
     Ok(json_body(&body))
 }
 
-fn cached(state: &AppState, key: &str) -> Option<Arc<str>> {
+/// A cached report (JSON) by key.
+pub(crate) fn cached(state: &AppState, key: &str) -> Option<Arc<str>> {
     state
         .receptance_cache
         .lock()
@@ -98,7 +99,8 @@ fn cached(state: &AppState, key: &str) -> Option<Arc<str>> {
         .and_then(|c| c.get(key).cloned())
 }
 
-fn remember(
+/// Keeps `value` as JSON under `key` (the cache is cleared when full); the JSON.
+pub(crate) fn remember(
     state: &AppState,
     key: String,
     value: &impl serde::Serialize,
