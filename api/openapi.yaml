@@ -12,6 +12,21 @@ info:
     malformed JSON (400) and overflowing literals such as `1e400` are out of range (422, with
     the field path). In responses, a non-finite value (for example the level of an empty
     band) is written as `null`; fields where this can happen allow `null` in their schema.
+
+    Authentication: a service started with `--api-token` (`RAILWEAR_API_TOKEN`) needs
+    `Authorization: Bearer TOKEN` on every write (POST, PUT, PATCH, DELETE); with
+    `--protect-reads` also on every read except `/healthz`, `/readyz`, `/openapi.yaml`, `/`
+    and `/ui/...`. A missing or wrong token is a 401 (`urn:railwear:problem:unauthorized`)
+    with `WWW-Authenticate: Bearer`. Without a token the service is open. Operations list
+    `bearerAuth` as required (writes), optional (reads: it depends on `--protect-reads`) or
+    not at all (the public paths).
+
+    Limits (flags of `railwear serve`, each also a `RAILWEAR_*` variable): bodies over
+    `--body-limit` (256 KiB) are a 413; a request whose response has not started within
+    `--request-timeout-secs` (30 s) is a 408; a submission while `--max-queued-jobs` (100)
+    jobs are queued is a 429 with `Retry-After`; `iterations` over `--max-iterations` (1000)
+    and a track model over `--max-track-dofs` (2000 degrees of freedom) are 422s naming the
+    field (`iterations`, `track`) and the allowed range.
   license:
     name: MIT
 servers:
@@ -21,17 +36,26 @@ tags:
   - name: results
   - name: reference
   - name: operations
+  - name: dashboard
 paths:
   /v1/jobs:
     post:
       tags: [jobs]
       operationId: submitJob
+      security: [ { bearerAuth: [] } ]
       summary: Queue a job.
       description: |
         The body is a job spec (every field optional; defaults are the paper's mixed-traffic
         case). It is validated once; the normalised spec is stored and returned. With an
         `Idempotency-Key`, the same key and the same normalised spec return the existing job
         (200); the same key with another spec is a 409.
+
+        Beyond the engine's ranges the service applies its own caps: `iterations` at most
+        `--max-iterations` (default 1000) and a track model of at most `--max-track-dofs`
+        degrees of freedom (default 2000; the rail, sleepers and damper bodies, growing with
+        `track.bays` × `track.elements_per_bay`), each a 422 naming the field (`iterations`,
+        `track`). While `--max-queued-jobs` jobs (default 100) are queued a new submission is a
+        429 with `Retry-After`; an idempotent replay is still answered.
       parameters:
         - name: Idempotency-Key
           in: header
@@ -43,6 +67,14 @@ paths:
           application/json:
             schema: { $ref: '#/components/schemas/JobSpec' }
       responses:
+        '200':
+          description: The job created earlier with this Idempotency-Key and body.
+          headers:
+            Location:
+              schema: { type: string }
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Job' }
         '201':
           description: Queued.
           headers:
@@ -52,22 +84,17 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Job' }
-        '200':
-          description: The job created earlier with this Idempotency-Key and body.
-          headers:
-            Location:
-              schema: { type: string }
-          content:
-            application/json:
-              schema: { $ref: '#/components/schemas/Job' }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '409': { $ref: '#/components/responses/Problem' }
         '413': { $ref: '#/components/responses/Problem' }
         '415': { $ref: '#/components/responses/Problem' }
         '422': { $ref: '#/components/responses/Problem' }
+        '429': { $ref: '#/components/responses/TooManyRequests' }
     get:
       tags: [jobs]
       operationId: listJobs
+      security: [ {}, { bearerAuth: [] } ]
       summary: List jobs, newest first.
       parameters:
         - name: status
@@ -87,12 +114,14 @@ paths:
             application/json:
               schema: { $ref: '#/components/schemas/JobPage' }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
   /v1/jobs/{id}:
     parameters:
       - $ref: '#/components/parameters/JobId'
     get:
       tags: [jobs]
       operationId: getJob
+      security: [ {}, { bearerAuth: [] } ]
       summary: One job with its progress and normalised spec.
       responses:
         '200':
@@ -100,13 +129,16 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Job' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
     delete:
       tags: [jobs]
       operationId: deleteJob
+      security: [ { bearerAuth: [] } ]
       summary: Delete a finished job and everything stored for it.
       responses:
         '204': { description: Deleted. }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
         '409': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/cancel:
@@ -115,6 +147,7 @@ paths:
     post:
       tags: [jobs]
       operationId: cancelJob
+      security: [ { bearerAuth: [] } ]
       summary: Cancel a job.
       description: A queued job is cancelled at once (200); a running job stops before its next iteration (202).
       responses:
@@ -128,6 +161,7 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Job' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
         '409': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/events:
@@ -136,6 +170,7 @@ paths:
     get:
       tags: [jobs]
       operationId: jobEvents
+      security: [ {}, { bearerAuth: [] } ]
       summary: Live progress as Server-Sent Events.
       description: |
         One `iteration` event per stored iteration (`id` = iteration number, `data` = an
@@ -153,6 +188,7 @@ paths:
             text/event-stream:
               schema: { type: string }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/iterations:
     parameters:
@@ -160,6 +196,7 @@ paths:
     get:
       tags: [results]
       operationId: listIterations
+      security: [ {}, { bearerAuth: [] } ]
       summary: Stored iterations, in order (summaries).
       parameters:
         - name: limit
@@ -175,6 +212,7 @@ paths:
             application/json:
               schema: { $ref: '#/components/schemas/IterationPage' }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/iterations/{n}:
     parameters:
@@ -186,6 +224,7 @@ paths:
     get:
       tags: [results]
       operationId: getIteration
+      security: [ {}, { bearerAuth: [] } ]
       summary: Everything the engine produced in one iteration.
       responses:
         '200':
@@ -194,6 +233,7 @@ paths:
             application/json:
               schema: { $ref: '#/components/schemas/IterationResult' }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/spectra:
     parameters:
@@ -201,6 +241,7 @@ paths:
     get:
       tags: [results]
       operationId: getSpectra
+      security: [ {}, { bearerAuth: [] } ]
       summary: A band × iteration matrix for a heat map or waterfall chart.
       parameters:
         - name: quantity
@@ -221,6 +262,7 @@ paths:
             application/json:
               schema: { $ref: '#/components/schemas/SpectraMatrix' }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/profile:
     parameters:
@@ -228,6 +270,7 @@ paths:
     get:
       tags: [results]
       operationId: getProfile
+      security: [ {}, { bearerAuth: [] } ]
       summary: The rail profile over the result window after an iteration.
       parameters:
         - name: iteration
@@ -245,11 +288,13 @@ paths:
             application/json:
               schema: { $ref: '#/components/schemas/Profile' }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/receptance:
     get:
       tags: [reference]
       operationId: getReceptance
+      security: [ {}, { bearerAuth: [] } ]
       summary: Point receptances of the canonical track (same JSON as `railwear receptance`).
       parameters:
         - name: pads
@@ -279,11 +324,13 @@ paths:
             application/json:
               schema: { $ref: '#/components/schemas/Receptance' }
         '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
         '422': { $ref: '#/components/responses/Problem' }
   /v1/reference/roughness-limit:
     get:
       tags: [reference]
       operationId: getRoughnessLimit
+      security: [ {}, { bearerAuth: [] } ]
       summary: The ISO 3095:2013 rail roughness limit.
       responses:
         '200':
@@ -291,10 +338,141 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/RoughnessLimit' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+  /v1/jobs/{id}/receptance:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [results]
+      operationId: getJobReceptance
+      security: [ {}, { bearerAuth: [] } ]
+      summary: Point receptances of the job's own track (its spec may change any track parameter).
+      description: |
+        Above the sleeper nearest the middle of the rail and at the neighbouring mid-span,
+        computed once per job and query and cached. The pinned–pinned antiresonance is searched
+        between 500 and 1400 Hz (MODEL.md §3) and is `null` when that range holds none (for
+        example with much shorter bays).
+      parameters:
+        - name: method
+          in: query
+          schema: { type: string, enum: [direct, modal], default: direct }
+        - name: from
+          in: query
+          description: Lowest frequency, Hz (finite, > 0).
+          schema: { type: number, default: 50 }
+        - name: to
+          in: query
+          description: Highest frequency, Hz (finite, > from, ≤ 20000).
+          schema: { type: number, default: 5000 }
+        - name: points
+          in: query
+          schema: { type: integer, minimum: 1, maximum: 100000, default: 400 }
+      responses:
+        '200':
+          description: The receptances.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/TrackReceptance' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+        '422': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/charts/{chart}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+      - name: chart
+        in: path
+        required: true
+        schema: { type: string, enum: [roughness.svg, growth.svg, force.svg, receptance.svg] }
+    get:
+      tags: [results]
+      operationId: getJobChart
+      security: [ {}, { bearerAuth: [] } ]
+      summary: A chart of the job as SVG (what the dashboard shows).
+      description: |
+        `roughness.svg`: band levels (dB re 1 µm) of the initial profile and of up to 8 stored
+        iterations, with the ISO 3095 limit. `growth.svg`: growth rates of the same iterations
+        (10⁻⁶ per wheel passage). `force.svg`: contact-force band levels (dB re 1 N) of each
+        train's two wheels in the last iteration. `receptance.svg`: the job track's point
+        receptance (dB re 1 m/N), 50 Hz–5 kHz, pinned–pinned frequency marked. Wavelength axes
+        are logarithmic (one-third-octave bands).
+      responses:
+        '200':
+          description: The chart.
+          content:
+            image/svg+xml:
+              schema: { type: string }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /:
+    get:
+      tags: [dashboard]
+      operationId: dashboard
+      security: []
+      summary: The dashboard (job list and submit form). Public; carries no job data.
+      responses:
+        '200':
+          description: HTML page.
+          content:
+            text/html:
+              schema: { type: string }
+  /ui/jobs/{id}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [dashboard]
+      operationId: dashboardJob
+      security: []
+      summary: The dashboard's job page (live progress and charts). Public; the page loads the job through the API.
+      responses:
+        '200':
+          description: HTML page.
+          content:
+            text/html:
+              schema: { type: string }
+        '404': { $ref: '#/components/responses/Problem' }
+  /ui/app.js:
+    get:
+      tags: [dashboard]
+      operationId: dashboardScript
+      security: []
+      summary: The dashboard's script.
+      responses:
+        '200':
+          description: JavaScript.
+          content:
+            text/javascript:
+              schema: { type: string }
+  /ui/style.css:
+    get:
+      tags: [dashboard]
+      operationId: dashboardStyle
+      security: []
+      summary: The dashboard's stylesheet.
+      responses:
+        '200':
+          description: CSS.
+          content:
+            text/css:
+              schema: { type: string }
+  /ui/defaults.json:
+    get:
+      tags: [dashboard]
+      operationId: dashboardDefaults
+      security: []
+      summary: The default job spec (the form's initial values).
+      responses:
+        '200':
+          description: A job spec with every field filled in.
+          content:
+            application/json:
+              schema: { type: object }
   /healthz:
     get:
       tags: [operations]
       operationId: healthz
+      security: []
       summary: The process is alive.
       responses:
         '200':
@@ -306,6 +484,7 @@ paths:
     get:
       tags: [operations]
       operationId: readyz
+      security: []
       summary: The store answers and every worker runs.
       responses:
         '200':
@@ -318,6 +497,7 @@ paths:
     get:
       tags: [operations]
       operationId: openapi
+      security: []
       summary: This document.
       responses:
         '200':
@@ -325,7 +505,33 @@ paths:
           content:
             application/yaml:
               schema: { type: string }
+  /metrics:
+    get:
+      tags: [operations]
+      operationId: metrics
+      summary: Prometheus metrics (text exposition format 0.0.4).
+      description: |
+        Jobs by status, queue depth and stored iterations (read from the store at scrape
+        time); the iteration compute-time histogram; lease losses; HTTP requests and latency
+        by method, matched route template (`unmatched` for unknown paths) and status. With
+        `--metrics-bind ADDR` this is served on that separate listener only (without
+        authentication) and the main listener answers 404; on the main listener it follows
+        `--protect-reads`.
+      security: [ {}, { bearerAuth: [] } ]
+      responses:
+        '200':
+          description: The exposition.
+          content:
+            text/plain:
+              schema: { type: string }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '503': { $ref: '#/components/responses/Problem' }
 components:
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: The token of `railwear serve --api-token` (RAILWEAR_API_TOKEN).
   parameters:
     JobId:
       name: id
@@ -335,6 +541,24 @@ components:
   responses:
     Problem:
       description: An RFC 9457 problem.
+      content:
+        application/problem+json:
+          schema: { $ref: '#/components/schemas/Problem' }
+    Unauthorized:
+      description: The token is missing or wrong (`urn:railwear:problem:unauthorized`).
+      headers:
+        WWW-Authenticate:
+          schema: { type: string }
+          description: '`Bearer realm="railwear"`.'
+      content:
+        application/problem+json:
+          schema: { $ref: '#/components/schemas/Problem' }
+    TooManyRequests:
+      description: The queue is full (`urn:railwear:problem:too-many-requests`).
+      headers:
+        Retry-After:
+          schema: { type: integer, minimum: 1 }
+          description: Seconds to wait before retrying.
       content:
         application/problem+json:
           schema: { $ref: '#/components/schemas/Problem' }
@@ -374,7 +598,11 @@ components:
               train: { oneOf: [ { type: string, enum: [freight, regional, ice] }, { type: object } ] }
               share: { type: number, minimum: 0, maximum: 1 }
               label: { type: string, minLength: 1, maxLength: 50 }
-        iterations: { type: integer, minimum: 1, maximum: 10000 }
+        iterations:
+          type: integer
+          minimum: 1
+          maximum: 10000
+          description: The engine allows 10000; the service caps it at `--max-iterations` (default 1000).
         passes_per_iteration: { type: number, minimum: 1, maximum: 100000000 }
         initial_roughness: { type: object }
         contact: { type: string, enum: [linear, hertz] }
@@ -535,6 +763,18 @@ components:
         x_m: { type: number }
         magnitude_m_per_n: { type: array, items: { type: [number, 'null'] } }
         phase_rad: { type: array, items: { type: [number, 'null'] } }
+    TrackReceptance:
+      type: object
+      required: [method, frequency_hz, above_sleeper, mid_span, pinned_pinned_hz,
+                 pinned_pinned_level_db, modes]
+      properties:
+        method: { type: string, enum: [direct, modal] }
+        frequency_hz: { type: array, items: { type: number } }
+        above_sleeper: { $ref: '#/components/schemas/Curve' }
+        mid_span: { $ref: '#/components/schemas/Curve' }
+        pinned_pinned_hz: { type: [number, 'null'] }
+        pinned_pinned_level_db: { type: [number, 'null'] }
+        modes: { type: integer, minimum: 0 }
     Receptance:
       type: object
       required: [method, pads, damper, frequency_hz, above_sleeper, mid_span, pinned_pinned_hz,

@@ -38,7 +38,7 @@ async fn main() -> Result<(), Box<dyn std::error::Error>> {
         let spec = json!({
             "name": format!("load {i}"),
             "traffic": [{ "train": "regional", "share": 1.0 }],
-            "iterations": 10000,
+            "iterations": 1000, // the default --max-iterations; far more than the run lasts
             "passes_per_iteration": 1e4
         });
         let job: Value = client

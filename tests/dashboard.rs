@@ -17,7 +17,7 @@ use headless_chrome::protocol::cdp::Page::CaptureScreenshotFormatOption;
 use headless_chrome::protocol::cdp::Runtime::ConsoleAPICalledEventTypeOption;
 use headless_chrome::protocol::cdp::types::Event;
 use headless_chrome::{Browser, LaunchOptions, Tab};
-use railwear::service::config::ServeArgs;
+use railwear::service::config::{ApiToken, ServeArgs};
 use railwear::service::{Service, launch};
 use serde_json::{Value, json};
 use tokio::runtime::Runtime;
@@ -39,6 +39,10 @@ struct App {
 
 impl App {
     fn start() -> Self {
+        Self::start_with(|_| {})
+    }
+
+    fn start_with(adjust: impl FnOnce(&mut ServeArgs)) -> Self {
         let rt = tokio::runtime::Builder::new_multi_thread()
             .worker_threads(2)
             .enable_all()
@@ -50,6 +54,7 @@ impl App {
             dir.path().join("railwear.db").display()
         ));
         cfg.poll_ms = 100;
+        adjust(&mut cfg);
         let shutdown = CancellationToken::new();
         let service = rt.block_on(async {
             let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
@@ -264,90 +269,129 @@ fn wait_true(tab: &Tab, js: &str, what: &str) {
     }
 }
 
+/// A headless Chromium tab that records every console error, exception and error log entry
+/// (failed requests included), or None when there is no chromium and it is not required.
+struct Page {
+    tab: Arc<Tab>,
+    problems: Arc<Mutex<Vec<String>>>,
+    _browser: Browser,
+    _profile: tempfile::TempDir,
+}
+
+impl Page {
+    fn open() -> Option<Self> {
+        let Some(path) = chromium() else {
+            let required = std::env::var("RAILWEAR_REQUIRE_BROWSER").is_ok_and(|v| v == "1");
+            assert!(
+                !required,
+                "RAILWEAR_REQUIRE_BROWSER=1 but no chromium found (apt-get install chromium, or set RAILWEAR_CHROMIUM)"
+            );
+            eprintln!("SKIPPED: no chromium (install Debian's chromium or set RAILWEAR_CHROMIUM)");
+            return None;
+        };
+        let profile = tempfile::tempdir().expect("profile dir");
+        let args: Vec<&OsStr> = [
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+        ]
+        .iter()
+        .map(OsStr::new)
+        .collect();
+        let options = LaunchOptions::default_builder()
+            .path(Some(path))
+            .headless(true)
+            .sandbox(false)
+            .window_size(Some((1300, 1500)))
+            .user_data_dir(Some(profile.path().to_path_buf()))
+            .args(args)
+            .idle_browser_timeout(WAIT)
+            .build()
+            .expect("launch options");
+        let browser = Browser::new(options).expect("chromium starts");
+        let tab = browser.new_tab().expect("tab");
+        tab.set_default_timeout(WAIT);
+        let problems: Arc<Mutex<Vec<String>>> = Arc::new(Mutex::new(Vec::new()));
+        let sink = problems.clone();
+        tab.enable_log().expect("log domain");
+        tab.enable_runtime().expect("runtime domain");
+        tab.add_event_listener(Arc::new(move |event: &Event| {
+            let text = match event {
+                Event::RuntimeConsoleAPICalled(e)
+                    if matches!(
+                        e.params.Type,
+                        ConsoleAPICalledEventTypeOption::Error
+                            | ConsoleAPICalledEventTypeOption::Assert
+                    ) =>
+                {
+                    Some(format!("console.{:?}: {:?}", e.params.Type, e.params.args))
+                }
+                Event::RuntimeExceptionThrown(e) => {
+                    Some(format!("exception: {:?}", e.params.exception_details))
+                }
+                Event::LogEntryAdded(e) if matches!(e.params.entry.level, LogEntryLevel::Error) => {
+                    Some(format!(
+                        "log {:?}: {} ({:?})",
+                        e.params.entry.source, e.params.entry.text, e.params.entry.url
+                    ))
+                }
+                _ => None,
+            };
+            if let Some(t) = text
+                && let Ok(mut p) = sink.lock()
+            {
+                p.push(t);
+            }
+        }))
+        .expect("listener");
+        Some(Page {
+            tab,
+            problems,
+            _browser: browser,
+            _profile: profile,
+        })
+    }
+
+    fn goto(&self, url: &str) {
+        self.tab
+            .navigate_to(url)
+            .expect("navigate")
+            .wait_until_navigated()
+            .expect("loaded");
+    }
+
+    /// Removes the recorded problems matching `expected`; returns how many there were.
+    fn take_expected(&self, expected: impl Fn(&str) -> bool) -> usize {
+        let mut p = self.problems.lock().expect("lock");
+        let n = p.len();
+        p.retain(|t| !expected(t));
+        n - p.len()
+    }
+
+    fn assert_no_problems(&self) {
+        let problems = self.problems.lock().expect("lock").clone();
+        assert!(problems.is_empty(), "browser errors: {problems:#?}");
+    }
+}
+
 #[test]
 fn dashboard_in_a_real_browser() {
-    let Some(path) = chromium() else {
-        let required = std::env::var("RAILWEAR_REQUIRE_BROWSER").is_ok_and(|v| v == "1");
-        assert!(
-            !required,
-            "RAILWEAR_REQUIRE_BROWSER=1 but no chromium found (apt-get install chromium, or set RAILWEAR_CHROMIUM)"
-        );
-        eprintln!("SKIPPED: no chromium (install Debian's chromium or set RAILWEAR_CHROMIUM)");
-        return;
-    };
+    let Some(page) = Page::open() else { return };
+    let tab = &page.tab;
     let app = App::start();
-    // A job that is already running when the browser arrives, and one submitted from the form.
-    let profile = tempfile::tempdir().expect("profile dir");
-    let args: Vec<&OsStr> = [
-        "--disable-gpu",
-        "--disable-quic",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-    ]
-    .iter()
-    .map(OsStr::new)
-    .collect();
-    let options = LaunchOptions::default_builder()
-        .path(Some(path))
-        .headless(true)
-        .sandbox(false)
-        .window_size(Some((1300, 1500)))
-        .user_data_dir(Some(profile.path().to_path_buf()))
-        .args(args)
-        .idle_browser_timeout(WAIT)
-        .build()
-        .expect("launch options");
-    let browser = Browser::new(options).expect("chromium starts");
-    let tab = browser.new_tab().expect("tab");
-    tab.set_default_timeout(WAIT);
-    let problems: Arc<Mutex<Vec<String>>> = Arc::new(Mutex::new(Vec::new()));
-    let sink = problems.clone();
-    tab.enable_log().expect("log domain");
-    tab.enable_runtime().expect("runtime domain");
-    tab.add_event_listener(Arc::new(move |event: &Event| {
-        let text = match event {
-            Event::RuntimeConsoleAPICalled(e)
-                if matches!(
-                    e.params.Type,
-                    ConsoleAPICalledEventTypeOption::Error
-                        | ConsoleAPICalledEventTypeOption::Assert
-                ) =>
-            {
-                Some(format!("console.{:?}: {:?}", e.params.Type, e.params.args))
-            }
-            Event::RuntimeExceptionThrown(e) => {
-                Some(format!("exception: {:?}", e.params.exception_details))
-            }
-            Event::LogEntryAdded(e) if matches!(e.params.entry.level, LogEntryLevel::Error) => {
-                Some(format!(
-                    "log {:?}: {} ({:?})",
-                    e.params.entry.source, e.params.entry.text, e.params.entry.url
-                ))
-            }
-            _ => None,
-        };
-        if let Some(t) = text
-            && let Ok(mut p) = sink.lock()
-        {
-            p.push(t);
-        }
-    }))
-    .expect("listener");
 
     // The job list with the form, filled with the engine's defaults.
-    tab.navigate_to(&format!("{}/", app.base))
-        .expect("navigate")
-        .wait_until_navigated()
-        .expect("loaded");
+    page.goto(&format!("{}/", app.base));
     wait_true(
-        &tab,
+        tab,
         "document.body.dataset.jobsLoaded === '0' && document.getElementById('f-iterations').value === '10'",
         "the job list and the form defaults",
     );
     assert_eq!(
-        eval_string(&tab, "document.getElementById('f-share-freight').value"),
+        eval_string(tab, "document.getElementById('f-share-freight').value"),
         "0.44"
     );
 
@@ -359,12 +403,12 @@ fn dashboard_in_a_real_browser() {
     )
     .expect("submit");
     wait_true(
-        &tab,
+        tab,
         "document.getElementById('f-iterations').getAttribute('aria-invalid') === 'true'",
         "the iterations field error",
     );
     let message = eval_string(
-        &tab,
+        tab,
         "document.querySelector('[data-error-for=\"iterations\"]').textContent",
     );
     assert!(
@@ -377,12 +421,7 @@ fn dashboard_in_a_real_browser() {
         "stayed on the form"
     );
     // The browser logs the refused request itself; that is the only error allowed here.
-    let expected_422 = {
-        let mut p = problems.lock().expect("lock");
-        let n = p.len();
-        p.retain(|t| !(t.contains("422") && t.contains("/v1/jobs")));
-        n - p.len()
-    };
+    let expected_422 = page.take_expected(|t| t.contains("422") && t.contains("/v1/jobs"));
     assert!(expected_422 <= 1);
 
     // A correct job from the form: regional traffic only, 3 short iterations.
@@ -398,12 +437,12 @@ fn dashboard_in_a_real_browser() {
     )
     .expect("submit");
     wait_true(
-        &tab,
+        tab,
         "document.body.dataset.page === 'job'",
         "the job page after submitting",
     );
     wait_true(
-        &tab,
+        tab,
         "document.body.dataset.finished === 'succeeded'",
         "the job to finish on its page",
     );
@@ -414,7 +453,7 @@ fn dashboard_in_a_real_browser() {
 
     // Every chart rendered as inline SVG, the live ones at the final iteration.
     let charts: Value = serde_json::from_str(&eval_string(
-        &tab,
+        tab,
         "JSON.stringify([...document.querySelectorAll('figure.chart')].map(f => ({
             id: f.id, rendered: f.dataset.rendered, iteration: f.dataset.iteration,
             lines: f.querySelectorAll('.plot svg polyline[stroke-width=\"2\"]').length,
@@ -436,7 +475,7 @@ fn dashboard_in_a_real_browser() {
         }
     }
     assert_eq!(
-        eval_string(&tab, "document.getElementById('job-status').textContent"),
+        eval_string(tab, "document.getElementById('job-status').textContent"),
         "succeeded"
     );
     if let Ok(png) = tab.capture_screenshot(CaptureScreenshotFormatOption::Png, None, None, true) {
@@ -448,26 +487,76 @@ fn dashboard_in_a_real_browser() {
     // A job followed live from its page while it runs: progress arrives over the event
     // stream and the charts end at its last iteration.
     let live = app.submit(&small_job("followed live", 4));
-    tab.navigate_to(&format!("{}/ui/jobs/{live}", app.base))
-        .expect("navigate")
-        .wait_until_navigated()
-        .expect("loaded");
+    page.goto(&format!("{}/ui/jobs/{live}", app.base));
     wait_true(
-        &tab,
+        tab,
         "document.body.dataset.finished === 'succeeded' && document.getElementById('chart-roughness').dataset.iteration === '4'",
         "the live job to finish with its charts",
     );
 
     // Back on the list, both jobs show as succeeded.
-    tab.navigate_to(&format!("{}/", app.base))
-        .expect("navigate")
-        .wait_until_navigated()
-        .expect("loaded");
+    page.goto(&format!("{}/", app.base));
     wait_true(
-        &tab,
+        tab,
         "document.querySelectorAll('#job-table tr[data-status=\"succeeded\"]').length === 2",
         "the list to show both jobs succeeded",
     );
-    let problems = problems.lock().expect("lock").clone();
-    assert!(problems.is_empty(), "browser errors: {problems:#?}");
+    page.assert_no_problems();
+}
+
+#[test]
+fn dashboard_with_a_token_in_a_real_browser() {
+    let Some(page) = Page::open() else { return };
+    let tab = &page.tab;
+    let app = App::start_with(|cfg| {
+        cfg.api_token = Some(ApiToken::new("dashboard-test-token"));
+        cfg.protect_reads = true;
+    });
+    // Without the token the page loads but its data requests are refused: it says so.
+    page.goto(&format!("{}/", app.base));
+    wait_true(
+        tab,
+        "!document.getElementById('auth-error').hidden",
+        "the token banner",
+    );
+    let refused = page.take_expected(|t| t.contains("401"));
+    assert!(refused >= 1, "the refused list request was seen");
+    page.assert_no_problems();
+    // With the token typed in, the list loads and a job runs to the end on its page: the
+    // charts and the event stream carry the token too.
+    tab.evaluate(
+        "const t = document.getElementById('token');
+         t.value = 'dashboard-test-token';
+         t.dispatchEvent(new Event('change')); 'ok'",
+        false,
+    )
+    .expect("token");
+    wait_true(
+        tab,
+        "document.body.dataset.jobsLoaded === '0' && document.getElementById('auth-error').hidden",
+        "the list with the token",
+    );
+    // Requests of the 2 s list refresh that were in flight before the token was set.
+    page.take_expected(|t| t.contains("401") && t.contains("/v1/jobs?limit"));
+    tab.evaluate(
+        "document.getElementById('f-share-freight').value = '0';
+         document.getElementById('f-share-regional').value = '1';
+         document.getElementById('f-share-ice').value = '0';
+         document.getElementById('f-iterations').value = '2';
+         document.getElementById('f-passes').value = '10000';
+         document.getElementById('submit').click(); 'ok'",
+        false,
+    )
+    .expect("submit");
+    wait_true(
+        tab,
+        "document.body.dataset.finished === 'succeeded'
+         && document.getElementById('chart-force').dataset.iteration === '2'
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 4",
+        "the job to finish with every chart, under --protect-reads",
+    );
+    // A list refresh sent just before the token was set may answer 401 after the first
+    // authorised one; every other request must have succeeded.
+    page.take_expected(|t| t.contains("401") && t.contains("/v1/jobs?limit"));
+    page.assert_no_problems();
 }

@@ -1,7 +1,52 @@
 //! Settings of `railwear serve`: every flag is also an environment variable, and `--help`
-//! documents them all.
+//! documents them all. [`ServeArgs::validate`] checks the combinations clap cannot (a token
+//! is required by `--protect-reads`) before anything starts.
 
 use std::net::SocketAddr;
+
+/// The bearer token of `--api-token`. Its `Debug` form is redacted and it is never logged;
+/// requests are checked against its SHA-256 digest in constant time (see
+/// [`crate::service::auth`]).
+#[derive(Clone, PartialEq, Eq)]
+pub struct ApiToken(String);
+
+impl ApiToken {
+    /// The longest accepted token, characters.
+    pub const MAX_LEN: usize = 1024;
+
+    /// Wraps a token (checked by [`ServeArgs::validate`], not here, so that clap never echoes
+    /// a malformed token in an error message).
+    pub fn new(token: impl Into<String>) -> Self {
+        Self(token.into())
+    }
+
+    /// The token itself (to compute its digest; never log it).
+    pub fn expose(&self) -> &str {
+        &self.0
+    }
+}
+
+impl std::fmt::Debug for ApiToken {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ApiToken(<redacted>)")
+    }
+}
+
+/// Log line format of `--log-format`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LogFormat {
+    /// Human-readable lines.
+    #[default]
+    Text,
+    /// One JSON object per line, with the fields of the enclosing spans (`job_id`,
+    /// `attempt`, `iteration`).
+    Json,
+}
+
+/// A combination of settings the service refuses to start with.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ConfigError(pub String);
 
 /// `railwear serve`: the HTTP job service (SQLite queue, REST API under /v1, live progress).
 #[derive(clap::Args, Debug, Clone)]
@@ -52,7 +97,50 @@ pub struct ServeArgs {
     /// Log filter (tracing `EnvFilter` syntax), e.g. `info,railwear=debug`.
     #[arg(long, env = "RAILWEAR_LOG", default_value = "info")]
     pub log: String,
+    /// Log line format on stderr: `text` or `json` (one object per line, with the job and
+    /// iteration span fields).
+    #[arg(long, env = "RAILWEAR_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
+    pub log_format: LogFormat,
+    /// Bearer token required for every write (POST, PUT, PATCH, DELETE; any method but GET,
+    /// HEAD and OPTIONS) as `Authorization: Bearer TOKEN`; unset: no authentication. 1 to
+    /// 1024 visible ASCII characters; prefer the environment variable (command lines are
+    /// visible to other users).
+    #[arg(long, env = "RAILWEAR_API_TOKEN", hide_env_values = true, value_name = "TOKEN",
+          value_parser = clap::builder::TypedValueParser::map(
+              clap::builder::StringValueParser::new(), ApiToken::new))]
+    pub api_token: Option<ApiToken>,
+    /// Also require the token for reads, except the always-public `/healthz`, `/readyz`,
+    /// `/openapi.yaml`, `/` and `/ui/...` (needs --api-token). `/metrics` on the main
+    /// listener follows this flag.
+    #[arg(long, env = "RAILWEAR_PROTECT_READS",
+          value_parser = clap::builder::BoolishValueParser::new())]
+    pub protect_reads: bool,
+    /// Serve `GET /metrics` (Prometheus text format) on this separate address only, without
+    /// authentication; unset: on the main listener.
+    #[arg(long, env = "RAILWEAR_METRICS_BIND", value_name = "ADDR")]
+    pub metrics_bind: Option<SocketAddr>,
+    /// Submissions are refused with 429 (and `Retry-After`) while this many jobs are queued
+    /// (1 to 1000000).
+    #[arg(long, env = "RAILWEAR_MAX_QUEUED_JOBS", default_value_t = 100,
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub max_queued_jobs: u32,
+    /// Largest `iterations` of a job this service accepts (1 to 10000; the engine allows
+    /// 10000); larger is refused with 422.
+    #[arg(long, env = "RAILWEAR_MAX_ITERATIONS", default_value_t = 1000,
+          value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub max_iterations: u32,
+    /// Largest track model this service accepts, in degrees of freedom of the finite-element
+    /// track (rail, sleepers, damper bodies; grows with `track.bays` × `track.elements_per_bay`
+    /// and the damper): the modal basis is a dense eigenproblem of this size, so its memory
+    /// grows with the square and its time with the cube (100 to 100000); larger is refused
+    /// with 422.
+    #[arg(long, env = "RAILWEAR_MAX_TRACK_DOFS", default_value_t = DEFAULT_MAX_TRACK_DOFS,
+          value_parser = clap::value_parser!(u32).range(100..=100_000))]
+    pub max_track_dofs: u32,
 }
+
+/// Default of `--max-track-dofs`.
+pub const DEFAULT_MAX_TRACK_DOFS: u32 = 2000;
 
 impl ServeArgs {
     /// The defaults of `--help` with another database (for tests and embedding).
@@ -71,7 +159,40 @@ impl ServeArgs {
             busy_timeout_ms: 5000,
             poll_ms: 1000,
             log: "info".to_string(),
+            log_format: LogFormat::Text,
+            api_token: None,
+            protect_reads: false,
+            metrics_bind: None,
+            max_queued_jobs: 100,
+            max_iterations: 1000,
+            max_track_dofs: DEFAULT_MAX_TRACK_DOFS,
         }
+    }
+
+    /// Checks what clap cannot: `--protect-reads` needs `--api-token`, and the token is 1 to
+    /// [`ApiToken::MAX_LEN`] visible ASCII characters (the message never shows the token).
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if let Some(t) = &self.api_token {
+            let s = t.expose();
+            if s.is_empty()
+                || s.len() > ApiToken::MAX_LEN
+                || !s.bytes().all(|b| b.is_ascii_graphic())
+            {
+                return Err(ConfigError(format!(
+                    "--api-token (RAILWEAR_API_TOKEN) must be 1 to {} visible ASCII characters, \
+                     without spaces",
+                    ApiToken::MAX_LEN
+                )));
+            }
+        }
+        if self.protect_reads && self.api_token.is_none() {
+            return Err(ConfigError(
+                "--protect-reads (RAILWEAR_PROTECT_READS) needs --api-token \
+                 (RAILWEAR_API_TOKEN): there would be no token to read with"
+                    .to_string(),
+            ));
+        }
+        Ok(())
     }
 
     /// The lease duration, ms.

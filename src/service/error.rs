@@ -39,6 +39,18 @@ pub enum ApiError {
     /// The body exceeds the configured limit (413).
     #[error("{0}")]
     PayloadTooLarge(String),
+    /// The request needs `Authorization: Bearer TOKEN` and has none or a wrong one (401,
+    /// with `WWW-Authenticate: Bearer`).
+    #[error("{0}")]
+    Unauthorized(String),
+    /// A service limit is reached for now (429, with `Retry-After`).
+    #[error("{message}")]
+    TooManyRequests {
+        /// Which limit and how to proceed.
+        message: String,
+        /// Suggested wait before retrying, s (the `Retry-After` header).
+        retry_after_secs: u64,
+    },
     /// The service cannot serve now (503).
     #[error("{0}")]
     Unavailable(String),
@@ -77,6 +89,8 @@ impl ApiError {
             ApiError::Conflict(_) => StatusCode::CONFLICT,
             ApiError::UnsupportedMediaType(_) => StatusCode::UNSUPPORTED_MEDIA_TYPE,
             ApiError::PayloadTooLarge(_) => StatusCode::PAYLOAD_TOO_LARGE,
+            ApiError::Unauthorized(_) => StatusCode::UNAUTHORIZED,
+            ApiError::TooManyRequests { .. } => StatusCode::TOO_MANY_REQUESTS,
             ApiError::Unavailable(_) => StatusCode::SERVICE_UNAVAILABLE,
             ApiError::Database(_) | ApiError::Internal(_) => StatusCode::INTERNAL_SERVER_ERROR,
         }
@@ -91,6 +105,8 @@ impl ApiError {
             ApiError::Conflict(_) => "conflict",
             ApiError::UnsupportedMediaType(_) => "unsupported-media-type",
             ApiError::PayloadTooLarge(_) => "payload-too-large",
+            ApiError::Unauthorized(_) => "unauthorized",
+            ApiError::TooManyRequests { .. } => "too-many-requests",
             ApiError::Unavailable(_) => "unavailable",
             ApiError::Database(_) | ApiError::Internal(_) => "internal",
         }
@@ -144,7 +160,23 @@ impl IntoResponse for ApiError {
             tracing::error!(error = %self, "request failed");
         }
         let status = self.status();
-        with_problem_type(status, Json(self.problem()).into_response())
+        let mut r = with_problem_type(status, Json(self.problem()).into_response());
+        match &self {
+            ApiError::Unauthorized(_) => {
+                r.headers_mut().insert(
+                    header::WWW_AUTHENTICATE,
+                    HeaderValue::from_static("Bearer realm=\"railwear\""),
+                );
+            }
+            ApiError::TooManyRequests {
+                retry_after_secs, ..
+            } => {
+                r.headers_mut()
+                    .insert(header::RETRY_AFTER, HeaderValue::from(*retry_after_secs));
+            }
+            _ => {}
+        }
+        r
     }
 }
 
@@ -201,6 +233,8 @@ pub async fn ensure_problem(response: Response) -> Response {
         StatusCode::PAYLOAD_TOO_LARGE => "payload-too-large",
         StatusCode::REQUEST_TIMEOUT => "timeout",
         StatusCode::UNSUPPORTED_MEDIA_TYPE => "unsupported-media-type",
+        StatusCode::UNAUTHORIZED => "unauthorized",
+        StatusCode::TOO_MANY_REQUESTS => "too-many-requests",
         s if s.is_server_error() => "internal",
         _ => "bad-request",
     };

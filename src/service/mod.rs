@@ -8,12 +8,14 @@
 //! Layout: [`config`] (flags and environment), [`store`] (pools, migrations, API queries),
 //! [`queue`] (claim, heartbeat, fence, reap), [`worker`] (engine on blocking threads),
 //! [`events`] (change notifications), [`routes`] (one module per resource), [`error`]
-//! (problem+json).
+//! (problem+json), [`auth`] (bearer token), [`metrics`] (Prometheus).
 
+pub mod auth;
 pub mod config;
 pub mod dashboard;
 pub mod error;
 pub mod events;
+pub mod metrics;
 pub mod queue;
 pub mod routes;
 pub mod store;
@@ -31,8 +33,10 @@ use tokio::sync::Semaphore;
 use tokio_util::sync::CancellationToken;
 use tokio_util::task::TaskTracker;
 
-use config::ServeArgs;
+use auth::Auth;
+use config::{ConfigError, LogFormat, ServeArgs};
 use events::EventHub;
+use metrics::Metrics;
 use store::{Store, StoreError};
 
 /// Everything a handler or worker needs (cheap to clone).
@@ -52,11 +56,18 @@ pub struct AppState {
     pub workers_alive: Arc<AtomicUsize>,
     /// Receptance reports (JSON) by request.
     pub receptance_cache: Arc<Mutex<HashMap<String, Arc<str>>>>,
+    /// Prometheus metrics.
+    pub metrics: Arc<Metrics>,
+    /// The bearer-token check.
+    pub auth: Arc<Auth>,
 }
 
 /// Why the service could not start.
 #[derive(Debug, thiserror::Error)]
 pub enum LaunchError {
+    /// The settings are inconsistent.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
     /// The store could not be opened or migrated.
     #[error(transparent)]
     Store(#[from] StoreError),
@@ -68,14 +79,26 @@ pub enum LaunchError {
 /// A running service.
 pub struct Service {
     addr: SocketAddr,
+    metrics_addr: Option<SocketAddr>,
     tracker: TaskTracker,
     store: Store,
+    metrics: Arc<Metrics>,
 }
 
 impl Service {
     /// The address the API listens on.
     pub fn addr(&self) -> SocketAddr {
         self.addr
+    }
+
+    /// The address of the separate metrics listener (`--metrics-bind`), if any.
+    pub fn metrics_addr(&self) -> Option<SocketAddr> {
+        self.metrics_addr
+    }
+
+    /// The metrics (tests read counters directly).
+    pub fn metrics(&self) -> &Metrics {
+        &self.metrics
     }
 
     /// The store (tests inspect it).
@@ -91,48 +114,74 @@ impl Service {
     }
 }
 
-/// Starts the service on `listener`: opens and migrates the store, re-queues expired leases,
-/// starts `--workers` workers, the reaper and the HTTP server. Everything stops when
-/// `shutdown` is cancelled: workers stop claiming and hand back their job after the running
-/// iteration, SSE streams end, the server drains.
+/// Starts the service on `listener`: checks the settings, opens and migrates the store,
+/// re-queues expired leases, starts `--workers` workers, the reaper, the HTTP server and, with
+/// `--metrics-bind`, the metrics listener. Everything stops when `shutdown` is cancelled:
+/// workers stop claiming and hand back their job after the running iteration, SSE streams
+/// end, the servers drain.
 pub async fn launch(
     listener: TcpListener,
     config: ServeArgs,
     shutdown: CancellationToken,
 ) -> Result<Service, LaunchError> {
+    config.validate()?;
     let addr = listener.local_addr()?;
+    let metrics_listener = match config.metrics_bind {
+        Some(a) => Some(TcpListener::bind(a).await?),
+        None => None,
+    };
+    let metrics_addr = metrics_listener
+        .as_ref()
+        .map(TcpListener::local_addr)
+        .transpose()?;
     let store = Store::open(&config).await?;
+    let metrics = Arc::new(Metrics::new());
     let state = AppState {
         store: store.clone(),
         hub: EventHub::new(),
         cpu: Arc::new(Semaphore::new(config.workers as usize)),
+        auth: Arc::new(Auth::from_config(&config)),
         config: Arc::new(config),
         shutdown: shutdown.clone(),
         workers_alive: Arc::new(AtomicUsize::new(0)),
         receptance_cache: Arc::new(Mutex::new(HashMap::new())),
+        metrics: metrics.clone(),
     };
     let tracker = TaskTracker::new();
     tracker.spawn(worker::reaper_loop(state.clone()));
     for i in 0..state.config.workers {
         tracker.spawn(worker::worker_loop(state.clone(), i));
     }
+    if let Some(ml) = metrics_listener {
+        let app = routes::metrics_router(state.clone());
+        tracker.spawn(serve(ml, app, shutdown.clone(), "metrics server"));
+    }
     let app = routes::router(state);
-    let token = shutdown.clone();
-    tracker.spawn(async move {
-        let served = axum::serve(listener, app)
-            .with_graceful_shutdown(token.cancelled_owned())
-            .await;
-        if let Err(e) = served {
-            tracing::error!(error = %e, "server failed");
-        }
-    });
+    tracker.spawn(serve(listener, app, shutdown.clone(), "server"));
     tracker.close();
-    tracing::info!(%addr, "railwear service listening");
+    tracing::info!(%addr, metrics = ?metrics_addr, "railwear service listening");
     Ok(Service {
         addr,
+        metrics_addr,
         tracker,
         store,
+        metrics,
     })
+}
+
+/// Serves `app` on `listener` until `shutdown`, then drains.
+async fn serve(
+    listener: TcpListener,
+    app: axum::Router,
+    shutdown: CancellationToken,
+    what: &'static str,
+) {
+    let served = axum::serve(listener, app)
+        .with_graceful_shutdown(shutdown.cancelled_owned())
+        .await;
+    if let Err(e) = served {
+        tracing::error!(error = %e, "{what} failed");
+    }
 }
 
 async fn wait_for_signal() {
@@ -162,15 +211,54 @@ async fn wait_for_signal() {
     }
 }
 
-/// `railwear serve`: runs until SIGTERM or Ctrl-C, then shuts down within `--grace-secs`.
-/// Prints `railwear: listening on http://ADDR` on stderr once the API is up.
-pub fn run(args: ServeArgs) -> ExitCode {
+/// A line on stderr outside the log filter (start-up address, fatal errors): `railwear: …`
+/// as text, or with `--log-format json` an object shaped like the log lines
+/// (`timestamp`, `level`, `fields.message`, `target`), so that every line stays JSON.
+fn announce(format: LogFormat, level: &str, message: &str) {
+    match format {
+        LogFormat::Text => eprintln!("railwear: {message}"),
+        LogFormat::Json => {
+            let line = serde_json::json!({
+                "timestamp": store::rfc3339(store::now_ms()),
+                "level": level,
+                "fields": { "message": format!("railwear: {message}") },
+                "target": "railwear",
+            });
+            eprintln!("{line}");
+        }
+    }
+}
+
+/// Installs the global log subscriber: `--log` filter, `--log-format` lines on stderr. JSON
+/// lines carry the current span's fields (`span`) and every enclosing span (`spans`), so a
+/// line inside a job iteration names its `job_id`, `attempt` and `iteration`.
+fn init_logs(args: &ServeArgs) {
     let filter = tracing_subscriber::EnvFilter::try_new(&args.log)
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
-    let _ = tracing_subscriber::fmt()
+    let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
-        .with_writer(std::io::stderr)
-        .try_init();
+        .with_writer(std::io::stderr);
+    let _ = match args.log_format {
+        LogFormat::Text => builder.try_init(),
+        LogFormat::Json => builder
+            .json()
+            .with_current_span(true)
+            .with_span_list(true)
+            .try_init(),
+    };
+}
+
+/// `railwear serve`: runs until SIGTERM or Ctrl-C, then shuts down within `--grace-secs`.
+/// Prints `railwear: listening on http://ADDR` on stderr once the API is up (as a JSON
+/// object's `fields.message` with `--log-format json`). Inconsistent settings exit with
+/// status 2 before anything starts.
+pub fn run(args: ServeArgs) -> ExitCode {
+    let format = args.log_format;
+    if let Err(e) = args.validate() {
+        announce(format, "ERROR", &e.to_string());
+        return ExitCode::from(2);
+    }
+    init_logs(&args);
     let runtime = match tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .max_blocking_threads(args.workers as usize + 8)
@@ -178,7 +266,11 @@ pub fn run(args: ServeArgs) -> ExitCode {
     {
         Ok(r) => r,
         Err(e) => {
-            eprintln!("railwear: cannot start the async runtime: {e}");
+            announce(
+                format,
+                "ERROR",
+                &format!("cannot start the async runtime: {e}"),
+            );
             return ExitCode::FAILURE;
         }
     };
@@ -187,7 +279,11 @@ pub fn run(args: ServeArgs) -> ExitCode {
         let listener = match TcpListener::bind(args.bind).await {
             Ok(l) => l,
             Err(e) => {
-                eprintln!("railwear: cannot listen on {}: {e}", args.bind);
+                announce(
+                    format,
+                    "ERROR",
+                    &format!("cannot listen on {}: {e}", args.bind),
+                );
                 return ExitCode::FAILURE;
             }
         };
@@ -195,11 +291,18 @@ pub fn run(args: ServeArgs) -> ExitCode {
         let service = match launch(listener, args, shutdown.clone()).await {
             Ok(s) => s,
             Err(e) => {
-                eprintln!("railwear: {e}");
+                announce(format, "ERROR", &e.to_string());
                 return ExitCode::FAILURE;
             }
         };
-        eprintln!("railwear: listening on http://{}", service.addr());
+        if let Some(m) = service.metrics_addr() {
+            announce(format, "INFO", &format!("metrics on http://{m}/metrics"));
+        }
+        announce(
+            format,
+            "INFO",
+            &format!("listening on http://{}", service.addr()),
+        );
         wait_for_signal().await;
         tracing::info!(grace_s = grace.as_secs(), "shutting down");
         shutdown.cancel();

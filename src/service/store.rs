@@ -228,7 +228,13 @@ pub struct NewJob {
     pub max_attempts: u32,
     /// Client's idempotency key.
     pub idempotency_key: Option<String>,
+    /// Refuse the job (429) when this many jobs are already queued (`None`: no limit).
+    pub max_queued: Option<u32>,
 }
+
+/// `Retry-After` of a submission refused because the queue is full, s: about the time a
+/// worker needs to take the next job off a full queue (one small job).
+pub const QUEUE_FULL_RETRY_AFTER_SECS: u64 = 10;
 
 /// What `insert_job` did.
 #[derive(Debug)]
@@ -297,6 +303,25 @@ pub struct ProfileRow {
     pub heights_m: Vec<f64>,
 }
 
+/// Counts of the store for `/metrics`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct JobCounts {
+    /// (status, jobs) for every status present.
+    pub jobs: Vec<(JobStatus, i64)>,
+    /// Stored iteration rows of all jobs.
+    pub iterations: i64,
+}
+
+impl JobCounts {
+    /// Jobs of one status (0 if none).
+    pub fn by_status(&self, status: JobStatus) -> i64 {
+        self.jobs
+            .iter()
+            .find(|(s, _)| *s == status)
+            .map_or(0, |(_, n)| *n)
+    }
+}
+
 fn connect_options(cfg: &ServeArgs) -> Result<SqliteConnectOptions, StoreError> {
     let base = if cfg.db.starts_with("sqlite:") {
         SqliteConnectOptions::from_str(&cfg.db).map_err(|source| StoreError::Open {
@@ -359,7 +384,10 @@ impl Store {
     }
 
     /// Inserts a job, honouring the idempotency key (same key and same normalised spec: the
-    /// existing job; same key and another spec: 409).
+    /// existing job; same key and another spec: 409) and the queue limit (429 when
+    /// `max_queued` jobs are already queued; checked in the same write transaction, so
+    /// concurrent submissions cannot overshoot it; a replayed idempotent submission is answered
+    /// even when the queue is full).
     pub async fn insert_job(&self, job: NewJob) -> Result<Inserted, ApiError> {
         let mut tx = self.write_tx().await?;
         if let Some(key) = &job.idempotency_key {
@@ -378,6 +406,21 @@ impl Store {
                         "this Idempotency-Key was used with another request body".to_string(),
                     ))
                 };
+            }
+        }
+        if let Some(max) = job.max_queued {
+            let queued: i64 =
+                sqlx::query_scalar("SELECT COUNT(*) FROM jobs WHERE status = 'queued'")
+                    .fetch_one(&mut *tx)
+                    .await?;
+            if queued >= i64::from(max) {
+                tx.rollback().await?;
+                return Err(ApiError::TooManyRequests {
+                    message: format!(
+                        "the queue is full ({queued} jobs queued, at most {max}): retry later"
+                    ),
+                    retry_after_secs: QUEUE_FULL_RETRY_AFTER_SECS,
+                });
             }
         }
         let now = now_ms();
@@ -403,6 +446,24 @@ impl Store {
         let row = job_from_row(&row)?;
         tx.commit().await?;
         Ok(Inserted::Created(row))
+    }
+
+    /// Jobs by status and stored iterations, read in one snapshot (a read transaction).
+    pub async fn job_counts(&self) -> Result<JobCounts, sqlx::Error> {
+        let mut tx = self.reader.begin().await?;
+        let rows: Vec<(String, i64)> =
+            sqlx::query_as("SELECT status, COUNT(*) FROM jobs GROUP BY status")
+                .fetch_all(&mut *tx)
+                .await?;
+        let iterations: i64 = sqlx::query_scalar("SELECT COUNT(*) FROM iterations")
+            .fetch_one(&mut *tx)
+            .await?;
+        tx.commit().await?;
+        let jobs = rows
+            .into_iter()
+            .filter_map(|(s, n)| JobStatus::parse(&s).map(|s| (s, n)))
+            .collect();
+        Ok(JobCounts { jobs, iterations })
     }
 
     /// One job.

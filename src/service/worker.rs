@@ -1,6 +1,12 @@
 //! Workers: claim a job, build its engine and run its iterations on blocking threads (at most
 //! `--workers` CPU tasks at once, shared with receptance requests), storing each iteration
 //! through the fenced queue. Cancellation and shutdown are cooperative, between iterations.
+//!
+//! Logs: every line of a job run is inside a `job` span (`job_id`, `attempt`), every line of
+//! an iteration inside an `iteration` span (`iteration`); each finished iteration logs
+//! `iteration finished` with its compute and store times. Metrics: the compute time of each
+//! iteration (`railwear_iteration_duration_seconds`) and each run that lost its lease
+//! (`railwear_lease_losses_total`).
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -72,7 +78,7 @@ pub async fn worker_loop(state: AppState, index: u32) {
         let owner = format!("w{index}-{}", uuid::Uuid::new_v4());
         match queue::claim(&state.store, &owner, lease_ms).await {
             Ok(Some(claim)) => {
-                let span = tracing::info_span!("job", job = %claim.id, attempt = claim.attempt);
+                let span = tracing::info_span!("job", job_id = %claim.id, attempt = claim.attempt);
                 run_job(&state, claim).instrument(span).await;
                 continue;
             }
@@ -174,6 +180,10 @@ async fn run_job(state: &AppState, claim: Claimed) {
         Ended::HandedBack => queue::hand_back(&state.store, &claim).await,
         Ended::Succeeded | Ended::LeaseLost | Ended::Store(_) => Ok(()),
     };
+    // One count per run that found its lease gone, whichever fenced write or heartbeat saw it.
+    if matches!(ended, Ended::LeaseLost) || matches!(written, Err(QueueError::LeaseLost)) {
+        state.metrics.lease_lost();
+    }
     match (&ended, written) {
         (Ended::Store(e), _) => {
             tracing::error!(error = %e, "store failed; the lease will expire and the job be retried")
@@ -283,19 +293,23 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
             return Ended::HandedBack;
         }
         let n = current.iteration + 1;
-        let span = tracing::info_span!("iteration", n);
-        let t0 = Instant::now();
+        let span = tracing::info_span!("iteration", iteration = n);
         let eng = engine.clone();
         let from = current;
-        let stepped = run_cpu(&state.cpu, move || eng.step(&from, 1))
-            .instrument(span.clone())
-            .await;
-        let (result, next) = match stepped {
-            Ok(Ok(r)) => r,
-            Ok(Err(e)) => return Ended::Failed(format!("engine, iteration {n}: {e}")),
+        // Timed on the blocking thread: the compute alone, not the wait for a CPU permit.
+        let stepped = run_cpu(&state.cpu, move || {
+            let t0 = Instant::now();
+            let stepped = eng.step(&from, 1);
+            (stepped, t0.elapsed())
+        })
+        .instrument(span.clone())
+        .await;
+        let (result, next, compute) = match stepped {
+            Ok((Ok((r, next)), compute)) => (r, next, compute),
+            Ok((Err(e), _)) => return Ended::Failed(format!("engine, iteration {n}: {e}")),
             Err(e) => return Ended::Failed(format!("iteration {n}: {e}")),
         };
-        let compute = t0.elapsed();
+        state.metrics.observe_iteration(compute.as_secs_f64());
         let t1 = Instant::now();
         let rec = match record(&result, &next, window) {
             Ok(r) => r,
@@ -305,12 +319,18 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
             .instrument(span.clone())
             .await;
         let store = t1.elapsed();
-        span.in_scope(|| {
-            tracing::debug!(
-                compute_ms = compute.as_secs_f64() * 1e3,
+        span.in_scope(|| match &after {
+            Ok(_) => tracing::info!(
+                duration_s = compute.as_secs_f64(),
                 store_ms = store.as_secs_f64() * 1e3,
-                "iteration stored"
-            )
+                cumulative_passes = result.cumulative_passes,
+                "iteration finished"
+            ),
+            Err(e) => tracing::warn!(
+                duration_s = compute.as_secs_f64(),
+                error = %e,
+                "iteration computed but not stored"
+            ),
         });
         state.hub.job_changed(&claim.id);
         match after {

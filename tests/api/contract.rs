@@ -19,11 +19,19 @@ const SERVED: &[(&str, &str)] = &[
     ("get", "/v1/jobs/{id}/iterations/{n}"),
     ("get", "/v1/jobs/{id}/spectra"),
     ("get", "/v1/jobs/{id}/profile"),
+    ("get", "/v1/jobs/{id}/receptance"),
+    ("get", "/v1/jobs/{id}/charts/{chart}"),
     ("get", "/v1/receptance"),
     ("get", "/v1/reference/roughness-limit"),
+    ("get", "/"),
+    ("get", "/ui/jobs/{id}"),
+    ("get", "/ui/app.js"),
+    ("get", "/ui/style.css"),
+    ("get", "/ui/defaults.json"),
     ("get", "/healthz"),
     ("get", "/readyz"),
     ("get", "/openapi.yaml"),
+    ("get", "/metrics"),
 ];
 
 fn document() -> Value {
@@ -192,6 +200,98 @@ fn every_route_is_documented_and_every_documented_operation_is_served() {
     assert!(e.len() >= 4, "{e:?}");
 }
 
+/// Readable without a token even with `--protect-reads` (documented with `security: []`).
+const PUBLIC: &[&str] = &[
+    "/healthz",
+    "/readyz",
+    "/openapi.yaml",
+    "/",
+    "/ui/jobs/{id}",
+    "/ui/app.js",
+    "/ui/style.css",
+    "/ui/defaults.json",
+];
+
+#[test]
+fn authentication_and_limits_are_documented() {
+    let doc = document();
+    let scheme = &doc["components"]["securitySchemes"]["bearerAuth"];
+    assert_eq!(scheme["type"], "http");
+    assert_eq!(scheme["scheme"], "bearer");
+    let required = json!([{ "bearerAuth": [] }]);
+    let optional = json!([{}, { "bearerAuth": [] }]);
+    for (method, path) in SERVED {
+        let op = &doc["paths"][path][method];
+        let security = &op["security"];
+        let unauthorized = &op["responses"]["401"];
+        if PUBLIC.contains(path) {
+            assert_eq!(security, &json!([]), "{method} {path}");
+            assert!(unauthorized.is_null(), "{method} {path} is public");
+            continue;
+        }
+        assert_eq!(
+            unauthorized["$ref"], "#/components/responses/Unauthorized",
+            "{method} {path} must document 401"
+        );
+        if *method == "get" {
+            assert_eq!(
+                security, &optional,
+                "{method} {path}: depends on --protect-reads"
+            );
+        } else {
+            assert_eq!(
+                security, &required,
+                "{method} {path}: writes need the token"
+            );
+        }
+    }
+    let www = &doc["components"]["responses"]["Unauthorized"]["headers"]["WWW-Authenticate"];
+    assert!(www.is_object(), "401 documents WWW-Authenticate");
+    let submit = &doc["paths"]["/v1/jobs"]["post"]["responses"];
+    for code in ["413", "415", "422", "429"] {
+        assert!(submit[code].is_object(), "POST /v1/jobs documents {code}");
+    }
+    let too_many = resolve(&doc, &submit["429"]);
+    assert!(
+        too_many["headers"]["Retry-After"].is_object(),
+        "429 documents Retry-After"
+    );
+    let metrics = &doc["paths"]["/metrics"]["get"]["responses"]["200"]["content"];
+    assert!(metrics["text/plain"].is_object(), "/metrics is text/plain");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn refusals_and_metrics_match_the_document() {
+    let doc = document();
+    let app = TestApp::spawn_with(|c| {
+        c.api_token = Some(railwear::service::config::ApiToken::new("contract-token"));
+        c.protect_reads = true;
+    })
+    .await;
+    let (code, ct, body) = app.submit(&small_job(1)).await;
+    assert_eq!(code, 401);
+    check(&doc, "post", "/v1/jobs", code, &ct, &body);
+    let (code, ct, body) = app.get("/v1/jobs").await;
+    check(&doc, "get", "/v1/jobs", code, &ct, &body);
+    let (code, ct, body) = app.get("/metrics").await;
+    check(&doc, "get", "/metrics", code, &ct, &body);
+    let r = app
+        .client
+        .get(app.url("/metrics"))
+        .bearer_auth("contract-token")
+        .send()
+        .await
+        .expect("metrics");
+    assert_eq!(r.status(), 200);
+    let ct = r.headers()["content-type"]
+        .to_str()
+        .unwrap_or("")
+        .to_string();
+    let text = r.text().await.expect("text");
+    check(&doc, "get", "/metrics", 200, &ct, &json!(text));
+    app.stop().await;
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn responses_match_the_documented_schemas() {
     let doc = document();
@@ -287,6 +387,19 @@ async fn responses_match_the_documented_schemas() {
             format!("/v1/jobs/{id}/iterations/7"),
         ),
         ("/v1/receptance", "/v1/receptance?to=inf".to_string()),
+        (
+            "/v1/jobs/{id}/receptance",
+            format!("/v1/jobs/{id}/receptance?points=50"),
+        ),
+        (
+            "/v1/jobs/{id}/receptance",
+            format!("/v1/jobs/{id}/receptance?from=0"),
+        ),
+        (
+            "/v1/jobs/{id}/charts/{chart}",
+            "/v1/jobs/nope/charts/growth.svg".to_string(),
+        ),
+        ("/ui/defaults.json", "/ui/defaults.json".to_string()),
     ];
     for (template, path) in cases {
         let (code, ct, body) = app.get(&path).await;

@@ -30,6 +30,8 @@ pub fn small_job(iterations: u32) -> Value {
 pub struct TestApp {
     /// `http://127.0.0.1:PORT`.
     pub base: String,
+    /// `http://127.0.0.1:PORT` of the separate metrics listener (`metrics_bind`), if any.
+    pub metrics_base: Option<String>,
     /// HTTP client.
     pub client: reqwest::Client,
     /// The SQLite file.
@@ -61,8 +63,10 @@ impl TestApp {
             .await
             .expect("launch");
         let base = format!("http://{}", service.addr());
+        let metrics_base = service.metrics_addr().map(|a| format!("http://{a}"));
         Self {
             base,
+            metrics_base,
             client: reqwest::Client::new(),
             db_path,
             shutdown,
@@ -295,11 +299,28 @@ pub struct Binary {
     pub base: String,
 }
 
+/// The address in a `railwear: listening on http://ADDR` start-up line, as text or as the
+/// `fields.message` of a JSON log line (`--log-format json`).
+fn listening_address(line: &str) -> Option<String> {
+    const PREFIX: &str = "railwear: listening on ";
+    if let Some(rest) = line.strip_prefix(PREFIX) {
+        return Some(rest.trim().to_string());
+    }
+    let v: Value = serde_json::from_str(line).ok()?;
+    let msg = v["fields"]["message"].as_str()?;
+    msg.strip_prefix(PREFIX).map(|r| r.trim().to_string())
+}
+
 impl Binary {
     /// Starts the binary on `db` (port 0) with `extra` flags and waits for its address.
+    pub fn start(db: &Path, log: &Path, extra: &[&str]) -> Self {
+        Self::start_logging(db, log, "warn", extra)
+    }
+
+    /// [`Binary::start`] with the log filter `log_filter` (`--log`).
     // The child is handed to the returned `Binary`, whose `kill`/`wait_exit` reap it.
     #[allow(clippy::zombie_processes)]
-    pub fn start(db: &Path, log: &Path, extra: &[&str]) -> Self {
+    pub fn start_logging(db: &Path, log: &Path, log_filter: &str, extra: &[&str]) -> Self {
         let log_file = std::fs::File::create(log).expect("log file");
         let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
             .arg("serve")
@@ -313,7 +334,7 @@ impl Binary {
                 "--poll-ms",
                 "100",
                 "--log",
-                "warn",
+                log_filter,
             ])
             .args(extra)
             .stdin(Stdio::null())
@@ -324,14 +345,7 @@ impl Binary {
         let start = Instant::now();
         loop {
             let text = std::fs::read_to_string(log).unwrap_or_default();
-            if let Some(line) = text
-                .lines()
-                .find(|l| l.starts_with("railwear: listening on "))
-            {
-                let base = line
-                    .trim_start_matches("railwear: listening on ")
-                    .trim()
-                    .to_string();
+            if let Some(base) = text.lines().find_map(listening_address) {
                 return Self { child, base };
             }
             if start.elapsed() > WAIT {

@@ -5,4 +5,5 @@ mod crash;
 mod helpers;
 mod input;
 mod jobs;
+mod ops;
 mod queue;

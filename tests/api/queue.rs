@@ -15,6 +15,7 @@ fn new_job(name: &str, max_attempts: u32) -> NewJob {
         passes_per_iteration: 1.0,
         max_attempts,
         idempotency_key: None,
+        max_queued: None,
     }
 }
 

@@ -1,5 +1,9 @@
 //! `/v1/jobs`: submit (with `Idempotency-Key`), list (status filter, cursor pages), show,
 //! cancel and delete.
+//!
+//! A submission passes the engine's own validation first, then this service's caps
+//! (`--max-iterations`, `--max-track-dofs`; 422 naming the field and the allowed range) and
+//! the queue limit (`--max-queued-jobs`; 429 with `Retry-After`).
 
 use axum::Router;
 use axum::body::Bytes;
@@ -12,8 +16,10 @@ use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
 use super::{ApiPath, ApiQuery};
-use crate::engine::spec::parse_spec;
+use crate::engine::spec::{Scenario, parse_spec};
+use crate::physics::track::{TrackModel, TrackParams};
 use crate::service::AppState;
+use crate::service::config::ServeArgs;
 use crate::service::error::ApiError;
 use crate::service::store::{Cancelled, Inserted, JobRow, JobStatus, NewJob, rfc3339};
 
@@ -191,6 +197,69 @@ pub fn parse_job_body(body: &[u8]) -> Result<crate::engine::spec::Scenario, ApiE
     }
 }
 
+/// A lower bound of the track model's degrees of freedom without assembling it: the rail's
+/// two per node (less the clamped ends) and one per interior sleeper.
+fn track_dofs_lower_bound(p: &TrackParams) -> usize {
+    let elements = p.bays.saturating_mul(p.elements_per_bay);
+    let rail = elements.saturating_add(1).saturating_mul(2);
+    let rail = if p.clamped_ends {
+        rail.saturating_sub(4)
+    } else {
+        rail
+    };
+    rail.saturating_add(p.bays.saturating_sub(1))
+}
+
+/// The 422 of a track over `--max-track-dofs`.
+fn track_too_large(scenario: &Scenario, dofs: usize, at_least: bool, max: u32) -> ApiError {
+    let t = &scenario.spec.track;
+    ApiError::Validation {
+        field: "track".to_string(),
+        message: format!(
+            "the track model has {}{dofs} degrees of freedom ({} bays × {} elements per bay, \
+             damper {}); this service accepts 1 to {max} (--max-track-dofs): reduce \
+             track.bays or track.elements_per_bay",
+            if at_least { "at least " } else { "" },
+            t.bays,
+            t.elements_per_bay,
+            t.damper.name(),
+        ),
+    }
+}
+
+/// This service's caps on a validated job, beyond the engine's ranges: `iterations` ≤
+/// `--max-iterations` and the track model's degrees of freedom ≤ `--max-track-dofs` (the
+/// model is assembled only when a cheap lower bound is within the cap, on the blocking pool).
+pub async fn check_service_caps(scenario: &Scenario, cfg: &ServeArgs) -> Result<(), ApiError> {
+    let iterations = scenario.spec.iterations;
+    if iterations > cfg.max_iterations {
+        return Err(ApiError::Validation {
+            field: "iterations".to_string(),
+            message: format!(
+                "must be from 1 to {} on this service (--max-iterations; got {iterations})",
+                cfg.max_iterations
+            ),
+        });
+    }
+    let max = cfg.max_track_dofs;
+    let bound = track_dofs_lower_bound(&scenario.track);
+    if bound > max as usize {
+        return Err(track_too_large(scenario, bound, true, max));
+    }
+    let params = scenario.track;
+    let dofs = tokio::task::spawn_blocking(move || TrackModel::new(&params).map(|m| m.ndof()))
+        .await
+        .map_err(|e| ApiError::Internal(format!("track size check: {e}")))?
+        .map_err(|e| ApiError::Validation {
+            field: "track".to_string(),
+            message: e.to_string(),
+        })?;
+    if dofs > max as usize {
+        return Err(track_too_large(scenario, dofs, false, max));
+    }
+    Ok(())
+}
+
 async fn submit(
     State(state): State<AppState>,
     headers: HeaderMap,
@@ -211,6 +280,7 @@ async fn submit(
     let body = body?;
     let key = idempotency_key(&headers)?;
     let scenario = parse_job_body(&body)?;
+    check_service_caps(&scenario, &state.config).await?;
     let spec_json =
         serde_json::to_string(&scenario.spec).map_err(|e| ApiError::Internal(e.to_string()))?;
     let labels: Vec<&str> = scenario.trains.iter().map(|t| t.label.as_str()).collect();
@@ -224,10 +294,11 @@ async fn submit(
         passes_per_iteration: scenario.spec.passes_per_iteration,
         max_attempts: state.config.max_attempts,
         idempotency_key: key,
+        max_queued: Some(state.config.max_queued_jobs),
     };
     let (status, row) = match state.store.insert_job(new).await? {
         Inserted::Created(row) => {
-            tracing::info!(job = %row.id, "job queued");
+            tracing::info!(job_id = %row.id, "job queued");
             state.hub.job_submitted();
             (StatusCode::CREATED, row)
         }

@@ -175,7 +175,7 @@ pub async fn job_receptance_json(
     let scenario = parse_spec(&job.spec_json)
         .and_then(|s| s.validate())
         .map_err(|e| ApiError::Internal(format!("stored spec of job {id}: {e}")))?;
-    let params = scenario.track.clone();
+    let params = scenario.track;
     let span = tracing::info_span!("job_receptance", job_id = %id, ?req.method);
     let report: TrackReceptance = run_cpu(&state.cpu, move || {
         let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);

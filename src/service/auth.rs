@@ -1,0 +1,215 @@
+//! Bearer-token authentication (`--api-token`, `--protect-reads`).
+//!
+//! With a token configured, every write (any method but GET, HEAD and OPTIONS: POST, PUT,
+//! PATCH, DELETE and unknown methods alike) needs `Authorization: Bearer TOKEN`; with
+//! `--protect-reads` so does every read except the always-public [`is_public`] paths. A missing
+//! or wrong token is answered 401 problem+json (`urn:railwear:problem:unauthorized`) with
+//! `WWW-Authenticate: Bearer`.
+//!
+//! The comparison is in constant time: both the presented and the configured token are hashed
+//! with SHA-256 and the two 32-byte digests compared with [`subtle::ConstantTimeEq`], so
+//! neither the content nor the length of the configured token shows in the response time.
+//! Only the digest is kept; the token is never logged.
+
+use axum::extract::{Request, State};
+use axum::http::{HeaderMap, Method, header};
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+use sha2::{Digest, Sha256};
+use subtle::ConstantTimeEq;
+
+use super::AppState;
+use super::config::ServeArgs;
+use super::error::ApiError;
+
+/// What the middleware enforces (built once at start-up).
+#[derive(Clone)]
+pub struct Auth {
+    /// SHA-256 of the configured token; `None`: authentication is off.
+    digest: Option<[u8; 32]>,
+    /// Whether reads need the token too.
+    protect_reads: bool,
+}
+
+impl std::fmt::Debug for Auth {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Auth")
+            .field("enabled", &self.digest.is_some())
+            .field("protect_reads", &self.protect_reads)
+            .finish()
+    }
+}
+
+fn sha256(bytes: &[u8]) -> [u8; 32] {
+    Sha256::digest(bytes).into()
+}
+
+/// Whether a path is readable without a token even with `--protect-reads`: the health and
+/// readiness probes, the OpenAPI document, and the dashboard shell (`/`) and its static
+/// assets (`/ui/...`), which carry no data (the dashboard sends the token on its data
+/// requests).
+pub fn is_public(path: &str) -> bool {
+    matches!(path, "/healthz" | "/readyz" | "/openapi.yaml" | "/") || path.starts_with("/ui/")
+}
+
+/// Whether a method only reads (GET, HEAD, OPTIONS); every other method is a write.
+fn is_read(method: &Method) -> bool {
+    matches!(*method, Method::GET | Method::HEAD | Method::OPTIONS)
+}
+
+impl Auth {
+    /// From the settings (the token is hashed here and not kept).
+    pub fn from_config(cfg: &ServeArgs) -> Self {
+        Self {
+            digest: cfg
+                .api_token
+                .as_ref()
+                .map(|t| sha256(t.expose().as_bytes())),
+            protect_reads: cfg.protect_reads,
+        }
+    }
+
+    /// Whether a request of `method` on `path` needs the token.
+    pub fn required(&self, method: &Method, path: &str) -> bool {
+        if self.digest.is_none() {
+            return false;
+        }
+        if !is_read(method) {
+            return true;
+        }
+        self.protect_reads && !is_public(path)
+    }
+
+    /// Whether the headers carry `Authorization: Bearer TOKEN` with the configured token
+    /// (scheme case-insensitive; compared in constant time).
+    pub fn accepts(&self, headers: &HeaderMap) -> bool {
+        let Some(want) = &self.digest else {
+            return true;
+        };
+        let Some(value) = headers.get(header::AUTHORIZATION) else {
+            return false;
+        };
+        let bytes = value.as_bytes();
+        let Some((scheme, rest)) = split_scheme(bytes) else {
+            return false;
+        };
+        if !scheme.eq_ignore_ascii_case(b"bearer") {
+            return false;
+        }
+        let presented = sha256(rest.trim_ascii());
+        bool::from(presented.ct_eq(want))
+    }
+}
+
+/// `SCHEME SP credentials` → (scheme, credentials).
+fn split_scheme(value: &[u8]) -> Option<(&[u8], &[u8])> {
+    let value = value.trim_ascii_start();
+    let at = value.iter().position(|b| *b == b' ')?;
+    Some((&value[..at], &value[at + 1..]))
+}
+
+/// Middleware: answers 401 problem+json when the request needs the token and does not carry
+/// it; otherwise passes it on.
+pub async fn require_token(State(state): State<AppState>, req: Request, next: Next) -> Response {
+    let auth = &state.auth;
+    if auth.required(req.method(), req.uri().path()) && !auth.accepts(req.headers()) {
+        let detail = if req.headers().contains_key(header::AUTHORIZATION) {
+            "the bearer token is not valid for this service"
+        } else {
+            "this request needs an Authorization: Bearer token"
+        };
+        return ApiError::Unauthorized(detail.to_string()).into_response();
+    }
+    next.run(req).await
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::service::config::ApiToken;
+    use axum::http::HeaderValue;
+
+    fn auth(token: Option<&str>, protect_reads: bool) -> Auth {
+        let mut cfg = ServeArgs::with_db("x");
+        cfg.api_token = token.map(ApiToken::new);
+        cfg.protect_reads = protect_reads;
+        Auth::from_config(&cfg)
+    }
+
+    fn with(value: &str) -> HeaderMap {
+        let mut h = HeaderMap::new();
+        if let Ok(v) = HeaderValue::from_str(value) {
+            h.insert(header::AUTHORIZATION, v);
+        }
+        h
+    }
+
+    #[test]
+    fn tokens_are_compared_exactly() {
+        let a = auth(Some("s3cret-token"), false);
+        assert!(a.accepts(&with("Bearer s3cret-token")));
+        assert!(a.accepts(&with("bearer s3cret-token")));
+        assert!(a.accepts(&with("BEARER  s3cret-token ")));
+        for wrong in [
+            "Bearer s3cret-toke",
+            "Bearer s3cret-token2",
+            "Bearer ",
+            "Bearer",
+            "Basic s3cret-token",
+            "s3cret-token",
+            "",
+        ] {
+            assert!(!a.accepts(&with(wrong)), "{wrong:?}");
+        }
+        assert!(!a.accepts(&HeaderMap::new()));
+        assert!(auth(None, false).accepts(&HeaderMap::new()));
+    }
+
+    #[test]
+    fn what_needs_the_token() {
+        let off = auth(None, false);
+        assert!(!off.required(&Method::POST, "/v1/jobs"));
+        let writes = auth(Some("t"), false);
+        for m in [Method::POST, Method::PUT, Method::PATCH, Method::DELETE] {
+            assert!(writes.required(&m, "/v1/jobs"));
+            assert!(writes.required(&m, "/healthz"), "writes are never public");
+        }
+        assert!(writes.required(
+            &Method::from_bytes(b"PURGE").unwrap_or(Method::POST),
+            "/v1/jobs"
+        ));
+        assert!(!writes.required(&Method::GET, "/v1/jobs"));
+        assert!(!writes.required(&Method::GET, "/metrics"));
+        let reads = auth(Some("t"), true);
+        for p in [
+            "/v1/jobs",
+            "/v1/jobs/x",
+            "/metrics",
+            "/ui",
+            "/uix/a",
+            "/healthz/x",
+        ] {
+            assert!(reads.required(&Method::GET, p), "{p}");
+        }
+        for p in [
+            "/healthz",
+            "/readyz",
+            "/openapi.yaml",
+            "/",
+            "/ui/",
+            "/ui/app.js",
+        ] {
+            assert!(!reads.required(&Method::GET, p), "{p}");
+            assert!(!reads.required(&Method::HEAD, p), "{p}");
+        }
+    }
+
+    #[test]
+    fn debug_never_shows_the_token() {
+        let a = auth(Some("do-not-print-me"), true);
+        assert!(!format!("{a:?}").contains("do-not-print-me"));
+        let mut cfg = ServeArgs::with_db("x");
+        cfg.api_token = Some(ApiToken::new("do-not-print-me"));
+        assert!(!format!("{cfg:?}").contains("do-not-print-me"));
+    }
+}

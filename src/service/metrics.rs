@@ -1,0 +1,262 @@
+//! Prometheus metrics: `GET /metrics` in the Prometheus text exposition format (version 0.0.4).
+//!
+//! Built on [`prometheus_client`] (the Prometheus project's own Rust client) rather than
+//! `metrics` + `metrics-exporter-prometheus`: its registry is an ordinary value owned by the
+//! service instead of a process-wide recorder, so several services in one process (the test
+//! suite starts many) never mix their counts, and the metric types (counter, gauge, histogram,
+//! label sets as structs) are checked at compile time. It also encodes the classic 0.0.4 text
+//! format every Prometheus version scrapes.
+//!
+//! Series (all prefixed `railwear_`):
+//!
+//! | series | type | labels | source |
+//! |---|---|---|---|
+//! | `jobs` | gauge | `status` | the store, at scrape time |
+//! | `queue_depth` | gauge | | queued jobs, the store, at scrape time |
+//! | `iterations_stored` | gauge | | stored iteration rows, the store, at scrape time |
+//! | `iteration_duration_seconds` | histogram | | the worker, per computed iteration |
+//! | `lease_losses_total` | counter | | the worker, per job run that lost its lease |
+//! | `http_requests_total` | counter | `method`, `route`, `status` | the HTTP middleware |
+//! | `http_request_duration_seconds` | histogram | `method`, `route`, `status` | the HTTP middleware |
+//!
+//! Label cardinality is bounded: `route` is the router's matched path template
+//! (`/v1/jobs/{id}`, never the raw URI; `unmatched` for the fallback), `method` is one of the
+//! standard methods or `other`, and `status` is a three-digit code.
+
+use std::time::Instant;
+
+use axum::extract::{MatchedPath, Request, State};
+use axum::http::{HeaderValue, Method, header};
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+use prometheus_client::encoding::EncodeLabelSet;
+use prometheus_client::metrics::counter::Counter;
+use prometheus_client::metrics::family::Family;
+use prometheus_client::metrics::gauge::Gauge;
+use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
+use prometheus_client::registry::{Registry, Unit};
+
+use super::AppState;
+use super::error::ApiError;
+use super::store::JobStatus;
+
+/// Labels of the HTTP series.
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub struct HttpLabels {
+    /// Request method (`GET`, `POST`, … or `other`).
+    pub method: &'static str,
+    /// Matched route template, or `unmatched`.
+    pub route: String,
+    /// Response status code.
+    pub status: u16,
+}
+
+/// Labels of the job gauge.
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+struct StatusLabels {
+    status: &'static str,
+}
+
+/// A histogram constructor nameable in a [`Family`] type.
+type HistogramFn = fn() -> Histogram;
+
+/// HTTP latency buckets, s: 0.5 ms to about 32 s (doubling).
+fn http_histogram() -> Histogram {
+    Histogram::new(exponential_buckets(0.0005, 2.0, 17))
+}
+
+/// The service's metrics (cheap to share behind an `Arc`).
+pub struct Metrics {
+    registry: Registry,
+    jobs: Family<StatusLabels, Gauge>,
+    queue_depth: Gauge,
+    iterations_stored: Gauge,
+    iteration_duration: Histogram,
+    lease_losses: Counter,
+    http_requests: Family<HttpLabels, Counter>,
+    http_duration: Family<HttpLabels, Histogram, HistogramFn>,
+}
+
+impl std::fmt::Debug for Metrics {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Metrics").finish_non_exhaustive()
+    }
+}
+
+impl Default for Metrics {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Every job status, in the order the gauge lists them.
+const STATUSES: [JobStatus; 5] = [
+    JobStatus::Queued,
+    JobStatus::Running,
+    JobStatus::Succeeded,
+    JobStatus::Failed,
+    JobStatus::Cancelled,
+];
+
+impl Metrics {
+    /// A registry with every series registered (all zero).
+    pub fn new() -> Self {
+        let mut registry = Registry::with_prefix("railwear");
+        let jobs = Family::<StatusLabels, Gauge>::default();
+        registry.register(
+            "jobs",
+            "Jobs in the store by status (read at scrape time)",
+            jobs.clone(),
+        );
+        let queue_depth = Gauge::default();
+        registry.register(
+            "queue_depth",
+            "Jobs waiting for a worker (status queued, read at scrape time)",
+            queue_depth.clone(),
+        );
+        let iterations_stored = Gauge::default();
+        registry.register(
+            "iterations_stored",
+            "Iterations stored for all jobs in the store (read at scrape time)",
+            iterations_stored.clone(),
+        );
+        // 50 ms to about 14 min (doubling): a small job's iteration takes tenths of a second,
+        // a continuous-beam mixed-traffic one seconds.
+        let iteration_duration = Histogram::new(exponential_buckets(0.05, 2.0, 15));
+        registry.register_with_unit(
+            "iteration_duration",
+            "Compute time of one job iteration (engine step, excluding the wait for a CPU permit and the store)",
+            Unit::Seconds,
+            iteration_duration.clone(),
+        );
+        let lease_losses = Counter::default();
+        registry.register(
+            "lease_losses",
+            "Job runs stopped because their lease was lost (heartbeat or fenced write found another owner)",
+            lease_losses.clone(),
+        );
+        let http_requests = Family::<HttpLabels, Counter>::default();
+        registry.register(
+            "http_requests",
+            "HTTP requests answered, by method, matched route and status",
+            http_requests.clone(),
+        );
+        let http_duration =
+            Family::<HttpLabels, Histogram, HistogramFn>::new_with_constructor(http_histogram);
+        registry.register_with_unit(
+            "http_request_duration",
+            "Time from receiving an HTTP request to its response head, by method, matched route and status",
+            Unit::Seconds,
+            http_duration.clone(),
+        );
+        for s in STATUSES {
+            jobs.get_or_create(&StatusLabels { status: s.as_str() })
+                .set(0);
+        }
+        Self {
+            registry,
+            jobs,
+            queue_depth,
+            iterations_stored,
+            iteration_duration,
+            lease_losses,
+            http_requests,
+            http_duration,
+        }
+    }
+
+    /// Records the compute time of one iteration, s.
+    pub fn observe_iteration(&self, seconds: f64) {
+        self.iteration_duration.observe(seconds);
+    }
+
+    /// Counts a job run that lost its lease.
+    pub fn lease_lost(&self) {
+        self.lease_losses.inc();
+    }
+
+    /// Job runs that lost their lease so far.
+    pub fn lease_losses(&self) -> u64 {
+        self.lease_losses.get()
+    }
+
+    /// Records one answered HTTP request and its latency, s.
+    pub fn observe_http(&self, labels: HttpLabels, seconds: f64) {
+        self.http_duration.get_or_create(&labels).observe(seconds);
+        self.http_requests.get_or_create(&labels).inc();
+    }
+
+    /// Reads the store-backed gauges, then encodes every series.
+    pub async fn render(&self, state: &AppState) -> Result<String, ApiError> {
+        let counts = state
+            .store
+            .job_counts()
+            .await
+            .map_err(|e| ApiError::Unavailable(format!("store unreachable: {e}")))?;
+        for s in STATUSES {
+            let n = counts.by_status(s);
+            self.jobs
+                .get_or_create(&StatusLabels { status: s.as_str() })
+                .set(n);
+        }
+        self.queue_depth.set(counts.by_status(JobStatus::Queued));
+        self.iterations_stored.set(counts.iterations);
+        let mut out = String::new();
+        prometheus_client::encoding::prometheus_text::encode(&mut out, &self.registry)
+            .map_err(|e| ApiError::Internal(format!("encode metrics: {e}")))?;
+        Ok(out)
+    }
+}
+
+/// `GET /metrics`.
+pub async fn metrics_handler(State(state): State<AppState>) -> Result<Response, ApiError> {
+    let body = state.metrics.render(&state).await?;
+    Ok((
+        [(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static(prometheus_client::encoding::prometheus_text::CONTENT_TYPE),
+        )],
+        body,
+    )
+        .into_response())
+}
+
+/// The `method` label: a standard method's name, otherwise `other` (bounded cardinality).
+fn method_label(m: &Method) -> &'static str {
+    match *m {
+        Method::GET => "GET",
+        Method::POST => "POST",
+        Method::PUT => "PUT",
+        Method::PATCH => "PATCH",
+        Method::DELETE => "DELETE",
+        Method::HEAD => "HEAD",
+        Method::OPTIONS => "OPTIONS",
+        Method::TRACE => "TRACE",
+        Method::CONNECT => "CONNECT",
+        _ => "other",
+    }
+}
+
+/// Middleware: counts every request and times it until its response head, labelled by method,
+/// matched route (`unmatched` for the fallback) and final status. Installed outermost so the
+/// status is the one the client sees (after the auth check, the timeout and the problem+json
+/// rewrite). Streams (SSE) are timed until their head only.
+pub async fn track_http(State(state): State<AppState>, req: Request, next: Next) -> Response {
+    let start = Instant::now();
+    let method = method_label(req.method());
+    let route = req
+        .extensions()
+        .get::<MatchedPath>()
+        .map(|p| p.as_str().to_string())
+        .unwrap_or_else(|| "unmatched".to_string());
+    let response = next.run(req).await;
+    let labels = HttpLabels {
+        method,
+        route,
+        status: response.status().as_u16(),
+    };
+    state
+        .metrics
+        .observe_http(labels, start.elapsed().as_secs_f64());
+    response
+}
