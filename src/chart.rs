@@ -268,6 +268,20 @@ fn draw_panel(
     Ok(())
 }
 
+/// Number of curve lines in an SVG drawn by [`render_svg`]: every series is drawn as one 2 px
+/// polyline and its legend sample as another (axes, ticks and markers are 1 px), so a figure
+/// with n non-empty series has 2n.
+pub fn curve_lines(svg: &str) -> usize {
+    svg.split("<polyline")
+        .skip(1)
+        .filter(|p| {
+            p.split('>')
+                .next()
+                .is_some_and(|tag| tag.contains("stroke-width=\"2\""))
+        })
+        .count()
+}
+
 /// Draws `fig` (panels side by side, each `panel_width` × `height` px) as an SVG document.
 /// `nominal` holds the band centre wavelengths used as labels of a [`XAxis::Wavelength`] axis.
 pub fn render_svg(
@@ -315,18 +329,6 @@ mod tests {
             y_floor: None,
             legend: LegendCorner::default(),
         }
-    }
-
-    /// Curves and their legend samples are the 2 px polylines (axes and ticks are 1 px).
-    fn curve_lines(svg: &str) -> usize {
-        svg.split("<polyline")
-            .skip(1)
-            .filter(|p| {
-                p.split('>')
-                    .next()
-                    .is_some_and(|tag| tag.contains("stroke-width=\"2\""))
-            })
-            .count()
     }
 
     #[test]

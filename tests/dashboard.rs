@@ -17,6 +17,7 @@ use headless_chrome::protocol::cdp::Page::CaptureScreenshotFormatOption;
 use headless_chrome::protocol::cdp::Runtime::ConsoleAPICalledEventTypeOption;
 use headless_chrome::protocol::cdp::types::Event;
 use headless_chrome::{Browser, LaunchOptions, Tab};
+use railwear::chart::curve_lines;
 use railwear::service::config::{ApiToken, ServeArgs};
 use railwear::service::{Service, launch};
 use serde_json::{Value, json};
@@ -211,15 +212,7 @@ fn job_receptance_and_charts_follow_the_job() {
         assert_eq!((s, ct.as_str()), (200, "image/svg+xml"), "{chart}");
         assert!(svg.starts_with("<svg"), "{chart}");
         // Each curve is one 2 px polyline, and its legend sample another (axes are 1 px).
-        let lines = svg
-            .split("<polyline")
-            .skip(1)
-            .filter(|p| {
-                p.split('>')
-                    .next()
-                    .is_some_and(|t| t.contains("stroke-width=\"2\""))
-            })
-            .count();
+        let lines = curve_lines(&svg);
         assert_eq!(lines, 2 * min_curves, "{chart}: {lines} polylines");
     }
     let (_, _, svg) = app.get(&format!("/v1/jobs/{id}/charts/roughness.svg"));
@@ -377,6 +370,29 @@ impl Page {
     }
 }
 
+/// Fills the form for regional traffic only, `iterations` × 1e4 passages, and submits it.
+fn submit_regional_job(tab: &Tab, name: &str, iterations: u32) {
+    let set = |id: &str, v: &str| {
+        tab.evaluate(
+            &format!(
+                "document.getElementById({}).value = {}; 'ok'",
+                json!(id),
+                json!(v)
+            ),
+            false,
+        )
+        .expect("fill the form");
+    };
+    set("f-name", name);
+    set("f-share-freight", "0");
+    set("f-share-regional", "1");
+    set("f-share-ice", "0");
+    set("f-iterations", &iterations.to_string());
+    set("f-passes", "10000");
+    tab.evaluate("document.getElementById('submit').click(); 'ok'", false)
+        .expect("submit");
+}
+
 #[test]
 fn dashboard_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
@@ -425,17 +441,7 @@ fn dashboard_in_a_real_browser() {
     assert!(expected_422 <= 1);
 
     // A correct job from the form: regional traffic only, 3 short iterations.
-    tab.evaluate(
-        "document.getElementById('f-name').value = 'from the browser';
-         document.getElementById('f-share-freight').value = '0';
-         document.getElementById('f-share-regional').value = '1';
-         document.getElementById('f-share-ice').value = '0';
-         document.getElementById('f-iterations').value = '3';
-         document.getElementById('f-passes').value = '10000';
-         document.getElementById('submit').click(); 'ok'",
-        false,
-    )
-    .expect("submit");
+    submit_regional_job(tab, "from the browser", 3);
     wait_true(
         tab,
         "document.body.dataset.page === 'job'",
@@ -538,16 +544,7 @@ fn dashboard_with_a_token_in_a_real_browser() {
     );
     // Requests of the 2 s list refresh that were in flight before the token was set.
     page.take_expected(|t| t.contains("401") && t.contains("/v1/jobs?limit"));
-    tab.evaluate(
-        "document.getElementById('f-share-freight').value = '0';
-         document.getElementById('f-share-regional').value = '1';
-         document.getElementById('f-share-ice').value = '0';
-         document.getElementById('f-iterations').value = '2';
-         document.getElementById('f-passes').value = '10000';
-         document.getElementById('submit').click(); 'ok'",
-        false,
-    )
-    .expect("submit");
+    submit_regional_job(tab, "with a token", 2);
     wait_true(
         tab,
         "document.body.dataset.finished === 'succeeded'

@@ -347,6 +347,7 @@ async fn chart(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::chart::curve_lines;
 
     fn row(i: i64, level: f64) -> SpectraRow {
         SpectraRow {
@@ -382,15 +383,7 @@ mod tests {
                 .is_some_and(|l| l.label.starts_with("iteration 20 "))
         );
         let svg = render_svg(&fig, &nominal_centres_m(), 640, 420).expect("svg");
-        let curves = svg
-            .split("<polyline")
-            .skip(1)
-            .filter(|p| {
-                p.split('>')
-                    .next()
-                    .is_some_and(|t| t.contains("stroke-width=\"2\""))
-            })
-            .count();
+        let curves = curve_lines(&svg);
         assert_eq!(
             curves,
             2 * (2 + MAX_CURVES),
