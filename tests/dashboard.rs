@@ -105,6 +105,19 @@ impl App {
         })
     }
 
+    /// POST without a body; the status code.
+    fn post(&self, path: &str) -> u16 {
+        let url = format!("{}{}", self.base, path);
+        self.rt.block_on(async {
+            let r = reqwest::Client::new()
+                .post(&url)
+                .send()
+                .await
+                .expect("POST");
+            r.status().as_u16()
+        })
+    }
+
     fn wait_finished(&self, id: &str) -> Value {
         let start = Instant::now();
         loop {
@@ -490,15 +503,56 @@ fn dashboard_in_a_real_browser() {
         eprintln!("screenshot: {}", out.display());
     }
 
-    // A job followed live from its page while it runs: progress arrives over the event
-    // stream and the charts end at its last iteration.
+    // A job followed live from its page. A long job holds the only worker, so the followed
+    // job is certainly still queued when its page opens and subscribes; cancelling the long
+    // job then lets it run while the page watches. Every iteration must reach the page, in
+    // order, over the event stream.
+    let blocker = app.submit(&small_job("blocker", 1000));
     let live = app.submit(&small_job("followed live", 4));
     page.goto(&format!("{}/ui/jobs/{live}", app.base));
+    wait_true(
+        tab,
+        "document.body.dataset.status === 'queued'
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 4",
+        "the queued job's page with its initial charts",
+    );
+    tab.evaluate(
+        "window.__seen = { iteration: [document.body.dataset.iteration], status: [document.body.dataset.status] };
+         new MutationObserver((records) => {
+           for (const r of records) {
+             const key = r.attributeName === 'data-iteration' ? 'iteration' : 'status';
+             window.__seen[key].push(document.body.getAttribute(r.attributeName));
+           }
+         }).observe(document.body, { attributes: true, attributeFilter: ['data-iteration', 'data-status'] });
+         'ok'",
+        false,
+    )
+    .expect("observer");
+    // 202 while it runs (200 had the worker not claimed it yet: either way it stops).
+    let cancelled = app.post(&format!("/v1/jobs/{blocker}/cancel"));
+    assert!(matches!(cancelled, 200 | 202), "{cancelled}");
     wait_true(
         tab,
         "document.body.dataset.finished === 'succeeded' && document.getElementById('chart-roughness').dataset.iteration === '4'",
         "the live job to finish with its charts",
     );
+    let seen: Value =
+        serde_json::from_str(&eval_string(tab, "JSON.stringify(window.__seen)")).expect("json");
+    let mut iterations: Vec<u64> = seen["iteration"]
+        .as_array()
+        .expect("array")
+        .iter()
+        .filter_map(|v| v.as_str()?.parse().ok())
+        .collect();
+    assert!(
+        iterations.windows(2).all(|w| w[1] >= w[0]),
+        "progress never goes back: {iterations:?}"
+    );
+    iterations.dedup();
+    assert_eq!(iterations, [0, 1, 2, 3, 4], "every iteration shown live");
+    let statuses = seen["status"].as_array().expect("array");
+    assert!(statuses.contains(&json!("running")), "{statuses:?}");
+    assert_eq!(statuses.last(), Some(&json!("succeeded")), "{statuses:?}");
 
     // Back on the list, both jobs show as succeeded.
     page.goto(&format!("{}/", app.base));

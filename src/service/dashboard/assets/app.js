@@ -291,25 +291,30 @@ const job = {
 };
 
 function showJob(j) {
+  // Likewise a finished job never shows as running again.
+  if (TERMINAL.has(job.status) && !TERMINAL.has(j.status)) return;
   job.status = j.status;
-  job.iteration = j.progress.iteration;
+  // A job fetched after an event may answer with an older progress: never go back.
+  job.iteration = Math.max(job.iteration, j.progress.iteration);
   document.title = "railwear — " + j.name;
   document.getElementById("job-name").textContent = j.name;
   const badge = document.getElementById("job-status");
   badge.textContent = j.status;
   badge.className = "status " + j.status;
   const p = j.progress;
-  document.getElementById("job-progress").value = p.fraction;
+  const passes = job.iteration === p.iteration ? p.cumulative_passes
+    : job.iteration * (p.total_passes / Math.max(p.iterations, 1));
+  document.getElementById("job-progress").value = p.iterations > 0 ? job.iteration / p.iterations : 0;
   document.getElementById("job-progress-text").textContent =
-    "iteration " + p.iteration + " of " + p.iterations + " · " +
-    fmtPasses(p.cumulative_passes) + " of " + fmtPasses(p.total_passes) + " wheel passages";
+    "iteration " + job.iteration + " of " + p.iterations + " · " +
+    fmtPasses(passes) + " of " + fmtPasses(p.total_passes) + " wheel passages";
   const err = document.getElementById("job-error");
   err.hidden = !j.error;
   err.textContent = j.error || "";
   document.getElementById("cancel").hidden = TERMINAL.has(j.status) || j.cancel_requested;
   document.getElementById("delete").hidden = !TERMINAL.has(j.status);
   document.body.dataset.status = j.status;
-  document.body.dataset.iteration = String(p.iteration);
+  document.body.dataset.iteration = String(job.iteration);
 }
 
 function showSpec(spec) {
@@ -374,8 +379,8 @@ async function follow() {
         const payload = JSON.parse(data);
         if (type === "iteration") {
           lastId = Number(id);
-          job.iteration = payload.iteration;
-          document.body.dataset.iteration = String(payload.iteration);
+          job.iteration = Math.max(job.iteration, payload.iteration);
+          document.body.dataset.iteration = String(job.iteration);
           getJson("/v1/jobs/" + encodeURIComponent(job.id)).then(showJob).catch(() => {});
           refreshCharts(false);
         } else if (type === "end") {
