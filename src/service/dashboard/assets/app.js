@@ -30,11 +30,13 @@ class ApiProblem extends Error {
 async function request(path, options) {
   const opts = Object.assign({}, options || {});
   opts.headers = authHeaders(opts.headers);
+  const sent = token();
   const res = await fetch(path, opts);
   if (!res.ok) {
     let problem = null;
     try { problem = await res.json(); } catch (_) { problem = null; }
-    if (res.status === 401) showAuthError(problem);
+    // A refusal of a request sent before the token was changed says nothing of the new one.
+    if (res.status === 401 && sent === token()) showAuthError(problem);
     throw new ApiProblem(res.status, problem);
   }
   hideAuthError();
