@@ -13,20 +13,16 @@ use crate::engine::evolution::{Engine, IterationResult};
 use crate::engine::receptance::{
     ReceptanceReport, ReceptanceReportError, ReceptanceRequest, receptance_report,
 };
-use crate::engine::spec::{JobSpec, PROFILE_DX_M, Scenario, parse_spec};
-use crate::physics::bands::{ISO3095_LIMIT_DB, default_initial_spectrum_db, nominal_centres_m};
+use crate::engine::spec::{
+    JobSpec, RoughnessSpec, Scenario, TrackSpec, TrafficEntry, TrainRef, parse_spec,
+};
+use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::contact::ContactKind;
 use crate::physics::damper::DamperDesign;
-use crate::physics::interaction::{
-    InteractionParams, InteractionResult, MovingLoadModel, felt_roughness, run,
-};
-use crate::physics::modal::{ModalBasis, ModalParams};
+use crate::physics::interaction::InteractionResult;
 use crate::physics::receptance::Method;
-use crate::physics::roughness::synthesize;
-use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_levels_db};
-use crate::physics::track::{Pads, TrackModel, TrackParams};
+use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;
-use crate::physics::wear::WearParams;
 
 /// railwear: rail roughness growth under traffic, with and without rail dampers.
 #[derive(Parser, Debug)]
@@ -270,46 +266,47 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
         TrainArg::Regional => TrainKind::Regional,
         TrainArg::Ice => TrainKind::Ice,
     };
-    let train = kind.train();
     let pads: Pads = args.pads.into();
     let design: DamperDesign = args.damper.into();
-    let params = TrackParams::canonical(pads, design);
+    let spec = JobSpec {
+        name: format!("forces {} {} {}", kind.name(), pads.name(), design.name()),
+        track: TrackSpec {
+            pads,
+            damper: design,
+            ..TrackSpec::default()
+        },
+        traffic: vec![TrafficEntry {
+            train: TrainRef::Named(kind),
+            share: 1.0,
+            label: None,
+        }],
+        iterations: 1,
+        initial_roughness: RoughnessSpec {
+            seed: args.seed,
+            ..RoughnessSpec::default()
+        },
+        contact: match args.contact {
+            ContactArg::Linear => ContactKind::Linear,
+            ContactArg::Hertz => ContactKind::Hertz,
+        },
+        ..JobSpec::default()
+    };
+    // The forces of the engine's own route: the same scenario, context and interaction a job
+    // with this single train computes in its first iteration.
     let computed = (|| -> Result<(ForcesOutput, InteractionResult), String> {
-        let model = TrackModel::new(&params).map_err(|e| e.to_string())?;
-        let basis = ModalBasis::new(&model, &ModalParams::default()).map_err(|e| e.to_string())?;
-        let moving = MovingLoadModel::new(&model, &basis);
-        let rough = synthesize(
-            &default_initial_spectrum_db(),
-            params.rail_length_m(),
-            PROFILE_DX_M,
-            args.seed,
-        )
-        .map_err(|e| e.to_string())?;
-        let wear = WearParams::default();
-        let felt = felt_roughness(
-            &rough,
-            &train,
-            wear.contact_width_m,
-            wear.youngs_modulus_pa,
-            wear.poisson,
-        );
-        let ip = InteractionParams {
-            contact: match args.contact {
-                ContactArg::Linear => ContactKind::Linear,
-                ContactArg::Hertz => ContactKind::Hertz,
-            },
-            ..InteractionParams::default()
-        };
-        let r = run(&moving, &train, &felt, &ip).map_err(|e| e.to_string())?;
-        let window = rough.window(ip.window_start_m, ip.window_end_m);
+        let scenario = spec.validate().map_err(|e| e.to_string())?;
+        let train = scenario.trains[0].train;
+        let engine = Engine::new(scenario).map_err(|e| e.to_string())?;
+        let r = engine
+            .train_forces(engine.initial_profile(), 0)
+            .map_err(|e| e.to_string())?;
         let out = ForcesOutput {
             train: kind.name(),
             pads: pads.name(),
             damper: design.name(),
             seed: args.seed,
             band_centre_m: nominal_centres_m().to_vec(),
-            roughness_level_db: band_levels_db(window, PROFILE_DX_M, ROUGHNESS_REFERENCE_M)
-                .to_vec(),
+            roughness_level_db: engine.initial_levels_db(),
             force_level_db: ForceLevels {
                 leading: r.band_levels_db(1).to_vec(),
                 trailing: r.band_levels_db(0).to_vec(),
@@ -319,7 +316,7 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
             min_force_n: r.min_force_n(),
             contact_lost: r.contact_lost,
             steps: r.steps(),
-            modal_states: moving.states(),
+            modal_states: engine.modal_states(),
             elapsed_s: start.elapsed().as_secs_f64(),
         };
         Ok((out, r))

@@ -1,4 +1,4 @@
-//! The evolution loop (MODEL.md §8): per iteration, for every train of the traffic mix, the
+//! The evolution loop (docs/model.md §8): per iteration, for every train of the traffic mix, the
 //! interaction forces on the *current* profile and the wear they cause; the wear combined by
 //! share (Δz = Σ share_t Δz_t per wheel passage), scaled by the passages of the iteration and
 //! applied to the profile; then the new roughness spectrum and growth rates.
@@ -8,18 +8,21 @@
 //! explicit thread budget without changing any result (each train is computed alone and the
 //! combination is done in a fixed order).
 
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::ops::Range;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::{Deserialize, Serialize};
 
-use super::spec::{PROFILE_DX_M, Scenario};
+use super::context::{TrackContext, TrackKey};
+use super::parallel::map_indexed;
+use super::spec::{PROFILE_DX_M, Scenario, ScenarioTrain};
 use crate::physics::bands::BAND_COUNT;
-use crate::physics::interaction::{InteractionError, MovingLoadModel, felt_roughness, run};
-use crate::physics::modal::{ModalBasis, ModalError};
+use crate::physics::interaction::{InteractionError, InteractionResult, felt_roughness, run};
+use crate::physics::modal::ModalError;
 use crate::physics::roughness::{Profile, RoughnessError, synthesize};
 use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_rms, rms_to_db};
-use crate::physics::track::{TrackError, TrackModel};
+use crate::physics::track::TrackError;
 use crate::physics::wear::wheel_wear;
 
 /// Why the engine failed.
@@ -152,22 +155,23 @@ pub struct IterationResult {
     pub wear: WearStats,
 }
 
-/// A job's engine: the track and modal basis built once, then iterations.
+/// A job's engine: the scenario on its shared [`TrackContext`], the initial profile and the
+/// result window; then iterations.
 pub struct Engine {
     scenario: Scenario,
-    moving: MovingLoadModel,
+    context: Arc<TrackContext>,
     initial: Profile,
     initial_rms: [f64; BAND_COUNT],
-    window: (usize, usize),
+    window: Range<usize>,
 }
 
-fn window_rms(heights: &[f64], window: (usize, usize)) -> [f64; BAND_COUNT] {
-    band_rms(&heights[window.0..window.1], PROFILE_DX_M)
+fn window_rms(heights: &[f64], window: &Range<usize>) -> [f64; BAND_COUNT] {
+    band_rms(&heights[window.clone()], PROFILE_DX_M)
 }
 
 /// The synthesised initial rail profile of `scenario` and the sample range of its result
 /// window (cheap: no track model is built).
-fn initial_profile(scenario: &Scenario) -> Result<(Profile, (usize, usize)), EngineError> {
+fn initial_profile(scenario: &Scenario) -> Result<(Profile, Range<usize>), EngineError> {
     let initial = synthesize(
         &scenario.initial_levels_db,
         scenario.track.rail_length_m(),
@@ -176,7 +180,7 @@ fn initial_profile(scenario: &Scenario) -> Result<(Profile, (usize, usize)), Eng
     )?;
     let w = &scenario.spec.window;
     let range = initial.window_range(w.start_m, w.end_m);
-    Ok((initial, (range.start, range.end)))
+    Ok((initial, range))
 }
 
 /// Roughness band levels of the initial profile of `scenario` over its result window,
@@ -184,10 +188,13 @@ fn initial_profile(scenario: &Scenario) -> Result<(Profile, (usize, usize)), Eng
 /// model or the modal basis (the dashboard draws them before the first iteration).
 pub fn initial_levels_db(scenario: &Scenario) -> Result<Vec<f64>, EngineError> {
     let (initial, window) = initial_profile(scenario)?;
-    Ok(window_rms(&initial.heights_m, window)
-        .iter()
+    Ok(levels_db(&window_rms(&initial.heights_m, &window)))
+}
+
+fn levels_db(rms: &[f64]) -> Vec<f64> {
+    rms.iter()
         .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
-        .collect())
+        .collect()
 }
 
 /// Global growth rate per band, paper Eq. (4): γ_k = (1/n) ln(A_{k,n}/A_{k,0}), per wheel
@@ -206,17 +213,89 @@ pub fn growth_rates(initial_rms: &[f64], rms: &[f64], passes: f64) -> Vec<f64> {
         .collect()
 }
 
+/// The wear of one wheel passage of a train mix: Δz(x) = Σ_t share_t · Δz_t(x), m per sample
+/// of the window (docs/model.md §8). `wears[t]` belongs to `trains[t]`; the sum runs in train
+/// order, so the result is independent of how the trains were scheduled.
+pub fn mix_wear(trains: &[ScenarioTrain], wears: &[Vec<f64>]) -> Vec<f64> {
+    let n = wears.first().map_or(0, Vec::len);
+    let mut dz = vec![0.0; n];
+    for (t, wear) in trains.iter().zip(wears) {
+        for (d, w) in dz.iter_mut().zip(wear) {
+            *d += t.share * w;
+        }
+    }
+    dz
+}
+
+/// Applies `passes` wheel passages of the per-passage wear `dz` (m per window sample) to
+/// `heights` over `window`: the mean over the window (uniform wear, which lowers the rail but
+/// is not roughness) is removed, and the fluctuating part is faded in and out over `taper_m`
+/// at each end with a raised cosine (**choice**, docs/model.md §8) so no step appears.
+/// Returns the wear statistics of the update.
+pub fn apply_wear(
+    heights: &mut [f64],
+    window: Range<usize>,
+    dz: &[f64],
+    taper_m: f64,
+    passes: f64,
+) -> WearStats {
+    let n = dz.len();
+    let mean = dz.iter().sum::<f64>() / n.max(1) as f64;
+    let (mut sum2, mut maxabs) = (0.0f64, 0.0f64);
+    for (k, (h, d)) in heights[window].iter_mut().zip(dz).enumerate() {
+        let from_end = (k.min(n - 1 - k)) as f64 * PROFILE_DX_M;
+        let w = if taper_m > 0.0 && from_end < taper_m {
+            0.5 * (1.0 - (std::f64::consts::PI * from_end / taper_m).cos())
+        } else {
+            1.0
+        };
+        let applied = passes * w * (d - mean);
+        *h -= applied;
+        sum2 += applied * applied;
+        maxabs = maxabs.max(applied.abs());
+    }
+    WearStats {
+        mean_depth_m: passes * mean,
+        rms_fluctuation_m: (sum2 / n.max(1) as f64).sqrt(),
+        max_fluctuation_m: maxabs,
+    }
+}
+
+/// One train's contribution to an iteration: its result and the wear of one of its wheel
+/// passages over the window (mean of its wheels), m per sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrainWear {
+    /// Forces and wear summary.
+    pub result: TrainIteration,
+    /// Wear depth per wheel passage at each window sample, m (uniform part included).
+    pub wear_per_pass_m: Vec<f64>,
+}
+
 impl Engine {
-    /// Builds the track, the modal basis and the initial profile.
+    /// Builds the track context, the initial profile and the window of `scenario`.
     pub fn new(scenario: Scenario) -> Result<Self, EngineError> {
-        let model = TrackModel::new(&scenario.track)?;
-        let basis = ModalBasis::new(&model, &scenario.spec.modal)?;
-        let moving = MovingLoadModel::new(&model, &basis);
+        let context = TrackContext::build(&scenario.track, &scenario.spec.modal)?;
+        Self::with_context(scenario, Arc::new(context))
+    }
+
+    /// The engine of `scenario` on an already built `context`, which must be the context of
+    /// the scenario's track and modal controls (same [`TrackKey`]).
+    pub fn with_context(
+        scenario: Scenario,
+        context: Arc<TrackContext>,
+    ) -> Result<Self, EngineError> {
+        let key = TrackKey::of(&scenario.track, &scenario.spec.modal);
+        if &key != context.key() {
+            return Err(EngineError::BadState(format!(
+                "track context {} does not belong to this scenario's track {key}",
+                context.key()
+            )));
+        }
         let (initial, window) = initial_profile(&scenario)?;
-        let initial_rms = window_rms(&initial.heights_m, window);
+        let initial_rms = window_rms(&initial.heights_m, &window);
         Ok(Self {
             scenario,
-            moving,
+            context,
             initial,
             initial_rms,
             window,
@@ -228,17 +307,29 @@ impl Engine {
         &self.scenario
     }
 
+    /// The shared track context.
+    pub fn context(&self) -> &Arc<TrackContext> {
+        &self.context
+    }
+
     /// Number of retained modal states of the interaction (pairs once).
     pub fn modal_states(&self) -> usize {
-        self.moving.states()
+        self.context.moving().states()
+    }
+
+    /// The initial rail profile (whole rail, x0 = 0, every 0.5 mm).
+    pub fn initial_profile(&self) -> &Profile {
+        &self.initial
+    }
+
+    /// The sample range of the result and wear window on the whole-rail profile grid.
+    pub fn window(&self) -> Range<usize> {
+        self.window.clone()
     }
 
     /// Roughness band levels of the initial profile over the window, dB re 1 µm.
     pub fn initial_levels_db(&self) -> Vec<f64> {
-        self.initial_rms
-            .iter()
-            .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
-            .collect()
+        levels_db(&self.initial_rms)
     }
 
     /// The state before the first iteration.
@@ -250,12 +341,8 @@ impl Engine {
         }
     }
 
-    /// One iteration from `state`, with at most `threads` trains computed at once.
-    pub fn step(
-        &self,
-        state: &State,
-        threads: usize,
-    ) -> Result<(IterationResult, State), EngineError> {
+    /// The rail profile of `state` (checked against this job's grid).
+    pub fn profile_of(&self, state: &State) -> Result<Profile, EngineError> {
         if state.heights_m.len() != self.initial.heights_m.len() {
             return Err(EngineError::BadState(format!(
                 "profile of {} samples, expected {}",
@@ -263,79 +350,52 @@ impl Engine {
                 self.initial.heights_m.len()
             )));
         }
-        let profile = Profile {
+        Ok(Profile {
             heights_m: state.heights_m.clone(),
             ..self.initial.clone()
-        };
+        })
+    }
+
+    /// One iteration from `state`, with at most `threads` trains computed at once: each
+    /// train's wear on the current profile ([`Engine::train_wear`]), mixed by share
+    /// ([`mix_wear`]), applied for the iteration's passages ([`apply_wear`]).
+    pub fn step(
+        &self,
+        state: &State,
+        threads: usize,
+    ) -> Result<(IterationResult, State), EngineError> {
+        let profile = self.profile_of(state)?;
         let trains = &self.scenario.trains;
-        type Outcome = Result<(TrainIteration, Vec<f64>), EngineError>;
-        let slots: Vec<Mutex<Option<Outcome>>> = trains.iter().map(|_| Mutex::new(None)).collect();
-        let next = AtomicUsize::new(0);
-        std::thread::scope(|scope| {
-            for _ in 0..threads.clamp(1, trains.len().max(1)) {
-                scope.spawn(|| {
-                    loop {
-                        let i = next.fetch_add(1, Ordering::SeqCst);
-                        if i >= trains.len() {
-                            break;
-                        }
-                        let out = self.train_wear(&profile, i);
-                        if let Ok(mut slot) = slots[i].lock() {
-                            *slot = Some(out);
-                        }
-                    }
-                });
-            }
-        });
-        let (w0, w1) = self.window;
-        let n = w1 - w0;
-        let mut dz = vec![0.0; n];
+        let outcomes = map_indexed(trains.len(), threads, |i| self.train_wear(&profile, i));
         let mut results = Vec::with_capacity(trains.len());
-        for (i, slot) in slots.into_iter().enumerate() {
-            let (res, wear) = slot.into_inner().ok().flatten().unwrap_or_else(|| {
-                Err(EngineError::BadState(format!(
-                    "train {} produced no result",
-                    trains[i].label
-                )))
-            })?;
-            for (d, w) in dz.iter_mut().zip(&wear) {
-                *d += trains[i].share * w;
-            }
-            results.push(res);
+        let mut wears = Vec::with_capacity(trains.len());
+        for outcome in outcomes {
+            let TrainWear {
+                result,
+                wear_per_pass_m,
+            } = outcome?;
+            results.push(result);
+            wears.push(wear_per_pass_m);
         }
+        let dz = mix_wear(trains, &wears);
         let passes = self.scenario.spec.passes_per_iteration;
-        let mean = dz.iter().sum::<f64>() / n.max(1) as f64;
-        let taper = self.scenario.spec.window.taper_m;
-        let mut heights = state.heights_m.clone();
-        let (mut sum2, mut maxabs) = (0.0f64, 0.0f64);
-        for (k, d) in dz.iter().enumerate() {
-            let from_end = (k.min(n - 1 - k)) as f64 * PROFILE_DX_M;
-            let w = if taper > 0.0 && from_end < taper {
-                0.5 * (1.0 - (std::f64::consts::PI * from_end / taper).cos())
-            } else {
-                1.0
-            };
-            let applied = passes * w * (d - mean);
-            heights[w0 + k] -= applied;
-            sum2 += applied * applied;
-            maxabs = maxabs.max(applied.abs());
-        }
+        let mut heights = profile.heights_m;
+        let wear = apply_wear(
+            &mut heights,
+            self.window(),
+            &dz,
+            self.scenario.spec.window.taper_m,
+            passes,
+        );
         let cumulative = state.cumulative_passes + passes;
-        let rms = window_rms(&heights, self.window);
+        let rms = window_rms(&heights, &self.window);
         let result = IterationResult {
             iteration: state.iteration + 1,
             cumulative_passes: cumulative,
-            roughness_level_db: rms
-                .iter()
-                .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
-                .collect(),
+            roughness_level_db: levels_db(&rms),
             growth_rate_per_pass: growth_rates(&self.initial_rms, &rms, cumulative),
             trains: results,
-            wear: WearStats {
-                mean_depth_m: passes * mean,
-                rms_fluctuation_m: (sum2 / n.max(1) as f64).sqrt(),
-                max_fluctuation_m: maxabs,
-            },
+            wear,
         };
         let next = State {
             iteration: state.iteration + 1,
@@ -345,13 +405,19 @@ impl Engine {
         Ok((result, next))
     }
 
-    /// Forces and per-wheel-passage wear (window samples) of train `i` on `profile`.
-    fn train_wear(
+    /// The time-domain interaction of train `i` of the mix with `profile` (the contact
+    /// filter applied first): contact forces of both wheels over the run.
+    pub fn train_forces(
         &self,
         profile: &Profile,
         i: usize,
-    ) -> Result<(TrainIteration, Vec<f64>), EngineError> {
-        let st = &self.scenario.trains[i];
+    ) -> Result<InteractionResult, EngineError> {
+        let st = self.scenario.trains.get(i).ok_or_else(|| {
+            EngineError::BadState(format!(
+                "train {i} of a mix of {}",
+                self.scenario.trains.len()
+            ))
+        })?;
         let wear = &self.scenario.spec.wear;
         let felt = felt_roughness(
             profile,
@@ -360,14 +426,26 @@ impl Engine {
             wear.youngs_modulus_pa,
             wear.poisson,
         );
-        let r =
-            run(&self.moving, &st.train, &felt, &self.scenario.interaction).map_err(|source| {
-                EngineError::Interaction {
-                    train: st.label.clone(),
-                    source,
-                }
-            })?;
-        let (w0, w1) = self.window;
+        run(
+            self.context.moving(),
+            &st.train,
+            &felt,
+            &self.scenario.interaction,
+        )
+        .map_err(|source| EngineError::Interaction {
+            train: st.label.clone(),
+            source,
+        })
+    }
+
+    /// Forces of train `i` on `profile` and the wear of one of its wheel passages over the
+    /// window: the frictional-work wear of each wheel (docs/model.md §7), averaged over the
+    /// wheels.
+    pub fn train_wear(&self, profile: &Profile, i: usize) -> Result<TrainWear, EngineError> {
+        let r = self.train_forces(profile, i)?;
+        let st = &self.scenario.trains[i];
+        let wear = &self.scenario.spec.wear;
+        let Range { start: w0, end: w1 } = self.window;
         let x0 = w0 as f64 * PROFILE_DX_M;
         let mut dz = vec![0.0; w1 - w0];
         let wheels = r.force_n.len();
@@ -389,7 +467,7 @@ impl Engine {
         }
         let mean = dz.iter().sum::<f64>() / dz.len().max(1) as f64;
         let levels = |w: usize| r.band_levels_db(w).to_vec();
-        let res = TrainIteration {
+        let result = TrainIteration {
             train: st.label.clone(),
             share: st.share,
             force_level_db: WheelLevels {
@@ -401,7 +479,10 @@ impl Engine {
             contact_lost: r.contact_lost,
             mean_wear_per_pass_m: mean,
         };
-        Ok((res, dz))
+        Ok(TrainWear {
+            result,
+            wear_per_pass_m: dz,
+        })
     }
 
     /// Runs iterations from `state` until `until` iterations are done or `cancel` is set

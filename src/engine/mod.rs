@@ -1,6 +1,8 @@
 //! The evolution engine: a validated job specification and the iteration loop that repeats
 //! forces → wear → new profile. Depends on [`crate::physics`]; knows nothing of I/O.
 
+pub mod context;
 pub mod evolution;
+pub mod parallel;
 pub mod receptance;
 pub mod spec;

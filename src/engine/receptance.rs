@@ -5,8 +5,9 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
+use super::context::TrackContext;
 use crate::physics::damper::DamperDesign;
-use crate::physics::modal::{ModalBasis, ModalParams};
+use crate::physics::modal::ModalParams;
 use crate::physics::receptance::{
     DirectSolver, Method, Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid,
     point_receptances,
@@ -86,7 +87,7 @@ pub struct ReceptanceReport {
     pub above_sleeper: Curve,
     /// Point receptance at the neighbouring mid-span (x = 15.3 m).
     pub mid_span: Curve,
-    /// Pinned–pinned frequency (MODEL.md §3 definition), Hz.
+    /// Pinned–pinned frequency (docs/model.md §3 definition), Hz.
     pub pinned_pinned_hz: f64,
     /// Its level, dB re 1 m/N.
     pub pinned_pinned_level_db: f64,
@@ -127,7 +128,7 @@ impl ReceptanceRequest {
 }
 
 /// Receptances of an arbitrary track: above the sleeper nearest the rail's middle and at the
-/// neighbouring mid-span, with the pinned–pinned antiresonance when the MODEL.md search
+/// neighbouring mid-span, with the pinned–pinned antiresonance when the docs/model.md §3 search
 /// (500–1400 Hz, for 0.6 m bays) finds one.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrackReceptance {
@@ -147,34 +148,54 @@ pub struct TrackReceptance {
     pub modes: usize,
 }
 
-/// Computes the receptances of the track `params` at `freqs` by `method`.
+/// The track a receptance is computed on: its FE model, and for the modal route its shared
+/// context (the direct route needs no modal basis, so the command line does not build one).
+#[derive(Clone, Copy)]
+pub enum TrackSource<'a> {
+    /// A model alone: the direct route only.
+    Model(&'a TrackModel),
+    /// A built context (model and modal basis): either route.
+    Context(&'a TrackContext),
+}
+
+impl TrackSource<'_> {
+    fn model(&self) -> &TrackModel {
+        match self {
+            TrackSource::Model(m) => m,
+            TrackSource::Context(c) => c.model(),
+        }
+    }
+}
+
+/// Computes the receptances of the track of `source` at `freqs` by `method`.
 pub fn track_receptance(
-    params: &TrackParams,
+    source: TrackSource<'_>,
     method: Method,
     freqs: &[f64],
 ) -> Result<TrackReceptance, ReceptanceReportError> {
     let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
-    let model = TrackModel::new(params).map_err(|e| failed(&e))?;
+    let model = source.model();
+    let params = &model.params;
     let spacing = params.sleeper_spacing_m;
     let x_sleeper = (params.bays / 2) as f64 * spacing;
     let above = model.nearest_node(x_sleeper);
     let mid = model.nearest_node(x_sleeper + 0.5 * spacing);
     let grid = pinned_pinned_grid();
     let solver;
-    let basis;
-    let (route, modes) = match method {
-        Method::Direct => {
-            solver = DirectSolver::new(&model).map_err(|e| failed(&e))?;
+    let (route, modes) = match (method, source) {
+        (Method::Direct, _) => {
+            solver = DirectSolver::new(model).map_err(|e| failed(&e))?;
             (Route::Direct(&solver), 0)
         }
-        Method::Modal => {
-            basis = ModalBasis::new(&model, &ModalParams::default()).map_err(|e| failed(&e))?;
-            let m = basis.modes();
-            (Route::Modal(&basis), m)
+        (Method::Modal, TrackSource::Context(c)) => (Route::Modal(c.basis()), c.basis().modes()),
+        (Method::Modal, TrackSource::Model(_)) => {
+            return Err(ReceptanceReportError::Failed(
+                "the modal route needs the track's modal basis".into(),
+            ));
         }
     };
-    let curves = point_receptances(&model, route, &[above, mid], freqs).map_err(|e| failed(&e))?;
-    let pp = point_receptances(&model, route, &[above], &grid).map_err(|e| failed(&e))?;
+    let curves = point_receptances(model, route, &[above, mid], freqs).map_err(|e| failed(&e))?;
+    let pp = point_receptances(model, route, &[above], &grid).map_err(|e| failed(&e))?;
     let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0]);
     let curve = |node: usize, h: &[faer::c64]| Curve {
         x_m: model.node_x_m(node),
@@ -192,15 +213,44 @@ pub fn track_receptance(
     })
 }
 
-/// Computes the report for the canonical track with the requested pads and damper.
+/// The canonical track of a request (pads and damper presets, default modal controls).
+pub fn canonical_track(req: &ReceptanceRequest) -> (TrackParams, ModalParams) {
+    (
+        TrackParams::canonical(req.pads, req.damper),
+        ModalParams::default(),
+    )
+}
+
+/// Computes the report for the canonical track with the requested pads and damper, building
+/// what the route needs (the model; the modal basis only for the modal route).
 pub fn receptance_report(
     req: &ReceptanceRequest,
 ) -> Result<ReceptanceReport, ReceptanceReportError> {
     req.validate()?;
+    let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
+    let (params, modal) = canonical_track(req);
+    match req.method {
+        Method::Direct => {
+            let model = TrackModel::new(&params).map_err(|e| failed(&e))?;
+            receptance_report_on(TrackSource::Model(&model), req)
+        }
+        Method::Modal => {
+            let ctx = TrackContext::build(&params, &modal).map_err(|e| failed(&e))?;
+            receptance_report_on(TrackSource::Context(&ctx), req)
+        }
+    }
+}
+
+/// The report of `req` on the already built canonical track `source` (the service passes its
+/// cached context).
+pub fn receptance_report_on(
+    source: TrackSource<'_>,
+    req: &ReceptanceRequest,
+) -> Result<ReceptanceReport, ReceptanceReportError> {
+    req.validate()?;
     let start = Instant::now();
-    let params = TrackParams::canonical(req.pads, req.damper);
     let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
-    let r = track_receptance(&params, req.method, &freqs)?;
+    let r = track_receptance(source, req.method, &freqs)?;
     let (Some(pinned_pinned_hz), Some(pinned_pinned_level_db)) =
         (r.pinned_pinned_hz, r.pinned_pinned_level_db)
     else {

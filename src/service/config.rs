@@ -137,6 +137,15 @@ pub struct ServeArgs {
     #[arg(long, env = "RAILWEAR_MAX_TRACK_DOFS", default_value_t = DEFAULT_MAX_TRACK_DOFS,
           value_parser = clap::value_parser!(u32).range(100..=100_000))]
     pub max_track_dofs: u32,
+    /// Track contexts (FE model + modal basis, 5–40 MB each) kept in memory, shared by jobs
+    /// and receptance requests on the same track (1 to 1024).
+    #[arg(long, env = "RAILWEAR_TRACK_CACHE_ENTRIES", default_value_t = 16,
+          value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub track_cache_entries: u32,
+    /// Computed reports (receptance curves, initial spectra) kept in memory (1 to 100000).
+    #[arg(long, env = "RAILWEAR_REPORT_CACHE_ENTRIES", default_value_t = 256,
+          value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub report_cache_entries: u32,
 }
 
 /// Default of `--max-track-dofs`.
@@ -166,6 +175,8 @@ impl ServeArgs {
             max_queued_jobs: 100,
             max_iterations: 1000,
             max_track_dofs: DEFAULT_MAX_TRACK_DOFS,
+            track_cache_entries: 16,
+            report_cache_entries: 256,
         }
     }
 

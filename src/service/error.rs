@@ -7,6 +7,8 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
+use super::store::{QUEUE_FULL_RETRY_AFTER_SECS, StoreError};
+
 /// Media type of every error body.
 pub const PROBLEM_JSON: &str = "application/problem+json";
 
@@ -54,9 +56,9 @@ pub enum ApiError {
     /// The service cannot serve now (503).
     #[error("{0}")]
     Unavailable(String),
-    /// A database failure (500, logged).
-    #[error("database: {0}")]
-    Database(#[from] sqlx::Error),
+    /// A store failure that is not the client's doing (500, logged).
+    #[error("store: {0}")]
+    Store(StoreError),
     /// Any other internal failure (500, logged).
     #[error("internal: {0}")]
     Internal(String),
@@ -92,7 +94,7 @@ impl ApiError {
             ApiError::Unauthorized(_) => StatusCode::UNAUTHORIZED,
             ApiError::TooManyRequests { .. } => StatusCode::TOO_MANY_REQUESTS,
             ApiError::Unavailable(_) => StatusCode::SERVICE_UNAVAILABLE,
-            ApiError::Database(_) | ApiError::Internal(_) => StatusCode::INTERNAL_SERVER_ERROR,
+            ApiError::Store(_) | ApiError::Internal(_) => StatusCode::INTERNAL_SERVER_ERROR,
         }
     }
 
@@ -108,7 +110,7 @@ impl ApiError {
             ApiError::Unauthorized(_) => "unauthorized",
             ApiError::TooManyRequests { .. } => "too-many-requests",
             ApiError::Unavailable(_) => "unavailable",
-            ApiError::Database(_) | ApiError::Internal(_) => "internal",
+            ApiError::Store(_) | ApiError::Internal(_) => "internal",
         }
     }
 
@@ -116,7 +118,7 @@ impl ApiError {
     pub fn problem(&self) -> Problem {
         let status = self.status();
         let detail = match self {
-            ApiError::Database(_) | ApiError::Internal(_) => {
+            ApiError::Store(_) | ApiError::Internal(_) => {
                 "an internal error occurred; it has been logged".to_string()
             }
             other => other.to_string(),
@@ -156,7 +158,7 @@ fn with_problem_type(status: StatusCode, mut r: Response) -> Response {
 
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
-        if matches!(self, ApiError::Database(_) | ApiError::Internal(_)) {
+        if matches!(self, ApiError::Store(_) | ApiError::Internal(_)) {
             tracing::error!(error = %self, "request failed");
         }
         let status = self.status();
@@ -177,6 +179,22 @@ impl IntoResponse for ApiError {
             _ => {}
         }
         r
+    }
+}
+
+/// The store's domain errors at the edge: a missing row is 404, a conflict 409, a full queue
+/// 429 with `Retry-After`; anything else is the service's fault (500, logged).
+impl From<StoreError> for ApiError {
+    fn from(e: StoreError) -> Self {
+        match e {
+            StoreError::NotFound(what) => ApiError::NotFound(what),
+            StoreError::Conflict(message) => ApiError::Conflict(message),
+            full @ StoreError::QueueFull { .. } => ApiError::TooManyRequests {
+                message: full.to_string(),
+                retry_after_secs: QUEUE_FULL_RETRY_AFTER_SECS,
+            },
+            other => ApiError::Store(other),
+        }
     }
 }
 

@@ -8,13 +8,15 @@ use std::sync::Arc;
 
 use tokio::sync::{Notify, broadcast};
 
+use super::store::JobId;
+
 /// Capacity of the broadcast channel (a lagging receiver simply re-reads the store).
 const CAPACITY: usize = 1024;
 
 /// The per-process hub (cheap to clone).
 #[derive(Clone, Debug)]
 pub struct EventHub {
-    changed: broadcast::Sender<Arc<str>>,
+    changed: broadcast::Sender<JobId>,
     submitted: Arc<Notify>,
 }
 
@@ -35,13 +37,13 @@ impl EventHub {
     }
 
     /// Tells subscribers that job `id` changed (new iteration or status).
-    pub fn job_changed(&self, id: &str) {
+    pub fn job_changed(&self, id: &JobId) {
         // No receiver is fine: nobody is watching.
-        let _ = self.changed.send(Arc::from(id));
+        let _ = self.changed.send(*id);
     }
 
     /// A receiver of job changes; subscribe *before* reading the store so no change is missed.
-    pub fn subscribe(&self) -> broadcast::Receiver<Arc<str>> {
+    pub fn subscribe(&self) -> broadcast::Receiver<JobId> {
         self.changed.subscribe()
     }
 

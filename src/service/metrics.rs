@@ -16,6 +16,7 @@
 //! | `iterations_stored` | gauge | | stored iteration rows, the store, at scrape time |
 //! | `iteration_duration_seconds` | histogram | | the worker, per computed iteration |
 //! | `lease_losses_total` | counter | | the worker, per job run that lost its lease |
+//! | `track_contexts_total` | counter | `provenance` (`built`, `cached`) | the worker, per job run: whether its track's modal basis was built or reused |
 //! | `http_requests_total` | counter | `method`, `route`, `status` | the HTTP middleware |
 //! | `http_request_duration_seconds` | histogram | `method`, `route`, `status` | the HTTP middleware |
 //!
@@ -39,6 +40,7 @@ use prometheus_client::registry::{Registry, Unit};
 use super::AppState;
 use super::error::ApiError;
 use super::store::JobStatus;
+use crate::engine::context::Provenance;
 
 /// Labels of the HTTP series.
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
@@ -49,6 +51,12 @@ pub struct HttpLabels {
     pub route: String,
     /// Response status code.
     pub status: u16,
+}
+
+/// Labels of the track-context counter.
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+struct ProvenanceLabels {
+    provenance: &'static str,
 }
 
 /// Labels of the job gauge.
@@ -73,6 +81,7 @@ pub struct Metrics {
     iterations_stored: Gauge,
     iteration_duration: Histogram,
     lease_losses: Counter,
+    track_contexts: Family<ProvenanceLabels, Counter>,
     http_requests: Family<HttpLabels, Counter>,
     http_duration: Family<HttpLabels, Histogram, HistogramFn>,
 }
@@ -135,6 +144,15 @@ impl Metrics {
             "Job runs stopped because their lease was lost (heartbeat or fenced write found another owner)",
             lease_losses.clone(),
         );
+        let track_contexts = Family::<ProvenanceLabels, Counter>::default();
+        registry.register(
+            "track_contexts",
+            "Job runs by whether their track context (FE model and modal basis) was built or taken from the cache",
+            track_contexts.clone(),
+        );
+        for provenance in ["built", "cached"] {
+            let _ = track_contexts.get_or_create(&ProvenanceLabels { provenance });
+        }
         let http_requests = Family::<HttpLabels, Counter>::default();
         registry.register(
             "http_requests",
@@ -160,9 +178,29 @@ impl Metrics {
             iterations_stored,
             iteration_duration,
             lease_losses,
+            track_contexts,
             http_requests,
             http_duration,
         }
+    }
+
+    /// Counts a job run's track context as built or reused.
+    pub fn track_context(&self, provenance: Provenance) {
+        self.track_contexts
+            .get_or_create(&ProvenanceLabels {
+                provenance: provenance.name(),
+            })
+            .inc();
+    }
+
+    /// Job runs whose track context was (built, cached) so far.
+    pub fn track_contexts(&self) -> (u64, u64) {
+        let get = |provenance| {
+            self.track_contexts
+                .get_or_create(&ProvenanceLabels { provenance })
+                .get()
+        };
+        (get("built"), get("cached"))
     }
 
     /// Records the compute time of one iteration, s.

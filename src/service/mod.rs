@@ -5,62 +5,41 @@
 //!
 //! Depends on [`crate::engine`] and [`crate::physics`]; nothing depends on it.
 //!
-//! Layout: [`config`] (flags and environment), [`store`] (pools, migrations, API queries),
-//! [`queue`] (claim, heartbeat, fence, reap), [`worker`] (engine on blocking threads),
-//! [`events`] (change notifications), [`routes`] (one module per resource), [`error`]
-//! (problem+json), [`auth`] (bearer token), [`metrics`] (Prometheus).
+//! Layout: [`app`] (the composition root: state and router), [`config`] (flags and
+//! environment), [`store`] (domain types and errors; the SQLite implementation), [`queue`]
+//! (claim, heartbeat, fence, reap), [`worker`] (engine on blocking threads), [`events`]
+//! (change notifications), [`routes`] (one module per resource), [`dashboard`] (pages and
+//! charts), [`reports`] (typed caches of computed receptances and spectra), [`extract`]
+//! (typed ids, pagination, problem+json extractors), [`error`] (problem+json), [`auth`]
+//! (bearer token), [`metrics`] (Prometheus).
 
+pub mod app;
 pub mod auth;
 pub mod config;
 pub mod dashboard;
 pub mod error;
 pub mod events;
+pub mod extract;
 pub mod metrics;
 pub mod queue;
+pub mod reports;
 pub mod routes;
 pub mod store;
 pub mod worker;
 
-use std::collections::HashMap;
 use std::net::SocketAddr;
 use std::process::ExitCode;
-use std::sync::atomic::AtomicUsize;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 use std::time::Duration;
 
 use tokio::net::TcpListener;
-use tokio::sync::Semaphore;
 use tokio_util::sync::CancellationToken;
 use tokio_util::task::TaskTracker;
 
-use auth::Auth;
+pub use app::AppState;
 use config::{ConfigError, LogFormat, ServeArgs};
-use events::EventHub;
 use metrics::Metrics;
 use store::{Store, StoreError};
-
-/// Everything a handler or worker needs (cheap to clone).
-#[derive(Clone)]
-pub struct AppState {
-    /// The job store.
-    pub store: Store,
-    /// Change notifications.
-    pub hub: EventHub,
-    /// Settings.
-    pub config: Arc<ServeArgs>,
-    /// CPU permits (`--workers`) shared by job iterations and receptance requests.
-    pub cpu: Arc<Semaphore>,
-    /// Cancelled when the service shuts down.
-    pub shutdown: CancellationToken,
-    /// Worker loops running now.
-    pub workers_alive: Arc<AtomicUsize>,
-    /// Receptance reports (JSON) by request.
-    pub receptance_cache: Arc<Mutex<HashMap<String, Arc<str>>>>,
-    /// Prometheus metrics.
-    pub metrics: Arc<Metrics>,
-    /// The bearer-token check.
-    pub auth: Arc<Auth>,
-}
 
 /// Why the service could not start.
 #[derive(Debug, thiserror::Error)]
@@ -135,28 +114,18 @@ pub async fn launch(
         .map(TcpListener::local_addr)
         .transpose()?;
     let store = Store::open(&config).await?;
-    let metrics = Arc::new(Metrics::new());
-    let state = AppState {
-        store: store.clone(),
-        hub: EventHub::new(),
-        cpu: Arc::new(Semaphore::new(config.workers as usize)),
-        auth: Arc::new(Auth::from_config(&config)),
-        config: Arc::new(config),
-        shutdown: shutdown.clone(),
-        workers_alive: Arc::new(AtomicUsize::new(0)),
-        receptance_cache: Arc::new(Mutex::new(HashMap::new())),
-        metrics: metrics.clone(),
-    };
+    let state = AppState::new(store.clone(), config, shutdown.clone());
+    let metrics = state.metrics.clone();
     let tracker = TaskTracker::new();
     tracker.spawn(worker::reaper_loop(state.clone()));
     for i in 0..state.config.workers {
         tracker.spawn(worker::worker_loop(state.clone(), i));
     }
     if let Some(ml) = metrics_listener {
-        let app = routes::metrics_router(state.clone());
+        let app = app::metrics_router(state.clone());
         tracker.spawn(serve(ml, app, shutdown.clone(), "metrics server"));
     }
-    let app = routes::router(state);
+    let app = app::router(state);
     tracker.spawn(serve(listener, app, shutdown.clone(), "server"));
     tracker.close();
     tracing::info!(%addr, metrics = ?metrics_addr, "railwear service listening");

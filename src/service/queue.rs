@@ -7,13 +7,13 @@
 //! and the resume profile; the progress update is also fenced on the expected previous
 //! iteration, so a worker can never store an iteration twice or out of order.
 
-use super::store::{Store, f64s_to_blob, now_ms};
+use super::store::{JobId, Store, f64s_to_blob, now_ms};
 
 /// A job handed to a worker by [`claim`].
 #[derive(Clone, Debug)]
 pub struct Claimed {
     /// Job id.
-    pub id: String,
+    pub id: JobId,
     /// Fencing token of this claim.
     pub owner: String,
     /// Normalised spec JSON.
@@ -52,7 +52,7 @@ pub struct IterationRecord {
     pub roughness_db: Vec<f64>,
     /// Growth rates, per wheel passage.
     pub growth_per_pass: Vec<f64>,
-    /// Force levels, dB re 1 N, train-major then leading/trailing then band.
+    /// Force levels, dB re 1 N, in the `store::force_layout` order.
     pub force_db: Vec<f64>,
     /// Uniform wear depth of the iteration, m.
     pub mean_depth_m: f64,
@@ -101,23 +101,31 @@ pub async fn claim(
     .bind(lease_ms)
     .fetch_optional(&store.writer)
     .await?;
-    Ok(row.map(
-        |(id, spec_json, iterations, done, cumulative_passes, attempt)| Claimed {
-            id,
-            owner: owner.to_string(),
-            spec_json,
-            iterations: u32::try_from(iterations).unwrap_or(0),
-            iterations_done: u32::try_from(done).unwrap_or(0),
-            cumulative_passes,
-            attempt,
+    row.map(
+        |(id, spec_json, iterations, done, cumulative_passes, attempt)| {
+            Ok(Claimed {
+                id: id
+                    .parse()
+                    .map_err(|e: uuid::Error| sqlx::Error::ColumnDecode {
+                        index: "id".into(),
+                        source: e.into(),
+                    })?,
+                owner: owner.to_string(),
+                spec_json,
+                iterations: u32::try_from(iterations).unwrap_or(0),
+                iterations_done: u32::try_from(done).unwrap_or(0),
+                cumulative_passes,
+                attempt,
+            })
         },
-    ))
+    )
+    .transpose()
 }
 
 /// Renews the lease; `Err(LeaseLost)` if it is no longer ours.
 pub async fn heartbeat(
     store: &Store,
-    id: &str,
+    id: &JobId,
     owner: &str,
     lease_ms: i64,
 ) -> Result<(), QueueError> {
@@ -137,7 +145,7 @@ pub async fn heartbeat(
 }
 
 /// Whether a client asked to cancel the job (fenced read: `Err(LeaseLost)` if not ours).
-pub async fn cancel_requested(store: &Store, id: &str, owner: &str) -> Result<bool, QueueError> {
+pub async fn cancel_requested(store: &Store, id: &JobId, owner: &str) -> Result<bool, QueueError> {
     let flag: Option<i64> = sqlx::query_scalar(
         "SELECT cancel_requested FROM jobs WHERE id = ? AND lease_owner = ? AND status = 'running'",
     )
@@ -151,7 +159,7 @@ pub async fn cancel_requested(store: &Store, id: &str, owner: &str) -> Result<bo
 /// The resume state of a job: (iteration, cumulative passes, whole-rail profile bytes).
 pub async fn load_state(
     store: &Store,
-    id: &str,
+    id: &JobId,
 ) -> Result<Option<(u32, f64, Vec<u8>)>, sqlx::Error> {
     let row: Option<(i64, f64, Vec<u8>)> = sqlx::query_as(
         "SELECT iteration, cumulative_passes, profile FROM job_state WHERE job_id = ?",
@@ -183,7 +191,7 @@ pub async fn store_iteration(
          WHERE id = ?1 AND lease_owner = ?2 AND status = 'running' AND iterations_done = ?3 \
          RETURNING cancel_requested",
     )
-    .bind(claim.id.clone())
+    .bind(claim.id.to_string())
     .bind(claim.owner.clone())
     .bind(i64::from(rec.iteration) - 1)
     .bind(i64::from(rec.iteration))
@@ -203,7 +211,7 @@ pub async fn store_iteration(
          contact_lost, window_x0_m, dx_m, window_profile, created_ms) \
          VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
     )
-    .bind(claim.id.clone())
+    .bind(claim.id.to_string())
     .bind(i64::from(rec.iteration))
     .bind(rec.cumulative_passes)
     .bind(rec.result_json.clone())
@@ -223,7 +231,7 @@ pub async fn store_iteration(
     if last {
         // Nothing left to resume.
         sqlx::query("DELETE FROM job_state WHERE job_id = ?")
-            .bind(claim.id.clone())
+            .bind(claim.id.to_string())
             .execute(&mut *tx)
             .await?;
     } else {
@@ -233,7 +241,7 @@ pub async fn store_iteration(
              iteration = excluded.iteration, cumulative_passes = excluded.cumulative_passes, \
              profile = excluded.profile",
         )
-        .bind(claim.id.clone())
+        .bind(claim.id.to_string())
         .bind(i64::from(rec.iteration))
         .bind(rec.cumulative_passes)
         .bind(rec.resume_profile.clone())
@@ -261,7 +269,7 @@ async fn finish(
         "UPDATE jobs SET status = ?3, error = ?4, lease_owner = NULL, lease_expires_ms = NULL, \
          finished_ms = ?5, updated_ms = ?5 WHERE id = ?1 AND lease_owner = ?2 AND status = 'running'",
     )
-    .bind(claim.id.clone())
+    .bind(claim.id.to_string())
     .bind(claim.owner.clone())
     .bind(status.to_string())
     .bind(error)
@@ -290,7 +298,7 @@ pub async fn hand_back(store: &Store, claim: &Claimed) -> Result<(), QueueError>
          attempts = MAX(attempts - 1, 0), updated_ms = ?3 \
          WHERE id = ?1 AND lease_owner = ?2 AND status = 'running'",
     )
-    .bind(claim.id.clone())
+    .bind(claim.id.to_string())
     .bind(claim.owner.clone())
     .bind(now_ms())
     .execute(&store.writer)

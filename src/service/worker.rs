@@ -8,6 +8,7 @@
 //! iteration (`railwear_iteration_duration_seconds`) and each run that lost its lease
 //! (`railwear_lease_losses_total`).
 
+use std::ops::Range;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
@@ -18,9 +19,9 @@ use tracing::Instrument;
 
 use super::AppState;
 use super::queue::{self, AfterStore, Claimed, IterationRecord, QueueError};
+use super::store::{force_layout, scenario_of};
 use crate::engine::evolution::{Engine, IterationResult, State};
-use crate::engine::spec::{PROFILE_DX_M, Scenario, parse_spec};
-use crate::physics::roughness::Profile;
+use crate::engine::spec::PROFILE_DX_M;
 
 /// Why a CPU task did not return a value.
 #[derive(Debug, thiserror::Error)]
@@ -200,19 +201,14 @@ async fn run_job(state: &AppState, claim: Claimed) {
 fn record(
     result: &IterationResult,
     next: &State,
-    window: (usize, usize),
+    window: Range<usize>,
 ) -> Result<IterationRecord, String> {
     let result_json =
         serde_json::to_string(result).map_err(|e| format!("cannot serialise the result: {e}"))?;
-    let mut force_db = Vec::with_capacity(result.trains.len() * 40);
-    for t in &result.trains {
-        force_db.extend_from_slice(&t.force_level_db.leading);
-        force_db.extend_from_slice(&t.force_level_db.trailing);
-    }
-    let (w0, w1) = window;
+    let w0 = window.start;
     let window_profile = next
         .heights_m
-        .get(w0..w1)
+        .get(window)
         .map(<[f64]>::to_vec)
         .unwrap_or_default();
     Ok(IterationRecord {
@@ -221,7 +217,7 @@ fn record(
         result_json,
         roughness_db: result.roughness_level_db.clone(),
         growth_per_pass: result.growth_rate_per_pass.clone(),
-        force_db,
+        force_db: force_layout::encode(&result.trains),
         mean_depth_m: result.wear.mean_depth_m,
         rms_fluctuation_m: result.wear.rms_fluctuation_m,
         max_fluctuation_m: result.wear.max_fluctuation_m,
@@ -233,19 +229,8 @@ fn record(
     })
 }
 
-/// The sample range of the result window on the whole-rail profile grid (x0 = 0).
-fn window_of(scenario: &Scenario, heights: &[f64]) -> (usize, usize) {
-    let p = Profile {
-        x0_m: 0.0,
-        dx_m: PROFILE_DX_M,
-        heights_m: heights.to_vec(),
-    };
-    let r = p.window_range(scenario.spec.window.start_m, scenario.spec.window.end_m);
-    (r.start, r.end)
-}
-
 async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> Ended {
-    let scenario = match parse_spec(&claim.spec_json).and_then(|s| s.validate()) {
+    let scenario = match scenario_of(&claim.spec_json) {
         Ok(s) => s,
         Err(e) => return Ended::Failed(format!("stored spec is invalid: {e}")),
     };
@@ -257,18 +242,29 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
     }
     let built = Instant::now();
     let engine = {
-        let scenario = scenario.clone();
+        let contexts = state.contexts.clone();
         let span = tracing::info_span!("build_engine");
-        match run_cpu(&state.cpu, move || Engine::new(scenario))
-            .instrument(span)
-            .await
-        {
-            Ok(Ok(e)) => Arc::new(e),
+        let made = run_cpu(&state.cpu, move || {
+            let (ctx, provenance) = contexts.get_or_build(&scenario.track, &scenario.spec.modal)?;
+            Engine::with_context(scenario, ctx).map(|e| (e, provenance))
+        })
+        .instrument(span)
+        .await;
+        match made {
+            Ok(Ok((e, provenance))) => {
+                state.metrics.track_context(provenance);
+                tracing::info!(
+                    ms = built.elapsed().as_millis() as u64,
+                    track = %e.context().key(),
+                    track_context = provenance.name(),
+                    "engine ready"
+                );
+                Arc::new(e)
+            }
             Ok(Err(e)) => return Ended::Failed(format!("engine: {e}")),
             Err(e) => return Ended::Failed(e.to_string()),
         }
     };
-    tracing::info!(ms = built.elapsed().as_millis() as u64, "engine built");
     let mut current = if claim.iterations_done == 0 {
         engine.initial_state()
     } else {
@@ -283,7 +279,7 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
             Err(e) => return Ended::Store(e),
         }
     };
-    let window = window_of(&scenario, &current.heights_m);
+    let window = engine.window();
     let lease_ms = state.config.lease_ms();
     while current.iteration < claim.iterations {
         if lost.is_cancelled() {
@@ -311,7 +307,7 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
         };
         state.metrics.observe_iteration(compute.as_secs_f64());
         let t1 = Instant::now();
-        let rec = match record(&result, &next, window) {
+        let rec = match record(&result, &next, window.clone()) {
             Ok(r) => r,
             Err(e) => return Ended::Failed(e),
         };

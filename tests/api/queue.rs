@@ -2,7 +2,7 @@
 
 use railwear::service::config::ServeArgs;
 use railwear::service::queue::{self, IterationRecord, QueueError};
-use railwear::service::store::{Inserted, NewJob, Store, now_ms};
+use railwear::service::store::{Inserted, JobId, NewJob, Store, now_ms};
 
 use crate::helpers::open_pool;
 
@@ -38,7 +38,7 @@ fn record(iteration: u32) -> IterationRecord {
     }
 }
 
-async fn insert(store: &Store, name: &str, max_attempts: u32) -> String {
+async fn insert(store: &Store, name: &str, max_attempts: u32) -> JobId {
     match store
         .insert_job(new_job(name, max_attempts))
         .await
@@ -68,7 +68,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones() {
         .await
         .expect("claim")
         .expect("b");
-    assert_eq!((ca.id.as_str(), cb.id.as_str()), (a.as_str(), b.as_str()));
+    assert_eq!((ca.id, cb.id), (a, b));
     assert!(
         queue::claim(&store, "owner-c", 60_000)
             .await
@@ -97,7 +97,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones() {
     let pool = open_pool(&path).await;
     sqlx::query("UPDATE jobs SET lease_expires_ms = ? WHERE id = ?")
         .bind(now_ms() - 1)
-        .bind(&a)
+        .bind(a.to_string())
         .execute(&pool)
         .await
         .expect("expire");
@@ -126,10 +126,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones() {
         .await
         .expect("claim")
         .expect("a again");
-    assert_eq!(
-        (ca2.id.as_str(), ca2.iterations_done, ca2.attempt),
-        (a.as_str(), 1, 2)
-    );
+    assert_eq!((ca2.id, ca2.iterations_done, ca2.attempt), (a, 1, 2));
     let (i, passes, bytes) = queue::load_state(&store, &a)
         .await
         .expect("state")
@@ -141,7 +138,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones() {
     assert_eq!(after, queue::AfterStore::Finished);
     let (status, done): (String, i64) =
         sqlx::query_as("SELECT status, iterations_done FROM jobs WHERE id = ?")
-            .bind(&a)
+            .bind(a.to_string())
             .fetch_one(&pool)
             .await
             .expect("a");
@@ -150,7 +147,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones() {
     // b is out of attempts (max 1): an expired lease fails it instead of re-queuing.
     sqlx::query("UPDATE jobs SET lease_expires_ms = ? WHERE id = ?")
         .bind(now_ms() - 1)
-        .bind(&b)
+        .bind(b.to_string())
         .execute(&pool)
         .await
         .expect("expire");
@@ -158,7 +155,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones() {
     assert_eq!((r.requeued, r.ended), (0, 1));
     let (status, error): (String, Option<String>) =
         sqlx::query_as("SELECT status, error FROM jobs WHERE id = ?")
-            .bind(&b)
+            .bind(b.to_string())
             .fetch_one(&pool)
             .await
             .expect("b");

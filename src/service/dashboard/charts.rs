@@ -19,16 +19,13 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 
 use crate::chart::{Figure, LegendCorner, Marker, Panel, Series, XAxis, gradient, render_svg};
-use crate::engine::evolution::initial_levels_db;
 use crate::engine::receptance::TrackReceptance;
-use crate::engine::spec::parse_spec;
 use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::routes::ApiPath;
-use crate::service::routes::jobs::find_job;
-use crate::service::routes::receptance::{cached, job_receptance_json, remember};
-use crate::service::store::SpectraRow;
+use crate::service::extract::{ApiPath, JobIdPath};
+use crate::service::reports::{FrequencyQuery, initial_levels, job_receptance};
+use crate::service::store::{JobId, SpectraRow, Wheel};
 
 /// Most iteration curves drawn in one panel (more would be unreadable).
 pub const MAX_CURVES: usize = 8;
@@ -209,11 +206,14 @@ pub fn force_figure(labels: &[String], rows: &[SpectraRow]) -> Figure {
     let caption = match rows.last() {
         Some(r) => {
             for (t, label) in labels.iter().enumerate() {
-                for (w, wheel) in ["leading", "trailing"].iter().enumerate() {
-                    let offset = (2 * t + w) * BAND_COUNT;
-                    if let Some(v) = r.force_db.get(offset..offset + BAND_COUNT) {
+                for (w, (wheel, name)) in
+                    [(Wheel::Leading, "leading"), (Wheel::Trailing, "trailing")]
+                        .into_iter()
+                        .enumerate()
+                {
+                    if let Some(v) = r.force(t, wheel) {
                         series.push(Series {
-                            label: format!("{label}, {wheel} wheel"),
+                            label: format!("{label}, {name} wheel"),
                             points: band_points(v, 1.0),
                             colour: 2 * t + w + 1,
                         });
@@ -279,40 +279,22 @@ pub fn receptance_figure(r: &TrackReceptance) -> Figure {
 
 /// The initial band levels of job `id` (synthesised from its spec once, then kept in the
 /// service's report cache as JSON, as the receptance is).
-fn initial_levels(state: &AppState, id: &str, spec_json: &str) -> Result<Vec<f64>, ApiError> {
-    let key = format!("initial:{id}");
-    if let Some(levels) = cached(state, &key).and_then(|json| serde_json::from_str(&json).ok()) {
-        return Ok(levels);
-    }
-    let scenario = parse_spec(spec_json)
-        .and_then(|s| s.validate())
-        .map_err(|e| ApiError::Internal(format!("stored spec of job {id}: {e}")))?;
-    let levels = initial_levels_db(&scenario)
-        .map_err(|e| ApiError::Internal(format!("initial roughness: {e}")))?;
-    // A non-finite level (written as null) would not parse back: it is then recomputed.
-    remember(state, key, &levels)?;
-    Ok(levels)
-}
-
 /// The figure `kind` of job `id`.
-async fn build(state: &AppState, id: &str, kind: ChartKind) -> Result<Figure, ApiError> {
-    let job = find_job(state, id).await?;
+async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, ApiError> {
+    let job = state.store.job(id).await?;
     match kind {
         ChartKind::Receptance => {
-            let json = job_receptance_json(state, id, None, None, None, None).await?;
-            let r: TrackReceptance =
-                serde_json::from_str(&json).map_err(|e| ApiError::Internal(e.to_string()))?;
+            let r = job_receptance(state, &job, FrequencyQuery::default()).await?;
             Ok(receptance_figure(&r))
         }
         ChartKind::Roughness => {
-            let initial = initial_levels(state, id, &job.spec_json)?;
+            let initial = initial_levels(state, &job)?;
             let rows = state.store.spectra(id).await?;
             Ok(roughness_figure(&initial, &rows))
         }
         ChartKind::Growth => Ok(growth_figure(&state.store.spectra(id).await?)),
         ChartKind::Force => {
-            let labels: Vec<String> = serde_json::from_str(&job.train_labels_json)
-                .map_err(|e| ApiError::Internal(e.to_string()))?;
+            let labels = job.train_labels()?;
             Ok(force_figure(&labels, &state.store.spectra(id).await?))
         }
     }
@@ -320,7 +302,8 @@ async fn build(state: &AppState, id: &str, kind: ChartKind) -> Result<Figure, Ap
 
 async fn chart(
     State(state): State<AppState>,
-    ApiPath((id, name)): ApiPath<(String, String)>,
+    JobIdPath(id): JobIdPath,
+    ApiPath((_, name)): ApiPath<(String, String)>,
 ) -> Result<Response, ApiError> {
     let kind = ChartKind::parse(&name).ok_or_else(|| {
         let names: Vec<&str> = ChartKind::ALL.iter().map(|k| k.file_name()).collect();

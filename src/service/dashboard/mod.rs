@@ -15,7 +15,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 
 use super::AppState;
-use super::routes::ApiPath;
+use super::extract::JobIdPath;
 use crate::engine::spec::JobSpec;
 use crate::service::error::ApiError;
 
@@ -85,12 +85,9 @@ fn asset(content_type: &'static str, body: &'static str) -> Response {
 }
 
 /// The job page shell; the script reads the id from the URL. Ids are UUIDs: anything else is
-/// refused here rather than by the API calls the page would make.
-async fn job_page(ApiPath(id): ApiPath<String>) -> Result<Response, ApiError> {
-    if id.is_empty() || id.len() > 64 || !id.chars().all(|c| c.is_ascii_hexdigit() || c == '-') {
-        return Err(ApiError::NotFound(format!("job {id}")));
-    }
-    Ok(page(JOB_HTML))
+/// refused here (404, by the extractor) rather than by the API calls the page would make.
+async fn job_page(JobIdPath(_): JobIdPath) -> Response {
+    page(JOB_HTML)
 }
 
 /// The form's defaults: the engine's default job spec (the paper's mixed traffic), so the

@@ -15,10 +15,11 @@ use axum::routing::get;
 use futures_util::stream::{self, Stream};
 use tokio::sync::broadcast;
 
-use super::ApiPath;
-use super::jobs::{JobView, find_job};
+use super::jobs::JobView;
 use crate::service::AppState;
 use crate::service::error::ApiError;
+use crate::service::extract::JobIdPath;
+use crate::service::store::JobId;
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {
@@ -32,9 +33,9 @@ const BATCH: u32 = 100;
 
 struct Cursor {
     state: AppState,
-    id: String,
+    id: JobId,
     last: i64,
-    rx: broadcast::Receiver<std::sync::Arc<str>>,
+    rx: broadcast::Receiver<JobId>,
     pending: VecDeque<Event>,
     done: bool,
 }
@@ -65,7 +66,7 @@ impl Cursor {
             }
             return Ok(true);
         }
-        match self.state.store.get_job(&self.id).await? {
+        match self.state.store.find_job(&self.id).await? {
             None => {
                 self.pending
                     .push_back(Event::default().event("end").data("{\"deleted\":true}"));
@@ -105,7 +106,7 @@ impl Cursor {
                     _ = self.state.shutdown.cancelled() => return None,
                     _ = &mut deadline => break,
                     msg = self.rx.recv() => match msg {
-                        Ok(id) if *id == *self.id => break,
+                        Ok(id) if id == self.id => break,
                         Ok(_) => {}
                         Err(broadcast::error::RecvError::Lagged(_)) => break,
                         Err(broadcast::error::RecvError::Closed) => return None,
@@ -122,12 +123,12 @@ fn stream_of(cursor: Cursor) -> impl Stream<Item = Result<Event, Infallible>> {
 
 async fn events(
     State(state): State<AppState>,
-    ApiPath(id): ApiPath<String>,
+    JobIdPath(id): JobIdPath,
     headers: HeaderMap,
 ) -> Result<Response, ApiError> {
     // Subscribe before the first read so that no change in between is missed.
     let rx = state.hub.subscribe();
-    find_job(&state, &id).await?;
+    state.store.job(&id).await?;
     let last = match headers.get("last-event-id") {
         None => 0,
         Some(v) => v

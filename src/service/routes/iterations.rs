@@ -9,11 +9,10 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::{Deserialize, Serialize};
 
-use super::jobs::find_job;
-use super::{ApiPath, ApiQuery};
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::store::IterationSummary;
+use crate::service::extract::{ApiPath, ApiQuery, JobIdPath, Page};
+use crate::service::store::{IterationSummary, JobId};
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {
@@ -32,7 +31,7 @@ struct PageQuery {
 
 #[derive(Serialize)]
 struct IterationPage {
-    job_id: String,
+    job_id: JobId,
     items: Vec<IterationSummary>,
     next_cursor: Option<String>,
 }
@@ -41,28 +40,16 @@ const MAX_PAGE: u32 = 1000;
 
 async fn list(
     State(state): State<AppState>,
-    ApiPath(id): ApiPath<String>,
+    JobIdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<PageQuery>,
 ) -> Result<Response, ApiError> {
-    let limit = q.limit.unwrap_or(100);
-    if !(1..=MAX_PAGE).contains(&limit) {
-        return Err(ApiError::BadRequest(format!(
-            "limit must be from 1 to {MAX_PAGE} (got {limit})"
-        )));
-    }
-    let after = match q.cursor.as_deref() {
-        None | Some("") => 0,
-        Some(c) => c.parse::<i64>().ok().filter(|v| *v >= 0).ok_or_else(|| {
-            ApiError::BadRequest("cursor is not one this service issued".to_string())
-        })?,
-    };
-    find_job(&state, &id).await?;
-    let items = state.store.list_iterations(&id, after, limit).await?;
-    let next_cursor = if items.len() == limit as usize {
-        items.last().map(|i| i.iteration.to_string())
-    } else {
-        None
-    };
+    let page = Page::parse(q.limit, q.cursor.as_deref(), 100, MAX_PAGE)?;
+    state.store.job(&id).await?;
+    let items = state
+        .store
+        .list_iterations(&id, page.cursor.unwrap_or(0), page.limit)
+        .await?;
+    let next_cursor = page.next_cursor(&items, |i| i.iteration);
     Ok(axum::Json(IterationPage {
         job_id: id,
         items,
@@ -73,9 +60,10 @@ async fn list(
 
 async fn show(
     State(state): State<AppState>,
-    ApiPath((id, n)): ApiPath<(String, i64)>,
+    JobIdPath(id): JobIdPath,
+    ApiPath((_, n)): ApiPath<(String, i64)>,
 ) -> Result<Response, ApiError> {
-    let job = find_job(&state, &id).await?;
+    let job = state.store.job(&id).await?;
     let json = state.store.iteration_json(&id, n).await?.ok_or_else(|| {
         ApiError::NotFound(format!(
             "iteration {n} of job {id} (stored: 1 to {})",
@@ -103,7 +91,7 @@ struct ProfileQuery {
 /// The rail profile over the result window.
 #[derive(Serialize)]
 struct ProfileView {
-    job_id: String,
+    job_id: JobId,
     iteration: i64,
     /// Position of the first sample along the rail, m.
     x0_m: f64,
@@ -119,7 +107,7 @@ const MAX_DECIMATE: u32 = 10_000;
 
 async fn profile(
     State(state): State<AppState>,
-    ApiPath(id): ApiPath<String>,
+    JobIdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<ProfileQuery>,
 ) -> Result<Response, ApiError> {
     let decimate = q.decimate.unwrap_or(1);
@@ -128,7 +116,7 @@ async fn profile(
             "decimate must be from 1 to {MAX_DECIMATE} (got {decimate})"
         )));
     }
-    let job = find_job(&state, &id).await?;
+    let job = state.store.job(&id).await?;
     let n = q.iteration.unwrap_or(job.iterations_done);
     let p = state.store.profile(&id, n).await?.ok_or_else(|| {
         ApiError::NotFound(format!(

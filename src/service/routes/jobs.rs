@@ -15,13 +15,13 @@ use axum::routing::{get, post};
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
-use super::{ApiPath, ApiQuery};
 use crate::engine::spec::{Scenario, parse_spec};
 use crate::physics::track::{TrackModel, TrackParams};
 use crate::service::AppState;
 use crate::service::config::ServeArgs;
 use crate::service::error::ApiError;
-use crate::service::store::{Cancelled, Inserted, JobRow, JobStatus, NewJob, rfc3339};
+use crate::service::extract::{ApiQuery, JobIdPath, Page};
+use crate::service::store::{Cancelled, Inserted, JobId, JobRow, JobStatus, NewJob, rfc3339};
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {
@@ -60,7 +60,7 @@ pub struct Links {
 /// A job as the API shows it.
 #[derive(Serialize)]
 pub struct JobView {
-    id: String,
+    id: JobId,
     name: String,
     status: JobStatus,
     progress: Progress,
@@ -87,7 +87,7 @@ impl JobView {
             None
         };
         JobView {
-            id: row.id.clone(),
+            id: row.id,
             name: row.name.clone(),
             status: row.status,
             progress: Progress {
@@ -334,24 +334,12 @@ async fn list(
     State(state): State<AppState>,
     ApiQuery(q): ApiQuery<ListQuery>,
 ) -> Result<Response, ApiError> {
-    let limit = q.limit.unwrap_or(20);
-    if !(1..=MAX_PAGE).contains(&limit) {
-        return Err(ApiError::BadRequest(format!(
-            "limit must be from 1 to {MAX_PAGE} (got {limit})"
-        )));
-    }
-    let before = match q.cursor.as_deref() {
-        None | Some("") => None,
-        Some(c) => Some(c.parse::<i64>().ok().filter(|v| *v > 0).ok_or_else(|| {
-            ApiError::BadRequest("cursor is not one this service issued".to_string())
-        })?),
-    };
-    let rows = state.store.list_jobs(q.status, before, limit).await?;
-    let next_cursor = if rows.len() == limit as usize {
-        rows.last().map(|r| r.seq.to_string())
-    } else {
-        None
-    };
+    let page = Page::parse(q.limit, q.cursor.as_deref(), 20, MAX_PAGE)?;
+    let rows = state
+        .store
+        .list_jobs(q.status, page.cursor, page.limit)
+        .await?;
+    let next_cursor = page.next_cursor(&rows, |r| r.seq);
     let items = rows.iter().map(|r| JobView::of(r, false)).collect();
     Ok(json_response(
         StatusCode::OK,
@@ -359,32 +347,19 @@ async fn list(
     ))
 }
 
-/// The job `id` or 404.
-pub async fn find_job(state: &AppState, id: &str) -> Result<JobRow, ApiError> {
-    state
-        .store
-        .get_job(id)
-        .await?
-        .ok_or_else(|| ApiError::NotFound(format!("job {id}")))
-}
-
 async fn show(
     State(state): State<AppState>,
-    ApiPath(id): ApiPath<String>,
+    JobIdPath(id): JobIdPath,
 ) -> Result<Response, ApiError> {
-    let row = find_job(&state, &id).await?;
+    let row = state.store.job(&id).await?;
     Ok(json_response(StatusCode::OK, &JobView::of(&row, true)))
 }
 
 async fn cancel(
     State(state): State<AppState>,
-    ApiPath(id): ApiPath<String>,
+    JobIdPath(id): JobIdPath,
 ) -> Result<Response, ApiError> {
-    let out = state
-        .store
-        .cancel_job(&id)
-        .await?
-        .ok_or_else(|| ApiError::NotFound(format!("job {id}")))?;
+    let out = state.store.cancel_job(&id).await?;
     state.hub.job_changed(&id);
     match out {
         Cancelled::Now(row) => Ok(json_response(StatusCode::OK, &JobView::of(&row, false))),
@@ -404,18 +379,11 @@ async fn cancel(
 
 async fn remove(
     State(state): State<AppState>,
-    ApiPath(id): ApiPath<String>,
+    JobIdPath(id): JobIdPath,
 ) -> Result<Response, ApiError> {
-    match state.store.delete_job(&id).await? {
-        None => Err(ApiError::NotFound(format!("job {id}"))),
-        Some(false) => Err(ApiError::Conflict(format!(
-            "job {id} is not finished: cancel it first"
-        ))),
-        Some(true) => {
-            state.hub.job_changed(&id);
-            Ok(StatusCode::NO_CONTENT.into_response())
-        }
-    }
+    state.store.delete_job(&id).await?;
+    state.hub.job_changed(&id);
+    Ok(StatusCode::NO_CONTENT.into_response())
 }
 
 #[cfg(test)]

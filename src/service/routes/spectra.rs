@@ -8,12 +8,11 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::{Deserialize, Serialize};
 
-use super::jobs::find_job;
-use super::{ApiPath, ApiQuery};
 use crate::physics::bands::{BAND_COUNT, nominal_centres_m};
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::store::SpectraRow;
+use crate::service::extract::{ApiQuery, JobIdPath};
+use crate::service::store::{JobId, SpectraRow, Wheel};
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {
@@ -33,17 +32,6 @@ pub enum Quantity {
     Force,
 }
 
-/// Which wheel of a train's wheel pair.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum Wheel {
-    /// The leading wheel.
-    #[default]
-    Leading,
-    /// The trailing wheel.
-    Trailing,
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SpectraQuery {
@@ -55,7 +43,7 @@ struct SpectraQuery {
 /// A band × iteration matrix.
 #[derive(Serialize, Debug)]
 pub struct Matrix {
-    job_id: String,
+    job_id: JobId,
     quantity: Quantity,
     unit: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -99,10 +87,10 @@ pub fn matrix(
 
 async fn spectra(
     State(state): State<AppState>,
-    ApiPath(id): ApiPath<String>,
+    JobIdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<SpectraQuery>,
 ) -> Result<Response, ApiError> {
-    let job = find_job(&state, &id).await?;
+    let job = state.store.job(&id).await?;
     let quantity = q.quantity.unwrap_or_default();
     let (train, wheel, unit) = match quantity {
         Quantity::Roughness | Quantity::Growth => {
@@ -119,8 +107,7 @@ async fn spectra(
             (None, None, unit)
         }
         Quantity::Force => {
-            let labels: Vec<String> = serde_json::from_str(&job.train_labels_json)
-                .map_err(|e| ApiError::Internal(e.to_string()))?;
+            let labels = job.train_labels()?;
             let index = match &q.train {
                 Some(t) => labels.iter().position(|l| l == t).ok_or_else(|| {
                     ApiError::BadRequest(format!(
@@ -145,10 +132,7 @@ async fn spectra(
     };
     let rows = state.store.spectra(&id).await?;
     let (iterations, cumulative_passes, values) = match (&train, wheel) {
-        (Some((t, _)), Some(w)) => {
-            let offset = (t * 2 + usize::from(w == Wheel::Trailing)) * BAND_COUNT;
-            matrix(&rows, |r| r.force_db.get(offset..offset + BAND_COUNT))
-        }
+        (Some((t, _)), Some(w)) => matrix(&rows, |r| r.force(*t, w)),
         _ if quantity == Quantity::Growth => matrix(&rows, |r| Some(r.growth_per_pass.as_slice())),
         _ => matrix(&rows, |r| Some(r.roughness_db.as_slice())),
     };

@@ -1,0 +1,282 @@
+//! The track context: everything about a track that does not depend on the traffic or the
+//! rail profile — the FE model, its first-order modal basis and the moving-load data of the
+//! interaction — built once and shared (`Arc`) by every job, report case and receptance
+//! request on the same track. Building it is the expensive part of a job (0.3 s for the
+//! undamped canonical track, 3–4 s with the continuous damper beam; see `benches/track.rs`).
+//!
+//! [`ContextCache`] keeps the most recently used contexts, keyed by [`TrackKey`]: a SHA-256
+//! digest of the canonical JSON of the track and modal parameters, so two specs that describe
+//! the same track (whatever their other fields) share one context. Concurrent requests for the
+//! same missing key build it once: the others wait for that build (`quick_cache`'s
+//! placeholder guard).
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Instant;
+
+use faer::c64;
+use serde::Serialize;
+use sha2::{Digest, Sha256};
+
+use super::evolution::EngineError;
+use crate::physics::interaction::MovingLoadModel;
+use crate::physics::modal::{ModalBasis, ModalParams};
+use crate::physics::receptance::{
+    PinnedPinned, ReceptanceError, Route, find_pinned_pinned, pinned_pinned_grid, point_receptances,
+};
+use crate::physics::track::{TrackModel, TrackParams};
+
+/// Canonical identity of a track context: SHA-256 (hex) of the JSON of
+/// `{"track": TrackParams, "modal": ModalParams}`. Serde writes struct fields in declaration
+/// order and floats with the shortest round-trip form, so equal parameters give equal keys and
+/// any changed bit of a parameter gives a different key.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct TrackKey(String);
+
+impl TrackKey {
+    /// The key of `track` with the modal basis controls `modal`.
+    pub fn of(track: &TrackParams, modal: &ModalParams) -> Self {
+        #[derive(Serialize)]
+        struct Canonical<'a> {
+            track: &'a TrackParams,
+            modal: &'a ModalParams,
+        }
+        // Serialising plain numeric structs cannot fail; a failure would only merge keys of
+        // unserialisable values, never split equal ones, so it maps to the empty document.
+        let json = serde_json::to_vec(&Canonical { track, modal }).unwrap_or_default();
+        let digest = Sha256::digest(&json);
+        let mut hex = String::with_capacity(64);
+        for b in digest {
+            hex.push_str(&format!("{b:02x}"));
+        }
+        Self(hex)
+    }
+
+    /// The hex digest.
+    pub fn as_str(&self) -> &str {
+        &self.0
+    }
+}
+
+impl std::fmt::Display for TrackKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0[..12])
+    }
+}
+
+/// One track, built once: FE model, modal basis and moving-load model.
+pub struct TrackContext {
+    key: TrackKey,
+    params: TrackParams,
+    modal_params: ModalParams,
+    model: TrackModel,
+    basis: ModalBasis,
+    moving: MovingLoadModel,
+    build_s: f64,
+}
+
+impl std::fmt::Debug for TrackContext {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TrackContext")
+            .field("key", &self.key)
+            .field("dofs", &self.model.ndof())
+            .field("modal_states", &self.moving.states())
+            .field("build_s", &self.build_s)
+            .finish()
+    }
+}
+
+impl TrackContext {
+    /// Builds the FE model of `track`, its modal basis with `modal`, and the moving-load
+    /// model of the interaction.
+    pub fn build(track: &TrackParams, modal: &ModalParams) -> Result<Self, EngineError> {
+        let t0 = Instant::now();
+        let model = TrackModel::new(track)?;
+        let basis = ModalBasis::new(&model, modal)?;
+        let moving = MovingLoadModel::new(&model, &basis);
+        Ok(Self {
+            key: TrackKey::of(track, modal),
+            params: *track,
+            modal_params: *modal,
+            model,
+            basis,
+            moving,
+            build_s: t0.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The canonical key.
+    pub fn key(&self) -> &TrackKey {
+        &self.key
+    }
+
+    /// The track parameters.
+    pub fn params(&self) -> &TrackParams {
+        &self.params
+    }
+
+    /// The modal basis controls.
+    pub fn modal_params(&self) -> &ModalParams {
+        &self.modal_params
+    }
+
+    /// The FE model.
+    pub fn model(&self) -> &TrackModel {
+        &self.model
+    }
+
+    /// The modal basis.
+    pub fn basis(&self) -> &ModalBasis {
+        &self.basis
+    }
+
+    /// The moving-load model of the interaction.
+    pub fn moving(&self) -> &MovingLoadModel {
+        &self.moving
+    }
+
+    /// Wall time of the build, s.
+    pub fn build_s(&self) -> f64 {
+        self.build_s
+    }
+
+    /// Point receptances H(x, x; f), m/N, by the modal route at the rail nodes nearest to each
+    /// of `x_m`, one curve per position over `freqs_hz`.
+    pub fn point_receptances(
+        &self,
+        x_m: &[f64],
+        freqs_hz: &[f64],
+    ) -> Result<Vec<Vec<c64>>, ReceptanceError> {
+        let nodes: Vec<usize> = x_m.iter().map(|x| self.model.nearest_node(*x)).collect();
+        Ok(point_receptances(&self.model, Route::Modal(&self.basis), &nodes, freqs_hz)?.curves)
+    }
+
+    /// The pinned–pinned antiresonance of the point receptance above the sleeper at `x_m`
+    /// (docs/model.md §3: the deepest minimum of |H| between 500 and 1400 Hz on a 1 Hz grid),
+    /// by the modal route; `None` when the search range holds no minimum.
+    pub fn pinned_pinned(&self, x_m: f64) -> Result<Option<PinnedPinned>, ReceptanceError> {
+        let grid = pinned_pinned_grid();
+        let curves = self.point_receptances(&[x_m], &grid)?;
+        Ok(curves.first().and_then(|c| find_pinned_pinned(&grid, c)))
+    }
+}
+
+/// A bounded, thread-safe cache of track contexts with a build counter.
+pub struct ContextCache {
+    cache: quick_cache::sync::Cache<TrackKey, Arc<TrackContext>>,
+    builds: AtomicU64,
+    hits: AtomicU64,
+}
+
+/// Where a context came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Provenance {
+    /// Built by this call.
+    Built,
+    /// Found in the cache (or built by a concurrent call this one waited for).
+    Cached,
+}
+
+impl Provenance {
+    /// `built` or `cached` (log fields, metric labels).
+    pub fn name(self) -> &'static str {
+        match self {
+            Provenance::Built => "built",
+            Provenance::Cached => "cached",
+        }
+    }
+}
+
+impl ContextCache {
+    /// A cache holding about `capacity` contexts (at least 1). A context of the canonical
+    /// track takes 5–40 MB (the modal shapes), so the service default is 16.
+    pub fn new(capacity: usize) -> Self {
+        Self {
+            cache: quick_cache::sync::Cache::new(capacity.max(1)),
+            builds: AtomicU64::new(0),
+            hits: AtomicU64::new(0),
+        }
+    }
+
+    /// The context of `track` with `modal`, built on the calling thread if it is not cached.
+    /// A failed build is not cached.
+    pub fn get_or_build(
+        &self,
+        track: &TrackParams,
+        modal: &ModalParams,
+    ) -> Result<(Arc<TrackContext>, Provenance), EngineError> {
+        let key = TrackKey::of(track, modal);
+        let mut built = false;
+        let ctx = self.cache.get_or_insert_with(&key, || {
+            built = true;
+            TrackContext::build(track, modal).map(Arc::new)
+        })?;
+        let provenance = if built {
+            self.builds.fetch_add(1, Ordering::Relaxed);
+            Provenance::Built
+        } else {
+            self.hits.fetch_add(1, Ordering::Relaxed);
+            Provenance::Cached
+        };
+        Ok((ctx, provenance))
+    }
+
+    /// Contexts built so far.
+    pub fn builds(&self) -> u64 {
+        self.builds.load(Ordering::Relaxed)
+    }
+
+    /// Requests answered from the cache so far.
+    pub fn hits(&self) -> u64 {
+        self.hits.load(Ordering::Relaxed)
+    }
+
+    /// Contexts held now.
+    pub fn len(&self) -> usize {
+        self.cache.len()
+    }
+
+    /// Whether the cache is empty.
+    pub fn is_empty(&self) -> bool {
+        self.cache.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::damper::DamperDesign;
+    use crate::physics::track::Pads;
+
+    #[test]
+    fn equal_parameters_give_equal_keys_and_any_change_a_new_one() {
+        let a = TrackParams::canonical(Pads::Soft, DamperDesign::None);
+        let m = ModalParams::default();
+        assert_eq!(TrackKey::of(&a, &m), TrackKey::of(&a.clone(), &m));
+        let mut b = a;
+        b.sleeper_mass_kg = f64::from_bits(a.sleeper_mass_kg.to_bits() + 1);
+        assert_ne!(TrackKey::of(&a, &m), TrackKey::of(&b, &m));
+        let stiff = TrackParams::canonical(Pads::Stiff, DamperDesign::None);
+        assert_ne!(TrackKey::of(&a, &m), TrackKey::of(&stiff, &m));
+        let m2 = ModalParams {
+            cutoff_hz: 6000.0,
+            ..m
+        };
+        assert_ne!(TrackKey::of(&a, &m), TrackKey::of(&a, &m2));
+    }
+
+    #[test]
+    fn the_second_request_for_a_track_is_served_from_the_cache() {
+        let cache = ContextCache::new(4);
+        let t = TrackParams {
+            bays: 20,
+            ..TrackParams::canonical(Pads::Soft, DamperDesign::None)
+        };
+        let m = ModalParams::default();
+        let (a, pa) = cache.get_or_build(&t, &m).expect("build");
+        let (b, pb) = cache.get_or_build(&t, &m).expect("cached");
+        assert_eq!((pa, pb), (Provenance::Built, Provenance::Cached));
+        assert!(Arc::ptr_eq(&a, &b));
+        assert_eq!((cache.builds(), cache.hits()), (1, 1));
+    }
+}

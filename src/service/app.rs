@@ -1,0 +1,121 @@
+//! The composition root: the shared state every handler and worker sees, and the router —
+//! the API's resources ([`super::routes`]) and the dashboard ([`super::dashboard`]) merged
+//! under one set of middleware. Nothing else mounts routes.
+//!
+//! Middleware, outermost first (each applied to every route, the dashboard's and the
+//! fallback included): request metrics ([`super::metrics::track_http`], which sees the
+//! matched route and the final status), tracing, the bearer-token check
+//! ([`super::auth::require_token`]), the problem+json rewrite, the request timeout
+//! (`--request-timeout-secs`, 408) and the body limit (`--body-limit`, 413).
+
+use std::sync::Arc;
+use std::sync::atomic::AtomicUsize;
+use std::time::Duration;
+
+use axum::Router;
+use axum::http::StatusCode;
+use axum::middleware::{from_fn_with_state, map_response};
+use axum::routing::get;
+use tokio::sync::Semaphore;
+use tokio_util::sync::CancellationToken;
+use tower_http::timeout::TimeoutLayer;
+use tower_http::trace::TraceLayer;
+
+use super::auth::Auth;
+use super::config::ServeArgs;
+use super::error::{ApiError, ensure_problem};
+use super::events::EventHub;
+use super::metrics::Metrics;
+use super::reports::Reports;
+use super::store::Store;
+use crate::engine::context::ContextCache;
+
+/// Everything a handler or worker needs (cheap to clone).
+#[derive(Clone)]
+pub struct AppState {
+    /// The job store.
+    pub store: Store,
+    /// Change notifications.
+    pub hub: EventHub,
+    /// Settings.
+    pub config: Arc<ServeArgs>,
+    /// CPU permits (`--workers`) shared by job iterations and receptance requests.
+    pub cpu: Arc<Semaphore>,
+    /// Cancelled when the service shuts down.
+    pub shutdown: CancellationToken,
+    /// Worker loops running now.
+    pub workers_alive: Arc<AtomicUsize>,
+    /// Track contexts (FE model + modal basis) shared by jobs and receptance reports.
+    pub contexts: Arc<ContextCache>,
+    /// Computed reports (receptances, initial spectra), typed.
+    pub reports: Arc<Reports>,
+    /// Prometheus metrics.
+    pub metrics: Arc<Metrics>,
+    /// The bearer-token check.
+    pub auth: Arc<Auth>,
+}
+
+impl AppState {
+    /// The state of a service with settings `config` on `store`.
+    pub fn new(store: Store, config: ServeArgs, shutdown: CancellationToken) -> Self {
+        Self {
+            store,
+            hub: EventHub::new(),
+            cpu: Arc::new(Semaphore::new(config.workers as usize)),
+            auth: Arc::new(Auth::from_config(&config)),
+            contexts: Arc::new(ContextCache::new(config.track_cache_entries as usize)),
+            reports: Arc::new(Reports::new(config.report_cache_entries as usize)),
+            config: Arc::new(config),
+            shutdown,
+            workers_alive: Arc::new(AtomicUsize::new(0)),
+            metrics: Arc::new(Metrics::new()),
+        }
+    }
+}
+
+/// Every route of the service, with metrics, tracing, authentication, the request timeout,
+/// the body limit and the problem+json catch-all. `GET /metrics` is here unless
+/// `--metrics-bind` moves it to [`metrics_router`].
+pub fn router(state: AppState) -> Router {
+    let timeout = Duration::from_secs(state.config.request_timeout_secs.max(1));
+    let limit = state.config.body_limit;
+    let metrics_here = state.config.metrics_bind.is_none();
+    let mut app = Router::new();
+    if metrics_here {
+        app = app.route("/metrics", get(super::metrics::metrics_handler));
+    }
+    app.merge(super::routes::routes())
+        .merge(super::dashboard::routes())
+        .fallback(|| async { ApiError::NotFound("route".to_string()) })
+        .layer(axum::extract::DefaultBodyLimit::max(limit))
+        .layer(TimeoutLayer::with_status_code(
+            StatusCode::REQUEST_TIMEOUT,
+            timeout,
+        ))
+        .layer(map_response(ensure_problem))
+        .layer(from_fn_with_state(
+            state.clone(),
+            super::auth::require_token,
+        ))
+        .layer(TraceLayer::new_for_http())
+        .layer(from_fn_with_state(
+            state.clone(),
+            super::metrics::track_http,
+        ))
+        .with_state(state)
+}
+
+/// The separate metrics listener of `--metrics-bind`: `GET /metrics` only, without
+/// authentication (bind it to an address only the scraper reaches), counted in the request
+/// metrics like the main listener.
+pub fn metrics_router(state: AppState) -> Router {
+    Router::new()
+        .route("/metrics", get(super::metrics::metrics_handler))
+        .fallback(|| async { ApiError::NotFound("route".to_string()) })
+        .layer(map_response(ensure_problem))
+        .layer(from_fn_with_state(
+            state.clone(),
+            super::metrics::track_http,
+        ))
+        .with_state(state)
+}

@@ -1,0 +1,127 @@
+//! Request extractors with problem+json rejections, the typed job id of a path, and the one
+//! cursor pagination of every list route.
+
+use std::collections::HashMap;
+
+use axum::extract::{FromRequestParts, Path, Query};
+use axum::http::request::Parts;
+use serde::de::DeserializeOwned;
+
+use super::error::ApiError;
+use super::store::JobId;
+
+/// `Query<T>` with problem+json rejections (400).
+pub struct ApiQuery<T>(pub T);
+
+impl<T: DeserializeOwned + Send, S: Send + Sync> FromRequestParts<S> for ApiQuery<T> {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, state: &S) -> Result<Self, Self::Rejection> {
+        let Query(v) = Query::<T>::from_request_parts(parts, state).await?;
+        Ok(ApiQuery(v))
+    }
+}
+
+/// `Path<T>` with problem+json rejections (400).
+pub struct ApiPath<T>(pub T);
+
+impl<T: DeserializeOwned + Send, S: Send + Sync> FromRequestParts<S> for ApiPath<T> {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, state: &S) -> Result<Self, Self::Rejection> {
+        let Path(v) = Path::<T>::from_request_parts(parts, state).await?;
+        Ok(ApiPath(v))
+    }
+}
+
+/// The `{id}` segment of a job route as a [`JobId`]. Text that is not a UUID names no job:
+/// 404, the same answer as an unknown UUID.
+pub struct JobIdPath(pub JobId);
+
+impl<S: Send + Sync> FromRequestParts<S> for JobIdPath {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, state: &S) -> Result<Self, Self::Rejection> {
+        let Path(params) =
+            Path::<HashMap<String, String>>::from_request_parts(parts, state).await?;
+        let raw = params.get("id").map(String::as_str).unwrap_or_default();
+        raw.parse()
+            .map(JobIdPath)
+            .map_err(|_| ApiError::NotFound(format!("job {raw}")))
+    }
+}
+
+/// A page request: at most `limit` items strictly after `cursor` (an opaque position the
+/// service issued in `next_cursor`, here a non-negative integer).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Page {
+    /// Items in this page (1 to the route's maximum).
+    pub limit: u32,
+    /// Position after which the page starts (`None`: from the beginning).
+    pub cursor: Option<i64>,
+}
+
+impl Page {
+    /// Parses the `limit` and `cursor` query parameters of a list route whose pages hold
+    /// `default` items unless asked, and at most `max`.
+    pub fn parse(
+        limit: Option<u32>,
+        cursor: Option<&str>,
+        default: u32,
+        max: u32,
+    ) -> Result<Self, ApiError> {
+        let limit = limit.unwrap_or(default);
+        if !(1..=max).contains(&limit) {
+            return Err(ApiError::BadRequest(format!(
+                "limit must be from 1 to {max} (got {limit})"
+            )));
+        }
+        let cursor = match cursor {
+            None | Some("") => None,
+            Some(c) => Some(c.parse::<i64>().ok().filter(|v| *v >= 0).ok_or_else(|| {
+                ApiError::BadRequest("cursor is not one this service issued".to_string())
+            })?),
+        };
+        Ok(Self { limit, cursor })
+    }
+
+    /// The cursor of the next page: the position of the last item when the page is full
+    /// (there may be more), else `None`.
+    pub fn next_cursor<T>(&self, items: &[T], position: impl Fn(&T) -> i64) -> Option<String> {
+        if items.len() == self.limit as usize {
+            items.last().map(|i| position(i).to_string())
+        } else {
+            None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pages_check_their_limit_and_cursor() {
+        assert_eq!(
+            Page::parse(None, None, 20, 100).ok(),
+            Some(Page {
+                limit: 20,
+                cursor: None
+            })
+        );
+        assert_eq!(
+            Page::parse(Some(5), Some("42"), 20, 100).ok(),
+            Some(Page {
+                limit: 5,
+                cursor: Some(42)
+            })
+        );
+        assert!(Page::parse(Some(0), None, 20, 100).is_err());
+        assert!(Page::parse(Some(101), None, 20, 100).is_err());
+        assert!(Page::parse(None, Some("-1"), 20, 100).is_err());
+        assert!(Page::parse(None, Some("abc"), 20, 100).is_err());
+        let p = Page::parse(Some(2), None, 20, 100).expect("page");
+        assert_eq!(p.next_cursor(&[3, 7], |v| *v), Some("7".to_string()));
+        assert_eq!(p.next_cursor(&[3], |v| *v), None);
+    }
+}

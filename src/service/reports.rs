@@ -1,0 +1,165 @@
+//! Computed reports the API and the dashboard serve, cached as typed values (never
+//! serialised and parsed back): receptance curves of the canonical tracks and of each job's
+//! track, and each job's initial roughness spectrum. Every computation runs on the blocking
+//! pool under one of the `--workers` CPU permits, on the track context shared with the jobs
+//! (`AppState::contexts`), so a job page's receptance reuses the modal basis its worker built.
+
+use std::sync::Arc;
+
+use quick_cache::sync::Cache;
+use tracing::Instrument;
+
+use super::app::AppState;
+use super::error::ApiError;
+use super::store::{JobId, JobRow};
+use super::worker::run_cpu;
+use crate::engine::evolution::initial_levels_db;
+use crate::engine::receptance::{
+    ReceptanceReport, ReceptanceReportError, ReceptanceRequest, TrackReceptance, TrackSource,
+    canonical_track, receptance_report_on, track_receptance,
+};
+use crate::physics::receptance::{Method, log_frequencies};
+
+/// Frequencies of a job's receptance (the defaults of [`ReceptanceRequest`] apply).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct FrequencyQuery {
+    /// Route.
+    pub method: Option<Method>,
+    /// Lowest frequency, Hz.
+    pub from_hz: Option<f64>,
+    /// Highest frequency, Hz.
+    pub to_hz: Option<f64>,
+    /// Number of log-spaced frequencies.
+    pub points: Option<usize>,
+}
+
+/// The typed report caches (each bounded, least recently used first out).
+pub struct Reports {
+    canonical: Cache<String, Arc<ReceptanceReport>>,
+    job_receptance: Cache<String, Arc<TrackReceptance>>,
+    initial: Cache<JobId, Arc<Vec<f64>>>,
+}
+
+impl Reports {
+    /// Caches of about `capacity` reports each.
+    pub fn new(capacity: usize) -> Self {
+        let n = capacity.max(1);
+        Self {
+            canonical: Cache::new(n),
+            job_receptance: Cache::new(n),
+            initial: Cache::new(n),
+        }
+    }
+}
+
+/// Maps a receptance failure to the edge: a request field out of range is 422 naming it.
+pub fn receptance_error(e: ReceptanceReportError) -> ApiError {
+    match e {
+        ReceptanceReportError::Invalid { field, message } => ApiError::Validation {
+            field: field.to_string(),
+            message,
+        },
+        ReceptanceReportError::Failed(m) => ApiError::Internal(format!("receptance: {m}")),
+    }
+}
+
+fn request_key(prefix: &str, req: &ReceptanceRequest) -> String {
+    format!(
+        "{prefix}|{:?}|{:?}|{:?}|{:x}|{:x}|{}",
+        req.pads,
+        req.damper,
+        req.method,
+        req.from_hz.to_bits(),
+        req.to_hz.to_bits(),
+        req.points
+    )
+}
+
+/// The receptance report of a canonical track (`GET /v1/receptance`).
+pub async fn canonical_receptance(
+    state: &AppState,
+    req: ReceptanceRequest,
+) -> Result<Arc<ReceptanceReport>, ApiError> {
+    // Non-finite or out-of-range numbers (`from=NaN`, `to=inf`) are refused here, by name.
+    req.validate().map_err(receptance_error)?;
+    let key = request_key("canonical", &req);
+    if let Some(r) = state.reports.canonical.get(&key) {
+        return Ok(r);
+    }
+    let contexts = state.contexts.clone();
+    let span = tracing::info_span!("receptance", ?req.pads, ?req.damper, ?req.method);
+    let report = run_cpu(&state.cpu, move || {
+        let (track, modal) = canonical_track(&req);
+        let (ctx, _) = contexts
+            .get_or_build(&track, &modal)
+            .map_err(|e| ReceptanceReportError::Failed(e.to_string()))?;
+        receptance_report_on(TrackSource::Context(&ctx), &req)
+    })
+    .instrument(span)
+    .await
+    .map_err(|e| ApiError::Internal(e.to_string()))?
+    .map_err(receptance_error)?;
+    let report = Arc::new(report);
+    state.reports.canonical.insert(key, report.clone());
+    Ok(report)
+}
+
+/// The receptance of `job`'s own track (direct route by default, 50 Hz to 5 kHz, 400
+/// log-spaced frequencies), computed once per job and query.
+pub async fn job_receptance(
+    state: &AppState,
+    job: &JobRow,
+    q: FrequencyQuery,
+) -> Result<Arc<TrackReceptance>, ApiError> {
+    let d = ReceptanceRequest::default();
+    // The frequency fields are checked by the same rules as the canonical route.
+    let req = ReceptanceRequest {
+        method: q.method.unwrap_or(d.method),
+        from_hz: q.from_hz.unwrap_or(d.from_hz),
+        to_hz: q.to_hz.unwrap_or(d.to_hz),
+        points: q.points.unwrap_or(d.points),
+        ..d
+    };
+    req.validate().map_err(receptance_error)?;
+    let key = request_key(&format!("job:{}", job.id), &req);
+    if let Some(r) = state.reports.job_receptance.get(&key) {
+        return Ok(r);
+    }
+    let scenario = stored_scenario(job)?;
+    let contexts = state.contexts.clone();
+    let span = tracing::info_span!("job_receptance", job_id = %job.id, ?req.method);
+    let report = run_cpu(&state.cpu, move || {
+        let (ctx, _) = contexts
+            .get_or_build(&scenario.track, &scenario.spec.modal)
+            .map_err(|e| ReceptanceReportError::Failed(e.to_string()))?;
+        let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
+        track_receptance(TrackSource::Context(&ctx), req.method, &freqs)
+    })
+    .instrument(span)
+    .await
+    .map_err(|e| ApiError::Internal(e.to_string()))?
+    .map_err(receptance_error)?;
+    let report = Arc::new(report);
+    state.reports.job_receptance.insert(key, report.clone());
+    Ok(report)
+}
+
+/// The roughness band levels of `job`'s initial profile over its window, dB re 1 µm (cheap:
+/// no track model is built).
+pub fn initial_levels(state: &AppState, job: &JobRow) -> Result<Arc<Vec<f64>>, ApiError> {
+    if let Some(levels) = state.reports.initial.get(&job.id) {
+        return Ok(levels);
+    }
+    let levels = initial_levels_db(&stored_scenario(job)?)
+        .map_err(|e| ApiError::Internal(format!("initial roughness of job {}: {e}", job.id)))?;
+    let levels = Arc::new(levels);
+    state.reports.initial.insert(job.id, levels.clone());
+    Ok(levels)
+}
+
+/// The stored spec of `job` as a scenario; it was validated at submission, so failing now is
+/// an internal error.
+pub fn stored_scenario(job: &JobRow) -> Result<crate::engine::spec::Scenario, ApiError> {
+    job.scenario()
+        .map_err(|e| ApiError::Internal(format!("stored spec of job {}: {e}", job.id)))
+}

@@ -1,0 +1,415 @@
+//! The job store: the domain types of jobs and iterations, the errors the store reports, the
+//! exact layouts of the stored spectra, and the SQLite implementation ([`sqlite`]). The store
+//! knows nothing of HTTP: conflicts, a full queue and missing rows are [`StoreError`]
+//! variants, mapped to statuses at the edge (`service::error`).
+
+pub mod sqlite;
+
+use std::fmt;
+use std::str::FromStr;
+use std::time::{Duration, SystemTime, UNIX_EPOCH};
+
+use serde::Serialize;
+
+use crate::engine::evolution::TrainIteration;
+use crate::engine::spec::{Scenario, SpecError, parse_spec};
+use crate::physics::bands::BAND_COUNT;
+
+pub use sqlite::Store;
+
+/// What the store reports.
+#[derive(Debug, thiserror::Error)]
+pub enum StoreError {
+    /// Connecting to or configuring the database failed.
+    #[error("cannot open the database {url}: {source}")]
+    Open {
+        /// The URL or path given.
+        url: String,
+        /// Cause.
+        source: sqlx::Error,
+    },
+    /// A migration failed.
+    #[error("migrations: {0}")]
+    Migrate(#[from] sqlx::migrate::MigrateError),
+    /// No such row (`what` names it, e.g. `job 5f…`).
+    #[error("{0} not found")]
+    NotFound(String),
+    /// The request conflicts with what is stored (a reused idempotency key, a running job).
+    #[error("{0}")]
+    Conflict(String),
+    /// The queue holds its limit of queued jobs.
+    #[error("the queue is full ({queued} jobs queued, at most {max}): retry later")]
+    QueueFull {
+        /// Jobs queued now.
+        queued: i64,
+        /// The limit.
+        max: u32,
+    },
+    /// A stored value does not decode (a corrupt or foreign row).
+    #[error("stored data: {0}")]
+    Corrupt(String),
+    /// The database failed.
+    #[error("database: {0}")]
+    Database(#[from] sqlx::Error),
+}
+
+/// Suggested wait before resubmitting after [`StoreError::QueueFull`], s: about the time a
+/// worker needs to take the next job off a full queue (one small job).
+pub const QUEUE_FULL_RETRY_AFTER_SECS: u64 = 10;
+
+/// A job's public id: a UUID (v4 when created here), shown in its hyphenated lower-case form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct JobId(uuid::Uuid);
+
+impl JobId {
+    /// A fresh random id.
+    pub fn new() -> Self {
+        Self(uuid::Uuid::new_v4())
+    }
+}
+
+impl Default for JobId {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl FromStr for JobId {
+    type Err = uuid::Error;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        uuid::Uuid::parse_str(s).map(Self)
+    }
+}
+
+impl fmt::Display for JobId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.hyphenated().fmt(f)
+    }
+}
+
+impl Serialize for JobId {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+/// Unix time now, ms.
+pub fn now_ms() -> i64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map(|d| d.as_millis().min(i64::MAX as u128) as i64)
+        .unwrap_or(0)
+}
+
+/// RFC 3339 UTC timestamp (millisecond precision) of a Unix time in ms.
+pub fn rfc3339(ms: i64) -> String {
+    let t = UNIX_EPOCH + Duration::from_millis(u64::try_from(ms).unwrap_or(0));
+    humantime::format_rfc3339_millis(t).to_string()
+}
+
+/// Little-endian f64 bytes of `values` (exact, non-finite values included).
+pub fn f64s_to_blob(values: &[f64]) -> Vec<u8> {
+    values.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+/// Values of a little-endian f64 BLOB (a trailing partial value is ignored).
+pub fn blob_to_f64s(bytes: &[u8]) -> Vec<f64> {
+    bytes
+        .chunks_exact(8)
+        .map(|c| {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(c);
+            f64::from_le_bytes(b)
+        })
+        .collect()
+}
+
+/// Which wheel of a train's wheel pair.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Wheel {
+    /// The leading wheel.
+    #[default]
+    Leading,
+    /// The trailing wheel.
+    Trailing,
+}
+
+/// The one definition of the force BLOB of an iteration row: for each train of the mix, in
+/// the job's train order, the [`BAND_COUNT`] band levels (dB re 1 N) of the leading wheel,
+/// then those of the trailing wheel.
+pub mod force_layout {
+    use super::{BAND_COUNT, TrainIteration, Wheel};
+
+    /// The values of the BLOB for the trains of one iteration.
+    pub fn encode(trains: &[TrainIteration]) -> Vec<f64> {
+        let mut out = Vec::with_capacity(trains.len() * 2 * BAND_COUNT);
+        for t in trains {
+            out.extend_from_slice(&t.force_level_db.leading);
+            out.extend_from_slice(&t.force_level_db.trailing);
+        }
+        out
+    }
+
+    /// The band levels of `train`'s `wheel` in decoded BLOB values (`None` if not stored).
+    pub fn slice(values: &[f64], train: usize, wheel: Wheel) -> Option<&[f64]> {
+        let offset = (2 * train + usize::from(wheel == Wheel::Trailing)) * BAND_COUNT;
+        values.get(offset..offset + BAND_COUNT)
+    }
+}
+
+/// Job status (the `status` column).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JobStatus {
+    /// Waiting for a worker.
+    Queued,
+    /// Leased by a worker.
+    Running,
+    /// All iterations stored.
+    Succeeded,
+    /// Stopped by an error or out of attempts.
+    Failed,
+    /// Cancelled by a client.
+    Cancelled,
+}
+
+impl JobStatus {
+    /// The column value.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JobStatus::Queued => "queued",
+            JobStatus::Running => "running",
+            JobStatus::Succeeded => "succeeded",
+            JobStatus::Failed => "failed",
+            JobStatus::Cancelled => "cancelled",
+        }
+    }
+
+    /// Parses a column value.
+    pub fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "queued" => JobStatus::Queued,
+            "running" => JobStatus::Running,
+            "succeeded" => JobStatus::Succeeded,
+            "failed" => JobStatus::Failed,
+            "cancelled" => JobStatus::Cancelled,
+            _ => return None,
+        })
+    }
+
+    /// Whether the job will not change any more.
+    pub fn is_terminal(self) -> bool {
+        matches!(
+            self,
+            JobStatus::Succeeded | JobStatus::Failed | JobStatus::Cancelled
+        )
+    }
+}
+
+/// One row of `jobs` as the API shows it.
+#[derive(Clone, Debug)]
+pub struct JobRow {
+    /// Insertion order (list cursor).
+    pub seq: i64,
+    /// Public id.
+    pub id: JobId,
+    /// Job name.
+    pub name: String,
+    /// Status.
+    pub status: JobStatus,
+    /// Normalised spec JSON.
+    pub spec_json: String,
+    /// Train labels JSON.
+    pub train_labels_json: String,
+    /// Iterations requested.
+    pub iterations: i64,
+    /// Wheel passages per iteration.
+    pub passes_per_iteration: f64,
+    /// Last stored iteration.
+    pub iterations_done: i64,
+    /// Wheel passages represented by the stored iterations.
+    pub cumulative_passes: f64,
+    /// Claims so far.
+    pub attempts: i64,
+    /// Claims allowed.
+    pub max_attempts: i64,
+    /// Whether a cancel is pending.
+    pub cancel_requested: bool,
+    /// Failure message.
+    pub error: Option<String>,
+    /// Times, Unix ms.
+    pub created_ms: i64,
+    /// Last change.
+    pub updated_ms: i64,
+    /// First claim.
+    pub started_ms: Option<i64>,
+    /// Terminal state reached.
+    pub finished_ms: Option<i64>,
+}
+
+/// A job to insert.
+#[derive(Clone, Debug)]
+pub struct NewJob {
+    /// Name.
+    pub name: String,
+    /// Normalised spec JSON.
+    pub spec_json: String,
+    /// Train labels JSON array.
+    pub train_labels_json: String,
+    /// Iterations.
+    pub iterations: u32,
+    /// Wheel passages per iteration.
+    pub passes_per_iteration: f64,
+    /// Claims allowed.
+    pub max_attempts: u32,
+    /// Client's idempotency key.
+    pub idempotency_key: Option<String>,
+    /// Refuse the job ([`StoreError::QueueFull`]) when this many jobs are already queued
+    /// (`None`: no limit).
+    pub max_queued: Option<u32>,
+}
+
+/// What `insert_job` did.
+#[derive(Debug)]
+pub enum Inserted {
+    /// A new job.
+    Created(JobRow),
+    /// The idempotency key was used before with the same spec: that job.
+    Existing(JobRow),
+}
+
+/// Outcome of a cancel request.
+#[derive(Debug)]
+pub enum Cancelled {
+    /// The job was queued and is now cancelled.
+    Now(JobRow),
+    /// The job is running; it stops before its next iteration.
+    Requested(JobRow),
+    /// The job had already finished.
+    AlreadyFinished(JobRow),
+}
+
+/// Summary of a stored iteration.
+#[derive(Clone, Debug, Serialize)]
+pub struct IterationSummary {
+    /// Iteration number (1-based).
+    pub iteration: i64,
+    /// Wheel passages after it.
+    pub cumulative_passes: f64,
+    /// Uniform wear depth of this iteration, m.
+    pub mean_depth_m: f64,
+    /// Rms of the applied fluctuating wear, m.
+    pub rms_fluctuation_m: f64,
+    /// Largest |applied fluctuating wear|, m.
+    pub max_fluctuation_m: f64,
+    /// Whether any wheel lost contact.
+    pub contact_lost: bool,
+    /// Roughness band levels after it, dB re 1 µm (longest wavelength first).
+    pub roughness_level_db: Vec<f64>,
+    /// When it was stored (RFC 3339).
+    pub stored_at: String,
+}
+
+/// One iteration's spectra (the BLOB columns).
+#[derive(Clone, Debug)]
+pub struct SpectraRow {
+    /// Iteration.
+    pub iteration: i64,
+    /// Wheel passages after it.
+    pub cumulative_passes: f64,
+    /// Roughness levels, dB re 1 µm.
+    pub roughness_db: Vec<f64>,
+    /// Growth rates, per wheel passage.
+    pub growth_per_pass: Vec<f64>,
+    /// Force levels, dB re 1 N, in the [`force_layout`] order.
+    pub force_db: Vec<f64>,
+}
+
+impl SpectraRow {
+    /// The force band levels of train `train`'s `wheel`, if stored.
+    pub fn force(&self, train: usize, wheel: Wheel) -> Option<&[f64]> {
+        force_layout::slice(&self.force_db, train, wheel)
+    }
+}
+
+/// The stored window profile of one iteration.
+#[derive(Clone, Debug)]
+pub struct ProfileRow {
+    /// Position of the first sample, m.
+    pub x0_m: f64,
+    /// Sample spacing, m.
+    pub dx_m: f64,
+    /// Heights, m.
+    pub heights_m: Vec<f64>,
+}
+
+/// Counts of the store for `/metrics`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct JobCounts {
+    /// (status, jobs) for every status present.
+    pub jobs: Vec<(JobStatus, i64)>,
+    /// Stored iteration rows of all jobs.
+    pub iterations: i64,
+}
+
+impl JobCounts {
+    /// Jobs of one status (0 if none).
+    pub fn by_status(&self, status: JobStatus) -> i64 {
+        self.jobs
+            .iter()
+            .find(|(s, _)| *s == status)
+            .map_or(0, |(_, n)| *n)
+    }
+}
+
+/// The scenario of a stored (normalised, validated at submission) spec: the one parse of a
+/// stored spec, for job rows and claims alike.
+pub fn scenario_of(spec_json: &str) -> Result<Scenario, SpecError> {
+    parse_spec(spec_json).and_then(|s| s.validate())
+}
+
+impl JobRow {
+    /// The stored spec, parsed and validated into the engine's scenario — the one parse of a
+    /// stored spec. It was validated at submission, so a failure means the row is corrupt or
+    /// from an incompatible version.
+    pub fn scenario(&self) -> Result<Scenario, SpecError> {
+        scenario_of(&self.spec_json)
+    }
+
+    /// The labels of the job's trains, in mix order.
+    pub fn train_labels(&self) -> Result<Vec<String>, StoreError> {
+        serde_json::from_str(&self.train_labels_json)
+            .map_err(|e| StoreError::Corrupt(format!("train labels of job {}: {e}", self.id)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rfc3339_matches_known_dates() {
+        assert_eq!(rfc3339(0), "1970-01-01T00:00:00.000Z");
+        assert_eq!(rfc3339(951_782_400_123), "2000-02-29T00:00:00.123Z");
+        assert_eq!(rfc3339(1_798_761_599_999), "2026-12-31T23:59:59.999Z");
+    }
+
+    #[test]
+    fn blobs_are_exact_and_keep_non_finite_values() {
+        let v = [0.1, -0.0, f64::MIN_POSITIVE, f64::NAN, f64::INFINITY, 1e300];
+        let back = blob_to_f64s(&f64s_to_blob(&v));
+        assert_eq!(v.len(), back.len());
+        for (a, b) in v.iter().zip(&back) {
+            assert_eq!(a.to_bits(), b.to_bits());
+        }
+    }
+
+    #[test]
+    fn job_ids_round_trip_and_refuse_other_text() {
+        let id = JobId::new();
+        assert_eq!(id.to_string().parse::<JobId>().ok(), Some(id));
+        assert!("no-such-job".parse::<JobId>().is_err());
+    }
+}
