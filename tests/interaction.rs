@@ -8,10 +8,11 @@ use railwear::physics::interaction::{
     InteractionParams, InteractionResult, MovingLoadModel, felt_roughness, run,
 };
 use railwear::physics::modal::{ModalBasis, ModalParams};
+use railwear::physics::profile::Profile;
 use railwear::physics::receptance::{
     DirectSolver, Route, find_pinned_pinned, pinned_pinned_grid, point_receptances,
 };
-use railwear::physics::roughness::{Profile, synthesize};
+use railwear::physics::roughness::synthesize;
 use railwear::physics::track::{Pads, TrackModel, TrackParams};
 use railwear::physics::vehicle::{Train, TrainKind};
 

@@ -6,3 +6,4 @@ pub mod evolution;
 pub mod parallel;
 pub mod receptance;
 pub mod spec;
+pub mod study;

@@ -308,8 +308,26 @@ pub struct Scenario {
     pub interaction: InteractionParams,
 }
 
-/// Rail length of every job's profile grid, and its sampling (MODEL.md §5 **choice**).
+/// Sampling of every job's profile grid along the whole rail, m (docs/model.md §5
+/// **choice**).
 pub const PROFILE_DX_M: f64 = 0.5e-3;
+
+/// Least distance between any wheel and either clamped end of the rail during a run, m
+/// (**choice**: five 0.6 m bays). The clamped ends reflect bending waves; near them the track
+/// is stiffer than the track it models, so no wheel runs closer than this.
+pub const END_CLEARANCE_M: f64 = 3.0;
+
+/// Lead-in of a run before the result window, m (12 bays): the wheels start at their static
+/// deflection and their start transient has decayed before the window (it is shortened, down
+/// to [`MIN_LEAD_IN_M`], when the window starts closer to the end).
+pub const LEAD_IN_M: f64 = 7.2;
+
+/// The shortest lead-in accepted, m (three bays).
+pub const MIN_LEAD_IN_M: f64 = 1.8;
+
+/// Distance the trailing wheel runs past the end of the window, m, so the force is known up to
+/// the window's end.
+pub const RUN_OVERRUN_M: f64 = 0.02;
 
 /// Parses JSON into a [`JobSpec`], naming the path of any malformed or unknown field.
 pub fn parse_spec(json: &str) -> Result<JobSpec, SpecError> {
@@ -587,14 +605,35 @@ impl JobSpec {
             ));
         }
         let win = &self.window;
-        finite_in("window.start_m", win.start_m, 4.9, rail_length, "m")?;
-        finite_in(
-            "window.end_m",
-            win.end_m,
-            win.start_m + 0.5,
-            rail_length,
-            "m",
-        )?;
+        let longest_spacing = trains
+            .iter()
+            .map(|t| t.train.wheel_spacing_m)
+            .fold(0.0, f64::max);
+        let last_end = rail_length - END_CLEARANCE_M - RUN_OVERRUN_M - longest_spacing;
+        let first_start = END_CLEARANCE_M + MIN_LEAD_IN_M;
+        if !(win.start_m.is_finite() && win.start_m >= first_start && win.start_m < last_end) {
+            return Err(err(
+                "window.start_m",
+                format!(
+                    "must be from {first_start} m to below {last_end} m (got {}): every wheel \
+                     stays at least {END_CLEARANCE_M} m from both clamped rail ends and the \
+                     run has a lead-in of at least {MIN_LEAD_IN_M} m before the window",
+                    win.start_m
+                ),
+            ));
+        }
+        if !(win.end_m.is_finite() && win.end_m >= win.start_m + 0.5 && win.end_m <= last_end) {
+            return Err(err(
+                "window.end_m",
+                format!(
+                    "must be from window.start_m + 0.5 = {} m to {last_end} m (got {}): the \
+                     leading wheel ({longest_spacing} m ahead) must end the run at least \
+                     {END_CLEARANCE_M} m from the clamped end of the {rail_length} m rail",
+                    win.start_m + 0.5,
+                    win.end_m
+                ),
+            ));
+        }
         finite_in(
             "window.taper_m",
             win.taper_m,
@@ -617,9 +656,9 @@ impl JobSpec {
             "Hz",
         )?;
         let interaction = InteractionParams {
-            start_m: (win.start_m - 7.2).max(0.6),
+            start_m: (win.start_m - LEAD_IN_M).max(END_CLEARANCE_M),
             end_m: win.end_m,
-            overrun_m: 0.02,
+            overrun_m: RUN_OVERRUN_M,
             step_m: self.step_m,
             window_start_m: win.start_m,
             window_end_m: win.end_m,

@@ -27,7 +27,7 @@ use serde::{Deserialize, Serialize};
 use super::bands::BAND_COUNT;
 use super::contact::{ContactKind, ContactLaw, PAPER_CONTACT_STIFFNESS_N_PER_M};
 use super::modal::ModalBasis;
-use super::roughness::Profile;
+use super::profile::Profile;
 use super::spectrum::{FORCE_REFERENCE_N, band_levels_db};
 use super::track::TrackModel;
 use super::vehicle::Train;
@@ -409,7 +409,7 @@ fn foh(lambda: c64, h: f64) -> (c64, c64, c64) {
 
 /// Upsampling of the contact-filtered roughness for the moving wheel (**choice**: 4, so the
 /// wheel reads a band-limited profile every 0.125 mm; step halving then converges, see the
-/// docs of [`super::roughness::contact_filter_upsampled`]).
+/// docs of [`super::contact::contact_filter_upsampled`]).
 pub const ROUGHNESS_UPSAMPLING: usize = 4;
 
 /// The roughness the wheel of `train` feels: the contact filter of MODEL.md §5 with the static
@@ -422,14 +422,14 @@ pub fn felt_roughness(
     youngs_modulus_pa: f64,
     poisson: f64,
 ) -> Profile {
-    let a0 = super::roughness::hertz_line_contact_semi_length_m(
+    let a0 = super::contact::hertz_line_contact_semi_length_m(
         train.static_load_n,
         contact_width_m,
         train.wheel_radius_m,
         youngs_modulus_pa,
         poisson,
     );
-    super::roughness::contact_filter_upsampled(profile, a0, ROUGHNESS_UPSAMPLING)
+    super::contact::contact_filter_upsampled(profile, a0, ROUGHNESS_UPSAMPLING)
 }
 
 /// Runs one passage of `train` over the rail profile `roughness` (the contact-filtered

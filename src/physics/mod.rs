@@ -12,6 +12,7 @@ pub mod damper;
 pub mod element;
 pub mod interaction;
 pub mod modal;
+pub mod profile;
 pub mod receptance;
 pub mod roughness;
 pub mod spectrum;

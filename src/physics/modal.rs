@@ -340,33 +340,4 @@ impl ModalBasis {
         }
         h
     }
-
-    /// Receptance between rail positions given as interpolation stencils (kept DOF index,
-    /// weight), m/N: Σ_a Σ_b w_a w_b H(a, b).
-    pub fn receptance_stencil(
-        &self,
-        omega: f64,
-        response: &[(usize, f64)],
-        force: &[(usize, f64)],
-    ) -> c64 {
-        let iw = c64::new(0.0, omega);
-        let mut h = c64::new(0.0, 0.0);
-        for &(a, wa) in response {
-            for &(b, wb) in force {
-                h += self.residual[(a, b)] * wa * wb;
-            }
-        }
-        for (j, l) in self.eigenvalues.iter().enumerate() {
-            let out: c64 = response
-                .iter()
-                .map(|&(a, w)| self.output_shapes[(a, j)] * w)
-                .sum();
-            let inp: c64 = force
-                .iter()
-                .map(|&(b, w)| self.input_shapes[(b, j)] * w)
-                .sum();
-            h += out * inp / (iw - *l);
-        }
-        h
-    }
 }

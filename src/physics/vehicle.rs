@@ -64,11 +64,6 @@ impl TrainKind {
             TrainKind::Ice => "ice",
         }
     }
-
-    /// Parses a name.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|t| t.name() == name)
-    }
 }
 
 /// Why a train is not usable.

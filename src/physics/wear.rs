@@ -9,6 +9,7 @@
 //! s = V(ξ_c − μξ/R), the same formula's continuation, which keeps frictional power equal to
 //! creep power). A rail point inside the slip zone loses (K/ρ)|q s| dt of height.
 
+use super::contact::hertz_line_contact_semi_length_m;
 use serde::{Deserialize, Serialize};
 
 /// Wear and contact-mechanics parameters. `Default`: MODEL.md §7 (**choices** 2b = 8 mm,
@@ -77,8 +78,13 @@ impl WearParams {
             };
         }
         let n = force_n / self.contact_width_m;
-        let e_star = self.youngs_modulus_pa / (2.0 * (1.0 - self.poisson * self.poisson));
-        let a = (4.0 * n * radius_m / (std::f64::consts::PI * e_star)).sqrt();
+        let a = hertz_line_contact_semi_length_m(
+            force_n,
+            self.contact_width_m,
+            radius_m,
+            self.youngs_modulus_pa,
+            self.poisson,
+        );
         let p0 = 2.0 * n / (std::f64::consts::PI * a);
         let c = (a * (1.0 - self.creepage * radius_m / (self.friction * a))).max(0.0);
         CarterContact {

@@ -13,10 +13,11 @@ use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::damper::{DamperDesign, DamperParams};
 use crate::physics::interaction::{MovingLoadModel, felt_roughness, run};
 use crate::physics::modal::ModalBasis;
+use crate::physics::profile::Profile;
 use crate::physics::receptance::{
     Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid, point_receptances,
 };
-use crate::physics::roughness::{Profile, synthesize};
+use crate::physics::roughness::synthesize;
 use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_rms, rms_to_db};
 use crate::physics::track::{Pads, TrackModel, TrackParams};
 use crate::physics::vehicle::TrainKind;

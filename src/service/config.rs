@@ -146,6 +146,11 @@ pub struct ServeArgs {
     #[arg(long, env = "RAILWEAR_REPORT_CACHE_ENTRIES", default_value_t = 256,
           value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub report_cache_entries: u32,
+    /// Largest study this service accepts, in runs (points with their baselines × seeds; 1 to
+    /// 100000); larger is refused with 422.
+    #[arg(long, env = "RAILWEAR_MAX_STUDY_RUNS", default_value_t = 400,
+          value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub max_study_runs: u32,
 }
 
 /// Default of `--max-track-dofs`.
@@ -177,6 +182,7 @@ impl ServeArgs {
             max_track_dofs: DEFAULT_MAX_TRACK_DOFS,
             track_cache_entries: 16,
             report_cache_entries: 256,
+            max_study_runs: 400,
         }
     }
 

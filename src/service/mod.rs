@@ -25,6 +25,7 @@ pub mod queue;
 pub mod reports;
 pub mod routes;
 pub mod store;
+pub mod study_results;
 pub mod worker;
 
 use std::net::SocketAddr;

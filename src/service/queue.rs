@@ -346,14 +346,27 @@ pub async fn reap(store: &Store, retention_ms: Option<i64>) -> Result<Reaped, sq
     .await?
     .rows_affected();
     let purged = match retention_ms {
-        Some(r) => sqlx::query(
-            "DELETE FROM jobs WHERE status IN ('succeeded', 'failed', 'cancelled') \
-             AND finished_ms < ?",
-        )
-        .bind(now.saturating_sub(r))
-        .execute(&mut *tx)
-        .await?
-        .rows_affected(),
+        Some(r) => {
+            let cutoff = now.saturating_sub(r);
+            // A study's jobs go with their study, once every one of them finished before the
+            // cutoff; other jobs one by one.
+            let jobs = sqlx::query(
+                "DELETE FROM jobs WHERE study_id IS NULL \
+                 AND status IN ('succeeded', 'failed', 'cancelled') AND finished_ms < ?",
+            )
+            .bind(cutoff)
+            .execute(&mut *tx)
+            .await?
+            .rows_affected();
+            sqlx::query(
+                "DELETE FROM studies WHERE NOT EXISTS (SELECT 1 FROM jobs WHERE \
+                 jobs.study_id = studies.id AND (finished_ms IS NULL OR finished_ms >= ?))",
+            )
+            .bind(cutoff)
+            .execute(&mut *tx)
+            .await?;
+            jobs
+        }
         None => 0,
     };
     tx.commit().await?;

@@ -164,6 +164,101 @@ impl TestApp {
     }
 }
 
+/// The same service for tests that drive a blocking client (the browser) on the test thread:
+/// a [`TestApp`] on a runtime of its own, with blocking requests. Stops on drop.
+pub struct BlockingApp {
+    /// `http://127.0.0.1:PORT`.
+    pub base: String,
+    app: Option<TestApp>,
+    rt: tokio::runtime::Runtime,
+}
+
+impl BlockingApp {
+    /// Starts a service with the default settings.
+    pub fn start() -> Self {
+        Self::start_with(|_| {})
+    }
+
+    /// Starts a service with adjusted settings.
+    pub fn start_with(adjust: impl FnOnce(&mut ServeArgs)) -> Self {
+        let rt = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .enable_all()
+            .build()
+            .expect("runtime");
+        let app = rt.block_on(TestApp::spawn_with(adjust));
+        Self {
+            base: app.base.clone(),
+            app: Some(app),
+            rt,
+        }
+    }
+
+    fn app(&self) -> &TestApp {
+        self.app.as_ref().expect("running")
+    }
+
+    /// GET: status, content type and the body as text.
+    pub fn get(&self, path: &str) -> (u16, String, String) {
+        self.rt.block_on(async {
+            let r = self
+                .app()
+                .client
+                .get(self.app().url(path))
+                .send()
+                .await
+                .expect("GET");
+            let status = r.status().as_u16();
+            let ct = r
+                .headers()
+                .get("content-type")
+                .and_then(|v| v.to_str().ok())
+                .unwrap_or("")
+                .to_string();
+            (status, ct, r.text().await.expect("body"))
+        })
+    }
+
+    /// Submits a job (201 expected); its id.
+    pub fn submit(&self, body: &Value) -> String {
+        self.rt.block_on(self.app().submit_ok(body))
+    }
+
+    /// POST without a body; the status code.
+    pub fn post(&self, path: &str) -> u16 {
+        self.rt.block_on(async {
+            let r = self
+                .app()
+                .client
+                .post(self.app().url(path))
+                .send()
+                .await
+                .expect("POST");
+            r.status().as_u16()
+        })
+    }
+
+    /// Waits until the job succeeded (failing on failed or cancelled); the final job.
+    pub fn wait_finished(&self, id: &str) -> Value {
+        let seen = self.rt.block_on(self.app().wait_job(id, |j| {
+            assert!(
+                !matches!(j["status"].as_str(), Some("failed" | "cancelled")),
+                "{j}"
+            );
+            j["status"] == "succeeded"
+        }));
+        seen.last().cloned().unwrap_or(Value::Null)
+    }
+}
+
+impl Drop for BlockingApp {
+    fn drop(&mut self) {
+        if let Some(app) = self.app.take() {
+            self.rt.block_on(app.stop());
+        }
+    }
+}
+
 /// Status, content type and JSON body (Null if not JSON) of a response.
 pub async fn split(r: reqwest::Response) -> (u16, String, Value) {
     let status = r.status().as_u16();

@@ -1,7 +1,10 @@
-//! API and reliability tests of `railwear serve`, compiled as one binary.
+//! API, reliability, dashboard (real browser) and container-file tests of `railwear serve`,
+//! compiled as one binary around one harness (`helpers`).
 
 mod contract;
 mod crash;
+mod dashboard;
+mod docker;
 mod helpers;
 mod input;
 mod jobs;

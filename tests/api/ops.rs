@@ -852,7 +852,7 @@ async fn json_logs_are_json_with_job_and_iteration_span_fields() {
         assert_eq!(job_span["attempt"], 1, "{v}");
     }
     // Every line of the job run carries the job span (claim, engine, end).
-    for msg in ["job claimed", "engine built", "job run ended"] {
+    for msg in ["job claimed", "engine ready", "job run ended"] {
         let line = lines
             .iter()
             .find(|v| v["fields"]["message"] == msg)
@@ -865,4 +865,35 @@ async fn json_logs_are_json_with_job_and_iteration_span_fields() {
             "{line}"
         );
     }
+}
+
+/// Jobs on the same track share its context: the second job (another seed, other traffic
+/// passages) starts without building the FE model and modal basis again, and its job page's
+/// receptance reuses the same context too. Counted by `railwear_track_contexts_total`.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_second_job_on_a_track_reuses_its_modal_basis() {
+    let app = TestApp::spawn().await;
+    let mut first = small_job(1);
+    first["initial_roughness"] = json!({ "seed": 7 });
+    let mut second = small_job(2);
+    second["initial_roughness"] = json!({ "seed": 8 });
+    let mut other_track = small_job(1);
+    other_track["track"] = json!({ "pads": "stiff" });
+    for job in [&first, &second, &other_track] {
+        let id = app.submit_ok(job).await;
+        app.wait_job(&id, |j| j["status"] == "succeeded").await;
+    }
+    let samples = scrape(&app).await;
+    let built = sample(
+        &samples,
+        "railwear_track_contexts_total",
+        &[("provenance", "built")],
+    );
+    let cached = sample(
+        &samples,
+        "railwear_track_contexts_total",
+        &[("provenance", "cached")],
+    );
+    assert_eq!((built, cached), (Some(2.0), Some(1.0)));
+    app.stop().await;
 }

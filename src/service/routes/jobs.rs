@@ -144,10 +144,28 @@ fn is_json(content_type: &str) -> bool {
         || (essence.starts_with("application/") && essence.ends_with("+json"))
 }
 
+/// 415 unless the request declares a JSON body.
+pub fn require_json(headers: &HeaderMap) -> Result<(), ApiError> {
+    let content_type = headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("");
+    if is_json(content_type) {
+        return Ok(());
+    }
+    let shown = if content_type.is_empty() {
+        "no Content-Type"
+    } else {
+        content_type
+    };
+    Err(ApiError::UnsupportedMediaType(shown.to_string()))
+}
+
 /// The largest accepted Idempotency-Key, bytes.
 const MAX_KEY_LEN: usize = 255;
 
-fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
+/// The `Idempotency-Key` header, if any (1 to 255 visible ASCII characters).
+pub fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
     let Some(v) = headers.get("idempotency-key") else {
         return Ok(None);
     };
@@ -265,18 +283,7 @@ async fn submit(
     headers: HeaderMap,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<Response, ApiError> {
-    let content_type = headers
-        .get(header::CONTENT_TYPE)
-        .and_then(|v| v.to_str().ok())
-        .unwrap_or("");
-    if !is_json(content_type) {
-        let shown = if content_type.is_empty() {
-            "no Content-Type"
-        } else {
-            content_type
-        };
-        return Err(ApiError::UnsupportedMediaType(shown.to_string()));
-    }
+    require_json(&headers)?;
     let body = body?;
     let key = idempotency_key(&headers)?;
     let scenario = parse_job_body(&body)?;

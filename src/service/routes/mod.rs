@@ -12,6 +12,7 @@ pub mod jobs;
 pub mod receptance;
 pub mod reference;
 pub mod spectra;
+pub mod studies;
 
 /// Every API route (without middleware).
 pub fn routes() -> Router<AppState> {
@@ -20,6 +21,7 @@ pub fn routes() -> Router<AppState> {
         .merge(events::routes())
         .merge(iterations::routes())
         .merge(spectra::routes())
+        .merge(studies::routes())
         .merge(receptance::routes())
         .merge(reference::routes())
         .merge(health::routes())

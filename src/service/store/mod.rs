@@ -370,6 +370,77 @@ pub fn scenario_of(spec_json: &str) -> Result<Scenario, SpecError> {
     parse_spec(spec_json).and_then(|s| s.validate())
 }
 
+/// A study to insert: its row and one run per (point, seed).
+#[derive(Clone, Debug)]
+pub struct NewStudy {
+    /// Name.
+    pub name: String,
+    /// The normalised study spec JSON.
+    pub spec_json: String,
+    /// The expanded points JSON.
+    pub points_json: String,
+    /// Client's idempotency key.
+    pub idempotency_key: Option<String>,
+    /// The runs.
+    pub runs: Vec<NewStudyRun>,
+}
+
+/// One run of a new study.
+#[derive(Clone, Debug)]
+pub struct NewStudyRun {
+    /// Point index.
+    pub point: usize,
+    /// Seed index.
+    pub seed_index: usize,
+    /// Roughness seed.
+    pub seed: u64,
+    /// SHA-256 of the run's normalised spec: runs with equal keys share one job.
+    pub key: String,
+    /// The job.
+    pub job: NewJob,
+}
+
+/// One row of `studies`.
+#[derive(Clone, Debug)]
+pub struct StudyRow {
+    /// Insertion order (list cursor).
+    pub seq: i64,
+    /// Public id.
+    pub id: JobId,
+    /// Name.
+    pub name: String,
+    /// Normalised study spec JSON.
+    pub spec_json: String,
+    /// Expanded points JSON.
+    pub points_json: String,
+    /// Runs.
+    pub runs: i64,
+    /// Created, Unix ms.
+    pub created_ms: i64,
+}
+
+/// What `insert_study` did.
+#[derive(Debug)]
+pub enum StudyInserted {
+    /// A new study and its jobs.
+    Created(StudyRow),
+    /// The idempotency key was used before with the same study: that study (nothing new).
+    Existing(StudyRow),
+}
+
+/// One run of a stored study with its job.
+#[derive(Clone, Debug)]
+pub struct StudyRunRow {
+    /// Point index.
+    pub point: usize,
+    /// Seed index.
+    pub seed_index: usize,
+    /// Roughness seed.
+    pub seed: u64,
+    /// The job computing it.
+    pub job: JobRow,
+}
+
 impl JobRow {
     /// The stored spec, parsed and validated into the engine's scenario — the one parse of a
     /// stored spec. It was validated at submission, so a failure means the row is corrupt or

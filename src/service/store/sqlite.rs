@@ -1,6 +1,6 @@
 //! The SQLite store: one writer connection (every write transaction `BEGIN IMMEDIATE`) and a
 //! read pool, WAL journal, `synchronous = NORMAL`, an explicit busy timeout; migrations from
-//! `migrations/` embedded and applied at start-up. Queries are checked at run time (no
+//! `migrations/sqlite/` embedded and applied at start-up. Queries are checked at run time (no
 //! compile-time macros needing a live database).
 
 use std::str::FromStr;
@@ -12,8 +12,9 @@ use sqlx::sqlite::{
 use sqlx::{Row, Sqlite, Transaction};
 
 use super::{
-    Cancelled, Inserted, IterationSummary, JobCounts, JobId, JobRow, JobStatus, NewJob, ProfileRow,
-    SpectraRow, StoreError, blob_to_f64s, now_ms, rfc3339,
+    Cancelled, Inserted, IterationSummary, JobCounts, JobId, JobRow, JobStatus, NewJob, NewStudy,
+    ProfileRow, SpectraRow, StoreError, StudyInserted, StudyRow, StudyRunRow, blob_to_f64s, now_ms,
+    rfc3339,
 };
 use crate::service::config::ServeArgs;
 
@@ -29,6 +30,35 @@ pub struct Store {
 const JOB_COLUMNS: &str = "seq, id, name, status, spec_json, train_labels_json, iterations, \
      passes_per_iteration, iterations_done, cumulative_passes, attempts, max_attempts, \
      cancel_requested, error, created_ms, updated_ms, started_ms, finished_ms";
+
+const STUDY_COLUMNS: &str = "seq, id, name, spec_json, points_json, runs, created_ms";
+
+fn study_from_row(r: &sqlx::sqlite::SqliteRow) -> Result<StudyRow, sqlx::Error> {
+    let id: String = r.try_get("id")?;
+    Ok(StudyRow {
+        seq: r.try_get("seq")?,
+        id: id
+            .parse()
+            .map_err(|e: uuid::Error| sqlx::Error::ColumnDecode {
+                index: "id".into(),
+                source: e.into(),
+            })?,
+        name: r.try_get("name")?,
+        spec_json: r.try_get("spec_json")?,
+        points_json: r.try_get("points_json")?,
+        runs: r.try_get("runs")?,
+        created_ms: r.try_get("created_ms")?,
+    })
+}
+
+/// `JOB_COLUMNS` qualified with the table alias `j`.
+fn job_columns_of_j() -> String {
+    JOB_COLUMNS
+        .split(", ")
+        .map(|c| format!("j.{}", c.trim()))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
 
 fn job_from_row(r: &sqlx::sqlite::SqliteRow) -> Result<JobRow, sqlx::Error> {
     let status: String = r.try_get("status")?;
@@ -278,10 +308,18 @@ impl Store {
     /// job; [`StoreError::Conflict`]: not finished).
     pub async fn delete_job(&self, id: &JobId) -> Result<(), StoreError> {
         let mut tx = self.write_tx().await?;
-        let status: Option<String> = sqlx::query_scalar("SELECT status FROM jobs WHERE id = ?")
-            .bind(id.to_string())
-            .fetch_optional(&mut *tx)
-            .await?;
+        let row: Option<(String, Option<String>)> =
+            sqlx::query_as("SELECT status, study_id FROM jobs WHERE id = ?")
+                .bind(id.to_string())
+                .fetch_optional(&mut *tx)
+                .await?;
+        if let Some((_, Some(study))) = &row {
+            tx.rollback().await?;
+            return Err(StoreError::Conflict(format!(
+                "job {id} is a run of study {study}: delete the study"
+            )));
+        }
+        let status = row.map(|(s, _)| s);
         let out = match status.as_deref().and_then(JobStatus::parse) {
             None => Err(StoreError::NotFound(format!("job {id}"))),
             Some(s) if !s.is_terminal() => Err(StoreError::Conflict(format!(
@@ -393,5 +431,208 @@ impl Store {
             })
             .transpose();
         Ok(row?)
+    }
+
+    /// Inserts a study and all its jobs in one transaction. The idempotency key works as for
+    /// jobs (same key and same study: the existing study, nothing inserted; another study:
+    /// [`StoreError::Conflict`]). Runs with equal keys share one job. The queue limit of
+    /// single jobs does not apply: the study's own cap was checked at expansion.
+    pub async fn insert_study(&self, study: NewStudy) -> Result<StudyInserted, StoreError> {
+        let mut tx = self.write_tx().await?;
+        if let Some(key) = &study.idempotency_key {
+            let sql = format!("SELECT {STUDY_COLUMNS} FROM studies WHERE idempotency_key = ?");
+            let existing = sqlx::query(sqlx::AssertSqlSafe(sql))
+                .bind(key.clone())
+                .fetch_optional(&mut *tx)
+                .await?;
+            if let Some(row) = existing {
+                let row = study_from_row(&row)?;
+                tx.rollback().await?;
+                return if row.spec_json == study.spec_json {
+                    Ok(StudyInserted::Existing(row))
+                } else {
+                    Err(StoreError::Conflict(
+                        "this Idempotency-Key was used with another request body".to_string(),
+                    ))
+                };
+            }
+        }
+        let now = now_ms();
+        let study_id = JobId::new().to_string();
+        let sql = format!(
+            "INSERT INTO studies (id, name, spec_json, points_json, runs, idempotency_key, \
+             created_ms) VALUES (?, ?, ?, ?, ?, ?, ?) RETURNING {STUDY_COLUMNS}"
+        );
+        let row = sqlx::query(sqlx::AssertSqlSafe(sql))
+            .bind(study_id.clone())
+            .bind(study.name)
+            .bind(study.spec_json)
+            .bind(study.points_json)
+            .bind(i64::try_from(study.runs.len()).unwrap_or(i64::MAX))
+            .bind(study.idempotency_key)
+            .bind(now)
+            .fetch_one(&mut *tx)
+            .await?;
+        let row = study_from_row(&row)?;
+        let mut by_key: std::collections::HashMap<String, String> = Default::default();
+        for run in study.runs {
+            let job_id = match by_key.get(&run.key) {
+                Some(id) => id.clone(),
+                None => {
+                    let id = JobId::new().to_string();
+                    let job = run.job;
+                    sqlx::query(
+                        "INSERT INTO jobs (id, name, status, spec_json, train_labels_json, \
+                         iterations, passes_per_iteration, max_attempts, created_ms, updated_ms, \
+                         study_id) VALUES (?, ?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?)",
+                    )
+                    .bind(id.clone())
+                    .bind(job.name)
+                    .bind(job.spec_json)
+                    .bind(job.train_labels_json)
+                    .bind(i64::from(job.iterations))
+                    .bind(job.passes_per_iteration)
+                    .bind(i64::from(job.max_attempts))
+                    .bind(now)
+                    .bind(now)
+                    .bind(study_id.clone())
+                    .execute(&mut *tx)
+                    .await?;
+                    by_key.insert(run.key.clone(), id.clone());
+                    id
+                }
+            };
+            sqlx::query(
+                "INSERT INTO study_runs (study_id, point_index, seed_index, seed, point_key, \
+                 job_id) VALUES (?, ?, ?, ?, ?, ?)",
+            )
+            .bind(study_id.clone())
+            .bind(i64::try_from(run.point).unwrap_or(i64::MAX))
+            .bind(i64::try_from(run.seed_index).unwrap_or(i64::MAX))
+            .bind(i64::try_from(run.seed).unwrap_or(i64::MAX))
+            .bind(run.key)
+            .bind(job_id)
+            .execute(&mut *tx)
+            .await?;
+        }
+        tx.commit().await?;
+        Ok(StudyInserted::Created(row))
+    }
+
+    /// One study ([`StoreError::NotFound`] if there is none).
+    pub async fn study(&self, id: &JobId) -> Result<StudyRow, StoreError> {
+        let sql = format!("SELECT {STUDY_COLUMNS} FROM studies WHERE id = ?");
+        let row = sqlx::query(sqlx::AssertSqlSafe(sql))
+            .bind(id.to_string())
+            .fetch_optional(&self.reader)
+            .await?;
+        match row {
+            Some(r) => Ok(study_from_row(&r)?),
+            None => Err(StoreError::NotFound(format!("study {id}"))),
+        }
+    }
+
+    /// Studies newest first, strictly older than `before_seq`.
+    pub async fn list_studies(
+        &self,
+        before_seq: Option<i64>,
+        limit: u32,
+    ) -> Result<Vec<StudyRow>, StoreError> {
+        let sql = format!(
+            "SELECT {STUDY_COLUMNS} FROM studies WHERE (?1 IS NULL OR seq < ?1) \
+             ORDER BY seq DESC LIMIT ?2"
+        );
+        let rows = sqlx::query(sqlx::AssertSqlSafe(sql))
+            .bind(before_seq)
+            .bind(i64::from(limit))
+            .fetch_all(&self.reader)
+            .await?;
+        Ok(rows.iter().map(study_from_row).collect::<Result<_, _>>()?)
+    }
+
+    /// Every run of a study with its job, in (point, seed) order.
+    pub async fn study_runs(&self, id: &JobId) -> Result<Vec<StudyRunRow>, StoreError> {
+        let sql = format!(
+            "SELECT r.point_index, r.seed_index, r.seed, {} FROM study_runs r \
+             JOIN jobs j ON j.id = r.job_id WHERE r.study_id = ? \
+             ORDER BY r.point_index, r.seed_index",
+            job_columns_of_j()
+        );
+        let rows = sqlx::query(sqlx::AssertSqlSafe(sql))
+            .bind(id.to_string())
+            .fetch_all(&self.reader)
+            .await?;
+        let runs: Result<Vec<StudyRunRow>, sqlx::Error> = rows
+            .iter()
+            .map(|r| {
+                Ok(StudyRunRow {
+                    point: usize::try_from(r.try_get::<i64, _>("point_index")?).unwrap_or(0),
+                    seed_index: usize::try_from(r.try_get::<i64, _>("seed_index")?).unwrap_or(0),
+                    seed: u64::try_from(r.try_get::<i64, _>("seed")?).unwrap_or(0),
+                    job: job_from_row(r)?,
+                })
+            })
+            .collect();
+        Ok(runs?)
+    }
+
+    /// Cancels every queued job of a study at once and flags its running ones; the number of
+    /// jobs affected.
+    pub async fn cancel_study(&self, id: &JobId) -> Result<u64, StoreError> {
+        let mut tx = self.write_tx().await?;
+        let exists: Option<i64> = sqlx::query_scalar("SELECT seq FROM studies WHERE id = ?")
+            .bind(id.to_string())
+            .fetch_optional(&mut *tx)
+            .await?;
+        if exists.is_none() {
+            tx.rollback().await?;
+            return Err(StoreError::NotFound(format!("study {id}")));
+        }
+        let now = now_ms();
+        let n = sqlx::query(
+            "UPDATE jobs SET status = CASE status WHEN 'queued' THEN 'cancelled' ELSE status END, \
+             finished_ms = CASE status WHEN 'queued' THEN ?2 ELSE finished_ms END, \
+             cancel_requested = 1, updated_ms = ?2 \
+             WHERE study_id = ?1 AND status IN ('queued', 'running')",
+        )
+        .bind(id.to_string())
+        .bind(now)
+        .execute(&mut *tx)
+        .await?
+        .rows_affected();
+        tx.commit().await?;
+        Ok(n)
+    }
+
+    /// Deletes a study whose jobs have all finished, with its jobs and everything stored for
+    /// them ([`StoreError::Conflict`] while a job is queued or running: cancel it first).
+    pub async fn delete_study(&self, id: &JobId) -> Result<(), StoreError> {
+        let mut tx = self.write_tx().await?;
+        let exists: Option<i64> = sqlx::query_scalar("SELECT seq FROM studies WHERE id = ?")
+            .bind(id.to_string())
+            .fetch_optional(&mut *tx)
+            .await?;
+        if exists.is_none() {
+            tx.rollback().await?;
+            return Err(StoreError::NotFound(format!("study {id}")));
+        }
+        let active: i64 = sqlx::query_scalar(
+            "SELECT COUNT(*) FROM jobs WHERE study_id = ? AND status IN ('queued', 'running')",
+        )
+        .bind(id.to_string())
+        .fetch_one(&mut *tx)
+        .await?;
+        if active > 0 {
+            tx.rollback().await?;
+            return Err(StoreError::Conflict(format!(
+                "study {id} has {active} unfinished jobs: cancel it first"
+            )));
+        }
+        sqlx::query("DELETE FROM studies WHERE id = ?")
+            .bind(id.to_string())
+            .execute(&mut *tx)
+            .await?;
+        tx.commit().await?;
+        Ok(())
     }
 }

@@ -6,9 +6,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use railwear::service::config::ServeArgs;
-use railwear::service::launch;
-use tokio_util::sync::CancellationToken;
+use crate::helpers::TestApp;
 
 fn read(path: &str) -> String {
     let full = Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
@@ -200,26 +198,17 @@ async fn the_healthcheck_path_is_served_by_the_router() {
             .map(|(_, a)| a)
             .expect("a HEALTHCHECK"),
     );
-    let dir = tempfile::tempdir().expect("dir");
-    let db = dir.path().join("hc.db");
     // The probe carries no token: it must answer even with authentication on for reads.
-    let mut cfg = ServeArgs::with_db(format!("sqlite://{}", db.display()));
-    cfg.api_token = Some(railwear::service::config::ApiToken::new(
-        "docker-test-token",
-    ));
-    cfg.protect_reads = true;
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind");
-    let shutdown = CancellationToken::new();
-    let service = launch(listener, cfg, shutdown.clone())
-        .await
-        .expect("launch");
-    let url = format!("http://{}{path}", service.addr());
-    let r = reqwest::get(&url).await.expect("GET");
-    assert_eq!(r.status(), 200, "{url}");
-    shutdown.cancel();
-    service.wait().await;
+    let app = TestApp::spawn_with(|cfg| {
+        cfg.api_token = Some(railwear::service::config::ApiToken::new(
+            "docker-test-token",
+        ));
+        cfg.protect_reads = true;
+    })
+    .await;
+    let (status, _, _) = app.get(&path).await;
+    assert_eq!(status, 200, "{path}");
+    app.stop().await;
 }
 
 #[test]

@@ -18,141 +18,15 @@ use headless_chrome::protocol::cdp::Runtime::ConsoleAPICalledEventTypeOption;
 use headless_chrome::protocol::cdp::types::Event;
 use headless_chrome::{Browser, LaunchOptions, Tab};
 use railwear::chart::curve_lines;
-use railwear::service::config::{ApiToken, ServeArgs};
-use railwear::service::{Service, launch};
+use railwear::service::config::ApiToken;
 use serde_json::{Value, json};
-use tokio::runtime::Runtime;
-use tokio_util::sync::CancellationToken;
 
-/// Bound for anything a test waits for (jobs here take about a second; the bound only
-/// matters on a very slow machine).
-const WAIT: Duration = Duration::from_secs(120);
+use crate::helpers::{BlockingApp as App, WAIT, small_job};
 
-/// A service on 127.0.0.1:0 with a temporary SQLite file, on its own runtime so a blocking
-/// browser driver can run on the test thread.
-struct App {
-    rt: Runtime,
-    base: String,
-    shutdown: CancellationToken,
-    service: Option<Service>,
-    _dir: tempfile::TempDir,
-}
-
-impl App {
-    fn start() -> Self {
-        Self::start_with(|_| {})
-    }
-
-    fn start_with(adjust: impl FnOnce(&mut ServeArgs)) -> Self {
-        let rt = tokio::runtime::Builder::new_multi_thread()
-            .worker_threads(2)
-            .enable_all()
-            .build()
-            .expect("runtime");
-        let dir = tempfile::tempdir().expect("temp dir");
-        let mut cfg = ServeArgs::with_db(format!(
-            "sqlite://{}",
-            dir.path().join("railwear.db").display()
-        ));
-        cfg.poll_ms = 100;
-        adjust(&mut cfg);
-        let shutdown = CancellationToken::new();
-        let service = rt.block_on(async {
-            let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-                .await
-                .expect("bind");
-            launch(listener, cfg, shutdown.clone())
-                .await
-                .expect("launch")
-        });
-        let base = format!("http://{}", service.addr());
-        Self {
-            rt,
-            base,
-            shutdown,
-            service: Some(service),
-            _dir: dir,
-        }
-    }
-
-    fn get(&self, path: &str) -> (u16, String, String) {
-        let url = format!("{}{}", self.base, path);
-        self.rt.block_on(async {
-            let r = reqwest::get(&url).await.expect("GET");
-            let status = r.status().as_u16();
-            let ct = r
-                .headers()
-                .get("content-type")
-                .and_then(|v| v.to_str().ok())
-                .unwrap_or("")
-                .to_string();
-            (status, ct, r.text().await.expect("body"))
-        })
-    }
-
-    fn submit(&self, body: &Value) -> String {
-        let url = format!("{}/v1/jobs", self.base);
-        self.rt.block_on(async {
-            let r = reqwest::Client::new()
-                .post(&url)
-                .json(body)
-                .send()
-                .await
-                .expect("POST");
-            assert_eq!(r.status().as_u16(), 201);
-            let v: Value = r.json().await.expect("json");
-            v["id"].as_str().expect("id").to_string()
-        })
-    }
-
-    /// POST without a body; the status code.
-    fn post(&self, path: &str) -> u16 {
-        let url = format!("{}{}", self.base, path);
-        self.rt.block_on(async {
-            let r = reqwest::Client::new()
-                .post(&url)
-                .send()
-                .await
-                .expect("POST");
-            r.status().as_u16()
-        })
-    }
-
-    fn wait_finished(&self, id: &str) -> Value {
-        let start = Instant::now();
-        loop {
-            let (status, _, body) = self.get(&format!("/v1/jobs/{id}"));
-            assert_eq!(status, 200, "{body}");
-            let job: Value = serde_json::from_str(&body).expect("json");
-            if job["status"] == "succeeded" {
-                return job;
-            }
-            assert!(
-                !matches!(job["status"].as_str(), Some("failed" | "cancelled")),
-                "{job}"
-            );
-            assert!(start.elapsed() < WAIT, "job {id} did not finish: {job}");
-            std::thread::sleep(Duration::from_millis(50));
-        }
-    }
-}
-
-impl Drop for App {
-    fn drop(&mut self) {
-        self.shutdown.cancel();
-        if let Some(s) = self.service.take() {
-            self.rt.block_on(s.wait());
-        }
-    }
-}
-
-fn small_job(name: &str, iterations: u32) -> Value {
-    json!({
-        "name": name,
-        "traffic": [{ "train": "regional", "share": 1.0 }],
-        "iterations": iterations,
-        "passes_per_iteration": 1e4
-    })
+fn named_job(name: &str, iterations: u32) -> Value {
+    let mut job = small_job(iterations);
+    job["name"] = json!(name);
+    job
 }
 
 #[test]
@@ -172,19 +46,21 @@ fn pages_and_assets_are_served_with_their_types() {
     let d: Value = serde_json::from_str(&body).expect("json");
     assert_eq!(d["iterations"], 10);
     assert_eq!(d["traffic"][0]["share"], 0.44);
-    // A job page for any well-formed id is the shell (the script reports a missing job); a
-    // malformed id is a 404 problem.
-    let (s, ct, _) = app.get("/ui/jobs/0000-abcd");
+    // A job page for any well-formed id (a UUID) is the shell (the script reports a missing
+    // job); anything else names no job: a 404 problem.
+    let (s, ct, _) = app.get("/ui/jobs/00000000-0000-4000-8000-000000000000");
     assert_eq!((s, ct.starts_with("text/html")), (200, true));
-    let (s, ct, _) = app.get("/ui/jobs/not%20an%20id");
-    assert_eq!((s, ct.as_str()), (404, "application/problem+json"));
+    for bad in ["not%20an%20id", "0000-abcd"] {
+        let (s, ct, _) = app.get(&format!("/ui/jobs/{bad}"));
+        assert_eq!((s, ct.as_str()), (404, "application/problem+json"), "{bad}");
+    }
 }
 
 #[test]
 fn job_receptance_and_charts_follow_the_job() {
     let app = App::start();
     // A non-canonical track: stiff pads, 0.65 m bays. The receptance is that track's.
-    let mut spec = small_job("charts", 2);
+    let mut spec = named_job("charts", 2);
     spec["track"] = json!({ "pads": "stiff", "sleeper_spacing_m": 0.65 });
     let id = app.submit(&spec);
     let (s, _, body) = app.get(&format!("/v1/jobs/{id}/receptance?points=50"));
@@ -507,8 +383,8 @@ fn dashboard_in_a_real_browser() {
     // job is certainly still queued when its page opens and subscribes; cancelling the long
     // job then lets it run while the page watches. Every iteration must reach the page, in
     // order, over the event stream.
-    let blocker = app.submit(&small_job("blocker", 1000));
-    let live = app.submit(&small_job("followed live", 4));
+    let blocker = app.submit(&named_job("blocker", 1000));
+    let live = app.submit(&named_job("followed live", 4));
     page.goto(&format!("{}/ui/jobs/{live}", app.base));
     wait_true(
         tab,

@@ -1,0 +1,471 @@
+//! `/v1/studies`: submit a study (with `Idempotency-Key`; expanded into ordinary jobs in one
+//! transaction), list, show (counts by status, progress over every run), cancel and delete
+//! (reaching every run), an SSE progress stream, and the results table (JSON or
+//! `?format=csv`).
+
+use std::collections::{BTreeMap, HashSet};
+use std::convert::Infallible;
+use std::time::Duration;
+
+use axum::Router;
+use axum::body::Bytes;
+use axum::extract::State;
+use axum::extract::rejection::BytesRejection;
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::response::sse::{Event, KeepAlive, Sse};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use futures_util::stream::{self, Stream};
+use serde::{Deserialize, Serialize};
+use serde_json::value::RawValue;
+use tokio::sync::broadcast;
+
+use super::jobs::{check_service_caps, idempotency_key, require_json};
+use crate::engine::context::TrackKey;
+use crate::engine::study::{Expanded, parse_study};
+use crate::service::AppState;
+use crate::service::error::ApiError;
+use crate::service::extract::{ApiQuery, JobIdPath, Page};
+use crate::service::store::{
+    JobId, JobStatus, NewJob, NewStudy, NewStudyRun, StudyInserted, StudyRow, StudyRunRow, rfc3339,
+};
+use crate::service::study_results::study_results;
+
+/// Routes of this resource.
+pub fn routes() -> Router<AppState> {
+    Router::new()
+        .route("/v1/studies", post(submit).get(list))
+        .route("/v1/studies/{id}", get(show).delete(remove))
+        .route("/v1/studies/{id}/cancel", post(cancel))
+        .route("/v1/studies/{id}/events", get(events))
+        .route("/v1/studies/{id}/results", get(results))
+}
+
+/// A point as stored with the study (for views and charts).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PointSummary {
+    /// Point index.
+    pub index: usize,
+    /// Axis values.
+    pub values: Vec<serde_json::Value>,
+    /// Whether it is a baseline.
+    pub baseline: bool,
+    /// The point it is compared with.
+    pub baseline_point: Option<usize>,
+}
+
+/// Progress of a study over all its runs.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct StudyProgress {
+    /// Runs (points × seeds).
+    pub runs: usize,
+    /// Distinct jobs (identical runs share one).
+    pub jobs: usize,
+    /// Jobs by status.
+    pub by_status: BTreeMap<&'static str, usize>,
+    /// Iterations stored over all jobs.
+    pub iterations_done: i64,
+    /// Iterations of all jobs.
+    pub iterations: i64,
+    /// iterations_done / iterations (0 to 1).
+    pub fraction: f64,
+}
+
+/// A study as the API shows it.
+#[derive(Serialize)]
+pub struct StudyView {
+    id: JobId,
+    name: String,
+    /// `queued`, `running`, `succeeded`, `failed` (a run failed) or `cancelled`.
+    status: &'static str,
+    progress: StudyProgress,
+    points: Vec<PointSummary>,
+    created_at: String,
+    links: StudyLinks,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spec: Option<Box<RawValue>>,
+}
+
+#[derive(Serialize)]
+struct StudyLinks {
+    #[serde(rename = "self")]
+    this: String,
+    results: String,
+    events: String,
+    jobs: Vec<JobId>,
+}
+
+/// Progress and status of the runs of a study.
+fn progress(runs: &[StudyRunRow]) -> (StudyProgress, &'static str) {
+    let mut seen = HashSet::new();
+    let mut by_status: BTreeMap<&'static str, usize> = BTreeMap::new();
+    let (mut done, mut total) = (0i64, 0i64);
+    for r in runs {
+        if seen.insert(r.job.id) {
+            *by_status.entry(r.job.status.as_str()).or_default() += 1;
+            done += r.job.iterations_done;
+            total += r.job.iterations;
+        }
+    }
+    let count = |s: JobStatus| by_status.get(s.as_str()).copied().unwrap_or(0);
+    let status = if count(JobStatus::Running) > 0
+        || (count(JobStatus::Queued) > 0 && seen.len() > count(JobStatus::Queued))
+    {
+        "running"
+    } else if count(JobStatus::Queued) > 0 {
+        "queued"
+    } else if count(JobStatus::Failed) > 0 {
+        "failed"
+    } else if count(JobStatus::Cancelled) > 0 {
+        "cancelled"
+    } else {
+        "succeeded"
+    };
+    (
+        StudyProgress {
+            runs: runs.len(),
+            jobs: seen.len(),
+            by_status,
+            iterations_done: done,
+            iterations: total,
+            fraction: if total > 0 {
+                done as f64 / total as f64
+            } else {
+                0.0
+            },
+        },
+        status,
+    )
+}
+
+fn view(row: &StudyRow, runs: &[StudyRunRow], with_spec: bool) -> Result<StudyView, ApiError> {
+    let (progress, status) = progress(runs);
+    let points: Vec<PointSummary> = serde_json::from_str(&row.points_json)
+        .map_err(|e| ApiError::Internal(format!("points of study {}: {e}", row.id)))?;
+    let base = format!("/v1/studies/{}", row.id);
+    let mut jobs: Vec<JobId> = Vec::new();
+    for r in runs {
+        if !jobs.contains(&r.job.id) {
+            jobs.push(r.job.id);
+        }
+    }
+    Ok(StudyView {
+        id: row.id,
+        name: row.name.clone(),
+        status,
+        progress,
+        points,
+        created_at: rfc3339(row.created_ms),
+        links: StudyLinks {
+            results: format!("{base}/results"),
+            events: format!("{base}/events"),
+            this: base,
+            jobs,
+        },
+        spec: if with_spec {
+            RawValue::from_string(row.spec_json.clone()).ok()
+        } else {
+            None
+        },
+    })
+}
+
+fn json(status: StatusCode, body: &impl Serialize) -> Response {
+    (status, axum::Json(body)).into_response()
+}
+
+/// Expands a study body: 400 if it is not JSON, 422 naming the field otherwise.
+fn parse_body(body: &[u8], max_runs: usize) -> Result<Expanded, ApiError> {
+    let text = std::str::from_utf8(body)
+        .map_err(|e| ApiError::MalformedJson(format!("the body is not UTF-8: {e}")))?;
+    if let Err(syntax) = serde_json::from_str::<serde::de::IgnoredAny>(text) {
+        return Err(ApiError::MalformedJson(syntax.to_string()));
+    }
+    let spec = parse_study(text).map_err(|e| ApiError::Validation {
+        field: e.field,
+        message: e.message,
+    })?;
+    spec.expand(max_runs).map_err(|e| ApiError::Validation {
+        field: e.field,
+        message: e.message,
+    })
+}
+
+async fn submit(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Response, ApiError> {
+    require_json(&headers)?;
+    let body = body?;
+    let key = idempotency_key(&headers)?;
+    let study = parse_body(&body, state.config.max_study_runs as usize)?;
+    // The service's caps, once per distinct track and iteration count.
+    let mut checked = HashSet::new();
+    for run in &study.runs {
+        let s = &run.scenario;
+        if checked.insert((TrackKey::of(&s.track, &s.spec.modal), s.spec.iterations)) {
+            check_service_caps(s, &state.config)
+                .await
+                .map_err(|e| match e {
+                    ApiError::Validation { field, message } => ApiError::Validation {
+                        field: format!("points[{}].{field}", run.point),
+                        message,
+                    },
+                    other => other,
+                })?;
+        }
+    }
+    let internal = |e: serde_json::Error| ApiError::Internal(e.to_string());
+    let points: Vec<PointSummary> = study
+        .points
+        .iter()
+        .map(|p| PointSummary {
+            index: p.index,
+            values: p.values.clone(),
+            baseline: p.baseline,
+            baseline_point: p.baseline_point,
+        })
+        .collect();
+    let mut runs = Vec::with_capacity(study.runs.len());
+    for run in &study.runs {
+        let s = &run.scenario;
+        let labels: Vec<&str> = s.trains.iter().map(|t| t.label.as_str()).collect();
+        runs.push(NewStudyRun {
+            point: run.point,
+            seed_index: run.seed_index,
+            seed: run.seed,
+            key: run.key.clone(),
+            job: NewJob {
+                name: s.spec.name.clone(),
+                spec_json: serde_json::to_string(&s.spec).map_err(internal)?,
+                train_labels_json: serde_json::to_string(&labels).map_err(internal)?,
+                iterations: s.spec.iterations,
+                passes_per_iteration: s.spec.passes_per_iteration,
+                max_attempts: state.config.max_attempts,
+                idempotency_key: None,
+                max_queued: None,
+            },
+        });
+    }
+    let new = NewStudy {
+        name: study.spec.name.clone(),
+        spec_json: serde_json::to_string(&study.spec).map_err(internal)?,
+        points_json: serde_json::to_string(&points).map_err(internal)?,
+        idempotency_key: key,
+        runs,
+    };
+    let (status, row) = match state.store.insert_study(new).await? {
+        StudyInserted::Created(row) => {
+            tracing::info!(study_id = %row.id, runs = row.runs, "study queued");
+            state.hub.job_submitted();
+            (StatusCode::CREATED, row)
+        }
+        StudyInserted::Existing(row) => (StatusCode::OK, row),
+    };
+    let runs = state.store.study_runs(&row.id).await?;
+    let mut resp = json(status, &view(&row, &runs, true)?);
+    if let Ok(loc) = HeaderValue::from_str(&format!("/v1/studies/{}", row.id)) {
+        resp.headers_mut().insert(header::LOCATION, loc);
+    }
+    Ok(resp)
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ListQuery {
+    limit: Option<u32>,
+    cursor: Option<String>,
+}
+
+#[derive(Serialize)]
+struct StudyPage {
+    items: Vec<StudyView>,
+    next_cursor: Option<String>,
+}
+
+async fn list(
+    State(state): State<AppState>,
+    ApiQuery(q): ApiQuery<ListQuery>,
+) -> Result<Response, ApiError> {
+    let page = Page::parse(q.limit, q.cursor.as_deref(), 20, 100)?;
+    let rows = state.store.list_studies(page.cursor, page.limit).await?;
+    let next_cursor = page.next_cursor(&rows, |r| r.seq);
+    let mut items = Vec::with_capacity(rows.len());
+    for row in &rows {
+        let runs = state.store.study_runs(&row.id).await?;
+        items.push(view(row, &runs, false)?);
+    }
+    Ok(json(StatusCode::OK, &StudyPage { items, next_cursor }))
+}
+
+async fn show(
+    State(state): State<AppState>,
+    JobIdPath(id): JobIdPath,
+) -> Result<Response, ApiError> {
+    let row = state.store.study(&id).await?;
+    let runs = state.store.study_runs(&id).await?;
+    Ok(json(StatusCode::OK, &view(&row, &runs, true)?))
+}
+
+async fn cancel(
+    State(state): State<AppState>,
+    JobIdPath(id): JobIdPath,
+) -> Result<Response, ApiError> {
+    state.store.cancel_study(&id).await?;
+    let row = state.store.study(&id).await?;
+    let runs = state.store.study_runs(&id).await?;
+    for r in &runs {
+        state.hub.job_changed(&r.job.id);
+    }
+    Ok(json(StatusCode::ACCEPTED, &view(&row, &runs, false)?))
+}
+
+async fn remove(
+    State(state): State<AppState>,
+    JobIdPath(id): JobIdPath,
+) -> Result<Response, ApiError> {
+    let runs = state.store.study_runs(&id).await?;
+    state.store.delete_study(&id).await?;
+    for r in &runs {
+        state.hub.job_changed(&r.job.id);
+    }
+    Ok(StatusCode::NO_CONTENT.into_response())
+}
+
+/// Output format of the results.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+enum Format {
+    #[default]
+    Json,
+    Csv,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ResultsQuery {
+    format: Option<Format>,
+}
+
+async fn results(
+    State(state): State<AppState>,
+    JobIdPath(id): JobIdPath,
+    ApiQuery(q): ApiQuery<ResultsQuery>,
+) -> Result<Response, ApiError> {
+    let row = state.store.study(&id).await?;
+    let results = study_results(&state, &row).await?;
+    Ok(match q.format.unwrap_or_default() {
+        Format::Json => json(StatusCode::OK, &*results),
+        Format::Csv => (
+            StatusCode::OK,
+            [(
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/csv; charset=utf-8"),
+            )],
+            results.to_csv(),
+        )
+            .into_response(),
+    })
+}
+
+/// Fallback re-read period when no notification arrives.
+const POLL: Duration = Duration::from_secs(5);
+
+struct Cursor {
+    state: AppState,
+    id: JobId,
+    jobs: HashSet<JobId>,
+    last: Option<StudyProgress>,
+    rx: broadcast::Receiver<JobId>,
+    done: bool,
+}
+
+impl Cursor {
+    /// The next event: a `progress` event whenever the progress changed (event id = the
+    /// iterations stored so far), then one `end` event when every job has finished.
+    async fn next(mut self) -> Option<(Result<Event, Infallible>, Self)> {
+        loop {
+            if self.done || self.state.shutdown.is_cancelled() {
+                return None;
+            }
+            let read = async {
+                let row = self.state.store.study(&self.id).await?;
+                let runs = self.state.store.study_runs(&self.id).await?;
+                Ok::<_, ApiError>((row, runs))
+            };
+            match read.await {
+                Ok((row, runs)) => {
+                    self.jobs = runs.iter().map(|r| r.job.id).collect();
+                    let (p, status) = progress(&runs);
+                    let finished = runs.iter().all(|r| r.job.status.is_terminal());
+                    if self.last.as_ref() != Some(&p) {
+                        self.last = Some(p.clone());
+                        let e = Event::default()
+                            .event("progress")
+                            .id(p.iterations_done.to_string());
+                        let data = serde_json::json!({ "status": status, "progress": p });
+                        if let Ok(e) = e.json_data(data) {
+                            return Some((Ok(e), self));
+                        }
+                    }
+                    if finished {
+                        self.done = true;
+                        let e = match view(&row, &runs, false)
+                            .ok()
+                            .and_then(|v| Event::default().event("end").json_data(v).ok())
+                        {
+                            Some(e) => e,
+                            None => Event::default().event("end").data("{}"),
+                        };
+                        return Some((Ok(e), self));
+                    }
+                }
+                Err(ApiError::NotFound(_)) => {
+                    self.done = true;
+                    let e = Event::default().event("end").data("{\"deleted\":true}");
+                    return Some((Ok(e), self));
+                }
+                Err(e) => tracing::warn!(error = %e, "study event stream read failed"),
+            }
+            let deadline = tokio::time::sleep(POLL);
+            tokio::pin!(deadline);
+            loop {
+                tokio::select! {
+                    _ = self.state.shutdown.cancelled() => return None,
+                    _ = &mut deadline => break,
+                    msg = self.rx.recv() => match msg {
+                        Ok(id) if self.jobs.contains(&id) => break,
+                        Ok(_) => {}
+                        Err(broadcast::error::RecvError::Lagged(_)) => break,
+                        Err(broadcast::error::RecvError::Closed) => return None,
+                    },
+                }
+            }
+        }
+    }
+}
+
+fn stream_of(cursor: Cursor) -> impl Stream<Item = Result<Event, Infallible>> {
+    stream::unfold(cursor, Cursor::next)
+}
+
+async fn events(
+    State(state): State<AppState>,
+    JobIdPath(id): JobIdPath,
+) -> Result<Response, ApiError> {
+    // Subscribe before the first read so that no change in between is missed.
+    let rx = state.hub.subscribe();
+    state.store.study(&id).await?;
+    let cursor = Cursor {
+        state,
+        id,
+        jobs: HashSet::new(),
+        last: None,
+        rx,
+        done: false,
+    };
+    Ok(Sse::new(stream_of(cursor))
+        .keep_alive(KeepAlive::default())
+        .into_response())
+}
