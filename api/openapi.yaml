@@ -17,9 +17,11 @@ info:
     `Authorization: Bearer TOKEN` on every write (POST, PUT, PATCH, DELETE); with
     `--protect-reads` also on every read except `/healthz`, `/readyz`, `/openapi.yaml`, `/`
     and `/ui/...`. A missing or wrong token is a 401 (`urn:railwear:problem:unauthorized`)
-    with `WWW-Authenticate: Bearer`. Without a token the service is open. Operations list
-    `bearerAuth` as required (writes), optional (reads: it depends on `--protect-reads`) or
-    not at all (the public paths).
+    with `WWW-Authenticate: Bearer`. Without a token the service is open, so no operation
+    requires `bearerAuth` unconditionally: every non-public operation lists it as optional
+    (`security: [{}, {bearerAuth: []}]`), and its `x-railwear-auth` says when the token is
+    needed: `api-token` (writes: whenever the service has `--api-token`) or `protect-reads`
+    (reads: only with `--protect-reads`). The public paths list no security at all.
 
     Limits (flags of `railwear serve`, each also a `RAILWEAR_*` variable): bodies over
     `--body-limit` (256 KiB) are a 413; a request whose response has not started within
@@ -42,7 +44,8 @@ paths:
     post:
       tags: [jobs]
       operationId: submitJob
-      security: [ { bearerAuth: [] } ]
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
       summary: Queue a job.
       description: |
         The body is a job spec (every field optional; defaults are the paper's mixed-traffic
@@ -86,6 +89,7 @@ paths:
               schema: { $ref: '#/components/schemas/Job' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '408': { $ref: '#/components/responses/Timeout' }
         '409': { $ref: '#/components/responses/Problem' }
         '413': { $ref: '#/components/responses/Problem' }
         '415': { $ref: '#/components/responses/Problem' }
@@ -95,6 +99,7 @@ paths:
       tags: [jobs]
       operationId: listJobs
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: List jobs, newest first.
       parameters:
         - name: status
@@ -122,6 +127,7 @@ paths:
       tags: [jobs]
       operationId: getJob
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: One job with its progress and normalised spec.
       responses:
         '200':
@@ -134,7 +140,8 @@ paths:
     delete:
       tags: [jobs]
       operationId: deleteJob
-      security: [ { bearerAuth: [] } ]
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
       summary: Delete a finished job and everything stored for it.
       responses:
         '204': { description: Deleted. }
@@ -147,7 +154,8 @@ paths:
     post:
       tags: [jobs]
       operationId: cancelJob
-      security: [ { bearerAuth: [] } ]
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
       summary: Cancel a job.
       description: A queued job is cancelled at once (200); a running job stops before its next iteration (202).
       responses:
@@ -171,12 +179,16 @@ paths:
       tags: [jobs]
       operationId: jobEvents
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: Live progress as Server-Sent Events.
       description: |
         One `iteration` event per stored iteration (`id` = iteration number, `data` = an
-        `IterationSummary`), then one `end` event (`data` = the final `Job`) and the stream
-        closes. Reconnect with `Last-Event-ID` to resume after that iteration. Streams end when
-        the service shuts down.
+        `IterationSummary`), then one `end` event (`data` = the final `Job`, or
+        `{"deleted":true}` if the job was deleted meanwhile) and the stream closes. Reconnect
+        with `Last-Event-ID` to resume after that iteration. Keep-alive comments may come in
+        between. Streams end when the service shuts down. The `text/event-stream` schema
+        describes one event (OpenAPI 3.1: `schema` of an event stream is per event), with the
+        JSON carried in `data` given by `contentMediaType` / `contentSchema`.
       parameters:
         - name: Last-Event-ID
           in: header
@@ -186,7 +198,7 @@ paths:
           description: An event stream.
           content:
             text/event-stream:
-              schema: { type: string }
+              schema: { $ref: '#/components/schemas/JobEvent' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
@@ -197,6 +209,7 @@ paths:
       tags: [results]
       operationId: listIterations
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: Stored iterations, in order (summaries).
       parameters:
         - name: limit
@@ -225,6 +238,7 @@ paths:
       tags: [results]
       operationId: getIteration
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: Everything the engine produced in one iteration.
       responses:
         '200':
@@ -242,6 +256,7 @@ paths:
       tags: [results]
       operationId: getSpectra
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: A band × iteration matrix for a heat map or waterfall chart.
       parameters:
         - name: quantity
@@ -271,6 +286,7 @@ paths:
       tags: [results]
       operationId: getProfile
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: The rail profile over the result window after an iteration.
       parameters:
         - name: iteration
@@ -295,6 +311,7 @@ paths:
       tags: [reference]
       operationId: getReceptance
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: Point receptances of the canonical track (same JSON as `railwear receptance`).
       parameters:
         - name: pads
@@ -325,12 +342,14 @@ paths:
               schema: { $ref: '#/components/schemas/Receptance' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '408': { $ref: '#/components/responses/Timeout' }
         '422': { $ref: '#/components/responses/Problem' }
   /v1/reference/roughness-limit:
     get:
       tags: [reference]
       operationId: getRoughnessLimit
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: The ISO 3095:2013 rail roughness limit.
       responses:
         '200':
@@ -346,6 +365,7 @@ paths:
       tags: [results]
       operationId: getJobReceptance
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: Point receptances of the job's own track (its spec may change any track parameter).
       description: |
         Above the sleeper nearest the middle of the rail and at the neighbouring mid-span,
@@ -375,6 +395,7 @@ paths:
               schema: { $ref: '#/components/schemas/TrackReceptance' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '408': { $ref: '#/components/responses/Timeout' }
         '404': { $ref: '#/components/responses/Problem' }
         '422': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/charts/{chart}:
@@ -388,6 +409,7 @@ paths:
       tags: [results]
       operationId: getJobChart
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       summary: A chart of the job as SVG (what the dashboard shows).
       description: |
         `roughness.svg`: band levels (dB re 1 µm) of the initial profile and of up to 8 stored
@@ -501,10 +523,18 @@ paths:
       summary: This document.
       responses:
         '200':
-          description: OpenAPI 3.1 (YAML).
+          description: OpenAPI 3.1 (YAML), byte for byte the repository's `api/openapi.yaml`.
           content:
             application/yaml:
-              schema: { type: string }
+              schema:
+                type: object
+                description: The parsed document (a YAML mapping).
+                required: [openapi, info, paths, components]
+                properties:
+                  openapi: { type: string, enum: [3.1.0] }
+                  info: { type: object, required: [title, version] }
+                  paths: { type: object }
+                  components: { type: object }
   /metrics:
     get:
       tags: [operations]
@@ -518,6 +548,7 @@ paths:
         authentication) and the main listener answers 404; on the main listener it follows
         `--protect-reads`.
       security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
       responses:
         '200':
           description: The exposition.
@@ -553,6 +584,15 @@ components:
       content:
         application/problem+json:
           schema: { $ref: '#/components/schemas/Problem' }
+    Timeout:
+      description: |
+        The response did not start within `--request-timeout-secs` (default 30 s;
+        `urn:railwear:problem:timeout`): a stalled request body, or a receptance of many
+        points on a loaded machine (the direct route costs about 0.1 ms per frequency
+        on an idle machine).
+      content:
+        application/problem+json:
+          schema: { $ref: '#/components/schemas/Problem' }
     TooManyRequests:
       description: The queue is full (`urn:railwear:problem:too-many-requests`).
       headers:
@@ -574,6 +614,41 @@ components:
         field:
           type: string
           description: For 422 validation problems, the JSON path of the field (e.g. `traffic[1].share`; empty for the whole document).
+    JobEvent:
+      type: object
+      description: |
+        One Server-Sent Event of `GET /v1/jobs/{id}/events`, as a client parses it: `event`,
+        `data` (the text of its data lines), `id` where one was sent (or carried over from an
+        earlier event). `data` is JSON except in the `error` event.
+      required: [event, data]
+      properties:
+        event: { type: string, enum: [iteration, end, error] }
+        data: { type: string }
+        id: { type: string, pattern: '^[0-9]+$', description: 'The iteration number.' }
+        retry: { type: integer, minimum: 0 }
+      oneOf:
+        - description: A stored iteration; `id` is its number.
+          required: [id]
+          properties:
+            event: { const: iteration }
+            data:
+              contentMediaType: application/json
+              contentSchema: { $ref: '#/components/schemas/IterationSummary' }
+        - description: The job is finished (the final job) or was deleted; the stream closes.
+          properties:
+            event: { const: end }
+            data:
+              contentMediaType: application/json
+              contentSchema:
+                anyOf:
+                  - { $ref: '#/components/schemas/Job' }
+                  - type: object
+                    required: [deleted]
+                    properties:
+                      deleted: { const: true }
+        - description: An event that could not be serialised (`data` is a plain message).
+          properties:
+            event: { const: error }
     JobStatus:
       type: string
       enum: [queued, running, succeeded, failed, cancelled]

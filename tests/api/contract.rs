@@ -218,7 +218,8 @@ fn authentication_and_limits_are_documented() {
     let scheme = &doc["components"]["securitySchemes"]["bearerAuth"];
     assert_eq!(scheme["type"], "http");
     assert_eq!(scheme["scheme"], "bearer");
-    let required = json!([{ "bearerAuth": [] }]);
+    // The default service is open, so no operation requires the token unconditionally:
+    // every non-public one lists it as optional, and `x-railwear-auth` says when it is needed.
     let optional = json!([{}, { "bearerAuth": [] }]);
     for (method, path) in SERVED {
         let op = &doc["paths"][path][method];
@@ -233,17 +234,19 @@ fn authentication_and_limits_are_documented() {
             unauthorized["$ref"], "#/components/responses/Unauthorized",
             "{method} {path} must document 401"
         );
-        if *method == "get" {
-            assert_eq!(
-                security, &optional,
-                "{method} {path}: depends on --protect-reads"
-            );
+        assert_eq!(
+            security, &optional,
+            "{method} {path}: the token is optional on the default (open) service"
+        );
+        let when = if *method == "get" {
+            "protect-reads"
         } else {
-            assert_eq!(
-                security, &required,
-                "{method} {path}: writes need the token"
-            );
-        }
+            "api-token"
+        };
+        assert_eq!(
+            op["x-railwear-auth"], when,
+            "{method} {path}: reads need the token with --protect-reads, writes with --api-token"
+        );
     }
     let www = &doc["components"]["responses"]["Unauthorized"]["headers"]["WWW-Authenticate"];
     assert!(www.is_object(), "401 documents WWW-Authenticate");
