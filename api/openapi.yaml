@@ -533,6 +533,8 @@ paths:
                 properties:
                   openapi: { type: string, enum: [3.1.0] }
                   info: { type: object, required: [title, version] }
+                  servers: { type: array, items: { type: object } }
+                  tags: { type: array, items: { type: object } }
                   paths: { type: object }
                   components: { type: object }
   /metrics:
@@ -615,40 +617,53 @@ components:
           type: string
           description: For 422 validation problems, the JSON path of the field (e.g. `traffic[1].share`; empty for the whole document).
     JobEvent:
-      type: object
       description: |
         One Server-Sent Event of `GET /v1/jobs/{id}/events`, as a client parses it: `event`,
-        `data` (the text of its data lines), `id` where one was sent (or carried over from an
-        earlier event). `data` is JSON except in the `error` event.
+        `data` (the text of its data lines) and `id` where one was sent (a client may carry an
+        earlier `id` over). `data` is JSON except in the `error` event.
+      oneOf:
+        - $ref: '#/components/schemas/IterationEvent'
+        - $ref: '#/components/schemas/EndEvent'
+        - $ref: '#/components/schemas/ErrorEvent'
+    IterationEvent:
+      type: object
+      description: A stored iteration; `id` is its number (resume with `Last-Event-ID`).
+      required: [event, id, data]
+      properties:
+        event: { type: string, const: iteration }
+        id: { type: string, pattern: '^[0-9]+$' }
+        data:
+          type: string
+          contentMediaType: application/json
+          contentSchema: { $ref: '#/components/schemas/IterationSummary' }
+        retry: { type: integer, minimum: 0 }
+    EndEvent:
+      type: object
+      description: The job is finished (`data` = the final job) or was deleted; the stream closes.
       required: [event, data]
       properties:
-        event: { type: string, enum: [iteration, end, error] }
-        data: { type: string }
-        id: { type: string, pattern: '^[0-9]+$', description: 'The iteration number.' }
+        event: { type: string, const: end }
+        id: { type: string, pattern: '^[0-9]+$' }
+        data:
+          type: string
+          contentMediaType: application/json
+          contentSchema:
+            anyOf:
+              - { $ref: '#/components/schemas/Job' }
+              - type: object
+                required: [deleted]
+                properties:
+                  deleted: { type: boolean, const: true }
         retry: { type: integer, minimum: 0 }
-      oneOf:
-        - description: A stored iteration; `id` is its number.
-          required: [id]
-          properties:
-            event: { const: iteration }
-            data:
-              contentMediaType: application/json
-              contentSchema: { $ref: '#/components/schemas/IterationSummary' }
-        - description: The job is finished (the final job) or was deleted; the stream closes.
-          properties:
-            event: { const: end }
-            data:
-              contentMediaType: application/json
-              contentSchema:
-                anyOf:
-                  - { $ref: '#/components/schemas/Job' }
-                  - type: object
-                    required: [deleted]
-                    properties:
-                      deleted: { const: true }
-        - description: An event that could not be serialised (`data` is a plain message).
-          properties:
-            event: { const: error }
+    ErrorEvent:
+      type: object
+      description: An event that could not be serialised; `data` is a plain message.
+      required: [event, data]
+      properties:
+        event: { type: string, const: error }
+        id: { type: string, pattern: '^[0-9]+$' }
+        data: { type: string }
+        retry: { type: integer, minimum: 0 }
     JobStatus:
       type: string
       enum: [queued, running, succeeded, failed, cancelled]

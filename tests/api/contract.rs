@@ -1,7 +1,8 @@
 //! The OpenAPI contract: every served route is documented, every documented operation is
 //! served, and the main responses validate against the document's schemas (a small JSON
-//! Schema subset: $ref, type, enum, required, properties, additionalProperties: false, items,
-//! minItems/maxItems, minimum/maximum, oneOf).
+//! Schema subset: $ref, type, enum, const, required, properties, additionalProperties: false,
+//! items, minItems/maxItems, minimum/maximum, oneOf, anyOf, and contentMediaType
+//! `application/json` with contentSchema for JSON carried in a string, as in the SSE events).
 
 use serde_json::{Value, json};
 
@@ -77,6 +78,29 @@ fn validate(doc: &Value, schema: &Value, v: &Value, path: &str, errors: &mut Vec
         });
         if ok.count() != 1 {
             errors.push(format!("{path}: matches not exactly one of oneOf"));
+        }
+    }
+    if let Some(any) = s.get("anyOf").and_then(Value::as_array) {
+        let ok = any.iter().any(|alt| {
+            let mut e = Vec::new();
+            validate(doc, alt, v, path, &mut e);
+            e.is_empty()
+        });
+        if !ok {
+            errors.push(format!("{path}: matches none of anyOf"));
+        }
+    }
+    if let Some(c) = s.get("const")
+        && c != v
+    {
+        errors.push(format!("{path}: {v} is not {c}"));
+    }
+    if let (Some(text), Some(inner)) = (v.as_str(), s.get("contentSchema"))
+        && s.get("contentMediaType").and_then(Value::as_str) == Some("application/json")
+    {
+        match serde_json::from_str::<Value>(text) {
+            Ok(parsed) => validate(doc, inner, &parsed, &format!("{path}(json)"), errors),
+            Err(e) => errors.push(format!("{path}: not JSON ({e})")),
         }
     }
     match s.get("type") {
@@ -189,6 +213,26 @@ fn every_route_is_documented_and_every_documented_operation_is_served() {
     served.sort();
     assert_eq!(documented, served);
     // The validator itself works.
+    let event = json!({ "$ref": "#/components/schemas/JobEvent" });
+    for bad in [
+        json!({ "event": "iteration", "id": "1", "data": "not json" }),
+        json!({ "event": "iteration", "id": "1", "data": "{\"iteration\": 1}" }),
+        json!({ "event": "end", "data": "{\"deleted\": false}" }),
+        json!({ "event": "progress", "data": "{}" }),
+    ] {
+        let mut e = Vec::new();
+        validate(&doc, &event, &bad, "$", &mut e);
+        assert!(!e.is_empty(), "{bad} passed");
+    }
+    let mut e = Vec::new();
+    validate(
+        &doc,
+        &event,
+        &json!({ "event": "end", "data": "{\"deleted\": true}" }),
+        "$",
+        &mut e,
+    );
+    assert!(e.is_empty(), "{e:?}");
     let mut e = Vec::new();
     validate(
         &doc,
@@ -442,5 +486,89 @@ async fn responses_match_the_documented_schemas() {
         r.text().await.expect("text"),
         include_str!("../../api/openapi.yaml")
     );
+    app.stop().await;
+}
+
+/// Parses a complete `text/event-stream` body as a client does: events separated by blank
+/// lines, `event`, `data` (lines joined by newlines) and `id` fields, comments ignored.
+fn parse_events(text: &str) -> Vec<Value> {
+    let mut events = Vec::new();
+    let mut fields = serde_json::Map::new();
+    let mut data: Vec<&str> = Vec::new();
+    for line in text.lines().chain(std::iter::once("")) {
+        if line.is_empty() {
+            if !data.is_empty() {
+                fields.insert("data".into(), json!(data.join("\n")));
+                fields
+                    .entry("event")
+                    .or_insert_with(|| json!("message"));
+                events.push(Value::Object(std::mem::take(&mut fields)));
+            }
+            fields.clear();
+            data.clear();
+            continue;
+        }
+        if line.starts_with(':') {
+            continue;
+        }
+        let (name, value) = line.split_once(':').unwrap_or((line, ""));
+        let value = value.strip_prefix(' ').unwrap_or(value);
+        match name {
+            "data" => data.push(value),
+            "event" | "id" => {
+                fields.insert(name.into(), json!(value));
+            }
+            _ => {}
+        }
+    }
+    events
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn event_stream_and_document_match_their_schemas() {
+    let doc = document();
+    let app = TestApp::spawn().await;
+    let id = app.submit_ok(&small_job(2)).await;
+    app.wait_job(&id, |j| status(j) == "succeeded").await;
+
+    // A finished job's stream: every iteration, then `end`, then it closes.
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/jobs/{id}/events")))
+        .send()
+        .await
+        .expect("events");
+    assert_eq!(r.status(), 200);
+    let ct = r.headers()["content-type"]
+        .to_str()
+        .unwrap_or("")
+        .to_string();
+    let text = r.text().await.expect("stream closes after end");
+    let events = parse_events(&text);
+    let kinds: Vec<&str> = events
+        .iter()
+        .map(|e| e["event"].as_str().unwrap_or(""))
+        .collect();
+    assert_eq!(kinds, ["iteration", "iteration", "end"], "{text}");
+    assert_eq!(events[1]["id"], "2");
+    for e in &events {
+        check(&doc, "get", "/v1/jobs/{id}/events", 200, &ct, e);
+    }
+
+    // The document itself, parsed, against the schema of its own response.
+    let r = app
+        .client
+        .get(app.url("/openapi.yaml"))
+        .send()
+        .await
+        .expect("yaml");
+    let ct = r.headers()["content-type"]
+        .to_str()
+        .unwrap_or("")
+        .to_string();
+    let text = r.text().await.expect("text");
+    let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text).expect("served YAML parses");
+    let parsed = serde_json::to_value(yaml).expect("as JSON");
+    check(&doc, "get", "/openapi.yaml", 200, &ct, &parsed);
     app.stop().await;
 }
