@@ -370,7 +370,7 @@ paths:
       description: |
         Above the sleeper nearest the middle of the rail and at the neighbouring mid-span,
         computed once per job and query and cached. The pinned–pinned antiresonance is searched
-        between 500 and 1400 Hz (MODEL.md §3) and is `null` when that range holds none (for
+        between 500 and 1400 Hz (docs/model.md §3) and is `null` when that range holds none (for
         example with much shorter bays).
       parameters:
         - name: method

@@ -499,9 +499,7 @@ fn parse_events(text: &str) -> Vec<Value> {
         if line.is_empty() {
             if !data.is_empty() {
                 fields.insert("data".into(), json!(data.join("\n")));
-                fields
-                    .entry("event")
-                    .or_insert_with(|| json!("message"));
+                fields.entry("event").or_insert_with(|| json!("message"));
                 events.push(Value::Object(std::mem::take(&mut fields)));
             }
             fields.clear();
