@@ -37,6 +37,8 @@ tags:
   - name: jobs
   - name: results
   - name: reference
+  - name: studies
+    description: Systematic studies (base spec × axes × seeds) and their compared results.
   - name: operations
   - name: dashboard
 paths:
@@ -306,6 +308,179 @@ paths:
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
+  /v1/studies:
+    post:
+      tags: [studies]
+      operationId: submitStudy
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
+      summary: Queue a study (base job spec × axes × seeds).
+      description: |
+        The study is expanded into points (the axes combined as a grid or zipped, plus its
+        baselines) and one ordinary job per point and seed, all in one transaction; runs with
+        identical normalised specs share one job. An axis path that is not a field of the job
+        spec, a value of the wrong type or out of the field's range, zero or too many runs
+        (`--max-study-runs`, default 400) and duplicate axes are 422 problems naming the field
+        (`axes[0].path`, `axes[0].values[3]`, …); nothing is stored then. With an
+        `Idempotency-Key`, a replay returns the existing study (200).
+      parameters:
+        - name: Idempotency-Key
+          in: header
+          required: false
+          schema: { type: string, minLength: 1, maxLength: 255 }
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: '#/components/schemas/StudySpec' }
+      responses:
+        '200':
+          description: The study created earlier with this Idempotency-Key and body.
+          headers:
+            Location:
+              schema: { type: string }
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Study' }
+        '201':
+          description: Queued.
+          headers:
+            Location:
+              schema: { type: string }
+              description: The study's URL.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Study' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '409': { $ref: '#/components/responses/Problem' }
+        '413': { $ref: '#/components/responses/Problem' }
+        '415': { $ref: '#/components/responses/Problem' }
+        '422': { $ref: '#/components/responses/Problem' }
+    get:
+      tags: [studies]
+      operationId: listStudies
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: List studies, newest first.
+      parameters:
+        - name: limit
+          in: query
+          schema: { type: integer, minimum: 1, maximum: 100, default: 20 }
+        - name: cursor
+          in: query
+          description: The `next_cursor` of the previous page (opaque).
+          schema: { type: string }
+      responses:
+        '200':
+          description: A page of studies (without their specs).
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/StudyPage' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+  /v1/studies/{id}:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      tags: [studies]
+      operationId: getStudy
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: One study with its jobs' counts by status and its progress over every run.
+      responses:
+        '200':
+          description: The study.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Study' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+    delete:
+      tags: [studies]
+      operationId: deleteStudy
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
+      summary: Delete a finished study with all its jobs.
+      responses:
+        '204': { description: Deleted. }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+        '409': { $ref: '#/components/responses/Problem' }
+  /v1/studies/{id}/cancel:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    post:
+      tags: [studies]
+      operationId: cancelStudy
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
+      summary: Cancel every unfinished job of a study.
+      description: Queued jobs are cancelled at once, running ones stop before their next iteration (202).
+      responses:
+        '202':
+          description: Cancellation requested.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Study' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/studies/{id}/events:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      tags: [studies]
+      operationId: studyEvents
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: Live study progress as Server-Sent Events.
+      description: |
+        A `progress` event whenever the study's progress changed (`id` = iterations stored
+        over all its jobs, `data` = `{status, progress}`), then one `end` event (`data` = the
+        final `Study`, or `{"deleted":true}`) and the stream closes.
+      responses:
+        '200':
+          description: An event stream.
+          content:
+            text/event-stream:
+              schema: { $ref: '#/components/schemas/StudyEvent' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/studies/{id}/results:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      tags: [studies]
+      operationId: studyResults
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: The results table, one row per point with each metric's mean and spread over its seeds.
+      description: |
+        Metrics (columns): the peak growth rate and its band, the peak over the corrugation
+        bands 0.063–0.016 m, the growth rate in each train's band of the undamped
+        pinned–pinned wavelength, the final exceedance of the ISO 3095 limit (dB), the wheel
+        passages until a band first reaches the limit (interpolated between stored
+        iterations, or extrapolated at the last growth rates and flagged), and each train's
+        force level in that band. For each: n, mean, standard deviation, min and max over the
+        seeds, the difference from the point's baseline and whether it exceeds the seed
+        spread √(sd² + sd_baseline²); the best point per metric. Runs that have not succeeded
+        are listed as problems of their point. `format=csv` gives the table as CSV.
+      parameters:
+        - name: format
+          in: query
+          schema: { type: string, enum: [json, csv], default: json }
+      responses:
+        '200':
+          description: The results.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/StudyResults' }
+            text/csv:
+              schema: { type: string }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
   /v1/receptance:
     get:
       tags: [reference]
@@ -571,6 +746,11 @@ components:
       in: path
       required: true
       schema: { type: string }
+    StudyId:
+      name: id
+      in: path
+      required: true
+      schema: { type: string }
   responses:
     Problem:
       description: An RFC 9457 problem.
@@ -605,6 +785,163 @@ components:
         application/problem+json:
           schema: { $ref: '#/components/schemas/Problem' }
   schemas:
+    StudySpec:
+      type: object
+      additionalProperties: false
+      required: [axes]
+      properties:
+        name: { type: string, maxLength: 200 }
+        base:
+          description: The base job spec (every field optional).
+          allOf: [ { $ref: '#/components/schemas/JobSpec' } ]
+        axes:
+          type: array
+          minItems: 1
+          maxItems: 4
+          items:
+            type: object
+            additionalProperties: false
+            required: [path]
+            properties:
+              path: { type: string, description: 'A job-spec field, e.g. `track.tuning_hz` or `traffic[0].share`.' }
+              values: { type: array, minItems: 1, items: {} }
+              range:
+                type: object
+                additionalProperties: false
+                required: [start, stop, steps]
+                properties:
+                  start: { type: number }
+                  stop: { type: number }
+                  steps: { type: integer, minimum: 1, maximum: 1000 }
+                  scale: { type: string, enum: [linear, log] }
+        combine: { type: string, enum: [grid, zip] }
+        seeds:
+          oneOf:
+            - { type: integer, minimum: 1, maximum: 100 }
+            - { type: array, minItems: 1, maxItems: 100, items: { type: integer, minimum: 0 } }
+        baseline:
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [point]
+              properties: { point: { type: integer, minimum: 0 } }
+            - type: object
+              additionalProperties: false
+              required: [set]
+              properties: { set: { type: object } }
+    StudyProgress:
+      type: object
+      required: [runs, jobs, by_status, iterations_done, iterations, fraction]
+      properties:
+        runs: { type: integer, minimum: 0 }
+        jobs: { type: integer, minimum: 0 }
+        by_status: { type: object, additionalProperties: { type: integer, minimum: 0 } }
+        iterations_done: { type: integer, minimum: 0 }
+        iterations: { type: integer, minimum: 0 }
+        fraction: { type: number, minimum: 0, maximum: 1 }
+    Study:
+      type: object
+      required: [id, name, status, progress, points, created_at, links]
+      properties:
+        id: { type: string }
+        name: { type: string }
+        status: { type: string, enum: [queued, running, succeeded, failed, cancelled] }
+        progress: { $ref: '#/components/schemas/StudyProgress' }
+        points:
+          type: array
+          items:
+            type: object
+            required: [index, values, baseline, baseline_point]
+            properties:
+              index: { type: integer, minimum: 0 }
+              values: { type: array, items: {} }
+              baseline: { type: boolean }
+              baseline_point: { type: [integer, 'null'], minimum: 0 }
+        created_at: { type: string }
+        links:
+          type: object
+          required: [self, results, events, jobs]
+          properties:
+            self: { type: string }
+            results: { type: string }
+            events: { type: string }
+            jobs: { type: array, items: { type: string } }
+        spec: { type: object }
+    StudyPage:
+      type: object
+      required: [items, next_cursor]
+      properties:
+        items: { type: array, items: { $ref: '#/components/schemas/Study' } }
+        next_cursor: { type: [string, 'null'] }
+    StudyEvent:
+      type: object
+      required: [event, data]
+      properties:
+        event: { type: string, enum: [progress, end] }
+        id: { type: string, pattern: '^[0-9]+$' }
+        data: { type: string, contentMediaType: application/json }
+        retry: { type: integer, minimum: 0 }
+    Stat:
+      type: [object, 'null']
+      required: [n, mean, sd, min, max]
+      properties:
+        n: { type: integer, minimum: 1 }
+        mean: { type: number }
+        sd: { type: number, minimum: 0 }
+        min: { type: number }
+        max: { type: number }
+    StudyResults:
+      type: object
+      required: [axes, seeds, columns, rows, best]
+      properties:
+        axes: { type: array, items: { type: string } }
+        seeds: { type: array, items: { type: integer, minimum: 0 } }
+        columns:
+          type: array
+          description: '[name, unit, better] per metric; better is `lower` or `higher`.'
+          items: { type: array, minItems: 3, maxItems: 3, items: { type: string } }
+        rows:
+          type: array
+          items:
+            type: object
+            required: [point, values, baseline, baseline_point, succeeded, runs, problems, passes_to_limit_extrapolated, track, metrics]
+            properties:
+              point: { type: integer, minimum: 0 }
+              values: { type: array, items: {} }
+              baseline: { type: boolean }
+              baseline_point: { type: [integer, 'null'], minimum: 0 }
+              succeeded: { type: integer, minimum: 0 }
+              runs: { type: integer, minimum: 0 }
+              problems: { type: array, items: { type: string } }
+              passes_to_limit_extrapolated: { type: boolean }
+              track:
+                type: object
+                properties:
+                  pinned_pinned_hz: { type: [number, 'null'] }
+                  pinned_pinned_level_db: { type: [number, 'null'] }
+                  pinned_pinned_depth_db: { type: [number, 'null'] }
+                  undamped_pinned_pinned_hz: { type: [number, 'null'] }
+                  trains: { type: array, items: { type: array, items: {} } }
+                  decay_rate_500_2000_db_per_m: { type: [number, 'null'] }
+              metrics:
+                type: array
+                items:
+                  type: object
+                  required: [stat, difference, beyond_spread]
+                  properties:
+                    stat: { $ref: '#/components/schemas/Stat' }
+                    difference: { type: [number, 'null'] }
+                    beyond_spread: { type: [boolean, 'null'] }
+        best:
+          type: array
+          items:
+            type: object
+            required: [metric, better, point, mean]
+            properties:
+              metric: { type: string }
+              better: { type: string, enum: [lower, higher] }
+              point: { type: [integer, 'null'], minimum: 0 }
+              mean: { type: [number, 'null'] }
     Problem:
       type: object
       required: [type, title, status, detail]
@@ -701,6 +1038,17 @@ components:
         step_m: { type: number, minimum: 0.0001, maximum: 0.001 }
         window: { type: object }
         modal: { type: object }
+        keep_profiles:
+          description: |
+            Which iterations keep the rail profile over the result window in the store:
+            `all` (default for jobs), `last` (default for study runs) or `{"every": n}` (every
+            n-th and the last). Spectra, growth rates and forces are kept for every iteration.
+          oneOf:
+            - { type: string, enum: [all, last] }
+            - type: object
+              additionalProperties: false
+              required: [every]
+              properties: { every: { type: integer, minimum: 1 } }
     Progress:
       type: object
       required: [iteration, iterations, cumulative_passes, total_passes, fraction]

@@ -241,11 +241,15 @@ fn draw_panel(
             .map(|p| (p.0, p.1.max(y0)))
             .collect();
         let style = c.stroke_width(2);
-        chart
+        let drawn = chart
             .draw_series(LineSeries::new(pts.clone(), style))
-            .map_err(|x| e(&x))?
-            .label(s.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+            .map_err(|x| e(&x))?;
+        // A series without a label (a spread bar) has no legend entry.
+        if !s.label.is_empty() {
+            drawn.label(s.label.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+            });
+        }
         if pts.len() <= 40 {
             chart
                 .draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))

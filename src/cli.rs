@@ -42,6 +42,9 @@ enum Command {
     Run(RunArgs),
     /// Print an example job specification, or validate one.
     Spec(SpecArgs),
+    /// Run a study (JSON: base spec × axes × seeds) on this machine: results as JSON, CSV and
+    /// SVG charts, the same numbers as the service's `/v1/studies/{id}/results`.
+    Study(StudyArgs),
     /// Reproduce the seed paper: figures (SVG), data (JSON) and a claim-by-claim REPORT.md.
     Paper(crate::report::PaperArgs),
     /// Run the HTTP job service (SQLite queue, REST API under /v1, live progress).
@@ -548,7 +551,108 @@ pub fn main() -> ExitCode {
         Command::Forces(args) => run_forces(&args),
         Command::Run(args) => run_job(&args),
         Command::Spec(args) => run_spec(&args),
+        Command::Study(args) => run_study(&args),
         Command::Paper(args) => crate::report::run(args),
         Command::Serve(args) => crate::service::run(args),
+    }
+}
+
+#[derive(clap::Args, Debug)]
+struct StudyArgs {
+    /// Study specification (JSON; see `examples/studies/`).
+    study: std::path::PathBuf,
+    /// Write results.json, results.csv and one SVG chart per metric here (created if
+    /// missing); without it the results JSON goes to standard output.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+    /// Jobs computed in parallel (1 to 64).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=64))]
+    threads: u16,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Runs a study through the engine's own route (`engine::study::run_local`) and aggregates
+/// it with the function the service uses.
+fn run_study(args: &StudyArgs) -> ExitCode {
+    use crate::engine::context::ContextCache;
+    use crate::engine::study::{aggregate, facts_of, parse_study, run_local};
+    let text = match std::fs::read_to_string(&args.study) {
+        Ok(t) => t,
+        Err(e) => return usage_error(&format!("cannot read {}: {e}", args.study.display())),
+    };
+    let expanded = match parse_study(&text).and_then(|s| s.expand(100_000)) {
+        Ok(e) => e,
+        Err(e) => {
+            let field = if e.field.is_empty() {
+                "(document)"
+            } else {
+                &e.field
+            };
+            return usage_error(&format!("{field}: {}", e.message));
+        }
+    };
+    let start = Instant::now();
+    let total: u64 = expanded
+        .runs
+        .iter()
+        .map(|r| u64::from(r.scenario.spec.iterations))
+        .sum();
+    let bar = if args.quiet {
+        ProgressBar::hidden()
+    } else {
+        let bar = ProgressBar::new(total);
+        let style = ProgressStyle::with_template(
+            "{spinner} study iterations {pos}/{len} [{bar:30}] elapsed {elapsed_precise} eta {eta_precise}",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+        bar.set_style(style);
+        bar
+    };
+    let contexts = ContextCache::new(64);
+    let outcomes = run_local(&expanded, usize::from(args.threads), &contexts, &|| {
+        bar.inc(1)
+    });
+    bar.finish_and_clear();
+    let facts = match facts_of(&expanded, &contexts) {
+        Ok(f) => f,
+        Err(e) => return failure(&format!("track facts: {e}")),
+    };
+    let results = aggregate(&expanded, &facts, &outcomes);
+    eprintln!(
+        "{} runs of {} points in {:.1} s; {} track contexts built",
+        expanded.runs.len(),
+        expanded.points.len(),
+        start.elapsed().as_secs_f64(),
+        contexts.builds()
+    );
+    let Some(dir) = &args.out else {
+        let mut stdout = std::io::stdout().lock();
+        return finish(write_json(&mut stdout, &results));
+    };
+    let written = (|| -> Result<(), String> {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let write = |name: &str, bytes: &[u8]| {
+            std::fs::write(dir.join(name), bytes)
+                .map_err(|e| format!("cannot write {}: {e}", dir.join(name).display()))
+        };
+        let json = serde_json::to_vec_pretty(&results).map_err(|e| e.to_string())?;
+        write("results.json", &json)?;
+        write("results.csv", results.to_csv().as_bytes())?;
+        let group = (results.axes.len() > 1).then_some(1);
+        for (name, _, _) in &results.columns {
+            let fig = crate::study_chart::metric_figure(&results, name, 0, group)
+                .map_err(|e| e.to_string())?;
+            let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
+            write(&format!("{name}.svg"), svg.as_bytes())?;
+        }
+        Ok(())
+    })();
+    match written {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => failure(&e),
     }
 }

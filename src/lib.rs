@@ -1,11 +1,14 @@
 //! railwear: how rail roughness grows under traffic, and how much rail dampers slow it.
 //!
-//! The model follows Croft, Jones & Thompson (rail dampers and roughness growth) as specified
-//! in `MODEL.md`: a finite element track (Timoshenko rail on pads, sleepers and ballast, with
-//! optional rail dampers) → a first-order modal basis → receptance → (later layers) time-domain
-//! wheel–rail interaction → frictional-work wear → roughness evolution.
+//! The model follows Croft, Jones & Thompson (rail dampers and roughness growth), documented in
+//! `docs/model.md`: a finite element track (Timoshenko rail on pads, sleepers and ballast, with
+//! optional rail dampers) → a first-order modal basis → receptance → time-domain two-wheel
+//! interaction over the current rail profile → frictional-work wear → new profile →
+//! one-third-octave spectra and growth rates, repeated per iteration over a traffic mix.
 //!
-//! Data flows one way: [`physics`] (pure numerics) ← [`cli`] (the command line).
+//! Data flows one way: [`physics`] (pure numerics) ← [`engine`] (the one route that runs a
+//! step: track contexts, the evolution loop, studies) ← [`cli`], [`service`] and [`report`].
+//! [`chart`] draws the SVG figures of the report, the studies and the dashboard.
 
 pub mod chart;
 pub mod cli;
@@ -13,3 +16,4 @@ pub mod engine;
 pub mod physics;
 pub mod report;
 pub mod service;
+pub mod study_chart;

@@ -1,4 +1,4 @@
-//! Timoshenko element checks against closed-form beam frequencies (MODEL.md §1).
+//! Timoshenko element checks against closed-form beam frequencies (docs/model.md §1).
 
 use nalgebra::DMatrix;
 use railwear::physics::element::BeamSection;
@@ -59,7 +59,7 @@ fn simply_supported_timoshenko_hz(sec: &BeamSection, span_m: f64, mode: usize) -
 
 #[test]
 fn simply_supported_span_first_mode() {
-    // MODEL.md §1: a 0.6 m span with 4 elements ≈ 1078 Hz; analytic Timoshenko 1067 Hz;
+    // docs/model.md §1: a 0.6 m span with 4 elements ≈ 1078 Hz; analytic Timoshenko 1067 Hz;
     // Euler 1420 Hz. Figures quoted to 3–4 digits: tolerance 0.5 %.
     let sec = rail();
     let exact = simply_supported_timoshenko_hz(&sec, 0.6, 1);

@@ -1,5 +1,5 @@
 //! Evolution engine: wear quadrature, growth rates, mixed traffic, determinism, resume and
-//! cancellation (MODEL.md §7–8). Release mode.
+//! cancellation (docs/model.md §7–8). Release mode.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -20,7 +20,7 @@ fn scenario(json: &str) -> Scenario {
 
 #[test]
 fn refining_the_wear_quadrature_changes_the_wear_spectrum_by_less_than_a_tenth_of_a_decibel() {
-    // MODEL.md §7: freight on the default rough rail; Δz (detrended by the estimator) band
+    // docs/model.md §7: freight on the default rough rail; Δz (detrended by the estimator) band
     // levels over [12, 18) m with the default sub-step (0.125 mm) against half of it.
     let model = TrackModel::new(&TrackParams::default()).expect("model");
     let basis = ModalBasis::new(&model, &ModalParams::default()).expect("basis");
@@ -198,7 +198,7 @@ fn deterministic_resumable_and_cancellable() {
 
 #[test]
 fn freight_without_dampers_grows_fastest_near_the_pinned_pinned_wavelength() {
-    // The paper (MODEL.md §8): freight on soft pads without dampers grows fastest near the
+    // The paper (docs/model.md §8): freight on soft pads without dampers grows fastest near the
     // 0.025 m band, growth between 0.016 and 0.063 m. One iteration of 2e5 passages (the
     // paper's step). Asserted: the peak growth band lies within 0.0315–0.02 m.
     let e = Engine::new(scenario(

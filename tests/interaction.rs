@@ -1,4 +1,4 @@
-//! Wheel–rail interaction checks (MODEL.md §6) against independent truth. Release mode.
+//! Wheel–rail interaction checks (docs/model.md §6) against independent truth. Release mode.
 
 use faer::prelude::*;
 use num_complex::Complex64;
@@ -100,7 +100,7 @@ fn one_wheel() -> InteractionParams {
 
 #[test]
 fn smooth_rail_at_low_speed_gives_the_static_load() {
-    // MODEL.md §6: within 0.5 % (at 1 m/s the sleeper-passing frequency is 1.7 Hz, far below
+    // docs/model.md §6: within 0.5 % (at 1 m/s the sleeper-passing frequency is 1.7 Hz, far below
     // every track resonance, so the force is quasi-static).
     let t = track(&TrackParams::default());
     let train = Train {
@@ -121,7 +121,7 @@ fn smooth_rail_at_low_speed_gives_the_static_load() {
 
 #[test]
 fn one_wheel_over_a_sine_matches_the_receptance_route() {
-    // MODEL.md §6: |F| = |r| / |ᾱ_rail + α_wheel + 1/k_H| within 1.5 dB at λ = 0.1 and 0.05 m,
+    // docs/model.md §6: |F| = |r| / |ᾱ_rail + α_wheel + 1/k_H| within 1.5 dB at λ = 0.1 and 0.05 m,
     // ᾱ the mean FE receptance over one bay (the receptance varies along the bay, which is
     // what the tolerance allows for); the smooth-rail run is subtracted.
     let t = track(&TrackParams::default());
@@ -145,7 +145,7 @@ fn one_wheel_over_a_sine_matches_the_receptance_route() {
 
 #[test]
 fn two_wheels_match_the_two_by_two_receptance_form() {
-    // MODEL.md §6: the rail couples the wheels; compare with
+    // docs/model.md §6: the rail couples the wheels; compare with
     // (Ā + (α_w + 1/k_H) I) F = r e^{ik x_b}, Ā the bay-mean 2×2 point and cross receptances,
     // within 1.5 dB for each wheel. The single-wheel formula is printed to show the coupling.
     let t = track(&TrackParams::default());
@@ -213,7 +213,7 @@ fn default_roughness() -> Profile {
 
 #[test]
 fn halving_the_step_changes_every_band_by_less_than_a_tenth_of_a_decibel() {
-    // MODEL.md §6: the stated accuracy of the integrator.
+    // docs/model.md §6: the stated accuracy of the integrator.
     for design in [DamperDesign::None, DamperDesign::LumpedMass] {
         let t = track(&TrackParams::canonical(Pads::Soft, design));
         for kind in [TrainKind::Freight, TrainKind::Ice] {
@@ -244,7 +244,7 @@ fn halving_the_step_changes_every_band_by_less_than_a_tenth_of_a_decibel() {
 
 #[test]
 fn the_mesh_artefact_is_removed() {
-    // MODEL.md §6: smooth rail, freight, soft pads, no dampers: the 0.16 m band force within
+    // docs/model.md §6: smooth rail, freight, soft pads, no dampers: the 0.16 m band force within
     // 3 dB of a 16-elements-per-bay run. Without the local correction the 4-element mesh puts a
     // spurious line there (independently measured 65.9 dB vs 49.5 dB): asserted > 6 dB off.
     let train = TrainKind::Freight.train();
@@ -309,7 +309,7 @@ fn short_pitch_centroid(levels: &[f64; 20]) -> f64 {
 
 #[test]
 fn lumped_mass_dampers_reduce_the_force_at_the_pinned_pinned_wavelength() {
-    // The paper's trend (MODEL.md §8): with lumped-mass dampers the band force in the band
+    // The paper's trend (docs/model.md §8): with lumped-mass dampers the band force in the band
     // holding the undamped pinned–pinned wavelength λ = V/f_pp is lower than without, for each
     // train and pad, and the short-pitch force spectrum moves to longer wavelengths. The full
     // table (3 trains × 2 pads × 4 designs, peak band) is printed for the report.

@@ -166,7 +166,7 @@ pub struct TrafficEntry {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum SpectrumKind {
-    /// ISO 3095:2013 / TSI limit minus 5 dB (MODEL.md §5 default).
+    /// ISO 3095:2013 / TSI limit minus 5 dB (docs/model.md §5 default).
     #[default]
     Iso3095Minus5db,
 }
@@ -245,6 +245,35 @@ pub struct JobSpec {
     pub window: WindowSpec,
     /// Modal basis controls.
     pub modal: ModalParams,
+    /// Which iterations keep the rail profile over the result window in the store (`all`,
+    /// `last`, or `{"every": n}`: every n-th and the last). Spectra, growth rates and forces
+    /// are kept for every iteration whatever this says; the profile is 96 KB per iteration
+    /// for the default 6 m window. Default `all`; a study's runs default to `last`.
+    pub keep_profiles: KeepProfiles,
+}
+
+/// Which iterations keep their window profile (see [`JobSpec::keep_profiles`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum KeepProfiles {
+    /// Every iteration.
+    #[default]
+    All,
+    /// The last iteration only.
+    Last,
+    /// Every n-th iteration (n ≥ 1) and the last.
+    Every(u32),
+}
+
+impl KeepProfiles {
+    /// Whether iteration `n` (1-based) of `of` keeps its profile.
+    pub fn keeps(self, n: u32, of: u32) -> bool {
+        match self {
+            KeepProfiles::All => true,
+            KeepProfiles::Last => n == of,
+            KeepProfiles::Every(k) => n == of || (k > 0 && n.is_multiple_of(k)),
+        }
+    }
 }
 
 impl Default for JobSpec {
@@ -278,6 +307,7 @@ impl Default for JobSpec {
             step_m: 0.5e-3,
             window: WindowSpec::default(),
             modal: ModalParams::default(),
+            keep_profiles: KeepProfiles::All,
         }
     }
 }
@@ -655,6 +685,12 @@ impl JobSpec {
             40_000.0,
             "Hz",
         )?;
+        if let KeepProfiles::Every(0) = self.keep_profiles {
+            return Err(err(
+                "keep_profiles.every",
+                "must be a whole number of iterations ≥ 1 (got 0)",
+            ));
+        }
         let interaction = InteractionParams {
             start_m: (win.start_m - LEAD_IN_M).max(END_CLEARANCE_M),
             end_m: win.end_m,

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
-use super::spec::{JobSpec, Scenario, SpecError, parse_spec};
+use super::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec};
 use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
 
 /// Default cap on the jobs (points × seeds, baselines included) of one study.
@@ -399,9 +399,14 @@ fn range_values(field: &str, r: &AxisRange) -> Result<Vec<Value>, SpecError> {
         .collect())
 }
 
-/// SHA-256 (hex) of a normalised spec's JSON.
+/// SHA-256 (hex) of a normalised spec's JSON without its name (the name does not change what
+/// is computed): runs with equal keys compute the same thing.
 pub fn spec_key(spec: &JobSpec) -> String {
-    let json = serde_json::to_vec(spec).unwrap_or_default();
+    let unnamed = JobSpec {
+        name: String::new(),
+        ..spec.clone()
+    };
+    let json = serde_json::to_vec(&unnamed).unwrap_or_default();
     Sha256::digest(&json)
         .iter()
         .map(|b| format!("{b:02x}"))
@@ -669,11 +674,17 @@ impl StudySpec {
                 ),
             ));
         }
+        let base_keeps_profiles = self.base.get("keep_profiles").is_some();
         let mut runs = Vec::with_capacity(total);
         for p in &points {
             for (s, seed) in seeds.iter().enumerate() {
                 let mut spec = p.spec.clone();
                 spec.initial_roughness.seed = *seed;
+                if !base_keeps_profiles {
+                    // Study runs keep only the last profile unless the base says otherwise
+                    // (the results use spectra only; 96 KB per iteration saved).
+                    spec.keep_profiles = KeepProfiles::Last;
+                }
                 if spec.name.is_empty() || spec.name == JobSpec::default().name {
                     spec.name = format!("{} #{} seed {seed}", self.name, p.index);
                 }
@@ -1259,6 +1270,119 @@ pub fn undamped_track(scenario: &Scenario) -> crate::physics::track::TrackParams
         ..crate::physics::damper::DamperParams::default()
     };
     t
+}
+
+/// Runs every distinct run of `study` on this machine: jobs in parallel on at most `threads`
+/// threads (each job computes its trains one after the other, so the work per thread is one
+/// whole job), track contexts shared through `contexts`; `on_iteration` is called after every
+/// iteration of any job. Returns one outcome per run, in run order. Identical runs (equal
+/// keys) are computed once.
+pub fn run_local(
+    study: &Expanded,
+    threads: usize,
+    contexts: &super::context::ContextCache,
+    on_iteration: &(dyn Fn() + Sync),
+) -> Vec<RunOutcome> {
+    let mut distinct: Vec<usize> = Vec::new();
+    for (i, r) in study.runs.iter().enumerate() {
+        if !distinct.iter().any(|&d| study.runs[d].key == r.key) {
+            distinct.push(i);
+        }
+    }
+    let computed = super::parallel::map_indexed(distinct.len(), threads, |k| {
+        let run = &study.runs[distinct[k]];
+        run_one(run, contexts, on_iteration)
+    });
+    study
+        .runs
+        .iter()
+        .map(|r| {
+            let k = distinct
+                .iter()
+                .position(|&d| study.runs[d].key == r.key)
+                .unwrap_or(0);
+            let mut o = computed[k].clone();
+            o.point = r.point;
+            o.seed = r.seed;
+            o
+        })
+        .collect()
+}
+
+fn run_one(
+    run: &Run,
+    contexts: &super::context::ContextCache,
+    on_iteration: &(dyn Fn() + Sync),
+) -> RunOutcome {
+    let failed = |e: String| RunOutcome {
+        point: run.point,
+        seed: run.seed,
+        problem: Some(format!("failed: {e}")),
+        initial_db: vec![],
+        iterations: vec![],
+        force_leading_db: vec![],
+    };
+    let s = &run.scenario;
+    let engine = match contexts
+        .get_or_build(&s.track, &s.spec.modal)
+        .and_then(|(ctx, _)| super::evolution::Engine::with_context(s.clone(), ctx))
+    {
+        Ok(e) => e,
+        Err(e) => return failed(format!("engine: {e}")),
+    };
+    let mut iterations = Vec::with_capacity(s.spec.iterations as usize);
+    let mut force_leading_db = Vec::new();
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    let ran = engine.run(
+        engine.initial_state(),
+        s.spec.iterations,
+        1,
+        &cancel,
+        |r, _| {
+            iterations.push(IterationLevels {
+                cumulative_passes: r.cumulative_passes,
+                roughness_db: r.roughness_level_db.clone(),
+                growth_per_pass: r.growth_rate_per_pass.clone(),
+            });
+            force_leading_db = r
+                .trains
+                .iter()
+                .map(|t| t.force_level_db.leading.clone())
+                .collect();
+            on_iteration();
+        },
+    );
+    if let Err(e) = ran {
+        return failed(format!("engine, iteration {}: {e}", iterations.len() + 1));
+    }
+    RunOutcome {
+        point: run.point,
+        seed: run.seed,
+        problem: None,
+        initial_db: engine.initial_levels_db(),
+        iterations,
+        force_leading_db,
+    }
+}
+
+/// The track facts of every point of `study`, from contexts shared through `contexts`.
+pub fn facts_of(
+    study: &Expanded,
+    contexts: &super::context::ContextCache,
+) -> Result<Vec<TrackFacts>, super::evolution::EngineError> {
+    study
+        .points
+        .iter()
+        .map(|p| {
+            let s = p
+                .spec
+                .validate()
+                .map_err(|e| super::evolution::EngineError::BadState(e.to_string()))?;
+            let (ctx, _) = contexts.get_or_build(&s.track, &s.spec.modal)?;
+            let (undamped, _) = contexts.get_or_build(&undamped_track(&s), &s.spec.modal)?;
+            Ok(track_facts(&s, &ctx, &undamped))
+        })
+        .collect()
 }
 
 #[cfg(test)]

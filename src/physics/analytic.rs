@@ -1,6 +1,6 @@
 //! Analytic receptance of an infinite Timoshenko beam, free, on a continuous (Winkler)
 //! foundation, or on discrete supports — the independent route used to test the FE track model
-//! (MODEL.md §3 and Appendix; Thompson, *Railway Noise and Vibration*, ch. 3).
+//! (docs/model.md §3 and Appendix; Thompson, *Railway Noise and Vibration*, ch. 3).
 //!
 //! # Conventions
 //!
@@ -64,7 +64,7 @@
 //! # Usage note: comparison with the FE model
 //!
 //! The FE track model damps the rail with stiffness-proportional damping `C_r = β K_r`,
-//! `β = η_r/(2π·1000 Hz)` (MODEL.md §1). At angular frequency `ω` that is exactly a complex
+//! `β = η_r/(2π·1000 Hz)` (docs/model.md §1). At angular frequency `ω` that is exactly a complex
 //! stiffness `K_r(1 + iωβ)`, i.e. `E → E(1+iη)`, `κG → κG(1+iη)` with a frequency-dependent
 //! loss factor `η = η_r·f/1000 Hz`. To compare like with like, pass
 //! `beam.with_loss_factor(stiffness_proportional_loss_factor(η_r, 1000.0, ω))` at each
@@ -148,7 +148,7 @@ pub struct TimoshenkoBeam {
 }
 
 impl TimoshenkoBeam {
-    /// UIC60 rail, MODEL.md §1: `E = 2.1e11 Pa`, `ν = 0.3` so `G = E/(2(1+ν)) = 8.077e10 Pa`,
+    /// UIC60 rail, docs/model.md §1: `E = 2.1e11 Pa`, `ν = 0.3` so `G = E/(2(1+ν)) = 8.077e10 Pa`,
     /// `κ = 0.4`, `ρ = 7850 kg/m³`, `A = 7.687e-3 m²` (60.34 kg/m), `I = 3.055e-5 m⁴`,
     /// `η = 0.02`.
     #[must_use]
@@ -245,7 +245,7 @@ impl TimoshenkoBeam {
 /// Loss factor equivalent at angular frequency `ω` (rad/s) to stiffness-proportional damping
 /// `C = βK` with `β = η_ref/(2π f_ref)`: `η(ω) = ωβ = η_ref·f/f_ref` (dimensionless), where
 /// `f = ω/2π`. With `η_ref = 0.02` and `f_ref = 1000 Hz` this reproduces the FE model's rail
-/// damping (MODEL.md §1).
+/// damping (docs/model.md §1).
 #[must_use]
 pub fn stiffness_proportional_loss_factor(
     reference_loss_factor: f64,
@@ -272,7 +272,7 @@ pub struct Support {
 }
 
 impl Support {
-    /// MODEL.md §1 soft-pad support: `k_p = 2e8 N/m`, `c_p = 5e3 N s/m`, `m_s = 147 kg`,
+    /// docs/model.md §1 soft-pad support: `k_p = 2e8 N/m`, `c_p = 5e3 N s/m`, `m_s = 147 kg`,
     /// `k_b = 5e7 N/m`, `c_b = 1e5 N s/m`.
     #[must_use]
     pub fn soft_pad() -> Self {
@@ -285,7 +285,7 @@ impl Support {
         }
     }
 
-    /// MODEL.md §1 stiff-pad support: as [`Support::soft_pad`] with `k_p = 8e8 N/m`.
+    /// docs/model.md §1 stiff-pad support: as [`Support::soft_pad`] with `k_p = 8e8 N/m`.
     #[must_use]
     pub fn stiff_pad() -> Self {
         Self {
@@ -347,7 +347,7 @@ impl Support {
 }
 
 /// `count` identical supports at `x_j = first_position_m + j·spacing_m` (m), `j = 0…count−1`.
-/// MODEL.md geometry: `uniform_supports(0.6, 0.6, 49, Support::soft_pad())` (sleepers at
+/// docs/model.md geometry: `uniform_supports(0.6, 0.6, 49, Support::soft_pad())` (sleepers at
 /// 0.6…29.4 m, the middle one at 15.0 m).
 #[must_use]
 pub fn uniform_supports(
@@ -624,7 +624,7 @@ mod tests {
             .with_loss_factor(stiffness_proportional_loss_factor(0.02, 1000.0, w))
     }
 
-    /// MODEL.md geometry: 49 identical supports at 0.6 m … 29.4 m.
+    /// docs/model.md geometry: 49 identical supports at 0.6 m … 29.4 m.
     fn track(support: Support) -> Vec<(f64, Support)> {
         uniform_supports(0.6, 0.6, 49, support)
     }
@@ -651,7 +651,7 @@ mod tests {
         beta / (2.0 * s)
     }
 
-    /// The pinned–pinned frequency by the MODEL.md §3 definition: on the 1 Hz grid of
+    /// The pinned–pinned frequency by the docs/model.md §3 definition: on the 1 Hz grid of
     /// `levels` (frequency Hz, level dB), the local minimum with the greatest prominence
     /// (highest level in the 100 Hz below it minus its own level). Returns (f, level, prominence).
     fn most_prominent_minimum(levels: &[(f64, f64)]) -> (f64, f64, f64) {
@@ -923,7 +923,7 @@ mod tests {
 
     /// 5 Hz, above the middle sleeper (15.0 m), 49 supports: close to the static Winkler estimate
     /// β/(2s), s = k_series/0.6 (0.952 mm per 100 kN soft, 0.843 mm stiff), within 8 % as the FE
-    /// check of MODEL.md §1 (discreteness and shear both raise it; the FE gives ≈ 1.00 / 0.89 mm).
+    /// check of docs/model.md §1 (discreteness and shear both raise it; the FE gives ≈ 1.00 / 0.89 mm).
     /// Measured: 9.977e-9 m/N (+4.8 %) soft, 8.854e-9 m/N (+5.0 %) stiff.
     #[test]
     fn low_frequency_discrete_matches_winkler() {
@@ -938,8 +938,8 @@ mod tests {
         }
     }
 
-    /// Pinned–pinned antiresonance by the MODEL.md §3 definition, with η = 0.02·f/1000 Hz.
-    /// Asserted: 1000–1200 Hz for both pads; within 2.5 % of the FE values of MODEL.md §3
+    /// Pinned–pinned antiresonance by the docs/model.md §3 definition, with η = 0.02·f/1000 Hz.
+    /// Asserted: 1000–1200 Hz for both pads; within 2.5 % of the FE values of docs/model.md §3
     /// (1105 Hz soft, 1160 Hz stiff; the tolerance §3 sets for this comparison, the 4-element FE
     /// mesh being ≈ 1 % stiff); higher and deeper with stiff pads (§3 trend).
     /// Measured: soft 1091 Hz (−198.6 dB, prominence 14.0 dB), stiff 1149 Hz (−208.2 dB, 20.2 dB).

@@ -1,10 +1,10 @@
-//! One-third-octave wavelength bands (MODEL.md §5).
+//! One-third-octave wavelength bands (docs/model.md §5).
 //!
 //! The model uses the 20 one-third-octave bands with exact centre wavelengths
 //! λ_c = 10^(−n/10) m for band numbers n = 6 ..= 25 (0.25 m down to 0.00315 m nominal), ordered
 //! **longest wavelength first**: array position `i` holds band number `n = i + 6`.
 //!
-//! Edges (MODEL.md §5): λ_lower = λ_c·2^(−1/6), λ_upper = λ_c·2^(+1/6). Because the centres are
+//! Edges (docs/model.md §5): λ_lower = λ_c·2^(−1/6), λ_upper = λ_c·2^(+1/6). Because the centres are
 //! base-10 (ratio 10^(1/10) = 1.2589) but the edges are base-2 (ratio 2^(1/3) = 1.2599), the
 //! nominal edges of neighbouring bands overlap by a factor 10^(−1/10)·2^(1/3) = 1.00079 (0.08 %).
 //! A wavelength must belong to exactly one band, so for *assignment* (used by
@@ -25,20 +25,20 @@ pub const FIRST_BAND_NUMBER: u32 = 6;
 /// Band number n of the shortest band (0.00315 m): centre 10^(−25/10) m.
 pub const LAST_BAND_NUMBER: u32 = 25;
 
-/// Nominal centre wavelengths, m, longest first (the labels of the bands; MODEL.md §5).
+/// Nominal centre wavelengths, m, longest first (the labels of the bands; docs/model.md §5).
 const NOMINAL_CENTRES_M: [f64; BAND_COUNT] = [
     0.25, 0.2, 0.16, 0.125, 0.1, 0.08, 0.063, 0.05, 0.04, 0.0315, 0.025, 0.02, 0.016, 0.0125, 0.01,
     0.008, 0.0063, 0.005, 0.004, 0.00315,
 ];
 
 /// ISO 3095:2013 / TSI rail roughness limit, dB re 1 µm rms, per band, longest wavelength first
-/// (0.25 m … 0.00315 m), as listed in MODEL.md §5. Served as a reference curve.
+/// (0.25 m … 0.00315 m), as listed in docs/model.md §5. Served as a reference curve.
 pub const ISO3095_LIMIT_DB: [f64; BAND_COUNT] = [
     13.0, 11.0, 9.0, 7.0, 4.9, 2.9, 0.9, -1.1, -3.2, -5.0, -5.6, -6.2, -6.8, -7.4, -8.0, -8.6,
     -9.2, -9.8, -10.4, -11.0,
 ];
 
-/// Offset of the default initial spectrum below the ISO 3095 limit, dB (MODEL.md §5 **choice**).
+/// Offset of the default initial spectrum below the ISO 3095 limit, dB (docs/model.md §5 **choice**).
 pub const DEFAULT_INITIAL_OFFSET_DB: f64 = -5.0;
 
 /// One one-third-octave wavelength band.
@@ -102,7 +102,7 @@ pub fn nominal_centres_m() -> [f64; BAND_COUNT] {
 }
 
 /// Default initial roughness spectrum, dB re 1 µm rms per band (longest first):
-/// `L_k = ISO3095_LIMIT_DB[k] − 5` dB (MODEL.md §5 **choice**).
+/// `L_k = ISO3095_LIMIT_DB[k] − 5` dB (docs/model.md §5 **choice**).
 pub fn default_initial_spectrum_db() -> [f64; BAND_COUNT] {
     core::array::from_fn(|i| ISO3095_LIMIT_DB[i] + DEFAULT_INITIAL_OFFSET_DB)
 }

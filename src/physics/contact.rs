@@ -104,7 +104,7 @@ pub fn contact_filter_gain(z: f64) -> f64 {
     }
 }
 
-/// Contact filter (MODEL.md §5 **choice**): the roughness the wheel feels, averaged over the
+/// Contact filter (docs/model.md §5 **choice**): the roughness the wheel feels, averaged over the
 /// contact patch with the elliptical Hertz pressure of semi-length a₀ (m):
 ///
 /// r_f(x) = ∫ r(x + ξ) √(1 − ξ²/a₀²) dξ / (π a₀/2), |ξ| ≤ a₀,
@@ -194,7 +194,7 @@ pub fn contact_filter_upsampled(profile: &Profile, a0_m: f64, factor: usize) -> 
     }
 }
 
-/// Hertz line-contact semi-length (MODEL.md §7), m:
+/// Hertz line-contact semi-length (docs/model.md §7), m:
 ///
 /// a = √(4 N R / (π E*)), N = F / w (load per unit width, N/m), E* = E / (2 (1 − ν²)),
 ///
@@ -259,9 +259,9 @@ mod tests {
         assert_eq!(law.stiffness(0.0), 0.0);
     }
 
-    /// Hertz semi-length, MODEL.md §7: 7.97 mm at 100 kN, 8 mm width, R = 0.46 m, E = 2.1e11,
+    /// Hertz semi-length, docs/model.md §7: 7.97 mm at 100 kN, 8 mm width, R = 0.46 m, E = 2.1e11,
     /// ν = 0.3. Independent hand value: N = 1.25e7 N/m, E* = 1.1538e11 Pa,
-    /// a = √(4·1.25e7·0.46/(π·1.1538e11)) = 7.966 mm. Tolerance ±0.01 mm (the MODEL.md figure is
+    /// a = √(4·1.25e7·0.46/(π·1.1538e11)) = 7.966 mm. Tolerance ±0.01 mm (the docs/model.md figure is
     /// quoted to 0.01 mm).
     #[test]
     fn hertz_semi_length() {

@@ -2,7 +2,7 @@
 //!
 //! The consistent two-node Timoshenko element of Friedman & Kosmatka (1993) / Przemieniecki,
 //! with rotary inertia, in the local DOF order (w₁, θ₁, w₂, θ₂); w positive downward, θ = dw/dx
-//! in the bending sense. MODEL.md §1 gives the matrices; Φ = 12EI/(κGAL²) is the shear
+//! in the bending sense. docs/model.md §1 gives the matrices; Φ = 12EI/(κGAL²) is the shear
 //! parameter and Φ → 0 recovers the Euler–Bernoulli element.
 
 use nalgebra::{Matrix4, Vector4};
@@ -45,7 +45,7 @@ impl BeamSection {
         12.0 * self.bending_stiffness_n_m2 / (self.shear_stiffness_n * length_m * length_m)
     }
 
-    /// Element stiffness matrix K (MODEL.md §1), N/m, N, N m in the (w₁, θ₁, w₂, θ₂) order.
+    /// Element stiffness matrix K (docs/model.md §1), N/m, N, N m in the (w₁, θ₁, w₂, θ₂) order.
     pub fn stiffness(&self, length_m: f64) -> Matrix4<f64> {
         let l = length_m;
         let p = self.shear_parameter(l);
@@ -71,7 +71,7 @@ impl BeamSection {
         ) * f
     }
 
-    /// Translational part M_ρA of the consistent mass matrix (MODEL.md §1).
+    /// Translational part M_ρA of the consistent mass matrix (docs/model.md §1).
     pub fn translational_mass(&self, length_m: f64) -> Matrix4<f64> {
         let l = length_m;
         let p = self.shear_parameter(l);
@@ -86,7 +86,7 @@ impl BeamSection {
         Matrix4::new(a, b, c, -d, b, e, d, -g, c, d, a, -b, -d, -g, -b, e) * f
     }
 
-    /// Rotary-inertia part M_ρI of the consistent mass matrix (MODEL.md §1).
+    /// Rotary-inertia part M_ρI of the consistent mass matrix (docs/model.md §1).
     pub fn rotary_mass(&self, length_m: f64) -> Matrix4<f64> {
         let l = length_m;
         let p = self.shear_parameter(l);
@@ -106,7 +106,7 @@ impl BeamSection {
     /// Static deflection under a unit point load at local coordinate `s` ∈ [0, 1] of an element
     /// whose end nodes are held fixed (w = θ = 0), m/N.
     ///
-    /// This is the local flexibility that the element's shape functions miss (MODEL.md §6 mesh
+    /// This is the local flexibility that the element's shape functions miss (docs/model.md §6 mesh
     /// artefact). It is exact for the Timoshenko beam: the clamped span split at the load point
     /// into two elements of lengths sL and (1−s)L is the exact static solution, so the
     /// deflection is the (w, w) entry of the inverse of the 2×2 stiffness of the joining node.
@@ -128,7 +128,7 @@ impl BeamSection {
     }
 }
 
-/// Displacement shape functions N_w(s) of the Timoshenko element (MODEL.md §1), s = x/L ∈ [0, 1]:
+/// Displacement shape functions N_w(s) of the Timoshenko element (docs/model.md §1), s = x/L ∈ [0, 1]:
 /// w(s) = N_w(s) · (w₁, θ₁, w₂, θ₂).
 pub fn displacement_shape(shear_parameter: f64, length_m: f64, s: f64) -> Vector4<f64> {
     let p = shear_parameter;

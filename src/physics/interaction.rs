@@ -1,11 +1,11 @@
-//! Time-domain vertical interaction of two wheels with the track (MODEL.md §6).
+//! Time-domain vertical interaction of two wheels with the track (docs/model.md §6).
 //!
 //! Each wheel is an unsprung mass under its static load P: m_w z̈_w = P − F_w. The contact
 //! force is F_w = law(δ_w), δ_w = z_w − w_r(x_w) + r_f(x_w). The track is the retained
 //! first-order modal model of [`super::modal`]: ζ_j' = λ_j ζ_j + ψ_j(x)ᵀ F, rail displacement
 //! w_r(x) = Σ_j φ_j(x) ζ_j + Σ_b [R(x, x_b) + δ_{wb} g(x)] F_b, where R is the static residual of
 //! the discarded roots and g(x) the local static flexibility under a point load inside an
-//! element (the element shape functions miss it: the mesh artefact of MODEL.md §6).
+//! element (the element shape functions miss it: the mesh artefact of docs/model.md §6).
 //!
 //! **Integrator** (choice): exponential integration of each modal equation, exact for the
 //! linear part, with the modal force linear over a step (first-order hold); the wheel equations
@@ -32,7 +32,7 @@ use super::spectrum::{FORCE_REFERENCE_N, band_levels_db};
 use super::track::TrackModel;
 use super::vehicle::Train;
 
-/// Controls of one interaction run. `Default` is MODEL.md §6: trailing wheel from 4.8 m to
+/// Controls of one interaction run. `Default` is docs/model.md §6: trailing wheel from 4.8 m to
 /// 18.0 m (plus a 20 mm overrun so that wear at the window's end sees whole contact passages),
 /// results over the middle 10 bays [12, 18) m.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -412,7 +412,7 @@ fn foh(lambda: c64, h: f64) -> (c64, c64, c64) {
 /// docs of [`super::contact::contact_filter_upsampled`]).
 pub const ROUGHNESS_UPSAMPLING: usize = 4;
 
-/// The roughness the wheel of `train` feels: the contact filter of MODEL.md §5 with the static
+/// The roughness the wheel of `train` feels: the contact filter of docs/model.md §5 with the static
 /// Hertz semi-length a₀ (line contact of width `contact_width_m`, rail and wheel of Young's
 /// modulus `youngs_modulus_pa` and Poisson ratio `poisson`), upsampled ×[`ROUGHNESS_UPSAMPLING`].
 pub fn felt_roughness(

@@ -1,6 +1,6 @@
 //! First-order (state-space) modal basis of the track, reduced before the complex eigenproblem.
 //!
-//! MODEL.md §3: with Maxwell elements a truncated *real*-mode basis locks each damper to the
+//! docs/model.md §3: with Maxwell elements a truncated *real*-mode basis locks each damper to the
 //! rail, so the retained basis is first-order: eigenvalues λ_j with |λ_j| ≤ 2π f_cut of the
 //! state matrix, complex pairs and real (overdamped) roots alike, with right and left
 //! eigenvectors.

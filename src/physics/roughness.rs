@@ -84,7 +84,7 @@ pub enum RoughnessError {
     },
 }
 
-/// Parameters of the random-phase synthesis (MODEL.md §5).
+/// Parameters of the random-phase synthesis (docs/model.md §5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SynthesisParams {
     /// Candidate sines per band before rounding to whole wavenumber multiples (default 30).
@@ -109,7 +109,7 @@ impl Default for SynthesisParams {
 /// ([`super::bands::band_index_of_wavelength`]) and L/m > 2·dx (below Nyquist). With S =
 /// `sines_per_band`:
 /// - if the band holds at most S admissible multiples, all of them are used ("use all that fit",
-///   MODEL.md §5: the 0.25 m band holds 28 on a 30 m rail);
+///   docs/model.md §5: the 0.25 m band holds 28 on a 30 m rail);
 /// - otherwise candidate j = 0 … S−1 has wavelength λ_j = λ_upper·(λ_lower/λ_upper)^((j + ½)/S)
 ///   (uniform in log-wavelength across the band's nominal edges λ_c·2^(±1/6)) and is rounded to
 ///   m_j = round(L/λ_j); admissible, distinct m_j are kept (with more than S admissible multiples
@@ -198,7 +198,7 @@ pub fn synthesize(
     synthesize_with_params(levels_db, rail_length_m, &params, seed)
 }
 
-/// Synthesise a rail roughness profile from band levels (MODEL.md §5, paper §3):
+/// Synthesise a rail roughness profile from band levels (docs/model.md §5, paper §3):
 ///
 /// r(x) = Σ_bands Σ_{m ∈ M_b} a_b sin(2π m x / L + φ_{b,m}),
 /// a_b = √2 · A_b / √|M_b|, A_b = 1e-6 m · 10^(L_b/20),
@@ -419,7 +419,7 @@ mod tests {
         );
     }
 
-    /// MODEL.md §5: the 0.25 m band on a 30 m rail holds 28 distinct multiples of 1/L
+    /// docs/model.md §5: the 0.25 m band on a 30 m rail holds 28 distinct multiples of 1/L
     /// (independent count: wavelengths 0.2227…0.2806 m ⇔ m = 30/λ ∈ [106.9, 134.7] → 107..=134).
     #[test]
     fn distinct_wavenumbers_in_longest_band() {
@@ -486,7 +486,7 @@ mod tests {
         println!("full rail, rectangular: worst |deviation| {worst_rect:.4} dB");
     }
 
-    /// Middle window x ∈ [12, 18) m (MODEL.md default result window), default Hann estimator.
+    /// Middle window x ∈ [12, 18) m (docs/model.md default result window), default Hann estimator.
     /// The synthesis lines are 1/30 cycles/m apart, i.e. 0.2 bins of the 6 m window, so a band's
     /// lines are not resolved and their random phases beat: the estimate of one profile behaves
     /// like a χ² variable with ν ≈ 2·W/1.5 degrees of freedom (W = band width in bins of the

@@ -1,4 +1,4 @@
-//! One-third-octave band spectrum estimator (MODEL.md §5).
+//! One-third-octave band spectrum estimator (docs/model.md §5).
 //!
 //! The same estimator serves roughness (samples in m, reference 1e-6 m → dB re 1 µm) and
 //! interaction force (samples in N on the position axis x = V·t, so `dx_m = V·dt`; reference 1 N).
@@ -22,7 +22,7 @@
 //! window the leakage decays only as 1/Δm² in power: in the 0.25 m band of a 6 m record (a band
 //! only 5.5 bins wide, bins 21.3–26.8) a tone half-way between two bins loses up to 0.55 dB even
 //! near the band centre (measured: −0.55 dB at bin 22.54, −0.34 dB at bins 23.61 and 24.44), so
-//! the 0.2 dB check of MODEL.md §5 cannot be met. The Hann window's main lobe is ±2 bins wide but
+//! the 0.2 dB check of docs/model.md §5 cannot be met. The Hann window's main lobe is ±2 bins wide but
 //! its leakage decays as 1/Δm⁶. Measured error of the in-band level against the distance d from
 //! the tone to the nearest bin *outside* the band (worst over phases): −0.79 dB at d = 1.0 bin,
 //! −0.31 at 1.25, −0.15 at 1.4, −0.09 at 1.5, −0.01 at 1.75, < 0.003 dB from d = 2 on. So the
@@ -219,11 +219,11 @@ mod tests {
         (f0, f1)
     }
 
-    /// MODEL.md §5 check: a pure sine of amplitude a gives 20 log10(a/√2/1 µm) ± 0.2 dB in its band
+    /// docs/model.md §5 check: a pure sine of amplitude a gives 20 log10(a/√2/1 µm) ± 0.2 dB in its band
     /// and ≤ that − 20 dB in every non-adjacent band. Sweeps 21 positions across the part of the
     /// band that lies ≥ 1.5 bins from both edges (see module docs: within ~1 bin of an edge the
     /// record cannot resolve the side), three phases each, in the 0.25 m, 0.1 m, 0.0315 m, 0.01 m
-    /// and 0.00315 m bands, 6 m sampled every 0.5 mm. Tolerance 0.2 dB is the MODEL.md figure;
+    /// and 0.00315 m bands, 6 m sampled every 0.5 mm. Tolerance 0.2 dB is the docs/model.md figure;
     /// the measured worst case is reported in the assertion message.
     #[test]
     fn pure_sine_lands_in_its_band() {
@@ -258,7 +258,7 @@ mod tests {
     }
 
     /// The nominal labelled wavelengths (0.25 m, 0.0315 m, 0.00315 m …) themselves, every band:
-    /// same tolerance as above (0.2 dB, MODEL.md).
+    /// same tolerance as above (0.2 dB, docs/model.md).
     #[test]
     fn sine_at_nominal_centres() {
         let a = 1e-6;

@@ -1,4 +1,4 @@
-//! Trains (MODEL.md §4, the paper's Table 1): speed, unsprung mass, static load, wheel spacing.
+//! Trains (docs/model.md §4, the paper's Table 1): speed, unsprung mass, static load, wheel spacing.
 
 use serde::{Deserialize, Serialize};
 
@@ -40,7 +40,7 @@ impl TrainKind {
     /// All three, in the paper's order.
     pub const ALL: [TrainKind; 3] = [TrainKind::Freight, TrainKind::Regional, TrainKind::Ice];
 
-    /// The train's parameters (MODEL.md §4).
+    /// The train's parameters (docs/model.md §4).
     pub fn train(self) -> Train {
         let (v, m, p, s) = match self {
             TrainKind::Freight => (29.44, 488.5, 100e3, 1.8),

@@ -1,4 +1,4 @@
-//! Frictional-work wear of one wheel passage (MODEL.md §7, the paper's Eq. 3).
+//! Frictional-work wear of one wheel passage (docs/model.md §7, the paper's Eq. 3).
 //!
 //! 2D Hertz line contact of constant width 2b under the instantaneous force F: load per width
 //! N = F/(2b), E* = E/(2(1−ν²)), semi-length a = √(4NR/(πE*)), pressure
@@ -12,7 +12,7 @@
 use super::contact::hertz_line_contact_semi_length_m;
 use serde::{Deserialize, Serialize};
 
-/// Wear and contact-mechanics parameters. `Default`: MODEL.md §7 (**choices** 2b = 8 mm,
+/// Wear and contact-mechanics parameters. `Default`: docs/model.md §7 (**choices** 2b = 8 mm,
 /// ξ_c = 0.001, μ = 0.3; K = 2.5e-9 kg/(N m), ρ = 7850 kg/m³).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -268,7 +268,7 @@ mod tests {
 
     #[test]
     fn contact_figures_of_model_md() {
-        // MODEL.md §7 at 100 kN: a = 7.97 mm, slip zone 2(a−c) = 3.07 mm, Q/F = 0.104.
+        // docs/model.md §7 at 100 kN: a = 7.97 mm, slip zone 2(a−c) = 3.07 mm, Q/F = 0.104.
         let p = WearParams::default();
         let c = p.contact(100e3, 0.46);
         assert!(

@@ -12,8 +12,8 @@ use super::store::{JobStatus, StudyRow, StudyRunRow, Wheel};
 use super::worker::run_cpu;
 use crate::engine::evolution::initial_levels_db;
 use crate::engine::study::{
-    Expanded, IterationLevels, RunOutcome, StudyResults, TrackFacts, aggregate, parse_study,
-    track_facts, undamped_track,
+    Expanded, IterationLevels, RunOutcome, StudyResults, TrackFacts, aggregate, facts_of,
+    parse_study,
 };
 
 /// The study's expansion again from its stored spec (deterministic: the same points).
@@ -67,23 +67,11 @@ async fn outcome(state: &AppState, run: &StudyRunRow) -> Result<RunOutcome, ApiE
 }
 
 /// The track facts of every point (built on the CPU pool from the shared contexts).
-async fn facts(state: &AppState, study: &Expanded) -> Result<Vec<TrackFacts>, ApiError> {
+async fn facts(state: &AppState, study: Expanded) -> Result<(Expanded, Vec<TrackFacts>), ApiError> {
     let contexts = state.contexts.clone();
-    let scenarios: Vec<_> = study
-        .points
-        .iter()
-        .map(|p| p.spec.validate())
-        .collect::<Result<_, _>>()
-        .map_err(|e| ApiError::Internal(format!("study point: {e}")))?;
     run_cpu(&state.cpu, move || {
-        scenarios
-            .iter()
-            .map(|s| {
-                let (ctx, _) = contexts.get_or_build(&s.track, &s.spec.modal)?;
-                let (undamped, _) = contexts.get_or_build(&undamped_track(s), &s.spec.modal)?;
-                Ok(track_facts(s, &ctx, &undamped))
-            })
-            .collect::<Result<Vec<_>, crate::engine::evolution::EngineError>>()
+        let facts = facts_of(&study, &contexts);
+        facts.map(|f| (study, f))
     })
     .await
     .map_err(|e| ApiError::Internal(e.to_string()))?
@@ -101,6 +89,6 @@ pub async fn study_results(
     for run in &runs {
         outcomes.push(outcome(state, run).await?);
     }
-    let facts = facts(state, &study).await?;
+    let (study, facts) = facts(state, study).await?;
     Ok(Arc::new(aggregate(&study, &facts, &outcomes)))
 }

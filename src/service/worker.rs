@@ -202,15 +202,19 @@ fn record(
     result: &IterationResult,
     next: &State,
     window: Range<usize>,
+    keep_profile: bool,
 ) -> Result<IterationRecord, String> {
     let result_json =
         serde_json::to_string(result).map_err(|e| format!("cannot serialise the result: {e}"))?;
     let w0 = window.start;
-    let window_profile = next
-        .heights_m
-        .get(window)
-        .map(<[f64]>::to_vec)
-        .unwrap_or_default();
+    let window_profile = if keep_profile {
+        next.heights_m
+            .get(window)
+            .map(<[f64]>::to_vec)
+            .unwrap_or_default()
+    } else {
+        Vec::new()
+    };
     Ok(IterationRecord {
         iteration: result.iteration,
         cumulative_passes: result.cumulative_passes,
@@ -307,7 +311,12 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
         };
         state.metrics.observe_iteration(compute.as_secs_f64());
         let t1 = Instant::now();
-        let rec = match record(&result, &next, window.clone()) {
+        let keep = engine
+            .scenario()
+            .spec
+            .keep_profiles
+            .keeps(result.iteration, claim.iterations);
+        let rec = match record(&result, &next, window.clone(), keep) {
             Ok(r) => r,
             Err(e) => return Ended::Failed(e),
         };

@@ -22,6 +22,13 @@ const SERVED: &[(&str, &str)] = &[
     ("get", "/v1/jobs/{id}/profile"),
     ("get", "/v1/jobs/{id}/receptance"),
     ("get", "/v1/jobs/{id}/charts/{chart}"),
+    ("post", "/v1/studies"),
+    ("get", "/v1/studies"),
+    ("get", "/v1/studies/{id}"),
+    ("delete", "/v1/studies/{id}"),
+    ("post", "/v1/studies/{id}/cancel"),
+    ("get", "/v1/studies/{id}/events"),
+    ("get", "/v1/studies/{id}/results"),
     ("get", "/v1/receptance"),
     ("get", "/v1/reference/roughness-limit"),
     ("get", "/"),
@@ -35,7 +42,7 @@ const SERVED: &[(&str, &str)] = &[
     ("get", "/metrics"),
 ];
 
-fn document() -> Value {
+pub fn document() -> Value {
     let text = include_str!("../../api/openapi.yaml");
     let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str(text).expect("openapi.yaml parses");
     serde_json::to_value(yaml).expect("as JSON")
@@ -171,7 +178,14 @@ fn validate(doc: &Value, schema: &Value, v: &Value, path: &str, errors: &mut Vec
 }
 
 /// Checks a response against the documented schema of (method, path template, status).
-fn check(doc: &Value, method: &str, template: &str, code: u16, content_type: &str, body: &Value) {
+pub fn check(
+    doc: &Value,
+    method: &str,
+    template: &str,
+    code: u16,
+    content_type: &str,
+    body: &Value,
+) {
     let op = &doc["paths"][template][method];
     assert!(op.is_object(), "{method} {template} is not documented");
     let resp = resolve(doc, &op["responses"][code.to_string()]);

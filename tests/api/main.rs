@@ -10,3 +10,4 @@ mod input;
 mod jobs;
 mod ops;
 mod queue;
+mod studies;

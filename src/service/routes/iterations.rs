@@ -124,6 +124,13 @@ async fn profile(
             job.iterations_done
         ))
     })?;
+    if p.heights_m.is_empty() {
+        return Err(ApiError::NotFound(format!(
+            "profile of iteration {n} of job {id}: not kept (the job's keep_profiles keeps \
+             {})",
+            job.keep_profiles_text()
+        )));
+    }
     let heights_m = p
         .heights_m
         .iter()

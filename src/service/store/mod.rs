@@ -449,6 +449,18 @@ impl JobRow {
         scenario_of(&self.spec_json)
     }
 
+    /// What the job's `keep_profiles` keeps, in words.
+    pub fn keep_profiles_text(&self) -> String {
+        match self.scenario().map(|s| s.spec.keep_profiles) {
+            Ok(crate::engine::spec::KeepProfiles::All) => "every iteration's".into(),
+            Ok(crate::engine::spec::KeepProfiles::Last) => "the last iteration's".into(),
+            Ok(crate::engine::spec::KeepProfiles::Every(n)) => {
+                format!("every {n}-th and the last iteration's")
+            }
+            Err(_) => "an unknown set of".into(),
+        }
+    }
+
     /// The labels of the job's trains, in mix order.
     pub fn train_labels(&self) -> Result<Vec<String>, StoreError> {
         serde_json::from_str(&self.train_labels_json)

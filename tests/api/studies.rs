@@ -1,0 +1,272 @@
+//! Studies through the real service: expansion into jobs (identical runs shared), idempotent
+//! replay, bad input with nothing stored, results against statistics computed by hand from the
+//! jobs' own iterations, the same results from `railwear study` (bit for bit), a run that does
+//! not finish shown in its point's row, cancel and delete reaching every job.
+
+use std::process::Command;
+
+use serde_json::{Value, json};
+
+use crate::contract::{check, document};
+use crate::helpers::{TestApp, WAIT};
+
+/// Two pad types × two seeds on a one-train, one-iteration job; the base (soft pads) is the
+/// baseline, identical to the soft point, so its runs share the soft point's jobs.
+fn tiny_study() -> Value {
+    json!({
+        "name": "tiny",
+        "base": {
+            "traffic": [{ "train": "regional", "share": 1.0 }],
+            "iterations": 2,
+            "passes_per_iteration": 1e4
+        },
+        "axes": [{ "path": "track.pads", "values": ["soft", "stiff"] }],
+        "seeds": 2
+    })
+}
+
+async fn post_study(app: &TestApp, body: &Value, key: Option<&str>) -> (u16, Value) {
+    let mut req = app.client.post(app.url("/v1/studies")).json(body);
+    if let Some(k) = key {
+        req = req.header("idempotency-key", k);
+    }
+    let r = req.send().await.expect("POST");
+    let code = r.status().as_u16();
+    (code, r.json().await.unwrap_or(Value::Null))
+}
+
+async fn wait_study(app: &TestApp, id: &str, status: &str) -> Value {
+    let start = std::time::Instant::now();
+    loop {
+        let (code, _, v) = app.get(&format!("/v1/studies/{id}")).await;
+        assert_eq!(code, 200, "{v}");
+        if v["status"] == status {
+            return v;
+        }
+        assert!(start.elapsed() < WAIT, "study {id} not {status}: {v}");
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    }
+}
+
+fn stat(row: &Value, column: usize) -> &Value {
+    &row["metrics"][column]["stat"]
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_study_runs_its_points_and_its_results_match_hand_statistics_and_the_cli() {
+    let app = TestApp::spawn().await;
+    // Bad input: nothing stored.
+    let mut bad = tiny_study();
+    bad["axes"][0]["path"] = json!("track.padz");
+    let (code, problem) = post_study(&app, &bad, None).await;
+    assert_eq!(code, 422, "{problem}");
+    check(
+        &document(),
+        "post",
+        "/v1/studies",
+        422,
+        "application/problem+json",
+        &problem,
+    );
+    assert_eq!(problem["field"], "axes[0].path");
+    assert!(
+        problem["detail"]
+            .as_str()
+            .unwrap_or("")
+            .contains("track.pads"),
+        "{problem}"
+    );
+    let mut bad = tiny_study();
+    bad["axes"][0]["values"] = json!(["soft", "hard"]);
+    let (code, problem) = post_study(&app, &bad, None).await;
+    assert_eq!(
+        (code, problem["field"].as_str()),
+        (422, Some("axes[0].values[1]"))
+    );
+    assert_eq!(app.job_rows().await, 0);
+
+    // Submission and idempotent replay.
+    let doc = document();
+    let (code, study) = post_study(&app, &tiny_study(), Some("tiny-1")).await;
+    assert_eq!(code, 201, "{study}");
+    check(&doc, "post", "/v1/studies", 201, "application/json", &study);
+    let id = study["id"].as_str().expect("id").to_string();
+    assert_eq!(study["progress"]["runs"], 6);
+    assert_eq!(
+        study["progress"]["jobs"], 4,
+        "the baseline shares the soft point's jobs"
+    );
+    let (code, again) = post_study(&app, &tiny_study(), Some("tiny-1")).await;
+    assert_eq!((code, again["id"].as_str()), (200, Some(id.as_str())));
+    assert_eq!(app.job_rows().await, 4);
+    // Its jobs are ordinary jobs.
+    let (code, _, jobs) = app.get("/v1/jobs?limit=100").await;
+    assert_eq!(
+        (code, jobs["items"].as_array().map(Vec::len)),
+        (200, Some(4))
+    );
+
+    let done = wait_study(&app, &id, "succeeded").await;
+    assert_eq!(done["progress"]["fraction"], 1.0);
+    check(
+        &doc,
+        "get",
+        "/v1/studies/{id}",
+        200,
+        "application/json",
+        &done,
+    );
+    let (code, ct, results) = app.get(&format!("/v1/studies/{id}/results")).await;
+    assert_eq!(code, 200, "{results}");
+    check(&doc, "get", "/v1/studies/{id}/results", 200, &ct, &results);
+    let (code, ct, page) = app.get("/v1/studies").await;
+    check(&doc, "get", "/v1/studies", code, &ct, &page);
+    let rows = results["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 3);
+
+    // Peak growth (column 0) by hand from the jobs' last iterations.
+    let runs = app.get(&format!("/v1/studies/{id}")).await.2["links"]["jobs"]
+        .as_array()
+        .expect("jobs")
+        .clone();
+    let mut by_pads: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
+    for job in &runs {
+        let job = job.as_str().expect("job id");
+        let (_, _, j) = app.get(&format!("/v1/jobs/{job}")).await;
+        let pads = j["spec"]["track"]["pads"]
+            .as_str()
+            .expect("pads")
+            .to_string();
+        let (_, _, it) = app.get(&format!("/v1/jobs/{job}/iterations/2")).await;
+        let peak = it["growth_rate_per_pass"]
+            .as_array()
+            .expect("growth")
+            .iter()
+            .filter_map(Value::as_f64)
+            .fold(f64::NEG_INFINITY, f64::max);
+        by_pads.entry(pads).or_default().push(peak);
+    }
+    for (row, pads) in rows.iter().zip(["soft", "stiff", "soft"]) {
+        let v = &by_pads[pads];
+        assert_eq!(v.len(), 2);
+        let mean = (v[0] + v[1]) / 2.0;
+        let sd = ((v[0] - mean).powi(2) + (v[1] - mean).powi(2)).sqrt();
+        let s = stat(row, 0);
+        // Same arithmetic up to summation order: 1e-12 relative.
+        assert!(
+            (s["mean"].as_f64().expect("mean") - mean).abs() <= 1e-12 * mean.abs(),
+            "{s}"
+        );
+        assert!(
+            (s["sd"].as_f64().expect("sd") - sd).abs() <= 1e-12 * mean.abs(),
+            "{s}"
+        );
+        assert_eq!(s["min"].as_f64(), Some(v[0].min(v[1])));
+        assert_eq!(s["max"].as_f64(), Some(v[0].max(v[1])));
+    }
+    // The baseline (row 2) equals the soft point: zero difference, not beyond the spread.
+    assert_eq!(rows[0]["baseline_point"], 2);
+    assert_eq!(rows[0]["metrics"][0]["difference"], 0.0);
+    assert_eq!(rows[0]["metrics"][0]["beyond_spread"], false);
+    assert!(rows[0]["track"]["pinned_pinned_hz"].as_f64().is_some());
+    let (code, ct, _) = app
+        .get(&format!("/v1/studies/{id}/results?format=csv"))
+        .await;
+    assert_eq!((code, ct.starts_with("text/csv")), (200, true));
+
+    // `railwear study` on the same file: the same results, bit for bit.
+    let dir = tempfile::tempdir().expect("dir");
+    let file = dir.path().join("tiny.json");
+    std::fs::write(&file, tiny_study().to_string()).expect("write");
+    let out = Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .args(["study", "--quiet", "--threads", "2"])
+        .arg(&file)
+        .output()
+        .expect("railwear study");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let local: Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(local, results);
+
+    // Delete reaches every job.
+    let r = app
+        .client
+        .delete(app.url(&format!("/v1/studies/{id}")))
+        .send()
+        .await
+        .expect("DELETE");
+    assert_eq!(r.status(), 204);
+    assert_eq!(app.job_rows().await, 0);
+    let (code, _, _) = app.get(&format!("/v1/studies/{id}")).await;
+    assert_eq!(code, 404);
+    app.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_unfinished_run_shows_in_its_row_and_cancel_reaches_every_job() {
+    let app = TestApp::spawn().await;
+    let mut study = tiny_study();
+    study["base"]["iterations"] = json!(3);
+    let (code, s) = post_study(&app, &study, None).await;
+    assert_eq!(code, 201, "{s}");
+    let id = s["id"].as_str().expect("id").to_string();
+    let jobs: Vec<String> = s["links"]["jobs"]
+        .as_array()
+        .expect("jobs")
+        .iter()
+        .filter_map(|j| j.as_str().map(str::to_string))
+        .collect();
+    // Cancel one run's job: the study goes on with the others.
+    let last = jobs.last().expect("a job");
+    let r = app
+        .client
+        .post(app.url(&format!("/v1/jobs/{last}/cancel")))
+        .send()
+        .await
+        .expect("cancel");
+    assert!(r.status().is_success());
+    let done = wait_study(&app, &id, "cancelled").await;
+    assert_eq!(done["progress"]["by_status"]["succeeded"], 3, "{done}");
+    let (_, _, results) = app.get(&format!("/v1/studies/{id}/results")).await;
+    let stiff = &results["rows"][1];
+    assert_eq!(
+        (stiff["succeeded"].as_u64(), stiff["runs"].as_u64()),
+        (Some(1), Some(2))
+    );
+    assert!(
+        stiff["problems"][0]
+            .as_str()
+            .unwrap_or("")
+            .contains("cancelled"),
+        "{stiff}"
+    );
+    assert_eq!(stat(stiff, 0)["n"], 1);
+    // A study job cannot be deleted on its own.
+    let r = app
+        .client
+        .delete(app.url(&format!("/v1/jobs/{last}")))
+        .send()
+        .await
+        .expect("DELETE job");
+    assert_eq!(r.status(), 409);
+
+    // Cancel reaches every job of a running study.
+    let (code, s) = post_study(&app, &study, None).await;
+    assert_eq!(code, 201);
+    let id = s["id"].as_str().expect("id").to_string();
+    let r = app
+        .client
+        .post(app.url(&format!("/v1/studies/{id}/cancel")))
+        .send()
+        .await
+        .expect("cancel study");
+    assert_eq!(r.status(), 202);
+    let done = wait_study(&app, &id, "cancelled").await;
+    let by = &done["progress"]["by_status"];
+    assert_eq!(by["queued"], Value::Null, "{done}");
+    assert_eq!(by["running"], Value::Null, "{done}");
+    app.stop().await;
+}
