@@ -40,6 +40,8 @@ pub struct Cli {
 enum Command {
     /// Track receptance above a sleeper (x = 15.0 m) and at mid-span (x = 15.3 m).
     Receptance(ReceptanceArgs),
+    /// Vertical track decay rate per one-third-octave band, 100–5000 Hz (EN 15461 summation).
+    Decay(DecayArgs),
     /// Wheel–rail interaction forces of one train over the default initial roughness.
     Forces(ForcesArgs),
     /// Run an evolution job (JSON spec) with a progress bar; print the result as JSON.
@@ -67,6 +69,8 @@ enum DamperArg {
     DiscreteBeam,
     #[value(name = "continuous_beam")]
     ContinuousBeam,
+    #[value(name = "two_frequency")]
+    TwoFrequency,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -97,6 +101,7 @@ impl From<DamperArg> for DamperDesign {
             DamperArg::LumpedMass => DamperDesign::LumpedMass,
             DamperArg::DiscreteBeam => DamperDesign::DiscreteBeam,
             DamperArg::ContinuousBeam => DamperDesign::ContinuousBeam,
+            DamperArg::TwoFrequency => DamperDesign::TwoFrequency,
         }
     }
 }
@@ -199,6 +204,89 @@ fn write_receptance_csv(w: &mut impl Write, o: &ReceptanceReport) -> std::io::Re
         )?;
     }
     Ok(())
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum RailDampingArg {
+    #[value(name = "stiffness_proportional")]
+    StiffnessProportional,
+    Hysteretic,
+}
+
+#[derive(clap::Args, Debug)]
+struct DecayArgs {
+    /// Rail pads: soft (2e8 N/m) or stiff (8e8 N/m).
+    #[arg(long, value_enum, default_value = "soft")]
+    pads: PadsArg,
+    /// Rail damper design.
+    #[arg(long, value_enum, default_value = "none")]
+    damper: DamperArg,
+    /// Rail damping of the solve: the model's viscous β K_r (loss factor 0.02·f/1 kHz) or a
+    /// constant hysteretic loss factor (--loss-factor).
+    #[arg(long, value_enum, default_value = "stiffness_proportional")]
+    rail_damping: RailDampingArg,
+    /// Hysteretic rail loss factor (0 to 1).
+    #[arg(long, default_value_t = 0.02)]
+    loss_factor: f64,
+    /// Bays of 0.6 m of the decay track (80 to 400; shorter tracks reflect too much).
+    #[arg(long, default_value_t = crate::engine::decay::DEFAULT_DECAY_BAYS as i64)]
+    bays: i64,
+    /// Tuning of lumped_mass, discrete_beam or continuous_beam, Hz (100 to 5000).
+    #[arg(long)]
+    tuning_hz: Option<f64>,
+    /// The two tunings of two_frequency, Hz, e.g. 500,1000 (each 100 to 5000).
+    #[arg(long, value_delimiter = ',', num_args = 2)]
+    tunings_hz: Option<Vec<f64>>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    format: FormatArg,
+}
+
+fn run_decay(args: &DecayArgs) -> ExitCode {
+    use crate::engine::decay::{
+        DecayOptions, DecayReportError, DecayRequest, MAX_DECAY_BAYS, MIN_DECAY_BAYS, decay_report,
+    };
+    use crate::physics::receptance::RailDamping;
+    let Ok(bays) = usize::try_from(args.bays) else {
+        return usage_error(&format!(
+            "--bays must be from {MIN_DECAY_BAYS} to {MAX_DECAY_BAYS} (got {})",
+            args.bays
+        ));
+    };
+    let req = DecayRequest {
+        pads: args.pads.into(),
+        damper: args.damper.into(),
+        tuning_hz: args.tuning_hz,
+        tunings_hz: args.tunings_hz.as_ref().map(|t| [t[0], t[t.len() - 1]]),
+        options: DecayOptions {
+            bays,
+            rail_damping: match args.rail_damping {
+                RailDampingArg::StiffnessProportional => RailDamping::StiffnessProportional,
+                RailDampingArg::Hysteretic => RailDamping::Hysteretic {
+                    loss_factor: args.loss_factor,
+                },
+            },
+            ..DecayOptions::default()
+        },
+    };
+    let out = match decay_report(&req) {
+        Ok(o) => o,
+        Err(DecayReportError::Invalid { field, message }) => {
+            return usage_error(&format!("--{} {message}", field.replace('_', "-")));
+        }
+        Err(e) => return failure(&e.to_string()),
+    };
+    let mut stdout = std::io::stdout().lock();
+    finish(match args.format {
+        FormatArg::Json => write_json(&mut stdout, &out),
+        FormatArg::Csv => (|| {
+            writeln!(stdout, "band_centre_hz,decay_rate_db_per_m")?;
+            for (f, d) in out.band_centre_hz.iter().zip(&out.decay_rate_db_per_m) {
+                writeln!(stdout, "{f},{d}")?;
+            }
+            Ok(())
+        })(),
+    })
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -548,6 +636,7 @@ pub fn main() -> ExitCode {
     };
     match cli.command {
         Command::Receptance(args) => run_receptance(&args),
+        Command::Decay(args) => run_decay(&args),
         Command::Forces(args) => run_forces(&args),
         Command::Run(args) => run_job(&args),
         Command::Spec(args) => run_spec(&args),

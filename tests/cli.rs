@@ -64,6 +64,89 @@ fn bad_options_give_one_line_and_status_2() {
 }
 
 #[test]
+fn decay_json_and_csv_have_the_documented_shape() {
+    let v = json(&railwear(&[
+        "decay",
+        "--pads",
+        "stiff",
+        "--damper",
+        "two_frequency",
+    ]));
+    assert_eq!(v["damper"], "two_frequency");
+    assert_eq!(v["method"], "stiffness_proportional");
+    assert_eq!(v["bays"], 100);
+    assert_eq!(v["track_length_m"], 60.0);
+    let centres = v["band_centre_hz"].as_array().expect("centres");
+    assert_eq!(centres.len(), 18);
+    assert_eq!(centres[0], 100.0);
+    assert_eq!(centres[17], 5000.0);
+    let rates = v["decay_rate_db_per_m"].as_array().expect("rates");
+    assert_eq!(rates.len(), 18);
+    assert!(rates.iter().all(|r| r.as_f64().is_some_and(|r| r > 0.0)));
+    let h = json(&railwear(&[
+        "decay",
+        "--rail-damping",
+        "hysteretic",
+        "--loss-factor",
+        "0.03",
+        "--bays",
+        "80",
+    ]));
+    assert_eq!(h["method"], "hysteretic");
+    assert_eq!(h["rail_loss_factor"], 0.03);
+    assert!(h["rail_loss_reference_hz"].is_null());
+    assert_eq!(h["bays"], 80);
+    let csv = railwear(&["decay", "--damper", "lumped_mass", "--format", "csv"]);
+    assert!(csv.status.success());
+    let text = String::from_utf8_lossy(&csv.stdout).to_string();
+    assert_eq!(text.lines().count(), 19);
+    assert_eq!(
+        text.lines().next(),
+        Some("band_centre_hz,decay_rate_db_per_m")
+    );
+}
+
+#[test]
+fn bad_decay_options_name_the_field_and_range() {
+    for (args, needle) in [
+        (&["decay", "--damper", "springs"][..], "two_frequency"),
+        (
+            &[
+                "decay",
+                "--damper",
+                "two_frequency",
+                "--tunings-hz",
+                "500,6000",
+            ],
+            "--tunings-hz",
+        ),
+        (
+            &["decay", "--damper", "lumped_mass", "--tuning-hz", "50"],
+            "100",
+        ),
+        (&["decay", "--tunings-hz", "500,1000"], "--tunings-hz"),
+        (&["decay", "--bays", "50"], "80 to 400"),
+        (&["decay", "--bays", "-1"], "--bays"),
+        (
+            &[
+                "decay",
+                "--rail-damping",
+                "hysteretic",
+                "--loss-factor",
+                "2",
+            ],
+            "--loss-factor",
+        ),
+    ] {
+        let out = railwear(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn forces_json_and_history() {
     let dir = std::env::temp_dir().join(format!("railwear-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("tmp");

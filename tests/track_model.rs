@@ -186,6 +186,7 @@ fn first_order_and_internal_mass_maxwell_agree() {
         DamperDesign::LumpedMass,
         DamperDesign::DiscreteBeam,
         DamperDesign::ContinuousBeam,
+        DamperDesign::TwoFrequency,
     ] {
         let p1 = TrackParams::canonical(Pads::Soft, design);
         let m1 = TrackModel::new(&p1).expect("model");

@@ -10,7 +10,8 @@ use serde::{Deserialize, Serialize};
 use crate::physics::bands::{BAND_COUNT, default_initial_spectrum_db};
 use crate::physics::contact::{ContactKind, PAPER_CONTACT_STIFFNESS_N_PER_M};
 use crate::physics::damper::{
-    DamperBeam, DamperDesign, DamperParams, Elastomer, MaxwellFormulation,
+    DamperBeam, DamperDesign, DamperParams, Elastomer, MAX_ABSORBER_MASS_KG, MAX_TUNING_HZ,
+    MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation, TwoFrequencyParams,
 };
 use crate::physics::interaction::InteractionParams;
 use crate::physics::modal::ModalParams;
@@ -41,7 +42,8 @@ fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
 pub struct TrackSpec {
     /// Pad preset: `soft` (2e8 N/m) or `stiff` (8e8 N/m), unless `pad` is given.
     pub pads: Pads,
-    /// Damper design: `none`, `lumped_mass`, `discrete_beam` or `continuous_beam`.
+    /// Damper design: `none`, `lumped_mass`, `discrete_beam`, `continuous_beam` or
+    /// `two_frequency`.
     pub damper: DamperDesign,
     /// Explicit pad (overrides `pads`).
     pub pad: Option<SpringDamper>,
@@ -67,6 +69,9 @@ pub struct TrackSpec {
     pub discrete_beam: DamperBeam,
     /// Continuous damper beam.
     pub continuous_beam: DamperBeam,
+    /// Two-frequency damper: two masses per bay (each 0.1 to 100 kg) and their tunings (each
+    /// 100 to 5000 Hz; `tuning_hz` must then be null).
+    pub two_frequency: TwoFrequencyParams,
     /// Maxwell formulation (first order by default).
     pub maxwell_formulation: MaxwellFormulation,
 }
@@ -90,6 +95,7 @@ impl Default for TrackSpec {
             lumped_mass_kg: d.lumped_mass_kg,
             discrete_beam: d.discrete_beam,
             continuous_beam: d.continuous_beam,
+            two_frequency: d.two_frequency,
             maxwell_formulation: d.formulation,
         }
     }
@@ -113,6 +119,7 @@ impl TrackSpec {
                 lumped_mass_kg: self.lumped_mass_kg,
                 discrete_beam: self.discrete_beam,
                 continuous_beam: self.continuous_beam,
+                two_frequency: self.two_frequency,
                 formulation: self.maxwell_formulation,
                 ..DamperParams::default()
             },
@@ -429,7 +436,26 @@ impl JobSpec {
             )?;
         }
         if let Some(f) = t.tuning_hz {
-            finite_in("track.tuning_hz", f, 100.0, 5000.0, "Hz")?;
+            finite_in("track.tuning_hz", f, MIN_TUNING_HZ, MAX_TUNING_HZ, "Hz")?;
+            if t.damper == DamperDesign::TwoFrequency {
+                return Err(err(
+                    "track.tuning_hz",
+                    "must be null for two_frequency (set track.two_frequency.tunings_hz)",
+                ));
+            }
+        }
+        for i in 0..2 {
+            let tf = &t.two_frequency;
+            let f = format!("track.two_frequency.tunings_hz[{i}]");
+            finite_in(&f, tf.tunings_hz[i], MIN_TUNING_HZ, MAX_TUNING_HZ, "Hz")?;
+            let m = format!("track.two_frequency.masses_kg[{i}]");
+            finite_in(
+                &m,
+                tf.masses_kg[i],
+                MIN_ABSORBER_MASS_KG,
+                MAX_ABSORBER_MASS_KG,
+                "kg",
+            )?;
         }
         positive("track.lumped_mass_kg", t.lumped_mass_kg, "kg")?;
         for (name, b) in [
@@ -720,6 +746,19 @@ mod tests {
             "passes_per_iteration"
         );
         assert_eq!(field_of(r#"{"track": {"damper": "lumped_mass"}}"#), "ok");
+        assert_eq!(field_of(r#"{"track": {"damper": "two_frequency"}}"#), "ok");
+        assert_eq!(
+            field_of(r#"{"track": {"damper": "two_frequency", "tuning_hz": 800}}"#),
+            "track.tuning_hz"
+        );
+        assert_eq!(
+            field_of(r#"{"track": {"two_frequency": {"tunings_hz": [500, 6000]}}}"#),
+            "track.two_frequency.tunings_hz[1]"
+        );
+        assert_eq!(
+            field_of(r#"{"track": {"two_frequency": {"masses_kg": [0, 9]}}}"#),
+            "track.two_frequency.masses_kg[0]"
+        );
         assert_eq!(field_of("{"), "");
     }
 }

@@ -5,7 +5,9 @@
 //!
 //! k*(ω) = k_d + Σ_i k_i · iωτ_i / (1 + iωτ_i),   τ_i = c_i / k_i.
 //!
-//! The three designs of the paper's Fig. 2 (lumped mass, discrete beam, continuous beam) are
+//! The three designs of the paper's Fig. 2 (lumped mass, discrete beam, continuous beam), and the
+//! two-frequency design of the paper's test site ("two beams and two tuning frequencies": here two
+//! absorber masses per bay, each on its own elastomer, see [`TwoFrequencyParams`]), are
 //! described here as *layouts*: the bodies (point masses or beams) and where each is attached to
 //! the rail, with the fraction of the per-bay elastomer each attachment carries. The track
 //! assembly (`track.rs`) turns a layout into matrices.
@@ -122,7 +124,8 @@ impl DamperBeam {
     }
 }
 
-/// Which damper design is fitted (the paper's Fig. 2 a–c, or none).
+/// Which damper design is fitted (the paper's Fig. 2 a–c, the test site's two-frequency design,
+/// or none).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum DamperDesign {
@@ -135,11 +138,24 @@ pub enum DamperDesign {
     DiscreteBeam,
     /// One beam along the whole rail attached at every rail node.
     ContinuousBeam,
+    /// Two absorber masses per bay, each on its own elastomer tuned to its own frequency
+    /// ([`TwoFrequencyParams`]; the paper's test-site design).
+    TwoFrequency,
 }
 
 impl DamperDesign {
-    /// All designs, in the paper's order.
-    pub const ALL: [DamperDesign; 4] = [
+    /// All designs: the paper's Fig. 2 order, then the test site's two-frequency design.
+    pub const ALL: [DamperDesign; 5] = [
+        DamperDesign::None,
+        DamperDesign::LumpedMass,
+        DamperDesign::DiscreteBeam,
+        DamperDesign::ContinuousBeam,
+        DamperDesign::TwoFrequency,
+    ];
+
+    /// The designs of the paper's Fig. 2 and the undamped track (without the two-frequency
+    /// design, which the paper describes but does not compute).
+    pub const PAPER: [DamperDesign; 4] = [
         DamperDesign::None,
         DamperDesign::LumpedMass,
         DamperDesign::DiscreteBeam,
@@ -153,6 +169,7 @@ impl DamperDesign {
             DamperDesign::LumpedMass => "lumped_mass",
             DamperDesign::DiscreteBeam => "discrete_beam",
             DamperDesign::ContinuousBeam => "continuous_beam",
+            DamperDesign::TwoFrequency => "two_frequency",
         }
     }
 
@@ -177,6 +194,70 @@ pub enum MaxwellFormulation {
     },
 }
 
+/// Lowest damper tuning frequency accepted, Hz (for `tuning_hz` and the two-frequency tunings).
+pub const MIN_TUNING_HZ: f64 = 100.0;
+
+/// Highest damper tuning frequency accepted, Hz.
+pub const MAX_TUNING_HZ: f64 = 5000.0;
+
+/// Smallest two-frequency absorber mass accepted, kg.
+pub const MIN_ABSORBER_MASS_KG: f64 = 0.1;
+
+/// Largest two-frequency absorber mass accepted, kg.
+pub const MAX_ABSORBER_MASS_KG: f64 = 100.0;
+
+/// The two-frequency damper of the paper's test site ("two beams and two tuning frequencies"),
+/// modelled as two absorber masses per bay, both joined to the same rail node, each through its
+/// own copy of the per-bay elastomer ([`DamperParams::elastomer`]) scaled by s_i.
+///
+/// **Tuning rule.** s_i is chosen so that mass i on its elastomer, on a rigid rail, resonates at
+/// f_i: s_i · Re k*(2π f_i) = m_i (2π f_i)², with k* the elastomer's complex stiffness (paper
+/// Eq. 1–2). Because Re k* grows with frequency (1.14 k_d at 100 Hz, 2.02 k_d at 3 kHz) this is
+/// exact where a plain (f/1050 Hz)² scaling (the rule of [`DamperParams::tuning_hz`]) is not;
+/// for the canonical 18 kg the exact rule gives s = 1.04 at 1050 Hz (the canonical elastomer
+/// itself tunes 18 kg to 1029 Hz, the "≈ 1030–1050 Hz" of docs/model.md §2).
+///
+/// **Defaults (choice).** 2 × 9 kg, so that the total mass per bay equals the lumped-mass
+/// design's 18 kg and the two designs compare at equal added mass; tunings 600 Hz and 1200 Hz,
+/// an octave apart, the best pair of a grid (lower 400–700 Hz × upper 900–1400 Hz) for the mean
+/// decay rate over the 500–2000 Hz bands on soft pads, where the undamped rail decays slowest
+/// (6.1 dB/m against 5.4 dB/m for the lumped 1050 Hz mass; 13.6 against 12.8 on stiff pads;
+/// `docs/decay.md`). The lower mass covers the 500–800 Hz bands just above the rail-on-pad
+/// resonance, which a single 1 kHz absorber barely reaches; the upper one the pinned–pinned
+/// region. Both masses at mid-span (0.3 m from the sleeper), where the test site's clip-on
+/// dampers sit in pairs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TwoFrequencyParams {
+    /// The two absorber masses per bay, kg (each 0.1 to 100 kg).
+    pub masses_kg: [f64; 2],
+    /// Tuning frequency of each mass, Hz (each 100 to 5000 Hz).
+    pub tunings_hz: [f64; 2],
+    /// Position of both masses from the bay's first sleeper, m (on a rail node).
+    pub position_m: f64,
+}
+
+impl Default for TwoFrequencyParams {
+    fn default() -> Self {
+        Self {
+            masses_kg: [9.0, 9.0],
+            tunings_hz: [600.0, 1200.0],
+            position_m: 0.3,
+        }
+    }
+}
+
+impl TwoFrequencyParams {
+    /// Elastomer scale s_i of each mass on `elastomer` (the tuning rule in the type's docs):
+    /// s_i = m_i (2π f_i)² / Re k*(2π f_i), dimensionless.
+    pub fn elastomer_scales(&self, elastomer: &Elastomer) -> [f64; 2] {
+        std::array::from_fn(|i| {
+            let w = 2.0 * std::f64::consts::PI * self.tunings_hz[i];
+            self.masses_kg[i] * w * w / elastomer.complex_stiffness(w).re
+        })
+    }
+}
+
 /// Every damper parameter; `Default` is the paper's canonical set (MODEL.md §2) with no damper.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -186,7 +267,8 @@ pub struct DamperParams {
     /// The per-bay elastomer (before tuning).
     pub elastomer: Elastomer,
     /// Optional tuning frequency f_t, Hz: all elastomer constants are scaled by (f_t/1050 Hz)²
-    /// at fixed mass. `None` keeps the canonical constants.
+    /// at fixed mass. `None` keeps the canonical constants. Not for the two-frequency design,
+    /// which has its own tunings ([`TwoFrequencyParams::tunings_hz`]).
     pub tuning_hz: Option<f64>,
     /// Lumped damper mass per bay, kg.
     pub lumped_mass_kg: f64,
@@ -200,6 +282,8 @@ pub struct DamperParams {
     pub discrete_beam_start_m: f64,
     /// The continuous beam along the whole rail.
     pub continuous_beam: DamperBeam,
+    /// The two-frequency design's masses, tunings and position.
+    pub two_frequency: TwoFrequencyParams,
     /// Maxwell formulation.
     pub formulation: MaxwellFormulation,
 }
@@ -226,6 +310,7 @@ impl Default for DamperParams {
                 shear_stiffness_n: 2.6e8,
                 radius_of_gyration_m: 0.009,
             },
+            two_frequency: TwoFrequencyParams::default(),
             formulation: MaxwellFormulation::FirstOrder,
         }
     }
@@ -283,8 +368,9 @@ pub struct Attachment {
     pub body: usize,
     /// Rail node index of the body node it joins (equal to `rail_node`).
     pub body_node: usize,
-    /// Share of the per-bay elastomer this joint carries (1 for a lumped mass, ½ for each end
-    /// of a discrete beam, 1/(elements per bay) for the continuous beam).
+    /// Scale of the per-bay elastomer this joint carries, every constant multiplied by it (1 for
+    /// a lumped mass, ½ for each end of a discrete beam, 1/(elements per bay) for the continuous
+    /// beam, s_i of [`TwoFrequencyParams::elastomer_scales`] for a two-frequency mass).
     pub fraction: f64,
 }
 
@@ -396,6 +482,28 @@ impl DamperParams {
                     }
                 }
             }
+            DamperDesign::TwoFrequency => {
+                let tf = &self.two_frequency;
+                let off = node_offset(
+                    "two-frequency masses",
+                    tf.position_m,
+                    element_m,
+                    elements_per_bay,
+                )?;
+                let scales = tf.elastomer_scales(&self.elastomer);
+                for bay in 0..bays {
+                    let node = bay * elements_per_bay + off;
+                    for (i, (&mass_kg, &fraction)) in tf.masses_kg.iter().zip(&scales).enumerate() {
+                        layout.bodies.push(DamperBody::Mass { node, mass_kg });
+                        layout.attachments.push(Attachment {
+                            rail_node: node,
+                            body: 2 * bay + i,
+                            body_node: node,
+                            fraction,
+                        });
+                    }
+                }
+            }
             DamperDesign::ContinuousBeam => {
                 let last = bays * elements_per_bay;
                 layout.bodies.push(DamperBody::Beam {
@@ -438,6 +546,30 @@ mod tests {
     }
 
     #[test]
+    fn two_frequency_masses_tune_to_their_frequencies() {
+        // The tuning rule solved back: mass i on s_i·k* has Re(s_i k*(ω_i)) = m_i ω_i² at its
+        // tuning (to rounding), and the canonical 18 kg at 1050 Hz needs s ≈ 1: the canonical
+        // elastomer is the "≈ 1030–1050 Hz" tuning of docs/model.md §2, i.e. s within
+        // (1050/1030)² − 1 = 4 % of 1, plus 1 % for the rounding of those figures.
+        let e = Elastomer::default();
+        let tf = TwoFrequencyParams::default();
+        let s = tf.elastomer_scales(&e);
+        for i in 0..2 {
+            let w = 2.0 * PI * tf.tunings_hz[i];
+            let k = e.scaled(s[i]).complex_stiffness(w).re;
+            assert!((k / (tf.masses_kg[i] * w * w) - 1.0).abs() < 1e-12);
+        }
+        assert!(s[0] < s[1], "{s:?}");
+        let canonical = TwoFrequencyParams {
+            masses_kg: [18.0, 18.0],
+            tunings_hz: [CANONICAL_TUNING_HZ; 2],
+            position_m: 0.3,
+        };
+        let s = canonical.elastomer_scales(&e)[0];
+        assert!((s - 1.0).abs() < 0.05, "{s}");
+    }
+
+    #[test]
     fn maxwell_limits() {
         // ω → 0: k·iωτ (a dashpot, no static force); ω → ∞: the spring alone.
         let m = MaxwellParams {
@@ -461,6 +593,12 @@ mod tests {
         let c = DamperParams::with_design(DamperDesign::ContinuousBeam).layout(50, 4, 0.15);
         let c = c.expect("layout");
         assert_eq!(c.attachments.len(), 201);
+        let tf = DamperParams::with_design(DamperDesign::TwoFrequency);
+        let l = tf.layout(50, 4, 0.15).expect("layout");
+        assert_eq!(l.bodies.len(), 100);
+        assert_eq!(l.attachments[0].rail_node, 2);
+        assert_eq!(l.attachments[1].rail_node, 2);
+        assert_eq!(l.attachments[3].body, 3);
         let lm = DamperParams::with_design(DamperDesign::LumpedMass);
         assert!(lm.layout(50, 3, 0.2).is_err());
         assert_eq!(

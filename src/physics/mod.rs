@@ -1,14 +1,15 @@
 //! Pure numerics of the model: no I/O, no async, no parsing of user input.
 //!
 //! One file per concept, in pipeline order: the beam [`element`], the [`track`] assembly and its
-//! [`damper`]s, the first-order [`modal`] basis and the [`receptance`]; the independent
-//! [`analytic`] receptance used to check them; one-third-octave [`bands`], rail [`roughness`]
-//! profiles and the band [`spectrum`] estimator.
+//! [`damper`]s, the first-order [`modal`] basis, the [`receptance`] and the track [`decay`]
+//! rate; the independent [`analytic`] receptance used to check them; one-third-octave
+//! [`bands`], rail [`roughness`] profiles and the band [`spectrum`] estimator.
 
 pub mod analytic;
 pub mod bands;
 pub mod contact;
 pub mod damper;
+pub mod decay;
 pub mod element;
 pub mod interaction;
 pub mod modal;

@@ -38,6 +38,33 @@ pub enum ReceptanceError {
     },
 }
 
+/// How the rail's own damping enters a frequency-domain solve.
+#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind", deny_unknown_fields)]
+pub enum RailDamping {
+    /// As the FE model (and the time domain) has it: viscous C_r = β K_r, β = η_r/(2π f_ref),
+    /// i.e. a loss factor η_r·f/f_ref growing with frequency (docs/model.md §1).
+    #[default]
+    StiffnessProportional,
+    /// A constant (hysteretic) loss factor η: the rail's stiffness is K_r(1 + iη) and β K_r is
+    /// dropped, the damping model that measured track decay rates assume. Frequency domain
+    /// only (it is not causal in the time domain).
+    Hysteretic {
+        /// Loss factor η, dimensionless (≥ 0).
+        loss_factor: f64,
+    },
+}
+
+impl RailDamping {
+    /// Name in JSON and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            RailDamping::StiffnessProportional => "stiffness_proportional",
+            RailDamping::Hysteretic { .. } => "hysteretic",
+        }
+    }
+}
+
 /// Direct (exact FE) frequency-response solver.
 pub struct DirectSolver {
     n: usize,
@@ -46,14 +73,27 @@ pub struct DirectSolver {
     k: Vec<f64>,
     m: Vec<f64>,
     c: Vec<f64>,
+    /// Hysteretic imaginary stiffness η K_r per slot (empty: stiffness-proportional rail).
+    h: Vec<f64>,
     /// (slot, sign, branch index)
     branch_slots: Vec<(usize, f64, usize)>,
     branch_params: Vec<(f64, f64)>,
 }
 
 impl DirectSolver {
-    /// Prepares the solver for `model` (pattern and symbolic LU).
+    /// Prepares the solver for `model` (pattern and symbolic LU), with the model's own
+    /// (stiffness-proportional) rail damping.
     pub fn new(model: &TrackModel) -> Result<Self, ReceptanceError> {
+        Self::with_rail_damping(model, RailDamping::StiffnessProportional)
+    }
+
+    /// As [`DirectSolver::new`], with the rail's damping modelled by `rail`: for
+    /// [`RailDamping::Hysteretic`] the dynamic stiffness is
+    /// K + iη K_r + iω(C − β K_r) − ω²M (+ Maxwell terms).
+    pub fn with_rail_damping(
+        model: &TrackModel,
+        rail: RailDamping,
+    ) -> Result<Self, ReceptanceError> {
         let n = model.ndof();
         let mut pattern: BTreeMap<(usize, usize), usize> = BTreeMap::new();
         let mut branch_entries = Vec::new();
@@ -103,6 +143,16 @@ impl DirectSolver {
                 dst[pattern[&(j, i)]] += v;
             }
         }
+        let mut h = Vec::new();
+        if let RailDamping::Hysteretic { loss_factor } = rail {
+            let beta = model.params.rail.damping_beta_s();
+            h = vec![0.0; nnz];
+            for &(i, j, v) in &model.rail_stiffness.entries {
+                let slot = pattern[&(j, i)];
+                c[slot] -= beta * v;
+                h[slot] += loss_factor * v;
+            }
+        }
         let branch_slots = branch_entries
             .iter()
             .map(|&(i, j, sign, bi)| (pattern[&(j, i)], sign, bi))
@@ -126,6 +176,7 @@ impl DirectSolver {
             k,
             m,
             c,
+            h,
             branch_slots,
             branch_params,
         })
@@ -142,6 +193,9 @@ impl DirectSolver {
         let mut vals: Vec<c64> = (0..self.k.len())
             .map(|s| c64::new(self.k[s] - w2 * self.m[s], omega * self.c[s]))
             .collect();
+        for (v, h) in vals.iter_mut().zip(&self.h) {
+            v.im += h;
+        }
         let kb: Vec<Complex64> = self
             .branch_params
             .iter()

@@ -9,7 +9,10 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::damper::{DamperBody, DamperParams, LayoutError, MaxwellFormulation};
+use super::damper::{
+    DamperBody, DamperDesign, DamperParams, LayoutError, MAX_ABSORBER_MASS_KG, MAX_TUNING_HZ,
+    MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
+};
 use super::element::{BeamSection, displacement_shape};
 
 /// The rail's material and section (UIC60, MODEL.md §1).
@@ -167,7 +170,7 @@ impl Default for TrackParams {
 
 impl TrackParams {
     /// The canonical track with the given pads and damper design.
-    pub fn canonical(pads: Pads, design: super::damper::DamperDesign) -> Self {
+    pub fn canonical(pads: Pads, design: DamperDesign) -> Self {
         Self {
             pad: pads.spring(),
             damper: DamperParams::with_design(design),
@@ -322,6 +325,10 @@ pub struct TrackModel {
     /// Stiffness matrix (rail, pads, ballast, damper beams, k_d; second-order Maxwell springs),
     /// N/m. Maxwell elements in first-order form are not in it (they carry no static force).
     pub stiffness: SymTriplets,
+    /// The rail elements' own stiffness K_r (already part of `stiffness`), N/m; its viscous
+    /// damping β K_r is part of `damping`. Kept so that a frequency-domain solve can replace
+    /// β K_r by a hysteretic iη K_r ([`super::receptance::RailDamping`]).
+    pub rail_stiffness: SymTriplets,
     /// First-order Maxwell elements.
     pub branches: Vec<MaxwellBranch>,
     /// What each DOF is.
@@ -420,7 +427,40 @@ impl TrackParams {
         }
         if let Some(f) = d.tuning_hz {
             check_positive("damper.tuning_hz", f)?;
+            if d.design == DamperDesign::TwoFrequency {
+                return Err(TrackError::OutOfRange {
+                    field: "damper.tuning_hz",
+                    value: f,
+                    allowed: "null for two_frequency (its tunings are damper.two_frequency.tunings_hz)",
+                });
+            }
         }
+        let tf = &d.two_frequency;
+        for (&f, field) in tf.tunings_hz.iter().zip([
+            "damper.two_frequency.tunings_hz[0]",
+            "damper.two_frequency.tunings_hz[1]",
+        ]) {
+            if !(MIN_TUNING_HZ..=MAX_TUNING_HZ).contains(&f) {
+                return Err(TrackError::OutOfRange {
+                    field,
+                    value: f,
+                    allowed: "100 to 5000 Hz",
+                });
+            }
+        }
+        for (&m, field) in tf.masses_kg.iter().zip([
+            "damper.two_frequency.masses_kg[0]",
+            "damper.two_frequency.masses_kg[1]",
+        ]) {
+            if !(MIN_ABSORBER_MASS_KG..=MAX_ABSORBER_MASS_KG).contains(&m) {
+                return Err(TrackError::OutOfRange {
+                    field,
+                    value: m,
+                    allowed: "0.1 to 100 kg",
+                });
+            }
+        }
+        check_non_negative("damper.two_frequency.position_m", tf.position_m)?;
         check_positive("damper.lumped_mass_kg", d.lumped_mass_kg)?;
         check_non_negative("damper.lumped_position_m", d.lumped_position_m)?;
         check_positive("damper.discrete_beam_length_m", d.discrete_beam_length_m)?;
@@ -524,9 +564,11 @@ impl TrackModel {
         let ke = rail.stiffness(le);
         let me = rail.mass(le);
         let beta = params.rail.damping_beta_s();
+        let mut rail_stiffness = SymTriplets::new(n);
         for e in 0..n_el {
             let dofs = [rail_w[e], rail_theta[e], rail_w[e + 1], rail_theta[e + 1]];
             stiffness.add_element(&dofs, &ke);
+            rail_stiffness.add_element(&dofs, &ke);
             mass.add_element(&dofs, &me);
             damping.add_element(&dofs, &(ke * beta));
         }
@@ -605,6 +647,7 @@ impl TrackModel {
             mass,
             damping,
             stiffness,
+            rail_stiffness,
             branches,
             kinds: alloc.kinds,
             rail_w,
@@ -681,7 +724,6 @@ impl TrackModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::damper::DamperDesign;
 
     #[test]
     fn mass_sums_to_total_under_rigid_motion() {
@@ -712,11 +754,19 @@ mod tests {
                     + 49.0 * 147.0
                     + match design {
                         DamperDesign::None => 0.0,
-                        DamperDesign::LumpedMass | DamperDesign::DiscreteBeam => 50.0 * 18.0,
+                        DamperDesign::LumpedMass
+                        | DamperDesign::DiscreteBeam
+                        | DamperDesign::TwoFrequency => 50.0 * 18.0,
                         DamperDesign::ContinuousBeam => 30.0 * 30.0,
                     }
                     + match (design, formulation) {
                         (DamperDesign::None, _) | (_, MaxwellFormulation::FirstOrder) => 0.0,
+                        // Internal masses scale with the elastomer share (the internal resonance
+                        // stays at 5.8 kHz): s₁ + s₂ per bay for the two-frequency masses.
+                        (DamperDesign::TwoFrequency, _) => {
+                            let s = p.damper.two_frequency.elastomer_scales(&p.damper.elastomer);
+                            50.0 * 2.0 * 0.2 * (s[0] + s[1])
+                        }
                         _ => 50.0 * 2.0 * 0.2 * if design == DamperDesign::ContinuousBeam { 201.0 / 200.0 } else { 1.0 },
                     };
                 assert!(

@@ -40,6 +40,7 @@ fn design_label(d: DamperDesign) -> &'static str {
         DamperDesign::LumpedMass => "lumped mass dampers",
         DamperDesign::DiscreteBeam => "discrete beam dampers",
         DamperDesign::ContinuousBeam => "continuous beam dampers",
+        DamperDesign::TwoFrequency => "two-frequency dampers",
     }
 }
 

@@ -1,0 +1,285 @@
+//! The track decay-rate report shared by the command line, the HTTP API and studies: build the
+//! track, compute its decay rate per one-third-octave band ([`crate::physics::decay`]) and the
+//! single-figure metric (mean over the 500–2000 Hz bands).
+//!
+//! The decay rate is computed on a track longer than the 30 m of the time-domain runs
+//! ([`DEFAULT_DECAY_BAYS`] bays) because a clamped rail end reflects: on the undamped track the
+//! waves above 500 Hz decay by only ≈ 0.6–1.5 dB/m, and 15 m each side leave a 10 % error in
+//! the 1 kHz band. The shortest track accepted, [`MIN_DECAY_BAYS`], is one the
+//! length-convergence test in `tests/decay.rs` shows converged. The mesh is finer than the
+//! time-domain model's 4 elements per bay ([`DEFAULT_DECAY_ELEMENTS_PER_BAY`]): with 4 the
+//! rates above 2.5 kHz are up to 20 % low against the infinite-track route (`docs/decay.md`).
+
+use serde::{Deserialize, Serialize};
+
+use crate::physics::damper::{DamperDesign, MAX_TUNING_HZ, MIN_TUNING_HZ, TwoFrequencyParams};
+use crate::physics::decay::{DecayParams, decay_rate};
+use crate::physics::receptance::RailDamping;
+use crate::physics::track::{Pads, TrackError, TrackModel, TrackParams};
+
+/// Default length of the decay track, bays (of 0.6 m: 60 m, 30 m each side of the force).
+pub const DEFAULT_DECAY_BAYS: usize = 100;
+
+/// Shortest decay track accepted, bays (48 m): every band of the undamped canonical tracks is
+/// then within 2 % of its value on a track five times as long (`tests/decay.rs`).
+pub const MIN_DECAY_BAYS: usize = 80;
+
+/// Default rail elements per bay of the decay track (0.0375 m elements, ≥ 12 per bending
+/// wavelength at 5 kHz).
+pub const DEFAULT_DECAY_ELEMENTS_PER_BAY: usize = 16;
+
+/// Longest decay track accepted, bays (240 m; the track model's limit).
+pub const MAX_DECAY_BAYS: usize = 400;
+
+/// How to compute a decay rate (the track itself is given separately).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DecayOptions {
+    /// Bays of the decay track (MIN_DECAY_BAYS to MAX_DECAY_BAYS); replaces the track's own
+    /// `bays`.
+    pub bays: usize,
+    /// Rail elements per bay of the decay track (4, 8, 12, …, 32: a multiple of 4 so that
+    /// every damper sits on nodes); replaces the track's own `elements_per_bay`.
+    pub elements_per_bay: usize,
+    /// Rail damping model of the frequency-domain solve.
+    pub rail_damping: RailDamping,
+    /// Frequencies per one-third-octave band (1 to 64).
+    pub frequencies_per_band: usize,
+}
+
+impl Default for DecayOptions {
+    fn default() -> Self {
+        Self {
+            bays: DEFAULT_DECAY_BAYS,
+            elements_per_bay: DEFAULT_DECAY_ELEMENTS_PER_BAY,
+            rail_damping: RailDamping::StiffnessProportional,
+            frequencies_per_band: DecayParams::default().frequencies_per_band,
+        }
+    }
+}
+
+/// A decay rate of the canonical track: pads, damper design and its tuning.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DecayRequest {
+    /// Pads.
+    pub pads: Pads,
+    /// Damper design.
+    pub damper: DamperDesign,
+    /// Tuning of the single-frequency designs, Hz (100 to 5000; null: canonical 1050 Hz).
+    pub tuning_hz: Option<f64>,
+    /// The two tunings of the two-frequency design, Hz (each 100 to 5000; null: its defaults).
+    pub tunings_hz: Option<[f64; 2]>,
+    /// How to compute.
+    pub options: DecayOptions,
+}
+
+impl Default for DecayRequest {
+    fn default() -> Self {
+        Self {
+            pads: Pads::Soft,
+            damper: DamperDesign::None,
+            tuning_hz: None,
+            tunings_hz: None,
+            options: DecayOptions::default(),
+        }
+    }
+}
+
+/// Why a decay report could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DecayReportError {
+    /// A request field is out of range.
+    #[error("{field}: {message}")]
+    Invalid {
+        /// Field name (snake_case, as in JSON).
+        field: String,
+        /// What is allowed.
+        message: String,
+    },
+    /// The computation failed.
+    #[error("{0}")]
+    Failed(String),
+}
+
+fn invalid(field: impl Into<String>, message: String) -> DecayReportError {
+    DecayReportError::Invalid {
+        field: field.into(),
+        message,
+    }
+}
+
+/// The decay rate of one track (the CLI's JSON).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DecayReport {
+    /// Damper design name.
+    pub damper: String,
+    /// Rail damping model of the solve: `stiffness_proportional` or `hysteretic`.
+    pub method: String,
+    /// Rail loss factor: the constant η (hysteretic), or η_r at `rail_loss_reference_hz`
+    /// (stiffness-proportional, η = η_r·f/f_ref).
+    pub rail_loss_factor: f64,
+    /// f_ref of the stiffness-proportional damping, Hz (null for hysteretic).
+    pub rail_loss_reference_hz: Option<f64>,
+    /// Bays of the decay track.
+    pub bays: usize,
+    /// Rail elements per bay of the decay track.
+    pub elements_per_bay: usize,
+    /// Rail length of the decay track, m.
+    pub track_length_m: f64,
+    /// Excitation (mid-span) position, m.
+    pub excitation_x_m: f64,
+    /// Distance summed on each side of the excitation, m.
+    pub summed_distance_m: f64,
+    /// Frequencies per band.
+    pub frequencies_per_band: usize,
+    /// Nominal one-third-octave band centres, Hz (100 … 5000).
+    pub band_centre_hz: Vec<f64>,
+    /// Decay rate per band, dB/m.
+    pub decay_rate_db_per_m: Vec<f64>,
+    /// Mean of the 500–2000 Hz band decay rates, dB/m.
+    pub mean_500_2000_db_per_m: f64,
+}
+
+impl DecayOptions {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), DecayReportError> {
+        if !(MIN_DECAY_BAYS..=MAX_DECAY_BAYS).contains(&self.bays) {
+            return Err(invalid(
+                "bays",
+                format!(
+                    "must be from {MIN_DECAY_BAYS} to {MAX_DECAY_BAYS} bays ({:.0} to {:.0} m of 0.6 m bays; a shorter clamped track does not give a converged decay rate) (got {})",
+                    MIN_DECAY_BAYS as f64 * 0.6,
+                    MAX_DECAY_BAYS as f64 * 0.6,
+                    self.bays
+                ),
+            ));
+        }
+        if !((4..=32).contains(&self.elements_per_bay) && self.elements_per_bay.is_multiple_of(4)) {
+            return Err(invalid(
+                "elements_per_bay",
+                format!(
+                    "must be a multiple of 4 from 4 to 32 (got {})",
+                    self.elements_per_bay
+                ),
+            ));
+        }
+        if let RailDamping::Hysteretic { loss_factor } = self.rail_damping
+            && !(loss_factor.is_finite() && (0.0..=1.0).contains(&loss_factor))
+        {
+            return Err(invalid(
+                "loss_factor",
+                format!("must be a finite number from 0 to 1 (got {loss_factor})"),
+            ));
+        }
+        if !(1..=64).contains(&self.frequencies_per_band) {
+            return Err(invalid(
+                "frequencies_per_band",
+                format!("must be from 1 to 64 (got {})", self.frequencies_per_band),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Decay rate of the track `params` (its `bays` and `elements_per_bay` replaced by those of
+/// `options`), 100–5000 Hz.
+pub fn track_decay(
+    params: &TrackParams,
+    options: &DecayOptions,
+) -> Result<DecayReport, DecayReportError> {
+    options.validate()?;
+    let mut track = *params;
+    track.bays = options.bays;
+    track.elements_per_bay = options.elements_per_bay;
+    let model = TrackModel::new(&track).map_err(|e| match e {
+        TrackError::OutOfRange {
+            field,
+            value,
+            allowed,
+        } => invalid(field, format!("must be {allowed} (got {value})")),
+        e => DecayReportError::Failed(e.to_string()),
+    })?;
+    let dp = DecayParams {
+        rail_damping: options.rail_damping,
+        frequencies_per_band: options.frequencies_per_band,
+        ..DecayParams::default()
+    };
+    let dr = decay_rate(&model, &dp).map_err(|e| DecayReportError::Failed(e.to_string()))?;
+    let mean = dr
+        .mean_500_2000_db_per_m()
+        .ok_or_else(|| DecayReportError::Failed("no band between 500 and 2000 Hz".into()))?;
+    let (rail_loss_factor, rail_loss_reference_hz) = match options.rail_damping {
+        RailDamping::StiffnessProportional => {
+            (track.rail.loss_factor, Some(track.rail.loss_reference_hz))
+        }
+        RailDamping::Hysteretic { loss_factor } => (loss_factor, None),
+    };
+    Ok(DecayReport {
+        damper: track.damper.design.name().to_string(),
+        method: options.rail_damping.name().to_string(),
+        rail_loss_factor,
+        rail_loss_reference_hz,
+        bays: track.bays,
+        elements_per_bay: track.elements_per_bay,
+        track_length_m: dr.track_length_m,
+        excitation_x_m: dr.excitation_x_m,
+        summed_distance_m: dr.summed_distance_m,
+        frequencies_per_band: dr.frequencies_per_band,
+        band_centre_hz: dr.band_centre_hz,
+        decay_rate_db_per_m: dr.decay_rate_db_per_m,
+        mean_500_2000_db_per_m: mean,
+    })
+}
+
+/// The canonical track of a request (pads, damper, tunings), checked.
+pub fn request_track(req: &DecayRequest) -> Result<TrackParams, DecayReportError> {
+    let in_range = |f: f64| f.is_finite() && (MIN_TUNING_HZ..=MAX_TUNING_HZ).contains(&f);
+    let mut params = TrackParams::canonical(req.pads, req.damper);
+    if let Some(f) = req.tuning_hz {
+        if !in_range(f) {
+            return Err(invalid(
+                "tuning_hz",
+                format!(
+                    "must be a finite frequency from {MIN_TUNING_HZ} to {MAX_TUNING_HZ} Hz (got {f})"
+                ),
+            ));
+        }
+        if req.damper == DamperDesign::TwoFrequency {
+            return Err(invalid(
+                "tuning_hz",
+                "does not apply to two_frequency (give tunings_hz)".to_string(),
+            ));
+        }
+        params.damper.tuning_hz = Some(f);
+    }
+    if let Some(t) = req.tunings_hz {
+        for f in t {
+            if !in_range(f) {
+                return Err(invalid(
+                    "tunings_hz",
+                    format!(
+                        "each must be a finite frequency from {MIN_TUNING_HZ} to {MAX_TUNING_HZ} Hz (got {f})"
+                    ),
+                ));
+            }
+        }
+        if req.damper != DamperDesign::TwoFrequency {
+            return Err(invalid(
+                "tunings_hz",
+                "applies to two_frequency only (give tuning_hz)".to_string(),
+            ));
+        }
+        params.damper.two_frequency = TwoFrequencyParams {
+            tunings_hz: t,
+            ..params.damper.two_frequency
+        };
+    }
+    Ok(params)
+}
+
+/// Decay rate of the canonical track with the requested pads, damper and tuning.
+pub fn decay_report(req: &DecayRequest) -> Result<DecayReport, DecayReportError> {
+    let params = request_track(req)?;
+    track_decay(&params, &req.options)
+}

@@ -1,0 +1,380 @@
+//! Vertical track decay rate per one-third-octave band, by the summation formula of EN 15461.
+//!
+//! A unit harmonic force acts on the rail at mid-span (x₀, the bay nearest the middle of the
+//! track); the transfer receptances A(xₙ) to every rail node xₙ come from one factorisation per
+//! frequency of the exact FE dynamic stiffness ([`DirectSolver`]). Per band,
+//!
+//! ```text
+//! DR = 10·log10(e) / Σₙ ( ⟨|A(xₙ)|²⟩ / ⟨|A(x₀)|²⟩ ) Δxₙ      dB/m
+//! ```
+//!
+//! which is exact for a response decaying as |A(x)|² ∝ e^{−αx} (then Σ → 1/α and DR = 10·log10(e)·α,
+//! the level drop per metre).
+//!
+//! * **Positions.** Every rail node from x₀ outward, on **both** sides, up to the distance D of
+//!   the nearer clamped end (so both sides sum the same distances); Δxₙ are the trapezoid
+//!   weights of the node spacing (half a spacing at x₀ and at D). The two one-sided sums are
+//!   averaged, which cancels the half-bay asymmetry of a mid-span force on a rail of whole bays.
+//!   The sum runs to the clamped end: the wave reflected there adds about as much as the tail
+//!   beyond the end would have (both ∝ e^{−αD}), and the length-convergence test in
+//!   `tests/decay.rs` shows the default track (`docs/decay.md`) is long enough.
+//! * **Band average.** ⟨·⟩ is the band energy, ∫|A|² df over the band, evaluated at
+//!   [`DecayParams::frequencies_per_band`] frequencies: the midpoints of equal sub-intervals in
+//!   log f, each weighted by its width df (∝ f). Numerator and denominator are averaged
+//!   separately before the ratio is taken, as a measurement with one-third-octave band levels
+//!   does. Band edges are base 10: f_c·10^{±1/20}, with exact centres f_c = 10^{n/10} Hz.
+//! * **Rail damping.** The FE model's viscous β K_r (loss factor growing with frequency, needed
+//!   by the time domain) or a constant hysteretic loss factor ([`RailDamping`]); the result
+//!   records which.
+
+use faer::Mat;
+use faer::c64;
+use serde::{Deserialize, Serialize};
+
+use super::receptance::{DirectSolver, RailDamping, ReceptanceError};
+use super::track::TrackModel;
+
+/// 10·log10(e): the level drop in dB of |A|² ∝ e^{−αx} over 1/α.
+pub const TEN_LOG10_E: f64 = 4.342_944_819_032_518;
+
+/// Band number n of the lowest band offered (100 Hz: centre 10^{n/10} Hz).
+pub const FIRST_BAND_NUMBER: i32 = 20;
+
+/// Band number n of the highest band offered (5000 Hz).
+pub const LAST_BAND_NUMBER: i32 = 37;
+
+/// Nominal centres of bands 20 ..= 37, Hz.
+const NOMINAL_CENTRES_HZ: [f64; 18] = [
+    100.0, 125.0, 160.0, 200.0, 250.0, 315.0, 400.0, 500.0, 630.0, 800.0, 1000.0, 1250.0, 1600.0,
+    2000.0, 2500.0, 3150.0, 4000.0, 5000.0,
+];
+
+/// One one-third-octave frequency band.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrequencyBand {
+    /// Band number n.
+    pub n: i32,
+    /// Nominal centre, Hz (100, 125, …, 5000).
+    pub nominal_hz: f64,
+    /// Exact centre 10^{n/10}, Hz.
+    pub centre_hz: f64,
+    /// Lower edge 10^{(2n−1)/20}, Hz.
+    pub lower_hz: f64,
+    /// Upper edge 10^{(2n+1)/20}, Hz.
+    pub upper_hz: f64,
+}
+
+impl FrequencyBand {
+    /// Band number `n` (20 ..= 37), `None` outside.
+    pub fn new(n: i32) -> Option<Self> {
+        if !(FIRST_BAND_NUMBER..=LAST_BAND_NUMBER).contains(&n) {
+            return None;
+        }
+        let p = |e: f64| libm::pow(10.0, e);
+        Some(Self {
+            n,
+            nominal_hz: NOMINAL_CENTRES_HZ[(n - FIRST_BAND_NUMBER) as usize],
+            centre_hz: p(f64::from(n) / 10.0),
+            lower_hz: p(f64::from(2 * n - 1) / 20.0),
+            upper_hz: p(f64::from(2 * n + 1) / 20.0),
+        })
+    }
+
+    /// The band whose nominal centre is `nominal_hz` (within 1 %), if offered.
+    pub fn from_nominal(nominal_hz: f64) -> Option<Self> {
+        NOMINAL_CENTRES_HZ
+            .iter()
+            .position(|&c| (nominal_hz / c - 1.0).abs() < 0.01)
+            .and_then(|i| Self::new(FIRST_BAND_NUMBER + i as i32))
+    }
+
+    /// `count` frequencies (Hz) with their weights (Hz, summing to the bandwidth): the midpoints
+    /// of `count` equal sub-intervals of the band in log f, each weighted by its width df.
+    pub fn quadrature(&self, count: usize) -> Vec<(f64, f64)> {
+        let (a, b) = (self.lower_hz.ln(), self.upper_hz.ln());
+        let h = (b - a) / count as f64;
+        (0..count)
+            .map(|j| {
+                let lo = (a + h * j as f64).exp();
+                let hi = (a + h * (j + 1) as f64).exp();
+                ((a + h * (j as f64 + 0.5)).exp(), hi - lo)
+            })
+            .collect()
+    }
+}
+
+/// Controls of a decay-rate computation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DecayParams {
+    /// Nominal centre of the lowest band, Hz (default 100; one of 100, 125, …, 5000).
+    pub from_band_hz: f64,
+    /// Nominal centre of the highest band, Hz (default 5000).
+    pub to_band_hz: f64,
+    /// Frequencies per band (1 to 64). Default 9 (**choice**, measured in `tests/decay.rs`:
+    /// 27 instead changes no band of the canonical tracks by more than the stated tolerance).
+    pub frequencies_per_band: usize,
+    /// How the rail's own damping is modelled.
+    pub rail_damping: RailDamping,
+}
+
+impl Default for DecayParams {
+    fn default() -> Self {
+        Self {
+            from_band_hz: 100.0,
+            to_band_hz: 5000.0,
+            frequencies_per_band: 9,
+            rail_damping: RailDamping::StiffnessProportional,
+        }
+    }
+}
+
+/// Why a decay rate could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DecayError {
+    /// A control is out of range.
+    #[error("{field} = {value} is out of range: {allowed}")]
+    OutOfRange {
+        /// Field name.
+        field: &'static str,
+        /// Value given.
+        value: f64,
+        /// Allowed range.
+        allowed: &'static str,
+    },
+    /// The track has too few free rail nodes on one side of the excitation.
+    #[error("the track is too short for a decay rate ({nodes} rail nodes on each side)")]
+    TooShort {
+        /// Nodes found on each side.
+        nodes: usize,
+    },
+    /// A frequency response failed.
+    #[error(transparent)]
+    Receptance(#[from] ReceptanceError),
+}
+
+/// Decay rates of one track, per band.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DecayRate {
+    /// Nominal band centres, Hz.
+    pub band_centre_hz: Vec<f64>,
+    /// Decay rate per band, dB/m.
+    pub decay_rate_db_per_m: Vec<f64>,
+    /// Rail damping model used.
+    pub rail_damping: RailDamping,
+    /// Frequencies per band.
+    pub frequencies_per_band: usize,
+    /// Excitation position x₀ (mid-span), m.
+    pub excitation_x_m: f64,
+    /// Distance summed on each side of x₀, m.
+    pub summed_distance_m: f64,
+    /// Rail length of the track, m.
+    pub track_length_m: f64,
+}
+
+impl DecayRate {
+    /// Decay rate in the band of nominal centre `nominal_hz`, dB/m, if computed.
+    pub fn band_db_per_m(&self, nominal_hz: f64) -> Option<f64> {
+        self.band_centre_hz
+            .iter()
+            .position(|&c| (nominal_hz / c - 1.0).abs() < 0.01)
+            .map(|i| self.decay_rate_db_per_m[i])
+    }
+
+    /// Arithmetic mean of the band decay rates with nominal centres from `from_hz` to `to_hz`
+    /// inclusive, dB/m (`None` if no band is in the range).
+    pub fn mean_db_per_m(&self, from_hz: f64, to_hz: f64) -> Option<f64> {
+        let v: Vec<f64> = self
+            .band_centre_hz
+            .iter()
+            .zip(&self.decay_rate_db_per_m)
+            .filter(|(c, _)| **c >= from_hz * 0.99 && **c <= to_hz * 1.01)
+            .map(|(_, d)| *d)
+            .collect();
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    }
+
+    /// The usual single-figure metric: mean over the 500–2000 Hz bands, dB/m.
+    pub fn mean_500_2000_db_per_m(&self) -> Option<f64> {
+        self.mean_db_per_m(500.0, 2000.0)
+    }
+}
+
+/// EN 15461 summation: DR = 10·log10(e) / Σₙ rₙ Δxₙ (dB/m) for mean-square transfer ratios
+/// `ratio[n]` = ⟨|A(xₙ)|²⟩/⟨|A(x₀)|²⟩ at distances `distance_m[n]` from the excitation
+/// (ascending, `distance_m[0]` = 0), with trapezoid weights Δxₙ. Non-finite if fewer than two
+/// positions are given or the ratios are not finite.
+pub fn summation_decay_rate(distance_m: &[f64], ratio: &[f64]) -> f64 {
+    let n = distance_m.len().min(ratio.len());
+    if n < 2 {
+        return f64::NAN;
+    }
+    let mut sum = 0.0;
+    for i in 0..n {
+        let left = if i == 0 {
+            0.0
+        } else {
+            distance_m[i] - distance_m[i - 1]
+        };
+        let right = if i + 1 == n {
+            0.0
+        } else {
+            distance_m[i + 1] - distance_m[i]
+        };
+        sum += ratio[i] * 0.5 * (left + right);
+    }
+    TEN_LOG10_E / sum
+}
+
+/// The bands from `from_band_hz` to `to_band_hz` (nominal), checked.
+pub fn bands_between(from_band_hz: f64, to_band_hz: f64) -> Result<Vec<FrequencyBand>, DecayError> {
+    let allowed = "a nominal one-third-octave centre from 100 to 5000 Hz";
+    let from = FrequencyBand::from_nominal(from_band_hz).ok_or(DecayError::OutOfRange {
+        field: "from_band_hz",
+        value: from_band_hz,
+        allowed,
+    })?;
+    let to = FrequencyBand::from_nominal(to_band_hz).ok_or(DecayError::OutOfRange {
+        field: "to_band_hz",
+        value: to_band_hz,
+        allowed,
+    })?;
+    if to.n < from.n {
+        return Err(DecayError::OutOfRange {
+            field: "to_band_hz",
+            value: to_band_hz,
+            allowed: "≥ from_band_hz",
+        });
+    }
+    Ok((from.n..=to.n).filter_map(FrequencyBand::new).collect())
+}
+
+impl DecayParams {
+    /// Checks the controls and returns the bands.
+    pub fn validate(&self) -> Result<Vec<FrequencyBand>, DecayError> {
+        if !(1..=64).contains(&self.frequencies_per_band) {
+            return Err(DecayError::OutOfRange {
+                field: "frequencies_per_band",
+                value: self.frequencies_per_band as f64,
+                allowed: "1 to 64",
+            });
+        }
+        if let RailDamping::Hysteretic { loss_factor } = self.rail_damping
+            && !(loss_factor.is_finite() && (0.0..=1.0).contains(&loss_factor))
+        {
+            return Err(DecayError::OutOfRange {
+                field: "rail_damping.loss_factor",
+                value: loss_factor,
+                allowed: "0 to 1",
+            });
+        }
+        bands_between(self.from_band_hz, self.to_band_hz)
+    }
+}
+
+/// The positions of the summation on a track: the excitation node (mid-span of the bay
+/// nearest the middle) and, for each side, the rail nodes outward from it up to the common
+/// distance D. Returns (excitation node, right-side nodes, left-side nodes), each side starting
+/// with the excitation node.
+pub fn summation_nodes(model: &TrackModel) -> (usize, Vec<usize>, Vec<usize>) {
+    let p = &model.params;
+    let epb = p.elements_per_bay;
+    let last = model.rail_nodes() - 1;
+    let x0 = (p.bays / 2) * epb + epb / 2;
+    let reach = (last - x0).min(x0);
+    let right = (x0..=x0 + reach).collect();
+    let left = (x0 - reach..=x0).rev().collect();
+    (x0, right, left)
+}
+
+/// Decay rate per band of `model` (excitation at mid-span, see the module docs).
+pub fn decay_rate(model: &TrackModel, params: &DecayParams) -> Result<DecayRate, DecayError> {
+    let bands = params.validate()?;
+    let (x0, right, left) = summation_nodes(model);
+    if right.len() < 3 {
+        return Err(DecayError::TooShort { nodes: right.len() });
+    }
+    let solver = DirectSolver::with_rail_damping(model, params.rail_damping)?;
+    let force = model.rail_w[x0].ok_or(ReceptanceError::NotOnRail {
+        x_m: model.node_x_m(x0),
+    })?;
+    let distance: Vec<f64> = right
+        .iter()
+        .map(|&i| model.node_x_m(i) - model.node_x_m(x0))
+        .collect();
+    let mut rhs = Mat::<c64>::zeros(solver.ndof(), 1);
+    rhs[(force, 0)] = c64::new(1.0, 0.0);
+    let mut rates = Vec::with_capacity(bands.len());
+    for band in &bands {
+        // Band energy ⟨|A(x)|²⟩ at each node of each side.
+        let mut energy_right = vec![0.0; right.len()];
+        let mut energy_left = vec![0.0; left.len()];
+        for (f, w) in band.quadrature(params.frequencies_per_band) {
+            let u = solver.solve(2.0 * std::f64::consts::PI * f, rhs.as_ref())?;
+            for (side, energy) in [(&right, &mut energy_right), (&left, &mut energy_left)] {
+                for (e, &node) in energy.iter_mut().zip(side.iter()) {
+                    // A clamped node does not move.
+                    if let Some(d) = model.rail_w[node] {
+                        *e += w * u[(d, 0)].norm_sqr();
+                    }
+                }
+            }
+        }
+        let r: Vec<f64> = energy_right.iter().map(|e| e / energy_right[0]).collect();
+        let l: Vec<f64> = energy_left.iter().map(|e| e / energy_left[0]).collect();
+        let sum = TEN_LOG10_E / summation_decay_rate(&distance, &r)
+            + TEN_LOG10_E / summation_decay_rate(&distance, &l);
+        rates.push(TEN_LOG10_E / (0.5 * sum));
+    }
+    Ok(DecayRate {
+        band_centre_hz: bands.iter().map(|b| b.nominal_hz).collect(),
+        decay_rate_db_per_m: rates,
+        rail_damping: params.rail_damping,
+        frequencies_per_band: params.frequencies_per_band,
+        excitation_x_m: model.node_x_m(x0),
+        summed_distance_m: distance.last().copied().unwrap_or(0.0),
+        track_length_m: model.params.rail_length_m(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summation_of_an_exponential_is_its_decay() {
+        // |A|² = e^{−αx} sampled every h = 0.15 m to 450 m: the trapezoid sum of the infinite
+        // series is (h/2)·coth(αh/2) = (1/α)(1 + (αh)²/12 + …), so the rule reads DR low by
+        // (αh)²/12: 0.01 % at 1 dB/m, 1 % at 10 dB/m (the stop-band rates below 250 Hz). The
+        // tail beyond 450 m is below e^{−20} of the sum at 0.2 dB/m. Tolerance 1e-4 against
+        // the closed form, and the rule within (αh)²/12 + 1e-4 of the exact DR.
+        let h = 0.15;
+        for dr in [0.2, 1.0, 10.0] {
+            let alpha = dr / TEN_LOG10_E;
+            let x: Vec<f64> = (0..=3000).map(|i| h * f64::from(i)).collect();
+            let r: Vec<f64> = x.iter().map(|x| (-alpha * x).exp()).collect();
+            let got = summation_decay_rate(&x, &r);
+            let closed = TEN_LOG10_E / (0.5 * h / (0.5 * alpha * h).tanh());
+            assert!((got / closed - 1.0).abs() < 1e-4, "{dr}: {got} vs {closed}");
+            let bias = (alpha * h).powi(2) / 12.0;
+            assert!((got / dr - 1.0).abs() < bias + 1e-4, "{dr}: {got}");
+        }
+        assert!(summation_decay_rate(&[0.0], &[1.0]).is_nan());
+    }
+
+    #[test]
+    fn bands_are_one_third_octaves() {
+        let b = FrequencyBand::new(30).expect("1 kHz");
+        assert_eq!(b.nominal_hz, 1000.0);
+        assert!((b.centre_hz - 1000.0).abs() < 1e-9);
+        assert!((b.upper_hz / b.lower_hz - libm::pow(10.0, 0.1)).abs() < 1e-12);
+        let q = b.quadrature(9);
+        let width: f64 = q.iter().map(|(_, w)| w).sum();
+        assert!((width - (b.upper_hz - b.lower_hz)).abs() < 1e-9);
+        assert!(q.iter().all(|(f, _)| *f > b.lower_hz && *f < b.upper_hz));
+        assert_eq!(bands_between(100.0, 5000.0).expect("bands").len(), 18);
+        assert!(bands_between(110.0, 5000.0).is_err());
+        assert!(bands_between(1000.0, 500.0).is_err());
+        assert!(FrequencyBand::new(38).is_none());
+    }
+}

@@ -1,0 +1,440 @@
+//! Track decay rate (EN 15461 summation) against independent truth: convergence in track
+//! length and band quadrature, the infinite track of the Green's-function route, the free-rail
+//! wavenumber for the rail damping models, and the damper trends. Release mode
+//! (`cargo test --release --test decay`).
+
+use railwear::engine::decay::{
+    DEFAULT_DECAY_BAYS, DEFAULT_DECAY_ELEMENTS_PER_BAY, DecayOptions, MIN_DECAY_BAYS, track_decay,
+};
+use railwear::physics::analytic::{
+    FreeBeamGreen, Support, TimoshenkoBeam, discrete_support_receptances,
+    stiffness_proportional_loss_factor,
+};
+use railwear::physics::damper::DamperDesign;
+use railwear::physics::decay::{
+    DecayParams, DecayRate, FrequencyBand, TEN_LOG10_E, decay_rate, summation_decay_rate,
+};
+use railwear::physics::receptance::RailDamping;
+use railwear::physics::track::{Pads, TrackModel, TrackParams};
+
+const STIFFNESS_PROPORTIONAL: RailDamping = RailDamping::StiffnessProportional;
+const HYSTERETIC: RailDamping = RailDamping::Hysteretic { loss_factor: 0.02 };
+
+/// The canonical track with `bays` bays and the decay mesh.
+fn params(pads: Pads, design: DamperDesign, bays: usize) -> TrackParams {
+    let mut p = TrackParams::canonical(pads, design);
+    p.bays = bays;
+    p.elements_per_bay = DEFAULT_DECAY_ELEMENTS_PER_BAY;
+    p
+}
+
+fn dr_of(p: &TrackParams, rail: RailDamping, per_band: usize) -> DecayRate {
+    let model = TrackModel::new(p).expect("model");
+    decay_rate(
+        &model,
+        &DecayParams {
+            rail_damping: rail,
+            frequencies_per_band: per_band,
+            ..DecayParams::default()
+        },
+    )
+    .expect("decay rate")
+}
+
+fn dr(pads: Pads, design: DamperDesign, bays: usize, rail: RailDamping) -> DecayRate {
+    dr_of(&params(pads, design, bays), rail, 9)
+}
+
+fn row(label: &str, v: &[f64]) {
+    let v: Vec<String> = v.iter().map(|x| format!("{x:6.2}")).collect();
+    println!("{label:<30} {}", v.join(" "));
+}
+
+fn header(d: &DecayRate) {
+    let v: Vec<String> = d
+        .band_centre_hz
+        .iter()
+        .map(|x| format!("{x:6.0}"))
+        .collect();
+    println!("{:<30} {}", "band (Hz)", v.join(" "));
+}
+
+fn worst_relative(a: &[f64], b: &[f64]) -> (f64, usize) {
+    a.iter()
+        .zip(b)
+        .enumerate()
+        .map(|(i, (x, y))| ((x / y - 1.0).abs(), i))
+        .fold((0.0, 0), |m, v| if v.0 > m.0 { v } else { m })
+}
+
+#[test]
+fn decay_rate_converges_with_track_length() {
+    // The undamped tracks decay slowest (0.6–1.5 dB/m above 500 Hz), so their clamped ends
+    // reflect most: if they converge, the damped tracks (faster decay) do too. Reference: 400
+    // bays (240 m, the model's longest). Tolerance 3 % per band for the default (100 bays)
+    // and the shortest accepted (80 bays) track: a sixth of the hysteretic-vs-viscous
+    // difference the option exists to show at 2 kHz, and well inside the 10 % repeatability
+    // usually quoted for measured decay rates. The residual is not monotonic in length: it is
+    // the band-averaged interference of the wave reflected at the clamped ends, largest in the
+    // 1000 Hz band whose upper edge (1122 Hz) meets the pinned–pinned stop band. The canonical
+    // 30 m track (50 bays) must *fail* the tolerance somewhere (it does on soft pads, where
+    // the decay is slowest), which is why the decay rate uses a longer one.
+    let mut failures = Vec::new();
+    let mut canonical_worst = 0.0f64;
+    for pads in Pads::ALL {
+        for rail in [STIFFNESS_PROPORTIONAL, HYSTERETIC] {
+            let reference = dr(pads, DamperDesign::None, 400, rail);
+            header(&reference);
+            row(
+                &format!("{pads:?} {} 400", rail.name()),
+                &reference.decay_rate_db_per_m,
+            );
+            for bays in [50, MIN_DECAY_BAYS, DEFAULT_DECAY_BAYS] {
+                let d = dr(pads, DamperDesign::None, bays, rail);
+                let (worst, band) =
+                    worst_relative(&d.decay_rate_db_per_m, &reference.decay_rate_db_per_m);
+                row(
+                    &format!("{pads:?} {} {bays}", rail.name()),
+                    &d.decay_rate_db_per_m,
+                );
+                println!(
+                    "  {bays} bays: worst {:.2} % at {} Hz",
+                    100.0 * worst,
+                    d.band_centre_hz[band]
+                );
+                if bays < MIN_DECAY_BAYS {
+                    canonical_worst = canonical_worst.max(worst);
+                } else if worst >= 0.03 {
+                    failures.push((pads, rail, bays, worst, band));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:?}");
+    assert!(canonical_worst > 0.03, "{canonical_worst}");
+}
+
+#[test]
+fn band_quadrature_converges() {
+    // 9 frequencies per band against 27: each band within 3 % (the undamped track's
+    // pinned–pinned stop-band edge at ≈ 1105 Hz sits on the 1000/1250 Hz band edge (1122 Hz),
+    // where the band energy varies fastest; elsewhere the change is < 1 %).
+    for pads in Pads::ALL {
+        for design in [DamperDesign::None, DamperDesign::LumpedMass] {
+            let p = params(pads, design, DEFAULT_DECAY_BAYS);
+            let a = dr_of(&p, STIFFNESS_PROPORTIONAL, 9);
+            let b = dr_of(&p, STIFFNESS_PROPORTIONAL, 27);
+            let (worst, band) = worst_relative(&a.decay_rate_db_per_m, &b.decay_rate_db_per_m);
+            println!(
+                "{pads:?} {design:?}: 9 vs 27 per band, worst {:.2} % at {} Hz",
+                100.0 * worst,
+                a.band_centre_hz[band]
+            );
+            assert!(worst < 0.03, "{pads:?} {design:?}: {worst} at {band}");
+        }
+    }
+}
+
+/// Per-band decay rate of an infinite Timoshenko beam on discrete supports (Green's-function
+/// route, `physics::analytic`), with the same force position, summation positions and band
+/// quadrature as the FE route on `model`; supports at the same sleeper positions, extending
+/// `extra_m` beyond the summed distance on each side (the beam is infinite and free beyond).
+fn analytic_dr(model: &TrackModel, support: Support, rail: RailDamping, extra_m: f64) -> Vec<f64> {
+    let p = DecayParams {
+        rail_damping: rail,
+        ..DecayParams::default()
+    };
+    let fe = decay_rate(model, &p).expect("fe");
+    let x0 = fe.excitation_x_m;
+    let d_max = fe.summed_distance_m;
+    let h = model.element_length_m;
+    let n = (d_max / h).round() as usize;
+    let distance: Vec<f64> = (0..=n).map(|i| h * i as f64).collect();
+    let mut xs: Vec<f64> = distance.iter().map(|d| x0 + d).collect();
+    xs.extend(distance.iter().map(|d| x0 - d));
+    let spacing = model.params.sleeper_spacing_m;
+    let first = ((x0 - d_max - extra_m) / spacing).ceil() as i64;
+    let last = ((x0 + d_max + extra_m) / spacing).floor() as i64;
+    let supports: Vec<(f64, Support)> = (first..=last)
+        .map(|j| (j as f64 * spacing, support))
+        .collect();
+    let bands = p.validate().expect("bands");
+    bands
+        .iter()
+        .map(|band| {
+            let mut energy = vec![0.0; xs.len()];
+            for (f, w) in band.quadrature(p.frequencies_per_band) {
+                let omega = 2.0 * std::f64::consts::PI * f;
+                let beam = TimoshenkoBeam::uic60().with_loss_factor(rail_loss(rail, omega));
+                let a = discrete_support_receptances(&beam, &supports, omega, x0, &xs)
+                    .expect("analytic");
+                for (e, a) in energy.iter_mut().zip(&a) {
+                    *e += w * a.norm_sqr();
+                }
+            }
+            let (r, l) = energy.split_at(n + 1);
+            let r: Vec<f64> = r.iter().map(|e| e / r[0]).collect();
+            let l: Vec<f64> = l.iter().map(|e| e / l[0]).collect();
+            let sum = TEN_LOG10_E / summation_decay_rate(&distance, &r)
+                + TEN_LOG10_E / summation_decay_rate(&distance, &l);
+            TEN_LOG10_E / (0.5 * sum)
+        })
+        .collect()
+}
+
+/// The rail's loss factor at `omega` under each damping model (0.02 at 1 kHz).
+fn rail_loss(rail: RailDamping, omega: f64) -> f64 {
+    match rail {
+        RailDamping::StiffnessProportional => {
+            stiffness_proportional_loss_factor(0.02, 1000.0, omega)
+        }
+        RailDamping::Hysteretic { loss_factor } => loss_factor,
+    }
+}
+
+fn support_of(pads: Pads) -> Support {
+    match pads {
+        Pads::Soft => Support::soft_pad(),
+        Pads::Stiff => Support::stiff_pad(),
+    }
+}
+
+#[test]
+fn undamped_fe_matches_the_infinite_track() {
+    // The FE decay track (100 bays, 16 elements per bay, clamped ends) against the infinite
+    // Timoshenko beam on the same discrete supports, continued 30 m beyond the summed range
+    // (so that no end reflection reaches it). What differs between the routes: (a) the clamped
+    // ends, ≤ 2 % by the convergence test; (b) the FE mesh, which makes the rail slightly too
+    // stiff at short wavelengths: measured by refining to 32 elements per bay, ≤ 2.5 % at
+    // 3.15–5 kHz; (c) the 1000 and 1250 Hz bands, which share an edge (1122 Hz) with the
+    // pinned–pinned stop band (≈ 1105 Hz soft, 1160 Hz stiff): a 0.3 % mesh shift of that
+    // sharp edge moves band energy between them, measured up to 4 %. Tolerance: 5 % in every
+    // band (with 4 elements per bay, the time-domain mesh, the 5 kHz band is 21 % low).
+    for pads in Pads::ALL {
+        for rail in [STIFFNESS_PROPORTIONAL, HYSTERETIC] {
+            let p = params(pads, DamperDesign::None, DEFAULT_DECAY_BAYS);
+            let model = TrackModel::new(&p).expect("model");
+            let fe = dr_of(&p, rail, 9);
+            let an = analytic_dr(&model, support_of(pads), rail, 30.0);
+            header(&fe);
+            row(
+                &format!("{pads:?} {} FE", rail.name()),
+                &fe.decay_rate_db_per_m,
+            );
+            row(&format!("{pads:?} {} infinite", rail.name()), &an);
+            let (worst, band) = worst_relative(&fe.decay_rate_db_per_m, &an);
+            println!(
+                "  worst {:.2} % at {} Hz",
+                100.0 * worst,
+                fe.band_centre_hz[band]
+            );
+            assert!(worst < 0.05, "{pads:?} {rail:?}: {worst} at {band}");
+        }
+    }
+}
+
+#[test]
+fn rail_damping_models_differ_as_the_free_rail_wavenumber_says() {
+    // A bending wave e^{−ik x} loses 20·log10(e)·|Im k| dB/m, so DR = 8.686·|Im k_p| for the
+    // propagating wave. In the bands where the rail is nearly free (the support's dynamic
+    // stiffness per length is < 5 % of ρAω²: from 2 kHz on soft pads, from 4 kHz on stiff
+    // ones) the decay-rate difference between the two rail damping models is that of the
+    // rail alone: ΔDR = 8.686·(|Im k_p(η = 0.02 f/1 kHz)| − |Im k_p(η = 0.02)|),
+    // with k_p the Timoshenko wavenumber on the pad-and-sleeper support smeared per length
+    // (FreeBeamGreen), band-averaged. Tolerance 15 % of ΔDR: the supports are discrete and
+    // partly reflect (their band-to-band effect on |Im k| is what the FE–infinite check above
+    // measures), and the wavenumber ignores the near field around the force. Below 1 kHz,
+    // η = 0.02 f/1 kHz < 0.02, so the viscous model must give the lower decay rate.
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for pads in Pads::ALL {
+        let sp = dr(
+            pads,
+            DamperDesign::None,
+            DEFAULT_DECAY_BAYS,
+            STIFFNESS_PROPORTIONAL,
+        );
+        let hy = dr(pads, DamperDesign::None, DEFAULT_DECAY_BAYS, HYSTERETIC);
+        let support = support_of(pads);
+        for (i, &centre) in sp.band_centre_hz.iter().enumerate() {
+            let delta = sp.decay_rate_db_per_m[i] - hy.decay_rate_db_per_m[i];
+            if centre < 1000.0 && delta >= 0.0 {
+                failures.push((pads, centre, delta, 0.0));
+            }
+            let band = FrequencyBand::from_nominal(centre).expect("band");
+            let wc = 2.0 * std::f64::consts::PI * band.lower_hz;
+            let rail_mass = TimoshenkoBeam::uic60().mass_per_length();
+            if support.dynamic_stiffness(wc).norm() / 0.6 > 0.05 * rail_mass * wc * wc {
+                continue;
+            }
+            checked += 1;
+            let q = band.quadrature(9);
+            let mut expect = 0.0;
+            for (f, _) in &q {
+                let w = 2.0 * std::f64::consts::PI * f;
+                let s = support.dynamic_stiffness(w) / 0.6;
+                let im = |eta: f64| {
+                    let beam = TimoshenkoBeam::uic60().with_loss_factor(eta);
+                    FreeBeamGreen::new(&beam, w, s).k_p.im.abs()
+                };
+                expect += 20.0
+                    * std::f64::consts::LOG10_E
+                    * (im(rail_loss(STIFFNESS_PROPORTIONAL, w)) - im(0.02))
+                    / q.len() as f64;
+            }
+            println!(
+                "{pads:?} {centre} Hz: viscous {:.2}, hysteretic {:.2} dB/m; difference {delta:.3}, free-rail wavenumber {expect:.3} dB/m",
+                sp.decay_rate_db_per_m[i], hy.decay_rate_db_per_m[i]
+            );
+            if (delta / expect - 1.0).abs() >= 0.15 {
+                failures.push((pads, centre, delta, expect));
+            }
+        }
+    }
+    assert!(checked >= 6, "{checked} bands checked");
+    assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// Increase of the decay rate over the undamped track, per band.
+fn raise(d: &DecayRate, none: &DecayRate) -> Vec<f64> {
+    d.decay_rate_db_per_m
+        .iter()
+        .zip(&none.decay_rate_db_per_m)
+        .map(|(a, b)| a - b)
+        .collect()
+}
+
+/// Index of the band holding `f_hz`.
+fn band_of(d: &DecayRate, f_hz: f64) -> usize {
+    d.band_centre_hz
+        .iter()
+        .position(|&c| {
+            let b = FrequencyBand::from_nominal(c).expect("band");
+            f_hz >= b.lower_hz && f_hz < b.upper_hz
+        })
+        .expect("in range")
+}
+
+/// Band of the largest value among bands `from..=to`.
+fn argmax(v: &[f64], from: usize, to: usize) -> usize {
+    (from..=to).fold(from, |m, i| if v[i] > v[m] { i } else { m })
+}
+
+#[test]
+fn dampers_raise_the_decay_rate_most_near_their_tuning() {
+    // Soft pads (where the undamped rail decays slowest). A tuned absorber adds the most
+    // damping near its tuning; with the elastomer's high loss factor (≈ 0.35) and below its
+    // tuning the absorber also adds its dynamically amplified mass, so the largest increase
+    // falls in the tuning's band or the one below it (measured: lumped 1050 Hz → 800 Hz band,
+    // 600 Hz → 630 Hz band). Asserted: the band of largest increase among 315–2000 Hz is the
+    // tuning's or the one below, for the lumped mass at 600 Hz and 1050 Hz and, for the
+    // two-frequency design, each tuning within its own half of the range (split at √(f₁f₂)).
+    let none = dr(
+        Pads::Soft,
+        DamperDesign::None,
+        DEFAULT_DECAY_BAYS,
+        STIFFNESS_PROPORTIONAL,
+    );
+    let lo = band_of(&none, 315.0);
+    let hi = band_of(&none, 2000.0);
+    for tuning in [600.0, 1050.0] {
+        let mut p = params(Pads::Soft, DamperDesign::LumpedMass, DEFAULT_DECAY_BAYS);
+        p.damper.tuning_hz = Some(tuning);
+        let d = dr_of(&p, STIFFNESS_PROPORTIONAL, 9);
+        let r = raise(&d, &none);
+        row(&format!("lumped {tuning} Hz: increase"), &r);
+        let best = argmax(&r, lo, hi);
+        let t = band_of(&d, tuning);
+        println!("  largest in the {} Hz band", d.band_centre_hz[best]);
+        assert!(best == t || best + 1 == t, "{tuning}: {best} vs {t}");
+    }
+    let p = params(Pads::Soft, DamperDesign::TwoFrequency, DEFAULT_DECAY_BAYS);
+    let [f1, f2] = p.damper.two_frequency.tunings_hz;
+    let d = dr_of(&p, STIFFNESS_PROPORTIONAL, 9);
+    let r = raise(&d, &none);
+    row("two-frequency: increase", &r);
+    let split = band_of(&d, (f1 * f2).sqrt());
+    for (f, from, to) in [(f1, lo, split), (f2, split + 1, hi)] {
+        let best = argmax(&r, from, to);
+        let t = band_of(&d, f);
+        println!(
+            "  tuning {f} Hz: largest in the {} Hz band",
+            d.band_centre_hz[best]
+        );
+        assert!(best == t || best + 1 == t, "{f}: {best} vs {t}");
+    }
+    // Its lower mass raises the decay rate near f₁ well above what the single 1050 Hz mass
+    // does there (an absorber far above a band barely acts in it): by more than 3 dB/m.
+    let lumped = dr(
+        Pads::Soft,
+        DamperDesign::LumpedMass,
+        DEFAULT_DECAY_BAYS,
+        STIFFNESS_PROPORTIONAL,
+    );
+    let b1 = band_of(&d, f1);
+    println!(
+        "  {} Hz band: two-frequency {:.2}, lumped {:.2} dB/m",
+        d.band_centre_hz[b1], d.decay_rate_db_per_m[b1], lumped.decay_rate_db_per_m[b1]
+    );
+    assert!(d.decay_rate_db_per_m[b1] > lumped.decay_rate_db_per_m[b1] + 3.0);
+}
+
+#[test]
+fn every_design_raises_the_mean_decay_rate_and_the_report_says_how() {
+    // The engine's report for each design: the 500–2000 Hz mean is above the undamped track's
+    // for every design and pad (each adds ≥ 18 kg per bay through a lossy elastomer), the
+    // metadata names the method and length, and the report is deterministic (bit-identical).
+    for pads in Pads::ALL {
+        let mut base = None;
+        for design in DamperDesign::ALL {
+            let p = TrackParams::canonical(pads, design);
+            let r = track_decay(&p, &DecayOptions::default()).expect("report");
+            assert_eq!(r.method, "stiffness_proportional");
+            assert_eq!(r.bays, DEFAULT_DECAY_BAYS);
+            assert!((r.track_length_m - 0.6 * DEFAULT_DECAY_BAYS as f64).abs() < 1e-9);
+            assert_eq!(r.band_centre_hz.len(), 18);
+            println!(
+                "{pads:?} {:<16} mean 500–2000 Hz {:.2} dB/m",
+                design.name(),
+                r.mean_500_2000_db_per_m
+            );
+            match base {
+                None => base = Some(r.mean_500_2000_db_per_m),
+                Some(b) => assert!(r.mean_500_2000_db_per_m > b, "{pads:?} {design:?}"),
+            }
+            if design == DamperDesign::TwoFrequency {
+                let again = track_decay(&p, &DecayOptions::default()).expect("report");
+                assert_eq!(again, r);
+            }
+        }
+    }
+}
+
+#[test]
+#[ignore = "a parameter study for docs/decay.md, not a check; run with --ignored"]
+fn two_frequency_tuning_study() {
+    // Mean 500–2000 Hz decay rate of the two-frequency design over a grid of tunings (2 × 9 kg),
+    // against the lumped 18 kg at 1050 Hz, both pads.
+    for pads in Pads::ALL {
+        let lumped = dr(
+            pads,
+            DamperDesign::LumpedMass,
+            DEFAULT_DECAY_BAYS,
+            STIFFNESS_PROPORTIONAL,
+        );
+        println!(
+            "{pads:?} lumped 1050 Hz: {:.2}",
+            lumped.mean_500_2000_db_per_m().expect("m")
+        );
+        for f1 in [400.0, 500.0, 600.0, 700.0] {
+            let mut line = format!("{pads:?} f1 {f1:>4}:");
+            for f2 in [900.0, 1000.0, 1100.0, 1200.0, 1400.0] {
+                let mut p = params(pads, DamperDesign::TwoFrequency, DEFAULT_DECAY_BAYS);
+                p.damper.two_frequency.tunings_hz = [f1, f2];
+                let d = dr_of(&p, STIFFNESS_PROPORTIONAL, 9);
+                line += &format!("  {f2:>4} → {:5.2}", d.mean_500_2000_db_per_m().expect("m"));
+            }
+            println!("{line}");
+        }
+    }
+}
