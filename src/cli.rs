@@ -226,16 +226,21 @@ struct DecayArgs {
     #[arg(long, value_enum, default_value = "stiffness_proportional")]
     rail_damping: RailDampingArg,
     /// Hysteretic rail loss factor (0 to 1).
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, default_value_t = 0.02, allow_negative_numbers = true)]
     loss_factor: f64,
     /// Bays of 0.6 m of the decay track (80 to 400; shorter tracks reflect too much).
-    #[arg(long, default_value_t = crate::engine::decay::DEFAULT_DECAY_BAYS as i64)]
+    #[arg(long, default_value_t = crate::engine::decay::DEFAULT_DECAY_BAYS as i64, allow_negative_numbers = true)]
     bays: i64,
     /// Tuning of lumped_mass, discrete_beam or continuous_beam, Hz (100 to 5000).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     tuning_hz: Option<f64>,
     /// The two tunings of two_frequency, Hz, e.g. 500,1000 (each 100 to 5000).
-    #[arg(long, value_delimiter = ',', num_args = 2)]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 2,
+        allow_negative_numbers = true
+    )]
     tunings_hz: Option<Vec<f64>>,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
