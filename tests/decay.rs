@@ -204,11 +204,10 @@ fn undamped_fe_matches_the_infinite_track() {
     // The FE decay track (100 bays, 16 elements per bay, clamped ends) against the infinite
     // Timoshenko beam on the same discrete supports, continued 30 m beyond the summed range
     // (so that no end reflection reaches it). What differs between the routes: (a) the clamped
-    // ends, ≤ 2 % by the convergence test; (b) the FE mesh, which makes the rail slightly too
-    // stiff at short wavelengths: measured by refining to 32 elements per bay, ≤ 2.5 % at
-    // 3.15–5 kHz; (c) the 1000 and 1250 Hz bands, which share an edge (1122 Hz) with the
-    // pinned–pinned stop band (≈ 1105 Hz soft, 1160 Hz stiff): a 0.3 % mesh shift of that
-    // sharp edge moves band energy between them, measured up to 4 %. Tolerance: 5 % in every
+    // ends, < 3 % by the convergence test (measured 2.5 % at 1 kHz, soft pads); (b) the FE
+    // mesh, which makes the rail slightly too stiff at short wavelengths, so the FE rates are
+    // low at 3.15–5 kHz: refining 16 → 32 elements per bay still raises them by ≈ 2 %
+    // (hysteretic, soft: 1.09 → 1.11, 1.28 → 1.30, 1.54 → 1.57 dB/m). Tolerance: 5 % in every
     // band (with 4 elements per bay, the time-domain mesh, the 5 kHz band is 21 % low).
     for pads in Pads::ALL {
         for rail in [STIFFNESS_PROPORTIONAL, HYSTERETIC] {
@@ -435,6 +434,46 @@ fn two_frequency_tuning_study() {
                 line += &format!("  {f2:>4} → {:5.2}", d.mean_500_2000_db_per_m().expect("m"));
             }
             println!("{line}");
+        }
+    }
+}
+
+#[test]
+fn hysteretic_solve_at_the_matching_loss_factor_is_the_viscous_solve() {
+    // At one frequency f the viscous β K_r is exactly the hysteretic iη K_r with
+    // η = ωβ = 0.02·f/1 kHz: the two solvers must then agree to rounding (1e-9 relative), for
+    // a track with Maxwell branches too; at another frequency they must differ.
+    use railwear::physics::receptance::DirectSolver;
+    let model = TrackModel::new(&TrackParams::canonical(
+        Pads::Soft,
+        DamperDesign::TwoFrequency,
+    ))
+    .expect("model");
+    let dofs = [
+        model.rail_w[model.nearest_node(15.0)].expect("free"),
+        model.rail_w[model.nearest_node(17.1)].expect("free"),
+    ];
+    let viscous = DirectSolver::new(&model).expect("solver");
+    for f in [300.0, 2000.0, 4500.0] {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let matching = DirectSolver::with_rail_damping(
+            &model,
+            RailDamping::Hysteretic {
+                loss_factor: stiffness_proportional_loss_factor(0.02, 1000.0, w),
+            },
+        )
+        .expect("solver");
+        let a = viscous.receptance_matrix(w, &dofs).expect("a");
+        let b = matching.receptance_matrix(w, &dofs).expect("b");
+        let other = matching.receptance_matrix(1.5 * w, &dofs).expect("c");
+        let reference = viscous.receptance_matrix(1.5 * w, &dofs).expect("d");
+        for i in 0..2 {
+            for j in 0..2 {
+                let rel = (a[(i, j)] - b[(i, j)]).norm() / a[(i, j)].norm();
+                assert!(rel < 1e-9, "{f} Hz ({i},{j}): {rel}");
+                let moved = (other[(i, j)] - reference[(i, j)]).norm() / reference[(i, j)].norm();
+                assert!(moved > 1e-4, "{f} Hz ({i},{j}): {moved}");
+            }
         }
     }
 }

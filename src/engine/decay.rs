@@ -4,8 +4,8 @@
 //!
 //! The decay rate is computed on a track longer than the 30 m of the time-domain runs
 //! ([`DEFAULT_DECAY_BAYS`] bays) because a clamped rail end reflects: on the undamped track the
-//! waves above 500 Hz decay by only ≈ 0.6–1.5 dB/m, and 15 m each side leave a 10 % error in
-//! the 1 kHz band. The shortest track accepted, [`MIN_DECAY_BAYS`], is one the
+//! waves above 500 Hz decay by only ≈ 0.7–2 dB/m, and 15 m each side leave a 12 % error in the
+//! 1 kHz band. The shortest track accepted, [`MIN_DECAY_BAYS`], is one the
 //! length-convergence test in `tests/decay.rs` shows converged. The mesh is finer than the
 //! time-domain model's 4 elements per bay ([`DEFAULT_DECAY_ELEMENTS_PER_BAY`]): with 4 the
 //! rates above 2.5 kHz are up to 20 % low against the infinite-track route (`docs/decay.md`).
@@ -21,7 +21,7 @@ use crate::physics::track::{Pads, TrackError, TrackModel, TrackParams};
 pub const DEFAULT_DECAY_BAYS: usize = 100;
 
 /// Shortest decay track accepted, bays (48 m): every band of the undamped canonical tracks is
-/// then within 2 % of its value on a track five times as long (`tests/decay.rs`).
+/// then within 3 % (measured 0.7 %) of its value on a 400-bay track (`tests/decay.rs`).
 pub const MIN_DECAY_BAYS: usize = 80;
 
 /// Default rail elements per bay of the decay track (0.0375 m elements, ≥ 12 per bending

@@ -304,8 +304,7 @@ pub fn decay_rate(model: &TrackModel, params: &DecayParams) -> Result<DecayRate,
         .collect();
     let mut rhs = Mat::<c64>::zeros(solver.ndof(), 1);
     rhs[(force, 0)] = c64::new(1.0, 0.0);
-    let mut rates = Vec::with_capacity(bands.len());
-    for band in &bands {
+    let band_rate = |band: &FrequencyBand| -> Result<f64, DecayError> {
         // Band energy ⟨|A(x)|²⟩ at each node of each side.
         let mut energy_right = vec![0.0; right.len()];
         let mut energy_left = vec![0.0; left.len()];
@@ -324,8 +323,39 @@ pub fn decay_rate(model: &TrackModel, params: &DecayParams) -> Result<DecayRate,
         let l: Vec<f64> = energy_left.iter().map(|e| e / energy_left[0]).collect();
         let sum = TEN_LOG10_E / summation_decay_rate(&distance, &r)
             + TEN_LOG10_E / summation_decay_rate(&distance, &l);
-        rates.push(TEN_LOG10_E / (0.5 * sum));
-    }
+        Ok(TEN_LOG10_E / (0.5 * sum))
+    };
+    // The bands are independent: spread them over up to 4 threads (band i on thread i mod n).
+    // Each band is computed by the same arithmetic whatever the thread count, so the result is
+    // bit-identical.
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .clamp(1, 4)
+        .min(bands.len());
+    let mut done: Vec<(usize, Result<f64, DecayError>)> = std::thread::scope(|scope| {
+        let band_rate = &band_rate;
+        let bands = &bands;
+        let workers: Vec<_> = (0..threads)
+            .map(|t| {
+                scope.spawn(move || {
+                    (t..bands.len())
+                        .step_by(threads)
+                        .map(|i| (i, band_rate(&bands[i])))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            // A worker only panics if the numerics do; propagate it.
+            .flat_map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
+            .collect()
+    });
+    done.sort_by_key(|(i, _)| *i);
+    let rates = done
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect::<Result<Vec<f64>, DecayError>>()?;
     Ok(DecayRate {
         band_centre_hz: bands.iter().map(|b| b.nominal_hz).collect(),
         decay_rate_db_per_m: rates,
