@@ -1,7 +1,9 @@
-//! The evolution engine: a validated job specification and the iteration loop that repeats
-//! forces → wear → new profile. Depends on [`crate::physics`]; knows nothing of I/O.
+//! The evolution engine: validated job and study specifications, the track contexts shared
+//! between them, and the one route that runs a step (forces → wear → new profile). Depends on
+//! [`crate::physics`]; knows nothing of I/O.
 
 pub mod context;
+pub mod decay;
 pub mod evolution;
 pub mod parallel;
 pub mod receptance;
