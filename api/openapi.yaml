@@ -481,6 +481,73 @@ paths:
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
+  /v1/decay:
+    get:
+      tags: [results]
+      operationId: getDecay
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: Vertical track decay rate per one-third-octave band of a canonical track.
+      description: |
+        EN 15461 summation DR = 10·log10(e) / Σₙ |A(xₙ)/A(x₀)|² Δxₙ over the transfer
+        receptances of every rail node from a mid-span excitation, 100–5000 Hz, on a 100-bay
+        (60 m) track with 16 elements per bay (`docs/decay.md`); the same JSON as `railwear
+        decay`. Computed once per track and options and cached.
+      parameters:
+        - name: pads
+          in: query
+          schema: { type: string, enum: [soft, stiff], default: soft }
+        - name: damper
+          in: query
+          schema: { type: string, enum: [none, lumped_mass, discrete_beam, continuous_beam, two_frequency], default: none }
+        - name: tuning_hz
+          in: query
+          description: Tuning of a single-frequency damper, Hz (100 to 5000).
+          schema: { type: number, minimum: 100, maximum: 5000 }
+        - name: rail_damping
+          in: query
+          schema: { type: string, enum: [stiffness_proportional, hysteretic], default: stiffness_proportional }
+        - name: loss_factor
+          in: query
+          description: The constant rail loss factor of `rail_damping=hysteretic` (0 to 1, default 0.02).
+          schema: { type: number, minimum: 0, maximum: 1 }
+      responses:
+        '200':
+          description: The decay rates.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/DecayReport' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '422': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/decay:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [results]
+      operationId: getJobDecay
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: The decay rate of a job's own track (its pads, supports, damper and tuning).
+      parameters:
+        - name: rail_damping
+          in: query
+          schema: { type: string, enum: [stiffness_proportional, hysteretic], default: stiffness_proportional }
+        - name: loss_factor
+          in: query
+          schema: { type: number, minimum: 0, maximum: 1 }
+      responses:
+        '200':
+          description: The decay rates.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/DecayReport' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '422': { $ref: '#/components/responses/Problem' }
   /v1/receptance:
     get:
       tags: [reference]
@@ -579,7 +646,7 @@ paths:
       - name: chart
         in: path
         required: true
-        schema: { type: string, enum: [roughness.svg, growth.svg, force.svg, receptance.svg] }
+        schema: { type: string, enum: [roughness.svg, growth.svg, force.svg, receptance.svg, decay.svg] }
     get:
       tags: [results]
       operationId: getJobChart
@@ -591,8 +658,10 @@ paths:
         iterations, with the ISO 3095 limit. `growth.svg`: growth rates of the same iterations
         (10⁻⁶ per wheel passage). `force.svg`: contact-force band levels (dB re 1 N) of each
         train's two wheels in the last iteration. `receptance.svg`: the job track's point
-        receptance (dB re 1 m/N), 50 Hz–5 kHz, pinned–pinned frequency marked. Wavelength axes
-        are logarithmic (one-third-octave bands).
+        receptance (dB re 1 m/N), 50 Hz–5 kHz, pinned–pinned frequency marked. `decay.svg`:
+        the job track's decay rate per band (dB/m) with the model's stiffness-proportional rail
+        damping and with a constant rail loss factor of 0.02. Wavelength axes are logarithmic
+        (one-third-octave bands).
       responses:
         '200':
           description: The chart.
@@ -785,6 +854,23 @@ components:
         application/problem+json:
           schema: { $ref: '#/components/schemas/Problem' }
   schemas:
+    DecayReport:
+      type: object
+      required: [damper, method, rail_loss_factor, rail_loss_reference_hz, bays, elements_per_bay, track_length_m, excitation_x_m, summed_distance_m, frequencies_per_band, band_centre_hz, decay_rate_db_per_m, mean_500_2000_db_per_m]
+      properties:
+        damper: { type: string }
+        method: { type: string, enum: [stiffness_proportional, hysteretic], description: The rail damping model of the solve. }
+        rail_loss_factor: { type: number, minimum: 0 }
+        rail_loss_reference_hz: { type: [number, 'null'] }
+        bays: { type: integer, minimum: 1 }
+        elements_per_bay: { type: integer, minimum: 1 }
+        track_length_m: { type: number, minimum: 0 }
+        excitation_x_m: { type: number, minimum: 0 }
+        summed_distance_m: { type: number, minimum: 0 }
+        frequencies_per_band: { type: integer, minimum: 1 }
+        band_centre_hz: { type: array, items: { type: number } }
+        decay_rate_db_per_m: { type: array, items: { type: [number, 'null'] } }
+        mean_500_2000_db_per_m: { type: number }
     StudySpec:
       type: object
       additionalProperties: false

@@ -771,8 +771,13 @@ pub struct TrackFacts {
     pub undamped_pinned_pinned_hz: Option<f64>,
     /// Train labels and speeds, m/s.
     pub trains: Vec<(String, f64)>,
-    /// Mean decay rate 500–2000 Hz, dB/m (when computed).
+    /// Natural frequency of one bay's absorber on its elastomer (rigid rail), Hz: the actual
+    /// tuning (`None` without a single absorber mass).
+    pub absorber_natural_frequency_hz: Option<f64>,
+    /// Mean track decay rate over the 500–2000 Hz bands, dB/m (`docs/decay.md`).
     pub decay_rate_500_2000_db_per_m: Option<f64>,
+    /// Decay rate per one-third-octave band 100–5000 Hz, dB/m.
+    pub decay_rate_db_per_m: Vec<f64>,
 }
 
 /// The band (index) holding wavelength `lambda_m`, or `None` outside the 20 bands.
@@ -1009,10 +1014,15 @@ pub fn metric_columns(trains: &[(String, f64)]) -> Vec<(String, String, Better)>
             Better::Lower,
         ));
     }
+    cols.push((
+        "decay_rate_500_2000_db_per_m".into(),
+        "dB/m".into(),
+        Better::Higher,
+    ));
     cols
 }
 
-fn metric_values(m: &RunMetrics) -> Vec<Option<f64>> {
+fn metric_values(m: &RunMetrics, facts: &TrackFacts) -> Vec<Option<f64>> {
     let mut v = vec![
         Some(m.peak_growth_per_pass),
         Some(m.peak_growth_band_m),
@@ -1022,6 +1032,7 @@ fn metric_values(m: &RunMetrics) -> Vec<Option<f64>> {
     v.push(Some(m.final_exceedance_db));
     v.push(m.passes_to_limit);
     v.extend(m.pp_band_force_db.iter().copied());
+    v.push(facts.decay_rate_500_2000_db_per_m);
     v
 }
 
@@ -1092,7 +1103,10 @@ pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]
         let metrics: Vec<RunMetrics> = mine.iter().filter_map(|o| o.metrics(f)).collect();
         let per_column: Vec<Option<Stat>> = (0..columns.len())
             .map(|c| {
-                let vals: Vec<f64> = metrics.iter().filter_map(|m| metric_values(m)[c]).collect();
+                let vals: Vec<f64> = metrics
+                    .iter()
+                    .filter_map(|m| metric_values(m, f)[c])
+                    .collect();
                 Stat::of(&vals)
             })
             .collect();
@@ -1243,6 +1257,7 @@ pub fn track_facts(
     scenario: &Scenario,
     ctx: &super::context::TrackContext,
     undamped: &super::context::TrackContext,
+    decay: Option<&super::decay::DecayReport>,
 ) -> TrackFacts {
     let p = &scenario.track;
     let x = (p.bays / 2) as f64 * p.sleeper_spacing_m;
@@ -1258,7 +1273,11 @@ pub fn track_facts(
             .iter()
             .map(|t| (t.label.clone(), t.train.speed_m_s))
             .collect(),
-        decay_rate_500_2000_db_per_m: None,
+        absorber_natural_frequency_hz: p.damper.natural_frequency_hz(p.sleeper_spacing_m),
+        decay_rate_500_2000_db_per_m: decay.map(|d| d.mean_500_2000_db_per_m),
+        decay_rate_db_per_m: decay
+            .map(|d| d.decay_rate_db_per_m.clone())
+            .unwrap_or_default(),
     }
 }
 
@@ -1380,7 +1399,11 @@ pub fn facts_of(
                 .map_err(|e| super::evolution::EngineError::BadState(e.to_string()))?;
             let (ctx, _) = contexts.get_or_build(&s.track, &s.spec.modal)?;
             let (undamped, _) = contexts.get_or_build(&undamped_track(&s), &s.spec.modal)?;
-            Ok(track_facts(&s, &ctx, &undamped))
+            // The decay rate of the point's track (its own 60 m decay model); a track it
+            // cannot be computed for leaves the metric empty rather than failing the study.
+            let decay =
+                super::decay::track_decay(&s.track, &super::decay::DecayOptions::default()).ok();
+            Ok(track_facts(&s, &ctx, &undamped, decay.as_ref()))
         })
         .collect()
 }

@@ -328,12 +328,71 @@ impl DamperParams {
         }
     }
 
-    /// The per-bay elastomer after tuning.
-    pub fn tuned_elastomer(&self) -> Elastomer {
-        match self.tuning_hz {
-            Some(f) => self.elastomer.scaled((f / CANONICAL_TUNING_HZ).powi(2)),
-            None => self.elastomer,
+    /// The absorber mass one bay's elastomer carries, kg, on bays of `bay_length_m`: the
+    /// lumped mass, the discrete beam's mass, or one bay's length of the continuous beam (the
+    /// two-frequency design tunes each of its masses separately; `None` for it and for no
+    /// damper).
+    pub fn absorber_mass_per_bay_kg(&self, bay_length_m: f64) -> Option<f64> {
+        match self.design {
+            DamperDesign::LumpedMass => Some(self.lumped_mass_kg),
+            DamperDesign::DiscreteBeam => {
+                Some(self.discrete_beam.mass_per_length_kg_m * self.discrete_beam_length_m)
+            }
+            DamperDesign::ContinuousBeam => {
+                Some(self.continuous_beam.mass_per_length_kg_m * bay_length_m)
+            }
+            DamperDesign::None | DamperDesign::TwoFrequency => None,
         }
+    }
+
+    /// The per-bay elastomer after tuning, on bays of `bay_length_m`. With `tuning_hz` = f_t
+    /// every elastomer constant (k_d, k_i, c_i) is scaled by s, which keeps the relaxation
+    /// times and so scales k*(ω) by s, with s chosen so that the absorber mass m of one bay
+    /// on the scaled elastomer, on a rigid rail, resonates at f_t:
+    ///
+    /// s · Re k*(2π f_t) = m (2π f_t)²
+    ///
+    /// (paper Eq. 1–2 for k*). The elastomer stiffens with frequency (Re k* is 1.14 k_d at
+    /// 100 Hz and 2.02 k_d at 3 kHz), so the requested tuning is the absorber's natural
+    /// frequency exactly, where a plain (f_t/1050 Hz)² scaling lands a few per cent off.
+    /// Without `tuning_hz` the canonical constants are kept (18 kg on them resonates at
+    /// [`DamperParams::natural_frequency_hz`] ≈ 1029 Hz).
+    pub fn tuned_elastomer(&self, bay_length_m: f64) -> Elastomer {
+        match (self.tuning_hz, self.absorber_mass_per_bay_kg(bay_length_m)) {
+            (Some(f), Some(m)) => {
+                let w = 2.0 * std::f64::consts::PI * f;
+                self.elastomer
+                    .scaled(m * w * w / self.elastomer.complex_stiffness(w).re)
+            }
+            _ => self.elastomer,
+        }
+    }
+
+    /// The natural frequency of one bay's absorber mass on its tuned elastomer on a rigid rail,
+    /// Hz: the root of Re k*(2πf) = m (2πf)², found by bisection on 10 Hz–20 kHz (the
+    /// actual tuning a study shows beside the requested one). `None` without a single absorber
+    /// mass or when the range holds no root.
+    pub fn natural_frequency_hz(&self, bay_length_m: f64) -> Option<f64> {
+        let m = self.absorber_mass_per_bay_kg(bay_length_m)?;
+        let e = self.tuned_elastomer(bay_length_m);
+        let g = |f: f64| {
+            let w = 2.0 * std::f64::consts::PI * f;
+            e.complex_stiffness(w).re - m * w * w
+        };
+        let (mut lo, mut hi) = (10.0f64, 20_000.0f64);
+        if !(g(lo) > 0.0 && g(hi) < 0.0) {
+            return None;
+        }
+        // Re k* grows slower than ω², so g has one sign change; 60 halvings reach rounding.
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if g(mid) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(0.5 * (lo + hi))
     }
 }
 
@@ -528,6 +587,45 @@ impl DamperParams {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The requested tuning is the absorber's natural frequency: the closed-form scale and an
+    /// independent bisection for the root of Re k*(2πf) = m(2πf)² agree within 1 % (in fact
+    /// to rounding) for every single-frequency design, where the old (f/1050 Hz)² rule was
+    /// off by several per cent at 500 Hz.
+    #[test]
+    fn requested_tunings_are_the_natural_frequencies() {
+        for design in [
+            DamperDesign::LumpedMass,
+            DamperDesign::DiscreteBeam,
+            DamperDesign::ContinuousBeam,
+        ] {
+            for f in [500.0, 800.0, 1100.0] {
+                let p = DamperParams {
+                    tuning_hz: Some(f),
+                    ..DamperParams::with_design(design)
+                };
+                let actual = p.natural_frequency_hz(0.6).expect("a root");
+                assert!(
+                    (actual / f - 1.0).abs() < 0.01,
+                    "{design:?} {f} Hz: {actual} Hz"
+                );
+                assert!(
+                    (actual / f - 1.0).abs() < 1e-9,
+                    "{design:?} {f} Hz: {actual} Hz"
+                );
+            }
+        }
+        // The old rule's error, for the record: 18 kg on the canonical elastomer scaled by
+        // (500/1050)² resonates well away from 500 Hz.
+        let e = Elastomer::default().scaled((500.0f64 / CANONICAL_TUNING_HZ).powi(2));
+        let w = |f: f64| 2.0 * std::f64::consts::PI * f;
+        let g = |f: f64| e.complex_stiffness(w(f)).re - 18.0 * w(f) * w(f);
+        assert!(g(500.0) < 0.0, "the old rule tuned 18 kg below 500 Hz");
+        let canonical = DamperParams::with_design(DamperDesign::LumpedMass);
+        let f0 = canonical.natural_frequency_hz(0.6).expect("root");
+        assert!((1020.0..1040.0).contains(&f0), "{f0}");
+        assert_eq!(DamperParams::default().natural_frequency_hz(0.6), None);
+    }
     use std::f64::consts::PI;
 
     #[test]
@@ -554,10 +652,10 @@ mod tests {
         let e = Elastomer::default();
         let tf = TwoFrequencyParams::default();
         let s = tf.elastomer_scales(&e);
-        for i in 0..2 {
-            let w = 2.0 * PI * tf.tunings_hz[i];
-            let k = e.scaled(s[i]).complex_stiffness(w).re;
-            assert!((k / (tf.masses_kg[i] * w * w) - 1.0).abs() < 1e-12);
+        for ((f, m), scale) in tf.tunings_hz.iter().zip(tf.masses_kg).zip(s) {
+            let w = 2.0 * PI * f;
+            let k = e.scaled(scale).complex_stiffness(w).re;
+            assert!((k / (m * w * w) - 1.0).abs() < 1e-12);
         }
         assert!(s[0] < s[1], "{s:?}");
         let canonical = TwoFrequencyParams {

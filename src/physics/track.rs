@@ -504,7 +504,7 @@ impl TrackModel {
         let n_el = params.bays * epb;
         let le = params.element_length_m();
         let layout = params.damper.layout(params.bays, epb, le)?;
-        let elastomer = params.damper.tuned_elastomer();
+        let elastomer = params.damper.tuned_elastomer(params.sleeper_spacing_m);
         let formulation = params.damper.formulation;
 
         // --- DOF numbering, node by node along the track.

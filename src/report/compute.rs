@@ -464,7 +464,7 @@ pub fn compute(quick: bool) -> Result<PaperData, String> {
     };
 
     let freqs = log_frequencies(50.0, 5000.0, 400);
-    let elastomer = DamperParams::default().tuned_elastomer();
+    let elastomer = DamperParams::default().tuned_elastomer(0.6);
     let kd = elastomer.static_stiffness_n_per_m;
     let fig5 = Fig5 {
         loss_factor: freqs

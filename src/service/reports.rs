@@ -13,6 +13,10 @@ use super::app::AppState;
 use super::error::ApiError;
 use super::store::{JobId, JobRow};
 use super::worker::run_cpu;
+use crate::engine::context::TrackKey;
+use crate::engine::decay::{
+    DecayOptions, DecayReport, DecayReportError, DecayRequest, request_track, track_decay,
+};
 use crate::engine::evolution::initial_levels_db;
 use crate::engine::receptance::{
     ReceptanceReport, ReceptanceReportError, ReceptanceRequest, TrackReceptance, TrackSource,
@@ -38,6 +42,9 @@ pub struct Reports {
     canonical: Cache<String, Arc<ReceptanceReport>>,
     job_receptance: Cache<String, Arc<TrackReceptance>>,
     initial: Cache<JobId, Arc<Vec<f64>>>,
+    decay: Cache<String, Arc<DecayReport>>,
+    /// Track facts (pinned–pinned, decay rate) of each study's points, by study.
+    pub study_facts: Cache<JobId, Arc<Vec<crate::engine::study::TrackFacts>>>,
 }
 
 impl Reports {
@@ -48,6 +55,8 @@ impl Reports {
             canonical: Cache::new(n),
             job_receptance: Cache::new(n),
             initial: Cache::new(n),
+            decay: Cache::new(n),
+            study_facts: Cache::new(n),
         }
     }
 }
@@ -162,4 +171,58 @@ pub fn initial_levels(state: &AppState, job: &JobRow) -> Result<Arc<Vec<f64>>, A
 pub fn stored_scenario(job: &JobRow) -> Result<crate::engine::spec::Scenario, ApiError> {
     job.scenario()
         .map_err(|e| ApiError::Internal(format!("stored spec of job {}: {e}", job.id)))
+}
+
+/// Maps a decay-rate failure to the edge: a request field out of range is 422 naming it.
+pub fn decay_error(e: DecayReportError) -> ApiError {
+    match e {
+        DecayReportError::Invalid { field, message } => ApiError::Validation { field, message },
+        DecayReportError::Failed(m) => ApiError::Internal(format!("decay rate: {m}")),
+    }
+}
+
+/// The decay rate of `track` computed with `options`, cached by the track's canonical key and
+/// the options (the decay track is longer and finer than a job's, so it has no context).
+async fn cached_decay(
+    state: &AppState,
+    track: crate::physics::track::TrackParams,
+    options: DecayOptions,
+) -> Result<Arc<DecayReport>, ApiError> {
+    options.validate().map_err(decay_error)?;
+    let key = format!(
+        "{}|{}",
+        TrackKey::of(&track, &crate::physics::modal::ModalParams::default()).as_str(),
+        serde_json::to_string(&options).unwrap_or_default()
+    );
+    if let Some(r) = state.reports.decay.get(&key) {
+        return Ok(r);
+    }
+    let span = tracing::info_span!("decay_rate", track = %key.get(..12).unwrap_or(""));
+    let report = run_cpu(&state.cpu, move || track_decay(&track, &options))
+        .instrument(span)
+        .await
+        .map_err(|e| ApiError::Internal(e.to_string()))?
+        .map_err(decay_error)?;
+    let report = Arc::new(report);
+    state.reports.decay.insert(key, report.clone());
+    Ok(report)
+}
+
+/// The decay rate of a canonical track (`GET /v1/decay`).
+pub async fn canonical_decay(
+    state: &AppState,
+    req: DecayRequest,
+) -> Result<Arc<DecayReport>, ApiError> {
+    let track = request_track(&req).map_err(decay_error)?;
+    cached_decay(state, track, req.options).await
+}
+
+/// The decay rate of `job`'s own track (`GET /v1/jobs/{id}/decay`, the job page's chart).
+pub async fn job_decay(
+    state: &AppState,
+    job: &JobRow,
+    options: DecayOptions,
+) -> Result<Arc<DecayReport>, ApiError> {
+    let scenario = stored_scenario(job)?;
+    cached_decay(state, scenario.track, options).await
 }

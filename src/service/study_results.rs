@@ -89,6 +89,14 @@ pub async fn study_results(
     for run in &runs {
         outcomes.push(outcome(state, run).await?);
     }
-    let (study, facts) = facts(state, study).await?;
+    let (study, facts) = match state.reports.study_facts.get(&row.id) {
+        Some(f) => (study, f),
+        None => {
+            let (study, f) = facts(state, study).await?;
+            let f = Arc::new(f);
+            state.reports.study_facts.insert(row.id, f.clone());
+            (study, f)
+        }
+    };
     Ok(Arc::new(aggregate(&study, &facts, &outcomes)))
 }

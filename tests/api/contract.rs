@@ -29,6 +29,8 @@ const SERVED: &[(&str, &str)] = &[
     ("post", "/v1/studies/{id}/cancel"),
     ("get", "/v1/studies/{id}/events"),
     ("get", "/v1/studies/{id}/results"),
+    ("get", "/v1/decay"),
+    ("get", "/v1/jobs/{id}/decay"),
     ("get", "/v1/receptance"),
     ("get", "/v1/reference/roughness-limit"),
     ("get", "/"),
@@ -461,6 +463,12 @@ async fn responses_match_the_documented_schemas() {
             "/v1/jobs/nope/charts/growth.svg".to_string(),
         ),
         ("/ui/defaults.json", "/ui/defaults.json".to_string()),
+        (
+            "/v1/decay",
+            "/v1/decay?damper=lumped_mass&rail_damping=hysteretic".to_string(),
+        ),
+        ("/v1/decay", "/v1/decay?tuning_hz=1e9".to_string()),
+        ("/v1/jobs/{id}/decay", format!("/v1/jobs/{id}/decay")),
     ];
     for (template, path) in cases {
         let (code, ct, body) = app.get(&path).await;

@@ -96,6 +96,7 @@ fn job_receptance_and_charts_follow_the_job() {
         ("growth", 2),
         ("force", 2),
         ("receptance", 2),
+        ("decay", 2),
     ] {
         let (s, ct, svg) = app.get(&format!("/v1/jobs/{id}/charts/{chart}.svg"));
         assert_eq!((s, ct.as_str()), (200, "image/svg+xml"), "{chart}");
@@ -357,15 +358,15 @@ fn dashboard_in_a_real_browser() {
     ))
     .expect("json");
     let charts = charts.as_array().expect("array");
-    assert_eq!(charts.len(), 4, "{charts:?}");
-    for (c, curves) in charts.iter().zip([2 + 3, 3, 2, 2]) {
+    assert_eq!(charts.len(), 5, "{charts:?}");
+    for (c, curves) in charts.iter().zip([2 + 3, 3, 2, 2, 2]) {
         assert_eq!(c["rendered"], "1", "{c}");
         assert_eq!(c["lines"], 2 * curves, "{c}");
         assert!(
             c["width"].as_f64().unwrap_or(0.0) > 300.0,
             "drawn at size: {c}"
         );
-        if c["id"] != "chart-receptance" {
+        if c["id"] != "chart-receptance" && c["id"] != "chart-decay" {
             assert_eq!(c["iteration"], "3", "{c}");
         }
     }

@@ -19,12 +19,14 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 
 use crate::chart::{Figure, LegendCorner, Marker, Panel, Series, XAxis, gradient, render_svg};
+use crate::engine::decay::{DecayOptions, DecayReport};
 use crate::engine::receptance::TrackReceptance;
 use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
+use crate::physics::receptance::RailDamping;
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, JobIdPath};
-use crate::service::reports::{FrequencyQuery, initial_levels, job_receptance};
+use crate::service::reports::{FrequencyQuery, initial_levels, job_decay, job_receptance};
 use crate::service::store::{JobId, SpectraRow, Wheel};
 
 /// Most iteration curves drawn in one panel (more would be unreadable).
@@ -49,15 +51,18 @@ pub enum ChartKind {
     Force,
     /// Receptance of the job's track.
     Receptance,
+    /// Decay rate of the job's track.
+    Decay,
 }
 
 impl ChartKind {
     /// Every chart, in page order.
-    pub const ALL: [ChartKind; 4] = [
+    pub const ALL: [ChartKind; 5] = [
         ChartKind::Roughness,
         ChartKind::Growth,
         ChartKind::Force,
         ChartKind::Receptance,
+        ChartKind::Decay,
     ];
 
     /// The file name in the URL (`roughness.svg`, …).
@@ -67,6 +72,7 @@ impl ChartKind {
             ChartKind::Growth => "growth.svg",
             ChartKind::Force => "force.svg",
             ChartKind::Receptance => "receptance.svg",
+            ChartKind::Decay => "decay.svg",
         }
     }
 
@@ -279,6 +285,40 @@ pub fn receptance_figure(r: &TrackReceptance) -> Figure {
 
 /// The initial band levels of job `id` (synthesised from its spec once, then kept in the
 /// service's report cache as JSON, as the receptance is).
+/// Decay rate per band of the job's track: the model's stiffness-proportional rail damping and
+/// a constant loss factor of 0.02 (what measurements assume; they part above ≈ 2 kHz).
+pub fn decay_figure(model: &DecayReport, constant: &DecayReport) -> Figure {
+    let curve = |label: &str, r: &DecayReport, colour| Series {
+        label: label.into(),
+        points: r
+            .band_centre_hz
+            .iter()
+            .zip(&r.decay_rate_db_per_m)
+            .map(|(f, d)| (f.log10(), *d))
+            .collect(),
+        colour,
+    };
+    figure(
+        "decay",
+        Panel {
+            caption: format!(
+                "Track decay rate (EN 15461 summation), mean 500–2000 Hz {:.2} dB/m",
+                model.mean_500_2000_db_per_m
+            ),
+            x_axis: XAxis::LogFrequency,
+            x_desc: "Frequency (Hz), one-third-octave bands".into(),
+            y_desc: "Decay rate (dB/m)".into(),
+            series: vec![
+                curve("rail loss 0.02·f/1 kHz (the model's)", model, 2),
+                curve("constant rail loss factor 0.02", constant, 1),
+            ],
+            markers: vec![],
+            y_floor: None,
+            legend: LegendCorner::UpperLeft,
+        },
+    )
+}
+
 /// The figure `kind` of job `id`.
 async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, ApiError> {
     let job = state.store.job(id).await?;
@@ -293,6 +333,15 @@ async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, 
             Ok(roughness_figure(&initial, &rows))
         }
         ChartKind::Growth => Ok(growth_figure(&state.store.spectra(id).await?)),
+        ChartKind::Decay => {
+            let model = job_decay(state, &job, DecayOptions::default()).await?;
+            let hysteretic = DecayOptions {
+                rail_damping: RailDamping::Hysteretic { loss_factor: 0.02 },
+                ..DecayOptions::default()
+            };
+            let constant = job_decay(state, &job, hysteretic).await?;
+            Ok(decay_figure(&model, &constant))
+        }
         ChartKind::Force => {
             let labels = job.train_labels()?;
             Ok(force_figure(&labels, &state.store.spectra(id).await?))

@@ -5,6 +5,7 @@ use axum::Router;
 
 use super::AppState;
 
+pub mod decay;
 pub mod events;
 pub mod health;
 pub mod iterations;
@@ -23,6 +24,7 @@ pub fn routes() -> Router<AppState> {
         .merge(spectra::routes())
         .merge(studies::routes())
         .merge(receptance::routes())
+        .merge(decay::routes())
         .merge(reference::routes())
         .merge(health::routes())
 }
