@@ -561,7 +561,7 @@ paths:
           schema: { type: string, enum: [soft, stiff], default: soft }
         - name: damper
           in: query
-          schema: { type: string, enum: [none, lumped_mass, discrete_beam, continuous_beam], default: none }
+          schema: { type: string, enum: [none, lumped_mass, discrete_beam, continuous_beam, two_frequency], default: none }
         - name: method
           in: query
           schema: { type: string, enum: [direct, modal], default: direct }
@@ -1008,7 +1008,9 @@ components:
                   pinned_pinned_depth_db: { type: [number, 'null'] }
                   undamped_pinned_pinned_hz: { type: [number, 'null'] }
                   trains: { type: array, items: { type: array, items: {} } }
+                  absorber_natural_frequency_hz: { type: [number, 'null'], description: 'The actual tuning: natural frequency of one bay''s absorber mass on its elastomer (rigid rail), Hz.' }
                   decay_rate_500_2000_db_per_m: { type: [number, 'null'] }
+                  decay_rate_db_per_m: { type: array, items: { type: [number, 'null'] }, description: 'Decay rate per one-third-octave band 100–5000 Hz, dB/m.' }
               metrics:
                 type: array
                 items:

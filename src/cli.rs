@@ -655,7 +655,7 @@ pub fn main() -> ExitCode {
 struct StudyArgs {
     /// Study specification (JSON; see `examples/studies/`).
     study: std::path::PathBuf,
-    /// Write results.json, results.csv and one SVG chart per metric here (created if
+    /// Write results.json, results.csv, results.md and one SVG chart per metric here (created if
     /// missing); without it the results JSON goes to standard output.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
@@ -736,6 +736,7 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         let json = serde_json::to_vec_pretty(&results).map_err(|e| e.to_string())?;
         write("results.json", &json)?;
         write("results.csv", results.to_csv().as_bytes())?;
+        write("results.md", results.to_markdown().as_bytes())?;
         let group = (results.axes.len() > 1).then_some(1);
         for (name, _, _) in &results.columns {
             let fig = crate::study_chart::metric_figure(&results, name, 0, group)

@@ -1238,6 +1238,70 @@ impl StudyResults {
     }
 }
 
+impl StudyResults {
+    /// A Markdown table of the key metrics (mean ± standard deviation over the seeds; `*`
+    /// marks a difference from the baseline larger than the seed spread).
+    pub fn to_markdown(&self) -> String {
+        let col = |name: &str| self.columns.iter().position(|c| c.0 == name);
+        let picks: Vec<(&str, Option<usize>, f64)> = vec![
+            ("peak growth (10⁻⁶/passage)", col("peak_growth_per_pass"), 1e6),
+            (
+                "peak 0.063–0.016 m (10⁻⁶/passage)",
+                col("peak_corrugation_growth_per_pass"),
+                1e6,
+            ),
+            ("ISO 3095 exceedance (dB)", col("final_exceedance_db"), 1.0),
+            ("passages to limit (10⁶)", col("passes_to_limit"), 1e-6),
+            ("decay 500–2000 Hz (dB/m)", col("decay_rate_500_2000_db_per_m"), 1.0),
+        ];
+        let mut out = String::from("| point |");
+        for a in &self.axes {
+            out.push_str(&format!(" {a} |"));
+        }
+        out.push_str(" baseline | actual tuning (Hz) | pinned–pinned (Hz) |");
+        for (h, _, _) in &picks {
+            out.push_str(&format!(" {h} |"));
+        }
+        out.push('\n');
+        out.push_str(&"|---".repeat(self.axes.len() + 4 + picks.len()));
+        out.push_str("|\n");
+        let f1 = |v: Option<f64>| v.map_or("–".to_string(), |x| format!("{x:.0}"));
+        for r in &self.rows {
+            out.push_str(&format!("| {} |", r.point));
+            for i in 0..self.axes.len() {
+                out.push_str(&format!(
+                    " {} |",
+                    r.values.get(i).map(csv_value).unwrap_or_else(|| "(baseline)".into())
+                ));
+            }
+            out.push_str(&format!(
+                " {} | {} | {} |",
+                r.baseline_point
+                    .map_or("–".to_string(), |b| b.to_string()),
+                f1(r.track.absorber_natural_frequency_hz),
+                f1(r.track.pinned_pinned_hz)
+            ));
+            for (_, c, scale) in &picks {
+                let cell = c.and_then(|c| r.metrics.get(c));
+                let text = match cell.and_then(|m| m.stat) {
+                    Some(s) => {
+                        let star = if cell.and_then(|m| m.beyond_spread) == Some(true) {
+                            " *"
+                        } else {
+                            ""
+                        };
+                        format!("{:.3} ± {:.3}{star}", s.mean * scale, s.sd * scale)
+                    }
+                    None => "–".into(),
+                };
+                out.push_str(&format!(" {text} |"));
+            }
+            out.push('\n');
+        }
+        out
+    }
+}
+
 fn csv_value(v: &Value) -> String {
     let s = match v {
         Value::String(s) => s.clone(),

@@ -390,7 +390,7 @@ fn dashboard_in_a_real_browser() {
     wait_true(
         tab,
         "document.body.dataset.status === 'queued'
-         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 4",
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5",
         "the queued job's page with its initial charts",
     );
     tab.evaluate(
@@ -480,7 +480,7 @@ fn dashboard_with_a_token_in_a_real_browser() {
         tab,
         "document.body.dataset.finished === 'succeeded'
          && document.getElementById('chart-force').dataset.iteration === '2'
-         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 4",
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5",
         "the job to finish with every chart, under --protect-reads",
     );
     // A list refresh sent just before the token was set may answer 401 after the first
