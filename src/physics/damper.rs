@@ -554,10 +554,10 @@ mod tests {
         let e = Elastomer::default();
         let tf = TwoFrequencyParams::default();
         let s = tf.elastomer_scales(&e);
-        for i in 0..2 {
-            let w = 2.0 * PI * tf.tunings_hz[i];
-            let k = e.scaled(s[i]).complex_stiffness(w).re;
-            assert!((k / (tf.masses_kg[i] * w * w) - 1.0).abs() < 1e-12);
+        for ((&scale, &f), &m) in s.iter().zip(&tf.tunings_hz).zip(&tf.masses_kg) {
+            let w = 2.0 * PI * f;
+            let k = e.scaled(scale).complex_stiffness(w).re;
+            assert!((k / (m * w * w) - 1.0).abs() < 1e-12);
         }
         assert!(s[0] < s[1], "{s:?}");
         let canonical = TwoFrequencyParams {
