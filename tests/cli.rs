@@ -147,6 +147,42 @@ fn bad_decay_options_name_the_field_and_range() {
 }
 
 #[test]
+fn two_frequency_dampers_run_forces_and_growth() {
+    // The two-frequency design goes through the modal basis, the moving-load interaction and
+    // the wear step like the others: forces of one train, and one growth iteration of a job.
+    let v = json(&railwear(&["forces", "--damper", "two_frequency"]));
+    assert_eq!(v["damper"], "two_frequency");
+    let levels = v["force_level_db"]["leading"].as_array().expect("levels");
+    assert_eq!(levels.len(), 20);
+    assert!(
+        levels
+            .iter()
+            .all(|l| l.as_f64().is_some_and(f64::is_finite))
+    );
+    let dir = std::env::temp_dir().join(format!("railwear-cli-tf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("tmp");
+    let job = dir.join("job.json");
+    std::fs::write(
+        &job,
+        r#"{"track": {"damper": "two_frequency", "two_frequency": {"tunings_hz": [500, 1000]}},
+            "iterations": 1, "traffic": [{"train": "freight", "share": 1.0}]}"#,
+    )
+    .expect("write job");
+    let out = json(&railwear(&["run", job.to_str().expect("utf8"), "--quiet"]));
+    assert_eq!(out["spec"]["track"]["damper"], "two_frequency");
+    let growth = out["iterations"][0]["growth_rate_per_pass"]
+        .as_array()
+        .expect("growth");
+    assert_eq!(growth.len(), 20);
+    assert!(
+        growth
+            .iter()
+            .all(|g| g.as_f64().is_some_and(f64::is_finite))
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn forces_json_and_history() {
     let dir = std::env::temp_dir().join(format!("railwear-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("tmp");
