@@ -652,7 +652,7 @@ mod tests {
         let e = Elastomer::default();
         let tf = TwoFrequencyParams::default();
         let s = tf.elastomer_scales(&e);
-        for ((f, m), scale) in tf.tunings_hz.iter().zip(tf.masses_kg).zip(s) {
+        for ((&scale, &f), &m) in s.iter().zip(&tf.tunings_hz).zip(&tf.masses_kg) {
             let w = 2.0 * PI * f;
             let k = e.scaled(scale).complex_stiffness(w).re;
             assert!((k / (m * w * w) - 1.0).abs() < 1e-12);
