@@ -1,4 +1,4 @@
-//! Track model checks against independent truth (MODEL.md §1–3).
+//! Track model checks against independent truth (docs/model.md §1–3).
 //!
 //! Run in release mode (`cargo test --release`): the modal bases of the damped tracks take
 //! seconds each.
@@ -29,7 +29,7 @@ fn static_flexibility(model: &TrackModel, node: usize) -> f64 {
 
 #[test]
 fn static_deflection_matches_winkler_beam() {
-    // MODEL.md §1: w = Fβ/(2s), s = (k_p k_b/(k_p+k_b))/0.6 m, β = (s/4EI)^¼: 0.952 mm (soft),
+    // docs/model.md §1: w = Fβ/(2s), s = (k_p k_b/(k_p+k_b))/0.6 m, β = (s/4EI)^¼: 0.952 mm (soft),
     // 0.843 mm (stiff) under 100 kN; the discrete FE model is within 8 % (≈1.00, 0.89 mm).
     for (pads, winkler_mm) in [(Pads::Soft, 0.952), (Pads::Stiff, 0.843)] {
         let p = TrackParams::canonical(pads, DamperDesign::None);
@@ -56,7 +56,7 @@ fn static_deflection_matches_winkler_beam() {
 
 #[test]
 fn low_frequency_receptance_is_the_static_flexibility() {
-    // MODEL.md §3 asks for |H(50 Hz)| within 5 % of the static flexibility. Measured here: the
+    // docs/model.md §3 asks for |H(50 Hz)| within 5 % of the static flexibility. Measured here: the
     // ratio is 1.060 (soft pads, no dampers; 1.090 with lumped-mass dampers, whose 900 kg add
     // inertia), and the independent analytic route (infinite Timoshenko beam on the same
     // discrete supports) gives the same 1.060 at 50 Hz: the track's first resonance (≈ 215 Hz
@@ -94,7 +94,7 @@ fn low_frequency_receptance_is_the_static_flexibility() {
 
 #[test]
 fn modal_matches_direct_for_every_design_and_pad() {
-    // MODEL.md §3: within 1 dB from 50 Hz to 2.5 kHz, dip included, above a sleeper and at
+    // docs/model.md §3: within 1 dB from 50 Hz to 2.5 kHz, dip included, above a sleeper and at
     // mid-span. 1 dB is the spec's tolerance; the measured worst case is printed.
     let freqs = log_frequencies(50.0, 2500.0, 300);
     let mut freqs_all = freqs.clone();
@@ -131,7 +131,7 @@ fn modal_matches_direct_for_every_design_and_pad() {
 
 #[test]
 fn pinned_pinned_trends_of_the_paper() {
-    // MODEL.md §3: just over 1000 Hz without dampers (≈1105 Hz soft, 1160 Hz stiff), deeper
+    // docs/model.md §3: just over 1000 Hz without dampers (≈1105 Hz soft, 1160 Hz stiff), deeper
     // with stiff pads; every damper design moves it lower and makes it shallower.
     let mut undamped = Vec::new();
     for pads in Pads::ALL {
@@ -176,7 +176,7 @@ fn pinned_pinned_trends_of_the_paper() {
 
 #[test]
 fn first_order_and_internal_mass_maxwell_agree() {
-    // MODEL.md §2: the massless first-order Maxwell node against the second-order formulation
+    // docs/model.md §2: the massless first-order Maxwell node against the second-order formulation
     // with a mass at each internal node. As that mass → 0 the two must coincide: with 0.002 kg
     // per bay (internal resonance ≈ 58 kHz) every level agrees within 0.02 dB from 50 Hz to
     // 2.5 kHz. With the paper's 0.2 kg (≈ 5.8 kHz) the inertia shifts the sharp absorber dip
@@ -216,7 +216,7 @@ fn first_order_and_internal_mass_maxwell_agree() {
 
 #[test]
 fn fe_matches_the_analytic_discrete_support_receptance() {
-    // MODEL.md §3 / appendix: infinite Timoshenko beam on the same 49 discrete supports
+    // docs/model.md §3 / appendix: infinite Timoshenko beam on the same 49 discrete supports
     // (Green's-function method) against the FE above-sleeper receptance, 100–2500 Hz, away from
     // the pinned–pinned dip (±8 %): median deviation ≤ 0.3 dB and none above 3 dB (the clamped
     // 30 m track's standing-wave ripples reach ≈ 2.6 dB near 900 Hz); pinned–pinned within

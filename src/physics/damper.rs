@@ -42,7 +42,7 @@ impl MaxwellParams {
 
 /// The elastomer of one bay's damper: a spring k_d in parallel with two Maxwell elements.
 ///
-/// Default (MODEL.md §2, a least-squares fit to the paper's description): k_d = 4.37e8 N/m;
+/// Default (docs/model.md §2, a least-squares fit to the paper's description): k_d = 4.37e8 N/m;
 /// k₁ = 2.67e8 N/m, c₁ = 2.26e5 N s/m (relaxation 188 Hz); k₂ = 2.60e8 N/m, c₂ = 2.08e4 N s/m
 /// (1990 Hz). Im k*/k_d is then 0.28–0.36 over 100–3000 Hz (the paper's nominal 0.34).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -258,7 +258,7 @@ impl TwoFrequencyParams {
     }
 }
 
-/// Every damper parameter; `Default` is the paper's canonical set (MODEL.md §2) with no damper.
+/// Every damper parameter; `Default` is the paper's canonical set (docs/model.md §2) with no damper.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DamperParams {
@@ -630,7 +630,7 @@ mod tests {
 
     #[test]
     fn canonical_elastomer_matches_model_md() {
-        // MODEL.md §2: Im k*/k_d = 0.28, 0.36, 0.35, 0.31 at 100, 300, 1000, 3000 Hz and
+        // docs/model.md §2: Im k*/k_d = 0.28, 0.36, 0.35, 0.31 at 100, 300, 1000, 3000 Hz and
         // Re k*/k_d from 1.14 to 2.02 (quoted to 2 digits: tolerance 0.01).
         let e = Elastomer::default();
         for (f, eta) in [(100.0, 0.28), (300.0, 0.36), (1000.0, 0.35), (3000.0, 0.31)] {

@@ -1,4 +1,4 @@
-//! Track receptance by two routes, and the pinned–pinned antiresonance (MODEL.md §3).
+//! Track receptance by two routes, and the pinned–pinned antiresonance (docs/model.md §3).
 //!
 //! * Direct: solve (K + iωC − ω²M + Σ_b k_b·iωτ_b/(1+iωτ_b) B_b B_bᵀ) u = F at each
 //!   frequency, exact for the FE model. The Maxwell elements enter through their exact complex
@@ -338,7 +338,7 @@ pub fn log_frequencies(from_hz: f64, to_hz: f64, count: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The pinned–pinned antiresonance (MODEL.md §3 definition).
+/// The pinned–pinned antiresonance (docs/model.md §3 definition).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PinnedPinned {
     /// Frequency of the most prominent minimum, Hz.

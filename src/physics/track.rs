@@ -1,4 +1,4 @@
-//! Track assembly: the finite element model of MODEL.md §1 with the dampers of §2.
+//! Track assembly: the finite element model of docs/model.md §1 with the dampers of §2.
 //!
 //! A UIC60 rail of Timoshenko elements, clamped (w = θ = 0) at both ends, on half-sleepers
 //! (point masses) joined to the rail by pads and to the ground by ballast, each a spring and a
@@ -15,7 +15,7 @@ use super::damper::{
 };
 use super::element::{BeamSection, displacement_shape};
 
-/// The rail's material and section (UIC60, MODEL.md §1).
+/// The rail's material and section (UIC60, docs/model.md §1).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RailParams {
@@ -32,7 +32,7 @@ pub struct RailParams {
     /// Second moment of area for vertical bending I, m⁴.
     pub second_moment_m4: f64,
     /// Rail loss factor η_r, applied as stiffness-proportional damping C_r = β K_r with
-    /// β = η_r / (2π f_ref) (**choice**, MODEL.md §1): the loss factor is η_r at f_ref and grows
+    /// β = η_r / (2π f_ref) (**choice**, docs/model.md §1): the loss factor is η_r at f_ref and grows
     /// in proportion to frequency.
     pub loss_factor: f64,
     /// Reference frequency f_ref of the rail damping, Hz.
@@ -125,7 +125,7 @@ impl Pads {
 }
 
 /// Every parameter of the track model. `Default` is the paper's track with soft pads and no
-/// dampers (MODEL.md §1); [`TrackParams::canonical`] picks pads and damper design.
+/// dampers (docs/model.md §1); [`TrackParams::canonical`] picks pads and damper design.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TrackParams {
