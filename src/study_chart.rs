@@ -72,6 +72,14 @@ pub fn metric_figure(
             x_values.iter().position(|o| o == v).unwrap_or(0) as f64
         }
     };
+    let (name, unit, _) = &results.columns[column];
+    // Growth rates are drawn in 10⁻⁶ per passage and passages in 10⁶, so the axis labels
+    // carry the digits.
+    let (scale, unit) = match unit.as_str() {
+        "1/wheel passage" => (1e6, "10⁻⁶ per wheel passage".to_string()),
+        "wheel passages" => (1e-6, "10⁶ wheel passages".to_string()),
+        other => (1.0, other.to_string()),
+    };
     let mut series = Vec::new();
     for (k, g) in groups.iter().enumerate() {
         let mut pts = Vec::new();
@@ -82,8 +90,11 @@ pub fn metric_figure(
         {
             if let Some(s) = r.metrics[column].stat {
                 let px = position(&r.values[x]);
-                pts.push((px, s.mean));
-                bars.push(vec![(px, s.mean - s.sd), (px, s.mean + s.sd)]);
+                pts.push((px, s.mean * scale));
+                bars.push(vec![
+                    (px, (s.mean - s.sd) * scale),
+                    (px, (s.mean + s.sd) * scale),
+                ]);
             }
         }
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -104,7 +115,6 @@ pub fn metric_figure(
             });
         }
     }
-    let (name, unit, _) = &results.columns[column];
     let x_desc = if numeric {
         results.axes[x].clone()
     } else {

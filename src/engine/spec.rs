@@ -368,6 +368,11 @@ pub const RUN_OVERRUN_M: f64 = 0.02;
 
 /// Parses JSON into a [`JobSpec`], naming the path of any malformed or unknown field.
 pub fn parse_spec(json: &str) -> Result<JobSpec, SpecError> {
+    parse_with_path(json)
+}
+
+/// Parses JSON into `T`, naming the path of a malformed or unknown field in the error.
+pub fn parse_with_path<T: serde::de::DeserializeOwned>(json: &str) -> Result<T, SpecError> {
     let de = &mut serde_json::Deserializer::from_str(json);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();

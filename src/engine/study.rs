@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
-use super::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec};
+use super::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec, parse_with_path};
 use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
 
 /// Default cap on the jobs (points × seeds, baselines included) of one study.
@@ -713,16 +713,7 @@ impl StudySpec {
 
 /// Parses a study spec, naming the path of a malformed or unknown field.
 pub fn parse_study(json: &str) -> Result<StudySpec, SpecError> {
-    let de = &mut serde_json::Deserializer::from_str(json);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let field = if path == "." || path == "?" {
-            String::new()
-        } else {
-            path
-        };
-        err(field, e.into_inner().to_string())
-    })
+    parse_with_path(json)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1244,7 +1235,11 @@ impl StudyResults {
     pub fn to_markdown(&self) -> String {
         let col = |name: &str| self.columns.iter().position(|c| c.0 == name);
         let picks: Vec<(&str, Option<usize>, f64)> = vec![
-            ("peak growth (10⁻⁶/passage)", col("peak_growth_per_pass"), 1e6),
+            (
+                "peak growth (10⁻⁶/passage)",
+                col("peak_growth_per_pass"),
+                1e6,
+            ),
             (
                 "peak 0.063–0.016 m (10⁻⁶/passage)",
                 col("peak_corrugation_growth_per_pass"),
@@ -1252,7 +1247,11 @@ impl StudyResults {
             ),
             ("ISO 3095 exceedance (dB)", col("final_exceedance_db"), 1.0),
             ("passages to limit (10⁶)", col("passes_to_limit"), 1e-6),
-            ("decay 500–2000 Hz (dB/m)", col("decay_rate_500_2000_db_per_m"), 1.0),
+            (
+                "decay 500–2000 Hz (dB/m)",
+                col("decay_rate_500_2000_db_per_m"),
+                1.0,
+            ),
         ];
         let mut out = String::from("| point |");
         for a in &self.axes {
@@ -1271,13 +1270,15 @@ impl StudyResults {
             for i in 0..self.axes.len() {
                 out.push_str(&format!(
                     " {} |",
-                    r.values.get(i).map(csv_value).unwrap_or_else(|| "(baseline)".into())
+                    r.values
+                        .get(i)
+                        .map(csv_value)
+                        .unwrap_or_else(|| "(baseline)".into())
                 ));
             }
             out.push_str(&format!(
                 " {} | {} | {} |",
-                r.baseline_point
-                    .map_or("–".to_string(), |b| b.to_string()),
+                r.baseline_point.map_or("–".to_string(), |b| b.to_string()),
                 f1(r.track.absorber_natural_frequency_hz),
                 f1(r.track.pinned_pinned_hz)
             ));

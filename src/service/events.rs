@@ -58,3 +58,36 @@ impl EventHub {
         self.submitted.clone()
     }
 }
+
+/// How a wait for a change ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Woken {
+    /// A watched job changed, the receiver lagged (re-read anyway) or the poll period ran out.
+    Reread,
+    /// The service is shutting down or the hub is gone: end the stream.
+    Stop,
+}
+
+/// Waits until `rx` reports a job for which `watched` is true (or lags), `poll` passes — the
+/// fallback re-read in case a notification was missed — or `shutdown` is cancelled.
+pub async fn wait_for_change(
+    rx: &mut broadcast::Receiver<JobId>,
+    watched: impl Fn(&JobId) -> bool,
+    poll: std::time::Duration,
+    shutdown: &tokio_util::sync::CancellationToken,
+) -> Woken {
+    let deadline = tokio::time::sleep(poll);
+    tokio::pin!(deadline);
+    loop {
+        tokio::select! {
+            _ = shutdown.cancelled() => return Woken::Stop,
+            _ = &mut deadline => return Woken::Reread,
+            msg = rx.recv() => match msg {
+                Ok(id) if watched(&id) => return Woken::Reread,
+                Ok(_) => {}
+                Err(broadcast::error::RecvError::Lagged(_)) => return Woken::Reread,
+                Err(broadcast::error::RecvError::Closed) => return Woken::Stop,
+            },
+        }
+    }
+}

@@ -104,12 +104,7 @@ pub async fn claim(
     row.map(
         |(id, spec_json, iterations, done, cumulative_passes, attempt)| {
             Ok(Claimed {
-                id: id
-                    .parse()
-                    .map_err(|e: uuid::Error| sqlx::Error::ColumnDecode {
-                        index: "id".into(),
-                        source: e.into(),
-                    })?,
+                id: JobId::from_column(&id, "id")?,
                 owner: owner.to_string(),
                 spec_json,
                 iterations: u32::try_from(iterations).unwrap_or(0),

@@ -18,6 +18,7 @@ use tokio::sync::broadcast;
 use super::jobs::JobView;
 use crate::service::AppState;
 use crate::service::error::ApiError;
+use crate::service::events::{Woken, wait_for_change};
 use crate::service::extract::JobIdPath;
 use crate::service::store::JobId;
 
@@ -99,19 +100,11 @@ impl Cursor {
                 }
             }
             // Wait for a change of this job, a fallback poll, or shutdown.
-            let deadline = tokio::time::sleep(POLL);
-            tokio::pin!(deadline);
-            loop {
-                tokio::select! {
-                    _ = self.state.shutdown.cancelled() => return None,
-                    _ = &mut deadline => break,
-                    msg = self.rx.recv() => match msg {
-                        Ok(id) if id == self.id => break,
-                        Ok(_) => {}
-                        Err(broadcast::error::RecvError::Lagged(_)) => break,
-                        Err(broadcast::error::RecvError::Closed) => return None,
-                    },
-                }
+            let id = self.id;
+            let woken =
+                wait_for_change(&mut self.rx, |j| *j == id, POLL, &self.state.shutdown).await;
+            if woken == Woken::Stop {
+                return None;
             }
         }
     }

@@ -25,6 +25,7 @@ use crate::engine::context::TrackKey;
 use crate::engine::study::{Expanded, parse_study};
 use crate::service::AppState;
 use crate::service::error::ApiError;
+use crate::service::events::{Woken, wait_for_change};
 use crate::service::extract::{ApiQuery, JobIdPath, Page};
 use crate::service::store::{
     JobId, JobStatus, NewJob, NewStudy, NewStudyRun, StudyInserted, StudyRow, StudyRunRow, rfc3339,
@@ -428,19 +429,16 @@ impl Cursor {
                 }
                 Err(e) => tracing::warn!(error = %e, "study event stream read failed"),
             }
-            let deadline = tokio::time::sleep(POLL);
-            tokio::pin!(deadline);
-            loop {
-                tokio::select! {
-                    _ = self.state.shutdown.cancelled() => return None,
-                    _ = &mut deadline => break,
-                    msg = self.rx.recv() => match msg {
-                        Ok(id) if self.jobs.contains(&id) => break,
-                        Ok(_) => {}
-                        Err(broadcast::error::RecvError::Lagged(_)) => break,
-                        Err(broadcast::error::RecvError::Closed) => return None,
-                    },
-                }
+            let jobs = &self.jobs;
+            let woken = wait_for_change(
+                &mut self.rx,
+                |j| jobs.contains(j),
+                POLL,
+                &self.state.shutdown,
+            )
+            .await;
+            if woken == Woken::Stop {
+                return None;
             }
         }
     }

@@ -94,6 +94,17 @@ impl Serialize for JobId {
     }
 }
 
+impl JobId {
+    /// The id stored in a text column (a decode error names the column).
+    pub fn from_column(text: &str, column: &str) -> Result<Self, sqlx::Error> {
+        text.parse()
+            .map_err(|e: uuid::Error| sqlx::Error::ColumnDecode {
+                index: column.into(),
+                source: e.into(),
+            })
+    }
+}
+
 /// Unix time now, ms.
 pub fn now_ms() -> i64 {
     SystemTime::now()

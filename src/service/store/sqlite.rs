@@ -37,12 +37,7 @@ fn study_from_row(r: &sqlx::sqlite::SqliteRow) -> Result<StudyRow, sqlx::Error> 
     let id: String = r.try_get("id")?;
     Ok(StudyRow {
         seq: r.try_get("seq")?,
-        id: id
-            .parse()
-            .map_err(|e: uuid::Error| sqlx::Error::ColumnDecode {
-                index: "id".into(),
-                source: e.into(),
-            })?,
+        id: JobId::from_column(&id, "id")?,
         name: r.try_get("name")?,
         spec_json: r.try_get("spec_json")?,
         points_json: r.try_get("points_json")?,
@@ -64,14 +59,7 @@ fn job_from_row(r: &sqlx::sqlite::SqliteRow) -> Result<JobRow, sqlx::Error> {
     let status: String = r.try_get("status")?;
     Ok(JobRow {
         seq: r.try_get("seq")?,
-        id: {
-            let id: String = r.try_get("id")?;
-            id.parse()
-                .map_err(|e: uuid::Error| sqlx::Error::ColumnDecode {
-                    index: "id".into(),
-                    source: e.into(),
-                })?
-        },
+        id: JobId::from_column(&r.try_get::<String, _>("id")?, "id")?,
         name: r.try_get("name")?,
         status: JobStatus::parse(&status).ok_or_else(|| sqlx::Error::ColumnDecode {
             index: "status".into(),
