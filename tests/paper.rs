@@ -1,5 +1,6 @@
 //! `railwear paper --quick`: every figure is written as SVG (with a title) and JSON, and
-//! REPORT.md carries the claim table. Release mode (`cargo test --release`), under a minute.
+//! REPORT.md carries the claim table. Release mode (`cargo test --release`); the run time is
+//! printed, not asserted (speed belongs in benches).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -67,12 +68,20 @@ fn quick_paper_run_writes_figures_data_and_the_claim_table() {
     let rows = report
         .lines()
         .filter(|l| {
-            l.contains("| **agree**") || l.contains("| **partly**") || l.contains("| **disagree**")
+            l.contains("| **agree**")
+                || l.contains("| **partly**")
+                || l.contains("| **disagree**")
+                || l.contains("| **within scatter**")
         })
         .count();
     assert!(rows >= 10, "only {rows} judged claims");
     assert!(report.contains("Parameter choices"));
     assert!(report.contains("Run time"));
+    assert!(report.contains("roughness seeds"), "no seed ensemble");
+    assert!(
+        report.contains("quasi-steady"),
+        "choices table lacks the wear-model flag"
+    );
+    assert!(!report.contains("engine_vs_combination"));
     let _ = std::fs::remove_dir_all(&dir);
-    assert!(elapsed < 60.0, "quick run took {elapsed:.1} s");
 }

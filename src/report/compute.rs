@@ -1,26 +1,23 @@
-//! The numbers behind every figure: receptances, force spectra, growth rates, roughness
-//! spectra and profiles, mixed traffic through the engine, and the multi-iteration evolution.
+//! The numbers behind every figure, computed only through the engine: per track (pads ×
+//! damper design) one shared [`TrackContext`]; its receptance; each single-train case as one
+//! engine step of a one-train scenario (share 1, one iteration of [`PAPER_PASSES`]); the mixed
+//! cases as engine steps of the [`MIX`] scenario; and the multi-iteration evolution. Every
+//! roughness-dependent case is repeated over an ensemble of initial-roughness seeds.
 
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 use std::time::Instant;
 
 use serde::Serialize;
 
-use crate::engine::evolution::{Engine, growth_rates};
-use crate::engine::spec::{JobSpec, PROFILE_DX_M, Scenario, TrackSpec};
+use crate::engine::context::TrackContext;
+use crate::engine::evolution::{Engine, IterationResult, State, initial_levels_db};
+use crate::engine::parallel::map_indexed;
+use crate::engine::spec::{JobSpec, Scenario, TrackSpec, TrafficEntry, TrainRef};
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::damper::{DamperDesign, DamperParams};
-use crate::physics::interaction::{MovingLoadModel, felt_roughness, run};
-use crate::physics::modal::ModalBasis;
-use crate::physics::receptance::{
-    Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid, point_receptances,
-};
-use crate::physics::roughness::{Profile, synthesize};
-use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_rms, rms_to_db};
-use crate::physics::track::{Pads, TrackModel, TrackParams};
+use crate::physics::receptance::log_frequencies;
+use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;
-use crate::physics::wear::wheel_wear;
 
 /// Wheel passages of the paper's single wear step (1e5 two-wheel passages).
 pub const PAPER_PASSES: f64 = 2e5;
@@ -30,6 +27,21 @@ pub const NOMINAL_LOSS_FACTOR: f64 = 0.34;
 pub const ABOVE_SLEEPER_M: f64 = 15.0;
 /// Start of the sleeper bay drawn in Fig. 13, m (a sleeper at 15.0 m, the next at 15.6 m).
 pub const BAY_START_M: f64 = 15.0;
+/// Initial-roughness seeds of the full run: one seed is one sample of the random phases, and
+/// band levels over the 6 m window scatter by 1–3 dB between seeds, so every verdict is
+/// judged over this ensemble.
+pub const FULL_SEEDS: [u64; 5] = [1, 2, 3, 4, 5];
+/// Seeds of the `--quick` run (CI): two, enough to show a spread, not to judge it well.
+pub const QUICK_SEEDS: [u64; 2] = [1, 2];
+/// Independent tracks computed at once.
+const TRACK_THREADS: usize = 2;
+
+/// The paper's traffic mix by wheel passages (§5).
+pub const MIX: [(TrainKind, f64); 3] = [
+    (TrainKind::Freight, 0.44),
+    (TrainKind::Regional, 0.22),
+    (TrainKind::Ice, 0.34),
+];
 
 /// Fig. 5: the canonical elastomer (tuned to 1050 Hz).
 #[derive(Debug, Clone, Serialize)]
@@ -44,7 +56,28 @@ pub struct Fig5 {
     pub nominal_loss_factor: f64,
 }
 
-/// One train on one track, single step of [`PAPER_PASSES`] wheel passages.
+/// One seed of one train on one track: one engine step of [`PAPER_PASSES`] wheel passages.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrainSeed {
+    /// Initial-roughness seed.
+    pub seed: u64,
+    /// Dynamic force band levels of the leading wheel, dB re 1 N.
+    pub force_leading_db: Vec<f64>,
+    /// Dynamic force band levels of the trailing wheel, dB re 1 N.
+    pub force_trailing_db: Vec<f64>,
+    /// Growth rate per band, paper Eq. (4), per wheel passage.
+    pub growth_rate_per_pass: Vec<f64>,
+    /// Roughness band levels after the passages, dB re 1 µm.
+    pub final_levels_db: Vec<f64>,
+    /// Smallest and largest contact force, N.
+    pub force_range_n: (f64, f64),
+    /// Whether a wheel lost contact.
+    pub contact_lost: bool,
+    /// Mean wear depth over the window per wheel passage (the uniform part), m.
+    pub mean_wear_per_pass_m: f64,
+}
+
+/// One train on one track over the seed ensemble.
 #[derive(Debug, Clone, Serialize)]
 pub struct TrainCase {
     /// Train name.
@@ -53,23 +86,16 @@ pub struct TrainCase {
     pub speed_m_s: f64,
     /// Wavelength of this track's pinned–pinned frequency at this speed, V/f_pp, m.
     pub pinned_pinned_wavelength_m: f64,
-    /// Dynamic force band levels of the leading wheel, dB re 1 N.
+    /// Ensemble mean of the leading-wheel force band levels, dB re 1 N (drawn in Figs. 7–8).
     pub force_leading_db: Vec<f64>,
-    /// Dynamic force band levels of the trailing wheel, dB re 1 N.
-    pub force_trailing_db: Vec<f64>,
-    /// Largest and smallest contact force, N.
-    pub force_range_n: (f64, f64),
-    /// Whether a wheel lost contact.
-    pub contact_lost: bool,
-    /// Growth rate per band, paper Eq. (4), per wheel passage.
+    /// Ensemble mean of the growth rates, per wheel passage (drawn in Figs. 10–11).
     pub growth_rate_per_pass: Vec<f64>,
-    /// Roughness band levels after the passages, dB re 1 µm.
+    /// Ensemble mean of the final band levels, dB re 1 µm (drawn in Fig. 12).
     pub final_levels_db: Vec<f64>,
-    /// Final profile over the bay of Fig. 13, µm (freight only, else empty).
+    /// Final profile over the bay of Fig. 13 for the first seed, µm (freight only, else empty).
     pub bay_final_um: Vec<f64>,
-    /// Wear of one wheel passage over the window (before mean removal), m: per-sample values
-    /// are not stored; this is their mean (the uniform wear).
-    pub mean_wear_per_pass_m: f64,
+    /// Every seed, in the order of [`PaperData::seeds`].
+    pub seeds: Vec<TrainSeed>,
 }
 
 /// One track (pads × damper design).
@@ -83,7 +109,7 @@ pub struct TrackCase {
     pub frequency_hz: Vec<f64>,
     /// Above-sleeper receptance level 20 log10|H|, dB re 1 m/N (modal route).
     pub receptance_db: Vec<f64>,
-    /// Pinned–pinned frequency (MODEL.md §3 definition), Hz.
+    /// Pinned–pinned frequency (docs/model.md §3 definition), Hz.
     pub pinned_pinned_hz: f64,
     /// Receptance level at the pinned–pinned frequency, dB re 1 m/N.
     pub pinned_pinned_db: f64,
@@ -91,27 +117,30 @@ pub struct TrackCase {
     pub modal_states: usize,
     /// Trains run on this track.
     pub trains: Vec<TrainCase>,
-    /// Time to build the model, basis and moving-load model, s.
+    /// Time to build the track context (model, basis, moving-load model), s.
     pub build_s: f64,
-    /// Time of the train runs, s.
+    /// Time of the single-train steps (all seeds), s.
     pub runs_s: f64,
 }
 
-/// Mixed traffic (44/22/34) through the engine.
+/// Mixed traffic (44/22/34) through the engine on one track.
 #[derive(Debug, Clone, Serialize)]
 pub struct MixedCase {
     /// Pads name.
     pub pads: String,
     /// Damper design name.
     pub damper: String,
-    /// Paper route: one iteration of [`PAPER_PASSES`]: growth rate per band, per wheel passage.
+    /// Paper route (one iteration of [`PAPER_PASSES`]): ensemble mean growth rate per band,
+    /// per wheel passage.
     pub growth_rate_per_pass: Vec<f64>,
-    /// Paper route: band levels after the passages, dB re 1 µm.
+    /// Paper route: ensemble mean band levels after the passages, dB re 1 µm.
     pub final_levels_db: Vec<f64>,
-    /// Largest |difference| between the engine's one-step levels and the share-weighted
-    /// combination of the single-train steps computed here, dB (a consistency check; NaN when
-    /// the single-train cases were not all run).
-    pub engine_vs_combination_db: f64,
+    /// Paper route, per seed (order of [`PaperData::seeds`]): growth rates per wheel passage.
+    pub seed_growth_rate_per_pass: Vec<Vec<f64>>,
+    /// Paper route, per seed: band levels after the passages, dB re 1 µm.
+    pub seed_final_levels_db: Vec<Vec<f64>>,
+    /// Seed of the evolution route (the first of the ensemble).
+    pub evolution_seed: u64,
     /// Evolution route: iterations.
     pub iterations: u32,
     /// Evolution route: wheel passages per iteration.
@@ -122,7 +151,7 @@ pub struct MixedCase {
     pub levels_db: Vec<Vec<f64>>,
     /// Evolution route: growth rate per band at the end, per wheel passage.
     pub evolution_growth_rate_per_pass: Vec<f64>,
-    /// Time of this case, s.
+    /// Time of this case (all seeds and the evolution), s.
     pub elapsed_s: f64,
 }
 
@@ -131,10 +160,14 @@ pub struct MixedCase {
 pub struct PaperData {
     /// Reduced run.
     pub quick: bool,
+    /// Initial-roughness seeds of the ensemble.
+    pub seeds: Vec<u64>,
     /// Nominal band centres, m, longest first.
     pub band_nominal_m: Vec<f64>,
-    /// Initial roughness band levels over the window, dB re 1 µm.
+    /// Ensemble mean of the initial roughness band levels over the window, dB re 1 µm.
     pub initial_levels_db: Vec<f64>,
+    /// Initial band levels per seed, dB re 1 µm.
+    pub seed_initial_levels_db: Vec<Vec<f64>>,
     /// ISO 3095 / TSI limit, dB re 1 µm.
     pub iso3095_limit_db: Vec<f64>,
     /// Wheel passages of the single step.
@@ -145,7 +178,7 @@ pub struct PaperData {
     pub tracks: Vec<TrackCase>,
     /// Positions of the Fig. 13 bay samples, m.
     pub bay_x_m: Vec<f64>,
-    /// Initial profile over the bay, µm.
+    /// Initial profile over the bay for the first seed, µm.
     pub bay_initial_um: Vec<f64>,
     /// Mixed traffic cases.
     pub mixed: Vec<MixedCase>,
@@ -176,40 +209,16 @@ impl TrackCase {
     }
 }
 
-/// Runs `jobs` on at most two threads, returning results in job order.
-fn parallel<J: Sync, R: Send>(jobs: &[J], f: impl Fn(&J) -> R + Sync) -> Vec<R> {
-    let next = AtomicUsize::new(0);
-    let slots: Vec<Mutex<Option<R>>> = jobs.iter().map(|_| Mutex::new(None)).collect();
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::SeqCst);
-                    if i >= jobs.len() {
-                        break;
-                    }
-                    let r = f(&jobs[i]);
-                    if let Ok(mut slot) = slots[i].lock() {
-                        *slot = Some(r);
-                    }
-                }
-            });
-        }
-    });
-    slots
-        .into_iter()
-        .filter_map(|m| m.into_inner().ok().flatten())
-        .collect()
-}
-
-/// The validated default scenario for `pads`, `damper` and `traffic` (shares), with
-/// `iterations` of `passes` wheel passages: the engine's own parameters.
-fn scenario(
+/// The validated default scenario for `pads`, `damper`, `traffic` (train, share) and the
+/// initial-roughness `seed`, with `iterations` of `passes` wheel passages: the engine's own
+/// parameters, exactly as a job with these fields would run.
+pub fn paper_scenario(
     pads: Pads,
     damper: DamperDesign,
-    traffic: Option<&[(TrainKind, f64)]>,
+    traffic: &[(TrainKind, f64)],
     iterations: u32,
     passes: f64,
+    seed: u64,
 ) -> Result<Scenario, String> {
     let mut spec = JobSpec {
         name: format!("paper {} {}", pads.name(), damper.name()),
@@ -222,245 +231,285 @@ fn scenario(
         passes_per_iteration: passes,
         ..JobSpec::default()
     };
-    if let Some(t) = traffic {
-        spec.traffic = t
-            .iter()
-            .map(|(k, share)| crate::engine::spec::TrafficEntry {
-                train: crate::engine::spec::TrainRef::Named(*k),
-                share: *share,
-                label: None,
-            })
-            .collect();
-    }
+    spec.initial_roughness.seed = seed;
+    spec.traffic = traffic
+        .iter()
+        .map(|(k, share)| TrafficEntry {
+            train: TrainRef::Named(*k),
+            share: *share,
+            label: None,
+        })
+        .collect();
     spec.validate()
         .map_err(|e| format!("scenario {}/{}: {e}", pads.name(), damper.name()))
 }
 
-/// Per-train wear of one wheel passage over the window (m per sample), in run order.
-type TrainWears = Vec<(TrainKind, Vec<f64>)>;
-
-/// Shared inputs of every single-train step.
-struct Common {
-    scenario: Scenario,
-    initial: Profile,
-    window: (usize, usize),
-    initial_rms: Vec<f64>,
-    bay: (usize, usize),
+/// The shared context of the track of `pads` and `damper` (built once per track).
+pub fn track_context(pads: Pads, damper: DamperDesign) -> Result<Arc<TrackContext>, String> {
+    let s = paper_scenario(pads, damper, &MIX, 1, PAPER_PASSES, FULL_SEEDS[0])?;
+    TrackContext::build(&s.track, &s.spec.modal)
+        .map(Arc::new)
+        .map_err(|e| format!("{}/{}: {e}", pads.name(), damper.name()))
 }
 
-/// One track: model, basis, receptance, then each train's single step (the engine's recipe).
-fn track_case(
-    common: &Common,
+/// The paper's single step on `context`: one engine iteration of [`PAPER_PASSES`] wheel
+/// passages of `traffic` from the initial profile of `seed`. Returns the engine (for its
+/// initial profile and window), the iteration result and the state after it.
+pub fn paper_step(
+    context: &Arc<TrackContext>,
     pads: Pads,
     damper: DamperDesign,
-    trains: &[TrainKind],
-    freqs: &[f64],
-) -> Result<(TrackCase, TrainWears), String> {
-    let t0 = Instant::now();
+    traffic: &[(TrainKind, f64)],
+    seed: u64,
+) -> Result<(Engine, IterationResult, State), String> {
+    let label = format!("{}/{} seed {seed}", pads.name(), damper.name());
+    let scenario = paper_scenario(pads, damper, traffic, 1, PAPER_PASSES, seed)?;
+    let engine = Engine::with_context(scenario, Arc::clone(context))
+        .map_err(|e| format!("{label}: engine: {e}"))?;
+    let (result, state) = engine
+        .step(&engine.initial_state(), 1)
+        .map_err(|e| format!("{label}: engine: {e}"))?;
+    Ok((engine, result, state))
+}
+
+/// The mixed-traffic paper step ([`MIX`]) of `seed` on `context`: growth rates and final band
+/// levels exactly as an engine job of the same spec.
+pub fn mixed_step(
+    context: &Arc<TrackContext>,
+    pads: Pads,
+    damper: DamperDesign,
+    seed: u64,
+) -> Result<IterationResult, String> {
+    paper_step(context, pads, damper, &MIX, seed).map(|(_, r, _)| r)
+}
+
+fn mean_of(rows: &[&[f64]]) -> Vec<f64> {
+    let n = rows.first().map_or(0, |r| r.len());
+    (0..n)
+        .map(|k| rows.iter().map(|r| r[k]).sum::<f64>() / rows.len().max(1) as f64)
+        .collect()
+}
+
+/// The Fig. 13 bay as a sample range of `engine`'s profile grid (both sleepers included).
+fn bay_range(engine: &Engine) -> std::ops::Range<usize> {
+    let spacing = engine.scenario().track.sleeper_spacing_m;
+    let r = engine
+        .initial_profile()
+        .window_range(BAY_START_M, BAY_START_M + spacing);
+    r.start..(r.end + 1).min(engine.initial_profile().heights_m.len())
+}
+
+/// The Fig. 13 bay of the first seed: positions, m, and initial heights, µm.
+struct Bay {
+    x_m: Vec<f64>,
+    initial_um: Vec<f64>,
+}
+
+/// What one track job returns.
+struct TrackOutput {
+    track: TrackCase,
+    mixed: Option<MixedCase>,
+    bay: Option<Bay>,
+}
+
+/// What to compute on one track.
+struct TrackJob {
+    pads: Pads,
+    damper: DamperDesign,
+    trains: Vec<TrainKind>,
+    /// Mixed traffic: `Some(iterations)` of the evolution route.
+    mixed_iterations: Option<u32>,
+}
+
+fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput, String> {
+    let (pads, damper) = (job.pads, job.damper);
     let label = format!("{}/{}", pads.name(), damper.name());
-    let params = TrackParams::canonical(pads, damper);
-    let model = TrackModel::new(&params).map_err(|e| format!("{label}: track: {e}"))?;
-    let basis = ModalBasis::new(&model, &common.scenario.spec.modal)
-        .map_err(|e| format!("{label}: modal basis: {e}"))?;
-    let moving = MovingLoadModel::new(&model, &basis);
-    let build_s = t0.elapsed().as_secs_f64();
-    let node = model.nearest_node(ABOVE_SLEEPER_M);
-    let rec = point_receptances(&model, Route::Modal(&basis), &[node], freqs)
+    let ctx = track_context(pads, damper)?;
+    let rec = ctx
+        .point_receptances(&[ABOVE_SLEEPER_M], freqs)
         .map_err(|e| format!("{label}: receptance: {e}"))?;
-    let grid = pinned_pinned_grid();
-    let pp_rec = point_receptances(&model, Route::Modal(&basis), &[node], &grid)
-        .map_err(|e| format!("{label}: receptance: {e}"))?;
-    let pp = find_pinned_pinned(&grid, &pp_rec.curves[0])
+    let pp = ctx
+        .pinned_pinned(ABOVE_SLEEPER_M)
+        .map_err(|e| format!("{label}: receptance: {e}"))?
         .ok_or_else(|| format!("{label}: no antiresonance between 500 and 1400 Hz"))?;
     let t1 = Instant::now();
-    let spec = &common.scenario.spec;
-    let (w0, w1) = common.window;
-    let n = w1 - w0;
-    let x0 = w0 as f64 * PROFILE_DX_M;
-    let mut cases = Vec::new();
-    let mut wears = Vec::new();
-    for &kind in trains {
-        let train = kind.train();
-        let felt = felt_roughness(
-            &common.initial,
-            &train,
-            spec.wear.contact_width_m,
-            spec.wear.youngs_modulus_pa,
-            spec.wear.poisson,
-        );
-        let r = run(&moving, &train, &felt, &common.scenario.interaction)
-            .map_err(|e| format!("{label}/{}: interaction: {e}", kind.name()))?;
-        let wheels = r.force_n.len();
-        let mut dz = vec![0.0; n];
-        for w in 0..wheels {
-            let d = wheel_wear(
-                &spec.wear,
-                &r.force_n[w],
-                r.start_m + r.offsets_m[w],
-                r.step_m,
-                train.speed_m_s,
-                train.wheel_radius_m,
-                x0,
-                PROFILE_DX_M,
-                n,
-            );
-            for (a, b) in dz.iter_mut().zip(d) {
-                *a += b / wheels as f64;
+    let mut trains = Vec::new();
+    let mut bay = None;
+    for &kind in &job.trains {
+        let mut per_seed = Vec::new();
+        let mut bay_final_um = Vec::new();
+        for (si, &seed) in seeds.iter().enumerate() {
+            let (engine, r, state) = paper_step(&ctx, pads, damper, &[(kind, 1.0)], seed)?;
+            let t = r
+                .trains
+                .first()
+                .ok_or_else(|| format!("{label}: the step returned no train"))?;
+            if si == 0 && kind == TrainKind::Freight {
+                let b = bay_range(&engine);
+                bay_final_um = state.heights_m[b.clone()].iter().map(|h| h * 1e6).collect();
+                let p = engine.initial_profile();
+                bay = Some(Bay {
+                    x_m: b.clone().map(|i| p.x_at(i)).collect(),
+                    initial_um: p.heights_m[b].iter().map(|h| h * 1e6).collect(),
+                });
             }
+            per_seed.push(TrainSeed {
+                seed,
+                force_leading_db: t.force_level_db.leading.clone(),
+                force_trailing_db: t.force_level_db.trailing.clone(),
+                growth_rate_per_pass: r.growth_rate_per_pass.clone(),
+                final_levels_db: r.roughness_level_db.clone(),
+                force_range_n: (t.min_force_n, t.max_force_n),
+                contact_lost: t.contact_lost,
+                mean_wear_per_pass_m: t.mean_wear_per_pass_m,
+            });
         }
-        let heights = apply_wear(
-            &common.initial.heights_m,
-            &dz,
-            common.window,
-            spec.window.taper_m,
-            PAPER_PASSES,
-        );
-        let rms = band_rms(&heights[w0..w1], PROFILE_DX_M);
-        let bay_final_um = if kind == TrainKind::Freight {
-            heights[common.bay.0..common.bay.1]
-                .iter()
-                .map(|h| h * 1e6)
-                .collect()
-        } else {
-            Vec::new()
-        };
-        let lead = if wheels == 2 { 1 } else { 0 };
-        cases.push(TrainCase {
+        let lead: Vec<&[f64]> = per_seed
+            .iter()
+            .map(|s| s.force_leading_db.as_slice())
+            .collect();
+        let growth: Vec<&[f64]> = per_seed
+            .iter()
+            .map(|s| s.growth_rate_per_pass.as_slice())
+            .collect();
+        let fin: Vec<&[f64]> = per_seed
+            .iter()
+            .map(|s| s.final_levels_db.as_slice())
+            .collect();
+        let train = kind.train();
+        trains.push(TrainCase {
             train: kind.name().to_string(),
             speed_m_s: train.speed_m_s,
             pinned_pinned_wavelength_m: train.speed_m_s / pp.frequency_hz,
-            force_leading_db: r.band_levels_db(lead).to_vec(),
-            force_trailing_db: r.band_levels_db(0).to_vec(),
-            force_range_n: (r.min_force_n(), r.max_force_n()),
-            contact_lost: r.contact_lost,
-            growth_rate_per_pass: growth_rates(&common.initial_rms, &rms, PAPER_PASSES),
-            final_levels_db: rms
-                .iter()
-                .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
-                .collect(),
+            force_leading_db: mean_of(&lead),
+            growth_rate_per_pass: mean_of(&growth),
+            final_levels_db: mean_of(&fin),
             bay_final_um,
-            mean_wear_per_pass_m: dz.iter().sum::<f64>() / n.max(1) as f64,
+            seeds: per_seed,
         });
-        wears.push((kind, dz));
     }
-    Ok((
-        TrackCase {
-            pads: pads.name().to_string(),
-            damper: damper.name().to_string(),
-            frequency_hz: freqs.to_vec(),
-            receptance_db: rec.curves[0]
-                .iter()
-                .map(|h| 20.0 * h.norm().log10())
-                .collect(),
-            pinned_pinned_hz: pp.frequency_hz,
-            pinned_pinned_db: pp.level_db,
-            modal_states: moving.states(),
-            trains: cases,
-            build_s,
-            runs_s: t1.elapsed().as_secs_f64(),
-        },
-        wears,
-    ))
+    let runs_s = t1.elapsed().as_secs_f64();
+    let mixed = match job.mixed_iterations {
+        Some(iterations) => Some(mixed_case(&ctx, pads, damper, seeds, iterations)?),
+        None => None,
+    };
+    let track = TrackCase {
+        pads: pads.name().to_string(),
+        damper: damper.name().to_string(),
+        frequency_hz: freqs.to_vec(),
+        receptance_db: rec
+            .first()
+            .map(|c| c.iter().map(|h| 20.0 * h.norm().log10()).collect())
+            .unwrap_or_default(),
+        pinned_pinned_hz: pp.frequency_hz,
+        pinned_pinned_db: pp.level_db,
+        modal_states: ctx.moving().states(),
+        trains,
+        build_s: ctx.build_s(),
+        runs_s,
+    };
+    Ok(TrackOutput { track, mixed, bay })
 }
 
-/// The engine's profile update: the wear per wheel passage `dz` over the window, its mean
-/// (uniform wear) removed, faded in and out over `taper_m` with a raised cosine, times
-/// `passes`, subtracted from `heights`.
-fn apply_wear(
-    heights: &[f64],
-    dz: &[f64],
-    window: (usize, usize),
-    taper_m: f64,
-    passes: f64,
-) -> Vec<f64> {
-    let n = dz.len();
-    let mean = dz.iter().sum::<f64>() / n.max(1) as f64;
-    let mut out = heights.to_vec();
-    for (k, d) in dz.iter().enumerate() {
-        let from_end = (k.min(n - 1 - k)) as f64 * PROFILE_DX_M;
-        let w = if taper_m > 0.0 && from_end < taper_m {
-            0.5 * (1.0 - (std::f64::consts::PI * from_end / taper_m).cos())
-        } else {
-            1.0
-        };
-        out[window.0 + k] -= passes * w * (d - mean);
-    }
-    out
-}
-
-/// The paper's traffic mix by wheel passages (§5).
-pub const MIX: [(TrainKind, f64); 3] = [
-    (TrainKind::Freight, 0.44),
-    (TrainKind::Regional, 0.22),
-    (TrainKind::Ice, 0.34),
-];
-
-/// Mixed traffic on one track through the engine: one step of [`PAPER_PASSES`], then
-/// `iterations` of `PAPER_PASSES / iterations`.
-fn mixed_case(pads: Pads, damper: DamperDesign, iterations: u32) -> Result<MixedCase, String> {
+/// Mixed traffic on one track: the paper step for every seed, then on the first seed
+/// `iterations` engine iterations of `PAPER_PASSES / iterations` (forces recomputed on the
+/// worn profile each time).
+fn mixed_case(
+    ctx: &Arc<TrackContext>,
+    pads: Pads,
+    damper: DamperDesign,
+    seeds: &[u64],
+    iterations: u32,
+) -> Result<MixedCase, String> {
     let t0 = Instant::now();
     let label = format!("{}/{}", pads.name(), damper.name());
-    let one = Engine::new(scenario(pads, damper, Some(&MIX), 1, PAPER_PASSES)?)
-        .map_err(|e| format!("{label}: engine: {e}"))?;
-    let (paper, _) = one
-        .step(&one.initial_state(), 1)
-        .map_err(|e| format!("{label}: engine: {e}"))?;
+    let mut growth = Vec::new();
+    let mut levels = Vec::new();
+    for &seed in seeds {
+        let r = mixed_step(ctx, pads, damper, seed)?;
+        growth.push(r.growth_rate_per_pass);
+        levels.push(r.roughness_level_db);
+    }
+    let seed = seeds.first().copied().unwrap_or(FULL_SEEDS[0]);
     let per = PAPER_PASSES / iterations as f64;
-    let evo = Engine::new(scenario(pads, damper, Some(&MIX), iterations, per)?)
+    let scenario = paper_scenario(pads, damper, &MIX, iterations, per, seed)?;
+    let evo = Engine::with_context(scenario, Arc::clone(ctx))
         .map_err(|e| format!("{label}: engine: {e}"))?;
     let mut state = evo.initial_state();
     let mut passes = vec![0.0];
     let mut levels_db = vec![evo.initial_levels_db()];
-    let mut growth = vec![0.0; paper.growth_rate_per_pass.len()];
+    let mut evo_growth = vec![0.0; evo.initial_levels_db().len()];
     for _ in 0..iterations {
         let (r, next) = evo
             .step(&state, 1)
             .map_err(|e| format!("{label}: engine: {e}"))?;
         passes.push(r.cumulative_passes);
-        levels_db.push(r.roughness_level_db.clone());
-        growth = r.growth_rate_per_pass.clone();
+        levels_db.push(r.roughness_level_db);
+        evo_growth = r.growth_rate_per_pass;
         state = next;
     }
+    let as_rows = |v: &[Vec<f64>]| mean_of(&v.iter().map(Vec::as_slice).collect::<Vec<_>>());
     Ok(MixedCase {
         pads: pads.name().to_string(),
         damper: damper.name().to_string(),
-        growth_rate_per_pass: paper.growth_rate_per_pass,
-        final_levels_db: paper.roughness_level_db,
-        engine_vs_combination_db: f64::NAN,
+        growth_rate_per_pass: as_rows(&growth),
+        final_levels_db: as_rows(&levels),
+        seed_growth_rate_per_pass: growth,
+        seed_final_levels_db: levels,
+        evolution_seed: seed,
         iterations,
         passes_per_iteration: per,
         passes,
         levels_db,
-        evolution_growth_rate_per_pass: growth,
+        evolution_growth_rate_per_pass: evo_growth,
         elapsed_s: t0.elapsed().as_secs_f64(),
     })
 }
 
-/// Computes every figure's data. `quick`: soft pads only for the damper variants and Fig. 7,
-/// freight only on the stiff track, and a 4-iteration evolution on soft pads only.
+/// The tracks of the run, in the order of [`Pads::ALL`] × [`DamperDesign::ALL`]. Undamped
+/// and lumped-mass tracks carry all three trains and the mixed traffic; the other designs
+/// freight only. `quick`: stiff pads only undamped and lumped mass, freight only, no mixed.
+fn jobs(quick: bool) -> Vec<TrackJob> {
+    let iterations = if quick { 4 } else { 20 };
+    let mut out = Vec::new();
+    for pads in Pads::ALL {
+        for damper in DamperDesign::ALL {
+            let main = matches!(damper, DamperDesign::None | DamperDesign::LumpedMass);
+            let reduced = quick && pads == Pads::Stiff;
+            if reduced && !main {
+                continue;
+            }
+            let trains = if main && !reduced {
+                TrainKind::ALL.to_vec()
+            } else {
+                vec![TrainKind::Freight]
+            };
+            out.push(TrackJob {
+                pads,
+                damper,
+                trains,
+                mixed_iterations: (main && !reduced).then_some(iterations),
+            });
+        }
+    }
+    out
+}
+
+/// Computes every figure's data over the seed ensemble ([`FULL_SEEDS`], or [`QUICK_SEEDS`]
+/// with `quick`). Independent tracks run on two threads; each track's context is built once.
 pub fn compute(quick: bool) -> Result<PaperData, String> {
     let t0 = Instant::now();
-    let base = scenario(Pads::Soft, DamperDesign::None, None, 1, PAPER_PASSES)?;
-    let initial = synthesize(
-        &base.initial_levels_db,
-        base.track.rail_length_m(),
-        PROFILE_DX_M,
-        base.spec.initial_roughness.seed,
-    )
-    .map_err(|e| format!("initial roughness: {e}"))?;
-    let w = base.spec.window;
-    let r = initial.window_range(w.start_m, w.end_m);
-    let window = (r.start, r.end);
-    let b = initial.window_range(BAY_START_M, BAY_START_M + base.track.sleeper_spacing_m);
-    let bay = (b.start, b.end + 1);
-    let initial_rms = band_rms(&initial.heights_m[window.0..window.1], PROFILE_DX_M).to_vec();
-    let common = Common {
-        scenario: base,
-        initial,
-        window,
-        initial_rms,
-        bay,
+    let seeds: Vec<u64> = if quick {
+        QUICK_SEEDS.to_vec()
+    } else {
+        FULL_SEEDS.to_vec()
     };
+    let mut seed_initial_levels_db = Vec::new();
+    for &seed in &seeds {
+        let s = paper_scenario(Pads::Soft, DamperDesign::None, &MIX, 1, PAPER_PASSES, seed)?;
+        seed_initial_levels_db
+            .push(initial_levels_db(&s).map_err(|e| format!("initial roughness: {e}"))?);
+    }
 
     let freqs = log_frequencies(50.0, 5000.0, 400);
     let elastomer = DamperParams::default().tuned_elastomer();
@@ -478,106 +527,49 @@ pub fn compute(quick: bool) -> Result<PaperData, String> {
         nominal_loss_factor: NOMINAL_LOSS_FACTOR,
     };
 
-    let all = TrainKind::ALL.to_vec();
-    let freight = vec![TrainKind::Freight];
-    let mut jobs: Vec<(Pads, DamperDesign, Vec<TrainKind>)> = Vec::new();
-    for pads in Pads::ALL {
-        for design in DamperDesign::ALL {
-            let trains = match design {
-                DamperDesign::None | DamperDesign::LumpedMass
-                    if !(quick && pads == Pads::Stiff) =>
-                {
-                    all.clone()
-                }
-                _ => freight.clone(),
-            };
-            if quick
-                && pads == Pads::Stiff
-                && !matches!(design, DamperDesign::None | DamperDesign::LumpedMass)
-            {
-                continue;
-            }
-            jobs.push((pads, design, trains));
-        }
+    let jobs = jobs(quick);
+    // Longest jobs first (the mixed-traffic tracks), so the two threads finish together;
+    // results are put back in the canonical order below.
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(jobs[i].mixed_iterations.is_some()));
+    let outputs = map_indexed(order.len(), TRACK_THREADS, |k| {
+        track_job(&jobs[order[k]], &seeds, &freqs)
+    });
+    let mut slots: Vec<Option<TrackOutput>> = (0..jobs.len()).map(|_| None).collect();
+    for (k, out) in outputs.into_iter().enumerate() {
+        slots[order[k]] = Some(out?);
     }
-    let results = parallel(&jobs, |(p, d, t)| track_case(&common, *p, *d, t, &freqs));
     let mut tracks = Vec::new();
-    let mut wears = Vec::new();
-    for r in results {
-        let (t, w) = r?;
-        tracks.push(t);
-        wears.push(w);
-    }
-
-    let iterations = if quick { 4 } else { 20 };
-    let mut mixed_jobs = Vec::new();
-    for pads in Pads::ALL {
-        if quick && pads == Pads::Stiff {
-            continue;
-        }
-        for d in [DamperDesign::None, DamperDesign::LumpedMass] {
-            mixed_jobs.push((pads, d));
-        }
-    }
-    let mixed_results = parallel(&mixed_jobs, |(p, d)| mixed_case(*p, *d, iterations));
     let mut mixed = Vec::new();
-    for m in mixed_results {
-        let mut m = m?;
-        // Consistency: combine the single-train wear of this track by share and compare.
-        if let Some(i) = tracks
-            .iter()
-            .position(|t| t.pads == m.pads && t.damper == m.damper)
-        {
-            let per_train = &wears[i];
-            if per_train.len() == MIX.len() {
-                let n = common.window.1 - common.window.0;
-                let mut dz = vec![0.0; n];
-                for ((kind, share), (k2, d)) in MIX.iter().zip(per_train) {
-                    if kind == k2 {
-                        for (a, b) in dz.iter_mut().zip(d) {
-                            *a += share * b;
-                        }
-                    }
-                }
-                let h = apply_wear(
-                    &common.initial.heights_m,
-                    &dz,
-                    common.window,
-                    common.scenario.spec.window.taper_m,
-                    PAPER_PASSES,
-                );
-                let rms = band_rms(&h[common.window.0..common.window.1], PROFILE_DX_M);
-                m.engine_vs_combination_db = rms
-                    .iter()
-                    .zip(&m.final_levels_db)
-                    .map(|(a, l)| (rms_to_db(*a, ROUGHNESS_REFERENCE_M) - l).abs())
-                    .fold(0.0, f64::max);
-            }
+    let mut bay = None;
+    for out in slots.into_iter().flatten() {
+        tracks.push(out.track);
+        mixed.extend(out.mixed);
+        if bay.is_none() {
+            bay = out.bay;
         }
-        mixed.push(m);
     }
-
-    let bay_x_m = (common.bay.0..common.bay.1)
-        .map(|i| common.initial.x_at(i))
-        .collect();
-    let bay_initial_um = common.initial.heights_m[common.bay.0..common.bay.1]
-        .iter()
-        .map(|h| h * 1e6)
-        .collect();
+    let bay = bay.unwrap_or(Bay {
+        x_m: Vec::new(),
+        initial_um: Vec::new(),
+    });
     Ok(PaperData {
         quick,
+        initial_levels_db: mean_of(
+            &seed_initial_levels_db
+                .iter()
+                .map(Vec::as_slice)
+                .collect::<Vec<_>>(),
+        ),
+        seeds,
         band_nominal_m: nominal_centres_m().to_vec(),
-        initial_levels_db: common
-            .initial_rms
-            .iter()
-            .map(|a| rms_to_db(*a, ROUGHNESS_REFERENCE_M))
-            .collect(),
+        seed_initial_levels_db,
         iso3095_limit_db: ISO3095_LIMIT_DB.to_vec(),
         passes: PAPER_PASSES,
         fig5,
         tracks,
-        bay_x_m,
-        bay_initial_um,
+        bay_x_m: bay.x_m,
+        bay_initial_um: bay.initial_um,
         mixed,
         compute_s: t0.elapsed().as_secs_f64(),
     })

@@ -34,12 +34,13 @@ fn band_points(values: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn design_label(d: DamperDesign) -> &'static str {
-    match d {
-        DamperDesign::None => "without rail dampers",
-        DamperDesign::LumpedMass => "lumped mass dampers",
-        DamperDesign::DiscreteBeam => "discrete beam dampers",
-        DamperDesign::ContinuousBeam => "continuous beam dampers",
+/// "without rail dampers", or the design's name as words ("lumped mass dampers"): works for
+/// any design of [`DamperDesign::ALL`].
+fn design_label(d: DamperDesign) -> String {
+    if d == DamperDesign::None {
+        "without rail dampers".into()
+    } else {
+        format!("{} dampers", d.name().replace('_', " "))
     }
 }
 
@@ -64,6 +65,8 @@ fn tracks_of(data: &PaperData, pads: Pads) -> Vec<(DamperDesign, &TrackCase)> {
 /// Builds every figure from `data`, draws it and writes its JSON; returns the file names.
 pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportError> {
     let nominal = data.band_nominal_m.clone();
+    let ens = format!("mean of {} roughness seeds", data.seeds.len());
+    let first = data.seeds.first().copied().unwrap_or(1);
     let mut figs = Vec::new();
     let fig5 = &data.fig5;
     let logf: Vec<f64> = fig5.frequency_hz.iter().map(|f| f.log10()).collect();
@@ -164,7 +167,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             for (c, (d, t)) in tracks_of(data, pads).iter().enumerate() {
                 if let Some(tc) = t.train(*kind) {
                     series.push(Series {
-                        label: design_label(*d).into(),
+                        label: design_label(*d),
                         points: band_points(&tc.force_leading_db),
                         colour: c,
                     });
@@ -200,7 +203,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         figs.push(Figure {
             name: format!("fig{num:02}_forces_{}", pads.name()),
             title: format!(
-                "Fig. {num} — wheel–rail dynamic force band spectra, {}; markers: pinned–pinned wavelength V/f_pp (1 without, 2 with lumped-mass dampers)",
+                "Fig. {num} — wheel–rail dynamic force band spectra, {}; markers: pinned–pinned wavelength V/f_pp (1 without, 2 with lumped-mass dampers); {ens}",
                 pads_caption(pads)
             ),
             panels,
@@ -236,7 +239,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
     }
     figs.push(Figure {
         name: "fig10_growth_undamped".into(),
-        title: "Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step)".into(),
+        title: format!("Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step; {ens})"),
         panels,
     });
 
@@ -247,7 +250,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             .enumerate()
             .filter_map(|(c, (d, t))| {
                 t.train(TrainKind::Freight).map(|tc| Series {
-                    label: design_label(*d).into(),
+                    label: design_label(*d),
                     points: scaled(&tc.growth_rate_per_pass),
                     colour: c,
                 })
@@ -257,8 +260,10 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
     }
     figs.push(Figure {
         name: "fig11_growth_freight_dampers".into(),
-        title: "Fig. 11 — freight roughness growth rate, four damper options (2e5 wheel passages)"
-            .into(),
+        title: format!(
+            "Fig. 11 — freight roughness growth rate, each damper option (2e5 wheel passages, mean of {} seeds)",
+            data.seeds.len()
+        ),
         panels,
     });
 
@@ -306,7 +311,9 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
     }
     figs.push(Figure {
         name: "fig12_roughness_freight".into(),
-        title: "Fig. 12 — rail roughness spectrum after 2e5 freight wheel passages".into(),
+        title: format!(
+            "Fig. 12 — rail roughness spectrum after 2e5 freight wheel passages ({ens})"
+        ),
         panels,
     });
 
@@ -353,7 +360,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
     }
     figs.push(Figure {
         name: "fig13_bay_profile".into(),
-        title: "Fig. 13 — roughness profile of one sleeper bay before and after 2e5 freight wheel passages".into(),
+        title: format!("Fig. 13 — roughness profile of one sleeper bay before and after 2e5 freight wheel passages (seed {first})"),
         panels,
     });
 
@@ -365,7 +372,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         for (c, d) in [(0, DamperDesign::None), (1, DamperDesign::LumpedMass)] {
             if let Some(m) = data.mixed(*pads, d) {
                 gs.push(Series {
-                    label: design_label(d).into(),
+                    label: design_label(d),
                     points: scaled(&m.growth_rate_per_pass),
                     colour: c,
                 });
@@ -383,12 +390,14 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
     }
     figs.push(Figure {
         name: "fig14_growth_mixed".into(),
-        title: "Fig. 14 — mixed traffic (44 % freight, 22 % regional, 34 % ICE) growth rate, engine, one step of 2e5".into(),
+        title: format!("Fig. 14 — mixed traffic (44 % freight, 22 % regional, 34 % ICE) growth rate, engine, one step of 2e5 ({ens})"),
         panels: g14,
     });
     figs.push(Figure {
         name: "fig15_roughness_mixed".into(),
-        title: "Fig. 15 — mixed traffic roughness spectrum after 2e5 wheel passages".into(),
+        title: format!(
+            "Fig. 15 — mixed traffic roughness spectrum after 2e5 wheel passages ({ens})"
+        ),
         panels: g15,
     });
 
@@ -405,6 +414,8 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             let Some(m) = data.mixed(*pads, *d) else {
                 continue;
             };
+            // The one-step route of the evolution's own seed (the evolution runs on one seed).
+            let one_step: &[f64] = m.seed_final_levels_db.first().map_or(&[], Vec::as_slice);
             for (bi, lambda) in tracked.iter().enumerate() {
                 let Some(k) = nominal.iter().position(|n| (n - lambda).abs() < 1e-9) else {
                     continue;
@@ -428,8 +439,8 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 s16.push(Series {
                     label: format!("{lambda} m, {}, one step", design_label(*d)),
                     points: vec![
-                        (0.0, data.initial_levels_db[k]),
-                        (data.passes, m.final_levels_db[k]),
+                        (0.0, m.levels_db.first().map_or(f64::NAN, |l| l[k])),
+                        (data.passes, one_step.get(k).copied().unwrap_or(f64::NAN)),
                     ],
                     colour: c,
                 });
@@ -448,7 +459,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             }
             s17.push(Series {
                 label: format!("{}, one step 2e5", design_label(*d)),
-                points: band_points(&m.final_levels_db),
+                points: band_points(one_step),
                 colour: 2 + 2 * di,
             });
         }
@@ -463,9 +474,13 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 y_floor: None,
                 legend: LegendCorner::UpperRight,
             });
+            let evo_initial = data
+                .seed_initial_levels_db
+                .first()
+                .map_or(&data.initial_levels_db, |l| l);
             let mut with_initial = vec![Series {
                 label: "initial roughness".into(),
-                points: band_points(&data.initial_levels_db),
+                points: band_points(evo_initial),
                 colour: 0,
             }];
             with_initial.extend(s17);
@@ -483,12 +498,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
     }
     figs.push(Figure {
         name: "fig16_evolution_bands".into(),
-        title: "Beyond the paper — mixed traffic: band level vs passages, multi-iteration evolution vs the single-step extrapolation".into(),
+        title: format!("Beyond the paper — mixed traffic: band level vs passages, multi-iteration evolution vs the single-step extrapolation (seed {first})"),
         panels: e16,
     });
     figs.push(Figure {
         name: "fig17_evolution_spectra".into(),
-        title: "Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step".into(),
+        title: format!("Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step (seed {first})"),
         panels: e17,
     });
 

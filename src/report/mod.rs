@@ -1,13 +1,14 @@
 //! `railwear paper`: the seed paper (Croft, Jones & Thompson) recomputed figure by figure,
 //! drawn as SVG, stored as JSON, and compared claim by claim in `REPORT.md`.
 //!
-//! Work is shared: each track (pads × damper design) gets one [`TrackModel`], one
-//! [`ModalBasis`] and one [`MovingLoadModel`], used for its receptance and for every train run
-//! on it. The single-train cases follow the engine's step exactly (forces on the initial
-//! profile, wear of one two-wheel passage, mean removed, 0.1 m taper, scaled by 2e5 wheel
-//! passages); the mixed-traffic cases run through the [`Engine`] itself, and the report checks
-//! that the two routes agree. Independent tracks run on two threads.
+//! One physics route: everything is computed through the engine. Each track (pads × damper
+//! design) gets one shared `TrackContext`, used for its receptance and for every case on it;
+//! a single-train case is one `Engine::step` of a one-train scenario (share 1, one iteration
+//! of 2e5 wheel passages), the mixed-traffic cases are engine steps of the 44/22/34 mix. Every
+//! roughness-dependent case runs over a seed ensemble, and the claims are judged over it
+//! ([`claims`]). Independent tracks run on two threads.
 
+pub mod claims;
 mod compute;
 mod figures;
 mod markdown;
@@ -16,7 +17,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-pub use compute::{PaperData, compute};
+pub use compute::{
+    FULL_SEEDS, MIX, PAPER_PASSES, PaperData, QUICK_SEEDS, compute, mixed_step, paper_scenario,
+    track_context,
+};
 
 /// Options of `railwear paper`.
 #[derive(clap::Args, Debug, Clone)]

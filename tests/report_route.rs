@@ -1,0 +1,50 @@
+//! The paper report computes only through the engine: its mixed-traffic numbers are
+//! bit-identical to an independent engine job of the same spec (own track context, spec
+//! written out here rather than taken from the report).
+
+use railwear::engine::evolution::Engine;
+use railwear::engine::spec::{JobSpec, TrackSpec};
+use railwear::physics::damper::DamperDesign;
+use railwear::physics::track::Pads;
+use railwear::report::{MIX, PAPER_PASSES, mixed_step, track_context};
+
+#[test]
+fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
+    let (pads, damper, seed) = (Pads::Soft, DamperDesign::None, 2);
+    let ctx = track_context(pads, damper).expect("context");
+    let report = mixed_step(&ctx, pads, damper, seed).expect("report step");
+
+    let mut spec = JobSpec {
+        track: TrackSpec {
+            pads,
+            damper,
+            ..TrackSpec::default()
+        },
+        iterations: 1,
+        passes_per_iteration: PAPER_PASSES,
+        ..JobSpec::default()
+    };
+    spec.initial_roughness.seed = seed;
+    // The default traffic is the paper's mix; the report's MIX must be the same.
+    let shares: Vec<f64> = spec.traffic.iter().map(|t| t.share).collect();
+    assert_eq!(shares, MIX.iter().map(|m| m.1).collect::<Vec<_>>());
+    let engine = Engine::new(spec.validate().expect("spec")).expect("engine");
+    let (job, _) = engine.step(&engine.initial_state(), 2).expect("step");
+
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(
+        bits(&report.growth_rate_per_pass),
+        bits(&job.growth_rate_per_pass)
+    );
+    assert_eq!(
+        bits(&report.roughness_level_db),
+        bits(&job.roughness_level_db)
+    );
+    assert_eq!(report.trains, job.trains);
+    // A different seed gives a different sample (the seed reaches the engine).
+    let other = mixed_step(&ctx, pads, damper, seed + 1).expect("report step");
+    assert_ne!(
+        bits(&other.roughness_level_db),
+        bits(&report.roughness_level_db)
+    );
+}
