@@ -158,18 +158,37 @@ pub fn sign_verdict(diff: &Stat, expect_positive: bool) -> Verdict {
     }
 }
 
-/// The verdict of a claim made for several cases: all agree → agree, all disagree →
-/// disagree, all within scatter → within scatter, otherwise partly.
+/// "k of n cases agree, w within scatter, x disagree" for the reason of a many-case claim.
+pub fn tally(v: &[Verdict]) -> String {
+    let n = |w: Verdict| v.iter().filter(|x| **x == w).count();
+    format!(
+        "of {} cases {} agree, {} within scatter, {} disagree",
+        v.len(),
+        n(Verdict::Agree),
+        n(Verdict::WithinScatter),
+        n(Verdict::Disagree)
+    )
+}
+
+/// The verdict of a claim made for several cases: all agree → agree; some (partly) agree →
+/// partly; none agrees and one disagrees → disagree; all within scatter → within scatter.
 pub fn combine(v: &[Verdict]) -> Verdict {
     let v: Vec<Verdict> = v
         .iter()
         .copied()
         .filter(|x| *x != Verdict::NotRun)
         .collect();
-    match v.first() {
-        None => Verdict::NotRun,
-        Some(first) if v.iter().all(|x| x == first) => *first,
-        _ => Verdict::Partly,
+    let any = |w: Verdict| v.contains(&w);
+    if v.is_empty() {
+        Verdict::NotRun
+    } else if v.iter().all(|x| *x == Verdict::Agree) {
+        Verdict::Agree
+    } else if any(Verdict::Agree) || any(Verdict::Partly) {
+        Verdict::Partly
+    } else if any(Verdict::Disagree) {
+        Verdict::Disagree
+    } else {
+        Verdict::WithinScatter
     }
 }
 
@@ -588,7 +607,11 @@ fn forces(d: &PaperData) -> Vec<Claim> {
                 list(&band_red, |x| case(x, 1.0, 1))
             ),
             verdict: combine(&v),
-            reason: "follows the shallower, lower pinned–pinned dip".into(),
+            reason: format!(
+                "{}; {}",
+                "follows the shallower, lower pinned–pinned dip",
+                tally(&v)
+            ),
         });
     }
     let p9 = "The peak dynamic force falls by 2–3 dB for all train types";
@@ -596,19 +619,13 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         out.push(not_run(9, topic, p9));
     } else {
         let (lo, hi) = PEAK_FALL_DB;
-        let judge = |s: &Stat| {
-            if (lo..=hi).contains(&s.mean) {
-                Verdict::Agree
-            } else if s.resolved() && s.mean > 0.0 {
-                Verdict::Partly
-            } else if s.resolved() {
-                Verdict::Disagree
-            } else {
-                Verdict::WithinScatter
-            }
-        };
-        let all_v: Vec<Verdict> = peak_all.iter().map(|x| judge(&x.2)).collect();
-        let corr_v: Vec<Verdict> = peak_corr.iter().map(|x| judge(&x.2)).collect();
+        // A case agrees when its mean fall is in the paper's range and resolved.
+        let agrees = |s: &Stat| (lo..=hi).contains(&s.mean) && s.resolved();
+        let agreeing = peak_all
+            .iter()
+            .chain(&peak_corr)
+            .filter(|x| agrees(&x.2))
+            .count();
         let rises = peak_all.iter().filter(|x| x.2.mean < 0.0).count();
         let worst_rise = peak_all
             .iter()
@@ -639,12 +656,14 @@ fn forces(d: &PaperData) -> Vec<Claim> {
                 list(&peak_all, |x| case(x, 1.0, 1)),
                 list(&peak_corr, |x| case(x, 1.0, 1))
             ),
-            // Judged on both peaks: the paper's claim is about "the peak", and its own spectra
-            // peak in the corrugation range; the worse of the two verdicts is given.
-            verdict: worse(combine(&all_v), combine(&corr_v)),
+            // Judged on both peaks (the paper's claim is about "the peak"; its own spectra peak
+            // in the corrugation range): agree if every case of both agrees, partly if more
+            // than half do, otherwise disagree.
+            verdict: by_subclaims(agreeing, peak_all.len() + peak_corr.len()),
             reason: format!(
-                "{all_text}; over {cl}–{cs} m the peak falls (resolved) in {corr_falls}/{} cases",
-                peak_corr.len()
+                "{all_text}; over {cl}–{cs} m the peak falls (resolved) in {corr_falls}/{} cases; a resolved fall of 2–3 dB in {agreeing} of {} (case × peak)",
+                peak_corr.len(),
+                peak_all.len() + peak_corr.len()
             ),
         });
     }
@@ -662,7 +681,11 @@ fn forces(d: &PaperData) -> Vec<Claim> {
                 list(&shifted, |x| case(x, 1.0, 2))
             ),
             verdict: combine(&v),
-            reason: "the pinned–pinned wavelength V/f_pp lengthens as f_pp drops".into(),
+            reason: format!(
+                "{}; {}",
+                "the pinned–pinned wavelength V/f_pp lengthens as f_pp drops",
+                tally(&v)
+            ),
         });
     }
     if let (Some(s0), Some(s1), Some(h0), Some(h1)) = (
@@ -768,18 +791,6 @@ fn forces(d: &PaperData) -> Vec<Claim> {
     out
 }
 
-/// The less favourable of two verdicts (agree < within scatter < partly < disagree).
-fn worse(a: Verdict, b: Verdict) -> Verdict {
-    let rank = |v: Verdict| match v {
-        Verdict::NotRun => 0,
-        Verdict::Agree => 1,
-        Verdict::WithinScatter => 2,
-        Verdict::Partly => 3,
-        Verdict::Disagree => 4,
-    };
-    if rank(a) >= rank(b) { a } else { b }
-}
-
 fn wavelengths(d: &PaperData) -> Claim {
     let paper = "Pinned–pinned wavelengths 0.026 m (freight), 0.034 m (regional), 0.042 m (ICE)";
     let mut wl = Vec::new();
@@ -865,7 +876,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
                 list(&diffs, |(k, st)| format!("{} {}", k.name(), st.show(1e6, 2)))
             ),
             verdict: combine(&v),
-            reason: "peak growth depends on where the force peak meets the initial spectrum and the wear filter; freight counts as agreeing unless it is resolved higher on stiff pads".into(),
+            reason: format!("{}; {}", "peak growth depends on where the force peak meets the initial spectrum and the wear filter; freight counts as agreeing unless it is resolved higher on stiff pads", tally(&v)),
         });
     } else {
         out.push(not_run(15, "§5, Fig. 10", p15));
@@ -964,7 +975,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
                 list(&red, |x| format!("{} {} {}", x.0.name(), x.1.name(), x.2.show(100.0, 0)))
             ),
             verdict: combine(&v),
-            reason: "less dynamic force at the undamped pinned–pinned wavelength, but where the absorber's lower branch meets large initial roughness the growth moves to longer wavelengths instead of falling".into(),
+            reason: format!("{}; {}", "less dynamic force at the undamped pinned–pinned wavelength, but where the absorber's lower branch meets large initial roughness the growth moves to longer wavelengths instead of falling", tally(&v)),
         });
     }
     // 18, 19: no design significantly better (per pads).
@@ -1184,7 +1195,11 @@ fn growth(d: &PaperData) -> Vec<Claim> {
                 (
                     "peak level lower",
                     sign_verdict(&lower, true) == Verdict::Agree,
-                    format!("largest growth lower by {} dB", lower.show(1.0, 1)),
+                    format!(
+                        "largest growth lower by {} dB ({})",
+                        lower.show(1.0, 1),
+                        sign_verdict(&lower, true).text()
+                    ),
                 ),
             ];
             let holding = subs.iter().filter(|x| x.1).count();
@@ -1268,7 +1283,7 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
                 list(&slower, |x| format!("{} {} {}", x.0.name(), x.1.name(), x.2.show(1e6, 2)))
             ),
             verdict: combine(&v),
-            reason: "each train's peak sits in a different band, so the share-weighted sum spreads the growth".into(),
+            reason: format!("{}; {}", "each train's peak sits in a different band, so the share-weighted sum spreads the growth", tally(&v)),
         });
     }
     let p25 =
@@ -1340,6 +1355,8 @@ mod tests {
         assert_eq!(combine(&[WithinScatter, WithinScatter]), WithinScatter);
         assert_eq!(combine(&[Agree, WithinScatter]), Partly);
         assert_eq!(combine(&[Agree, Disagree]), Partly);
+        // One case contradicts and none supports: a disagreement.
+        assert_eq!(combine(&[Disagree, WithinScatter]), Disagree);
         assert_eq!(combine(&[]), NotRun);
     }
 
