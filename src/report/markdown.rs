@@ -98,7 +98,7 @@ fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
         (
             "Discrete beam damper",
             format!(
-                "{} m beam, {} kg, EI = {:e} N m², κGA = {:e} N, attached at {} and {} m through half the elastomer each",
+                "{} m beam, {} kg, EI = {:e} N m², κGA = {:e} N, attached at {:.2} and {:.2} m through half the elastomer each",
                 dp.discrete_beam_length_m,
                 db.mass_per_length_kg_m * dp.discrete_beam_length_m,
                 db.bending_stiffness_n_m2,
@@ -206,8 +206,9 @@ fn machine() -> String {
     )
 }
 
+/// Text safe inside a markdown table cell (a literal `|` escaped).
 fn cell(text: &str) -> String {
-    text.replace('|', "/")
+    text.replace('|', "\\|")
 }
 
 /// Peak growth rate statistics of one train case over its seeds: (stat, peak bands).
