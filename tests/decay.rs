@@ -4,16 +4,14 @@
 //! (`cargo test --release --test decay`).
 
 use railwear::engine::decay::{
-    DEFAULT_DECAY_BAYS, DEFAULT_DECAY_ELEMENTS_PER_BAY, DecayOptions, MIN_DECAY_BAYS, track_decay,
+    DEFAULT_DECAY_BAYS, DEFAULT_DECAY_ELEMENTS_PER_BAY, DecayOptions, MIN_DECAY_BAYS,
+    infinite_track_decay, track_decay,
 };
 use railwear::physics::analytic::{
-    FreeBeamGreen, Support, TimoshenkoBeam, discrete_support_receptances,
-    stiffness_proportional_loss_factor,
+    FreeBeamGreen, Support, TimoshenkoBeam, stiffness_proportional_loss_factor,
 };
 use railwear::physics::damper::DamperDesign;
-use railwear::physics::decay::{
-    DecayParams, DecayRate, FrequencyBand, TEN_LOG10_E, decay_rate, summation_decay_rate,
-};
+use railwear::physics::decay::{DecayParams, DecayRate, FrequencyBand, decay_rate};
 use railwear::physics::receptance::RailDamping;
 use railwear::physics::track::{Pads, TrackModel, TrackParams};
 
@@ -135,53 +133,6 @@ fn band_quadrature_converges() {
     }
 }
 
-/// Per-band decay rate of an infinite Timoshenko beam on discrete supports (Green's-function
-/// route, `physics::analytic`), with the same force position, summation positions and band
-/// quadrature as the FE route on `model`; supports at the same sleeper positions, extending
-/// `extra_m` beyond the summed distance on each side (the beam is infinite and free beyond).
-fn analytic_dr(model: &TrackModel, support: Support, rail: RailDamping, extra_m: f64) -> Vec<f64> {
-    let p = DecayParams {
-        rail_damping: rail,
-        ..DecayParams::default()
-    };
-    let fe = decay_rate(model, &p).expect("fe");
-    let x0 = fe.excitation_x_m;
-    let d_max = fe.summed_distance_m;
-    let h = model.element_length_m;
-    let n = (d_max / h).round() as usize;
-    let distance: Vec<f64> = (0..=n).map(|i| h * i as f64).collect();
-    let mut xs: Vec<f64> = distance.iter().map(|d| x0 + d).collect();
-    xs.extend(distance.iter().map(|d| x0 - d));
-    let spacing = model.params.sleeper_spacing_m;
-    let first = ((x0 - d_max - extra_m) / spacing).ceil() as i64;
-    let last = ((x0 + d_max + extra_m) / spacing).floor() as i64;
-    let supports: Vec<(f64, Support)> = (first..=last)
-        .map(|j| (j as f64 * spacing, support))
-        .collect();
-    let bands = p.validate().expect("bands");
-    bands
-        .iter()
-        .map(|band| {
-            let mut energy = vec![0.0; xs.len()];
-            for (f, w) in band.quadrature(p.frequencies_per_band) {
-                let omega = 2.0 * std::f64::consts::PI * f;
-                let beam = TimoshenkoBeam::uic60().with_loss_factor(rail_loss(rail, omega));
-                let a = discrete_support_receptances(&beam, &supports, omega, x0, &xs)
-                    .expect("analytic");
-                for (e, a) in energy.iter_mut().zip(&a) {
-                    *e += w * a.norm_sqr();
-                }
-            }
-            let (r, l) = energy.split_at(n + 1);
-            let r: Vec<f64> = r.iter().map(|e| e / r[0]).collect();
-            let l: Vec<f64> = l.iter().map(|e| e / l[0]).collect();
-            let sum = TEN_LOG10_E / summation_decay_rate(&distance, &r)
-                + TEN_LOG10_E / summation_decay_rate(&distance, &l);
-            TEN_LOG10_E / (0.5 * sum)
-        })
-        .collect()
-}
-
 /// The rail's loss factor at `omega` under each damping model (0.02 at 1 kHz).
 fn rail_loss(rail: RailDamping, omega: f64) -> f64 {
     match rail {
@@ -212,9 +163,12 @@ fn undamped_fe_matches_the_infinite_track() {
     for pads in Pads::ALL {
         for rail in [STIFFNESS_PROPORTIONAL, HYSTERETIC] {
             let p = params(pads, DamperDesign::None, DEFAULT_DECAY_BAYS);
-            let model = TrackModel::new(&p).expect("model");
             let fe = dr_of(&p, rail, 9);
-            let an = analytic_dr(&model, support_of(pads), rail, 30.0);
+            let options = DecayOptions {
+                rail_damping: rail,
+                ..DecayOptions::default()
+            };
+            let an = infinite_track_decay(&p, &options).expect("infinite track");
             header(&fe);
             row(
                 &format!("{pads:?} {} FE", rail.name()),

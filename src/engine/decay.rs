@@ -283,3 +283,86 @@ pub fn decay_report(req: &DecayRequest) -> Result<DecayReport, DecayReportError>
     let params = request_track(req)?;
     track_decay(&params, &req.options)
 }
+
+/// Per-band decay rate of the undamped `params` track by the independent infinite-track route:
+/// an infinite Timoshenko beam (UIC60, the same rail damping) on discrete pad–sleeper–ballast
+/// supports at the same sleeper positions (Green's functions, `physics::analytic`), with the
+/// same force position, summation positions and band quadrature as the FE route on the decay
+/// track of `options`; supports extend 30 m beyond the summed distance on each side (the beam
+/// is infinite and free beyond). For the check of the FE route (`tests/decay.rs`, the paper
+/// report): only the undamped track has an analytic counterpart.
+pub fn infinite_track_decay(
+    params: &TrackParams,
+    options: &DecayOptions,
+) -> Result<Vec<f64>, DecayReportError> {
+    use crate::physics::analytic::{
+        Support, TimoshenkoBeam, discrete_support_receptances, stiffness_proportional_loss_factor,
+    };
+    use crate::physics::decay::{TEN_LOG10_E, summation_decay_rate};
+    let failed = |e: &dyn std::fmt::Display| DecayReportError::Failed(e.to_string());
+    options.validate()?;
+    let mut track = *params;
+    track.bays = options.bays;
+    track.elements_per_bay = options.elements_per_bay;
+    let model = TrackModel::new(&track).map_err(|e| failed(&e))?;
+    let p = DecayParams {
+        rail_damping: options.rail_damping,
+        frequencies_per_band: options.frequencies_per_band,
+        ..DecayParams::default()
+    };
+    let fe = decay_rate(&model, &p).map_err(|e| failed(&e))?;
+    let (x0, d_max, h) = (
+        fe.excitation_x_m,
+        fe.summed_distance_m,
+        model.element_length_m,
+    );
+    let n = (d_max / h).round() as usize;
+    let distance: Vec<f64> = (0..=n).map(|i| h * i as f64).collect();
+    let mut xs: Vec<f64> = distance.iter().map(|d| x0 + d).collect();
+    xs.extend(distance.iter().map(|d| x0 - d));
+    let spacing = track.sleeper_spacing_m;
+    let support = Support {
+        pad_stiffness_n_per_m: track.pad.stiffness_n_per_m,
+        pad_damping_n_s_per_m: track.pad.damping_n_s_per_m,
+        sleeper_mass_kg: track.sleeper_mass_kg,
+        ballast_stiffness_n_per_m: track.ballast.stiffness_n_per_m,
+        ballast_damping_n_s_per_m: track.ballast.damping_n_s_per_m,
+    };
+    // 30 m: no reflection from the end of the supports reaches the summed range.
+    let extra_m = 30.0;
+    let first = ((x0 - d_max - extra_m) / spacing).ceil() as i64;
+    let last = ((x0 + d_max + extra_m) / spacing).floor() as i64;
+    let supports: Vec<(f64, Support)> = (first..=last)
+        .map(|j| (j as f64 * spacing, support))
+        .collect();
+    let bands = p.validate().map_err(|e| failed(&e))?;
+    let rail = track.rail;
+    let mut out = Vec::with_capacity(bands.len());
+    for band in &bands {
+        let mut energy = vec![0.0; xs.len()];
+        for (f, w) in band.quadrature(p.frequencies_per_band) {
+            let omega = 2.0 * std::f64::consts::PI * f;
+            let eta = match options.rail_damping {
+                RailDamping::StiffnessProportional => stiffness_proportional_loss_factor(
+                    rail.loss_factor,
+                    rail.loss_reference_hz,
+                    omega,
+                ),
+                RailDamping::Hysteretic { loss_factor } => loss_factor,
+            };
+            let beam = TimoshenkoBeam::uic60().with_loss_factor(eta);
+            let a = discrete_support_receptances(&beam, &supports, omega, x0, &xs)
+                .map_err(|e| failed(&e))?;
+            for (e, a) in energy.iter_mut().zip(&a) {
+                *e += w * a.norm_sqr();
+            }
+        }
+        let (r, l) = energy.split_at(n + 1);
+        let r: Vec<f64> = r.iter().map(|e| e / r[0]).collect();
+        let l: Vec<f64> = l.iter().map(|e| e / l[0]).collect();
+        let sum = TEN_LOG10_E / summation_decay_rate(&distance, &r)
+            + TEN_LOG10_E / summation_decay_rate(&distance, &l);
+        out.push(TEN_LOG10_E / (0.5 * sum));
+    }
+    Ok(out)
+}

@@ -352,7 +352,93 @@ pub fn evaluate(d: &PaperData) -> Vec<Claim> {
     out.push(wavelengths(d));
     out.extend(growth(d));
     out.extend(mixed(d));
+    out.push(decay_claim(d));
     out
+}
+
+/// A rise of the decay rate counts as "around the tuning" when the band of the largest rise
+/// over the undamped track lies within one octave of a tuning frequency (an absorber acts over
+/// roughly its half-power bandwidth, ±0.34 of its frequency for the elastomer's loss factor
+/// ≈ 0.34; one octave each way also covers the split of the track's response around it).
+pub const DECAY_TUNING_OCTAVES: f64 = 1.0;
+
+/// The decay-rate claim the paper's track tuning builds on: every damper raises the decay rate
+/// (500–2000 Hz mean), and most in the bands around its tuning frequency.
+fn decay_claim(d: &PaperData) -> Claim {
+    let paper = "Rail dampers raise the track decay rate, most around their tuning frequency (the paper tuned its model by comparing calculated and measured decay rates)";
+    let topic = "§2, §6 (decay rates)";
+    let mut verdicts = Vec::new();
+    let mut notes = Vec::new();
+    for p in Pads::ALL {
+        let Some(none) = d
+            .decay
+            .iter()
+            .find(|c| c.pads == p.name() && c.damper == DamperDesign::None.name())
+        else {
+            continue;
+        };
+        for c in d
+            .decay
+            .iter()
+            .filter(|c| c.pads == p.name() && c.damper != DamperDesign::None.name())
+        {
+            let rise: Vec<f64> = c
+                .decay_rate_db_per_m
+                .iter()
+                .zip(&none.decay_rate_db_per_m)
+                .map(|(a, b)| a - b)
+                .collect();
+            let (mut best, mut band) = (f64::NEG_INFINITY, 0);
+            for (i, r) in rise.iter().enumerate() {
+                if *r > best {
+                    best = *r;
+                    band = i;
+                }
+            }
+            let f_max = c.band_centre_hz.get(band).copied().unwrap_or(f64::NAN);
+            let near = c
+                .tuning_hz
+                .iter()
+                .any(|t| (f_max / t).log2().abs() <= DECAY_TUNING_OCTAVES);
+            let raised = c.mean_500_2000_db_per_m > none.mean_500_2000_db_per_m;
+            verdicts.push(match (raised, near) {
+                (true, true) => Verdict::Agree,
+                (true, false) => Verdict::Partly,
+                _ => Verdict::Disagree,
+            });
+            notes.push(format!(
+                "{} {}: {:.2} → {:.2} dB/m, largest rise +{:.1} dB/m at {:.0} Hz (tuning {})",
+                p.name(),
+                c.damper,
+                none.mean_500_2000_db_per_m,
+                c.mean_500_2000_db_per_m,
+                best,
+                f_max,
+                c.tuning_hz
+                    .iter()
+                    .map(|t| format!("{t:.0} Hz"))
+                    .collect::<Vec<_>>()
+                    .join(" + ")
+            ));
+        }
+    }
+    if verdicts.is_empty() {
+        return not_run(26, topic, paper);
+    }
+    Claim {
+        id: 26,
+        topic,
+        paper,
+        measured: format!(
+            "mean decay rate 500–2000 Hz, undamped → damped: {}",
+            notes.join("; ")
+        ),
+        verdict: combine(&verdicts),
+        reason: format!(
+            "decay rates are deterministic (no roughness, no seed scatter); a design agrees when it raises the 500–2000 Hz mean and its largest rise is within {DECAY_TUNING_OCTAVES} octave of a tuning; {}",
+            tally(&verdicts)
+        ),
+    }
 }
 
 fn elastomer(d: &PaperData) -> Vec<Claim> {

@@ -123,6 +123,79 @@ pub struct TrackCase {
     pub runs_s: f64,
 }
 
+/// The decay rate of one canonical track (`engine::decay`).
+#[derive(Debug, Clone, Serialize)]
+pub struct DecayCase {
+    /// Pads name.
+    pub pads: String,
+    /// Damper design name.
+    pub damper: String,
+    /// Natural frequency of the absorber(s) on the elastomer, Hz (empty for none; two for the
+    /// two-frequency design).
+    pub tuning_hz: Vec<f64>,
+    /// Nominal band centres, Hz.
+    pub band_centre_hz: Vec<f64>,
+    /// Decay rate per band with the model's stiffness-proportional rail damping, dB/m.
+    pub decay_rate_db_per_m: Vec<f64>,
+    /// The same with a constant rail loss factor 0.02, dB/m.
+    pub hysteretic_db_per_m: Vec<f64>,
+    /// Mean over the 500–2000 Hz bands (stiffness-proportional), dB/m.
+    pub mean_500_2000_db_per_m: f64,
+    /// The independent infinite-track route (undamped only, full run), dB/m.
+    pub infinite_track_db_per_m: Option<Vec<f64>>,
+}
+
+/// Decay rates of every design on `pads_list` (the infinite-track check when `check`).
+fn decay_cases(pads_list: &[Pads], check: bool) -> Result<Vec<DecayCase>, String> {
+    use crate::engine::decay::{DecayOptions, infinite_track_decay, track_decay};
+    use crate::physics::receptance::RailDamping;
+    use crate::physics::track::TrackParams;
+    let jobs: Vec<(Pads, DamperDesign)> = pads_list
+        .iter()
+        .flat_map(|p| DamperDesign::ALL.map(|d| (*p, d)))
+        .collect();
+    let hysteretic = DecayOptions {
+        rail_damping: RailDamping::Hysteretic { loss_factor: 0.02 },
+        ..DecayOptions::default()
+    };
+    map_indexed(jobs.len(), TRACK_THREADS, |i| {
+        let (pads, design) = jobs[i];
+        let label = format!("decay {}/{}", pads.name(), design.name());
+        let track = TrackParams::canonical(pads, design);
+        let model =
+            track_decay(&track, &DecayOptions::default()).map_err(|e| format!("{label}: {e}"))?;
+        let constant = track_decay(&track, &hysteretic).map_err(|e| format!("{label}: {e}"))?;
+        let infinite = if check && design == DamperDesign::None {
+            Some(
+                infinite_track_decay(&track, &DecayOptions::default())
+                    .map_err(|e| format!("{label} (infinite track): {e}"))?,
+            )
+        } else {
+            None
+        };
+        let d = &track.damper;
+        let tuning_hz = match design {
+            DamperDesign::TwoFrequency => d.two_frequency.tunings_hz.to_vec(),
+            _ => d
+                .natural_frequency_hz(track.sleeper_spacing_m)
+                .into_iter()
+                .collect(),
+        };
+        Ok(DecayCase {
+            pads: pads.name().to_string(),
+            damper: design.name().to_string(),
+            tuning_hz,
+            band_centre_hz: model.band_centre_hz,
+            decay_rate_db_per_m: model.decay_rate_db_per_m,
+            hysteretic_db_per_m: constant.decay_rate_db_per_m,
+            mean_500_2000_db_per_m: model.mean_500_2000_db_per_m,
+            infinite_track_db_per_m: infinite,
+        })
+    })
+    .into_iter()
+    .collect()
+}
+
 /// Mixed traffic (44/22/34) through the engine on one track.
 #[derive(Debug, Clone, Serialize)]
 pub struct MixedCase {
@@ -182,6 +255,8 @@ pub struct PaperData {
     pub bay_initial_um: Vec<f64>,
     /// Mixed traffic cases.
     pub mixed: Vec<MixedCase>,
+    /// Track decay rates of every design (soft pads only with `--quick`).
+    pub decay: Vec<DecayCase>,
     /// Wall time of the computation, s.
     pub compute_s: f64,
 }
@@ -553,6 +628,11 @@ pub fn compute(quick: bool) -> Result<PaperData, String> {
         x_m: Vec::new(),
         initial_um: Vec::new(),
     });
+    let decay = if quick {
+        decay_cases(&[Pads::Soft], false)?
+    } else {
+        decay_cases(&Pads::ALL, true)?
+    };
     Ok(PaperData {
         quick,
         initial_levels_db: mean_of(
@@ -571,6 +651,7 @@ pub fn compute(quick: bool) -> Result<PaperData, String> {
         bay_x_m: bay.x_m,
         bay_initial_um: bay.initial_um,
         mixed,
+        decay,
         compute_s: t0.elapsed().as_secs_f64(),
     })
 }

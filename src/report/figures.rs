@@ -507,6 +507,60 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         panels: e17,
     });
 
+    let decay_panels: Vec<Panel> = Pads::ALL
+        .iter()
+        .enumerate()
+        .filter_map(|(k, p)| {
+            let cases: Vec<_> = data.decay.iter().filter(|c| c.pads == p.name()).collect();
+            if cases.is_empty() {
+                return None;
+            }
+            let mut series: Vec<Series> = cases
+                .iter()
+                .enumerate()
+                .map(|(i, c)| Series {
+                    label: c.damper.replace('_', " "),
+                    points: c
+                        .band_centre_hz
+                        .iter()
+                        .zip(&c.decay_rate_db_per_m)
+                        .map(|(f, v)| (f.log10(), *v))
+                        .collect(),
+                    colour: i,
+                })
+                .collect();
+            for c in &cases {
+                if let Some(inf) = &c.infinite_track_db_per_m {
+                    series.push(Series {
+                        label: "none, infinite-track route".into(),
+                        points: c
+                            .band_centre_hz
+                            .iter()
+                            .zip(inf)
+                            .map(|(f, v)| (f.log10(), *v))
+                            .collect(),
+                        colour: 7,
+                    });
+                }
+            }
+            Some(Panel {
+                caption: format!("({}) {} pads", ["a", "b"][k.min(1)], p.name()),
+                x_axis: XAxis::LogFrequency,
+                x_desc: "Frequency (Hz), one-third-octave bands".into(),
+                y_desc: "Decay rate (dB/m)".into(),
+                series,
+                markers: vec![],
+                y_floor: None,
+                legend: LegendCorner::UpperLeft,
+            })
+        })
+        .collect();
+    figs.push(Figure {
+        name: "fig18_decay_rates".into(),
+        title: "Beyond the paper — vertical track decay rate (EN 15461 summation) of every damper design".into(),
+        panels: decay_panels,
+    });
+
     let mut files = Vec::new();
     for f in &figs {
         if f.panels.is_empty() {

@@ -382,6 +382,7 @@ pub fn write(
             d.band_nominal_m[argmax(&m.growth_rate_per_pass)]
         );
     }
+    decay_section(&mut s, d);
     let _ = writeln!(
         s,
         "\n## Mixed traffic: the paper's single step against the evolution with feedback\n"
@@ -517,4 +518,74 @@ pub fn write(
     let path = dir.join("REPORT.md");
     super::write_file(&path, s.as_bytes())?;
     Ok("REPORT.md".into())
+}
+
+/// The decay-rate table: every design's 500–2000 Hz mean with both rail damping models, and
+/// the undamped tracks against the infinite-track route.
+fn decay_section(s: &mut String, d: &PaperData) {
+    if d.decay.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "\n## Track decay rates\n\nVertical decay rate per one-third-octave band (EN 15461 summation, mid-span excitation, 60 m decay track with 16 elements per bay; `docs/decay.md`), Fig. 18. Mean over the 500–2000 Hz bands, dB/m, with the model's stiffness-proportional rail damping (loss factor 0.02·f/1 kHz) and with a constant rail loss factor 0.02 (what measurements assume; the two part above ≈ 2 kHz).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| pads | damper | tuning (Hz) | mean 500–2000 Hz | constant loss factor | 5 kHz band (model / constant) |\n|---|---|---|---|---|---|"
+    );
+    let mean = |v: &[f64], f: &[f64]| {
+        let sel: Vec<f64> = v
+            .iter()
+            .zip(f)
+            .filter(|(_, f)| (**f >= 499.0) && (**f <= 2001.0))
+            .map(|(v, _)| *v)
+            .collect();
+        sel.iter().sum::<f64>() / sel.len().max(1) as f64
+    };
+    for c in &d.decay {
+        let tuning = if c.tuning_hz.is_empty() {
+            "–".to_string()
+        } else {
+            c.tuning_hz
+                .iter()
+                .map(|t| format!("{t:.0}"))
+                .collect::<Vec<_>>()
+                .join(" + ")
+        };
+        let last = |v: &[f64]| v.last().map_or("–".into(), |x| format!("{x:.2}"));
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.2} | {:.2} | {} / {} |",
+            c.pads,
+            c.damper,
+            tuning,
+            c.mean_500_2000_db_per_m,
+            mean(&c.hysteretic_db_per_m, &c.band_centre_hz),
+            last(&c.decay_rate_db_per_m),
+            last(&c.hysteretic_db_per_m)
+        );
+    }
+    for c in d
+        .decay
+        .iter()
+        .filter(|c| c.infinite_track_db_per_m.is_some())
+    {
+        if let Some(inf) = &c.infinite_track_db_per_m {
+            let (mut worst, mut at) = (0.0f64, 0.0);
+            for ((a, b), f) in c.decay_rate_db_per_m.iter().zip(inf).zip(&c.band_centre_hz) {
+                let r = (a / b - 1.0).abs();
+                if r > worst {
+                    worst = r;
+                    at = *f;
+                }
+            }
+            let _ = writeln!(
+                s,
+                "\nCheck, {} pads without dampers: the FE route against the independent infinite-track route (Green's functions on the same discrete supports) differs by at most {:.1} % (at {at:.0} Hz; tolerance 5 % in `tests/decay.rs`: the FE mesh is slightly stiff at the shortest wavelengths).",
+                c.pads,
+                100.0 * worst
+            );
+        }
+    }
 }
