@@ -481,6 +481,45 @@ paths:
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
+  /v1/studies/{id}/charts/{chart}:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+      - name: chart
+        in: path
+        required: true
+        description: A results column name with `.svg`, e.g. `peak_growth_per_pass.svg`.
+        schema: { type: string }
+    get:
+      tags: [studies]
+      operationId: getStudyChart
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: A metric of the study against its first axis as SVG (what the study page shows).
+      description: Mean over the seeds with ± 1 standard deviation bars, one curve per value of the second axis (if any).
+      responses:
+        '200':
+          description: The chart.
+          content:
+            image/svg+xml:
+              schema: { type: string }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /ui/studies/{id}:
+    parameters:
+      - $ref: '#/components/parameters/StudyId'
+    get:
+      tags: [dashboard]
+      operationId: studyPage
+      security: []
+      summary: The dashboard page of a study (HTML shell; its script loads the data).
+      responses:
+        '200':
+          description: The page.
+          content:
+            text/html:
+              schema: { type: string }
+        '404': { $ref: '#/components/responses/Problem' }
   /v1/decay:
     get:
       tags: [results]

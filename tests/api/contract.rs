@@ -29,6 +29,8 @@ const SERVED: &[(&str, &str)] = &[
     ("post", "/v1/studies/{id}/cancel"),
     ("get", "/v1/studies/{id}/events"),
     ("get", "/v1/studies/{id}/results"),
+    ("get", "/v1/studies/{id}/charts/{chart}"),
+    ("get", "/ui/studies/{id}"),
     ("get", "/v1/decay"),
     ("get", "/v1/jobs/{id}/decay"),
     ("get", "/v1/receptance"),

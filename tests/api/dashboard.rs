@@ -488,3 +488,76 @@ fn dashboard_with_a_token_in_a_real_browser() {
     page.take_expected(|t| t.contains("401") && t.contains("/v1/jobs?limit"));
     page.assert_no_problems();
 }
+
+/// The study pages: a bad study in the form shows the service's field error; a study submitted
+/// from the form runs to the end on its page, which shows its progress, the results table (one
+/// row per point) and the metric charts; the list on `/` shows it.
+#[test]
+fn study_pages_in_a_real_browser() {
+    let Some(page) = Page::open() else { return };
+    let tab = &page.tab;
+    let app = App::start();
+    page.goto(&format!("{}/", app.base));
+    let fill = |study: &Value| {
+        tab.evaluate(
+            &format!(
+                "document.getElementById('f-study').value = {}; \
+                 document.getElementById('study-form').requestSubmit(); 'ok'",
+                json!(study.to_string())
+            ),
+            false,
+        )
+        .expect("submit the study form");
+    };
+    let mut study = json!({
+        "name": "browser study",
+        "base": {
+            "traffic": [{ "train": "regional", "share": 1.0 }],
+            "iterations": 2,
+            "passes_per_iteration": 1e4
+        },
+        "axes": [{ "path": "track.padz", "values": ["soft", "stiff"] }],
+        "seeds": 2
+    });
+    fill(&study);
+    wait_true(
+        tab,
+        "document.querySelector('[data-error-for=\"study\"]').textContent.startsWith('axes[0].path')",
+        "the field error of a bad study",
+    );
+    let refused = page.take_expected(|t| t.contains("422"));
+    assert!(refused >= 1, "the refused submission was seen");
+    study["axes"][0]["path"] = json!("track.pads");
+    fill(&study);
+    wait_true(
+        tab,
+        "document.body.dataset.page === 'study' && document.body.dataset.finished === 'succeeded'
+         && document.querySelectorAll('#results-table tbody tr').length === 3
+         && document.querySelectorAll('#study-charts figure[data-rendered=\"1\"]').length === 4",
+        "the study to finish with its table and charts",
+    );
+    assert_eq!(
+        eval_string(
+            tab,
+            "document.getElementById('study-progress-text').textContent"
+        ),
+        "8 of 8 iterations, 6 runs in 4 jobs"
+    );
+    // One curve (mean over seeds) plus its legend sample per chart; bars have no legend.
+    let lines = eval_string(
+        tab,
+        "String(document.querySelector('#study-charts figure[data-metric=\"peak_growth_per_pass\"] svg')
+            .querySelectorAll('polyline[stroke-width=\"2\"]').length)",
+    );
+    assert_eq!(
+        lines, "4",
+        "1 curve + 1 legend sample + 2 spread bars (the baseline has no axis value)"
+    );
+    page.goto(&format!("{}/", app.base));
+    wait_true(
+        tab,
+        "document.querySelectorAll('#study-table tr[data-status=\"succeeded\"]').length === 1",
+        "the study in the list",
+    );
+    page.assert_no_problems();
+}

@@ -28,6 +28,8 @@ use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, JobIdPath};
 use crate::service::reports::{FrequencyQuery, initial_levels, job_decay, job_receptance};
 use crate::service::store::{JobId, SpectraRow, Wheel};
+use crate::service::study_results::study_results;
+use crate::study_chart::metric_figure;
 
 /// Most iteration curves drawn in one panel (more would be unreadable).
 pub const MAX_CURVES: usize = 8;
@@ -84,7 +86,41 @@ impl ChartKind {
 
 /// Routes of the charts.
 pub fn routes() -> Router<AppState> {
-    Router::new().route("/v1/jobs/{id}/charts/{chart}", get(chart))
+    Router::new()
+        .route("/v1/jobs/{id}/charts/{chart}", get(chart))
+        .route("/v1/studies/{id}/charts/{chart}", get(study_chart))
+}
+
+/// `GET /v1/studies/{id}/charts/{metric}.svg`: the metric (a results column) against the first
+/// axis, one curve per value of the second axis (if any), mean ± 1 sd over the seeds — the
+/// figure `railwear study` writes ([`crate::study_chart::metric_figure`]).
+async fn study_chart(
+    State(state): State<AppState>,
+    JobIdPath(id): JobIdPath,
+    ApiPath((_, name)): ApiPath<(String, String)>,
+) -> Result<Response, ApiError> {
+    let metric = name
+        .strip_suffix(".svg")
+        .ok_or_else(|| ApiError::NotFound(format!("chart {name:?} (charts are METRIC.svg)")))?;
+    let row = state.store.study(&id).await?;
+    let results = study_results(&state, &row).await?;
+    let group = (results.axes.len() > 1).then_some(1);
+    let fig = metric_figure(&results, metric, 0, group)
+        .map_err(|e| ApiError::NotFound(format!("chart {name:?}: {e}")))?;
+    let svg = render_svg(&fig, &[], 720, 440)
+        .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?;
+    Ok((
+        StatusCode::OK,
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("image/svg+xml"),
+            ),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
+        ],
+        svg,
+    )
+        .into_response())
 }
 
 /// Indices of at most `max` of `n` items, evenly spaced, first and last included.

@@ -21,6 +21,7 @@ use crate::service::error::ApiError;
 
 const INDEX_HTML: &str = include_str!("assets/index.html");
 const JOB_HTML: &str = include_str!("assets/job.html");
+const STUDY_HTML: &str = include_str!("assets/study.html");
 const APP_JS: &str = include_str!("assets/app.js");
 const STYLE_CSS: &str = include_str!("assets/style.css");
 
@@ -33,6 +34,7 @@ pub fn routes() -> Router<AppState> {
     Router::new()
         .route("/", get(|| async { page(INDEX_HTML) }))
         .route("/ui/jobs/{id}", get(job_page))
+        .route("/ui/studies/{id}", get(study_page))
         .route(
             "/ui/app.js",
             get(|| async { asset("text/javascript; charset=utf-8", APP_JS) }),
@@ -88,6 +90,11 @@ fn asset(content_type: &'static str, body: &'static str) -> Response {
 /// refused here (404, by the extractor) rather than by the API calls the page would make.
 async fn job_page(JobIdPath(_): JobIdPath) -> Response {
     page(JOB_HTML)
+}
+
+/// The study page shell (the script reads the id from the URL; a non-UUID id is a 404).
+async fn study_page(JobIdPath(_): JobIdPath) -> Response {
+    page(STUDY_HTML)
 }
 
 /// The form's defaults: the engine's default job spec (the paper's mixed traffic), so the

@@ -440,7 +440,177 @@ async function jobPage() {
   start();
 }
 
+// ---------------------------------------------------------------------------------------------
+// Studies: list and submit form on the index page, and the study page
+// ---------------------------------------------------------------------------------------------
+
+function studyRow(s) {
+  const link = el("a", { href: "/ui/studies/" + encodeURIComponent(s.id), text: s.name || s.id });
+  const tr = el("tr", { "data-status": s.status }, [
+    el("td", {}, [link]),
+    el("td", {}, [statusBadge(s.status)]),
+    el("td", { text: Math.round(100 * s.progress.fraction) + " %" }),
+    el("td", { text: String(s.progress.runs) }),
+    el("td", { text: fmtTime(s.created_at) }),
+  ]);
+  return tr;
+}
+
+async function refreshStudies() {
+  const body = document.querySelector("#study-table tbody");
+  if (!body) return;
+  try {
+    const page = await getJson("/v1/studies?limit=50");
+    body.replaceChildren(...page.items.map(studyRow));
+    document.getElementById("studies-empty").hidden = page.items.length > 0;
+  } catch (_) {
+    // The job list shows the service's problem; the study list stays as it was.
+  }
+}
+
+async function submitStudy(event) {
+  event.preventDefault();
+  const err = document.querySelector('[data-error-for="study"]');
+  err.textContent = "";
+  let body;
+  try {
+    body = JSON.parse(document.getElementById("f-study").value);
+  } catch (e) {
+    err.textContent = "not JSON: " + e.message;
+    return;
+  }
+  try {
+    const res = await request("/v1/studies", {
+      method: "POST",
+      headers: { "content-type": "application/json" },
+      body: JSON.stringify(body),
+    });
+    const s = await res.json();
+    window.location.assign("/ui/studies/" + encodeURIComponent(s.id));
+  } catch (e) {
+    const p = e instanceof ApiProblem ? e.problem : {};
+    err.textContent = (p.field ? p.field + ": " : "") + e.message;
+  }
+}
+
+const study = { id: "", results: null, charted: false };
+
+function fmtStat(stat, scale) {
+  if (!stat) return "–";
+  const d = (v) => (Math.abs(v * scale) >= 100 ? (v * scale).toFixed(0) : (v * scale).toPrecision(3));
+  return d(stat.mean) + " ± " + d(stat.sd);
+}
+
+function scaleOf(unit) {
+  if (unit === "1/wheel passage") return [1e6, "10⁻⁶/passage"];
+  if (unit === "wheel passages") return [1e-6, "10⁶ passages"];
+  return [1, unit];
+}
+
+function showResults(r) {
+  const head = document.querySelector("#results-table thead");
+  const body = document.querySelector("#results-table tbody");
+  const cols = r.columns.map((c) => [c[0], ...scaleOf(c[1])]);
+  head.replaceChildren(el("tr", {}, [
+    el("th", { text: "point" }),
+    ...r.axes.map((a) => el("th", { text: a })),
+    el("th", { text: "runs" }),
+    el("th", { text: "actual tuning (Hz)" }),
+    ...cols.map((c) => el("th", { text: c[0] + " (" + c[2] + ")" })),
+  ]));
+  body.replaceChildren(...r.rows.map((row) => el("tr", { "data-point": String(row.point) }, [
+    el("td", { text: row.baseline ? row.point + " (baseline)" : String(row.point) }),
+    ...r.axes.map((_, i) => el("td", {
+      text: i < row.values.length ? (typeof row.values[i] === "string" ? row.values[i] : JSON.stringify(row.values[i])) : "–",
+    })),
+    el("td", { text: row.succeeded + "/" + row.runs + (row.problems.length ? " — " + row.problems.join("; ") : "") }),
+    el("td", { text: row.track.absorber_natural_frequency_hz ? row.track.absorber_natural_frequency_hz.toFixed(0) : "–" }),
+    ...row.metrics.map((m, i) => el("td", {
+      text: fmtStat(m.stat, cols[i][1]) + (m.beyond_spread ? " *" : ""),
+    })),
+  ])));
+}
+
+async function loadStudyChart(figure, metric) {
+  const plot = figure.querySelector(".plot");
+  try {
+    const res = await request("/v1/studies/" + encodeURIComponent(study.id) + "/charts/" + encodeURIComponent(metric) + ".svg");
+    const doc = new DOMParser().parseFromString(await res.text(), "image/svg+xml");
+    if (doc.documentElement.nodeName !== "svg") throw new Error("not an SVG document");
+    plot.replaceChildren(document.importNode(doc.documentElement, true));
+    figure.dataset.rendered = "1";
+  } catch (e) {
+    plot.replaceChildren(el("p", { class: "error", text: "Chart unavailable: " + e.message }));
+    figure.dataset.rendered = "error";
+  }
+}
+
+async function showStudyCharts(r) {
+  const box = document.getElementById("study-charts");
+  const metrics = ["peak_growth_per_pass", "final_exceedance_db", "passes_to_limit", "decay_rate_500_2000_db_per_m"]
+    .filter((m) => r.columns.some((c) => c[0] === m));
+  const figures = metrics.map((m) => el("figure", { class: "chart card", "data-metric": m }, [
+    el("figcaption", { text: m }),
+    el("div", { class: "plot" }),
+  ]));
+  box.replaceChildren(...figures);
+  await Promise.all(figures.map((f) => loadStudyChart(f, f.dataset.metric)));
+}
+
+async function studyPage() {
+  study.id = decodeURIComponent(window.location.pathname.split("/").pop());
+  const base = "/v1/studies/" + encodeURIComponent(study.id);
+  document.getElementById("study-csv").href = base + "/results?format=csv";
+  document.getElementById("study-json").href = base + "/results";
+  const refresh = async () => {
+    try {
+      const s = await getJson(base);
+      document.getElementById("study-name").textContent = s.name || s.id;
+      const badge = document.getElementById("study-status");
+      badge.textContent = s.status;
+      badge.className = "status " + s.status;
+      document.body.dataset.status = s.status;
+      const p = s.progress;
+      document.getElementById("study-progress").value = p.fraction;
+      document.getElementById("study-progress-text").textContent =
+        p.iterations_done + " of " + p.iterations + " iterations, " + p.runs + " runs in " + p.jobs + " jobs";
+      document.getElementById("study-cancel").hidden = TERMINAL.has(s.status);
+      const r = await getJson(base + "/results");
+      showResults(r);
+      if (TERMINAL.has(s.status) && !study.charted) {
+        study.charted = true;
+        await showStudyCharts(r);
+        document.body.dataset.finished = s.status;
+      }
+      return TERMINAL.has(s.status);
+    } catch (e) {
+      const err = document.getElementById("study-error");
+      err.textContent = e instanceof ApiProblem && e.status === 404 ? "No such study." : "Cannot load the study: " + e.message;
+      err.hidden = false;
+      return true;
+    }
+  };
+  const loop = async () => {
+    if (!(await refresh())) setTimeout(loop, 1000);
+  };
+  setupToken(loop);
+  document.getElementById("study-cancel").addEventListener("click", async () => {
+    try {
+      await request(base + "/cancel", { method: "POST" });
+    } catch (e) {
+      document.getElementById("study-error").textContent = "Cancel failed: " + e.message;
+      document.getElementById("study-error").hidden = false;
+    }
+  });
+  loop();
+}
+
 document.addEventListener("DOMContentLoaded", () => {
-  if (document.body.dataset.page === "jobs") jobsPage();
-  else if (document.body.dataset.page === "job") jobPage();
+  if (document.body.dataset.page === "jobs") {
+    jobsPage();
+    document.getElementById("study-form").addEventListener("submit", submitStudy);
+    refreshStudies();
+    setInterval(refreshStudies, 2000);
+  } else if (document.body.dataset.page === "job") jobPage();
+  else if (document.body.dataset.page === "study") studyPage();
 });
