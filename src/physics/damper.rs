@@ -172,11 +172,6 @@ impl DamperDesign {
             DamperDesign::TwoFrequency => "two_frequency",
         }
     }
-
-    /// Parses a snake_case name.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|d| d.name() == name)
-    }
 }
 
 /// How the Maxwell elements enter the equations of motion.

@@ -117,11 +117,6 @@ impl Pads {
             Pads::Stiff => "stiff",
         }
     }
-
-    /// Parses a name.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|p| p.name() == name)
-    }
 }
 
 /// Every parameter of the track model. `Default` is the paper's track with soft pads and no
@@ -713,11 +708,6 @@ impl TrackModel {
         let (_, s) = self.element_at(x_m);
         self.rail_section
             .local_static_flexibility(self.element_length_m, s)
-    }
-
-    /// Static stiffness (Maxwell elements relaxed: they carry no static force), dense.
-    pub fn static_stiffness_dense(&self) -> faer::Mat<f64> {
-        self.stiffness.to_dense()
     }
 }
 

@@ -269,6 +269,7 @@ const PUBLIC: &[&str] = &[
     "/openapi.yaml",
     "/",
     "/ui/jobs/{id}",
+    "/ui/studies/{id}",
     "/ui/app.js",
     "/ui/style.css",
     "/ui/defaults.json",
