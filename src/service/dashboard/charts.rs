@@ -91,6 +91,22 @@ pub fn routes() -> Router<AppState> {
         .route("/v1/studies/{id}/charts/{chart}", get(study_chart))
 }
 
+/// An SVG chart response (never cached: the charts follow the stored iterations).
+fn svg_response(svg: String) -> Response {
+    (
+        StatusCode::OK,
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("image/svg+xml"),
+            ),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
+        ],
+        svg,
+    )
+        .into_response()
+}
+
 /// `GET /v1/studies/{id}/charts/{metric}.svg`: the metric (a results column) against the first
 /// axis, one curve per value of the second axis (if any), mean ± 1 sd over the seeds — the
 /// figure `railwear study` writes ([`crate::study_chart::metric_figure`]).
@@ -109,18 +125,7 @@ async fn study_chart(
         .map_err(|e| ApiError::NotFound(format!("chart {name:?}: {e}")))?;
     let svg = render_svg(&fig, &[], 720, 440)
         .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?;
-    Ok((
-        StatusCode::OK,
-        [
-            (
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("image/svg+xml"),
-            ),
-            (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
-        ],
-        svg,
-    )
-        .into_response())
+    Ok(svg_response(svg))
 }
 
 /// Indices of at most `max` of `n` items, evenly spaced, first and last included.
@@ -398,18 +403,7 @@ async fn chart(
     let nominal = nominal_centres_m();
     let svg = render_svg(&fig, &nominal, SIZE.0, SIZE.1)
         .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?;
-    Ok((
-        StatusCode::OK,
-        [
-            (
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("image/svg+xml"),
-            ),
-            (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
-        ],
-        svg,
-    )
-        .into_response())
+    Ok(svg_response(svg))
 }
 
 #[cfg(test)]

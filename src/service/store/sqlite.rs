@@ -55,6 +55,32 @@ fn job_columns_of_j() -> String {
         .join(", ")
 }
 
+/// The row stored earlier under an idempotency key (`sql` selects by it), if any.
+async fn replayed<T>(
+    tx: &mut Transaction<'static, Sqlite>,
+    sql: String,
+    key: &str,
+    decode: fn(&sqlx::sqlite::SqliteRow) -> Result<T, sqlx::Error>,
+) -> Result<Option<T>, StoreError> {
+    let existing = sqlx::query(sqlx::AssertSqlSafe(sql))
+        .bind(key.to_string())
+        .fetch_optional(&mut **tx)
+        .await?;
+    Ok(existing.as_ref().map(decode).transpose()?)
+}
+
+/// An idempotent replay answers the earlier row only for the same normalised body; the same
+/// key with another body is a [`StoreError::Conflict`].
+fn same_body<T>(row: T, body: &str, spec: fn(&T) -> &String) -> Result<T, StoreError> {
+    if spec(&row) == body {
+        Ok(row)
+    } else {
+        Err(StoreError::Conflict(
+            "this Idempotency-Key was used with another request body".to_string(),
+        ))
+    }
+}
+
 fn job_from_row(r: &sqlx::sqlite::SqliteRow) -> Result<JobRow, sqlx::Error> {
     let status: String = r.try_get("status")?;
     Ok(JobRow {
@@ -152,20 +178,9 @@ impl Store {
         let mut tx = self.write_tx().await?;
         if let Some(key) = &job.idempotency_key {
             let sql = format!("SELECT {JOB_COLUMNS} FROM jobs WHERE idempotency_key = ?");
-            let existing = sqlx::query(sqlx::AssertSqlSafe(sql))
-                .bind(key.clone())
-                .fetch_optional(&mut *tx)
-                .await?;
-            if let Some(row) = existing {
-                let row = job_from_row(&row)?;
+            if let Some(row) = replayed(&mut tx, sql, key, job_from_row).await? {
                 tx.rollback().await?;
-                return if row.spec_json == job.spec_json {
-                    Ok(Inserted::Existing(row))
-                } else {
-                    Err(StoreError::Conflict(
-                        "this Idempotency-Key was used with another request body".to_string(),
-                    ))
-                };
+                return same_body(row, &job.spec_json, |r| &r.spec_json).map(Inserted::Existing);
             }
         }
         if let Some(max) = job.max_queued {
@@ -429,20 +444,10 @@ impl Store {
         let mut tx = self.write_tx().await?;
         if let Some(key) = &study.idempotency_key {
             let sql = format!("SELECT {STUDY_COLUMNS} FROM studies WHERE idempotency_key = ?");
-            let existing = sqlx::query(sqlx::AssertSqlSafe(sql))
-                .bind(key.clone())
-                .fetch_optional(&mut *tx)
-                .await?;
-            if let Some(row) = existing {
-                let row = study_from_row(&row)?;
+            if let Some(row) = replayed(&mut tx, sql, key, study_from_row).await? {
                 tx.rollback().await?;
-                return if row.spec_json == study.spec_json {
-                    Ok(StudyInserted::Existing(row))
-                } else {
-                    Err(StoreError::Conflict(
-                        "this Idempotency-Key was used with another request body".to_string(),
-                    ))
-                };
+                return same_body(row, &study.spec_json, |r| &r.spec_json)
+                    .map(StudyInserted::Existing);
             }
         }
         let now = now_ms();
