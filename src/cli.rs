@@ -49,8 +49,11 @@ enum Command {
     Study(StudyArgs),
     /// Reproduce the seed paper: figures (SVG), data (JSON) and a claim-by-claim REPORT.md.
     Paper(crate::report::PaperArgs),
-    /// Run the HTTP job service (SQLite queue, REST API under /v1, live progress).
+    /// Run the HTTP job service (REST API under /v1, live progress; SQLite file or shared
+    /// PostgreSQL queue).
     Serve(crate::service::config::ServeArgs),
+    /// Run workers only, on a PostgreSQL queue shared with `serve` nodes (no API).
+    Worker(crate::service::config::WorkerArgs),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -648,6 +651,7 @@ pub fn main() -> ExitCode {
         Command::Study(args) => run_study(&args),
         Command::Paper(args) => crate::report::run(args),
         Command::Serve(args) => crate::service::run(args),
+        Command::Worker(args) => crate::service::run_worker(args),
     }
 }
 

@@ -39,7 +39,8 @@ pub struct AppState {
     pub hub: EventHub,
     /// Settings.
     pub config: Arc<ServeArgs>,
-    /// CPU permits (`--workers`) shared by job iterations and receptance requests.
+    /// CPU permits (`--workers`, at least one) shared by job iterations and receptance
+    /// requests.
     pub cpu: Arc<Semaphore>,
     /// Cancelled when the service shuts down.
     pub shutdown: CancellationToken,
@@ -61,7 +62,7 @@ impl AppState {
         Self {
             store,
             hub: EventHub::new(),
-            cpu: Arc::new(Semaphore::new(config.workers as usize)),
+            cpu: Arc::new(Semaphore::new(config.workers.max(1) as usize)),
             auth: Arc::new(Auth::from_config(&config)),
             contexts: Arc::new(ContextCache::new(config.track_cache_entries as usize)),
             reports: Arc::new(Reports::new(config.report_cache_entries as usize)),
@@ -98,6 +99,21 @@ pub fn router(state: AppState) -> Router {
             super::auth::require_token,
         ))
         .layer(TraceLayer::new_for_http())
+        .layer(from_fn_with_state(
+            state.clone(),
+            super::metrics::track_http,
+        ))
+        .with_state(state)
+}
+
+/// The health port of `railwear worker --health-bind`: `/healthz`, `/readyz` (the store
+/// answers and every worker loop runs) and `/metrics`, without authentication.
+pub fn health_router(state: AppState) -> Router {
+    Router::new()
+        .route("/metrics", get(super::metrics::metrics_handler))
+        .merge(super::routes::health::probes())
+        .fallback(|| async { ApiError::NotFound("route".to_string()) })
+        .layer(map_response(ensure_problem))
         .layer(from_fn_with_state(
             state.clone(),
             super::metrics::track_http,

@@ -51,15 +51,19 @@ pub struct ConfigError(pub String);
 /// `railwear serve`: the HTTP job service (SQLite queue, REST API under /v1, live progress).
 #[derive(clap::Args, Debug, Clone)]
 pub struct ServeArgs {
-    /// SQLite database URL or path (created if missing; migrations run at start-up).
+    /// The store: an SQLite URL or path (the default; created if missing) or a PostgreSQL URL
+    /// `postgres://USER:PASSWORD@HOST:PORT/DB` shared by any number of `serve` and `worker`
+    /// processes. The backend's migrations run at start-up.
     #[arg(long, env = "RAILWEAR_DB", default_value = "sqlite://railwear.db")]
     pub db: String,
     /// Address to listen on.
     #[arg(long, env = "RAILWEAR_BIND", default_value = "127.0.0.1:8080")]
     pub bind: SocketAddr,
-    /// Jobs computed at once; also the bound on blocking CPU threads (1 to 64).
+    /// Jobs computed at once by this process (0 to 64; 0: an API-only node, the jobs are
+    /// computed by `railwear worker` processes on the same PostgreSQL database); also the
+    /// bound on blocking CPU threads (at least one, for receptance and decay requests).
     #[arg(long, env = "RAILWEAR_WORKERS", default_value_t = 1,
-          value_parser = clap::value_parser!(u32).range(1..=64))]
+          value_parser = clap::value_parser!(u32).range(0..=64))]
     pub workers: u32,
     /// Lease of a running job, s: renewed by a heartbeat every third of it; a job whose
     /// lease expired (its worker died) is re-queued by the reaper (1 to 3600).
@@ -88,6 +92,11 @@ pub struct ServeArgs {
     #[arg(long, env = "RAILWEAR_READ_CONNECTIONS", default_value_t = 4,
           value_parser = clap::value_parser!(u32).range(1..=64))]
     pub read_connections: u32,
+    /// PostgreSQL: connections of this process's pool (2 to 256; API requests, worker writes
+    /// and the reaper share it, the change listener holds one more).
+    #[arg(long, env = "RAILWEAR_DB_CONNECTIONS", default_value_t = 8,
+          value_parser = clap::value_parser!(u32).range(2..=256))]
+    pub db_connections: u32,
     /// SQLite busy timeout, ms.
     #[arg(long, env = "RAILWEAR_BUSY_TIMEOUT_MS", default_value_t = 5000)]
     pub busy_timeout_ms: u64,
@@ -170,6 +179,7 @@ impl ServeArgs {
             body_limit: 256 * 1024,
             request_timeout_secs: 30,
             read_connections: 4,
+            db_connections: 8,
             busy_timeout_ms: 5000,
             poll_ms: 1000,
             log: "info".to_string(),
@@ -202,6 +212,14 @@ impl ServeArgs {
                 )));
             }
         }
+        if self.workers == 0 && !super::store::is_postgres_url(&self.db) {
+            return Err(ConfigError(
+                "--workers 0 (RAILWEAR_WORKERS) is an API-only node: it needs a PostgreSQL \
+                 --db shared with `railwear worker` processes (on SQLite nothing would run \
+                 the jobs)"
+                    .to_string(),
+            ));
+        }
         if self.protect_reads && self.api_token.is_none() {
             return Err(ConfigError(
                 "--protect-reads (RAILWEAR_PROTECT_READS) needs --api-token \
@@ -215,5 +233,89 @@ impl ServeArgs {
     /// The lease duration, ms.
     pub fn lease_ms(&self) -> i64 {
         (self.lease_secs.saturating_mul(1000)).min(i64::MAX as u64) as i64
+    }
+}
+
+/// `railwear worker`: claims and computes jobs of a shared PostgreSQL store, with no API.
+/// Run any number of these, on any machines, beside one or more `railwear serve` nodes on the
+/// same database; SIGTERM hands the running jobs back, and a worker that dies is recovered
+/// by lease expiry on another.
+#[derive(clap::Args, Debug, Clone)]
+pub struct WorkerArgs {
+    /// The PostgreSQL store, `postgres://USER:PASSWORD@HOST:PORT/DB` (the one the API nodes
+    /// use; migrations run at start-up).
+    #[arg(long, env = "RAILWEAR_DB")]
+    pub db: String,
+    /// Jobs computed at once by this process (1 to 64); also the bound on its blocking CPU
+    /// threads.
+    #[arg(long, env = "RAILWEAR_CONCURRENCY", default_value_t = 1,
+          value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub concurrency: u32,
+    /// Serve `GET /healthz`, `/readyz` and `/metrics` on this address (no API); unset: no
+    /// listener at all.
+    #[arg(long, env = "RAILWEAR_HEALTH_BIND", value_name = "ADDR")]
+    pub health_bind: Option<SocketAddr>,
+    /// Lease of a running job, s (as `serve --lease-secs`; use one value for every process
+    /// on a database).
+    #[arg(long, env = "RAILWEAR_LEASE_SECS", default_value_t = 30,
+          value_parser = clap::value_parser!(u64).range(1..=3600))]
+    pub lease_secs: u64,
+    /// Finished jobs are deleted this many hours after they finished by this process's
+    /// reaper; 0 keeps them forever (as `serve --retention-hours`).
+    #[arg(long, env = "RAILWEAR_RETENTION_HOURS", default_value_t = 168)]
+    pub retention_hours: u64,
+    /// On SIGTERM or Ctrl-C: seconds to let running iterations finish and hand the jobs back.
+    #[arg(long, env = "RAILWEAR_GRACE_SECS", default_value_t = 10)]
+    pub grace_secs: u64,
+    /// Idle poll interval with nothing to claim, ms (notifications wake it at once).
+    #[arg(long, env = "RAILWEAR_POLL_MS", default_value_t = 1000)]
+    pub poll_ms: u64,
+    /// Connections of this process's pool (2 to 256).
+    #[arg(long, env = "RAILWEAR_DB_CONNECTIONS", default_value_t = 8,
+          value_parser = clap::value_parser!(u32).range(2..=256))]
+    pub db_connections: u32,
+    /// Track contexts (FE model + modal basis) kept in memory (1 to 1024).
+    #[arg(long, env = "RAILWEAR_TRACK_CACHE_ENTRIES", default_value_t = 16,
+          value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub track_cache_entries: u32,
+    /// Log filter (tracing `EnvFilter` syntax).
+    #[arg(long, env = "RAILWEAR_LOG", default_value = "info")]
+    pub log: String,
+    /// Log line format on stderr: `text` or `json`.
+    #[arg(long, env = "RAILWEAR_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
+    pub log_format: LogFormat,
+}
+
+impl WorkerArgs {
+    /// Checks what clap cannot: a worker needs a PostgreSQL store (an SQLite file belongs to
+    /// the one `serve` process that opened it).
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if !super::store::is_postgres_url(&self.db) {
+            return Err(ConfigError(
+                "--db (RAILWEAR_DB) of `railwear worker` must be a PostgreSQL URL \
+                 (postgres://USER:PASSWORD@HOST:PORT/DB) shared with the API nodes; with an \
+                 SQLite file, run `railwear serve --workers N` instead"
+                    .to_string(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The settings of the shared service core for this worker (the API-only settings keep
+    /// their defaults and are not used).
+    pub fn serve_args(&self) -> ServeArgs {
+        ServeArgs {
+            workers: self.concurrency,
+            lease_secs: self.lease_secs,
+            retention_hours: self.retention_hours,
+            grace_secs: self.grace_secs,
+            poll_ms: self.poll_ms,
+            db_connections: self.db_connections,
+            track_cache_entries: self.track_cache_entries,
+            log: self.log.clone(),
+            log_format: self.log_format,
+            metrics_bind: self.health_bind,
+            ..ServeArgs::with_db(self.db.clone())
+        }
     }
 }

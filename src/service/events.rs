@@ -3,6 +3,9 @@
 //! The database is the source of truth: a notification only says "job X changed", and each
 //! subscriber re-reads what it has not sent yet. A lagging subscriber therefore loses
 //! nothing (it re-reads), and a reconnect with `Last-Event-ID` resumes from the store.
+//! Changes made by other processes (on PostgreSQL) arrive through [`super::notify`]; when
+//! its listener reconnects it sends [`Change::Any`], because notifications sent while it
+//! was away are lost, and every subscriber re-reads.
 
 use std::sync::Arc;
 
@@ -13,10 +16,19 @@ use super::store::JobId;
 /// Capacity of the broadcast channel (a lagging receiver simply re-reads the store).
 const CAPACITY: usize = 1024;
 
+/// What changed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Change {
+    /// This job (a new iteration or status).
+    Job(JobId),
+    /// Possibly any job (notifications may have been missed): re-read.
+    Any,
+}
+
 /// The per-process hub (cheap to clone).
 #[derive(Clone, Debug)]
 pub struct EventHub {
-    changed: broadcast::Sender<JobId>,
+    changed: broadcast::Sender<Change>,
     submitted: Arc<Notify>,
 }
 
@@ -39,11 +51,18 @@ impl EventHub {
     /// Tells subscribers that job `id` changed (new iteration or status).
     pub fn job_changed(&self, id: &JobId) {
         // No receiver is fine: nobody is watching.
-        let _ = self.changed.send(*id);
+        let _ = self.changed.send(Change::Job(*id));
+    }
+
+    /// Tells every subscriber to re-read (changes may have been missed) and wakes idle
+    /// workers.
+    pub fn resync(&self) {
+        let _ = self.changed.send(Change::Any);
+        self.submitted.notify_waiters();
     }
 
     /// A receiver of job changes; subscribe *before* reading the store so no change is missed.
-    pub fn subscribe(&self) -> broadcast::Receiver<JobId> {
+    pub fn subscribe(&self) -> broadcast::Receiver<Change> {
         self.changed.subscribe()
     }
 
@@ -71,7 +90,7 @@ pub enum Woken {
 /// Waits until `rx` reports a job for which `watched` is true (or lags), `poll` passes — the
 /// fallback re-read in case a notification was missed — or `shutdown` is cancelled.
 pub async fn wait_for_change(
-    rx: &mut broadcast::Receiver<JobId>,
+    rx: &mut broadcast::Receiver<Change>,
     watched: impl Fn(&JobId) -> bool,
     poll: std::time::Duration,
     shutdown: &tokio_util::sync::CancellationToken,
@@ -83,7 +102,8 @@ pub async fn wait_for_change(
             _ = shutdown.cancelled() => return Woken::Stop,
             _ = &mut deadline => return Woken::Reread,
             msg = rx.recv() => match msg {
-                Ok(id) if watched(&id) => return Woken::Reread,
+                Ok(Change::Any) => return Woken::Reread,
+                Ok(Change::Job(id)) if watched(&id) => return Woken::Reread,
                 Ok(_) => {}
                 Err(broadcast::error::RecvError::Lagged(_)) => return Woken::Reread,
                 Err(broadcast::error::RecvError::Closed) => return Woken::Stop,

@@ -1,14 +1,18 @@
-//! `railwear serve`: the HTTP job service. A durable SQLite queue of evolution jobs, workers
-//! that run them on blocking threads and store every iteration exactly once, and a REST API
-//! under `/v1` (problem+json errors, SSE progress, spectra matrices) described by
-//! `api/openapi.yaml`.
+//! `railwear serve` and `railwear worker`: the HTTP job service. A durable queue of evolution
+//! jobs (an embedded SQLite file, or a PostgreSQL database shared by any number of processes
+//! on any machines), workers that run them on blocking threads and store every iteration
+//! exactly once, and a REST API under `/v1` (problem+json errors, SSE progress, spectra
+//! matrices) described by `api/openapi.yaml`. `serve` is the API with `--workers` workers in
+//! the same process (0: API only); `worker` is workers only, with an optional health and
+//! metrics port.
 //!
 //! Depends on [`crate::engine`] and [`crate::physics`]; nothing depends on it.
 //!
 //! Layout: [`app`] (the composition root: state and router), [`config`] (flags and
-//! environment), [`store`] (domain types and errors; the SQLite implementation), [`queue`]
-//! (claim, heartbeat, fence, reap), [`worker`] (engine on blocking threads), [`events`]
-//! (change notifications), [`routes`] (one module per resource), [`dashboard`] (pages and
+//! environment), [`store`] (domain types and errors; the SQLite and PostgreSQL
+//! implementations), [`queue`] (claim, heartbeat, fence, reap), [`worker`] (engine on
+//! blocking threads), [`events`] (change notifications in this process), [`notify`] (changes
+//! made by other processes, via PostgreSQL `LISTEN`), [`routes`] (one module per resource), [`dashboard`] (pages and
 //! charts), [`reports`] (typed caches of computed receptances and spectra), [`extract`]
 //! (typed ids, pagination, problem+json extractors), [`error`] (problem+json), [`auth`]
 //! (bearer token), [`metrics`] (Prometheus).
@@ -21,6 +25,7 @@ pub mod error;
 pub mod events;
 pub mod extract;
 pub mod metrics;
+pub mod notify;
 pub mod queue;
 pub mod reports;
 pub mod routes;
@@ -38,7 +43,7 @@ use tokio_util::sync::CancellationToken;
 use tokio_util::task::TaskTracker;
 
 pub use app::AppState;
-use config::{ConfigError, LogFormat, ServeArgs};
+use config::{ConfigError, LogFormat, ServeArgs, WorkerArgs};
 use metrics::Metrics;
 use store::{Store, StoreError};
 
@@ -56,9 +61,9 @@ pub enum LaunchError {
     Io(#[from] std::io::Error),
 }
 
-/// A running service.
+/// A running service (`serve`) or worker process (`worker`, which has no API address).
 pub struct Service {
-    addr: SocketAddr,
+    addr: Option<SocketAddr>,
     metrics_addr: Option<SocketAddr>,
     tracker: TaskTracker,
     store: Store,
@@ -66,8 +71,8 @@ pub struct Service {
 }
 
 impl Service {
-    /// The address the API listens on.
-    pub fn addr(&self) -> SocketAddr {
+    /// The address the API listens on (`None` for a worker process).
+    pub fn addr(&self) -> Option<SocketAddr> {
         self.addr
     }
 
@@ -95,10 +100,10 @@ impl Service {
 }
 
 /// Starts the service on `listener`: checks the settings, opens and migrates the store,
-/// re-queues expired leases, starts `--workers` workers, the reaper, the HTTP server and, with
-/// `--metrics-bind`, the metrics listener. Everything stops when `shutdown` is cancelled:
-/// workers stop claiming and hand back their job after the running iteration, SSE streams
-/// end, the servers drain.
+/// starts `--workers` workers, the reaper, the change listener (PostgreSQL), the HTTP server
+/// and, with `--metrics-bind`, the metrics listener. Everything stops when `shutdown` is
+/// cancelled: workers stop claiming and hand back their job after the running iteration, SSE
+/// streams end, the servers drain.
 pub async fn launch(
     listener: TcpListener,
     config: ServeArgs,
@@ -106,6 +111,52 @@ pub async fn launch(
 ) -> Result<Service, LaunchError> {
     config.validate()?;
     let addr = listener.local_addr()?;
+    let (state, tracker, metrics_addr) =
+        start_core(config, shutdown.clone(), app::metrics_router).await?;
+    let app = app::router(state.clone());
+    tracker.spawn(serve(listener, app, shutdown, "server"));
+    tracker.close();
+    tracing::info!(%addr, metrics = ?metrics_addr, store = state.store.backend(),
+        "railwear service listening");
+    Ok(Service {
+        addr: Some(addr),
+        metrics_addr,
+        tracker,
+        store: state.store.clone(),
+        metrics: state.metrics.clone(),
+    })
+}
+
+/// Starts a worker process: the store, `--concurrency` workers, the reaper, the change
+/// listener and, with `--health-bind`, a listener serving `/healthz`, `/readyz` and
+/// `/metrics` — no API. Stops like [`launch`].
+pub async fn launch_worker(
+    args: WorkerArgs,
+    shutdown: CancellationToken,
+) -> Result<Service, LaunchError> {
+    args.validate()?;
+    let (state, tracker, health_addr) =
+        start_core(args.serve_args(), shutdown, app::health_router).await?;
+    tracker.close();
+    tracing::info!(workers = state.config.workers, health = ?health_addr,
+        store = state.store.backend(), "railwear worker started");
+    Ok(Service {
+        addr: None,
+        metrics_addr: health_addr,
+        tracker,
+        store: state.store.clone(),
+        metrics: state.metrics.clone(),
+    })
+}
+
+/// What `serve` and `worker` share: the store, the state, the reaper, the workers, the change
+/// listener and the optional side listener (`side`: metrics, or a worker's health port);
+/// returns its address.
+async fn start_core(
+    config: ServeArgs,
+    shutdown: CancellationToken,
+    side: fn(AppState) -> axum::Router,
+) -> Result<(AppState, TaskTracker, Option<SocketAddr>), LaunchError> {
     let metrics_listener = match config.metrics_bind {
         Some(a) => Some(TcpListener::bind(a).await?),
         None => None,
@@ -115,28 +166,23 @@ pub async fn launch(
         .map(TcpListener::local_addr)
         .transpose()?;
     let store = Store::open(&config).await?;
-    let state = AppState::new(store.clone(), config, shutdown.clone());
-    let metrics = state.metrics.clone();
+    let state = AppState::new(store, config, shutdown.clone());
     let tracker = TaskTracker::new();
     tracker.spawn(worker::reaper_loop(state.clone()));
     for i in 0..state.config.workers {
         tracker.spawn(worker::worker_loop(state.clone(), i));
     }
-    if let Some(ml) = metrics_listener {
-        let app = app::metrics_router(state.clone());
-        tracker.spawn(serve(ml, app, shutdown.clone(), "metrics server"));
+    if let Some(pg) = state.store.postgres() {
+        tracker.spawn(notify::listen_loop(
+            pg.clone(),
+            state.hub.clone(),
+            shutdown.clone(),
+        ));
     }
-    let app = app::router(state);
-    tracker.spawn(serve(listener, app, shutdown.clone(), "server"));
-    tracker.close();
-    tracing::info!(%addr, metrics = ?metrics_addr, "railwear service listening");
-    Ok(Service {
-        addr,
-        metrics_addr,
-        tracker,
-        store,
-        metrics,
-    })
+    if let Some(ml) = metrics_listener {
+        tracker.spawn(serve(ml, side(state.clone()), shutdown, "metrics server"));
+    }
+    Ok((state, tracker, metrics_addr))
 }
 
 /// Serves `app` on `listener` until `shutdown`, then drains.
@@ -220,15 +266,59 @@ fn init_logs(args: &ServeArgs) {
 
 /// `railwear serve`: runs until SIGTERM or Ctrl-C, then shuts down within `--grace-secs`.
 /// Prints `railwear: listening on http://ADDR` on stderr once the API is up (as a JSON
-/// object's `fields.message` with `--log-format json`). Inconsistent settings exit with
-/// status 2 before anything starts.
+/// object's `fields.message` with `--log-format json`). Inconsistent settings and a store
+/// that cannot be opened (an unreachable server, a bad URL) exit with status 2, in one line.
 pub fn run(args: ServeArgs) -> ExitCode {
-    let format = args.log_format;
     if let Err(e) = args.validate() {
-        announce(format, "ERROR", &e.to_string());
+        announce(args.log_format, "ERROR", &e.to_string());
         return ExitCode::from(2);
     }
-    init_logs(&args);
+    let bind = args.bind;
+    let settings = args.clone();
+    run_until_signal(&settings, move |shutdown| async move {
+        let listener = TcpListener::bind(bind)
+            .await
+            .map_err(|e| (ExitCode::FAILURE, format!("cannot listen on {bind}: {e}")))?;
+        launch(listener, args, shutdown)
+            .await
+            .map_err(launch_failure)
+    })
+}
+
+/// `railwear worker`: claims and computes jobs of a shared PostgreSQL store until SIGTERM or
+/// Ctrl-C (then hands its jobs back within `--grace-secs`); the same exit statuses as
+/// [`run`].
+pub fn run_worker(args: WorkerArgs) -> ExitCode {
+    if let Err(e) = args.validate() {
+        announce(args.log_format, "ERROR", &e.to_string());
+        return ExitCode::from(2);
+    }
+    let settings = args.serve_args();
+    run_until_signal(&settings, move |shutdown| async move {
+        launch_worker(args, shutdown).await.map_err(launch_failure)
+    })
+}
+
+/// The exit status and message of a failed start: the settings or the store are the
+/// operator's to fix (2); anything else (a port in use) is 1.
+fn launch_failure(e: LaunchError) -> (ExitCode, String) {
+    let code = match e {
+        LaunchError::Config(_) | LaunchError::Store(_) => ExitCode::from(2),
+        LaunchError::Io(_) => ExitCode::FAILURE,
+    };
+    let one_line = e.to_string().replace('\n', " ");
+    (code, one_line)
+}
+
+/// Runs a process started by `start` until SIGTERM or Ctrl-C, then cancels it and waits up to
+/// `--grace-secs` (exit 0), or exits with 3 if work is still in flight.
+fn run_until_signal<F, Fut>(args: &ServeArgs, start: F) -> ExitCode
+where
+    F: FnOnce(CancellationToken) -> Fut,
+    Fut: std::future::Future<Output = Result<Service, (ExitCode, String)>>,
+{
+    let format = args.log_format;
+    init_logs(args);
     let runtime = match tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .max_blocking_threads(args.workers as usize + 8)
@@ -245,34 +335,27 @@ pub fn run(args: ServeArgs) -> ExitCode {
         }
     };
     let grace = Duration::from_secs(args.grace_secs);
+    let workers = args.workers;
     let code = runtime.block_on(async move {
-        let listener = match TcpListener::bind(args.bind).await {
-            Ok(l) => l,
-            Err(e) => {
-                announce(
-                    format,
-                    "ERROR",
-                    &format!("cannot listen on {}: {e}", args.bind),
-                );
-                return ExitCode::FAILURE;
-            }
-        };
         let shutdown = CancellationToken::new();
-        let service = match launch(listener, args, shutdown.clone()).await {
+        let service = match start(shutdown.clone()).await {
             Ok(s) => s,
-            Err(e) => {
-                announce(format, "ERROR", &e.to_string());
-                return ExitCode::FAILURE;
+            Err((code, message)) => {
+                announce(format, "ERROR", &message);
+                return code;
             }
         };
         if let Some(m) = service.metrics_addr() {
             announce(format, "INFO", &format!("metrics on http://{m}/metrics"));
         }
-        announce(
-            format,
-            "INFO",
-            &format!("listening on http://{}", service.addr()),
-        );
+        match service.addr() {
+            Some(a) => announce(format, "INFO", &format!("listening on http://{a}")),
+            None => announce(
+                format,
+                "INFO",
+                &format!("worker running ({workers} concurrent jobs)"),
+            ),
+        }
         wait_for_signal().await;
         tracing::info!(grace_s = grace.as_secs(), "shutting down");
         shutdown.cancel();

@@ -77,7 +77,7 @@ pub async fn worker_loop(state: AppState, index: u32) {
         tokio::pin!(notified);
         notified.as_mut().enable();
         let owner = format!("w{index}-{}", uuid::Uuid::new_v4());
-        match queue::claim(&state.store, &owner, lease_ms).await {
+        match state.store.claim(&owner, lease_ms).await {
             Ok(Some(claim)) => {
                 let span = tracing::info_span!("job", job_id = %claim.id, attempt = claim.attempt);
                 run_job(&state, claim).instrument(span).await;
@@ -103,7 +103,7 @@ pub async fn reaper_loop(state: AppState) {
         h => Some(i64::try_from(h.saturating_mul(3_600_000)).unwrap_or(i64::MAX)),
     };
     loop {
-        match queue::reap(&state.store, retention).await {
+        match state.store.reap(retention).await {
             Ok(r) if r != queue::Reaped::default() => {
                 tracing::info!(
                     requeued = r.requeued,
@@ -136,7 +136,11 @@ async fn heartbeat_loop(
             _ = stop.cancelled() => return,
             _ = tokio::time::sleep(period) => {}
         }
-        match queue::heartbeat(&state.store, &claim.id, &claim.owner, lease_ms).await {
+        match state
+            .store
+            .heartbeat(&claim.id, &claim.owner, lease_ms)
+            .await
+        {
             Ok(()) => {}
             Err(QueueError::LeaseLost) => {
                 tracing::warn!("lease lost; stopping this job");
@@ -176,9 +180,9 @@ async fn run_job(state: &AppState, claim: Claimed) {
     stop.cancel();
     let _ = hb.await;
     let written = match &ended {
-        Ended::Failed(msg) => queue::fail(&state.store, &claim, msg.clone()).await,
-        Ended::Cancelled => queue::finish_cancelled(&state.store, &claim).await,
-        Ended::HandedBack => queue::hand_back(&state.store, &claim).await,
+        Ended::Failed(msg) => state.store.fail(&claim, msg.clone()).await,
+        Ended::Cancelled => state.store.finish_cancelled(&claim).await,
+        Ended::HandedBack => state.store.hand_back(&claim).await,
         Ended::Succeeded | Ended::LeaseLost | Ended::Store(_) => Ok(()),
     };
     // One count per run that found its lease gone, whichever fenced write or heartbeat saw it.
@@ -238,7 +242,7 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
         Ok(s) => s,
         Err(e) => return Ended::Failed(format!("stored spec is invalid: {e}")),
     };
-    match queue::cancel_requested(&state.store, &claim.id, &claim.owner).await {
+    match state.store.cancel_requested(&claim.id, &claim.owner).await {
         Ok(true) => return Ended::Cancelled,
         Ok(false) => {}
         Err(QueueError::LeaseLost) => return Ended::LeaseLost,
@@ -272,7 +276,7 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
     let mut current = if claim.iterations_done == 0 {
         engine.initial_state()
     } else {
-        match queue::load_state(&state.store, &claim.id).await {
+        match state.store.load_state(&claim.id).await {
             Ok(Some((i, passes, bytes))) if i == claim.iterations_done => {
                 match State::from_parts(i, passes, &bytes) {
                     Ok(s) => s,
@@ -320,7 +324,9 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
             Ok(r) => r,
             Err(e) => return Ended::Failed(e),
         };
-        let after = queue::store_iteration(&state.store, claim, &rec, lease_ms)
+        let after = state
+            .store
+            .store_iteration(claim, &rec, lease_ms)
             .instrument(span.clone())
             .await;
         let store = t1.elapsed();

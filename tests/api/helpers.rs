@@ -62,7 +62,7 @@ impl TestApp {
         let service = launch(listener, cfg, shutdown.clone())
             .await
             .expect("launch");
-        let base = format!("http://{}", service.addr());
+        let base = format!("http://{}", service.addr().expect("an API address"));
         let metrics_base = service.metrics_addr().map(|a| format!("http://{a}"));
         Self {
             base,

@@ -36,7 +36,7 @@ struct Cursor {
     state: AppState,
     id: JobId,
     last: i64,
-    rx: broadcast::Receiver<JobId>,
+    rx: broadcast::Receiver<crate::service::events::Change>,
     pending: VecDeque<Event>,
     done: bool,
 }

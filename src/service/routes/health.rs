@@ -18,10 +18,14 @@ pub const OPENAPI_YAML: &str = include_str!("../../../api/openapi.yaml");
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {
+    probes().route("/openapi.yaml", get(openapi))
+}
+
+/// `/healthz` and `/readyz` alone (a worker's health port serves these and `/metrics`).
+pub fn probes() -> Router<AppState> {
     Router::new()
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
-        .route("/openapi.yaml", get(openapi))
 }
 
 async fn healthz() -> impl IntoResponse {

@@ -378,7 +378,7 @@ struct Cursor {
     id: JobId,
     jobs: HashSet<JobId>,
     last: Option<StudyProgress>,
-    rx: broadcast::Receiver<JobId>,
+    rx: broadcast::Receiver<crate::service::events::Change>,
     done: bool,
 }
 

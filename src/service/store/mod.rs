@@ -1,9 +1,18 @@
 //! The job store: the domain types of jobs and iterations, the errors the store reports, the
-//! exact layouts of the stored spectra, and the SQLite implementation ([`sqlite`]). The store
-//! knows nothing of HTTP: conflicts, a full queue and missing rows are [`StoreError`]
-//! variants, mapped to statuses at the edge (`service::error`).
+//! exact layouts of the stored spectra, and [`Store`] — one interface with two
+//! implementations: the embedded SQLite file ([`sqlite`], the default) and a PostgreSQL
+//! server shared by many processes on many machines ([`postgres`]). Each backend has its own
+//! SQL and its own migrations (`migrations/sqlite/`, `migrations/postgres/`); what lies above
+//! the SQL — row decoding, the replay rule, outcomes — is shared ([`rows`]). The store knows
+//! nothing of HTTP: conflicts, a full queue and missing rows are [`StoreError`] variants,
+//! mapped to statuses at the edge (`service::error`).
 
+pub mod lease;
+pub mod postgres;
+pub mod postgres_queue;
+pub mod rows;
 pub mod sqlite;
+pub mod sqlite_queue;
 
 use std::fmt;
 use std::str::FromStr;
@@ -15,7 +24,9 @@ use crate::engine::evolution::TrainIteration;
 use crate::engine::spec::{Scenario, SpecError, parse_spec};
 use crate::physics::bands::BAND_COUNT;
 
-pub use sqlite::Store;
+pub use lease::{AfterStore, Claimed, IterationRecord, QueueError, Reaped};
+pub use postgres::PgStore;
+pub use sqlite::SqliteStore;
 
 /// What the store reports.
 #[derive(Debug, thiserror::Error)]
@@ -476,6 +487,245 @@ impl JobRow {
     pub fn train_labels(&self) -> Result<Vec<String>, StoreError> {
         serde_json::from_str(&self.train_labels_json)
             .map_err(|e| StoreError::Corrupt(format!("train labels of job {}: {e}", self.id)))
+    }
+}
+
+/// The job store: one of the two backends, chosen by the URL of `--db` (cheap to clone).
+///
+/// Both implement the same semantics — leases with fencing tokens, heartbeats, one
+/// transaction per iteration keyed (job, iteration) and fenced on the previous one, the
+/// reaper, bounded attempts, idempotent submissions, retention — and the same conformance
+/// tests run on both (`tests/api/conformance.rs`).
+#[derive(Clone, Debug)]
+pub enum Store {
+    /// The embedded SQLite file (one process).
+    Sqlite(SqliteStore),
+    /// A PostgreSQL server (any number of processes on any machines).
+    Postgres(PgStore),
+}
+
+/// Calls the same method on whichever backend this is.
+macro_rules! on_backend {
+    ($self:ident, $s:ident => $call:expr) => {
+        match $self {
+            Store::Sqlite($s) => $call,
+            Store::Postgres($s) => $call,
+        }
+    };
+}
+
+/// Whether `url` names a PostgreSQL server (`postgres://` or `postgresql://`); anything else
+/// is an SQLite URL or file path.
+pub fn is_postgres_url(url: &str) -> bool {
+    url.starts_with("postgres://") || url.starts_with("postgresql://")
+}
+
+impl Store {
+    /// Opens the store `cfg.db` names (creating an SQLite file if needed) and applies that
+    /// backend's migrations.
+    pub async fn open(cfg: &crate::service::config::ServeArgs) -> Result<Self, StoreError> {
+        if is_postgres_url(&cfg.db) {
+            PgStore::open(cfg).await.map(Store::Postgres)
+        } else {
+            SqliteStore::open(cfg).await.map(Store::Sqlite)
+        }
+    }
+
+    /// `sqlite` or `postgres` (for logs and metrics).
+    pub fn backend(&self) -> &'static str {
+        match self {
+            Store::Sqlite(_) => "sqlite",
+            Store::Postgres(_) => "postgres",
+        }
+    }
+
+    /// The PostgreSQL store, if this is one (for its change notifications).
+    pub fn postgres(&self) -> Option<&PgStore> {
+        match self {
+            Store::Postgres(p) => Some(p),
+            Store::Sqlite(_) => None,
+        }
+    }
+
+    /// Closes the connections (waits for them to be returned).
+    pub async fn close(&self) {
+        on_backend!(self, s => s.close().await)
+    }
+
+    /// Whether the database answers.
+    pub async fn ping(&self) -> Result<(), sqlx::Error> {
+        on_backend!(self, s => s.ping().await)
+    }
+
+    /// Inserts a job, honouring the idempotency key (same key and same normalised spec: the
+    /// existing job; same key and another spec: [`StoreError::Conflict`]) and the queue limit
+    /// ([`StoreError::QueueFull`] when `max_queued` jobs are already queued, checked under the
+    /// submission lock so concurrent submissions cannot overshoot it; a replayed idempotent
+    /// submission is answered even when the queue is full).
+    pub async fn insert_job(&self, job: NewJob) -> Result<Inserted, StoreError> {
+        on_backend!(self, s => s.insert_job(job).await)
+    }
+
+    /// Jobs by status and stored iterations, read in one snapshot.
+    pub async fn job_counts(&self) -> Result<JobCounts, sqlx::Error> {
+        on_backend!(self, s => s.job_counts().await)
+    }
+
+    /// One job, if it exists.
+    pub async fn find_job(&self, id: &JobId) -> Result<Option<JobRow>, StoreError> {
+        on_backend!(self, s => s.find_job(id).await)
+    }
+
+    /// One job ([`StoreError::NotFound`] if there is none).
+    pub async fn job(&self, id: &JobId) -> Result<JobRow, StoreError> {
+        self.find_job(id)
+            .await?
+            .ok_or_else(|| StoreError::NotFound(format!("job {id}")))
+    }
+
+    /// Jobs newest first, optionally of one status, strictly older than `before_seq`.
+    pub async fn list_jobs(
+        &self,
+        status: Option<JobStatus>,
+        before_seq: Option<i64>,
+        limit: u32,
+    ) -> Result<Vec<JobRow>, StoreError> {
+        on_backend!(self, s => s.list_jobs(status, before_seq, limit).await)
+    }
+
+    /// Cancels a queued job at once, or flags a running one ([`StoreError::NotFound`] if
+    /// there is no such job).
+    pub async fn cancel_job(&self, id: &JobId) -> Result<Cancelled, StoreError> {
+        on_backend!(self, s => s.cancel_job(id).await)
+    }
+
+    /// Deletes a finished job and everything stored for it ([`StoreError::NotFound`]: no such
+    /// job; [`StoreError::Conflict`]: not finished, or a run of a study).
+    pub async fn delete_job(&self, id: &JobId) -> Result<(), StoreError> {
+        on_backend!(self, s => s.delete_job(id).await)
+    }
+
+    /// Iteration summaries after `after`, in order.
+    pub async fn list_iterations(
+        &self,
+        job_id: &JobId,
+        after: i64,
+        limit: u32,
+    ) -> Result<Vec<IterationSummary>, StoreError> {
+        on_backend!(self, s => s.list_iterations(job_id, after, limit).await)
+    }
+
+    /// The stored `IterationResult` JSON of one iteration.
+    pub async fn iteration_json(
+        &self,
+        job_id: &JobId,
+        n: i64,
+    ) -> Result<Option<String>, StoreError> {
+        on_backend!(self, s => s.iteration_json(job_id, n).await)
+    }
+
+    /// Spectra of every stored iteration, in order.
+    pub async fn spectra(&self, job_id: &JobId) -> Result<Vec<SpectraRow>, StoreError> {
+        on_backend!(self, s => s.spectra(job_id).await)
+    }
+
+    /// The window profile stored with iteration `n`.
+    pub async fn profile(&self, job_id: &JobId, n: i64) -> Result<Option<ProfileRow>, StoreError> {
+        on_backend!(self, s => s.profile(job_id, n).await)
+    }
+
+    /// Inserts a study and all its jobs in one transaction (idempotency key as for jobs; runs
+    /// with equal keys share one job; the single-job queue limit does not apply).
+    pub async fn insert_study(&self, study: NewStudy) -> Result<StudyInserted, StoreError> {
+        on_backend!(self, s => s.insert_study(study).await)
+    }
+
+    /// One study ([`StoreError::NotFound`] if there is none).
+    pub async fn study(&self, id: &JobId) -> Result<StudyRow, StoreError> {
+        on_backend!(self, s => s.study(id).await)
+    }
+
+    /// Studies newest first, strictly older than `before_seq`.
+    pub async fn list_studies(
+        &self,
+        before_seq: Option<i64>,
+        limit: u32,
+    ) -> Result<Vec<StudyRow>, StoreError> {
+        on_backend!(self, s => s.list_studies(before_seq, limit).await)
+    }
+
+    /// Every run of a study with its job, in (point, seed) order.
+    pub async fn study_runs(&self, id: &JobId) -> Result<Vec<StudyRunRow>, StoreError> {
+        on_backend!(self, s => s.study_runs(id).await)
+    }
+
+    /// Cancels every queued job of a study and flags its running ones; the jobs affected.
+    pub async fn cancel_study(&self, id: &JobId) -> Result<u64, StoreError> {
+        on_backend!(self, s => s.cancel_study(id).await)
+    }
+
+    /// Deletes a study whose jobs have all finished, with its jobs
+    /// ([`StoreError::Conflict`] while one is queued or running).
+    pub async fn delete_study(&self, id: &JobId) -> Result<(), StoreError> {
+        on_backend!(self, s => s.delete_study(id).await)
+    }
+
+    /// Claims the oldest queued job for `owner` with a lease of `lease_ms` (see
+    /// [`crate::service::queue`]).
+    pub async fn claim(&self, owner: &str, lease_ms: i64) -> Result<Option<Claimed>, sqlx::Error> {
+        on_backend!(self, s => s.claim(owner, lease_ms).await)
+    }
+
+    /// Renews the lease; `Err(LeaseLost)` if it is no longer ours.
+    pub async fn heartbeat(
+        &self,
+        id: &JobId,
+        owner: &str,
+        lease_ms: i64,
+    ) -> Result<(), QueueError> {
+        on_backend!(self, s => s.heartbeat(id, owner, lease_ms).await)
+    }
+
+    /// Whether a client asked to cancel the job (fenced read).
+    pub async fn cancel_requested(&self, id: &JobId, owner: &str) -> Result<bool, QueueError> {
+        on_backend!(self, s => s.cancel_requested(id, owner).await)
+    }
+
+    /// The resume state of a job: (iteration, cumulative passes, whole-rail profile bytes).
+    pub async fn load_state(&self, id: &JobId) -> Result<Option<(u32, f64, Vec<u8>)>, sqlx::Error> {
+        on_backend!(self, s => s.load_state(id).await)
+    }
+
+    /// Stores one iteration, its progress and its resume profile in one transaction, fenced
+    /// on the lease owner and on the previous iteration.
+    pub async fn store_iteration(
+        &self,
+        claim: &Claimed,
+        rec: &IterationRecord,
+        lease_ms: i64,
+    ) -> Result<AfterStore, QueueError> {
+        on_backend!(self, s => s.store_iteration(claim, rec, lease_ms).await)
+    }
+
+    /// Marks the job cancelled (fenced).
+    pub async fn finish_cancelled(&self, claim: &Claimed) -> Result<(), QueueError> {
+        on_backend!(self, s => s.finish_cancelled(claim).await)
+    }
+
+    /// Marks the job failed with `message` (fenced).
+    pub async fn fail(&self, claim: &Claimed, message: String) -> Result<(), QueueError> {
+        on_backend!(self, s => s.fail(claim, message).await)
+    }
+
+    /// Hands the job back to the queue (shutdown; the attempt is not counted).
+    pub async fn hand_back(&self, claim: &Claimed) -> Result<(), QueueError> {
+        on_backend!(self, s => s.hand_back(claim).await)
+    }
+
+    /// Re-queues expired leases, ends those out of attempts or with a pending cancel, and
+    /// deletes finished jobs older than `retention_ms` (if any).
+    pub async fn reap(&self, retention_ms: Option<i64>) -> Result<Reaped, sqlx::Error> {
+        on_backend!(self, s => s.reap(retention_ms).await)
     }
 }
 

@@ -9,50 +9,24 @@ use std::time::Duration;
 use sqlx::sqlite::{
     SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteSynchronous,
 };
-use sqlx::{Row, Sqlite, Transaction};
+use sqlx::{Sqlite, Transaction};
 
+use super::rows::{
+    self, JOB_COLUMNS, SPECTRA_COLUMNS, STUDY_COLUMNS, SUMMARY_COLUMNS, job_columns_of_j, same_body,
+};
 use super::{
     Cancelled, Inserted, IterationSummary, JobCounts, JobId, JobRow, JobStatus, NewJob, NewStudy,
-    ProfileRow, SpectraRow, StoreError, StudyInserted, StudyRow, StudyRunRow, blob_to_f64s, now_ms,
-    rfc3339,
+    ProfileRow, SpectraRow, StoreError, StudyInserted, StudyRow, StudyRunRow, now_ms,
 };
 use crate::service::config::ServeArgs;
 
-/// The job store (cheap to clone).
+/// The SQLite store (cheap to clone).
 #[derive(Clone, Debug)]
-pub struct Store {
+pub struct SqliteStore {
     /// The single writer connection.
     pub(crate) writer: SqlitePool,
     /// Read-only connections for the API.
     pub(crate) reader: SqlitePool,
-}
-
-const JOB_COLUMNS: &str = "seq, id, name, status, spec_json, train_labels_json, iterations, \
-     passes_per_iteration, iterations_done, cumulative_passes, attempts, max_attempts, \
-     cancel_requested, error, created_ms, updated_ms, started_ms, finished_ms";
-
-const STUDY_COLUMNS: &str = "seq, id, name, spec_json, points_json, runs, created_ms";
-
-fn study_from_row(r: &sqlx::sqlite::SqliteRow) -> Result<StudyRow, sqlx::Error> {
-    let id: String = r.try_get("id")?;
-    Ok(StudyRow {
-        seq: r.try_get("seq")?,
-        id: JobId::from_column(&id, "id")?,
-        name: r.try_get("name")?,
-        spec_json: r.try_get("spec_json")?,
-        points_json: r.try_get("points_json")?,
-        runs: r.try_get("runs")?,
-        created_ms: r.try_get("created_ms")?,
-    })
-}
-
-/// `JOB_COLUMNS` qualified with the table alias `j`.
-fn job_columns_of_j() -> String {
-    JOB_COLUMNS
-        .split(", ")
-        .map(|c| format!("j.{}", c.trim()))
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// The row stored earlier under an idempotency key (`sql` selects by it), if any.
@@ -67,45 +41,6 @@ async fn replayed<T>(
         .fetch_optional(&mut **tx)
         .await?;
     Ok(existing.as_ref().map(decode).transpose()?)
-}
-
-/// An idempotent replay answers the earlier row only for the same normalised body; the same
-/// key with another body is a [`StoreError::Conflict`].
-fn same_body<T>(row: T, body: &str, spec: fn(&T) -> &String) -> Result<T, StoreError> {
-    if spec(&row) == body {
-        Ok(row)
-    } else {
-        Err(StoreError::Conflict(
-            "this Idempotency-Key was used with another request body".to_string(),
-        ))
-    }
-}
-
-fn job_from_row(r: &sqlx::sqlite::SqliteRow) -> Result<JobRow, sqlx::Error> {
-    let status: String = r.try_get("status")?;
-    Ok(JobRow {
-        seq: r.try_get("seq")?,
-        id: JobId::from_column(&r.try_get::<String, _>("id")?, "id")?,
-        name: r.try_get("name")?,
-        status: JobStatus::parse(&status).ok_or_else(|| sqlx::Error::ColumnDecode {
-            index: "status".into(),
-            source: format!("unknown status {status:?}").into(),
-        })?,
-        spec_json: r.try_get("spec_json")?,
-        train_labels_json: r.try_get("train_labels_json")?,
-        iterations: r.try_get("iterations")?,
-        passes_per_iteration: r.try_get("passes_per_iteration")?,
-        iterations_done: r.try_get("iterations_done")?,
-        cumulative_passes: r.try_get("cumulative_passes")?,
-        attempts: r.try_get("attempts")?,
-        max_attempts: r.try_get("max_attempts")?,
-        cancel_requested: r.try_get::<i64, _>("cancel_requested")? != 0,
-        error: r.try_get("error")?,
-        created_ms: r.try_get("created_ms")?,
-        updated_ms: r.try_get("updated_ms")?,
-        started_ms: r.try_get("started_ms")?,
-        finished_ms: r.try_get("finished_ms")?,
-    })
 }
 
 fn connect_options(cfg: &ServeArgs) -> Result<SqliteConnectOptions, StoreError> {
@@ -125,7 +60,7 @@ fn connect_options(cfg: &ServeArgs) -> Result<SqliteConnectOptions, StoreError> 
         .foreign_keys(true))
 }
 
-impl Store {
+impl SqliteStore {
     /// Opens (creating if needed) the database and applies the migrations.
     pub async fn open(cfg: &ServeArgs) -> Result<Self, StoreError> {
         let opts = connect_options(cfg)?;
@@ -178,7 +113,7 @@ impl Store {
         let mut tx = self.write_tx().await?;
         if let Some(key) = &job.idempotency_key {
             let sql = format!("SELECT {JOB_COLUMNS} FROM jobs WHERE idempotency_key = ?");
-            if let Some(row) = replayed(&mut tx, sql, key, job_from_row).await? {
+            if let Some(row) = replayed(&mut tx, sql, key, |r| rows::job(r)).await? {
                 tx.rollback().await?;
                 return same_body(row, &job.spec_json, |r| &r.spec_json).map(Inserted::Existing);
             }
@@ -213,7 +148,7 @@ impl Store {
             .bind(now)
             .fetch_one(&mut *tx)
             .await?;
-        let row = job_from_row(&row)?;
+        let row = rows::job(&row)?;
         tx.commit().await?;
         Ok(Inserted::Created(row))
     }
@@ -243,14 +178,7 @@ impl Store {
             .bind(id.to_string())
             .fetch_optional(&self.reader)
             .await?;
-        Ok(row.as_ref().map(job_from_row).transpose()?)
-    }
-
-    /// One job ([`StoreError::NotFound`] if there is none).
-    pub async fn job(&self, id: &JobId) -> Result<JobRow, StoreError> {
-        self.find_job(id)
-            .await?
-            .ok_or_else(|| StoreError::NotFound(format!("job {id}")))
+        Ok(row.as_ref().map(rows::job).transpose()?)
     }
 
     /// Jobs newest first, optionally of one status, strictly older than `before_seq`.
@@ -264,13 +192,13 @@ impl Store {
             "SELECT {JOB_COLUMNS} FROM jobs WHERE (?1 IS NULL OR status = ?1) \
              AND (?2 IS NULL OR seq < ?2) ORDER BY seq DESC LIMIT ?3"
         );
-        let rows = sqlx::query(sqlx::AssertSqlSafe(sql))
+        let found = sqlx::query(sqlx::AssertSqlSafe(sql))
             .bind(status.map(|s| s.as_str()))
             .bind(before_seq)
             .bind(i64::from(limit))
             .fetch_all(&self.reader)
             .await?;
-        Ok(rows.iter().map(job_from_row).collect::<Result<_, _>>()?)
+        Ok(found.iter().map(rows::job).collect::<Result<_, _>>()?)
     }
 
     /// Cancels a queued job at once, or flags a running one ([`StoreError::NotFound`] if
@@ -298,13 +226,9 @@ impl Store {
             .bind(now)
             .fetch_one(&mut *tx)
             .await?;
-        let row = job_from_row(&row)?;
+        let row = rows::job(&row)?;
         tx.commit().await?;
-        Ok(match before.as_str() {
-            "queued" => Cancelled::Now(row),
-            "running" => Cancelled::Requested(row),
-            _ => Cancelled::AlreadyFinished(row),
-        })
+        Ok(rows::cancel_outcome(&before, row))
     }
 
     /// Deletes a finished job and everything stored for it ([`StoreError::NotFound`]: no such
@@ -316,26 +240,14 @@ impl Store {
                 .bind(id.to_string())
                 .fetch_optional(&mut *tx)
                 .await?;
-        if let Some((_, Some(study))) = &row {
-            tx.rollback().await?;
-            return Err(StoreError::Conflict(format!(
-                "job {id} is a run of study {study}: delete the study"
-            )));
+        let (status, study) = row.unzip();
+        let out = rows::deletable(id, status.as_deref(), study.flatten().as_deref());
+        if out.is_ok() {
+            sqlx::query("DELETE FROM jobs WHERE id = ?")
+                .bind(id.to_string())
+                .execute(&mut *tx)
+                .await?;
         }
-        let status = row.map(|(s, _)| s);
-        let out = match status.as_deref().and_then(JobStatus::parse) {
-            None => Err(StoreError::NotFound(format!("job {id}"))),
-            Some(s) if !s.is_terminal() => Err(StoreError::Conflict(format!(
-                "job {id} is not finished: cancel it first"
-            ))),
-            Some(_) => {
-                sqlx::query("DELETE FROM jobs WHERE id = ?")
-                    .bind(id.to_string())
-                    .execute(&mut *tx)
-                    .await?;
-                Ok(())
-            }
-        };
         tx.commit().await?;
         out
     }
@@ -347,32 +259,17 @@ impl Store {
         after: i64,
         limit: u32,
     ) -> Result<Vec<IterationSummary>, StoreError> {
-        let rows = sqlx::query(
-            "SELECT iteration, cumulative_passes, mean_depth_m, rms_fluctuation_m, \
-             max_fluctuation_m, contact_lost, roughness_db, created_ms FROM iterations \
-             WHERE job_id = ? AND iteration > ? ORDER BY iteration LIMIT ?",
-        )
-        .bind(job_id.to_string())
-        .bind(after)
-        .bind(i64::from(limit))
-        .fetch_all(&self.reader)
-        .await?;
-        let items: Result<_, sqlx::Error> = rows
-            .iter()
-            .map(|r| {
-                Ok(IterationSummary {
-                    iteration: r.try_get("iteration")?,
-                    cumulative_passes: r.try_get("cumulative_passes")?,
-                    mean_depth_m: r.try_get("mean_depth_m")?,
-                    rms_fluctuation_m: r.try_get("rms_fluctuation_m")?,
-                    max_fluctuation_m: r.try_get("max_fluctuation_m")?,
-                    contact_lost: r.try_get::<i64, _>("contact_lost")? != 0,
-                    roughness_level_db: blob_to_f64s(&r.try_get::<Vec<u8>, _>("roughness_db")?),
-                    stored_at: rfc3339(r.try_get("created_ms")?),
-                })
-            })
-            .collect();
-        Ok(items?)
+        let sql = format!(
+            "SELECT {SUMMARY_COLUMNS} FROM iterations WHERE job_id = ? AND iteration > ? \
+             ORDER BY iteration LIMIT ?"
+        );
+        let found = sqlx::query(sqlx::AssertSqlSafe(sql))
+            .bind(job_id.to_string())
+            .bind(after)
+            .bind(i64::from(limit))
+            .fetch_all(&self.reader)
+            .await?;
+        Ok(found.iter().map(rows::summary).collect::<Result<_, _>>()?)
     }
 
     /// The stored `IterationResult` JSON of one iteration.
@@ -392,26 +289,13 @@ impl Store {
 
     /// Spectra BLOBs of every stored iteration, in order.
     pub async fn spectra(&self, job_id: &JobId) -> Result<Vec<SpectraRow>, StoreError> {
-        let rows = sqlx::query(
-            "SELECT iteration, cumulative_passes, roughness_db, growth_per_pass, force_db \
-             FROM iterations WHERE job_id = ? ORDER BY iteration",
-        )
-        .bind(job_id.to_string())
-        .fetch_all(&self.reader)
-        .await?;
-        let rows: Result<_, sqlx::Error> = rows
-            .iter()
-            .map(|r| {
-                Ok(SpectraRow {
-                    iteration: r.try_get("iteration")?,
-                    cumulative_passes: r.try_get("cumulative_passes")?,
-                    roughness_db: blob_to_f64s(&r.try_get::<Vec<u8>, _>("roughness_db")?),
-                    growth_per_pass: blob_to_f64s(&r.try_get::<Vec<u8>, _>("growth_per_pass")?),
-                    force_db: blob_to_f64s(&r.try_get::<Vec<u8>, _>("force_db")?),
-                })
-            })
-            .collect();
-        Ok(rows?)
+        let sql =
+            format!("SELECT {SPECTRA_COLUMNS} FROM iterations WHERE job_id = ? ORDER BY iteration");
+        let found = sqlx::query(sqlx::AssertSqlSafe(sql))
+            .bind(job_id.to_string())
+            .fetch_all(&self.reader)
+            .await?;
+        Ok(found.iter().map(rows::spectra).collect::<Result<_, _>>()?)
     }
 
     /// The window profile stored with iteration `n`.
@@ -424,16 +308,7 @@ impl Store {
         .bind(n)
         .fetch_optional(&self.reader)
         .await?;
-        let row: Result<_, sqlx::Error> = row
-            .map(|r| {
-                Ok(ProfileRow {
-                    x0_m: r.try_get("window_x0_m")?,
-                    dx_m: r.try_get("dx_m")?,
-                    heights_m: blob_to_f64s(&r.try_get::<Vec<u8>, _>("window_profile")?),
-                })
-            })
-            .transpose();
-        Ok(row?)
+        Ok(row.as_ref().map(rows::profile).transpose()?)
     }
 
     /// Inserts a study and all its jobs in one transaction. The idempotency key works as for
@@ -444,7 +319,7 @@ impl Store {
         let mut tx = self.write_tx().await?;
         if let Some(key) = &study.idempotency_key {
             let sql = format!("SELECT {STUDY_COLUMNS} FROM studies WHERE idempotency_key = ?");
-            if let Some(row) = replayed(&mut tx, sql, key, study_from_row).await? {
+            if let Some(row) = replayed(&mut tx, sql, key, |r| rows::study(r)).await? {
                 tx.rollback().await?;
                 return same_body(row, &study.spec_json, |r| &r.spec_json)
                     .map(StudyInserted::Existing);
@@ -466,7 +341,7 @@ impl Store {
             .bind(now)
             .fetch_one(&mut *tx)
             .await?;
-        let row = study_from_row(&row)?;
+        let row = rows::study(&row)?;
         let mut by_key: std::collections::HashMap<String, String> = Default::default();
         for run in study.runs {
             let job_id = match by_key.get(&run.key) {
@@ -520,7 +395,7 @@ impl Store {
             .fetch_optional(&self.reader)
             .await?;
         match row {
-            Some(r) => Ok(study_from_row(&r)?),
+            Some(r) => Ok(rows::study(&r)?),
             None => Err(StoreError::NotFound(format!("study {id}"))),
         }
     }
@@ -535,12 +410,12 @@ impl Store {
             "SELECT {STUDY_COLUMNS} FROM studies WHERE (?1 IS NULL OR seq < ?1) \
              ORDER BY seq DESC LIMIT ?2"
         );
-        let rows = sqlx::query(sqlx::AssertSqlSafe(sql))
+        let found = sqlx::query(sqlx::AssertSqlSafe(sql))
             .bind(before_seq)
             .bind(i64::from(limit))
             .fetch_all(&self.reader)
             .await?;
-        Ok(rows.iter().map(study_from_row).collect::<Result<_, _>>()?)
+        Ok(found.iter().map(rows::study).collect::<Result<_, _>>()?)
     }
 
     /// Every run of a study with its job, in (point, seed) order.
@@ -551,22 +426,14 @@ impl Store {
              ORDER BY r.point_index, r.seed_index",
             job_columns_of_j()
         );
-        let rows = sqlx::query(sqlx::AssertSqlSafe(sql))
+        let found = sqlx::query(sqlx::AssertSqlSafe(sql))
             .bind(id.to_string())
             .fetch_all(&self.reader)
             .await?;
-        let runs: Result<Vec<StudyRunRow>, sqlx::Error> = rows
+        Ok(found
             .iter()
-            .map(|r| {
-                Ok(StudyRunRow {
-                    point: usize::try_from(r.try_get::<i64, _>("point_index")?).unwrap_or(0),
-                    seed_index: usize::try_from(r.try_get::<i64, _>("seed_index")?).unwrap_or(0),
-                    seed: u64::try_from(r.try_get::<i64, _>("seed")?).unwrap_or(0),
-                    job: job_from_row(r)?,
-                })
-            })
-            .collect();
-        Ok(runs?)
+            .map(rows::study_run)
+            .collect::<Result<_, _>>()?)
     }
 
     /// Cancels every queued job of a study at once and flags its running ones; the number of
