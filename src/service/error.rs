@@ -193,6 +193,9 @@ impl From<StoreError> for ApiError {
                 message: full.to_string(),
                 retry_after_secs: QUEUE_FULL_RETRY_AFTER_SECS,
             },
+            StoreError::Database(e) if super::store::is_transient(&e) => {
+                ApiError::Unavailable(format!("the database is unreachable: {e}"))
+            }
             other => ApiError::Store(other),
         }
     }

@@ -19,7 +19,7 @@ use tracing::Instrument;
 
 use super::AppState;
 use super::queue::{self, AfterStore, Claimed, IterationRecord, QueueError};
-use super::store::{force_layout, scenario_of};
+use super::store::{force_layout, is_transient, scenario_of};
 use crate::engine::evolution::{Engine, IterationResult, State};
 use crate::engine::spec::PROFILE_DX_M;
 
@@ -55,6 +55,35 @@ where
     .map_err(|_| CpuError::Panicked)
 }
 
+/// Longest wait between retries while the database is unreachable.
+const MAX_BACKOFF: Duration = Duration::from_secs(5);
+
+/// Stores an iteration, retrying with backoff while the database is unreachable
+/// ([`is_transient`]) until it answers, the lease turns out lost, or the service shuts
+/// down. The write is fenced, so a retry after the lease moved on changes nothing.
+async fn store_with_retry(
+    state: &AppState,
+    claim: &Claimed,
+    rec: &IterationRecord,
+) -> Result<AfterStore, QueueError> {
+    let lease_ms = state.config.lease_ms();
+    let mut backoff = Duration::from_millis(100);
+    loop {
+        match state.store.store_iteration(claim, rec, lease_ms).await {
+            Err(QueueError::Database(e)) if is_transient(&e) && !state.shutdown.is_cancelled() => {
+                tracing::warn!(error = %e, retry_ms = backoff.as_millis() as u64,
+                    "database unreachable; retrying the iteration's write");
+                tokio::select! {
+                    _ = state.shutdown.cancelled() => return Err(QueueError::Database(e)),
+                    _ = tokio::time::sleep(backoff) => {}
+                }
+                backoff = (backoff * 2).min(MAX_BACKOFF);
+            }
+            other => return other,
+        }
+    }
+}
+
 /// Keeps `alive` counting the running worker loops (for `/readyz`).
 struct AliveGuard(Arc<AtomicUsize>);
 
@@ -72,24 +101,35 @@ pub async fn worker_loop(state: AppState, index: u32) {
     let poll = Duration::from_millis(state.config.poll_ms.max(10));
     let lease_ms = state.config.lease_ms();
     tracing::info!(worker = index, "worker started");
+    // Wait after a failed claim: doubled per consecutive failure, up to MAX_BACKOFF.
+    let mut backoff = poll;
     while !state.shutdown.is_cancelled() {
         let notified = notify.notified();
         tokio::pin!(notified);
         notified.as_mut().enable();
         let owner = format!("w{index}-{}", uuid::Uuid::new_v4());
-        match state.store.claim(&owner, lease_ms).await {
+        let wait = match state.store.claim(&owner, lease_ms).await {
             Ok(Some(claim)) => {
+                backoff = poll;
                 let span = tracing::info_span!("job", job_id = %claim.id, attempt = claim.attempt);
                 run_job(&state, claim).instrument(span).await;
                 continue;
             }
-            Ok(None) => {}
-            Err(e) => tracing::error!(error = %e, "claim failed"),
-        }
+            Ok(None) => {
+                backoff = poll;
+                poll
+            }
+            Err(e) => {
+                tracing::error!(error = %e, retry_ms = backoff.as_millis() as u64, "claim failed");
+                let wait = backoff;
+                backoff = (backoff * 2).min(MAX_BACKOFF);
+                wait
+            }
+        };
         tokio::select! {
             _ = state.shutdown.cancelled() => break,
             _ = &mut notified => {}
-            _ = tokio::time::sleep(poll) => {}
+            _ = tokio::time::sleep(wait) => {}
         }
     }
     tracing::info!(worker = index, "worker stopped");
@@ -288,7 +328,6 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
         }
     };
     let window = engine.window();
-    let lease_ms = state.config.lease_ms();
     while current.iteration < claim.iterations {
         if lost.is_cancelled() {
             return Ended::LeaseLost;
@@ -324,9 +363,7 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
             Ok(r) => r,
             Err(e) => return Ended::Failed(e),
         };
-        let after = state
-            .store
-            .store_iteration(claim, &rec, lease_ms)
+        let after = store_with_retry(state, claim, &rec)
             .instrument(span.clone())
             .await;
         let store = t1.elapsed();

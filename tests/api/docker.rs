@@ -211,74 +211,187 @@ async fn the_healthcheck_path_is_served_by_the_router() {
     app.stop().await;
 }
 
-#[test]
-fn compose_runs_the_image_with_a_volume_a_port_and_real_settings() {
-    let text = read("docker/compose.yaml");
-    let compose: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text).expect("compose parses");
-    let compose = serde_json::to_value(compose).expect("as JSON");
-    let services = compose["services"].as_object().expect("services");
-    assert_eq!(services.len(), 1);
-    let (_, svc) = services.iter().next().expect("a service");
-    assert_eq!(svc["build"]["context"], "..");
-    assert_eq!(svc["build"]["dockerfile"], "docker/Dockerfile");
-    let ports: Vec<&str> = svc["ports"]
-        .as_array()
-        .expect("ports")
-        .iter()
-        .filter_map(|p| p.as_str())
-        .collect();
-    assert!(ports.iter().any(|p| p.ends_with(":8080")), "{ports:?}");
-    let volumes: Vec<&str> = svc["volumes"]
-        .as_array()
-        .expect("volumes")
-        .iter()
-        .filter_map(|v| v.as_str())
-        .collect();
-    let named = volumes
-        .iter()
-        .find(|v| v.ends_with(":/data"))
-        .expect("a volume on /data");
-    let volume_name = named.trim_end_matches(":/data");
-    assert!(
-        compose["volumes"].get(volume_name).is_some(),
-        "{volume_name} is a named volume"
-    );
-    let env: Vec<&str> = svc["environment"]
+/// The `environment` list of a compose service: `NAME=value`, or a bare `NAME` passed through
+/// from the shell.
+fn compose_env(svc: &serde_json::Value) -> Vec<&str> {
+    svc["environment"]
         .as_array()
         .expect("environment list")
         .iter()
         .filter_map(|v| v.as_str())
-        .collect();
-    assert!(
-        env.contains(&"RAILWEAR_DB=sqlite:///data/railwear.db"),
-        "{env:?}"
-    );
-    assert!(env.contains(&"RAILWEAR_BIND=0.0.0.0:8080"), "{env:?}");
-    // The token is optional: passed through without a value (unset stays unset; an empty
-    // value would be refused at start-up).
-    assert!(env.contains(&"RAILWEAR_API_TOKEN"), "{env:?}");
+        .collect()
+}
 
-    // Every RAILWEAR_* variable of the compose file and the Dockerfile is a real setting.
-    let help = Command::new(env!("CARGO_BIN_EXE_railwear"))
-        .args(["serve", "--help"])
+/// The value of `NAME=value` in a compose environment list.
+fn compose_var<'a>(env: &[&'a str], name: &str) -> Option<&'a str> {
+    env.iter()
+        .copied()
+        .find_map(|e| e.strip_prefix(name)?.strip_prefix('='))
+}
+
+/// The `[env: …]` names of `railwear SUBCOMMAND --help`, from the real binary.
+fn help_of(subcommand: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .args([subcommand, "--help"])
         .output()
         .expect("help");
-    let help = String::from_utf8_lossy(&help.stdout);
+    assert!(out.status.success(), "railwear {subcommand} --help failed");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Seconds of a compose duration written as `Ns` (`stop_grace_period: 30s`).
+fn compose_secs(value: &serde_json::Value) -> u64 {
+    value
+        .as_str()
+        .and_then(|s| s.strip_suffix('s'))
+        .and_then(|n| n.parse::<u64>().ok())
+        .unwrap_or_else(|| panic!("a duration in seconds like 30s: {value}"))
+}
+
+#[test]
+fn compose_scales_out_on_postgres_with_an_api_node_and_workers_on_real_settings() {
+    let text = read("docker/compose.yaml");
+    let compose: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text).expect("compose parses");
+    let compose = serde_json::to_value(compose).expect("as JSON");
+    assert_eq!(compose["name"], "railwear");
+    let services = compose["services"].as_object().expect("services");
+    let mut names: Vec<&str> = services.keys().map(|k| k.as_str()).collect();
+    names.sort_unstable();
+    assert_eq!(names, ["api", "postgres", "worker"]);
+    let (postgres, api, worker) = (&services["postgres"], &services["api"], &services["worker"]);
+
+    // PostgreSQL: its data on a declared named volume, a readiness probe the others wait on.
+    assert_eq!(postgres["image"], "postgres:15");
+    let pg_env = compose_env(postgres);
+    let pg_user = compose_var(&pg_env, "POSTGRES_USER").expect("POSTGRES_USER");
+    let pg_password = compose_var(&pg_env, "POSTGRES_PASSWORD").expect("POSTGRES_PASSWORD");
+    let pg_db = compose_var(&pg_env, "POSTGRES_DB").expect("POSTGRES_DB");
+    let pg_volumes: Vec<&str> = postgres["volumes"]
+        .as_array()
+        .expect("postgres volumes")
+        .iter()
+        .filter_map(|v| v.as_str())
+        .collect();
+    let data = pg_volumes
+        .iter()
+        .find(|v| v.ends_with(":/var/lib/postgresql/data"))
+        .expect("a volume on the PostgreSQL data directory");
+    let volume_name = data.trim_end_matches(":/var/lib/postgresql/data");
+    assert!(
+        compose["volumes"].get(volume_name).is_some(),
+        "{volume_name} is a named volume"
+    );
+    let pg_probe = postgres["healthcheck"]["test"].to_string();
+    assert!(pg_probe.contains("pg_isready"), "{pg_probe}");
+
+    // The API node and the workers: the same image, started once PostgreSQL is ready, stopped
+    // with more time than their grace period, on one lease length.
+    for (name, svc) in [("api", api), ("worker", worker)] {
+        assert_eq!(svc["build"]["context"], "..", "{name}");
+        assert_eq!(svc["build"]["dockerfile"], "docker/Dockerfile", "{name}");
+        assert_eq!(
+            svc["depends_on"]["postgres"]["condition"], "service_healthy",
+            "{name}"
+        );
+        let env = compose_env(svc);
+        // The store is the postgres service, with its user, password and database.
+        let url = compose_var(&env, "RAILWEAR_DB").expect("RAILWEAR_DB");
+        let rest = url
+            .strip_prefix("postgres://")
+            .unwrap_or_else(|| panic!("{name}: a PostgreSQL RAILWEAR_DB: {url}"));
+        let (userinfo, location) = rest.rsplit_once('@').expect("USER:PASSWORD@HOST");
+        let (user, password) = userinfo.split_once(':').expect("USER:PASSWORD");
+        let (host_port, db) = location.split_once('/').expect("HOST:PORT/DB");
+        let host = host_port.split(':').next().unwrap_or("");
+        assert_eq!(host, "postgres", "{name}: {url}");
+        assert_eq!(
+            (user, password, db),
+            (pg_user, pg_password, pg_db),
+            "{name}: {url}"
+        );
+        let grace = compose_var(&env, "RAILWEAR_GRACE_SECS")
+            .and_then(|g| g.parse::<u64>().ok())
+            .unwrap_or(10);
+        assert!(
+            compose_secs(&svc["stop_grace_period"]) > grace,
+            "{name}: stop_grace_period longer than RAILWEAR_GRACE_SECS={grace}"
+        );
+        assert_eq!(
+            compose_var(&env, "RAILWEAR_LEASE_SECS"),
+            compose_var(&compose_env(api), "RAILWEAR_LEASE_SECS"),
+            "{name}: one lease length on every process"
+        );
+    }
+
+    // The API node: serves on the published port and computes nothing.
+    assert!(
+        api["command"].is_null() || api["command"] == serde_json::json!(["serve"]),
+        "{}",
+        api["command"]
+    );
+    let ports: Vec<&str> = api["ports"]
+        .as_array()
+        .expect("api ports")
+        .iter()
+        .filter_map(|p| p.as_str())
+        .collect();
+    assert!(ports.iter().any(|p| p.ends_with(":8080")), "{ports:?}");
+    let api_env = compose_env(api);
+    assert_eq!(compose_var(&api_env, "RAILWEAR_WORKERS"), Some("0"));
+    assert_eq!(compose_var(&api_env, "RAILWEAR_BIND"), Some("0.0.0.0:8080"));
+    // The token is optional: passed through without a value (unset stays unset; an empty
+    // value would be refused at start-up).
+    assert!(api_env.contains(&"RAILWEAR_API_TOKEN"), "{api_env:?}");
+    assert!(api_env.contains(&"RAILWEAR_PROTECT_READS"), "{api_env:?}");
+
+    // The workers: `railwear worker`, no published port and no fixed container name (so
+    // `--scale worker=N` works), probed on their own health port instead of RAILWEAR_BIND.
+    assert_eq!(worker["command"], serde_json::json!(["worker"]));
+    assert!(worker.get("ports").is_none(), "{}", worker["ports"]);
+    assert!(worker.get("container_name").is_none());
+    let worker_env = compose_env(worker);
+    let health_bind = compose_var(&worker_env, "RAILWEAR_HEALTH_BIND").expect("a health port");
+    let health_port = health_bind.rsplit(':').next().unwrap_or("");
+    let probe = worker["healthcheck"]["test"]
+        .as_array()
+        .expect("a worker healthcheck replacing the image's")
+        .iter()
+        .filter_map(|v| v.as_str())
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert!(probe.contains(&format!(":{health_port}/")), "{probe}");
+    let path = healthcheck_path(&probe);
+    assert!(matches!(path.as_str(), "/readyz" | "/healthz"), "{probe}");
+    assert!(compose_var(&worker_env, "RAILWEAR_CONCURRENCY").is_some());
+
+    // Every RAILWEAR_* variable is a real setting of the command it is given to: the API
+    // node's and the Dockerfile's of `railwear serve`, the workers' of `railwear worker`.
+    let serve_help = help_of("serve");
+    let worker_help = help_of("worker");
     let dockerfile = read("docker/Dockerfile");
-    let mut names: Vec<String> = env
+    let mut serve_names: Vec<String> = api_env
         .iter()
         .map(|e| e.split('=').next().unwrap_or("").to_string())
         .collect();
-    names.extend(
+    serve_names.extend(
         dockerfile
             .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
             .filter(|w| w.starts_with("RAILWEAR_"))
             .map(str::to_string),
     );
-    for name in names {
-        assert!(
-            help.contains(&format!("[env: {name}")),
-            "{name} is not a setting of railwear serve"
-        );
+    let worker_names: Vec<String> = worker_env
+        .iter()
+        .map(|e| e.split('=').next().unwrap_or("").to_string())
+        .collect();
+    for (command, help, names) in [
+        ("serve", &serve_help, serve_names),
+        ("worker", &worker_help, worker_names),
+    ] {
+        for name in names.iter().filter(|n| n.starts_with("RAILWEAR_")) {
+            assert!(
+                help.contains(&format!("[env: {name}")),
+                "{name} is not a setting of railwear {command}"
+            );
+        }
     }
 }

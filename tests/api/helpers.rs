@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
+use railwear::engine::context::ContextCache;
 use railwear::engine::evolution::{Engine, IterationResult};
 use railwear::engine::spec::parse_spec;
 use railwear::service::config::ServeArgs;
@@ -295,6 +296,12 @@ pub struct Reference {
 
 /// Runs the engine directly (independent of the service) on the spec.
 pub fn reference_run(spec: &Value) -> Reference {
+    reference_run_on(spec, &ContextCache::new(1))
+}
+
+/// [`reference_run`] taking the track context from `contexts` (specs on one track build it
+/// once).
+pub fn reference_run_on(spec: &Value, contexts: &ContextCache) -> Reference {
     let scenario = parse_spec(&spec.to_string())
         .expect("spec")
         .validate()
@@ -310,7 +317,10 @@ pub fn reference_run(spec: &Value) -> Reference {
         "the normalised spec round-trips exactly"
     );
     let n = scenario.spec.iterations;
-    let engine = Engine::new(again).expect("engine");
+    let (ctx, _) = contexts
+        .get_or_build(&again.track, &again.spec.modal)
+        .expect("track context");
+    let engine = Engine::with_context(again, ctx).expect("engine");
     let mut state = engine.initial_state();
     let mut results = Vec::new();
     let mut profiles = Vec::new();
@@ -324,7 +334,11 @@ pub fn reference_run(spec: &Value) -> Reference {
 }
 
 /// (iteration, result JSON, roughness, growth, force BLOBs, window x0, dx, window profile).
-type StoredRow = (i64, String, Vec<u8>, Vec<u8>, Vec<u8>, f64, f64, Vec<u8>);
+pub type StoredRow = (i64, String, Vec<u8>, Vec<u8>, Vec<u8>, f64, f64, Vec<u8>);
+
+/// The columns of a [`StoredRow`].
+pub const STORED_COLUMNS: &str = "iteration, result_json, roughness_db, growth_per_pass, \
+     force_db, window_x0_m, dx_m, window_profile";
 
 /// Checks the stored iterations of `job_id` in the file against the reference, bit for bit;
 /// no duplicate or missing iteration; `PRAGMA integrity_check` is ok.
@@ -335,15 +349,20 @@ pub async fn assert_stored_matches(db: &Path, job_id: &str, reference: &Referenc
         .await
         .expect("pragma");
     assert_eq!(integrity, "ok");
-    let rows: Vec<StoredRow> = sqlx::query_as(
-        "SELECT iteration, result_json, roughness_db, growth_per_pass, force_db, window_x0_m, dx_m, \
-         window_profile FROM iterations WHERE job_id = ? ORDER BY iteration",
-    )
+    let rows: Vec<StoredRow> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
+        "SELECT {STORED_COLUMNS} FROM iterations WHERE job_id = ? ORDER BY iteration"
+    )))
     .bind(job_id)
     .fetch_all(&pool)
     .await
     .expect("rows");
     pool.close().await;
+    assert_rows_match(&rows, reference);
+}
+
+/// Checks stored iteration rows against the reference, bit for bit: iterations 1..N, none
+/// missing or duplicated; results, spectra and window profiles identical.
+pub fn assert_rows_match(rows: &[StoredRow], reference: &Reference) {
     let numbers: Vec<i64> = rows.iter().map(|r| r.0).collect();
     let expected: Vec<i64> = (1..=reference.results.len() as i64).collect();
     assert_eq!(
@@ -408,14 +427,19 @@ fn listening_address(line: &str) -> Option<String> {
 
 impl Binary {
     /// Starts the binary on `db` (port 0) with `extra` flags and waits for its address.
-    pub fn start(db: &Path, log: &Path, extra: &[&str]) -> Self {
+    pub fn start(db: impl AsRef<std::ffi::OsStr>, log: &Path, extra: &[&str]) -> Self {
         Self::start_logging(db, log, "warn", extra)
     }
 
     /// [`Binary::start`] with the log filter `log_filter` (`--log`).
     // The child is handed to the returned `Binary`, whose `kill`/`wait_exit` reap it.
     #[allow(clippy::zombie_processes)]
-    pub fn start_logging(db: &Path, log: &Path, log_filter: &str, extra: &[&str]) -> Self {
+    pub fn start_logging(
+        db: impl AsRef<std::ffi::OsStr>,
+        log: &Path,
+        log_filter: &str,
+        extra: &[&str],
+    ) -> Self {
         let log_file = std::fs::File::create(log).expect("log file");
         let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
             .arg("serve")
@@ -549,4 +573,58 @@ pub fn done(job: &Value) -> i64 {
 /// `job.status`.
 pub fn status(job: &Value) -> &str {
     job["status"].as_str().unwrap_or("")
+}
+
+/// A real `railwear worker` process.
+pub struct WorkerProcess {
+    /// The child process.
+    pub child: Child,
+    /// Its stderr log file.
+    pub log: PathBuf,
+}
+
+impl WorkerProcess {
+    /// Starts `railwear worker --db DB` (lease 2 s, poll 100 ms, `--log info`) with `extra`
+    /// flags and waits for its start-up line.
+    // The child is handed to the returned value, whose `kill` reaps it.
+    #[allow(clippy::zombie_processes)]
+    pub fn start(db: &str, log: &Path, extra: &[&str]) -> Self {
+        let log_file = std::fs::File::create(log).expect("log file");
+        let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
+            .args(["worker", "--db", db, "--lease-secs", "2", "--poll-ms", "100"])
+            .args(["--log", "info"])
+            .args(extra)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::from(log_file))
+            .spawn()
+            .expect("spawn railwear worker");
+        let start = Instant::now();
+        loop {
+            let text = std::fs::read_to_string(log).unwrap_or_default();
+            if text.contains("railwear: worker running") {
+                return Self {
+                    child,
+                    log: log.to_path_buf(),
+                };
+            }
+            if start.elapsed() > WAIT || child.try_wait().ok().flatten().is_some() {
+                let _ = child.kill();
+                let _ = child.wait();
+                panic!("railwear worker did not start: {text}");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// What it logged so far.
+    pub fn log_text(&self) -> String {
+        std::fs::read_to_string(&self.log).unwrap_or_default()
+    }
+
+    /// SIGKILL and reap.
+    pub fn kill(mut self) {
+        self.child.kill().expect("kill");
+        self.child.wait().expect("wait");
+    }
 }

@@ -8,7 +8,7 @@ use serde_json::{Value, json};
 use crate::helpers::{TestApp, WAIT, done, small_job, status};
 
 /// Reads an SSE stream until it ends (bounded); returns (event, id, data) triples.
-async fn read_events(resp: reqwest::Response) -> Vec<(String, Option<String>, String)> {
+pub(crate) async fn read_events(resp: reqwest::Response) -> Vec<(String, Option<String>, String)> {
     let mut resp = resp;
     let mut buf = String::new();
     let start = Instant::now();
@@ -23,7 +23,7 @@ async fn read_events(resp: reqwest::Response) -> Vec<(String, Option<String>, St
     parse_events(&buf)
 }
 
-fn parse_events(text: &str) -> Vec<(String, Option<String>, String)> {
+pub(crate) fn parse_events(text: &str) -> Vec<(String, Option<String>, String)> {
     let mut out = Vec::new();
     for block in text.split("\n\n") {
         let (mut ev, mut id, mut data) = (String::new(), None, String::new());

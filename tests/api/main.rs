@@ -1,6 +1,7 @@
 //! API, reliability, dashboard (real browser) and container-file tests of `railwear serve`,
 //! compiled as one binary around one harness (`helpers`).
 
+mod conformance;
 mod contract;
 mod crash;
 mod dashboard;
@@ -9,5 +10,6 @@ mod helpers;
 mod input;
 mod jobs;
 mod ops;
-mod queue;
+mod pg;
+mod scale;
 mod studies;

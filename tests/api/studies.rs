@@ -12,7 +12,7 @@ use crate::helpers::{TestApp, WAIT};
 
 /// Two pad types × two seeds on a one-train, one-iteration job; the base (soft pads) is the
 /// baseline, identical to the soft point, so its runs share the soft point's jobs.
-fn tiny_study() -> Value {
+pub(crate) fn tiny_study() -> Value {
     json!({
         "name": "tiny",
         "base": {

@@ -64,6 +64,21 @@ pub enum StoreError {
     Database(#[from] sqlx::Error),
 }
 
+/// Whether `e` means the database is unreachable for now (a lost or refused connection, an
+/// exhausted pool, a server shutting down or starting up) rather than a wrong request or
+/// row: such a failure is retried by workers and answered 503 by the API.
+pub fn is_transient(e: &sqlx::Error) -> bool {
+    match e {
+        sqlx::Error::Io(_) | sqlx::Error::PoolTimedOut | sqlx::Error::Tls(_) => true,
+        sqlx::Error::Database(db) => db.code().is_some_and(|c| {
+            // SQLSTATE class 08: connection exception; 57P01–57P03: admin shutdown, crash
+            // shutdown, cannot connect now.
+            c.starts_with("08") || matches!(c.as_ref(), "57P01" | "57P02" | "57P03")
+        }),
+        _ => false,
+    }
+}
+
 /// Suggested wait before resubmitting after [`StoreError::QueueFull`], s: about the time a
 /// worker needs to take the next job off a full queue (one small job).
 pub const QUEUE_FULL_RETRY_AFTER_SECS: u64 = 10;
