@@ -4,9 +4,12 @@ info:
   version: 0.1.0
   summary: Queue rail roughness growth jobs, follow their progress, read their spectra.
   description: |
-    `railwear serve` queues evolution jobs in SQLite, runs them iteration by iteration and
-    stores every iteration exactly once. All bodies are JSON. Every error is an RFC 9457
-    `application/problem+json` document (`Problem`).
+    `railwear serve` queues evolution jobs in an SQLite file or in a PostgreSQL database shared
+    with other `serve` nodes and `railwear worker` processes, runs them iteration by iteration
+    and stores every iteration exactly once; any node answers for every job. All bodies are
+    JSON. Every error is an RFC 9457 `application/problem+json` document (`Problem`). While
+    the database is unreachable, any operation that needs it answers 503
+    (`urn:railwear:problem:unavailable`) and `/readyz` fails; `/healthz` still answers.
 
     Numbers: JSON cannot carry NaN or infinity. In requests, `NaN`/`Infinity` tokens are
     malformed JSON (400) and overflowing literals such as `1e400` are out of range (422, with

@@ -92,8 +92,8 @@ pub struct ServeArgs {
     #[arg(long, env = "RAILWEAR_READ_CONNECTIONS", default_value_t = 4,
           value_parser = clap::value_parser!(u32).range(1..=64))]
     pub read_connections: u32,
-    /// PostgreSQL: connections of this process's pool (2 to 256; API requests, worker writes
-    /// and the reaper share it, the change listener holds one more).
+    /// PostgreSQL: connections of this process's pool (2 to 256; API requests, worker writes,
+    /// heartbeats and the reaper share it, and the change listener keeps one of them).
     #[arg(long, env = "RAILWEAR_DB_CONNECTIONS", default_value_t = 8,
           value_parser = clap::value_parser!(u32).range(2..=256))]
     pub db_connections: u32,
@@ -270,7 +270,7 @@ pub struct WorkerArgs {
     /// Idle poll interval with nothing to claim, ms (notifications wake it at once).
     #[arg(long, env = "RAILWEAR_POLL_MS", default_value_t = 1000)]
     pub poll_ms: u64,
-    /// Connections of this process's pool (2 to 256).
+    /// Connections of this process's pool (2 to 256; the change listener keeps one of them).
     #[arg(long, env = "RAILWEAR_DB_CONNECTIONS", default_value_t = 8,
           value_parser = clap::value_parser!(u32).range(2..=256))]
     pub db_connections: u32,

@@ -122,8 +122,16 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &S
     let b = insert(store, new_job("b", 1)).await;
 
     // Claims go oldest first, one job per claim.
-    let ca = store.claim("owner-a", LIVE).await.expect("claim").expect("a");
-    let cb = store.claim("owner-b", LIVE).await.expect("claim").expect("b");
+    let ca = store
+        .claim("owner-a", LIVE)
+        .await
+        .expect("claim")
+        .expect("a");
+    let cb = store
+        .claim("owner-b", LIVE)
+        .await
+        .expect("claim")
+        .expect("b");
     assert_eq!((ca.id, cb.id), (a, b));
     assert_eq!((ca.attempt, ca.iterations_done, ca.iterations), (1, 0, 2));
     assert!(store.claim("owner-c", LIVE).await.expect("claim").is_none());
@@ -176,12 +184,22 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &S
         Err(QueueError::LeaseLost)
     ));
     assert_eq!(status_of(store, &a).await, (JobStatus::Queued, 1, 1));
-    assert_eq!(store.list_iterations(&a, 0, 10).await.expect("list").len(), 1);
+    assert_eq!(
+        store.list_iterations(&a, 0, 10).await.expect("list").len(),
+        1
+    );
     // b's live lease still renews.
-    store.heartbeat(&b, "owner-b", LIVE).await.expect("b heartbeat");
+    store
+        .heartbeat(&b, "owner-b", LIVE)
+        .await
+        .expect("b heartbeat");
 
     // A new claim resumes after the stored iteration and counts a second attempt.
-    let ca2 = store.claim("owner-a2", LIVE).await.expect("claim").expect("a again");
+    let ca2 = store
+        .claim("owner-a2", LIVE)
+        .await
+        .expect("claim")
+        .expect("a again");
     assert_eq!((ca2.id, ca2.iterations_done, ca2.attempt), (a, 1, 2));
     assert_eq!(ca2.cumulative_passes, 1.0);
     let (i, passes, bytes) = store.load_state(&a).await.expect("state").expect("stored");
@@ -192,7 +210,10 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &S
         .expect("store 2");
     assert_eq!(after, AfterStore::Finished);
     assert_eq!(status_of(store, &a).await, (JobStatus::Succeeded, 2, 2));
-    assert!(store.load_state(&a).await.expect("state").is_none(), "nothing to resume");
+    assert!(
+        store.load_state(&a).await.expect("state").is_none(),
+        "nothing to resume"
+    );
     let profile = store.profile(&a, 2).await.expect("profile").expect("row");
     assert_eq!((profile.dx_m, profile.heights_m), (5e-4, vec![0.5; 4]));
     assert_eq!(store.spectra(&a).await.expect("spectra").len(), 2);
@@ -202,7 +223,10 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &S
     );
 
     // b is out of attempts (max 1): an expired lease fails it instead of re-queuing.
-    store.heartbeat(&b, "owner-b", EXPIRED).await.expect("expire b");
+    store
+        .heartbeat(&b, "owner-b", EXPIRED)
+        .await
+        .expect("expire b");
     let r = store.reap(None).await.expect("reap");
     assert_eq!((r.requeued, r.ended), (0, 1));
     let jb = store.job(&b).await.expect("b");
@@ -300,7 +324,11 @@ async fn cancel_hand_back_delete_and_retention(store: &Store) {
         store.cancel_job(&queued).await.expect("cancel"),
         Cancelled::Now(_)
     ));
-    let claim = store.claim("w", LIVE).await.expect("claim").expect("running");
+    let claim = store
+        .claim("w", LIVE)
+        .await
+        .expect("claim")
+        .expect("running");
     assert_eq!(claim.id, running);
     // Deleting an unfinished job is refused; an unknown one is not found.
     assert!(matches!(
@@ -314,7 +342,11 @@ async fn cancel_hand_back_delete_and_retention(store: &Store) {
     // Hand back (shutdown): queued again, the attempt not counted, nothing lost.
     store.hand_back(&claim).await.expect("hand back");
     assert_eq!(status_of(store, &running).await, (JobStatus::Queued, 0, 0));
-    let claim = store.claim("w2", LIVE).await.expect("claim").expect("again");
+    let claim = store
+        .claim("w2", LIVE)
+        .await
+        .expect("claim")
+        .expect("again");
     assert_eq!(claim.attempt, 1);
     // A cancel of a running job is a request, seen at the next iteration write.
     assert!(matches!(
@@ -338,13 +370,22 @@ async fn cancel_hand_back_delete_and_retention(store: &Store) {
     let r = store.reap(Some(-60_000)).await.expect("reap");
     assert_eq!(r.purged, 2);
     assert!(store.find_job(&running).await.expect("find").is_none());
-    assert!(store.list_iterations(&running, 0, 10).await.expect("list").is_empty());
+    assert!(
+        store
+            .list_iterations(&running, 0, 10)
+            .await
+            .expect("list")
+            .is_empty()
+    );
     assert_eq!(status_of(store, &live).await.0, JobStatus::Queued);
     // Delete of a finished job.
     let c = store.claim("w3", LIVE).await.expect("claim").expect("live");
     store.fail(&c, "boom".to_string()).await.expect("fail");
     store.delete_job(&live).await.expect("delete");
-    assert!(matches!(store.job(&live).await, Err(StoreError::NotFound(_))));
+    assert!(matches!(
+        store.job(&live).await,
+        Err(StoreError::NotFound(_))
+    ));
 }
 
 async fn studies_share_jobs_cancel_and_go_as_a_whole(store: &Store) {
@@ -382,13 +423,21 @@ async fn studies_share_jobs_cancel_and_go_as_a_whole(store: &Store) {
     ));
     let runs = store.study_runs(&row.id).await.expect("runs");
     assert_eq!(
-        runs.iter().map(|r| (r.point, r.seed_index, r.seed)).collect::<Vec<_>>(),
+        runs.iter()
+            .map(|r| (r.point, r.seed_index, r.seed))
+            .collect::<Vec<_>>(),
         vec![(0, 0, 40), (1, 0, 40), (2, 0, 40)]
     );
     assert_eq!(runs[0].job.id, runs[1].job.id, "equal keys share one job");
     assert_ne!(runs[0].job.id, runs[2].job.id);
-    assert_eq!(store.list_jobs(None, None, 10).await.expect("jobs").len(), 2);
-    assert_eq!(store.list_studies(None, 10).await.expect("studies").len(), 1);
+    assert_eq!(
+        store.list_jobs(None, None, 10).await.expect("jobs").len(),
+        2
+    );
+    assert_eq!(
+        store.list_studies(None, 10).await.expect("studies").len(),
+        1
+    );
     // A study's job is not deleted alone; an unfinished study is not deleted.
     assert!(matches!(
         store.delete_job(&runs[0].job.id).await,
@@ -404,8 +453,17 @@ async fn studies_share_jobs_cancel_and_go_as_a_whole(store: &Store) {
     assert!(store.cancel_requested(&claim.id, "w").await.expect("flag"));
     store.finish_cancelled(&claim).await.expect("cancelled");
     store.delete_study(&row.id).await.expect("delete");
-    assert!(matches!(store.study(&row.id).await, Err(StoreError::NotFound(_))));
-    assert!(store.list_jobs(None, None, 10).await.expect("jobs").is_empty());
+    assert!(matches!(
+        store.study(&row.id).await,
+        Err(StoreError::NotFound(_))
+    ));
+    assert!(
+        store
+            .list_jobs(None, None, 10)
+            .await
+            .expect("jobs")
+            .is_empty()
+    );
     assert!(matches!(
         store.cancel_study(&JobId::new()).await,
         Err(StoreError::NotFound(_))

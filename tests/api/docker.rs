@@ -1,7 +1,8 @@
 //! The container files, checked without a Docker engine: the Dockerfile builds with the
 //! README's build command on the pinned toolchain, runs as a non-root user with the database
 //! on the `/data` volume, probes a path the router really serves, and every `RAILWEAR_*`
-//! variable of the Dockerfile and the compose file is a real flag of `railwear serve`.
+//! variable of the Dockerfile and of the compose file's API service is a real flag of
+//! `railwear serve` (of its worker service: of `railwear worker`).
 
 use std::path::Path;
 use std::process::Command;

@@ -591,7 +591,15 @@ impl WorkerProcess {
     pub fn start(db: &str, log: &Path, extra: &[&str]) -> Self {
         let log_file = std::fs::File::create(log).expect("log file");
         let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
-            .args(["worker", "--db", db, "--lease-secs", "2", "--poll-ms", "100"])
+            .args([
+                "worker",
+                "--db",
+                db,
+                "--lease-secs",
+                "2",
+                "--poll-ms",
+                "100",
+            ])
             .args(["--log", "info"])
             .args(extra)
             .stdin(Stdio::null())
@@ -612,6 +620,27 @@ impl WorkerProcess {
                 let _ = child.kill();
                 let _ = child.wait();
                 panic!("railwear worker did not start: {text}");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// SIGTERM, then waits (bounded) for the exit; its status.
+    pub fn terminate_and_wait(mut self, bound: Duration) -> std::process::ExitStatus {
+        let status = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status()
+            .expect("kill -TERM");
+        assert!(status.success());
+        let start = Instant::now();
+        loop {
+            if let Some(s) = self.child.try_wait().expect("try_wait") {
+                return s;
+            }
+            if start.elapsed() > bound {
+                let _ = self.child.kill();
+                let _ = self.child.wait();
+                panic!("railwear worker did not exit within {bound:?}");
             }
             std::thread::sleep(Duration::from_millis(20));
         }

@@ -57,7 +57,10 @@ fn wait_text(what: &str, read: impl Fn() -> String, cond: impl Fn(&str) -> bool)
         if cond(&text) {
             return text;
         }
-        assert!(start.elapsed() < WAIT, "timed out waiting for {what}: {text}");
+        assert!(
+            start.elapsed() < WAIT,
+            "timed out waiting for {what}: {text}"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
 }
@@ -152,14 +155,19 @@ async fn one_api_node_and_three_workers_share_one_queue_through_a_kill_and_lost_
         .collect();
     let want: Vec<String> = (1..=6).map(|i: i64| i.to_string()).collect();
     assert_eq!(iterations, want, "{stream:?}");
-    assert!(at_termination < 6, "iterations stored after the listeners were cut");
+    assert!(
+        at_termination < 6,
+        "iterations stored after the listeners were cut"
+    );
     let (last, _, end) = stream.last().expect("events");
     assert_eq!(last, "end");
     let end: Value = serde_json::from_str(end).expect("end json");
     assert_eq!(end["status"], "succeeded");
 
+    // SIGTERM: an idle worker stops cleanly (status 0) within its grace period.
     for w in survivors {
-        w.kill();
+        let status = w.terminate_and_wait(WAIT);
+        assert!(status.success(), "{status:?}");
     }
     api.kill();
     admin.close().await;
@@ -196,7 +204,10 @@ async fn a_study_on_postgres_has_the_results_of_the_same_study_on_sqlite() {
         }
         let (code, _, res) = app.get(&format!("/v1/studies/{id}/results")).await;
         assert_eq!(code, 200, "{res}");
-        assert!(res["rows"].as_array().is_some_and(|r| r.len() == 3), "{res}");
+        assert!(
+            res["rows"].as_array().is_some_and(|r| r.len() == 3),
+            "{res}"
+        );
         results.insert(name, res);
     }
     assert_eq!(results["postgres"], results["sqlite"]);
@@ -224,7 +235,10 @@ async fn a_database_outage_fails_readyz_and_the_job_finishes_when_it_returns() {
         let (code, ct, body) = app.get("/readyz").await;
         if code == 503 {
             assert!(ct.starts_with("application/problem+json"), "{ct}");
-            assert!(body["detail"].as_str().unwrap_or("").contains("store"), "{body}");
+            assert!(
+                body["detail"].as_str().unwrap_or("").contains("store"),
+                "{body}"
+            );
             break;
         }
         assert!(start.elapsed() < WAIT, "readyz still {code}");
@@ -233,6 +247,7 @@ async fn a_database_outage_fails_readyz_and_the_job_finishes_when_it_returns() {
     // Reads fail as unavailable (503), not as a server error; the process stays up.
     let (code, _, body) = app.get(&format!("/v1/jobs/{id}")).await;
     assert_eq!(code, 503, "{body}");
+    assert_eq!(body["type"], "urn:railwear:problem:unavailable", "{body}");
     assert_eq!(app.get("/healthz").await.0, 200);
     // Long enough for the worker to finish computing an iteration and fail to store it.
     tokio::time::sleep(Duration::from_secs(3)).await;
@@ -241,7 +256,10 @@ async fn a_database_outage_fails_readyz_and_the_job_finishes_when_it_returns() {
     let seen = app.wait_job(&id, |j| status(j) == "succeeded").await;
     let job = seen.last().expect("job");
     assert_eq!(done(job), 4);
-    assert_eq!(job["attempts"], 1, "the write was retried, not the job: {job}");
+    assert_eq!(
+        job["attempts"], 1,
+        "the write was retried, not the job: {job}"
+    );
     assert_eq!(app.get("/readyz").await.0, 200);
     let admin = pg::pool(&url).await;
     let expected = expected.await.expect("reference");
@@ -272,8 +290,14 @@ fn an_unreachable_database_or_a_worker_without_postgres_is_one_line_and_exit_2()
     ]);
     assert_eq!(code, Some(2), "{lines:?}");
     assert_eq!(lines.len(), 1, "{lines:?}");
-    assert!(lines[0].starts_with("railwear: cannot open the database"), "{lines:?}");
-    assert!(!lines[0].contains("secret"), "the password is not shown: {lines:?}");
+    assert!(
+        lines[0].starts_with("railwear: cannot open the database"),
+        "{lines:?}"
+    );
+    assert!(
+        !lines[0].contains("secret"),
+        "the password is not shown: {lines:?}"
+    );
     let (code, lines) = run(&[
         "worker",
         "--db",
