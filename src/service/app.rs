@@ -109,25 +109,23 @@ pub fn router(state: AppState) -> Router {
 /// The health port of `railwear worker --health-bind`: `/healthz`, `/readyz` (the store
 /// answers and every worker loop runs) and `/metrics`, without authentication.
 pub fn health_router(state: AppState) -> Router {
-    Router::new()
-        .route("/metrics", get(super::metrics::metrics_handler))
-        .merge(super::routes::health::probes())
-        .fallback(|| async { ApiError::NotFound("route".to_string()) })
-        .layer(map_response(ensure_problem))
-        .layer(from_fn_with_state(
-            state.clone(),
-            super::metrics::track_http,
-        ))
-        .with_state(state)
+    side_router(state, true)
 }
 
 /// The separate metrics listener of `--metrics-bind`: `GET /metrics` only, without
 /// authentication (bind it to an address only the scraper reaches), counted in the request
 /// metrics like the main listener.
 pub fn metrics_router(state: AppState) -> Router {
-    Router::new()
-        .route("/metrics", get(super::metrics::metrics_handler))
-        .fallback(|| async { ApiError::NotFound("route".to_string()) })
+    side_router(state, false)
+}
+
+/// `/metrics`, with the probes if `probes`, counted in the request metrics.
+fn side_router(state: AppState, probes: bool) -> Router {
+    let mut app = Router::new().route("/metrics", get(super::metrics::metrics_handler));
+    if probes {
+        app = app.merge(super::routes::health::probes());
+    }
+    app.fallback(|| async { ApiError::NotFound("route".to_string()) })
         .layer(map_response(ensure_problem))
         .layer(from_fn_with_state(
             state.clone(),

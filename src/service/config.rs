@@ -48,7 +48,8 @@ pub enum LogFormat {
 #[error("{0}")]
 pub struct ConfigError(pub String);
 
-/// `railwear serve`: the HTTP job service (SQLite queue, REST API under /v1, live progress).
+/// `railwear serve`: the HTTP job service (REST API under /v1, live progress) on an SQLite
+/// file or a PostgreSQL database shared with other processes.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ServeArgs {
     /// The store: an SQLite URL or path (the default; created if missing) or a PostgreSQL URL
@@ -88,7 +89,7 @@ pub struct ServeArgs {
     /// Time limit of one request until its response starts, s (SSE streams then run on).
     #[arg(long, env = "RAILWEAR_REQUEST_TIMEOUT_SECS", default_value_t = 30)]
     pub request_timeout_secs: u64,
-    /// Read connections of the SQLite read pool (1 to 64); writes use one connection.
+    /// SQLite: read connections of the read pool (1 to 64); writes use one connection.
     #[arg(long, env = "RAILWEAR_READ_CONNECTIONS", default_value_t = 4,
           value_parser = clap::value_parser!(u32).range(1..=64))]
     pub read_connections: u32,

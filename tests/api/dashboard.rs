@@ -139,13 +139,18 @@ fn eval_string(tab: &Tab, js: &str) -> String {
     }
 }
 
-/// Waits until the expression `js` is true in the page.
+/// Waits until the expression `js` is true in the page. An evaluation that fails because the
+/// page is navigating (a click that loads the next page, say) counts as "not yet".
 fn wait_true(tab: &Tab, js: &str, what: &str) {
     let start = Instant::now();
     loop {
-        let v = tab.evaluate(js, false).expect("evaluate");
-        if v.value == Some(Value::Bool(true)) {
-            return;
+        match tab.evaluate(js, false) {
+            Ok(v) if v.value == Some(Value::Bool(true)) => return,
+            Ok(_) => {}
+            Err(e) => assert!(
+                start.elapsed() < WAIT,
+                "timed out waiting for {what}: last evaluation failed: {e}"
+            ),
         }
         assert!(start.elapsed() < WAIT, "timed out waiting for {what}");
         std::thread::sleep(Duration::from_millis(100));
