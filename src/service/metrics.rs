@@ -17,6 +17,7 @@
 //! | `iteration_duration_seconds` | histogram | | the worker, per computed iteration |
 //! | `lease_losses_total` | counter | | the worker, per job run that lost its lease |
 //! | `track_contexts_total` | counter | `provenance` (`built`, `cached`) | the worker, per job run: whether its track's modal basis was built or reused |
+//! | `change_listener_connects_total` | counter | | PostgreSQL only: each (re)connection of the `LISTEN` connection (more than one: it was lost and came back) |
 //! | `http_requests_total` | counter | `method`, `route`, `status` | the HTTP middleware |
 //! | `http_request_duration_seconds` | histogram | `method`, `route`, `status` | the HTTP middleware |
 //!
@@ -82,6 +83,7 @@ pub struct Metrics {
     iteration_duration: Histogram,
     lease_losses: Counter,
     track_contexts: Family<ProvenanceLabels, Counter>,
+    listener_connects: Counter,
     http_requests: Family<HttpLabels, Counter>,
     http_duration: Family<HttpLabels, Histogram, HistogramFn>,
 }
@@ -144,6 +146,13 @@ impl Metrics {
             "Job runs stopped because their lease was lost (heartbeat or fenced write found another owner)",
             lease_losses.clone(),
         );
+        let listener_connects = Counter::default();
+        registry.register(
+            "change_listener_connects",
+            "Connections of the PostgreSQL change listener (LISTEN); each one after the first \
+             followed a lost connection",
+            listener_connects.clone(),
+        );
         let track_contexts = Family::<ProvenanceLabels, Counter>::default();
         registry.register(
             "track_contexts",
@@ -179,6 +188,7 @@ impl Metrics {
             iteration_duration,
             lease_losses,
             track_contexts,
+            listener_connects,
             http_requests,
             http_duration,
         }
@@ -216,6 +226,11 @@ impl Metrics {
     /// Job runs that lost their lease so far.
     pub fn lease_losses(&self) -> u64 {
         self.lease_losses.get()
+    }
+
+    /// Counts a (re)connection of the change listener.
+    pub fn listener_connected(&self) {
+        self.listener_connects.inc();
     }
 
     /// Records one answered HTTP request and its latency, s.

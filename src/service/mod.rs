@@ -176,6 +176,7 @@ async fn start_core(
         tracker.spawn(notify::listen_loop(
             pg.clone(),
             state.hub.clone(),
+            state.metrics.clone(),
             shutdown.clone(),
         ));
     }

@@ -15,6 +15,7 @@ use sqlx::postgres::PgListener;
 use tokio_util::sync::CancellationToken;
 
 use super::events::EventHub;
+use super::metrics::Metrics;
 use super::store::JobId;
 use super::store::PgStore;
 use super::store::postgres::{JOB_CHANNEL, QUEUE_CHANNEL};
@@ -25,10 +26,16 @@ const FIRST_BACKOFF: Duration = Duration::from_millis(100);
 const MAX_BACKOFF: Duration = Duration::from_secs(5);
 
 /// Listens until `shutdown`, reconnecting with backoff.
-pub async fn listen_loop(store: PgStore, hub: EventHub, shutdown: CancellationToken) {
+/// Each connection counts in `railwear_change_listener_connects_total`.
+pub async fn listen_loop(
+    store: PgStore,
+    hub: EventHub,
+    metrics: std::sync::Arc<Metrics>,
+    shutdown: CancellationToken,
+) {
     let mut backoff = FIRST_BACKOFF;
     while !shutdown.is_cancelled() {
-        match listen_once(&store, &hub, &shutdown).await {
+        match listen_once(&store, &hub, &metrics, &shutdown).await {
             Ok(()) => backoff = FIRST_BACKOFF,
             Err(e) => {
                 tracing::warn!(error = %e, retry_ms = backoff.as_millis() as u64,
@@ -49,12 +56,15 @@ pub async fn listen_loop(store: PgStore, hub: EventHub, shutdown: CancellationTo
 async fn listen_once(
     store: &PgStore,
     hub: &EventHub,
+    metrics: &Metrics,
     shutdown: &CancellationToken,
 ) -> Result<(), sqlx::Error> {
     let mut listener = PgListener::connect_with(store.pool()).await?;
     let pid = listener_pid(&mut listener).await;
     // Last, so that `pg_stat_activity.query` of this connection shows the LISTEN.
     listener.listen_all([JOB_CHANNEL, QUEUE_CHANNEL]).await?;
+    // Counted before it is logged, so that a reader of the log finds the count at least there.
+    metrics.listener_connected();
     tracing::info!(pid = ?pid, "change listener connected");
     // Anything before this point was missed.
     hub.resync();

@@ -496,7 +496,8 @@ fn dashboard_with_a_token_in_a_real_browser() {
 
 /// The study pages: a bad study in the form shows the service's field error; a study submitted
 /// from the form runs to the end on its page, which shows its progress, the results table (one
-/// row per point) and the metric charts; the list on `/` shows it.
+/// row per point) and the metric charts, following the study's event stream; the list on `/`
+/// shows it.
 #[test]
 fn study_pages_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
@@ -547,6 +548,20 @@ fn study_pages_in_a_real_browser() {
             "document.getElementById('study-progress-text').textContent"
         ),
         "8 of 8 iterations, 6 runs in 4 jobs"
+    );
+    // The page followed the study's event stream (it does not poll the study on a timer).
+    let (_, _, metrics) = app.get("/metrics");
+    let streams: u64 = metrics
+        .lines()
+        .filter(|l| {
+            l.starts_with("railwear_http_requests_total{")
+                && l.contains("route=\"/v1/studies/{id}/events\"")
+        })
+        .filter_map(|l| l.rsplit(' ').next().and_then(|v| v.parse::<u64>().ok()))
+        .sum();
+    assert!(
+        streams >= 1,
+        "the study page opened its event stream: {metrics}"
     );
     // One curve (mean over seeds) plus its legend sample per chart; bars have no legend.
     let lines = eval_string(

@@ -109,6 +109,24 @@ async fn one_api_node_and_three_workers_share_one_queue_through_a_kill_and_lost_
     wait_text("the API node's listener to reconnect", api_log_text, |t| {
         t.matches("change listener connected").count() >= 2
     });
+    let metrics = remote
+        .client
+        .get(format!("{}/metrics", remote.base))
+        .send()
+        .await
+        .expect("metrics")
+        .text()
+        .await
+        .expect("text");
+    let connects: u64 = metrics
+        .lines()
+        .find_map(|l| l.strip_prefix("railwear_change_listener_connects_total "))
+        .and_then(|v| v.trim().parse().ok())
+        .expect("the listener's connection counter");
+    assert!(
+        connects >= 2,
+        "connected once, and again after the termination: {metrics}"
+    );
 
     // SIGKILL worker 0 right after it stored an iteration of a job that is not finished: it is
     // computing the next one.

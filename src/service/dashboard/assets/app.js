@@ -590,10 +590,41 @@ async function studyPage() {
       return true;
     }
   };
-  const loop = async () => {
-    if (!(await refresh())) setTimeout(loop, 1000);
+  // Live progress from the study's event stream: each `progress` event (a run stored an
+  // iteration or changed state) re-reads the study and its results, one read at a time; the
+  // stream ends with the study (`end`), or is reconnected with backoff if it breaks.
+  let reading = false, again = false, following = false;
+  const kick = async () => {
+    if (reading) { again = true; return; }
+    reading = true;
+    try {
+      do { again = false; await refresh(); } while (again);
+    } finally {
+      reading = false;
+    }
   };
-  setupToken(loop);
+  const follow = async () => {
+    if (following) return;
+    following = true;
+    let delay = 1000;
+    try {
+      while (!(await refresh())) {
+        try {
+          await readEvents(base + "/events", null, (type) => {
+            if (type === "progress" || type === "end") kick();
+          });
+          delay = 1000;
+        } catch (e) {
+          if (e instanceof ApiProblem && e.status === 404) return;
+          await new Promise((r) => setTimeout(r, delay));
+          delay = Math.min(delay * 2, 15000);
+        }
+      }
+    } finally {
+      following = false;
+    }
+  };
+  setupToken(follow);
   document.getElementById("study-cancel").addEventListener("click", async () => {
     try {
       await request(base + "/cancel", { method: "POST" });
@@ -602,7 +633,7 @@ async function studyPage() {
       document.getElementById("study-error").hidden = false;
     }
   });
-  loop();
+  follow();
 }
 
 document.addEventListener("DOMContentLoaded", () => {
