@@ -490,15 +490,15 @@ paths:
       - name: chart
         in: path
         required: true
-        description: A results column name with `.svg`, e.g. `peak_growth_per_pass.svg`.
+        description: A results column name with `.svg` (the line chart, e.g. `peak_growth_per_pass.svg`) or with `.heatmap.svg` (the heat map over the first two axes, e.g. `peak_growth_per_pass.heatmap.svg`; 404 for a study of one axis).
         schema: { type: string }
     get:
       tags: [studies]
       operationId: getStudyChart
       security: [ {}, { bearerAuth: [] } ]
       x-railwear-auth: protect-reads
-      summary: A metric of the study against its first axis as SVG (what the study page shows).
-      description: Mean over the seeds with ± 1 standard deviation bars, one curve per value of the second axis (if any).
+      summary: A metric of the study against its first axis, or over its first two axes, as SVG (what the study page shows).
+      description: 'METRIC.svg: the mean over the seeds with ± 1 standard deviation bars, one curve per value of the second axis (if any). METRIC.heatmap.svg: one cell per point of the first two axes with its mean ± sd, coloured from blue (the best mean, by the metric''s direction) to red (the worst).'
       responses:
         '200':
           description: The chart.

@@ -111,7 +111,7 @@ pub fn gradient(t: f64) -> usize {
     GRADIENT + (t * 1000.0).round() as usize
 }
 
-fn colour(index: usize) -> RGBColor {
+pub(crate) fn colour(index: usize) -> RGBColor {
     if index >= GRADIENT {
         let t = ((index - GRADIENT).min(1000)) as f64 / 1000.0;
         let lerp = |a: f64, b: f64| (a + (b - a) * t).round().clamp(0.0, 255.0) as u8;

@@ -747,6 +747,11 @@ fn run_study(args: &StudyArgs) -> ExitCode {
                 .map_err(|e| e.to_string())?;
             let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
             write(&format!("{name}.svg"), svg.as_bytes())?;
+            if results.axes.len() > 1 {
+                let map = crate::study_chart::heatmap_svg(&results, name, 0, 1, 720, 440)
+                    .map_err(|e| e.to_string())?;
+                write(&format!("{name}.heatmap.svg"), map.as_bytes())?;
+            }
         }
         Ok(())
     })();

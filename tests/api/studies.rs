@@ -270,3 +270,78 @@ async fn an_unfinished_run_shows_in_its_row_and_cancel_reaches_every_job() {
     assert_eq!(by["running"], Value::Null, "{done}");
     app.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_two_axis_study_has_heat_maps_and_a_one_axis_study_has_none() {
+    let app = TestApp::spawn_with(|c| c.workers = 2).await;
+    let study = json!({
+        "name": "two axes",
+        "base": {
+            "traffic": [{ "train": "regional", "share": 1.0 }],
+            "iterations": 1,
+            "passes_per_iteration": 1e4
+        },
+        "axes": [
+            { "path": "track.pads", "values": ["soft", "stiff"] },
+            { "path": "passes_per_iteration", "values": [1e4, 2e4] }
+        ],
+        "seeds": 1
+    });
+    let (code, created) = post_study(&app, &study, None).await;
+    assert_eq!(code, 201, "{created}");
+    let id = created["id"].as_str().expect("id").to_string();
+    wait_study(&app, &id, "succeeded").await;
+    let r = app
+        .client
+        .get(app.url(&format!(
+            "/v1/studies/{id}/charts/peak_growth_per_pass.heatmap.svg"
+        )))
+        .send()
+        .await
+        .expect("GET");
+    assert_eq!(r.status().as_u16(), 200);
+    assert_eq!(
+        r.headers()
+            .get("content-type")
+            .and_then(|v| v.to_str().ok()),
+        Some("image/svg+xml")
+    );
+    let svg = r.text().await.expect("svg");
+    assert!(svg.starts_with("<svg"));
+    for text in ["track.pads", "passes_per_iteration", "soft", "stiff", " ± "] {
+        assert!(svg.contains(text), "{text} in the heat map");
+    }
+    // Every one of the 2 × 2 points has a value: no grey (empty) cell.
+    assert!(!svg.contains("#DCDCDC"), "no empty cell");
+    // The line chart of the same metric is there too; an unknown metric is a 404.
+    assert_eq!(
+        app.get(&format!("/v1/studies/{id}/charts/peak_growth_per_pass.svg"))
+            .await
+            .0,
+        200
+    );
+    let (code, ct, body) = app
+        .get(&format!("/v1/studies/{id}/charts/nope.heatmap.svg"))
+        .await;
+    assert_eq!(code, 404, "{body}");
+    assert!(ct.starts_with("application/problem+json"));
+
+    // A study of one axis has no heat map (404 naming why).
+    let (code, created) = post_study(&app, &tiny_study(), None).await;
+    assert_eq!(code, 201, "{created}");
+    let one = created["id"].as_str().expect("id").to_string();
+    let (code, _, body) = app
+        .get(&format!(
+            "/v1/studies/{one}/charts/peak_growth_per_pass.heatmap.svg"
+        ))
+        .await;
+    assert_eq!(code, 404, "{body}");
+    assert!(
+        body["detail"]
+            .as_str()
+            .unwrap_or("")
+            .contains("two different axes"),
+        "{body}"
+    );
+    app.stop().await;
+}

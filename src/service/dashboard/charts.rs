@@ -29,7 +29,7 @@ use crate::service::extract::{ApiPath, JobIdPath};
 use crate::service::reports::{FrequencyQuery, initial_levels, job_decay, job_receptance};
 use crate::service::store::{JobId, SpectraRow, Wheel};
 use crate::service::study_results::study_results;
-use crate::study_chart::metric_figure;
+use crate::study_chart::{StudyChartError, heatmap_svg, metric_figure};
 
 /// Most iteration curves drawn in one panel (more would be unreadable).
 pub const MAX_CURVES: usize = 8;
@@ -110,21 +110,33 @@ fn svg_response(svg: String) -> Response {
 /// `GET /v1/studies/{id}/charts/{metric}.svg`: the metric (a results column) against the first
 /// axis, one curve per value of the second axis (if any), mean ± 1 sd over the seeds — the
 /// figure `railwear study` writes ([`crate::study_chart::metric_figure`]).
+/// `{metric}.heatmap.svg`: for a study of two or more axes, the heat map of the metric over
+/// the first two ([`crate::study_chart::heatmap_svg`]; 404 for a one-axis study).
 async fn study_chart(
     State(state): State<AppState>,
     JobIdPath(id): JobIdPath,
     ApiPath((_, name)): ApiPath<(String, String)>,
 ) -> Result<Response, ApiError> {
-    let metric = name
-        .strip_suffix(".svg")
-        .ok_or_else(|| ApiError::NotFound(format!("chart {name:?} (charts are METRIC.svg)")))?;
+    let not_found = |e: &dyn std::fmt::Display| ApiError::NotFound(format!("chart {name:?}: {e}"));
+    let stem = name.strip_suffix(".svg").ok_or_else(|| {
+        ApiError::NotFound(format!(
+            "chart {name:?} (charts are METRIC.svg or METRIC.heatmap.svg)"
+        ))
+    })?;
     let row = state.store.study(&id).await?;
     let results = study_results(&state, &row).await?;
-    let group = (results.axes.len() > 1).then_some(1);
-    let fig = metric_figure(&results, metric, 0, group)
-        .map_err(|e| ApiError::NotFound(format!("chart {name:?}: {e}")))?;
-    let svg = render_svg(&fig, &[], 720, 440)
-        .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?;
+    let svg = match stem.strip_suffix(".heatmap") {
+        Some(metric) => heatmap_svg(&results, metric, 0, 1, 720, 440).map_err(|e| match e {
+            StudyChartError::Render(m) => ApiError::Internal(format!("chart {name}: {m}")),
+            other => not_found(&other),
+        })?,
+        None => {
+            let group = (results.axes.len() > 1).then_some(1);
+            let fig = metric_figure(&results, stem, 0, group).map_err(|e| not_found(&e))?;
+            render_svg(&fig, &[], 720, 440)
+                .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?
+        }
+    };
     Ok(svg_response(svg))
 }
 

@@ -531,10 +531,10 @@ function showResults(r) {
   ])));
 }
 
-async function loadStudyChart(figure, metric) {
+async function loadStudyChart(figure, chart) {
   const plot = figure.querySelector(".plot");
   try {
-    const res = await request("/v1/studies/" + encodeURIComponent(study.id) + "/charts/" + encodeURIComponent(metric) + ".svg");
+    const res = await request("/v1/studies/" + encodeURIComponent(study.id) + "/charts/" + encodeURIComponent(chart));
     const doc = new DOMParser().parseFromString(await res.text(), "image/svg+xml");
     if (doc.documentElement.nodeName !== "svg") throw new Error("not an SVG document");
     plot.replaceChildren(document.importNode(doc.documentElement, true));
@@ -549,12 +549,18 @@ async function showStudyCharts(r) {
   const box = document.getElementById("study-charts");
   const metrics = ["peak_growth_per_pass", "final_exceedance_db", "passes_to_limit", "decay_rate_500_2000_db_per_m"]
     .filter((m) => r.columns.some((c) => c[0] === m));
-  const figures = metrics.map((m) => el("figure", { class: "chart card", "data-metric": m }, [
-    el("figcaption", { text: m }),
+  // A line chart per metric; with two or more axes also its heat map over the first two.
+  const charts = metrics.flatMap((m) => r.axes.length > 1
+    ? [[m, m + ".svg", m], [m, m + ".heatmap.svg", m + " over " + r.axes[0] + " × " + r.axes[1]]]
+    : [[m, m + ".svg", m]]);
+  const figures = charts.map(([m, chart, caption]) => el("figure", {
+    class: "chart card", "data-metric": m, "data-chart": chart,
+  }, [
+    el("figcaption", { text: caption }),
     el("div", { class: "plot" }),
   ]));
   box.replaceChildren(...figures);
-  await Promise.all(figures.map((f) => loadStudyChart(f, f.dataset.metric)));
+  await Promise.all(figures.map((f) => loadStudyChart(f, f.dataset.chart)));
 }
 
 async function studyPage() {
