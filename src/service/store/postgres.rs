@@ -59,6 +59,19 @@ async fn replayed<T>(
     Ok(existing.as_ref().map(decode).transpose()?)
 }
 
+/// [`StoreError::NotFound`] unless study `id` exists (its row locked until the end of `tx`).
+async fn study_exists(
+    tx: &mut Transaction<'static, Postgres>,
+    id: &JobId,
+) -> Result<(), StoreError> {
+    let seq: Option<i64> = sqlx::query_scalar("SELECT seq FROM studies WHERE id = $1 FOR UPDATE")
+        .bind(id.to_string())
+        .fetch_optional(&mut **tx)
+        .await?;
+    seq.map(|_| ())
+        .ok_or_else(|| StoreError::NotFound(format!("study {id}")))
+}
+
 /// Sends a job-change notification at the commit of `tx`.
 pub(crate) async fn notify_job(
     tx: &mut Transaction<'static, Postgres>,
@@ -470,14 +483,9 @@ impl PgStore {
     /// Cancels every queued job of a study and flags its running ones; the jobs affected.
     pub async fn cancel_study(&self, id: &JobId) -> Result<u64, StoreError> {
         let mut tx = self.tx().await?;
-        let exists: Option<i64> =
-            sqlx::query_scalar("SELECT seq FROM studies WHERE id = $1 FOR UPDATE")
-                .bind(id.to_string())
-                .fetch_optional(&mut *tx)
-                .await?;
-        if exists.is_none() {
+        if let Err(e) = study_exists(&mut tx, id).await {
             tx.rollback().await?;
-            return Err(StoreError::NotFound(format!("study {id}")));
+            return Err(e);
         }
         let changed: Vec<String> = sqlx::query_scalar(
             "UPDATE jobs SET status = CASE status WHEN 'queued' THEN 'cancelled' ELSE status END, \
@@ -499,14 +507,9 @@ impl PgStore {
     /// Deletes a study whose jobs have all finished, with its jobs.
     pub async fn delete_study(&self, id: &JobId) -> Result<(), StoreError> {
         let mut tx = self.tx().await?;
-        let exists: Option<i64> =
-            sqlx::query_scalar("SELECT seq FROM studies WHERE id = $1 FOR UPDATE")
-                .bind(id.to_string())
-                .fetch_optional(&mut *tx)
-                .await?;
-        if exists.is_none() {
+        if let Err(e) = study_exists(&mut tx, id).await {
             tx.rollback().await?;
-            return Err(StoreError::NotFound(format!("study {id}")));
+            return Err(e);
         }
         let active: i64 = sqlx::query_scalar(
             "SELECT COUNT(*) FROM jobs WHERE study_id = $1 AND status IN ('queued', 'running')",

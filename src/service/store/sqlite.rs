@@ -43,6 +43,16 @@ async fn replayed<T>(
     Ok(existing.as_ref().map(decode).transpose()?)
 }
 
+/// [`StoreError::NotFound`] unless study `id` exists.
+async fn study_exists(tx: &mut Transaction<'static, Sqlite>, id: &JobId) -> Result<(), StoreError> {
+    let seq: Option<i64> = sqlx::query_scalar("SELECT seq FROM studies WHERE id = ?")
+        .bind(id.to_string())
+        .fetch_optional(&mut **tx)
+        .await?;
+    seq.map(|_| ())
+        .ok_or_else(|| StoreError::NotFound(format!("study {id}")))
+}
+
 fn connect_options(cfg: &ServeArgs) -> Result<SqliteConnectOptions, StoreError> {
     let base = if cfg.db.starts_with("sqlite:") {
         SqliteConnectOptions::from_str(&cfg.db).map_err(|source| StoreError::Open {
@@ -440,13 +450,9 @@ impl SqliteStore {
     /// jobs affected.
     pub async fn cancel_study(&self, id: &JobId) -> Result<u64, StoreError> {
         let mut tx = self.write_tx().await?;
-        let exists: Option<i64> = sqlx::query_scalar("SELECT seq FROM studies WHERE id = ?")
-            .bind(id.to_string())
-            .fetch_optional(&mut *tx)
-            .await?;
-        if exists.is_none() {
+        if let Err(e) = study_exists(&mut tx, id).await {
             tx.rollback().await?;
-            return Err(StoreError::NotFound(format!("study {id}")));
+            return Err(e);
         }
         let now = now_ms();
         let n = sqlx::query(
@@ -468,13 +474,9 @@ impl SqliteStore {
     /// them ([`StoreError::Conflict`] while a job is queued or running: cancel it first).
     pub async fn delete_study(&self, id: &JobId) -> Result<(), StoreError> {
         let mut tx = self.write_tx().await?;
-        let exists: Option<i64> = sqlx::query_scalar("SELECT seq FROM studies WHERE id = ?")
-            .bind(id.to_string())
-            .fetch_optional(&mut *tx)
-            .await?;
-        if exists.is_none() {
+        if let Err(e) = study_exists(&mut tx, id).await {
             tx.rollback().await?;
-            return Err(StoreError::NotFound(format!("study {id}")));
+            return Err(e);
         }
         let active: i64 = sqlx::query_scalar(
             "SELECT COUNT(*) FROM jobs WHERE study_id = ? AND status IN ('queued', 'running')",
