@@ -1,6 +1,7 @@
 //! The test harness: `TestApp` runs the real router and workers on 127.0.0.1:0 with a temp
 //! SQLite file; `Binary` runs the real `railwear serve` process for crash and SIGTERM tests.
 
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -427,53 +428,34 @@ fn listening_address(line: &str) -> Option<String> {
 
 impl Binary {
     /// Starts the binary on `db` (port 0) with `extra` flags and waits for its address.
-    pub fn start(db: impl AsRef<std::ffi::OsStr>, log: &Path, extra: &[&str]) -> Self {
+    pub fn start(db: impl AsRef<OsStr>, log: &Path, extra: &[&str]) -> Self {
         Self::start_logging(db, log, "warn", extra)
     }
 
     /// [`Binary::start`] with the log filter `log_filter` (`--log`).
-    // The child is handed to the returned `Binary`, whose `kill`/`wait_exit` reap it.
-    #[allow(clippy::zombie_processes)]
     pub fn start_logging(
-        db: impl AsRef<std::ffi::OsStr>,
+        db: impl AsRef<OsStr>,
         log: &Path,
         log_filter: &str,
         extra: &[&str],
     ) -> Self {
-        let log_file = std::fs::File::create(log).expect("log file");
-        let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
-            .arg("serve")
-            .arg("--db")
-            .arg(db)
-            .args([
+        let mut args: Vec<&OsStr> = vec!["serve".as_ref(), "--db".as_ref(), db.as_ref()];
+        args.extend(
+            [
                 "--bind",
                 "127.0.0.1:0",
                 "--lease-secs",
                 "2",
                 "--poll-ms",
                 "100",
-                "--log",
-                log_filter,
-            ])
-            .args(extra)
-            .stdin(Stdio::null())
-            .stdout(Stdio::null())
-            .stderr(Stdio::from(log_file))
-            .spawn()
-            .expect("spawn railwear serve");
-        let start = Instant::now();
-        loop {
-            let text = std::fs::read_to_string(log).unwrap_or_default();
-            if let Some(base) = text.lines().find_map(listening_address) {
-                return Self { child, base };
-            }
-            if start.elapsed() > WAIT {
-                let _ = child.kill();
-                let _ = child.wait();
-                panic!("railwear serve did not start: {text}");
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        }
+            ]
+            .map(OsStr::new),
+        );
+        args.extend(["--log", log_filter].map(OsStr::new));
+        args.extend(extra.iter().map(OsStr::new));
+        let (child, base) =
+            spawn_ready(&args, log, |text| text.lines().find_map(listening_address));
+        Self { child, base }
     }
 
     /// SIGKILL and reap.
@@ -484,26 +466,66 @@ impl Binary {
 
     /// SIGTERM (through `kill -TERM`).
     pub fn terminate(&self) {
-        let status = Command::new("kill")
-            .args(["-TERM", &self.child.id().to_string()])
-            .status()
-            .expect("kill -TERM");
-        assert!(status.success());
+        sigterm(&self.child);
     }
 
     /// Waits for the process to exit (bounded); returns its status and how long it took.
     pub fn wait_exit(&mut self, bound: Duration) -> (std::process::ExitStatus, Duration) {
-        let start = Instant::now();
-        loop {
-            if let Some(s) = self.child.try_wait().expect("try_wait") {
-                return (s, start.elapsed());
-            }
-            if start.elapsed() > bound {
-                let _ = self.child.kill();
-                panic!("railwear serve did not exit within {bound:?}");
-            }
-            std::thread::sleep(Duration::from_millis(20));
+        wait_exit(&mut self.child, bound)
+    }
+}
+
+/// Spawns `railwear ARGS` with its stderr in `log` and waits (bounded by [`WAIT`]) until
+/// `ready` finds what it needs in the log; a process that exits first fails the test.
+// The child is handed to the caller, whose `kill` / `wait_exit` reap it.
+#[allow(clippy::zombie_processes)]
+fn spawn_ready<T>(args: &[&OsStr], log: &Path, ready: impl Fn(&str) -> Option<T>) -> (Child, T) {
+    let log_file = std::fs::File::create(log).expect("log file");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::from(log_file))
+        .spawn()
+        .expect("spawn railwear");
+    let start = Instant::now();
+    loop {
+        let text = std::fs::read_to_string(log).unwrap_or_default();
+        if let Some(found) = ready(&text) {
+            return (child, found);
         }
+        if start.elapsed() > WAIT || child.try_wait().ok().flatten().is_some() {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("railwear {args:?} did not start: {text}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// SIGTERM (through `kill -TERM`).
+fn sigterm(child: &Child) {
+    let status = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .expect("kill -TERM");
+    assert!(status.success());
+}
+
+/// Waits for `child` to exit (bounded; killed and failing after `bound`); its status and how
+/// long it took.
+fn wait_exit(child: &mut Child, bound: Duration) -> (std::process::ExitStatus, Duration) {
+    let start = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().expect("try_wait") {
+            return (s, start.elapsed());
+        }
+        if start.elapsed() > bound {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("railwear did not exit within {bound:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
     }
 }
 
@@ -586,64 +608,33 @@ pub struct WorkerProcess {
 impl WorkerProcess {
     /// Starts `railwear worker --db DB` (lease 2 s, poll 100 ms, `--log info`) with `extra`
     /// flags and waits for its start-up line.
-    // The child is handed to the returned value, whose `kill` reaps it.
-    #[allow(clippy::zombie_processes)]
     pub fn start(db: &str, log: &Path, extra: &[&str]) -> Self {
-        let log_file = std::fs::File::create(log).expect("log file");
-        let mut child = Command::new(env!("CARGO_BIN_EXE_railwear"))
-            .args([
-                "worker",
-                "--db",
-                db,
-                "--lease-secs",
-                "2",
-                "--poll-ms",
-                "100",
-            ])
-            .args(["--log", "info"])
-            .args(extra)
-            .stdin(Stdio::null())
-            .stdout(Stdio::null())
-            .stderr(Stdio::from(log_file))
-            .spawn()
-            .expect("spawn railwear worker");
-        let start = Instant::now();
-        loop {
-            let text = std::fs::read_to_string(log).unwrap_or_default();
-            if text.contains("railwear: worker running") {
-                return Self {
-                    child,
-                    log: log.to_path_buf(),
-                };
-            }
-            if start.elapsed() > WAIT || child.try_wait().ok().flatten().is_some() {
-                let _ = child.kill();
-                let _ = child.wait();
-                panic!("railwear worker did not start: {text}");
-            }
-            std::thread::sleep(Duration::from_millis(20));
+        let mut args: Vec<&OsStr> = [
+            "worker",
+            "--db",
+            db,
+            "--lease-secs",
+            "2",
+            "--poll-ms",
+            "100",
+        ]
+        .map(OsStr::new)
+        .to_vec();
+        args.extend(["--log", "info"].map(OsStr::new));
+        args.extend(extra.iter().map(OsStr::new));
+        let (child, ()) = spawn_ready(&args, log, |text| {
+            text.contains("railwear: worker running").then_some(())
+        });
+        Self {
+            child,
+            log: log.to_path_buf(),
         }
     }
 
     /// SIGTERM, then waits (bounded) for the exit; its status.
     pub fn terminate_and_wait(mut self, bound: Duration) -> std::process::ExitStatus {
-        let status = Command::new("kill")
-            .args(["-TERM", &self.child.id().to_string()])
-            .status()
-            .expect("kill -TERM");
-        assert!(status.success());
-        let start = Instant::now();
-        loop {
-            if let Some(s) = self.child.try_wait().expect("try_wait") {
-                return s;
-            }
-            if start.elapsed() > bound {
-                let _ = self.child.kill();
-                let _ = self.child.wait();
-                panic!("railwear worker did not exit within {bound:?}");
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        }
+        sigterm(&self.child);
+        wait_exit(&mut self.child, bound).0
     }
 
     /// What it logged so far.

@@ -59,6 +59,34 @@ async fn replayed<T>(
     Ok(existing.as_ref().map(decode).transpose()?)
 }
 
+/// Inserts a queued job (a run of study `study_id`, if given) at time `now`; the new row.
+async fn insert_job_row(
+    tx: &mut Transaction<'static, Postgres>,
+    job: NewJob,
+    study_id: Option<&str>,
+    now: i64,
+) -> Result<JobRow, StoreError> {
+    let sql = format!(
+        "INSERT INTO jobs (id, name, status, spec_json, train_labels_json, iterations, \
+         passes_per_iteration, max_attempts, idempotency_key, created_ms, updated_ms, study_id) \
+         VALUES ($1, $2, 'queued', $3, $4, $5, $6, $7, $8, $9, $9, $10) RETURNING {JOB_COLUMNS}"
+    );
+    let row = sqlx::query(sqlx::AssertSqlSafe(sql))
+        .bind(JobId::new().to_string())
+        .bind(job.name)
+        .bind(job.spec_json)
+        .bind(job.train_labels_json)
+        .bind(i64::from(job.iterations))
+        .bind(job.passes_per_iteration)
+        .bind(i64::from(job.max_attempts))
+        .bind(job.idempotency_key)
+        .bind(now)
+        .bind(study_id.map(str::to_string))
+        .fetch_one(&mut **tx)
+        .await?;
+    Ok(rows::job(&row)?)
+}
+
 /// [`StoreError::NotFound`] unless study `id` exists (its row locked until the end of `tx`).
 async fn study_exists(
     tx: &mut Transaction<'static, Postgres>,
@@ -170,28 +198,9 @@ impl PgStore {
                 return Err(StoreError::QueueFull { queued, max });
             }
         }
-        let now = now_ms();
-        let id = JobId::new().to_string();
-        let sql = format!(
-            "INSERT INTO jobs (id, name, status, spec_json, train_labels_json, iterations, \
-             passes_per_iteration, max_attempts, idempotency_key, created_ms, updated_ms) \
-             VALUES ($1, $2, 'queued', $3, $4, $5, $6, $7, $8, $9, $9) RETURNING {JOB_COLUMNS}"
-        );
-        let row = sqlx::query(sqlx::AssertSqlSafe(sql))
-            .bind(id.clone())
-            .bind(job.name)
-            .bind(job.spec_json)
-            .bind(job.train_labels_json)
-            .bind(i64::from(job.iterations))
-            .bind(job.passes_per_iteration)
-            .bind(i64::from(job.max_attempts))
-            .bind(job.idempotency_key)
-            .bind(now)
-            .fetch_one(&mut *tx)
-            .await?;
-        let row = rows::job(&row)?;
+        let row = insert_job_row(&mut tx, job, None, now_ms()).await?;
         notify_queue(&mut tx).await?;
-        notify_job(&mut tx, &id).await?;
+        notify_job(&mut tx, &row.id.to_string()).await?;
         tx.commit().await?;
         Ok(Inserted::Created(row))
     }
@@ -391,24 +400,10 @@ impl PgStore {
             let job_id = match by_key.get(&run.key) {
                 Some(id) => id.clone(),
                 None => {
-                    let id = JobId::new().to_string();
-                    let job = run.job;
-                    sqlx::query(
-                        "INSERT INTO jobs (id, name, status, spec_json, train_labels_json, \
-                         iterations, passes_per_iteration, max_attempts, created_ms, updated_ms, \
-                         study_id) VALUES ($1, $2, 'queued', $3, $4, $5, $6, $7, $8, $8, $9)",
-                    )
-                    .bind(id.clone())
-                    .bind(job.name)
-                    .bind(job.spec_json)
-                    .bind(job.train_labels_json)
-                    .bind(i64::from(job.iterations))
-                    .bind(job.passes_per_iteration)
-                    .bind(i64::from(job.max_attempts))
-                    .bind(now)
-                    .bind(study_id.clone())
-                    .execute(&mut *tx)
-                    .await?;
+                    let id = insert_job_row(&mut tx, run.job, Some(&study_id), now)
+                        .await?
+                        .id
+                        .to_string();
                     by_key.insert(run.key.clone(), id.clone());
                     id
                 }
