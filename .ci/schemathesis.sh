@@ -8,10 +8,13 @@
 # stops the server, prints `schemathesis: N passed, F failed` and exits non-zero on any failure
 # or error.
 #
-# Server limits keep the run short and repeatable: a generated job may have at most one
-# iteration and a small track, at most 5 jobs queue, and a request whose response has not
-# started within 15 s is a documented 408 (schemathesis waits 30 s), so the largest receptance
-# requests cannot stall the run.
+# The server runs with the settings a user starts it with — every default (iterations,
+# track size, queue length, request timeout, compute pool) — plus one setting an operator
+# exposing it sets too: an API token. Schemathesis is one trusted client sending hundreds of
+# costly requests back to back from one address; with the token it is not subject to the
+# per-client rate limit (which would answer most of its requests 429, a documented answer
+# but one that tests nothing), while every other protection (cost bounds, the on-demand pool
+# and its 503s) applies as to anyone. The client waits at most 10 s for any response.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -42,9 +45,9 @@ cleanup() {
 }
 trap cleanup EXIT
 
-"$BIN" serve --db "sqlite://$work/st.db" --bind 127.0.0.1:0 \
-    --max-iterations 1 --max-queued-jobs 5 --max-track-dofs 500 \
-    --request-timeout-secs 15 --log warn 2>"$work/serve.log" &
+TOKEN=$(python3 -c "import secrets; print(secrets.token_hex(16))")
+RAILWEAR_API_TOKEN=$TOKEN "$BIN" serve --db "sqlite://$work/st.db" --bind 127.0.0.1:0 \
+    --log warn 2>"$work/serve.log" &
 server=$!
 
 # The service prints `railwear: listening on http://ADDR` once the API is up.
@@ -72,7 +75,7 @@ printf '[cache]\nenabled = false\n' >"$work/schemathesis.toml"
 status=0
 "$VENV/bin/st" --config-file "$work/schemathesis.toml" run api/openapi.yaml --url "$url" \
     --checks "$CHECKS" --max-examples "$EXAMPLES" --seed "$SEED" --generation-database none \
-    --request-timeout 30 --no-color \
+    --request-timeout 10 --no-color --header "Authorization: Bearer $TOKEN" \
     --report json --report-json-path "$work/report.json" || status=$?
 
 # Summary from the run report: passed = generated test cases without a failure or error;

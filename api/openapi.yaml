@@ -32,6 +32,15 @@ info:
     jobs are queued is a 429 with `Retry-After`; `iterations` over `--max-iterations` (1000)
     and a track model over `--max-track-dofs` (2000 degrees of freedom) are 422s naming the
     field (`iterations`, `track`) and the allowed range.
+
+    Computation on request (receptance, decay rates, job and study charts, study results) is
+    bounded per request (`points` ≤ 2000; job tracks were bounded at submission; the decay
+    track is fixed), runs on a compute pool of its own at a lower OS priority than the job
+    workers (`--compute-slots`, `--compute-nice`), and is refused at once with 503 and
+    `Retry-After` when the pool is full (`--compute-queue`, `--compute-wait-ms`); a
+    computation whose client leaves is stopped. Each client address may send
+    `--rate-limit-burst` (60) such requests at once, refilled at `--rate-limit-per-minute`
+    (300); past that they are 429 with `Retry-After`.
   license:
     name: MIT
 servers:
@@ -483,6 +492,8 @@ paths:
               schema: { type: string }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/studies/{id}/charts/{chart}:
     parameters:
@@ -507,6 +518,8 @@ paths:
               schema: { type: string }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
         '404': { $ref: '#/components/responses/Problem' }
   /ui/studies/{id}:
     parameters:
@@ -561,6 +574,8 @@ paths:
               schema: { $ref: '#/components/schemas/DecayReport' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
         '408': { $ref: '#/components/responses/Timeout' }
         '422': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/decay:
@@ -587,6 +602,8 @@ paths:
               schema: { $ref: '#/components/schemas/DecayReport' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
         '404': { $ref: '#/components/responses/Problem' }
         '408': { $ref: '#/components/responses/Timeout' }
         '422': { $ref: '#/components/responses/Problem' }
@@ -617,7 +634,8 @@ paths:
           schema: { type: number, default: 5000 }
         - name: points
           in: query
-          schema: { type: integer, minimum: 1, maximum: 100000, default: 400 }
+          description: Number of log-spaced frequencies (at most 2000 on the service, which bounds the cost of one request; the command line computes more).
+          schema: { type: integer, minimum: 1, maximum: 2000, default: 400 }
       responses:
         '200':
           description: The receptance report.
@@ -626,6 +644,8 @@ paths:
               schema: { $ref: '#/components/schemas/Receptance' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
         '408': { $ref: '#/components/responses/Timeout' }
         '422': { $ref: '#/components/responses/Problem' }
   /v1/reference/roughness-limit:
@@ -670,7 +690,8 @@ paths:
           schema: { type: number, default: 5000 }
         - name: points
           in: query
-          schema: { type: integer, minimum: 1, maximum: 100000, default: 400 }
+          description: Number of log-spaced frequencies (at most 2000 on the service, which bounds the cost of one request; the command line computes more).
+          schema: { type: integer, minimum: 1, maximum: 2000, default: 400 }
       responses:
         '200':
           description: The receptances.
@@ -679,6 +700,8 @@ paths:
               schema: { $ref: '#/components/schemas/TrackReceptance' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
         '408': { $ref: '#/components/responses/Timeout' }
         '404': { $ref: '#/components/responses/Problem' }
         '422': { $ref: '#/components/responses/Problem' }
@@ -712,6 +735,8 @@ paths:
               schema: { type: string }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
         '404': { $ref: '#/components/responses/Problem' }
   /:
     get:
@@ -883,6 +908,32 @@ components:
         `urn:railwear:problem:timeout`): a stalled request body, or a receptance of many
         points on a loaded machine (the direct route costs about 0.1 ms per frequency
         on an idle machine).
+      content:
+        application/problem+json:
+          schema: { $ref: '#/components/schemas/Problem' }
+    RateLimited:
+      description: |
+        This client (its address) sent more costly requests — those computed on request:
+        receptance, decay, charts, study results — than `--rate-limit-burst` (60) at once and
+        `--rate-limit-per-minute` (300) sustained (`urn:railwear:problem:too-many-requests`).
+        Requests with the service's API token are not limited.
+      headers:
+        Retry-After:
+          schema: { type: integer, minimum: 1 }
+          description: Seconds until this client may send the next costly request.
+      content:
+        application/problem+json:
+          schema: { $ref: '#/components/schemas/Problem' }
+    Busy:
+      description: |
+        Every slot of the on-demand compute pool is taken and the request waited
+        `--compute-wait-ms` (500 ms) for one, or `--compute-queue` (4) requests already wait
+        (`urn:railwear:problem:busy`); the database being unreachable is also a 503
+        (`urn:railwear:problem:unavailable`). Retry after `Retry-After` seconds.
+      headers:
+        Retry-After:
+          schema: { type: integer, minimum: 1 }
+          description: Seconds to wait before retrying.
       content:
         application/problem+json:
           schema: { $ref: '#/components/schemas/Problem' }

@@ -20,6 +20,7 @@ use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::contact::ContactKind;
 use crate::physics::damper::DamperDesign;
 use crate::physics::interaction::InteractionResult;
+use crate::physics::interrupt::Interrupt;
 use crate::physics::receptance::Method;
 use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;
@@ -714,8 +715,10 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         bar.inc(1)
     });
     bar.finish_and_clear();
-    let facts = match facts_of(&expanded, &contexts) {
-        Ok(f) => f,
+    // Nothing sets this interrupt: the command line computes to the end.
+    let facts = match facts_of(&expanded, &contexts, &Interrupt::new()) {
+        Ok(Some(f)) => f,
+        Ok(None) => return failure("track facts: interrupted"),
         Err(e) => return failure(&format!("track facts: {e}")),
     };
     let results = aggregate(&expanded, &facts, &outcomes);

@@ -221,6 +221,11 @@ impl ContextCache {
         Ok((ctx, provenance))
     }
 
+    /// The context of `track` with `modal` if it is cached (never builds).
+    pub fn get(&self, track: &TrackParams, modal: &ModalParams) -> Option<Arc<TrackContext>> {
+        self.cache.get(&TrackKey::of(track, modal))
+    }
+
     /// Contexts built so far.
     pub fn builds(&self) -> u64 {
         self.builds.load(Ordering::Relaxed)

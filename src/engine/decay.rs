@@ -13,7 +13,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::physics::damper::{DamperDesign, MAX_TUNING_HZ, MIN_TUNING_HZ, TwoFrequencyParams};
-use crate::physics::decay::{DecayParams, decay_rate};
+use crate::physics::decay::{DecayError, DecayParams, decay_rate, decay_rate_until};
+use crate::physics::interrupt::Interrupt;
 use crate::physics::receptance::RailDamping;
 use crate::physics::track::{Pads, TrackError, TrackModel, TrackParams};
 
@@ -100,6 +101,9 @@ pub enum DecayReportError {
     /// The computation failed.
     #[error("{0}")]
     Failed(String),
+    /// The caller's [`Interrupt`] was set before the last band was done.
+    #[error("interrupted")]
+    Interrupted,
 }
 
 fn invalid(field: impl Into<String>, message: String) -> DecayReportError {
@@ -188,6 +192,16 @@ pub fn track_decay(
     params: &TrackParams,
     options: &DecayOptions,
 ) -> Result<DecayReport, DecayReportError> {
+    track_decay_until(params, options, &Interrupt::new())
+}
+
+/// [`track_decay`], stopping with [`DecayReportError::Interrupted`] at the next frequency after
+/// `interrupt` is set.
+pub fn track_decay_until(
+    params: &TrackParams,
+    options: &DecayOptions,
+    interrupt: &Interrupt,
+) -> Result<DecayReport, DecayReportError> {
     options.validate()?;
     let mut track = *params;
     track.bays = options.bays;
@@ -205,7 +219,10 @@ pub fn track_decay(
         frequencies_per_band: options.frequencies_per_band,
         ..DecayParams::default()
     };
-    let dr = decay_rate(&model, &dp).map_err(|e| DecayReportError::Failed(e.to_string()))?;
+    let dr = decay_rate_until(&model, &dp, interrupt).map_err(|e| match e {
+        DecayError::Interrupted => DecayReportError::Interrupted,
+        e => DecayReportError::Failed(e.to_string()),
+    })?;
     let mean = dr
         .mean_500_2000_db_per_m()
         .ok_or_else(|| DecayReportError::Failed("no band between 500 and 2000 Hz".into()))?;

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::context::TrackContext;
 use crate::physics::damper::DamperDesign;
+use crate::physics::interrupt::Interrupt;
 use crate::physics::modal::ModalParams;
 use crate::physics::receptance::{
     DirectSolver, Method, Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid,
@@ -59,7 +60,15 @@ pub enum ReceptanceReportError {
     /// The computation failed.
     #[error("{0}")]
     Failed(String),
+    /// The caller's [`Interrupt`] was set before the last frequency was done.
+    #[error("interrupted")]
+    Interrupted,
 }
+
+/// Frequencies solved between two looks at the [`Interrupt`] (each frequency is solved on its
+/// own, so the split changes no bit of the result; 32 direct solves of the canonical track
+/// take about 10 ms).
+const FREQUENCIES_PER_CHECKPOINT: usize = 32;
 
 /// One receptance curve.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -167,11 +176,13 @@ impl TrackSource<'_> {
     }
 }
 
-/// Computes the receptances of the track of `source` at `freqs` by `method`.
+/// Computes the receptances of the track of `source` at `freqs` by `method`, stopping with
+/// [`ReceptanceReportError::Interrupted`] at the next checkpoint after `interrupt` is set.
 pub fn track_receptance(
     source: TrackSource<'_>,
     method: Method,
     freqs: &[f64],
+    interrupt: &Interrupt,
 ) -> Result<TrackReceptance, ReceptanceReportError> {
     let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
     let model = source.model();
@@ -194,7 +205,22 @@ pub fn track_receptance(
             ));
         }
     };
-    let curves = point_receptances(model, route, &[above, mid], freqs).map_err(|e| failed(&e))?;
+    let mut curves = [
+        Vec::with_capacity(freqs.len()),
+        Vec::with_capacity(freqs.len()),
+    ];
+    for chunk in freqs.chunks(FREQUENCIES_PER_CHECKPOINT) {
+        if interrupt.is_set() {
+            return Err(ReceptanceReportError::Interrupted);
+        }
+        let part = point_receptances(model, route, &[above, mid], chunk).map_err(|e| failed(&e))?;
+        for (whole, piece) in curves.iter_mut().zip(part.curves) {
+            whole.extend(piece);
+        }
+    }
+    if interrupt.is_set() {
+        return Err(ReceptanceReportError::Interrupted);
+    }
     let pp = point_receptances(model, route, &[above], &grid).map_err(|e| failed(&e))?;
     let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0]);
     let curve = |node: usize, h: &[faer::c64]| Curve {
@@ -205,8 +231,8 @@ pub fn track_receptance(
     Ok(TrackReceptance {
         method: method.name().to_string(),
         frequency_hz: freqs.to_vec(),
-        above_sleeper: curve(above, &curves.curves[0]),
-        mid_span: curve(mid, &curves.curves[1]),
+        above_sleeper: curve(above, &curves[0]),
+        mid_span: curve(mid, &curves[1]),
         pinned_pinned_hz: pinned.as_ref().map(|p| p.frequency_hz),
         pinned_pinned_level_db: pinned.as_ref().map(|p| p.level_db),
         modes,
@@ -232,25 +258,26 @@ pub fn receptance_report(
     match req.method {
         Method::Direct => {
             let model = TrackModel::new(&params).map_err(|e| failed(&e))?;
-            receptance_report_on(TrackSource::Model(&model), req)
+            receptance_report_on(TrackSource::Model(&model), req, &Interrupt::new())
         }
         Method::Modal => {
             let ctx = TrackContext::build(&params, &modal).map_err(|e| failed(&e))?;
-            receptance_report_on(TrackSource::Context(&ctx), req)
+            receptance_report_on(TrackSource::Context(&ctx), req, &Interrupt::new())
         }
     }
 }
 
 /// The report of `req` on the already built canonical track `source` (the service passes its
-/// cached context).
+/// cached context), stopping early if `interrupt` is set.
 pub fn receptance_report_on(
     source: TrackSource<'_>,
     req: &ReceptanceRequest,
+    interrupt: &Interrupt,
 ) -> Result<ReceptanceReport, ReceptanceReportError> {
     req.validate()?;
     let start = Instant::now();
     let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
-    let r = track_receptance(source, req.method, &freqs)?;
+    let r = track_receptance(source, req.method, &freqs, interrupt)?;
     let (Some(pinned_pinned_hz), Some(pinned_pinned_level_db)) =
         (r.pinned_pinned_hz, r.pinned_pinned_level_db)
     else {

@@ -1449,28 +1449,50 @@ fn run_one(
     }
 }
 
-/// The track facts of every point of `study`, from contexts shared through `contexts`.
+/// The track facts of every point of `study`, from contexts shared through `contexts`;
+/// `None` if `interrupt` was set before the last point was done (checked between points and
+/// inside each point's decay rate).
 pub fn facts_of(
     study: &Expanded,
     contexts: &super::context::ContextCache,
-) -> Result<Vec<TrackFacts>, super::evolution::EngineError> {
-    study
+    interrupt: &crate::physics::interrupt::Interrupt,
+) -> Result<Option<Vec<TrackFacts>>, super::evolution::EngineError> {
+    let facts: Result<Vec<TrackFacts>, _> = study
         .points
         .iter()
         .map(|p| {
+            if interrupt.is_set() {
+                return Err(None);
+            }
             let s = p
                 .spec
                 .validate()
-                .map_err(|e| super::evolution::EngineError::BadState(e.to_string()))?;
-            let (ctx, _) = contexts.get_or_build(&s.track, &s.spec.modal)?;
-            let (undamped, _) = contexts.get_or_build(&undamped_track(&s), &s.spec.modal)?;
+                .map_err(|e| Some(super::evolution::EngineError::BadState(e.to_string())))?;
+            let (ctx, _) = contexts
+                .get_or_build(&s.track, &s.spec.modal)
+                .map_err(Some)?;
+            let (undamped, _) = contexts
+                .get_or_build(&undamped_track(&s), &s.spec.modal)
+                .map_err(Some)?;
             // The decay rate of the point's track (its own 60 m decay model); a track it
             // cannot be computed for leaves the metric empty rather than failing the study.
-            let decay =
-                super::decay::track_decay(&s.track, &super::decay::DecayOptions::default()).ok();
+            let decay = match super::decay::track_decay_until(
+                &s.track,
+                &super::decay::DecayOptions::default(),
+                interrupt,
+            ) {
+                Ok(d) => Some(d),
+                Err(super::decay::DecayReportError::Interrupted) => return Err(None),
+                Err(_) => None,
+            };
             Ok(track_facts(&s, &ctx, &undamped, decay.as_ref()))
         })
-        .collect()
+        .collect();
+    match facts {
+        Ok(f) => Ok(Some(f)),
+        Err(None) => Ok(None),
+        Err(Some(e)) => Err(e),
+    }
 }
 
 #[cfg(test)]

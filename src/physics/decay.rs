@@ -31,6 +31,7 @@ use faer::Mat;
 use faer::c64;
 use serde::{Deserialize, Serialize};
 
+use super::interrupt::Interrupt;
 use super::receptance::{DirectSolver, RailDamping, ReceptanceError};
 use super::track::TrackModel;
 
@@ -151,6 +152,9 @@ pub enum DecayError {
     /// A frequency response failed.
     #[error(transparent)]
     Receptance(#[from] ReceptanceError),
+    /// The caller's [`Interrupt`] was set before the last band was done.
+    #[error("interrupted")]
+    Interrupted,
 }
 
 /// Decay rates of one track, per band.
@@ -289,6 +293,16 @@ pub fn summation_nodes(model: &TrackModel) -> (usize, Vec<usize>, Vec<usize>) {
 
 /// Decay rate per band of `model` (excitation at mid-span, see the module docs).
 pub fn decay_rate(model: &TrackModel, params: &DecayParams) -> Result<DecayRate, DecayError> {
+    decay_rate_until(model, params, &Interrupt::new())
+}
+
+/// [`decay_rate`], stopping with [`DecayError::Interrupted`] at the first frequency after
+/// `interrupt` is set (one frequency solve, a few ms, is the longest it runs on).
+pub fn decay_rate_until(
+    model: &TrackModel,
+    params: &DecayParams,
+    interrupt: &Interrupt,
+) -> Result<DecayRate, DecayError> {
     let bands = params.validate()?;
     let (x0, right, left) = summation_nodes(model);
     if right.len() < 3 {
@@ -309,6 +323,9 @@ pub fn decay_rate(model: &TrackModel, params: &DecayParams) -> Result<DecayRate,
         let mut energy_right = vec![0.0; right.len()];
         let mut energy_left = vec![0.0; left.len()];
         for (f, w) in band.quadrature(params.frequencies_per_band) {
+            if interrupt.is_set() {
+                return Err(DecayError::Interrupted);
+            }
             let u = solver.solve(2.0 * std::f64::consts::PI * f, rhs.as_ref())?;
             for (side, energy) in [(&right, &mut energy_right), (&left, &mut energy_left)] {
                 for (e, &node) in energy.iter_mut().zip(side.iter()) {

@@ -21,11 +21,13 @@ use tokio_util::sync::CancellationToken;
 use tower_http::timeout::TimeoutLayer;
 use tower_http::trace::TraceLayer;
 
+use super::admission::{Admission, AdmissionError};
 use super::auth::Auth;
 use super::config::ServeArgs;
 use super::error::{ApiError, ensure_problem};
 use super::events::EventHub;
 use super::metrics::Metrics;
+use super::ratelimit::ClientLimits;
 use super::reports::Reports;
 use super::store::Store;
 use crate::engine::context::ContextCache;
@@ -39,9 +41,13 @@ pub struct AppState {
     pub hub: EventHub,
     /// Settings.
     pub config: Arc<ServeArgs>,
-    /// CPU permits (`--workers`, at least one) shared by job iterations and receptance
-    /// requests.
+    /// CPU permits of the job workers (`--workers`, at least one): job iterations and engine
+    /// builds only; computation on request runs on [`Self::admission`].
     pub cpu: Arc<Semaphore>,
+    /// The on-demand compute pool and its admission rule (receptance, decay, study results).
+    pub admission: Arc<Admission>,
+    /// Per-client rate limits of the costly routes.
+    pub limits: Arc<ClientLimits>,
     /// Cancelled when the service shuts down.
     pub shutdown: CancellationToken,
     /// Worker loops running now.
@@ -58,19 +64,30 @@ pub struct AppState {
 
 impl AppState {
     /// The state of a service with settings `config` on `store`.
-    pub fn new(store: Store, config: ServeArgs, shutdown: CancellationToken) -> Self {
-        Self {
+    pub fn new(
+        store: Store,
+        config: ServeArgs,
+        shutdown: CancellationToken,
+    ) -> Result<Self, AdmissionError> {
+        let metrics = Arc::new(Metrics::new());
+        let admission = Admission::new(config.admission.params(config.workers), metrics.clone())?;
+        Ok(Self {
             store,
             hub: EventHub::new(),
             cpu: Arc::new(Semaphore::new(config.workers.max(1) as usize)),
+            admission: Arc::new(admission),
+            limits: Arc::new(ClientLimits::new(
+                config.admission.rate_limit_burst,
+                config.admission.rate_limit_per_minute,
+            )),
             auth: Arc::new(Auth::from_config(&config)),
             contexts: Arc::new(ContextCache::new(config.track_cache_entries as usize)),
             reports: Arc::new(Reports::new(config.report_cache_entries as usize)),
             config: Arc::new(config),
             shutdown,
             workers_alive: Arc::new(AtomicUsize::new(0)),
-            metrics: Arc::new(Metrics::new()),
-        }
+            metrics,
+        })
     }
 }
 
@@ -85,7 +102,7 @@ pub fn router(state: AppState) -> Router {
     if metrics_here {
         app = app.route("/metrics", get(super::metrics::metrics_handler));
     }
-    app.merge(super::routes::routes())
+    app.merge(super::routes::routes(&state))
         .merge(super::dashboard::routes())
         .fallback(|| async { ApiError::NotFound("route".to_string()) })
         .layer(axum::extract::DefaultBodyLimit::max(limit))

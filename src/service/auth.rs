@@ -101,6 +101,14 @@ impl Auth {
     }
 }
 
+impl Auth {
+    /// Whether the request carries the service's token (false when authentication is off):
+    /// such a client is the operator's, and the per-client rate limit does not apply to it.
+    pub fn trusted(&self, headers: &HeaderMap) -> bool {
+        self.digest.is_some() && self.accepts(headers)
+    }
+}
+
 /// `SCHEME SP credentials` → (scheme, credentials).
 fn split_scheme(value: &[u8]) -> Option<(&[u8], &[u8])> {
     let value = value.trim_ascii_start();

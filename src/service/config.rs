@@ -161,6 +161,78 @@ pub struct ServeArgs {
     #[arg(long, env = "RAILWEAR_MAX_STUDY_RUNS", default_value_t = 400,
           value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub max_study_runs: u32,
+    /// Admission control of computation on request and per-client rate limits.
+    #[command(flatten)]
+    pub admission: AdmissionArgs,
+}
+
+/// Computation on request (receptance, decay rates, charts, study results) and per-client
+/// limits: what keeps any client's reads from taking the job workers hostage (see
+/// [`crate::service::admission`]).
+#[derive(clap::Args, Debug, Clone, PartialEq, Eq)]
+#[command(next_help_heading = "Computation on request and rate limits")]
+pub struct AdmissionArgs {
+    /// Threads of the on-demand compute pool (0 to 64; 0: the cores the job workers leave
+    /// free, at least one). Separate from the `--workers` permits: a request never delays a
+    /// job's iteration.
+    #[arg(long, env = "RAILWEAR_COMPUTE_SLOTS", default_value_t = 0,
+          value_parser = clap::value_parser!(u32).range(0..=64))]
+    pub compute_slots: u32,
+    /// Requests that may wait for a busy pool at once (0 to 1000); more are refused at once
+    /// with 503 and `Retry-After`.
+    #[arg(long, env = "RAILWEAR_COMPUTE_QUEUE", default_value_t = 4,
+          value_parser = clap::value_parser!(u32).range(0..=1000))]
+    pub compute_queue: u32,
+    /// Longest wait of a request for a pool slot, ms (0 to 30000); then 503 with
+    /// `Retry-After`.
+    #[arg(long, env = "RAILWEAR_COMPUTE_WAIT_MS", default_value_t = 500,
+          value_parser = clap::value_parser!(u64).range(0..=30_000))]
+    pub compute_wait_ms: u64,
+    /// OS niceness of the pool's threads (0 to 19; jobs run at 0): the higher, the more a
+    /// core both want goes to the job workers (10: about 10 to 1).
+    #[arg(long, env = "RAILWEAR_COMPUTE_NICE", default_value_t = 10,
+          value_parser = clap::value_parser!(u32).range(0..=19))]
+    pub compute_nice: u32,
+    /// Costly requests (receptance, decay, charts, study results) one client address may
+    /// send at once (0 to 100000; 0 turns the per-client limit off); refilled at
+    /// `--rate-limit-per-minute`. Requests with the API token are not limited.
+    #[arg(long, env = "RAILWEAR_RATE_LIMIT_BURST", default_value_t = 60,
+          value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    pub rate_limit_burst: u32,
+    /// Sustained rate of costly requests per client address, per minute (1 to 1000000).
+    #[arg(long, env = "RAILWEAR_RATE_LIMIT_PER_MINUTE", default_value_t = 300,
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub rate_limit_per_minute: u32,
+}
+
+impl Default for AdmissionArgs {
+    /// The defaults of `--help`, read from the clap attributes above (one source of truth;
+    /// the environment is not consulted).
+    fn default() -> Self {
+        use clap::{Args, FromArgMatches};
+        let cmd = AdmissionArgs::augment_args(clap::Command::new("defaults"))
+            .mut_args(|a| a.env(None::<&str>));
+        let matches = cmd
+            .try_get_matches_from(["defaults"])
+            .expect("every admission flag has a default");
+        AdmissionArgs::from_arg_matches(&matches).expect("the defaults parse")
+    }
+}
+
+impl AdmissionArgs {
+    /// The pool settings for a process running `workers` job workers.
+    pub fn params(&self, workers: u32) -> crate::service::admission::AdmissionParams {
+        use crate::service::admission::AdmissionParams;
+        AdmissionParams {
+            slots: match self.compute_slots {
+                0 => AdmissionParams::auto_slots(workers as usize),
+                n => n as usize,
+            },
+            queue: self.compute_queue as usize,
+            wait: std::time::Duration::from_millis(self.compute_wait_ms),
+            nice: self.compute_nice as i32,
+        }
+    }
 }
 
 /// Default of `--max-track-dofs`.
@@ -194,6 +266,7 @@ impl ServeArgs {
             track_cache_entries: 16,
             report_cache_entries: 256,
             max_study_runs: 400,
+            admission: AdmissionArgs::default(),
         }
     }
 

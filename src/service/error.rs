@@ -7,6 +7,7 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
+use super::metrics::Refusal;
 use super::store::{QUEUE_FULL_RETRY_AFTER_SECS, StoreError};
 
 /// Media type of every error body.
@@ -45,10 +46,20 @@ pub enum ApiError {
     /// with `WWW-Authenticate: Bearer`).
     #[error("{0}")]
     Unauthorized(String),
-    /// A service limit is reached for now (429, with `Retry-After`).
+    /// A limit of this client or of the service is reached for now (429, with `Retry-After`).
     #[error("{message}")]
     TooManyRequests {
         /// Which limit and how to proceed.
+        message: String,
+        /// Suggested wait before retrying, s (the `Retry-After` header).
+        retry_after_secs: u64,
+        /// Which limit (counted in `railwear_refusals_total`).
+        reason: Refusal,
+    },
+    /// The on-demand compute pool is full (503, with `Retry-After`).
+    #[error("{message}")]
+    Busy {
+        /// What is full and how to proceed.
         message: String,
         /// Suggested wait before retrying, s (the `Retry-After` header).
         retry_after_secs: u64,
@@ -93,7 +104,7 @@ impl ApiError {
             ApiError::PayloadTooLarge(_) => StatusCode::PAYLOAD_TOO_LARGE,
             ApiError::Unauthorized(_) => StatusCode::UNAUTHORIZED,
             ApiError::TooManyRequests { .. } => StatusCode::TOO_MANY_REQUESTS,
-            ApiError::Unavailable(_) => StatusCode::SERVICE_UNAVAILABLE,
+            ApiError::Unavailable(_) | ApiError::Busy { .. } => StatusCode::SERVICE_UNAVAILABLE,
             ApiError::Store(_) | ApiError::Internal(_) => StatusCode::INTERNAL_SERVER_ERROR,
         }
     }
@@ -110,6 +121,7 @@ impl ApiError {
             ApiError::Unauthorized(_) => "unauthorized",
             ApiError::TooManyRequests { .. } => "too-many-requests",
             ApiError::Unavailable(_) => "unavailable",
+            ApiError::Busy { .. } => "busy",
             ApiError::Store(_) | ApiError::Internal(_) => "internal",
         }
     }
@@ -171,10 +183,20 @@ impl IntoResponse for ApiError {
                 );
             }
             ApiError::TooManyRequests {
+                retry_after_secs,
+                reason,
+                ..
+            } => {
+                r.headers_mut()
+                    .insert(header::RETRY_AFTER, HeaderValue::from(*retry_after_secs));
+                r.extensions_mut().insert(*reason);
+            }
+            ApiError::Busy {
                 retry_after_secs, ..
             } => {
                 r.headers_mut()
                     .insert(header::RETRY_AFTER, HeaderValue::from(*retry_after_secs));
+                r.extensions_mut().insert(Refusal::ComputeBusy);
             }
             _ => {}
         }
@@ -192,6 +214,7 @@ impl From<StoreError> for ApiError {
             full @ StoreError::QueueFull { .. } => ApiError::TooManyRequests {
                 message: full.to_string(),
                 retry_after_secs: QUEUE_FULL_RETRY_AFTER_SECS,
+                reason: Refusal::JobQueueFull,
             },
             StoreError::Database(e) if super::store::is_transient(&e) => {
                 ApiError::Unavailable(format!("the database is unreachable: {e}"))
@@ -260,6 +283,7 @@ pub async fn ensure_problem(response: Response) -> Response {
         _ => "bad-request",
     };
     let mut r = problem_response(status, slug, detail);
+    *r.extensions_mut() = parts.extensions;
     for (k, v) in parts.headers.iter() {
         if k != header::CONTENT_TYPE && k != header::CONTENT_LENGTH {
             r.headers_mut().insert(k.clone(), v.clone());

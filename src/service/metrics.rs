@@ -20,6 +20,11 @@
 //! | `change_listener_connects_total` | counter | | PostgreSQL only: each (re)connection of the `LISTEN` connection (more than one: it was lost and came back) |
 //! | `http_requests_total` | counter | `method`, `route`, `status` | the HTTP middleware |
 //! | `http_request_duration_seconds` | histogram | `method`, `route`, `status` | the HTTP middleware |
+//! | `refusals_total` | counter | `reason` (`rate_limit`, `compute_busy`, `job_queue_full`) | requests refused for load: the per-client rate limit (429), the on-demand pool (503), the job queue limit (429) |
+//! | `compute_running` | gauge | | on-demand computations running on the compute pool now |
+//! | `compute_duration_seconds` | histogram | | run time of each on-demand computation |
+//! | `compute_abandoned_total` | counter | | on-demand computations whose client left before the answer |
+//! | `compute_overrun_seconds` | histogram | | for those: time from the client leaving to the computation stopping |
 //!
 //! Label cardinality is bounded: `route` is the router's matched path template
 //! (`/v1/jobs/{id}`, never the raw URI; `unmatched` for the fallback), `method` is one of the
@@ -60,6 +65,41 @@ struct ProvenanceLabels {
     provenance: &'static str,
 }
 
+/// Why a request was refused for load (the `reason` label of `refusals_total`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Refusal {
+    /// The client's request rate on the costly routes is over its limit (429).
+    RateLimit,
+    /// The on-demand compute pool is full (503).
+    ComputeBusy,
+    /// The job queue is at `--max-queued-jobs` (429).
+    JobQueueFull,
+}
+
+impl Refusal {
+    /// Every reason, in label order.
+    pub const ALL: [Refusal; 3] = [
+        Refusal::RateLimit,
+        Refusal::ComputeBusy,
+        Refusal::JobQueueFull,
+    ];
+
+    /// The label value.
+    pub fn name(self) -> &'static str {
+        match self {
+            Refusal::RateLimit => "rate_limit",
+            Refusal::ComputeBusy => "compute_busy",
+            Refusal::JobQueueFull => "job_queue_full",
+        }
+    }
+}
+
+/// Labels of the refusal counter.
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+struct ReasonLabels {
+    reason: &'static str,
+}
+
 /// Labels of the job gauge.
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
 struct StatusLabels {
@@ -86,6 +126,11 @@ pub struct Metrics {
     listener_connects: Counter,
     http_requests: Family<HttpLabels, Counter>,
     http_duration: Family<HttpLabels, Histogram, HistogramFn>,
+    refusals: Family<ReasonLabels, Counter>,
+    compute_running: Gauge,
+    compute_duration: Histogram,
+    compute_abandoned: Counter,
+    compute_overrun: Histogram,
 }
 
 impl std::fmt::Debug for Metrics {
@@ -180,6 +225,45 @@ impl Metrics {
             jobs.get_or_create(&StatusLabels { status: s.as_str() })
                 .set(0);
         }
+        let refusals = Family::<ReasonLabels, Counter>::default();
+        registry.register(
+            "refusals",
+            "Requests refused for load, by reason: rate_limit (429, per-client limit of the \
+             costly routes), compute_busy (503, the on-demand compute pool is full), \
+             job_queue_full (429, --max-queued-jobs)",
+            refusals.clone(),
+        );
+        for r in Refusal::ALL {
+            let _ = refusals.get_or_create(&ReasonLabels { reason: r.name() });
+        }
+        let compute_running = Gauge::default();
+        registry.register(
+            "compute_running",
+            "On-demand computations (receptance, decay, study results) running now",
+            compute_running.clone(),
+        );
+        // 1 ms to about 16 s (doubling).
+        let compute_duration = Histogram::new(exponential_buckets(0.001, 2.0, 15));
+        registry.register_with_unit(
+            "compute_duration",
+            "Run time of one on-demand computation on the compute pool",
+            Unit::Seconds,
+            compute_duration.clone(),
+        );
+        let compute_abandoned = Counter::default();
+        registry.register(
+            "compute_abandoned",
+            "On-demand computations whose client left (disconnected or timed out) before the answer",
+            compute_abandoned.clone(),
+        );
+        let compute_overrun =
+            Histogram::new([0.01, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0].into_iter());
+        registry.register_with_unit(
+            "compute_overrun",
+            "Of the abandoned computations: time from the client leaving to the computation stopping",
+            Unit::Seconds,
+            compute_overrun.clone(),
+        );
         Self {
             registry,
             jobs,
@@ -191,7 +275,55 @@ impl Metrics {
             listener_connects,
             http_requests,
             http_duration,
+            refusals,
+            compute_running,
+            compute_duration,
+            compute_abandoned,
+            compute_overrun,
         }
+    }
+
+    /// Counts a request refused for load.
+    pub fn refused(&self, reason: Refusal) {
+        self.refusals
+            .get_or_create(&ReasonLabels {
+                reason: reason.name(),
+            })
+            .inc();
+    }
+
+    /// Requests refused for `reason` so far.
+    pub fn refusals(&self, reason: Refusal) -> u64 {
+        self.refusals
+            .get_or_create(&ReasonLabels {
+                reason: reason.name(),
+            })
+            .get()
+    }
+
+    /// An on-demand computation started on the pool.
+    pub fn compute_started(&self) {
+        self.compute_running.inc();
+    }
+
+    /// An on-demand computation ended after `ran`; `since_left` is the time since its client
+    /// left, if it did.
+    pub fn compute_finished(
+        &self,
+        ran: std::time::Duration,
+        since_left: Option<std::time::Duration>,
+    ) {
+        self.compute_running.dec();
+        self.compute_duration.observe(ran.as_secs_f64());
+        if let Some(overrun) = since_left {
+            self.compute_abandoned.inc();
+            self.compute_overrun.observe(overrun.as_secs_f64());
+        }
+    }
+
+    /// On-demand computations running now.
+    pub fn compute_running(&self) -> i64 {
+        self.compute_running.get()
     }
 
     /// Counts a job run's track context as built or reused.
@@ -303,6 +435,9 @@ pub async fn track_http(State(state): State<AppState>, req: Request, next: Next)
         .map(|p| p.as_str().to_string())
         .unwrap_or_else(|| "unmatched".to_string());
     let response = next.run(req).await;
+    if let Some(reason) = response.extensions().get::<Refusal>() {
+        state.metrics.refused(*reason);
+    }
     let labels = HttpLabels {
         method,
         route,

@@ -15,8 +15,11 @@
 //! made by other processes, via PostgreSQL `LISTEN`), [`routes`] (one module per resource), [`dashboard`] (pages and
 //! charts), [`reports`] (typed caches of computed receptances and spectra), [`extract`]
 //! (typed ids, pagination, problem+json extractors), [`error`] (problem+json), [`auth`]
-//! (bearer token), [`metrics`] (Prometheus).
+//! (bearer token), [`metrics`] (Prometheus), [`admission`] (the on-demand compute pool: cost
+//! bounds, jobs first, fast refusal, abandoned work stops), [`ratelimit`] (per-client limits
+//! of the costly routes), [`study_results`] (a stored study's results).
 
+pub mod admission;
 pub mod app;
 pub mod auth;
 pub mod config;
@@ -27,6 +30,7 @@ pub mod extract;
 pub mod metrics;
 pub mod notify;
 pub mod queue;
+pub mod ratelimit;
 pub mod reports;
 pub mod routes;
 pub mod store;
@@ -59,6 +63,9 @@ pub enum LaunchError {
     /// Listening failed.
     #[error("cannot listen: {0}")]
     Io(#[from] std::io::Error),
+    /// The on-demand compute pool could not start.
+    #[error(transparent)]
+    Admission(#[from] admission::AdmissionError),
 }
 
 /// A running service (`serve`) or worker process (`worker`, which has no API address).
@@ -166,7 +173,7 @@ async fn start_core(
         .map(TcpListener::local_addr)
         .transpose()?;
     let store = Store::open(&config).await?;
-    let state = AppState::new(store, config, shutdown.clone());
+    let state = AppState::new(store, config, shutdown.clone())?;
     let tracker = TaskTracker::new();
     tracker.spawn(worker::reaper_loop(state.clone()));
     for i in 0..state.config.workers {
@@ -193,6 +200,8 @@ async fn serve(
     shutdown: CancellationToken,
     what: &'static str,
 ) {
+    // The peer address is the key of the per-client rate limits.
+    let app = app.into_make_service_with_connect_info::<SocketAddr>();
     let served = axum::serve(listener, app)
         .with_graceful_shutdown(shutdown.cancelled_owned())
         .await;
@@ -305,7 +314,7 @@ pub fn run_worker(args: WorkerArgs) -> ExitCode {
 fn launch_failure(e: LaunchError) -> (ExitCode, String) {
     let code = match e {
         LaunchError::Config(_) | LaunchError::Store(_) => ExitCode::from(2),
-        LaunchError::Io(_) => ExitCode::FAILURE,
+        LaunchError::Io(_) | LaunchError::Admission(_) => ExitCode::FAILURE,
     };
     let one_line = e.to_string().replace('\n', " ");
     (code, one_line)

@@ -1,28 +1,34 @@
 //! Computed reports the API and the dashboard serve, cached as typed values (never
 //! serialised and parsed back): receptance curves of the canonical tracks and of each job's
-//! track, and each job's initial roughness spectrum. Every computation runs on the blocking
-//! pool under one of the `--workers` CPU permits, on the track context shared with the jobs
+//! track, decay rates, and each job's initial roughness spectrum. Every computation runs on
+//! the on-demand pool ([`super::admission`]: bounded, jobs first, refused fast when full,
+//! stopped when its client leaves), on the track context shared with the jobs
 //! (`AppState::contexts`), so a job page's receptance reuses the modal basis its worker built.
+//! Identical concurrent requests share one computation: the caches' `get_or_insert_async`
+//! lets the first caller compute and the others wait for its value.
 
 use std::sync::Arc;
 
 use quick_cache::sync::Cache;
 use tracing::Instrument;
 
+use super::admission::{MAX_ON_DEMAND_BASIS_DOFS, MAX_RECEPTANCE_POINTS};
 use super::app::AppState;
 use super::error::ApiError;
 use super::store::{JobId, JobRow};
-use super::worker::run_cpu;
+use super::study_results::ProgressKey;
 use crate::engine::context::TrackKey;
 use crate::engine::decay::{
-    DecayOptions, DecayReport, DecayReportError, DecayRequest, request_track, track_decay,
+    DecayOptions, DecayReport, DecayReportError, DecayRequest, request_track, track_decay_until,
 };
 use crate::engine::evolution::initial_levels_db;
 use crate::engine::receptance::{
     ReceptanceReport, ReceptanceReportError, ReceptanceRequest, TrackReceptance, TrackSource,
     canonical_track, receptance_report_on, track_receptance,
 };
+use crate::engine::study::StudyResults;
 use crate::physics::receptance::{Method, log_frequencies};
+use crate::physics::track::TrackModel;
 
 /// Frequencies of a job's receptance (the defaults of [`ReceptanceRequest`] apply).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -45,6 +51,8 @@ pub struct Reports {
     decay: Cache<String, Arc<DecayReport>>,
     /// Track facts (pinned–pinned, decay rate) of each study's points, by study.
     pub study_facts: Cache<JobId, Arc<Vec<crate::engine::study::TrackFacts>>>,
+    /// Results of each study, by study and progress.
+    pub study_results: Cache<ProgressKey, Arc<StudyResults>>,
 }
 
 impl Reports {
@@ -57,6 +65,7 @@ impl Reports {
             initial: Cache::new(n),
             decay: Cache::new(n),
             study_facts: Cache::new(n),
+            study_results: Cache::new(n),
         }
     }
 }
@@ -69,7 +78,29 @@ pub fn receptance_error(e: ReceptanceReportError) -> ApiError {
             message,
         },
         ReceptanceReportError::Failed(m) => ApiError::Internal(format!("receptance: {m}")),
+        ReceptanceReportError::Interrupted => abandoned(),
     }
+}
+
+/// The answer of a computation stopped because its client left (nobody reads it).
+fn abandoned() -> ApiError {
+    ApiError::Unavailable("the computation was abandoned: its client left".to_string())
+}
+
+/// The API's own bound on a receptance request's cost (the command line has none): at most
+/// [`MAX_RECEPTANCE_POINTS`] frequencies.
+fn check_cost(req: &ReceptanceRequest) -> Result<(), ApiError> {
+    if req.points > MAX_RECEPTANCE_POINTS {
+        return Err(ApiError::Validation {
+            field: "points".to_string(),
+            message: format!(
+                "must be from 1 to {MAX_RECEPTANCE_POINTS} on this service (got {}; the \
+                 command line `railwear receptance` computes more)",
+                req.points
+            ),
+        });
+    }
+    Ok(())
 }
 
 fn request_key(prefix: &str, req: &ReceptanceRequest) -> String {
@@ -91,26 +122,30 @@ pub async fn canonical_receptance(
 ) -> Result<Arc<ReceptanceReport>, ApiError> {
     // Non-finite or out-of-range numbers (`from=NaN`, `to=inf`) are refused here, by name.
     req.validate().map_err(receptance_error)?;
+    check_cost(&req)?;
     let key = request_key("canonical", &req);
-    if let Some(r) = state.reports.canonical.get(&key) {
-        return Ok(r);
-    }
     let contexts = state.contexts.clone();
     let span = tracing::info_span!("receptance", ?req.pads, ?req.damper, ?req.method);
-    let report = run_cpu(&state.cpu, move || {
-        let (track, modal) = canonical_track(&req);
-        let (ctx, _) = contexts
-            .get_or_build(&track, &modal)
-            .map_err(|e| ReceptanceReportError::Failed(e.to_string()))?;
-        receptance_report_on(TrackSource::Context(&ctx), &req)
-    })
-    .instrument(span)
-    .await
-    .map_err(|e| ApiError::Internal(e.to_string()))?
-    .map_err(receptance_error)?;
-    let report = Arc::new(report);
-    state.reports.canonical.insert(key, report.clone());
-    Ok(report)
+    let compute = async {
+        let report = state
+            .admission
+            .run(move |interrupt| {
+                let (track, modal) = canonical_track(&req);
+                let (ctx, _) = contexts
+                    .get_or_build(&track, &modal)
+                    .map_err(|e| ReceptanceReportError::Failed(e.to_string()))?;
+                receptance_report_on(TrackSource::Context(&ctx), &req, interrupt)
+            })
+            .instrument(span)
+            .await?
+            .map_err(receptance_error)?;
+        Ok::<_, ApiError>(Arc::new(report))
+    };
+    state
+        .reports
+        .canonical
+        .get_or_insert_async(&key, compute)
+        .await
 }
 
 /// The receptance of `job`'s own track (direct route by default, 50 Hz to 5 kHz, 400
@@ -130,27 +165,58 @@ pub async fn job_receptance(
         ..d
     };
     req.validate().map_err(receptance_error)?;
+    check_cost(&req)?;
     let key = request_key(&format!("job:{}", job.id), &req);
-    if let Some(r) = state.reports.job_receptance.get(&key) {
-        return Ok(r);
-    }
     let scenario = stored_scenario(job)?;
     let contexts = state.contexts.clone();
     let span = tracing::info_span!("job_receptance", job_id = %job.id, ?req.method);
-    let report = run_cpu(&state.cpu, move || {
-        let (ctx, _) = contexts
-            .get_or_build(&scenario.track, &scenario.spec.modal)
-            .map_err(|e| ReceptanceReportError::Failed(e.to_string()))?;
-        let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
-        track_receptance(TrackSource::Context(&ctx), req.method, &freqs)
-    })
-    .instrument(span)
-    .await
-    .map_err(|e| ApiError::Internal(e.to_string()))?
-    .map_err(receptance_error)?;
-    let report = Arc::new(report);
-    state.reports.job_receptance.insert(key, report.clone());
-    Ok(report)
+    let compute = async {
+        let report = state
+            .admission
+            .run(move |interrupt| {
+                let (track, modal) = (&scenario.track, &scenario.spec.modal);
+                let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
+                let failed =
+                    |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
+                // The job's worker usually built the context already.
+                if let Some(ctx) = contexts.get(track, modal) {
+                    let source = TrackSource::Context(&ctx);
+                    return track_receptance(source, req.method, &freqs, interrupt);
+                }
+                let model = TrackModel::new(track).map_err(|e| failed(&e))?;
+                match req.method {
+                    // The direct route needs the FE model only (milliseconds to assemble).
+                    Method::Direct => {
+                        let source = TrackSource::Model(&model);
+                        track_receptance(source, req.method, &freqs, interrupt)
+                    }
+                    Method::Modal if model.ndof() <= MAX_ON_DEMAND_BASIS_DOFS => {
+                        let (ctx, _) = contexts.get_or_build(track, modal).map_err(|e| failed(&e))?;
+                        let source = TrackSource::Context(&ctx);
+                        track_receptance(source, req.method, &freqs, interrupt)
+                    }
+                    Method::Modal => Err(ReceptanceReportError::Invalid {
+                        field: "method",
+                        message: format!(
+                            "the modal basis of this job's {}-DOF track is built when the job \
+                             runs (over {MAX_ON_DEMAND_BASIS_DOFS} DOFs it takes tens of \
+                             seconds, too long for a request): use method=direct, or retry \
+                             once the job has started",
+                            model.ndof()
+                        ),
+                    }),
+                }
+            })
+            .instrument(span)
+            .await?
+            .map_err(receptance_error)?;
+        Ok::<_, ApiError>(Arc::new(report))
+    };
+    state
+        .reports
+        .job_receptance
+        .get_or_insert_async(&key, compute)
+        .await
 }
 
 /// The roughness band levels of `job`'s initial profile over its window, dB re 1 µm (cheap:
@@ -178,6 +244,7 @@ pub fn decay_error(e: DecayReportError) -> ApiError {
     match e {
         DecayReportError::Invalid { field, message } => ApiError::Validation { field, message },
         DecayReportError::Failed(m) => ApiError::Internal(format!("decay rate: {m}")),
+        DecayReportError::Interrupted => abandoned(),
     }
 }
 
@@ -194,18 +261,17 @@ async fn cached_decay(
         TrackKey::of(&track, &crate::physics::modal::ModalParams::default()).as_str(),
         serde_json::to_string(&options).unwrap_or_default()
     );
-    if let Some(r) = state.reports.decay.get(&key) {
-        return Ok(r);
-    }
     let span = tracing::info_span!("decay_rate", track = %key.get(..12).unwrap_or(""));
-    let report = run_cpu(&state.cpu, move || track_decay(&track, &options))
-        .instrument(span)
-        .await
-        .map_err(|e| ApiError::Internal(e.to_string()))?
-        .map_err(decay_error)?;
-    let report = Arc::new(report);
-    state.reports.decay.insert(key, report.clone());
-    Ok(report)
+    let compute = async {
+        let report = state
+            .admission
+            .run(move |interrupt| track_decay_until(&track, &options, interrupt))
+            .instrument(span)
+            .await?
+            .map_err(decay_error)?;
+        Ok::<_, ApiError>(Arc::new(report))
+    };
+    state.reports.decay.get_or_insert_async(&key, compute).await
 }
 
 /// The decay rate of a canonical track (`GET /v1/decay`).

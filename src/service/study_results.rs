@@ -2,18 +2,22 @@
 //! its iterations), each point's track facts from the shared track contexts, aggregated by
 //! the engine's [`aggregate`] — the same function `railwear study` uses, so both give the
 //! same numbers bit for bit.
+//!
+//! The CPU work (track facts, the initial roughness of every run, the aggregation) runs on
+//! the on-demand pool ([`super::admission`]); the results are cached by the study's progress
+//! (every run's status and stored iterations), so re-reading an unchanged study — the
+//! dashboard does on every event — costs one query, and concurrent readers share one
+//! computation.
 
 use std::sync::Arc;
 
 use super::app::AppState;
 use super::error::ApiError;
 use super::reports::stored_scenario;
-use super::store::{JobStatus, StudyRow, StudyRunRow, Wheel};
-use super::worker::run_cpu;
+use super::store::{JobId, JobStatus, SpectraRow, StudyRow, StudyRunRow, Wheel};
 use crate::engine::evolution::initial_levels_db;
 use crate::engine::study::{
-    Expanded, IterationLevels, RunOutcome, StudyResults, TrackFacts, aggregate, facts_of,
-    parse_study,
+    Expanded, IterationLevels, RunOutcome, StudyResults, aggregate, facts_of, parse_study,
 };
 
 /// The study's expansion again from its stored spec (deterministic: the same points).
@@ -23,8 +27,39 @@ pub fn expanded(row: &StudyRow) -> Result<Expanded, ApiError> {
         .map_err(|e| ApiError::Internal(format!("stored spec of study {}: {e}", row.id)))
 }
 
-/// The outcome of one run from its job and stored iterations.
-async fn outcome(state: &AppState, run: &StudyRunRow) -> Result<RunOutcome, ApiError> {
+/// What the results of a study depend on besides its spec: per run, its job's status and
+/// stored iterations (both only move forward), summed into a cache key.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct ProgressKey {
+    study: JobId,
+    iterations_done: i64,
+    by_status: [usize; 5],
+}
+
+impl ProgressKey {
+    fn of(study: &JobId, runs: &[StudyRunRow]) -> Self {
+        let mut by_status = [0; 5];
+        for r in runs {
+            let i = match r.job.status {
+                JobStatus::Queued => 0,
+                JobStatus::Running => 1,
+                JobStatus::Succeeded => 2,
+                JobStatus::Failed => 3,
+                JobStatus::Cancelled => 4,
+            };
+            by_status[i] += 1;
+        }
+        Self {
+            study: *study,
+            iterations_done: runs.iter().map(|r| r.job.iterations_done).sum(),
+            by_status,
+        }
+    }
+}
+
+/// The outcome of one run from its job and stored iterations (CPU: synthesises the run's
+/// initial roughness).
+fn outcome(run: &StudyRunRow, rows: Vec<SpectraRow>) -> Result<RunOutcome, ApiError> {
     let job = &run.job;
     let problem = match job.status {
         JobStatus::Succeeded => None,
@@ -36,7 +71,6 @@ async fn outcome(state: &AppState, run: &StudyRunRow) -> Result<RunOutcome, ApiE
     let scenario = stored_scenario(job)?;
     let initial_db = initial_levels_db(&scenario)
         .map_err(|e| ApiError::Internal(format!("initial roughness of job {}: {e}", job.id)))?;
-    let rows = state.store.spectra(&job.id).await?;
     let force_leading_db = rows
         .last()
         .map(|r| {
@@ -66,18 +100,6 @@ async fn outcome(state: &AppState, run: &StudyRunRow) -> Result<RunOutcome, ApiE
     })
 }
 
-/// The track facts of every point (built on the CPU pool from the shared contexts).
-async fn facts(state: &AppState, study: Expanded) -> Result<(Expanded, Vec<TrackFacts>), ApiError> {
-    let contexts = state.contexts.clone();
-    run_cpu(&state.cpu, move || {
-        let facts = facts_of(&study, &contexts);
-        facts.map(|f| (study, f))
-    })
-    .await
-    .map_err(|e| ApiError::Internal(e.to_string()))?
-    .map_err(|e| ApiError::Internal(format!("track facts: {e}")))
-}
-
 /// The results of a stored study (unfinished runs show as problems of their point).
 pub async fn study_results(
     state: &AppState,
@@ -85,18 +107,47 @@ pub async fn study_results(
 ) -> Result<Arc<StudyResults>, ApiError> {
     let study = expanded(row)?;
     let runs = state.store.study_runs(&row.id).await?;
-    let mut outcomes = Vec::with_capacity(runs.len());
-    for run in &runs {
-        outcomes.push(outcome(state, run).await?);
-    }
-    let (study, facts) = match state.reports.study_facts.get(&row.id) {
-        Some(f) => (study, f),
-        None => {
-            let (study, f) = facts(state, study).await?;
-            let f = Arc::new(f);
-            state.reports.study_facts.insert(row.id, f.clone());
-            (study, f)
+    let key = ProgressKey::of(&row.id, &runs);
+    let compute = async {
+        let mut stored = Vec::with_capacity(runs.len());
+        for run in runs {
+            let rows = state.store.spectra(&run.job.id).await?;
+            stored.push((run, rows));
         }
+        let contexts = state.contexts.clone();
+        let facts_study = study.clone();
+        let facts = state
+            .reports
+            .study_facts
+            .get_or_insert_async(&row.id, async {
+                match state
+                    .admission
+                    .run(move |interrupt| facts_of(&facts_study, &contexts, interrupt))
+                    .await?
+                {
+                    Ok(Some(f)) => Ok(Arc::new(f)),
+                    Ok(None) => Err(ApiError::Unavailable(
+                        "the computation was abandoned: its client left".to_string(),
+                    )),
+                    Err(e) => Err(ApiError::Internal(format!("track facts: {e}"))),
+                }
+            })
+            .await?;
+        let results = state
+            .admission
+            .run(move |_| {
+                let outcomes = stored
+                    .into_iter()
+                    .map(|(run, rows)| outcome(&run, rows))
+                    .collect::<Result<Vec<_>, ApiError>>()?;
+                Ok::<_, ApiError>(aggregate(&study, &facts, &outcomes))
+            })
+            .await??;
+        Ok::<_, ApiError>(Arc::new(results))
     };
-    Ok(Arc::new(aggregate(&study, &facts, &outcomes)))
+    state
+        .reports
+        .study_results
+        .get_or_insert_async(&key, compute)
+        .await
 }

@@ -1,6 +1,7 @@
 //! API, reliability, dashboard (real browser) and container-file tests of `railwear serve`,
 //! compiled as one binary around one harness (`helpers`).
 
+mod admission;
 mod conformance;
 mod contract;
 mod crash;

@@ -18,11 +18,11 @@ use crate::helpers::{Binary, TestApp, WAIT, done, open_pool, small_job, split, s
 const TOKEN: &str = "ops-test-token-7f3a9c";
 
 /// One sample of the exposition: (metric name, labels).
-type SampleKey = (String, BTreeMap<String, String>);
+pub type SampleKey = (String, BTreeMap<String, String>);
 
 /// Parses the Prometheus text format (0.0.4) strictly enough to catch malformed output:
 /// every line is `# HELP`, `# TYPE` or `name{label="value",...} number`.
-fn parse_exposition(text: &str) -> Vec<(SampleKey, f64)> {
+pub fn parse_exposition(text: &str) -> Vec<(SampleKey, f64)> {
     let mut out = Vec::new();
     for line in text.lines() {
         if line.is_empty() {
@@ -64,7 +64,7 @@ fn parse_exposition(text: &str) -> Vec<(SampleKey, f64)> {
 }
 
 /// The value of `name` with exactly `labels` (None if absent).
-fn sample(samples: &[(SampleKey, f64)], name: &str, labels: &[(&str, &str)]) -> Option<f64> {
+pub fn sample(samples: &[(SampleKey, f64)], name: &str, labels: &[(&str, &str)]) -> Option<f64> {
     let want: BTreeMap<String, String> = labels
         .iter()
         .map(|(k, v)| (k.to_string(), v.to_string()))
@@ -96,14 +96,14 @@ async fn get_text(
     (code, ct, r.text().await.expect("text"), headers)
 }
 
-async fn scrape(app: &TestApp) -> Vec<(SampleKey, f64)> {
+pub async fn scrape(app: &TestApp) -> Vec<(SampleKey, f64)> {
     let (code, ct, text, _) = get_text(&app.client, &app.url("/metrics"), None).await;
     assert_eq!(code, 200, "{text}");
     assert_eq!(ct, "text/plain; version=0.0.4; charset=utf-8");
     parse_exposition(&text)
 }
 
-fn assert_problem(code: u16, ct: &str, body: &Value, want: u16, slug: &str) {
+pub fn assert_problem(code: u16, ct: &str, body: &Value, want: u16, slug: &str) {
     assert_eq!(code, want, "{body}");
     assert_eq!(ct, "application/problem+json", "{body}");
     assert_eq!(body["status"], want, "{body}");

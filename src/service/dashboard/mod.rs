@@ -29,7 +29,7 @@ const STYLE_CSS: &str = include_str!("assets/style.css");
 const CSP: &str = "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; \
                    connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'";
 
-/// Routes of the dashboard and its charts.
+/// Routes of the dashboard (its chart routes are among the costly API routes).
 pub fn routes() -> Router<AppState> {
     Router::new()
         .route("/", get(|| async { page(INDEX_HTML) }))
@@ -44,7 +44,6 @@ pub fn routes() -> Router<AppState> {
             get(|| async { asset("text/css; charset=utf-8", STYLE_CSS) }),
         )
         .route("/ui/defaults.json", get(defaults))
-        .merge(charts::routes())
 }
 
 fn page(html: &'static str) -> Response {

@@ -2,6 +2,7 @@
 //! composition root ([`crate::service::app`]) adds the dashboard and the middleware.
 
 use axum::Router;
+use axum::middleware::from_fn_with_state;
 
 use super::AppState;
 
@@ -15,16 +16,27 @@ pub mod reference;
 pub mod spectra;
 pub mod studies;
 
-/// Every API route (without middleware).
-pub fn routes() -> Router<AppState> {
+/// Every API route (without the service-wide middleware). The costly ones — those that
+/// compute on request: receptance, decay, charts, study results — are behind the per-client
+/// rate limit ([`crate::service::ratelimit`]) and compute on the admission-controlled pool
+/// ([`crate::service::admission`]).
+pub fn routes(state: &AppState) -> Router<AppState> {
+    let costly = Router::new()
+        .merge(receptance::routes())
+        .merge(decay::routes())
+        .merge(studies::costly())
+        .merge(crate::service::dashboard::charts::routes())
+        .route_layer(from_fn_with_state(
+            state.clone(),
+            crate::service::ratelimit::limit_costly,
+        ));
     Router::new()
         .merge(jobs::routes())
         .merge(events::routes())
         .merge(iterations::routes())
         .merge(spectra::routes())
         .merge(studies::routes())
-        .merge(receptance::routes())
-        .merge(decay::routes())
         .merge(reference::routes())
         .merge(health::routes())
+        .merge(costly)
 }

@@ -39,7 +39,11 @@ pub fn routes() -> Router<AppState> {
         .route("/v1/studies/{id}", get(show).delete(remove))
         .route("/v1/studies/{id}/cancel", post(cancel))
         .route("/v1/studies/{id}/events", get(events))
-        .route("/v1/studies/{id}/results", get(results))
+}
+
+/// The routes of this resource that compute on request (the results table).
+pub fn costly() -> Router<AppState> {
+    Router::new().route("/v1/studies/{id}/results", get(results))
 }
 
 /// A point as stored with the study (for views and charts).

@@ -27,11 +27,22 @@ class ApiProblem extends Error {
   }
 }
 
+// A read refused for load (429: this browser's rate on the costly routes; 503: the compute
+// pool is full) is retried after its Retry-After, a few times, before it counts as an error.
+const LOAD_RETRIES = 4;
+
 async function request(path, options) {
   const opts = Object.assign({}, options || {});
   opts.headers = authHeaders(opts.headers);
   const sent = token();
-  const res = await fetch(path, opts);
+  const method = (opts.method || "GET").toUpperCase();
+  let res = await fetch(path, opts);
+  for (let attempt = 0; attempt < LOAD_RETRIES && method === "GET" &&
+       (res.status === 429 || res.status === 503) && res.headers.has("Retry-After"); attempt++) {
+    const wait = Math.min(10, Math.max(1, Number(res.headers.get("Retry-After")) || 1));
+    await new Promise((resolve) => setTimeout(resolve, wait * 1000));
+    res = await fetch(path, opts);
+  }
   if (!res.ok) {
     let problem = null;
     try { problem = await res.json(); } catch (_) { problem = null; }

@@ -1,0 +1,159 @@
+//! Per-client request rates on the costly routes (those that compute on request: receptance,
+//! decay, charts, study results): a GCRA limiter per client address from the `governor`
+//! crate (the one `tower_governor` wraps; used directly so that a request bearing the
+//! service's API token — the operator's own dashboard or scripts — can pass unlimited, which
+//! that layer cannot express). Over the limit: 429 problem+json with `Retry-After`, counted
+//! in `railwear_refusals_total{reason="rate_limit"}`.
+//!
+//! Each client address (IPv4, or the /64 of an IPv6 address, since one host usually holds a
+//! whole /64) may send `--rate-limit-burst` costly requests at once, refilled at
+//! `--rate-limit-per-minute`. Behind a reverse proxy every client shares the proxy's address:
+//! raise the limits there, or let the proxy limit per client.
+
+use std::net::{IpAddr, Ipv4Addr, Ipv6Addr, SocketAddr};
+use std::num::NonZeroU32;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use axum::extract::{ConnectInfo, Request, State};
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+use governor::clock::{Clock, DefaultClock};
+use governor::state::keyed::DefaultKeyedStateStore;
+use governor::{Quota, RateLimiter};
+
+use super::AppState;
+use super::error::ApiError;
+use super::metrics::Refusal;
+
+/// The limiter of one service: one bucket per client key.
+pub struct ClientLimits {
+    limiter: Option<RateLimiter<IpAddr, DefaultKeyedStateStore<IpAddr>, DefaultClock>>,
+    clock: DefaultClock,
+    checks: AtomicU64,
+}
+
+impl std::fmt::Debug for ClientLimits {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ClientLimits")
+            .field("enabled", &self.limiter.is_some())
+            .finish_non_exhaustive()
+    }
+}
+
+/// Buckets idle long enough to be full again are dropped every this many checks, so the
+/// memory stays bounded by the clients of the last minutes.
+const RETAIN_EVERY: u64 = 4096;
+
+/// The key of a client: its IPv4 address, or the /64 network of its IPv6 address.
+fn client_key(addr: IpAddr) -> IpAddr {
+    match addr {
+        IpAddr::V4(_) => addr,
+        IpAddr::V6(v6) => match v6.to_ipv4_mapped() {
+            Some(v4) => IpAddr::V4(v4),
+            None => {
+                let s = v6.segments();
+                IpAddr::V6(Ipv6Addr::new(s[0], s[1], s[2], s[3], 0, 0, 0, 0))
+            }
+        },
+    }
+}
+
+impl ClientLimits {
+    /// `burst` requests at once per client, refilled at `per_minute`; `burst = 0` turns the
+    /// limit off.
+    pub fn new(burst: u32, per_minute: u32) -> Self {
+        let limiter = match (NonZeroU32::new(burst), NonZeroU32::new(per_minute)) {
+            (Some(burst), Some(rate)) => Some(RateLimiter::keyed(
+                Quota::per_minute(rate).allow_burst(burst),
+            )),
+            _ => None,
+        };
+        Self {
+            limiter,
+            clock: DefaultClock::default(),
+            checks: AtomicU64::new(0),
+        }
+    }
+
+    /// `Ok` if the client at `addr` may send a costly request now; otherwise the wait until
+    /// it may, whole seconds (at least 1).
+    pub fn check(&self, addr: IpAddr) -> Result<(), u64> {
+        let Some(limiter) = &self.limiter else {
+            return Ok(());
+        };
+        if self.checks.fetch_add(1, Ordering::Relaxed) % RETAIN_EVERY == RETAIN_EVERY - 1 {
+            limiter.retain_recent();
+        }
+        limiter.check_key(&client_key(addr)).map_err(|not_until| {
+            let wait = not_until.wait_time_from(self.clock.now());
+            wait.as_secs_f64().ceil().max(1.0) as u64
+        })
+    }
+}
+
+/// Middleware of the costly routes: refuses a client over its rate with 429 and
+/// `Retry-After`. A request with the service's token passes unlimited; one without a known
+/// peer address (never on a real socket) is limited as `0.0.0.0`.
+pub async fn limit_costly(State(state): State<AppState>, req: Request, next: Next) -> Response {
+    if state.auth.trusted(req.headers()) {
+        return next.run(req).await;
+    }
+    let addr = req
+        .extensions()
+        .get::<ConnectInfo<SocketAddr>>()
+        .map_or(IpAddr::V4(Ipv4Addr::UNSPECIFIED), |c| c.0.ip());
+    match state.limits.check(addr) {
+        Ok(()) => next.run(req).await,
+        Err(retry_after_secs) => ApiError::TooManyRequests {
+            message: format!(
+                "this client sent more costly requests (receptance, decay, charts, study \
+                 results) than its limit of {} at once and {} a minute; retry in \
+                 {retry_after_secs} s",
+                state.config.admission.rate_limit_burst,
+                state.config.admission.rate_limit_per_minute
+            ),
+            retry_after_secs,
+            reason: Refusal::RateLimit,
+        }
+        .into_response(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_client_gets_its_burst_then_waits_and_others_are_not_affected() {
+        let limits = ClientLimits::new(3, 60);
+        let a = IpAddr::V4(Ipv4Addr::new(10, 0, 0, 1));
+        let b = IpAddr::V4(Ipv4Addr::new(10, 0, 0, 2));
+        for _ in 0..3 {
+            assert_eq!(limits.check(a), Ok(()));
+        }
+        // 60 a minute: the next token comes within a second.
+        assert_eq!(limits.check(a), Err(1));
+        assert_eq!(limits.check(b), Ok(()));
+    }
+
+    #[test]
+    fn ipv6_clients_are_keyed_by_their_64_and_mapped_v4_as_v4() {
+        let one: IpAddr = "2001:db8:1:2::1".parse().expect("v6");
+        let two: IpAddr = "2001:db8:1:2:ffff::9".parse().expect("v6");
+        assert_eq!(client_key(one), client_key(two));
+        let mapped: IpAddr = "::ffff:192.0.2.7".parse().expect("mapped");
+        assert_eq!(
+            client_key(mapped),
+            "192.0.2.7".parse::<IpAddr>().expect("v4")
+        );
+    }
+
+    #[test]
+    fn a_zero_burst_turns_the_limit_off() {
+        let limits = ClientLimits::new(0, 60);
+        let a = IpAddr::V4(Ipv4Addr::LOCALHOST);
+        for _ in 0..1000 {
+            assert_eq!(limits.check(a), Ok(()));
+        }
+    }
+}

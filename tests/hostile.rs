@@ -1,0 +1,154 @@
+//! Heavy and hostile load on the real `railwear serve` binary with its default settings
+//! (open, SQLite, one worker): while a job computes, 16 anonymous clients ask for 30 s for
+//! expensive reads that miss every cache (`examples/hostile/attack.rs`). The job must not
+//! notice, every refusal must be fast and say when to retry, nothing may time out, and no
+//! computation may outlive its client.
+//!
+//! A test binary of its own: cargo runs test binaries one after another, so no other test
+//! shares the machine's two cores with the timed job.
+
+#[path = "../examples/hostile/attack.rs"]
+mod attack;
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use attack::{AttackConfig, Server, attack, job_spec, metric, poll_latencies, quantile, run_job};
+
+/// Iterations of the timed job (≈ 0.8 s each undisturbed on a 2-core machine).
+const ITERATIONS: u32 = 5;
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_requests() {
+    let server = Server::start(Path::new(env!("CARGO_BIN_EXE_railwear")), &[]).expect("serve");
+    let base = server.base.clone();
+    let client = reqwest::Client::new();
+    // Warm-up: the probe track's context (modal basis) is built once, by this job.
+    run_job(&client, &base, &job_spec(1, 1))
+        .await
+        .expect("warm-up job");
+    let undisturbed = run_job(&client, &base, &job_spec(ITERATIONS, 2))
+        .await
+        .expect("undisturbed job");
+
+    let cfg = AttackConfig::default();
+    let started = Instant::now();
+    let attacking = {
+        let base = base.clone();
+        let cfg = cfg.clone();
+        tokio::spawn(async move { attack(&base, &cfg).await })
+    };
+    // The timed job is submitted while the attack runs (it lasts 30 s, the job about 4 s).
+    let polls = {
+        let client = client.clone();
+        let base = base.clone();
+        tokio::spawn(async move {
+            // Job polls are cheap reads of a job that exists: the warm-up job.
+            let list: serde_json::Value = client
+                .get(format!("{base}/v1/jobs?limit=1"))
+                .send()
+                .await
+                .expect("list")
+                .json()
+                .await
+                .expect("list body");
+            let id = list["items"][0]["id"]
+                .as_str()
+                .unwrap_or_default()
+                .to_string();
+            poll_latencies(&client, &base, &id, started + Duration::from_secs(20)).await
+        })
+    };
+    let disturbed = run_job(&client, &base, &job_spec(ITERATIONS, 3))
+        .await
+        .expect("job under attack");
+    let during_attack = started.elapsed() < cfg.duration;
+    let report = attacking.await.expect("attack");
+    let polls = polls.await.expect("polls");
+
+    eprintln!(
+        "job: undisturbed {undisturbed:.2} s, under attack {disturbed:.2} s (ratio {:.2}); \
+         answers {:?}; gave up {}; refusals p99 {:.1} ms; polls p99 {:.1} ms",
+        disturbed / undisturbed,
+        report.by_status,
+        report.gave_up,
+        quantile(&report.refusal_latencies, 0.99) * 1e3,
+        quantile(&polls, 0.99) * 1e3
+    );
+    assert!(during_attack, "the timed job ran while the attack lasted");
+    assert!(
+        disturbed <= 1.25 * undisturbed,
+        "the job took {disturbed:.2} s under attack, {undisturbed:.2} s undisturbed"
+    );
+    assert_eq!(
+        report.count(408),
+        0,
+        "no request timed out: {:?}",
+        report.by_status
+    );
+    let refused = report.count(429) + report.count(503);
+    assert!(
+        refused > 0,
+        "the attack was refused in part: {:?}",
+        report.by_status
+    );
+    assert!(
+        report.count(200) > 0,
+        "some requests were computed: {:?}",
+        report.by_status
+    );
+    for (status, n) in &report.by_status {
+        assert!(
+            matches!(status, 200 | 429 | 503),
+            "{n} answers with status {status}: {:?}",
+            report.by_status
+        );
+    }
+    assert_eq!(
+        report.refusals_without_retry_after, 0,
+        "every refusal says when to retry"
+    );
+    let slowest = quantile(&report.refusal_latencies, 1.0);
+    assert!(
+        slowest <= 1.0,
+        "every refusal within 1 s (slowest {slowest:.3} s)"
+    );
+    assert!(!polls.is_empty());
+
+    // Every client has left. What was computing for a client that left stops within 1 s of
+    // it leaving: the pool's overrun histogram has nothing above its 1 s bucket, and it did
+    // see abandoned computations (the impatient clients).
+    let abandoned = metric(&client, &base, "railwear_compute_abandoned_total")
+        .await
+        .expect("abandoned counter");
+    assert!(abandoned > 0.0, "some computations lost their client");
+    let within = metric(
+        &client,
+        &base,
+        "railwear_compute_overrun_seconds_bucket{le=\"1\"}",
+    )
+    .await
+    .expect("overrun bucket");
+    let all = metric(&client, &base, "railwear_compute_overrun_seconds_count")
+        .await
+        .expect("overrun count");
+    assert_eq!(
+        within, all,
+        "every abandoned computation stopped within 1 s"
+    );
+    // And nothing computes any more once the last answer is out.
+    let deadline = Instant::now() + Duration::from_secs(2);
+    loop {
+        let running = metric(&client, &base, "railwear_compute_running")
+            .await
+            .expect("running gauge");
+        if running == 0.0 {
+            break;
+        }
+        assert!(
+            Instant::now() < deadline,
+            "{running} computations still running"
+        );
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+}
