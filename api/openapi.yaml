@@ -34,8 +34,10 @@ info:
     field (`iterations`, `track`) and the allowed range.
 
     Computation on request (receptance, decay rates, job and study charts, study results) is
-    bounded per request (`points` ≤ 2000; job tracks were bounded at submission; the decay
-    track is fixed), runs on a compute pool of its own at a lower OS priority than the job
+    bounded per request (`points` ≤ 2000; a direct-route receptance must fit a 1.5 s budget on
+    its track, else a 422 naming `points` with the most that fit; a request builds a job
+    track's modal basis only up to 500 degrees of freedom, else a 422 naming `method`; the
+    decay track is fixed), runs on a compute pool of its own at a lower OS priority than the job
     workers (`--compute-slots`, `--compute-nice`), and is refused at once with 503 and
     `Retry-After` when the pool is full (`--compute-queue`, `--compute-wait-ms`); a
     computation whose client leaves is stopped. Each client address may send
@@ -679,7 +681,8 @@ paths:
       parameters:
         - name: method
           in: query
-          schema: { type: string, enum: [direct, modal], default: direct }
+          description: The route; unset, the direct route where it fits the per-request budget on this track, otherwise the modal route (the answer's `method` says which).
+          schema: { type: string, enum: [direct, modal] }
         - name: from
           in: query
           description: Lowest frequency, Hz (finite, > 0).
@@ -905,9 +908,9 @@ components:
     Timeout:
       description: |
         The response did not start within `--request-timeout-secs` (default 30 s;
-        `urn:railwear:problem:timeout`): a stalled request body, or a receptance of many
-        points on a loaded machine (the direct route costs about 0.1 ms per frequency
-        on an idle machine).
+        `urn:railwear:problem:timeout`): a stalled request body. Computation on request is
+        bounded well below it (about a second; a full compute pool is a 503 at once), and a
+        computation whose request timed out is stopped.
       content:
         application/problem+json:
           schema: { $ref: '#/components/schemas/Problem' }

@@ -19,6 +19,7 @@ use crate::engine::spec::{
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::contact::ContactKind;
 use crate::physics::damper::DamperDesign;
+use crate::physics::decay::MAX_DECAY_THREADS;
 use crate::physics::interaction::InteractionResult;
 use crate::physics::interrupt::Interrupt;
 use crate::physics::receptance::Method;
@@ -716,7 +717,7 @@ fn run_study(args: &StudyArgs) -> ExitCode {
     });
     bar.finish_and_clear();
     // Nothing sets this interrupt: the command line computes to the end.
-    let facts = match facts_of(&expanded, &contexts, &Interrupt::new()) {
+    let facts = match facts_of(&expanded, &contexts, &Interrupt::new(), MAX_DECAY_THREADS) {
         Ok(Some(f)) => f,
         Ok(None) => return failure("track facts: interrupted"),
         Err(e) => return failure(&format!("track facts: {e}")),

@@ -13,7 +13,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::physics::damper::{DamperDesign, MAX_TUNING_HZ, MIN_TUNING_HZ, TwoFrequencyParams};
-use crate::physics::decay::{DecayError, DecayParams, decay_rate, decay_rate_until};
+use crate::physics::decay::{
+    DecayError, DecayParams, MAX_DECAY_THREADS, decay_rate, decay_rate_until,
+};
 use crate::physics::interrupt::Interrupt;
 use crate::physics::receptance::RailDamping;
 use crate::physics::track::{Pads, TrackError, TrackModel, TrackParams};
@@ -192,15 +194,17 @@ pub fn track_decay(
     params: &TrackParams,
     options: &DecayOptions,
 ) -> Result<DecayReport, DecayReportError> {
-    track_decay_until(params, options, &Interrupt::new())
+    track_decay_until(params, options, &Interrupt::new(), MAX_DECAY_THREADS)
 }
 
-/// [`track_decay`], stopping with [`DecayReportError::Interrupted`] at the next frequency after
-/// `interrupt` is set.
+/// [`track_decay`] on at most `max_threads` threads (the service's on-demand pool passes 1:
+/// one slot is one core), stopping with [`DecayReportError::Interrupted`] at the next
+/// frequency after `interrupt` is set. Bit-identical for every thread count.
 pub fn track_decay_until(
     params: &TrackParams,
     options: &DecayOptions,
     interrupt: &Interrupt,
+    max_threads: usize,
 ) -> Result<DecayReport, DecayReportError> {
     options.validate()?;
     let mut track = *params;
@@ -219,7 +223,7 @@ pub fn track_decay_until(
         frequencies_per_band: options.frequencies_per_band,
         ..DecayParams::default()
     };
-    let dr = decay_rate_until(&model, &dp, interrupt).map_err(|e| match e {
+    let dr = decay_rate_until(&model, &dp, interrupt, max_threads).map_err(|e| match e {
         DecayError::Interrupted => DecayReportError::Interrupted,
         e => DecayReportError::Failed(e.to_string()),
     })?;

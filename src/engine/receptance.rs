@@ -176,6 +176,35 @@ impl TrackSource<'_> {
     }
 }
 
+/// Frequency solves of a receptance of `points` frequencies: the curve and the pinned–pinned
+/// search grid (the cost of the direct route is this many sparse solves).
+pub fn solves(points: usize) -> usize {
+    points + pinned_pinned_grid().len()
+}
+
+/// [`point_receptances`] at `freqs`, [`FREQUENCIES_PER_CHECKPOINT`] at a time, looking at
+/// `interrupt` before each chunk; one curve per node.
+fn chunked(
+    model: &TrackModel,
+    route: Route<'_>,
+    nodes: &[usize],
+    freqs: &[f64],
+    interrupt: &Interrupt,
+) -> Result<Vec<Vec<faer::c64>>, ReceptanceReportError> {
+    let mut curves = vec![Vec::with_capacity(freqs.len()); nodes.len()];
+    for chunk in freqs.chunks(FREQUENCIES_PER_CHECKPOINT) {
+        if interrupt.is_set() {
+            return Err(ReceptanceReportError::Interrupted);
+        }
+        let part = point_receptances(model, route, nodes, chunk)
+            .map_err(|e| ReceptanceReportError::Failed(e.to_string()))?;
+        for (whole, piece) in curves.iter_mut().zip(part.curves) {
+            whole.extend(piece);
+        }
+    }
+    Ok(curves)
+}
+
 /// Computes the receptances of the track of `source` at `freqs` by `method`, stopping with
 /// [`ReceptanceReportError::Interrupted`] at the next checkpoint after `interrupt` is set.
 pub fn track_receptance(
@@ -205,24 +234,9 @@ pub fn track_receptance(
             ));
         }
     };
-    let mut curves = [
-        Vec::with_capacity(freqs.len()),
-        Vec::with_capacity(freqs.len()),
-    ];
-    for chunk in freqs.chunks(FREQUENCIES_PER_CHECKPOINT) {
-        if interrupt.is_set() {
-            return Err(ReceptanceReportError::Interrupted);
-        }
-        let part = point_receptances(model, route, &[above, mid], chunk).map_err(|e| failed(&e))?;
-        for (whole, piece) in curves.iter_mut().zip(part.curves) {
-            whole.extend(piece);
-        }
-    }
-    if interrupt.is_set() {
-        return Err(ReceptanceReportError::Interrupted);
-    }
-    let pp = point_receptances(model, route, &[above], &grid).map_err(|e| failed(&e))?;
-    let pinned = find_pinned_pinned(&pp.frequency_hz, &pp.curves[0]);
+    let curves = chunked(model, route, &[above, mid], freqs, interrupt)?;
+    let pp = chunked(model, route, &[above], &grid, interrupt)?;
+    let pinned = find_pinned_pinned(&grid, &pp[0]);
     let curve = |node: usize, h: &[faer::c64]| Curve {
         x_m: model.node_x_m(node),
         magnitude_m_per_n: h.iter().map(|v| v.norm()).collect(),

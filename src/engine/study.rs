@@ -1451,11 +1451,12 @@ fn run_one(
 
 /// The track facts of every point of `study`, from contexts shared through `contexts`;
 /// `None` if `interrupt` was set before the last point was done (checked between points and
-/// inside each point's decay rate).
+/// inside each point's decay rate); each decay rate on at most `max_threads` threads.
 pub fn facts_of(
     study: &Expanded,
     contexts: &super::context::ContextCache,
     interrupt: &crate::physics::interrupt::Interrupt,
+    max_threads: usize,
 ) -> Result<Option<Vec<TrackFacts>>, super::evolution::EngineError> {
     let facts: Result<Vec<TrackFacts>, _> = study
         .points
@@ -1480,6 +1481,7 @@ pub fn facts_of(
                 &s.track,
                 &super::decay::DecayOptions::default(),
                 interrupt,
+                max_threads,
             ) {
                 Ok(d) => Some(d),
                 Err(super::decay::DecayReportError::Interrupted) => return Err(None),

@@ -293,15 +293,21 @@ pub fn summation_nodes(model: &TrackModel) -> (usize, Vec<usize>, Vec<usize>) {
 
 /// Decay rate per band of `model` (excitation at mid-span, see the module docs).
 pub fn decay_rate(model: &TrackModel, params: &DecayParams) -> Result<DecayRate, DecayError> {
-    decay_rate_until(model, params, &Interrupt::new())
+    decay_rate_until(model, params, &Interrupt::new(), MAX_DECAY_THREADS)
 }
 
-/// [`decay_rate`], stopping with [`DecayError::Interrupted`] at the first frequency after
-/// `interrupt` is set (one frequency solve, a few ms, is the longest it runs on).
+/// Most threads a decay rate spreads its bands over.
+pub const MAX_DECAY_THREADS: usize = 4;
+
+/// [`decay_rate`] on at most `max_threads` threads (1 to [`MAX_DECAY_THREADS`], never more
+/// than the machine's cores), stopping with [`DecayError::Interrupted`] at the first frequency
+/// after `interrupt` is set (one frequency solve, a few ms, is the longest it runs on). The
+/// result is bit-identical for every thread count.
 pub fn decay_rate_until(
     model: &TrackModel,
     params: &DecayParams,
     interrupt: &Interrupt,
+    max_threads: usize,
 ) -> Result<DecayRate, DecayError> {
     let bands = params.validate()?;
     let (x0, right, left) = summation_nodes(model);
@@ -347,7 +353,7 @@ pub fn decay_rate_until(
     // bit-identical.
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
-        .clamp(1, 4)
+        .clamp(1, max_threads.clamp(1, MAX_DECAY_THREADS))
         .min(bands.len());
     let mut done: Vec<(usize, Result<f64, DecayError>)> = std::thread::scope(|scope| {
         let band_rate = &band_rate;

@@ -3,17 +3,19 @@
 //!
 //! The promise: no read can take the job workers hostage. Four mechanisms keep it.
 //!
-//! 1. **Cost bounds**: [`MAX_RECEPTANCE_POINTS`] frequencies per receptance; a request
-//!    builds a modal basis only up to [`MAX_ON_DEMAND_BASIS_DOFS`] (a job's larger track is
-//!    served by the direct route until its worker has built the basis); the decay track is
-//!    fixed by the service. Measured on this 2-core machine: a 2000-point direct receptance
-//!    of the canonical track 1.0–1.4 s, the most expensive decay rate (continuous beam,
-//!    6500 DOFs) 1.5 s on two threads.
+//! 1. **Cost bounds**: [`MAX_RECEPTANCE_POINTS`] frequencies per receptance; a direct-route
+//!    receptance must fit [`DIRECT_BUDGET_S`] by the cost model [`direct_solve_s`] (422 naming
+//!    `points`, with the most that fit); a request builds a job track's modal basis only up
+//!    to [`MAX_ON_DEMAND_BASIS_DOFS`]; the decay track is fixed by the service. Measured on
+//!    this 2-core machine: a 2000-point direct receptance of the canonical track 1.0–1.4 s,
+//!    the most expensive decay rate (continuous beam, 6500 DOFs) 1.5 s on two threads,
+//!    about 2.5 s on the pool's one.
 //! 2. **Its own pool, jobs first.** On-demand work runs on a thread pool of its own with
 //!    `--compute-slots` threads (default: the cores the job workers leave free, at least one),
-//!    never on the job workers' permits. Its threads run at a lower OS priority
-//!    (`--compute-nice`, default 10): when both kinds of work want the same core, the Linux
-//!    scheduler gives a nice-0 job thread about 10× the share of a nice-10 thread. A job's
+//!    never on the job workers' permits, and each slot computes on one thread (a decay rate
+//!    does not fan out there). Its threads run at the lowest OS priority
+//!    (`--compute-nice`, default 19): when both kinds of work want the same core, the Linux
+//!    scheduler gives a nice-0 job thread 1024/15 ≈ 68× the share of a nice-19 one. A job's
 //!    iteration therefore never waits for a request.
 //! 3. **Fast refusal when full.** A request waits at most `--compute-wait-ms` for a slot, and
 //!    at most `--compute-queue` requests wait at once; past either it is answered 503 with
@@ -43,11 +45,42 @@ use crate::physics::interrupt::Interrupt;
 /// 2000 direct solves of the canonical track take about 0.6 s on one core.
 pub const MAX_RECEPTANCE_POINTS: usize = 2000;
 
-/// Largest track whose modal basis a request may build (a dense eigenproblem: the canonical
-/// tracks of 447 to 849 degrees of freedom take about a second; 1699 took 34 s under load).
+/// Largest job track whose modal basis a request may build (a dense eigenproblem, measured
+/// here: the 447-DOF canonical undamped track about 1 s, 747 DOFs 4.8 s, 849 DOFs 10.5 s).
 /// Larger job tracks get their basis from their job's worker; until then their modal
-/// receptance is a 422 and the direct route serves them.
-pub const MAX_ON_DEMAND_BASIS_DOFS: usize = 900;
+/// receptance is a 422 and the direct route serves them (within its budget). The ten
+/// canonical tracks are exempt: a fixed set, built once and cached.
+pub const MAX_ON_DEMAND_BASIS_DOFS: usize = 500;
+
+/// CPU budget of one request computed on the direct route, s ("about a second"): the
+/// canonical undamped track's 2000-point receptance (2901 solves) is 1.45 s.
+pub const DIRECT_BUDGET_S: f64 = 1.5;
+
+/// Measured time of one direct-route frequency solve of the canonical undamped track
+/// (447 degrees of freedom), s, on this project's 2-core reference machine.
+const REFERENCE_SOLVE_S: f64 = 0.5e-3;
+
+/// Degrees of freedom of that reference track.
+const REFERENCE_DOFS: f64 = 447.0;
+
+/// Estimated CPU time of one direct-route solve of a track of `ndof` degrees of freedom, s:
+/// the reference solve scaled by (ndof/447)^2.5, the growth measured between the canonical
+/// undamped track (0.5 ms) and a 100-bay continuous-beam track of 1699 DOFs (13.7 ms; the
+/// exponent 2.5 reproduces the ratio 27 within 2 %). The sparse factors fill in with the
+/// damper's coupling, so the growth is faster than linear.
+pub fn direct_solve_s(ndof: usize) -> f64 {
+    REFERENCE_SOLVE_S * (ndof as f64 / REFERENCE_DOFS).powf(2.5)
+}
+
+/// The most frequencies a direct-route receptance of an `ndof`-DOF track may have within
+/// [`DIRECT_BUDGET_S`] (its 901-point pinned–pinned search included; 0: none fits), at most
+/// [`MAX_RECEPTANCE_POINTS`].
+pub fn max_direct_points(ndof: usize) -> usize {
+    let solves = (DIRECT_BUDGET_S / direct_solve_s(ndof)).floor() as usize;
+    solves
+        .saturating_sub(crate::engine::receptance::solves(0))
+        .min(MAX_RECEPTANCE_POINTS)
+}
 
 /// The suggested wait of a refused request, s (the `Retry-After` header): one on-demand
 /// computation takes about a second at most.
@@ -237,13 +270,15 @@ impl Admission {
         let span = tracing::Span::current();
         metrics.compute_started();
         self.pool.spawn(move || {
-            let _permit = permit;
             let started = Instant::now();
             let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                 span.in_scope(|| f(&interrupt))
             }));
             let left = left_at.lock().ok().and_then(|t| *t);
             metrics.compute_finished(started.elapsed(), left.map(|t| t.elapsed()));
+            // The slot is free before the answer leaves, so the client's next request finds
+            // it free.
+            drop(permit);
             // The receiver is gone if the client left; nothing to tell then.
             let _ = tx.send(out);
         });

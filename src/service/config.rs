@@ -188,9 +188,10 @@ pub struct AdmissionArgs {
     #[arg(long, env = "RAILWEAR_COMPUTE_WAIT_MS", default_value_t = 500,
           value_parser = clap::value_parser!(u64).range(0..=30_000))]
     pub compute_wait_ms: u64,
-    /// OS niceness of the pool's threads (0 to 19; jobs run at 0): the higher, the more a
-    /// core both want goes to the job workers (10: about 10 to 1).
-    #[arg(long, env = "RAILWEAR_COMPUTE_NICE", default_value_t = 10,
+    /// OS niceness of the pool's threads (0 to 19; jobs run at 0): the higher, the more of a
+    /// core both want goes to the job workers (Linux weights: 10 gives the job about 90 %,
+    /// 19 about 98.5 %). Each slot computes on one thread.
+    #[arg(long, env = "RAILWEAR_COMPUTE_NICE", default_value_t = 19,
           value_parser = clap::value_parser!(u32).range(0..=19))]
     pub compute_nice: u32,
     /// Costly requests (receptance, decay, charts, study results) one client address may

@@ -12,7 +12,10 @@ use std::sync::Arc;
 use quick_cache::sync::Cache;
 use tracing::Instrument;
 
-use super::admission::{MAX_ON_DEMAND_BASIS_DOFS, MAX_RECEPTANCE_POINTS};
+use super::admission::{
+    DIRECT_BUDGET_S, MAX_ON_DEMAND_BASIS_DOFS, MAX_RECEPTANCE_POINTS, direct_solve_s,
+    max_direct_points,
+};
 use super::app::AppState;
 use super::error::ApiError;
 use super::store::{JobId, JobRow};
@@ -115,6 +118,33 @@ fn request_key(prefix: &str, req: &ReceptanceRequest) -> String {
     )
 }
 
+/// Refuses a direct-route receptance of `points` frequencies on an `ndof`-DOF track that
+/// would exceed the per-request budget (422 naming `points`, with the most that fit).
+fn direct_fits(ndof: usize, points: usize) -> Result<(), ReceptanceReportError> {
+    let max = max_direct_points(ndof);
+    if points <= max {
+        return Ok(());
+    }
+    let per_solve_ms = direct_solve_s(ndof) * 1e3;
+    let message = if max == 0 {
+        format!(
+            "the direct route on this {ndof}-DOF track costs about {per_solve_ms:.1} ms per \
+             frequency, and its pinned–pinned search alone exceeds the service's per-request \
+             budget of {DIRECT_BUDGET_S} s: use method=modal"
+        )
+    } else {
+        format!(
+            "the direct route on this {ndof}-DOF track costs about {per_solve_ms:.1} ms per \
+             frequency: at most {max} points fit the service's per-request budget of \
+             {DIRECT_BUDGET_S} s (got {points}); ask fewer, or method=modal"
+        )
+    };
+    Err(ReceptanceReportError::Invalid {
+        field: "points",
+        message,
+    })
+}
+
 /// The receptance report of a canonical track (`GET /v1/receptance`).
 pub async fn canonical_receptance(
     state: &AppState,
@@ -131,10 +161,35 @@ pub async fn canonical_receptance(
             .admission
             .run(move |interrupt| {
                 let (track, modal) = canonical_track(&req);
-                let (ctx, _) = contexts
-                    .get_or_build(&track, &modal)
-                    .map_err(|e| ReceptanceReportError::Failed(e.to_string()))?;
-                receptance_report_on(TrackSource::Context(&ctx), &req, interrupt)
+                let failed =
+                    |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
+                match req.method {
+                    // The direct route needs the FE model only (the context if cached).
+                    Method::Direct => {
+                        let cached = contexts.get(&track, &modal);
+                        let own;
+                        let source = match &cached {
+                            Some(ctx) => TrackSource::Context(ctx),
+                            None => {
+                                own = TrackModel::new(&track).map_err(|e| failed(&e))?;
+                                TrackSource::Model(&own)
+                            }
+                        };
+                        let ndof = match source {
+                            TrackSource::Context(c) => c.model().ndof(),
+                            TrackSource::Model(m) => m.ndof(),
+                        };
+                        direct_fits(ndof, req.points)?;
+                        receptance_report_on(source, &req, interrupt)
+                    }
+                    // The ten canonical tracks' bases are built once and cached.
+                    Method::Modal => {
+                        let (ctx, _) = contexts
+                            .get_or_build(&track, &modal)
+                            .map_err(|e| failed(&e))?;
+                        receptance_report_on(TrackSource::Context(&ctx), &req, interrupt)
+                    }
+                }
             })
             .instrument(span)
             .await?
@@ -148,8 +203,9 @@ pub async fn canonical_receptance(
         .await
 }
 
-/// The receptance of `job`'s own track (direct route by default, 50 Hz to 5 kHz, 400
-/// log-spaced frequencies), computed once per job and query.
+/// The receptance of `job`'s own track (50 Hz to 5 kHz, 400 log-spaced frequencies by
+/// default; the direct route unless the client chose, or unless it would exceed the
+/// per-request budget on this track, then the modal route), computed once per job and query.
 pub async fn job_receptance(
     state: &AppState,
     job: &JobRow,
@@ -170,6 +226,7 @@ pub async fn job_receptance(
     let scenario = stored_scenario(job)?;
     let contexts = state.contexts.clone();
     let span = tracing::info_span!("job_receptance", job_id = %job.id, ?req.method);
+    let chosen = q.method;
     let compute = async {
         let report = state
             .admission
@@ -178,31 +235,50 @@ pub async fn job_receptance(
                 let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
                 let failed =
                     |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
-                // The job's worker usually built the context already.
-                if let Some(ctx) = contexts.get(track, modal) {
-                    let source = TrackSource::Context(&ctx);
-                    return track_receptance(source, req.method, &freqs, interrupt);
-                }
-                let model = TrackModel::new(track).map_err(|e| failed(&e))?;
-                match req.method {
-                    // The direct route needs the FE model only (milliseconds to assemble).
-                    Method::Direct => {
-                        let source = TrackSource::Model(&model);
-                        track_receptance(source, req.method, &freqs, interrupt)
+                // The job's worker usually built the context already; otherwise the FE
+                // model alone (milliseconds to assemble) serves the direct route.
+                let cached = contexts.get(track, modal);
+                let own;
+                let model = match &cached {
+                    Some(ctx) => ctx.model(),
+                    None => {
+                        own = TrackModel::new(track).map_err(|e| failed(&e))?;
+                        &own
                     }
-                    Method::Modal if model.ndof() <= MAX_ON_DEMAND_BASIS_DOFS => {
-                        let (ctx, _) = contexts.get_or_build(track, modal).map_err(|e| failed(&e))?;
-                        let source = TrackSource::Context(&ctx);
-                        track_receptance(source, req.method, &freqs, interrupt)
+                };
+                let ndof = model.ndof();
+                // Unless the client chose, the direct route where it fits the budget.
+                let method = chosen.unwrap_or(if req.points <= max_direct_points(ndof) {
+                    Method::Direct
+                } else {
+                    Method::Modal
+                });
+                match (method, &cached) {
+                    (Method::Direct, _) => {
+                        direct_fits(ndof, req.points)?;
+                        let source = match &cached {
+                            Some(ctx) => TrackSource::Context(ctx),
+                            None => TrackSource::Model(model),
+                        };
+                        track_receptance(source, method, &freqs, interrupt)
                     }
-                    Method::Modal => Err(ReceptanceReportError::Invalid {
+                    (Method::Modal, Some(ctx)) => {
+                        track_receptance(TrackSource::Context(ctx), method, &freqs, interrupt)
+                    }
+                    (Method::Modal, None) if ndof <= MAX_ON_DEMAND_BASIS_DOFS => {
+                        let (ctx, _) = contexts
+                            .get_or_build(track, modal)
+                            .map_err(|e| failed(&e))?;
+                        track_receptance(TrackSource::Context(&ctx), method, &freqs, interrupt)
+                    }
+                    (Method::Modal, None) => Err(ReceptanceReportError::Invalid {
                         field: "method",
                         message: format!(
-                            "the modal basis of this job's {}-DOF track is built when the job \
-                             runs (over {MAX_ON_DEMAND_BASIS_DOFS} DOFs it takes tens of \
-                             seconds, too long for a request): use method=direct, or retry \
-                             once the job has started",
-                            model.ndof()
+                            "the modal basis of this job's {ndof}-DOF track is built when the \
+                             job runs (over {MAX_ON_DEMAND_BASIS_DOFS} DOFs it takes tens of \
+                             seconds, too long for a request): retry once the job has started, \
+                             or use method=direct with at most {} points",
+                            max_direct_points(ndof)
                         ),
                     }),
                 }
@@ -265,7 +341,7 @@ async fn cached_decay(
     let compute = async {
         let report = state
             .admission
-            .run(move |interrupt| track_decay_until(&track, &options, interrupt))
+            .run(move |interrupt| track_decay_until(&track, &options, interrupt, 1))
             .instrument(span)
             .await?
             .map_err(decay_error)?;

@@ -4,7 +4,7 @@
 //! same numbers bit for bit.
 //!
 //! The CPU work (track facts, the initial roughness of every run, the aggregation) runs on
-//! the on-demand pool ([`super::admission`]); the results are cached by the study's progress
+//! the on-demand pool ([`super::admission`]), one thread per slot; the results are cached by the study's progress
 //! (every run's status and stored iterations), so re-reading an unchanged study — the
 //! dashboard does on every event — costs one query, and concurrent readers share one
 //! computation.
@@ -122,7 +122,7 @@ pub async fn study_results(
             .get_or_insert_async(&row.id, async {
                 match state
                     .admission
-                    .run(move |interrupt| facts_of(&facts_study, &contexts, interrupt))
+                    .run(move |interrupt| facts_of(&facts_study, &contexts, interrupt, 1))
                     .await?
                 {
                     Ok(Some(f)) => Ok(Arc::new(f)),

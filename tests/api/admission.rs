@@ -22,7 +22,11 @@ fn slow_receptance(n: u32) -> String {
 }
 
 /// Polls `/metrics` until `pred` holds on the samples (bounded by [`WAIT`]).
-async fn wait_metrics(app: &TestApp, what: &str, pred: impl Fn(&[(crate::ops::SampleKey, f64)]) -> bool) {
+async fn wait_metrics(
+    app: &TestApp,
+    what: &str,
+    pred: impl Fn(&[(crate::ops::SampleKey, f64)]) -> bool,
+) {
     let start = Instant::now();
     loop {
         let s = scrape(app).await;
@@ -48,7 +52,10 @@ async fn receptance_points_are_bounded_on_the_service() {
     let (code, ct, body) = app.get("/v1/receptance?points=2001").await;
     assert_problem(code, &ct, &body, 422, "validation");
     assert_eq!(body["field"], "points", "{body}");
-    assert!(body["detail"].as_str().unwrap_or("").contains("2000"), "{body}");
+    assert!(
+        body["detail"].as_str().unwrap_or("").contains("2000"),
+        "{body}"
+    );
     let (code, _, body) = app.get("/v1/receptance?points=2000&method=modal").await;
     assert_eq!(code, 200, "{body}");
     assert_eq!(body["frequency_hz"].as_array().map(Vec::len), Some(2000));
@@ -72,14 +79,26 @@ async fn a_full_pool_refuses_at_once_with_503_and_retry_after() {
     };
     wait_metrics(&app, "the slow request to compute", |s| running(s) == 1.0).await;
     let t0 = Instant::now();
-    let r = app.client.get(app.url(&slow_receptance(2))).send().await.expect("GET");
+    let r = app
+        .client
+        .get(app.url(&slow_receptance(2)))
+        .send()
+        .await
+        .expect("GET");
     let took = t0.elapsed();
     let retry_after = r.headers().get("retry-after").cloned();
     let (code, ct, body) = split(r).await;
     assert_problem(code, &ct, &body, 503, "busy");
-    assert_eq!(retry_after.as_ref().and_then(|v| v.to_str().ok()), Some("1"));
+    assert_eq!(
+        retry_after.as_ref().and_then(|v| v.to_str().ok()),
+        Some("1")
+    );
     assert!(took < Duration::from_secs(1), "refused in {took:?}");
-    assert_eq!(slow.await.expect("slow"), 200, "the running request still answers");
+    assert_eq!(
+        slow.await.expect("slow"),
+        200,
+        "the running request still answers"
+    );
     let s = scrape(&app).await;
     assert_eq!(refusals(&s, "compute_busy"), 1.0);
     app.stop().await;
@@ -90,8 +109,12 @@ async fn identical_concurrent_requests_share_one_computation() {
     let app = TestApp::spawn().await;
     let (code, _, _) = app.get("/v1/receptance?points=1").await;
     assert_eq!(code, 200);
-    let before = sample(&scrape(&app).await, "railwear_compute_duration_seconds_count", &[])
-        .expect("count");
+    let before = sample(
+        &scrape(&app).await,
+        "railwear_compute_duration_seconds_count",
+        &[],
+    )
+    .expect("count");
     let path = slow_receptance(3);
     let mut tasks = Vec::new();
     for _ in 0..4 {
@@ -108,10 +131,21 @@ async fn identical_concurrent_requests_share_one_computation() {
         assert_eq!(code, 200);
         bodies.push(body);
     }
-    assert!(bodies.windows(2).all(|w| w[0] == w[1]), "one answer for all");
-    let after = sample(&scrape(&app).await, "railwear_compute_duration_seconds_count", &[])
-        .expect("count");
-    assert_eq!(after - before, 1.0, "four identical requests, one computation");
+    assert!(
+        bodies.windows(2).all(|w| w[0] == w[1]),
+        "one answer for all"
+    );
+    let after = sample(
+        &scrape(&app).await,
+        "railwear_compute_duration_seconds_count",
+        &[],
+    )
+    .expect("count");
+    assert_eq!(
+        after - before,
+        1.0,
+        "four identical requests, one computation"
+    );
     app.stop().await;
 }
 
@@ -132,8 +166,16 @@ async fn a_computation_whose_client_left_stops_within_a_second() {
     .await;
     let s = scrape(&app).await;
     assert_eq!(
-        sample(&s, "railwear_compute_overrun_seconds_bucket", &[("le", "1.0")])
-            .or_else(|| sample(&s, "railwear_compute_overrun_seconds_bucket", &[("le", "1")])),
+        sample(
+            &s,
+            "railwear_compute_overrun_seconds_bucket",
+            &[("le", "1.0")]
+        )
+        .or_else(|| sample(
+            &s,
+            "railwear_compute_overrun_seconds_bucket",
+            &[("le", "1")]
+        )),
         Some(1.0),
         "stopped within 1 s of the client leaving"
     );
@@ -152,7 +194,12 @@ async fn a_client_over_its_rate_gets_429_others_and_token_holders_do_not() {
         let (code, _, body) = app.get("/v1/receptance?points=1").await;
         assert_eq!(code, 200, "{body}");
     }
-    let r = app.client.get(app.url("/v1/decay")).send().await.expect("GET");
+    let r = app
+        .client
+        .get(app.url("/v1/decay"))
+        .send()
+        .await
+        .expect("GET");
     let retry_after: u64 = r
         .headers()
         .get("retry-after")
@@ -180,27 +227,42 @@ async fn a_client_over_its_rate_gets_429_others_and_token_holders_do_not() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_large_job_track_is_served_by_the_direct_route_until_its_worker_built_the_basis() {
+async fn a_larger_job_track_is_bounded_by_its_cost_until_its_worker_built_the_basis() {
     let app = TestApp::spawn().await;
-    // The only worker is busy with this job, so the large one stays queued.
+    // The only worker is busy with this job, so the larger one stays queued.
     let busy = app.submit_ok(&small_job(1000)).await;
     app.wait_job(&busy, |j| status(j) == "running").await;
-    let mut large = small_job(1);
-    large["track"] = json!({ "damper": "continuous_beam", "bays": 100 });
-    let id = app.submit_ok(&large).await;
-    let (code, ct, body) = app
-        .get(&format!("/v1/jobs/{id}/receptance?method=modal&points=10"))
-        .await;
+    // 60 bays: about 540 DOFs, over the 500 a request may build a basis for.
+    let mut larger = small_job(1);
+    larger["track"] = json!({ "bays": 60 });
+    let id = app.submit_ok(&larger).await;
+    let receptance = |q: &str| format!("/v1/jobs/{id}/receptance?{q}");
+    let (code, ct, body) = app.get(&receptance("method=modal&points=10")).await;
     assert_problem(code, &ct, &body, 422, "validation");
     assert_eq!(body["field"], "method", "{body}");
-    let (code, _, body) = app
-        .get(&format!("/v1/jobs/{id}/receptance?method=direct&points=10"))
-        .await;
+    // The direct route fits the budget at the dashboard's 400 points, not at 2000.
+    let (code, _, body) = app.get(&receptance("method=direct&points=400")).await;
     assert_eq!(code, 200, "{body}");
-    for j in [&busy, &id] {
-        let r = app.client.post(app.url(&format!("/v1/jobs/{j}/cancel"))).send().await;
-        assert!(r.is_ok());
-    }
+    assert_eq!(body["method"], "direct");
+    let (code, ct, body) = app.get(&receptance("method=direct&points=2000")).await;
+    assert_problem(code, &ct, &body, 422, "validation");
+    assert_eq!(body["field"], "points", "{body}");
+    assert!(
+        body["detail"].as_str().unwrap_or("").contains("at most"),
+        "{body}"
+    );
+    // Once the job ran, its worker's basis serves the modal route.
+    let r = app
+        .client
+        .post(app.url(&format!("/v1/jobs/{busy}/cancel")))
+        .send()
+        .await
+        .expect("cancel");
+    assert!(r.status().is_success());
+    app.wait_job(&id, |j| status(j) == "succeeded").await;
+    let (code, _, body) = app.get(&receptance("method=modal&points=10")).await;
+    assert_eq!(code, 200, "{body}");
+    assert_eq!(body["method"], "modal");
     app.stop().await;
 }
 
@@ -257,7 +319,10 @@ async fn an_api_only_node_on_postgres_keeps_polls_and_events_fast_under_expensiv
         slowest = slowest.max(t0.elapsed());
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    assert!(slowest < Duration::from_secs(1), "polls answered fast (slowest {slowest:?})");
+    assert!(
+        slowest < Duration::from_secs(1),
+        "polls answered fast (slowest {slowest:?})"
+    );
     for a in attackers {
         for s in a.await.expect("attacker") {
             assert!(matches!(s, 200 | 503), "status {s}");
@@ -267,7 +332,10 @@ async fn an_api_only_node_on_postgres_keeps_polls_and_events_fast_under_expensiv
     let last: &Value = finished.last().expect("job");
     assert_eq!(last["progress"]["iteration"], 3);
     let stream = events.await.expect("events");
-    assert!(stream.contains("event: end"), "the event stream ran to its end: {stream}");
+    assert!(
+        stream.contains("event: end"),
+        "the event stream ran to its end: {stream}"
+    );
     worker.stop().await;
     api.stop().await;
 }
