@@ -40,6 +40,9 @@ enum Command {
     Decay(DecayArgs),
     /// Wheel–rail interaction forces of one train over the default initial roughness.
     Forces(ForcesArgs),
+    /// Process a measured roughness record (CSV/TSV: distance and displacement with units in
+    /// the header) by the EN 15610 chain: its one-third-octave spectrum against ISO 3095.
+    Roughness(RoughnessArgs),
     /// Run an evolution job (JSON spec) with a progress bar; print the result as JSON.
     Run(RunArgs),
     /// Print an example job specification, or validate one.
@@ -131,6 +134,57 @@ struct ReceptanceArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: FormatArg,
+}
+
+#[derive(clap::Args, Debug)]
+struct RoughnessArgs {
+    /// The record file (`distance_m,displacement_um`, `x [mm]; z [µm]`, … see docs/measured.md).
+    file: std::path::PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    format: FormatArg,
+    /// Apply the curvature processing for a wheel of `--wheel-radius-m`.
+    #[arg(long)]
+    curvature: bool,
+    /// Wheel radius of the curvature processing, m.
+    #[arg(long, default_value_t = 0.46)]
+    wheel_radius_m: f64,
+    /// Longest band to estimate, m (a nominal centre, 0.25 to 0.00315).
+    #[arg(long, default_value_t = 0.25)]
+    longest_band_m: f64,
+    /// Cut-off of the long-wavelength pre-filter, m.
+    #[arg(long, default_value_t = 1.0)]
+    cutoff_m: f64,
+    /// Skip the spike and pit removal.
+    #[arg(long)]
+    no_spike_removal: bool,
+}
+
+fn run_roughness(args: &RoughnessArgs) -> ExitCode {
+    use crate::engine::record::{AnalyseError, analyse};
+    use crate::physics::measured::ProcessingParams;
+    let mut params = ProcessingParams::default();
+    params.curvature.enabled = args.curvature;
+    params.curvature.wheel_radius_m = args.wheel_radius_m;
+    params.spectrum.longest_band_m = args.longest_band_m;
+    params.pre_filter.cutoff_m = args.cutoff_m;
+    params.spikes.enabled = !args.no_spike_removal;
+    let bytes = match std::fs::read(&args.file) {
+        Ok(b) => b,
+        Err(e) => return usage_error(&format!("cannot read {}: {e}", args.file.display())),
+    };
+    let report = match analyse(&bytes, &params) {
+        Ok((_, _, r)) => r,
+        Err(AnalyseError::Record(e)) => {
+            return usage_error(&format!("{}: {e}", args.file.display()));
+        }
+        Err(AnalyseError::Params(e)) => return usage_error(&e.to_string()),
+    };
+    let mut stdout = std::io::stdout().lock();
+    finish(match args.format {
+        FormatArg::Json => write_json(&mut stdout, &report),
+        FormatArg::Csv => stdout.write_all(report.to_csv().as_bytes()),
+    })
 }
 
 /// A one-line usage error: printed to stderr, exit status 2.
@@ -646,6 +700,7 @@ pub fn main() -> ExitCode {
         Command::Receptance(args) => run_receptance(&args),
         Command::Decay(args) => run_decay(&args),
         Command::Forces(args) => run_forces(&args),
+        Command::Roughness(args) => run_roughness(&args),
         Command::Run(args) => run_job(&args),
         Command::Spec(args) => run_spec(&args),
         Command::Study(args) => run_study(&args),

@@ -7,5 +7,6 @@ pub mod decay;
 pub mod evolution;
 pub mod parallel;
 pub mod receptance;
+pub mod record;
 pub mod spec;
 pub mod study;

@@ -3,7 +3,8 @@
 //! One file per concept, in pipeline order: the beam [`element`], the [`track`] assembly and its
 //! [`damper`]s, the first-order [`modal`] basis, the [`receptance`] and the track [`decay`]
 //! rate; the independent [`analytic`] receptance used to check them; one-third-octave
-//! [`bands`], rail [`roughness`] profiles and the band [`spectrum`] estimator.
+//! [`bands`], rail [`roughness`] profiles and the band [`spectrum`] estimator; the EN 15610
+//! processing of a [`measured`] record.
 
 pub mod analytic;
 pub mod bands;
@@ -12,6 +13,7 @@ pub mod damper;
 pub mod decay;
 pub mod element;
 pub mod interaction;
+pub mod measured;
 pub mod modal;
 pub mod profile;
 pub mod receptance;
