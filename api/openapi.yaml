@@ -42,6 +42,8 @@ tags:
   - name: reference
   - name: studies
     description: Systematic studies (base spec × axes × seeds) and their compared results.
+  - name: roughness
+    description: Measured roughness records (EN 15610 processing) and their spectra.
   - name: operations
   - name: dashboard
 paths:
@@ -642,6 +644,146 @@ paths:
             application/json:
               schema: { $ref: '#/components/schemas/RoughnessLimit' }
         '401': { $ref: '#/components/responses/Unauthorized' }
+  /v1/roughness:
+    post:
+      tags: [roughness]
+      operationId: submitRoughness
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
+      summary: Upload a measured roughness record; it is processed (EN 15610) and stored.
+      description: |
+        The body is the record as text (CSV or TSV): optional `#` comment lines, a header of
+        two columns naming their units (`distance_m,displacement_um`, `x [mm]; z [µm]`,
+        `x (mm)<TAB>z (nm)`; distance in m or mm, displacement in m, mm, um/µm or nm), then
+        one sample per line with a constant step (±10 %). At most 8 MiB of record (a 100 m
+        record every 0.5 mm is about 4 MB); this route accepts bodies up to 16 MiB so that a
+        record a little over the limit is a 422 naming the line where the limit is crossed.
+        The processing chain (spike/pit removal, Gaussian pre-filter, optional curvature
+        processing, one-third-octave spectrum energy-averaged over 50 %-overlapping segments)
+        is described in `docs/measured.md`; its parameters are stored with the record. A bad
+        file (missing or wrong units, a non-number, non-increasing distance, a gap, an
+        irregular step, too short for the longest band asked for, too large) is a 422 problem
+        with `line` and `column`; nothing is stored then.
+      parameters:
+        - name: name
+          in: query
+          schema: { type: string, maxLength: 200 }
+        - name: curvature
+          in: query
+          description: Apply the curvature processing (wheel envelope).
+          schema: { type: boolean, default: false }
+        - name: wheel_radius_m
+          in: query
+          schema: { type: number, minimum: 0.2, maximum: 1.0, default: 0.46 }
+        - name: longest_band_m
+          in: query
+          description: Nominal centre of the longest band to estimate (0.25 … 0.00315 m).
+          schema: { type: number, default: 0.25 }
+        - name: cutoff_m
+          in: query
+          description: Cut-off of the Gaussian long-wavelength pre-filter.
+          schema: { type: number, minimum: 0.5, maximum: 5.0, default: 1.0 }
+        - name: spike_removal
+          in: query
+          schema: { type: boolean, default: true }
+      requestBody:
+        required: true
+        content:
+          text/csv:
+            schema: { type: string }
+          text/tab-separated-values:
+            schema: { type: string }
+          text/plain:
+            schema: { type: string }
+      responses:
+        '201':
+          description: Processed and stored.
+          headers:
+            Location:
+              schema: { type: string }
+              description: The record's URL.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/RoughnessRecord' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '413': { $ref: '#/components/responses/Problem' }
+        '422': { $ref: '#/components/responses/Problem' }
+    get:
+      tags: [roughness]
+      operationId: listRoughness
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: List stored roughness records, newest first (without their reports).
+      parameters:
+        - name: limit
+          in: query
+          schema: { type: integer, minimum: 1, maximum: 100, default: 20 }
+        - name: cursor
+          in: query
+          description: The `next_cursor` of the previous page (opaque).
+          schema: { type: string }
+      responses:
+        '200':
+          description: A page of records.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/RoughnessRecordPage' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+  /v1/roughness/{id}:
+    parameters:
+      - $ref: '#/components/parameters/RoughnessId'
+    get:
+      tags: [roughness]
+      operationId: getRoughness
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: One record with its report (parameters, spike removal, spectrum, limit), or its spectrum as CSV.
+      parameters:
+        - name: format
+          in: query
+          schema: { type: string, enum: [json, csv], default: json }
+      responses:
+        '200':
+          description: The record (JSON) or `wavelength_m,level_db,iso3095_limit_db,exceedance_db` (CSV).
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/RoughnessRecord' }
+            text/csv:
+              schema: { type: string }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+    delete:
+      tags: [roughness]
+      operationId: deleteRoughness
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
+      summary: Delete a record (jobs that started from it keep their copy of its data).
+      responses:
+        '204':
+          description: Deleted.
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/roughness/{id}/chart.svg:
+    parameters:
+      - $ref: '#/components/parameters/RoughnessId'
+    get:
+      tags: [roughness]
+      operationId: getRoughnessChart
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: The record's spectrum against the ISO 3095 limit.
+      responses:
+        '200':
+          description: The chart.
+          content:
+            image/svg+xml:
+              schema: { type: string }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
   /v1/jobs/{id}/receptance:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -858,6 +1000,11 @@ components:
       required: true
       schema: { type: string }
     StudyId:
+      name: id
+      in: path
+      required: true
+      schema: { type: string }
+    RoughnessId:
       name: id
       in: path
       required: true
@@ -1082,7 +1229,9 @@ components:
         detail: { type: string }
         field:
           type: string
-          description: For 422 validation problems, the JSON path of the field (e.g. `traffic[1].share`; empty for the whole document).
+          description: For 422 validation problems, the JSON path of the field (e.g. `traffic[1].share`; empty for the whole document); for a bad uploaded file `line L, column C`.
+        line: { type: integer, minimum: 1, description: For a bad uploaded file, the 1-based line. }
+        column: { type: integer, minimum: 0, description: For a bad uploaded file, the 1-based column (field). }
     JobEvent:
       description: |
         One Server-Sent Event of `GET /v1/jobs/{id}/events`, as a client parses it: `event`,
@@ -1366,6 +1515,65 @@ components:
         unit: { type: string }
         wavelength_m: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
         level_db: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
+    RoughnessRecord:
+      type: object
+      required: [id, name, created_at, samples, dx_m, length_m, max_exceedance_db, links]
+      properties:
+        id: { type: string }
+        name: { type: string }
+        created_at: { type: string }
+        samples: { type: integer, minimum: 3 }
+        dx_m: { type: number }
+        length_m: { type: number }
+        max_exceedance_db:
+          type: [number, 'null']
+          description: Largest band level minus the ISO 3095 limit over the estimated bands, dB.
+        links:
+          type: object
+          required: [self, csv, chart]
+          properties:
+            self: { type: string }
+            csv: { type: string }
+            chart: { type: string }
+        report: { $ref: '#/components/schemas/RoughnessReport' }
+    RoughnessReport:
+      type: object
+      description: What the processing did and its spectrum.
+      required: [params, record, spikes, processed_length_m, spectrum, iso3095_limit_db, exceedance_db, max_exceedance_db]
+      properties:
+        params:
+          type: object
+          description: Every step's parameters (spikes, pre_filter, curvature, spectrum).
+          required: [spikes, pre_filter, curvature, spectrum]
+        record:
+          type: object
+          required: [x0_m, dx_m, samples, length_m, rms_m]
+        spikes:
+          type: object
+          required: [samples_replaced, runs]
+        processed_length_m: { type: number }
+        spectrum:
+          type: object
+          required: [wavelength_m, level_db, segments, segment_m]
+          properties:
+            wavelength_m: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
+            level_db:
+              type: array
+              minItems: 20
+              maxItems: 20
+              items: { type: [number, 'null'] }
+              description: dB re 1 µm; null for a band not estimated.
+            segments: { type: integer, minimum: 1 }
+            segment_m: { type: number }
+        iso3095_limit_db: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
+        exceedance_db: { type: array, minItems: 20, maxItems: 20, items: { type: [number, 'null'] } }
+        max_exceedance_db: { type: [number, 'null'] }
+    RoughnessRecordPage:
+      type: object
+      required: [items, next_cursor]
+      properties:
+        items: { type: array, items: { $ref: '#/components/schemas/RoughnessRecord' } }
+        next_cursor: { type: [string, 'null'] }
     Health:
       type: object
       required: [status]

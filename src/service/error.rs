@@ -29,6 +29,16 @@ pub enum ApiError {
         /// What is wrong and what is allowed.
         message: String,
     },
+    /// An uploaded file is bad (422), at a 1-based line and column.
+    #[error("line {line}, column {column}: {message}")]
+    BadFile {
+        /// Line, 1-based.
+        line: usize,
+        /// Column (field), 1-based.
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
     /// The resource does not exist (404).
     #[error("{0} not found")]
     NotFound(String),
@@ -79,6 +89,12 @@ pub struct Problem {
     /// For validation problems: the JSON path of the offending field.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub field: Option<String>,
+    /// For a bad uploaded file: the 1-based line of the problem.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub line: Option<usize>,
+    /// For a bad uploaded file: the 1-based column (field) of the problem.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub column: Option<usize>,
 }
 
 impl ApiError {
@@ -86,7 +102,9 @@ impl ApiError {
     pub fn status(&self) -> StatusCode {
         match self {
             ApiError::MalformedJson(_) | ApiError::BadRequest(_) => StatusCode::BAD_REQUEST,
-            ApiError::Validation { .. } => StatusCode::UNPROCESSABLE_ENTITY,
+            ApiError::Validation { .. } | ApiError::BadFile { .. } => {
+                StatusCode::UNPROCESSABLE_ENTITY
+            }
             ApiError::NotFound(_) => StatusCode::NOT_FOUND,
             ApiError::Conflict(_) => StatusCode::CONFLICT,
             ApiError::UnsupportedMediaType(_) => StatusCode::UNSUPPORTED_MEDIA_TYPE,
@@ -103,6 +121,7 @@ impl ApiError {
             ApiError::MalformedJson(_) => "malformed-json",
             ApiError::BadRequest(_) => "bad-request",
             ApiError::Validation { .. } => "validation",
+            ApiError::BadFile { .. } => "bad-file",
             ApiError::NotFound(_) => "not-found",
             ApiError::Conflict(_) => "conflict",
             ApiError::UnsupportedMediaType(_) => "unsupported-media-type",
@@ -125,7 +144,12 @@ impl ApiError {
         };
         let field = match self {
             ApiError::Validation { field, .. } => Some(field.clone()),
+            ApiError::BadFile { line, column, .. } => Some(format!("line {line}, column {column}")),
             _ => None,
+        };
+        let (line, column) = match self {
+            ApiError::BadFile { line, column, .. } => (Some(*line), Some(*column)),
+            _ => (None, None),
         };
         Problem {
             kind: format!("urn:railwear:problem:{}", self.slug()),
@@ -133,6 +157,8 @@ impl ApiError {
             status: status.as_u16(),
             detail,
             field,
+            line,
+            column,
         }
     }
 }
@@ -145,6 +171,8 @@ pub fn problem_response(status: StatusCode, slug: &str, detail: String) -> Respo
         status: status.as_u16(),
         detail,
         field: None,
+        line: None,
+        column: None,
     };
     with_problem_type(status, Json(p).into_response())
 }

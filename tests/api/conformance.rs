@@ -12,8 +12,8 @@ use std::collections::HashSet;
 use railwear::service::config::ServeArgs;
 use railwear::service::queue::{AfterStore, IterationRecord, QueueError};
 use railwear::service::store::{
-    Cancelled, Inserted, JobId, JobStatus, NewJob, NewStudy, NewStudyRun, Store, StoreError,
-    StudyInserted,
+    Cancelled, Inserted, JobId, JobStatus, NewJob, NewRoughness, NewStudy, NewStudyRun, Store,
+    StoreError, StudyInserted,
 };
 
 use crate::pg;
@@ -116,6 +116,7 @@ on_both_stores!(idempotent_submissions_and_the_queue_limit);
 on_both_stores!(concurrent_claims_take_each_job_exactly_once);
 on_both_stores!(cancel_hand_back_delete_and_retention);
 on_both_stores!(studies_share_jobs_cancel_and_go_as_a_whole);
+on_both_stores!(roughness_records_store_list_and_delete);
 
 async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &Store) {
     let a = insert(store, new_job("a", 5)).await;
@@ -468,4 +469,60 @@ async fn studies_share_jobs_cancel_and_go_as_a_whole(store: &Store) {
         store.cancel_study(&JobId::new()).await,
         Err(StoreError::NotFound(_))
     ));
+}
+
+/// Measured roughness records: the raw file comes back byte for byte (a non-UTF-8 byte and a
+/// NUL included), the report and parameters as stored, the optional exceedance as NULL; the
+/// list is newest first with cursor pages; delete removes exactly one and a second delete or a
+/// read of it is NotFound.
+async fn roughness_records_store_list_and_delete(store: &Store) {
+    let raw: Vec<u8> = b"distance_m,displacement_um\n0,1\n\xff\x00".to_vec();
+    let mut ids = Vec::new();
+    for i in 0..3 {
+        let row = store
+            .insert_roughness(NewRoughness {
+                name: format!("site {i}"),
+                params_json: "{\"p\":1}".into(),
+                raw: raw.clone(),
+                report_json: format!("{{\"i\":{i}}}"),
+                samples: 1000 + i,
+                dx_m: 5e-4,
+                length_m: 0.5,
+                max_exceedance_db: (i != 1).then_some(-2.5),
+            })
+            .await
+            .expect("insert record");
+        assert_eq!(row.name, format!("site {i}"));
+        ids.push(row.id);
+    }
+    let one = store.roughness(&ids[1]).await.expect("record");
+    assert_eq!(one.samples, 1001);
+    assert_eq!(one.max_exceedance_db, None);
+    assert_eq!(one.report_json, "{\"i\":1}");
+    assert_eq!(one.params_json, "{\"p\":1}");
+    assert_eq!(store.roughness_raw(&ids[1]).await.expect("raw"), raw);
+    let first = store.list_roughness(None, 2).await.expect("list");
+    let names: Vec<&str> = first.iter().map(|r| r.name.as_str()).collect();
+    assert_eq!(names, ["site 2", "site 1"]);
+    let rest = store
+        .list_roughness(Some(first[1].seq), 2)
+        .await
+        .expect("list");
+    assert_eq!(rest.len(), 1);
+    assert_eq!(rest[0].id, ids[0]);
+    assert_eq!(rest[0].max_exceedance_db, Some(-2.5));
+    store.delete_roughness(&ids[1]).await.expect("delete");
+    assert!(matches!(
+        store.delete_roughness(&ids[1]).await,
+        Err(StoreError::NotFound(_))
+    ));
+    assert!(matches!(
+        store.roughness(&ids[1]).await,
+        Err(StoreError::NotFound(_))
+    ));
+    assert!(matches!(
+        store.roughness_raw(&JobId::new()).await,
+        Err(StoreError::NotFound(_))
+    ));
+    assert_eq!(store.list_roughness(None, 10).await.expect("list").len(), 2);
 }

@@ -11,5 +11,6 @@ mod input;
 mod jobs;
 mod ops;
 mod pg;
+mod roughness;
 mod scale;
 mod studies;

@@ -12,6 +12,7 @@ pub mod iterations;
 pub mod jobs;
 pub mod receptance;
 pub mod reference;
+pub mod roughness;
 pub mod spectra;
 pub mod studies;
 
@@ -26,5 +27,6 @@ pub fn routes() -> Router<AppState> {
         .merge(receptance::routes())
         .merge(decay::routes())
         .merge(reference::routes())
+        .merge(roughness::routes())
         .merge(health::routes())
 }

@@ -10,6 +10,7 @@
 pub mod lease;
 pub mod postgres;
 pub mod postgres_queue;
+pub mod records;
 pub mod rows;
 pub mod sqlite;
 pub mod sqlite_queue;
@@ -26,6 +27,7 @@ use crate::physics::bands::BAND_COUNT;
 
 pub use lease::{AfterStore, Claimed, IterationRecord, QueueError, Reaped};
 pub use postgres::PgStore;
+pub use records::{NewRoughness, RoughnessRow};
 pub use sqlite::SqliteStore;
 
 /// What the store reports.
