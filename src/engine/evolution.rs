@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use super::context::{TrackContext, TrackKey};
 use super::parallel::map_indexed;
-use super::spec::{PROFILE_DX_M, Scenario, ScenarioTrain};
+use super::spec::{MeasuredMode, PROFILE_DX_M, Scenario, ScenarioTrain};
 use crate::physics::bands::BAND_COUNT;
 use crate::physics::interaction::{InteractionError, InteractionResult, felt_roughness, run};
 use crate::physics::modal::ModalError;
@@ -46,6 +46,13 @@ pub enum EngineError {
         /// Cause.
         source: InteractionError,
     },
+    /// The job names a measured record whose data was not filled in (only the service can
+    /// resolve a stored record).
+    #[error(
+        "initial_roughness.measured: record {0} is not resolved (submit the job to the service, \
+         which fills in the record's data, or give initial_roughness.measured.data)"
+    )]
+    UnresolvedRecord(String),
     /// A state does not belong to this scenario.
     #[error("state does not fit this job: {0}")]
     BadState(String),
@@ -170,10 +177,19 @@ fn window_rms(heights: &[f64], window: &Range<usize>) -> [f64; BAND_COUNT] {
     band_rms(&heights[window.clone()], PROFILE_DX_M)
 }
 
-/// The synthesised initial rail profile of `scenario` and the sample range of its result
-/// window (cheap: no track model is built).
+/// The initial rail profile of `scenario` and the sample range of its result window (cheap:
+/// no track model is built): the initial spectrum synthesised with the job's seed over the
+/// whole rail; with a measured record in mode `profile`, its processed profile placed over the
+/// result window, faded in and out of the synthesis with a raised cosine over `window.taper_m`
+/// at each end of the window (h = (1 − w)·synthesis + w·measured).
 fn initial_profile(scenario: &Scenario) -> Result<(Profile, Range<usize>), EngineError> {
-    let initial = synthesize(
+    let measured = scenario.spec.initial_roughness.measured.as_ref();
+    if let Some(m) = measured
+        && m.data.is_none()
+    {
+        return Err(EngineError::UnresolvedRecord(m.record.clone()));
+    }
+    let mut initial = synthesize(
         &scenario.initial_levels_db,
         scenario.track.rail_length_m(),
         PROFILE_DX_M,
@@ -181,6 +197,32 @@ fn initial_profile(scenario: &Scenario) -> Result<(Profile, Range<usize>), Engin
     )?;
     let w = &scenario.spec.window;
     let range = initial.window_range(w.start_m, w.end_m);
+    let placed = measured
+        .filter(|m| m.mode == MeasuredMode::Profile)
+        .and_then(|m| m.data.as_ref())
+        .and_then(|d| d.profile_m.as_ref());
+    if let Some(p) = placed {
+        let n = range.len();
+        if p.len() < n {
+            return Err(EngineError::BadState(format!(
+                "measured profile of {} samples for a window of {n}",
+                p.len()
+            )));
+        }
+        for (k, (h, m)) in initial.heights_m[range.clone()]
+            .iter_mut()
+            .zip(p)
+            .enumerate()
+        {
+            let from_end = (k.min(n - 1 - k)) as f64 * PROFILE_DX_M;
+            let fade = if w.taper_m > 0.0 && from_end < w.taper_m {
+                0.5 * (1.0 - (std::f64::consts::PI * from_end / w.taper_m).cos())
+            } else {
+                1.0
+            };
+            *h = (1.0 - fade) * *h + fade * m;
+        }
+    }
     Ok((initial, range))
 }
 

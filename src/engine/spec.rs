@@ -182,13 +182,16 @@ pub enum SpectrumKind {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RoughnessSpec {
-    /// A named spectrum (used unless `levels_db` is given).
+    /// A named spectrum (used unless `levels_db` or `measured` is given).
     pub spectrum: SpectrumKind,
     /// Explicit band levels, dB re 1 µm, 20 values from the 0.25 m band to the 0.00315 m band
     /// (each −60 to +40 dB).
     pub levels_db: Option<Vec<f64>>,
     /// Seed of the random phases (ChaCha20).
     pub seed: u64,
+    /// A stored measured record to start from (the service fills in its data at submission).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub measured: Option<MeasuredRoughness>,
 }
 
 impl Default for RoughnessSpec {
@@ -197,8 +200,53 @@ impl Default for RoughnessSpec {
             spectrum: SpectrumKind::Iso3095Minus5db,
             levels_db: None,
             seed: 1,
+            measured: None,
         }
     }
+}
+
+/// How a measured record starts a job.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum MeasuredMode {
+    /// Its one-third-octave spectrum, synthesised with the job's seeded random phases over the
+    /// whole rail (the default: works for any record length).
+    #[default]
+    Spectrum,
+    /// Its processed profile placed over the result window (resampled to 0.5 mm, faded into
+    /// the synthesised spectrum over `window.taper_m` at each end); the rail outside the
+    /// window is synthesised from its spectrum. Needs a processed record at least as long as
+    /// the window.
+    Profile,
+}
+
+/// A measured record as the initial roughness.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeasuredRoughness {
+    /// Id of the stored record (`/v1/roughness/{id}`).
+    pub record: String,
+    /// Spectrum (default) or profile.
+    #[serde(default)]
+    pub mode: MeasuredMode,
+    /// The record's processed data, filled in by the service at submission from the stored
+    /// record (so a job never depends on the record staying stored).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub data: Option<MeasuredData>,
+}
+
+/// The data of a measured record a job starts from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeasuredData {
+    /// The record the data was taken from.
+    pub record: String,
+    /// Its band levels, dB re 1 µm, 20 values (0.25 m first).
+    pub levels_db: Vec<f64>,
+    /// Mode `profile`: its processed heights, m, every 0.5 mm from the start of the result
+    /// window (at least as many samples as the window holds).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile_m: Option<Vec<f64>>,
 }
 
 /// The wear and result window.
@@ -419,6 +467,101 @@ fn non_negative(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
 }
 
 impl JobSpec {
+    /// Number of profile samples (every [`PROFILE_DX_M`]) in the result window
+    /// [start_m, end_m) (0 for an invalid window).
+    pub fn window_samples(&self) -> usize {
+        let w = &self.window;
+        if !(w.start_m.is_finite() && w.end_m.is_finite() && w.end_m > w.start_m && w.end_m < 1e4) {
+            return 0;
+        }
+        let n = (w.end_m / PROFILE_DX_M).ceil() as usize + 2;
+        let grid = crate::physics::profile::Profile {
+            x0_m: 0.0,
+            dx_m: PROFILE_DX_M,
+            heights_m: vec![0.0; n],
+        };
+        grid.window_range(w.start_m, w.end_m).len()
+    }
+
+    /// Checks `initial_roughness.measured`: its levels when its data is filled in.
+    fn validate_measured(&self) -> Result<Option<[f64; BAND_COUNT]>, SpecError> {
+        let Some(m) = &self.initial_roughness.measured else {
+            return Ok(None);
+        };
+        if self.initial_roughness.levels_db.is_some() {
+            return Err(err(
+                "initial_roughness.measured",
+                "give either levels_db or measured, not both",
+            ));
+        }
+        if m.record.is_empty() || m.record.chars().count() > 64 {
+            return Err(err(
+                "initial_roughness.measured.record",
+                "the id of a stored roughness record (1 to 64 characters)",
+            ));
+        }
+        let Some(d) = &m.data else {
+            return Ok(None);
+        };
+        if d.record != m.record {
+            return Err(err(
+                "initial_roughness.measured.data.record",
+                format!(
+                    "the data belongs to record {} but record is {}: leave data out, the service fills it in",
+                    d.record, m.record
+                ),
+            ));
+        }
+        if d.levels_db.len() != BAND_COUNT {
+            return Err(err(
+                "initial_roughness.measured.data.levels_db",
+                format!(
+                    "must hold {BAND_COUNT} band levels (got {})",
+                    d.levels_db.len()
+                ),
+            ));
+        }
+        let mut out = [0.0; BAND_COUNT];
+        for (i, v) in d.levels_db.iter().enumerate() {
+            finite_in(
+                &format!("initial_roughness.measured.data.levels_db[{i}]"),
+                *v,
+                -200.0,
+                60.0,
+                "dB re 1 µm",
+            )?;
+            out[i] = *v;
+        }
+        match (m.mode, &d.profile_m) {
+            (MeasuredMode::Profile, None) => {
+                return Err(err(
+                    "initial_roughness.measured.data.profile_m",
+                    "mode profile needs the record's profile (the service fills it in)",
+                ));
+            }
+            (MeasuredMode::Profile, Some(p)) => {
+                let need = self.window_samples();
+                if p.len() < need {
+                    return Err(err(
+                        "initial_roughness.measured.data.profile_m",
+                        format!(
+                            "holds {} samples, the result window needs {need} (every 0.5 mm)",
+                            p.len()
+                        ),
+                    ));
+                }
+                if let Some(i) = p.iter().position(|h| !h.is_finite() || h.abs() > 0.01) {
+                    return Err(err(
+                        format!("initial_roughness.measured.data.profile_m[{i}]"),
+                        "must be a finite height within ±0.01 m",
+                    ));
+                }
+            }
+            (MeasuredMode::Spectrum, _) => {}
+        }
+        Ok(Some(out))
+    }
+
     /// Checks every field and builds the [`Scenario`].
     pub fn validate(&self) -> Result<Scenario, SpecError> {
         if self.name.chars().count() > 200 {
@@ -607,7 +750,9 @@ impl JobSpec {
             1e8,
             "wheel passages",
         )?;
+        let measured_levels = self.validate_measured()?;
         let initial_levels_db = match &self.initial_roughness.levels_db {
+            None if measured_levels.is_some() => measured_levels.unwrap_or_default(),
             None => match self.initial_roughness.spectrum {
                 SpectrumKind::Iso3095Minus5db => default_initial_spectrum_db(),
             },
@@ -840,5 +985,38 @@ mod tests {
             "track.two_frequency.masses_kg[0]"
         );
         assert_eq!(field_of("{"), "");
+    }
+
+    #[test]
+    fn measured_roughness_is_checked_and_gives_the_initial_levels() {
+        let both = r#"{"initial_roughness": {"levels_db": [0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0],
+            "measured": {"record": "r1"}}}"#;
+        assert_eq!(field_of(both), "initial_roughness.measured");
+        // unresolved: valid (the service resolves it), default levels meanwhile
+        assert_eq!(
+            field_of(r#"{"initial_roughness": {"measured": {"record": "r1"}}}"#),
+            "ok"
+        );
+        let levels: Vec<f64> = (0..20).map(|i| -10.0 - i as f64).collect();
+        let resolved = serde_json::json!({"initial_roughness": {"measured": {"record": "r1",
+            "data": {"record": "r1", "levels_db": levels}}}});
+        let s = parse_spec(&resolved.to_string())
+            .expect("parse")
+            .validate()
+            .expect("valid");
+        assert_eq!(s.initial_levels_db.to_vec(), levels);
+        let mut wrong = resolved.clone();
+        wrong["initial_roughness"]["measured"]["data"]["record"] = "r2".into();
+        assert_eq!(
+            field_of(&wrong.to_string()),
+            "initial_roughness.measured.data.record"
+        );
+        let mut profile = resolved.clone();
+        profile["initial_roughness"]["measured"]["mode"] = "profile".into();
+        let profile = profile.to_string();
+        assert_eq!(
+            field_of(&profile),
+            "initial_roughness.measured.data.profile_m"
+        );
     }
 }

@@ -113,6 +113,36 @@ impl Profile {
         start..end
     }
 
+    /// `n` heights every `dx_m` from the first sample, by linear interpolation between the
+    /// profile's samples at fractional index t = k·dx_m/self.dx_m; where t lies within 1e-9 of
+    /// a sample index the sample itself is taken (so resampling to the profile's own spacing
+    /// returns its samples bit for bit). `None` if the profile does not reach the last point or
+    /// a spacing is not finite and positive.
+    pub fn resampled(&self, dx_m: f64, n: usize) -> Option<Vec<f64>> {
+        if !(dx_m.is_finite() && dx_m > 0.0 && self.dx_m.is_finite() && self.dx_m > 0.0) {
+            return None;
+        }
+        let len = self.heights_m.len();
+        let ratio = dx_m / self.dx_m;
+        let mut out = Vec::with_capacity(n);
+        for k in 0..n {
+            let t = k as f64 * ratio;
+            let i = t.floor();
+            let frac = t - i;
+            let i = i as usize;
+            let h = if frac < 1e-9 {
+                *self.heights_m.get(i)?
+            } else if frac > 1.0 - 1e-9 {
+                *self.heights_m.get(i + 1)?
+            } else {
+                let (a, b) = (*self.heights_m.get(i)?, *self.heights_m.get(i + 1)?);
+                a + frac * (b - a)
+            };
+            out.push(h);
+        }
+        (n == 0 || len > 0).then_some(out)
+    }
+
     /// Heights of the samples with x in [x_start, x_end) (m); see [`Profile::window_range`].
     pub fn window(&self, x_start_m: f64, x_end_m: f64) -> &[f64] {
         &self.heights_m[self.window_range(x_start_m, x_end_m)]
@@ -157,6 +187,11 @@ mod tests {
             heights_m: vec![1.0],
         };
         assert!(bad.height_at(0.0).is_nan());
+        // resampling: own spacing is exact, half spacing interpolates, too far is None
+        assert_eq!(p.resampled(0.5, 4), Some(vec![0.0, 2.0, 4.0, 1.0]));
+        assert_eq!(p.resampled(0.25, 3), Some(vec![0.0, 1.0, 2.0]));
+        assert_eq!(p.resampled(0.5, 5), None);
+        assert_eq!(p.resampled(0.0, 2), None);
         assert_eq!(bad.window(0.0, 1.0).len(), 0);
     }
 }

@@ -181,3 +181,120 @@ async fn every_bad_file_class_is_422_naming_line_and_column() {
     assert_eq!(stored_count(&app).await, 0, "nothing stored");
     app.stop().await;
 }
+
+/// Import → job → spectra, on one store: a record uploaded, then a job in mode `profile` and
+/// one in mode `spectrum` start from it. The service fills the record's data into the stored
+/// spec: its 20 levels exactly as the record reports them and (mode `profile`) the processed
+/// profile exactly as the processing chain gives it locally; the job's window profile after one
+/// iteration of 100 passages is that profile (the wear of 100 passages changes it by < 1 % rms
+/// away from the 0.1 m fades); every stored iteration is bit-identical to an independent
+/// engine run of the stored spec (same input + seed → same output); the spectra come back; an
+/// unknown record is a 422 naming `initial_roughness.measured.record` with no job stored.
+async fn import_job_spectra_round_trip(app: &TestApp) {
+    use railwear::engine::record::analyse;
+    use railwear::physics::measured::ProcessingParams;
+    let csv = synthetic_csv(12.0, 11);
+    let (status, _, rec) = upload(app, "?name=round%20trip", &csv).await;
+    assert_eq!(status, 201, "{rec}");
+    let record = rec["id"].as_str().expect("id").to_string();
+    let levels = rec["report"]["spectrum"]["level_db"].clone();
+    let (_, processed, _) = analyse(csv.as_bytes(), &ProcessingParams::default()).expect("local");
+
+    let mut ids = Vec::new();
+    for mode in ["profile", "spectrum"] {
+        let mut spec = crate::helpers::small_job(1);
+        spec["passes_per_iteration"] = 100.0.into();
+        spec["initial_roughness"] =
+            serde_json::json!({ "seed": 5, "measured": { "record": record, "mode": mode } });
+        let id = app.submit_ok(&spec).await;
+        ids.push(id);
+    }
+    for id in &ids {
+        app.wait_job(id, |j| crate::helpers::status(j) == "succeeded")
+            .await;
+    }
+    for (id, mode) in ids.iter().zip(["profile", "spectrum"]) {
+        let (_, _, job) = app.get(&format!("/v1/jobs/{id}")).await;
+        let data = &job["spec"]["initial_roughness"]["measured"]["data"];
+        assert_eq!(data["record"], record.as_str());
+        assert_eq!(data["levels_db"], levels, "{mode}: the record's levels");
+        if mode == "profile" {
+            let placed: Vec<f64> = data["profile_m"]
+                .as_array()
+                .expect("profile")
+                .iter()
+                .map(|v| v.as_f64().expect("number"))
+                .collect();
+            assert_eq!(placed.len(), 12_000);
+            assert_eq!(placed[..], processed.profile.heights_m[..12_000]);
+            let (status, _, p) = app.get(&format!("/v1/jobs/{id}/profile?iteration=1")).await;
+            assert_eq!(status, 200, "{p}");
+            let after: Vec<f64> = p["heights_m"]
+                .as_array()
+                .expect("heights")
+                .iter()
+                .map(|v| v.as_f64().expect("number"))
+                .collect();
+            assert_eq!(after.len(), 12_000);
+            let inner = 200..11_800; // beyond the 0.1 m fades
+            let (mut d2, mut p2) = (0.0, 0.0);
+            for k in inner {
+                d2 += (after[k] - placed[k]).powi(2);
+                p2 += placed[k].powi(2);
+            }
+            let rel = (d2 / p2).sqrt();
+            println!("profile mode: window after 100 passages differs by {rel:.2e} rms");
+            assert!(rel < 0.01, "{rel}");
+        } else {
+            assert!(data["profile_m"].is_null());
+        }
+        let (status, _, m) = app.get(&format!("/v1/jobs/{id}/spectra")).await;
+        assert_eq!(status, 200, "{m}");
+        assert_eq!(m["values"].as_array().map(Vec::len), Some(20));
+        // bit-identical to an independent run of the stored (resolved) spec
+        let reference = crate::helpers::reference_run(&job["spec"]);
+        let (_, _, it) = app.get(&format!("/v1/jobs/{id}/iterations/1")).await;
+        let stored: railwear::engine::evolution::IterationResult =
+            serde_json::from_value(it["result"].clone())
+                .or_else(|_| serde_json::from_value(it.clone()))
+                .expect("iteration result");
+        assert_eq!(stored, reference.results[0], "{mode}: same input + seed");
+        let band = |v: &Value, k: usize| {
+            v.as_f64().unwrap_or(f64::NAN) - levels[k].as_f64().unwrap_or(0.0)
+        };
+        // spectrum mode synthesises the record's levels: the short bands, which a 6 m window
+        // resolves, land within 1.5 dB of them (0.05 m and shorter)
+        if mode == "spectrum" {
+            for k in 7..20 {
+                let diff = band(&m["values"][k][0], k);
+                assert!(diff.abs() < 1.5, "band {k}: {diff:.2} dB from the record");
+            }
+        }
+    }
+    let jobs = |v: Value| v["items"].as_array().map_or(0, Vec::len);
+    let before = jobs(app.get("/v1/jobs?limit=100").await.2);
+    let mut bad = crate::helpers::small_job(1);
+    bad["initial_roughness"] =
+        serde_json::json!({ "measured": { "record": uuid::Uuid::new_v4().to_string() } });
+    let (status, _, p) = app.submit(&bad).await;
+    assert_eq!(status, 422, "{p}");
+    assert_eq!(p["field"], "initial_roughness.measured.record");
+    assert_eq!(jobs(app.get("/v1/jobs?limit=100").await.2), before);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn import_job_spectra_round_trip_sqlite() {
+    let app = TestApp::spawn().await;
+    import_job_spectra_round_trip(&app).await;
+    app.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn import_job_spectra_round_trip_postgres() {
+    let Some(url) = crate::pg::fresh_database("import_job_spectra_round_trip").await else {
+        return;
+    };
+    let app = TestApp::spawn_with(|c| c.db = url).await;
+    import_job_spectra_round_trip(&app).await;
+    app.stop().await;
+}

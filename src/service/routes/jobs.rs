@@ -287,6 +287,12 @@ async fn submit(
     let body = body?;
     let key = idempotency_key(&headers)?;
     let scenario = parse_job_body(&body)?;
+    let scenario = super::roughness::resolve_measured(
+        &state,
+        scenario,
+        &mut super::roughness::ResolvedRecords::new(),
+    )
+    .await?;
     check_service_caps(&scenario, &state.config).await?;
     let spec_json =
         serde_json::to_string(&scenario.spec).map_err(|e| ApiError::Internal(e.to_string()))?;

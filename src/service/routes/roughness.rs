@@ -6,6 +6,8 @@
 //! report as JSON, or `?format=csv` the spectrum), `GET /v1/roughness/{id}/chart.svg` (the
 //! spectrum against the ISO 3095 limit), `GET /v1/roughness` (list), `DELETE`.
 
+use std::collections::HashMap;
+
 use axum::Router;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
@@ -20,12 +22,13 @@ use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis, render_svg};
 use crate::engine::record::{
     AnalyseError, MAX_RECORD_BYTES, RoughnessReport, analyse, spectrum_csv,
 };
+use crate::engine::spec::{JobSpec, MeasuredData, MeasuredMode, PROFILE_DX_M, Scenario};
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::measured::ProcessingParams;
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, ApiQuery, Page};
-use crate::service::store::{JobId, NewRoughness, RoughnessRow, rfc3339};
+use crate::service::store::{JobId, NewRoughness, RoughnessRow, StoreError, rfc3339};
 
 /// Body limit of `POST /v1/roughness`, bytes: twice the record limit, so that a record a
 /// little over 8 MiB is answered 422 naming the line where the limit is crossed, and only a
@@ -372,4 +375,115 @@ async fn remove(
     let id = record_id(&id)?;
     state.store.delete_roughness(&id).await?;
     Ok(StatusCode::NO_CONTENT.into_response())
+}
+
+/// Resolved record data by (record id, mode, window samples), so a study resolves each
+/// record once.
+pub type ResolvedRecords = HashMap<(String, MeasuredMode, usize), MeasuredData>;
+
+fn unresolvable(message: String) -> ApiError {
+    ApiError::Validation {
+        field: "initial_roughness.measured.record".into(),
+        message,
+    }
+}
+
+/// Fills in `initial_roughness.measured.data` of `spec` from the stored record it names (if
+/// any) and validates the result: the record's raw file is processed again with its stored
+/// parameters (the chain is deterministic, so this is the stored spectrum), its 20 band
+/// levels are taken, and in mode `profile` its processed profile is resampled (linear
+/// interpolation) every 0.5 mm from its start over as many samples as the result window
+/// holds. A record that is not stored, does not estimate every band, or (mode `profile`) is
+/// shorter than the window is a 422 naming `initial_roughness.measured.record`.
+pub async fn resolve_measured(
+    state: &AppState,
+    scenario: Scenario,
+    cache: &mut ResolvedRecords,
+) -> Result<Scenario, ApiError> {
+    let mut spec = scenario.spec;
+    let Some(m) = spec.initial_roughness.measured.as_mut() else {
+        return scenario_again(spec);
+    };
+    let need = spec_window_samples(&spec.window);
+    let key = (m.record.clone(), m.mode, need);
+    if let Some(d) = cache.get(&key) {
+        m.data = Some(d.clone());
+        return scenario_again(spec);
+    }
+    let id: JobId = m
+        .record
+        .parse()
+        .map_err(|_| unresolvable(format!("{:?} is not the id of a stored record", m.record)))?;
+    let row = match state.store.roughness(&id).await {
+        Ok(r) => r,
+        Err(StoreError::NotFound(_)) => {
+            return Err(unresolvable(format!("no stored roughness record {id}")));
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let raw = state.store.roughness_raw(&id).await?;
+    let params: ProcessingParams = serde_json::from_str(&row.params_json)
+        .map_err(|e| ApiError::Internal(format!("stored parameters of record {id}: {e}")))?;
+    let mode = m.mode;
+    let processed = tokio::task::spawn_blocking(move || {
+        analyse(&raw, &params).map(|(_, processed, _)| processed)
+    })
+    .await
+    .map_err(|e| ApiError::Internal(format!("record processing: {e}")))?
+    .map_err(|e| ApiError::Internal(format!("stored record {id} no longer processes: {e}")))?;
+    let levels = processed
+        .spectrum
+        .complete_levels_db()
+        .map_err(|(_, band_m)| {
+            unresolvable(format!(
+                "record {id} does not estimate the {band_m} m band (it was processed with \
+             longest_band_m = {}); a job needs all 20 bands",
+                params_longest(&row.params_json)
+            ))
+        })?;
+    let profile_m = match mode {
+        MeasuredMode::Spectrum => None,
+        MeasuredMode::Profile => {
+            let p = &processed.profile;
+            let have_m = p.len() as f64 * p.dx_m;
+            let need_m = need as f64 * PROFILE_DX_M;
+            let resampled = p.resampled(PROFILE_DX_M, need).ok_or_else(|| {
+                unresolvable(format!(
+                    "record {id}'s processed profile is {have_m:.3} m long, shorter than the \
+                     {need_m:.3} m result window: use mode spectrum, or a shorter window"
+                ))
+            })?;
+            Some(resampled)
+        }
+    };
+    let data = MeasuredData {
+        record: m.record.clone(),
+        levels_db: levels.to_vec(),
+        profile_m,
+    };
+    cache.insert(key, data.clone());
+    m.data = Some(data);
+    scenario_again(spec)
+}
+
+fn params_longest(params_json: &str) -> String {
+    serde_json::from_str::<ProcessingParams>(params_json)
+        .map(|p| p.spectrum.longest_band_m.to_string())
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// Samples of the result window every 0.5 mm.
+fn spec_window_samples(w: &crate::engine::spec::WindowSpec) -> usize {
+    crate::engine::spec::JobSpec {
+        window: *w,
+        ..Default::default()
+    }
+    .window_samples()
+}
+
+fn scenario_again(spec: JobSpec) -> Result<Scenario, ApiError> {
+    spec.validate().map_err(|e| ApiError::Validation {
+        field: e.field,
+        message: e.message,
+    })
 }

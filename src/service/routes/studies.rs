@@ -200,7 +200,21 @@ async fn submit(
     require_json(&headers)?;
     let body = body?;
     let key = idempotency_key(&headers)?;
-    let study = parse_body(&body, state.config.max_study_runs as usize)?;
+    let mut study = parse_body(&body, state.config.max_study_runs as usize)?;
+    // Measured records named by the base spec or an axis: each run gets its record's data.
+    let mut resolved = super::roughness::ResolvedRecords::new();
+    for run in &mut study.runs {
+        let s = run.scenario.clone();
+        run.scenario = super::roughness::resolve_measured(&state, s, &mut resolved)
+            .await
+            .map_err(|e| match e {
+                ApiError::Validation { field, message } => ApiError::Validation {
+                    field: format!("points[{}].{field}", run.point),
+                    message,
+                },
+                other => other,
+            })?;
+    }
     // The service's caps, once per distinct track and iteration count.
     let mut checked = HashSet::new();
     for run in &study.runs {
