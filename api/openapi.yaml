@@ -1310,7 +1310,13 @@ components:
           maximum: 10000
           description: The engine allows 10000; the service caps it at `--max-iterations` (default 1000).
         passes_per_iteration: { type: number, minimum: 1, maximum: 100000000 }
-        initial_roughness: { type: object }
+        initial_roughness:
+          type: object
+          description: |
+            `spectrum`, `levels_db`, `seed`, and optionally `measured: {record, mode}`: a stored
+            roughness record (`/v1/roughness/{id}`) to start from, mode `spectrum` (default: its
+            levels with the job's seeded phases) or `profile` (its processed profile over the
+            result window). The service fills in `measured.data` from the record at submission.
         contact: { type: string, enum: [linear, hertz] }
         contact_stiffness_n_per_m: { type: number, minimum: 10000000, maximum: 100000000000 }
         wear: { type: object }
