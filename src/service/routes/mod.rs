@@ -13,6 +13,7 @@ pub mod iterations;
 pub mod jobs;
 pub mod receptance;
 pub mod reference;
+pub mod roughness;
 pub mod spectra;
 pub mod studies;
 
@@ -37,6 +38,7 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(spectra::routes())
         .merge(studies::routes())
         .merge(reference::routes())
+        .merge(roughness::routes())
         .merge(health::routes())
         .merge(costly)
 }
