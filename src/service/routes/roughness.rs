@@ -166,19 +166,12 @@ async fn submit(
         });
     }
     let params = q.params();
-    let permit = state
-        .cpu
-        .clone()
-        .acquire_owned()
-        .await
-        .map_err(|_| ApiError::Unavailable("the service is shutting down".into()))?;
     let bytes = body.clone();
-    let outcome = tokio::task::spawn_blocking(move || {
-        let _permit = permit;
-        analyse(&bytes, &params).map(|(_, _, report)| report)
-    })
-    .await
-    .map_err(|e| ApiError::Internal(format!("record processing: {e}")))?;
+    // Computed on request: on the admission-controlled pool, never on a job's permit.
+    let outcome = state
+        .admission
+        .run(move |_| analyse(&bytes, &params).map(|(_, _, report)| report))
+        .await?;
     let report: RoughnessReport = match outcome {
         Ok(r) => r,
         Err(AnalyseError::Record(e)) => {
@@ -425,12 +418,11 @@ pub async fn resolve_measured(
     let params: ProcessingParams = serde_json::from_str(&row.params_json)
         .map_err(|e| ApiError::Internal(format!("stored parameters of record {id}: {e}")))?;
     let mode = m.mode;
-    let processed = tokio::task::spawn_blocking(move || {
-        analyse(&raw, &params).map(|(_, processed, _)| processed)
-    })
-    .await
-    .map_err(|e| ApiError::Internal(format!("record processing: {e}")))?
-    .map_err(|e| ApiError::Internal(format!("stored record {id} no longer processes: {e}")))?;
+    let processed = state
+        .admission
+        .run(move |_| analyse(&raw, &params).map(|(_, processed, _)| processed))
+        .await?
+        .map_err(|e| ApiError::Internal(format!("stored record {id} no longer processes: {e}")))?;
     let levels = processed
         .spectrum
         .complete_levels_db()
