@@ -256,8 +256,7 @@ impl Metrics {
             "On-demand computations whose client left (disconnected or timed out) before the answer",
             compute_abandoned.clone(),
         );
-        let compute_overrun =
-            Histogram::new([0.01, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0].into_iter());
+        let compute_overrun = Histogram::new([0.01, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0]);
         registry.register_with_unit(
             "compute_overrun",
             "Of the abandoned computations: time from the client leaving to the computation stopping",

@@ -30,6 +30,7 @@ use crate::engine::receptance::{
     canonical_track, receptance_report_on, track_receptance,
 };
 use crate::engine::study::StudyResults;
+use crate::physics::interrupt::Interrupt;
 use crate::physics::receptance::{Method, log_frequencies};
 use crate::physics::track::TrackModel;
 
@@ -118,6 +119,34 @@ fn request_key(prefix: &str, req: &ReceptanceRequest) -> String {
     )
 }
 
+/// `compute` on the on-demand pool ([`super::admission`]) once per `key`: concurrent callers
+/// with the same key share the one computation, and its value is cached; a failure (mapped
+/// by `error`) is not.
+async fn computed<K, V, E>(
+    state: &AppState,
+    cache: &Cache<K, Arc<V>>,
+    key: K,
+    span: tracing::Span,
+    compute: impl FnOnce(&Interrupt) -> Result<V, E> + Send + 'static,
+    error: fn(E) -> ApiError,
+) -> Result<Arc<V>, ApiError>
+where
+    K: Eq + std::hash::Hash + Clone,
+    V: Send + Sync + 'static,
+    E: Send + 'static,
+{
+    let make = async {
+        let value = state
+            .admission
+            .run(compute)
+            .instrument(span)
+            .await?
+            .map_err(error)?;
+        Ok::<_, ApiError>(Arc::new(value))
+    };
+    cache.get_or_insert_async(&key, make).await
+}
+
 /// Refuses a direct-route receptance of `points` frequencies on an `ndof`-DOF track that
 /// would exceed the per-request budget (422 naming `points`, with the most that fit).
 fn direct_fits(ndof: usize, points: usize) -> Result<(), ReceptanceReportError> {
@@ -156,51 +185,45 @@ pub async fn canonical_receptance(
     let key = request_key("canonical", &req);
     let contexts = state.contexts.clone();
     let span = tracing::info_span!("receptance", ?req.pads, ?req.damper, ?req.method);
-    let compute = async {
-        let report = state
-            .admission
-            .run(move |interrupt| {
-                let (track, modal) = canonical_track(&req);
-                let failed =
-                    |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
-                match req.method {
-                    // The direct route needs the FE model only (the context if cached).
-                    Method::Direct => {
-                        let cached = contexts.get(&track, &modal);
-                        let own;
-                        let source = match &cached {
-                            Some(ctx) => TrackSource::Context(ctx),
-                            None => {
-                                own = TrackModel::new(&track).map_err(|e| failed(&e))?;
-                                TrackSource::Model(&own)
-                            }
-                        };
-                        let ndof = match source {
-                            TrackSource::Context(c) => c.model().ndof(),
-                            TrackSource::Model(m) => m.ndof(),
-                        };
-                        direct_fits(ndof, req.points)?;
-                        receptance_report_on(source, &req, interrupt)
-                    }
-                    // The ten canonical tracks' bases are built once and cached.
-                    Method::Modal => {
-                        let (ctx, _) = contexts
-                            .get_or_build(&track, &modal)
-                            .map_err(|e| failed(&e))?;
-                        receptance_report_on(TrackSource::Context(&ctx), &req, interrupt)
-                    }
+    computed(
+        state,
+        &state.reports.canonical,
+        key,
+        span,
+        move |interrupt| {
+            let (track, modal) = canonical_track(&req);
+            let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
+            match req.method {
+                // The direct route needs the FE model only (the context if cached).
+                Method::Direct => {
+                    let cached = contexts.get(&track, &modal);
+                    let own;
+                    let source = match &cached {
+                        Some(ctx) => TrackSource::Context(ctx),
+                        None => {
+                            own = TrackModel::new(&track).map_err(|e| failed(&e))?;
+                            TrackSource::Model(&own)
+                        }
+                    };
+                    let ndof = match source {
+                        TrackSource::Context(c) => c.model().ndof(),
+                        TrackSource::Model(m) => m.ndof(),
+                    };
+                    direct_fits(ndof, req.points)?;
+                    receptance_report_on(source, &req, interrupt)
                 }
-            })
-            .instrument(span)
-            .await?
-            .map_err(receptance_error)?;
-        Ok::<_, ApiError>(Arc::new(report))
-    };
-    state
-        .reports
-        .canonical
-        .get_or_insert_async(&key, compute)
-        .await
+                // The ten canonical tracks' bases are built once and cached.
+                Method::Modal => {
+                    let (ctx, _) = contexts
+                        .get_or_build(&track, &modal)
+                        .map_err(|e| failed(&e))?;
+                    receptance_report_on(TrackSource::Context(&ctx), &req, interrupt)
+                }
+            }
+        },
+        receptance_error,
+    )
+    .await
 }
 
 /// The receptance of `job`'s own track (50 Hz to 5 kHz, 400 log-spaced frequencies by
@@ -227,72 +250,66 @@ pub async fn job_receptance(
     let contexts = state.contexts.clone();
     let span = tracing::info_span!("job_receptance", job_id = %job.id, ?req.method);
     let chosen = q.method;
-    let compute = async {
-        let report = state
-            .admission
-            .run(move |interrupt| {
-                let (track, modal) = (&scenario.track, &scenario.spec.modal);
-                let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
-                let failed =
-                    |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
-                // The job's worker usually built the context already; otherwise the FE
-                // model alone (milliseconds to assemble) serves the direct route.
-                let cached = contexts.get(track, modal);
-                let own;
-                let model = match &cached {
-                    Some(ctx) => ctx.model(),
-                    None => {
-                        own = TrackModel::new(track).map_err(|e| failed(&e))?;
-                        &own
-                    }
-                };
-                let ndof = model.ndof();
-                // Unless the client chose, the direct route where it fits the budget.
-                let method = chosen.unwrap_or(if req.points <= max_direct_points(ndof) {
-                    Method::Direct
-                } else {
-                    Method::Modal
-                });
-                match (method, &cached) {
-                    (Method::Direct, _) => {
-                        direct_fits(ndof, req.points)?;
-                        let source = match &cached {
-                            Some(ctx) => TrackSource::Context(ctx),
-                            None => TrackSource::Model(model),
-                        };
-                        track_receptance(source, method, &freqs, interrupt)
-                    }
-                    (Method::Modal, Some(ctx)) => {
-                        track_receptance(TrackSource::Context(ctx), method, &freqs, interrupt)
-                    }
-                    (Method::Modal, None) if ndof <= MAX_ON_DEMAND_BASIS_DOFS => {
-                        let (ctx, _) = contexts
-                            .get_or_build(track, modal)
-                            .map_err(|e| failed(&e))?;
-                        track_receptance(TrackSource::Context(&ctx), method, &freqs, interrupt)
-                    }
-                    (Method::Modal, None) => Err(ReceptanceReportError::Invalid {
-                        field: "method",
-                        message: format!(
-                            "the modal basis of this job's {ndof}-DOF track is built when the \
+    computed(
+        state,
+        &state.reports.job_receptance,
+        key,
+        span,
+        move |interrupt| {
+            let (track, modal) = (&scenario.track, &scenario.spec.modal);
+            let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
+            let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
+            // The job's worker usually built the context already; otherwise the FE
+            // model alone (milliseconds to assemble) serves the direct route.
+            let cached = contexts.get(track, modal);
+            let own;
+            let model = match &cached {
+                Some(ctx) => ctx.model(),
+                None => {
+                    own = TrackModel::new(track).map_err(|e| failed(&e))?;
+                    &own
+                }
+            };
+            let ndof = model.ndof();
+            // Unless the client chose, the direct route where it fits the budget.
+            let method = chosen.unwrap_or(if req.points <= max_direct_points(ndof) {
+                Method::Direct
+            } else {
+                Method::Modal
+            });
+            match (method, &cached) {
+                (Method::Direct, _) => {
+                    direct_fits(ndof, req.points)?;
+                    let source = match &cached {
+                        Some(ctx) => TrackSource::Context(ctx),
+                        None => TrackSource::Model(model),
+                    };
+                    track_receptance(source, method, &freqs, interrupt)
+                }
+                (Method::Modal, Some(ctx)) => {
+                    track_receptance(TrackSource::Context(ctx), method, &freqs, interrupt)
+                }
+                (Method::Modal, None) if ndof <= MAX_ON_DEMAND_BASIS_DOFS => {
+                    let (ctx, _) = contexts
+                        .get_or_build(track, modal)
+                        .map_err(|e| failed(&e))?;
+                    track_receptance(TrackSource::Context(&ctx), method, &freqs, interrupt)
+                }
+                (Method::Modal, None) => Err(ReceptanceReportError::Invalid {
+                    field: "method",
+                    message: format!(
+                        "the modal basis of this job's {ndof}-DOF track is built when the \
                              job runs (over {MAX_ON_DEMAND_BASIS_DOFS} DOFs it takes tens of \
                              seconds, too long for a request): retry once the job has started, \
                              or use method=direct with at most {} points",
-                            max_direct_points(ndof)
-                        ),
-                    }),
-                }
-            })
-            .instrument(span)
-            .await?
-            .map_err(receptance_error)?;
-        Ok::<_, ApiError>(Arc::new(report))
-    };
-    state
-        .reports
-        .job_receptance
-        .get_or_insert_async(&key, compute)
-        .await
+                        max_direct_points(ndof)
+                    ),
+                }),
+            }
+        },
+        receptance_error,
+    )
+    .await
 }
 
 /// The roughness band levels of `job`'s initial profile over its window, dB re 1 µm (cheap:
@@ -338,16 +355,15 @@ async fn cached_decay(
         serde_json::to_string(&options).unwrap_or_default()
     );
     let span = tracing::info_span!("decay_rate", track = %key.get(..12).unwrap_or(""));
-    let compute = async {
-        let report = state
-            .admission
-            .run(move |interrupt| track_decay_until(&track, &options, interrupt, 1))
-            .instrument(span)
-            .await?
-            .map_err(decay_error)?;
-        Ok::<_, ApiError>(Arc::new(report))
-    };
-    state.reports.decay.get_or_insert_async(&key, compute).await
+    computed(
+        state,
+        &state.reports.decay,
+        key,
+        span,
+        move |interrupt| track_decay_until(&track, &options, interrupt, 1),
+        decay_error,
+    )
+    .await
 }
 
 /// The decay rate of a canonical track (`GET /v1/decay`).

@@ -325,7 +325,8 @@ async fn an_api_only_node_on_postgres_keeps_polls_and_events_fast_under_expensiv
     );
     for a in attackers {
         for s in a.await.expect("attacker") {
-            assert!(matches!(s, 200 | 503), "status {s}");
+            // All attackers share 127.0.0.1, so the per-client limit refuses some too.
+            assert!(matches!(s, 200 | 429 | 503), "status {s}");
         }
     }
     let finished = api.wait_job(&id, |j| status(j) == "succeeded").await;

@@ -260,6 +260,10 @@ impl Page {
     }
 
     fn assert_no_problems(&self) {
+        // A chart refused for load (503, the on-demand pool full while the page asks for its
+        // charts at once) is retried by the page after its Retry-After, so the browser's log
+        // of the refusal is not a problem: the chart assertions check that it rendered.
+        self.take_expected(|t| t.contains("status of 503") && t.contains("/charts/"));
         let problems = self.problems.lock().expect("lock").clone();
         assert!(problems.is_empty(), "browser errors: {problems:#?}");
     }
