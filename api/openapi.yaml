@@ -35,8 +35,9 @@ info:
 
     Computation on request (receptance, decay rates, job and study charts, study results) is
     bounded per request (`points` ≤ 2000; a direct-route receptance must fit a 1.5 s budget on
-    its track, else a 422 naming `points` with the most that fit; a request builds a job
-    track's modal basis only up to 500 degrees of freedom, else a 422 naming `method`; the
+    its track, else a 422 naming `points` with the most that fit; a request builds a modal
+    basis only for tracks up to 500 degrees of freedom (larger ones come from a job's worker on
+    that track), else a 422 naming `method`; the
     decay track is fixed), runs on a compute pool of its own at a lower OS priority than the job
     workers (`--compute-slots`, `--compute-nice`), and is refused at once with 503 and
     `Retry-After` when the pool is full (`--compute-queue`, `--compute-wait-ms`); a

@@ -45,11 +45,10 @@ use crate::physics::interrupt::Interrupt;
 /// 2000 direct solves of the canonical track take about 0.6 s on one core.
 pub const MAX_RECEPTANCE_POINTS: usize = 2000;
 
-/// Largest job track whose modal basis a request may build (a dense eigenproblem, measured
+/// Largest track whose modal basis a request may build (a dense eigenproblem, measured
 /// here: the 447-DOF canonical undamped track about 1 s, 747 DOFs 4.8 s, 849 DOFs 10.5 s).
-/// Larger job tracks get their basis from their job's worker; until then their modal
-/// receptance is a 422 and the direct route serves them (within its budget). The ten
-/// canonical tracks are exempt: a fixed set, built once and cached.
+/// Larger tracks (big job tracks, the canonical beam-damper tracks) get their basis from a
+/// job's worker on that track; until then their modal receptance is a 422 naming `method`.
 pub const MAX_ON_DEMAND_BASIS_DOFS: usize = 500;
 
 /// CPU budget of one request computed on the direct route, s ("about a second"): the

@@ -212,8 +212,24 @@ pub async fn canonical_receptance(
                     direct_fits(ndof, req.points)?;
                     receptance_report_on(source, &req, interrupt)
                 }
-                // The ten canonical tracks' bases are built once and cached.
+                // A basis is built on request only for small tracks (a job on the same
+                // canonical track builds and caches the larger ones).
                 Method::Modal => {
+                    if contexts.get(&track, &modal).is_none() {
+                        let ndof = TrackModel::new(&track).map_err(|e| failed(&e))?.ndof();
+                        if ndof > MAX_ON_DEMAND_BASIS_DOFS {
+                            return Err(ReceptanceReportError::Invalid {
+                                field: "method",
+                                message: format!(
+                                    "the modal basis of the {ndof}-DOF {} track is not built \
+                                     yet and takes too long to build for a request (over \
+                                     {MAX_ON_DEMAND_BASIS_DOFS} DOFs); a job on this track \
+                                     builds it, or use `railwear receptance`",
+                                    req.damper.name()
+                                ),
+                            });
+                        }
+                    }
                     let (ctx, _) = contexts
                         .get_or_build(&track, &modal)
                         .map_err(|e| failed(&e))?;
