@@ -240,7 +240,7 @@ pub fn quantile(v: &[Duration], q: f64) -> f64 {
 fn expensive_path(n: u64) -> String {
     // Distinct values for every n: no two requests share a cache entry.
     let fresh = n as f64 * 0.001;
-    if n % 2 == 0 {
+    if n.is_multiple_of(2) {
         format!(
             "/v1/receptance?pads=soft&damper=none&method=direct&from=50&to={}&points=2000",
             4000.0 + fresh
