@@ -45,6 +45,9 @@ enum Command {
     /// Process a measured roughness record (CSV/TSV: distance and displacement with units in
     /// the header) by the EN 15610 chain: its one-third-octave spectrum against ISO 3095.
     Roughness(RoughnessArgs),
+    /// Fit the wear coefficient K to two records of one site and the traffic between them
+    /// (docs/measured.md): K with its interval, the residual per band, the fit quality.
+    Calibrate(CalibrateArgs),
     /// Run an evolution job (JSON spec) with a progress bar; print the result as JSON.
     Run(RunArgs),
     /// Print an example job specification, or validate one.
@@ -145,6 +148,13 @@ struct RoughnessArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: FormatArg,
+    #[command(flatten)]
+    processing: ProcessingArgs,
+}
+
+/// The EN 15610 processing options of a record (docs/measured.md).
+#[derive(clap::Args, Debug)]
+struct ProcessingArgs {
     /// Apply the curvature processing for a wheel of `--wheel-radius-m`.
     #[arg(long)]
     curvature: bool,
@@ -162,31 +172,175 @@ struct RoughnessArgs {
     no_spike_removal: bool,
 }
 
-fn run_roughness(args: &RoughnessArgs) -> ExitCode {
+impl ProcessingArgs {
+    fn params(&self) -> crate::physics::measured::ProcessingParams {
+        let mut params = crate::physics::measured::ProcessingParams::default();
+        params.curvature.enabled = self.curvature;
+        params.curvature.wheel_radius_m = self.wheel_radius_m;
+        params.spectrum.longest_band_m = self.longest_band_m;
+        params.pre_filter.cutoff_m = self.cutoff_m;
+        params.spikes.enabled = !self.no_spike_removal;
+        params
+    }
+}
+
+/// Reads and processes a record file (a usage error, exit 2, names the file, line and
+/// column of a bad one).
+fn read_record(
+    file: &std::path::Path,
+    params: &crate::physics::measured::ProcessingParams,
+) -> Result<
+    (
+        crate::physics::measured::Processed,
+        crate::engine::record::RoughnessReport,
+    ),
+    ExitCode,
+> {
     use crate::engine::record::{AnalyseError, analyse};
-    use crate::physics::measured::ProcessingParams;
-    let mut params = ProcessingParams::default();
-    params.curvature.enabled = args.curvature;
-    params.curvature.wheel_radius_m = args.wheel_radius_m;
-    params.spectrum.longest_band_m = args.longest_band_m;
-    params.pre_filter.cutoff_m = args.cutoff_m;
-    params.spikes.enabled = !args.no_spike_removal;
-    let bytes = match std::fs::read(&args.file) {
-        Ok(b) => b,
-        Err(e) => return usage_error(&format!("cannot read {}: {e}", args.file.display())),
-    };
-    let report = match analyse(&bytes, &params) {
-        Ok((_, _, r)) => r,
-        Err(AnalyseError::Record(e)) => {
-            return usage_error(&format!("{}: {e}", args.file.display()));
-        }
-        Err(AnalyseError::Params(e)) => return usage_error(&e.to_string()),
+    let bytes = std::fs::read(file)
+        .map_err(|e| usage_error(&format!("cannot read {}: {e}", file.display())))?;
+    match analyse(&bytes, params) {
+        Ok((_, processed, report)) => Ok((processed, report)),
+        Err(AnalyseError::Record(e)) => Err(usage_error(&format!("{}: {e}", file.display()))),
+        Err(AnalyseError::Params(e)) => Err(usage_error(&e.to_string())),
+    }
+}
+
+fn run_roughness(args: &RoughnessArgs) -> ExitCode {
+    let report = match read_record(&args.file, &args.processing.params()) {
+        Ok((_, r)) => r,
+        Err(code) => return code,
     };
     let mut stdout = std::io::stdout().lock();
     finish(match args.format {
         FormatArg::Json => write_json(&mut stdout, &report),
         FormatArg::Csv => stdout.write_all(report.to_csv().as_bytes()),
     })
+}
+
+#[derive(clap::Args, Debug)]
+struct CalibrateArgs {
+    /// The earlier record file.
+    before: std::path::PathBuf,
+    /// The later record file (processed with the same options).
+    after: std::path::PathBuf,
+    /// Wheel passages over the site between the records.
+    #[arg(long, conflicts_with = "days", required_unless_present = "days")]
+    wheel_passages: Option<f64>,
+    /// Days between the records (the spec's traffic must give trains_per_day).
+    #[arg(long)]
+    days: Option<f64>,
+    /// The site's job spec (track, traffic, model choices); default the default job.
+    #[arg(long)]
+    spec: Option<std::path::PathBuf>,
+    /// How the prediction starts from the earlier record.
+    #[arg(long, value_enum, default_value = "profile")]
+    mode: ModeArg,
+    /// Roughness seeds, comma-separated (default: the spec's seed for `profile`, 1,2,3 for
+    /// `spectrum`).
+    #[arg(long, value_delimiter = ',')]
+    seeds: Vec<u64>,
+    /// Trains computed at once.
+    #[arg(long, default_value_t = 2)]
+    threads: u8,
+    #[command(flatten)]
+    processing: ProcessingArgs,
+}
+
+/// How a job starts from a measured record.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+enum ModeArg {
+    /// Its processed profile over the result window.
+    Profile,
+    /// Its spectrum with seeded random phases.
+    Spectrum,
+}
+
+fn run_calibrate(args: &CalibrateArgs) -> ExitCode {
+    use crate::engine::calibrate::{CalibrationError, CalibrationInput, MeasuredPair, calibrate};
+    use crate::engine::spec::{MeasuredMode, MeasuredRoughness};
+    let params = args.processing.params();
+    let (before, before_report) = match read_record(&args.before, &params) {
+        Ok(r) => r,
+        Err(code) => return code,
+    };
+    let (_, after_report) = match read_record(&args.after, &params) {
+        Ok(r) => r,
+        Err(code) => return code,
+    };
+    let mut spec = match &args.spec {
+        Some(path) => match read_spec(path) {
+            Ok(s) => s.spec,
+            Err(code) => return code,
+        },
+        None => JobSpec::default(),
+    };
+    let mode = match args.mode {
+        ModeArg::Profile => MeasuredMode::Profile,
+        ModeArg::Spectrum => MeasuredMode::Spectrum,
+    };
+    let name = args.before.display().to_string();
+    let data =
+        match crate::engine::record::job_data(&name, &before, &params, mode, spec.window_samples())
+        {
+            Ok(d) => d,
+            Err(e) => return usage_error(&format!("{name}: {e}")),
+        };
+    spec.initial_roughness.measured = Some(MeasuredRoughness {
+        record: name,
+        mode,
+        data: Some(data),
+    });
+    spec.initial_roughness.levels_db = None;
+    let scenario = match spec.validate() {
+        Ok(s) => s,
+        Err(e) => return usage_error(&format!("spec: {e}")),
+    };
+    let wheel_passages = match (args.wheel_passages, args.days) {
+        (Some(n), _) => n,
+        (None, Some(d)) => match scenario.wheel_passages_per_day {
+            Some(p) if d.is_finite() && d > 0.0 => d * p,
+            Some(_) => return usage_error(&format!("--days must be above 0 (got {d})")),
+            None => {
+                return usage_error(
+                    "--days needs the traffic per day: give every traffic entry of the spec \
+                     trains_per_day (or use --wheel-passages)",
+                );
+            }
+        },
+        (None, None) => return usage_error("give --wheel-passages or --days"),
+    };
+    let seeds = if !args.seeds.is_empty() {
+        args.seeds.clone()
+    } else if matches!(mode, MeasuredMode::Profile) {
+        vec![scenario.spec.initial_roughness.seed]
+    } else {
+        vec![1, 2, 3]
+    };
+    let input = CalibrationInput {
+        spec: scenario.spec,
+        measured: MeasuredPair {
+            before_db: before_report.spectrum.level_db,
+            after_db: after_report.spectrum.level_db,
+            processing: params,
+        },
+        wheel_passages,
+        seeds,
+    };
+    let contexts = crate::engine::context::ContextCache::new(1);
+    let interrupt = crate::physics::interrupt::Interrupt::new();
+    match calibrate(
+        &input,
+        &contexts,
+        usize::from(args.threads.max(1)),
+        &interrupt,
+    ) {
+        Ok(fit) => finish(write_json(&mut std::io::stdout().lock(), &fit)),
+        Err(CalibrationError::Invalid { field, message }) => {
+            usage_error(&format!("{field}: {message}"))
+        }
+        Err(e) => failure(&e.to_string()),
+    }
 }
 
 /// A one-line usage error: printed to stderr, exit status 2.
@@ -430,11 +584,7 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
             damper: design,
             ..TrackSpec::default()
         },
-        traffic: vec![TrafficEntry {
-            train: TrainRef::Named(kind),
-            share: 1.0,
-            label: None,
-        }],
+        traffic: vec![TrafficEntry::with_share(TrainRef::Named(kind), 1.0)],
         iterations: 1,
         initial_roughness: RoughnessSpec {
             seed: args.seed,
@@ -703,6 +853,7 @@ pub fn main() -> ExitCode {
         Command::Decay(args) => run_decay(&args),
         Command::Forces(args) => run_forces(&args),
         Command::Roughness(args) => run_roughness(&args),
+        Command::Calibrate(args) => run_calibrate(&args),
         Command::Run(args) => run_job(&args),
         Command::Spec(args) => run_spec(&args),
         Command::Study(args) => run_study(&args),

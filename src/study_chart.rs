@@ -336,6 +336,7 @@ mod tests {
             absorber_natural_frequency_hz: None,
             decay_rate_500_2000_db_per_m: None,
             decay_rate_db_per_m: vec![],
+            wheel_passages_per_day: None,
         };
         let mut r = aggregate(&study, &vec![facts; study.points.len()], &[]);
         for row in &mut r.rows {

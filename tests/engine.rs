@@ -228,3 +228,102 @@ fn initial_levels_without_the_engine_match_the_engine() {
     assert_eq!(cheap.len(), 20);
     assert!(cheap.iter().all(|v| v.is_finite()));
 }
+
+/// A record file of the rail profile `heights` (0.5 mm samples) over samples `range`:
+/// `distance_m,displacement_um`, every value printed exactly (shortest round trip).
+fn record_csv(heights: &[f64], range: std::ops::Range<usize>) -> String {
+    let mut s = String::from("distance_m,displacement_um\n");
+    for i in range {
+        s.push_str(&format!(
+            "{},{}\n",
+            i as f64 * PROFILE_DX_M,
+            heights[i] * 1e6
+        ));
+    }
+    s
+}
+
+#[test]
+fn calibration_recovers_the_wear_coefficient_of_two_engine_made_measurements() {
+    // docs/measured.md §Calibration. "Measurement" 1: the engine's synthetic rail (seed 7)
+    // over the window and the pre-filter's zones each side, as a record file. "Measurement" 2:
+    // that record as the initial profile of a freight job with K = 2.5 × the default, after
+    // one wear step of 2e5 wheel passages, written out the same way. The calibration starts
+    // from the default K and must find the true one within 2 % (the issue's tolerance; what
+    // is left is the CSV round trip and the fit's tolerance, far below it).
+    use railwear::engine::calibrate::{CalibrationInput, MeasuredPair, calibrate};
+    use railwear::engine::context::ContextCache;
+    use railwear::engine::record::{analyse, job_data};
+    use railwear::engine::spec::{MeasuredMode, MeasuredRoughness};
+    use railwear::physics::interrupt::Interrupt;
+    use railwear::physics::measured::ProcessingParams;
+
+    let params = ProcessingParams::default();
+    let base = scenario(
+        r#"{"traffic": [{"train": "freight", "share": 1}], "iterations": 1,
+        "passes_per_iteration": 2e5, "initial_roughness": {"seed": 7}}"#,
+    );
+    let k_default = base.spec.wear.coefficient;
+    let k_true = 2.5 * k_default;
+    let synthetic = Engine::new(base.clone()).expect("engine");
+    let window = synthetic.window();
+    let zone = (0.75 * params.pre_filter.cutoff_m / PROFILE_DX_M).ceil() as usize;
+    let range = window.start - zone..window.end + zone;
+    let before_csv = record_csv(&synthetic.initial_profile().heights_m, range.clone());
+    let (_, before, before_report) = analyse(before_csv.as_bytes(), &params).expect("before");
+    let data = job_data(
+        "before",
+        &before,
+        &params,
+        MeasuredMode::Profile,
+        base.spec.window_samples(),
+    )
+    .expect("job data");
+    let mut spec = base.spec.clone();
+    spec.initial_roughness.measured = Some(MeasuredRoughness {
+        record: "before".into(),
+        mode: MeasuredMode::Profile,
+        data: Some(data),
+    });
+    let mut truth = spec.clone();
+    truth.wear.coefficient = k_true;
+    let engine = Engine::new(truth.validate().expect("truth")).expect("engine");
+    let (_, after_state) = engine.step(&engine.initial_state(), 1).expect("step");
+    let after_csv = record_csv(&after_state.heights_m, range);
+    let (_, _, after_report) = analyse(after_csv.as_bytes(), &params).expect("after");
+
+    let input = CalibrationInput {
+        spec,
+        measured: MeasuredPair {
+            before_db: before_report.spectrum.level_db,
+            after_db: after_report.spectrum.level_db,
+            processing: params,
+        },
+        wheel_passages: 2e5,
+        seeds: vec![7],
+    };
+    let fit = calibrate(&input, &ContextCache::new(2), 1, &Interrupt::new()).expect("fit");
+    let k = fit.coefficient_kg_per_n_m;
+    assert!(
+        (k / k_true - 1.0).abs() < 0.02,
+        "K = {k:e}, true {k_true:e} (default {k_default:e}); fit {fit:?}"
+    );
+    let [lo, hi] = fit.interval_95_kg_per_n_m;
+    assert!(lo <= k && k <= hi, "{fit:?}");
+    assert!(fit.rms_residual_db < 0.1, "{fit:?}");
+    assert!(
+        fit.bands.iter().any(|b| b.measured_growth_db.abs() > 0.5),
+        "the test must have measurable growth: {fit:?}"
+    );
+    // Half the passages with the same growth means twice the K.
+    let half = CalibrationInput {
+        wheel_passages: 1e5,
+        ..input
+    };
+    let fit2 = calibrate(&half, &ContextCache::new(2), 1, &Interrupt::new()).expect("fit");
+    assert!(
+        (fit2.coefficient_kg_per_n_m / (2.0 * k) - 1.0).abs() < 0.05,
+        "{} vs 2 × {k}",
+        fit2.coefficient_kg_per_n_m
+    );
+}

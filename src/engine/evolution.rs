@@ -53,6 +53,12 @@ pub enum EngineError {
          which fills in the record's data, or give initial_roughness.measured.data)"
     )]
     UnresolvedRecord(String),
+    /// The job names a stored calibration whose K was not filled in.
+    #[error(
+        "wear_calibration: calibration {0} is not resolved (submit the job to the service, \
+         which sets wear.coefficient to its K, or set wear.coefficient yourself)"
+    )]
+    UnresolvedCalibration(String),
     /// A state does not belong to this scenario.
     #[error("state does not fit this job: {0}")]
     BadState(String),
@@ -333,6 +339,11 @@ impl Engine {
                 "track context {} does not belong to this scenario's track {key}",
                 context.key()
             )));
+        }
+        if let Some(c) = &scenario.spec.wear_calibration
+            && c.coefficient_kg_per_n_m.is_none()
+        {
+            return Err(EngineError::UnresolvedCalibration(c.id.clone()));
         }
         let (initial, window) = initial_profile(&scenario)?;
         let initial_rms = window_rms(&initial.heights_m, &window);

@@ -24,6 +24,7 @@
 
 use serde::Serialize;
 
+use super::spec::{MeasuredData, MeasuredMode, PROFILE_DX_M};
 use crate::physics::bands::ISO3095_LIMIT_DB;
 use crate::physics::measured::{
     BandSpectrum, MeasuredError, Processed, ProcessingParams, SpikeReport, process,
@@ -528,6 +529,70 @@ pub fn analyse(
     let processed = process(&record, params).map_err(AnalyseError::Params)?;
     let report = report_of(&record, &processed, params);
     Ok((record, processed, report))
+}
+
+/// Why a processed record cannot start a job.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum JobDataError {
+    /// A job needs all 20 bands; this one was not estimated.
+    #[error(
+        "the record does not estimate the {band_m} m band (it was processed with \
+         longest_band_m = {longest_m}); a job needs all 20 bands"
+    )]
+    MissingBand {
+        /// The first band not estimated, m.
+        band_m: f64,
+        /// The longest band the record was processed for, m.
+        longest_m: f64,
+    },
+    /// Mode `profile`: the processed profile is shorter than the result window.
+    #[error(
+        "the record's processed profile is {have_m:.3} m long, shorter than the {need_m:.3} m \
+         result window: use mode spectrum, or a shorter window"
+    )]
+    TooShort {
+        /// Length of the processed profile, m.
+        have_m: f64,
+        /// Length of the window, m.
+        need_m: f64,
+    },
+}
+
+/// The data a job starts from, of the processed record `record` (an id or a file name): its
+/// 20 band levels, and in mode `profile` its processed profile resampled (linear
+/// interpolation) every 0.5 mm from its start over `window_samples` samples.
+pub fn job_data(
+    record: &str,
+    processed: &Processed,
+    params: &ProcessingParams,
+    mode: MeasuredMode,
+    window_samples: usize,
+) -> Result<MeasuredData, JobDataError> {
+    let levels = processed
+        .spectrum
+        .complete_levels_db()
+        .map_err(|(_, band_m)| JobDataError::MissingBand {
+            band_m,
+            longest_m: params.spectrum.longest_band_m,
+        })?;
+    let profile_m = match mode {
+        MeasuredMode::Spectrum => None,
+        MeasuredMode::Profile => {
+            let p = &processed.profile;
+            let resampled = p.resampled(PROFILE_DX_M, window_samples).ok_or_else(|| {
+                JobDataError::TooShort {
+                    have_m: p.len() as f64 * p.dx_m,
+                    need_m: window_samples as f64 * PROFILE_DX_M,
+                }
+            })?;
+            Some(resampled)
+        }
+    };
+    Ok(MeasuredData {
+        record: record.to_string(),
+        levels_db: levels.to_vec(),
+        profile_m,
+    })
 }
 
 #[cfg(test)]

@@ -138,6 +138,41 @@ pub enum TrainRef {
     Custom(Train),
 }
 
+/// Axles of a typical train of each named kind (**choice**; the paper gives none): freight
+/// 100 (a locomotive and about 24 four-axle wagons of a 600 m European freight train),
+/// regional 8 (a two- or three-car multiple unit), ICE 32 (an eight-car ICE 3 / ICE T).
+/// `None` for a custom train, which must give its own.
+pub fn default_axles_per_train(train: &TrainRef) -> Option<u32> {
+    match train {
+        TrainRef::Named(TrainKind::Freight) => Some(100),
+        TrainRef::Named(TrainKind::Regional) => Some(8),
+        TrainRef::Named(TrainKind::Ice) => Some(32),
+        TrainRef::Custom(_) => None,
+    }
+}
+
+impl TrafficEntry {
+    /// An entry with a share of the wheel passages and no traffic per day.
+    pub fn with_share(train: TrainRef, share: f64) -> Self {
+        Self {
+            train,
+            share: Some(share),
+            trains_per_day: None,
+            axles_per_train: None,
+            label: None,
+        }
+    }
+
+    /// Wheel passages per day over the modelled rail: trains per day × axles per train
+    /// (`None` without `trains_per_day`, or for a custom train without `axles_per_train`).
+    pub fn wheel_passages_per_day(&self) -> Option<f64> {
+        let axles = self
+            .axles_per_train
+            .or_else(|| default_axles_per_train(&self.train))?;
+        self.trains_per_day.map(|t| t * f64::from(axles))
+    }
+}
+
 impl TrainRef {
     /// The train's parameters.
     pub fn train(&self) -> Train {
@@ -162,8 +197,22 @@ impl TrainRef {
 pub struct TrafficEntry {
     /// The train.
     pub train: TrainRef,
-    /// Share of the wheel passages (0 to 1; the shares sum to 1).
-    pub share: f64,
+    /// Share of the wheel passages (0 to 1; the shares sum to 1). May be left out when every
+    /// entry gives `trains_per_day`: it is then derived as this entry's wheel passages per day
+    /// over the total ([`TrafficEntry::wheel_passages_per_day`]); given beside them it must
+    /// agree with that within 1e-6.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub share: Option<f64>,
+    /// Trains of this entry per day over the site (0 to 10 000), when known: every output
+    /// that counts wheel passages to the ISO 3095 limit then also gives days. Either every
+    /// entry gives it or none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trains_per_day: Option<f64>,
+    /// Axles per train (1 to 1000): each axle is one wheel passage over the modelled rail.
+    /// Default for the named trains ([`default_axles_per_train`]); required for a custom train
+    /// with `trains_per_day`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axles_per_train: Option<u32>,
     /// Optional label (defaults to the train's name).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
@@ -249,6 +298,18 @@ pub struct MeasuredData {
     pub profile_m: Option<Vec<f64>>,
 }
 
+/// A calibration of the wear coefficient a job uses.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WearCalibration {
+    /// Id of the stored calibration (`/v1/calibrations/{id}`).
+    pub id: String,
+    /// Its fitted K, kg/(N m), filled in by the service at submission (then also
+    /// `wear.coefficient`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coefficient_kg_per_n_m: Option<f64>,
+}
+
 /// The wear and result window.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -294,6 +355,10 @@ pub struct JobSpec {
     pub contact_stiffness_n_per_m: f64,
     /// Wear model.
     pub wear: WearParams,
+    /// A stored calibration of the wear coefficient to use (`{"id": …}`; the service sets
+    /// `wear.coefficient` to its fitted K at submission and records it here).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wear_calibration: Option<WearCalibration>,
     /// Distance per interaction time step, m (1e-4 to 1e-3; must divide 0.5 mm).
     pub step_m: f64,
     /// Wear and result window.
@@ -337,21 +402,9 @@ impl Default for JobSpec {
             name: "railwear job".to_string(),
             track: TrackSpec::default(),
             traffic: vec![
-                TrafficEntry {
-                    train: TrainRef::Named(TrainKind::Freight),
-                    share: 0.44,
-                    label: None,
-                },
-                TrafficEntry {
-                    train: TrainRef::Named(TrainKind::Regional),
-                    share: 0.22,
-                    label: None,
-                },
-                TrafficEntry {
-                    train: TrainRef::Named(TrainKind::Ice),
-                    share: 0.34,
-                    label: None,
-                },
+                TrafficEntry::with_share(TrainRef::Named(TrainKind::Freight), 0.44),
+                TrafficEntry::with_share(TrainRef::Named(TrainKind::Regional), 0.22),
+                TrafficEntry::with_share(TrainRef::Named(TrainKind::Ice), 0.34),
             ],
             iterations: 10,
             passes_per_iteration: 20_000.0,
@@ -359,6 +412,7 @@ impl Default for JobSpec {
             contact: ContactKind::Linear,
             contact_stiffness_n_per_m: PAPER_CONTACT_STIFFNESS_N_PER_M,
             wear: WearParams::default(),
+            wear_calibration: None,
             step_m: 0.5e-3,
             window: WindowSpec::default(),
             modal: ModalParams::default(),
@@ -389,6 +443,8 @@ pub struct Scenario {
     pub trains: Vec<ScenarioTrain>,
     /// Initial band levels, dB re 1 µm.
     pub initial_levels_db: [f64; BAND_COUNT],
+    /// Wheel passages per day over the modelled rail, when the traffic gives trains per day.
+    pub wheel_passages_per_day: Option<f64>,
     /// Interaction controls.
     pub interaction: InteractionParams,
 }
@@ -562,6 +618,141 @@ impl JobSpec {
         Ok(Some(out))
     }
 
+    /// Checks the traffic: the trains, their labels and their shares — given, or derived from
+    /// trains per day × axles per train. Returns the trains, the wheel passages per day (when
+    /// known) and the share of each entry.
+    #[allow(clippy::type_complexity)]
+    fn validate_traffic(&self) -> Result<(Vec<ScenarioTrain>, Option<f64>, Vec<f64>), SpecError> {
+        if self.traffic.is_empty() || self.traffic.len() > 10 {
+            return Err(err("traffic", "must list 1 to 10 trains"));
+        }
+        let per_day_given = self
+            .traffic
+            .iter()
+            .filter(|e| e.trains_per_day.is_some())
+            .count();
+        if per_day_given != 0 && per_day_given != self.traffic.len() {
+            let i = self
+                .traffic
+                .iter()
+                .position(|e| e.trains_per_day.is_none())
+                .unwrap_or(0);
+            return Err(err(
+                format!("traffic[{i}].trains_per_day"),
+                "either every traffic entry gives trains_per_day or none does",
+            ));
+        }
+        let mut per_day = Vec::with_capacity(self.traffic.len());
+        for (i, e) in self.traffic.iter().enumerate() {
+            if let Some(t) = e.trains_per_day {
+                finite_in(
+                    &format!("traffic[{i}].trains_per_day"),
+                    t,
+                    0.0,
+                    10_000.0,
+                    "trains per day",
+                )?;
+            }
+            if let Some(a) = e.axles_per_train
+                && !(1..=1000).contains(&a)
+            {
+                return Err(err(
+                    format!("traffic[{i}].axles_per_train"),
+                    format!("must be from 1 to 1000 (got {a})"),
+                ));
+            }
+            if e.trains_per_day.is_some() {
+                match e.wheel_passages_per_day() {
+                    Some(p) => per_day.push(p),
+                    None => {
+                        return Err(err(
+                            format!("traffic[{i}].axles_per_train"),
+                            "a custom train with trains_per_day must give axles_per_train (1 to 1000)",
+                        ));
+                    }
+                }
+            }
+        }
+        let total_per_day: f64 = per_day.iter().sum();
+        let derived = !per_day.is_empty();
+        if derived && total_per_day <= 0.0 {
+            return Err(err(
+                "traffic[0].trains_per_day",
+                "the traffic must have some trains per day (all are 0)",
+            ));
+        }
+        let mut trains = Vec::new();
+        let mut shares = Vec::new();
+        let mut total = 0.0;
+        for (i, e) in self.traffic.iter().enumerate() {
+            let train = e.train.train();
+            let f = |name: &str| format!("traffic[{i}].train.{name}");
+            finite_in(&f("speed_m_s"), train.speed_m_s, 1.0, 150.0, "m/s")?;
+            finite_in(
+                &f("unsprung_mass_kg"),
+                train.unsprung_mass_kg,
+                10.0,
+                10_000.0,
+                "kg",
+            )?;
+            finite_in(&f("static_load_n"), train.static_load_n, 1e3, 5e5, "N")?;
+            finite_in(&f("wheel_spacing_m"), train.wheel_spacing_m, 0.5, 5.0, "m")?;
+            finite_in(&f("wheel_radius_m"), train.wheel_radius_m, 0.2, 1.0, "m")?;
+            let field = format!("traffic[{i}].share");
+            let share = match (e.share, derived) {
+                (Some(s), false) => {
+                    finite_in(&field, s, 0.0, 1.0, "")?;
+                    s
+                }
+                (None, false) => {
+                    return Err(err(
+                        field,
+                        "is required (0 to 1) unless every entry gives trains_per_day",
+                    ));
+                }
+                (given, true) => {
+                    let s = per_day[i] / total_per_day;
+                    if let Some(g) = given
+                        && !(g.is_finite() && (g - s).abs() <= 1e-6)
+                    {
+                        return Err(err(
+                            field,
+                            format!(
+                                "must agree with trains_per_day × axles_per_train ({s:.6}; got \
+                                 {g}); leave it out to derive it"
+                            ),
+                        ));
+                    }
+                    s
+                }
+            };
+            total += share;
+            let label = e.label.clone().unwrap_or_else(|| e.train.name());
+            if label.is_empty() || label.chars().count() > 50 {
+                return Err(err(format!("traffic[{i}].label"), "1 to 50 characters"));
+            }
+            if trains.iter().any(|t: &ScenarioTrain| t.label == label) {
+                return Err(err(
+                    format!("traffic[{i}].label"),
+                    format!("duplicate train label {label:?}: give each entry a distinct label"),
+                ));
+            }
+            trains.push(ScenarioTrain {
+                label,
+                train,
+                share,
+            });
+            shares.push(share);
+        }
+        if !derived && (total - 1.0).abs() > 1e-6 {
+            return Err(err(
+                "traffic",
+                format!("the shares must sum to 1 (got {total})"),
+            ));
+        }
+        Ok((trains, derived.then_some(total_per_day), shares))
+    }
+
     /// Checks every field and builds the [`Scenario`].
     pub fn validate(&self) -> Result<Scenario, SpecError> {
         if self.name.chars().count() > 200 {
@@ -697,46 +888,7 @@ impl JobSpec {
         if self.traffic.is_empty() || self.traffic.len() > 10 {
             return Err(err("traffic", "must list 1 to 10 trains"));
         }
-        let mut trains = Vec::new();
-        let mut total = 0.0;
-        for (i, e) in self.traffic.iter().enumerate() {
-            let train = e.train.train();
-            let f = |name: &str| format!("traffic[{i}].train.{name}");
-            finite_in(&f("speed_m_s"), train.speed_m_s, 1.0, 150.0, "m/s")?;
-            finite_in(
-                &f("unsprung_mass_kg"),
-                train.unsprung_mass_kg,
-                10.0,
-                10_000.0,
-                "kg",
-            )?;
-            finite_in(&f("static_load_n"), train.static_load_n, 1e3, 5e5, "N")?;
-            finite_in(&f("wheel_spacing_m"), train.wheel_spacing_m, 0.5, 5.0, "m")?;
-            finite_in(&f("wheel_radius_m"), train.wheel_radius_m, 0.2, 1.0, "m")?;
-            finite_in(&format!("traffic[{i}].share"), e.share, 0.0, 1.0, "")?;
-            total += e.share;
-            let label = e.label.clone().unwrap_or_else(|| e.train.name());
-            if label.is_empty() || label.chars().count() > 50 {
-                return Err(err(format!("traffic[{i}].label"), "1 to 50 characters"));
-            }
-            if trains.iter().any(|t: &ScenarioTrain| t.label == label) {
-                return Err(err(
-                    format!("traffic[{i}].label"),
-                    format!("duplicate train label {label:?}: give each entry a distinct label"),
-                ));
-            }
-            trains.push(ScenarioTrain {
-                label,
-                train,
-                share: e.share,
-            });
-        }
-        if (total - 1.0).abs() > 1e-6 {
-            return Err(err(
-                "traffic",
-                format!("the shares must sum to 1 (got {total})"),
-            ));
-        }
+        let (trains, wheel_passages_per_day, shares) = self.validate_traffic()?;
         if !(1..=10_000).contains(&self.iterations) {
             return Err(err(
                 "iterations",
@@ -788,6 +940,19 @@ impl JobSpec {
             "N/m",
         )?;
         let w = &self.wear;
+        if let Some(c) = &self.wear_calibration
+            && let Some(k) = c.coefficient_kg_per_n_m
+            && k != w.coefficient
+        {
+            return Err(err(
+                "wear.coefficient",
+                format!(
+                    "must equal the K of wear_calibration {} ({k} kg/(N m)); leave the \
+                     coefficient out",
+                    c.id
+                ),
+            ));
+        }
         finite_in("wear.coefficient", w.coefficient, 0.0, 1e-6, "kg/(N m)")?;
         finite_in("wear.creepage", w.creepage, 0.0, 0.1, "")?;
         finite_in("wear.friction", w.friction, 0.01, 1.0, "")?;
@@ -886,11 +1051,16 @@ impl JobSpec {
                 ));
             }
         }
+        let mut spec = self.clone();
+        for (e, share) in spec.traffic.iter_mut().zip(shares) {
+            e.share = Some(share);
+        }
         Ok(Scenario {
-            spec: self.clone(),
+            spec,
             track,
             trains,
             initial_levels_db,
+            wheel_passages_per_day,
             interaction,
         })
     }

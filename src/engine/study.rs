@@ -20,8 +20,9 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
+pub use super::limit::{IterationLevels, passes_to_limit};
 use super::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec, parse_with_path};
-use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
+use crate::physics::bands::{ISO3095_LIMIT_DB, corrugation_bands, nominal_centres_m};
 
 /// Default cap on the jobs (points × seeds, baselines included) of one study.
 pub const DEFAULT_MAX_STUDY_JOBS: usize = 400;
@@ -31,10 +32,6 @@ pub const MAX_AXIS_VALUES: usize = 1000;
 
 /// Most seeds of a study.
 pub const MAX_SEEDS: usize = 100;
-
-/// 20·log10(e): dB per neper of amplitude, converts a growth rate γ (per passage) into dB per
-/// passage.
-const DB_PER_NEPER: f64 = 8.685_889_638_065_037;
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
     SpecError {
@@ -193,10 +190,25 @@ pub struct Expanded {
 }
 
 /// Every leaf and inner path of the default job spec's JSON (`track`, `track.tuning_hz`,
-/// `traffic`, `traffic[0].share`, …): the paths an axis may name.
+/// `traffic`, `traffic[0].share`, …) and of its optional fields (a measured record,
+/// trains per day, a wear calibration): the paths an axis may name.
 pub fn valid_paths() -> Vec<String> {
+    let mut full = JobSpec::default();
+    full.initial_roughness.measured = Some(super::spec::MeasuredRoughness {
+        record: String::new(),
+        mode: super::spec::MeasuredMode::default(),
+        data: None,
+    });
+    for e in &mut full.traffic {
+        e.trains_per_day = Some(0.0);
+        e.axles_per_train = Some(1);
+    }
+    full.wear_calibration = Some(super::spec::WearCalibration {
+        id: String::new(),
+        coefficient_kg_per_n_m: None,
+    });
     let mut out = Vec::new();
-    if let Ok(v) = serde_json::to_value(JobSpec::default()) {
+    if let Ok(v) = serde_json::to_value(full) {
         collect_paths(&v, String::new(), &mut out);
     }
     out
@@ -720,17 +732,6 @@ pub fn parse_study(json: &str) -> Result<StudySpec, SpecError> {
 // Outcomes and metrics
 // ---------------------------------------------------------------------------------------------
 
-/// One stored iteration of a run, as the metrics need it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct IterationLevels {
-    /// Wheel passages after the iteration.
-    pub cumulative_passes: f64,
-    /// Roughness band levels, dB re 1 µm.
-    pub roughness_db: Vec<f64>,
-    /// Growth rates since the start, per wheel passage.
-    pub growth_per_pass: Vec<f64>,
-}
-
 /// What one finished (or failed) run produced.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunOutcome {
@@ -769,6 +770,10 @@ pub struct TrackFacts {
     pub decay_rate_500_2000_db_per_m: Option<f64>,
     /// Decay rate per one-third-octave band 100–5000 Hz, dB/m.
     pub decay_rate_db_per_m: Vec<f64>,
+    /// Wheel passages per day of the point's traffic, when its entries give trains per day
+    /// (then the results have a `days_to_limit` column).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wheel_passages_per_day: Option<f64>,
 }
 
 /// The band (index) holding wavelength `lambda_m`, or `None` outside the 20 bands.
@@ -795,63 +800,6 @@ pub struct RunMetrics {
     pub passes_to_limit_extrapolated: bool,
     /// Leading-wheel force level in each train's undamped pinned–pinned band, dB re 1 N.
     pub pp_band_force_db: Vec<Option<f64>>,
-}
-
-/// Bands of the corrugation range 0.063–0.016 m.
-fn corrugation_bands() -> std::ops::RangeInclusive<usize> {
-    let centres = nominal_centres_m();
-    let first = centres.iter().position(|c| *c <= 0.0631).unwrap_or(0);
-    let last = centres
-        .iter()
-        .rposition(|c| *c >= 0.0159)
-        .unwrap_or(BAND_COUNT - 1);
-    first..=last
-}
-
-/// Passages until the first band reaches the ISO 3095 limit: linear interpolation of the level
-/// (dB) between stored iterations (between 0 passages and the first iteration from the initial
-/// levels); if no band has reached it, extrapolated from the last iteration at each band's
-/// last growth rate (the level in dB grows as 8.686·γ per passage) and flagged. `None` if no
-/// band grows.
-pub fn passes_to_limit(initial_db: &[f64], iterations: &[IterationLevels]) -> (Option<f64>, bool) {
-    let limit = &ISO3095_LIMIT_DB;
-    let mut prev_passes = 0.0;
-    let mut prev = initial_db;
-    if prev.iter().zip(limit).any(|(l, lim)| l >= lim) {
-        return (Some(0.0), false);
-    }
-    for it in iterations {
-        let mut first: Option<f64> = None;
-        for b in 0..BAND_COUNT.min(it.roughness_db.len()).min(prev.len()) {
-            let (l0, l1, lim) = (prev[b], it.roughness_db[b], limit[b]);
-            if l1 >= lim && l1 > l0 {
-                let t = (lim - l0) / (l1 - l0);
-                let n = prev_passes + t * (it.cumulative_passes - prev_passes);
-                first = Some(first.map_or(n, |f: f64| f.min(n)));
-            }
-        }
-        if first.is_some() {
-            return (first, false);
-        }
-        prev_passes = it.cumulative_passes;
-        prev = &it.roughness_db;
-    }
-    let Some(last) = iterations.last() else {
-        return (None, false);
-    };
-    let mut best: Option<f64> = None;
-    for ((lim, level), gamma) in limit
-        .iter()
-        .zip(&last.roughness_db)
-        .zip(&last.growth_per_pass)
-    {
-        let g = gamma * DB_PER_NEPER;
-        if g > 0.0 && g.is_finite() {
-            let n = last.cumulative_passes + (lim - level) / g;
-            best = Some(best.map_or(n, |f: f64| f.min(n)));
-        }
-    }
-    (best, best.is_some())
 }
 
 impl RunOutcome {
@@ -970,8 +918,9 @@ pub struct MetricCell {
     pub beyond_spread: Option<bool>,
 }
 
-/// The metric names of a result row, in column order, and which way each is better.
-pub fn metric_columns(trains: &[(String, f64)]) -> Vec<(String, String, Better)> {
+/// The metric names of a result row, in column order, and which way each is better
+/// (`days_to_limit` only `with_days`: when some point's traffic gives trains per day).
+pub fn metric_columns(trains: &[(String, f64)], with_days: bool) -> Vec<(String, String, Better)> {
     let mut cols = vec![
         (
             "peak_growth_per_pass".into(),
@@ -998,6 +947,9 @@ pub fn metric_columns(trains: &[(String, f64)]) -> Vec<(String, String, Better)>
         "wheel passages".into(),
         Better::Higher,
     ));
+    if with_days {
+        cols.push(("days_to_limit".into(), "days".into(), Better::Higher));
+    }
     for (t, _) in trains {
         cols.push((
             format!("pp_band_force_db.{t}"),
@@ -1013,7 +965,7 @@ pub fn metric_columns(trains: &[(String, f64)]) -> Vec<(String, String, Better)>
     cols
 }
 
-fn metric_values(m: &RunMetrics, facts: &TrackFacts) -> Vec<Option<f64>> {
+fn metric_values(m: &RunMetrics, facts: &TrackFacts, with_days: bool) -> Vec<Option<f64>> {
     let mut v = vec![
         Some(m.peak_growth_per_pass),
         Some(m.peak_growth_band_m),
@@ -1022,6 +974,12 @@ fn metric_values(m: &RunMetrics, facts: &TrackFacts) -> Vec<Option<f64>> {
     v.extend(m.pp_band_growth_per_pass.iter().copied());
     v.push(Some(m.final_exceedance_db));
     v.push(m.passes_to_limit);
+    if with_days {
+        v.push(super::limit::days(
+            m.passes_to_limit,
+            facts.wheel_passages_per_day,
+        ));
+    }
     v.extend(m.pp_band_force_db.iter().copied());
     v.push(facts.decay_rate_500_2000_db_per_m);
     v
@@ -1084,7 +1042,8 @@ pub struct StudyResults {
 /// track facts of point `p`.
 pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]) -> StudyResults {
     let trains = facts.first().map(|f| f.trains.clone()).unwrap_or_default();
-    let columns = metric_columns(&trains);
+    let with_days = facts.iter().any(|f| f.wheel_passages_per_day.is_some());
+    let columns = metric_columns(&trains, with_days);
     let mut stats: Vec<Vec<Option<Stat>>> = Vec::with_capacity(study.points.len());
     let mut rows = Vec::with_capacity(study.points.len());
     for p in &study.points {
@@ -1096,7 +1055,7 @@ pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]
             .map(|c| {
                 let vals: Vec<f64> = metrics
                     .iter()
-                    .filter_map(|m| metric_values(m, f)[c])
+                    .filter_map(|m| metric_values(m, f, with_days)[c])
                     .collect();
                 Stat::of(&vals)
             })
@@ -1247,12 +1206,17 @@ impl StudyResults {
             ),
             ("ISO 3095 exceedance (dB)", col("final_exceedance_db"), 1.0),
             ("passages to limit (10⁶)", col("passes_to_limit"), 1e-6),
+            ("days to limit", col("days_to_limit"), 1.0),
             (
                 "decay 500–2000 Hz (dB/m)",
                 col("decay_rate_500_2000_db_per_m"),
                 1.0,
             ),
         ];
+        let picks: Vec<_> = picks
+            .into_iter()
+            .filter(|(h, c, _)| c.is_some() || *h != "days to limit")
+            .collect();
         let mut out = String::from("| point |");
         for a in &self.axes {
             out.push_str(&format!(" {a} |"));
@@ -1343,6 +1307,7 @@ pub fn track_facts(
         decay_rate_db_per_m: decay
             .map(|d| d.decay_rate_db_per_m.clone())
             .unwrap_or_default(),
+        wheel_passages_per_day: scenario.wheel_passages_per_day,
     }
 }
 
@@ -1618,7 +1583,7 @@ mod tests {
         let it = |n: f64, l: &Vec<f64>| IterationLevels {
             cumulative_passes: n,
             roughness_db: l.clone(),
-            growth_per_pass: vec![1e-6; BAND_COUNT],
+            growth_per_pass: vec![1e-6; crate::physics::bands::BAND_COUNT],
         };
         let (n, extrapolated) = passes_to_limit(&below, &[it(1e5, &l1), it(2e5, &l2)]);
         assert!(!extrapolated);
@@ -1627,6 +1592,10 @@ mod tests {
         // Not crossed: band 5 is 4 dB below at 1e5 and grows at γ = 1e-6 (8.686e-6 dB/passage).
         let (n, extrapolated) = passes_to_limit(&below, &[it(1e5, &l1)]);
         assert!(extrapolated);
-        assert!((n.expect("extrapolated") - (1e5 + 4.0 / (DB_PER_NEPER * 1e-6))).abs() < 1e-3);
+        assert!(
+            (n.expect("extrapolated") - (1e5 + 4.0 / (crate::engine::limit::DB_PER_NEPER * 1e-6)))
+                .abs()
+                < 1e-3
+        );
     }
 }

@@ -101,6 +101,24 @@ pub fn nominal_centres_m() -> [f64; BAND_COUNT] {
     NOMINAL_CENTRES_M
 }
 
+/// The corrugation range of the paper's Fig. 12, nominal band centres, m (longest, shortest):
+/// where short-pitch corrugation grows and the absorber acts.
+pub const CORRUGATION_RANGE_M: (f64, f64) = (0.063, 0.016);
+
+/// Positions of the bands of [`CORRUGATION_RANGE_M`] (0.063 m to 0.016 m: positions 6 to 12).
+pub fn corrugation_bands() -> core::ops::RangeInclusive<usize> {
+    let c = NOMINAL_CENTRES_M;
+    let first = c
+        .iter()
+        .position(|x| *x <= CORRUGATION_RANGE_M.0 * 1.001)
+        .unwrap_or(0);
+    let last = c
+        .iter()
+        .rposition(|x| *x >= CORRUGATION_RANGE_M.1 * 0.999)
+        .unwrap_or(BAND_COUNT - 1);
+    first..=last
+}
+
 /// Default initial roughness spectrum, dB re 1 µm rms per band (longest first):
 /// `L_k = ISO3095_LIMIT_DB[k] − 5` dB (docs/model.md §5 **choice**).
 pub fn default_initial_spectrum_db() -> [f64; BAND_COUNT] {

@@ -38,8 +38,7 @@ pub const SIGNIFICANT_DESIGN_DIFFERENCE: f64 = 0.10;
 pub const SIMILAR_FORCE_DB: (f64, f64) = (3.0, 6.0);
 /// Contact filter "low forces": the 0.005 m band more than 15 dB below the peak band.
 pub const SHORT_WAVELENGTH_DROP_DB: f64 = 15.0;
-/// The corrugation range of the paper's Fig. 12 (0.063–0.016 m), where the absorber acts.
-pub const CORRUGATION_RANGE_M: (f64, f64) = (0.063, 0.016);
+pub use crate::physics::bands::CORRUGATION_RANGE_M;
 
 /// Verdict of one claim.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -309,11 +309,7 @@ pub fn paper_scenario(
     spec.initial_roughness.seed = seed;
     spec.traffic = traffic
         .iter()
-        .map(|(k, share)| TrafficEntry {
-            train: TrainRef::Named(*k),
-            share: *share,
-            label: None,
-        })
+        .map(|(k, share)| TrafficEntry::with_share(TrainRef::Named(*k), *share))
         .collect();
     spec.validate()
         .map_err(|e| format!("scenario {}/{}: {e}", pads.name(), damper.name()))

@@ -287,10 +287,10 @@ async fn submit(
     let body = body?;
     let key = idempotency_key(&headers)?;
     let scenario = parse_job_body(&body)?;
-    let scenario = super::roughness::resolve_measured(
+    let scenario = super::roughness::resolve_stored(
         &state,
         scenario,
-        &mut super::roughness::ResolvedRecords::new(),
+        &mut super::roughness::Resolved::default(),
     )
     .await?;
     check_service_caps(&scenario, &state.config).await?;

@@ -6,11 +6,13 @@ use axum::middleware::from_fn_with_state;
 
 use super::AppState;
 
+pub mod calibrations;
 pub mod decay;
 pub mod events;
 pub mod health;
 pub mod iterations;
 pub mod jobs;
+pub mod limit;
 pub mod receptance;
 pub mod reference;
 pub mod roughness;
@@ -18,7 +20,8 @@ pub mod spectra;
 pub mod studies;
 
 /// Every API route (without the service-wide middleware). The costly ones — those that
-/// compute on request: receptance, decay, charts, study results — are behind the per-client
+/// compute on request: receptance, decay, charts, study results, calibrations, a job's
+/// limit crossing — are behind the per-client
 /// rate limit ([`crate::service::ratelimit`]) and compute on the admission-controlled pool
 /// ([`crate::service::admission`]).
 pub fn routes(state: &AppState) -> Router<AppState> {
@@ -26,6 +29,8 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(receptance::routes())
         .merge(decay::routes())
         .merge(studies::costly())
+        .merge(calibrations::costly())
+        .merge(limit::costly())
         .merge(crate::service::dashboard::charts::routes())
         .route_layer(from_fn_with_state(
             state.clone(),
@@ -39,6 +44,7 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(studies::routes())
         .merge(reference::routes())
         .merge(roughness::routes())
+        .merge(calibrations::routes())
         .merge(health::routes())
         .merge(costly)
 }

@@ -20,9 +20,9 @@ use serde_json::value::RawValue;
 
 use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis, render_svg};
 use crate::engine::record::{
-    AnalyseError, MAX_RECORD_BYTES, RoughnessReport, analyse, spectrum_csv,
+    AnalyseError, MAX_RECORD_BYTES, RoughnessReport, analyse, job_data, spectrum_csv,
 };
-use crate::engine::spec::{JobSpec, MeasuredData, MeasuredMode, PROFILE_DX_M, Scenario};
+use crate::engine::spec::{JobSpec, MeasuredData, MeasuredMode, Scenario};
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::measured::ProcessingParams;
 use crate::service::AppState;
@@ -370,9 +370,25 @@ async fn remove(
     Ok(StatusCode::NO_CONTENT.into_response())
 }
 
-/// Resolved record data by (record id, mode, window samples), so a study resolves each
-/// record once.
-pub type ResolvedRecords = HashMap<(String, MeasuredMode, usize), MeasuredData>;
+/// What a submission has resolved so far, so a study resolves each stored record and
+/// calibration once: record data by (record id, mode, window samples).
+#[derive(Default)]
+pub struct Resolved {
+    records: HashMap<(String, MeasuredMode, usize), MeasuredData>,
+}
+
+/// Resolves everything stored that `scenario` names — its measured record
+/// ([`resolve_measured`]) and its wear calibration
+/// ([`super::calibrations::resolve_calibration`]) — and validates the result.
+pub async fn resolve_stored(
+    state: &AppState,
+    scenario: Scenario,
+    cache: &mut Resolved,
+) -> Result<Scenario, ApiError> {
+    let mut spec = scenario.spec;
+    super::calibrations::resolve_calibration(state, &mut spec).await?;
+    resolve_measured(state, spec, cache).await
+}
 
 fn unresolvable(message: String) -> ApiError {
     ApiError::Validation {
@@ -388,18 +404,17 @@ fn unresolvable(message: String) -> ApiError {
 /// interpolation) every 0.5 mm from its start over as many samples as the result window
 /// holds. A record that is not stored, does not estimate every band, or (mode `profile`) is
 /// shorter than the window is a 422 naming `initial_roughness.measured.record`.
-pub async fn resolve_measured(
+async fn resolve_measured(
     state: &AppState,
-    scenario: Scenario,
-    cache: &mut ResolvedRecords,
+    mut spec: JobSpec,
+    cache: &mut Resolved,
 ) -> Result<Scenario, ApiError> {
-    let mut spec = scenario.spec;
     let Some(m) = spec.initial_roughness.measured.as_mut() else {
         return scenario_again(spec);
     };
     let need = spec_window_samples(&spec.window);
     let key = (m.record.clone(), m.mode, need);
-    if let Some(d) = cache.get(&key) {
+    if let Some(d) = cache.records.get(&key) {
         m.data = Some(d.clone());
         return scenario_again(spec);
     }
@@ -418,50 +433,20 @@ pub async fn resolve_measured(
     let params: ProcessingParams = serde_json::from_str(&row.params_json)
         .map_err(|e| ApiError::Internal(format!("stored parameters of record {id}: {e}")))?;
     let mode = m.mode;
-    let processed = state
+    let record = m.record.clone();
+    let data = state
         .admission
-        .run(move |_| analyse(&raw, &params).map(|(_, processed, _)| processed))
-        .await?
-        .map_err(|e| ApiError::Internal(format!("stored record {id} no longer processes: {e}")))?;
-    let levels = processed
-        .spectrum
-        .complete_levels_db()
-        .map_err(|(_, band_m)| {
-            unresolvable(format!(
-                "record {id} does not estimate the {band_m} m band (it was processed with \
-             longest_band_m = {}); a job needs all 20 bands",
-                params_longest(&row.params_json)
-            ))
-        })?;
-    let profile_m = match mode {
-        MeasuredMode::Spectrum => None,
-        MeasuredMode::Profile => {
-            let p = &processed.profile;
-            let have_m = p.len() as f64 * p.dx_m;
-            let need_m = need as f64 * PROFILE_DX_M;
-            let resampled = p.resampled(PROFILE_DX_M, need).ok_or_else(|| {
-                unresolvable(format!(
-                    "record {id}'s processed profile is {have_m:.3} m long, shorter than the \
-                     {need_m:.3} m result window: use mode spectrum, or a shorter window"
-                ))
+        .run(move |_| {
+            let (_, processed, _) = analyse(&raw, &params).map_err(|e| {
+                ApiError::Internal(format!("stored record {id} no longer processes: {e}"))
             })?;
-            Some(resampled)
-        }
-    };
-    let data = MeasuredData {
-        record: m.record.clone(),
-        levels_db: levels.to_vec(),
-        profile_m,
-    };
-    cache.insert(key, data.clone());
+            job_data(&record, &processed, &params, mode, need)
+                .map_err(|e| unresolvable(format!("record {id}: {e}")))
+        })
+        .await??;
+    cache.records.insert(key, data.clone());
     m.data = Some(data);
     scenario_again(spec)
-}
-
-fn params_longest(params_json: &str) -> String {
-    serde_json::from_str::<ProcessingParams>(params_json)
-        .map(|p| p.spectrum.longest_band_m.to_string())
-        .unwrap_or_else(|_| "?".into())
 }
 
 /// Samples of the result window every 0.5 mm.

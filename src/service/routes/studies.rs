@@ -205,11 +205,12 @@ async fn submit(
     let body = body?;
     let key = idempotency_key(&headers)?;
     let mut study = parse_body(&body, state.config.max_study_runs as usize)?;
-    // Measured records named by the base spec or an axis: each run gets its record's data.
-    let mut resolved = super::roughness::ResolvedRecords::new();
+    // Measured records and calibrations named by the base spec or an axis: each run gets
+    // its record's data and its calibration's K.
+    let mut resolved = super::roughness::Resolved::default();
     for run in &mut study.runs {
         let s = run.scenario.clone();
-        run.scenario = super::roughness::resolve_measured(&state, s, &mut resolved)
+        run.scenario = super::roughness::resolve_stored(&state, s, &mut resolved)
             .await
             .map_err(|e| match e {
                 ApiError::Validation { field, message } => ApiError::Validation {

@@ -7,6 +7,17 @@
 //! nothing of HTTP: conflicts, a full queue and missing rows are [`StoreError`] variants,
 //! mapped to statuses at the edge (`service::error`).
 
+/// Calls the same method on whichever backend this is.
+macro_rules! on_backend {
+    ($self:ident, $s:ident => $call:expr) => {
+        match $self {
+            Store::Sqlite($s) => $call,
+            Store::Postgres($s) => $call,
+        }
+    };
+}
+
+pub mod calibrations;
 pub mod lease;
 pub mod postgres;
 pub mod postgres_queue;
@@ -25,6 +36,7 @@ use crate::engine::evolution::TrainIteration;
 use crate::engine::spec::{Scenario, SpecError, parse_spec};
 use crate::physics::bands::BAND_COUNT;
 
+pub use calibrations::{CalibrationRow, NewCalibration};
 pub use lease::{AfterStore, Claimed, IterationRecord, QueueError, Reaped};
 pub use postgres::PgStore;
 pub use records::{NewRoughness, RoughnessRow};
@@ -519,16 +531,6 @@ pub enum Store {
     Sqlite(SqliteStore),
     /// A PostgreSQL server (any number of processes on any machines).
     Postgres(PgStore),
-}
-
-/// Calls the same method on whichever backend this is.
-macro_rules! on_backend {
-    ($self:ident, $s:ident => $call:expr) => {
-        match $self {
-            Store::Sqlite($s) => $call,
-            Store::Postgres($s) => $call,
-        }
-    };
 }
 
 /// Whether `url` names a PostgreSQL server (`postgres://` or `postgresql://`); anything else

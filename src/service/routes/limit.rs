@@ -1,0 +1,96 @@
+//! `GET /v1/jobs/{id}/limit`: when the job's rail reaches the ISO 3095 / TSI roughness limit
+//! ([`crate::engine::limit`]) — wheel passages, and days where the job's traffic gives
+//! trains per day: the grinding interval of the site. Computed on request from the stored
+//! iterations and the job's initial roughness (on the admission-controlled pool); while no
+//! band has reached the limit it is extrapolated at the last growth rates and says so.
+
+use axum::Router;
+use axum::extract::State;
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+use serde::Serialize;
+
+use crate::engine::evolution::initial_levels_db;
+use crate::engine::limit::{DB_PER_NEPER, IterationLevels, LimitCrossing, crossing};
+use crate::engine::spec::parse_spec;
+use crate::service::AppState;
+use crate::service::error::ApiError;
+use crate::service::extract::JobIdPath;
+use crate::service::store::JobId;
+
+/// Routes of this resource (they compute: behind the per-client rate limit).
+pub fn costly() -> Router<AppState> {
+    Router::new().route("/v1/jobs/{id}/limit", get(show))
+}
+
+#[derive(Serialize)]
+struct LimitView {
+    job_id: JobId,
+    /// Iterations the answer is based on.
+    iterations_stored: usize,
+    #[serde(flatten)]
+    crossing: LimitCrossing,
+}
+
+/// Largest page of iterations read at once.
+const PAGE: u32 = 1000;
+
+async fn show(
+    State(state): State<AppState>,
+    JobIdPath(id): JobIdPath,
+) -> Result<Response, ApiError> {
+    let job = state.store.job(&id).await?;
+    let scenario = parse_spec(&job.spec_json)
+        .and_then(|s| s.validate())
+        .map_err(|e| ApiError::Internal(format!("stored spec of job {id}: {e}")))?;
+    let mut stored = Vec::new();
+    let mut after = 0;
+    loop {
+        let page = state.store.list_iterations(&id, after, PAGE).await?;
+        let done = page.len() < PAGE as usize;
+        if let Some(last) = page.last() {
+            after = last.iteration;
+        }
+        stored.extend(page);
+        if done {
+            break;
+        }
+    }
+    let per_day = scenario.wheel_passages_per_day;
+    let crossing = state
+        .admission
+        .run(move |_| {
+            let initial = initial_levels_db(&scenario)?;
+            let iterations: Vec<IterationLevels> = stored
+                .iter()
+                .map(|it| IterationLevels {
+                    cumulative_passes: it.cumulative_passes,
+                    growth_per_pass: it
+                        .roughness_level_db
+                        .iter()
+                        .zip(&initial)
+                        .map(|(l, l0)| {
+                            if it.cumulative_passes > 0.0 {
+                                (l - l0) / (DB_PER_NEPER * it.cumulative_passes)
+                            } else {
+                                0.0
+                            }
+                        })
+                        .collect(),
+                    roughness_db: it.roughness_level_db.clone(),
+                })
+                .collect();
+            Ok::<_, crate::engine::evolution::EngineError>((
+                iterations.len(),
+                crossing(&initial, &iterations, per_day),
+            ))
+        })
+        .await?
+        .map_err(|e| ApiError::Internal(format!("initial roughness of job {id}: {e}")))?;
+    Ok(axum::Json(LimitView {
+        job_id: id,
+        iterations_stored: crossing.0,
+        crossing: crossing.1,
+    })
+    .into_response())
+}
