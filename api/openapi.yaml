@@ -807,6 +807,149 @@ paths:
               schema: { type: string }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
+  /v1/calibrations:
+    post:
+      tags: [roughness]
+      operationId: submitCalibration
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
+      summary: Fit the wear coefficient K to two stored records of one site and the traffic between them.
+      description: |
+        The engine predicts the growth between the records (one wear step of all the passages
+        between them, starting from the `before` record) and K is fitted by least squares in dB
+        over the corrugation bands 0.063–0.016 m (docs/measured.md). Computed on request on the
+        admission-controlled pool (seconds). Bad input (an unknown record, records processed
+        differently, both or neither of `between.wheel_passages` and `between.days`, days
+        without trains per day in the spec) is a 422 naming the field, with nothing stored.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: '#/components/schemas/CalibrationRequest' }
+      responses:
+        '201':
+          description: Fitted and stored.
+          headers:
+            Location:
+              schema: { type: string }
+              description: The calibration's URL.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Calibration' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '415': { $ref: '#/components/responses/Problem' }
+        '422': { $ref: '#/components/responses/Problem' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
+    get:
+      tags: [roughness]
+      operationId: listCalibrations
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: List stored calibrations, newest first.
+      parameters:
+        - name: limit
+          in: query
+          schema: { type: integer, minimum: 1, maximum: 100, default: 20 }
+        - name: cursor
+          in: query
+          description: The `next_cursor` of the previous page (opaque).
+          schema: { type: string }
+      responses:
+        '200':
+          description: A page of calibrations.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [items, next_cursor]
+                properties:
+                  items: { type: array, items: { $ref: '#/components/schemas/Calibration' } }
+                  next_cursor: { type: [string, 'null'] }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+  /v1/calibrations/{id}:
+    parameters:
+      - $ref: '#/components/parameters/CalibrationId'
+    get:
+      tags: [roughness]
+      operationId: getCalibration
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: One calibration with its fit.
+      responses:
+        '200':
+          description: The calibration.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/Calibration' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+    delete:
+      tags: [roughness]
+      operationId: deleteCalibration
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: api-token
+      summary: Delete a calibration (jobs that used it keep its K in their spec).
+      responses:
+        '204':
+          description: Deleted.
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/calibrations/{id}/chart.svg:
+    parameters:
+      - $ref: '#/components/parameters/CalibrationId'
+    get:
+      tags: [roughness]
+      operationId: getCalibrationChart
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: Measured and predicted growth per fitted band.
+      responses:
+        '200':
+          description: The chart.
+          content:
+            image/svg+xml:
+              schema: { type: string }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/jobs/{id}/limit:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [results]
+      operationId: getJobLimit
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: When the job's rail reaches the ISO 3095 limit, in wheel passages and (with traffic per day) days.
+      description: |
+        From the stored iterations: the first band to reach the limit, interpolated between
+        iterations, or (none yet) extrapolated at the last growth rates (`extrapolated`).
+        `days_to_limit` is `passes_to_limit` ÷ `wheel_passages_per_day`, known when the job's
+        traffic entries give `trains_per_day`.
+      responses:
+        '200':
+          description: The limit crossing.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [job_id, iterations_stored, passes_to_limit, extrapolated, wheel_passages_per_day, days_to_limit, band_m]
+                properties:
+                  job_id: { type: string }
+                  iterations_stored: { type: integer, minimum: 0 }
+                  passes_to_limit: { type: [number, 'null'], description: Wheel passages until a band first reaches the limit (null while no band grows). }
+                  extrapolated: { type: boolean }
+                  wheel_passages_per_day: { type: [number, 'null'] }
+                  days_to_limit: { type: [number, 'null'] }
+                  band_m: { type: [number, 'null'], description: Nominal wavelength of the band that gets there first, m. }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
   /v1/jobs/{id}/receptance:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -1038,6 +1181,11 @@ components:
       in: path
       required: true
       schema: { type: string }
+    CalibrationId:
+      name: id
+      in: path
+      required: true
+      schema: { type: string }
   responses:
     Problem:
       description: An RFC 9457 problem.
@@ -1255,6 +1403,7 @@ components:
                   absorber_natural_frequency_hz: { type: [number, 'null'], description: 'The actual tuning: natural frequency of one bay''s absorber mass on its elastomer (rigid rail), Hz.' }
                   decay_rate_500_2000_db_per_m: { type: [number, 'null'] }
                   decay_rate_db_per_m: { type: array, items: { type: [number, 'null'] }, description: 'Decay rate per one-third-octave band 100–5000 Hz, dB/m.' }
+                  wheel_passages_per_day: { type: number, description: 'Wheel passages a day of the point''s traffic, when it gives trains per day (the results then have a days_to_limit column).' }
               metrics:
                 type: array
                 items:
@@ -1354,10 +1503,24 @@ components:
           maxItems: 10
           items:
             type: object
-            required: [train, share]
+            required: [train]
             properties:
               train: { oneOf: [ { type: string, enum: [freight, regional, ice] }, { type: object } ] }
-              share: { type: number, minimum: 0, maximum: 1 }
+              share:
+                type: number
+                minimum: 0
+                maximum: 1
+                description: Share of the wheel passages (the shares sum to 1). Required unless every entry gives `trains_per_day`; then derived (trains per day × axles over the total).
+              trains_per_day:
+                type: number
+                minimum: 0
+                maximum: 10000
+                description: Trains of this entry a day (every entry or none). Outputs that count passages to the ISO 3095 limit then also give days.
+              axles_per_train:
+                type: integer
+                minimum: 1
+                maximum: 1000
+                description: 'Axles per train, one wheel passage each (default freight 100, regional 8, ice 32; required for a custom train).'
               label: { type: string, minLength: 1, maxLength: 50 }
         iterations:
           type: integer
@@ -1375,6 +1538,14 @@ components:
         contact: { type: string, enum: [linear, hertz] }
         contact_stiffness_n_per_m: { type: number, minimum: 10000000, maximum: 100000000000 }
         wear: { type: object }
+        wear_calibration:
+          type: object
+          description: A stored calibration (`/v1/calibrations/{id}`) whose fitted K the job uses; the service sets `wear.coefficient` and `coefficient_kg_per_n_m` at submission. An unknown id is a 422 naming `wear_calibration.id`.
+          additionalProperties: false
+          required: [id]
+          properties:
+            id: { type: string }
+            coefficient_kg_per_n_m: { type: number }
         step_m: { type: number, minimum: 0.0001, maximum: 0.001 }
         window: { type: object }
         modal: { type: object }
@@ -1576,6 +1747,64 @@ components:
         unit: { type: string }
         wavelength_m: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
         level_db: { type: array, minItems: 20, maxItems: 20, items: { type: number } }
+    CalibrationRequest:
+      type: object
+      additionalProperties: false
+      required: [before, after, between]
+      properties:
+        name: { type: string, maxLength: 200 }
+        before: { type: string, description: Id of the earlier stored record. }
+        after: { type: string, description: Id of the later stored record (processed with the same parameters). }
+        between:
+          type: object
+          additionalProperties: false
+          description: Exactly one of the two.
+          properties:
+            wheel_passages: { type: number, minimum: 1, maximum: 1000000000 }
+            days: { type: number, exclusiveMinimum: 0, maximum: 36500, description: 'Days between the records; the spec''s traffic must give trains_per_day.' }
+        mode: { type: string, enum: [profile, spectrum], default: profile }
+        seeds: { type: array, minItems: 1, maxItems: 10, items: { type: integer, minimum: 0 } }
+        spec: { $ref: '#/components/schemas/JobSpec' }
+    Calibration:
+      type: object
+      required: [id, name, created_at, before, after, mode, between, coefficient_kg_per_n_m,
+                 interval_95_kg_per_n_m, reference_coefficient_kg_per_n_m, wheel_passages, seeds,
+                 r_squared, rms_residual_db, max_predicted_growth_db, at_search_bound, bands,
+                 per_train, links]
+      properties:
+        id: { type: string }
+        name: { type: string }
+        created_at: { type: string, format: date-time }
+        before: { type: string }
+        after: { type: string }
+        mode: { type: string, enum: [profile, spectrum] }
+        between: { type: object }
+        coefficient_kg_per_n_m: { type: number, description: 'The fitted wear coefficient K, kg/(N m).' }
+        interval_95_kg_per_n_m: { type: array, minItems: 2, maxItems: 2, items: { type: number }, description: 95 % regression interval of K (band-to-band consistency of the fit). }
+        reference_coefficient_kg_per_n_m: { type: number }
+        wheel_passages: { type: number }
+        seeds: { type: array, items: { type: integer } }
+        r_squared: { type: [number, 'null'], description: Share of the measured growth's variance over the bands that the fit explains. }
+        rms_residual_db: { type: number }
+        max_predicted_growth_db: { type: number, description: 'Largest predicted band growth, dB: the one-step fit holds while this is a few dB.' }
+        at_search_bound: { type: boolean }
+        bands:
+          type: array
+          items:
+            type: object
+            required: [wavelength_m, measured_growth_db, predicted_growth_db, residual_db]
+            properties:
+              wavelength_m: { type: number }
+              measured_growth_db: { type: number }
+              predicted_growth_db: { type: number }
+              residual_db: { type: number }
+        per_train: { type: string, description: Why K is not given per train type. }
+        links:
+          type: object
+          required: [self, chart]
+          properties:
+            self: { type: string }
+            chart: { type: string }
     RoughnessRecord:
       type: object
       required: [id, name, created_at, samples, dx_m, length_m, max_exceedance_db, links]

@@ -117,6 +117,7 @@ on_both_stores!(concurrent_claims_take_each_job_exactly_once);
 on_both_stores!(cancel_hand_back_delete_and_retention);
 on_both_stores!(studies_share_jobs_cancel_and_go_as_a_whole);
 on_both_stores!(roughness_records_store_list_and_delete);
+on_both_stores!(calibrations_store_list_and_delete);
 
 async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &Store) {
     let a = insert(store, new_job("a", 5)).await;
@@ -525,4 +526,55 @@ async fn roughness_records_store_list_and_delete(store: &Store) {
         Err(StoreError::NotFound(_))
     ));
     assert_eq!(store.list_roughness(None, 10).await.expect("list").len(), 2);
+}
+
+/// Calibrations: stored as given, listed newest first with cursor pages, deleted once.
+async fn calibrations_store_list_and_delete(store: &Store) {
+    use railwear::service::store::NewCalibration;
+    let mut ids = Vec::new();
+    for i in 0..3 {
+        let row = store
+            .insert_calibration(NewCalibration {
+                name: format!("site {i}"),
+                request_json: format!("{{\"r\":{i}}}"),
+                result_json: format!("{{\"f\":{i}}}"),
+                coefficient: 1e-9 * f64::from(i + 1),
+            })
+            .await
+            .expect("insert calibration");
+        ids.push(row.id);
+    }
+    let one = store.calibration(&ids[1]).await.expect("calibration");
+    assert_eq!(
+        (
+            one.name.as_str(),
+            one.request_json.as_str(),
+            one.result_json.as_str()
+        ),
+        ("site 1", "{\"r\":1}", "{\"f\":1}")
+    );
+    assert_eq!(one.coefficient, 2e-9);
+    let first = store.list_calibrations(None, 2).await.expect("list");
+    assert_eq!(
+        first.iter().map(|c| c.id).collect::<Vec<_>>(),
+        [ids[2], ids[1]]
+    );
+    let rest = store
+        .list_calibrations(Some(first[1].seq), 2)
+        .await
+        .expect("list");
+    assert_eq!(rest.iter().map(|c| c.id).collect::<Vec<_>>(), [ids[0]]);
+    store.delete_calibration(&ids[1]).await.expect("delete");
+    assert!(matches!(
+        store.delete_calibration(&ids[1]).await,
+        Err(StoreError::NotFound(_))
+    ));
+    assert!(matches!(
+        store.calibration(&ids[1]).await,
+        Err(StoreError::NotFound(_))
+    ));
+    assert_eq!(
+        store.list_calibrations(None, 10).await.expect("list").len(),
+        2
+    );
 }

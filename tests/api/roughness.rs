@@ -5,7 +5,7 @@ use railwear::physics::bands::default_initial_spectrum_db;
 use railwear::physics::roughness::synthesize;
 use serde_json::Value;
 
-use crate::helpers::TestApp;
+use crate::helpers::{TestApp, split};
 
 /// A realistic synthetic record: the default spectrum (ISO 3095 limit − 5 dB) synthesised with
 /// random phases (seed 7) over `length_m`, sampled every 0.5 mm, written with the header
@@ -296,5 +296,246 @@ async fn import_job_spectra_round_trip_postgres() {
     };
     let app = TestApp::spawn_with(|c| c.db = url).await;
     import_job_spectra_round_trip(&app).await;
+    app.stop().await;
+}
+
+/// The two committed records of the worked example (docs/measured.md): the synthetic site and
+/// the same site 30 days later (made by `examples/site_after.rs` with K = 0.6 × the default in
+/// three steps, plus trolley noise).
+fn example_record(name: &str) -> String {
+    let path = format!("{}/examples/roughness/{name}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The site's traffic per day (examples/roughness/site.json): 30 freight (100 axles), 50
+/// regional (8) and 40 ICE (32) trains a day = 4680 wheel passages a day.
+fn site_traffic() -> Value {
+    serde_json::json!([
+        { "train": "freight", "trains_per_day": 30 },
+        { "train": "regional", "trains_per_day": 50 },
+        { "train": "ice", "trains_per_day": 40 }
+    ])
+}
+
+async fn calibrations_count(app: &TestApp) -> usize {
+    let (status, _, page) = app.get("/v1/calibrations?limit=100").await;
+    assert_eq!(status, 200, "{page}");
+    page["items"].as_array().map_or(0, Vec::len)
+}
+
+/// Records → calibration → job → days to the limit → a study over the records, on one store:
+/// the calibration of the committed pair finds K within the one-step bias of the truth
+/// (1.5e-9; the fit's own interval, not the truth, brackets it), with R² > 0.9 over the 7
+/// corrugation bands, and equals the CLI's `railwear calibrate` bit for bit; bad requests are
+/// 422s naming the field with nothing stored; a job that names the calibration runs with its
+/// K; its limit crossing is given in days at 4680 wheel passages a day; a study may take the
+/// record as an axis and then has a `days_to_limit` column.
+async fn calibrate_job_days_and_study(app: &TestApp) {
+    let mut ids = Vec::new();
+    for name in ["synthetic-site.csv", "synthetic-site-after.csv"] {
+        let (status, _, rec) = upload(app, "", &example_record(name)).await;
+        assert_eq!(status, 201, "{rec}");
+        ids.push(rec["id"].as_str().expect("id").to_string());
+    }
+    let request = serde_json::json!({
+        "name": "site A, 30 days",
+        "before": ids[0], "after": ids[1],
+        "between": { "days": 30 },
+        "spec": { "traffic": site_traffic() }
+    });
+    let doc = crate::contract::document();
+    let (status, ct, fit) = split(
+        app.client
+            .post(app.url("/v1/calibrations"))
+            .json(&request)
+            .send()
+            .await
+            .expect("POST"),
+    )
+    .await;
+    assert_eq!(status, 201, "{fit}");
+    crate::contract::check(&doc, "post", "/v1/calibrations", 201, &ct, &fit);
+    let k = fit["coefficient_kg_per_n_m"].as_f64().expect("K");
+    assert!((1.5e-9..1.8e-9).contains(&k), "K = {k:e}: {fit}");
+    let interval = &fit["interval_95_kg_per_n_m"];
+    assert!(
+        interval[0].as_f64() < Some(k) && interval[1].as_f64() > Some(k),
+        "{fit}"
+    );
+    assert!(fit["r_squared"].as_f64() > Some(0.9), "{fit}");
+    assert_eq!(fit["wheel_passages"], 30.0 * 4680.0);
+    assert_eq!(fit["bands"].as_array().map(Vec::len), Some(7));
+    assert_eq!(fit["mode"], "profile");
+    let cal = fit["id"].as_str().expect("id").to_string();
+    let (status, _, shown) = app.get(&format!("/v1/calibrations/{cal}")).await;
+    assert_eq!((status, &shown), (200, &fit));
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/calibrations/{cal}/chart.svg")))
+        .send()
+        .await
+        .expect("chart");
+    assert_eq!(r.status(), 200);
+    assert!(r.text().await.expect("svg").contains("measured"));
+
+    // The CLI gives the same K from the files.
+    let dir = tempfile::tempdir().expect("dir");
+    let spec = dir.path().join("site.json");
+    std::fs::write(
+        &spec,
+        serde_json::json!({ "traffic": site_traffic() }).to_string(),
+    )
+    .expect("spec");
+    let examples = format!("{}/examples/roughness", env!("CARGO_MANIFEST_DIR"));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .arg("calibrate")
+        .arg(format!("{examples}/synthetic-site.csv"))
+        .arg(format!("{examples}/synthetic-site-after.csv"))
+        .args(["--days", "30", "--threads", "1", "--spec"])
+        .arg(&spec)
+        .output()
+        .expect("railwear calibrate");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cli: Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(cli["coefficient_kg_per_n_m"], fit["coefficient_kg_per_n_m"]);
+    assert_eq!(cli["bands"], fit["bands"]);
+
+    // Bad requests: 422 naming the field, nothing stored.
+    let bad = |patch: Value| {
+        let mut r = request.clone();
+        for (k, v) in patch.as_object().expect("object") {
+            r[k] = v.clone();
+        }
+        r
+    };
+    for (body, field) in [
+        (
+            bad(serde_json::json!({ "before": uuid::Uuid::new_v4().to_string() })),
+            "before",
+        ),
+        (bad(serde_json::json!({ "after": ids[0] })), "after"),
+        (
+            bad(serde_json::json!({ "between": { "days": 30, "wheel_passages": 1e5 } })),
+            "between",
+        ),
+        (bad(serde_json::json!({ "spec": {} })), "between.days"),
+        (
+            bad(serde_json::json!({ "between": { "wheel_passages": -1 } })),
+            "between.wheel_passages",
+        ),
+        (bad(serde_json::json!({ "seeds": [] })), "seeds"),
+    ] {
+        let r = app
+            .client
+            .post(app.url("/v1/calibrations"))
+            .json(&body)
+            .send()
+            .await
+            .expect("POST");
+        let (status, _, p) = split(r).await;
+        assert_eq!((status, p["field"].as_str()), (422, Some(field)), "{p}");
+    }
+    assert_eq!(calibrations_count(app).await, 1);
+
+    // A job that uses the calibration, with traffic per day: its limit in days.
+    let job = serde_json::json!({
+        "name": "site A with its K",
+        "traffic": site_traffic(),
+        "iterations": 2,
+        "passes_per_iteration": 5e4,
+        "wear_calibration": { "id": cal }
+    });
+    let id = app.submit_ok(&job).await;
+    app.wait_job(&id, |j| crate::helpers::status(j) == "succeeded")
+        .await;
+    let (_, _, stored) = app.get(&format!("/v1/jobs/{id}")).await;
+    assert_eq!(
+        stored["spec"]["wear"]["coefficient"],
+        fit["coefficient_kg_per_n_m"]
+    );
+    assert_eq!(
+        stored["spec"]["wear_calibration"]["coefficient_kg_per_n_m"],
+        fit["coefficient_kg_per_n_m"]
+    );
+    assert_eq!(stored["spec"]["traffic"][0]["share"], 3000.0 / 4680.0);
+    let (status, ct, limit) = app.get(&format!("/v1/jobs/{id}/limit")).await;
+    assert_eq!(status, 200, "{limit}");
+    crate::contract::check(&doc, "get", "/v1/jobs/{id}/limit", 200, &ct, &limit);
+    let (_, ct, page) = app.get("/v1/calibrations").await;
+    crate::contract::check(&doc, "get", "/v1/calibrations", 200, &ct, &page);
+    assert_eq!(limit["wheel_passages_per_day"], 4680.0);
+    assert_eq!(limit["iterations_stored"], 2);
+    let passes = limit["passes_to_limit"].as_f64().expect("passes");
+    let days = limit["days_to_limit"].as_f64().expect("days");
+    assert_eq!(days, passes / 4680.0);
+    // The default rail (the limit − 5 dB) gets there after some passages.
+    assert!(passes > 0.0, "{limit}");
+    let mut unknown = job.clone();
+    unknown["wear_calibration"]["id"] = uuid::Uuid::new_v4().to_string().into();
+    let (status, _, p) = app.submit(&unknown).await;
+    assert_eq!(
+        (status, p["field"].as_str()),
+        (422, Some("wear_calibration.id")),
+        "{p}"
+    );
+
+    // A study over the two records (before and after) with the site's traffic per day.
+    let study = serde_json::json!({
+        "name": "before and after",
+        "base": { "traffic": site_traffic(), "iterations": 1, "passes_per_iteration": 2e4 },
+        "axes": [{ "path": "initial_roughness.measured.record", "values": ids }],
+        "seeds": 1
+    });
+    let r = app
+        .client
+        .post(app.url("/v1/studies"))
+        .json(&study)
+        .send()
+        .await
+        .expect("POST");
+    let (status, _, s) = split(r).await;
+    assert_eq!(status, 201, "{s}");
+    let sid = s["id"].as_str().expect("id").to_string();
+    let start = std::time::Instant::now();
+    loop {
+        let (_, _, v) = app.get(&format!("/v1/studies/{sid}")).await;
+        if v["status"] == "succeeded" {
+            break;
+        }
+        assert!(start.elapsed() < std::time::Duration::from_secs(300), "{v}");
+        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    }
+    let (status, ct, results) = app.get(&format!("/v1/studies/{sid}/results")).await;
+    assert_eq!(status, 200, "{results}");
+    crate::contract::check(&doc, "get", "/v1/studies/{id}/results", 200, &ct, &results);
+    let columns: Vec<&str> = results["columns"]
+        .as_array()
+        .expect("columns")
+        .iter()
+        .filter_map(|c| c[0].as_str())
+        .collect();
+    assert!(columns.contains(&"days_to_limit"), "{columns:?}");
+    // the two records and the base spec's own roughness (the baseline point)
+    assert_eq!(results["rows"].as_array().map(Vec::len), Some(3));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn calibrate_job_days_and_study_sqlite() {
+    let app = TestApp::spawn().await;
+    calibrate_job_days_and_study(&app).await;
+    app.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn calibrate_job_days_and_study_postgres() {
+    let Some(url) = crate::pg::fresh_database("calibrate_job_days_and_study").await else {
+        return;
+    };
+    let app = TestApp::spawn_with(|c| c.db = url).await;
+    calibrate_job_days_and_study(&app).await;
     app.stop().await;
 }
