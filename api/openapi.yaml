@@ -911,6 +911,18 @@ paths:
             text/html:
               schema: { type: string }
         '404': { $ref: '#/components/responses/Problem' }
+  /ui/roughness:
+    get:
+      tags: [dashboard]
+      operationId: roughnessPage
+      security: []
+      summary: The dashboard's measured roughness page (upload records, calibrate wear to two of them). Public; the page loads the records through the API.
+      responses:
+        '200':
+          description: HTML page.
+          content:
+            text/html:
+              schema: { type: string }
   /ui/app.js:
     get:
       tags: [dashboard]

@@ -269,6 +269,61 @@ impl Page {
     }
 }
 
+/// The browser's log of a `/v1/jobs/{id}/limit` answered 404.
+fn limit_404(t: &str) -> bool {
+    t.contains("404") && t.contains("/limit")
+}
+
+/// Checks that the job page (open on the finished job `id`) shows the job's ISO 3095 limit
+/// crossing as the service gives it: the passages, the days when known, "extrapolated" when
+/// it is; hidden while unknown. A service without the route (404) hides it too; returns
+/// whether the route exists.
+fn assert_limit_shown(page: &Page, app: &App, id: &str, headers: &[(&str, &str)]) -> bool {
+    let tab = &page.tab;
+    let (s, _, body) = app.get_with(&format!("/v1/jobs/{id}/limit"), headers);
+    assert!(matches!(s, 200 | 404), "{s} {body}");
+    let limit: Value = if s == 200 {
+        serde_json::from_str(&body).expect("json")
+    } else {
+        Value::Null
+    };
+    if !limit["passes_to_limit"].is_number() {
+        wait_true(
+            tab,
+            "document.body.dataset.limit === 'unknown' && document.getElementById('job-limit').hidden",
+            "the limit line hidden while the crossing is unknown",
+        );
+        return s == 200;
+    }
+    let extrapolated = limit["extrapolated"] == json!(true);
+    wait_true(
+        tab,
+        &format!(
+            "document.body.dataset.limit === {} && !document.getElementById('job-limit').hidden",
+            json!(if extrapolated {
+                "extrapolated"
+            } else {
+                "reached"
+            })
+        ),
+        "the limit line",
+    );
+    let text = eval_string(tab, "document.getElementById('job-limit').textContent");
+    assert!(text.starts_with("ISO 3095 limit after "), "{text}");
+    assert!(text.contains(" wheel passages"), "{text}");
+    assert_eq!(
+        text.contains("extrapolated"),
+        extrapolated,
+        "{text} for {limit}"
+    );
+    assert_eq!(
+        text.contains(" days"),
+        limit["days_to_limit"].is_number(),
+        "{text} for {limit}"
+    );
+    true
+}
+
 /// Fills the form for regional traffic only, `iterations` × 1e4 passages, and submits it.
 fn submit_regional_job(tab: &Tab, name: &str, iterations: u32) {
     let set = |id: &str, v: &str| {
@@ -383,6 +438,7 @@ fn dashboard_in_a_real_browser() {
         eval_string(tab, "document.getElementById('job-status').textContent"),
         "succeeded"
     );
+    let limit_route = assert_limit_shown(&page, &app, &id, &[]);
     if let Ok(png) = tab.capture_screenshot(CaptureScreenshotFormatOption::Png, None, None, true) {
         let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("dashboard-job.png");
         let _ = std::fs::write(&out, png);
@@ -447,6 +503,9 @@ fn dashboard_in_a_real_browser() {
         "document.querySelectorAll('#job-table tr[data-status=\"succeeded\"]').length === 2",
         "the list to show both jobs succeeded",
     );
+    if !limit_route {
+        page.take_expected(limit_404);
+    }
     page.assert_no_problems();
 }
 
@@ -492,9 +551,19 @@ fn dashboard_with_a_token_in_a_real_browser() {
          && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5",
         "the job to finish with every chart, under --protect-reads",
     );
+    let id = tab.get_url().rsplit('/').next().expect("id").to_string();
+    let limit_route = assert_limit_shown(
+        &page,
+        &app,
+        &id,
+        &[("authorization", "Bearer dashboard-test-token")],
+    );
     // A list refresh sent just before the token was set may answer 401 after the first
     // authorised one; every other request must have succeeded.
     page.take_expected(|t| t.contains("401") && t.contains("/v1/jobs?limit"));
+    if !limit_route {
+        page.take_expected(limit_404);
+    }
     page.assert_no_problems();
 }
 
@@ -583,5 +652,245 @@ fn study_pages_in_a_real_browser() {
         "document.querySelectorAll('#study-table tr[data-status=\"succeeded\"]').length === 1",
         "the study in the list",
     );
+    page.assert_no_problems();
+}
+
+/// The measured roughness page is a public shell (like the others, it carries no data) under
+/// the pages' strict CSP, with nothing inline, and the index page links to it.
+#[test]
+fn roughness_page_is_served_with_its_csp() {
+    let app = App::start_with(|cfg| {
+        cfg.api_token = Some(ApiToken::new("csp-test-token"));
+        cfg.protect_reads = true;
+    });
+    let (s, headers, body) = app.get_with("/ui/roughness", &[]);
+    assert_eq!(s, 200, "{body}");
+    let header = |name: &str| {
+        headers
+            .get(name)
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_string()
+    };
+    assert!(header("content-type").starts_with("text/html"));
+    assert_eq!(header("x-content-type-options"), "nosniff");
+    let csp = header("content-security-policy");
+    for part in [
+        "default-src 'none'",
+        "script-src 'self'",
+        "style-src 'self'",
+        "img-src 'self' data:",
+        "connect-src 'self'",
+        "frame-ancestors 'none'",
+    ] {
+        assert!(csp.contains(part), "{part} in {csp}");
+    }
+    assert!(!csp.contains("unsafe"), "{csp}");
+    for id in [
+        "upload-form",
+        "r-file",
+        "record-table",
+        "cal-form",
+        "cal-table",
+    ] {
+        assert!(body.contains(&format!("id=\"{id}\"")), "{id}");
+    }
+    // Nothing inline the CSP would refuse: one script, from this origin; no style attributes
+    // or elements, no event-handler attributes.
+    assert_eq!(body.matches("<script").count(), 1);
+    assert!(body.contains("<script src=\"/ui/app.js\" defer></script>"));
+    assert!(!body.contains("<style") && !body.contains(" style=") && !body.contains(" onclick="));
+    let (_, _, index) = app.get_with("/", &[]);
+    assert!(
+        index.contains("href=\"/ui/roughness\""),
+        "the index links to it"
+    );
+    // The records themselves stay behind the token.
+    let (s, _, _) = app.get_with("/v1/roughness", &[]);
+    assert_eq!(s, 401);
+}
+
+/// The measured roughness page in a real browser: the synthetic site record uploaded through
+/// the file input shows with its facts and its chart (an `<img>` that decoded) and in the list
+/// with its id; a bad file shows the line and column the service names, next to the form;
+/// deleting the record empties the list. The calibration form is filled from the records (on a
+/// service without calibrations it says so instead).
+#[test]
+fn roughness_page_in_a_real_browser() {
+    let Some(page) = Page::open() else { return };
+    let tab = &page.tab;
+    let app = App::start();
+    let calibrations = app.get("/v1/calibrations").0 != 404;
+    page.goto(&format!("{}/ui/roughness", app.base));
+    wait_true(
+        tab,
+        "document.body.dataset.recordsLoaded === '0'",
+        "the empty record list",
+    );
+
+    let site = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/roughness/synthetic-site.csv"
+    );
+    let upload = |path: &str| {
+        tab.find_element("#r-file")
+            .expect("the file input")
+            .set_input_files(&[path])
+            .expect("set the file");
+        tab.evaluate(
+            "document.getElementById('upload-form').requestSubmit(); 'ok'",
+            false,
+        )
+        .expect("upload");
+    };
+    tab.evaluate(
+        "document.getElementById('r-name').value = 'site A'; 'ok'",
+        false,
+    )
+    .expect("name");
+    upload(site);
+    wait_true(
+        tab,
+        "!!document.body.dataset.recordId
+         && document.getElementById('record-chart').dataset.rendered === '1'
+         && document.getElementById('record-chart').naturalWidth > 0
+         && document.querySelector('#record-table tr[data-record-id=\"' + document.body.dataset.recordId + '\"]') !== null",
+        "the uploaded record with its chart and its row in the list",
+    );
+    let id = eval_string(tab, "document.body.dataset.recordId");
+    let (s, _, body) = app.get(&format!("/v1/roughness/{id}"));
+    assert_eq!(s, 200, "{body}");
+    let record: Value = serde_json::from_str(&body).expect("json");
+    assert_eq!(record["name"], "site A");
+    // The facts shown are the stored record's.
+    let facts: Value = serde_json::from_str(&eval_string(
+        tab,
+        "JSON.stringify(Object.fromEntries([...document.querySelectorAll('#record-facts dd')]
+            .map(d => [d.dataset.fact, d.textContent])))",
+    ))
+    .expect("json");
+    assert_eq!(facts["Name"], "site A");
+    assert_eq!(facts["Id"], json!(id));
+    assert_eq!(facts["Samples"], json!(record["samples"].to_string()));
+    let length = record["length_m"].as_f64().expect("length");
+    assert_eq!(facts["Length"], json!(format!("{length:.3} m")));
+    let exceedance = record["max_exceedance_db"].as_f64().expect("exceedance");
+    let shown = facts["Max. exceedance of the ISO 3095 limit"]
+        .as_str()
+        .unwrap_or_default()
+        .to_string();
+    let sign = if exceedance > 0.0 { "+" } else { "" };
+    assert!(
+        shown.starts_with(&format!("{sign}{exceedance:.1} dB")),
+        "{shown} for {exceedance}"
+    );
+    // The chart is the service's SVG at its own size (640 × 420), drawn at a readable width.
+    let size = eval_string(
+        tab,
+        "const i = document.getElementById('record-chart');
+         i.naturalWidth + 'x' + i.naturalHeight + ' ' + Math.round(i.getBoundingClientRect().width)",
+    );
+    let (natural, drawn) = size.split_once(' ').expect("size");
+    assert_eq!(natural, "640x420");
+    assert!(drawn.parse::<u32>().unwrap_or(0) >= 400, "{size}");
+    // The list shows the id to paste into a job spec, and the calibration form offers it.
+    assert_eq!(
+        eval_string(
+            tab,
+            &format!(
+                "document.querySelector('#record-table tr[data-record-id={}] code.id').textContent",
+                json!(id)
+            )
+        ),
+        id
+    );
+    assert_eq!(
+        eval_string(
+            tab,
+            "[...document.querySelectorAll('#c-before option, #c-after option')].map(o => o.value).filter(v => v).join(' ')"
+        ),
+        format!("{id} {id}")
+    );
+    if calibrations {
+        wait_true(
+            tab,
+            "document.body.dataset.calibrations === '0' && !document.getElementById('cal-form').hidden",
+            "the empty calibration list",
+        );
+    } else {
+        wait_true(
+            tab,
+            "document.body.dataset.calibrations === 'unavailable'
+             && document.getElementById('cal-form').hidden
+             && !document.getElementById('cal-unavailable').hidden",
+            "the note that this service has no calibrations",
+        );
+        let refused = page.take_expected(|t| t.contains("404") && t.contains("/v1/calibrations"));
+        assert!(refused >= 1, "the refused calibration list was seen");
+    }
+    if let Ok(png) = tab.capture_screenshot(CaptureScreenshotFormatOption::Png, None, None, true) {
+        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("dashboard-roughness.png");
+        let _ = std::fs::write(&out, png);
+        eprintln!("screenshot: {}", out.display());
+    }
+
+    // A bad file: a displacement that is not a number on line 3, column 2. The service's
+    // line and column are shown next to the form, and nothing is stored.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let bad = dir.path().join("bad-site.csv");
+    std::fs::write(&bad, "x [mm];z [µm]\n0,0;1,0\n0,5;1,2abc\n1,0;0,9\n").expect("write");
+    upload(bad.to_str().expect("utf-8 path"));
+    wait_true(
+        tab,
+        "!document.getElementById('upload-error').hidden",
+        "the bad file's problem",
+    );
+    assert_eq!(
+        eval_string(
+            tab,
+            "document.querySelector('#upload-error .where').textContent"
+        ),
+        "Line 3, column 2"
+    );
+    let detail = eval_string(
+        tab,
+        "document.querySelector('#upload-error .detail').textContent",
+    );
+    assert!(
+        !detail.is_empty() && !detail.starts_with("line "),
+        "{detail}"
+    );
+    assert_eq!(
+        eval_string(
+            tab,
+            "document.getElementById('upload-error').dataset.line + ':' + document.getElementById('upload-error').dataset.column"
+        ),
+        "3:2"
+    );
+    let refused = page.take_expected(|t| t.contains("422") && t.contains("/v1/roughness"));
+    assert!(refused >= 1, "the refused upload was seen");
+    let (_, _, list) = app.get("/v1/roughness");
+    let list: Value = serde_json::from_str(&list).expect("json");
+    assert_eq!(list["items"].as_array().map(Vec::len), Some(1), "{list}");
+
+    // Deleting the record from its row empties the list and closes its view.
+    tab.evaluate(
+        &format!(
+            "document.querySelector('#record-table tr[data-record-id={}] button.danger').click(); 'ok'",
+            json!(id)
+        ),
+        false,
+    )
+    .expect("delete");
+    wait_true(
+        tab,
+        "document.body.dataset.recordsLoaded === '0' && document.getElementById('record-view').hidden",
+        "the list empty after the delete",
+    );
+    let (s, _, _) = app.get(&format!("/v1/roughness/{id}"));
+    assert_eq!(s, 404);
+    if !calibrations {
+        page.take_expected(|t| t.contains("404") && t.contains("/v1/calibrations"));
+    }
     page.assert_no_problems();
 }

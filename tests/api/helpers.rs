@@ -221,6 +221,24 @@ impl BlockingApp {
         })
     }
 
+    /// GET with extra request headers: status, the response headers and the body as text.
+    pub fn get_with(
+        &self,
+        path: &str,
+        headers: &[(&str, &str)],
+    ) -> (u16, reqwest::header::HeaderMap, String) {
+        self.rt.block_on(async {
+            let mut req = self.app().client.get(self.app().url(path));
+            for (k, v) in headers {
+                req = req.header(*k, *v);
+            }
+            let r = req.send().await.expect("GET");
+            let status = r.status().as_u16();
+            let headers = r.headers().clone();
+            (status, headers, r.text().await.expect("body"))
+        })
+    }
+
     /// Submits a job (201 expected); its id.
     pub fn submit(&self, body: &Value) -> String {
         self.rt.block_on(self.app().submit_ok(body))

@@ -1,5 +1,7 @@
-//! The dashboard served at `/`: a job list with a submit form, and a job page
-//! (`/ui/jobs/{id}`) with live progress and charts. Everything is embedded in the binary (no
+//! The dashboard served at `/`: a job list with a submit form, a job page (`/ui/jobs/{id}`)
+//! with live progress, charts and the ISO 3095 limit crossing, a study page, and the measured
+//! roughness page (`/ui/roughness`: upload records, calibrate the wear coefficient to two of
+//! them). Everything is embedded in the binary (no
 //! CDN, works offline); the charts are SVG rendered on the server ([`charts`]).
 //!
 //! The HTML shells, the stylesheet, the script and the form defaults under `/ui/` carry no job
@@ -22,6 +24,7 @@ use crate::service::error::ApiError;
 const INDEX_HTML: &str = include_str!("assets/index.html");
 const JOB_HTML: &str = include_str!("assets/job.html");
 const STUDY_HTML: &str = include_str!("assets/study.html");
+const ROUGHNESS_HTML: &str = include_str!("assets/roughness.html");
 const APP_JS: &str = include_str!("assets/app.js");
 const STYLE_CSS: &str = include_str!("assets/style.css");
 
@@ -35,6 +38,7 @@ pub fn routes() -> Router<AppState> {
         .route("/", get(|| async { page(INDEX_HTML) }))
         .route("/ui/jobs/{id}", get(job_page))
         .route("/ui/studies/{id}", get(study_page))
+        .route("/ui/roughness", get(|| async { page(ROUGHNESS_HTML) }))
         .route(
             "/ui/app.js",
             get(|| async { asset("text/javascript; charset=utf-8", APP_JS) }),

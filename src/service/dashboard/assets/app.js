@@ -1,5 +1,6 @@
 // railwear dashboard. Plain JavaScript, no dependencies: the job list and submit form on `/`,
-// the job page with live progress and server-rendered SVG charts on `/ui/jobs/{id}`.
+// the job page with live progress and server-rendered SVG charts on `/ui/jobs/{id}`, the study
+// page, and measured roughness records with wear calibrations on `/ui/roughness`.
 // Every API call carries the bearer token typed into the header (kept in sessionStorage).
 "use strict";
 
@@ -396,6 +397,7 @@ async function follow() {
           document.body.dataset.iteration = String(job.iteration);
           getJson("/v1/jobs/" + encodeURIComponent(job.id)).then(showJob).catch(() => {});
           refreshCharts(false);
+          scheduleLimit();
         } else if (type === "end") {
           if (payload.deleted) { job.status = "deleted"; window.location.assign("/"); return; }
           showJob(payload);
@@ -411,6 +413,75 @@ async function follow() {
     }
   }
   await refreshCharts(false);
+  scheduleLimit();
+}
+
+// The ISO 3095 limit crossing of the job so far (`/v1/jobs/{id}/limit`): asked for at most
+// once per LIMIT_EVERY_MS however fast iterations arrive (calls in between are merged into
+// one, sent when the interval is over); hidden while unknown, and for good on a 404 (a
+// service without the route, or a deleted job).
+const LIMIT_EVERY_MS = 3000;
+const limit = { last: 0, timer: null, gone: false };
+
+function scheduleLimit() {
+  if (limit.gone || limit.timer !== null) return;
+  const wait = Math.max(0, limit.last + LIMIT_EVERY_MS - Date.now());
+  limit.timer = setTimeout(() => {
+    limit.timer = null;
+    limit.last = Date.now();
+    loadLimit();
+  }, wait);
+}
+
+async function loadLimit() {
+  try {
+    showLimit(await getJson("/v1/jobs/" + encodeURIComponent(job.id) + "/limit"));
+  } catch (e) {
+    // Any other failure (the service busy, say) leaves the last answer shown until the next.
+    if (e instanceof ApiProblem && e.status === 404) {
+      limit.gone = true;
+      showLimit(null);
+    }
+  }
+}
+
+/** A count at 3 significant digits with thousands separators: 2,340,000. */
+function fmtCount(n) {
+  return Number(n.toPrecision(3)).toLocaleString("en");
+}
+
+function fmtDays(d) {
+  return d < 10 ? d.toFixed(1) : fmtCount(d);
+}
+
+function showLimit(l) {
+  const p = document.getElementById("job-limit");
+  if (!p) return;
+  const known = l && typeof l.passes_to_limit === "number" && Number.isFinite(l.passes_to_limit);
+  document.body.dataset.limit = known ? (l.extrapolated ? "extrapolated" : "reached") : "unknown";
+  if (!known) {
+    p.hidden = true;
+    p.replaceChildren();
+    return;
+  }
+  let text = "ISO 3095 limit after " + fmtCount(l.passes_to_limit) + " wheel passages";
+  if (typeof l.days_to_limit === "number" && Number.isFinite(l.days_to_limit)) {
+    text += " (≈ " + fmtDays(l.days_to_limit) + " days";
+    if (typeof l.wheel_passages_per_day === "number") {
+      text += " at " + fmtCount(l.wheel_passages_per_day) + " passages a day";
+    }
+    text += ")";
+  }
+  if (typeof l.band_m === "number") text += ", first in the " + l.band_m + " m band";
+  const children = [el("span", { class: "limit-text", text })];
+  if (l.extrapolated) {
+    children.push(" ", el("span", {
+      class: "tag", text: "extrapolated",
+      title: "not reached yet: extrapolated at the latest growth rates",
+    }));
+  }
+  p.replaceChildren(...children);
+  p.hidden = false;
 }
 
 async function jobPage() {
@@ -422,6 +493,7 @@ async function jobPage() {
       const j = await getJson(base);
       showJob(j);
       showSpec(j.spec);
+      scheduleLimit();
       await refreshCharts(true);
       if (!TERMINAL.has(j.status)) await follow();
     } catch (e) {
@@ -653,6 +725,422 @@ async function studyPage() {
   follow();
 }
 
+// ---------------------------------------------------------------------------------------------
+// Measured roughness records and wear calibrations (`/ui/roughness`)
+// ---------------------------------------------------------------------------------------------
+
+const rough = {
+  records: [],
+  // False once the service answered 404 on /v1/calibrations (it has no calibrations).
+  calibrations: true,
+};
+
+function fmtFixed(v, digits, unit) {
+  return typeof v === "number" && Number.isFinite(v) ? v.toFixed(digits) + (unit || "") : "–";
+}
+
+function fmtSci(v) {
+  return typeof v === "number" && Number.isFinite(v) ? v.toExponential(3) : "–";
+}
+
+function fmtDb(db) {
+  if (typeof db !== "number" || !Number.isFinite(db)) return "–";
+  return (db > 0 ? "+" : "") + db.toFixed(1) + " dB";
+}
+
+function fmtExceedance(db) {
+  const text = fmtDb(db);
+  if (text === "–") return text;
+  return text + (db > 0 ? " (over the limit)" : " (below it in every band)");
+}
+
+/**
+ * Loads a server-rendered SVG chart into an <img>. The chart is fetched like every other API
+ * request (with the bearer token, retried when refused for load) and handed to the image as a
+ * data: URL, which the page's CSP allows; a newer call for the same image wins.
+ */
+async function showChartImage(img, errorEl, path) {
+  img.dataset.path = path;
+  img.dataset.rendered = "";
+  img.removeAttribute("src");
+  errorEl.hidden = true;
+  try {
+    const blob = await (await request(path)).blob();
+    if (!blob.type.startsWith("image/svg+xml")) throw new Error("not an SVG image");
+    const url = await new Promise((resolve, reject) => {
+      const reader = new FileReader();
+      reader.onload = () => resolve(reader.result);
+      reader.onerror = () => reject(reader.error || new Error("cannot read the chart"));
+      reader.readAsDataURL(blob);
+    });
+    if (img.dataset.path !== path) return;
+    await new Promise((resolve, reject) => {
+      img.onload = resolve;
+      img.onerror = () => reject(new Error("the image does not decode"));
+      img.src = url;
+    });
+    if (img.dataset.path === path) img.dataset.rendered = "1";
+  } catch (e) {
+    if (img.dataset.path !== path) return;
+    errorEl.textContent = "Chart unavailable: " + e.message;
+    errorEl.hidden = false;
+    img.dataset.rendered = "error";
+  }
+}
+
+/** Shows a refusal in a form's problem box: where (line and column, or the field), and what. */
+function showProblem(id, e) {
+  const box = document.getElementById(id);
+  const p = e instanceof ApiProblem ? e.problem : {};
+  let where = "";
+  let detail = e instanceof ApiProblem ? e.message : "could not reach the service: " + e.message;
+  if (typeof p.line === "number" && typeof p.column === "number") {
+    where = "Line " + p.line + ", column " + p.column;
+    // The detail starts with the same place; say it once.
+    detail = detail.replace(/^line \d+, column \d+: /, "");
+  } else if (p.field) {
+    where = p.field;
+    // Mark the input the field names (`between.days` is the traffic input, say).
+    const form = box.closest("form");
+    const input = form && form.querySelector('[data-field="' + CSS.escape(p.field.split(/[.[]/)[0]) + '"]');
+    if (input) input.setAttribute("aria-invalid", "true");
+  }
+  box.querySelector(".where").textContent = where;
+  box.querySelector(".where").hidden = where === "";
+  box.querySelector(".detail").textContent = detail;
+  box.hidden = false;
+  if (p.line !== undefined) box.dataset.line = String(p.line);
+  if (p.column !== undefined) box.dataset.column = String(p.column);
+}
+
+function hideProblem(id) {
+  const box = document.getElementById(id);
+  const form = box.closest("form");
+  if (form) for (const i of form.querySelectorAll("[aria-invalid]")) i.removeAttribute("aria-invalid");
+  box.hidden = true;
+  delete box.dataset.line;
+  delete box.dataset.column;
+}
+
+function localProblem(id, message) {
+  showProblem(id, new ApiProblem(0, { detail: message }));
+}
+
+function setBusy(button, note, busy) {
+  button.disabled = busy;
+  document.getElementById(note).hidden = !busy;
+  button.closest("section").setAttribute("aria-busy", String(busy));
+}
+
+function showRecord(r) {
+  const view = document.getElementById("record-view");
+  document.getElementById("record-title").textContent = "Record: " + r.name;
+  const rows = [
+    ["Name", r.name],
+    ["Id", el("code", { class: "id", text: r.id })],
+    ["Length", fmtFixed(r.length_m, 3, " m")],
+    ["Samples", String(r.samples)],
+    ["Step", fmtFixed(r.dx_m * 1000, 3, " mm")],
+    ["Max. exceedance of the ISO 3095 limit", fmtExceedance(r.max_exceedance_db)],
+    ["Stored", fmtTime(r.created_at)],
+  ];
+  document.getElementById("record-facts").replaceChildren(...rows.flatMap(([k, v]) => [
+    el("dt", { text: k }),
+    el("dd", { "data-fact": k }, [v]),
+  ]));
+  view.dataset.recordId = r.id;
+  view.hidden = false;
+  document.body.dataset.recordId = r.id;
+  showChartImage(document.getElementById("record-chart"),
+    document.getElementById("record-chart-error"), r.links.chart);
+}
+
+async function openRecord(id) {
+  try {
+    showRecord(await getJson("/v1/roughness/" + encodeURIComponent(id)));
+  } catch (e) {
+    const err = document.getElementById("records-error");
+    err.textContent = "Cannot load the record: " + e.message;
+    err.hidden = false;
+  }
+}
+
+async function deleteRecord(id) {
+  const err = document.getElementById("records-error");
+  try {
+    await request("/v1/roughness/" + encodeURIComponent(id), { method: "DELETE" });
+    const view = document.getElementById("record-view");
+    if (view.dataset.recordId === id) {
+      view.hidden = true;
+      delete view.dataset.recordId;
+      delete document.body.dataset.recordId;
+    }
+  } catch (e) {
+    err.textContent = "Delete failed: " + e.message;
+    err.hidden = false;
+  }
+  await refreshRecords();
+}
+
+function recordRow(r) {
+  const chart = el("a", { href: r.links.chart, class: "chart-link", text: "chart" });
+  chart.addEventListener("click", (event) => {
+    // Shown on this page, where the request carries the token.
+    event.preventDefault();
+    openRecord(r.id);
+  });
+  const remove = el("button", { type: "button", class: "danger small", text: "Delete" });
+  remove.addEventListener("click", () => deleteRecord(r.id));
+  return el("tr", { "data-record-id": r.id }, [
+    el("td", { text: r.name }),
+    el("td", {}, [el("code", { class: "id", text: r.id })]),
+    el("td", { class: "num", text: fmtFixed(r.length_m, 2, " m") }),
+    el("td", { class: "num", "data-col": "samples", text: String(r.samples) }),
+    el("td", { class: "num", text: fmtDb(r.max_exceedance_db) }),
+    el("td", { class: "muted", text: fmtTime(r.created_at) }),
+    el("td", { class: "row-actions" }, [chart, " ", remove]),
+  ]);
+}
+
+/** Fills a record <select>, keeping its choice while that record is still listed. */
+function fillRecordSelect(select, records, fallback) {
+  const keep = select.value;
+  select.replaceChildren(el("option", { value: "", text: "— choose a record —" }),
+    ...records.map((r) => el("option", { value: r.id, text: r.name + " · " + fmtTime(r.created_at) })));
+  if (records.some((r) => r.id === keep)) select.value = keep;
+  else if (fallback) select.value = fallback.id;
+}
+
+async function refreshRecords() {
+  const err = document.getElementById("records-error");
+  try {
+    const page = await getJson("/v1/roughness?limit=100");
+    rough.records = page.items;
+    document.querySelector("#record-table tbody").replaceChildren(...page.items.map(recordRow));
+    document.getElementById("records-empty").hidden = page.items.length > 0;
+    err.hidden = true;
+    if (page.next_cursor) {
+      err.textContent = "Only the 100 newest records are listed.";
+      err.hidden = false;
+    }
+    // Newest first: the default pair is the older record before, the newer after.
+    const items = page.items;
+    fillRecordSelect(document.getElementById("c-before"), items, items.length > 1 ? items[1] : null);
+    fillRecordSelect(document.getElementById("c-after"), items, items.length > 1 ? items[0] : null);
+    document.body.dataset.recordsLoaded = String(items.length);
+  } catch (e) {
+    err.textContent = "Cannot list records: " + e.message;
+    err.hidden = false;
+  }
+}
+
+async function uploadRecord(event) {
+  event.preventDefault();
+  hideProblem("upload-error");
+  const input = document.getElementById("r-file");
+  const file = input.files && input.files[0];
+  if (!file) {
+    localProblem("upload-error", "choose a record file first");
+    return;
+  }
+  const name = document.getElementById("r-name").value.trim() || file.name.replace(/\.[^.]*$/, "");
+  const button = document.getElementById("upload");
+  setBusy(button, "upload-busy", true);
+  try {
+    const res = await request("/v1/roughness?name=" + encodeURIComponent(name), {
+      method: "POST",
+      headers: { "Content-Type": "text/csv" },
+      body: file,
+    });
+    showRecord(await res.json());
+    await refreshRecords();
+  } catch (e) {
+    showProblem("upload-error", e);
+  } finally {
+    setBusy(button, "upload-busy", false);
+  }
+}
+
+function recordLabel(id) {
+  const r = rough.records.find((x) => x.id === id);
+  return r ? r.name + " (" + id + ")" : id;
+}
+
+function showCalibration(c) {
+  document.getElementById("cal-view-title").textContent = "Calibration: " + (c.name || c.id);
+  const interval = Array.isArray(c.interval_95_kg_per_n_m) && c.interval_95_kg_per_n_m.length === 2
+    ? " (95 %: " + fmtSci(c.interval_95_kg_per_n_m[0]) + " … " + fmtSci(c.interval_95_kg_per_n_m[1]) + ")"
+    : "";
+  const ratio = typeof c.coefficient_kg_per_n_m === "number" && typeof c.reference_coefficient_kg_per_n_m === "number" &&
+    c.reference_coefficient_kg_per_n_m !== 0
+    ? " — " + (c.coefficient_kg_per_n_m / c.reference_coefficient_kg_per_n_m).toPrecision(3) + " × the reference"
+    : "";
+  const rows = [
+    ["Id", el("code", { class: "id", text: c.id })],
+    ["Before", recordLabel(c.before)],
+    ["After", recordLabel(c.after)],
+    ["Wheel passages between", typeof c.wheel_passages === "number" ? fmtCount(c.wheel_passages) : "–"],
+    ["Mode", c.mode || "–"],
+    ["Seeds", Array.isArray(c.seeds) ? c.seeds.join(", ") : "–"],
+    ["Wear coefficient K", fmtSci(c.coefficient_kg_per_n_m) + " kg/(N·m)" + interval],
+    ["Reference K", fmtSci(c.reference_coefficient_kg_per_n_m) + " kg/(N·m)" + ratio],
+    ["R²", fmtFixed(c.r_squared, 3)],
+    ["RMS residual", fmtFixed(c.rms_residual_db, 2, " dB")],
+  ];
+  document.getElementById("cal-facts").replaceChildren(...rows.flatMap(([k, v]) => [
+    el("dt", { text: k }),
+    el("dd", { "data-fact": k }, [v]),
+  ]));
+  document.getElementById("cal-note").textContent = c.per_train || "";
+  const bands = Array.isArray(c.bands) ? c.bands : [];
+  document.querySelector("#band-table tbody").replaceChildren(...bands.map((b) => el("tr", {}, [
+    el("td", { class: "num", text: String(b.wavelength_m) }),
+    el("td", { class: "num", text: fmtFixed(b.measured_growth_db, 2) }),
+    el("td", { class: "num", text: fmtFixed(b.predicted_growth_db, 2) }),
+    el("td", { class: "num", text: fmtFixed(b.residual_db, 2) }),
+  ])));
+  const view = document.getElementById("cal-view");
+  view.dataset.calibrationId = c.id;
+  view.hidden = false;
+  document.body.dataset.calibrationId = c.id;
+  const chart = (c.links && c.links.chart) || "/v1/calibrations/" + encodeURIComponent(c.id) + "/chart.svg";
+  showChartImage(document.getElementById("cal-chart"), document.getElementById("cal-chart-error"), chart);
+}
+
+function calibrationsUnavailable() {
+  rough.calibrations = false;
+  document.getElementById("cal-form").hidden = true;
+  document.getElementById("cal-unavailable").hidden = false;
+  document.getElementById("cals-card").hidden = true;
+  document.getElementById("cal-view").hidden = true;
+  document.body.dataset.calibrations = "unavailable";
+}
+
+async function openCalibration(id) {
+  try {
+    showCalibration(await getJson("/v1/calibrations/" + encodeURIComponent(id)));
+  } catch (e) {
+    const err = document.getElementById("cals-error");
+    err.textContent = "Cannot load the calibration: " + e.message;
+    err.hidden = false;
+  }
+}
+
+async function deleteCalibration(id) {
+  const err = document.getElementById("cals-error");
+  try {
+    await request("/v1/calibrations/" + encodeURIComponent(id), { method: "DELETE" });
+    const view = document.getElementById("cal-view");
+    if (view.dataset.calibrationId === id) view.hidden = true;
+  } catch (e) {
+    err.textContent = "Delete failed: " + e.message;
+    err.hidden = false;
+  }
+  await refreshCalibrations();
+}
+
+function calibrationRow(c) {
+  const show = el("button", { type: "button", class: "small", text: "Show" });
+  show.addEventListener("click", () => openCalibration(c.id));
+  const remove = el("button", { type: "button", class: "danger small", text: "Delete" });
+  remove.addEventListener("click", () => deleteCalibration(c.id));
+  return el("tr", { "data-calibration-id": c.id }, [
+    el("td", { text: c.name || c.id }),
+    el("td", { class: "num", text: fmtSci(c.coefficient_kg_per_n_m) }),
+    el("td", { class: "num", text: fmtFixed(c.r_squared, 3) }),
+    el("td", { class: "num", text: typeof c.wheel_passages === "number" ? fmtCount(c.wheel_passages) : "–" }),
+    el("td", { class: "muted", text: fmtTime(c.created_at) }),
+    el("td", { class: "row-actions" }, [show, " ", remove]),
+  ]);
+}
+
+async function refreshCalibrations() {
+  if (!rough.calibrations) return;
+  const err = document.getElementById("cals-error");
+  try {
+    const page = await getJson("/v1/calibrations?limit=50");
+    document.querySelector("#cal-table tbody").replaceChildren(...page.items.map(calibrationRow));
+    document.getElementById("cals-empty").hidden = page.items.length > 0;
+    err.hidden = true;
+    document.body.dataset.calibrations = String(page.items.length);
+  } catch (e) {
+    if (e instanceof ApiProblem && e.status === 404) {
+      calibrationsUnavailable();
+      return;
+    }
+    err.textContent = "Cannot list calibrations: " + e.message;
+    err.hidden = false;
+  }
+}
+
+/** The calibration request of the form, or null after showing what is wrong in it. */
+function calibrationRequest() {
+  const before = document.getElementById("c-before").value;
+  const after = document.getElementById("c-after").value;
+  if (!before || !after) {
+    localProblem("cal-error", "choose the record before and the record after");
+    return null;
+  }
+  const body = { before, after, between: { [document.getElementById("c-unit").value]: numberOf("c-between") } };
+  const name = document.getElementById("c-name").value.trim();
+  if (name) body.name = name;
+  const mode = document.getElementById("c-mode").value;
+  if (mode) body.mode = mode;
+  const seeds = document.getElementById("c-seeds").value.trim();
+  if (seeds) {
+    const list = seeds.split(/[\s,]+/).filter((s) => s !== "");
+    if (!list.every((s) => /^-?\d+$/.test(s))) {
+      localProblem("cal-error", "seeds: whole numbers separated by commas");
+      return null;
+    }
+    body.seeds = list.map(Number);
+  }
+  const spec = document.getElementById("c-spec").value.trim();
+  if (spec) {
+    try {
+      body.spec = JSON.parse(spec);
+    } catch (e) {
+      localProblem("cal-error", "job spec: not JSON: " + e.message);
+      return null;
+    }
+  }
+  return body;
+}
+
+async function submitCalibration(event) {
+  event.preventDefault();
+  hideProblem("cal-error");
+  const body = calibrationRequest();
+  if (!body) return;
+  const button = document.getElementById("calibrate");
+  setBusy(button, "cal-busy", true);
+  document.body.dataset.calibrating = "1";
+  try {
+    const res = await request("/v1/calibrations", {
+      method: "POST",
+      headers: { "Content-Type": "application/json" },
+      body: JSON.stringify(body),
+    });
+    showCalibration(await res.json());
+    await refreshCalibrations();
+  } catch (e) {
+    showProblem("cal-error", e);
+    // A 404 may be a record gone, or a service without calibrations: the list tells which.
+    if (e instanceof ApiProblem && e.status === 404) await refreshCalibrations();
+  } finally {
+    setBusy(button, "cal-busy", false);
+    delete document.body.dataset.calibrating;
+  }
+}
+
+function roughnessPage() {
+  const refresh = () => Promise.all([refreshRecords(), refreshCalibrations()]);
+  setupToken(refresh);
+  document.getElementById("upload-form").addEventListener("submit", uploadRecord);
+  document.getElementById("cal-form").addEventListener("submit", submitCalibration);
+  refresh();
+}
+
 document.addEventListener("DOMContentLoaded", () => {
   if (document.body.dataset.page === "jobs") {
     jobsPage();
@@ -661,4 +1149,5 @@ document.addEventListener("DOMContentLoaded", () => {
     setInterval(refreshStudies, 2000);
   } else if (document.body.dataset.page === "job") jobPage();
   else if (document.body.dataset.page === "study") studyPage();
+  else if (document.body.dataset.page === "roughness") roughnessPage();
 });
