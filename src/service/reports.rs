@@ -329,7 +329,7 @@ pub async fn job_receptance(
 }
 
 /// The roughness band levels of `job`'s initial profile over its window, dB re 1 µm (cheap:
-/// no track model is built).
+/// no track model is built; ≈ 0.2 s once per job, then kept in the report cache).
 pub fn initial_levels(state: &AppState, job: &JobRow) -> Result<Arc<Vec<f64>>, ApiError> {
     if let Some(levels) = state.reports.initial.get(&job.id) {
         return Ok(levels);

@@ -260,10 +260,12 @@ impl Page {
     }
 
     fn assert_no_problems(&self) {
-        // A chart refused for load (503, the on-demand pool full while the page asks for its
-        // charts at once) is retried by the page after its Retry-After, so the browser's log
+        // A chart or the limit line refused for load (503, the on-demand pool full while the
+        // page asks for its charts at once) is retried by the page after its Retry-After, so the browser's log
         // of the refusal is not a problem: the chart assertions check that it rendered.
-        self.take_expected(|t| t.contains("status of 503") && t.contains("/charts/"));
+        self.take_expected(|t| {
+            t.contains("status of 503") && (t.contains("/charts/") || t.ends_with("/limit\"))"))
+        });
         let problems = self.problems.lock().expect("lock").clone();
         assert!(problems.is_empty(), "browser errors: {problems:#?}");
     }
@@ -811,12 +813,69 @@ fn roughness_page_in_a_real_browser() {
         ),
         format!("{id} {id}")
     );
+    let mut uploaded = vec![id.clone()];
     if calibrations {
         wait_true(
             tab,
             "document.body.dataset.calibrations === '0' && !document.getElementById('cal-form').hidden",
             "the empty calibration list",
         );
+        // The site 30 days later, then a calibration through the form: its K, its band table
+        // and its chart are the service's, and it joins the list.
+        upload(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/examples/roughness/synthetic-site-after.csv"
+        ));
+        wait_true(
+            tab,
+            &format!(
+                "!!document.body.dataset.recordId && document.body.dataset.recordId !== {}
+                 && document.querySelectorAll('#c-after option[value]').length >= 2",
+                json!(id)
+            ),
+            "the second record",
+        );
+        let after = eval_string(tab, "document.body.dataset.recordId");
+        uploaded.push(after.clone());
+        let traffic = r#"{"traffic": [{"train": "freight", "trains_per_day": 30}, {"train": "regional", "trains_per_day": 50}, {"train": "ice", "trains_per_day": 40}]}"#;
+        tab.evaluate(
+            &format!(
+                "document.getElementById('c-before').value = {};
+                 document.getElementById('c-after').value = {};
+                 document.getElementById('c-between').value = '30';
+                 document.getElementById('c-unit').value = 'days';
+                 document.getElementById('c-spec').value = {};
+                 document.getElementById('cal-form').requestSubmit(); 'ok'",
+                json!(id),
+                json!(after),
+                json!(traffic)
+            ),
+            false,
+        )
+        .expect("calibrate");
+        wait_true(
+            tab,
+            "!!document.body.dataset.calibrationId
+             && document.getElementById('cal-chart').naturalWidth > 0
+             && document.querySelectorAll('#band-table tbody tr').length === 7
+             && document.body.dataset.calibrations === '1'",
+            "the calibration with its chart, its bands and its row",
+        );
+        let cal = eval_string(tab, "document.body.dataset.calibrationId");
+        let (s, _, body) = app.get(&format!("/v1/calibrations/{cal}"));
+        assert_eq!(s, 200, "{body}");
+        let fit: Value = serde_json::from_str(&body).expect("json");
+        assert_eq!(fit["before"], json!(id));
+        assert_eq!(fit["after"], json!(after));
+        assert_eq!(fit["wheel_passages"], 30.0 * 4680.0);
+        let first_band = eval_string(
+            tab,
+            "document.querySelector('#band-table tbody tr td:nth-child(2)').textContent",
+        );
+        let measured = fit["bands"][0]["measured_growth_db"]
+            .as_f64()
+            .expect("band");
+        assert_eq!(first_band, format!("{measured:.2}"));
     } else {
         wait_true(
             tab,
@@ -871,17 +930,31 @@ fn roughness_page_in_a_real_browser() {
     assert!(refused >= 1, "the refused upload was seen");
     let (_, _, list) = app.get("/v1/roughness");
     let list: Value = serde_json::from_str(&list).expect("json");
-    assert_eq!(list["items"].as_array().map(Vec::len), Some(1), "{list}");
+    assert_eq!(
+        list["items"].as_array().map(Vec::len),
+        Some(uploaded.len()),
+        "{list}"
+    );
 
-    // Deleting the record from its row empties the list and closes its view.
-    tab.evaluate(
-        &format!(
-            "document.querySelector('#record-table tr[data-record-id={}] button.danger').click(); 'ok'",
-            json!(id)
-        ),
-        false,
-    )
-    .expect("delete");
+    // Deleting the records from their rows empties the list and closes the view.
+    for (k, rid) in uploaded.iter().enumerate() {
+        tab.evaluate(
+            &format!(
+                "document.querySelector('#record-table tr[data-record-id={}] button.danger').click(); 'ok'",
+                json!(rid)
+            ),
+            false,
+        )
+        .expect("delete");
+        wait_true(
+            tab,
+            &format!(
+                "document.body.dataset.recordsLoaded === '{}'",
+                uploaded.len() - k - 1
+            ),
+            "the row gone after its delete",
+        );
+    }
     wait_true(
         tab,
         "document.body.dataset.recordsLoaded === '0' && document.getElementById('record-view').hidden",

@@ -336,8 +336,6 @@ pub fn receptance_figure(r: &TrackReceptance) -> Figure {
     )
 }
 
-/// The initial band levels of job `id` (synthesised from its spec once, then kept in the
-/// service's report cache as JSON, as the receptance is).
 /// Decay rate per band of the job's track: the model's stiffness-proportional rail damping and
 /// a constant loss factor of 0.02 (what measurements assume; they part above ≈ 2 kHz).
 pub fn decay_figure(model: &DecayReport, constant: &DecayReport) -> Figure {

@@ -10,9 +10,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::Serialize;
 
-use crate::engine::evolution::initial_levels_db;
 use crate::engine::limit::{DB_PER_NEPER, IterationLevels, LimitCrossing, crossing};
-use crate::engine::spec::parse_spec;
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::JobIdPath;
@@ -40,9 +38,7 @@ async fn show(
     JobIdPath(id): JobIdPath,
 ) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;
-    let scenario = parse_spec(&job.spec_json)
-        .and_then(|s| s.validate())
-        .map_err(|e| ApiError::Internal(format!("stored spec of job {id}: {e}")))?;
+    let scenario = crate::service::reports::stored_scenario(&job)?;
     let mut stored = Vec::new();
     let mut after = 0;
     loop {
@@ -57,36 +53,27 @@ async fn show(
         }
     }
     let per_day = scenario.wheel_passages_per_day;
-    let crossing = state
-        .admission
-        .run(move |_| {
-            let initial = initial_levels_db(&scenario)?;
-            let iterations: Vec<IterationLevels> = stored
+    let initial = crate::service::reports::initial_levels(&state, &job)?;
+    let iterations: Vec<IterationLevels> = stored
+        .iter()
+        .map(|it| IterationLevels {
+            cumulative_passes: it.cumulative_passes,
+            growth_per_pass: it
+                .roughness_level_db
                 .iter()
-                .map(|it| IterationLevels {
-                    cumulative_passes: it.cumulative_passes,
-                    growth_per_pass: it
-                        .roughness_level_db
-                        .iter()
-                        .zip(&initial)
-                        .map(|(l, l0)| {
-                            if it.cumulative_passes > 0.0 {
-                                (l - l0) / (DB_PER_NEPER * it.cumulative_passes)
-                            } else {
-                                0.0
-                            }
-                        })
-                        .collect(),
-                    roughness_db: it.roughness_level_db.clone(),
+                .zip(initial.iter())
+                .map(|(l, l0)| {
+                    if it.cumulative_passes > 0.0 {
+                        (l - l0) / (DB_PER_NEPER * it.cumulative_passes)
+                    } else {
+                        0.0
+                    }
                 })
-                .collect();
-            Ok::<_, crate::engine::evolution::EngineError>((
-                iterations.len(),
-                crossing(&initial, &iterations, per_day),
-            ))
+                .collect(),
+            roughness_db: it.roughness_level_db.clone(),
         })
-        .await?
-        .map_err(|e| ApiError::Internal(format!("initial roughness of job {id}: {e}")))?;
+        .collect();
+    let crossing = (iterations.len(), crossing(&initial, &iterations, per_day));
     Ok(axum::Json(LimitView {
         job_id: id,
         iterations_stored: crossing.0,
