@@ -26,7 +26,7 @@ fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
     };
     spec.initial_roughness.seed = seed;
     // The default traffic is the paper's mix; the report's MIX must be the same.
-    let shares: Vec<f64> = spec.traffic.iter().map(|t| t.share).collect();
+    let shares: Vec<f64> = spec.traffic.iter().filter_map(|t| t.share).collect();
     assert_eq!(shares, MIX.iter().map(|m| m.1).collect::<Vec<_>>());
     let engine = Engine::new(spec.validate().expect("spec")).expect("engine");
     let (job, _) = engine.step(&engine.initial_state(), 2).expect("step");

@@ -50,6 +50,27 @@ async fn bad_submissions_are_problems_and_write_nothing() {
             r#"{"traffic": [{"train": "tram", "share": 1}]}"#,
             "traffic[0].train",
         ),
+        (r#"{"traffic": [{"train": "freight"}]}"#, "traffic[0].share"),
+        (
+            r#"{"traffic": [{"train": "freight", "trains_per_day": 10}, {"train": "ice", "share": 0.5}]}"#,
+            "traffic[1].trains_per_day",
+        ),
+        (
+            r#"{"traffic": [{"train": "freight", "trains_per_day": 10, "share": 0.5}, {"train": "ice", "trains_per_day": 10}]}"#,
+            "traffic[0].share",
+        ),
+        (
+            r#"{"traffic": [{"train": "freight", "trains_per_day": -1}]}"#,
+            "traffic[0].trains_per_day",
+        ),
+        (
+            r#"{"traffic": [{"train": "freight", "trains_per_day": 5, "axles_per_train": 0}]}"#,
+            "traffic[0].axles_per_train",
+        ),
+        (
+            r#"{"traffic": [{"train": {"speed_m_s": 30, "unsprung_mass_kg": 500, "static_load_n": 1e5, "wheel_spacing_m": 2}, "trains_per_day": 5}]}"#,
+            "traffic[0].axles_per_train",
+        ),
         (r#"{"track": {"padz": "soft"}}"#, "track.padz"),
         (r#"{"bogus": 1}"#, "bogus"),
         (r#"{"wear": {"friction": 5}}"#, "wear.friction"),
