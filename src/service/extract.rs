@@ -96,6 +96,45 @@ impl Page {
     }
 }
 
+/// The query of a plain list route: `limit` and `cursor` ([`Page::parse`]).
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PageQuery {
+    /// Items per page.
+    pub limit: Option<u32>,
+    /// The `next_cursor` of the previous page.
+    pub cursor: Option<String>,
+}
+
+impl PageQuery {
+    /// The page asked for (`default` items unless asked, at most `max`).
+    pub fn page(&self, default: u32, max: u32) -> Result<Page, ApiError> {
+        Page::parse(self.limit, self.cursor.as_deref(), default, max)
+    }
+}
+
+/// One page of a list: its items and the cursor of the next page (`null` on the last).
+#[derive(Debug, serde::Serialize)]
+pub struct Listed<T> {
+    /// The items, newest first.
+    pub items: Vec<T>,
+    /// Pass as `cursor` for the next page.
+    pub next_cursor: Option<String>,
+}
+
+/// The same rows as a page: `view` of each row, the next cursor from `position`.
+pub fn listed<R, T, E>(
+    page: &Page,
+    rows: &[R],
+    position: impl Fn(&R) -> i64,
+    view: impl Fn(&R) -> Result<T, E>,
+) -> Result<Listed<T>, E> {
+    Ok(Listed {
+        next_cursor: page.next_cursor(rows, position),
+        items: rows.iter().map(view).collect::<Result<_, _>>()?,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

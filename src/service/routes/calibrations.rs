@@ -25,7 +25,7 @@ use crate::physics::bands::nominal_centres_m;
 use crate::physics::measured::ProcessingParams;
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiPath, ApiQuery, Page};
+use crate::service::extract::{ApiPath, ApiQuery, PageQuery, listed};
 use crate::service::store::{CalibrationRow, JobId, NewCalibration, StoreError, rfc3339};
 
 /// Routes that compute (the POST): behind the per-client rate limit.
@@ -330,31 +330,16 @@ fn calibration_id(raw: &str) -> Result<JobId, ApiError> {
         .map_err(|_| ApiError::NotFound(format!("calibration {raw}")))
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ListQuery {
-    limit: Option<u32>,
-    cursor: Option<String>,
-}
-
-#[derive(Serialize)]
-struct CalibrationPage {
-    items: Vec<CalibrationView>,
-    next_cursor: Option<String>,
-}
-
 async fn list(
     State(state): State<AppState>,
-    ApiQuery(q): ApiQuery<ListQuery>,
+    ApiQuery(q): ApiQuery<PageQuery>,
 ) -> Result<Response, ApiError> {
-    let page = Page::parse(q.limit, q.cursor.as_deref(), 20, 100)?;
+    let page = q.page(20, 100)?;
     let rows = state
         .store
         .list_calibrations(page.cursor, page.limit)
         .await?;
-    let next_cursor = page.next_cursor(&rows, |r| r.seq);
-    let items = rows.iter().map(view).collect::<Result<_, _>>()?;
-    Ok(axum::Json(CalibrationPage { items, next_cursor }).into_response())
+    Ok(axum::Json(listed(&page, &rows, |r| r.seq, view)?).into_response())
 }
 
 async fn show(
@@ -428,15 +413,7 @@ async fn chart(
     let (_, fit) = parts(&row)?;
     let svg = render_svg(&figure(&row.name, &fit), &nominal_centres_m(), 640, 420)
         .map_err(|e| ApiError::Internal(format!("chart of calibration {id}: {e}")))?;
-    Ok((
-        StatusCode::OK,
-        [(
-            header::CONTENT_TYPE,
-            HeaderValue::from_static("image/svg+xml"),
-        )],
-        svg,
-    )
-        .into_response())
+    Ok(super::svg(svg))
 }
 
 /// Fills in `wear_calibration.coefficient_kg_per_n_m` and `wear.coefficient` of `spec` from

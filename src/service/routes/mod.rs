@@ -19,6 +19,19 @@ pub mod roughness;
 pub mod spectra;
 pub mod studies;
 
+/// An SVG chart as the answer (`image/svg+xml`).
+pub fn svg(body: String) -> axum::response::Response {
+    use axum::response::IntoResponse;
+    (
+        [(
+            axum::http::header::CONTENT_TYPE,
+            axum::http::HeaderValue::from_static("image/svg+xml"),
+        )],
+        body,
+    )
+        .into_response()
+}
+
 /// Every API route (without the service-wide middleware). The costly ones — those that
 /// compute on request: receptance, decay, charts, study results, calibrations, a job's
 /// limit crossing — are behind the per-client

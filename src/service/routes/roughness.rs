@@ -27,7 +27,7 @@ use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::measured::ProcessingParams;
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiPath, ApiQuery, Page};
+use crate::service::extract::{ApiPath, ApiQuery, PageQuery, listed};
 use crate::service::store::{JobId, NewRoughness, RoughnessRow, StoreError, rfc3339};
 
 /// Body limit of `POST /v1/roughness`, bytes: twice the record limit, so that a record a
@@ -218,31 +218,14 @@ async fn submit(
     Ok(r)
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ListQuery {
-    limit: Option<u32>,
-    cursor: Option<String>,
-}
-
-#[derive(Serialize)]
-struct RecordPage {
-    items: Vec<RecordView>,
-    next_cursor: Option<String>,
-}
-
 async fn list(
     State(state): State<AppState>,
-    ApiQuery(q): ApiQuery<ListQuery>,
+    ApiQuery(q): ApiQuery<PageQuery>,
 ) -> Result<Response, ApiError> {
-    let page = Page::parse(q.limit, q.cursor.as_deref(), 20, 100)?;
+    let page = q.page(20, 100)?;
     let rows = state.store.list_roughness(page.cursor, page.limit).await?;
-    let next_cursor = page.next_cursor(&rows, |r| r.seq);
-    let items = rows
-        .iter()
-        .map(|r| view(r, false))
-        .collect::<Result<_, _>>()?;
-    Ok(json(StatusCode::OK, &RecordPage { items, next_cursor }))
+    let body = listed(&page, &rows, |r| r.seq, |r| view(r, false))?;
+    Ok(json(StatusCode::OK, &body))
 }
 
 #[derive(Debug, Deserialize, Default, Clone, Copy, PartialEq, Eq)]
@@ -350,15 +333,7 @@ async fn chart(
     let fig = record_figure(&row.name, &rep.spectrum.level_db);
     let svg = render_svg(&fig, &nominal_centres_m(), 640, 420)
         .map_err(|e| ApiError::Internal(format!("chart of record {id}: {e}")))?;
-    Ok((
-        StatusCode::OK,
-        [(
-            header::CONTENT_TYPE,
-            HeaderValue::from_static("image/svg+xml"),
-        )],
-        svg,
-    )
-        .into_response())
+    Ok(super::svg(svg))
 }
 
 async fn remove(

@@ -26,7 +26,7 @@ use crate::engine::study::{Expanded, parse_study};
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::events::{Woken, wait_for_change};
-use crate::service::extract::{ApiQuery, JobIdPath, Page};
+use crate::service::extract::{ApiQuery, JobIdPath, Listed, PageQuery};
 use crate::service::store::{
     JobId, JobStatus, NewJob, NewStudy, NewStudyRun, StudyInserted, StudyRow, StudyRunRow, rfc3339,
 };
@@ -291,24 +291,11 @@ async fn submit(
     Ok(resp)
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ListQuery {
-    limit: Option<u32>,
-    cursor: Option<String>,
-}
-
-#[derive(Serialize)]
-struct StudyPage {
-    items: Vec<StudyView>,
-    next_cursor: Option<String>,
-}
-
 async fn list(
     State(state): State<AppState>,
-    ApiQuery(q): ApiQuery<ListQuery>,
+    ApiQuery(q): ApiQuery<PageQuery>,
 ) -> Result<Response, ApiError> {
-    let page = Page::parse(q.limit, q.cursor.as_deref(), 20, 100)?;
+    let page = q.page(20, 100)?;
     let rows = state.store.list_studies(page.cursor, page.limit).await?;
     let next_cursor = page.next_cursor(&rows, |r| r.seq);
     let mut items = Vec::with_capacity(rows.len());
@@ -316,7 +303,7 @@ async fn list(
         let runs = state.store.study_runs(&row.id).await?;
         items.push(view(row, &runs, false)?);
     }
-    Ok(json(StatusCode::OK, &StudyPage { items, next_cursor }))
+    Ok(json(StatusCode::OK, &Listed { items, next_cursor }))
 }
 
 async fn show(
