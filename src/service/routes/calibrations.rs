@@ -283,7 +283,12 @@ async fn submit(
                 ));
             }
         },
-        (None, None) => unreachable!("checked by parse_request"),
+        (None, None) => {
+            return Err(field_error(
+                "between",
+                "give exactly one of wheel_passages and days",
+            ));
+        }
     };
     let input = CalibrationInput {
         spec: scenario.spec,
