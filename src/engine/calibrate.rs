@@ -258,9 +258,7 @@ fn analysis_range(
     rail_samples: usize,
     p: &ProcessingParams,
 ) -> Result<Range<usize>, CalibrationError> {
-    let half = (crate::physics::measured::GAUSS_HALF_WIDTH_CUTOFFS * p.pre_filter.cutoff_m
-        / PROFILE_DX_M)
-        .ceil() as usize;
+    let half = p.pre_filter.end_zone_samples(PROFILE_DX_M) as usize;
     if window.start < half || window.end + half > rail_samples {
         return Err(invalid(
             "spec.window",

@@ -367,6 +367,14 @@ fn median(v: &mut [f64]) -> f64 {
     }
 }
 
+impl PreFilterParams {
+    /// Samples the pre-filter drops at each end of a record sampled every `dx_m`:
+    /// H = ⌈0.75 λc / dx⌉ ([`high_pass`]).
+    pub fn end_zone_samples(&self, dx_m: f64) -> f64 {
+        (GAUSS_HALF_WIDTH_CUTOFFS * self.cutoff_m / dx_m).ceil()
+    }
+}
+
 /// Half-width of the truncated Gaussian weighting function, in cut-off wavelengths: at
 /// |x| = 0.75 λc the weight is exp(−π (0.75/α)²) = 3.3e-4 of its peak (α = √(ln 2/π)).
 pub const GAUSS_HALF_WIDTH_CUTOFFS: f64 = 0.75;
@@ -386,7 +394,7 @@ pub fn high_pass(heights_m: &[f64], dx_m: f64, p: &PreFilterParams) -> (Vec<f64>
     if !dx_m.is_finite() || dx_m <= 0.0 || !p.cutoff_m.is_finite() || p.cutoff_m <= 0.0 {
         return (Vec::new(), 0);
     }
-    let half_f = (GAUSS_HALF_WIDTH_CUTOFFS * p.cutoff_m / dx_m).ceil();
+    let half_f = p.end_zone_samples(dx_m);
     if !half_f.is_finite() || half_f >= n as f64 {
         return (Vec::new(), 0);
     }

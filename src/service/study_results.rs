@@ -88,14 +88,7 @@ fn outcome(run: &StudyRunRow, rows: Vec<SpectraRow>) -> Result<RunOutcome, ApiEr
         seed: run.seed,
         problem,
         initial_db,
-        iterations: rows
-            .into_iter()
-            .map(|r| IterationLevels {
-                cumulative_passes: r.cumulative_passes,
-                roughness_db: r.roughness_db,
-                growth_per_pass: r.growth_per_pass,
-            })
-            .collect(),
+        iterations: rows.into_iter().map(IterationLevels::from).collect(),
         force_leading_db,
     })
 }

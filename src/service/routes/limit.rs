@@ -1,7 +1,7 @@
 //! `GET /v1/jobs/{id}/limit`: when the job's rail reaches the ISO 3095 / TSI roughness limit
 //! ([`crate::engine::limit`]) — wheel passages, and days where the job's traffic gives
 //! trains per day: the grinding interval of the site. Computed on request from the stored
-//! iterations and the job's initial roughness (on the admission-controlled pool); while no
+//! spectra (levels and growth rates of every iteration) and the job's initial roughness (on the admission-controlled pool); while no
 //! band has reached the limit it is extrapolated at the last growth rates and says so.
 
 use axum::Router;
@@ -10,7 +10,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::Serialize;
 
-use crate::engine::limit::{DB_PER_NEPER, IterationLevels, LimitCrossing, crossing};
+use crate::engine::limit::{IterationLevels, LimitCrossing, crossing};
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::JobIdPath;
@@ -30,48 +30,19 @@ struct LimitView {
     crossing: LimitCrossing,
 }
 
-/// Largest page of iterations read at once.
-const PAGE: u32 = 1000;
-
 async fn show(
     State(state): State<AppState>,
     JobIdPath(id): JobIdPath,
 ) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;
-    let scenario = crate::service::reports::stored_scenario(&job)?;
-    let mut stored = Vec::new();
-    let mut after = 0;
-    loop {
-        let page = state.store.list_iterations(&id, after, PAGE).await?;
-        let done = page.len() < PAGE as usize;
-        if let Some(last) = page.last() {
-            after = last.iteration;
-        }
-        stored.extend(page);
-        if done {
-            break;
-        }
-    }
-    let per_day = scenario.wheel_passages_per_day;
+    let per_day = crate::service::reports::stored_scenario(&job)?.wheel_passages_per_day;
     let initial = crate::service::reports::initial_levels(&state, &job)?;
-    let iterations: Vec<IterationLevels> = stored
-        .iter()
-        .map(|it| IterationLevels {
-            cumulative_passes: it.cumulative_passes,
-            growth_per_pass: it
-                .roughness_level_db
-                .iter()
-                .zip(initial.iter())
-                .map(|(l, l0)| {
-                    if it.cumulative_passes > 0.0 {
-                        (l - l0) / (DB_PER_NEPER * it.cumulative_passes)
-                    } else {
-                        0.0
-                    }
-                })
-                .collect(),
-            roughness_db: it.roughness_level_db.clone(),
-        })
+    let iterations: Vec<IterationLevels> = state
+        .store
+        .spectra(&id)
+        .await?
+        .into_iter()
+        .map(IterationLevels::from)
         .collect();
     let crossing = (iterations.len(), crossing(&initial, &iterations, per_day));
     Ok(axum::Json(LimitView {

@@ -378,6 +378,17 @@ pub struct SpectraRow {
     pub force_db: Vec<f64>,
 }
 
+impl From<SpectraRow> for crate::engine::limit::IterationLevels {
+    /// What the metrics and the limit crossing need of a stored iteration.
+    fn from(r: SpectraRow) -> Self {
+        Self {
+            cumulative_passes: r.cumulative_passes,
+            roughness_db: r.roughness_db,
+            growth_per_pass: r.growth_per_pass,
+        }
+    }
+}
+
 impl SpectraRow {
     /// The force band levels of train `train`'s `wheel`, if stored.
     pub fn force(&self, train: usize, wheel: Wheel) -> Option<&[f64]> {
