@@ -1,7 +1,7 @@
 //! Track decay rate (EN 15461 summation) against independent truth: convergence in track
 //! length and band quadrature, the infinite track of the Green's-function route, the free-rail
 //! wavenumber for the rail damping models, and the damper trends. Release mode
-//! (`cargo test --release --test decay`).
+//! (`cargo test --release --test physics decay`).
 
 use railwear::engine::decay::{
     DEFAULT_DECAY_BAYS, DEFAULT_DECAY_ELEMENTS_PER_BAY, DecayOptions, MIN_DECAY_BAYS,
