@@ -1584,7 +1584,7 @@ components:
     Job:
       type: object
       required: [id, name, status, progress, attempts, max_attempts, cancel_requested, error,
-                 created_at, updated_at, started_at, finished_at, links]
+                 created_at, updated_at, started_at, finished_at, study_id, links]
       properties:
         id: { type: string }
         name: { type: string }
@@ -1598,6 +1598,12 @@ components:
         updated_at: { type: string, format: date-time }
         started_at: { type: [string, 'null'], format: date-time }
         finished_at: { type: [string, 'null'], format: date-time }
+        study_id:
+          type: [string, 'null']
+          format: uuid
+          description: |
+            The study this job is a run of; `null` for a job submitted alone. A study's job is
+            cancelled and deleted with its study (`DELETE /v1/jobs/{id}` is a 409).
         links:
           type: object
           required: [self, iterations, events, spectra, profile]
@@ -1607,6 +1613,7 @@ components:
             events: { type: string }
             spectra: { type: string }
             profile: { type: string }
+            study: { type: string, description: "The study's URL (runs of a study only)." }
         spec:
           type: object
           description: The normalised spec (defaults filled in); in single-job responses only.

@@ -12,7 +12,7 @@
 
 use std::time::Instant;
 
-use railwear::service::config::ServeArgs;
+use railwear::service::config::DatabaseArgs;
 use railwear::service::store::{NewJob, Store};
 
 /// Queued jobs before the claims.
@@ -69,7 +69,7 @@ async fn measure(name: &str, store: &Store) -> Result<(), Box<dyn std::error::Er
 async fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = tempfile::tempdir()?;
     let path = dir.path().join("claims.db");
-    let sqlite = Store::open(&ServeArgs::with_db(path.display().to_string())).await?;
+    let sqlite = Store::open(&DatabaseArgs::at(path.display().to_string())).await?;
     measure("sqlite", &sqlite).await?;
     sqlite.close().await;
 
@@ -86,7 +86,7 @@ async fn main() -> Result<(), Box<dyn std::error::Error>> {
             Some((base, _)) => format!("{base}/{name}"),
             None => return Err("RAILWEAR_BENCH_DATABASE_URL has no database part".into()),
         };
-        let pg = Store::open(&ServeArgs::with_db(url)).await?;
+        let pg = Store::open(&DatabaseArgs::at(url)).await?;
         measure("postgres", &pg).await?;
         pg.close().await;
         sqlx::query(sqlx::AssertSqlSafe(format!(

@@ -81,8 +81,10 @@ impl AppState {
                 config.admission.rate_limit_per_minute,
             )),
             auth: Arc::new(Auth::from_config(&config)),
-            contexts: Arc::new(ContextCache::new(config.track_cache_entries as usize)),
-            reports: Arc::new(Reports::new(config.report_cache_entries as usize)),
+            contexts: Arc::new(ContextCache::new(
+                config.caches.track_cache_entries as usize,
+            )),
+            reports: Arc::new(Reports::new(config.caches.report_cache_entries as usize)),
             config: Arc::new(config),
             shutdown,
             workers_alive: Arc::new(AtomicUsize::new(0)),
@@ -95,8 +97,8 @@ impl AppState {
 /// the body limit and the problem+json catch-all. `GET /metrics` is here unless
 /// `--metrics-bind` moves it to [`metrics_router`].
 pub fn router(state: AppState) -> Router {
-    let timeout = Duration::from_secs(state.config.request_timeout_secs.max(1));
-    let limit = state.config.body_limit;
+    let timeout = Duration::from_secs(state.config.api.request_timeout_secs.max(1));
+    let limit = state.config.api.body_limit;
     let metrics_here = state.config.metrics_bind.is_none();
     let mut app = Router::new();
     if metrics_here {

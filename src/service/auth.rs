@@ -62,10 +62,11 @@ impl Auth {
     pub fn from_config(cfg: &ServeArgs) -> Self {
         Self {
             digest: cfg
+                .api
                 .api_token
                 .as_ref()
                 .map(|t| sha256(t.expose().as_bytes())),
-            protect_reads: cfg.protect_reads,
+            protect_reads: cfg.api.protect_reads,
         }
     }
 
@@ -139,8 +140,8 @@ mod tests {
 
     fn auth(token: Option<&str>, protect_reads: bool) -> Auth {
         let mut cfg = ServeArgs::with_db("x");
-        cfg.api_token = token.map(ApiToken::new);
-        cfg.protect_reads = protect_reads;
+        cfg.api.api_token = token.map(ApiToken::new);
+        cfg.api.protect_reads = protect_reads;
         Auth::from_config(&cfg)
     }
 
@@ -217,7 +218,7 @@ mod tests {
         let a = auth(Some("do-not-print-me"), true);
         assert!(!format!("{a:?}").contains("do-not-print-me"));
         let mut cfg = ServeArgs::with_db("x");
-        cfg.api_token = Some(ApiToken::new("do-not-print-me"));
+        cfg.api.api_token = Some(ApiToken::new("do-not-print-me"));
         assert!(!format!("{cfg:?}").contains("do-not-print-me"));
     }
 }

@@ -48,47 +48,31 @@ pub enum LogFormat {
 #[error("{0}")]
 pub struct ConfigError(pub String);
 
-/// `railwear serve`: the HTTP job service (REST API under /v1, live progress) on an SQLite
-/// file or a PostgreSQL database shared with other processes.
-#[derive(clap::Args, Debug, Clone)]
-pub struct ServeArgs {
-    /// The store: an SQLite URL or path (the default; created if missing) or a PostgreSQL URL
-    /// `postgres://USER:PASSWORD@HOST:PORT/DB` shared by any number of `serve` and `worker`
-    /// processes. The backend's migrations run at start-up.
-    #[arg(long, env = "RAILWEAR_DB", default_value = "sqlite://railwear.db")]
-    pub db: String,
-    /// Address to listen on.
-    #[arg(long, env = "RAILWEAR_BIND", default_value = "127.0.0.1:8080")]
-    pub bind: SocketAddr,
-    /// Jobs computed at once by this process (0 to 64; 0: an API-only node, the jobs are
-    /// computed by `railwear worker` processes on the same PostgreSQL database); also the
-    /// bound on blocking CPU threads (at least one, for receptance and decay requests).
-    #[arg(long, env = "RAILWEAR_WORKERS", default_value_t = 1,
-          value_parser = clap::value_parser!(u32).range(0..=64))]
-    pub workers: u32,
-    /// Lease of a running job, s: renewed by a heartbeat every third of it; a job whose
-    /// lease expired (its worker died) is re-queued by the reaper (1 to 3600).
-    #[arg(long, env = "RAILWEAR_LEASE_SECS", default_value_t = 30,
-          value_parser = clap::value_parser!(u64).range(1..=3600))]
-    pub lease_secs: u64,
-    /// Attempts (claims) a job may use before it is failed (1 to 100).
-    #[arg(long, env = "RAILWEAR_MAX_ATTEMPTS", default_value_t = 5,
-          value_parser = clap::value_parser!(u32).range(1..=100))]
-    pub max_attempts: u32,
-    /// Finished jobs (succeeded, failed, cancelled) are deleted this many hours after they
-    /// finished; 0 keeps them forever.
-    #[arg(long, env = "RAILWEAR_RETENTION_HOURS", default_value_t = 168)]
-    pub retention_hours: u64,
-    /// On SIGTERM or Ctrl-C: seconds to let running iterations finish before exiting anyway
-    /// (an unfinished job is then recovered through its lease on the next start).
-    #[arg(long, env = "RAILWEAR_GRACE_SECS", default_value_t = 10)]
-    pub grace_secs: u64,
-    /// Largest accepted request body, bytes.
-    #[arg(long, env = "RAILWEAR_BODY_LIMIT", default_value_t = 256 * 1024)]
-    pub body_limit: usize,
-    /// Time limit of one request until its response starts, s (SSE streams then run on).
-    #[arg(long, env = "RAILWEAR_REQUEST_TIMEOUT_SECS", default_value_t = 30)]
-    pub request_timeout_secs: u64,
+/// Every flag's default, read from its clap attribute (one source of truth; the environment
+/// is not consulted): the defaults of `--help`.
+pub fn defaults<T: clap::Args + clap::FromArgMatches>() -> T {
+    let cmd = T::augment_args(clap::Command::new("defaults")).mut_args(|a| a.env(None::<&str>));
+    let matches = cmd
+        .try_get_matches_from(["defaults"])
+        .expect("every flag of a settings group has a default");
+    T::from_arg_matches(&matches).expect("the defaults parse")
+}
+
+/// The database URL of `serve` when `--db` is not given: an SQLite file in the working
+/// directory.
+pub const DEFAULT_DB: &str = "sqlite://railwear.db";
+
+/// Where the store lives and how this process connects to it (`serve` and `worker`); the
+/// store opens from this group alone.
+#[derive(clap::Args, Debug, Clone, PartialEq, Eq)]
+#[command(next_help_heading = "Database")]
+pub struct DatabaseArgs {
+    /// The store: an SQLite URL or path (`serve`'s default `sqlite://railwear.db`, created if
+    /// missing) or a PostgreSQL URL `postgres://USER:PASSWORD@HOST:PORT/DB` shared by any
+    /// number of `serve` and `worker` processes (a worker needs one). The backend's
+    /// migrations run at start-up.
+    #[arg(id = "db", long = "db", env = "RAILWEAR_DB", value_name = "URL")]
+    pub url: Option<String>,
     /// SQLite: read connections of the read pool (1 to 64); writes use one connection.
     #[arg(long, env = "RAILWEAR_READ_CONNECTIONS", default_value_t = 4,
           value_parser = clap::value_parser!(u32).range(1..=64))]
@@ -101,16 +85,97 @@ pub struct ServeArgs {
     /// SQLite busy timeout, ms.
     #[arg(long, env = "RAILWEAR_BUSY_TIMEOUT_MS", default_value_t = 5000)]
     pub busy_timeout_ms: u64,
+}
+
+impl DatabaseArgs {
+    /// The defaults with the database `url`.
+    pub fn at(url: impl Into<String>) -> Self {
+        Self {
+            url: Some(url.into()),
+            ..defaults()
+        }
+    }
+
+    /// The URL (`--db`, or [`DEFAULT_DB`]).
+    pub fn url(&self) -> &str {
+        self.url.as_deref().unwrap_or(DEFAULT_DB)
+    }
+}
+
+/// The queue's timing (`serve` and `worker`; use one set of values for every process on a
+/// database).
+#[derive(clap::Args, Debug, Clone, PartialEq, Eq)]
+#[command(next_help_heading = "Queue")]
+pub struct QueueArgs {
+    /// Lease of a running job, s: renewed by a heartbeat every third of it; a job whose
+    /// lease expired (its worker died) is re-queued by the reaper (1 to 3600).
+    #[arg(long, env = "RAILWEAR_LEASE_SECS", default_value_t = 30,
+          value_parser = clap::value_parser!(u64).range(1..=3600))]
+    pub lease_secs: u64,
+    /// Finished jobs (succeeded, failed, cancelled) are deleted this many hours after they
+    /// finished by this process's reaper; 0 keeps them forever.
+    #[arg(long, env = "RAILWEAR_RETENTION_HOURS", default_value_t = 168)]
+    pub retention_hours: u64,
+    /// On SIGTERM or Ctrl-C: seconds to let running iterations finish (and hand the jobs
+    /// back) before exiting anyway (an unfinished job is then recovered through its lease).
+    #[arg(long, env = "RAILWEAR_GRACE_SECS", default_value_t = 10)]
+    pub grace_secs: u64,
     /// Idle poll interval of a worker with nothing to claim, ms (new jobs wake it at once).
     #[arg(long, env = "RAILWEAR_POLL_MS", default_value_t = 1000)]
     pub poll_ms: u64,
+}
+
+impl QueueArgs {
+    /// The lease duration, ms.
+    pub fn lease_ms(&self) -> i64 {
+        (self.lease_secs.saturating_mul(1000)).min(i64::MAX as u64) as i64
+    }
+}
+
+/// In-memory caches (`serve` and `worker`).
+#[derive(clap::Args, Debug, Clone, PartialEq, Eq)]
+#[command(next_help_heading = "Caches")]
+pub struct CacheArgs {
+    /// Track contexts (FE model + modal basis, 5–40 MB each) kept in memory, shared by jobs
+    /// and receptance requests on the same track (1 to 1024).
+    #[arg(long, env = "RAILWEAR_TRACK_CACHE_ENTRIES", default_value_t = 16,
+          value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub track_cache_entries: u32,
+    /// Computed reports (receptance curves, initial spectra, study results) kept in memory
+    /// (1 to 100000).
+    #[arg(long, env = "RAILWEAR_REPORT_CACHE_ENTRIES", default_value_t = 256,
+          value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub report_cache_entries: u32,
+}
+
+/// Logging (`serve` and `worker`).
+#[derive(clap::Args, Debug, Clone, PartialEq, Eq)]
+#[command(next_help_heading = "Logging")]
+pub struct LogArgs {
     /// Log filter (tracing `EnvFilter` syntax), e.g. `info,railwear=debug`.
-    #[arg(long, env = "RAILWEAR_LOG", default_value = "info")]
-    pub log: String,
+    #[arg(long = "log", env = "RAILWEAR_LOG", default_value = "info")]
+    pub filter: String,
     /// Log line format on stderr: `text` or `json` (one object per line, with the job and
     /// iteration span fields).
-    #[arg(long, env = "RAILWEAR_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
-    pub log_format: LogFormat,
+    #[arg(long = "log-format", env = "RAILWEAR_LOG_FORMAT", value_enum,
+          default_value_t = LogFormat::Text)]
+    pub format: LogFormat,
+}
+
+/// The HTTP API of `serve`: listener, request limits, authentication and what submissions
+/// may ask for.
+#[derive(clap::Args, Debug, Clone)]
+#[command(next_help_heading = "API")]
+pub struct ApiArgs {
+    /// Address to listen on.
+    #[arg(long, env = "RAILWEAR_BIND", default_value = "127.0.0.1:8080")]
+    pub bind: SocketAddr,
+    /// Largest accepted request body, bytes.
+    #[arg(long, env = "RAILWEAR_BODY_LIMIT", default_value_t = 256 * 1024)]
+    pub body_limit: usize,
+    /// Time limit of one request until its response starts, s (SSE streams then run on).
+    #[arg(long, env = "RAILWEAR_REQUEST_TIMEOUT_SECS", default_value_t = 30)]
+    pub request_timeout_secs: u64,
     /// Bearer token required for every write (POST, PUT, PATCH, DELETE; any method but GET,
     /// HEAD and OPTIONS) as `Authorization: Bearer TOKEN`; unset: no authentication. 1 to
     /// 1024 visible ASCII characters; prefer the environment variable (command lines are
@@ -125,10 +190,10 @@ pub struct ServeArgs {
     #[arg(long, env = "RAILWEAR_PROTECT_READS",
           value_parser = clap::builder::BoolishValueParser::new())]
     pub protect_reads: bool,
-    /// Serve `GET /metrics` (Prometheus text format) on this separate address only, without
-    /// authentication; unset: on the main listener.
-    #[arg(long, env = "RAILWEAR_METRICS_BIND", value_name = "ADDR")]
-    pub metrics_bind: Option<SocketAddr>,
+    /// Attempts (claims) a submitted job may use before it is failed (1 to 100).
+    #[arg(long, env = "RAILWEAR_MAX_ATTEMPTS", default_value_t = 5,
+          value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub max_attempts: u32,
     /// Submissions are refused with 429 (and `Retry-After`) while this many jobs are queued
     /// (1 to 1000000).
     #[arg(long, env = "RAILWEAR_MAX_QUEUED_JOBS", default_value_t = 100,
@@ -144,23 +209,45 @@ pub struct ServeArgs {
     /// and the damper): the modal basis is a dense eigenproblem of this size, so its memory
     /// grows with the square and its time with the cube (100 to 100000); larger is refused
     /// with 422.
-    #[arg(long, env = "RAILWEAR_MAX_TRACK_DOFS", default_value_t = DEFAULT_MAX_TRACK_DOFS,
+    #[arg(long, env = "RAILWEAR_MAX_TRACK_DOFS", default_value_t = 2000,
           value_parser = clap::value_parser!(u32).range(100..=100_000))]
     pub max_track_dofs: u32,
-    /// Track contexts (FE model + modal basis, 5–40 MB each) kept in memory, shared by jobs
-    /// and receptance requests on the same track (1 to 1024).
-    #[arg(long, env = "RAILWEAR_TRACK_CACHE_ENTRIES", default_value_t = 16,
-          value_parser = clap::value_parser!(u32).range(1..=1024))]
-    pub track_cache_entries: u32,
-    /// Computed reports (receptance curves, initial spectra) kept in memory (1 to 100000).
-    #[arg(long, env = "RAILWEAR_REPORT_CACHE_ENTRIES", default_value_t = 256,
-          value_parser = clap::value_parser!(u32).range(1..=100_000))]
-    pub report_cache_entries: u32,
     /// Largest study this service accepts, in runs (points with their baselines × seeds; 1 to
     /// 100000); larger is refused with 422.
     #[arg(long, env = "RAILWEAR_MAX_STUDY_RUNS", default_value_t = 400,
           value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub max_study_runs: u32,
+}
+
+/// `railwear serve`: the HTTP job service (REST API under /v1, live progress) on an SQLite
+/// file or a PostgreSQL database shared with other processes.
+#[derive(clap::Args, Debug, Clone)]
+pub struct ServeArgs {
+    /// Jobs computed at once by this process (0 to 64; 0: an API-only node, the jobs are
+    /// computed by `railwear worker` processes on the same PostgreSQL database); also the
+    /// bound on blocking CPU threads (at least one, for receptance and decay requests).
+    #[arg(long, env = "RAILWEAR_WORKERS", default_value_t = 1,
+          value_parser = clap::value_parser!(u32).range(0..=64))]
+    pub workers: u32,
+    /// Serve `GET /metrics` (Prometheus text format) on this separate address only, without
+    /// authentication; unset: on the main listener.
+    #[arg(long, env = "RAILWEAR_METRICS_BIND", value_name = "ADDR")]
+    pub metrics_bind: Option<SocketAddr>,
+    /// The store.
+    #[command(flatten)]
+    pub database: DatabaseArgs,
+    /// The queue's timing.
+    #[command(flatten)]
+    pub queue: QueueArgs,
+    /// Caches.
+    #[command(flatten)]
+    pub caches: CacheArgs,
+    /// Logging.
+    #[command(flatten)]
+    pub logs: LogArgs,
+    /// The HTTP API.
+    #[command(flatten)]
+    pub api: ApiArgs,
     /// Admission control of computation on request and per-client rate limits.
     #[command(flatten)]
     pub admission: AdmissionArgs,
@@ -207,16 +294,9 @@ pub struct AdmissionArgs {
 }
 
 impl Default for AdmissionArgs {
-    /// The defaults of `--help`, read from the clap attributes above (one source of truth;
-    /// the environment is not consulted).
+    /// The defaults of `--help`.
     fn default() -> Self {
-        use clap::{Args, FromArgMatches};
-        let cmd = AdmissionArgs::augment_args(clap::Command::new("defaults"))
-            .mut_args(|a| a.env(None::<&str>));
-        let matches = cmd
-            .try_get_matches_from(["defaults"])
-            .expect("every admission flag has a default");
-        AdmissionArgs::from_arg_matches(&matches).expect("the defaults parse")
+        defaults()
     }
 }
 
@@ -236,45 +316,19 @@ impl AdmissionArgs {
     }
 }
 
-/// Default of `--max-track-dofs`.
-pub const DEFAULT_MAX_TRACK_DOFS: u32 = 2000;
-
 impl ServeArgs {
     /// The defaults of `--help` with another database (for tests and embedding).
     pub fn with_db(db: impl Into<String>) -> Self {
         Self {
-            db: db.into(),
-            bind: SocketAddr::from(([127, 0, 0, 1], 8080)),
-            workers: 1,
-            lease_secs: 30,
-            max_attempts: 5,
-            retention_hours: 168,
-            grace_secs: 10,
-            body_limit: 256 * 1024,
-            request_timeout_secs: 30,
-            read_connections: 4,
-            db_connections: 8,
-            busy_timeout_ms: 5000,
-            poll_ms: 1000,
-            log: "info".to_string(),
-            log_format: LogFormat::Text,
-            api_token: None,
-            protect_reads: false,
-            metrics_bind: None,
-            max_queued_jobs: 100,
-            max_iterations: 1000,
-            max_track_dofs: DEFAULT_MAX_TRACK_DOFS,
-            track_cache_entries: 16,
-            report_cache_entries: 256,
-            max_study_runs: 400,
-            admission: AdmissionArgs::default(),
+            database: DatabaseArgs::at(db),
+            ..defaults()
         }
     }
 
     /// Checks what clap cannot: `--protect-reads` needs `--api-token`, and the token is 1 to
     /// [`ApiToken::MAX_LEN`] visible ASCII characters (the message never shows the token).
     pub fn validate(&self) -> Result<(), ConfigError> {
-        if let Some(t) = &self.api_token {
+        if let Some(t) = &self.api.api_token {
             let s = t.expose();
             if s.is_empty()
                 || s.len() > ApiToken::MAX_LEN
@@ -287,7 +341,7 @@ impl ServeArgs {
                 )));
             }
         }
-        if self.workers == 0 && !super::store::is_postgres_url(&self.db) {
+        if self.workers == 0 && !super::store::is_postgres_url(self.database.url()) {
             return Err(ConfigError(
                 "--workers 0 (RAILWEAR_WORKERS) is an API-only node: it needs a PostgreSQL \
                  --db shared with `railwear worker` processes (on SQLite nothing would run \
@@ -295,7 +349,7 @@ impl ServeArgs {
                     .to_string(),
             ));
         }
-        if self.protect_reads && self.api_token.is_none() {
+        if self.api.protect_reads && self.api.api_token.is_none() {
             return Err(ConfigError(
                 "--protect-reads (RAILWEAR_PROTECT_READS) needs --api-token \
                  (RAILWEAR_API_TOKEN): there would be no token to read with"
@@ -303,11 +357,6 @@ impl ServeArgs {
             ));
         }
         Ok(())
-    }
-
-    /// The lease duration, ms.
-    pub fn lease_ms(&self) -> i64 {
-        (self.lease_secs.saturating_mul(1000)).min(i64::MAX as u64) as i64
     }
 }
 
@@ -317,10 +366,6 @@ impl ServeArgs {
 /// by lease expiry on another.
 #[derive(clap::Args, Debug, Clone)]
 pub struct WorkerArgs {
-    /// The PostgreSQL store, `postgres://USER:PASSWORD@HOST:PORT/DB` (the one the API nodes
-    /// use; migrations run at start-up).
-    #[arg(long, env = "RAILWEAR_DB")]
-    pub db: String,
     /// Jobs computed at once by this process (1 to 64); also the bound on its blocking CPU
     /// threads.
     #[arg(long, env = "RAILWEAR_CONCURRENCY", default_value_t = 1,
@@ -330,42 +375,30 @@ pub struct WorkerArgs {
     /// listener at all.
     #[arg(long, env = "RAILWEAR_HEALTH_BIND", value_name = "ADDR")]
     pub health_bind: Option<SocketAddr>,
-    /// Lease of a running job, s (as `serve --lease-secs`; use one value for every process
-    /// on a database).
-    #[arg(long, env = "RAILWEAR_LEASE_SECS", default_value_t = 30,
-          value_parser = clap::value_parser!(u64).range(1..=3600))]
-    pub lease_secs: u64,
-    /// Finished jobs are deleted this many hours after they finished by this process's
-    /// reaper; 0 keeps them forever (as `serve --retention-hours`).
-    #[arg(long, env = "RAILWEAR_RETENTION_HOURS", default_value_t = 168)]
-    pub retention_hours: u64,
-    /// On SIGTERM or Ctrl-C: seconds to let running iterations finish and hand the jobs back.
-    #[arg(long, env = "RAILWEAR_GRACE_SECS", default_value_t = 10)]
-    pub grace_secs: u64,
-    /// Idle poll interval with nothing to claim, ms (notifications wake it at once).
-    #[arg(long, env = "RAILWEAR_POLL_MS", default_value_t = 1000)]
-    pub poll_ms: u64,
-    /// Connections of this process's pool (2 to 256; the change listener keeps one of them).
-    #[arg(long, env = "RAILWEAR_DB_CONNECTIONS", default_value_t = 8,
-          value_parser = clap::value_parser!(u32).range(2..=256))]
-    pub db_connections: u32,
-    /// Track contexts (FE model + modal basis) kept in memory (1 to 1024).
-    #[arg(long, env = "RAILWEAR_TRACK_CACHE_ENTRIES", default_value_t = 16,
-          value_parser = clap::value_parser!(u32).range(1..=1024))]
-    pub track_cache_entries: u32,
-    /// Log filter (tracing `EnvFilter` syntax).
-    #[arg(long, env = "RAILWEAR_LOG", default_value = "info")]
-    pub log: String,
-    /// Log line format on stderr: `text` or `json`.
-    #[arg(long, env = "RAILWEAR_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
-    pub log_format: LogFormat,
+    /// The store (a PostgreSQL URL: the one the API nodes use).
+    #[command(flatten)]
+    pub database: DatabaseArgs,
+    /// The queue's timing.
+    #[command(flatten)]
+    pub queue: QueueArgs,
+    /// Caches.
+    #[command(flatten)]
+    pub caches: CacheArgs,
+    /// Logging.
+    #[command(flatten)]
+    pub logs: LogArgs,
 }
 
 impl WorkerArgs {
     /// Checks what clap cannot: a worker needs a PostgreSQL store (an SQLite file belongs to
     /// the one `serve` process that opened it).
     pub fn validate(&self) -> Result<(), ConfigError> {
-        if !super::store::is_postgres_url(&self.db) {
+        if !self
+            .database
+            .url
+            .as_deref()
+            .is_some_and(super::store::is_postgres_url)
+        {
             return Err(ConfigError(
                 "--db (RAILWEAR_DB) of `railwear worker` must be a PostgreSQL URL \
                  (postgres://USER:PASSWORD@HOST:PORT/DB) shared with the API nodes; with an \
@@ -376,21 +409,17 @@ impl WorkerArgs {
         Ok(())
     }
 
-    /// The settings of the shared service core for this worker (the API-only settings keep
+    /// The settings of the shared service core for this worker (the API's settings keep
     /// their defaults and are not used).
     pub fn serve_args(&self) -> ServeArgs {
         ServeArgs {
             workers: self.concurrency,
-            lease_secs: self.lease_secs,
-            retention_hours: self.retention_hours,
-            grace_secs: self.grace_secs,
-            poll_ms: self.poll_ms,
-            db_connections: self.db_connections,
-            track_cache_entries: self.track_cache_entries,
-            log: self.log.clone(),
-            log_format: self.log_format,
             metrics_bind: self.health_bind,
-            ..ServeArgs::with_db(self.db.clone())
+            database: self.database.clone(),
+            queue: self.queue.clone(),
+            caches: self.caches.clone(),
+            logs: self.logs.clone(),
+            ..defaults()
         }
     }
 }

@@ -8,7 +8,8 @@ use axum::http::request::Parts;
 use serde::de::DeserializeOwned;
 
 use super::error::ApiError;
-use super::store::JobId;
+use super::store::Id;
+use super::store::id::{Job, Kind, Study};
 
 /// `Query<T>` with problem+json rejections (400).
 pub struct ApiQuery<T>(pub T);
@@ -34,11 +35,16 @@ impl<T: DeserializeOwned + Send, S: Send + Sync> FromRequestParts<S> for ApiPath
     }
 }
 
-/// The `{id}` segment of a job route as a [`JobId`]. Text that is not a UUID names no job:
+/// The `{id}` segment of a route as the id of a `K`. Text that is not a UUID names nothing:
 /// 404, the same answer as an unknown UUID.
-pub struct JobIdPath(pub JobId);
+pub struct IdPath<K>(pub Id<K>);
 
-impl<S: Send + Sync> FromRequestParts<S> for JobIdPath {
+/// The `{id}` of a job route.
+pub type JobIdPath = IdPath<Job>;
+/// The `{id}` of a study route.
+pub type StudyIdPath = IdPath<Study>;
+
+impl<S: Send + Sync, K: Kind> FromRequestParts<S> for IdPath<K> {
     type Rejection = ApiError;
 
     async fn from_request_parts(parts: &mut Parts, state: &S) -> Result<Self, Self::Rejection> {
@@ -46,8 +52,8 @@ impl<S: Send + Sync> FromRequestParts<S> for JobIdPath {
             Path::<HashMap<String, String>>::from_request_parts(parts, state).await?;
         let raw = params.get("id").map(String::as_str).unwrap_or_default();
         raw.parse()
-            .map(JobIdPath)
-            .map_err(|_| ApiError::NotFound(format!("job {raw}")))
+            .map(IdPath)
+            .map_err(|_| ApiError::NotFound(format!("{} {raw}", K::NAME)))
     }
 }
 

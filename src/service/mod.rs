@@ -172,7 +172,7 @@ async fn start_core(
         .as_ref()
         .map(TcpListener::local_addr)
         .transpose()?;
-    let store = Store::open(&config).await?;
+    let store = Store::open(&config.database).await?;
     let state = AppState::new(store, config, shutdown.clone())?;
     let tracker = TaskTracker::new();
     tracker.spawn(worker::reaper_loop(state.clone()));
@@ -259,12 +259,12 @@ fn announce(format: LogFormat, level: &str, message: &str) {
 /// lines carry the current span's fields (`span`) and every enclosing span (`spans`), so a
 /// line inside a job iteration names its `job_id`, `attempt` and `iteration`.
 fn init_logs(args: &ServeArgs) {
-    let filter = tracing_subscriber::EnvFilter::try_new(&args.log)
+    let filter = tracing_subscriber::EnvFilter::try_new(&args.logs.filter)
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
     let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr);
-    let _ = match args.log_format {
+    let _ = match args.logs.format {
         LogFormat::Text => builder.try_init(),
         LogFormat::Json => builder
             .json()
@@ -280,10 +280,10 @@ fn init_logs(args: &ServeArgs) {
 /// that cannot be opened (an unreachable server, a bad URL) exit with status 2, in one line.
 pub fn run(args: ServeArgs) -> ExitCode {
     if let Err(e) = args.validate() {
-        announce(args.log_format, "ERROR", &e.to_string());
+        announce(args.logs.format, "ERROR", &e.to_string());
         return ExitCode::from(2);
     }
-    let bind = args.bind;
+    let bind = args.api.bind;
     let settings = args.clone();
     run_until_signal(&settings, move |shutdown| async move {
         let listener = TcpListener::bind(bind)
@@ -300,7 +300,7 @@ pub fn run(args: ServeArgs) -> ExitCode {
 /// [`run`].
 pub fn run_worker(args: WorkerArgs) -> ExitCode {
     if let Err(e) = args.validate() {
-        announce(args.log_format, "ERROR", &e.to_string());
+        announce(args.logs.format, "ERROR", &e.to_string());
         return ExitCode::from(2);
     }
     let settings = args.serve_args();
@@ -327,7 +327,7 @@ where
     F: FnOnce(CancellationToken) -> Fut,
     Fut: std::future::Future<Output = Result<Service, (ExitCode, String)>>,
 {
-    let format = args.log_format;
+    let format = args.logs.format;
     init_logs(args);
     let runtime = match tokio::runtime::Builder::new_multi_thread()
         .enable_all()
@@ -344,7 +344,7 @@ where
             return ExitCode::FAILURE;
         }
     };
-    let grace = Duration::from_secs(args.grace_secs);
+    let grace = Duration::from_secs(args.queue.grace_secs);
     let workers = args.workers;
     let code = runtime.block_on(async move {
         let shutdown = CancellationToken::new();

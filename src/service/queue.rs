@@ -12,4 +12,4 @@
 //!
 //! The operations are methods of [`super::store::Store`]; this module names their types.
 
-pub use super::store::lease::{AfterStore, Claimed, IterationRecord, QueueError, Reaped};
+pub use super::store::{AfterStore, Claimed, IterationRecord, Reaped};

@@ -18,7 +18,7 @@ use super::admission::{
 };
 use super::app::AppState;
 use super::error::ApiError;
-use super::store::{JobId, JobRow};
+use super::store::{JobId, JobRow, StudyId};
 use super::study_results::ProgressKey;
 use crate::engine::context::TrackKey;
 use crate::engine::decay::{
@@ -54,7 +54,7 @@ pub struct Reports {
     initial: Cache<JobId, Arc<Vec<f64>>>,
     decay: Cache<String, Arc<DecayReport>>,
     /// Track facts (pinned–pinned, decay rate) of each study's points, by study.
-    pub study_facts: Cache<JobId, Arc<Vec<crate::engine::study::TrackFacts>>>,
+    pub study_facts: Cache<StudyId, Arc<Vec<crate::engine::study::TrackFacts>>>,
     /// Results of each study, by study and progress.
     pub study_results: Cache<ProgressKey, Arc<StudyResults>>,
 }
@@ -328,17 +328,22 @@ pub async fn job_receptance(
     .await
 }
 
-/// The roughness band levels of `job`'s initial profile over its window, dB re 1 µm (cheap:
-/// no track model is built; ≈ 0.2 s once per job, then kept in the report cache).
-pub fn initial_levels(state: &AppState, job: &JobRow) -> Result<Arc<Vec<f64>>, ApiError> {
-    if let Some(levels) = state.reports.initial.get(&job.id) {
-        return Ok(levels);
-    }
-    let levels = initial_levels_db(&stored_scenario(job)?)
-        .map_err(|e| ApiError::Internal(format!("initial roughness of job {}: {e}", job.id)))?;
-    let levels = Arc::new(levels);
-    state.reports.initial.insert(job.id, levels.clone());
-    Ok(levels)
+/// The roughness band levels of `job`'s initial profile over its window, dB re 1 µm (no
+/// track model is built; ≈ 0.2 s of synthesis once per job on the on-demand pool, then kept
+/// in the report cache; concurrent readers share one computation).
+pub async fn initial_levels(state: &AppState, job: &JobRow) -> Result<Arc<Vec<f64>>, ApiError> {
+    let scenario = stored_scenario(job)?;
+    let id = job.id;
+    let span = tracing::info_span!("initial_roughness", job_id = %id);
+    computed(
+        state,
+        &state.reports.initial,
+        id,
+        span,
+        move |_| initial_levels_db(&scenario),
+        |e| ApiError::Internal(format!("initial roughness: {e}")),
+    )
+    .await
 }
 
 /// The stored spec of `job` as a scenario; it was validated at submission, so failing now is

@@ -14,7 +14,7 @@ use std::sync::Arc;
 use super::app::AppState;
 use super::error::ApiError;
 use super::reports::stored_scenario;
-use super::store::{JobId, JobStatus, SpectraRow, StudyRow, StudyRunRow, Wheel};
+use super::store::{JobStatus, SpectraRow, StudyId, StudyRow, StudyRunRow, Wheel};
 use crate::engine::evolution::initial_levels_db;
 use crate::engine::study::{
     Expanded, IterationLevels, RunOutcome, StudyResults, aggregate, facts_of, parse_study,
@@ -31,13 +31,13 @@ pub fn expanded(row: &StudyRow) -> Result<Expanded, ApiError> {
 /// stored iterations (both only move forward), summed into a cache key.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ProgressKey {
-    study: JobId,
+    study: StudyId,
     iterations_done: i64,
     by_status: [usize; 5],
 }
 
 impl ProgressKey {
-    fn of(study: &JobId, runs: &[StudyRunRow]) -> Self {
+    fn of(study: &StudyId, runs: &[StudyRunRow]) -> Self {
         let mut by_status = [0; 5];
         for r in runs {
             let i = match r.job.status {
@@ -102,11 +102,15 @@ pub async fn study_results(
     let runs = state.store.study_runs(&row.id).await?;
     let key = ProgressKey::of(&row.id, &runs);
     let compute = async {
-        let mut stored = Vec::with_capacity(runs.len());
-        for run in runs {
-            let rows = state.store.spectra(&run.job.id).await?;
-            stored.push((run, rows));
-        }
+        let spectra = state.store.study_spectra(&row.id).await?;
+        // Runs sharing a job share its spectra.
+        let stored: Vec<(StudyRunRow, Vec<SpectraRow>)> = runs
+            .into_iter()
+            .map(|run| {
+                let rows = spectra.get(&run.job.id).cloned().unwrap_or_default();
+                (run, rows)
+            })
+            .collect();
         let contexts = state.contexts.clone();
         let facts_study = study.clone();
         let facts = state

@@ -18,8 +18,8 @@ use tokio_util::sync::CancellationToken;
 use tracing::Instrument;
 
 use super::AppState;
-use super::queue::{self, AfterStore, Claimed, IterationRecord, QueueError};
-use super::store::{force_layout, is_transient, scenario_of};
+use super::store::{AfterStore, Claimed, IterationRecord, Reaped, StoreError};
+use super::store::{force_layout, scenario_of};
 use crate::engine::evolution::{Engine, IterationResult, State};
 use crate::engine::spec::PROFILE_DX_M;
 
@@ -59,22 +59,22 @@ where
 const MAX_BACKOFF: Duration = Duration::from_secs(5);
 
 /// Stores an iteration, retrying with backoff while the database is unreachable
-/// ([`is_transient`]) until it answers, the lease turns out lost, or the service shuts
+/// ([`StoreError::is_transient`]) until it answers, the lease turns out lost, or the service shuts
 /// down. The write is fenced, so a retry after the lease moved on changes nothing.
 async fn store_with_retry(
     state: &AppState,
     claim: &Claimed,
     rec: &IterationRecord,
-) -> Result<AfterStore, QueueError> {
-    let lease_ms = state.config.lease_ms();
+) -> Result<AfterStore, StoreError> {
+    let lease_ms = state.config.queue.lease_ms();
     let mut backoff = Duration::from_millis(100);
     loop {
         match state.store.store_iteration(claim, rec, lease_ms).await {
-            Err(QueueError::Database(e)) if is_transient(&e) && !state.shutdown.is_cancelled() => {
+            Err(e) if e.is_transient() && !state.shutdown.is_cancelled() => {
                 tracing::warn!(error = %e, retry_ms = backoff.as_millis() as u64,
                     "database unreachable; retrying the iteration's write");
                 tokio::select! {
-                    _ = state.shutdown.cancelled() => return Err(QueueError::Database(e)),
+                    _ = state.shutdown.cancelled() => return Err(e),
                     _ = tokio::time::sleep(backoff) => {}
                 }
                 backoff = (backoff * 2).min(MAX_BACKOFF);
@@ -98,8 +98,8 @@ pub async fn worker_loop(state: AppState, index: u32) {
     state.workers_alive.fetch_add(1, Ordering::SeqCst);
     let _alive = AliveGuard(state.workers_alive.clone());
     let notify = state.hub.submitted();
-    let poll = Duration::from_millis(state.config.poll_ms.max(10));
-    let lease_ms = state.config.lease_ms();
+    let poll = Duration::from_millis(state.config.queue.poll_ms.max(10));
+    let lease_ms = state.config.queue.lease_ms();
     tracing::info!(worker = index, "worker started");
     // Wait after a failed claim: doubled per consecutive failure, up to MAX_BACKOFF.
     let mut backoff = poll;
@@ -137,14 +137,15 @@ pub async fn worker_loop(state: AppState, index: u32) {
 
 /// The reaper loop: re-queues expired leases and applies retention, until `shutdown`.
 pub async fn reaper_loop(state: AppState) {
-    let period = Duration::from_millis((state.config.lease_ms() / 2).clamp(200, 60_000) as u64);
-    let retention = match state.config.retention_hours {
+    let period =
+        Duration::from_millis((state.config.queue.lease_ms() / 2).clamp(200, 60_000) as u64);
+    let retention = match state.config.queue.retention_hours {
         0 => None,
         h => Some(i64::try_from(h.saturating_mul(3_600_000)).unwrap_or(i64::MAX)),
     };
     loop {
         match state.store.reap(retention).await {
-            Ok(r) if r != queue::Reaped::default() => {
+            Ok(r) if r != Reaped::default() => {
                 tracing::info!(
                     requeued = r.requeued,
                     ended = r.ended,
@@ -169,7 +170,7 @@ async fn heartbeat_loop(
     stop: CancellationToken,
     lost: CancellationToken,
 ) {
-    let lease_ms = state.config.lease_ms();
+    let lease_ms = state.config.queue.lease_ms();
     let period = Duration::from_millis((lease_ms / 3).max(100) as u64);
     loop {
         tokio::select! {
@@ -182,7 +183,7 @@ async fn heartbeat_loop(
             .await
         {
             Ok(()) => {}
-            Err(QueueError::LeaseLost) => {
+            Err(StoreError::LeaseLost) => {
                 tracing::warn!("lease lost; stopping this job");
                 lost.cancel();
                 return;
@@ -200,7 +201,7 @@ enum Ended {
     HandedBack,
     Failed(String),
     LeaseLost,
-    Store(sqlx::Error),
+    Store(StoreError),
 }
 
 async fn run_job(state: &AppState, claim: Claimed) {
@@ -226,7 +227,7 @@ async fn run_job(state: &AppState, claim: Claimed) {
         Ended::Succeeded | Ended::LeaseLost | Ended::Store(_) => Ok(()),
     };
     // One count per run that found its lease gone, whichever fenced write or heartbeat saw it.
-    if matches!(ended, Ended::LeaseLost) || matches!(written, Err(QueueError::LeaseLost)) {
+    if matches!(ended, Ended::LeaseLost) || matches!(written, Err(StoreError::LeaseLost)) {
         state.metrics.lease_lost();
     }
     match (&ended, written) {
@@ -285,8 +286,8 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
     match state.store.cancel_requested(&claim.id, &claim.owner).await {
         Ok(true) => return Ended::Cancelled,
         Ok(false) => {}
-        Err(QueueError::LeaseLost) => return Ended::LeaseLost,
-        Err(QueueError::Database(e)) => return Ended::Store(e),
+        Err(StoreError::LeaseLost) => return Ended::LeaseLost,
+        Err(e) => return Ended::Store(e),
     }
     let built = Instant::now();
     let engine = {
@@ -385,8 +386,8 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
             Ok(AfterStore::Continue) => {}
             Ok(AfterStore::Finished) => return Ended::Succeeded,
             Ok(AfterStore::CancelRequested) => return Ended::Cancelled,
-            Err(QueueError::LeaseLost) => return Ended::LeaseLost,
-            Err(QueueError::Database(e)) => return Ended::Store(e),
+            Err(StoreError::LeaseLost) => return Ended::LeaseLost,
+            Err(e) => return Ended::Store(e),
         }
         current = next;
     }

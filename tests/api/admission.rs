@@ -187,7 +187,7 @@ async fn a_client_over_its_rate_gets_429_others_and_token_holders_do_not() {
     let app = TestApp::spawn_with(|c| {
         c.admission.rate_limit_burst = 2;
         c.admission.rate_limit_per_minute = 1;
-        c.api_token = Some(railwear::service::config::ApiToken::new(TOKEN));
+        c.api.api_token = Some(railwear::service::config::ApiToken::new(TOKEN));
     })
     .await;
     for _ in 0..2 {
@@ -274,11 +274,11 @@ async fn an_api_only_node_on_postgres_keeps_polls_and_events_fast_under_expensiv
     // The API-only node (no workers) and, in the same test process, a node with one worker on
     // the same database computing the job.
     let api = TestApp::spawn_with(|c| {
-        c.db = url.clone();
+        c.database.url = Some(url.clone());
         c.workers = 0;
     })
     .await;
-    let worker = TestApp::spawn_with(|c| c.db = url.clone()).await;
+    let worker = TestApp::spawn_with(|c| c.database.url = Some(url.clone())).await;
     let id = api.submit_ok(&small_job(3)).await;
     let events = {
         let client = api.client.clone();

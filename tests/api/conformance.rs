@@ -9,8 +9,8 @@
 
 use std::collections::HashSet;
 
-use railwear::service::config::ServeArgs;
-use railwear::service::queue::{AfterStore, IterationRecord, QueueError};
+use railwear::service::config::DatabaseArgs;
+use railwear::service::store::{AfterStore, IterationRecord};
 use railwear::service::store::{
     Cancelled, Inserted, JobId, JobStatus, NewJob, NewRoughness, NewStudy, NewStudyRun, Store,
     StoreError, StudyInserted,
@@ -71,7 +71,7 @@ async fn status_of(store: &Store, id: &JobId) -> (JobStatus, i64, i64) {
 pub async fn sqlite_store() -> (Store, tempfile::TempDir) {
     let dir = tempfile::tempdir().expect("dir");
     let path = dir.path().join("conformance.db");
-    let store = Store::open(&ServeArgs::with_db(path.display().to_string()))
+    let store = Store::open(&DatabaseArgs::at(path.display().to_string()))
         .await
         .expect("open sqlite");
     (store, dir)
@@ -81,7 +81,7 @@ pub async fn sqlite_store() -> (Store, tempfile::TempDir) {
 pub async fn pg_store(test: &str) -> Option<Store> {
     let url = pg::fresh_database(test).await?;
     Some(
-        Store::open(&ServeArgs::with_db(url))
+        Store::open(&DatabaseArgs::at(url))
             .await
             .expect("open postgres"),
     )
@@ -146,7 +146,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &S
     // Iterations are fenced on the previous one: 2 before 1 is refused, 1 twice is refused.
     assert!(matches!(
         store.store_iteration(&ca, &record(2), LIVE).await,
-        Err(QueueError::LeaseLost)
+        Err(StoreError::LeaseLost)
     ));
     // Iteration 1 is stored with an already expired lease (a's worker then "dies").
     let after = store
@@ -156,7 +156,7 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &S
     assert_eq!(after, AfterStore::Continue);
     assert!(matches!(
         store.store_iteration(&ca, &record(1), LIVE).await,
-        Err(QueueError::LeaseLost)
+        Err(StoreError::LeaseLost)
     ));
     let stored = store.list_iterations(&a, 0, 10).await.expect("list");
     assert_eq!(stored.len(), 1);
@@ -171,19 +171,19 @@ async fn leases_fence_writes_and_the_reaper_requeues_only_expired_ones(store: &S
     // The old owner is fenced out of every write, and its writes change nothing.
     assert!(matches!(
         store.heartbeat(&a, "owner-a", LIVE).await,
-        Err(QueueError::LeaseLost)
+        Err(StoreError::LeaseLost)
     ));
     assert!(matches!(
         store.store_iteration(&ca, &record(2), LIVE).await,
-        Err(QueueError::LeaseLost)
+        Err(StoreError::LeaseLost)
     ));
     assert!(matches!(
         store.fail(&ca, "x".to_string()).await,
-        Err(QueueError::LeaseLost)
+        Err(StoreError::LeaseLost)
     ));
     assert!(matches!(
         store.cancel_requested(&a, "owner-a").await,
-        Err(QueueError::LeaseLost)
+        Err(StoreError::LeaseLost)
     ));
     assert_eq!(status_of(store, &a).await, (JobStatus::Queued, 1, 1));
     assert_eq!(
@@ -467,7 +467,9 @@ async fn studies_share_jobs_cancel_and_go_as_a_whole(store: &Store) {
             .is_empty()
     );
     assert!(matches!(
-        store.cancel_study(&JobId::new()).await,
+        store
+            .cancel_study(&railwear::service::store::StudyId::new())
+            .await,
         Err(StoreError::NotFound(_))
     ));
 }
@@ -522,7 +524,9 @@ async fn roughness_records_store_list_and_delete(store: &Store) {
         Err(StoreError::NotFound(_))
     ));
     assert!(matches!(
-        store.roughness_raw(&JobId::new()).await,
+        store
+            .roughness_raw(&railwear::service::store::RecordId::new())
+            .await,
         Err(StoreError::NotFound(_))
     ));
     assert_eq!(store.list_roughness(None, 10).await.expect("list").len(), 2);

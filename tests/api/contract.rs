@@ -343,8 +343,8 @@ fn authentication_and_limits_are_documented() {
 async fn refusals_and_metrics_match_the_document() {
     let doc = document();
     let app = TestApp::spawn_with(|c| {
-        c.api_token = Some(railwear::service::config::ApiToken::new("contract-token"));
-        c.protect_reads = true;
+        c.api.api_token = Some(railwear::service::config::ApiToken::new("contract-token"));
+        c.api.protect_reads = true;
     })
     .await;
     let (code, ct, body) = app.submit(&small_job(1)).await;

@@ -516,8 +516,8 @@ fn dashboard_with_a_token_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
     let tab = &page.tab;
     let app = App::start_with(|cfg| {
-        cfg.api_token = Some(ApiToken::new("dashboard-test-token"));
-        cfg.protect_reads = true;
+        cfg.api.api_token = Some(ApiToken::new("dashboard-test-token"));
+        cfg.api.protect_reads = true;
     });
     // Without the token the page loads but its data requests are refused: it says so.
     page.goto(&format!("{}/", app.base));
@@ -662,8 +662,8 @@ fn study_pages_in_a_real_browser() {
 #[test]
 fn roughness_page_is_served_with_its_csp() {
     let app = App::start_with(|cfg| {
-        cfg.api_token = Some(ApiToken::new("csp-test-token"));
-        cfg.protect_reads = true;
+        cfg.api.api_token = Some(ApiToken::new("csp-test-token"));
+        cfg.api.protect_reads = true;
     });
     let (s, headers, body) = app.get_with("/ui/roughness", &[]);
     assert_eq!(s, 200, "{body}");

@@ -201,10 +201,10 @@ async fn the_healthcheck_path_is_served_by_the_router() {
     );
     // The probe carries no token: it must answer even with authentication on for reads.
     let app = TestApp::spawn_with(|cfg| {
-        cfg.api_token = Some(railwear::service::config::ApiToken::new(
+        cfg.api.api_token = Some(railwear::service::config::ApiToken::new(
             "docker-test-token",
         ));
-        cfg.protect_reads = true;
+        cfg.api.protect_reads = true;
     })
     .await;
     let (status, _, _) = app.get(&path).await;

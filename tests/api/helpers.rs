@@ -55,7 +55,7 @@ impl TestApp {
         let dir = tempfile::tempdir().expect("temp dir");
         let db_path = dir.path().join("railwear.db");
         let mut cfg = ServeArgs::with_db(format!("sqlite://{}", db_path.display()));
-        cfg.poll_ms = 100;
+        cfg.queue.poll_ms = 100;
         adjust(&mut cfg);
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
             .await

@@ -15,7 +15,7 @@ fn assert_problem(code: u16, ct: &str, body: &Value, want: u16) {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn bad_submissions_are_problems_and_write_nothing() {
-    let app = TestApp::spawn_with(|c| c.body_limit = 4096).await;
+    let app = TestApp::spawn_with(|c| c.api.body_limit = 4096).await;
     let json = Some("application/json");
 
     // 400: not JSON at all, including the non-finite tokens JSON does not have.

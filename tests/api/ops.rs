@@ -279,8 +279,8 @@ async fn a_stolen_lease_is_counted() {
 async fn a_separate_metrics_listener_serves_metrics_only_there_and_openly() {
     let app = TestApp::spawn_with(|c| {
         c.metrics_bind = Some("127.0.0.1:0".parse().expect("addr"));
-        c.api_token = Some(ApiToken::new(TOKEN));
-        c.protect_reads = true;
+        c.api.api_token = Some(ApiToken::new(TOKEN));
+        c.api.protect_reads = true;
     })
     .await;
     let metrics = app.metrics_base.clone().expect("metrics listener");
@@ -337,7 +337,7 @@ fn assert_unauthorized(code: u16, ct: &str, body: &Value, headers: &reqwest::hea
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_token_guards_every_write_and_leaves_reads_open() {
     use reqwest::Method;
-    let app = TestApp::spawn_with(|c| c.api_token = Some(ApiToken::new(TOKEN))).await;
+    let app = TestApp::spawn_with(|c| c.api.api_token = Some(ApiToken::new(TOKEN))).await;
     let job = small_job(1);
     let wrong = format!("{TOKEN}x");
     let short = &TOKEN[..TOKEN.len() - 1];
@@ -419,8 +419,8 @@ async fn a_token_guards_every_write_and_leaves_reads_open() {
 async fn protect_reads_guards_reads_except_the_public_paths() {
     use reqwest::Method;
     let app = TestApp::spawn_with(|c| {
-        c.api_token = Some(ApiToken::new(TOKEN));
-        c.protect_reads = true;
+        c.api.api_token = Some(ApiToken::new(TOKEN));
+        c.api.protect_reads = true;
     })
     .await;
     let (code, _, created, _) = send(
@@ -491,7 +491,7 @@ async fn protect_reads_without_a_token_is_refused_at_start_up() {
     let dir = tempfile::tempdir().expect("dir");
     let db = dir.path().join("r.db");
     let mut cfg = ServeArgs::with_db(format!("sqlite://{}", db.display()));
-    cfg.protect_reads = true;
+    cfg.api.protect_reads = true;
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
         .await
         .expect("bind");
@@ -577,7 +577,7 @@ fn help_documents_every_operations_flag_and_hides_the_token() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_full_queue_answers_429_with_retry_after() {
-    let app = TestApp::spawn_with(|c| c.max_queued_jobs = 2).await;
+    let app = TestApp::spawn_with(|c| c.api.max_queued_jobs = 2).await;
     // The only worker is busy for minutes with this job, so later ones stay queued.
     let busy = app.submit_ok(&small_job(1000)).await;
     app.wait_job(&busy, |j| status(j) == "running").await;
@@ -668,8 +668,8 @@ async fn service_caps_name_the_field_and_the_allowed_range() {
     assert!(damped > plain);
     let cap = u32::try_from(plain).expect("small");
     let app = TestApp::spawn_with(|c| {
-        c.max_iterations = 5;
-        c.max_track_dofs = cap;
+        c.api.max_iterations = 5;
+        c.api.max_track_dofs = cap;
     })
     .await;
     let mut over = small_job(6);
@@ -742,8 +742,8 @@ async fn raw_exchange(addr: &str, request: &[u8], code: u16) -> String {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_body_limit_and_the_request_timeout_are_applied() {
     let app = TestApp::spawn_with(|c| {
-        c.body_limit = 2048;
-        c.request_timeout_secs = 1;
+        c.api.body_limit = 2048;
+        c.api.request_timeout_secs = 1;
     })
     .await;
     // 413: a declared length over the limit, and a chunked body that grows over it.

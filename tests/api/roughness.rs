@@ -294,7 +294,7 @@ async fn import_job_spectra_round_trip_postgres() {
     let Some(url) = crate::pg::fresh_database("import_job_spectra_round_trip").await else {
         return;
     };
-    let app = TestApp::spawn_with(|c| c.db = url).await;
+    let app = TestApp::spawn_with(|c| c.database.url = Some(url)).await;
     import_job_spectra_round_trip(&app).await;
     app.stop().await;
 }
@@ -535,7 +535,7 @@ async fn calibrate_job_days_and_study_postgres() {
     let Some(url) = crate::pg::fresh_database("calibrate_job_days_and_study").await else {
         return;
     };
-    let app = TestApp::spawn_with(|c| c.db = url).await;
+    let app = TestApp::spawn_with(|c| c.database.url = Some(url)).await;
     calibrate_job_days_and_study(&app).await;
     app.stop().await;
 }

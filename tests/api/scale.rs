@@ -196,7 +196,7 @@ async fn a_study_on_postgres_has_the_results_of_the_same_study_on_sqlite() {
     let Some(url) = pg::fresh_database("study on postgres").await else {
         return;
     };
-    let on_pg = TestApp::spawn_with(|c| c.db = url.clone()).await;
+    let on_pg = TestApp::spawn_with(|c| c.database.url = Some(url.clone())).await;
     let on_sqlite = TestApp::spawn().await;
     let study = crate::studies::tiny_study();
     let mut results = HashMap::new();
@@ -240,7 +240,7 @@ async fn a_database_outage_fails_readyz_and_the_job_finishes_when_it_returns() {
     };
     let proxy = pg::Proxy::start(pg::host_port(&url)).await;
     let through = pg::via(&url, proxy.addr);
-    let app = TestApp::spawn_with(|c| c.db = through.clone()).await;
+    let app = TestApp::spawn_with(|c| c.database.url = Some(through.clone())).await;
     let spec = seeded_job(7, 4);
     let expected = tokio::spawn(references(vec![spec.clone()]));
     let id = app.submit_ok(&spec).await;

@@ -25,7 +25,7 @@ use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::receptance::RailDamping;
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiPath, JobIdPath};
+use crate::service::extract::{ApiPath, IdPath, JobIdPath, StudyIdPath};
 use crate::service::reports::{FrequencyQuery, initial_levels, job_decay, job_receptance};
 use crate::service::store::{JobId, SpectraRow, Wheel};
 use crate::service::study_results::study_results;
@@ -114,7 +114,7 @@ fn svg_response(svg: String) -> Response {
 /// the first two ([`crate::study_chart::heatmap_svg`]; 404 for a one-axis study).
 async fn study_chart(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): StudyIdPath,
     ApiPath((_, name)): ApiPath<(String, String)>,
 ) -> Result<Response, ApiError> {
     let not_found = |e: &dyn std::fmt::Display| ApiError::NotFound(format!("chart {name:?}: {e}"));
@@ -379,7 +379,7 @@ async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, 
             Ok(receptance_figure(&r))
         }
         ChartKind::Roughness => {
-            let initial = initial_levels(state, &job)?;
+            let initial = initial_levels(state, &job).await?;
             let rows = state.store.spectra(id).await?;
             Ok(roughness_figure(&initial, &rows))
         }
@@ -402,7 +402,7 @@ async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, 
 
 async fn chart(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     ApiPath((_, name)): ApiPath<(String, String)>,
 ) -> Result<Response, ApiError> {
     let kind = ChartKind::parse(&name).ok_or_else(|| {

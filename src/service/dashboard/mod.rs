@@ -17,7 +17,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 
 use super::AppState;
-use super::extract::JobIdPath;
+use super::extract::{IdPath, JobIdPath, StudyIdPath};
 use crate::engine::spec::JobSpec;
 use crate::service::error::ApiError;
 
@@ -91,12 +91,12 @@ fn asset(content_type: &'static str, body: &'static str) -> Response {
 
 /// The job page shell; the script reads the id from the URL. Ids are UUIDs: anything else is
 /// refused here (404, by the extractor) rather than by the API calls the page would make.
-async fn job_page(JobIdPath(_): JobIdPath) -> Response {
+async fn job_page(IdPath(_): JobIdPath) -> Response {
     page(JOB_HTML)
 }
 
 /// The study page shell (the script reads the id from the URL; a non-UUID id is a 404).
-async fn study_page(JobIdPath(_): JobIdPath) -> Response {
+async fn study_page(IdPath(_): StudyIdPath) -> Response {
     page(STUDY_HTML)
 }
 

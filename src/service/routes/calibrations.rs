@@ -26,7 +26,9 @@ use crate::physics::measured::ProcessingParams;
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, ApiQuery, PageQuery, listed};
-use crate::service::store::{CalibrationRow, JobId, NewCalibration, StoreError, rfc3339};
+use crate::service::store::{
+    CalibrationId, CalibrationRow, NewCalibration, RecordId, StoreError, rfc3339,
+};
 
 /// Routes that compute (the POST): behind the per-client rate limit.
 pub fn costly() -> Router<AppState> {
@@ -86,7 +88,7 @@ pub struct CalibrationRequest {
 
 #[derive(Serialize)]
 struct CalibrationView {
-    id: JobId,
+    id: CalibrationId,
     name: String,
     created_at: String,
     before: String,
@@ -148,7 +150,7 @@ async fn record_levels(
     field: &str,
     raw_id: &str,
 ) -> Result<(Vec<Option<f64>>, ProcessingParams), ApiError> {
-    let id: JobId = raw_id.parse().map_err(|_| {
+    let id: RecordId = raw_id.parse().map_err(|_| {
         field_error(
             field,
             format!("{raw_id:?} is not the id of a stored record"),
@@ -330,7 +332,7 @@ async fn submit(
 }
 
 /// The calibration id of a path (text that is not a UUID names no calibration: 404).
-fn calibration_id(raw: &str) -> Result<JobId, ApiError> {
+fn calibration_id(raw: &str) -> Result<CalibrationId, ApiError> {
     raw.parse()
         .map_err(|_| ApiError::NotFound(format!("calibration {raw}")))
 }
@@ -435,7 +437,7 @@ pub async fn resolve_calibration(state: &AppState, spec: &mut JobSpec) -> Result
             format!("no stored calibration {raw:?}"),
         )
     };
-    let id: JobId = raw.parse().map_err(|_| missing())?;
+    let id: CalibrationId = raw.parse().map_err(|_| missing())?;
     let row = match state.store.calibration(&id).await {
         Ok(r) => r,
         Err(StoreError::NotFound(_)) => return Err(missing()),

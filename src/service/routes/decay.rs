@@ -15,7 +15,7 @@ use crate::physics::receptance::RailDamping;
 use crate::physics::track::Pads;
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiQuery, JobIdPath};
+use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
 use crate::service::reports::{canonical_decay, job_decay};
 
 /// Routes of this resource.
@@ -100,7 +100,7 @@ struct JobDecayQuery {
 
 async fn job_track_decay(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<JobDecayQuery>,
 ) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;

@@ -19,7 +19,7 @@ use super::jobs::JobView;
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::events::{Woken, wait_for_change};
-use crate::service::extract::JobIdPath;
+use crate::service::extract::{IdPath, JobIdPath};
 use crate::service::store::JobId;
 
 /// Routes of this resource.
@@ -116,7 +116,7 @@ fn stream_of(cursor: Cursor) -> impl Stream<Item = Result<Event, Infallible>> {
 
 async fn events(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     headers: HeaderMap,
 ) -> Result<Response, ApiError> {
     // Subscribe before the first read so that no change in between is missed.

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiPath, ApiQuery, JobIdPath, Page};
+use crate::service::extract::{ApiPath, ApiQuery, IdPath, JobIdPath, Page};
 use crate::service::store::{IterationSummary, JobId};
 
 /// Routes of this resource.
@@ -40,7 +40,7 @@ const MAX_PAGE: u32 = 1000;
 
 async fn list(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<PageQuery>,
 ) -> Result<Response, ApiError> {
     let page = Page::parse(q.limit, q.cursor.as_deref(), 100, MAX_PAGE)?;
@@ -60,7 +60,7 @@ async fn list(
 
 async fn show(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     ApiPath((_, n)): ApiPath<(String, i64)>,
 ) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;
@@ -107,7 +107,7 @@ const MAX_DECIMATE: u32 = 10_000;
 
 async fn profile(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<ProfileQuery>,
 ) -> Result<Response, ApiError> {
     let decimate = q.decimate.unwrap_or(1);

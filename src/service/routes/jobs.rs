@@ -20,8 +20,10 @@ use crate::physics::track::{TrackModel, TrackParams};
 use crate::service::AppState;
 use crate::service::config::ServeArgs;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiQuery, JobIdPath, Page};
-use crate::service::store::{Cancelled, Inserted, JobId, JobRow, JobStatus, NewJob, rfc3339};
+use crate::service::extract::{ApiQuery, IdPath, JobIdPath, Page};
+use crate::service::store::{
+    Cancelled, Inserted, JobId, JobRow, JobStatus, NewJob, StudyId, rfc3339,
+};
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {
@@ -55,6 +57,9 @@ pub struct Links {
     events: String,
     spectra: String,
     profile: String,
+    /// The study this job is a run of.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    study: Option<String>,
 }
 
 /// A job as the API shows it.
@@ -72,6 +77,8 @@ pub struct JobView {
     updated_at: String,
     started_at: Option<String>,
     finished_at: Option<String>,
+    /// The study this job is a run of (`null` for a job submitted alone).
+    study_id: Option<StudyId>,
     links: Links,
     #[serde(skip_serializing_if = "Option::is_none")]
     spec: Option<Box<RawValue>>,
@@ -105,7 +112,9 @@ impl JobView {
             updated_at: rfc3339(row.updated_ms),
             started_at: row.started_ms.map(rfc3339),
             finished_at: row.finished_ms.map(rfc3339),
+            study_id: row.study_id,
             links: Links {
+                study: row.study_id.map(|s| format!("/v1/studies/{s}")),
                 iterations: format!("{base}/iterations"),
                 events: format!("{base}/events"),
                 spectra: format!("{base}/spectra"),
@@ -250,16 +259,16 @@ fn track_too_large(scenario: &Scenario, dofs: usize, at_least: bool, max: u32) -
 /// model is assembled only when a cheap lower bound is within the cap, on the blocking pool).
 pub async fn check_service_caps(scenario: &Scenario, cfg: &ServeArgs) -> Result<(), ApiError> {
     let iterations = scenario.spec.iterations;
-    if iterations > cfg.max_iterations {
+    if iterations > cfg.api.max_iterations {
         return Err(ApiError::Validation {
             field: "iterations".to_string(),
             message: format!(
                 "must be from 1 to {} on this service (--max-iterations; got {iterations})",
-                cfg.max_iterations
+                cfg.api.max_iterations
             ),
         });
     }
-    let max = cfg.max_track_dofs;
+    let max = cfg.api.max_track_dofs;
     let bound = track_dofs_lower_bound(&scenario.track);
     if bound > max as usize {
         return Err(track_too_large(scenario, bound, true, max));
@@ -294,21 +303,12 @@ async fn submit(
     )
     .await?;
     check_service_caps(&scenario, &state.config).await?;
-    let spec_json =
-        serde_json::to_string(&scenario.spec).map_err(|e| ApiError::Internal(e.to_string()))?;
-    let labels: Vec<&str> = scenario.trains.iter().map(|t| t.label.as_str()).collect();
-    let train_labels_json =
-        serde_json::to_string(&labels).map_err(|e| ApiError::Internal(e.to_string()))?;
-    let new = NewJob {
-        name: scenario.spec.name.clone(),
-        spec_json,
-        train_labels_json,
-        iterations: scenario.spec.iterations,
-        passes_per_iteration: scenario.spec.passes_per_iteration,
-        max_attempts: state.config.max_attempts,
-        idempotency_key: key,
-        max_queued: Some(state.config.max_queued_jobs),
-    };
+    let new = NewJob::of_scenario(
+        &scenario,
+        state.config.api.max_attempts,
+        key,
+        Some(state.config.api.max_queued_jobs),
+    )?;
     let (status, row) = match state.store.insert_job(new).await? {
         Inserted::Created(row) => {
             tracing::info!(job_id = %row.id, "job queued");
@@ -360,17 +360,14 @@ async fn list(
     ))
 }
 
-async fn show(
-    State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
-) -> Result<Response, ApiError> {
+async fn show(State(state): State<AppState>, IdPath(id): JobIdPath) -> Result<Response, ApiError> {
     let row = state.store.job(&id).await?;
     Ok(json_response(StatusCode::OK, &JobView::of(&row, true)))
 }
 
 async fn cancel(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
 ) -> Result<Response, ApiError> {
     let out = state.store.cancel_job(&id).await?;
     state.hub.job_changed(&id);
@@ -392,7 +389,7 @@ async fn cancel(
 
 async fn remove(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
 ) -> Result<Response, ApiError> {
     state.store.delete_job(&id).await?;
     state.hub.job_changed(&id);

@@ -13,7 +13,7 @@ use serde::Serialize;
 use crate::engine::limit::{IterationLevels, LimitCrossing, crossing};
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::JobIdPath;
+use crate::service::extract::{IdPath, JobIdPath};
 use crate::service::store::JobId;
 
 /// Routes of this resource (they compute: behind the per-client rate limit).
@@ -30,13 +30,10 @@ struct LimitView {
     crossing: LimitCrossing,
 }
 
-async fn show(
-    State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
-) -> Result<Response, ApiError> {
+async fn show(State(state): State<AppState>, IdPath(id): JobIdPath) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;
     let per_day = crate::service::reports::stored_scenario(&job)?.wheel_passages_per_day;
-    let initial = crate::service::reports::initial_levels(&state, &job)?;
+    let initial = crate::service::reports::initial_levels(&state, &job).await?;
     let iterations: Vec<IterationLevels> = state
         .store
         .spectra(&id)

@@ -15,7 +15,7 @@ use crate::physics::receptance::Method;
 use crate::physics::track::Pads;
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiQuery, JobIdPath};
+use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
 use crate::service::reports::{FrequencyQuery, canonical_receptance, job_receptance};
 
 /// Routes of this resource.
@@ -70,7 +70,7 @@ struct JobReceptanceQuery {
 
 async fn job_track_receptance(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<JobReceptanceQuery>,
 ) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;

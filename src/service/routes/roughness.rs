@@ -28,7 +28,7 @@ use crate::physics::measured::ProcessingParams;
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, ApiQuery, PageQuery, listed};
-use crate::service::store::{JobId, NewRoughness, RoughnessRow, StoreError, rfc3339};
+use crate::service::store::{NewRoughness, RecordId, RoughnessRow, StoreError, rfc3339};
 
 /// Body limit of `POST /v1/roughness`, bytes: twice the record limit, so that a record a
 /// little over 8 MiB is answered 422 naming the line where the limit is crossed, and only a
@@ -91,7 +91,7 @@ impl SubmitQuery {
 /// A stored record as the API shows it.
 #[derive(Serialize)]
 struct RecordView {
-    id: JobId,
+    id: RecordId,
     name: String,
     created_at: String,
     samples: i64,
@@ -144,7 +144,7 @@ fn json(status: StatusCode, value: &impl Serialize) -> Response {
 }
 
 /// The record id of a path (text that is not a UUID names no record: 404).
-fn record_id(raw: &str) -> Result<JobId, ApiError> {
+fn record_id(raw: &str) -> Result<RecordId, ApiError> {
     raw.parse()
         .map_err(|_| ApiError::NotFound(format!("roughness record {raw}")))
 }
@@ -393,7 +393,7 @@ async fn resolve_measured(
         m.data = Some(d.clone());
         return scenario_again(spec);
     }
-    let id: JobId = m
+    let id: RecordId = m
         .record
         .parse()
         .map_err(|_| unresolvable(format!("{:?} is not the id of a stored record", m.record)))?;

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::physics::bands::{BAND_COUNT, nominal_centres_m};
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiQuery, JobIdPath};
+use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
 use crate::service::store::{JobId, SpectraRow, Wheel};
 
 /// Routes of this resource.
@@ -87,7 +87,7 @@ pub fn matrix(
 
 async fn spectra(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): JobIdPath,
     ApiQuery(q): ApiQuery<SpectraQuery>,
 ) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;

@@ -3,7 +3,7 @@
 //! (reaching every run), an SSE progress stream, and the results table (JSON or
 //! `?format=csv`).
 
-use std::collections::{BTreeMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::convert::Infallible;
 use std::time::Duration;
 
@@ -26,9 +26,10 @@ use crate::engine::study::{Expanded, parse_study};
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::events::{Woken, wait_for_change};
-use crate::service::extract::{ApiQuery, JobIdPath, Listed, PageQuery};
+use crate::service::extract::{ApiQuery, IdPath, Listed, PageQuery, StudyIdPath};
 use crate::service::store::{
-    JobId, JobStatus, NewJob, NewStudy, NewStudyRun, StudyInserted, StudyRow, StudyRunRow, rfc3339,
+    JobId, JobStatus, NewJob, NewStudy, NewStudyRun, StudyId, StudyInserted, StudyRow, StudyRunRow,
+    rfc3339,
 };
 use crate::service::study_results::study_results;
 
@@ -79,7 +80,7 @@ pub struct StudyProgress {
 /// A study as the API shows it.
 #[derive(Serialize)]
 pub struct StudyView {
-    id: JobId,
+    id: StudyId,
     name: String,
     /// `queued`, `running`, `succeeded`, `failed` (a run failed) or `cancelled`.
     status: &'static str,
@@ -98,6 +99,17 @@ struct StudyLinks {
     results: String,
     events: String,
     jobs: Vec<JobId>,
+}
+
+/// A point's validation error named from the study body (`points[i].field`).
+fn at_point(point: usize, e: ApiError) -> ApiError {
+    match e {
+        ApiError::Validation { field, message } => ApiError::Validation {
+            field: format!("points[{point}].{field}"),
+            message,
+        },
+        other => other,
+    }
 }
 
 /// Progress and status of the runs of a study.
@@ -204,7 +216,7 @@ async fn submit(
     require_json(&headers)?;
     let body = body?;
     let key = idempotency_key(&headers)?;
-    let mut study = parse_body(&body, state.config.max_study_runs as usize)?;
+    let mut study = parse_body(&body, state.config.api.max_study_runs as usize)?;
     // Measured records and calibrations named by the base spec or an axis: each run gets
     // its record's data and its calibration's K.
     let mut resolved = super::roughness::Resolved::default();
@@ -212,13 +224,7 @@ async fn submit(
         let s = run.scenario.clone();
         run.scenario = super::roughness::resolve_stored(&state, s, &mut resolved)
             .await
-            .map_err(|e| match e {
-                ApiError::Validation { field, message } => ApiError::Validation {
-                    field: format!("points[{}].{field}", run.point),
-                    message,
-                },
-                other => other,
-            })?;
+            .map_err(|e| at_point(run.point, e))?;
     }
     // The service's caps, once per distinct track and iteration count.
     let mut checked = HashSet::new();
@@ -227,13 +233,7 @@ async fn submit(
         if checked.insert((TrackKey::of(&s.track, &s.spec.modal), s.spec.iterations)) {
             check_service_caps(s, &state.config)
                 .await
-                .map_err(|e| match e {
-                    ApiError::Validation { field, message } => ApiError::Validation {
-                        field: format!("points[{}].{field}", run.point),
-                        message,
-                    },
-                    other => other,
-                })?;
+                .map_err(|e| at_point(run.point, e))?;
         }
     }
     let internal = |e: serde_json::Error| ApiError::Internal(e.to_string());
@@ -249,23 +249,12 @@ async fn submit(
         .collect();
     let mut runs = Vec::with_capacity(study.runs.len());
     for run in &study.runs {
-        let s = &run.scenario;
-        let labels: Vec<&str> = s.trains.iter().map(|t| t.label.as_str()).collect();
         runs.push(NewStudyRun {
             point: run.point,
             seed_index: run.seed_index,
             seed: run.seed,
             key: run.key.clone(),
-            job: NewJob {
-                name: s.spec.name.clone(),
-                spec_json: serde_json::to_string(&s.spec).map_err(internal)?,
-                train_labels_json: serde_json::to_string(&labels).map_err(internal)?,
-                iterations: s.spec.iterations,
-                passes_per_iteration: s.spec.passes_per_iteration,
-                max_attempts: state.config.max_attempts,
-                idempotency_key: None,
-                max_queued: None,
-            },
+            job: NewJob::of_scenario(&run.scenario, state.config.api.max_attempts, None, None)?,
         });
     }
     let new = NewStudy {
@@ -298,17 +287,22 @@ async fn list(
     let page = q.page(20, 100)?;
     let rows = state.store.list_studies(page.cursor, page.limit).await?;
     let next_cursor = page.next_cursor(&rows, |r| r.seq);
+    let ids: Vec<StudyId> = rows.iter().map(|r| r.id).collect();
+    let mut runs: HashMap<StudyId, Vec<StudyRunRow>> = HashMap::new();
+    for (study, run) in state.store.runs_of_studies(&ids).await? {
+        runs.entry(study).or_default().push(run);
+    }
     let mut items = Vec::with_capacity(rows.len());
     for row in &rows {
-        let runs = state.store.study_runs(&row.id).await?;
-        items.push(view(row, &runs, false)?);
+        let of_row = runs.remove(&row.id).unwrap_or_default();
+        items.push(view(row, &of_row, false)?);
     }
     Ok(json(StatusCode::OK, &Listed { items, next_cursor }))
 }
 
 async fn show(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): StudyIdPath,
 ) -> Result<Response, ApiError> {
     let row = state.store.study(&id).await?;
     let runs = state.store.study_runs(&id).await?;
@@ -317,7 +311,7 @@ async fn show(
 
 async fn cancel(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): StudyIdPath,
 ) -> Result<Response, ApiError> {
     state.store.cancel_study(&id).await?;
     let row = state.store.study(&id).await?;
@@ -330,7 +324,7 @@ async fn cancel(
 
 async fn remove(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): StudyIdPath,
 ) -> Result<Response, ApiError> {
     let runs = state.store.study_runs(&id).await?;
     state.store.delete_study(&id).await?;
@@ -357,7 +351,7 @@ struct ResultsQuery {
 
 async fn results(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): StudyIdPath,
     ApiQuery(q): ApiQuery<ResultsQuery>,
 ) -> Result<Response, ApiError> {
     let row = state.store.study(&id).await?;
@@ -381,7 +375,7 @@ const POLL: Duration = Duration::from_secs(5);
 
 struct Cursor {
     state: AppState,
-    id: JobId,
+    id: StudyId,
     jobs: HashSet<JobId>,
     last: Option<StudyProgress>,
     rx: broadcast::Receiver<crate::service::events::Change>,
@@ -456,7 +450,7 @@ fn stream_of(cursor: Cursor) -> impl Stream<Item = Result<Event, Infallible>> {
 
 async fn events(
     State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
+    IdPath(id): StudyIdPath,
 ) -> Result<Response, ApiError> {
     // Subscribe before the first read so that no change in between is missed.
     let rx = state.hub.subscribe();

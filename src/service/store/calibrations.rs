@@ -1,10 +1,12 @@
 //! Calibrations of the wear coefficient in the store: one table `calibrations` on both
-//! backends (`migrations/*/20261217200000_calibrations.sql`), the same SQL text on both
-//! (single-row statements, no transaction).
+//! backends (`migrations/*/20261217200000_calibrations.sql`), written once for both
+//! dialects (single-row statements, no transaction; reads by id, pages and deletes are those
+//! of every resource table, [`super::resource`]).
 
 use sqlx::{ColumnIndex, Decode, Row, Type};
 
-use super::{JobId, PgStore, SqliteStore, Store, StoreError, now_ms};
+use super::resource::{Table, decoder};
+use super::{CalibrationId, Store, StoreError, now_ms};
 
 /// A calibration to insert.
 #[derive(Clone, Debug)]
@@ -25,7 +27,7 @@ pub struct CalibrationRow {
     /// Insertion order (list cursor).
     pub seq: i64,
     /// Public id.
-    pub id: JobId,
+    pub id: CalibrationId,
     /// Name.
     pub name: String,
     /// The normalised request JSON.
@@ -50,7 +52,7 @@ where
 {
     Ok(CalibrationRow {
         seq: r.try_get("seq")?,
-        id: JobId::from_column(&r.try_get::<String, _>("id")?, "id")?,
+        id: CalibrationId::from_column(&r.try_get::<String, _>("id")?, "id")?,
         name: r.try_get("name")?,
         request_json: r.try_get("request_json")?,
         result_json: r.try_get("result_json")?,
@@ -59,77 +61,13 @@ where
     })
 }
 
-fn not_found(id: &JobId) -> StoreError {
-    StoreError::NotFound(format!("calibration {id}"))
-}
-
-/// The same method bodies on both backends (`$w` the write pool, `$r` the read pool).
-macro_rules! calibration_methods {
-    ($store:ty, $w:ident, $r:ident) => {
-        impl $store {
-            async fn insert_calibration(
-                &self,
-                c: NewCalibration,
-            ) -> Result<CalibrationRow, StoreError> {
-                let sql = format!(
-                    "INSERT INTO calibrations (id, name, request_json, result_json, \
-                     coefficient, created_ms) VALUES ($1, $2, $3, $4, $5, $6) RETURNING {COLUMNS}"
-                );
-                let row = sqlx::query(sqlx::AssertSqlSafe(sql))
-                    .bind(JobId::new().to_string())
-                    .bind(c.name)
-                    .bind(c.request_json)
-                    .bind(c.result_json)
-                    .bind(c.coefficient)
-                    .bind(now_ms())
-                    .fetch_one(&self.$w)
-                    .await?;
-                Ok(decode(&row)?)
-            }
-
-            async fn calibration(&self, id: &JobId) -> Result<CalibrationRow, StoreError> {
-                let sql = format!("SELECT {COLUMNS} FROM calibrations WHERE id = $1");
-                let row = sqlx::query(sqlx::AssertSqlSafe(sql))
-                    .bind(id.to_string())
-                    .fetch_optional(&self.$r)
-                    .await?;
-                row.map(|r| decode(&r))
-                    .transpose()?
-                    .ok_or_else(|| not_found(id))
-            }
-
-            async fn list_calibrations(
-                &self,
-                before_seq: Option<i64>,
-                limit: u32,
-            ) -> Result<Vec<CalibrationRow>, StoreError> {
-                let sql = format!(
-                    "SELECT {COLUMNS} FROM calibrations WHERE seq < $1 ORDER BY seq DESC LIMIT $2"
-                );
-                let found = sqlx::query(sqlx::AssertSqlSafe(sql))
-                    .bind(before_seq.unwrap_or(i64::MAX))
-                    .bind(i64::from(limit))
-                    .fetch_all(&self.$r)
-                    .await?;
-                Ok(found.iter().map(decode).collect::<Result<_, _>>()?)
-            }
-
-            async fn delete_calibration(&self, id: &JobId) -> Result<(), StoreError> {
-                let done = sqlx::query("DELETE FROM calibrations WHERE id = $1")
-                    .bind(id.to_string())
-                    .execute(&self.$w)
-                    .await?;
-                if done.rows_affected() == 0 {
-                    return Err(not_found(id));
-                }
-                Ok(())
-            }
-        }
-    };
-}
-
-calibration_methods!(SqliteStore, writer, reader);
-calibration_methods!(PgStore, pool, pool);
+/// The calibrations table.
+const TABLE: Table<CalibrationRow, super::id::Calibration> = Table {
+    name: "calibrations",
+    columns: COLUMNS,
+    decode: decoder!(decode),
+    kind: std::marker::PhantomData,
+};
 
 impl Store {
     /// Inserts a calibration; the new row.
@@ -137,12 +75,27 @@ impl Store {
         &self,
         c: NewCalibration,
     ) -> Result<CalibrationRow, StoreError> {
-        on_backend!(self, s => s.insert_calibration(c).await)
+        let sql = format!(
+            "INSERT INTO calibrations (id, name, request_json, result_json, coefficient, \
+             created_ms) VALUES ($1, $2, $3, $4, $5, $6) RETURNING {COLUMNS}"
+        );
+        on_backend!(self, db => {
+            let row = sqlx::query(sqlx::AssertSqlSafe(sql))
+                .bind(CalibrationId::new().to_string())
+                .bind(c.name)
+                .bind(c.request_json)
+                .bind(c.result_json)
+                .bind(c.coefficient)
+                .bind(now_ms())
+                .fetch_one(db.writer())
+                .await?;
+            Ok(decode(&row)?)
+        })
     }
 
     /// One calibration ([`StoreError::NotFound`] if there is none).
-    pub async fn calibration(&self, id: &JobId) -> Result<CalibrationRow, StoreError> {
-        on_backend!(self, s => s.calibration(id).await)
+    pub async fn calibration(&self, id: &CalibrationId) -> Result<CalibrationRow, StoreError> {
+        self.row_by_id(&TABLE, id).await
     }
 
     /// Calibrations newest first, strictly older than `before_seq`.
@@ -151,11 +104,11 @@ impl Store {
         before_seq: Option<i64>,
         limit: u32,
     ) -> Result<Vec<CalibrationRow>, StoreError> {
-        on_backend!(self, s => s.list_calibrations(before_seq, limit).await)
+        self.rows_newest(&TABLE, before_seq, limit).await
     }
 
-    /// Deletes a calibration (jobs that used it keep its K in their spec).
-    pub async fn delete_calibration(&self, id: &JobId) -> Result<(), StoreError> {
-        on_backend!(self, s => s.delete_calibration(id).await)
+    /// Deletes a calibration ([`StoreError::NotFound`] if there is none).
+    pub async fn delete_calibration(&self, id: &CalibrationId) -> Result<(), StoreError> {
+        self.delete_row(&TABLE, id).await
     }
 }

@@ -1,9 +1,9 @@
 //! The queue's domain types: a claim and its fencing token, what a worker stores per
-//! iteration, what a reaper pass did, and why a fenced write did not happen. Both backends
-//! ([`super::sqlite`], [`super::postgres`]) implement the same semantics on them (see
-//! [`crate::service::queue`]).
+//! iteration and what a reaper pass did. The queue's methods ([`super::queue`]) implement the
+//! semantics of [`crate::service::queue`] on them; a fenced write that did not happen is
+//! [`StoreError::LeaseLost`].
 
-use super::JobId;
+use super::{JobId, StoreError};
 
 /// A job handed to a worker by `Store::claim`.
 #[derive(Clone, Debug)]
@@ -22,17 +22,6 @@ pub struct Claimed {
     pub cumulative_passes: f64,
     /// This claim's attempt number (1-based).
     pub attempt: i64,
-}
-
-/// Why a fenced write did not happen.
-#[derive(Debug, thiserror::Error)]
-pub enum QueueError {
-    /// The lease is no longer ours (expired and re-queued, or the job was removed).
-    #[error("lease lost")]
-    LeaseLost,
-    /// A database failure.
-    #[error("database: {0}")]
-    Database(#[from] sqlx::Error),
 }
 
 /// Everything stored for one iteration.
@@ -91,10 +80,10 @@ pub struct Reaped {
 }
 
 /// The outcome of a write fenced on the lease owner: exactly one row, or the lease was lost.
-pub(crate) fn fenced(rows_affected: u64) -> Result<(), QueueError> {
+pub(crate) fn fenced(rows_affected: u64) -> Result<(), StoreError> {
     if rows_affected == 1 {
         Ok(())
     } else {
-        Err(QueueError::LeaseLost)
+        Err(StoreError::LeaseLost)
     }
 }

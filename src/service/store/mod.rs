@@ -1,33 +1,43 @@
-//! The job store: the domain types of jobs and iterations, the errors the store reports, the
-//! exact layouts of the stored spectra, and [`Store`] — one interface with two
-//! implementations: the embedded SQLite file ([`sqlite`], the default) and a PostgreSQL
-//! server shared by many processes on many machines ([`postgres`]). Each backend has its own
-//! SQL and its own migrations (`migrations/sqlite/`, `migrations/postgres/`); what lies above
-//! the SQL — row decoding, the replay rule, outcomes — is shared ([`rows`]). The store knows
-//! nothing of HTTP: conflicts, a full queue and missing rows are [`StoreError`] variants,
-//! mapped to statuses at the edge (`service::error`).
+//! The job store: the domain types of jobs and iterations, the one error type the store
+//! reports ([`StoreError`]), the exact layouts of the stored spectra, and [`Store`] — one
+//! interface on two dialects: the embedded SQLite file ([`sqlite`], the default) and a
+//! PostgreSQL server shared by many processes on many machines ([`postgres`]).
+//!
+//! Every method is written once ([`jobs`], [`studies`], [`queue`], [`records`],
+//! [`calibrations`]): its body is instantiated for each dialect by [`on_backend!`], with the
+//! same SQL text (`$1, $2, …` placeholders, which sqlx binds on SQLite too). The dialects
+//! differ only in what [`sqlite::SqliteStore`] and [`postgres::PgStore`] provide: the pools,
+//! the kinds of transaction (write, submission, snapshot), the row lock of a locking read,
+//! the claim statement, and the change hooks (`NOTIFY` on PostgreSQL, nothing on SQLite).
+//! Each dialect has its own migrations (`migrations/sqlite/`, `migrations/postgres/`). Row
+//! decoding and the replay rule are shared ([`rows`]). The store knows nothing of HTTP:
+//! conflicts, a full queue, a lost lease and missing rows are [`StoreError`] variants, mapped
+//! to statuses at the edge (`service::error`).
 
-/// Calls the same method on whichever backend this is.
+/// Runs the same body on whichever dialect this store is: `on_backend!(self, db => body)`
+/// binds `db` to the [`sqlite::SqliteStore`] or the [`postgres::PgStore`] and instantiates
+/// `body` for each (the one place the two are told apart).
 macro_rules! on_backend {
-    ($self:ident, $s:ident => $call:expr) => {
+    ($self:expr, $s:ident => $body:expr) => {
         match $self {
-            Store::Sqlite($s) => $call,
-            Store::Postgres($s) => $call,
+            Store::Sqlite($s) => $body,
+            Store::Postgres($s) => $body,
         }
     };
 }
 
 pub mod calibrations;
+pub mod id;
+pub mod jobs;
 pub mod lease;
 pub mod postgres;
-pub mod postgres_queue;
+pub mod queue;
 pub mod records;
+mod resource;
 pub mod rows;
 pub mod sqlite;
-pub mod sqlite_queue;
+pub mod studies;
 
-use std::fmt;
-use std::str::FromStr;
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use serde::Serialize;
@@ -37,7 +47,8 @@ use crate::engine::spec::{Scenario, SpecError, parse_spec};
 use crate::physics::bands::BAND_COUNT;
 
 pub use calibrations::{CalibrationRow, NewCalibration};
-pub use lease::{AfterStore, Claimed, IterationRecord, QueueError, Reaped};
+pub use id::{CalibrationId, Id, JobId, Kind, RecordId, StudyId};
+pub use lease::{AfterStore, Claimed, IterationRecord, Reaped};
 pub use postgres::PgStore;
 pub use records::{NewRoughness, RoughnessRow};
 pub use sqlite::SqliteStore;
@@ -73,9 +84,20 @@ pub enum StoreError {
     /// A stored value does not decode (a corrupt or foreign row).
     #[error("stored data: {0}")]
     Corrupt(String),
+    /// A fenced queue write did not happen: the lease is no longer the caller's (it expired
+    /// and the job was re-queued, or the job was removed).
+    #[error("lease lost")]
+    LeaseLost,
     /// The database failed.
     #[error("database: {0}")]
     Database(#[from] sqlx::Error),
+}
+
+impl StoreError {
+    /// Whether this is a database that is unreachable for now (see [`is_transient`]).
+    pub fn is_transient(&self) -> bool {
+        matches!(self, StoreError::Database(e) if is_transient(e))
+    }
 }
 
 /// Whether `e` means the database is unreachable for now (a lost or refused connection, an
@@ -96,54 +118,6 @@ pub fn is_transient(e: &sqlx::Error) -> bool {
 /// Suggested wait before resubmitting after [`StoreError::QueueFull`], s: about the time a
 /// worker needs to take the next job off a full queue (one small job).
 pub const QUEUE_FULL_RETRY_AFTER_SECS: u64 = 10;
-
-/// A job's public id: a UUID (v4 when created here), shown in its hyphenated lower-case form.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct JobId(uuid::Uuid);
-
-impl JobId {
-    /// A fresh random id.
-    pub fn new() -> Self {
-        Self(uuid::Uuid::new_v4())
-    }
-}
-
-impl Default for JobId {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl FromStr for JobId {
-    type Err = uuid::Error;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        uuid::Uuid::parse_str(s).map(Self)
-    }
-}
-
-impl fmt::Display for JobId {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.0.hyphenated().fmt(f)
-    }
-}
-
-impl Serialize for JobId {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_str(self)
-    }
-}
-
-impl JobId {
-    /// The id stored in a text column (a decode error names the column).
-    pub fn from_column(text: &str, column: &str) -> Result<Self, sqlx::Error> {
-        text.parse()
-            .map_err(|e: uuid::Error| sqlx::Error::ColumnDecode {
-                index: column.into(),
-                source: e.into(),
-            })
-    }
-}
 
 /// Unix time now, ms.
 pub fn now_ms() -> i64 {
@@ -298,6 +272,8 @@ pub struct JobRow {
     pub started_ms: Option<i64>,
     /// Terminal state reached.
     pub finished_ms: Option<i64>,
+    /// The study this job is a run of (such a job is deleted with its study, never alone).
+    pub study_id: Option<StudyId>,
 }
 
 /// A job to insert.
@@ -320,6 +296,31 @@ pub struct NewJob {
     /// Refuse the job ([`StoreError::QueueFull`]) when this many jobs are already queued
     /// (`None`: no limit).
     pub max_queued: Option<u32>,
+}
+
+impl NewJob {
+    /// The job that computes `scenario` (validated and normalised): its spec JSON, train
+    /// labels, iterations and passages — the one way a submission becomes a job row, for
+    /// single jobs and study runs alike.
+    pub fn of_scenario(
+        scenario: &Scenario,
+        max_attempts: u32,
+        idempotency_key: Option<String>,
+        max_queued: Option<u32>,
+    ) -> Result<Self, StoreError> {
+        let encode = |e: serde_json::Error| StoreError::Corrupt(format!("job spec: {e}"));
+        let labels: Vec<&str> = scenario.trains.iter().map(|t| t.label.as_str()).collect();
+        Ok(Self {
+            name: scenario.spec.name.clone(),
+            spec_json: serde_json::to_string(&scenario.spec).map_err(encode)?,
+            train_labels_json: serde_json::to_string(&labels).map_err(encode)?,
+            iterations: scenario.spec.iterations,
+            passes_per_iteration: scenario.spec.passes_per_iteration,
+            max_attempts,
+            idempotency_key,
+            max_queued,
+        })
+    }
 }
 
 /// What `insert_job` did.
@@ -468,7 +469,7 @@ pub struct StudyRow {
     /// Insertion order (list cursor).
     pub seq: i64,
     /// Public id.
-    pub id: JobId,
+    pub id: StudyId,
     /// Name.
     pub name: String,
     /// Normalised study spec JSON.
@@ -553,8 +554,8 @@ pub fn is_postgres_url(url: &str) -> bool {
 impl Store {
     /// Opens the store `cfg.db` names (creating an SQLite file if needed) and applies that
     /// backend's migrations.
-    pub async fn open(cfg: &crate::service::config::ServeArgs) -> Result<Self, StoreError> {
-        if is_postgres_url(&cfg.db) {
+    pub async fn open(cfg: &crate::service::config::DatabaseArgs) -> Result<Self, StoreError> {
+        if is_postgres_url(cfg.url()) {
             PgStore::open(cfg).await.map(Store::Postgres)
         } else {
             SqliteStore::open(cfg).await.map(Store::Sqlite)
@@ -583,179 +584,11 @@ impl Store {
     }
 
     /// Whether the database answers.
-    pub async fn ping(&self) -> Result<(), sqlx::Error> {
-        on_backend!(self, s => s.ping().await)
-    }
-
-    /// Inserts a job, honouring the idempotency key (same key and same normalised spec: the
-    /// existing job; same key and another spec: [`StoreError::Conflict`]) and the queue limit
-    /// ([`StoreError::QueueFull`] when `max_queued` jobs are already queued, checked under the
-    /// submission lock so concurrent submissions cannot overshoot it; a replayed idempotent
-    /// submission is answered even when the queue is full).
-    pub async fn insert_job(&self, job: NewJob) -> Result<Inserted, StoreError> {
-        on_backend!(self, s => s.insert_job(job).await)
-    }
-
-    /// Jobs by status and stored iterations, read in one snapshot.
-    pub async fn job_counts(&self) -> Result<JobCounts, sqlx::Error> {
-        on_backend!(self, s => s.job_counts().await)
-    }
-
-    /// One job, if it exists.
-    pub async fn find_job(&self, id: &JobId) -> Result<Option<JobRow>, StoreError> {
-        on_backend!(self, s => s.find_job(id).await)
-    }
-
-    /// One job ([`StoreError::NotFound`] if there is none).
-    pub async fn job(&self, id: &JobId) -> Result<JobRow, StoreError> {
-        self.find_job(id)
-            .await?
-            .ok_or_else(|| StoreError::NotFound(format!("job {id}")))
-    }
-
-    /// Jobs newest first, optionally of one status, strictly older than `before_seq`.
-    pub async fn list_jobs(
-        &self,
-        status: Option<JobStatus>,
-        before_seq: Option<i64>,
-        limit: u32,
-    ) -> Result<Vec<JobRow>, StoreError> {
-        on_backend!(self, s => s.list_jobs(status, before_seq, limit).await)
-    }
-
-    /// Cancels a queued job at once, or flags a running one ([`StoreError::NotFound`] if
-    /// there is no such job).
-    pub async fn cancel_job(&self, id: &JobId) -> Result<Cancelled, StoreError> {
-        on_backend!(self, s => s.cancel_job(id).await)
-    }
-
-    /// Deletes a finished job and everything stored for it ([`StoreError::NotFound`]: no such
-    /// job; [`StoreError::Conflict`]: not finished, or a run of a study).
-    pub async fn delete_job(&self, id: &JobId) -> Result<(), StoreError> {
-        on_backend!(self, s => s.delete_job(id).await)
-    }
-
-    /// Iteration summaries after `after`, in order.
-    pub async fn list_iterations(
-        &self,
-        job_id: &JobId,
-        after: i64,
-        limit: u32,
-    ) -> Result<Vec<IterationSummary>, StoreError> {
-        on_backend!(self, s => s.list_iterations(job_id, after, limit).await)
-    }
-
-    /// The stored `IterationResult` JSON of one iteration.
-    pub async fn iteration_json(
-        &self,
-        job_id: &JobId,
-        n: i64,
-    ) -> Result<Option<String>, StoreError> {
-        on_backend!(self, s => s.iteration_json(job_id, n).await)
-    }
-
-    /// Spectra of every stored iteration, in order.
-    pub async fn spectra(&self, job_id: &JobId) -> Result<Vec<SpectraRow>, StoreError> {
-        on_backend!(self, s => s.spectra(job_id).await)
-    }
-
-    /// The window profile stored with iteration `n`.
-    pub async fn profile(&self, job_id: &JobId, n: i64) -> Result<Option<ProfileRow>, StoreError> {
-        on_backend!(self, s => s.profile(job_id, n).await)
-    }
-
-    /// Inserts a study and all its jobs in one transaction (idempotency key as for jobs; runs
-    /// with equal keys share one job; the single-job queue limit does not apply).
-    pub async fn insert_study(&self, study: NewStudy) -> Result<StudyInserted, StoreError> {
-        on_backend!(self, s => s.insert_study(study).await)
-    }
-
-    /// One study ([`StoreError::NotFound`] if there is none).
-    pub async fn study(&self, id: &JobId) -> Result<StudyRow, StoreError> {
-        on_backend!(self, s => s.study(id).await)
-    }
-
-    /// Studies newest first, strictly older than `before_seq`.
-    pub async fn list_studies(
-        &self,
-        before_seq: Option<i64>,
-        limit: u32,
-    ) -> Result<Vec<StudyRow>, StoreError> {
-        on_backend!(self, s => s.list_studies(before_seq, limit).await)
-    }
-
-    /// Every run of a study with its job, in (point, seed) order.
-    pub async fn study_runs(&self, id: &JobId) -> Result<Vec<StudyRunRow>, StoreError> {
-        on_backend!(self, s => s.study_runs(id).await)
-    }
-
-    /// Cancels every queued job of a study and flags its running ones; the jobs affected.
-    pub async fn cancel_study(&self, id: &JobId) -> Result<u64, StoreError> {
-        on_backend!(self, s => s.cancel_study(id).await)
-    }
-
-    /// Deletes a study whose jobs have all finished, with its jobs
-    /// ([`StoreError::Conflict`] while one is queued or running).
-    pub async fn delete_study(&self, id: &JobId) -> Result<(), StoreError> {
-        on_backend!(self, s => s.delete_study(id).await)
-    }
-
-    /// Claims the oldest queued job for `owner` with a lease of `lease_ms` (see
-    /// [`crate::service::queue`]).
-    pub async fn claim(&self, owner: &str, lease_ms: i64) -> Result<Option<Claimed>, sqlx::Error> {
-        on_backend!(self, s => s.claim(owner, lease_ms).await)
-    }
-
-    /// Renews the lease; `Err(LeaseLost)` if it is no longer ours.
-    pub async fn heartbeat(
-        &self,
-        id: &JobId,
-        owner: &str,
-        lease_ms: i64,
-    ) -> Result<(), QueueError> {
-        on_backend!(self, s => s.heartbeat(id, owner, lease_ms).await)
-    }
-
-    /// Whether a client asked to cancel the job (fenced read).
-    pub async fn cancel_requested(&self, id: &JobId, owner: &str) -> Result<bool, QueueError> {
-        on_backend!(self, s => s.cancel_requested(id, owner).await)
-    }
-
-    /// The resume state of a job: (iteration, cumulative passes, whole-rail profile bytes).
-    pub async fn load_state(&self, id: &JobId) -> Result<Option<(u32, f64, Vec<u8>)>, sqlx::Error> {
-        on_backend!(self, s => s.load_state(id).await)
-    }
-
-    /// Stores one iteration, its progress and its resume profile in one transaction, fenced
-    /// on the lease owner and on the previous iteration.
-    pub async fn store_iteration(
-        &self,
-        claim: &Claimed,
-        rec: &IterationRecord,
-        lease_ms: i64,
-    ) -> Result<AfterStore, QueueError> {
-        on_backend!(self, s => s.store_iteration(claim, rec, lease_ms).await)
-    }
-
-    /// Marks the job cancelled (fenced).
-    pub async fn finish_cancelled(&self, claim: &Claimed) -> Result<(), QueueError> {
-        on_backend!(self, s => s.finish_cancelled(claim).await)
-    }
-
-    /// Marks the job failed with `message` (fenced).
-    pub async fn fail(&self, claim: &Claimed, message: String) -> Result<(), QueueError> {
-        on_backend!(self, s => s.fail(claim, message).await)
-    }
-
-    /// Hands the job back to the queue (shutdown; the attempt is not counted).
-    pub async fn hand_back(&self, claim: &Claimed) -> Result<(), QueueError> {
-        on_backend!(self, s => s.hand_back(claim).await)
-    }
-
-    /// Re-queues expired leases, ends those out of attempts or with a pending cancel, and
-    /// deletes finished jobs older than `retention_ms` (if any).
-    pub async fn reap(&self, retention_ms: Option<i64>) -> Result<Reaped, sqlx::Error> {
-        on_backend!(self, s => s.reap(retention_ms).await)
+    pub async fn ping(&self) -> Result<(), StoreError> {
+        on_backend!(self, db => {
+            sqlx::query("SELECT 1").execute(db.reader()).await?;
+            Ok(())
+        })
     }
 }
 

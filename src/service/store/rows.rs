@@ -6,14 +6,14 @@
 use sqlx::{ColumnIndex, Decode, Row, Type};
 
 use super::{
-    IterationSummary, JobId, JobRow, JobStatus, ProfileRow, SpectraRow, StoreError, StudyRow,
-    StudyRunRow, blob_to_f64s, rfc3339,
+    IterationSummary, JobId, JobRow, JobStatus, ProfileRow, SpectraRow, StoreError, StudyId,
+    StudyRow, StudyRunRow, blob_to_f64s, rfc3339,
 };
 
 /// The columns of `jobs` every job query selects.
 pub const JOB_COLUMNS: &str = "seq, id, name, status, spec_json, train_labels_json, iterations, \
      passes_per_iteration, iterations_done, cumulative_passes, attempts, max_attempts, \
-     cancel_requested, error, created_ms, updated_ms, started_ms, finished_ms";
+     cancel_requested, error, created_ms, updated_ms, started_ms, finished_ms, study_id";
 
 /// The columns of `studies` every study query selects.
 pub const STUDY_COLUMNS: &str = "seq, id, name, spec_json, points_json, runs, created_ms";
@@ -68,6 +68,10 @@ where
         updated_ms: r.try_get("updated_ms")?,
         started_ms: r.try_get("started_ms")?,
         finished_ms: r.try_get("finished_ms")?,
+        study_id: r
+            .try_get::<Option<String>, _>("study_id")?
+            .map(|s| StudyId::from_column(&s, "study_id"))
+            .transpose()?,
     })
 }
 
@@ -81,7 +85,7 @@ where
 {
     Ok(StudyRow {
         seq: r.try_get("seq")?,
-        id: JobId::from_column(&r.try_get::<String, _>("id")?, "id")?,
+        id: StudyId::from_column(&r.try_get::<String, _>("id")?, "id")?,
         name: r.try_get("name")?,
         spec_json: r.try_get("spec_json")?,
         points_json: r.try_get("points_json")?,

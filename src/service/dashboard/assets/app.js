@@ -326,7 +326,15 @@ function showJob(j) {
   err.hidden = !j.error;
   err.textContent = j.error || "";
   document.getElementById("cancel").hidden = TERMINAL.has(j.status) || j.cancel_requested;
-  document.getElementById("delete").hidden = !TERMINAL.has(j.status);
+  // A run of a study is deleted with its study, never alone: link back instead.
+  const study = document.getElementById("job-study");
+  if (j.study_id) {
+    study.hidden = false;
+    const a = study.querySelector("a");
+    a.href = "/ui/studies/" + j.study_id;
+    a.textContent = "study " + j.study_id.slice(0, 8);
+  }
+  document.getElementById("delete").hidden = !TERMINAL.has(j.status) || Boolean(j.study_id);
   document.body.dataset.status = j.status;
   document.body.dataset.iteration = String(job.iteration);
 }
