@@ -82,12 +82,13 @@ paths:
         - name: Idempotency-Key
           in: header
           required: false
-          schema: { type: string, minLength: 1, maxLength: 255 }
+          schema: { type: string, pattern: '^[ \t]*[!-~]{1,255}[ \t]*$', description: '1 to 255 visible ASCII characters (surrounding blanks are not part of the key).' }
       requestBody:
         required: true
         content:
           application/json:
             schema: { $ref: '#/components/schemas/JobSpec' }
+            example: { name: "one regional step", iterations: 1, passes_per_iteration: 1000, traffic: [ { train: regional, share: 1 } ] }
       responses:
         '200':
           description: The job created earlier with this Idempotency-Key and body.
@@ -97,6 +98,19 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Job' }
+          links:
+            GetJob: { $ref: '#/components/links/GetJob' }
+            CancelJob: { $ref: '#/components/links/CancelJob' }
+            DeleteJob: { $ref: '#/components/links/DeleteJob' }
+            ListIterations: { $ref: '#/components/links/ListIterations' }
+            GetFirstIteration: { $ref: '#/components/links/GetFirstIteration' }
+            GetSpectra: { $ref: '#/components/links/GetSpectra' }
+            GetProfile: { $ref: '#/components/links/GetProfile' }
+            GetJobDecay: { $ref: '#/components/links/GetJobDecay' }
+            GetJobReceptance: { $ref: '#/components/links/GetJobReceptance' }
+            GetJobChart: { $ref: '#/components/links/GetJobChart' }
+            GetJobLimit: { $ref: '#/components/links/GetJobLimit' }
+            JobPage: { $ref: '#/components/links/JobPage' }
         '201':
           description: Queued.
           headers:
@@ -106,6 +120,19 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Job' }
+          links:
+            GetJob: { $ref: '#/components/links/GetJob' }
+            CancelJob: { $ref: '#/components/links/CancelJob' }
+            DeleteJob: { $ref: '#/components/links/DeleteJob' }
+            ListIterations: { $ref: '#/components/links/ListIterations' }
+            GetFirstIteration: { $ref: '#/components/links/GetFirstIteration' }
+            GetSpectra: { $ref: '#/components/links/GetSpectra' }
+            GetProfile: { $ref: '#/components/links/GetProfile' }
+            GetJobDecay: { $ref: '#/components/links/GetJobDecay' }
+            GetJobReceptance: { $ref: '#/components/links/GetJobReceptance' }
+            GetJobChart: { $ref: '#/components/links/GetJobChart' }
+            GetJobLimit: { $ref: '#/components/links/GetJobLimit' }
+            JobPage: { $ref: '#/components/links/JobPage' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '408': { $ref: '#/components/responses/Timeout' }
@@ -130,7 +157,7 @@ paths:
         - name: cursor
           in: query
           description: The `next_cursor` of the previous page (opaque).
-          schema: { type: string }
+          schema: { type: string, pattern: '^[0-9]{0,18}$' }
       responses:
         '200':
           description: A page of jobs (without their specs).
@@ -183,11 +210,15 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Job' }
+          links:
+            JobEventsOfCancelled: { $ref: '#/components/links/JobEventsOfCancelled' }
         '202':
           description: Cancellation requested; the job stops before its next iteration.
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Job' }
+          links:
+            JobEventsOfCancelled: { $ref: '#/components/links/JobEventsOfCancelled' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
         '409': { $ref: '#/components/responses/Problem' }
@@ -236,7 +267,7 @@ paths:
           schema: { type: integer, minimum: 1, maximum: 1000, default: 100 }
         - name: cursor
           in: query
-          schema: { type: string }
+          schema: { type: string, pattern: '^[0-9]{0,18}$' }
       responses:
         '200':
           description: A page of iteration summaries.
@@ -344,12 +375,13 @@ paths:
         - name: Idempotency-Key
           in: header
           required: false
-          schema: { type: string, minLength: 1, maxLength: 255 }
+          schema: { type: string, pattern: '^[ \t]*[!-~]{1,255}[ \t]*$', description: '1 to 255 visible ASCII characters (surrounding blanks are not part of the key).' }
       requestBody:
         required: true
         content:
           application/json:
             schema: { $ref: '#/components/schemas/StudySpec' }
+            example: { name: "pads, one seed", base: { iterations: 1, passes_per_iteration: 1000, traffic: [ { train: regional, share: 1 } ] }, axes: [ { path: track.pads, values: [soft, stiff] } ], seeds: 1 }
       responses:
         '200':
           description: The study created earlier with this Idempotency-Key and body.
@@ -359,6 +391,13 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Study' }
+          links:
+            GetStudy: { $ref: '#/components/links/GetStudy' }
+            CancelStudy: { $ref: '#/components/links/CancelStudy' }
+            DeleteStudy: { $ref: '#/components/links/DeleteStudy' }
+            StudyResults: { $ref: '#/components/links/StudyResults' }
+            GetStudyChart: { $ref: '#/components/links/GetStudyChart' }
+            StudyPage: { $ref: '#/components/links/StudyPage' }
         '201':
           description: Queued.
           headers:
@@ -368,6 +407,13 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Study' }
+          links:
+            GetStudy: { $ref: '#/components/links/GetStudy' }
+            CancelStudy: { $ref: '#/components/links/CancelStudy' }
+            DeleteStudy: { $ref: '#/components/links/DeleteStudy' }
+            StudyResults: { $ref: '#/components/links/StudyResults' }
+            GetStudyChart: { $ref: '#/components/links/GetStudyChart' }
+            StudyPage: { $ref: '#/components/links/StudyPage' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '408': { $ref: '#/components/responses/Timeout' }
@@ -388,7 +434,7 @@ paths:
         - name: cursor
           in: query
           description: The `next_cursor` of the previous page (opaque).
-          schema: { type: string }
+          schema: { type: string, pattern: '^[0-9]{0,18}$' }
       responses:
         '200':
           description: A page of studies (without their specs).
@@ -441,6 +487,8 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Study' }
+          links:
+            StudyEventsOfCancelled: { $ref: '#/components/links/StudyEventsOfCancelled' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/studies/{id}/events:
@@ -728,6 +776,10 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/RoughnessRecord' }
+          links:
+            GetRoughness: { $ref: '#/components/links/GetRoughness' }
+            DeleteRoughness: { $ref: '#/components/links/DeleteRoughness' }
+            GetRoughnessChart: { $ref: '#/components/links/GetRoughnessChart' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '408': { $ref: '#/components/responses/Timeout' }
@@ -746,7 +798,7 @@ paths:
         - name: cursor
           in: query
           description: The `next_cursor` of the previous page (opaque).
-          schema: { type: string }
+          schema: { type: string, pattern: '^[0-9]{0,18}$' }
       responses:
         '200':
           description: A page of records.
@@ -836,6 +888,10 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Calibration' }
+          links:
+            GetCalibration: { $ref: '#/components/links/GetCalibration' }
+            DeleteCalibration: { $ref: '#/components/links/DeleteCalibration' }
+            GetCalibrationChart: { $ref: '#/components/links/GetCalibrationChart' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '408': { $ref: '#/components/responses/Timeout' }
@@ -856,7 +912,7 @@ paths:
         - name: cursor
           in: query
           description: The `next_cursor` of the previous page (opaque).
-          schema: { type: string }
+          schema: { type: string, pattern: '^[0-9]{0,18}$' }
       responses:
         '200':
           description: A page of calibrations.
@@ -1257,6 +1313,142 @@ components:
       content:
         application/problem+json:
           schema: { $ref: '#/components/schemas/Problem' }
+  links:
+    # The stateful phase of a contract test (and a client) follows these from a created
+    # resource to every operation on it.
+    GetJob:
+      operationId: getJob
+      description: The job just created.
+      parameters:
+        id: '$response.body#/id'
+    CancelJob:
+      operationId: cancelJob
+      description: Cancel it.
+      parameters:
+        id: '$response.body#/id'
+    DeleteJob:
+      operationId: deleteJob
+      description: Delete it (a 409 until it has finished).
+      parameters:
+        id: '$response.body#/id'
+    ListIterations:
+      operationId: listIterations
+      description: Its stored iterations.
+      parameters:
+        id: '$response.body#/id'
+    GetFirstIteration:
+      operationId: getIteration
+      description: Its first iteration (a 404 until it is stored).
+      parameters:
+        id: '$response.body#/id'
+        n: 1
+    GetSpectra:
+      operationId: getSpectra
+      description: Its spectra.
+      parameters:
+        id: '$response.body#/id'
+    GetProfile:
+      operationId: getProfile
+      description: Its window profile.
+      parameters:
+        id: '$response.body#/id'
+    GetJobDecay:
+      operationId: getJobDecay
+      description: Its track's decay rate.
+      parameters:
+        id: '$response.body#/id'
+    GetJobReceptance:
+      operationId: getJobReceptance
+      description: Its track's receptance.
+      parameters:
+        id: '$response.body#/id'
+    GetJobChart:
+      operationId: getJobChart
+      description: Its growth chart.
+      parameters:
+        id: '$response.body#/id'
+        chart: growth.svg
+    GetJobLimit:
+      operationId: getJobLimit
+      description: Its passages to the roughness limit.
+      parameters:
+        id: '$response.body#/id'
+    JobPage:
+      operationId: dashboardJob
+      description: Its dashboard page.
+      parameters:
+        id: '$response.body#/id'
+    JobEventsOfCancelled:
+      operationId: jobEvents
+      description: The events of the cancelled job (they end once it has stopped).
+      parameters:
+        id: '$response.body#/id'
+    GetStudy:
+      operationId: getStudy
+      description: The study just created.
+      parameters:
+        id: '$response.body#/id'
+    CancelStudy:
+      operationId: cancelStudy
+      description: Cancel it.
+      parameters:
+        id: '$response.body#/id'
+    DeleteStudy:
+      operationId: deleteStudy
+      description: Delete it (a 409 until its jobs have finished).
+      parameters:
+        id: '$response.body#/id'
+    StudyResults:
+      operationId: studyResults
+      description: Its results so far.
+      parameters:
+        id: '$response.body#/id'
+    GetStudyChart:
+      operationId: getStudyChart
+      description: Its peak growth chart.
+      parameters:
+        id: '$response.body#/id'
+        chart: peak_growth_per_pass.svg
+    StudyPage:
+      operationId: studyPage
+      description: Its dashboard page.
+      parameters:
+        id: '$response.body#/id'
+    StudyEventsOfCancelled:
+      operationId: studyEvents
+      description: The events of the cancelled study (they end once its jobs have stopped).
+      parameters:
+        id: '$response.body#/id'
+    GetRoughness:
+      operationId: getRoughness
+      description: The record just stored.
+      parameters:
+        id: '$response.body#/id'
+    DeleteRoughness:
+      operationId: deleteRoughness
+      description: Delete it.
+      parameters:
+        id: '$response.body#/id'
+    GetRoughnessChart:
+      operationId: getRoughnessChart
+      description: Its chart.
+      parameters:
+        id: '$response.body#/id'
+    GetCalibration:
+      operationId: getCalibration
+      description: The calibration just stored.
+      parameters:
+        id: '$response.body#/id'
+    DeleteCalibration:
+      operationId: deleteCalibration
+      description: Delete it.
+      parameters:
+        id: '$response.body#/id'
+    GetCalibrationChart:
+      operationId: getCalibrationChart
+      description: Its chart.
+      parameters:
+        id: '$response.body#/id'
   schemas:
     DecayReport:
       type: object

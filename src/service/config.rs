@@ -152,7 +152,8 @@ pub struct CacheArgs {
 #[derive(clap::Args, Debug, Clone, PartialEq, Eq)]
 #[command(next_help_heading = "Logging")]
 pub struct LogArgs {
-    /// Log filter (tracing `EnvFilter` syntax), e.g. `info,railwear=debug`.
+    /// Log filter: a default level and `target=level` directives, comma-separated (tracing's
+    /// `Targets` syntax), e.g. `info,railwear=debug`; an unparsable filter logs at `info`.
     #[arg(long = "log", env = "RAILWEAR_LOG", default_value = "info")]
     pub filter: String,
     /// Log line format on stderr: `text` or `json` (one object per line, with the job and

@@ -3,8 +3,10 @@
 
 use std::collections::HashMap;
 
-use axum::extract::{FromRequestParts, Path, Query};
+use axum::body::Bytes;
+use axum::extract::{FromRequest, FromRequestParts, Path, Query, Request};
 use axum::http::request::Parts;
+use axum::http::{HeaderMap, header};
 use serde::de::DeserializeOwned;
 
 use super::error::ApiError;
@@ -54,6 +56,80 @@ impl<S: Send + Sync, K: Kind> FromRequestParts<S> for IdPath<K> {
         raw.parse()
             .map(IdPath)
             .map_err(|_| ApiError::NotFound(format!("{} {raw}", K::NAME)))
+    }
+}
+
+/// Whether a Content-Type is JSON (`application/json` or `application/*+json`, any params).
+fn is_json(content_type: &str) -> bool {
+    let essence = content_type
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_ascii_lowercase();
+    essence == "application/json"
+        || (essence.starts_with("application/") && essence.ends_with("+json"))
+}
+
+/// 415 unless the request declares a JSON body.
+fn require_json(headers: &HeaderMap) -> Result<(), ApiError> {
+    let content_type = headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("");
+    if is_json(content_type) {
+        return Ok(());
+    }
+    let shown = if content_type.is_empty() {
+        "no Content-Type"
+    } else {
+        content_type
+    };
+    Err(ApiError::UnsupportedMediaType(shown.to_string()))
+}
+
+/// The largest accepted Idempotency-Key, bytes.
+const MAX_KEY_LEN: usize = 255;
+
+/// The `Idempotency-Key` header, if any (1 to 255 visible ASCII characters).
+fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
+    let Some(v) = headers.get("idempotency-key") else {
+        return Ok(None);
+    };
+    let bad = || {
+        ApiError::BadRequest(format!(
+            "Idempotency-Key must be 1 to {MAX_KEY_LEN} visible ASCII characters"
+        ))
+    };
+    let s = v.to_str().map_err(|_| bad())?.trim();
+    if s.is_empty() || s.len() > MAX_KEY_LEN || !s.bytes().all(|b| b.is_ascii_graphic()) {
+        return Err(bad());
+    }
+    Ok(Some(s.to_string()))
+}
+
+/// A JSON request body: 415 unless the request declares JSON (`application/json` or
+/// `application/*+json`), 413 over the body limit, else its bytes (parsed by the route, which
+/// names the field of any error).
+pub struct JsonBody(pub Bytes);
+
+impl<S: Send + Sync> FromRequest<S> for JsonBody {
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
+        require_json(req.headers())?;
+        Ok(JsonBody(Bytes::from_request(req, state).await?))
+    }
+}
+
+/// The optional `Idempotency-Key` header of a submission (400 if malformed).
+pub struct IdempotencyKey(pub Option<String>);
+
+impl<S: Send + Sync> FromRequestParts<S> for IdempotencyKey {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, Self::Rejection> {
+        idempotency_key(&parts.headers).map(IdempotencyKey)
     }
 }
 
@@ -144,6 +220,15 @@ pub fn listed<R, T, E>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn json_content_types() {
+        assert!(is_json("application/json"));
+        assert!(is_json("Application/JSON; charset=utf-8"));
+        assert!(is_json("application/merge-patch+json"));
+        assert!(!is_json("text/plain"));
+        assert!(!is_json(""));
+    }
 
     #[test]
     fn pages_check_their_limit_and_cursor() {

@@ -259,17 +259,20 @@ fn announce(format: LogFormat, level: &str, message: &str) {
 /// lines carry the current span's fields (`span`) and every enclosing span (`spans`), so a
 /// line inside a job iteration names its `job_id`, `attempt` and `iteration`.
 fn init_logs(args: &ServeArgs) {
-    let filter = tracing_subscriber::EnvFilter::try_new(&args.logs.filter)
-        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
-    let builder = tracing_subscriber::fmt()
-        .with_env_filter(filter)
-        .with_writer(std::io::stderr);
+    use tracing_subscriber::filter::Targets;
+    use tracing_subscriber::layer::SubscriberExt;
+    use tracing_subscriber::util::SubscriberInitExt;
+    let filter: Targets = args
+        .logs
+        .filter
+        .parse()
+        .unwrap_or_else(|_| Targets::new().with_default(tracing::Level::INFO));
+    let layer = tracing_subscriber::fmt::layer().with_writer(std::io::stderr);
+    let registry = tracing_subscriber::registry().with(filter);
     let _ = match args.logs.format {
-        LogFormat::Text => builder.try_init(),
-        LogFormat::Json => builder
-            .json()
-            .with_current_span(true)
-            .with_span_list(true)
+        LogFormat::Text => registry.with(layer).try_init(),
+        LogFormat::Json => registry
+            .with(layer.json().with_current_span(true).with_span_list(true))
             .try_init(),
     };
 }

@@ -624,6 +624,42 @@ fn study_pages_in_a_real_browser() {
         ),
         "8 of 8 iterations, 6 runs in 4 jobs"
     );
+    // At a laptop's 1400 px the page reads at a glance: no page-wide horizontal scroll bar
+    // (a wide results table scrolls inside its card), and a baseline row shows its settings.
+    tab.call_method(
+        headless_chrome::protocol::cdp::Emulation::SetDeviceMetricsOverride {
+            width: 1400,
+            height: 900,
+            device_scale_factor: 1.0,
+            mobile: false,
+            scale: None,
+            screen_width: None,
+            screen_height: None,
+            position_x: None,
+            position_y: None,
+            dont_set_visible_size: None,
+            screen_orientation: None,
+            viewport: None,
+            display_feature: None,
+            device_posture: None,
+        },
+    )
+    .expect("a 1400 px viewport");
+    wait_true(
+        tab,
+        "window.innerWidth === 1400
+         && document.documentElement.scrollWidth <= document.documentElement.clientWidth",
+        "the study page fits 1400 px without a page-wide scroll bar",
+    );
+    let baseline = eval_string(
+        tab,
+        "[...document.querySelectorAll('#results-table tbody tr.baseline')]
+            .map((tr) => tr.children[1].textContent).sort().join(',')",
+    );
+    assert_eq!(
+        baseline, "soft,stiff",
+        "the baselines show their pads, not a dash"
+    );
     // The page followed the study's event stream (it does not poll the study on a timer).
     let (_, _, metrics) = app.get("/metrics");
     let streams: u64 = metrics

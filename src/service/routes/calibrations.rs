@@ -7,15 +7,12 @@
 //! `wear_calibration: {"id": …}` ([`resolve_calibration`]).
 
 use axum::Router;
-use axum::body::Bytes;
 use axum::extract::State;
-use axum::extract::rejection::BytesRejection;
-use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::{Deserialize, Serialize};
 
-use super::jobs::require_json;
 use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis, render_svg};
 use crate::engine::calibrate::{
     Calibration, CalibrationError, CalibrationInput, MAX_CALIBRATION_SEEDS, MeasuredPair, calibrate,
@@ -25,7 +22,7 @@ use crate::physics::bands::nominal_centres_m;
 use crate::physics::measured::ProcessingParams;
 use crate::service::AppState;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiPath, ApiQuery, PageQuery, listed};
+use crate::service::extract::{ApiPath, ApiQuery, JsonBody, PageQuery, listed};
 use crate::service::store::{
     CalibrationId, CalibrationRow, NewCalibration, RecordId, StoreError, rfc3339,
 };
@@ -234,11 +231,9 @@ fn parse_request(body: &[u8]) -> Result<CalibrationRequest, ApiError> {
 
 async fn submit(
     State(state): State<AppState>,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
+    JsonBody(body): JsonBody,
 ) -> Result<Response, ApiError> {
-    require_json(&headers)?;
-    let req = parse_request(&body?)?;
+    let req = parse_request(&body)?;
     let (before_db, before_params) = record_levels(&state, "before", &req.before).await?;
     let (after_db, after_params) = record_levels(&state, "after", &req.after).await?;
     if before_params != after_params {

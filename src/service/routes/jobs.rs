@@ -6,10 +6,8 @@
 //! the queue limit (`--max-queued-jobs`; 429 with `Retry-After`).
 
 use axum::Router;
-use axum::body::Bytes;
 use axum::extract::State;
-use axum::extract::rejection::BytesRejection;
-use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use serde::{Deserialize, Serialize};
@@ -20,7 +18,7 @@ use crate::physics::track::{TrackModel, TrackParams};
 use crate::service::AppState;
 use crate::service::config::ServeArgs;
 use crate::service::error::ApiError;
-use crate::service::extract::{ApiQuery, IdPath, JobIdPath, Page};
+use crate::service::extract::{ApiQuery, IdPath, IdempotencyKey, JobIdPath, JsonBody, Page};
 use crate::service::store::{
     Cancelled, Inserted, JobId, JobRow, JobStatus, NewJob, StudyId, rfc3339,
 };
@@ -141,55 +139,6 @@ fn json_response(status: StatusCode, body: &impl Serialize) -> Response {
     }
 }
 
-/// Whether a Content-Type is JSON (`application/json` or `application/*+json`, any params).
-fn is_json(content_type: &str) -> bool {
-    let essence = content_type
-        .split(';')
-        .next()
-        .unwrap_or("")
-        .trim()
-        .to_ascii_lowercase();
-    essence == "application/json"
-        || (essence.starts_with("application/") && essence.ends_with("+json"))
-}
-
-/// 415 unless the request declares a JSON body.
-pub fn require_json(headers: &HeaderMap) -> Result<(), ApiError> {
-    let content_type = headers
-        .get(header::CONTENT_TYPE)
-        .and_then(|v| v.to_str().ok())
-        .unwrap_or("");
-    if is_json(content_type) {
-        return Ok(());
-    }
-    let shown = if content_type.is_empty() {
-        "no Content-Type"
-    } else {
-        content_type
-    };
-    Err(ApiError::UnsupportedMediaType(shown.to_string()))
-}
-
-/// The largest accepted Idempotency-Key, bytes.
-const MAX_KEY_LEN: usize = 255;
-
-/// The `Idempotency-Key` header, if any (1 to 255 visible ASCII characters).
-pub fn idempotency_key(headers: &HeaderMap) -> Result<Option<String>, ApiError> {
-    let Some(v) = headers.get("idempotency-key") else {
-        return Ok(None);
-    };
-    let bad = || {
-        ApiError::BadRequest(format!(
-            "Idempotency-Key must be 1 to {MAX_KEY_LEN} visible ASCII characters"
-        ))
-    };
-    let s = v.to_str().map_err(|_| bad())?.trim();
-    if s.is_empty() || s.len() > MAX_KEY_LEN || !s.bytes().all(|b| b.is_ascii_graphic()) {
-        return Err(bad());
-    }
-    Ok(Some(s.to_string()))
-}
-
 /// Parses and validates a job body: 400 if it is not JSON at all, 422 naming the field path
 /// otherwise. Non-finite numbers cannot be written in JSON: `NaN`/`Infinity` tokens are
 /// malformed JSON (400) and overflowing literals such as `1e400` are rejected as out of range
@@ -289,12 +238,9 @@ pub async fn check_service_caps(scenario: &Scenario, cfg: &ServeArgs) -> Result<
 
 async fn submit(
     State(state): State<AppState>,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
+    IdempotencyKey(key): IdempotencyKey,
+    JsonBody(body): JsonBody,
 ) -> Result<Response, ApiError> {
-    require_json(&headers)?;
-    let body = body?;
-    let key = idempotency_key(&headers)?;
     let scenario = parse_job_body(&body)?;
     let scenario = super::roughness::resolve_stored(
         &state,
@@ -399,15 +345,6 @@ async fn remove(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn json_content_types() {
-        assert!(is_json("application/json"));
-        assert!(is_json("Application/JSON; charset=utf-8"));
-        assert!(is_json("application/merge-patch+json"));
-        assert!(!is_json("text/plain"));
-        assert!(!is_json(""));
-    }
 
     #[test]
     fn non_finite_inputs_are_refused() {

@@ -8,10 +8,8 @@ use std::convert::Infallible;
 use std::time::Duration;
 
 use axum::Router;
-use axum::body::Bytes;
 use axum::extract::State;
-use axum::extract::rejection::BytesRejection;
-use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
@@ -20,13 +18,15 @@ use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 use tokio::sync::broadcast;
 
-use super::jobs::{check_service_caps, idempotency_key, require_json};
+use super::jobs::check_service_caps;
 use crate::engine::context::TrackKey;
 use crate::engine::study::{Expanded, parse_study};
 use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::events::{Woken, wait_for_change};
-use crate::service::extract::{ApiQuery, IdPath, Listed, PageQuery, StudyIdPath};
+use crate::service::extract::{
+    ApiQuery, IdPath, IdempotencyKey, JsonBody, Listed, PageQuery, StudyIdPath,
+};
 use crate::service::store::{
     JobId, JobStatus, NewJob, NewStudy, NewStudyRun, StudyId, StudyInserted, StudyRow, StudyRunRow,
     rfc3339,
@@ -210,12 +210,9 @@ fn parse_body(body: &[u8], max_runs: usize) -> Result<Expanded, ApiError> {
 
 async fn submit(
     State(state): State<AppState>,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
+    IdempotencyKey(key): IdempotencyKey,
+    JsonBody(body): JsonBody,
 ) -> Result<Response, ApiError> {
-    require_json(&headers)?;
-    let body = body?;
-    let key = idempotency_key(&headers)?;
     let mut study = parse_body(&body, state.config.api.max_study_runs as usize)?;
     // Measured records and calibrations named by the base spec or an axis: each run gets
     // its record's data and its calibration's K.

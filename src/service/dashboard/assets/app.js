@@ -609,11 +609,24 @@ function showResults(r) {
     el("th", { text: "actual tuning (Hz)" }),
     ...cols.map((c) => el("th", { text: c[0] + " (" + c[2] + ")" })),
   ]));
-  body.replaceChildren(...r.rows.map((row) => el("tr", { "data-point": String(row.point) }, [
+  const shown = (v) => (typeof v === "string" ? v : JSON.stringify(v));
+  // A baseline row has no axis values of its own: it is its points' track without the
+  // damper, so it shows the values all its points share (the pads, say) and "no damper"
+  // for the rest.
+  const settingsOf = (row) => {
+    if (!row.baseline) return row.values.map(shown);
+    const served = r.rows.filter((p) => p.baseline_point === row.point);
+    return r.axes.map((axis, i) => {
+      const vals = new Set(served.map((p) => shown(p.values[i])));
+      if (/damper|tuning|absorber/.test(axis) || vals.size !== 1) return "no damper";
+      return [...vals][0];
+    });
+  };
+  body.replaceChildren(...r.rows.map((row) => el("tr", {
+    "data-point": String(row.point), class: row.baseline ? "baseline" : "",
+  }, [
     el("td", { text: row.baseline ? row.point + " (baseline)" : String(row.point) }),
-    ...r.axes.map((_, i) => el("td", {
-      text: i < row.values.length ? (typeof row.values[i] === "string" ? row.values[i] : JSON.stringify(row.values[i])) : "–",
-    })),
+    ...settingsOf(row).map((v) => el("td", { text: v })),
     el("td", { text: row.succeeded + "/" + row.runs + (row.problems.length ? " — " + row.problems.join("; ") : "") }),
     el("td", { text: row.track.absorber_natural_frequency_hz ? row.track.absorber_natural_frequency_hz.toFixed(0) : "–" }),
     ...row.metrics.map((m, i) => el("td", {
