@@ -656,9 +656,10 @@ fn study_pages_in_a_real_browser() {
         "[...document.querySelectorAll('#results-table tbody tr.baseline')]
             .map((tr) => tr.children[1].textContent).sort().join(',')",
     );
+    // One baseline serves both pads here: it keeps the base spec's.
     assert_eq!(
-        baseline, "soft,stiff",
-        "the baselines show their pads, not a dash"
+        baseline, "as the base spec",
+        "the baseline shows its settings, not a dash"
     );
     // The page followed the study's event stream (it does not poll the study on a timer).
     let (_, _, metrics) = app.get("/metrics");

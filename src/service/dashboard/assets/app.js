@@ -611,15 +611,15 @@ function showResults(r) {
   ]));
   const shown = (v) => (typeof v === "string" ? v : JSON.stringify(v));
   // A baseline row has no axis values of its own: it is its points' track without the
-  // damper, so it shows the values all its points share (the pads, say) and "no damper"
-  // for the rest.
+  // damper, so a damper axis shows "no damper", another axis the value all its points share
+  // (the pads, say), or "as the base spec" where they differ (one baseline for all).
   const settingsOf = (row) => {
     if (!row.baseline) return row.values.map(shown);
     const served = r.rows.filter((p) => p.baseline_point === row.point);
     return r.axes.map((axis, i) => {
       const vals = new Set(served.map((p) => shown(p.values[i])));
-      if (/damper|tuning|absorber/.test(axis) || vals.size !== 1) return "no damper";
-      return [...vals][0];
+      if (/damper|tuning|absorber/.test(axis)) return "no damper";
+      return vals.size === 1 ? [...vals][0] : "as the base spec";
     });
   };
   body.replaceChildren(...r.rows.map((row) => el("tr", {
