@@ -952,13 +952,14 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         write("results.csv", results.to_csv().as_bytes())?;
         write("results.md", results.to_markdown().as_bytes())?;
         let group = (results.axes.len() > 1).then_some(1);
-        for (name, _, _) in &results.columns {
-            let fig = crate::study_chart::metric_figure(&results, name, 0, group)
+        for column in &results.columns {
+            let name = &column.name;
+            let fig = crate::chart::study::metric_figure(&results, name, 0, group)
                 .map_err(|e| e.to_string())?;
             let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
             write(&format!("{name}.svg"), svg.as_bytes())?;
             if results.axes.len() > 1 {
-                let map = crate::study_chart::heatmap_svg(&results, name, 0, 1, 720, 440)
+                let map = crate::chart::study::heatmap_svg(&results, name, 0, 1, 720, 440)
                     .map_err(|e| e.to_string())?;
                 write(&format!("{name}.heatmap.svg"), map.as_bytes())?;
             }

@@ -8,7 +8,9 @@
 //!
 //! Data flows one way: [`physics`] (pure numerics) ← [`engine`] (the one route that runs a
 //! step: track contexts, the evolution loop, studies) ← [`cli`], [`service`] and [`report`].
-//! [`chart`] draws the SVG figures of the report, the studies and the dashboard.
+//! [`chart`] draws the SVG figures of the report, the studies ([`chart::study`]) and the
+//! dashboard. The modules: [`physics`], [`engine`], [`chart`], [`cli`], [`service`],
+//! [`report`].
 
 pub mod chart;
 pub mod cli;
@@ -16,4 +18,3 @@ pub mod engine;
 pub mod physics;
 pub mod report;
 pub mod service;
-pub mod study_chart;

@@ -40,7 +40,8 @@ use serde::{Deserialize, Serialize};
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
 use super::context::ContextCache;
-use super::evolution::{Engine, EngineError};
+use super::error::EngineError;
+use super::evolution::Engine;
 use super::spec::{JobSpec, PROFILE_DX_M, SpecError};
 use crate::physics::bands::{corrugation_bands, nominal_centres_m};
 use crate::physics::interrupt::Interrupt;

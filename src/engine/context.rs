@@ -18,7 +18,7 @@ use faer::c64;
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use super::evolution::EngineError;
+use super::error::EngineError;
 use crate::physics::interaction::MovingLoadModel;
 use crate::physics::modal::{ModalBasis, ModalParams};
 use crate::physics::receptance::{
@@ -152,8 +152,8 @@ impl TrackContext {
     }
 
     /// The pinned–pinned antiresonance of the point receptance above the sleeper at `x_m`
-    /// (docs/model.md §3: the deepest minimum of |H| between 500 and 1400 Hz on a 1 Hz grid),
-    /// by the modal route; `None` when the search range holds no minimum.
+    /// (docs/model.md §3: the most prominent minimum of |H| between 500 and 1400 Hz on a 1 Hz
+    /// grid), by the modal route; `None` when the search range holds no minimum.
     pub fn pinned_pinned(&self, x_m: f64) -> Result<Option<PinnedPinned>, ReceptanceError> {
         let grid = pinned_pinned_grid();
         let curves = self.point_receptances(&[x_m], &grid)?;

@@ -14,55 +14,18 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::{Deserialize, Serialize};
 
+use super::error::EngineError;
+
+use super::codec::{bytes_to_f64s, f64s_to_bytes};
 use super::context::{TrackContext, TrackKey};
 use super::parallel::map_indexed;
 use super::spec::{MeasuredMode, PROFILE_DX_M, Scenario, ScenarioTrain};
 use crate::physics::bands::BAND_COUNT;
-use crate::physics::interaction::{InteractionError, InteractionResult, felt_roughness, run};
-use crate::physics::modal::ModalError;
+use crate::physics::interaction::{InteractionResult, felt_roughness, run};
 use crate::physics::profile::Profile;
-use crate::physics::roughness::{RoughnessError, synthesize};
+use crate::physics::roughness::synthesize;
 use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_rms, rms_to_db};
-use crate::physics::track::TrackError;
 use crate::physics::wear::wheel_wear;
-
-/// Why the engine failed.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum EngineError {
-    /// The track model could not be built.
-    #[error("track model: {0}")]
-    Track(#[from] TrackError),
-    /// The modal basis could not be formed.
-    #[error("modal basis: {0}")]
-    Modal(#[from] ModalError),
-    /// The initial roughness could not be synthesised.
-    #[error("roughness: {0}")]
-    Roughness(#[from] RoughnessError),
-    /// The interaction failed.
-    #[error("interaction ({train}): {source}")]
-    Interaction {
-        /// Train label.
-        train: String,
-        /// Cause.
-        source: InteractionError,
-    },
-    /// The job names a measured record whose data was not filled in (only the service can
-    /// resolve a stored record).
-    #[error(
-        "initial_roughness.measured: record {0} is not resolved (submit the job to the service, \
-         which fills in the record's data, or give initial_roughness.measured.data)"
-    )]
-    UnresolvedRecord(String),
-    /// The job names a stored calibration whose K was not filled in.
-    #[error(
-        "wear_calibration: calibration {0} is not resolved (submit the job to the service, \
-         which sets wear.coefficient to its K, or set wear.coefficient yourself)"
-    )]
-    UnresolvedCalibration(String),
-    /// A state does not belong to this scenario.
-    #[error("state does not fit this job: {0}")]
-    BadState(String),
-}
 
 /// What is needed to continue a job after `iteration` iterations.
 #[derive(Clone, Debug, PartialEq)]
@@ -78,10 +41,7 @@ pub struct State {
 impl State {
     /// The profile as little-endian f64 bytes (exact).
     pub fn profile_bytes(&self) -> Vec<u8> {
-        self.heights_m
-            .iter()
-            .flat_map(|h| h.to_le_bytes())
-            .collect()
+        f64s_to_bytes(&self.heights_m)
     }
 
     /// Rebuilds a state from its parts (`bytes` from [`State::profile_bytes`]).
@@ -96,14 +56,7 @@ impl State {
                 bytes.len()
             )));
         }
-        let heights_m = bytes
-            .chunks_exact(8)
-            .map(|c| {
-                let mut b = [0u8; 8];
-                b.copy_from_slice(c);
-                f64::from_le_bytes(b)
-            })
-            .collect();
+        let heights_m = bytes_to_f64s(bytes);
         Ok(Self {
             iteration,
             cumulative_passes,

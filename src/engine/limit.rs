@@ -165,4 +165,28 @@ mod tests {
         assert_eq!((none.passes_to_limit, none.days_to_limit), (None, None));
         assert_eq!(days(Some(1e5), None), None);
     }
+
+    #[test]
+    fn passages_to_the_limit_are_interpolated_or_extrapolated() {
+        let lim = ISO3095_LIMIT_DB;
+        let below: Vec<f64> = lim.iter().map(|l| l - 10.0).collect();
+        // Band 5 crosses between the first (−4 dB) and second (+2 dB) iteration.
+        let mut l1 = below.clone();
+        l1[5] = lim[5] - 4.0;
+        let mut l2 = below.clone();
+        l2[5] = lim[5] + 2.0;
+        let it = |n: f64, l: &Vec<f64>| IterationLevels {
+            cumulative_passes: n,
+            roughness_db: l.clone(),
+            growth_per_pass: vec![1e-6; crate::physics::bands::BAND_COUNT],
+        };
+        let (n, extrapolated) = passes_to_limit(&below, &[it(1e5, &l1), it(2e5, &l2)]);
+        assert!(!extrapolated);
+        // Level −4 → +2 dB over 1e5 passages crosses 0 after 4/6 of them.
+        assert!((n.expect("crossed") - (1e5 + 1e5 * 4.0 / 6.0)).abs() < 1e-6);
+        // Not crossed: band 5 is 4 dB below at 1e5 and grows at γ = 1e-6 (8.686e-6 dB/passage).
+        let (n, extrapolated) = passes_to_limit(&below, &[it(1e5, &l1)]);
+        assert!(extrapolated);
+        assert!((n.expect("extrapolated") - (1e5 + 4.0 / (DB_PER_NEPER * 1e-6))).abs() < 1e-3);
+    }
 }

@@ -2,20 +2,21 @@
 //!
 //! "Parse, don't validate": [`parse_spec`] turns JSON into a [`JobSpec`] (unknown fields are
 //! rejected with their path), [`JobSpec::validate`] checks every range once and yields the
-//! [`Scenario`] the engine runs. Defaults are the paper's mixed-traffic case on soft pads
-//! without dampers.
+//! [`Scenario`] the engine runs. The track's physical invariants are the model's own
+//! ([`TrackParams::validate`], its errors named by the job-spec field); the job API's narrower
+//! track limits are one table, [`TRACK_LIMITS`]. Defaults are the paper's mixed-traffic case on
+//! soft pads without dampers.
 
 use serde::{Deserialize, Serialize};
 
 use crate::physics::bands::{BAND_COUNT, default_initial_spectrum_db};
 use crate::physics::contact::{ContactKind, PAPER_CONTACT_STIFFNESS_N_PER_M};
 use crate::physics::damper::{
-    DamperBeam, DamperDesign, DamperParams, Elastomer, MAX_ABSORBER_MASS_KG, MAX_TUNING_HZ,
-    MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation, TwoFrequencyParams,
+    DamperBeam, DamperDesign, DamperParams, Elastomer, MaxwellFormulation, TwoFrequencyParams,
 };
 use crate::physics::interaction::InteractionParams;
 use crate::physics::modal::ModalParams;
-use crate::physics::track::{Pads, RailParams, SpringDamper, TrackParams};
+use crate::physics::track::{Pads, RailParams, SpringDamper, TrackError, TrackParams};
 use crate::physics::vehicle::{Train, TrainKind};
 use crate::physics::wear::WearParams;
 
@@ -396,16 +397,23 @@ impl KeepProfiles {
     }
 }
 
+/// The paper's traffic mix by wheel passages (§5): freight 44 %, regional 22 %, ICE 34 % —
+/// the default traffic of a job and the mixed-traffic case of the paper report.
+pub const PAPER_TRAFFIC_MIX: [(TrainKind, f64); 3] = [
+    (TrainKind::Freight, 0.44),
+    (TrainKind::Regional, 0.22),
+    (TrainKind::Ice, 0.34),
+];
+
 impl Default for JobSpec {
     fn default() -> Self {
         Self {
             name: "railwear job".to_string(),
             track: TrackSpec::default(),
-            traffic: vec![
-                TrafficEntry::with_share(TrainRef::Named(TrainKind::Freight), 0.44),
-                TrafficEntry::with_share(TrainRef::Named(TrainKind::Regional), 0.22),
-                TrafficEntry::with_share(TrainRef::Named(TrainKind::Ice), 0.34),
-            ],
+            traffic: PAPER_TRAFFIC_MIX
+                .iter()
+                .map(|&(kind, share)| TrafficEntry::with_share(TrainRef::Named(kind), share))
+                .collect(),
             iterations: 10,
             passes_per_iteration: 20_000.0,
             initial_roughness: RoughnessSpec::default(),
@@ -511,14 +519,174 @@ fn positive(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
     }
 }
 
-fn non_negative(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(())
-    } else {
-        Err(err(
+/// How a value of [`TRACK_LIMITS`] is read and what kind of number it is.
+#[derive(Clone, Copy, Debug)]
+pub enum LimitValue {
+    /// A real number in `unit` (`None`: the field is not given, nothing to check).
+    Real(fn(&TrackSpec) -> Option<f64>, &'static str),
+    /// A whole number.
+    Count(fn(&TrackSpec) -> usize),
+    /// An even whole number.
+    EvenCount(fn(&TrackSpec) -> usize),
+}
+
+/// One limit of the job API on the track, narrower than the track model accepts.
+#[derive(Clone, Copy, Debug)]
+pub struct TrackLimit {
+    /// The job-spec field.
+    pub field: &'static str,
+    /// Least value allowed.
+    pub min: f64,
+    /// Largest value allowed.
+    pub max: f64,
+    /// Its value.
+    pub value: LimitValue,
+    /// Why the service holds jobs to this range.
+    pub why: &'static str,
+}
+
+/// The job API's own limits on the track, checked before the model's invariants (every
+/// other range of a track — positive stiffnesses and masses, the mesh, the damper tunings
+/// and masses — is the physics' own, checked once by
+/// [`TrackParams::validate`](crate::physics::track::TrackParams::validate)).
+pub const TRACK_LIMITS: [TrackLimit; 6] = [
+    TrackLimit {
+        field: "track.rail.poisson",
+        min: 0.0,
+        max: 0.49,
+        value: LimitValue::Real(|t| Some(t.rail.poisson), ""),
+        why: "a rail steel, not any elastic solid (the model takes −1 < ν < 0.5)",
+    },
+    TrackLimit {
+        field: "track.rail.loss_factor",
+        min: 0.0,
+        max: 1.0,
+        value: LimitValue::Real(|t| Some(t.rail.loss_factor), ""),
+        why: "a rail's damping; a loss factor above 1 is no rail",
+    },
+    TrackLimit {
+        field: "track.sleeper_spacing_m",
+        min: 0.1,
+        max: 2.0,
+        value: LimitValue::Real(|t| Some(t.sleeper_spacing_m), "m"),
+        why: "a ballasted track's sleeper spacing",
+    },
+    TrackLimit {
+        field: "track.bays",
+        min: 20.0,
+        max: 400.0,
+        value: LimitValue::Count(|t| t.bays),
+        why: "the rail must hold a run and its clearances; at most 400 bays keep a job's \
+              model small",
+    },
+    TrackLimit {
+        field: "track.elements_per_bay",
+        min: 2.0,
+        max: 16.0,
+        value: LimitValue::EvenCount(|t| t.elements_per_bay),
+        why: "the damper positions must fall on nodes (mid-bay); at most 16 keep a job's \
+              model small",
+    },
+    TrackLimit {
+        field: "track.maxwell_formulation.mass_per_bay_kg",
+        min: 1e-4,
+        max: 10.0,
+        value: LimitValue::Real(
+            |t| match t.maxwell_formulation {
+                MaxwellFormulation::InternalMass { mass_per_bay_kg } => Some(mass_per_bay_kg),
+                MaxwellFormulation::FirstOrder => None,
+            },
+            "kg",
+        ),
+        why: "a small internal mass only regularises the Maxwell element",
+    },
+];
+
+/// Checks [`TRACK_LIMITS`] in order.
+fn check_track_limits(t: &TrackSpec) -> Result<(), SpecError> {
+    for l in &TRACK_LIMITS {
+        let in_range = |n: usize| (l.min..=l.max).contains(&(n as f64));
+        match l.value {
+            LimitValue::Real(value, unit) => {
+                if let Some(v) = value(t) {
+                    finite_in(l.field, v, l.min, l.max, unit)?;
+                }
+            }
+            LimitValue::Count(value) => {
+                let n = value(t);
+                if !in_range(n) {
+                    return Err(err(
+                        l.field,
+                        format!("must be from {} to {} (got {n})", l.min, l.max),
+                    ));
+                }
+            }
+            LimitValue::EvenCount(value) => {
+                let n = value(t);
+                if !in_range(n) || !n.is_multiple_of(2) {
+                    return Err(err(
+                        l.field,
+                        format!(
+                            "must be an even number from {} to {} (got {n})",
+                            l.min, l.max
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The job-spec field of a track-model parameter path (`rail.poisson` → `track.rail.poisson`,
+/// `damper.elastomer.…` → `track.elastomer.…`, `damper.formulation.…` →
+/// `track.maxwell_formulation.…`, `damper.x` → `track.x`); `None` for a model parameter a
+/// job cannot set.
+fn track_field(model_field: &str) -> Option<String> {
+    const PREFIXES: [(&str, &str); 6] = [
+        ("rail.", "track.rail."),
+        ("pad.", "track.pad."),
+        ("ballast.", "track.ballast."),
+        ("damper.elastomer.", "track.elastomer."),
+        ("damper.formulation.", "track.maxwell_formulation."),
+        ("damper.", "track."),
+    ];
+    const FIELDS: [&str; 4] = [
+        "sleeper_spacing_m",
+        "sleeper_mass_kg",
+        "bays",
+        "elements_per_bay",
+    ];
+    const NOT_IN_A_JOB: [&str; 4] = [
+        "damper.two_frequency.position_m",
+        "damper.lumped_position_m",
+        "damper.discrete_beam_length_m",
+        "damper.discrete_beam_start_m",
+    ];
+    if NOT_IN_A_JOB.contains(&model_field) {
+        return None;
+    }
+    if FIELDS.contains(&model_field) {
+        return Some(format!("track.{model_field}"));
+    }
+    PREFIXES
+        .iter()
+        .find(|(model, _)| model_field.starts_with(model))
+        .map(|(model, spec)| format!("{spec}{}", &model_field[model.len()..]))
+}
+
+/// A track-model error as the job-spec field it concerns.
+fn track_error(e: TrackError) -> SpecError {
+    match e {
+        TrackError::OutOfRange {
             field,
-            format!("must be a finite number ≥ 0 {unit} (got {v})"),
-        ))
+            value,
+            allowed,
+        } => match track_field(field) {
+            Some(f) => err(f, format!("must be {allowed} (got {value})")),
+            None => err("track", e.to_string()),
+        },
+        TrackError::Layout(_) => err("track", e.to_string()),
     }
 }
 
@@ -759,130 +927,9 @@ impl JobSpec {
             return Err(err("name", "at most 200 characters"));
         }
         let t = &self.track;
-        let r = &t.rail;
-        positive("track.rail.youngs_modulus_pa", r.youngs_modulus_pa, "Pa")?;
-        finite_in("track.rail.poisson", r.poisson, 0.0, 0.49, "")?;
-        positive("track.rail.shear_coefficient", r.shear_coefficient, "")?;
-        positive("track.rail.density_kg_m3", r.density_kg_m3, "kg/m³")?;
-        positive("track.rail.area_m2", r.area_m2, "m²")?;
-        positive("track.rail.second_moment_m4", r.second_moment_m4, "m⁴")?;
-        finite_in("track.rail.loss_factor", r.loss_factor, 0.0, 1.0, "")?;
-        positive("track.rail.loss_reference_hz", r.loss_reference_hz, "Hz")?;
-        finite_in(
-            "track.sleeper_spacing_m",
-            t.sleeper_spacing_m,
-            0.1,
-            2.0,
-            "m",
-        )?;
-        if !(20..=400).contains(&t.bays) {
-            return Err(err(
-                "track.bays",
-                format!("must be from 20 to 400 (got {})", t.bays),
-            ));
-        }
-        if !(2..=16).contains(&t.elements_per_bay) || !t.elements_per_bay.is_multiple_of(2) {
-            return Err(err(
-                "track.elements_per_bay",
-                format!(
-                    "must be an even number from 2 to 16 (got {})",
-                    t.elements_per_bay
-                ),
-            ));
-        }
-        positive("track.sleeper_mass_kg", t.sleeper_mass_kg, "kg")?;
-        if let Some(p) = &t.pad {
-            positive("track.pad.stiffness_n_per_m", p.stiffness_n_per_m, "N/m")?;
-            non_negative("track.pad.damping_n_s_per_m", p.damping_n_s_per_m, "N s/m")?;
-        }
-        positive(
-            "track.ballast.stiffness_n_per_m",
-            t.ballast.stiffness_n_per_m,
-            "N/m",
-        )?;
-        non_negative(
-            "track.ballast.damping_n_s_per_m",
-            t.ballast.damping_n_s_per_m,
-            "N s/m",
-        )?;
-        positive(
-            "track.elastomer.static_stiffness_n_per_m",
-            t.elastomer.static_stiffness_n_per_m,
-            "N/m",
-        )?;
-        for (i, m) in t.elastomer.maxwell.iter().enumerate() {
-            positive(
-                &format!("track.elastomer.maxwell[{i}].stiffness_n_per_m"),
-                m.stiffness_n_per_m,
-                "N/m",
-            )?;
-            positive(
-                &format!("track.elastomer.maxwell[{i}].damping_n_s_per_m"),
-                m.damping_n_s_per_m,
-                "N s/m",
-            )?;
-        }
-        if let Some(f) = t.tuning_hz {
-            finite_in("track.tuning_hz", f, MIN_TUNING_HZ, MAX_TUNING_HZ, "Hz")?;
-            if t.damper == DamperDesign::TwoFrequency {
-                return Err(err(
-                    "track.tuning_hz",
-                    "must be null for two_frequency (set track.two_frequency.tunings_hz)",
-                ));
-            }
-        }
-        for i in 0..2 {
-            let tf = &t.two_frequency;
-            let f = format!("track.two_frequency.tunings_hz[{i}]");
-            finite_in(&f, tf.tunings_hz[i], MIN_TUNING_HZ, MAX_TUNING_HZ, "Hz")?;
-            let m = format!("track.two_frequency.masses_kg[{i}]");
-            finite_in(
-                &m,
-                tf.masses_kg[i],
-                MIN_ABSORBER_MASS_KG,
-                MAX_ABSORBER_MASS_KG,
-                "kg",
-            )?;
-        }
-        positive("track.lumped_mass_kg", t.lumped_mass_kg, "kg")?;
-        for (name, b) in [
-            ("discrete_beam", &t.discrete_beam),
-            ("continuous_beam", &t.continuous_beam),
-        ] {
-            positive(
-                &format!("track.{name}.mass_per_length_kg_m"),
-                b.mass_per_length_kg_m,
-                "kg/m",
-            )?;
-            positive(
-                &format!("track.{name}.bending_stiffness_n_m2"),
-                b.bending_stiffness_n_m2,
-                "N m²",
-            )?;
-            positive(
-                &format!("track.{name}.shear_stiffness_n"),
-                b.shear_stiffness_n,
-                "N",
-            )?;
-            non_negative(
-                &format!("track.{name}.radius_of_gyration_m"),
-                b.radius_of_gyration_m,
-                "m",
-            )?;
-        }
-        if let MaxwellFormulation::InternalMass { mass_per_bay_kg } = t.maxwell_formulation {
-            finite_in(
-                "track.maxwell_formulation.mass_per_bay_kg",
-                mass_per_bay_kg,
-                1e-4,
-                10.0,
-                "kg",
-            )?;
-        }
+        check_track_limits(t)?;
         let track = t.params();
-        if let Err(e) = track.validate() {
-            return Err(err("track", e.to_string()));
-        }
+        track.validate().map_err(track_error)?;
         let rail_length = track.rail_length_m();
 
         if self.traffic.is_empty() || self.traffic.len() > 10 {

@@ -153,15 +153,6 @@ impl DamperDesign {
         DamperDesign::TwoFrequency,
     ];
 
-    /// The designs of the paper's Fig. 2 and the undamped track (without the two-frequency
-    /// design, which the paper describes but does not compute).
-    pub const PAPER: [DamperDesign; 4] = [
-        DamperDesign::None,
-        DamperDesign::LumpedMass,
-        DamperDesign::DiscreteBeam,
-        DamperDesign::ContinuousBeam,
-    ];
-
     /// The snake_case name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {

@@ -177,17 +177,9 @@ pub struct DecayRate {
 }
 
 impl DecayRate {
-    /// Decay rate in the band of nominal centre `nominal_hz`, dB/m, if computed.
-    pub fn band_db_per_m(&self, nominal_hz: f64) -> Option<f64> {
-        self.band_centre_hz
-            .iter()
-            .position(|&c| (nominal_hz / c - 1.0).abs() < 0.01)
-            .map(|i| self.decay_rate_db_per_m[i])
-    }
-
     /// Arithmetic mean of the band decay rates with nominal centres from `from_hz` to `to_hz`
     /// inclusive, dB/m (`None` if no band is in the range).
-    pub fn mean_db_per_m(&self, from_hz: f64, to_hz: f64) -> Option<f64> {
+    fn mean_db_per_m(&self, from_hz: f64, to_hz: f64) -> Option<f64> {
         let v: Vec<f64> = self
             .band_centre_hz
             .iter()

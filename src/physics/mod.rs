@@ -3,9 +3,11 @@
 //! One file per concept, in pipeline order: the beam [`element`], the [`track`] assembly and its
 //! [`damper`]s, the first-order [`modal`] basis, the [`receptance`] and the track [`decay`]
 //! rate; the independent [`analytic`] receptance used to check them; one-third-octave
-//! [`bands`], rail [`roughness`] profiles and the band [`spectrum`] estimator; the EN 15610
-//! processing of a [`measured`] record; the cooperative stop flag of long computations
-//! ([`interrupt`]).
+//! [`bands`] (with the corrugation range), the rail [`profile`], rail [`roughness`] synthesis
+//! and the band [`spectrum`] estimator; the EN 15610 processing of a [`measured`] record; the
+//! trains ([`vehicle`]), the wheel–rail [`contact`] (Hertz geometry, contact filter, normal and
+//! tangential laws), the time-domain wheel–rail [`interaction`] and the frictional-work
+//! [`wear`]; the cooperative stop flag of long computations ([`interrupt`]).
 
 pub mod analytic;
 pub mod bands;

@@ -1,7 +1,24 @@
 //! The rail profile: surface height r(x) above its mean (m, positive = a bump) sampled at
 //! x_i = x0 + i·dx, with interpolation and windows.
 
-use super::roughness::RoughnessError;
+/// An invalid profile.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ProfileError {
+    /// Sample spacing not finite or not > 0.
+    #[error("sample spacing must be finite and > 0 m, got {0} m")]
+    InvalidSpacing(f64),
+    /// Profile start position not finite.
+    #[error("profile start position must be finite, got {0} m")]
+    InvalidStart(f64),
+    /// A profile height is not finite.
+    #[error("profile height {index} is not finite ({value})")]
+    NonFiniteHeight {
+        /// Sample index.
+        index: usize,
+        /// The offending value, m.
+        value: f64,
+    },
+}
 
 /// Rail surface height r(x) above its mean, m (positive = bump), sampled at x_i = x0 + i·dx.
 #[derive(Debug, Clone, PartialEq)]
@@ -16,15 +33,15 @@ pub struct Profile {
 
 impl Profile {
     /// Checked constructor: `x0_m` finite, `dx_m` finite and > 0, all heights finite.
-    pub fn new(x0_m: f64, dx_m: f64, heights_m: Vec<f64>) -> Result<Self, RoughnessError> {
+    pub fn new(x0_m: f64, dx_m: f64, heights_m: Vec<f64>) -> Result<Self, ProfileError> {
         if !x0_m.is_finite() {
-            return Err(RoughnessError::InvalidStart(x0_m));
+            return Err(ProfileError::InvalidStart(x0_m));
         }
         if !dx_m.is_finite() || dx_m <= 0.0 {
-            return Err(RoughnessError::InvalidSpacing(dx_m));
+            return Err(ProfileError::InvalidSpacing(dx_m));
         }
         if let Some((index, &value)) = heights_m.iter().enumerate().find(|(_, h)| !h.is_finite()) {
-            return Err(RoughnessError::NonFiniteHeight { index, value });
+            return Err(ProfileError::NonFiniteHeight { index, value });
         }
         Ok(Self {
             x0_m,

@@ -354,29 +354,45 @@ pub fn pinned_pinned_grid() -> Vec<f64> {
     (500..=1400).map(f64::from).collect()
 }
 
-/// Finds the pinned–pinned antiresonance from an above-sleeper receptance sampled on
-/// [`pinned_pinned_grid`] (or any uniform 1 Hz grid): the local minimum of 20·log10|H| with the
-/// greatest prominence, prominence = highest level in the 100 Hz below it minus its level.
-pub fn find_pinned_pinned(frequency_hz: &[f64], h: &[c64]) -> Option<PinnedPinned> {
-    let level: Vec<f64> = h.iter().map(|v| 20.0 * v.norm().log10()).collect();
-    let mut best: Option<PinnedPinned> = None;
-    for i in 1..level.len().saturating_sub(1) {
-        if !(level[i] < level[i - 1] && level[i] <= level[i + 1]) {
+/// The most prominent local minimum of the levels `level_db` (dB) sampled at increasing
+/// `frequency_hz`, among the minima from `lo_hz` to `hi_hz`: its index and its prominence,
+/// dB, the highest level in the 100 Hz below it minus its own level (docs/model.md §3). A
+/// local minimum is lower than the sample before it and not higher than the one after it;
+/// the first of equally prominent minima wins. `None` without a minimum in the range.
+pub fn most_prominent_minimum(
+    frequency_hz: &[f64],
+    level_db: &[f64],
+    lo_hz: f64,
+    hi_hz: f64,
+) -> Option<(usize, f64)> {
+    let (f, db) = (frequency_hz, level_db);
+    let mut best: Option<(usize, f64)> = None;
+    for i in 1..db.len().saturating_sub(1) {
+        if f[i] < lo_hz || f[i] > hi_hz || !(db[i] < db[i - 1] && db[i] <= db[i + 1]) {
             continue;
         }
-        let f = frequency_hz[i];
         let peak = (0..i)
-            .filter(|&j| frequency_hz[j] >= f - 100.0)
-            .map(|j| level[j])
+            .filter(|&j| f[j] >= f[i] - 100.0)
+            .map(|j| db[j])
             .fold(f64::NEG_INFINITY, f64::max);
-        let prominence = peak - level[i];
-        if best.is_none_or(|b| prominence > b.prominence_db) {
-            best = Some(PinnedPinned {
-                frequency_hz: f,
-                level_db: level[i],
-                prominence_db: prominence,
-            });
+        let prominence = peak - db[i];
+        if best.is_none_or(|b| prominence > b.1) {
+            best = Some((i, prominence));
         }
     }
     best
+}
+
+/// Finds the pinned–pinned antiresonance from an above-sleeper receptance sampled on
+/// [`pinned_pinned_grid`] (or any uniform 1 Hz grid): the local minimum of 20·log10|H| with the
+/// greatest prominence ([`most_prominent_minimum`] over the whole grid).
+pub fn find_pinned_pinned(frequency_hz: &[f64], h: &[c64]) -> Option<PinnedPinned> {
+    let level: Vec<f64> = h.iter().map(|v| 20.0 * v.norm().log10()).collect();
+    most_prominent_minimum(frequency_hz, &level, f64::NEG_INFINITY, f64::INFINITY).map(
+        |(i, prominence)| PinnedPinned {
+            frequency_hz: frequency_hz[i],
+            level_db: level[i],
+            prominence_db: prominence,
+        },
+    )
 }

@@ -29,17 +29,6 @@ pub enum RoughnessError {
     /// Sample spacing not finite or not > 0.
     #[error("sample spacing must be finite and > 0 m, got {0} m")]
     InvalidSpacing(f64),
-    /// Profile start position not finite.
-    #[error("profile start position must be finite, got {0} m")]
-    InvalidStart(f64),
-    /// A profile height is not finite.
-    #[error("profile height {index} is not finite ({value})")]
-    NonFiniteHeight {
-        /// Sample index.
-        index: usize,
-        /// The offending value, m.
-        value: f64,
-    },
     /// `sines_per_band` is zero.
     #[error("sines_per_band must be at least 1")]
     ZeroSinesPerBand,

@@ -10,8 +10,8 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::damper::{
-    DamperBody, DamperDesign, DamperParams, LayoutError, MAX_ABSORBER_MASS_KG, MAX_TUNING_HZ,
-    MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
+    DamperBody, DamperDesign, DamperLayout, DamperParams, LayoutError, MAX_ABSORBER_MASS_KG,
+    MAX_TUNING_HZ, MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
 };
 use super::element::{BeamSection, displacement_shape};
 
@@ -410,23 +410,32 @@ impl TrackParams {
             "damper.elastomer.static_stiffness_n_per_m",
             e.static_stiffness_n_per_m,
         )?;
-        for m in &e.maxwell {
-            check_positive(
-                "damper.elastomer.maxwell.stiffness_n_per_m",
-                m.stiffness_n_per_m,
-            )?;
-            check_positive(
-                "damper.elastomer.maxwell.damping_n_s_per_m",
-                m.damping_n_s_per_m,
-            )?;
+        for (m, [stiffness, damping]) in e.maxwell.iter().zip([
+            [
+                "damper.elastomer.maxwell[0].stiffness_n_per_m",
+                "damper.elastomer.maxwell[0].damping_n_s_per_m",
+            ],
+            [
+                "damper.elastomer.maxwell[1].stiffness_n_per_m",
+                "damper.elastomer.maxwell[1].damping_n_s_per_m",
+            ],
+        ]) {
+            check_positive(stiffness, m.stiffness_n_per_m)?;
+            check_positive(damping, m.damping_n_s_per_m)?;
         }
         if let Some(f) = d.tuning_hz {
-            check_positive("damper.tuning_hz", f)?;
+            if !(MIN_TUNING_HZ..=MAX_TUNING_HZ).contains(&f) {
+                return Err(TrackError::OutOfRange {
+                    field: "damper.tuning_hz",
+                    value: f,
+                    allowed: "100 to 5000 Hz",
+                });
+            }
             if d.design == DamperDesign::TwoFrequency {
                 return Err(TrackError::OutOfRange {
                     field: "damper.tuning_hz",
                     value: f,
-                    allowed: "null for two_frequency (its tunings are damper.two_frequency.tunings_hz)",
+                    allowed: "null for two_frequency (its two tunings are given apart)",
                 });
             }
         }
@@ -460,18 +469,30 @@ impl TrackParams {
         check_non_negative("damper.lumped_position_m", d.lumped_position_m)?;
         check_positive("damper.discrete_beam_length_m", d.discrete_beam_length_m)?;
         check_non_negative("damper.discrete_beam_start_m", d.discrete_beam_start_m)?;
-        for (name, b) in [
-            ("discrete_beam", &d.discrete_beam),
-            ("continuous_beam", &d.continuous_beam),
+        for (b, [mass, bending, shear, gyration]) in [
+            (
+                &d.discrete_beam,
+                [
+                    "damper.discrete_beam.mass_per_length_kg_m",
+                    "damper.discrete_beam.bending_stiffness_n_m2",
+                    "damper.discrete_beam.shear_stiffness_n",
+                    "damper.discrete_beam.radius_of_gyration_m",
+                ],
+            ),
+            (
+                &d.continuous_beam,
+                [
+                    "damper.continuous_beam.mass_per_length_kg_m",
+                    "damper.continuous_beam.bending_stiffness_n_m2",
+                    "damper.continuous_beam.shear_stiffness_n",
+                    "damper.continuous_beam.radius_of_gyration_m",
+                ],
+            ),
         ] {
-            let _ = name;
-            check_positive("damper.beam.mass_per_length_kg_m", b.mass_per_length_kg_m)?;
-            check_positive(
-                "damper.beam.bending_stiffness_n_m2",
-                b.bending_stiffness_n_m2,
-            )?;
-            check_positive("damper.beam.shear_stiffness_n", b.shear_stiffness_n)?;
-            check_non_negative("damper.beam.radius_of_gyration_m", b.radius_of_gyration_m)?;
+            check_positive(mass, b.mass_per_length_kg_m)?;
+            check_positive(bending, b.bending_stiffness_n_m2)?;
+            check_positive(shear, b.shear_stiffness_n)?;
+            check_non_negative(gyration, b.radius_of_gyration_m)?;
         }
         if let MaxwellFormulation::InternalMass { mass_per_bay_kg } = d.formulation {
             check_positive("damper.formulation.mass_per_bay_kg", mass_per_bay_kg)?;
@@ -491,18 +512,25 @@ impl DofAllocator {
     }
 }
 
-impl TrackModel {
-    /// Assembles the model. Fails on out-of-range parameters or a damper layout off the mesh.
-    pub fn new(params: &TrackParams) -> Result<Self, TrackError> {
-        params.validate()?;
+/// The DOF numbering of a track, node by node along it.
+struct Numbering {
+    kinds: Vec<DofKind>,
+    rail_w: Vec<Option<usize>>,
+    rail_theta: Vec<Option<usize>>,
+    sleeper: Vec<Option<usize>>,
+    /// (body, rail node) → (w dof, θ dof if a beam).
+    body_dofs: BTreeMap<(usize, usize), (usize, Option<usize>)>,
+    /// (attachment, branch) → internal DOF (second-order formulation).
+    internal: BTreeMap<(usize, usize), usize>,
+}
+
+impl Numbering {
+    /// Numbers the DOFs of the (validated) track `params` with damper `layout` and
+    /// `branches` Maxwell elements per attachment.
+    fn of(params: &TrackParams, layout: &DamperLayout, branches: usize) -> Self {
         let epb = params.elements_per_bay;
         let n_el = params.bays * epb;
-        let le = params.element_length_m();
-        let layout = params.damper.layout(params.bays, epb, le)?;
-        let elastomer = params.damper.tuned_elastomer(params.sleeper_spacing_m);
         let formulation = params.damper.formulation;
-
-        // --- DOF numbering, node by node along the track.
         let mut alloc = DofAllocator { kinds: Vec::new() };
         let mut rail_w = vec![None; n_el + 1];
         let mut rail_theta = vec![None; n_el + 1];
@@ -540,7 +568,7 @@ impl TrackModel {
             if matches!(formulation, MaxwellFormulation::InternalMass { .. }) {
                 for (a, att) in layout.attachments.iter().enumerate() {
                     if att.rail_node == node {
-                        for branch in 0..elastomer.maxwell.len() {
+                        for branch in 0..branches {
                             internal
                                 .insert((a, branch), alloc.next(DofKind::MaxwellInternal(node)));
                         }
@@ -548,7 +576,55 @@ impl TrackModel {
                 }
             }
         }
-        let n = alloc.kinds.len();
+        Self {
+            kinds: alloc.kinds,
+            rail_w,
+            rail_theta,
+            sleeper,
+            body_dofs,
+            internal,
+        }
+    }
+}
+
+impl TrackParams {
+    /// Number of second-order DOFs of the track model of these parameters, counted without
+    /// assembling it (equal to [`TrackModel::ndof`] of [`TrackModel::new`]); fails as
+    /// [`TrackModel::new`] does.
+    pub fn dof_count(&self) -> Result<usize, TrackError> {
+        self.validate()?;
+        let layout =
+            self.damper
+                .layout(self.bays, self.elements_per_bay, self.element_length_m())?;
+        let branches = self
+            .damper
+            .tuned_elastomer(self.sleeper_spacing_m)
+            .maxwell
+            .len();
+        Ok(Numbering::of(self, &layout, branches).kinds.len())
+    }
+}
+
+impl TrackModel {
+    /// Assembles the model. Fails on out-of-range parameters or a damper layout off the mesh.
+    pub fn new(params: &TrackParams) -> Result<Self, TrackError> {
+        params.validate()?;
+        let epb = params.elements_per_bay;
+        let n_el = params.bays * epb;
+        let le = params.element_length_m();
+        let layout = params.damper.layout(params.bays, epb, le)?;
+        let elastomer = params.damper.tuned_elastomer(params.sleeper_spacing_m);
+        let formulation = params.damper.formulation;
+
+        let Numbering {
+            kinds,
+            rail_w,
+            rail_theta,
+            sleeper,
+            body_dofs,
+            internal,
+        } = Numbering::of(params, &layout, elastomer.maxwell.len());
+        let n = kinds.len();
         let mut mass = SymTriplets::new(n);
         let mut damping = SymTriplets::new(n);
         let mut stiffness = SymTriplets::new(n);
@@ -644,7 +720,7 @@ impl TrackModel {
             stiffness,
             rail_stiffness,
             branches,
-            kinds: alloc.kinds,
+            kinds,
             rail_w,
             rail_theta,
             sleeper,
@@ -714,6 +790,33 @@ impl TrackModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_dof_count_is_that_of_the_assembled_model() {
+        for design in DamperDesign::ALL {
+            for formulation in [
+                MaxwellFormulation::FirstOrder,
+                MaxwellFormulation::InternalMass {
+                    mass_per_bay_kg: 0.2,
+                },
+            ] {
+                for clamped_ends in [true, false] {
+                    let mut p = TrackParams::canonical(Pads::Stiff, design);
+                    p.damper.formulation = formulation;
+                    p.clamped_ends = clamped_ends;
+                    let model = TrackModel::new(&p).expect("model");
+                    assert_eq!(
+                        p.dof_count(),
+                        Ok(model.ndof()),
+                        "{design:?} {formulation:?}"
+                    );
+                }
+            }
+        }
+        let mut bad = TrackParams::canonical(Pads::Soft, DamperDesign::None);
+        bad.bays = 1;
+        assert!(bad.dof_count().is_err());
+    }
 
     #[test]
     fn mass_sums_to_total_under_rigid_motion() {

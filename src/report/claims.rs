@@ -7,8 +7,12 @@
 use serde::Serialize;
 
 use super::compute::{PaperData, TrainCase};
-use crate::chart::wavelength_position;
+use crate::engine::stat::Stat;
+use crate::physics::bands::{
+    BAND_COUNT, CORRUGATION_RANGE_M, band_index_of_wavelength, corrugation_bands,
+};
 use crate::physics::damper::DamperDesign;
+use crate::physics::receptance::most_prominent_minimum;
 use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;
 
@@ -38,7 +42,6 @@ pub const SIGNIFICANT_DESIGN_DIFFERENCE: f64 = 0.10;
 pub const SIMILAR_FORCE_DB: (f64, f64) = (3.0, 6.0);
 /// Contact filter "low forces": the 0.005 m band more than 15 dB below the peak band.
 pub const SHORT_WAVELENGTH_DROP_DB: f64 = 15.0;
-pub use crate::physics::bands::CORRUGATION_RANGE_M;
 
 /// Verdict of one claim.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -86,69 +89,12 @@ pub struct Claim {
     pub reason: String,
 }
 
-/// Mean, standard deviation (n − 1) and range of a per-seed quantity.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Stat {
-    /// Mean.
-    pub mean: f64,
-    /// Sample standard deviation (0 for one value).
-    pub sd: f64,
-    /// Smallest value.
-    pub min: f64,
-    /// Largest value.
-    pub max: f64,
-    /// Number of values.
-    pub n: usize,
-}
-
-impl Stat {
-    /// The statistics of `v` (NaN mean when empty).
-    pub fn of(v: &[f64]) -> Self {
-        let n = v.len();
-        let mean = v.iter().sum::<f64>() / n.max(1) as f64;
-        let var = if n > 1 {
-            v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64
-        } else {
-            0.0
-        };
-        Self {
-            mean: if n == 0 { f64::NAN } else { mean },
-            sd: var.sqrt(),
-            min: v.iter().copied().fold(f64::INFINITY, f64::min),
-            max: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            n,
-        }
-    }
-
-    /// Whether the sign of the mean is resolved by the ensemble: every value has that sign
-    /// and |mean| > [`SCATTER_SIGMAS`] × sd.
-    pub fn resolved(&self) -> bool {
-        self.n > 0
-            && (self.min > 0.0 || self.max < 0.0)
-            && self.mean.abs() > SCATTER_SIGMAS * self.sd
-    }
-
-    /// "m ± sd (min…max)" with `p` decimals, scaled by `scale`.
-    pub fn show(&self, scale: f64, p: usize) -> String {
-        if self.n <= 1 {
-            return format!("{:.p$}", self.mean * scale);
-        }
-        format!(
-            "{:.p$} ± {:.p$} ({:.p$}…{:.p$})",
-            self.mean * scale,
-            self.sd * scale,
-            self.min * scale,
-            self.max * scale
-        )
-    }
-}
-
 /// The verdict on a difference expected to be positive (`expect_positive`) or negative:
 /// within scatter unless resolved, then agree or disagree by its sign.
 pub fn sign_verdict(diff: &Stat, expect_positive: bool) -> Verdict {
     if diff.n == 0 {
         Verdict::NotRun
-    } else if !diff.resolved() {
+    } else if !diff.resolved(SCATTER_SIGMAS) {
         Verdict::WithinScatter
     } else if (diff.mean > 0.0) == expect_positive {
         Verdict::Agree
@@ -236,7 +182,7 @@ pub fn is_progression(peak_bands_by_speed: &[usize]) -> bool {
 pub fn designs_verdict(rel: &Stat) -> Verdict {
     if rel.n == 0 {
         Verdict::NotRun
-    } else if !rel.resolved() {
+    } else if !rel.resolved(SCATTER_SIGMAS) {
         Verdict::WithinScatter
     } else if rel.mean > SIGNIFICANT_DESIGN_DIFFERENCE {
         Verdict::Disagree
@@ -245,8 +191,10 @@ pub fn designs_verdict(rel: &Stat) -> Verdict {
     }
 }
 
+/// The band holding wavelength `lambda_m` by the physics' band assignment; outside the 20
+/// bands the nearer end band.
 fn band_of(lambda_m: f64) -> usize {
-    wavelength_position(lambda_m).round().clamp(0.0, 19.0) as usize
+    band_index_of_wavelength(lambda_m).unwrap_or(if lambda_m < 0.01 { BAND_COUNT - 1 } else { 0 })
 }
 
 fn argmax(v: &[f64]) -> usize {
@@ -277,24 +225,10 @@ fn centroid(levels_db: &[f64]) -> f64 {
     if w > 0.0 { s / w } else { f64::NAN }
 }
 
-/// The most prominent local minimum of `db` between `lo` and `hi` Hz: (frequency, prominence),
-/// prominence = highest level in the 100 Hz below minus the minimum.
-pub fn antiresonance(f: &[f64], db: &[f64], lo: f64, hi: f64) -> Option<(f64, f64)> {
-    let mut best: Option<(f64, f64)> = None;
-    for i in 1..db.len().saturating_sub(1) {
-        if f[i] < lo || f[i] > hi || !(db[i] < db[i - 1] && db[i] <= db[i + 1]) {
-            continue;
-        }
-        let peak = (0..i)
-            .filter(|&j| f[j] >= f[i] - 100.0)
-            .map(|j| db[j])
-            .fold(f64::NEG_INFINITY, f64::max);
-        let p = peak - db[i];
-        if best.is_none_or(|b| p > b.1) {
-            best = Some((f[i], p));
-        }
-    }
-    best
+/// The most prominent local minimum of `db` between `lo` and `hi` Hz: (frequency, prominence)
+/// by the physics' own search ([`most_prominent_minimum`]).
+fn antiresonance(f: &[f64], db: &[f64], lo: f64, hi: f64) -> Option<(f64, f64)> {
+    most_prominent_minimum(f, db, lo, hi).map(|(i, prominence)| (f[i], prominence))
 }
 
 /// Bands (as a "from–to m" range) where the level grew by more than `db` dB.
@@ -628,12 +562,11 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
     out
 }
 
-/// Largest level over the bands whose nominal wavelength lies in [`CORRUGATION_RANGE_M`].
-fn corrugation_peak(nominal: &[f64], levels: &[f64]) -> f64 {
-    let (long, short) = CORRUGATION_RANGE_M;
-    (0..levels.len())
-        .filter(|&i| nominal[i] <= long + 1e-9 && nominal[i] >= short - 1e-9)
-        .map(|i| levels[i])
+/// Largest level over the corrugation bands ([`corrugation_bands`], the bands of
+/// [`CORRUGATION_RANGE_M`]).
+fn corrugation_peak(levels: &[f64]) -> f64 {
+    corrugation_bands()
+        .filter_map(|i| levels.get(i).copied())
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
@@ -654,23 +587,27 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             };
             let b = band_of(n.pinned_pinned_wavelength_m);
             let f = |c: &TrainCase, s: usize| c.seeds[s].force_leading_db.clone();
-            band_red.push((p, k, Stat::of(&per_seed(n, |s| f(n, s)[b] - f(l, s)[b]))));
+            band_red.push((
+                p,
+                k,
+                Stat::of_any(&per_seed(n, |s| f(n, s)[b] - f(l, s)[b])),
+            ));
             peak_all.push((
                 p,
                 k,
-                Stat::of(&per_seed(n, |s| max(&f(n, s)) - max(&f(l, s)))),
+                Stat::of_any(&per_seed(n, |s| max(&f(n, s)) - max(&f(l, s)))),
             ));
             peak_corr.push((
                 p,
                 k,
-                Stat::of(&per_seed(n, |s| {
-                    corrugation_peak(nominal, &f(n, s)) - corrugation_peak(nominal, &f(l, s))
+                Stat::of_any(&per_seed(n, |s| {
+                    corrugation_peak(&f(n, s)) - corrugation_peak(&f(l, s))
                 })),
             ));
             shifted.push((
                 p,
                 k,
-                Stat::of(&per_seed(n, |s| centroid(&f(n, s)) - centroid(&f(l, s)))),
+                Stat::of_any(&per_seed(n, |s| centroid(&f(n, s)) - centroid(&f(l, s)))),
             ));
         }
     }
@@ -705,7 +642,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
     } else {
         let (lo, hi) = PEAK_FALL_DB;
         // A case agrees when its mean fall is in the paper's range and resolved.
-        let agrees = |s: &Stat| (lo..=hi).contains(&s.mean) && s.resolved();
+        let agrees = |s: &Stat| (lo..=hi).contains(&s.mean) && s.resolved(SCATTER_SIGMAS);
         let agreeing = peak_all
             .iter()
             .chain(&peak_corr)
@@ -718,7 +655,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             .fold(f64::NEG_INFINITY, f64::max);
         let corr_falls = peak_corr
             .iter()
-            .filter(|x| x.2.resolved() && x.2.mean > 0.0)
+            .filter(|x| x.2.resolved(SCATTER_SIGMAS) && x.2.mean > 0.0)
             .count();
         let (cl, cs) = CORRUGATION_RANGE_M;
         // Where the all-band peak of the undamped stiff-pad freight force sits (first seed).
@@ -817,7 +754,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         .collect();
     if designs.len() >= 2 {
         let seeds = designs[0].seeds.len();
-        let spread = Stat::of(
+        let spread = Stat::of_any(
             &(0..seeds)
                 .map(|s| {
                     (band_of(0.1)..=band_of(0.01))
@@ -853,7 +790,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         out.push(not_run(12, "§3, Fig. 7a", p12));
     }
     if let Some(n) = tc(d, Pads::Soft, DamperDesign::None, TrainKind::Freight) {
-        let drop = Stat::of(&per_seed(n, |s| {
+        let drop = Stat::of_any(&per_seed(n, |s| {
             let f = &n.seeds[s].force_leading_db;
             max(f) - f[band_of(0.005)]
         }));
@@ -932,7 +869,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         ) {
             diffs.push((
                 k,
-                Stat::of(&per_seed(s, |i| peak_growth(h, i) - peak_growth(s, i))),
+                Stat::of_any(&per_seed(s, |i| peak_growth(h, i) - peak_growth(s, i))),
             ));
         }
     }
@@ -942,7 +879,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             .map(|(k, st)| {
                 if *k == TrainKind::Freight {
                     // "Except freight": a freight rate that is not higher on stiff pads.
-                    if st.resolved() && st.mean > 0.0 {
+                    if st.resolved(SCATTER_SIGMAS) && st.mean > 0.0 {
                         Verdict::Disagree
                     } else {
                         Verdict::Agree
@@ -1040,7 +977,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         };
         for dd in damped() {
             if let Some(x) = tc(d, p, dd, TrainKind::Freight) {
-                let rel = Stat::of(&per_seed(base, |s| {
+                let rel = Stat::of_any(&per_seed(base, |s| {
                     1.0 - peak_growth(x, s) / peak_growth(base, s)
                 }));
                 red.push((p, dd, rel));
@@ -1078,7 +1015,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         let mut best: Option<(DamperDesign, DamperDesign, Stat)> = None;
         for (i, a) in cases.iter().enumerate() {
             for b in &cases[i + 1..] {
-                let rel = Stat::of(
+                let rel = Stat::of_any(
                     &(0..seeds)
                         .map(|s| {
                             let (ga, gb) = (peak_growth(a.1, s), peak_growth(b.1, s));
@@ -1113,7 +1050,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
                 list(&cases, |(dd, c)| format!(
                     "{} {}",
                     dd.name(),
-                    Stat::of(&per_seed(b, |s| peak_growth(c, s) / peak_growth(b, s) - 1.0))
+                    Stat::of_any(&per_seed(b, |s| peak_growth(c, s) / peak_growth(b, s) - 1.0))
                         .show(100.0, 0)
                 ))
             )
@@ -1259,8 +1196,8 @@ fn growth(d: &PaperData) -> Vec<Claim> {
                         < argmax(&n.seeds[s].growth_rate_per_pass)
                 })
                 .count();
-            let at_pp = Stat::of(&per_seed(db, |s| growth_db(db, s, b)));
-            let lower = Stat::of(&per_seed(n, |s| largest(n, s) - largest(db, s)));
+            let at_pp = Stat::of_any(&per_seed(db, |s| growth_db(db, s, b)));
+            let lower = Stat::of_any(&per_seed(n, |s| largest(n, s) - largest(db, s)));
             let subs = [
                 (
                     "peak moves to longer wavelengths",
@@ -1274,7 +1211,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
                         "growth at {} m {} dB (without dampers {})",
                         nominal[b],
                         at_pp.show(1.0, 1),
-                        Stat::of(&per_seed(n, |s| growth_db(n, s, b))).show(1.0, 1)
+                        Stat::of_any(&per_seed(n, |s| growth_db(n, s, b))).show(1.0, 1)
                     ),
                 ),
                 (
@@ -1321,7 +1258,7 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
                 .filter_map(|k| tc(d, p, dd, *k))
                 .collect();
             if single.len() == TrainKind::ALL.len() {
-                let margin = Stat::of(
+                let margin = Stat::of_any(
                     &(0..m.seed_growth_rate_per_pass.len())
                         .map(|s| {
                             let lo = single
@@ -1351,7 +1288,12 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
                 .map(|s| peak_growth(fa, s) - peak_growth(fb, s))
                 .collect();
             let diff: Vec<f64> = fr_b.iter().zip(&mix_b).map(|(f, m)| f - m).collect();
-            effect.push((p, Stat::of(&mix_b), Stat::of(&fr_b), Stat::of(&diff)));
+            effect.push((
+                p,
+                Stat::of_any(&mix_b),
+                Stat::of_any(&fr_b),
+                Stat::of_any(&diff),
+            ));
         }
     }
     let p24 = "The mixed-traffic growth rate is lower than the growth rates of the individual train types";
@@ -1386,9 +1328,9 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
             verdict: combine(&v),
             reason: format!(
                 "compared with freight, the paper's single-train reference; the mixed-traffic benefit is resolved smaller than the freight benefit in {}/{} pads, larger in {}/{}",
-                effect.iter().filter(|x| x.3.resolved() && x.3.mean > 0.0).count(),
+                effect.iter().filter(|x| x.3.resolved(SCATTER_SIGMAS) && x.3.mean > 0.0).count(),
                 effect.len(),
-                effect.iter().filter(|x| x.3.resolved() && x.3.mean < 0.0).count(),
+                effect.iter().filter(|x| x.3.resolved(SCATTER_SIGMAS) && x.3.mean < 0.0).count(),
                 effect.len()
             ),
         });
@@ -1403,29 +1345,29 @@ mod tests {
     #[test]
     fn a_difference_inside_the_seed_spread_is_within_scatter_not_agreement() {
         // Mean 0.2, values of both signs: not resolved.
-        let inside = Stat::of(&[1.0, -0.8, 0.5, -0.3, 0.6]);
-        assert!(!inside.resolved());
+        let inside = Stat::of_any(&[1.0, -0.8, 0.5, -0.3, 0.6]);
+        assert!(!inside.resolved(SCATTER_SIGMAS));
         assert_eq!(sign_verdict(&inside, true), Verdict::WithinScatter);
         // Same sign in every seed but the mean (0.5) below one sd (≈ 0.55): not resolved.
-        let wide = Stat::of(&[0.05, 0.1, 0.1, 0.2, 1.55]);
+        let wide = Stat::of_any(&[0.05, 0.1, 0.1, 0.2, 1.55]);
         assert!(wide.mean < wide.sd);
         assert_eq!(sign_verdict(&wide, true), Verdict::WithinScatter);
     }
 
     #[test]
     fn a_difference_outside_the_seed_spread_agrees_or_disagrees_by_its_sign() {
-        let outside = Stat::of(&[2.0, 2.4, 1.8, 2.2, 2.1]);
-        assert!(outside.resolved());
+        let outside = Stat::of_any(&[2.0, 2.4, 1.8, 2.2, 2.1]);
+        assert!(outside.resolved(SCATTER_SIGMAS));
         assert_eq!(sign_verdict(&outside, true), Verdict::Agree);
         assert_eq!(sign_verdict(&outside, false), Verdict::Disagree);
-        let neg = Stat::of(&[-2.0, -2.4, -1.8]);
+        let neg = Stat::of_any(&[-2.0, -2.4, -1.8]);
         assert_eq!(sign_verdict(&neg, true), Verdict::Disagree);
-        assert_eq!(sign_verdict(&Stat::of(&[]), true), Verdict::NotRun);
+        assert_eq!(sign_verdict(&Stat::of_any(&[]), true), Verdict::NotRun);
     }
 
     #[test]
     fn stat_has_the_sample_standard_deviation() {
-        let s = Stat::of(&[1.0, 2.0, 3.0, 4.0]);
+        let s = Stat::of_any(&[1.0, 2.0, 3.0, 4.0]);
         assert_eq!(s.mean, 2.5);
         // Σ(x − 2.5)² = 5, n − 1 = 3.
         assert!((s.sd - (5.0f64 / 3.0).sqrt()).abs() < 1e-15);
@@ -1467,19 +1409,20 @@ mod tests {
 
     #[test]
     fn designs_are_significantly_different_only_when_resolved_and_large() {
-        let large = Stat::of(&[0.20, 0.18, 0.22, 0.19, 0.21]);
+        let large = Stat::of_any(&[0.20, 0.18, 0.22, 0.19, 0.21]);
         assert_eq!(designs_verdict(&large), Verdict::Disagree);
-        let small = Stat::of(&[0.05, 0.04, 0.06, 0.05, 0.05]);
+        let small = Stat::of_any(&[0.05, 0.04, 0.06, 0.05, 0.05]);
         assert_eq!(designs_verdict(&small), Verdict::Agree);
-        let noisy = Stat::of(&[0.30, -0.10, 0.25, -0.2, 0.1]);
+        let noisy = Stat::of_any(&[0.30, -0.10, 0.25, -0.2, 0.1]);
         assert_eq!(designs_verdict(&noisy), Verdict::WithinScatter);
     }
 
     #[test]
     fn the_corrugation_peak_ignores_bands_outside_0063_to_0016_m() {
-        let nominal = [0.1, 0.063, 0.04, 0.016, 0.01];
-        let levels = [50.0, 30.0, 40.0, 35.0, 60.0];
-        assert_eq!(corrugation_peak(&nominal, &levels), 40.0);
+        // Positions 6 (0.063 m) to 12 (0.016 m); 0.08 m and 0.0125 m are outside.
+        let mut levels = [0.0; BAND_COUNT];
+        (levels[5], levels[6], levels[8], levels[12], levels[13]) = (50.0, 30.0, 40.0, 35.0, 60.0);
+        assert_eq!(corrugation_peak(&levels), 40.0);
     }
 
     #[test]

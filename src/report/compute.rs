@@ -1,7 +1,7 @@
 //! The numbers behind every figure, computed only through the engine: per track (pads ×
 //! damper design) one shared [`TrackContext`]; its receptance; each single-train case as one
 //! engine step of a one-train scenario (share 1, one iteration of [`PAPER_PASSES`]); the mixed
-//! cases as engine steps of the [`MIX`] scenario; and the multi-iteration evolution. Every
+//! cases as engine steps of the [`PAPER_TRAFFIC_MIX`] scenario; and the multi-iteration evolution. Every
 //! roughness-dependent case is repeated over an ensemble of initial-roughness seeds.
 
 use std::sync::Arc;
@@ -12,7 +12,9 @@ use serde::Serialize;
 use crate::engine::context::TrackContext;
 use crate::engine::evolution::{Engine, IterationResult, State, initial_levels_db};
 use crate::engine::parallel::map_indexed;
-use crate::engine::spec::{JobSpec, Scenario, TrackSpec, TrafficEntry, TrainRef};
+use crate::engine::spec::{
+    JobSpec, PAPER_TRAFFIC_MIX, Scenario, TrackSpec, TrafficEntry, TrainRef,
+};
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::damper::{DamperDesign, DamperParams};
 use crate::physics::receptance::log_frequencies;
@@ -35,13 +37,6 @@ pub const FULL_SEEDS: [u64; 5] = [1, 2, 3, 4, 5];
 pub const QUICK_SEEDS: [u64; 2] = [1, 2];
 /// Independent tracks computed at once.
 const TRACK_THREADS: usize = 2;
-
-/// The paper's traffic mix by wheel passages (§5).
-pub const MIX: [(TrainKind, f64); 3] = [
-    (TrainKind::Freight, 0.44),
-    (TrainKind::Regional, 0.22),
-    (TrainKind::Ice, 0.34),
-];
 
 /// Fig. 5: the canonical elastomer (tuned to 1050 Hz).
 #[derive(Debug, Clone, Serialize)]
@@ -317,7 +312,14 @@ pub fn paper_scenario(
 
 /// The shared context of the track of `pads` and `damper` (built once per track).
 pub fn track_context(pads: Pads, damper: DamperDesign) -> Result<Arc<TrackContext>, String> {
-    let s = paper_scenario(pads, damper, &MIX, 1, PAPER_PASSES, FULL_SEEDS[0])?;
+    let s = paper_scenario(
+        pads,
+        damper,
+        &PAPER_TRAFFIC_MIX,
+        1,
+        PAPER_PASSES,
+        FULL_SEEDS[0],
+    )?;
     TrackContext::build(&s.track, &s.spec.modal)
         .map(Arc::new)
         .map_err(|e| format!("{}/{}: {e}", pads.name(), damper.name()))
@@ -343,7 +345,7 @@ pub fn paper_step(
     Ok((engine, result, state))
 }
 
-/// The mixed-traffic paper step ([`MIX`]) of `seed` on `context`: growth rates and final band
+/// The mixed-traffic paper step ([`PAPER_TRAFFIC_MIX`]) of `seed` on `context`: growth rates and final band
 /// levels exactly as an engine job of the same spec.
 pub fn mixed_step(
     context: &Arc<TrackContext>,
@@ -351,7 +353,7 @@ pub fn mixed_step(
     damper: DamperDesign,
     seed: u64,
 ) -> Result<IterationResult, String> {
-    paper_step(context, pads, damper, &MIX, seed).map(|(_, r, _)| r)
+    paper_step(context, pads, damper, &PAPER_TRAFFIC_MIX, seed).map(|(_, r, _)| r)
 }
 
 fn mean_of(rows: &[&[f64]]) -> Vec<f64> {
@@ -503,7 +505,7 @@ fn mixed_case(
     }
     let seed = seeds.first().copied().unwrap_or(FULL_SEEDS[0]);
     let per = PAPER_PASSES / iterations as f64;
-    let scenario = paper_scenario(pads, damper, &MIX, iterations, per, seed)?;
+    let scenario = paper_scenario(pads, damper, &PAPER_TRAFFIC_MIX, iterations, per, seed)?;
     let evo = Engine::with_context(scenario, Arc::clone(ctx))
         .map_err(|e| format!("{label}: engine: {e}"))?;
     let mut state = evo.initial_state();
@@ -577,7 +579,14 @@ pub fn compute(quick: bool) -> Result<PaperData, String> {
     };
     let mut seed_initial_levels_db = Vec::new();
     for &seed in &seeds {
-        let s = paper_scenario(Pads::Soft, DamperDesign::None, &MIX, 1, PAPER_PASSES, seed)?;
+        let s = paper_scenario(
+            Pads::Soft,
+            DamperDesign::None,
+            &PAPER_TRAFFIC_MIX,
+            1,
+            PAPER_PASSES,
+            seed,
+        )?;
         seed_initial_levels_db
             .push(initial_levels_db(&s).map_err(|e| format!("initial roughness: {e}"))?);
     }

@@ -4,9 +4,10 @@
 use std::path::Path;
 
 use super::compute::{PaperData, TrackCase};
-use super::{ReportError, write_file, write_json};
+use super::files::{ReportError, write_file, write_json};
 use crate::chart::{
-    Figure, LegendCorner, Marker, Panel, Series, XAxis, render_svg, wavelength_position,
+    Figure, GROWTH_UNIT, LegendCorner, Marker, Panel, Series, WAVELENGTH_DESC, XAxis, band_points,
+    render_svg, wavelength_position,
 };
 use crate::physics::damper::DamperDesign;
 use crate::physics::track::Pads;
@@ -24,14 +25,6 @@ fn write_figure(dir: &Path, fig: &Figure, nominal: &[f64]) -> Result<Vec<String>
     let json = format!("{}.json", fig.name);
     write_json(dir, &json, fig)?;
     Ok(vec![svg, json])
-}
-
-fn band_points(values: &[f64]) -> Vec<(f64, f64)> {
-    values
-        .iter()
-        .enumerate()
-        .map(|(i, v)| (i as f64, *v))
-        .collect()
 }
 
 /// "without rail dampers", or the design's name as words ("lumped mass dampers"): works for
@@ -52,8 +45,6 @@ fn pads_caption(p: Pads) -> &'static str {
 }
 
 const PANEL_LETTERS: [&str; 3] = ["(a)", "(b)", "(c)"];
-const GROWTH_UNIT: f64 = 1e-6;
-const WAVELENGTH_DESC: &str = "Wavelength (m), one-third-octave bands";
 
 fn tracks_of(data: &PaperData, pads: Pads) -> Vec<(DamperDesign, &TrackCase)> {
     DamperDesign::ALL

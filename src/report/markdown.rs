@@ -4,10 +4,12 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::ReportError;
-use super::claims::{Claim, Stat, Verdict, evaluate};
-use super::compute::{MIX, PaperData, TrackCase};
+use super::claims::{Claim, Verdict, evaluate};
+use super::compute::{PaperData, TrackCase};
+use super::files::{ReportError, write_file};
 use crate::engine::spec::JobSpec;
+use crate::engine::spec::PAPER_TRAFFIC_MIX;
+use crate::engine::stat::Stat;
 use crate::physics::damper::DamperParams;
 use crate::physics::modal::ModalParams;
 use crate::physics::track::{Pads, TrackParams};
@@ -179,7 +181,7 @@ fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
             "Mixed traffic",
             format!(
                 "wear per wheel passage combined by share {} (paper: same)",
-                MIX.iter()
+                PAPER_TRAFFIC_MIX.iter()
                     .map(|(k, s)| format!("{} {s}", k.name()))
                     .collect::<Vec<_>>()
                     .join(", ")
@@ -236,7 +238,7 @@ fn peak_stats(d: &PaperData, t: &TrackCase, k: TrainKind) -> Option<(Stat, Strin
         .map(f64::to_string)
         .collect::<Vec<_>>()
         .join(", ");
-    Some((Stat::of(&peaks), bands))
+    Some((Stat::of_any(&peaks), bands))
 }
 
 /// Writes `dir/REPORT.md`; returns its file name.
@@ -378,7 +380,7 @@ pub fn write(
             "| {} | {} | mixed | {} | {} |",
             m.pads,
             m.damper,
-            Stat::of(&peaks).show(1e6, 2),
+            Stat::of_any(&peaks).show(1e6, 2),
             d.band_nominal_m[argmax(&m.growth_rate_per_pass)]
         );
     }
@@ -392,7 +394,8 @@ pub fn write(
         "Mix by wheel passages: {}. The paper's route is one engine iteration of 2e5 passages (forces on the initial profile). \
          The evolution route repeats the step with the forces recomputed on the worn profile; it runs on one seed ({}), and the \
          one-step levels in this table are for that seed.\n",
-        MIX.iter()
+        PAPER_TRAFFIC_MIX
+            .iter()
             .map(|(k, s)| format!("{} {:.0} %", k.name(), 100.0 * s))
             .collect::<Vec<_>>()
             .join(", "),
@@ -516,7 +519,7 @@ pub fn write(
         }
     }
     let path = dir.join("REPORT.md");
-    super::write_file(&path, s.as_bytes())?;
+    write_file(&path, s.as_bytes())?;
     Ok("REPORT.md".into())
 }
 

@@ -11,14 +11,17 @@
 pub mod claims;
 mod compute;
 mod figures;
+mod files;
 mod markdown;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+pub use files::ReportError;
+
 pub use compute::{
-    FULL_SEEDS, MIX, PAPER_PASSES, PaperData, QUICK_SEEDS, compute, mixed_step, paper_scenario,
+    FULL_SEEDS, PAPER_PASSES, PaperData, QUICK_SEEDS, compute, mixed_step, paper_scenario,
     track_context,
 };
 
@@ -32,52 +35,6 @@ pub struct PaperArgs {
     /// under a minute, for tests.
     #[arg(long)]
     pub quick: bool,
-}
-
-/// Why the paper reproduction failed.
-#[derive(Debug, thiserror::Error)]
-pub enum ReportError {
-    /// A computation failed.
-    #[error("{0}")]
-    Compute(String),
-    /// A file could not be written.
-    #[error("cannot write {path}: {source}")]
-    Io {
-        /// The file or directory.
-        path: PathBuf,
-        /// Cause.
-        source: std::io::Error,
-    },
-    /// A figure could not be drawn.
-    #[error("cannot draw {path}: {message}")]
-    Draw {
-        /// The SVG file.
-        path: PathBuf,
-        /// Cause.
-        message: String,
-    },
-}
-
-/// Writes `bytes` to `path`, reporting the path on failure.
-pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
-    std::fs::write(path, bytes).map_err(|source| ReportError::Io {
-        path: path.to_path_buf(),
-        source,
-    })
-}
-
-/// Serialises `value` as pretty JSON into `dir/name`.
-pub(crate) fn write_json<T: serde::Serialize>(
-    dir: &Path,
-    name: &str,
-    value: &T,
-) -> Result<(), ReportError> {
-    let path = dir.join(name);
-    let text = serde_json::to_string_pretty(value).map_err(|e| ReportError::Io {
-        path: path.clone(),
-        source: std::io::Error::other(e),
-    })?;
-    write_file(&path, text.as_bytes())
 }
 
 /// What a generation run produced.

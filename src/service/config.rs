@@ -158,7 +158,8 @@ pub struct ServeArgs {
     pub report_cache_entries: u32,
     /// Largest study this service accepts, in runs (points with their baselines × seeds; 1 to
     /// 100000); larger is refused with 422.
-    #[arg(long, env = "RAILWEAR_MAX_STUDY_RUNS", default_value_t = 400,
+    #[arg(long, env = "RAILWEAR_MAX_STUDY_RUNS",
+          default_value_t = crate::engine::study::DEFAULT_MAX_STUDY_JOBS as u32,
           value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub max_study_runs: u32,
     /// Admission control of computation on request and per-client rate limits.

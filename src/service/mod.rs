@@ -12,8 +12,8 @@
 //! environment), [`store`] (domain types and errors; the SQLite and PostgreSQL
 //! implementations), [`queue`] (claim, heartbeat, fence, reap), [`worker`] (engine on
 //! blocking threads), [`events`] (change notifications in this process), [`notify`] (changes
-//! made by other processes, via PostgreSQL `LISTEN`), [`routes`] (one module per resource), [`dashboard`] (pages and
-//! charts), [`reports`] (typed caches of computed receptances and spectra), [`extract`]
+//! made by other processes, via PostgreSQL `LISTEN`), [`routes`] (one module per resource, the SVG charts
+//! included), [`dashboard`] (pages and assets), [`reports`] (typed caches of computed receptances and spectra), [`extract`]
 //! (typed ids, pagination, problem+json extractors), [`error`] (problem+json), [`auth`]
 //! (bearer token), [`metrics`] (Prometheus), [`admission`] (the on-demand compute pool: cost
 //! bounds, jobs first, fast refusal, abandoned work stops), [`ratelimit`] (per-client limits

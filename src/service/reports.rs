@@ -216,7 +216,7 @@ pub async fn canonical_receptance(
                 // canonical track builds and caches the larger ones).
                 Method::Modal => {
                     if contexts.get(&track, &modal).is_none() {
-                        let ndof = TrackModel::new(&track).map_err(|e| failed(&e))?.ndof();
+                        let ndof = track.dof_count().map_err(|e| failed(&e))?;
                         if ndof > MAX_ON_DEMAND_BASIS_DOFS {
                             return Err(ReceptanceReportError::Invalid {
                                 field: "method",

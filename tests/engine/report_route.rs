@@ -3,10 +3,11 @@
 //! written out here rather than taken from the report).
 
 use railwear::engine::evolution::Engine;
+use railwear::engine::spec::PAPER_TRAFFIC_MIX;
 use railwear::engine::spec::{JobSpec, TrackSpec};
 use railwear::physics::damper::DamperDesign;
 use railwear::physics::track::Pads;
-use railwear::report::{MIX, PAPER_PASSES, mixed_step, track_context};
+use railwear::report::{PAPER_PASSES, mixed_step, track_context};
 
 #[test]
 fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
@@ -25,9 +26,12 @@ fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
         ..JobSpec::default()
     };
     spec.initial_roughness.seed = seed;
-    // The default traffic is the paper's mix; the report's MIX must be the same.
+    // The default traffic is the paper's mix (one home: PAPER_TRAFFIC_MIX, which the report uses).
     let shares: Vec<f64> = spec.traffic.iter().filter_map(|t| t.share).collect();
-    assert_eq!(shares, MIX.iter().map(|m| m.1).collect::<Vec<_>>());
+    assert_eq!(
+        shares,
+        PAPER_TRAFFIC_MIX.iter().map(|m| m.1).collect::<Vec<_>>()
+    );
     let engine = Engine::new(spec.validate().expect("spec")).expect("engine");
     let (job, _) = engine.step(&engine.initial_state(), 2).expect("step");
 

@@ -2,14 +2,12 @@
 //! with live progress, charts and the ISO 3095 limit crossing, a study page, and the measured
 //! roughness page (`/ui/roughness`: upload records, calibrate the wear coefficient to two of
 //! them). Everything is embedded in the binary (no
-//! CDN, works offline); the charts are SVG rendered on the server ([`charts`]).
+//! CDN, works offline); the charts are SVG rendered on the server ([`crate::service::routes::charts`]).
 //!
 //! The HTML shells, the stylesheet, the script and the form defaults under `/ui/` carry no job
 //! data, so they stay public under `--protect-reads`; the script sends the bearer token the
 //! user typed in (kept in the tab's `sessionStorage`) with every API request, and reads the
 //! event stream with `fetch` so it can send it there too.
-
-pub mod charts;
 
 use axum::Router;
 use axum::http::{HeaderValue, StatusCode, header};

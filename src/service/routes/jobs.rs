@@ -16,7 +16,6 @@ use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
 use crate::engine::spec::{Scenario, parse_spec};
-use crate::physics::track::{TrackModel, TrackParams};
 use crate::service::AppState;
 use crate::service::config::ServeArgs;
 use crate::service::error::ApiError;
@@ -215,29 +214,15 @@ pub fn parse_job_body(body: &[u8]) -> Result<crate::engine::spec::Scenario, ApiE
     }
 }
 
-/// A lower bound of the track model's degrees of freedom without assembling it: the rail's
-/// two per node (less the clamped ends) and one per interior sleeper.
-fn track_dofs_lower_bound(p: &TrackParams) -> usize {
-    let elements = p.bays.saturating_mul(p.elements_per_bay);
-    let rail = elements.saturating_add(1).saturating_mul(2);
-    let rail = if p.clamped_ends {
-        rail.saturating_sub(4)
-    } else {
-        rail
-    };
-    rail.saturating_add(p.bays.saturating_sub(1))
-}
-
 /// The 422 of a track over `--max-track-dofs`.
-fn track_too_large(scenario: &Scenario, dofs: usize, at_least: bool, max: u32) -> ApiError {
+fn track_too_large(scenario: &Scenario, dofs: usize, max: u32) -> ApiError {
     let t = &scenario.spec.track;
     ApiError::Validation {
         field: "track".to_string(),
         message: format!(
-            "the track model has {}{dofs} degrees of freedom ({} bays × {} elements per bay, \
+            "the track model has {dofs} degrees of freedom ({} bays × {} elements per bay, \
              damper {}); this service accepts 1 to {max} (--max-track-dofs): reduce \
              track.bays or track.elements_per_bay",
-            if at_least { "at least " } else { "" },
             t.bays,
             t.elements_per_bay,
             t.damper.name(),
@@ -246,8 +231,8 @@ fn track_too_large(scenario: &Scenario, dofs: usize, at_least: bool, max: u32) -
 }
 
 /// This service's caps on a validated job, beyond the engine's ranges: `iterations` ≤
-/// `--max-iterations` and the track model's degrees of freedom ≤ `--max-track-dofs` (the
-/// model is assembled only when a cheap lower bound is within the cap, on the blocking pool).
+/// `--max-iterations` and the track model's degrees of freedom ≤ `--max-track-dofs` (counted
+/// by the physics without assembling the model, on the blocking pool).
 pub async fn check_service_caps(scenario: &Scenario, cfg: &ServeArgs) -> Result<(), ApiError> {
     let iterations = scenario.spec.iterations;
     if iterations > cfg.max_iterations {
@@ -260,12 +245,8 @@ pub async fn check_service_caps(scenario: &Scenario, cfg: &ServeArgs) -> Result<
         });
     }
     let max = cfg.max_track_dofs;
-    let bound = track_dofs_lower_bound(&scenario.track);
-    if bound > max as usize {
-        return Err(track_too_large(scenario, bound, true, max));
-    }
     let params = scenario.track;
-    let dofs = tokio::task::spawn_blocking(move || TrackModel::new(&params).map(|m| m.ndof()))
+    let dofs = tokio::task::spawn_blocking(move || params.dof_count())
         .await
         .map_err(|e| ApiError::Internal(format!("track size check: {e}")))?
         .map_err(|e| ApiError::Validation {
@@ -273,7 +254,7 @@ pub async fn check_service_caps(scenario: &Scenario, cfg: &ServeArgs) -> Result<
             message: e.to_string(),
         })?;
     if dofs > max as usize {
-        return Err(track_too_large(scenario, dofs, false, max));
+        return Err(track_too_large(scenario, dofs, max));
     }
     Ok(())
 }

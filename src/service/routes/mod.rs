@@ -7,6 +7,7 @@ use axum::middleware::from_fn_with_state;
 use super::AppState;
 
 pub mod calibrations;
+pub mod charts;
 pub mod decay;
 pub mod events;
 pub mod health;
@@ -44,7 +45,7 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(studies::costly())
         .merge(calibrations::costly())
         .merge(limit::costly())
-        .merge(crate::service::dashboard::charts::routes())
+        .merge(charts::routes())
         .route_layer(from_fn_with_state(
             state.clone(),
             crate::service::ratelimit::limit_costly,

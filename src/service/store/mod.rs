@@ -159,22 +159,8 @@ pub fn rfc3339(ms: i64) -> String {
     humantime::format_rfc3339_millis(t).to_string()
 }
 
-/// Little-endian f64 bytes of `values` (exact, non-finite values included).
-pub fn f64s_to_blob(values: &[f64]) -> Vec<u8> {
-    values.iter().flat_map(|v| v.to_le_bytes()).collect()
-}
-
-/// Values of a little-endian f64 BLOB (a trailing partial value is ignored).
-pub fn blob_to_f64s(bytes: &[u8]) -> Vec<f64> {
-    bytes
-        .chunks_exact(8)
-        .map(|c| {
-            let mut b = [0u8; 8];
-            b.copy_from_slice(c);
-            f64::from_le_bytes(b)
-        })
-        .collect()
-}
+/// The store's f64 BLOBs are the engine's exact byte form (little-endian f64).
+pub use crate::engine::codec::{bytes_to_f64s as blob_to_f64s, f64s_to_bytes as f64s_to_blob};
 
 /// Which wheel of a train's wheel pair.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize, Serialize, Default)]

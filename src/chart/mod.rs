@@ -1,11 +1,20 @@
 //! Line charts as SVG (plotters' SVG backend, rendered into a string): the paper report
 //! writes them to files and the dashboard serves them over HTTP. Pure presentation: no I/O.
 //!
+//! This module holds the figure model ([`Figure`], [`Panel`], [`Series`]), its renderer
+//! ([`render_svg`]) and the helpers every figure shares (colours, band positions, the
+//! wavelength axis); [`job`] draws a job's figures (roughness, growth, force, receptance,
+//! decay), [`study`] a study's results (metric figures and heat maps); the paper report builds
+//! its figures from these parts (`crate::report`).
+//!
 //! Why server-side SVG rather than a JavaScript chart library: one chart code path for the
 //! report and the dashboard, nothing to vendor or keep up to date in the browser, the same
 //! picture for every client (a `curl` or a report gets what the page shows), and the charts
 //! are tested in Rust next to the data they draw. plotters escapes every text it writes, so a
 //! user-chosen label cannot inject markup.
+
+pub mod job;
+pub mod study;
 
 use plotters::prelude::*;
 use serde::Serialize;
@@ -131,6 +140,23 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(140, 86, 75),
     RGBColor(127, 127, 127),
 ];
+
+/// Growth rates are drawn in units of 10⁻⁶ per wheel passage.
+pub const GROWTH_UNIT: f64 = 1e-6;
+
+/// The x-axis title of every wavelength axis.
+pub const WAVELENGTH_DESC: &str = "Wavelength (m), one-third-octave bands";
+
+/// The points (band position, value) of per-band values (at most [`BAND_COUNT`], longest
+/// wavelength first) on the [`XAxis::Wavelength`] axis.
+pub fn band_points(values: &[f64]) -> Vec<(f64, f64)> {
+    values
+        .iter()
+        .take(BAND_COUNT)
+        .enumerate()
+        .map(|(i, v)| (i as f64, *v))
+        .collect()
+}
 
 /// Band position of a wavelength `lambda_m` on the [`XAxis::Wavelength`] axis (centre of band n
 /// is 10^(−n/10) m; position = n − 6).

@@ -1,5 +1,5 @@
-//! The dashboard's charts as figures ([`crate::chart`]) built from a job's stored iterations,
-//! and `GET /v1/jobs/{id}/charts/{chart}.svg` serving them as SVG:
+//! The figures of a job's page, built from its stored iterations ([`IterationSpectra`]) and
+//! its track's reports (served by the service as `GET /v1/jobs/{id}/charts/{chart}.svg`):
 //!
 //! - `roughness.svg`: roughness band levels (dB re 1 µm) of the initial profile and of up to
 //!   [`MAX_CURVES`] stored iterations (evenly spaced, always the last), with the ISO 3095 limit;
@@ -7,137 +7,38 @@
 //! - `force.svg`: contact-force band levels (dB re 1 N) of each train's leading and trailing
 //!   wheel in the last stored iteration;
 //! - `receptance.svg`: point receptance (dB re 1 m/N) of the job's track above a sleeper and at
-//!   mid-span, 50 Hz to 5 kHz, with the pinned–pinned frequency marked.
+//!   mid-span, 50 Hz to 5 kHz, with the pinned–pinned frequency marked;
+//! - `decay.svg`: the track decay rate per band, the model's rail damping and a constant loss
+//!   factor.
 //!
 //! Wavelength axes are logarithmic (one-third-octave band positions, longest wavelength on
 //! the left), the frequency axis is log10 f.
 
-use axum::Router;
-use axum::extract::State;
-use axum::http::{HeaderValue, StatusCode, header};
-use axum::response::{IntoResponse, Response};
-use axum::routing::get;
-
-use crate::chart::{Figure, LegendCorner, Marker, Panel, Series, XAxis, gradient, render_svg};
-use crate::engine::decay::{DecayOptions, DecayReport};
+use super::{
+    Figure, GROWTH_UNIT, LegendCorner, Marker, Panel, Series, WAVELENGTH_DESC, XAxis, band_points,
+    gradient,
+};
+use crate::engine::decay::DecayReport;
 use crate::engine::receptance::TrackReceptance;
-use crate::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
-use crate::physics::receptance::RailDamping;
-use crate::service::AppState;
-use crate::service::error::ApiError;
-use crate::service::extract::{ApiPath, JobIdPath};
-use crate::service::reports::{FrequencyQuery, initial_levels, job_decay, job_receptance};
-use crate::service::store::{JobId, SpectraRow, Wheel};
-use crate::service::study_results::study_results;
-use crate::study_chart::{StudyChartError, heatmap_svg, metric_figure};
+use crate::physics::bands::ISO3095_LIMIT_DB;
 
 /// Most iteration curves drawn in one panel (more would be unreadable).
 pub const MAX_CURVES: usize = 8;
 
-/// Width and height of a chart, px.
-const SIZE: (u32, u32) = (640, 420);
-
-/// Growth rates are drawn in units of 10⁻⁶ per wheel passage.
-const GROWTH_UNIT: f64 = 1e-6;
-
-const WAVELENGTH_DESC: &str = "Wavelength (m), one-third-octave bands";
-
-/// A chart of the job page.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ChartKind {
-    /// Roughness band levels per iteration.
-    Roughness,
-    /// Growth rates per iteration.
-    Growth,
-    /// Force band levels per train (last iteration).
-    Force,
-    /// Receptance of the job's track.
-    Receptance,
-    /// Decay rate of the job's track.
-    Decay,
-}
-
-impl ChartKind {
-    /// Every chart, in page order.
-    pub const ALL: [ChartKind; 5] = [
-        ChartKind::Roughness,
-        ChartKind::Growth,
-        ChartKind::Force,
-        ChartKind::Receptance,
-        ChartKind::Decay,
-    ];
-
-    /// The file name in the URL (`roughness.svg`, …).
-    pub fn file_name(self) -> &'static str {
-        match self {
-            ChartKind::Roughness => "roughness.svg",
-            ChartKind::Growth => "growth.svg",
-            ChartKind::Force => "force.svg",
-            ChartKind::Receptance => "receptance.svg",
-            ChartKind::Decay => "decay.svg",
-        }
-    }
-
-    /// The chart of a file name.
-    pub fn parse(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.file_name() == name)
-    }
-}
-
-/// Routes of the charts.
-pub fn routes() -> Router<AppState> {
-    Router::new()
-        .route("/v1/jobs/{id}/charts/{chart}", get(chart))
-        .route("/v1/studies/{id}/charts/{chart}", get(study_chart))
-}
-
-/// An SVG chart response (never cached: the charts follow the stored iterations).
-fn svg_response(svg: String) -> Response {
-    (
-        StatusCode::OK,
-        [
-            (
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("image/svg+xml"),
-            ),
-            (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
-        ],
-        svg,
-    )
-        .into_response()
-}
-
-/// `GET /v1/studies/{id}/charts/{metric}.svg`: the metric (a results column) against the first
-/// axis, one curve per value of the second axis (if any), mean ± 1 sd over the seeds — the
-/// figure `railwear study` writes ([`crate::study_chart::metric_figure`]).
-/// `{metric}.heatmap.svg`: for a study of two or more axes, the heat map of the metric over
-/// the first two ([`crate::study_chart::heatmap_svg`]; 404 for a one-axis study).
-async fn study_chart(
-    State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
-    ApiPath((_, name)): ApiPath<(String, String)>,
-) -> Result<Response, ApiError> {
-    let not_found = |e: &dyn std::fmt::Display| ApiError::NotFound(format!("chart {name:?}: {e}"));
-    let stem = name.strip_suffix(".svg").ok_or_else(|| {
-        ApiError::NotFound(format!(
-            "chart {name:?} (charts are METRIC.svg or METRIC.heatmap.svg)"
-        ))
-    })?;
-    let row = state.store.study(&id).await?;
-    let results = study_results(&state, &row).await?;
-    let svg = match stem.strip_suffix(".heatmap") {
-        Some(metric) => heatmap_svg(&results, metric, 0, 1, 720, 440).map_err(|e| match e {
-            StudyChartError::Render(m) => ApiError::Internal(format!("chart {name}: {m}")),
-            other => not_found(&other),
-        })?,
-        None => {
-            let group = (results.axes.len() > 1).then_some(1);
-            let fig = metric_figure(&results, stem, 0, group).map_err(|e| not_found(&e))?;
-            render_svg(&fig, &[], 720, 440)
-                .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?
-        }
-    };
-    Ok(svg_response(svg))
+/// One stored iteration of a job, as its figures read it (the store's spectra rows implement
+/// it; the figures know nothing of the store).
+pub trait IterationSpectra {
+    /// Iteration number (1-based).
+    fn iteration(&self) -> i64;
+    /// Wheel passages after it.
+    fn cumulative_passes(&self) -> f64;
+    /// Roughness band levels, dB re 1 µm (longest wavelength first).
+    fn roughness_db(&self) -> &[f64];
+    /// Growth rates per band, per wheel passage.
+    fn growth_per_pass(&self) -> &[f64];
+    /// Force band levels of train `train`'s leading (`true`) or trailing wheel, dB re 1 N,
+    /// if stored.
+    fn force_db(&self, train: usize, leading: bool) -> Option<&[f64]>;
 }
 
 /// Indices of at most `max` of `n` items, evenly spaced, first and last included.
@@ -152,12 +53,11 @@ pub fn pick(n: usize, max: usize) -> Vec<usize> {
     out
 }
 
-fn band_points(values: &[f64], scale: f64) -> Vec<(f64, f64)> {
-    values
-        .iter()
-        .take(BAND_COUNT)
-        .enumerate()
-        .map(|(i, v)| (i as f64, v * scale))
+/// [`band_points`] of `values` × `scale`.
+fn scaled_band_points(values: &[f64], scale: f64) -> Vec<(f64, f64)> {
+    band_points(values)
+        .into_iter()
+        .map(|(x, v)| (x, v * scale))
         .collect()
 }
 
@@ -170,10 +70,10 @@ fn passes_label(p: f64) -> String {
     }
 }
 
-fn iteration_series(
-    rows: &[SpectraRow],
+fn iteration_series<R: IterationSpectra>(
+    rows: &[R],
     scale: f64,
-    pick_values: impl Fn(&SpectraRow) -> &[f64],
+    pick_values: impl Fn(&R) -> &[f64],
 ) -> Vec<Series> {
     let chosen = pick(rows.len(), MAX_CURVES);
     let last = chosen.len().saturating_sub(1).max(1) as f64;
@@ -185,10 +85,10 @@ fn iteration_series(
             Series {
                 label: format!(
                     "iteration {} ({} passes)",
-                    r.iteration,
-                    passes_label(r.cumulative_passes)
+                    r.iteration(),
+                    passes_label(r.cumulative_passes())
                 ),
-                points: band_points(pick_values(r), scale),
+                points: scaled_band_points(pick_values(r), scale),
                 colour: gradient(if chosen.len() == 1 {
                     1.0
                 } else {
@@ -221,22 +121,22 @@ fn figure(name: &str, panel: Panel) -> Figure {
 }
 
 /// Roughness levels: initial, ISO 3095 limit, and the chosen iterations.
-pub fn roughness_figure(initial_db: &[f64], rows: &[SpectraRow]) -> Figure {
+pub fn roughness_figure<R: IterationSpectra>(initial_db: &[f64], rows: &[R]) -> Figure {
     let mut series = vec![
         Series {
             label: "initial".into(),
-            points: band_points(initial_db, 1.0),
+            points: band_points(initial_db),
             colour: 0,
         },
         Series {
             label: "ISO 3095 limit".into(),
-            points: band_points(&ISO3095_LIMIT_DB, 1.0),
+            points: band_points(&ISO3095_LIMIT_DB),
             colour: 7,
         },
     ];
-    series.extend(iteration_series(rows, 1.0, |r| &r.roughness_db));
+    series.extend(iteration_series(rows, 1.0, |r| r.roughness_db()));
     let caption = match rows.last() {
-        Some(r) => format!("Rail roughness after {} iterations", r.iteration),
+        Some(r) => format!("Rail roughness after {} iterations", r.iteration()),
         None => "Rail roughness (initial; no iteration stored yet)".into(),
     };
     figure(
@@ -246,8 +146,8 @@ pub fn roughness_figure(initial_db: &[f64], rows: &[SpectraRow]) -> Figure {
 }
 
 /// Growth rates of the chosen iterations.
-pub fn growth_figure(rows: &[SpectraRow]) -> Figure {
-    let series = iteration_series(rows, 1.0 / GROWTH_UNIT, |r| &r.growth_per_pass);
+pub fn growth_figure<R: IterationSpectra>(rows: &[R]) -> Figure {
+    let series = iteration_series(rows, 1.0 / GROWTH_UNIT, |r| r.growth_per_pass());
     let caption = if rows.is_empty() {
         "Growth rate (no iteration stored yet)".into()
     } else {
@@ -260,26 +160,25 @@ pub fn growth_figure(rows: &[SpectraRow]) -> Figure {
 }
 
 /// Force levels of each train's two wheels in the last iteration.
-pub fn force_figure(labels: &[String], rows: &[SpectraRow]) -> Figure {
+pub fn force_figure<R: IterationSpectra>(labels: &[String], rows: &[R]) -> Figure {
     let mut series = Vec::new();
     let caption = match rows.last() {
         Some(r) => {
             for (t, label) in labels.iter().enumerate() {
-                for (w, (wheel, name)) in
-                    [(Wheel::Leading, "leading"), (Wheel::Trailing, "trailing")]
-                        .into_iter()
-                        .enumerate()
+                for (w, (leading, name)) in [(true, "leading"), (false, "trailing")]
+                    .into_iter()
+                    .enumerate()
                 {
-                    if let Some(v) = r.force(t, wheel) {
+                    if let Some(v) = r.force_db(t, leading) {
                         series.push(Series {
                             label: format!("{label}, {name} wheel"),
-                            points: band_points(v, 1.0),
+                            points: band_points(v),
                             colour: 2 * t + w + 1,
                         });
                     }
                 }
             }
-            format!("Contact force per train, iteration {}", r.iteration)
+            format!("Contact force per train, iteration {}", r.iteration())
         }
         None => "Contact force (no iteration stored yet)".into(),
     };
@@ -370,64 +269,42 @@ pub fn decay_figure(model: &DecayReport, constant: &DecayReport) -> Figure {
     )
 }
 
-/// The figure `kind` of job `id`.
-async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, ApiError> {
-    let job = state.store.job(id).await?;
-    match kind {
-        ChartKind::Receptance => {
-            let r = job_receptance(state, &job, FrequencyQuery::default()).await?;
-            Ok(receptance_figure(&r))
-        }
-        ChartKind::Roughness => {
-            let initial = initial_levels(state, &job)?;
-            let rows = state.store.spectra(id).await?;
-            Ok(roughness_figure(&initial, &rows))
-        }
-        ChartKind::Growth => Ok(growth_figure(&state.store.spectra(id).await?)),
-        ChartKind::Decay => {
-            let model = job_decay(state, &job, DecayOptions::default()).await?;
-            let hysteretic = DecayOptions {
-                rail_damping: RailDamping::Hysteretic { loss_factor: 0.02 },
-                ..DecayOptions::default()
-            };
-            let constant = job_decay(state, &job, hysteretic).await?;
-            Ok(decay_figure(&model, &constant))
-        }
-        ChartKind::Force => {
-            let labels = job.train_labels()?;
-            Ok(force_figure(&labels, &state.store.spectra(id).await?))
-        }
-    }
-}
-
-async fn chart(
-    State(state): State<AppState>,
-    JobIdPath(id): JobIdPath,
-    ApiPath((_, name)): ApiPath<(String, String)>,
-) -> Result<Response, ApiError> {
-    let kind = ChartKind::parse(&name).ok_or_else(|| {
-        let names: Vec<&str> = ChartKind::ALL.iter().map(|k| k.file_name()).collect();
-        ApiError::NotFound(format!("chart {name:?} (charts: {})", names.join(", ")))
-    })?;
-    let fig = build(&state, &id, kind).await?;
-    let nominal = nominal_centres_m();
-    let svg = render_svg(&fig, &nominal, SIZE.0, SIZE.1)
-        .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?;
-    Ok(svg_response(svg))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chart::curve_lines;
+    use crate::chart::{curve_lines, render_svg};
+    use crate::physics::bands::{BAND_COUNT, nominal_centres_m};
 
-    fn row(i: i64, level: f64) -> SpectraRow {
-        SpectraRow {
+    /// An iteration with two trains' forces stored.
+    struct Row {
+        iteration: i64,
+        level: Vec<f64>,
+        growth: Vec<f64>,
+    }
+
+    impl IterationSpectra for Row {
+        fn iteration(&self) -> i64 {
+            self.iteration
+        }
+        fn cumulative_passes(&self) -> f64 {
+            1e5 * self.iteration as f64
+        }
+        fn roughness_db(&self) -> &[f64] {
+            &self.level
+        }
+        fn growth_per_pass(&self) -> &[f64] {
+            &self.growth
+        }
+        fn force_db(&self, train: usize, _leading: bool) -> Option<&[f64]> {
+            (train < 2).then_some(self.level.as_slice())
+        }
+    }
+
+    fn row(i: i64, level: f64) -> Row {
+        Row {
             iteration: i,
-            cumulative_passes: 1e5 * i as f64,
-            roughness_db: vec![level; BAND_COUNT],
-            growth_per_pass: vec![1e-6 * level; BAND_COUNT],
-            force_db: vec![level; 2 * 2 * BAND_COUNT],
+            level: vec![level; BAND_COUNT],
+            growth: vec![1e-6 * level; BAND_COUNT],
         }
     }
 
@@ -491,9 +368,9 @@ mod tests {
     #[test]
     fn empty_job_charts_render() {
         for fig in [
-            roughness_figure(&[0.0; BAND_COUNT], &[]),
-            growth_figure(&[]),
-            force_figure(&["x".into()], &[]),
+            roughness_figure::<Row>(&[0.0; BAND_COUNT], &[]),
+            growth_figure::<Row>(&[]),
+            force_figure::<Row>(&["x".into()], &[]),
         ] {
             let svg = render_svg(&fig, &nominal_centres_m(), 640, 420).expect("svg");
             assert!(svg.contains("no iteration stored yet") || svg.contains("initial"));

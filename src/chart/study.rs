@@ -1,4 +1,4 @@
-//! Charts of a study's results ([`crate::chart`] figures): one metric against one axis, the
+//! Charts of a study's results ([`super`] figures): one metric against one axis, the
 //! mean over the seeds with a bar of ± one standard deviation at every point, one curve per
 //! value of a second axis; and for studies of two or more axes a heat map of one metric over
 //! two axes ([`heatmap_svg`]). Shared by `railwear study` and the service.
@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde_json::Value;
 
-use crate::chart::{Figure, GRADIENT, LegendCorner, Panel, Series, XAxis, colour};
+use super::{Figure, GRADIENT, LegendCorner, Panel, Series, XAxis, colour};
 use crate::engine::study::{Better, StudyResults};
 
 /// Why a chart cannot be drawn.
@@ -32,9 +32,9 @@ fn column_of(results: &StudyResults, metric: &str) -> Result<usize, StudyChartEr
     results
         .columns
         .iter()
-        .position(|(name, _, _)| name == metric)
+        .position(|c| c.name == metric)
         .ok_or_else(|| {
-            let names: Vec<&str> = results.columns.iter().map(|c| c.0.as_str()).collect();
+            let names: Vec<&str> = results.columns.iter().map(|c| c.name.as_str()).collect();
             StudyChartError::UnknownMetric(metric.to_string(), names.join(", "))
         })
 }
@@ -90,8 +90,9 @@ pub fn heatmap_svg(
         .filter(|r| r.values.len() == axes)
         .collect();
     let (xs, ys) = (distinct(&rows, x), distinct(&rows, y));
-    let (name, unit, better) = &results.columns[column];
-    let (scale, unit) = display_scale(unit);
+    let c = &results.columns[column];
+    let (name, better) = (&c.name, &c.better);
+    let (scale, unit) = display_scale(c.unit);
     // (mean, sd) per cell: the mean of the means of the points in it (one point with two axes).
     let mut cells: Vec<Vec<Option<(f64, f64)>>> = vec![vec![None; xs.len()]; ys.len()];
     for (j, yv) in ys.iter().enumerate() {
@@ -245,8 +246,8 @@ pub fn metric_figure(
             x_values.iter().position(|o| o == v).unwrap_or(0) as f64
         }
     };
-    let (name, unit, _) = &results.columns[column];
-    let (scale, unit) = display_scale(unit);
+    let name = &results.columns[column].name;
+    let (scale, unit) = display_scale(results.columns[column].unit);
     let mut series = Vec::new();
     for (k, g) in groups.iter().enumerate() {
         let mut pts = Vec::new();
@@ -355,8 +356,8 @@ mod tests {
     #[test]
     fn a_heat_map_colours_each_point_from_best_to_worst_and_names_its_axes() {
         let r = two_axis_results();
-        assert_eq!(r.columns[0].2, Better::Lower);
-        let metric = r.columns[0].0.clone();
+        assert_eq!(r.columns[0].better, Better::Lower);
+        let metric = r.columns[0].name.clone();
         let svg = heatmap_svg(&r, &metric, 1, 0, 720, 400).expect("draws");
         // Six cells: the lowest mean (best) blue, the highest red, none empty.
         assert_eq!(svg.matches("fill=\"#3182BD\"").count(), 1, "one best cell");
@@ -378,7 +379,7 @@ mod tests {
     #[test]
     fn a_heat_map_refuses_one_axis_the_same_axis_twice_and_unknown_metrics() {
         let r = two_axis_results();
-        let metric = r.columns[0].0.clone();
+        let metric = r.columns[0].name.clone();
         assert!(matches!(
             heatmap_svg(&r, &metric, 0, 0, 400, 300),
             Err(StudyChartError::NeedsTwoAxes(2))

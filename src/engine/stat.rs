@@ -1,0 +1,112 @@
+//! Mean and spread of a per-seed quantity: one home for the studies' result cells and the
+//! paper report's ensemble verdicts.
+
+use serde::Serialize;
+
+/// Mean, sample standard deviation (n − 1) and range of some values (each in the unit of the
+/// quantity).
+///
+/// Two constructors, for two kinds of caller:
+/// - [`Stat::of`] (studies): `None` for no values or any non-finite value — a result cell
+///   without a value.
+/// - [`Stat::of_any`] (the paper report): always a `Stat`; for no values `n = 0`, the mean is
+///   NaN, the sd 0, `min = +∞` and `max = −∞`; non-finite values propagate into the result.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Stat {
+    /// Number of values.
+    pub n: usize,
+    /// Mean.
+    pub mean: f64,
+    /// Sample standard deviation (n − 1; 0 for one value or none).
+    pub sd: f64,
+    /// Smallest value.
+    pub min: f64,
+    /// Largest value.
+    pub max: f64,
+}
+
+impl Stat {
+    /// The statistics of `values` (`None` if empty or any is not finite).
+    pub fn of(values: &[f64]) -> Option<Self> {
+        if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        Some(Self::of_any(values))
+    }
+
+    /// The statistics of any `values`, never failing (see [`Stat`] for the empty case).
+    pub fn of_any(values: &[f64]) -> Self {
+        let n = values.len();
+        let mean = values.iter().sum::<f64>() / n.max(1) as f64;
+        let sd = if n > 1 {
+            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+        Self {
+            n,
+            mean: if n == 0 { f64::NAN } else { mean },
+            sd,
+            min: values.iter().copied().fold(f64::INFINITY, f64::min),
+            max: values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+
+    /// Whether the sign of the mean is resolved by the ensemble: there are values, every one
+    /// has that sign, and |mean| > `sigmas` × sd.
+    pub fn resolved(&self, sigmas: f64) -> bool {
+        self.n > 0 && (self.min > 0.0 || self.max < 0.0) && self.mean.abs() > sigmas * self.sd
+    }
+
+    /// "mean ± sd (min…max)" with `decimals` decimals, every number multiplied by `scale`;
+    /// the mean alone for one value or none.
+    pub fn show(&self, scale: f64, decimals: usize) -> String {
+        let p = decimals;
+        if self.n <= 1 {
+            return format!("{:.p$}", self.mean * scale);
+        }
+        format!(
+            "{:.p$} ± {:.p$} ({:.p$}…{:.p$})",
+            self.mean * scale,
+            self.sd * scale,
+            self.min * scale,
+            self.max * scale
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn statistics_match_hand_values() {
+        let s = Stat::of(&[1.0, 2.0, 6.0]).expect("stat");
+        assert_eq!((s.n, s.mean, s.min, s.max), (3, 3.0, 1.0, 6.0));
+        // sd = sqrt(((−2)² + (−1)² + 3²)/2) = sqrt(7).
+        assert!((s.sd - 7f64.sqrt()).abs() < 1e-15);
+        assert_eq!(Stat::of(&[]), None);
+        assert_eq!(Stat::of(&[1.0, f64::NAN]), None);
+        assert_eq!(Stat::of(&[1.0]).map(|s| s.sd), Some(0.0));
+        assert_eq!(Stat::of_any(&[1.0, 2.0, 6.0]), s);
+    }
+
+    #[test]
+    fn the_empty_case_of_of_any_is_nan_with_an_empty_range() {
+        let e = Stat::of_any(&[]);
+        assert_eq!(
+            (e.n, e.sd, e.min, e.max),
+            (0, 0.0, f64::INFINITY, f64::NEG_INFINITY)
+        );
+        assert!(e.mean.is_nan());
+        assert!(!e.resolved(1.0));
+        assert_eq!(e.show(1.0, 1), "NaN");
+    }
+
+    #[test]
+    fn a_sign_is_resolved_only_by_a_consistent_ensemble() {
+        assert!(Stat::of_any(&[0.20, 0.18, 0.22]).resolved(1.0));
+        assert!(!Stat::of_any(&[0.3, -0.1, 0.25]).resolved(1.0));
+        assert_eq!(Stat::of_any(&[1.0, 3.0]).show(10.0, 0), "20 ± 14 (10…30)");
+    }
+}

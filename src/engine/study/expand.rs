@@ -1,0 +1,504 @@
+//! Expansion of a study into points (grid or zip of the axes, then the baselines) and runs
+//! (one ordinary job per point and seed), with the key that makes identical runs identical.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use sha2::{Digest, Sha256};
+
+use super::path::{check_path, set_path};
+use super::spec::{
+    AxisRange, Baseline, Combine, MAX_AXIS_VALUES, MAX_SEEDS, Scale, Seeds, StudySpec, err,
+};
+use crate::engine::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec};
+
+/// One point of an expanded study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Point {
+    /// Stable index (grid order, then baselines).
+    pub index: usize,
+    /// The axis values of this point, in axis order (empty for a `set` baseline).
+    pub values: Vec<Value>,
+    /// Whether this point is a baseline.
+    pub baseline: bool,
+    /// Index of the point this one is compared with (`None` for baselines).
+    pub baseline_point: Option<usize>,
+    /// The point's normalised job spec without its seed (the seed is set per run).
+    pub spec: JobSpec,
+}
+
+/// One run of a point (one job).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    /// Point index.
+    pub point: usize,
+    /// Seed index.
+    pub seed_index: usize,
+    /// The roughness seed.
+    pub seed: u64,
+    /// Its scenario (validated).
+    pub scenario: Scenario,
+    /// SHA-256 (hex) of the normalised spec JSON: identical runs have identical keys.
+    pub key: String,
+}
+
+/// An expanded study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expanded {
+    /// The normalised study spec (the seeds as a list).
+    pub spec: StudySpec,
+    /// Axis paths.
+    pub axis_paths: Vec<String>,
+    /// Points (grid points first, then baselines).
+    pub points: Vec<Point>,
+    /// Seeds.
+    pub seeds: Vec<u64>,
+    /// Runs, point-major then seed.
+    pub runs: Vec<Run>,
+}
+
+/// The values of a numeric range axis (`field` names it in errors).
+fn range_values(field: &str, r: &AxisRange) -> Result<Vec<Value>, SpecError> {
+    if !(1..=MAX_AXIS_VALUES).contains(&r.steps) {
+        return Err(err(
+            format!("{field}.steps"),
+            format!("must be from 1 to {MAX_AXIS_VALUES} (got {})", r.steps),
+        ));
+    }
+    if !r.start.is_finite() || !r.stop.is_finite() {
+        return Err(err(field, "start and stop must be finite numbers"));
+    }
+    if r.scale == Scale::Log && !(r.start > 0.0 && r.stop > 0.0) {
+        return Err(err(
+            format!("{field}.scale"),
+            "a log range needs start > 0 and stop > 0",
+        ));
+    }
+    let n = r.steps;
+    Ok((0..n)
+        .map(|i| {
+            let t = if n == 1 {
+                0.0
+            } else {
+                i as f64 / (n - 1) as f64
+            };
+            let v = match r.scale {
+                Scale::Linear => r.start + (r.stop - r.start) * t,
+                Scale::Log => r.start * (r.stop / r.start).powf(t),
+            };
+            serde_json::json!(v)
+        })
+        .collect())
+}
+
+/// SHA-256 (hex) of a normalised spec's JSON without its name (the name does not change what
+/// is computed): runs with equal keys compute the same thing.
+pub fn spec_key(spec: &JobSpec) -> String {
+    let unnamed = JobSpec {
+        name: String::new(),
+        ..spec.clone()
+    };
+    let json = serde_json::to_vec(&unnamed).unwrap_or_default();
+    Sha256::digest(&json)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+/// Builds the point spec from the base with `overrides` (path, value, field to blame).
+fn point_spec(base: &Value, overrides: &[(&str, &Value, String)]) -> Result<JobSpec, SpecError> {
+    let mut doc = base.clone();
+    for (path, value, field) in overrides {
+        set_path(&mut doc, path, (*value).clone()).map_err(|m| err(field.clone(), m))?;
+    }
+    let text = doc.to_string();
+    let spec = parse_spec(&text).map_err(|e| blame(e, overrides))?;
+    spec.validate().map_err(|e| blame(e, overrides))?;
+    Ok(spec)
+}
+
+/// Names the axis value responsible for a spec error (the override whose path the failing
+/// field lies in), keeping the field's own message and allowed range; otherwise the field of
+/// the base spec.
+fn blame(e: SpecError, overrides: &[(&str, &Value, String)]) -> SpecError {
+    for (path, _, field) in overrides {
+        if e.field == *path
+            || e.field.starts_with(&format!("{path}."))
+            || e.field.starts_with(&format!("{path}["))
+        {
+            return err(field.clone(), format!("{}: {}", e.field, e.message));
+        }
+    }
+    err(
+        if e.field.is_empty() {
+            "base".to_string()
+        } else {
+            format!("base.{}", e.field)
+        },
+        e.message,
+    )
+}
+
+impl StudySpec {
+    /// Checks the study and expands it into points and runs; `max_jobs` caps points × seeds.
+    pub fn expand(&self, max_jobs: usize) -> Result<Expanded, SpecError> {
+        if self.name.chars().count() > 200 {
+            return Err(err("name", "at most 200 characters"));
+        }
+        if !self.base.is_object() {
+            return Err(err("base", "must be a job spec (a JSON object)"));
+        }
+        if self.axes.is_empty() || self.axes.len() > 4 {
+            return Err(err("axes", "must list 1 to 4 axes"));
+        }
+        let mut axis_values = Vec::with_capacity(self.axes.len());
+        for (a, axis) in self.axes.iter().enumerate() {
+            let field = format!("axes[{a}]");
+            check_path(&format!("{field}.path"), &axis.path)?;
+            if let Some(b) = self.axes[..a].iter().position(|o| o.path == axis.path) {
+                return Err(err(
+                    format!("{field}.path"),
+                    format!("duplicate axis: axes[{b}] varies {:?} already", axis.path),
+                ));
+            }
+            if axis.path == "initial_roughness.seed" {
+                return Err(err(
+                    format!("{field}.path"),
+                    "the roughness seed is varied by `seeds`, not by an axis",
+                ));
+            }
+            let values = match (&axis.values, &axis.range) {
+                (Some(v), None) => {
+                    if v.is_empty() || v.len() > MAX_AXIS_VALUES {
+                        return Err(err(
+                            format!("{field}.values"),
+                            format!("must list 1 to {MAX_AXIS_VALUES} values"),
+                        ));
+                    }
+                    v.clone()
+                }
+                (None, Some(r)) => range_values(&format!("{field}.range"), r)?,
+                _ => {
+                    return Err(err(field, "give exactly one of `values` and `range`"));
+                }
+            };
+            axis_values.push(values);
+        }
+        let seeds: Vec<u64> = match &self.seeds {
+            None => {
+                let spec = parse_spec(&self.base.to_string()).map_err(|e| blame(e, &[]))?;
+                vec![spec.initial_roughness.seed]
+            }
+            Some(Seeds::Count(n)) => {
+                if !(1..=MAX_SEEDS).contains(n) {
+                    return Err(err(
+                        "seeds",
+                        format!("must be from 1 to {MAX_SEEDS} (got {n})"),
+                    ));
+                }
+                (1..=*n as u64).collect()
+            }
+            Some(Seeds::List(list)) => {
+                if list.is_empty() || list.len() > MAX_SEEDS {
+                    return Err(err("seeds", format!("must list 1 to {MAX_SEEDS} seeds")));
+                }
+                for (i, s) in list.iter().enumerate() {
+                    if list[..i].contains(s) {
+                        return Err(err(format!("seeds[{i}]"), format!("duplicate seed {s}")));
+                    }
+                }
+                list.clone()
+            }
+        };
+        // The combinations: indices into each axis's values.
+        let combos: Vec<Vec<usize>> = match self.combine {
+            Combine::Grid => {
+                let mut combos = vec![vec![]];
+                for values in &axis_values {
+                    let mut next = Vec::with_capacity(combos.len() * values.len());
+                    for c in &combos {
+                        for j in 0..values.len() {
+                            let mut c = c.clone();
+                            c.push(j);
+                            next.push(c);
+                        }
+                        if next.len() > max_jobs {
+                            break;
+                        }
+                    }
+                    combos = next;
+                    if combos.len() > max_jobs {
+                        break;
+                    }
+                }
+                combos
+            }
+            Combine::Zip => {
+                let n = axis_values[0].len();
+                if let Some(a) = axis_values.iter().position(|v| v.len() != n) {
+                    return Err(err(
+                        format!("axes[{a}]"),
+                        format!(
+                            "zipped axes must all have {n} values (axes[0] has {n}, axes[{a}] has {})",
+                            axis_values[a].len()
+                        ),
+                    ));
+                }
+                (0..n).map(|j| vec![j; axis_values.len()]).collect()
+            }
+        };
+        let jobs_at_least = combos.len().saturating_mul(seeds.len());
+        if jobs_at_least > max_jobs {
+            return Err(err(
+                "axes",
+                format!(
+                    "the study has at least {jobs_at_least} runs (points × {} seeds); this \
+                     service accepts 1 to {max_jobs}",
+                    seeds.len()
+                ),
+            ));
+        }
+        let mut points = Vec::with_capacity(combos.len() + 1);
+        for combo in &combos {
+            let overrides: Vec<(&str, &Value, String)> = combo
+                .iter()
+                .enumerate()
+                .map(|(a, &j)| {
+                    let field = match &self.axes[a].values {
+                        Some(_) => format!("axes[{a}].values[{j}]"),
+                        None => format!("axes[{a}].range"),
+                    };
+                    (self.axes[a].path.as_str(), &axis_values[a][j], field)
+                })
+                .collect();
+            let spec = point_spec(&self.base, &overrides)?;
+            points.push(Point {
+                index: points.len(),
+                values: overrides.iter().map(|(_, v, _)| (*v).clone()).collect(),
+                baseline: false,
+                baseline_point: None,
+                spec,
+            });
+        }
+        let grid = points.len();
+        match &self.baseline {
+            None => {
+                let spec = point_spec(&self.base, &[])?;
+                let index = grid;
+                for p in &mut points {
+                    p.baseline_point = Some(index);
+                }
+                points.push(Point {
+                    index,
+                    values: vec![],
+                    baseline: true,
+                    baseline_point: None,
+                    spec,
+                });
+            }
+            Some(Baseline::Point { point }) => {
+                if *point >= grid {
+                    return Err(err(
+                        "baseline.point",
+                        format!("must be a point index from 0 to {} (got {point})", grid - 1),
+                    ));
+                }
+                for p in &mut points {
+                    if p.index != *point {
+                        p.baseline_point = Some(*point);
+                    }
+                }
+                points[*point].baseline = true;
+            }
+            Some(Baseline::Set { set }) => {
+                for path in set.keys() {
+                    check_path(&format!("baseline.set.{path}"), path)?;
+                }
+                for i in 0..grid {
+                    let mut overrides: Vec<(&str, &Value, String)> = combos[i]
+                        .iter()
+                        .enumerate()
+                        .filter(|(a, _)| !set.contains_key(&self.axes[*a].path))
+                        .map(|(a, &j)| {
+                            (
+                                self.axes[a].path.as_str(),
+                                &axis_values[a][j],
+                                format!("axes[{a}]"),
+                            )
+                        })
+                        .collect();
+                    for (path, value) in set {
+                        overrides.push((path.as_str(), value, format!("baseline.set.{path}")));
+                    }
+                    let spec = point_spec(&self.base, &overrides)?;
+                    let key = spec_key(&spec);
+                    let existing = points[grid..]
+                        .iter()
+                        .find(|p| spec_key(&p.spec) == key)
+                        .map(|p| p.index);
+                    let index = match existing {
+                        Some(j) => j,
+                        None => {
+                            let index = points.len();
+                            points.push(Point {
+                                index,
+                                values: vec![],
+                                baseline: true,
+                                baseline_point: None,
+                                spec,
+                            });
+                            index
+                        }
+                    };
+                    points[i].baseline_point = Some(index);
+                }
+            }
+        }
+        let total = points.len() * seeds.len();
+        if total > max_jobs {
+            return Err(err(
+                "axes",
+                format!(
+                    "the study has {total} runs ({} points with baselines × {} seeds); this \
+                     service accepts 1 to {max_jobs}",
+                    points.len(),
+                    seeds.len()
+                ),
+            ));
+        }
+        let base_keeps_profiles = self.base.get("keep_profiles").is_some();
+        let mut runs = Vec::with_capacity(total);
+        for p in &points {
+            for (s, seed) in seeds.iter().enumerate() {
+                let mut spec = p.spec.clone();
+                spec.initial_roughness.seed = *seed;
+                if !base_keeps_profiles {
+                    // Study runs keep only the last profile unless the base says otherwise
+                    // (the results use spectra only; 96 KB per iteration saved).
+                    spec.keep_profiles = KeepProfiles::Last;
+                }
+                if spec.name.is_empty() || spec.name == JobSpec::default().name {
+                    spec.name = format!("{} #{} seed {seed}", self.name, p.index);
+                }
+                let scenario = spec.validate().map_err(|e| err("seeds", e.to_string()))?;
+                let key = spec_key(&scenario.spec);
+                runs.push(Run {
+                    point: p.index,
+                    seed_index: s,
+                    seed: *seed,
+                    scenario,
+                    key,
+                });
+            }
+        }
+        let mut spec = self.clone();
+        spec.seeds = Some(Seeds::List(seeds.clone()));
+        Ok(Expanded {
+            spec,
+            axis_paths: self.axes.iter().map(|a| a.path.clone()).collect(),
+            points,
+            seeds,
+            runs,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::study::spec::parse_study;
+
+    fn study(json: &str) -> StudySpec {
+        parse_study(json).expect("parses")
+    }
+
+    #[test]
+    fn grid_zip_and_seeds_expand_in_a_stable_order() {
+        let s = study(
+            r#"{"base": {"iterations": 1, "traffic": [{"train": "regional", "share": 1}]},
+                "axes": [{"path": "track.pads", "values": ["soft", "stiff"]},
+                         {"path": "passes_per_iteration", "range": {"start": 1e3, "stop": 1e5, "steps": 3, "scale": "log"}}],
+                "seeds": 2}"#,
+        );
+        let e = s.expand(100).expect("expands");
+        // 2 × 3 grid points + the base baseline, × 2 seeds.
+        assert_eq!(e.points.len(), 7);
+        assert_eq!(e.runs.len(), 14);
+        assert_eq!(e.points[1].values[1], serde_json::json!(1e4));
+        assert_eq!(e.points[3].values[0], serde_json::json!("stiff"));
+        assert!(e.points[6].baseline);
+        assert_eq!(e.points[0].baseline_point, Some(6));
+        assert_eq!(
+            (
+                e.runs[3].point,
+                e.runs[3].seed,
+                e.runs[3].scenario.spec.initial_roughness.seed
+            ),
+            (1, 2, 2)
+        );
+        // Same spec twice: identical keys (a replay runs nothing new).
+        let again = s.expand(100).expect("expands");
+        assert_eq!(
+            e.runs.iter().map(|r| &r.key).collect::<Vec<_>>(),
+            again.runs.iter().map(|r| &r.key).collect::<Vec<_>>()
+        );
+        let zipped = study(
+            r#"{"axes": [{"path": "track.pads", "values": ["soft", "stiff"]},
+                         {"path": "iterations", "values": [1, 2]}], "combine": "zip"}"#,
+        )
+        .expand(100)
+        .expect("zip");
+        assert_eq!(zipped.points.len(), 3);
+        assert_eq!(zipped.points[1].spec.iterations, 2);
+    }
+
+    #[test]
+    fn set_baselines_follow_the_other_axes_and_are_shared() {
+        let e = study(
+            r#"{"base": {"track": {"damper": "lumped_mass"}},
+                "axes": [{"path": "track.tuning_hz", "values": [500, 700, 900]},
+                         {"path": "track.pads", "values": ["soft", "stiff"]}],
+                "baseline": {"set": {"track.damper": "none", "track.tuning_hz": null}}}"#,
+        )
+        .expand(100)
+        .expect("expands");
+        // 6 grid points, one undamped baseline per pad.
+        assert_eq!(e.points.len(), 8);
+        let soft = e.points[0].baseline_point.expect("baseline");
+        assert_eq!(e.points[2].baseline_point, Some(soft));
+        assert_ne!(e.points[1].baseline_point, Some(soft));
+        assert_eq!(
+            e.points[soft].spec.track.damper,
+            crate::physics::damper::DamperDesign::None
+        );
+    }
+
+    #[test]
+    fn bad_studies_name_the_field_and_the_allowed_range() {
+        let field = |json: &str| match study(json).expand(50) {
+            Err(e) => (e.field, e.message),
+            Ok(_) => ("ok".into(), String::new()),
+        };
+        let (f, m) = field(r#"{"axes": [{"path": "track.tunning_hz", "values": [500]}]}"#);
+        assert_eq!(f, "axes[0].path");
+        assert!(m.contains("track.tuning_hz"), "{m}");
+        let (f, m) =
+            field(r#"{"axes": [{"path": "track.tuning_hz", "values": [500, 600, 700, 1e6]}]}"#);
+        assert_eq!(f, "axes[0].values[3]");
+        assert!(m.contains("100") && m.contains("5000"), "{m}");
+        let (f, _) = field(r#"{"axes": [{"path": "track.pads", "values": [3]}]}"#);
+        assert_eq!(f, "axes[0].values[0]");
+        assert_eq!(field(r#"{"axes": []}"#).0, "axes");
+        assert_eq!(
+            field(r#"{"axes": [{"path": "iterations", "values": []}]}"#).0,
+            "axes[0].values"
+        );
+        assert_eq!(
+            field(r#"{"axes": [{"path": "iterations", "values": [1]}, {"path": "iterations", "values": [2]}]}"#).0,
+            "axes[1].path"
+        );
+        assert_eq!(
+            field(r#"{"axes": [{"path": "iterations", "range": {"start": 1, "stop": 60, "steps": 60}}]}"#).0,
+            "axes"
+        );
+    }
+}

@@ -1,0 +1,191 @@
+//! The local runner of a study (`railwear study`): its distinct runs on this machine's
+//! threads through the engine's own route, and the track facts of its points.
+
+use super::expand::{Expanded, Run};
+use super::metrics::{RunOutcome, TrackFacts};
+use crate::engine::context::{ContextCache, TrackContext};
+use crate::engine::decay::{DecayOptions, DecayReport, DecayReportError, track_decay_until};
+use crate::engine::error::EngineError;
+use crate::engine::evolution::Engine;
+use crate::engine::limit::IterationLevels;
+use crate::engine::parallel::map_indexed;
+use crate::engine::spec::Scenario;
+use crate::physics::damper::{DamperDesign, DamperParams};
+use crate::physics::interrupt::Interrupt;
+use crate::physics::track::TrackParams;
+
+/// The track facts of a point from its track context and the context of the same track
+/// without dampers: the pinned–pinned antiresonance above the sleeper nearest the middle of
+/// the rail (docs/model.md §3), its depth, and the trains of the scenario.
+pub fn track_facts(
+    scenario: &Scenario,
+    ctx: &TrackContext,
+    undamped: &TrackContext,
+    decay: Option<&DecayReport>,
+) -> TrackFacts {
+    let p = &scenario.track;
+    let x = (p.bays / 2) as f64 * p.sleeper_spacing_m;
+    let pp = ctx.pinned_pinned(x).ok().flatten();
+    let upp = undamped.pinned_pinned(x).ok().flatten();
+    TrackFacts {
+        pinned_pinned_hz: pp.as_ref().map(|p| p.frequency_hz),
+        pinned_pinned_level_db: pp.as_ref().map(|p| p.level_db),
+        pinned_pinned_depth_db: pp.as_ref().map(|p| p.prominence_db),
+        undamped_pinned_pinned_hz: upp.as_ref().map(|p| p.frequency_hz),
+        trains: scenario
+            .trains
+            .iter()
+            .map(|t| (t.label.clone(), t.train.speed_m_s))
+            .collect(),
+        absorber_natural_frequency_hz: p.damper.natural_frequency_hz(p.sleeper_spacing_m),
+        decay_rate_500_2000_db_per_m: decay.map(|d| d.mean_500_2000_db_per_m),
+        decay_rate_db_per_m: decay
+            .map(|d| d.decay_rate_db_per_m.clone())
+            .unwrap_or_default(),
+        wheel_passages_per_day: scenario.wheel_passages_per_day,
+    }
+}
+
+/// The track of `scenario` without dampers (same pads, rail and supports).
+pub fn undamped_track(scenario: &Scenario) -> TrackParams {
+    let mut t = scenario.track;
+    t.damper = DamperParams {
+        design: DamperDesign::None,
+        ..DamperParams::default()
+    };
+    t
+}
+
+/// Runs every distinct run of `study` on this machine: jobs in parallel on at most `threads`
+/// threads (each job computes its trains one after the other, so the work per thread is one
+/// whole job), track contexts shared through `contexts`; `on_iteration` is called after every
+/// iteration of any job. Returns one outcome per run, in run order. Identical runs (equal
+/// keys) are computed once.
+pub fn run_local(
+    study: &Expanded,
+    threads: usize,
+    contexts: &ContextCache,
+    on_iteration: &(dyn Fn() + Sync),
+) -> Vec<RunOutcome> {
+    let mut distinct: Vec<usize> = Vec::new();
+    for (i, r) in study.runs.iter().enumerate() {
+        if !distinct.iter().any(|&d| study.runs[d].key == r.key) {
+            distinct.push(i);
+        }
+    }
+    let computed = map_indexed(distinct.len(), threads, |k| {
+        let run = &study.runs[distinct[k]];
+        run_one(run, contexts, on_iteration)
+    });
+    study
+        .runs
+        .iter()
+        .map(|r| {
+            let k = distinct
+                .iter()
+                .position(|&d| study.runs[d].key == r.key)
+                .unwrap_or(0);
+            let mut o = computed[k].clone();
+            o.point = r.point;
+            o.seed = r.seed;
+            o
+        })
+        .collect()
+}
+
+fn run_one(run: &Run, contexts: &ContextCache, on_iteration: &(dyn Fn() + Sync)) -> RunOutcome {
+    let failed = |e: String| RunOutcome {
+        point: run.point,
+        seed: run.seed,
+        problem: Some(format!("failed: {e}")),
+        initial_db: vec![],
+        iterations: vec![],
+        force_leading_db: vec![],
+    };
+    let s = &run.scenario;
+    let engine = match contexts
+        .get_or_build(&s.track, &s.spec.modal)
+        .and_then(|(ctx, _)| Engine::with_context(s.clone(), ctx))
+    {
+        Ok(e) => e,
+        Err(e) => return failed(format!("engine: {e}")),
+    };
+    let mut iterations = Vec::with_capacity(s.spec.iterations as usize);
+    let mut force_leading_db = Vec::new();
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    let ran = engine.run(
+        engine.initial_state(),
+        s.spec.iterations,
+        1,
+        &cancel,
+        |r, _| {
+            iterations.push(IterationLevels {
+                cumulative_passes: r.cumulative_passes,
+                roughness_db: r.roughness_level_db.clone(),
+                growth_per_pass: r.growth_rate_per_pass.clone(),
+            });
+            force_leading_db = r
+                .trains
+                .iter()
+                .map(|t| t.force_level_db.leading.clone())
+                .collect();
+            on_iteration();
+        },
+    );
+    if let Err(e) = ran {
+        return failed(format!("engine, iteration {}: {e}", iterations.len() + 1));
+    }
+    RunOutcome {
+        point: run.point,
+        seed: run.seed,
+        problem: None,
+        initial_db: engine.initial_levels_db(),
+        iterations,
+        force_leading_db,
+    }
+}
+
+/// The track facts of every point of `study`, from contexts shared through `contexts`;
+/// `None` if `interrupt` was set before the last point was done (checked between points and
+/// inside each point's decay rate); each decay rate on at most `max_threads` threads.
+pub fn facts_of(
+    study: &Expanded,
+    contexts: &ContextCache,
+    interrupt: &Interrupt,
+    max_threads: usize,
+) -> Result<Option<Vec<TrackFacts>>, EngineError> {
+    let facts: Result<Vec<TrackFacts>, _> = study
+        .points
+        .iter()
+        .map(|p| {
+            if interrupt.is_set() {
+                return Err(None);
+            }
+            let s = p
+                .spec
+                .validate()
+                .map_err(|e| Some(EngineError::BadState(e.to_string())))?;
+            let (ctx, _) = contexts
+                .get_or_build(&s.track, &s.spec.modal)
+                .map_err(Some)?;
+            let (undamped, _) = contexts
+                .get_or_build(&undamped_track(&s), &s.spec.modal)
+                .map_err(Some)?;
+            // The decay rate of the point's track (its own 60 m decay model); a track it
+            // cannot be computed for leaves the metric empty rather than failing the study.
+            let decay =
+                match track_decay_until(&s.track, &DecayOptions::default(), interrupt, max_threads)
+                {
+                    Ok(d) => Some(d),
+                    Err(DecayReportError::Interrupted) => return Err(None),
+                    Err(_) => None,
+                };
+            Ok(track_facts(&s, &ctx, &undamped, decay.as_ref()))
+        })
+        .collect();
+    match facts {
+        Ok(f) => Ok(Some(f)),
+        Err(None) => Ok(None),
+        Err(Some(e)) => Err(e),
+    }
+}

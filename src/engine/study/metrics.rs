@@ -1,0 +1,404 @@
+//! What a study measures: each run's outcome, the per-point track facts, the metrics of one
+//! run, and the one metric table ([`METRICS`]) that every output reads — the aggregation, the
+//! JSON, CSV and Markdown results, the study charts and the service's study results.
+
+use serde::Serialize;
+use serde::ser::SerializeTuple;
+
+use crate::engine::limit::{IterationLevels, days, passes_to_limit};
+use crate::physics::bands::{
+    ISO3095_LIMIT_DB, band_index_of_wavelength, corrugation_bands, nominal_centres_m,
+};
+
+/// What one finished (or failed) run produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunOutcome {
+    /// Point index.
+    pub point: usize,
+    /// Seed.
+    pub seed: u64,
+    /// `None` when it succeeded; else the status and message (failed, cancelled, running …).
+    pub problem: Option<String>,
+    /// Initial roughness band levels, dB re 1 µm.
+    pub initial_db: Vec<f64>,
+    /// Every stored iteration, in order.
+    pub iterations: Vec<IterationLevels>,
+    /// Leading-wheel force band levels of each train in the last iteration, dB re 1 N.
+    pub force_leading_db: Vec<Vec<f64>>,
+}
+
+/// Per-point track facts (the same for every seed).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TrackFacts {
+    /// Pinned–pinned frequency of the point's track, Hz (`None`: no minimum in 500–1400 Hz).
+    pub pinned_pinned_hz: Option<f64>,
+    /// Its receptance level, dB re 1 m/N.
+    pub pinned_pinned_level_db: Option<f64>,
+    /// Its prominence (depth of the dip), dB.
+    pub pinned_pinned_depth_db: Option<f64>,
+    /// Pinned–pinned frequency of the same track without dampers, Hz (the band the metrics
+    /// at "the pinned–pinned band" use).
+    pub undamped_pinned_pinned_hz: Option<f64>,
+    /// Train labels and speeds, m/s.
+    pub trains: Vec<(String, f64)>,
+    /// Natural frequency of one bay's absorber on its elastomer (rigid rail), Hz: the actual
+    /// tuning (`None` without a single absorber mass).
+    pub absorber_natural_frequency_hz: Option<f64>,
+    /// Mean track decay rate over the 500–2000 Hz bands, dB/m (`docs/decay.md`).
+    pub decay_rate_500_2000_db_per_m: Option<f64>,
+    /// Decay rate per one-third-octave band 100–5000 Hz, dB/m.
+    pub decay_rate_db_per_m: Vec<f64>,
+    /// Wheel passages per day of the point's traffic, when its entries give trains per day
+    /// (then the results have a `days_to_limit` column).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wheel_passages_per_day: Option<f64>,
+}
+
+/// The metrics of one successful run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunMetrics {
+    /// Largest growth rate over the bands at the end, per wheel passage.
+    pub peak_growth_per_pass: f64,
+    /// Its band's nominal wavelength, m.
+    pub peak_growth_band_m: f64,
+    /// Largest growth rate over the corrugation bands
+    /// ([`CORRUGATION_RANGE_M`](crate::physics::bands::CORRUGATION_RANGE_M)), per wheel passage.
+    pub peak_corrugation_growth_per_pass: f64,
+    /// Growth rate in the band of each train's undamped pinned–pinned wavelength, per passage.
+    pub pp_band_growth_per_pass: Vec<Option<f64>>,
+    /// Largest (final level − ISO 3095 limit) over the bands, dB.
+    pub final_exceedance_db: f64,
+    /// Passages until a band first reaches the limit.
+    pub passes_to_limit: Option<f64>,
+    /// Whether [`RunMetrics::passes_to_limit`] is extrapolated at the last growth rates.
+    pub passes_to_limit_extrapolated: bool,
+    /// Leading-wheel force level in each train's undamped pinned–pinned band, dB re 1 N.
+    pub pp_band_force_db: Vec<Option<f64>>,
+}
+
+impl RunOutcome {
+    /// The metrics of this run on a track with `facts`; `None` if it did not succeed or
+    /// stored nothing.
+    pub fn metrics(&self, facts: &TrackFacts) -> Option<RunMetrics> {
+        if self.problem.is_some() {
+            return None;
+        }
+        let last = self.iterations.last()?;
+        let g = &last.growth_per_pass;
+        let (mut peak, mut peak_band) = (f64::NEG_INFINITY, 0);
+        for (b, v) in g.iter().enumerate() {
+            if *v > peak {
+                peak = *v;
+                peak_band = b;
+            }
+        }
+        let corr = corrugation_bands()
+            .filter_map(|b| g.get(b).copied())
+            .fold(f64::NEG_INFINITY, f64::max);
+        let pp_bands: Vec<Option<usize>> = facts
+            .trains
+            .iter()
+            .map(|(_, v)| {
+                facts
+                    .undamped_pinned_pinned_hz
+                    .and_then(|f| band_index_of_wavelength(v / f))
+            })
+            .collect();
+        let final_exceedance_db = last
+            .roughness_db
+            .iter()
+            .zip(&ISO3095_LIMIT_DB)
+            .map(|(l, lim)| l - lim)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let (passes, extrapolated) = passes_to_limit(&self.initial_db, &self.iterations);
+        Some(RunMetrics {
+            peak_growth_per_pass: peak,
+            peak_growth_band_m: nominal_centres_m()[peak_band],
+            peak_corrugation_growth_per_pass: corr,
+            pp_band_growth_per_pass: pp_bands
+                .iter()
+                .map(|b| b.and_then(|b| g.get(b).copied()))
+                .collect(),
+            final_exceedance_db,
+            passes_to_limit: passes,
+            passes_to_limit_extrapolated: extrapolated,
+            pp_band_force_db: pp_bands
+                .iter()
+                .enumerate()
+                .map(|(t, b)| {
+                    b.and_then(|b| self.force_leading_db.get(t).and_then(|f| f.get(b).copied()))
+                })
+                .collect(),
+        })
+    }
+}
+
+/// Which way a metric is better.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Better {
+    /// Smaller is better (growth, exceedance, force).
+    Lower,
+    /// Larger is better (passages to the limit, decay rate).
+    Higher,
+}
+
+/// How a metric's value is read from the metrics of one run.
+#[derive(Clone, Copy, Debug)]
+pub enum Extract {
+    /// One value per run (its track's facts at hand).
+    Run(fn(&RunMetrics, &TrackFacts) -> Option<f64>),
+    /// One value per train of the traffic (by train index); the columns are named
+    /// `{name}.{train label}`, one per train, in traffic order.
+    PerTrain(fn(&RunMetrics, usize) -> Option<f64>),
+}
+
+/// One metric of a study's results.
+#[derive(Clone, Copy, Debug)]
+pub struct Metric {
+    /// Column name (the prefix of the per-train columns).
+    pub name: &'static str,
+    /// Unit of the value.
+    pub unit: &'static str,
+    /// Which way is better.
+    pub better: Better,
+    /// How its value is read.
+    pub value: Extract,
+    /// Whether the column exists only when some point's traffic gives trains per day.
+    pub needs_days: bool,
+}
+
+const fn run(
+    name: &'static str,
+    unit: &'static str,
+    better: Better,
+    value: fn(&RunMetrics, &TrackFacts) -> Option<f64>,
+) -> Metric {
+    Metric {
+        name,
+        unit,
+        better,
+        value: Extract::Run(value),
+        needs_days: false,
+    }
+}
+
+const fn per_train(
+    name: &'static str,
+    unit: &'static str,
+    better: Better,
+    value: fn(&RunMetrics, usize) -> Option<f64>,
+) -> Metric {
+    Metric {
+        name,
+        unit,
+        better,
+        value: Extract::PerTrain(value),
+        needs_days: false,
+    }
+}
+
+/// Unit of a growth rate.
+const PER_PASS: &str = "1/wheel passage";
+
+/// The metrics of a study, in column order: the one table every output of the results reads.
+pub const METRICS: [Metric; 9] = [
+    run("peak_growth_per_pass", PER_PASS, Better::Lower, |m, _| {
+        Some(m.peak_growth_per_pass)
+    }),
+    run("peak_growth_band_m", "m", Better::Lower, |m, _| {
+        Some(m.peak_growth_band_m)
+    }),
+    run(
+        "peak_corrugation_growth_per_pass",
+        PER_PASS,
+        Better::Lower,
+        |m, _| Some(m.peak_corrugation_growth_per_pass),
+    ),
+    per_train(
+        "pp_band_growth_per_pass",
+        PER_PASS,
+        Better::Lower,
+        |m, t| m.pp_band_growth_per_pass.get(t).copied().flatten(),
+    ),
+    run("final_exceedance_db", "dB", Better::Lower, |m, _| {
+        Some(m.final_exceedance_db)
+    }),
+    run(
+        "passes_to_limit",
+        "wheel passages",
+        Better::Higher,
+        |m, _| m.passes_to_limit,
+    ),
+    Metric {
+        needs_days: true,
+        ..run("days_to_limit", "days", Better::Higher, |m, f| {
+            days(m.passes_to_limit, f.wheel_passages_per_day)
+        })
+    },
+    per_train("pp_band_force_db", "dB re 1 N", Better::Lower, |m, t| {
+        m.pp_band_force_db.get(t).copied().flatten()
+    }),
+    run(
+        "decay_rate_500_2000_db_per_m",
+        "dB/m",
+        Better::Higher,
+        |_, f| f.decay_rate_500_2000_db_per_m,
+    ),
+];
+
+/// One column of a study's results: a metric of [`METRICS`], for one train when the metric
+/// is per train. Serialised as `[name, unit, better]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Column {
+    /// Column name (`pp_band_force_db.freight`, …).
+    pub name: String,
+    /// Unit of the values.
+    pub unit: &'static str,
+    /// Which way is better.
+    pub better: Better,
+    /// Position of the metric in [`METRICS`].
+    metric: usize,
+    /// The train of a per-train metric.
+    train: Option<usize>,
+}
+
+impl Column {
+    /// The metric of this column.
+    pub fn metric(&self) -> &'static Metric {
+        &METRICS[self.metric]
+    }
+
+    /// This column's value for one run with metrics `m` on a track with `facts`.
+    pub fn value(&self, m: &RunMetrics, facts: &TrackFacts) -> Option<f64> {
+        match (self.metric().value, self.train) {
+            (Extract::Run(f), _) => f(m, facts),
+            (Extract::PerTrain(f), Some(t)) => f(m, t),
+            (Extract::PerTrain(_), None) => None,
+        }
+    }
+}
+
+impl Serialize for Column {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut t = s.serialize_tuple(3)?;
+        t.serialize_element(&self.name)?;
+        t.serialize_element(self.unit)?;
+        t.serialize_element(&self.better)?;
+        t.end()
+    }
+}
+
+/// The columns of a study's results in order: [`METRICS`] with the per-train metrics once per
+/// train of `trains` (labels, speeds m/s), and `days_to_limit` only `with_days` (when some
+/// point's traffic gives trains per day).
+pub fn columns(trains: &[(String, f64)], with_days: bool) -> Vec<Column> {
+    let mut out = Vec::new();
+    for (i, m) in METRICS.iter().enumerate() {
+        if m.needs_days && !with_days {
+            continue;
+        }
+        let column = |name: String, train| Column {
+            name,
+            unit: m.unit,
+            better: m.better,
+            metric: i,
+            train,
+        };
+        match m.value {
+            Extract::Run(_) => out.push(column(m.name.to_string(), None)),
+            Extract::PerTrain(_) => {
+                for (t, (label, _)) in trains.iter().enumerate() {
+                    out.push(column(format!("{}.{label}", m.name), Some(t)));
+                }
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_columns_keep_their_order_units_and_directions() {
+        let trains = vec![("freight".to_string(), 22.2), ("ice".to_string(), 55.6)];
+        let got: Vec<(String, &str, Better)> = columns(&trains, true)
+            .into_iter()
+            .map(|c| (c.name, c.unit, c.better))
+            .collect();
+        let (l, h) = (Better::Lower, Better::Higher);
+        let want = [
+            ("peak_growth_per_pass", "1/wheel passage", l),
+            ("peak_growth_band_m", "m", l),
+            ("peak_corrugation_growth_per_pass", "1/wheel passage", l),
+            ("pp_band_growth_per_pass.freight", "1/wheel passage", l),
+            ("pp_band_growth_per_pass.ice", "1/wheel passage", l),
+            ("final_exceedance_db", "dB", l),
+            ("passes_to_limit", "wheel passages", h),
+            ("days_to_limit", "days", h),
+            ("pp_band_force_db.freight", "dB re 1 N", l),
+            ("pp_band_force_db.ice", "dB re 1 N", l),
+            ("decay_rate_500_2000_db_per_m", "dB/m", h),
+        ];
+        let want: Vec<(String, &str, Better)> = want
+            .iter()
+            .map(|(n, u, b)| (n.to_string(), *u, *b))
+            .collect();
+        assert_eq!(got, want);
+        let without_days = columns(&trains, false);
+        assert_eq!(without_days.len(), want.len() - 1);
+        assert!(without_days.iter().all(|c| c.name != "days_to_limit"));
+        let json = serde_json::to_string(&columns(&trains, false)[0]).expect("json");
+        assert_eq!(
+            json,
+            r#"["peak_growth_per_pass","1/wheel passage","lower"]"#
+        );
+    }
+
+    #[test]
+    fn each_column_reads_its_own_value() {
+        let m = RunMetrics {
+            peak_growth_per_pass: 1.0,
+            peak_growth_band_m: 0.04,
+            peak_corrugation_growth_per_pass: 0.5,
+            pp_band_growth_per_pass: vec![Some(0.1), None],
+            final_exceedance_db: -2.0,
+            passes_to_limit: Some(1e6),
+            passes_to_limit_extrapolated: false,
+            pp_band_force_db: vec![Some(80.0), Some(81.0)],
+        };
+        let facts = TrackFacts {
+            pinned_pinned_hz: None,
+            pinned_pinned_level_db: None,
+            pinned_pinned_depth_db: None,
+            undamped_pinned_pinned_hz: None,
+            trains: vec![("a".into(), 20.0), ("b".into(), 40.0)],
+            absorber_natural_frequency_hz: None,
+            decay_rate_500_2000_db_per_m: Some(3.5),
+            decay_rate_db_per_m: vec![],
+            wheel_passages_per_day: Some(1e4),
+        };
+        let values: Vec<Option<f64>> = columns(&facts.trains, true)
+            .iter()
+            .map(|c| c.value(&m, &facts))
+            .collect();
+        assert_eq!(
+            values,
+            [
+                Some(1.0),
+                Some(0.04),
+                Some(0.5),
+                Some(0.1),
+                None,
+                Some(-2.0),
+                Some(1e6),
+                Some(100.0),
+                Some(80.0),
+                Some(81.0),
+                Some(3.5)
+            ]
+        );
+    }
+}

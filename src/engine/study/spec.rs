@@ -1,0 +1,132 @@
+//! The study spec as submitted: a base job spec, axes that vary fields of it, how they
+//! combine, the seeds and the baseline (docs/studies.md).
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use crate::engine::spec::{SpecError, parse_with_path};
+
+/// Default cap on the jobs (points × seeds, baselines included) of one study.
+pub const DEFAULT_MAX_STUDY_JOBS: usize = 400;
+
+/// Most values one axis may list or one range may make.
+pub const MAX_AXIS_VALUES: usize = 1000;
+
+/// Most seeds of a study.
+pub const MAX_SEEDS: usize = 100;
+
+pub(super) fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
+    SpecError {
+        field: field.into(),
+        message: message.into(),
+    }
+}
+
+/// How axis values are spaced in a range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Scale {
+    /// Equal steps.
+    #[default]
+    Linear,
+    /// Equal ratios (start and stop > 0).
+    Log,
+}
+
+/// `steps` values from `start` to `stop` (both included).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisRange {
+    /// First value.
+    pub start: f64,
+    /// Last value.
+    pub stop: f64,
+    /// Number of values (1 to 1000).
+    pub steps: usize,
+    /// Spacing.
+    #[serde(default)]
+    pub scale: Scale,
+}
+
+/// One axis of a study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axis {
+    /// Path of the job-spec field (`track.tuning_hz`, `traffic[0].share`, …).
+    pub path: String,
+    /// The values (JSON of the field's type).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub values: Option<Vec<Value>>,
+    /// Or a numeric range.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub range: Option<AxisRange>,
+}
+
+/// How axes combine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Combine {
+    /// Every combination (first axis slowest).
+    #[default]
+    Grid,
+    /// The i-th values of every axis together.
+    Zip,
+}
+
+/// The seeds: a list, or a count n meaning 1..=n.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Seeds {
+    /// A count.
+    Count(usize),
+    /// Explicit seeds.
+    List(Vec<u64>),
+}
+
+/// The baseline of the differences.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Baseline {
+    /// A point of the study by index.
+    Point {
+        /// Point index.
+        point: usize,
+    },
+    /// Each point with these fields set (paths as for axes).
+    Set {
+        /// Path → value.
+        set: serde_json::Map<String, Value>,
+    },
+}
+
+/// A study as submitted.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudySpec {
+    /// Free-text name (at most 200 characters).
+    #[serde(default)]
+    pub name: String,
+    /// The base job spec (every field optional, as for a job).
+    #[serde(default = "empty_object")]
+    pub base: Value,
+    /// The axes (1 to 4).
+    pub axes: Vec<Axis>,
+    /// Grid (default) or zip.
+    #[serde(default)]
+    pub combine: Combine,
+    /// Seeds (default: the base spec's seed alone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seeds: Option<Seeds>,
+    /// Baseline of the differences (default: the base spec).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub baseline: Option<Baseline>,
+}
+
+pub(super) fn empty_object() -> Value {
+    Value::Object(serde_json::Map::new())
+}
+
+/// Parses a study spec, naming the path of a malformed or unknown field.
+pub fn parse_study(json: &str) -> Result<StudySpec, SpecError> {
+    parse_with_path(json)
+}
