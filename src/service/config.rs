@@ -215,7 +215,8 @@ pub struct ApiArgs {
     pub max_track_dofs: u32,
     /// Largest study this service accepts, in runs (points with their baselines × seeds; 1 to
     /// 100000); larger is refused with 422.
-    #[arg(long, env = "RAILWEAR_MAX_STUDY_RUNS", default_value_t = 400,
+    #[arg(long, env = "RAILWEAR_MAX_STUDY_RUNS",
+          default_value_t = crate::engine::study::DEFAULT_MAX_STUDY_JOBS as u32,
           value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub max_study_runs: u32,
 }
