@@ -99,6 +99,21 @@ pub struct AdmissionParams {
 }
 
 impl AdmissionParams {
+    /// The pool settings of `args` for a process running `workers` job workers.
+    pub fn of(args: &crate::service::config::AdmissionArgs, workers: u32) -> Self {
+        Self {
+            slots: match args.compute_slots {
+                0 => Self::auto_slots(workers as usize),
+                n => n as usize,
+            },
+            queue: args.compute_queue as usize,
+            wait: std::time::Duration::from_millis(args.compute_wait_ms),
+            nice: args.compute_nice as i32,
+        }
+    }
+}
+
+impl AdmissionParams {
     /// The default slot count: the cores left to on-demand work by `workers` job workers,
     /// at least one.
     pub fn auto_slots(workers: usize) -> usize {

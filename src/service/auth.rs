@@ -11,16 +11,11 @@
 //! neither the content nor the length of the configured token shows in the response time.
 //! Only the digest is kept; the token is never logged.
 
-use axum::extract::{Request, State};
 use axum::http::{HeaderMap, Method, header};
-use axum::middleware::Next;
-use axum::response::{IntoResponse, Response};
 use sha2::{Digest, Sha256};
 use subtle::ConstantTimeEq;
 
-use super::AppState;
 use super::config::ServeArgs;
-use super::error::ApiError;
 
 /// What the middleware enforces (built once at start-up).
 #[derive(Clone)]
@@ -115,21 +110,6 @@ fn split_scheme(value: &[u8]) -> Option<(&[u8], &[u8])> {
     let value = value.trim_ascii_start();
     let at = value.iter().position(|b| *b == b' ')?;
     Some((&value[..at], &value[at + 1..]))
-}
-
-/// Middleware: answers 401 problem+json when the request needs the token and does not carry
-/// it; otherwise passes it on.
-pub async fn require_token(State(state): State<AppState>, req: Request, next: Next) -> Response {
-    let auth = &state.auth;
-    if auth.required(req.method(), req.uri().path()) && !auth.accepts(req.headers()) {
-        let detail = if req.headers().contains_key(header::AUTHORIZATION) {
-            "the bearer token is not valid for this service"
-        } else {
-            "this request needs an Authorization: Bearer token"
-        };
-        return ApiError::Unauthorized(detail.to_string()).into_response();
-    }
-    next.run(req).await
 }
 
 #[cfg(test)]

@@ -58,6 +58,12 @@ pub fn defaults<T: clap::Args + clap::FromArgMatches>() -> T {
     T::from_arg_matches(&matches).expect("the defaults parse")
 }
 
+/// Whether `url` names a PostgreSQL server (`postgres://` or `postgresql://`); anything else
+/// is an SQLite URL or file path.
+pub fn is_postgres_url(url: &str) -> bool {
+    url.starts_with("postgres://") || url.starts_with("postgresql://")
+}
+
 /// The database URL of `serve` when `--db` is not given: an SQLite file in the working
 /// directory.
 pub const DEFAULT_DB: &str = "sqlite://railwear.db";
@@ -302,22 +308,6 @@ impl Default for AdmissionArgs {
     }
 }
 
-impl AdmissionArgs {
-    /// The pool settings for a process running `workers` job workers.
-    pub fn params(&self, workers: u32) -> crate::service::admission::AdmissionParams {
-        use crate::service::admission::AdmissionParams;
-        AdmissionParams {
-            slots: match self.compute_slots {
-                0 => AdmissionParams::auto_slots(workers as usize),
-                n => n as usize,
-            },
-            queue: self.compute_queue as usize,
-            wait: std::time::Duration::from_millis(self.compute_wait_ms),
-            nice: self.compute_nice as i32,
-        }
-    }
-}
-
 impl ServeArgs {
     /// The defaults of `--help` with another database (for tests and embedding).
     pub fn with_db(db: impl Into<String>) -> Self {
@@ -343,7 +333,7 @@ impl ServeArgs {
                 )));
             }
         }
-        if self.workers == 0 && !super::store::is_postgres_url(self.database.url()) {
+        if self.workers == 0 && !is_postgres_url(self.database.url()) {
             return Err(ConfigError(
                 "--workers 0 (RAILWEAR_WORKERS) is an API-only node: it needs a PostgreSQL \
                  --db shared with `railwear worker` processes (on SQLite nothing would run \
@@ -395,12 +385,7 @@ impl WorkerArgs {
     /// Checks what clap cannot: a worker needs a PostgreSQL store (an SQLite file belongs to
     /// the one `serve` process that opened it).
     pub fn validate(&self) -> Result<(), ConfigError> {
-        if !self
-            .database
-            .url
-            .as_deref()
-            .is_some_and(super::store::is_postgres_url)
-        {
+        if !self.database.url.as_deref().is_some_and(is_postgres_url) {
             return Err(ConfigError(
                 "--db (RAILWEAR_DB) of `railwear worker` must be a PostgreSQL URL \
                  (postgres://USER:PASSWORD@HOST:PORT/DB) shared with the API nodes; with an \

@@ -30,12 +30,6 @@
 //! (`/v1/jobs/{id}`, never the raw URI; `unmatched` for the fallback), `method` is one of the
 //! standard methods or `other`, and `status` is a three-digit code.
 
-use std::time::Instant;
-
-use axum::extract::{MatchedPath, Request, State};
-use axum::http::{HeaderValue, Method, header};
-use axum::middleware::Next;
-use axum::response::{IntoResponse, Response};
 use prometheus_client::encoding::EncodeLabelSet;
 use prometheus_client::metrics::counter::Counter;
 use prometheus_client::metrics::family::Family;
@@ -43,9 +37,7 @@ use prometheus_client::metrics::gauge::Gauge;
 use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
 use prometheus_client::registry::{Registry, Unit};
 
-use super::AppState;
-use super::error::ApiError;
-use super::store::JobStatus;
+use super::store::{JobCounts, JobStatus};
 use crate::engine::context::Provenance;
 
 /// Labels of the HTTP series.
@@ -370,13 +362,9 @@ impl Metrics {
         self.http_requests.get_or_create(&labels).inc();
     }
 
-    /// Reads the store-backed gauges, then encodes every series.
-    pub async fn render(&self, state: &AppState) -> Result<String, ApiError> {
-        let counts = state
-            .store
-            .job_counts()
-            .await
-            .map_err(|e| ApiError::Unavailable(format!("store unreachable: {e}")))?;
+    /// Sets the store-backed gauges from `counts`, then encodes every series (Prometheus
+    /// text format).
+    pub fn encode_with(&self, counts: &JobCounts) -> Result<String, std::fmt::Error> {
         for s in STATUSES {
             let n = counts.by_status(s);
             self.jobs
@@ -386,64 +374,7 @@ impl Metrics {
         self.queue_depth.set(counts.by_status(JobStatus::Queued));
         self.iterations_stored.set(counts.iterations);
         let mut out = String::new();
-        prometheus_client::encoding::prometheus_text::encode(&mut out, &self.registry)
-            .map_err(|e| ApiError::Internal(format!("encode metrics: {e}")))?;
+        prometheus_client::encoding::prometheus_text::encode(&mut out, &self.registry)?;
         Ok(out)
     }
-}
-
-/// `GET /metrics`.
-pub async fn metrics_handler(State(state): State<AppState>) -> Result<Response, ApiError> {
-    let body = state.metrics.render(&state).await?;
-    Ok((
-        [(
-            header::CONTENT_TYPE,
-            HeaderValue::from_static(prometheus_client::encoding::prometheus_text::CONTENT_TYPE),
-        )],
-        body,
-    )
-        .into_response())
-}
-
-/// The `method` label: a standard method's name, otherwise `other` (bounded cardinality).
-fn method_label(m: &Method) -> &'static str {
-    match *m {
-        Method::GET => "GET",
-        Method::POST => "POST",
-        Method::PUT => "PUT",
-        Method::PATCH => "PATCH",
-        Method::DELETE => "DELETE",
-        Method::HEAD => "HEAD",
-        Method::OPTIONS => "OPTIONS",
-        Method::TRACE => "TRACE",
-        Method::CONNECT => "CONNECT",
-        _ => "other",
-    }
-}
-
-/// Middleware: counts every request and times it until its response head, labelled by method,
-/// matched route (`unmatched` for the fallback) and final status. Installed outermost so the
-/// status is the one the client sees (after the auth check, the timeout and the problem+json
-/// rewrite). Streams (SSE) are timed until their head only.
-pub async fn track_http(State(state): State<AppState>, req: Request, next: Next) -> Response {
-    let start = Instant::now();
-    let method = method_label(req.method());
-    let route = req
-        .extensions()
-        .get::<MatchedPath>()
-        .map(|p| p.as_str().to_string())
-        .unwrap_or_else(|| "unmatched".to_string());
-    let response = next.run(req).await;
-    if let Some(reason) = response.extensions().get::<Refusal>() {
-        state.metrics.refused(*reason);
-    }
-    let labels = HttpLabels {
-        method,
-        route,
-        status: response.status().as_u16(),
-    };
-    state
-        .metrics
-        .observe_http(labels, start.elapsed().as_secs_f64());
-    response
 }

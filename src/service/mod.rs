@@ -22,17 +22,20 @@
 pub mod admission;
 pub mod app;
 pub mod auth;
+pub mod caches;
 pub mod config;
 pub mod dashboard;
 pub mod error;
 pub mod events;
 pub mod extract;
 pub mod metrics;
+pub mod middleware;
 pub mod notify;
 pub mod queue;
 pub mod ratelimit;
 pub mod reports;
 pub mod routes;
+pub mod state;
 pub mod store;
 pub mod study_results;
 pub mod worker;
@@ -46,9 +49,9 @@ use tokio::net::TcpListener;
 use tokio_util::sync::CancellationToken;
 use tokio_util::task::TaskTracker;
 
-pub use app::AppState;
 use config::{ConfigError, LogFormat, ServeArgs, WorkerArgs};
 use metrics::Metrics;
+pub use state::AppState;
 use store::{Store, StoreError};
 
 /// Why the service could not start.

@@ -10,20 +10,13 @@
 //! `--rate-limit-per-minute`. Behind a reverse proxy every client shares the proxy's address:
 //! raise the limits there, or let the proxy limit per client.
 
-use std::net::{IpAddr, Ipv4Addr, Ipv6Addr, SocketAddr};
+use std::net::{IpAddr, Ipv6Addr};
 use std::num::NonZeroU32;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use axum::extract::{ConnectInfo, Request, State};
-use axum::middleware::Next;
-use axum::response::{IntoResponse, Response};
 use governor::clock::{Clock, DefaultClock};
 use governor::state::keyed::DefaultKeyedStateStore;
 use governor::{Quota, RateLimiter};
-
-use super::AppState;
-use super::error::ApiError;
-use super::metrics::Refusal;
 
 /// The limiter of one service: one bucket per client key.
 pub struct ClientLimits {
@@ -91,37 +84,10 @@ impl ClientLimits {
     }
 }
 
-/// Middleware of the costly routes: refuses a client over its rate with 429 and
-/// `Retry-After`. A request with the service's token passes unlimited; one without a known
-/// peer address (never on a real socket) is limited as `0.0.0.0`.
-pub async fn limit_costly(State(state): State<AppState>, req: Request, next: Next) -> Response {
-    if state.auth.trusted(req.headers()) {
-        return next.run(req).await;
-    }
-    let addr = req
-        .extensions()
-        .get::<ConnectInfo<SocketAddr>>()
-        .map_or(IpAddr::V4(Ipv4Addr::UNSPECIFIED), |c| c.0.ip());
-    match state.limits.check(addr) {
-        Ok(()) => next.run(req).await,
-        Err(retry_after_secs) => ApiError::TooManyRequests {
-            message: format!(
-                "this client sent more costly requests (receptance, decay, charts, study \
-                 results) than its limit of {} at once and {} a minute; retry in \
-                 {retry_after_secs} s",
-                state.config.admission.rate_limit_burst,
-                state.config.admission.rate_limit_per_minute
-            ),
-            retry_after_secs,
-            reason: Refusal::RateLimit,
-        }
-        .into_response(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::net::Ipv4Addr;
 
     #[test]
     fn a_client_gets_its_burst_then_waits_and_others_are_not_affected() {

@@ -16,10 +16,8 @@ use super::admission::{
     DIRECT_BUDGET_S, MAX_ON_DEMAND_BASIS_DOFS, MAX_RECEPTANCE_POINTS, direct_solve_s,
     max_direct_points,
 };
-use super::app::AppState;
 use super::error::ApiError;
-use super::store::{JobId, JobRow, StudyId};
-use super::study_results::ProgressKey;
+use super::store::JobRow;
 use crate::engine::context::TrackKey;
 use crate::engine::decay::{
     DecayOptions, DecayReport, DecayReportError, DecayRequest, request_track, track_decay_until,
@@ -29,10 +27,10 @@ use crate::engine::receptance::{
     ReceptanceReport, ReceptanceReportError, ReceptanceRequest, TrackReceptance, TrackSource,
     canonical_track, receptance_report_on, track_receptance,
 };
-use crate::engine::study::StudyResults;
 use crate::physics::interrupt::Interrupt;
 use crate::physics::receptance::{Method, log_frequencies};
 use crate::physics::track::TrackModel;
+use crate::service::state::AppState;
 
 /// Frequencies of a job's receptance (the defaults of [`ReceptanceRequest`] apply).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -45,33 +43,6 @@ pub struct FrequencyQuery {
     pub to_hz: Option<f64>,
     /// Number of log-spaced frequencies.
     pub points: Option<usize>,
-}
-
-/// The typed report caches (each bounded, least recently used first out).
-pub struct Reports {
-    canonical: Cache<String, Arc<ReceptanceReport>>,
-    job_receptance: Cache<String, Arc<TrackReceptance>>,
-    initial: Cache<JobId, Arc<Vec<f64>>>,
-    decay: Cache<String, Arc<DecayReport>>,
-    /// Track facts (pinned–pinned, decay rate) of each study's points, by study.
-    pub study_facts: Cache<StudyId, Arc<Vec<crate::engine::study::TrackFacts>>>,
-    /// Results of each study, by study and progress.
-    pub study_results: Cache<ProgressKey, Arc<StudyResults>>,
-}
-
-impl Reports {
-    /// Caches of about `capacity` reports each.
-    pub fn new(capacity: usize) -> Self {
-        let n = capacity.max(1);
-        Self {
-            canonical: Cache::new(n),
-            job_receptance: Cache::new(n),
-            initial: Cache::new(n),
-            decay: Cache::new(n),
-            study_facts: Cache::new(n),
-            study_results: Cache::new(n),
-        }
-    }
 }
 
 /// Maps a receptance failure to the edge: a request field out of range is 422 naming it.

@@ -11,50 +11,21 @@
 
 use std::sync::Arc;
 
-use super::app::AppState;
+use super::caches::ProgressKey;
 use super::error::ApiError;
 use super::reports::stored_scenario;
-use super::store::{JobStatus, SpectraRow, StudyId, StudyRow, StudyRunRow, Wheel};
+use super::store::{JobStatus, SpectraRow, StudyRow, StudyRunRow, Wheel};
 use crate::engine::evolution::initial_levels_db;
 use crate::engine::study::{
     Expanded, IterationLevels, RunOutcome, StudyResults, aggregate, facts_of, parse_study,
 };
+use crate::service::state::AppState;
 
 /// The study's expansion again from its stored spec (deterministic: the same points).
 pub fn expanded(row: &StudyRow) -> Result<Expanded, ApiError> {
     parse_study(&row.spec_json)
         .and_then(|s| s.expand(usize::MAX))
         .map_err(|e| ApiError::Internal(format!("stored spec of study {}: {e}", row.id)))
-}
-
-/// What the results of a study depend on besides its spec: per run, its job's status and
-/// stored iterations (both only move forward), summed into a cache key.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub struct ProgressKey {
-    study: StudyId,
-    iterations_done: i64,
-    by_status: [usize; 5],
-}
-
-impl ProgressKey {
-    fn of(study: &StudyId, runs: &[StudyRunRow]) -> Self {
-        let mut by_status = [0; 5];
-        for r in runs {
-            let i = match r.job.status {
-                JobStatus::Queued => 0,
-                JobStatus::Running => 1,
-                JobStatus::Succeeded => 2,
-                JobStatus::Failed => 3,
-                JobStatus::Cancelled => 4,
-            };
-            by_status[i] += 1;
-        }
-        Self {
-            study: *study,
-            iterations_done: runs.iter().map(|r| r.job.iterations_done).sum(),
-            by_status,
-        }
-    }
 }
 
 /// The outcome of one run from its job and stored iterations (CPU: synthesises the run's

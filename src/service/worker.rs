@@ -17,11 +17,11 @@ use tokio::sync::Semaphore;
 use tokio_util::sync::CancellationToken;
 use tracing::Instrument;
 
-use super::AppState;
 use super::store::{AfterStore, Claimed, IterationRecord, Reaped, StoreError};
 use super::store::{force_layout, scenario_of};
 use crate::engine::evolution::{Engine, IterationResult, State};
 use crate::engine::spec::PROFILE_DX_M;
+use crate::service::state::AppState;
 
 /// Why a CPU task did not return a value.
 #[derive(Debug, thiserror::Error)]

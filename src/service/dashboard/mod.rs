@@ -14,10 +14,10 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 
-use super::AppState;
 use super::extract::{IdPath, JobIdPath, StudyIdPath};
 use crate::engine::spec::JobSpec;
 use crate::service::error::ApiError;
+use crate::service::state::AppState;
 
 const INDEX_HTML: &str = include_str!("assets/index.html");
 const JOB_HTML: &str = include_str!("assets/job.html");

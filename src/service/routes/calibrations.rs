@@ -20,9 +20,9 @@ use crate::engine::calibrate::{
 use crate::engine::spec::{JobSpec, MeasuredMode, MeasuredRoughness, parse_with_path};
 use crate::physics::bands::nominal_centres_m;
 use crate::physics::measured::ProcessingParams;
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, ApiQuery, JsonBody, PageQuery, listed};
+use crate::service::state::AppState;
 use crate::service::store::{
     CalibrationId, CalibrationRow, NewCalibration, RecordId, StoreError, rfc3339,
 };
@@ -255,19 +255,20 @@ async fn submit(
         field: format!("spec.{}", e.field),
         message: e.message,
     })?;
-    let scenario = super::roughness::resolve_stored(
-        &state,
-        scenario,
-        &mut super::roughness::Resolved::default(),
-    )
-    .await
-    .map_err(|e| match e {
-        ApiError::Validation { field, message } if field.starts_with("initial_roughness") => {
-            field_error("before", message)
-        }
-        ApiError::Validation { field, message } => field_error(&format!("spec.{field}"), message),
-        other => other,
-    })?;
+    let scenario =
+        super::resolve::resolve_stored(&state, scenario, &mut super::resolve::Resolved::default())
+            .await
+            .map_err(|e| match e {
+                ApiError::Validation { field, message }
+                    if field.starts_with("initial_roughness") =>
+                {
+                    field_error("before", message)
+                }
+                ApiError::Validation { field, message } => {
+                    field_error(&format!("spec.{field}"), message)
+                }
+                other => other,
+            })?;
     let wheel_passages = match (req.between.wheel_passages, req.between.days) {
         (Some(n), _) => n,
         (None, Some(d)) => match scenario.wheel_passages_per_day {
@@ -415,30 +416,5 @@ async fn chart(
     let (_, fit) = parts(&row)?;
     let svg = render_svg(&figure(&row.name, &fit), &nominal_centres_m(), 640, 420)
         .map_err(|e| ApiError::Internal(format!("chart of calibration {id}: {e}")))?;
-    Ok(super::svg(svg))
-}
-
-/// Fills in `wear_calibration.coefficient_kg_per_n_m` and `wear.coefficient` of `spec` from
-/// the stored calibration it names (if any). A calibration that is not stored is a 422
-/// naming `wear_calibration.id`.
-pub async fn resolve_calibration(state: &AppState, spec: &mut JobSpec) -> Result<(), ApiError> {
-    let Some(c) = spec.wear_calibration.as_mut() else {
-        return Ok(());
-    };
-    let raw = c.id.clone();
-    let missing = || {
-        field_error(
-            "wear_calibration.id",
-            format!("no stored calibration {raw:?}"),
-        )
-    };
-    let id: CalibrationId = raw.parse().map_err(|_| missing())?;
-    let row = match state.store.calibration(&id).await {
-        Ok(r) => r,
-        Err(StoreError::NotFound(_)) => return Err(missing()),
-        Err(e) => return Err(e.into()),
-    };
-    c.coefficient_kg_per_n_m = Some(row.coefficient);
-    spec.wear.coefficient = row.coefficient;
-    Ok(())
+    Ok(super::svg::svg(svg))
 }

@@ -18,10 +18,10 @@ use crate::chart::study::{StudyChartError, heatmap_svg, metric_figure};
 use crate::engine::decay::DecayOptions;
 use crate::physics::bands::nominal_centres_m;
 use crate::physics::receptance::RailDamping;
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, IdPath, JobIdPath, StudyIdPath};
 use crate::service::reports::{FrequencyQuery, initial_levels, job_decay, job_receptance};
+use crate::service::state::AppState;
 use crate::service::store::{JobId, SpectraRow, Wheel};
 use crate::service::study_results::study_results;
 

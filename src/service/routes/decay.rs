@@ -13,10 +13,10 @@ use crate::engine::decay::{DecayOptions, DecayRequest};
 use crate::physics::damper::DamperDesign;
 use crate::physics::receptance::RailDamping;
 use crate::physics::track::Pads;
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
 use crate::service::reports::{canonical_decay, job_decay};
+use crate::service::state::AppState;
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {

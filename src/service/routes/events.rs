@@ -16,10 +16,10 @@ use futures_util::stream::{self, Stream};
 use tokio::sync::broadcast;
 
 use super::jobs::JobView;
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::events::{Woken, wait_for_change};
 use crate::service::extract::{IdPath, JobIdPath};
+use crate::service::state::AppState;
 use crate::service::store::JobId;
 
 /// Routes of this resource.

@@ -10,8 +10,8 @@ use axum::routing::get;
 use axum::{Json, Router};
 use serde_json::json;
 
-use crate::service::AppState;
 use crate::service::error::ApiError;
+use crate::service::state::AppState;
 
 /// The OpenAPI 3.1 document of this service.
 pub const OPENAPI_YAML: &str = include_str!("../../../api/openapi.yaml");

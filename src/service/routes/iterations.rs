@@ -9,9 +9,9 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::{Deserialize, Serialize};
 
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, ApiQuery, IdPath, JobIdPath, Page};
+use crate::service::state::AppState;
 use crate::service::store::{IterationSummary, JobId};
 
 /// Routes of this resource.

@@ -14,10 +14,10 @@ use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
 use crate::engine::spec::{Scenario, parse_spec};
-use crate::service::AppState;
 use crate::service::config::ServeArgs;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiQuery, IdPath, IdempotencyKey, JobIdPath, JsonBody, Page};
+use crate::service::state::AppState;
 use crate::service::store::{
     Cancelled, Inserted, JobId, JobRow, JobStatus, NewJob, StudyId, rfc3339,
 };
@@ -223,12 +223,9 @@ async fn submit(
     JsonBody(body): JsonBody,
 ) -> Result<Response, ApiError> {
     let scenario = parse_job_body(&body)?;
-    let scenario = super::roughness::resolve_stored(
-        &state,
-        scenario,
-        &mut super::roughness::Resolved::default(),
-    )
-    .await?;
+    let scenario =
+        super::resolve::resolve_stored(&state, scenario, &mut super::resolve::Resolved::default())
+            .await?;
     check_service_caps(&scenario, &state.config).await?;
     let new = NewJob::of_scenario(
         &scenario,

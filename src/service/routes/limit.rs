@@ -11,9 +11,9 @@ use axum::routing::get;
 use serde::Serialize;
 
 use crate::engine::limit::{IterationLevels, LimitCrossing, crossing};
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{IdPath, JobIdPath};
+use crate::service::state::AppState;
 use crate::service::store::JobId;
 
 /// Routes of this resource (they compute: behind the per-client rate limit).

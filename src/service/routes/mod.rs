@@ -4,7 +4,7 @@
 use axum::Router;
 use axum::middleware::from_fn_with_state;
 
-use super::AppState;
+use crate::service::state::AppState;
 
 pub mod calibrations;
 pub mod charts;
@@ -16,22 +16,11 @@ pub mod jobs;
 pub mod limit;
 pub mod receptance;
 pub mod reference;
+pub mod resolve;
 pub mod roughness;
 pub mod spectra;
 pub mod studies;
-
-/// An SVG chart as the answer (`image/svg+xml`).
-pub fn svg(body: String) -> axum::response::Response {
-    use axum::response::IntoResponse;
-    (
-        [(
-            axum::http::header::CONTENT_TYPE,
-            axum::http::HeaderValue::from_static("image/svg+xml"),
-        )],
-        body,
-    )
-        .into_response()
-}
+pub mod svg;
 
 /// Every API route (without the service-wide middleware). The costly ones — those that
 /// compute on request: receptance, decay, charts, study results, calibrations, a job's
@@ -48,7 +37,7 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(charts::routes())
         .route_layer(from_fn_with_state(
             state.clone(),
-            crate::service::ratelimit::limit_costly,
+            crate::service::middleware::limit_costly,
         ));
     Router::new()
         .merge(jobs::routes())

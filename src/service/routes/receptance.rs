@@ -13,10 +13,10 @@ use crate::engine::receptance::ReceptanceRequest;
 use crate::physics::damper::DamperDesign;
 use crate::physics::receptance::Method;
 use crate::physics::track::Pads;
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
 use crate::service::reports::{FrequencyQuery, canonical_receptance, job_receptance};
+use crate::service::state::AppState;
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {

@@ -6,7 +6,7 @@ use axum::{Json, response::IntoResponse};
 use serde::Serialize;
 
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
-use crate::service::AppState;
+use crate::service::state::AppState;
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {

@@ -6,8 +6,6 @@
 //! report as JSON, or `?format=csv` the spectrum), `GET /v1/roughness/{id}/chart.svg` (the
 //! spectrum against the ISO 3095 limit), `GET /v1/roughness` (list), `DELETE`.
 
-use std::collections::HashMap;
-
 use axum::Router;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
@@ -20,15 +18,14 @@ use serde_json::value::RawValue;
 
 use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis, render_svg};
 use crate::engine::record::{
-    AnalyseError, MAX_RECORD_BYTES, RoughnessReport, analyse, job_data, spectrum_csv,
+    AnalyseError, MAX_RECORD_BYTES, RoughnessReport, analyse, spectrum_csv,
 };
-use crate::engine::spec::{JobSpec, MeasuredData, MeasuredMode, Scenario};
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::measured::ProcessingParams;
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, ApiQuery, PageQuery, listed};
-use crate::service::store::{NewRoughness, RecordId, RoughnessRow, StoreError, rfc3339};
+use crate::service::state::AppState;
+use crate::service::store::{NewRoughness, RecordId, RoughnessRow, rfc3339};
 
 /// Body limit of `POST /v1/roughness`, bytes: twice the record limit, so that a record a
 /// little over 8 MiB is answered 422 naming the line where the limit is crossed, and only a
@@ -333,7 +330,7 @@ async fn chart(
     let fig = record_figure(&row.name, &rep.spectrum.level_db);
     let svg = render_svg(&fig, &nominal_centres_m(), 640, 420)
         .map_err(|e| ApiError::Internal(format!("chart of record {id}: {e}")))?;
-    Ok(super::svg(svg))
+    Ok(super::svg::svg(svg))
 }
 
 async fn remove(
@@ -343,99 +340,4 @@ async fn remove(
     let id = record_id(&id)?;
     state.store.delete_roughness(&id).await?;
     Ok(StatusCode::NO_CONTENT.into_response())
-}
-
-/// What a submission has resolved so far, so a study resolves each stored record and
-/// calibration once: record data by (record id, mode, window samples).
-#[derive(Default)]
-pub struct Resolved {
-    records: HashMap<(String, MeasuredMode, usize), MeasuredData>,
-}
-
-/// Resolves everything stored that `scenario` names — its measured record
-/// ([`resolve_measured`]) and its wear calibration
-/// ([`super::calibrations::resolve_calibration`]) — and validates the result.
-pub async fn resolve_stored(
-    state: &AppState,
-    scenario: Scenario,
-    cache: &mut Resolved,
-) -> Result<Scenario, ApiError> {
-    let mut spec = scenario.spec;
-    super::calibrations::resolve_calibration(state, &mut spec).await?;
-    resolve_measured(state, spec, cache).await
-}
-
-fn unresolvable(message: String) -> ApiError {
-    ApiError::Validation {
-        field: "initial_roughness.measured.record".into(),
-        message,
-    }
-}
-
-/// Fills in `initial_roughness.measured.data` of `spec` from the stored record it names (if
-/// any) and validates the result: the record's raw file is processed again with its stored
-/// parameters (the chain is deterministic, so this is the stored spectrum), its 20 band
-/// levels are taken, and in mode `profile` its processed profile is resampled (linear
-/// interpolation) every 0.5 mm from its start over as many samples as the result window
-/// holds. A record that is not stored, does not estimate every band, or (mode `profile`) is
-/// shorter than the window is a 422 naming `initial_roughness.measured.record`.
-async fn resolve_measured(
-    state: &AppState,
-    mut spec: JobSpec,
-    cache: &mut Resolved,
-) -> Result<Scenario, ApiError> {
-    let Some(m) = spec.initial_roughness.measured.as_mut() else {
-        return scenario_again(spec);
-    };
-    let need = spec_window_samples(&spec.window);
-    let key = (m.record.clone(), m.mode, need);
-    if let Some(d) = cache.records.get(&key) {
-        m.data = Some(d.clone());
-        return scenario_again(spec);
-    }
-    let id: RecordId = m
-        .record
-        .parse()
-        .map_err(|_| unresolvable(format!("{:?} is not the id of a stored record", m.record)))?;
-    let row = match state.store.roughness(&id).await {
-        Ok(r) => r,
-        Err(StoreError::NotFound(_)) => {
-            return Err(unresolvable(format!("no stored roughness record {id}")));
-        }
-        Err(e) => return Err(e.into()),
-    };
-    let raw = state.store.roughness_raw(&id).await?;
-    let params: ProcessingParams = serde_json::from_str(&row.params_json)
-        .map_err(|e| ApiError::Internal(format!("stored parameters of record {id}: {e}")))?;
-    let mode = m.mode;
-    let record = m.record.clone();
-    let data = state
-        .admission
-        .run(move |_| {
-            let (_, processed, _) = analyse(&raw, &params).map_err(|e| {
-                ApiError::Internal(format!("stored record {id} no longer processes: {e}"))
-            })?;
-            job_data(&record, &processed, &params, mode, need)
-                .map_err(|e| unresolvable(format!("record {id}: {e}")))
-        })
-        .await??;
-    cache.records.insert(key, data.clone());
-    m.data = Some(data);
-    scenario_again(spec)
-}
-
-/// Samples of the result window every 0.5 mm.
-fn spec_window_samples(w: &crate::engine::spec::WindowSpec) -> usize {
-    crate::engine::spec::JobSpec {
-        window: *w,
-        ..Default::default()
-    }
-    .window_samples()
-}
-
-fn scenario_again(spec: JobSpec) -> Result<Scenario, ApiError> {
-    spec.validate().map_err(|e| ApiError::Validation {
-        field: e.field,
-        message: e.message,
-    })
 }

@@ -9,9 +9,9 @@ use axum::routing::get;
 use serde::{Deserialize, Serialize};
 
 use crate::physics::bands::{BAND_COUNT, nominal_centres_m};
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
+use crate::service::state::AppState;
 use crate::service::store::{JobId, SpectraRow, Wheel};
 
 /// Routes of this resource.

@@ -21,12 +21,12 @@ use tokio::sync::broadcast;
 use super::jobs::check_service_caps;
 use crate::engine::context::TrackKey;
 use crate::engine::study::{Expanded, parse_study};
-use crate::service::AppState;
 use crate::service::error::ApiError;
 use crate::service::events::{Woken, wait_for_change};
 use crate::service::extract::{
     ApiQuery, IdPath, IdempotencyKey, JsonBody, Listed, PageQuery, StudyIdPath,
 };
+use crate::service::state::AppState;
 use crate::service::store::{
     JobId, JobStatus, NewJob, NewStudy, NewStudyRun, StudyId, StudyInserted, StudyRow, StudyRunRow,
     rfc3339,
@@ -216,10 +216,10 @@ async fn submit(
     let mut study = parse_body(&body, state.config.api.max_study_runs as usize)?;
     // Measured records and calibrations named by the base spec or an axis: each run gets
     // its record's data and its calibration's K.
-    let mut resolved = super::roughness::Resolved::default();
+    let mut resolved = super::resolve::Resolved::default();
     for run in &mut study.runs {
         let s = run.scenario.clone();
-        run.scenario = super::roughness::resolve_stored(&state, s, &mut resolved)
+        run.scenario = super::resolve::resolve_stored(&state, s, &mut resolved)
             .await
             .map_err(|e| at_point(run.point, e))?;
     }

@@ -531,11 +531,7 @@ pub enum Store {
     Postgres(PgStore),
 }
 
-/// Whether `url` names a PostgreSQL server (`postgres://` or `postgresql://`); anything else
-/// is an SQLite URL or file path.
-pub fn is_postgres_url(url: &str) -> bool {
-    url.starts_with("postgres://") || url.starts_with("postgresql://")
-}
+pub use crate::service::config::is_postgres_url;
 
 impl Store {
     /// Opens the store `cfg.db` names (creating an SQLite file if needed) and applies that
