@@ -1137,6 +1137,55 @@ mod tests {
     }
 
     #[test]
+    fn track_errors_name_the_job_spec_field_whether_the_spec_or_the_model_checks_them() {
+        let cases = [
+            // TRACK_LIMITS (the job API's own ranges).
+            (
+                r#"{"track": {"rail": {"poisson": 0.495}}}"#,
+                "track.rail.poisson",
+            ),
+            (r#"{"track": {"bays": 19}}"#, "track.bays"),
+            (
+                r#"{"track": {"elements_per_bay": 3}}"#,
+                "track.elements_per_bay",
+            ),
+            (
+                r#"{"track": {"sleeper_spacing_m": 3}}"#,
+                "track.sleeper_spacing_m",
+            ),
+            (
+                r#"{"track": {"maxwell_formulation": {"kind": "internal_mass", "mass_per_bay_kg": 20}}}"#,
+                "track.maxwell_formulation.mass_per_bay_kg",
+            ),
+            // The model's invariants (TrackParams::validate), mapped to the spec's fields.
+            (
+                r#"{"track": {"rail": {"area_m2": -1}}}"#,
+                "track.rail.area_m2",
+            ),
+            (r#"{"track": {"tuning_hz": 50}}"#, "track.tuning_hz"),
+            (
+                r#"{"track": {"elastomer": {"static_stiffness_n_per_m": 4e8, "maxwell": [{"stiffness_n_per_m": 1e8, "damping_n_s_per_m": 1e4}, {"stiffness_n_per_m": 0, "damping_n_s_per_m": 1e4}]}}}"#,
+                "track.elastomer.maxwell[1].stiffness_n_per_m",
+            ),
+            (
+                r#"{"track": {"continuous_beam": {"mass_per_length_kg_m": 0, "bending_stiffness_n_m2": 1, "shear_stiffness_n": 1, "radius_of_gyration_m": 0}}}"#,
+                "track.continuous_beam.mass_per_length_kg_m",
+            ),
+            (
+                r#"{"track": {"pad": {"stiffness_n_per_m": 0, "damping_n_s_per_m": 1}}}"#,
+                "track.pad.stiffness_n_per_m",
+            ),
+        ];
+        for (json, field) in cases {
+            let e = parse_spec(json)
+                .and_then(|s| s.validate().map(|_| ()))
+                .expect_err(json);
+            assert_eq!(e.field, field, "{json}: {e}");
+            assert!(e.message.contains("got"), "{json}: {e}");
+        }
+    }
+
+    #[test]
     fn every_rule_names_its_field() {
         assert_eq!(field_of(r#"{"iterations": 0}"#), "iterations");
         assert_eq!(field_of(r#"{"iterations": 10001}"#), "iterations");

@@ -2,9 +2,9 @@
 //! ordinary jobs (one per point and seed), then aggregated into one row per point with the mean
 //! and spread over its seeds of the metrics a damper designer compares (docs/studies.md).
 //!
-//! Everything here is pure: the service and `railwear study` expand the same spec into the
-//! same points and aggregate the same per-run outcomes with [`aggregate`], so both give the
-//! same numbers bit for bit.
+//! Expansion, metrics and aggregation are pure (only [`local`] runs jobs): the service and
+//! `railwear study` expand the same spec into the same points and aggregate the same per-run
+//! outcomes with [`aggregate()`], so both give the same numbers bit for bit.
 //!
 //! - An axis is a path into the job spec's JSON (`track.tuning_hz`, `track.pads`,
 //!   `traffic[0].share`, `passes_per_iteration`, …) with `values` or a `range`.
