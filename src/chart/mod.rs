@@ -183,7 +183,19 @@ fn label_x(axis: XAxis, nominal: &[f64], v: f64) -> String {
             let mag = 10f64.powf(f.log10().floor());
             format!("{}", (f / mag).round() * mag)
         }
-        XAxis::Linear => format!("{v:.3}"),
+        XAxis::Linear => linear_tick(v),
+    }
+}
+
+/// A tick of a linear axis: at most three decimals, without trailing zeros (`600`, `0.25`,
+/// `12.5`), never `-0`.
+fn linear_tick(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
     }
 }
 
@@ -343,6 +355,15 @@ pub fn render_svg(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn linear_ticks_carry_no_trailing_zeros() {
+        assert_eq!(linear_tick(600.0), "600");
+        assert_eq!(linear_tick(0.25), "0.25");
+        assert_eq!(linear_tick(12.5), "12.5");
+        assert_eq!(linear_tick(-0.0001), "0");
+        assert_eq!(linear_tick(1.0 / 3.0), "0.333");
+    }
 
     fn panel(series: Vec<Series>) -> Panel {
         Panel {

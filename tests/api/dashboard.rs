@@ -543,8 +543,11 @@ fn dashboard_with_a_token_in_a_real_browser() {
         "document.body.dataset.jobsLoaded === '0' && document.getElementById('auth-error').hidden",
         "the list with the token",
     );
-    // Requests of the 2 s list refresh that were in flight before the token was set.
-    page.take_expected(|t| t.contains("401") && t.contains("/v1/jobs?limit"));
+    // Requests of the 2 s list refresh (jobs and studies) that were in flight before the
+    // token was set.
+    page.take_expected(|t| {
+        t.contains("401") && (t.contains("/v1/jobs?limit") || t.contains("/v1/studies?limit"))
+    });
     submit_regional_job(tab, "with a token", 2);
     wait_true(
         tab,
