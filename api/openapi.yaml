@@ -88,7 +88,6 @@ paths:
         content:
           application/json:
             schema: { $ref: '#/components/schemas/JobSpec' }
-            example: { name: "one regional step", iterations: 1, passes_per_iteration: 1000, traffic: [ { train: regional, share: 1 } ] }
       responses:
         '200':
           description: The job created earlier with this Idempotency-Key and body.
@@ -381,7 +380,6 @@ paths:
         content:
           application/json:
             schema: { $ref: '#/components/schemas/StudySpec' }
-            example: { name: "pads, one seed", base: { iterations: 1, passes_per_iteration: 1000, traffic: [ { train: regional, share: 1 } ] }, axes: [ { path: track.pads, values: [soft, stiff] } ], seeds: 1 }
       responses:
         '200':
           description: The study created earlier with this Idempotency-Key and body.
