@@ -14,7 +14,8 @@
 # costly requests back to back from one address; with the token it is not subject to the
 # per-client rate limit (which would answer most of its requests 429, a documented answer
 # but one that tests nothing), while every other protection (cost bounds, the on-demand pool
-# and its 503s) applies as to anyone. The client waits at most 10 s for any response.
+# and its 503s) applies as to anyone. The client waits at most 35 s for any response (the
+# service answers every request within its 30 s request timeout, with a 408 at worst).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -69,13 +70,83 @@ for _ in $(seq 1 100); do
 done
 [ -n "$ready" ] || { cat "$work/serve.log" >&2; echo "schemathesis.sh: $url/readyz never answered" >&2; exit 1; }
 
+# Fixtures. A roughness record is a measured profile with a constant step: no generator makes
+# one from the body's `type: string`, so every generated upload is (rightly) a 422 naming its
+# line, and a calibration needs two records. The records and calibrations schemathesis works
+# on are therefore uploaded here, through the API: the committed synthetic site before and
+# after 30 days, a calibration between them, and separate ones for the DELETE operations to
+# remove. Schemathesis draws the ids from these dictionaries (most of the time; otherwise it
+# generates an id, which must be a 404).
+fixture() {  # fixture METHOD PATH FILE|JSON CONTENT-TYPE → prints the created id
+    python3 -c '
+import json, sys, urllib.request
+url, token, method, path, body, ctype = sys.argv[1:7]
+data = open(body, "rb").read() if ctype != "application/json" else body.encode()
+req = urllib.request.Request(url + path, data=data, method=method, headers={
+    "Authorization": "Bearer " + token, "Content-Type": ctype})
+print(json.load(urllib.request.urlopen(req, timeout=300))["id"])
+' "$url" "$TOKEN" "$@"
+}
+before=$(fixture POST /v1/roughness examples/roughness/synthetic-site.csv text/csv)
+after=$(fixture POST /v1/roughness examples/roughness/synthetic-site-after.csv text/csv)
+doomed_records=$(for _ in 1 2 3; do fixture POST /v1/roughness examples/roughness/synthetic-site.csv text/csv; done)
+calibration_body="{\"before\": \"$before\", \"after\": \"$after\", \"between\": {\"wheel_passages\": 140400}, \"seeds\": [1]}"
+calibration=$(fixture POST /v1/calibrations "$calibration_body" application/json)
+doomed_calibration=$(fixture POST /v1/calibrations "$calibration_body" application/json)
+quoted() { printf '"%s", ' "$@" | sed 's/, $//'; }
+
 # No crash cache and no example database: every run starts from the seed alone, and nothing
-# is written into the repository.
-printf '[cache]\nenabled = false\n' >"$work/schemathesis.toml"
+# is written into the repository. A "missing test data" or "schema validation mismatch"
+# warning fails the run, except one: the generated uploads of `submitRoughness` (see the
+# fixtures above), which are negative data whatever the body's schema can say.
+cat >"$work/schemathesis.toml" <<TOML
+[cache]
+enabled = false
+
+[warnings]
+fail-on = ["missing_test_data", "validation_mismatch"]
+
+[dictionaries.records]
+values = [$(quoted "$before" "$after")]
+[dictionaries.before]
+values = ["$before"]
+[dictionaries.after]
+values = ["$after"]
+[dictionaries.doomed_records]
+values = [$(quoted $doomed_records)]
+[dictionaries.calibrations]
+values = ["$calibration"]
+[dictionaries.doomed_calibrations]
+values = ["$doomed_calibration"]
+
+[[operations]]
+include-operation-id = ["getRoughness", "getRoughnessChart"]
+parameters = { "path.id" = { dictionary = "records", probability = 0.9 } }
+
+[[operations]]
+include-operation-id = "deleteRoughness"
+parameters = { "path.id" = { dictionary = "doomed_records", probability = 0.9 } }
+
+[[operations]]
+include-operation-id = ["getCalibration", "getCalibrationChart"]
+parameters = { "path.id" = { dictionary = "calibrations", probability = 0.9 } }
+
+[[operations]]
+include-operation-id = "deleteCalibration"
+parameters = { "path.id" = { dictionary = "doomed_calibrations", probability = 0.9 } }
+
+[[operations]]
+include-operation-id = "submitCalibration"
+parameters = { "body.before" = { dictionary = "before", probability = 0.9 }, "body.after" = { dictionary = "after", probability = 0.9 } }
+
+[[operations]]
+include-operation-id = "submitRoughness"
+warnings = { display = ["missing_auth", "missing_test_data"], fail-on = ["missing_test_data"] }
+TOML
 status=0
 "$VENV/bin/st" --config-file "$work/schemathesis.toml" run api/openapi.yaml --url "$url" \
     --checks "$CHECKS" --max-examples "$EXAMPLES" --seed "$SEED" --generation-database none \
-    --request-timeout 10 --no-color --header "Authorization: Bearer $TOKEN" \
+    --request-timeout 35 --no-color --header "Authorization: Bearer $TOKEN" \
     --report json --report-json-path "$work/report.json" || status=$?
 
 # Summary from the run report: passed = generated test cases without a failure or error;

@@ -1482,8 +1482,13 @@ components:
             type: object
             additionalProperties: false
             required: [path]
+            description: Exactly one of `values` and `range`; a range only on a numeric field.
+            oneOf:
+              - { required: [values] }
+              - required: [range]
+                properties: { path: { $ref: '#/components/schemas/NumericStudyPath' } }
             properties:
-              path: { type: string, description: 'A job-spec field, e.g. `track.tuning_hz` or `traffic[0].share`.' }
+              path: { $ref: '#/components/schemas/StudyPath' }
               values: { type: array, minItems: 1, items: {} }
               range:
                 type: object
@@ -1508,7 +1513,181 @@ components:
             - type: object
               additionalProperties: false
               required: [set]
-              properties: { set: { type: object } }
+              properties:
+                set:
+                  type: object
+                  description: Fields of the base spec to override for the baseline, by path.
+                  propertyNames: { $ref: '#/components/schemas/StudyPath' }
+    StudyPath:
+      type: string
+      description: |
+        A field of the job spec by its JSON path (`track.tuning_hz`, `traffic[0].share`): the
+        fields of the default spec and of its optional parts (a measured record, trains per
+        day, a wear calibration). `initial_roughness.seed` is varied by `seeds`, not by an axis.
+      enum:
+        - 'contact'
+        - 'contact_stiffness_n_per_m'
+        - 'initial_roughness'
+        - 'initial_roughness.levels_db'
+        - 'initial_roughness.measured'
+        - 'initial_roughness.measured.mode'
+        - 'initial_roughness.measured.record'
+        - 'initial_roughness.spectrum'
+        - 'iterations'
+        - 'keep_profiles'
+        - 'modal'
+        - 'modal.cutoff_hz'
+        - 'modal.reduction_cutoff_hz'
+        - 'modal.residual_correction'
+        - 'name'
+        - 'passes_per_iteration'
+        - 'step_m'
+        - 'track'
+        - 'track.ballast'
+        - 'track.ballast.damping_n_s_per_m'
+        - 'track.ballast.stiffness_n_per_m'
+        - 'track.bays'
+        - 'track.continuous_beam'
+        - 'track.continuous_beam.bending_stiffness_n_m2'
+        - 'track.continuous_beam.mass_per_length_kg_m'
+        - 'track.continuous_beam.radius_of_gyration_m'
+        - 'track.continuous_beam.shear_stiffness_n'
+        - 'track.damper'
+        - 'track.discrete_beam'
+        - 'track.discrete_beam.bending_stiffness_n_m2'
+        - 'track.discrete_beam.mass_per_length_kg_m'
+        - 'track.discrete_beam.radius_of_gyration_m'
+        - 'track.discrete_beam.shear_stiffness_n'
+        - 'track.elastomer'
+        - 'track.elastomer.maxwell'
+        - 'track.elastomer.maxwell[0]'
+        - 'track.elastomer.maxwell[0].damping_n_s_per_m'
+        - 'track.elastomer.maxwell[0].stiffness_n_per_m'
+        - 'track.elastomer.maxwell[1]'
+        - 'track.elastomer.maxwell[1].damping_n_s_per_m'
+        - 'track.elastomer.maxwell[1].stiffness_n_per_m'
+        - 'track.elastomer.static_stiffness_n_per_m'
+        - 'track.elements_per_bay'
+        - 'track.lumped_mass_kg'
+        - 'track.maxwell_formulation'
+        - 'track.maxwell_formulation.kind'
+        - 'track.pad'
+        - 'track.pads'
+        - 'track.rail'
+        - 'track.rail.area_m2'
+        - 'track.rail.density_kg_m3'
+        - 'track.rail.loss_factor'
+        - 'track.rail.loss_reference_hz'
+        - 'track.rail.poisson'
+        - 'track.rail.second_moment_m4'
+        - 'track.rail.shear_coefficient'
+        - 'track.rail.youngs_modulus_pa'
+        - 'track.sleeper_mass_kg'
+        - 'track.sleeper_spacing_m'
+        - 'track.tuning_hz'
+        - 'track.two_frequency'
+        - 'track.two_frequency.masses_kg'
+        - 'track.two_frequency.masses_kg[0]'
+        - 'track.two_frequency.masses_kg[1]'
+        - 'track.two_frequency.position_m'
+        - 'track.two_frequency.tunings_hz'
+        - 'track.two_frequency.tunings_hz[0]'
+        - 'track.two_frequency.tunings_hz[1]'
+        - 'traffic'
+        - 'traffic[0]'
+        - 'traffic[0].axles_per_train'
+        - 'traffic[0].share'
+        - 'traffic[0].train'
+        - 'traffic[0].trains_per_day'
+        - 'traffic[1]'
+        - 'traffic[1].axles_per_train'
+        - 'traffic[1].share'
+        - 'traffic[1].train'
+        - 'traffic[1].trains_per_day'
+        - 'traffic[2]'
+        - 'traffic[2].axles_per_train'
+        - 'traffic[2].share'
+        - 'traffic[2].train'
+        - 'traffic[2].trains_per_day'
+        - 'wear'
+        - 'wear.coefficient'
+        - 'wear.contact_width_m'
+        - 'wear.creepage'
+        - 'wear.friction'
+        - 'wear.poisson'
+        - 'wear.quadrature_step_m'
+        - 'wear.rail_density_kg_m3'
+        - 'wear.youngs_modulus_pa'
+        - 'wear_calibration'
+        - 'wear_calibration.id'
+        - 'window'
+        - 'window.end_m'
+        - 'window.start_m'
+        - 'window.taper_m'
+    NumericStudyPath:
+      type: string
+      description: The numeric fields of the job spec, which an axis may vary over a `range`.
+      enum:
+        - 'contact_stiffness_n_per_m'
+        - 'iterations'
+        - 'modal.cutoff_hz'
+        - 'modal.reduction_cutoff_hz'
+        - 'passes_per_iteration'
+        - 'step_m'
+        - 'track.ballast.damping_n_s_per_m'
+        - 'track.ballast.stiffness_n_per_m'
+        - 'track.bays'
+        - 'track.continuous_beam.bending_stiffness_n_m2'
+        - 'track.continuous_beam.mass_per_length_kg_m'
+        - 'track.continuous_beam.radius_of_gyration_m'
+        - 'track.continuous_beam.shear_stiffness_n'
+        - 'track.discrete_beam.bending_stiffness_n_m2'
+        - 'track.discrete_beam.mass_per_length_kg_m'
+        - 'track.discrete_beam.radius_of_gyration_m'
+        - 'track.discrete_beam.shear_stiffness_n'
+        - 'track.elastomer.maxwell[0].damping_n_s_per_m'
+        - 'track.elastomer.maxwell[0].stiffness_n_per_m'
+        - 'track.elastomer.maxwell[1].damping_n_s_per_m'
+        - 'track.elastomer.maxwell[1].stiffness_n_per_m'
+        - 'track.elastomer.static_stiffness_n_per_m'
+        - 'track.elements_per_bay'
+        - 'track.lumped_mass_kg'
+        - 'track.rail.area_m2'
+        - 'track.rail.density_kg_m3'
+        - 'track.rail.loss_factor'
+        - 'track.rail.loss_reference_hz'
+        - 'track.rail.poisson'
+        - 'track.rail.second_moment_m4'
+        - 'track.rail.shear_coefficient'
+        - 'track.rail.youngs_modulus_pa'
+        - 'track.sleeper_mass_kg'
+        - 'track.sleeper_spacing_m'
+        - 'track.tuning_hz'
+        - 'track.two_frequency.masses_kg[0]'
+        - 'track.two_frequency.masses_kg[1]'
+        - 'track.two_frequency.position_m'
+        - 'track.two_frequency.tunings_hz[0]'
+        - 'track.two_frequency.tunings_hz[1]'
+        - 'traffic[0].axles_per_train'
+        - 'traffic[0].share'
+        - 'traffic[0].trains_per_day'
+        - 'traffic[1].axles_per_train'
+        - 'traffic[1].share'
+        - 'traffic[1].trains_per_day'
+        - 'traffic[2].axles_per_train'
+        - 'traffic[2].share'
+        - 'traffic[2].trains_per_day'
+        - 'wear.coefficient'
+        - 'wear.contact_width_m'
+        - 'wear.creepage'
+        - 'wear.friction'
+        - 'wear.poisson'
+        - 'wear.quadrature_step_m'
+        - 'wear.rail_density_kg_m3'
+        - 'wear.youngs_modulus_pa'
+        - 'window.end_m'
+        - 'window.start_m'
+        - 'window.taper_m'
     StudyProgress:
       type: object
       required: [runs, jobs, by_status, iterations_done, iterations, fraction]
@@ -1707,7 +1886,19 @@ components:
             type: object
             required: [train]
             properties:
-              train: { oneOf: [ { type: string, enum: [freight, regional, ice] }, { type: object } ] }
+              train:
+                description: One of the paper's trains by name, or a custom one (its Table-1 fields).
+                oneOf:
+                  - { type: string, enum: [freight, regional, ice] }
+                  - type: object
+                    additionalProperties: false
+                    required: [speed_m_s, unsprung_mass_kg, static_load_n, wheel_spacing_m]
+                    properties:
+                      speed_m_s: { type: number, minimum: 1, maximum: 150, description: 'Speed, m/s.' }
+                      unsprung_mass_kg: { type: number, minimum: 10, maximum: 10000, description: 'Unsprung mass per wheel, kg.' }
+                      static_load_n: { type: number, minimum: 1000, maximum: 500000, description: 'Static wheel load, N.' }
+                      wheel_spacing_m: { type: number, minimum: 0.5, maximum: 5, description: 'Distance between the two wheels on the rail, m.' }
+                      wheel_radius_m: { type: number, minimum: 0.2, maximum: 1, default: 0.46, description: 'Wheel rolling radius, m.' }
               share:
                 type: number
                 minimum: 0
@@ -1741,8 +1932,8 @@ components:
         contact_stiffness_n_per_m: { type: number, minimum: 10000000, maximum: 100000000000 }
         wear: { type: object }
         wear_calibration:
-          type: object
-          description: A stored calibration (`/v1/calibrations/{id}`) whose fitted K the job uses; the service sets `wear.coefficient` and `coefficient_kg_per_n_m` at submission. An unknown id is a 422 naming `wear_calibration.id`.
+          type: [object, 'null']
+          description: A stored calibration (`/v1/calibrations/{id}`) whose fitted K the job uses (null or absent, none); the service sets `wear.coefficient` and `coefficient_kg_per_n_m` at submission. An unknown id is a 422 naming `wear_calibration.id`.
           additionalProperties: false
           required: [id]
           properties:
@@ -1968,6 +2159,9 @@ components:
           type: object
           additionalProperties: false
           description: Exactly one of the two.
+          oneOf:
+            - { required: [wheel_passages] }
+            - { required: [days] }
           properties:
             wheel_passages: { type: number, minimum: 1, maximum: 1000000000 }
             days: { type: number, exclusiveMinimum: 0, maximum: 36500, description: 'Days between the records; the spec''s traffic must give trains_per_day.' }

@@ -62,7 +62,9 @@ pub struct TrackSpec {
     pub ballast: SpringDamper,
     /// Per-bay damper elastomer (k_d and two Maxwell elements).
     pub elastomer: Elastomer,
-    /// Tuning frequency, Hz: elastomer constants × (f/1050 Hz)² (null: canonical).
+    /// Tuning frequency, Hz: the elastomer constants scaled by the factor that makes the
+    /// absorber mass resonate at it on a rigid rail (null: canonical constants, ≈ 1029 Hz for
+    /// 18 kg).
     pub tuning_hz: Option<f64>,
     /// Lumped damper mass per bay, kg.
     pub lumped_mass_kg: f64,

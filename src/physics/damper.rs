@@ -198,10 +198,11 @@ pub const MAX_ABSORBER_MASS_KG: f64 = 100.0;
 ///
 /// **Tuning rule.** s_i is chosen so that mass i on its elastomer, on a rigid rail, resonates at
 /// f_i: s_i · Re k*(2π f_i) = m_i (2π f_i)², with k* the elastomer's complex stiffness (paper
-/// Eq. 1–2). Because Re k* grows with frequency (1.14 k_d at 100 Hz, 2.02 k_d at 3 kHz) this is
-/// exact where a plain (f/1050 Hz)² scaling (the rule of [`DamperParams::tuning_hz`]) is not;
-/// for the canonical 18 kg the exact rule gives s = 1.04 at 1050 Hz (the canonical elastomer
-/// itself tunes 18 kg to 1029 Hz, the "≈ 1030–1050 Hz" of docs/model.md §2).
+/// Eq. 1–2), the same rule as [`DamperParams::tuning_hz`] for the single-frequency designs.
+/// Because Re k* grows with frequency (1.14 k_d at 100 Hz, 2.02 k_d at 3 kHz) this is exact
+/// where a plain (f/f_0)² scaling would land a few per cent off; for the canonical 18 kg it
+/// gives s = 1.04 at 1050 Hz (the canonical elastomer itself tunes 18 kg to 1029 Hz, the
+/// "≈ 1030–1050 Hz" of docs/model.md §2).
 ///
 /// **Defaults (choice).** 2 × 9 kg, so that the total mass per bay equals the lumped-mass
 /// design's 18 kg and the two designs compare at equal added mass; tunings 600 Hz and 1200 Hz,
@@ -252,8 +253,10 @@ pub struct DamperParams {
     pub design: DamperDesign,
     /// The per-bay elastomer (before tuning).
     pub elastomer: Elastomer,
-    /// Optional tuning frequency f_t, Hz: all elastomer constants are scaled by (f_t/1050 Hz)²
-    /// at fixed mass. `None` keeps the canonical constants. Not for the two-frequency design,
+    /// Optional tuning frequency f_t, Hz: all elastomer constants are scaled by the one factor
+    /// s that makes the absorber mass on the scaled elastomer resonate at f_t on a rigid rail
+    /// ([`DamperParams::tuned_elastomer`]), at fixed mass. `None` keeps the canonical constants
+    /// (18 kg on them resonates at ≈ 1029 Hz). Not for the two-frequency design,
     /// which has its own tunings ([`TwoFrequencyParams::tunings_hz`]).
     pub tuning_hz: Option<f64>,
     /// Lumped damper mass per bay, kg.

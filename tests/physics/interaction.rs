@@ -311,13 +311,15 @@ fn short_pitch_centroid(levels: &[f64; 20]) -> f64 {
 fn lumped_mass_dampers_reduce_the_force_at_the_pinned_pinned_wavelength() {
     // The paper's trend (docs/model.md §8): with lumped-mass dampers the band force in the band
     // holding the undamped pinned–pinned wavelength λ = V/f_pp is lower than without, for each
-    // train and pad, and the short-pitch force spectrum moves to longer wavelengths. The full
-    // table (3 trains × 2 pads × 4 designs, peak band) is printed for the report.
+    // train and pad, and the short-pitch force spectrum moves to longer wavelengths. Only the
+    // two designs compared are run (the other designs' force spectra are the paper report's,
+    // `railwear paper`); the table of both (peak band, centroid) is printed.
     let rough = default_roughness();
     let centres = nominal_centres_m();
+    let designs = [DamperDesign::None, DamperDesign::LumpedMass];
     for pads in Pads::ALL {
         let mut tracks = Vec::new();
-        for design in DamperDesign::ALL {
+        for design in designs {
             tracks.push(track(&TrackParams::canonical(pads, design)));
         }
         let none = &tracks[0].model;
@@ -342,7 +344,7 @@ fn lumped_mass_dampers_reduce_the_force_at_the_pinned_pinned_wavelength() {
                 .position(|b| lambda_pp >= b.lower_m && lambda_pp < b.upper_m)
                 .expect("band");
             let mut rows = Vec::new();
-            for (design, t) in DamperDesign::ALL.iter().zip(&tracks) {
+            for (design, t) in designs.iter().zip(&tracks) {
                 let r = run(&t.moving, &train, &rf, &InteractionParams::default()).expect("run");
                 let lv = r.band_levels_db(0);
                 let (peak, peak_db) =

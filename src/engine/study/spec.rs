@@ -83,9 +83,9 @@ pub enum Seeds {
     List(Vec<u64>),
 }
 
-/// The baseline of the differences.
+/// The baseline of the differences (an object with exactly one of its fields).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(untagged, deny_unknown_fields)]
 pub enum Baseline {
     /// A point of the study by index.
     Point {

@@ -13,7 +13,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::{Deserialize, Serialize};
 
-use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis, render_svg};
+use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis};
 use crate::engine::calibrate::{
     Calibration, CalibrationError, CalibrationInput, MAX_CALIBRATION_SEEDS, MeasuredPair, calibrate,
 };
@@ -414,7 +414,5 @@ async fn chart(
     let id = calibration_id(&id)?;
     let row = state.store.calibration(&id).await?;
     let (_, fit) = parts(&row)?;
-    let svg = render_svg(&figure(&row.name, &fit), &nominal_centres_m(), 640, 420)
-        .map_err(|e| ApiError::Internal(format!("chart of calibration {id}: {e}")))?;
-    Ok(super::svg::svg(svg))
+    super::svg::band_chart(&figure(&row.name, &fit), &format!("calibration {id}"))
 }

@@ -16,11 +16,11 @@ use axum::routing::get;
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
-use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis, render_svg};
+use crate::chart::{Figure, LegendCorner, Panel, Series, XAxis};
 use crate::engine::record::{
     AnalyseError, MAX_RECORD_BYTES, RoughnessReport, analyse, spectrum_csv,
 };
-use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
+use crate::physics::bands::ISO3095_LIMIT_DB;
 use crate::physics::measured::ProcessingParams;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, ApiQuery, PageQuery, listed};
@@ -328,9 +328,7 @@ async fn chart(
     let row = state.store.roughness(&id).await?;
     let rep = stored_report(&row)?;
     let fig = record_figure(&row.name, &rep.spectrum.level_db);
-    let svg = render_svg(&fig, &nominal_centres_m(), 640, 420)
-        .map_err(|e| ApiError::Internal(format!("chart of record {id}: {e}")))?;
-    Ok(super::svg::svg(svg))
+    super::svg::band_chart(&fig, &format!("record {id}"))
 }
 
 async fn remove(

@@ -30,6 +30,7 @@ pub mod calibrations;
 pub mod id;
 pub mod jobs;
 pub mod lease;
+pub mod migrations;
 pub mod postgres;
 pub mod queue;
 pub mod records;

@@ -62,7 +62,9 @@ impl PgStore {
             .connect_with(opts)
             .await
             .map_err(open_err)?;
-        sqlx::migrate!("./migrations/postgres").run(&pool).await?;
+        super::migrations::migrator(super::migrations::POSTGRES)
+            .run(&pool)
+            .await?;
         Ok(Self { pool })
     }
 

@@ -61,7 +61,9 @@ impl SqliteStore {
             .connect_with(opts.clone())
             .await
             .map_err(open_err)?;
-        sqlx::migrate!("./migrations/sqlite").run(&writer).await?;
+        super::migrations::migrator(super::migrations::SQLITE)
+            .run(&writer)
+            .await?;
         let reader = SqlitePoolOptions::new()
             .max_connections(cfg.read_connections)
             .acquire_timeout(Duration::from_secs(30))
