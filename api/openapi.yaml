@@ -552,7 +552,7 @@ paths:
       - name: chart
         in: path
         required: true
-        description: A results column name with `.svg` (the line chart, e.g. `peak_growth_per_pass.svg`) or with `.heatmap.svg` (the heat map over the first two axes, e.g. `peak_growth_per_pass.heatmap.svg`; 404 for a study of one axis).
+        description: A results column name with `.svg` (the line chart, e.g. `peak_growth_per_pass.svg`), with `.difference.svg` (the paired difference from the baseline, e.g. `peak_growth_per_pass.difference.svg`; 404 for a deterministic or band metric) or with `.heatmap.svg` (the heat map over the first two axes, e.g. `peak_growth_per_pass.heatmap.svg`; 404 for a study of one axis).
         schema: { type: string }
     get:
       tags: [studies]
@@ -560,7 +560,7 @@ paths:
       security: [ {}, { bearerAuth: [] } ]
       x-railwear-auth: protect-reads
       summary: A metric of the study against its first axis, or over its first two axes, as SVG (what the study page shows).
-      description: 'METRIC.svg: the mean over the seeds with ± 1 standard deviation bars, one curve per value of the second axis (if any). METRIC.heatmap.svg: one cell per point of the first two axes with its mean ± sd, coloured from blue (the best mean, by the metric''s direction) to red (the worst).'
+      description: 'METRIC.svg: the mean over the seeds with ± 1 standard deviation bars, one curve per value of the second axis (if any), hollow where some seeds are extrapolated (a deterministic metric without bars; a band metric as the band most seeds peak in). METRIC.difference.svg: the paired difference from each point''s baseline (mean of the per-seed differences) with its 95 % Student-t interval as a bar, filled where the difference is called (the interval excludes zero), and the zero line. METRIC.heatmap.svg: one cell per point of the first two axes with its mean ± sd (`*` paired difference from the baseline called, `†` some seeds extrapolated), coloured from blue (the best mean, by the metric''s direction) to red (the worst).'
       responses:
         '200':
           description: The chart.
@@ -1578,13 +1578,22 @@ components:
         seeds: { type: array, items: { type: integer, minimum: 0 } }
         columns:
           type: array
-          description: '[name, unit, better] per metric; better is `lower` or `higher`.'
-          items: { type: array, minItems: 3, maxItems: 3, items: { type: string } }
+          description: '[name, unit, better, kind] per metric; better is `lower` or `higher`; kind is `seeded` (mean over the seeds, compared paired), `deterministic` (the same for every seed: no interval) or `band` (a band by its nominal wavelength: the mode over the seeds, not averaged, compared or ranked).'
+          items:
+            type: array
+            minItems: 4
+            maxItems: 4
+            prefixItems:
+              - { type: string }
+              - { type: string }
+              - { type: string, enum: [lower, higher] }
+              - { type: string, enum: [seeded, deterministic, band] }
+            items: { type: string }
         rows:
           type: array
           items:
             type: object
-            required: [point, values, baseline, baseline_point, succeeded, runs, problems, passes_to_limit_extrapolated, track, metrics]
+            required: [point, values, baseline, baseline_point, succeeded, runs, problems, passes_to_limit_extrapolated, extrapolated_seeds, track, metrics]
             properties:
               point: { type: integer, minimum: 0 }
               values: { type: array, items: {} }
@@ -1593,7 +1602,8 @@ components:
               succeeded: { type: integer, minimum: 0 }
               runs: { type: integer, minimum: 0 }
               problems: { type: array, items: { type: string } }
-              passes_to_limit_extrapolated: { type: boolean }
+              passes_to_limit_extrapolated: { type: boolean, description: 'Whether any succeeded run''s passages to the limit are extrapolated.' }
+              extrapolated_seeds: { type: integer, minimum: 0, description: 'How many of the succeeded runs'' passages to the limit are extrapolated at the last growth rates.' }
               track:
                 type: object
                 properties:
@@ -1610,21 +1620,54 @@ components:
                 type: array
                 items:
                   type: object
-                  required: [stat, difference, beyond_spread]
+                  description: One metric at the point, every value in the column's unit.
+                  required: [stat, mode, by_seed, difference, paired, extrapolated]
                   properties:
                     stat: { $ref: '#/components/schemas/Stat' }
-                    difference: { type: [number, 'null'] }
-                    beyond_spread: { type: [boolean, 'null'] }
+                    mode:
+                      type: [object, 'null']
+                      description: For a band metric (its stat is null), the band most seeds have; ties go to the longest wavelength.
+                      required: [value, seeds, of]
+                      properties:
+                        value: { type: number, description: The band's nominal wavelength, m. }
+                        seeds: { type: integer, minimum: 1, description: How many seeds peak there. }
+                        of: { type: integer, minimum: 1, description: How many seeds have a value. }
+                    by_seed:
+                      type: array
+                      description: Each seed's value in `seeds` order; null where the run did not succeed or gave no value.
+                      items: { type: [number, 'null'] }
+                    difference: { type: [number, 'null'], description: 'Mean minus the baseline''s mean, each over its own seeds (exact for a deterministic metric); null for a baseline row and a band metric.' }
+                    paired:
+                      type: [object, 'null']
+                      description: 'The paired comparison with the baseline point (this − baseline) over the seeds both ran; null for a baseline row, a deterministic or band metric, or no common seed.'
+                      required: [pairs, mean, sd, interval, called]
+                      properties:
+                        pairs: { type: integer, minimum: 1, description: Seeds whose runs succeeded at both points. }
+                        mean: { type: number, description: Mean of the per-seed differences. }
+                        sd: { type: number, minimum: 0, description: Their sample standard deviation (n − 1). }
+                        interval:
+                          type: [array, 'null']
+                          description: 'The 95 % interval [low, high] of the mean difference (Student t, pairs − 1 degrees of freedom); null with fewer than two pairs.'
+                          minItems: 2
+                          maxItems: 2
+                          items: { type: number }
+                        called: { type: boolean, description: Whether the interval excludes zero. }
+                    extrapolated: { type: [integer, 'null'], minimum: 0, description: 'For passages and days to the limit, how many of the seeds with a value are extrapolated; null for other metrics.' }
         best:
           type: array
+          description: The best non-baseline point of every ranked metric (band metrics are not ranked), in column order.
           items:
             type: object
-            required: [metric, better, point, mean]
+            required: [metric, better, point, mean, tied]
             properties:
               metric: { type: string }
               better: { type: string, enum: [lower, higher] }
               point: { type: [integer, 'null'], minimum: 0 }
               mean: { type: [number, 'null'] }
+              tied:
+                type: array
+                description: 'The other points that cannot be told apart from the best: their paired difference from it is not called (for a deterministic metric: the same value).'
+                items: { type: integer, minimum: 0 }
     Problem:
       type: object
       required: [type, title, status, detail]

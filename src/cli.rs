@@ -867,7 +867,8 @@ pub fn main() -> ExitCode {
 struct StudyArgs {
     /// Study specification (JSON; see `examples/studies/`).
     study: std::path::PathBuf,
-    /// Write results.json, results.csv, results.md and one SVG chart per metric here (created if
+    /// Write results.json, results.csv, results.md and the SVG charts of every metric (its
+    /// line chart, its paired difference from the baseline, its heat map) here (created if
     /// missing); without it the results JSON goes to standard output.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
@@ -958,6 +959,12 @@ fn run_study(args: &StudyArgs) -> ExitCode {
                 .map_err(|e| e.to_string())?;
             let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
             write(&format!("{name}.svg"), svg.as_bytes())?;
+            if column.kind() == crate::engine::study::Kind::Seeded {
+                let fig = crate::chart::study::difference_figure(&results, name, 0, group)
+                    .map_err(|e| e.to_string())?;
+                let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
+                write(&format!("{name}.difference.svg"), svg.as_bytes())?;
+            }
             if results.axes.len() > 1 {
                 let map = crate::chart::study::heatmap_svg(&results, name, 0, 1, 720, 440)
                     .map_err(|e| e.to_string())?;

@@ -109,6 +109,7 @@ fn wavelength_panel(caption: String, y_desc: &str, series: Vec<Series>) -> Panel
         markers: vec![],
         y_floor: None,
         legend: LegendCorner::UpperRight,
+        overlay: Default::default(),
     }
 }
 
@@ -231,6 +232,7 @@ pub fn receptance_figure(r: &TrackReceptance) -> Figure {
             markers,
             y_floor: None,
             legend: LegendCorner::LowerLeft,
+            overlay: Default::default(),
         },
     )
 }
@@ -265,6 +267,7 @@ pub fn decay_figure(model: &DecayReport, constant: &DecayReport) -> Figure {
             markers: vec![],
             y_floor: None,
             legend: LegendCorner::UpperLeft,
+            overlay: Default::default(),
         },
     )
 }

@@ -58,6 +58,37 @@ pub struct Marker {
     pub colour: usize,
 }
 
+/// A point drawn as a circle over the curves, filled or hollow (e.g. a study value some of
+/// whose seeds were extrapolated).
+#[derive(Debug, Clone, Serialize)]
+pub struct Dot {
+    /// Position in the panel's x units.
+    pub x: f64,
+    /// Position in the panel's y units.
+    pub y: f64,
+    /// Drawn as a ring rather than a disc.
+    pub hollow: bool,
+    /// Colour index into the palette.
+    #[serde(skip)]
+    pub colour: usize,
+}
+
+/// What a panel draws over its curves besides the vertical markers (nothing by default).
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct Overlay {
+    /// Marked points (5 px circles).
+    pub dots: Vec<Dot>,
+    /// Horizontal reference lines at these y values (e.g. the zero of a difference).
+    pub y_lines: Vec<f64>,
+}
+
+impl Overlay {
+    /// Whether it draws nothing.
+    pub fn is_empty(&self) -> bool {
+        self.dots.is_empty() && self.y_lines.is_empty()
+    }
+}
+
 /// One panel of a figure.
 #[derive(Debug, Clone, Serialize)]
 pub struct Panel {
@@ -73,6 +104,9 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Vertical markers.
     pub markers: Vec<Marker>,
+    /// Dots and horizontal lines over the curves.
+    #[serde(skip_serializing_if = "Overlay::is_empty")]
+    pub overlay: Overlay,
     /// Lowest y drawn (values below are clipped), if any.
     #[serde(skip)]
     pub y_floor: Option<f64>,
@@ -227,7 +261,9 @@ fn draw_panel(
     let ys = panel
         .series
         .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1));
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .chain(panel.overlay.dots.iter().map(|d| d.y))
+        .chain(panel.overlay.y_lines.iter().copied());
     let (mut y0, mut y1) = finite_range(ys, None).unwrap_or((0.0, 1.0));
     if let Some(f) = panel.y_floor {
         y0 = y0.max(f);
@@ -270,6 +306,14 @@ fn draw_panel(
             )))
             .map_err(|x| e(&x))?;
     }
+    for y in &panel.overlay.y_lines {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(x0, *y), (x1, *y)],
+                BLACK.mix(0.5).stroke_width(1),
+            )))
+            .map_err(|x| e(&x))?;
+    }
     for s in &panel.series {
         let c = colour(s.colour);
         let pts: Vec<(f64, f64)> = s
@@ -293,6 +337,31 @@ fn draw_panel(
                 .draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))
                 .map_err(|x| e(&x))?;
         }
+    }
+    for d in &panel.overlay.dots {
+        if !(d.x.is_finite() && d.y.is_finite()) {
+            continue;
+        }
+        let c = colour(d.colour);
+        let style = if d.hollow {
+            ShapeStyle {
+                color: WHITE.to_rgba(),
+                filled: true,
+                stroke_width: 0,
+            }
+        } else {
+            c.filled()
+        };
+        chart
+            .draw_series(std::iter::once(Circle::new((d.x, d.y), 5, style)))
+            .map_err(|x| e(&x))?;
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                (d.x, d.y),
+                5,
+                c.stroke_width(2),
+            )))
+            .map_err(|x| e(&x))?;
     }
     chart
         .configure_series_labels()
@@ -379,6 +448,7 @@ mod tests {
             }],
             y_floor: None,
             legend: LegendCorner::default(),
+            overlay: Default::default(),
         }
     }
 

@@ -1,14 +1,16 @@
 //! Charts of a study's results ([`super`] figures): one metric against one axis, the
 //! mean over the seeds with a bar of ± one standard deviation at every point, one curve per
-//! value of a second axis; and for studies of two or more axes a heat map of one metric over
-//! two axes ([`heatmap_svg`]). Shared by `railwear study` and the service.
+//! value of a second axis ([`metric_figure`]; hollow where some seeds are extrapolated); the
+//! paired difference from the baseline with its 95 % interval ([`difference_figure`]; filled
+//! where the difference is called); and for studies of two or more axes a heat map of one
+//! metric over two axes ([`heatmap_svg`]). Shared by `railwear study` and the service.
 
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde_json::Value;
 
-use super::{Figure, GRADIENT, LegendCorner, Panel, Series, XAxis, colour};
-use crate::engine::study::{Better, StudyResults};
+use super::{Dot, Figure, GRADIENT, LegendCorner, Overlay, Panel, Series, XAxis, colour};
+use crate::engine::study::{Better, Kind, MetricCell, Mode, ResultRow, StudyResults};
 
 /// Why a chart cannot be drawn.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -22,6 +24,9 @@ pub enum StudyChartError {
     /// A heat map needs two different axes.
     #[error("a heat map needs two different axes (the study has {0})")]
     NeedsTwoAxes(usize),
+    /// The metric has no paired difference (it does not vary with the seed, or is a band).
+    #[error("metric {0:?} has no paired difference: it is {1}")]
+    NotPaired(String, &'static str),
     /// Drawing failed.
     #[error("drawing: {0}")]
     Render(String),
@@ -50,7 +55,7 @@ fn display_scale(unit: &str) -> (f64, String) {
 }
 
 /// The distinct values of axis `a` over `rows`, in order of appearance.
-fn distinct(rows: &[&crate::engine::study::ResultRow], a: usize) -> Vec<Value> {
+fn distinct(rows: &[&ResultRow], a: usize) -> Vec<Value> {
     let mut out: Vec<Value> = Vec::new();
     for r in rows {
         if !out.contains(&r.values[a]) {
@@ -60,12 +65,69 @@ fn distinct(rows: &[&crate::engine::study::ResultRow], a: usize) -> Vec<Value> {
     out
 }
 
+/// What a heat-map cell shows: the value its colour is taken from and its text.
+struct HeatCell {
+    value: f64,
+    text: String,
+}
+
+/// The heat-map cell of the points `cell` (one per point in it) of column `column`, values
+/// multiplied by `scale`: a band metric shows its mode with the seeds that peak there, a
+/// deterministic one its value, a seeded one its mean ± sd with `*` where the paired
+/// difference from the baseline is called and `†` where some seeds are extrapolated (marks
+/// only when the cell holds one point; more are averaged as the mean of their means).
+fn heat_cell(cell: &[&MetricCell], kind: Kind, scale: f64) -> Option<HeatCell> {
+    if kind == Kind::Band {
+        let modes: Vec<Mode> = cell.iter().filter_map(|m| m.mode).collect();
+        return match modes.as_slice() {
+            [m] => Some(HeatCell {
+                value: m.value * scale,
+                text: format!("{:.3} ({}/{})", m.value * scale, m.seeds, m.of),
+            }),
+            _ => {
+                let values: Vec<f64> = modes.iter().map(|m| m.value).collect();
+                Mode::of(&values).map(|m| HeatCell {
+                    value: m.value * scale,
+                    text: format!("{:.3}", m.value * scale),
+                })
+            }
+        };
+    }
+    let stats: Vec<(f64, f64)> = cell
+        .iter()
+        .filter_map(|m| m.stat)
+        .map(|s| (s.mean * scale, s.sd * scale))
+        .filter(|(m, _)| m.is_finite())
+        .collect();
+    if stats.is_empty() {
+        return None;
+    }
+    let n = stats.len() as f64;
+    let mean = stats.iter().map(|s| s.0).sum::<f64>() / n;
+    let sd = stats.iter().map(|s| s.1).sum::<f64>() / n;
+    let mut text = match kind {
+        Kind::Deterministic => format!("{mean:.3}"),
+        _ => format!("{mean:.3} ± {sd:.3}"),
+    };
+    if let [one] = cell {
+        if one.paired.is_some_and(|p| p.called) {
+            text.push_str(" *");
+        }
+        if one.extrapolated.is_some_and(|k| k > 0) {
+            text.push_str(" †");
+        }
+    }
+    Some(HeatCell { value: mean, text })
+}
+
 /// A heat map of `metric` over axes `x` (columns) and `y` (rows): one cell per point with
-/// the mean over the seeds and its standard deviation written in it, coloured from blue (the
-/// best mean, by the metric's own "better" direction) to red (the worst); a cell without a
-/// value is grey. Baseline points are not drawn. With more than two axes, points that share
-/// (x, y) but differ in a third axis are averaged as the mean of their means (the caption
-/// says so).
+/// the mean over the seeds and its standard deviation written in it — `*` where the paired
+/// difference from the baseline is called, `†` where some seeds' values are extrapolated —
+/// coloured from blue (the best mean, by the metric's own "better" direction) to red (the
+/// worst); a cell without a value is grey. A band metric shows the band most seeds peak in
+/// with their count, coloured by wavelength (not a ranking). Baseline points are not drawn.
+/// With more than two axes, points that share (x, y) but differ in a third axis are averaged
+/// as the mean of their means, without marks (the caption says so).
 pub fn heatmap_svg(
     results: &StudyResults,
     metric: &str,
@@ -91,47 +153,54 @@ pub fn heatmap_svg(
         .collect();
     let (xs, ys) = (distinct(&rows, x), distinct(&rows, y));
     let c = &results.columns[column];
-    let (name, better) = (&c.name, &c.better);
+    let (name, better, kind) = (&c.name, &c.better, c.kind());
     let (scale, unit) = display_scale(c.unit);
-    // (mean, sd) per cell: the mean of the means of the points in it (one point with two axes).
-    let mut cells: Vec<Vec<Option<(f64, f64)>>> = vec![vec![None; xs.len()]; ys.len()];
+    let mut cells: Vec<Vec<Option<HeatCell>>> = (0..ys.len())
+        .map(|_| (0..xs.len()).map(|_| None).collect())
+        .collect();
     for (j, yv) in ys.iter().enumerate() {
         for (i, xv) in xs.iter().enumerate() {
-            let stats: Vec<(f64, f64)> = rows
+            let here: Vec<&MetricCell> = rows
                 .iter()
                 .filter(|r| r.values[x] == *xv && r.values[y] == *yv)
-                .filter_map(|r| r.metrics[column].stat)
-                .map(|s| (s.mean * scale, s.sd * scale))
-                .filter(|(m, _)| m.is_finite())
+                .filter_map(|r| r.metrics.get(column))
                 .collect();
-            if !stats.is_empty() {
-                let n = stats.len() as f64;
-                let mean = stats.iter().map(|s| s.0).sum::<f64>() / n;
-                let sd = stats.iter().map(|s| s.1).sum::<f64>() / n;
-                cells[j][i] = Some((mean, sd));
-            }
+            cells[j][i] = heat_cell(&here, kind, scale);
         }
     }
-    let means = cells.iter().flatten().flatten().map(|c| c.0);
-    let (lo, hi) = means.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), m| {
+    let values = cells.iter().flatten().flatten().map(|c| c.value);
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), m| {
         (lo.min(m), hi.max(m))
     });
     let badness = |m: f64| -> f64 {
         let t = if hi > lo { (m - lo) / (hi - lo) } else { 0.5 };
-        match better {
-            Better::Lower => t,
-            Better::Higher => 1.0 - t,
+        match (kind, better) {
+            (Kind::Band, _) | (_, Better::Lower) => t,
+            (_, Better::Higher) => 1.0 - t,
         }
     };
-    let caption = format!(
-        "{name} ({unit}): mean ± sd over {} seeds{}; blue = better",
-        results.seeds.len(),
-        if axes > 2 {
-            ", other axes averaged"
-        } else {
-            ""
+    let others = if axes > 2 {
+        ", other axes averaged"
+    } else {
+        ""
+    };
+    let seeds = results.seeds.len();
+    let caption = match kind {
+        Kind::Band => format!(
+            "{name} ({unit}): the band most of {seeds} seeds peak in{others}; blue = shorter"
+        ),
+        Kind::Deterministic => {
+            format!("{name} ({unit}): the same for every seed{others}; blue = better")
         }
-    );
+        Kind::Seeded => format!(
+            "{name} ({unit}): mean ± sd over {seeds} seeds{others}; * Δ baseline called{}; blue = better",
+            if c.extrapolates() {
+                ", † extrapolated"
+            } else {
+                ""
+            }
+        ),
+    };
     let e = |e: &dyn std::fmt::Display| StudyChartError::Render(e.to_string());
     let mut out = String::new();
     {
@@ -167,7 +236,7 @@ pub fn heatmap_svg(
         for (j, row) in cells.iter().enumerate() {
             for (i, cell) in row.iter().enumerate() {
                 let fill = match cell {
-                    Some((m, _)) => colour(GRADIENT + (badness(*m) * 1000.0).round() as usize),
+                    Some(c) => colour(GRADIENT + (badness(c.value) * 1000.0).round() as usize),
                     None => RGBColor(220, 220, 220),
                 };
                 let corner = |i, j| (SegmentValue::Exact(i), SegmentValue::Exact(j));
@@ -177,10 +246,7 @@ pub fn heatmap_svg(
                         fill.filled(),
                     )))
                     .map_err(|x| e(&x))?;
-                let text = match cell {
-                    Some((m, sd)) => format!("{m:.3} ± {sd:.3}"),
-                    None => "–".to_string(),
-                };
+                let text = cell.as_ref().map_or("–".to_string(), |c| c.text.clone());
                 let centred = ("sans-serif", 13)
                     .into_font()
                     .color(&WHITE)
@@ -206,9 +272,100 @@ fn label(v: &Value) -> String {
     }
 }
 
+/// The x positions and curves of a study chart: the non-baseline rows (those with every axis
+/// value), drawn against axis `x`, one curve per value of axis `group`.
+struct Layout<'a> {
+    rows: Vec<&'a ResultRow>,
+    numeric: bool,
+    x_values: Vec<Value>,
+    groups: Vec<Value>,
+    x: usize,
+    group: Option<usize>,
+}
+
+impl<'a> Layout<'a> {
+    fn new(
+        results: &'a StudyResults,
+        x: usize,
+        group: Option<usize>,
+    ) -> Result<Self, StudyChartError> {
+        let axes = results.axes.len();
+        for a in std::iter::once(x).chain(group) {
+            if a >= axes {
+                return Err(StudyChartError::UnknownAxis(a, axes));
+            }
+        }
+        let rows: Vec<_> = results
+            .rows
+            .iter()
+            .filter(|r| r.values.len() == axes)
+            .collect();
+        let numeric = rows.iter().all(|r| r.values[x].is_number());
+        let mut x_values: Vec<Value> = Vec::new();
+        let mut groups: Vec<Value> = Vec::new();
+        for r in &rows {
+            if !x_values.contains(&r.values[x]) {
+                x_values.push(r.values[x].clone());
+            }
+            let g = group.map_or(Value::Null, |g| r.values[g].clone());
+            if !groups.contains(&g) {
+                groups.push(g);
+            }
+        }
+        Ok(Self {
+            rows,
+            numeric,
+            x_values,
+            groups,
+            x,
+            group,
+        })
+    }
+
+    /// Numeric axis values at their value, others at their position.
+    fn position(&self, v: &Value) -> f64 {
+        if self.numeric {
+            v.as_f64().unwrap_or(f64::NAN)
+        } else {
+            self.x_values.iter().position(|o| o == v).unwrap_or(0) as f64
+        }
+    }
+
+    /// The rows of group `g`.
+    fn rows_of(&self, g: &Value) -> impl Iterator<Item = &&'a ResultRow> {
+        self.rows
+            .iter()
+            .filter(move |r| self.group.is_none_or(|gi| r.values[gi] == *g))
+    }
+
+    fn label(&self, results: &StudyResults, g: &Value, single: &str) -> String {
+        match self.group {
+            Some(gi) => format!("{} = {}", results.axes[gi], label(g)),
+            None => single.to_string(),
+        }
+    }
+
+    fn x_desc(&self, results: &StudyResults) -> String {
+        if self.numeric {
+            results.axes[self.x].clone()
+        } else {
+            let names: Vec<String> = self
+                .x_values
+                .iter()
+                .enumerate()
+                .map(|(i, v)| format!("{i} = {}", label(v)))
+                .collect();
+            format!("{} ({})", results.axes[self.x], names.join(", "))
+        }
+    }
+}
+
 /// `metric` (a column name) against axis `x` (index), one curve per value of axis `group`
-/// (if given). Numeric axis values are drawn at their value, others at their position.
-/// Baseline points are not drawn (they have no axis values).
+/// (if given): the mean over the seeds with a bar of ± one standard deviation, hollow where
+/// some of the point's seeds are extrapolated; a deterministic metric without bars; a band
+/// metric as the band most seeds peak in (no bars, never a mean). Numeric axis values are
+/// drawn at their value, others at their position. Baseline points are not drawn (they have
+/// no axis values).
 pub fn metric_figure(
     results: &StudyResults,
     metric: &str,
@@ -216,62 +373,48 @@ pub fn metric_figure(
     group: Option<usize>,
 ) -> Result<Figure, StudyChartError> {
     let column = column_of(results, metric)?;
-    let axes = results.axes.len();
-    for a in std::iter::once(x).chain(group) {
-        if a >= axes {
-            return Err(StudyChartError::UnknownAxis(a, axes));
-        }
-    }
-    let rows: Vec<_> = results
-        .rows
-        .iter()
-        .filter(|r| r.values.len() == axes)
-        .collect();
-    let numeric = rows.iter().all(|r| r.values[x].is_number());
-    let mut x_values: Vec<Value> = Vec::new();
-    let mut groups: Vec<Value> = Vec::new();
-    for r in &rows {
-        if !x_values.contains(&r.values[x]) {
-            x_values.push(r.values[x].clone());
-        }
-        let g = group.map_or(Value::Null, |g| r.values[g].clone());
-        if !groups.contains(&g) {
-            groups.push(g);
-        }
-    }
-    let position = |v: &Value| -> f64 {
-        if numeric {
-            v.as_f64().unwrap_or(f64::NAN)
-        } else {
-            x_values.iter().position(|o| o == v).unwrap_or(0) as f64
-        }
-    };
-    let name = &results.columns[column].name;
-    let (scale, unit) = display_scale(results.columns[column].unit);
+    let layout = Layout::new(results, x, group)?;
+    let c = &results.columns[column];
+    let (name, kind) = (&c.name, c.kind());
+    let (scale, unit) = display_scale(c.unit);
     let mut series = Vec::new();
-    for (k, g) in groups.iter().enumerate() {
+    let mut dots = Vec::new();
+    for (k, g) in layout.groups.iter().enumerate() {
+        let colour = k + 1;
         let mut pts = Vec::new();
         let mut bars = Vec::new();
-        for r in rows
-            .iter()
-            .filter(|r| group.is_none_or(|gi| r.values[gi] == *g))
-        {
-            if let Some(s) = r.metrics[column].stat {
-                let px = position(&r.values[x]);
-                pts.push((px, s.mean * scale));
+        for r in layout.rows_of(g) {
+            let cell = &r.metrics[column];
+            let px = layout.position(&r.values[x]);
+            let centre = match kind {
+                Kind::Band => cell.mode.map(|m| m.value),
+                Kind::Seeded | Kind::Deterministic => cell.stat.map(|s| s.mean),
+            };
+            let Some(centre) = centre else { continue };
+            pts.push((px, centre * scale));
+            if let (Kind::Seeded, Some(s)) = (kind, cell.stat) {
                 bars.push(vec![
                     (px, (s.mean - s.sd) * scale),
                     (px, (s.mean + s.sd) * scale),
                 ]);
             }
+            if cell.extrapolated.is_some_and(|n| n > 0) {
+                dots.push(Dot {
+                    x: px,
+                    y: centre * scale,
+                    hollow: true,
+                    colour,
+                });
+            }
         }
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let colour = k + 1;
+        let single = match kind {
+            Kind::Band => "band most seeds peak in",
+            Kind::Deterministic => "value (the same for every seed)",
+            Kind::Seeded => "mean over seeds",
+        };
         series.push(Series {
-            label: match group {
-                Some(gi) => format!("{} = {}", results.axes[gi], label(g)),
-                None => "mean over seeds".to_string(),
-            },
+            label: layout.label(results, g, single),
             points: pts,
             colour,
         });
@@ -283,31 +426,126 @@ pub fn metric_figure(
             });
         }
     }
-    let x_desc = if numeric {
-        results.axes[x].clone()
-    } else {
-        let names: Vec<String> = x_values
-            .iter()
-            .enumerate()
-            .map(|(i, v)| format!("{i} = {}", label(v)))
-            .collect();
-        format!("{} ({})", results.axes[x], names.join(", "))
+    let seeds = results.seeds.len();
+    let mut caption = match kind {
+        Kind::Band => {
+            format!("{name}: the band most of {seeds} seeds peak in (ties: the longest)")
+        }
+        Kind::Deterministic => format!("{name}: the same for every seed (no spread)"),
+        Kind::Seeded => format!("{name}: mean over {seeds} seeds, bars ± 1 standard deviation"),
     };
+    if !dots.is_empty() {
+        caption.push_str("; hollow: some seeds extrapolated");
+    }
     Ok(Figure {
         name: format!("{name}_vs_{}", results.axes[x]),
         title: String::new(),
         panels: vec![Panel {
-            caption: format!(
-                "{name}: mean over {} seeds, bars ± 1 standard deviation",
-                results.seeds.len()
-            ),
+            caption,
             x_axis: XAxis::Linear,
-            x_desc,
+            x_desc: layout.x_desc(results),
             y_desc: format!("{name} ({unit})"),
             series,
             markers: vec![],
             y_floor: None,
             legend: LegendCorner::UpperRight,
+            overlay: Overlay {
+                dots,
+                y_lines: vec![],
+            },
+        }],
+    })
+}
+
+/// The paired difference of `metric` from each point's baseline against axis `x`, one curve
+/// per value of axis `group` (if given): the mean of the per-seed differences with a bar of
+/// its 95 % interval (Student t), a filled dot where the difference is called (the interval
+/// excludes zero), and the zero line. Points without a paired comparison (the baselines, no
+/// common seed) are not drawn; a point with one pair has no bar. Refused for a
+/// deterministic or band metric ([`StudyChartError::NotPaired`]).
+pub fn difference_figure(
+    results: &StudyResults,
+    metric: &str,
+    x: usize,
+    group: Option<usize>,
+) -> Result<Figure, StudyChartError> {
+    let column = column_of(results, metric)?;
+    let c = &results.columns[column];
+    match c.kind() {
+        Kind::Seeded => {}
+        Kind::Deterministic => {
+            return Err(StudyChartError::NotPaired(
+                metric.to_string(),
+                "the same for every seed",
+            ));
+        }
+        Kind::Band => {
+            return Err(StudyChartError::NotPaired(
+                metric.to_string(),
+                "a band, not a quantity",
+            ));
+        }
+    }
+    let layout = Layout::new(results, x, group)?;
+    let name = &c.name;
+    let (scale, unit) = display_scale(c.unit);
+    let mut series = Vec::new();
+    let mut dots = Vec::new();
+    for (k, g) in layout.groups.iter().enumerate() {
+        let colour = k + 1;
+        let mut pts = Vec::new();
+        let mut bars = Vec::new();
+        for r in layout.rows_of(g) {
+            let Some(p) = r.metrics[column].paired else {
+                continue;
+            };
+            let px = layout.position(&r.values[x]);
+            pts.push((px, p.mean * scale));
+            if let Some([lo, hi]) = p.interval {
+                bars.push(vec![(px, lo * scale), (px, hi * scale)]);
+            }
+            if p.called {
+                dots.push(Dot {
+                    x: px,
+                    y: p.mean * scale,
+                    hollow: false,
+                    colour,
+                });
+            }
+        }
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        series.push(Series {
+            label: layout.label(results, g, "paired difference"),
+            points: pts,
+            colour,
+        });
+        for b in bars {
+            series.push(Series {
+                label: String::new(),
+                points: b,
+                colour,
+            });
+        }
+    }
+    Ok(Figure {
+        name: format!("{name}.difference_vs_{}", results.axes[x]),
+        title: String::new(),
+        panels: vec![Panel {
+            caption: format!(
+                "Δ {name} from the baseline, paired over {} seeds: bars 95 % interval, filled = called",
+                results.seeds.len()
+            ),
+            x_axis: XAxis::Linear,
+            x_desc: layout.x_desc(results),
+            y_desc: format!("Δ {name} ({unit})"),
+            series,
+            markers: vec![],
+            y_floor: None,
+            legend: LegendCorner::UpperRight,
+            overlay: Overlay {
+                dots,
+                y_lines: vec![0.0],
+            },
         }],
     })
 }
@@ -315,7 +553,8 @@ pub fn metric_figure(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::study::{Stat, TrackFacts, aggregate, parse_study};
+    use crate::chart::render_svg;
+    use crate::engine::study::{Paired, Stat, TrackFacts, aggregate, parse_study};
 
     /// The results of a real 2 × 3 study expansion (pads × damper; no runs), with the first
     /// metric's mean set by hand: point p (in grid order) has mean p × 1e-6 per passage.
@@ -392,5 +631,101 @@ mod tests {
             heatmap_svg(&r, "nope", 0, 1, 400, 300),
             Err(StudyChartError::UnknownMetric(..))
         ));
+    }
+
+    fn column(r: &StudyResults, name: &str) -> usize {
+        r.columns
+            .iter()
+            .position(|c| c.name == name)
+            .expect("column")
+    }
+
+    #[test]
+    fn the_difference_chart_draws_each_interval_and_fills_the_called_points() {
+        let mut r = two_axis_results();
+        let metric = r.columns[0].name.clone();
+        // Soft pads: undamped with a called difference, lumped mass with one pair only.
+        r.rows[0].metrics[0].paired = Some(Paired {
+            pairs: 3,
+            mean: 2e-6,
+            sd: 1e-6,
+            interval: Some([1e-6, 3e-6]),
+            called: true,
+        });
+        r.rows[1].metrics[0].paired = Some(Paired {
+            pairs: 1,
+            mean: -1e-6,
+            sd: 0.0,
+            interval: None,
+            called: false,
+        });
+        let fig = difference_figure(&r, &metric, 1, Some(0)).expect("figure");
+        let panel = &fig.panels[0];
+        assert_eq!(panel.overlay.y_lines, vec![0.0], "the zero line");
+        let dots = &panel.overlay.dots;
+        assert_eq!(dots.len(), 1, "only the called point is filled");
+        assert!(!dots[0].hollow && dots[0].x == 0.0 && (dots[0].y - 2.0).abs() < 1e-9);
+        // One interval bar (in 10⁻⁶ per passage): the point with one pair has none.
+        let bars: Vec<&Series> = panel.series.iter().filter(|s| s.label.is_empty()).collect();
+        assert_eq!(bars.len(), 1);
+        assert!(
+            (bars[0].points[0].1 - 1.0).abs() < 1e-9 && (bars[0].points[1].1 - 3.0).abs() < 1e-9
+        );
+        let curve = panel
+            .series
+            .iter()
+            .find(|s| s.label == "track.pads = soft")
+            .expect("soft curve");
+        assert_eq!(curve.points.len(), 2);
+        assert!(panel.caption.contains("95 % interval"));
+        let svg = render_svg(&fig, &[], 720, 440).expect("draws");
+        assert!(svg.contains("<circle"));
+        for (name, why) in [
+            ("decay_rate_500_2000_db_per_m", "the same for every seed"),
+            ("peak_growth_band_m", "a band, not a quantity"),
+        ] {
+            match difference_figure(&r, name, 1, Some(0)) {
+                Err(StudyChartError::NotPaired(m, w)) => assert_eq!((m.as_str(), w), (name, why)),
+                other => panic!("{name}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn extrapolated_points_are_hollow_and_a_band_is_drawn_as_its_mode() {
+        let mut r = two_axis_results();
+        let passes = column(&r, "passes_to_limit");
+        for row in &mut r.rows {
+            row.metrics[passes].stat = Some(Stat {
+                n: 2,
+                mean: 1e6,
+                sd: 1e5,
+                min: 0.9e6,
+                max: 1.1e6,
+            });
+        }
+        r.rows[2].metrics[passes].extrapolated = Some(1);
+        let fig = metric_figure(&r, "passes_to_limit", 1, Some(0)).expect("figure");
+        let panel = &fig.panels[0];
+        assert_eq!(panel.overlay.dots.len(), 1);
+        assert!(panel.overlay.dots[0].hollow && panel.overlay.dots[0].x == 2.0);
+        assert!(panel.caption.contains("hollow: some seeds extrapolated"));
+        let svg = heatmap_svg(&r, "passes_to_limit", 1, 0, 720, 400).expect("heat map");
+        assert_eq!(svg.matches("0.100 †").count(), 1, "one extrapolated cell");
+
+        let band = column(&r, "peak_growth_band_m");
+        r.rows[0].metrics[band].mode = Some(Mode {
+            value: 0.04,
+            seeds: 3,
+            of: 5,
+        });
+        let fig = metric_figure(&r, "peak_growth_band_m", 1, Some(0)).expect("figure");
+        let panel = &fig.panels[0];
+        assert!(panel.series.iter().all(|s| !s.label.is_empty()), "no bars");
+        let points: Vec<(f64, f64)> = panel.series.iter().flat_map(|s| s.points.clone()).collect();
+        assert_eq!(points, vec![(0.0, 0.04)]);
+        assert!(panel.caption.contains("the band most of 1 seeds peak in"));
+        let svg = heatmap_svg(&r, "peak_growth_band_m", 1, 0, 720, 400).expect("heat map");
+        assert!(svg.contains("0.040 (3/5)"));
     }
 }

@@ -1,5 +1,6 @@
-//! Mean and spread of a per-seed quantity: one home for the studies' result cells and the
-//! paper report's ensemble verdicts.
+//! Mean and spread of a per-seed quantity — one home for the studies' result cells and the
+//! paper report's ensemble verdicts — and the mode of a categorical one (the band most seeds
+//! peak in).
 
 use serde::Serialize;
 
@@ -75,6 +76,45 @@ impl Stat {
     }
 }
 
+/// The most frequent value of a categorical per-seed quantity (a band, by its nominal
+/// wavelength): the value most seeds have, not an average of them.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Mode {
+    /// The value most seeds have, in the unit of the quantity (a band: its nominal wavelength,
+    /// m). Ties go to the largest value (for bands: the longest wavelength, the lowest band).
+    pub value: f64,
+    /// How many seeds have it.
+    pub seeds: usize,
+    /// How many seeds have a value.
+    pub of: usize,
+}
+
+impl Mode {
+    /// The mode of `values` (`None` if empty or any is not finite). Values are compared
+    /// exactly: they are categories (a band's tabulated wavelength), not measurements.
+    pub fn of(values: &[f64]) -> Option<Self> {
+        if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let mut best: Option<(f64, usize)> = None;
+        for v in values {
+            let count = values.iter().filter(|w| *w == v).count();
+            let wins = match best {
+                None => true,
+                Some((b, c)) => count > c || (count == c && *v > b),
+            };
+            if wins {
+                best = Some((*v, count));
+            }
+        }
+        best.map(|(value, seeds)| Self {
+            value,
+            seeds,
+            of: values.len(),
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -108,5 +148,22 @@ mod tests {
         assert!(Stat::of_any(&[0.20, 0.18, 0.22]).resolved(1.0));
         assert!(!Stat::of_any(&[0.3, -0.1, 0.25]).resolved(1.0));
         assert_eq!(Stat::of_any(&[1.0, 3.0]).show(10.0, 0), "20 ± 14 (10…30)");
+    }
+
+    #[test]
+    fn the_mode_counts_seeds_and_breaks_ties_towards_the_largest_value() {
+        let m = Mode::of(&[0.04, 0.05, 0.04, 0.063, 0.04]).expect("mode");
+        assert_eq!((m.value, m.seeds, m.of), (0.04, 3, 5));
+        // Two each: the longer wavelength wins, whatever the order.
+        assert_eq!(
+            Mode::of(&[0.04, 0.05, 0.05, 0.04]).map(|m| m.value),
+            Some(0.05)
+        );
+        assert_eq!(
+            Mode::of(&[0.05, 0.04, 0.04, 0.05]).map(|m| m.value),
+            Some(0.05)
+        );
+        assert_eq!(Mode::of(&[]), None);
+        assert_eq!(Mode::of(&[0.04, f64::NAN]), None);
     }
 }

@@ -94,6 +94,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 markers: vec![],
                 y_floor: None,
                 legend: LegendCorner::UpperRight,
+                overlay: Default::default(),
             },
             Panel {
                 caption: "(b) stiffness Re k*/k_d".into(),
@@ -112,6 +113,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 markers: vec![],
                 y_floor: None,
                 legend: LegendCorner::UpperRight,
+                overlay: Default::default(),
             },
         ],
     });
@@ -141,6 +143,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             markers: vec![],
             y_floor: None,
             legend: LegendCorner::UpperRight,
+            overlay: Default::default(),
         });
     }
     figs.push(Figure {
@@ -189,6 +192,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 markers,
                 y_floor: Some(10.0),
                 legend: LegendCorner::UpperRight,
+                overlay: Default::default(),
             });
         }
         figs.push(Figure {
@@ -210,6 +214,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         markers: vec![],
         y_floor: None,
         legend: LegendCorner::UpperRight,
+        overlay: Default::default(),
     };
     let scaled = |g: &[f64]| band_points(&g.iter().map(|v| v / GROWTH_UNIT).collect::<Vec<_>>());
     let mut panels = Vec::new();
@@ -281,6 +286,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             markers: vec![],
             y_floor: Some(-30.0),
             legend: LegendCorner::UpperRight,
+            overlay: Default::default(),
         }
     };
     let mut panels = Vec::new();
@@ -346,6 +352,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 markers: vec![],
                 y_floor: None,
                 legend: LegendCorner::UpperRight,
+                overlay: Default::default(),
             });
         }
     }
@@ -464,6 +471,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 markers: vec![],
                 y_floor: None,
                 legend: LegendCorner::UpperRight,
+                overlay: Default::default(),
             });
             let evo_initial = data
                 .seed_initial_levels_db
@@ -484,6 +492,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 markers: vec![],
                 y_floor: Some(-30.0),
                 legend: LegendCorner::UpperRight,
+                overlay: Default::default(),
             });
         }
     }
@@ -543,6 +552,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 markers: vec![],
                 y_floor: None,
                 legend: LegendCorner::UpperLeft,
+                overlay: Default::default(),
             })
         })
         .collect();

@@ -617,8 +617,34 @@ fn study_pages_in_a_real_browser() {
         tab,
         "document.body.dataset.page === 'study' && document.body.dataset.finished === 'succeeded'
          && document.querySelectorAll('#results-table tbody tr').length === 3
-         && document.querySelectorAll('#study-charts figure[data-rendered=\"1\"]').length === 4",
-        "the study to finish with its table and charts",
+         && document.querySelectorAll('#study-charts figure[data-rendered=\"1\"]').length === 7",
+        "the study to finish with its table and charts (4 metrics, 3 paired differences)",
+    );
+    // The stiff point's cells show the paired difference from the baseline with its 95 %
+    // interval; the band is the band most seeds peak in with their count; the decay rate
+    // (the same for every seed) has no interval; the legend explains the marks.
+    let cell = |kind: &str| {
+        eval_string(
+            tab,
+            &format!(
+                "document.querySelector('#results-table tbody tr[data-point=\"1\"] td[data-kind=\"{kind}\"]').textContent"
+            ),
+        )
+    };
+    let seeded = cell("seeded");
+    assert!(
+        seeded.contains("Δ ") && seeded.contains('[') && seeded.contains(", "),
+        "{seeded}"
+    );
+    assert!(cell("band").contains("/2 seeds)"), "{}", cell("band"));
+    assert!(
+        !cell("deterministic").contains('['),
+        "{}",
+        cell("deterministic")
+    );
+    assert!(
+        eval_string(tab, "document.getElementById('results-legend').textContent")
+            .contains("95 % interval")
     );
     assert_eq!(
         eval_string(

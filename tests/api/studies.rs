@@ -130,6 +130,7 @@ async fn a_study_runs_its_points_and_its_results_match_hand_statistics_and_the_c
         .expect("jobs")
         .clone();
     let mut by_pads: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
+    let mut by_seed: std::collections::BTreeMap<(String, u64), f64> = Default::default();
     for job in &runs {
         let job = job.as_str().expect("job id");
         let (_, _, j) = app.get(&format!("/v1/jobs/{job}")).await;
@@ -144,6 +145,10 @@ async fn a_study_runs_its_points_and_its_results_match_hand_statistics_and_the_c
             .iter()
             .filter_map(Value::as_f64)
             .fold(f64::NEG_INFINITY, f64::max);
+        let seed = j["spec"]["initial_roughness"]["seed"]
+            .as_u64()
+            .expect("seed");
+        by_seed.insert((pads.clone(), seed), peak);
         by_pads.entry(pads).or_default().push(peak);
     }
     for (row, pads) in rows.iter().zip(["soft", "stiff", "soft"]) {
@@ -164,15 +169,91 @@ async fn a_study_runs_its_points_and_its_results_match_hand_statistics_and_the_c
         assert_eq!(s["min"].as_f64(), Some(v[0].min(v[1])));
         assert_eq!(s["max"].as_f64(), Some(v[0].max(v[1])));
     }
-    // The baseline (row 2) equals the soft point: zero difference, not beyond the spread.
+    // The baseline (row 2) equals the soft point: a paired difference of zero over both
+    // seeds, [0, 0], not called.
     assert_eq!(rows[0]["baseline_point"], 2);
     assert_eq!(rows[0]["metrics"][0]["difference"], 0.0);
-    assert_eq!(rows[0]["metrics"][0]["beyond_spread"], false);
+    assert_eq!(
+        rows[0]["metrics"][0]["paired"],
+        json!({"pairs": 2, "mean": 0.0, "sd": 0.0, "interval": [0.0, 0.0], "called": false})
+    );
+    // Stiff against the baseline, seed by seed, by hand: differences d₁, d₂; mean ± t₀.₉₇₅,₁ ·
+    // sd/√2 with t₀.₉₇₅,₁ = 12.706 (a t table) and sd = |d₁ − d₂|/√2.
+    let d: Vec<f64> = [1, 2]
+        .iter()
+        .map(|s| by_seed[&("stiff".to_string(), *s)] - by_seed[&("soft".to_string(), *s)])
+        .collect();
+    let mean = (d[0] + d[1]) / 2.0;
+    let half = 12.706_204_736_174_705 * ((d[0] - d[1]).abs() / 2f64.sqrt()) / 2f64.sqrt();
+    let p = &rows[1]["metrics"][0]["paired"];
+    assert_eq!(p["pairs"], 2, "{p}");
+    let got = |v: &Value| v.as_f64().expect("number");
+    let tol = 1e-9 * mean.abs().max(half);
+    assert!((got(&p["mean"]) - mean).abs() <= tol, "{p} vs {mean}");
+    assert!((got(&p["interval"][0]) - (mean - half)).abs() <= tol, "{p}");
+    assert!((got(&p["interval"][1]) - (mean + half)).abs() <= tol, "{p}");
+    assert_eq!(
+        p["called"],
+        json!(mean - half > 0.0 || mean + half < 0.0),
+        "{p}"
+    );
+    // The band metric is the band most seeds peak in, never a mean; the decay rate is the
+    // same for every seed: no paired interval.
+    let kinds: Vec<&str> = results["columns"]
+        .as_array()
+        .expect("columns")
+        .iter()
+        .filter_map(|c| c[3].as_str())
+        .collect();
+    let band = kinds
+        .iter()
+        .position(|k| *k == "band")
+        .expect("a band column");
+    let decay = kinds
+        .iter()
+        .position(|k| *k == "deterministic")
+        .expect("a deterministic column");
+    assert_eq!(rows[1]["metrics"][band]["stat"], Value::Null);
+    assert!(rows[1]["metrics"][band]["mode"]["seeds"].as_u64() >= Some(1));
+    assert_eq!(rows[1]["metrics"][decay]["paired"], Value::Null);
+    assert!(rows[1]["extrapolated_seeds"].as_u64().is_some());
     assert!(rows[0]["track"]["pinned_pinned_hz"].as_f64().is_some());
     let (code, ct, _) = app
         .get(&format!("/v1/studies/{id}/results?format=csv"))
         .await;
     assert_eq!((code, ct.starts_with("text/csv")), (200, true));
+    let csv = app
+        .client
+        .get(app.url(&format!("/v1/studies/{id}/results?format=csv")))
+        .send()
+        .await
+        .expect("GET csv")
+        .text()
+        .await
+        .expect("csv");
+    let header = csv.lines().next().unwrap_or("");
+    for field in [
+        "peak_growth_per_pass.paired_low",
+        "peak_growth_per_pass.called",
+        "passes_to_limit.extrapolated",
+        "peak_growth_band_m.mode_seeds",
+        "extrapolated_seeds",
+    ] {
+        assert!(header.contains(field), "{field} in {header}");
+    }
+    // The paired difference chart; none for the decay rate (it does not vary with the seed).
+    let (code, _, _) = app
+        .get(&format!(
+            "/v1/studies/{id}/charts/peak_growth_per_pass.difference.svg"
+        ))
+        .await;
+    assert_eq!(code, 200);
+    let (code, _, body) = app
+        .get(&format!(
+            "/v1/studies/{id}/charts/decay_rate_500_2000_db_per_m.difference.svg"
+        ))
+        .await;
+    assert_eq!(code, 404, "{body}");
 
     // `railwear study` on the same file: the same results, bit for bit.
     let dir = tempfile::tempdir().expect("dir");

@@ -1,23 +1,37 @@
 //! Aggregation of a study's run outcomes into its results table: one row per point with the
-//! statistics of every metric column over the seeds, the difference from the point's
-//! baseline, and the best point per metric.
+//! statistics of every metric column over the seeds, the paired comparison with the point's
+//! baseline seed by seed, and the best point per metric with the points that cannot be told
+//! apart from it (docs/studies.md).
 
 use serde::Serialize;
 use serde_json::Value;
 
 use super::expand::Expanded;
-use super::metrics::{Better, Column, RunMetrics, RunOutcome, TrackFacts, columns};
-use crate::engine::stat::Stat;
+use super::metrics::{Better, Column, Kind, RunMetrics, RunOutcome, TrackFacts, columns};
+use super::paired::Paired;
+use crate::engine::stat::{Mode, Stat};
 
-/// A metric's statistics and its comparison with the baseline.
+/// A metric's statistics at one point and its comparison with the point's baseline; every
+/// value in the column's unit.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MetricCell {
-    /// Over the seeds (`None`: no run gave a value).
+    /// Over the seeds with a value (`None`: no run gave one, or any is not finite; always
+    /// `None` for a band metric, which is not averaged — see [`MetricCell::mode`]).
     pub stat: Option<Stat>,
-    /// Mean minus the baseline's mean.
+    /// For a band metric ([`Kind::Band`]): the band most seeds have, with their count.
+    pub mode: Option<Mode>,
+    /// Each seed's value, in [`StudyResults::seeds`] order (`None`: its run did not succeed
+    /// or gave no value): the data of every paired comparison.
+    pub by_seed: Vec<Option<f64>>,
+    /// Mean minus the baseline's mean, each over its own seeds (for a deterministic metric
+    /// the exact difference); `None` for a baseline row and for a band metric.
     pub difference: Option<f64>,
-    /// Whether |difference| exceeds the seed spread, √(sd² + sd_baseline²).
-    pub beyond_spread: Option<bool>,
+    /// The paired comparison with the baseline point (this − baseline) over the seeds both
+    /// ran; `None` for a baseline row, a deterministic or band metric, or no common seed.
+    pub paired: Option<Paired>,
+    /// For a metric that may be extrapolated (passages and days to the limit): how many of
+    /// the seeds with a value are extrapolated at the last growth rates; `None` otherwise.
+    pub extrapolated: Option<usize>,
 }
 
 /// One row of the results: a point with its metrics over the seeds.
@@ -39,13 +53,15 @@ pub struct ResultRow {
     pub problems: Vec<String>,
     /// Whether any run's passages to the limit were extrapolated.
     pub passes_to_limit_extrapolated: bool,
+    /// How many of the succeeded runs' passages to the limit are extrapolated.
+    pub extrapolated_seeds: usize,
     /// The track's facts.
     pub track: TrackFacts,
     /// Metrics in column order ([`StudyResults::columns`]).
     pub metrics: Vec<MetricCell>,
 }
 
-/// The best point of one metric.
+/// The best point of one metric, and the points that cannot be told apart from it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Best {
     /// Metric name.
@@ -54,8 +70,12 @@ pub struct Best {
     pub better: Better,
     /// Point index (`None`: no point has a value).
     pub point: Option<usize>,
-    /// Its mean.
+    /// Its mean over the seeds, in the metric's unit.
     pub mean: Option<f64>,
+    /// The other candidate points that cannot be told apart from the best, in point order:
+    /// their paired difference from it is not called (its interval includes zero, or fewer
+    /// than two seeds pair). For a deterministic metric: the points with the same value.
+    pub tied: Vec<usize>,
 }
 
 /// The results table of a study.
@@ -65,99 +85,149 @@ pub struct StudyResults {
     pub axes: Vec<String>,
     /// Seeds.
     pub seeds: Vec<u64>,
-    /// Metric columns, in [`METRICS`](super::metrics::METRICS) order (serialised as `[name, unit, better]`).
+    /// Metric columns, in [`METRICS`](super::metrics::METRICS) order (serialised as
+    /// `[name, unit, better, kind]`).
     pub columns: Vec<Column>,
     /// One row per point.
     pub rows: Vec<ResultRow>,
-    /// The best non-baseline point per metric (by mean).
+    /// The best non-baseline point per ranked metric (by mean; band metrics are not
+    /// ranked), in column order.
     pub best: Vec<Best>,
 }
 
+impl StudyResults {
+    /// The best entry of column `name`, if the column is ranked.
+    pub fn best_of(&self, name: &str) -> Option<&Best> {
+        self.best.iter().find(|b| b.metric == name)
+    }
+}
+
+/// The runs of one point by seed index, and its problems.
+struct PointRuns {
+    runs: Vec<Option<RunMetrics>>,
+    problems: Vec<String>,
+}
+
+fn point_runs(
+    study: &Expanded,
+    point: usize,
+    f: &TrackFacts,
+    outcomes: &[RunOutcome],
+) -> PointRuns {
+    let mut mine: Vec<(usize, &RunOutcome)> = outcomes
+        .iter()
+        .filter(|o| o.point == point)
+        .filter_map(|o| {
+            study
+                .seeds
+                .iter()
+                .position(|s| *s == o.seed)
+                .map(|i| (i, o))
+        })
+        .collect();
+    mine.sort_by_key(|(i, _)| *i);
+    let mut runs: Vec<Option<RunMetrics>> = vec![None; study.seeds.len()];
+    let mut problems = Vec::new();
+    for (i, o) in mine {
+        if let Some(e) = &o.problem {
+            problems.push(format!("seed {}: {e}", o.seed));
+        }
+        if runs[i].is_none() {
+            runs[i] = o.metrics(f);
+        }
+    }
+    PointRuns { runs, problems }
+}
+
 /// Aggregates the outcomes of every run (any order) into the results table; `facts[p]` are the
-/// track facts of point `p`.
+/// track facts of point `p`. Outcomes of seeds that are not the study's are ignored.
 pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]) -> StudyResults {
     let trains = facts.first().map(|f| f.trains.clone()).unwrap_or_default();
     let with_days = facts.iter().any(|f| f.wheel_passages_per_day.is_some());
     let columns = columns(&trains, with_days);
-    let mut stats: Vec<Vec<Option<Stat>>> = Vec::with_capacity(study.points.len());
     let mut rows = Vec::with_capacity(study.points.len());
-    for p in &study.points {
-        let mut mine: Vec<&RunOutcome> = outcomes.iter().filter(|o| o.point == p.index).collect();
-        mine.sort_by_key(|o| study.seeds.iter().position(|s| *s == o.seed));
-        let f = &facts[p.index];
-        let metrics: Vec<RunMetrics> = mine.iter().filter_map(|o| o.metrics(f)).collect();
-        let per_column: Vec<Option<Stat>> = columns
+    for (p, f) in study.points.iter().zip(facts) {
+        let PointRuns { runs, problems } = point_runs(study, p.index, f, outcomes);
+        let metrics = columns
             .iter()
             .map(|c| {
-                let vals: Vec<f64> = metrics.iter().filter_map(|m| c.value(m, f)).collect();
-                Stat::of(&vals)
+                let by_seed: Vec<Option<f64>> = runs
+                    .iter()
+                    .map(|m| m.as_ref().and_then(|m| c.value(m, f)))
+                    .collect();
+                let values: Vec<f64> = by_seed.iter().flatten().copied().collect();
+                let band = c.kind() == Kind::Band;
+                let extrapolated = c.extrapolates().then(|| {
+                    runs.iter()
+                        .zip(&by_seed)
+                        .filter(|(m, v)| {
+                            v.is_some()
+                                && m.as_ref().is_some_and(|m| m.passes_to_limit_extrapolated)
+                        })
+                        .count()
+                });
+                MetricCell {
+                    stat: if band { None } else { Stat::of(&values) },
+                    mode: if band { Mode::of(&values) } else { None },
+                    by_seed,
+                    difference: None,
+                    paired: None,
+                    extrapolated,
+                }
             })
             .collect();
-        let problems = mine
+        let done: Vec<&RunMetrics> = runs.iter().flatten().collect();
+        let extrapolated_seeds = done
             .iter()
-            .filter_map(|o| o.problem.as_ref().map(|e| format!("seed {}: {e}", o.seed)))
-            .collect();
+            .filter(|m| m.passes_to_limit_extrapolated)
+            .count();
         rows.push(ResultRow {
             point: p.index,
             values: p.values.clone(),
             baseline: p.baseline,
             baseline_point: p.baseline_point,
-            succeeded: metrics.len(),
+            succeeded: done.len(),
             runs: study.seeds.len(),
             problems,
-            passes_to_limit_extrapolated: metrics.iter().any(|m| m.passes_to_limit_extrapolated),
+            passes_to_limit_extrapolated: extrapolated_seeds > 0,
+            extrapolated_seeds,
             track: f.clone(),
-            metrics: vec![],
+            metrics,
         });
-        stats.push(per_column);
     }
-    for (i, row) in rows.iter_mut().enumerate() {
-        row.metrics = (0..columns.len())
-            .map(|c| {
-                let stat = stats[i][c];
-                let base = row.baseline_point.and_then(|b| stats[b][c]);
-                let (difference, beyond_spread) = match (stat, base) {
-                    (Some(s), Some(b)) => {
-                        let d = s.mean - b.mean;
-                        (Some(d), Some(d.abs() > (s.sd * s.sd + b.sd * b.sd).sqrt()))
-                    }
-                    _ => (None, None),
-                };
-                MetricCell {
-                    stat,
-                    difference,
-                    beyond_spread,
-                }
-            })
-            .collect();
+    for i in 0..rows.len() {
+        let Some(b) = rows[i]
+            .baseline_point
+            .and_then(|b| rows.iter().position(|r| r.point == b))
+        else {
+            continue;
+        };
+        for (c, column) in columns.iter().enumerate() {
+            let (base, cell) = (&rows[b].metrics[c], &rows[i].metrics[c]);
+            let difference = match (cell.stat, base.stat) {
+                (Some(s), Some(t)) => Some(s.mean - t.mean),
+                _ => None,
+            };
+            let paired = match column.kind() {
+                Kind::Seeded => Paired::of(&cell.by_seed, &base.by_seed),
+                Kind::Deterministic | Kind::Band => None,
+            };
+            let cell = &mut rows[i].metrics[c];
+            cell.difference = difference;
+            cell.paired = paired;
+        }
     }
+    let candidates: Vec<usize> = {
+        let ranked_alone = !study.points.iter().any(|p| !p.baseline) || rows.len() <= 1;
+        (0..rows.len())
+            .filter(|&i| ranked_alone || !rows[i].baseline)
+            .collect()
+    };
     let best = columns
         .iter()
         .enumerate()
-        .map(|(c, column)| {
-            let better = &column.better;
-            let mut pick: Option<(usize, f64)> = None;
-            for (i, row) in rows.iter().enumerate() {
-                if row.baseline && study.points.iter().any(|p| !p.baseline) && rows.len() > 1 {
-                    continue;
-                }
-                if let Some(s) = stats[i][c] {
-                    let better_than = |m: f64| match better {
-                        Better::Lower => s.mean < m,
-                        Better::Higher => s.mean > m,
-                    };
-                    if pick.is_none_or(|(_, m)| better_than(m)) {
-                        pick = Some((row.point, s.mean));
-                    }
-                }
-            }
-            Best {
-                metric: column.name.clone(),
-                better: *better,
-                point: pick.map(|p| p.0),
-                mean: pick.map(|p| p.1),
-            }
-        })
+        .filter(|(_, column)| column.kind() != Kind::Band)
+        .map(|(c, column)| best_of(&rows, &candidates, c, column))
         .collect();
     StudyResults {
         axes: study.axis_paths.clone(),
@@ -165,5 +235,49 @@ pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]
         columns,
         rows,
         best,
+    }
+}
+
+/// The best of `candidates` (row indices) in column `c` by mean, the first in point order
+/// among equal means, and the candidates that cannot be told apart from it.
+fn best_of(rows: &[ResultRow], candidates: &[usize], c: usize, column: &Column) -> Best {
+    let better = column.better;
+    let mut pick: Option<(usize, f64)> = None;
+    for &i in candidates {
+        if let Some(s) = rows[i].metrics[c].stat {
+            let better_than = |m: f64| match better {
+                Better::Lower => s.mean < m,
+                Better::Higher => s.mean > m,
+            };
+            if pick.is_none_or(|(_, m)| better_than(m)) {
+                pick = Some((i, s.mean));
+            }
+        }
+    }
+    let tied = match pick {
+        None => vec![],
+        Some((b, mean)) => candidates
+            .iter()
+            .filter(|&&i| i != b)
+            .filter(|&&i| {
+                let cell = &rows[i].metrics[c];
+                match (cell.stat, column.kind()) {
+                    (None, _) | (_, Kind::Band) => false,
+                    (Some(s), Kind::Deterministic) => s.mean == mean,
+                    (Some(_), Kind::Seeded) => {
+                        Paired::of(&cell.by_seed, &rows[b].metrics[c].by_seed)
+                            .is_none_or(|p| !p.called)
+                    }
+                }
+            })
+            .map(|&i| rows[i].point)
+            .collect(),
+    };
+    Best {
+        metric: column.name.clone(),
+        better,
+        point: pick.map(|(i, _)| rows[i].point),
+        mean: pick.map(|(_, m)| m),
+        tied,
     }
 }

@@ -1,6 +1,9 @@
 //! What a study measures: each run's outcome, the per-point track facts, the metrics of one
 //! run, and the one metric table ([`METRICS`]) that every output reads — the aggregation, the
-//! JSON, CSV and Markdown results, the study charts and the service's study results.
+//! JSON, CSV and Markdown results, the study charts and the service's study results. Each
+//! entry says which way is better and how its values over the seeds are summarised
+//! ([`Kind`]): seeded (mean, compared paired), deterministic (no interval) or a band (the
+//! mode); and whether a run's value may be extrapolated.
 
 use serde::Serialize;
 use serde::ser::SerializeTuple;
@@ -143,6 +146,22 @@ pub enum Better {
     Higher,
 }
 
+/// How a metric's values over the seeds are summarised and compared (from the flags of its
+/// [`Metric`]); serialised as the fourth element of a [`Column`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    /// Varies with the seed: mean and spread over the seeds, compared with other points seed
+    /// by seed ([`Paired`](super::paired::Paired)).
+    Seeded,
+    /// The same for every seed (a fact of the point's track, e.g. its decay rate): the value
+    /// and its exact difference, no interval and no call.
+    Deterministic,
+    /// A band, by its nominal wavelength: the band most seeds have
+    /// ([`Mode`](crate::engine::stat::Mode)), never averaged, ranked or compared.
+    Band,
+}
+
 /// How a metric's value is read from the metrics of one run.
 #[derive(Clone, Copy, Debug)]
 pub enum Extract {
@@ -166,6 +185,28 @@ pub struct Metric {
     pub value: Extract,
     /// Whether the column exists only when some point's traffic gives trains per day.
     pub needs_days: bool,
+    /// Whether the value is the same for every seed (it does not depend on the roughness):
+    /// no paired interval, no significance mark.
+    pub deterministic: bool,
+    /// Whether the value is a band (its nominal wavelength, m): summarised by the band most
+    /// seeds have, not averaged.
+    pub band: bool,
+    /// Whether a run's value may be extrapolated (passages and days to the limit, when no
+    /// band has reached it in the stored iterations): every output counts and marks them.
+    pub extrapolates: bool,
+}
+
+impl Metric {
+    /// How its values are summarised and compared.
+    pub const fn kind(&self) -> Kind {
+        if self.band {
+            Kind::Band
+        } else if self.deterministic {
+            Kind::Deterministic
+        } else {
+            Kind::Seeded
+        }
+    }
 }
 
 const fn run(
@@ -180,6 +221,9 @@ const fn run(
         better,
         value: Extract::Run(value),
         needs_days: false,
+        deterministic: false,
+        band: false,
+        extrapolates: false,
     }
 }
 
@@ -195,6 +239,9 @@ const fn per_train(
         better,
         value: Extract::PerTrain(value),
         needs_days: false,
+        deterministic: false,
+        band: false,
+        extrapolates: false,
     }
 }
 
@@ -206,9 +253,12 @@ pub const METRICS: [Metric; 9] = [
     run("peak_growth_per_pass", PER_PASS, Better::Lower, |m, _| {
         Some(m.peak_growth_per_pass)
     }),
-    run("peak_growth_band_m", "m", Better::Lower, |m, _| {
-        Some(m.peak_growth_band_m)
-    }),
+    Metric {
+        band: true,
+        ..run("peak_growth_band_m", "m", Better::Lower, |m, _| {
+            Some(m.peak_growth_band_m)
+        })
+    },
     run(
         "peak_corrugation_growth_per_pass",
         PER_PASS,
@@ -224,14 +274,18 @@ pub const METRICS: [Metric; 9] = [
     run("final_exceedance_db", "dB", Better::Lower, |m, _| {
         Some(m.final_exceedance_db)
     }),
-    run(
-        "passes_to_limit",
-        "wheel passages",
-        Better::Higher,
-        |m, _| m.passes_to_limit,
-    ),
+    Metric {
+        extrapolates: true,
+        ..run(
+            "passes_to_limit",
+            "wheel passages",
+            Better::Higher,
+            |m, _| m.passes_to_limit,
+        )
+    },
     Metric {
         needs_days: true,
+        extrapolates: true,
         ..run("days_to_limit", "days", Better::Higher, |m, f| {
             days(m.passes_to_limit, f.wheel_passages_per_day)
         })
@@ -239,16 +293,19 @@ pub const METRICS: [Metric; 9] = [
     per_train("pp_band_force_db", "dB re 1 N", Better::Lower, |m, t| {
         m.pp_band_force_db.get(t).copied().flatten()
     }),
-    run(
-        "decay_rate_500_2000_db_per_m",
-        "dB/m",
-        Better::Higher,
-        |_, f| f.decay_rate_500_2000_db_per_m,
-    ),
+    Metric {
+        deterministic: true,
+        ..run(
+            "decay_rate_500_2000_db_per_m",
+            "dB/m",
+            Better::Higher,
+            |_, f| f.decay_rate_500_2000_db_per_m,
+        )
+    },
 ];
 
 /// One column of a study's results: a metric of [`METRICS`], for one train when the metric
-/// is per train. Serialised as `[name, unit, better]`.
+/// is per train. Serialised as `[name, unit, better, kind]`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Column {
     /// Column name (`pp_band_force_db.freight`, …).
@@ -269,6 +326,16 @@ impl Column {
         &METRICS[self.metric]
     }
 
+    /// How its values are summarised and compared.
+    pub fn kind(&self) -> Kind {
+        self.metric().kind()
+    }
+
+    /// Whether a run's value may be extrapolated ([`Metric::extrapolates`]).
+    pub fn extrapolates(&self) -> bool {
+        self.metric().extrapolates
+    }
+
     /// This column's value for one run with metrics `m` on a track with `facts`.
     pub fn value(&self, m: &RunMetrics, facts: &TrackFacts) -> Option<f64> {
         match (self.metric().value, self.train) {
@@ -281,10 +348,11 @@ impl Column {
 
 impl Serialize for Column {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut t = s.serialize_tuple(3)?;
+        let mut t = s.serialize_tuple(4)?;
         t.serialize_element(&self.name)?;
         t.serialize_element(self.unit)?;
         t.serialize_element(&self.better)?;
+        t.serialize_element(&self.kind())?;
         t.end()
     }
 }
@@ -353,7 +421,22 @@ mod tests {
         let json = serde_json::to_string(&columns(&trains, false)[0]).expect("json");
         assert_eq!(
             json,
-            r#"["peak_growth_per_pass","1/wheel passage","lower"]"#
+            r#"["peak_growth_per_pass","1/wheel passage","lower","seeded"]"#
+        );
+        let kinds: Vec<(String, Kind, bool)> = columns(&trains, true)
+            .into_iter()
+            .filter(|c| c.kind() != Kind::Seeded || c.extrapolates())
+            .map(|c| (c.name.clone(), c.kind(), c.extrapolates()))
+            .collect();
+        let named = |n: &str, k, e| (n.to_string(), k, e);
+        assert_eq!(
+            kinds,
+            [
+                named("peak_growth_band_m", Kind::Band, false),
+                named("passes_to_limit", Kind::Seeded, true),
+                named("days_to_limit", Kind::Seeded, true),
+                named("decay_rate_500_2000_db_per_m", Kind::Deterministic, false),
+            ]
         );
     }
 

@@ -1,6 +1,7 @@
 //! Studies: a base job spec, axes that vary fields of it, and roughness seeds — expanded into
 //! ordinary jobs (one per point and seed), then aggregated into one row per point with the mean
-//! and spread over its seeds of the metrics a damper designer compares (docs/studies.md).
+//! and spread over its seeds of the metrics a damper designer compares, each compared with the
+//! point's baseline seed by seed (paired, with a 95 % interval; docs/studies.md).
 //!
 //! Expansion, metrics and aggregation are pure (only [`local`] runs jobs): the service and
 //! `railwear study` expand the same spec into the same points and aggregate the same per-run
@@ -18,25 +19,28 @@
 //!
 //! One file per concept: [`spec`] (the study as submitted), [`path`] (the JSON-path editor of
 //! the axes), [`expand`] (points and runs), [`metrics`] (run outcomes, track facts and the one
-//! metric table [`METRICS`]), [`aggregate`] (the results table), [`render`] (CSV and Markdown)
-//! and [`local`] (the local runner of `railwear study`).
+//! metric table [`METRICS`]), [`paired`] (paired comparisons over the seeds), [`aggregate`]
+//! (the results table), [`render`] (CSV and Markdown) and [`local`] (the local runner of
+//! `railwear study`).
 
 pub mod aggregate;
 pub mod expand;
 pub mod local;
 pub mod metrics;
+pub mod paired;
 pub mod path;
 pub mod render;
 pub mod spec;
 
 pub use crate::engine::limit::{IterationLevels, passes_to_limit};
-pub use crate::engine::stat::Stat;
+pub use crate::engine::stat::{Mode, Stat};
 pub use aggregate::{Best, MetricCell, ResultRow, StudyResults, aggregate};
 pub use expand::{Expanded, Point, Run, spec_key};
 pub use local::{facts_of, run_local, track_facts, undamped_track};
 pub use metrics::{
-    Better, Column, Extract, METRICS, Metric, RunMetrics, RunOutcome, TrackFacts, columns,
+    Better, Column, Extract, Kind, METRICS, Metric, RunMetrics, RunOutcome, TrackFacts, columns,
 };
+pub use paired::{CONFIDENCE, Paired, t_quantile};
 pub use path::{nearby_paths, valid_paths};
 pub use spec::{
     Axis, AxisRange, Baseline, Combine, DEFAULT_MAX_STUDY_JOBS, MAX_AXIS_VALUES, MAX_SEEDS, Scale,

@@ -1,28 +1,68 @@
-//! The results of a study as CSV and as a Markdown table (the JSON is their serde form).
+//! The results of a study as CSV and as a Markdown table (the JSON is their serde form), with
+//! the paired comparisons, the best points and the extrapolated values marked
+//! (docs/studies.md).
 
 use serde_json::Value;
 
-use super::aggregate::StudyResults;
+use super::aggregate::{MetricCell, ResultRow, StudyResults};
+use super::metrics::{Column, Kind};
 use crate::physics::bands::CORRUGATION_RANGE_M;
 
+/// Where a point stands in a ranked column.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standing {
+    /// The best point of the column.
+    Best,
+    /// Cannot be told apart from the best ([`Best::tied`](super::aggregate::Best::tied)).
+    Tied,
+    /// Neither (or the column is not ranked).
+    Other,
+}
+
+impl Standing {
+    /// The CSV word: `best`, `tied` or empty.
+    pub fn word(self) -> &'static str {
+        match self {
+            Standing::Best => "best",
+            Standing::Tied => "tied",
+            Standing::Other => "",
+        }
+    }
+}
+
 impl StudyResults {
-    /// The table as CSV: one line per point; for each metric its mean, sd, min, max,
-    /// difference from the baseline and whether that exceeds the seed spread.
+    /// Where `point` stands in column `name`.
+    pub fn standing(&self, name: &str, point: usize) -> Standing {
+        match self.best_of(name) {
+            Some(b) if b.point == Some(point) => Standing::Best,
+            Some(b) if b.tied.contains(&point) => Standing::Tied,
+            _ => Standing::Other,
+        }
+    }
+
+    /// The table as CSV: one line per point; per metric, by its kind:
+    /// - seeded: `n`, `mean`, `sd`, `min`, `max` over the seeds, the paired comparison with the
+    ///   baseline (`pairs`, `paired_mean`, `paired_low`, `paired_high` — the 95 % interval —
+    ///   and `called`), `best` (`best`, `tied` or empty) and, for passages and days to the
+    ///   limit, `extrapolated` (how many seeds' values are extrapolated);
+    /// - deterministic: `value`, `difference` (exact) and `best`;
+    /// - band: `mode` (the band most seeds have, m), `mode_seeds` (how many) and `seeds` (with
+    ///   a value).
+    ///
+    /// Numbers are written in full precision (`{:e}`); empty where there is none.
     pub fn to_csv(&self) -> String {
         let mut out = String::from("point,baseline,baseline_point");
         for a in &self.axes {
             out.push(',');
             out.push_str(a);
         }
-        out.push_str(",succeeded,runs,pinned_pinned_hz,pinned_pinned_depth_db");
+        out.push_str(",succeeded,runs,extrapolated_seeds,pinned_pinned_hz,pinned_pinned_depth_db");
         for c in &self.columns {
-            let name = &c.name;
-            for s in ["mean", "sd", "min", "max", "difference", "beyond_spread"] {
-                out.push_str(&format!(",{name}.{s}"));
+            for s in csv_fields(c) {
+                out.push_str(&format!(",{}.{s}", c.name));
             }
         }
         out.push('\n');
-        let num = |v: Option<f64>| v.map(|x| format!("{x:e}")).unwrap_or_default();
         for r in &self.rows {
             out.push_str(&format!(
                 "{},{},{}",
@@ -36,31 +76,62 @@ impl StudyResults {
                 out.push_str(&v);
             }
             out.push_str(&format!(
-                ",{},{},{},{}",
+                ",{},{},{},{},{}",
                 r.succeeded,
                 r.runs,
+                r.extrapolated_seeds,
                 num(r.track.pinned_pinned_hz),
                 num(r.track.pinned_pinned_depth_db)
             ));
-            for m in &r.metrics {
-                let s = m.stat;
-                out.push_str(&format!(
-                    ",{},{},{},{},{},{}",
-                    num(s.map(|s| s.mean)),
-                    num(s.map(|s| s.sd)),
-                    num(s.map(|s| s.min)),
-                    num(s.map(|s| s.max)),
-                    num(m.difference),
-                    m.beyond_spread.map(|b| b.to_string()).unwrap_or_default()
-                ));
+            for (c, m) in self.columns.iter().zip(&r.metrics) {
+                for v in self.csv_cells(c, m, r) {
+                    out.push(',');
+                    out.push_str(&v);
+                }
             }
             out.push('\n');
         }
         out
     }
 
-    /// A Markdown table of the key metrics (mean ± standard deviation over the seeds; `*`
-    /// marks a difference from the baseline larger than the seed spread).
+    fn csv_cells(&self, c: &Column, m: &MetricCell, r: &ResultRow) -> Vec<String> {
+        let s = m.stat;
+        let standing = self.standing(&c.name, r.point).word().to_string();
+        match c.kind() {
+            Kind::Band => vec![
+                num(m.mode.map(|m| m.value)),
+                m.mode.map(|m| m.seeds.to_string()).unwrap_or_default(),
+                m.mode.map(|m| m.of.to_string()).unwrap_or_default(),
+            ],
+            Kind::Deterministic => vec![num(s.map(|s| s.mean)), num(m.difference), standing],
+            Kind::Seeded => {
+                let p = m.paired;
+                let interval = p.and_then(|p| p.interval);
+                let mut v = vec![
+                    s.map(|s| s.n.to_string()).unwrap_or_default(),
+                    num(s.map(|s| s.mean)),
+                    num(s.map(|s| s.sd)),
+                    num(s.map(|s| s.min)),
+                    num(s.map(|s| s.max)),
+                    p.map(|p| p.pairs.to_string()).unwrap_or_default(),
+                    num(p.map(|p| p.mean)),
+                    num(interval.map(|i| i[0])),
+                    num(interval.map(|i| i[1])),
+                    p.map(|p| p.called.to_string()).unwrap_or_default(),
+                    standing,
+                ];
+                if c.extrapolates() {
+                    v.push(m.extrapolated.map(|e| e.to_string()).unwrap_or_default());
+                }
+                v
+            }
+        }
+    }
+
+    /// A Markdown table of the key metrics — per cell the mean ± standard deviation over the
+    /// seeds, the paired difference from the baseline with its 95 % interval (`*` where it
+    /// excludes zero), the best point and those tied with it, and the extrapolated seeds —
+    /// followed by a legend of the marks.
     pub fn to_markdown(&self) -> String {
         let (long, short) = CORRUGATION_RANGE_M;
         let corrugation_heading = format!("peak {long}–{short} m (10⁻⁶/passage)");
@@ -71,6 +142,7 @@ impl StudyResults {
                 col("peak_growth_per_pass"),
                 1e6,
             ),
+            ("peak band (m)", col("peak_growth_band_m"), 1.0),
             (
                 &corrugation_heading,
                 col("peak_corrugation_growth_per_pass"),
@@ -119,24 +191,112 @@ impl StudyResults {
                 f1(r.track.pinned_pinned_hz)
             ));
             for (_, c, scale) in &picks {
-                let cell = c.and_then(|c| r.metrics.get(c));
-                let text = match cell.and_then(|m| m.stat) {
-                    Some(s) => {
-                        let star = if cell.and_then(|m| m.beyond_spread) == Some(true) {
-                            " *"
-                        } else {
-                            ""
-                        };
-                        format!("{:.3} ± {:.3}{star}", s.mean * scale, s.sd * scale)
-                    }
+                let text = match c.and_then(|c| Some((self.columns.get(c)?, r.metrics.get(c)?))) {
+                    Some((column, cell)) => self.markdown_cell(column, cell, r, *scale),
                     None => "–".into(),
                 };
                 out.push_str(&format!(" {text} |"));
             }
             out.push('\n');
         }
+        out.push('\n');
+        out.push_str(&legend(self.seeds.len()));
         out
     }
+
+    fn markdown_cell(&self, c: &Column, m: &MetricCell, r: &ResultRow, scale: f64) -> String {
+        let mut text = match (c.kind(), m.stat, m.mode) {
+            (Kind::Band, _, Some(mode)) => {
+                format!("{:.3} ({}/{})", mode.value * scale, mode.seeds, mode.of)
+            }
+            (Kind::Deterministic, Some(s), _) => {
+                let mut t = format!("{:.3}", s.mean * scale);
+                if let Some(d) = m.difference {
+                    t.push_str(&format!(" (Δ {:.3})", d * scale));
+                }
+                t
+            }
+            (Kind::Seeded, Some(s), _) => {
+                let mut t = format!("{:.3} ± {:.3}", s.mean * scale, s.sd * scale);
+                if let Some(p) = m.paired {
+                    t.push_str(&format!(" Δ {:.3}", p.mean * scale));
+                    match p.interval {
+                        Some([lo, hi]) => {
+                            t.push_str(&format!(" [{:.3}, {:.3}]", lo * scale, hi * scale));
+                        }
+                        None => t.push_str(" (no interval)"),
+                    }
+                    if p.called {
+                        t.push_str(" *");
+                    }
+                    if p.pairs < r.runs {
+                        t.push_str(&format!(" ({} pairs)", p.pairs));
+                    }
+                }
+                t
+            }
+            _ => return "–".into(),
+        };
+        if let (Some(k), Some(s)) = (m.extrapolated, m.stat)
+            && k > 0
+        {
+            text.push_str(&format!(" †{k}/{}", s.n));
+        }
+        match self.standing(&c.name, r.point) {
+            Standing::Best => text.push_str(" **best**"),
+            Standing::Tied => text.push_str(" ≈best"),
+            Standing::Other => {}
+        }
+        text
+    }
+}
+
+/// The CSV fields of one column, by its kind ([`StudyResults::to_csv`]).
+fn csv_fields(c: &Column) -> Vec<&'static str> {
+    match c.kind() {
+        Kind::Band => vec!["mode", "mode_seeds", "seeds"],
+        Kind::Deterministic => vec!["value", "difference", "best"],
+        Kind::Seeded => {
+            let mut f = vec![
+                "n",
+                "mean",
+                "sd",
+                "min",
+                "max",
+                "pairs",
+                "paired_mean",
+                "paired_low",
+                "paired_high",
+                "called",
+                "best",
+            ];
+            if c.extrapolates() {
+                f.push("extrapolated");
+            }
+            f
+        }
+    }
+}
+
+/// The legend under the Markdown table.
+fn legend(seeds: usize) -> String {
+    format!(
+        "Mean ± standard deviation over the {seeds} seeds. Δ: the paired difference from the \
+         row's baseline — the mean of the per-seed differences over the seeds that ran at both \
+         points — with its 95 % interval [low, high] (Student t, pairs − 1 degrees of freedom); \
+         `*`: the interval excludes zero (the difference is called); no interval with fewer \
+         than two pairs; (k pairs) where fewer seeds paired than the point has. **best**: the \
+         best point of the column by mean; ≈best: its paired interval against the best includes \
+         zero (the two cannot be told apart). †k/n: k of the n seeds' values are extrapolated \
+         at the last growth rates (no band reached the limit in the stored iterations). Peak \
+         band: the band most seeds peak in (ties: the longest wavelength), with the count of \
+         seeds that peak there. The decay rate does not depend on the seed: its value and \
+         exact difference (Δ), no interval.\n"
+    )
+}
+
+fn num(v: Option<f64>) -> String {
+    v.map(|x| format!("{x:e}")).unwrap_or_default()
 }
 
 fn csv_value(v: &Value) -> String {

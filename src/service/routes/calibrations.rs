@@ -403,6 +403,7 @@ fn figure(name: &str, fit: &Calibration) -> Figure {
             markers: vec![],
             y_floor: None,
             legend: LegendCorner::UpperRight,
+            overlay: Default::default(),
         }],
     }
 }

@@ -14,7 +14,7 @@ use crate::chart::job::{
     roughness_figure,
 };
 use crate::chart::render_svg;
-use crate::chart::study::{StudyChartError, heatmap_svg, metric_figure};
+use crate::chart::study::{StudyChartError, difference_figure, heatmap_svg, metric_figure};
 use crate::engine::decay::DecayOptions;
 use crate::physics::bands::nominal_centres_m;
 use crate::physics::receptance::RailDamping;
@@ -96,6 +96,9 @@ fn svg_response(svg: String) -> Response {
 /// `GET /v1/studies/{id}/charts/{metric}.svg`: the metric (a results column) against the first
 /// axis, one curve per value of the second axis (if any), mean ± 1 sd over the seeds — the
 /// figure `railwear study` writes ([`crate::chart::study::metric_figure`]).
+/// `{metric}.difference.svg`: the paired difference of the metric from each point's baseline
+/// with its 95 % interval ([`crate::chart::study::difference_figure`]; 404 for a metric that
+/// does not vary with the seed or is a band).
 /// `{metric}.heatmap.svg`: for a study of two or more axes, the heat map of the metric over
 /// the first two ([`crate::chart::study::heatmap_svg`]; 404 for a one-axis study).
 async fn study_chart(
@@ -106,7 +109,7 @@ async fn study_chart(
     let not_found = |e: &dyn std::fmt::Display| ApiError::NotFound(format!("chart {name:?}: {e}"));
     let stem = name.strip_suffix(".svg").ok_or_else(|| {
         ApiError::NotFound(format!(
-            "chart {name:?} (charts are METRIC.svg or METRIC.heatmap.svg)"
+            "chart {name:?} (charts are METRIC.svg, METRIC.difference.svg or METRIC.heatmap.svg)"
         ))
     })?;
     let row = state.store.study(&id).await?;
@@ -118,7 +121,11 @@ async fn study_chart(
         })?,
         None => {
             let group = (results.axes.len() > 1).then_some(1);
-            let fig = metric_figure(&results, stem, 0, group).map_err(|e| not_found(&e))?;
+            let fig = match stem.strip_suffix(".difference") {
+                Some(metric) => difference_figure(&results, metric, 0, group),
+                None => metric_figure(&results, stem, 0, group),
+            }
+            .map_err(|e| not_found(&e))?;
             render_svg(&fig, &[], 720, 440)
                 .map_err(|e| ApiError::Internal(format!("chart {name}: {e}")))?
         }

@@ -316,6 +316,7 @@ pub fn record_figure(name: &str, level_db: &[Option<f64>]) -> Figure {
             markers: vec![],
             y_floor: None,
             legend: LegendCorner::UpperRight,
+            overlay: Default::default(),
         }],
     }
 }

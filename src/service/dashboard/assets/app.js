@@ -586,10 +586,55 @@ async function submitStudy(event) {
 
 const study = { id: "", results: null, charted: false };
 
+// A number of a results cell at three significant digits (whole numbers from 100).
+function fmtNum(v, scale) {
+  const x = v * scale;
+  return Math.abs(x) >= 100 ? x.toFixed(0) : x.toPrecision(3);
+}
+
 function fmtStat(stat, scale) {
   if (!stat) return "–";
-  const d = (v) => (Math.abs(v * scale) >= 100 ? (v * scale).toFixed(0) : (v * scale).toPrecision(3));
-  return d(stat.mean) + " ± " + d(stat.sd);
+  return fmtNum(stat.mean, scale) + " ± " + fmtNum(stat.sd, scale);
+}
+
+// One results cell by its column's kind (docs/studies.md): a band is the band most seeds peak
+// in with their count; a deterministic value has its exact difference and no interval; a
+// seeded one its mean ± sd and the paired difference from the baseline with its 95 %
+// interval, `*` where it is called. Passages and days to the limit mark their extrapolated
+// seeds (†k/n); the best point of the column and those tied with it are marked too.
+function resultCell(r, row, m, col) {
+  const [name, scale, , kind] = col;
+  const lines = [];
+  let delta = "";
+  if (kind === "band") {
+    lines.push(m.mode ? fmtNum(m.mode.value, scale) + " (" + m.mode.seeds + "/" + m.mode.of + " seeds)" : "–");
+  } else if (kind === "deterministic") {
+    lines.push(m.stat ? fmtNum(m.stat.mean, scale) : "–");
+    if (m.difference !== null && m.stat) delta = "Δ " + fmtNum(m.difference, scale) + " (exact)";
+  } else {
+    lines.push(fmtStat(m.stat, scale));
+    const p = m.paired;
+    if (p) {
+      delta = "Δ " + fmtNum(p.mean, scale)
+        + (p.interval ? " [" + fmtNum(p.interval[0], scale) + ", " + fmtNum(p.interval[1], scale) + "]" : " (no interval)")
+        + (p.called ? " *" : "")
+        + (p.pairs < row.runs ? " (" + p.pairs + " pairs)" : "");
+    }
+  }
+  if (m.extrapolated && m.stat) lines[0] += " †" + m.extrapolated + "/" + m.stat.n;
+  const best = r.best.find((b) => b.metric === name);
+  let standing = "";
+  if (best && best.point === row.point) standing = "best";
+  else if (best && best.tied.includes(row.point)) standing = "tied";
+  if (standing) lines[0] += standing === "best" ? " ★ best" : " ≈ best";
+  const children = [el("span", { class: "stat", text: lines[0] })];
+  if (delta) children.push(el("span", { class: "delta" + (m.paired && m.paired.called ? " called" : ""), text: delta }));
+  return el("td", {
+    "data-kind": kind,
+    "data-called": m.paired ? String(m.paired.called) : "",
+    "data-standing": standing,
+    "data-extrapolated": m.extrapolated ? String(m.extrapolated) : "",
+  }, children);
 }
 
 function scaleOf(unit) {
@@ -601,7 +646,7 @@ function scaleOf(unit) {
 function showResults(r) {
   const head = document.querySelector("#results-table thead");
   const body = document.querySelector("#results-table tbody");
-  const cols = r.columns.map((c) => [c[0], ...scaleOf(c[1])]);
+  const cols = r.columns.map((c) => [c[0], ...scaleOf(c[1]), c[3]]);
   head.replaceChildren(el("tr", {}, [
     el("th", { text: "point" }),
     ...r.axes.map((a) => el("th", { text: a })),
@@ -627,11 +672,11 @@ function showResults(r) {
   }, [
     el("td", { text: row.baseline ? row.point + " (baseline)" : String(row.point) }),
     ...settingsOf(row).map((v) => el("td", { text: v })),
-    el("td", { text: row.succeeded + "/" + row.runs + (row.problems.length ? " — " + row.problems.join("; ") : "") }),
+    el("td", { text: row.succeeded + "/" + row.runs
+      + (row.extrapolated_seeds ? ", " + row.extrapolated_seeds + " extrapolated" : "")
+      + (row.problems.length ? " — " + row.problems.join("; ") : "") }),
     el("td", { text: row.track.absorber_natural_frequency_hz ? row.track.absorber_natural_frequency_hz.toFixed(0) : "–" }),
-    ...row.metrics.map((m, i) => el("td", {
-      text: fmtStat(m.stat, cols[i][1]) + (m.beyond_spread ? " *" : ""),
-    })),
+    ...row.metrics.map((m, i) => resultCell(r, row, m, cols[i])),
   ])));
 }
 
@@ -653,10 +698,14 @@ async function showStudyCharts(r) {
   const box = document.getElementById("study-charts");
   const metrics = ["peak_growth_per_pass", "final_exceedance_db", "passes_to_limit", "decay_rate_500_2000_db_per_m"]
     .filter((m) => r.columns.some((c) => c[0] === m));
-  // A line chart per metric; with two or more axes also its heat map over the first two.
-  const charts = metrics.flatMap((m) => r.axes.length > 1
-    ? [[m, m + ".svg", m], [m, m + ".heatmap.svg", m + " over " + r.axes[0] + " × " + r.axes[1]]]
-    : [[m, m + ".svg", m]]);
+  // A line chart per metric, the paired difference from the baseline for a metric that
+  // varies with the seed, and with two or more axes the heat map over the first two.
+  const kind = (m) => (r.columns.find((c) => c[0] === m) || [])[3];
+  const charts = metrics.flatMap((m) => [
+    [m, m + ".svg", m],
+    ...(kind(m) === "seeded" ? [[m, m + ".difference.svg", "Δ " + m + " from the baseline (paired, 95 %)"]] : []),
+    ...(r.axes.length > 1 ? [[m, m + ".heatmap.svg", m + " over " + r.axes[0] + " × " + r.axes[1]]] : []),
+  ]);
   const figures = charts.map(([m, chart, caption]) => el("figure", {
     class: "chart card", "data-metric": m, "data-chart": chart,
   }, [

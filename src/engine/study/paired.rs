@@ -1,0 +1,125 @@
+//! Paired comparisons over the seeds (docs/studies.md): every point of a study runs the same
+//! roughness seeds (common random numbers), so two points are compared seed by seed — the
+//! mean of the per-seed differences with its 95 % Student-t interval — rather than by their
+//! spreads. The seed-to-seed variation both points share cancels in the differences, which
+//! is most of it.
+
+use serde::Serialize;
+use statrs::distribution::{ContinuousCDF, StudentsT};
+
+use crate::engine::stat::Stat;
+
+/// Confidence level of the paired intervals.
+pub const CONFIDENCE: f64 = 0.95;
+
+/// The quantile of the two-sided interval, (1 + [`CONFIDENCE`]) / 2.
+const QUANTILE: f64 = 0.975;
+
+/// The paired comparison of one metric at two points, `a − b`, over the seeds both ran.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Paired {
+    /// Seeds paired: seeds whose runs succeeded at both points with a finite value.
+    pub pairs: usize,
+    /// Mean of the per-seed differences, in the metric's unit.
+    pub mean: f64,
+    /// Sample standard deviation of the differences (n − 1; 0 for one pair), in the
+    /// metric's unit.
+    pub sd: f64,
+    /// The 95 % interval `[low, high]` of the mean difference, in the metric's unit:
+    /// mean ± t₀.₉₇₅,ₙ₋₁ · sd / √n over the n pairs (Student t, n − 1 degrees of freedom).
+    /// `None` with fewer than two pairs.
+    pub interval: Option<[f64; 2]>,
+    /// Whether the difference is called: the interval excludes zero (never without an
+    /// interval).
+    pub called: bool,
+}
+
+impl Paired {
+    /// The comparison of `a` with `b` seed by seed: `a[i]` and `b[i]` are the values of the
+    /// same seed (`None`: the run failed or gave no value); only seeds with finite values at
+    /// both points pair. `None` if no seed pairs.
+    pub fn of(a: &[Option<f64>], b: &[Option<f64>]) -> Option<Self> {
+        let differences: Vec<f64> = a
+            .iter()
+            .zip(b)
+            .filter_map(|(x, y)| match (x, y) {
+                (Some(x), Some(y)) if x.is_finite() && y.is_finite() => Some(x - y),
+                _ => None,
+            })
+            .collect();
+        Self::of_differences(&differences)
+    }
+
+    /// The comparison from the per-seed differences themselves (`None` if there are none or
+    /// any is not finite).
+    pub fn of_differences(differences: &[f64]) -> Option<Self> {
+        let s = Stat::of(differences)?;
+        let interval = t_quantile(s.n.saturating_sub(1)).and_then(|t| {
+            let half = t * s.sd / (s.n as f64).sqrt();
+            let i = [s.mean - half, s.mean + half];
+            i.iter().all(|v| v.is_finite()).then_some(i)
+        });
+        Some(Self {
+            pairs: s.n,
+            mean: s.mean,
+            sd: s.sd,
+            interval,
+            called: interval.is_some_and(|[lo, hi]| lo > 0.0 || hi < 0.0),
+        })
+    }
+}
+
+/// The Student-t quantile t₀.₉₇₅ with `dof` degrees of freedom (statrs); `None` for none.
+pub fn t_quantile(dof: usize) -> Option<f64> {
+    if dof == 0 {
+        return None;
+    }
+    StudentsT::new(0.0, 1.0, dof as f64)
+        .ok()
+        .map(|t| t.inverse_cdf(QUANTILE))
+        .filter(|q| q.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_t_quantiles_match_the_tables() {
+        // Two-sided 95 % values of any t table.
+        for (dof, want) in [(1, 12.706), (2, 4.303), (4, 2.776), (7, 2.365), (30, 2.042)] {
+            let q = t_quantile(dof).expect("quantile");
+            assert!((q - want).abs() < 5e-4, "dof {dof}: {q}");
+        }
+        assert_eq!(t_quantile(0), None);
+    }
+
+    #[test]
+    fn unpaired_seeds_are_left_out_and_counted() {
+        let a = [Some(3.0), None, Some(5.0), Some(f64::NAN), Some(7.0)];
+        let b = [Some(1.0), Some(1.0), None, Some(1.0), Some(4.0)];
+        // Pairs: seeds 0 and 4 → differences 2 and 3.
+        let p = Paired::of(&a, &b).expect("paired");
+        assert_eq!((p.pairs, p.mean), (2, 2.5));
+        assert_eq!(Paired::of(&[None], &[Some(1.0)]), None);
+        // One pair: a difference without an interval, never called.
+        let one = Paired::of(&[Some(2.0)], &[Some(1.0)]).expect("one pair");
+        assert_eq!((one.pairs, one.interval, one.called), (1, None, false));
+    }
+
+    #[test]
+    fn a_difference_is_called_only_when_its_interval_excludes_zero() {
+        let p = Paired::of_differences(&[1.0, 2.0, 3.0]).expect("paired");
+        let [lo, hi] = p.interval.expect("interval");
+        // 2 ± 4.303 · 1/√3 = [−0.484, 4.484]: includes zero.
+        let half = 4.302_652_7 / 3f64.sqrt();
+        assert!((lo - (2.0 - half)).abs() < 1e-6, "{lo}");
+        assert!((hi - (2.0 + half)).abs() < 1e-6, "{hi}");
+        assert!(!p.called);
+        let p = Paired::of_differences(&[2.0, 2.1, 1.9]).expect("paired");
+        assert!(p.called, "{p:?}");
+        // Identical runs: [0, 0] includes zero.
+        let p = Paired::of_differences(&[0.0, 0.0]).expect("paired");
+        assert_eq!((p.interval, p.called), (Some([0.0, 0.0]), false));
+    }
+}
