@@ -460,7 +460,8 @@ pub fn metric_figure(
 /// The paired difference of `metric` from each point's baseline against axis `x`, one curve
 /// per value of axis `group` (if given): the mean of the per-seed differences with a bar of
 /// its 95 % interval (Student t), a filled dot where the difference is called (the interval
-/// excludes zero), and the zero line. Points without a paired comparison (the baselines, no
+/// excludes zero), and the zero line; a curve some of whose points have extrapolated seeds
+/// says so in the legend. Points without a paired comparison (the baselines, no
 /// common seed) are not drawn; a point with one pair has no bar. Refused for a
 /// deterministic or band metric ([`StudyChartError::NotPaired`]).
 pub fn difference_figure(
@@ -514,8 +515,16 @@ pub fn difference_figure(
             }
         }
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // The markers of this chart say the call; extrapolation is said in the legend.
+        let extrapolated = layout
+            .rows_of(g)
+            .any(|r| r.metrics[column].extrapolated.is_some_and(|n| n > 0));
+        let mut label = layout.label(results, g, "paired difference");
+        if extrapolated {
+            label.push_str(" (some seeds extrapolated)");
+        }
         series.push(Series {
-            label: layout.label(results, g, "paired difference"),
+            label,
             points: pts,
             colour,
         });
@@ -712,6 +721,27 @@ mod tests {
         assert!(panel.caption.contains("hollow: some seeds extrapolated"));
         let svg = heatmap_svg(&r, "passes_to_limit", 1, 0, 720, 400).expect("heat map");
         assert_eq!(svg.matches("0.100 †").count(), 1, "one extrapolated cell");
+        r.rows[2].metrics[passes].paired = Some(Paired {
+            pairs: 2,
+            mean: 1e5,
+            sd: 1e4,
+            interval: Some([0.5e5, 1.5e5]),
+            called: true,
+        });
+        let fig = difference_figure(&r, "passes_to_limit", 1, Some(0)).expect("figure");
+        let labels: Vec<&str> = fig.panels[0]
+            .series
+            .iter()
+            .map(|s| s.label.as_str())
+            .filter(|l| !l.is_empty())
+            .collect();
+        assert_eq!(
+            labels,
+            [
+                "track.pads = soft (some seeds extrapolated)",
+                "track.pads = stiff"
+            ]
+        );
 
         let band = column(&r, "peak_growth_band_m");
         r.rows[0].metrics[band].mode = Some(Mode {
