@@ -1503,7 +1503,7 @@ components:
         seeds:
           oneOf:
             - { type: integer, minimum: 1, maximum: 100 }
-            - { type: array, minItems: 1, maxItems: 100, items: { type: integer, minimum: 0 } }
+            - { type: array, minItems: 1, maxItems: 100, items: { type: integer, minimum: 0, maximum: 18446744073709551615 } }
         baseline:
           oneOf:
             - type: object
@@ -1754,7 +1754,7 @@ components:
       required: [axes, seeds, columns, rows, best]
       properties:
         axes: { type: array, items: { type: string } }
-        seeds: { type: array, items: { type: integer, minimum: 0 } }
+        seeds: { type: array, items: { type: integer, minimum: 0, maximum: 18446744073709551615 } }
         columns:
           type: array
           description: '[name, unit, better, kind] per metric; better is `lower` or `higher`; kind is `seeded` (mean over the seeds, compared paired), `deterministic` (the same for every seed: no interval) or `band` (a band by its nominal wavelength: the mode over the seeds, not averaged, compared or ranked).'
@@ -2209,7 +2209,7 @@ components:
             wheel_passages: { type: number, minimum: 1, maximum: 1000000000 }
             days: { type: number, exclusiveMinimum: 0, maximum: 36500, description: 'Days between the records; the spec''s traffic must give trains_per_day.' }
         mode: { type: string, enum: [profile, spectrum], default: profile }
-        seeds: { type: array, minItems: 1, maxItems: 10, items: { type: integer, minimum: 0 } }
+        seeds: { type: array, minItems: 1, maxItems: 10, items: { type: integer, minimum: 0, maximum: 18446744073709551615 } }
         spec: { $ref: '#/components/schemas/JobSpec' }
     Calibration:
       type: object
