@@ -250,46 +250,10 @@ fn the_documented_study_paths_are_the_job_spec_fields() {
     );
 }
 
-/// The numeric study paths of the document (where an axis may give a `range`) are the
-/// numeric fields of the job spec: its numeric leaves with every optional part filled in, and
-/// `track.tuning_hz`, the one numeric field whose default is null.
+/// The numeric study paths of the document (where an axis may give a `range`) are the ones
+/// the engine names ([`railwear::engine::study::numeric_paths`]), all of them study paths.
 #[test]
 fn the_documented_numeric_study_paths_are_the_numeric_spec_fields() {
-    fn leaves(v: &Value, prefix: String, out: &mut Vec<String>) {
-        match v {
-            Value::Object(map) => {
-                for (k, child) in map {
-                    let p = if prefix.is_empty() {
-                        k.clone()
-                    } else {
-                        format!("{prefix}.{k}")
-                    };
-                    leaves(child, p, out);
-                }
-            }
-            Value::Array(items) => {
-                for (i, child) in items.iter().enumerate() {
-                    leaves(child, format!("{prefix}[{i}]"), out);
-                }
-            }
-            Value::Number(_) => out.push(prefix),
-            _ => {}
-        }
-    }
-    let mut spec = railwear::engine::spec::JobSpec::default();
-    for e in &mut spec.traffic {
-        e.trains_per_day = Some(1.0);
-        e.axles_per_train = Some(1);
-    }
-    let mut served = Vec::new();
-    leaves(
-        &serde_json::to_value(&spec).expect("the spec serialises"),
-        String::new(),
-        &mut served,
-    );
-    served.retain(|p| p != "initial_roughness.seed");
-    served.push("track.tuning_hz".to_string());
-    served.sort();
     let doc = document();
     let mut documented: Vec<String> = doc["components"]["schemas"]["NumericStudyPath"]["enum"]
         .as_array()
@@ -298,6 +262,11 @@ fn the_documented_numeric_study_paths_are_the_numeric_spec_fields() {
         .map(|v| v.as_str().expect("a path is a string").to_string())
         .collect();
     documented.sort();
+    let mut served: Vec<String> = railwear::engine::study::numeric_paths()
+        .into_iter()
+        .filter(|p| p != "initial_roughness.seed")
+        .collect();
+    served.sort();
     assert_eq!(documented, served);
     let all = doc["components"]["schemas"]["StudyPath"]["enum"]
         .as_array()

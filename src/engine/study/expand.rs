@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
-use super::path::{check_path, set_path};
+use super::path::{check_path, is_numeric_path, set_path};
 use super::spec::{
     AxisRange, Baseline, Combine, MAX_AXIS_VALUES, MAX_SEEDS, Scale, Seeds, StudySpec, err,
 };
@@ -176,7 +176,18 @@ impl StudySpec {
                     }
                     v.clone()
                 }
-                (None, Some(r)) => range_values(&format!("{field}.range"), r)?,
+                (None, Some(r)) => {
+                    if !is_numeric_path(&axis.path) {
+                        return Err(err(
+                            format!("{field}.range"),
+                            format!(
+                                "{:?} is not a numeric field: give its `values` instead",
+                                axis.path
+                            ),
+                        ));
+                    }
+                    range_values(&format!("{field}.range"), r)?
+                }
                 _ => {
                     return Err(err(field, "give exactly one of `values` and `range`"));
                 }
@@ -499,6 +510,20 @@ mod tests {
         assert_eq!(
             field(r#"{"axes": [{"path": "iterations", "range": {"start": 1, "stop": 60, "steps": 60}}]}"#).0,
             "axes"
+        );
+        // A range only spans a numeric field (any list index of one).
+        let (f, m) = field(
+            r#"{"axes": [{"path": "track.pads", "range": {"start": 1, "stop": 2, "steps": 2}}]}"#,
+        );
+        assert_eq!(f, "axes[0].range");
+        assert!(m.contains("not a numeric field"), "{m}");
+        assert_eq!(
+            field(r#"{"axes": [{"path": "track.tuning_hz", "range": {"start": 500, "stop": 600, "steps": 2}}]}"#).0,
+            "ok"
+        );
+        assert_ne!(
+            field(r#"{"axes": [{"path": "traffic[1].share", "range": {"start": 0.1, "stop": 0.2, "steps": 2}}]}"#).0,
+            "axes[0].range"
         );
     }
 }

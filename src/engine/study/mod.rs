@@ -41,7 +41,7 @@ pub use metrics::{
     Better, Column, Extract, Kind, METRICS, Metric, RunMetrics, RunOutcome, TrackFacts, columns,
 };
 pub use paired::{CONFIDENCE, Paired, t_quantile};
-pub use path::{nearby_paths, valid_paths};
+pub use path::{nearby_paths, numeric_paths, valid_paths};
 pub use spec::{
     Axis, AxisRange, Baseline, Combine, DEFAULT_MAX_STUDY_JOBS, MAX_AXIS_VALUES, MAX_SEEDS, Scale,
     Seeds, StudySpec, parse_study,

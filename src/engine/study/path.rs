@@ -11,6 +11,50 @@ use crate::engine::spec::{JobSpec, MeasuredMode, MeasuredRoughness, SpecError, W
 /// `traffic`, `traffic[0].share`, …) and of its optional fields (a measured record,
 /// trains per day, a wear calibration): the paths an axis may name.
 pub fn valid_paths() -> Vec<String> {
+    let mut out = Vec::new();
+    if let Some(v) = full_spec() {
+        collect_paths(&v, String::new(), &mut out);
+    }
+    out
+}
+
+/// The paths of [`valid_paths`] that hold a number, which a `range` axis may span: the numeric
+/// leaves of the full spec, and `track.tuning_hz`, the one numeric field whose default is
+/// null. The API document lists them (`NumericStudyPath`), checked equal by a contract test.
+pub fn numeric_paths() -> Vec<String> {
+    let mut all = Vec::new();
+    let Some(v) = full_spec() else {
+        return all;
+    };
+    collect_paths(&v, String::new(), &mut all);
+    let mut out: Vec<String> = all
+        .into_iter()
+        .filter(|p| value_at(&v, p).is_some_and(Value::is_number))
+        .collect();
+    out.push("track.tuning_hz".to_string());
+    out
+}
+
+/// Whether `path` names a numeric field ([`numeric_paths`], any list index).
+pub(super) fn is_numeric_path(path: &str) -> bool {
+    let normalised = normalise_indices(path);
+    numeric_paths()
+        .iter()
+        .any(|p| normalise_indices(p) == normalised)
+}
+
+/// The value at a path of [`valid_paths`] in `doc` (`None`: no such field).
+fn value_at<'a>(doc: &'a Value, path: &str) -> Option<&'a Value> {
+    segments(path)?.iter().try_fold(doc, |v, (key, indices)| {
+        indices
+            .iter()
+            .try_fold(v.get(key.as_str())?, |item, i| item.get(*i))
+    })
+}
+
+/// The default spec with every optional part filled in (a measured record, trains per day,
+/// a wear calibration), as JSON.
+fn full_spec() -> Option<Value> {
     let mut full = JobSpec::default();
     full.initial_roughness.measured = Some(MeasuredRoughness {
         record: String::new(),
@@ -25,11 +69,7 @@ pub fn valid_paths() -> Vec<String> {
         id: String::new(),
         coefficient_kg_per_n_m: None,
     });
-    let mut out = Vec::new();
-    if let Ok(v) = serde_json::to_value(full) {
-        collect_paths(&v, String::new(), &mut out);
-    }
-    out
+    serde_json::to_value(full).ok()
 }
 
 fn collect_paths(v: &Value, prefix: String, out: &mut Vec<String>) {
