@@ -55,6 +55,10 @@ enum Command {
     /// Run a study (JSON: base spec × axes × seeds) on this machine: results as JSON, CSV and
     /// SVG charts, the same numbers as the service's `/v1/studies/{id}/results`.
     Study(StudyArgs),
+    /// Optimise 1–4 job-spec fields (JSON: base spec, variables with bounds, an objective
+    /// metric, constraints, seeds, a budget) with argmin's particle swarm on this machine:
+    /// every evaluation, the best feasible point and the convergence, as JSON and CSV.
+    Optimise(OptimiseArgs),
     /// Reproduce the seed paper: figures (SVG), data (JSON) and a claim-by-claim REPORT.md.
     Paper(crate::report::PaperArgs),
     /// Run the HTTP job service (REST API under /v1, live progress; SQLite file or shared
@@ -857,6 +861,7 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run_job(&args),
         Command::Spec(args) => run_spec(&args),
         Command::Study(args) => run_study(&args),
+        Command::Optimise(args) => run_optimise(&args),
         Command::Paper(args) => crate::report::run(args),
         Command::Serve(args) => crate::service::run(args),
         Command::Worker(args) => crate::service::run_worker(args),
@@ -965,6 +970,120 @@ fn run_study(args: &StudyArgs) -> ExitCode {
             }
         }
         Ok(())
+    })();
+    match written {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => failure(&e),
+    }
+}
+
+#[derive(clap::Args, Debug)]
+struct OptimiseArgs {
+    /// Optimisation specification (JSON; see `examples/optimisations/` and docs/optimise.md).
+    spec: std::path::PathBuf,
+    /// Write optimisation.json and evaluations.csv here (created if missing); without it the
+    /// result JSON goes to standard output.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+    /// Jobs computed in parallel (1 to 64): a generation's points × seeds share them.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=64))]
+    threads: u16,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Runs an optimisation: argmin's particle swarm (`engine::optimise::optimise`), each
+/// generation's points run as one study through the engine's own route.
+fn run_optimise(args: &OptimiseArgs) -> ExitCode {
+    use crate::engine::context::ContextCache;
+    use crate::engine::optimise::{EngineEvaluator, optimise, parse_optimisation};
+    let text = match std::fs::read_to_string(&args.spec) {
+        Ok(t) => t,
+        Err(e) => return usage_error(&format!("cannot read {}: {e}", args.spec.display())),
+    };
+    let problem = match parse_optimisation(&text).and_then(|s| s.check(100_000)) {
+        Ok(p) => p,
+        Err(e) => {
+            let field = if e.field.is_empty() {
+                "(document)"
+            } else {
+                &e.field
+            };
+            return usage_error(&format!("{field}: {}", e.message));
+        }
+    };
+    let start = Instant::now();
+    // Iterations of every job the budget allows (a cached point costs none).
+    let per_job = problem
+        .spec
+        .base
+        .get("iterations")
+        .and_then(serde_json::Value::as_u64)
+        .unwrap_or_else(|| u64::from(JobSpec::default().iterations));
+    let total = per_job * (problem.spec.budget * problem.seeds.len()) as u64;
+    let bar = if args.quiet {
+        ProgressBar::hidden()
+    } else {
+        let bar = ProgressBar::new(total);
+        let style = ProgressStyle::with_template(
+            "{spinner} optimise iterations {pos}/{len} [{bar:30}] elapsed {elapsed_precise} {msg}",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+        bar.set_style(style);
+        bar
+    };
+    let evaluator = EngineEvaluator {
+        threads: usize::from(args.threads),
+        contexts: ContextCache::new(64),
+        on_iteration: &|| bar.inc(1),
+    };
+    let evaluated = std::sync::atomic::AtomicUsize::new(0);
+    let result = optimise(&problem, &evaluator, &|batch| {
+        let n = evaluated.fetch_add(batch.len(), std::sync::atomic::Ordering::Relaxed);
+        bar.set_message(format!("{} evaluations", n + batch.len()));
+    });
+    bar.finish_and_clear();
+    let result = match result {
+        Ok(r) => r,
+        Err(e) => return failure(&e),
+    };
+    let n = result.evaluations.len().max(1);
+    eprintln!(
+        "{} evaluations ({} jobs) in {:.1} s ({:.2} s per evaluation); {} generations; {}; \
+         best: {}",
+        result.evaluations.len(),
+        result.evaluations.len() * result.seeds.len(),
+        start.elapsed().as_secs_f64(),
+        start.elapsed().as_secs_f64() / n as f64,
+        result.generations,
+        result.stopped,
+        match result.best_evaluation() {
+            Some(b) => format!(
+                "{:?} → {} = {:e} {}",
+                b.variables,
+                result.objective,
+                b.objective.unwrap_or(f64::NAN),
+                result.objective_unit
+            ),
+            None => "no feasible point".into(),
+        }
+    );
+    let Some(dir) = &args.out else {
+        let mut stdout = std::io::stdout().lock();
+        return finish(write_json(&mut stdout, &result));
+    };
+    let written = (|| -> Result<(), String> {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let write = |name: &str, bytes: &[u8]| {
+            std::fs::write(dir.join(name), bytes)
+                .map_err(|e| format!("cannot write {}: {e}", dir.join(name).display()))
+        };
+        let json = serde_json::to_vec_pretty(&result).map_err(|e| e.to_string())?;
+        write("optimisation.json", &json)?;
+        write("evaluations.csv", result.to_csv().as_bytes())
     })();
     match written {
         Ok(()) => ExitCode::SUCCESS,

@@ -7,7 +7,8 @@
 //! [`parallel`] within a thread budget; passages and days to the ISO 3095 [`limit`]; the
 //! [`receptance`] and [`decay`] reports of a track; the analysis of a measured [`record`] and
 //! the wear-coefficient fit to two of them ([`calibrate`]); [`study`] expansion, metrics and
-//! aggregation; the per-seed statistics ([`stat`]) of studies and the paper report; and the
+//! aggregation; the [`optimise`]r that searches job-spec fields for the best metric under
+//! constraints; the per-seed statistics ([`stat`]) of studies and the paper report; and the
 //! exact byte form of f64 sequences ([`codec`]).
 
 pub mod calibrate;
@@ -17,6 +18,7 @@ pub mod decay;
 pub mod error;
 pub mod evolution;
 pub mod limit;
+pub mod optimise;
 pub mod parallel;
 pub mod receptance;
 pub mod record;

@@ -90,7 +90,7 @@ pub fn nearby_paths(path: &str) -> Vec<String> {
 }
 
 /// One segment of a path: a key, then optional array indices.
-pub(super) fn segments(path: &str) -> Option<Vec<(String, Vec<usize>)>> {
+pub(crate) fn segments(path: &str) -> Option<Vec<(String, Vec<usize>)>> {
     let mut out = Vec::new();
     for part in path.split('.') {
         let (key, rest) = match part.find('[') {
@@ -118,7 +118,7 @@ pub(super) fn segments(path: &str) -> Option<Vec<(String, Vec<usize>)>> {
 /// Sets the field at `path` of the JSON object `doc` to `value`, creating missing objects along
 /// the way (the base spec may omit them); array indices must exist. `Err` if the path is
 /// malformed or crosses a non-object.
-pub(super) fn set_path(doc: &mut Value, path: &str, value: Value) -> Result<(), String> {
+pub(crate) fn set_path(doc: &mut Value, path: &str, value: Value) -> Result<(), String> {
     let segs = segments(path).ok_or_else(|| format!("{path:?} is not a field path"))?;
     let mut cur = doc;
     let n = segs.len();
@@ -157,8 +157,21 @@ pub(super) fn set_path(doc: &mut Value, path: &str, value: Value) -> Result<(), 
     Ok(())
 }
 
+/// The value at `path` of the JSON document `doc` (`None` if the path is malformed or names
+/// nothing there): the reading side of [`set_path`], for the optimiser's field constraints.
+pub(crate) fn get_path<'a>(doc: &'a Value, path: &str) -> Option<&'a Value> {
+    let mut cur = doc;
+    for (key, idx) in segments(path)? {
+        cur = cur.as_object()?.get(&key)?;
+        for j in idx {
+            cur = cur.as_array()?.get(j)?;
+        }
+    }
+    Some(cur)
+}
+
 /// The path must name a field of the job spec (or an element of one of its lists).
-pub(super) fn check_path(field: &str, path: &str) -> Result<(), SpecError> {
+pub(crate) fn check_path(field: &str, path: &str) -> Result<(), SpecError> {
     let normalised = normalise_indices(path);
     let known = valid_paths()
         .iter()

@@ -1,0 +1,124 @@
+//! How a batch of points is measured: the [`Evaluate`] interface the search calls (so the
+//! search can be tested on a cheap synthetic function), and [`EngineEvaluator`], which runs
+//! every point as ordinary jobs through the study machinery.
+
+use super::problem::Problem;
+use crate::engine::context::ContextCache;
+use crate::engine::study::{columns, facts_of, run_local};
+use crate::physics::decay::MAX_DECAY_THREADS;
+use crate::physics::interrupt::Interrupt;
+
+/// What one point measured.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measured {
+    /// `values[m][s]`: metric `m` of [`Problem::metrics`] on seed `s` of [`Problem::seeds`],
+    /// in the metric's unit (`None`: that run gave no value).
+    pub values: Vec<Vec<Option<f64>>>,
+    /// Why the point could not be measured (a failed run), if so.
+    pub problem: Option<String>,
+}
+
+/// Measures a batch of points of a problem.
+pub trait Evaluate: Sync {
+    /// Measures every point of `points` (each the variables' values in their own units, in
+    /// variable order) on every seed; one [`Measured`] per point, in order. A batch is the
+    /// unit of parallel work.
+    fn evaluate(&self, problem: &Problem, points: &[Vec<f64>]) -> Vec<Measured>;
+}
+
+/// Any `Fn(&[f64]) -> Vec<f64>` giving the metrics' values of one point is an evaluator
+/// that gives the same values on every seed: a synthetic objective for tests.
+impl<F: Fn(&[f64]) -> Vec<f64> + Sync> Evaluate for F {
+    fn evaluate(&self, problem: &Problem, points: &[Vec<f64>]) -> Vec<Measured> {
+        points
+            .iter()
+            .map(|x| Measured {
+                values: self(x)
+                    .into_iter()
+                    .map(|v| vec![Some(v); problem.seeds.len()])
+                    .collect(),
+                problem: None,
+            })
+            .collect()
+    }
+}
+
+/// Runs each batch as one study on this machine: the batch's points as a zipped study of the
+/// base spec ([`Problem::batch_study`]), its jobs by [`run_local`] on `threads` threads (every
+/// point × seed of the batch in parallel), the track facts by [`facts_of`], the metrics read
+/// from the study's own columns — the same numbers a study of those points would give.
+pub struct EngineEvaluator<'a> {
+    /// Jobs computed in parallel.
+    pub threads: usize,
+    /// Track contexts shared between batches.
+    pub contexts: ContextCache,
+    /// Called after every iteration of any job (progress).
+    pub on_iteration: &'a (dyn Fn() + Sync),
+}
+
+impl EngineEvaluator<'_> {
+    fn measure(&self, problem: &Problem, points: &[Vec<f64>]) -> Result<Vec<Measured>, String> {
+        let study = problem
+            .batch_study(points)
+            .expand(usize::MAX)
+            .map_err(|e| e.to_string())?;
+        let outcomes = run_local(&study, self.threads, &self.contexts, self.on_iteration);
+        let facts = facts_of(&study, &self.contexts, &Interrupt::new(), MAX_DECAY_THREADS)
+            .map_err(|e| format!("track facts: {e}"))?
+            .ok_or("track facts: interrupted")?;
+        Ok(study
+            .points
+            .iter()
+            .map(|p| {
+                let f = &facts[p.index];
+                let cols = columns(&f.trains, f.wheel_passages_per_day.is_some());
+                let mut failed = None;
+                let per_seed: Vec<_> = problem
+                    .seeds
+                    .iter()
+                    .map(|seed| {
+                        let o = outcomes
+                            .iter()
+                            .find(|o| o.point == p.index && o.seed == *seed);
+                        if let Some(e) = o.and_then(|o| o.problem.clone()) {
+                            failed = Some(format!("seed {seed}: {e}"));
+                        }
+                        o.and_then(|o| o.metrics(f))
+                    })
+                    .collect();
+                let values = problem
+                    .metrics
+                    .iter()
+                    .map(|name| {
+                        let col = cols.iter().find(|c| &c.name == name);
+                        per_seed
+                            .iter()
+                            .map(|m| col?.value(m.as_ref()?, f))
+                            .collect()
+                    })
+                    .collect();
+                Measured {
+                    values,
+                    problem: failed,
+                }
+            })
+            .collect())
+    }
+}
+
+impl Evaluate for EngineEvaluator<'_> {
+    fn evaluate(&self, problem: &Problem, points: &[Vec<f64>]) -> Vec<Measured> {
+        if points.is_empty() {
+            return vec![];
+        }
+        self.measure(problem, points).unwrap_or_else(|e| {
+            points
+                .iter()
+                .map(|_| Measured {
+                    values: vec![vec![None; problem.seeds.len()]; problem.metrics.len()],
+                    problem: Some(e.clone()),
+                })
+                .collect()
+        })
+    }
+}

@@ -1,0 +1,28 @@
+//! Optimisations: the damper (or any job-spec field) that is best for an objective metric
+//! under constraints, found by argmin's particle swarm over 1–4 variables, each evaluation an
+//! ordinary study point run on a fixed seed set (docs/optimise.md).
+//!
+//! One file per concept: [`spec`] (the optimisation as submitted), [`problem`] (its
+//! validation and the unit cube of the variables), [`evaluate`] (measuring a batch of points:
+//! the engine through the study machinery, or a synthetic function in tests), [`rule`] (the
+//! feasibility-first constraint rule), [`search`] (the swarm loop, the cache and the budget)
+//! and [`result`] (every evaluation, the best feasible point, the convergence; JSON and CSV).
+
+pub mod evaluate;
+pub mod problem;
+pub mod result;
+pub mod rule;
+pub mod search;
+pub mod spec;
+
+pub use evaluate::{EngineEvaluator, Evaluate, Measured};
+pub use problem::Problem;
+pub use result::{Evaluation, OptimisationResult};
+pub use search::optimise;
+pub use spec::{
+    Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, Objective, OptimiseSpec, Variable,
+    parse_optimisation,
+};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,407 @@
+//! Validation of an optimisation spec into a [`Problem`]: every bad input is a [`SpecError`]
+//! naming the field and the allowed range, as for a study (unknown path or metric, empty or
+//! inverted bounds, a log scale with a bound ≤ 0, a budget over the cap, a constraint no point
+//! can meet); and the search space of the problem: the unit cube of the variables.
+
+use serde_json::Value;
+
+use super::spec::{
+    Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, OptimiseSpec, Scale, Variable,
+};
+use crate::engine::spec::{SpecError, parse_spec};
+use crate::engine::study::path::{check_path, get_path, set_path};
+use crate::engine::study::{Axis, Baseline, Better, Combine, MAX_SEEDS, Seeds, StudySpec, columns};
+
+fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
+    SpecError {
+        field: field.into(),
+        message: message.into(),
+    }
+}
+
+/// A checked optimisation: the spec with its seeds, swarm size, objective direction and the
+/// metrics every evaluation must measure resolved.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// The spec as submitted (seeds normalised to a list).
+    pub spec: OptimiseSpec,
+    /// The seeds every evaluation runs, in order.
+    pub seeds: Vec<u64>,
+    /// Particles per generation.
+    pub swarm: usize,
+    /// The objective's direction (given, or the metric's better direction).
+    pub direction: Direction,
+    /// The objective's unit.
+    pub objective_unit: &'static str,
+    /// The metrics each evaluation measures: the objective first, then the metric
+    /// constraints in constraint order.
+    pub metrics: Vec<String>,
+}
+
+/// The column names (and units, directions) a study of `base` would have.
+fn known_columns(base: &Value) -> Result<Vec<(String, &'static str, Better)>, SpecError> {
+    let spec = parse_spec(&base.to_string()).map_err(|e| base_err(&e))?;
+    let scenario = spec.validate().map_err(|e| base_err(&e))?;
+    let trains: Vec<(String, f64)> = scenario
+        .trains
+        .iter()
+        .map(|t| (t.label.clone(), t.train.speed_m_s))
+        .collect();
+    Ok(columns(&trains, scenario.wheel_passages_per_day.is_some())
+        .into_iter()
+        .map(|c| (c.name, c.unit, c.better))
+        .collect())
+}
+
+fn base_err(e: &SpecError) -> SpecError {
+    err(
+        if e.field.is_empty() {
+            "base".to_string()
+        } else {
+            format!("base.{}", e.field)
+        },
+        e.message.clone(),
+    )
+}
+
+fn check_metric(
+    field: &str,
+    name: &str,
+    known: &[(String, &'static str, Better)],
+) -> Result<usize, SpecError> {
+    known.iter().position(|(n, _, _)| n == name).ok_or_else(|| {
+        err(
+            field,
+            format!(
+                "{name:?} is not a metric of this traffic; one of: {}",
+                known
+                    .iter()
+                    .map(|(n, _, _)| n.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        )
+    })
+}
+
+impl Variable {
+    /// The variable's value at `u` in [0, 1] of its unit interval, in its own unit: linear or
+    /// log between the bounds, rounded to 6 significant digits (a continuous field) or to the
+    /// nearest whole number within the bounds (an integer one). The rounding makes nearby
+    /// points of the swarm one cached evaluation.
+    pub fn at(&self, u: f64) -> f64 {
+        let u = if u.is_finite() {
+            u.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let x = match self.scale {
+            Scale::Linear => self.min + (self.max - self.min) * u,
+            Scale::Log => self.min * (self.max / self.min).powf(u),
+        };
+        if self.integer {
+            x.round().clamp(self.min.ceil(), self.max.floor())
+        } else {
+            format!("{x:.5e}")
+                .parse::<f64>()
+                .unwrap_or(x)
+                .clamp(self.min, self.max)
+        }
+    }
+
+    /// The JSON value of `x` for this field (an integer for an integer variable).
+    pub fn json(&self, x: f64) -> Value {
+        if self.integer {
+            serde_json::json!(x as i64)
+        } else {
+            serde_json::json!(x)
+        }
+    }
+}
+
+impl Problem {
+    /// Number of variables (the dimension of the search).
+    pub fn dimension(&self) -> usize {
+        self.spec.variables.len()
+    }
+
+    /// The variables' values (their own units) at the unit-cube point `u`.
+    pub fn point(&self, u: &[f64]) -> Vec<f64> {
+        self.spec
+            .variables
+            .iter()
+            .zip(u)
+            .map(|(v, u)| v.at(*u))
+            .collect()
+    }
+
+    /// The study of one batch of points: the base spec, one zipped axis per variable holding
+    /// the batch's values, the seeds; the first point is its own baseline (no extra runs).
+    /// Expanding it gives each point's job spec by the study's path editor and one ordinary
+    /// job per point and seed.
+    pub fn batch_study(&self, points: &[Vec<f64>]) -> StudySpec {
+        StudySpec {
+            name: self.spec.name.clone(),
+            base: self.spec.base.clone(),
+            axes: self
+                .spec
+                .variables
+                .iter()
+                .enumerate()
+                .map(|(i, v)| Axis {
+                    path: v.path.clone(),
+                    values: Some(points.iter().map(|p| v.json(p[i])).collect()),
+                    range: None,
+                })
+                .collect(),
+            combine: Combine::Zip,
+            seeds: Some(Seeds::List(self.seeds.clone())),
+            baseline: Some(Baseline::Point { point: 0 }),
+        }
+    }
+
+    /// The normalised job spec (JSON, defaults filled) of the point with values `x`.
+    pub fn point_document(&self, x: &[f64]) -> Result<Value, String> {
+        let mut doc = self.spec.base.clone();
+        for (v, x) in self.spec.variables.iter().zip(x) {
+            set_path(&mut doc, &v.path, v.json(*x))?;
+        }
+        let spec = parse_spec(&doc.to_string()).map_err(|e| e.to_string())?;
+        serde_json::to_value(spec).map_err(|e| e.to_string())
+    }
+
+    /// The value of each field constraint (`None` for metric constraints, or when the field
+    /// is not a number) at the point with values `x`.
+    pub fn field_values(&self, x: &[f64]) -> Vec<Option<f64>> {
+        let doc = self.point_document(x).ok();
+        self.spec
+            .constraints
+            .iter()
+            .map(|c| {
+                let field = c.field.as_deref()?;
+                get_path(doc.as_ref()?, field)?.as_f64()
+            })
+            .collect()
+    }
+}
+
+impl OptimiseSpec {
+    /// Checks the optimisation; `max_jobs` caps budget × seeds (the jobs it may run).
+    pub fn check(&self, max_jobs: usize) -> Result<Problem, SpecError> {
+        if self.name.chars().count() > 200 {
+            return Err(err("name", "at most 200 characters"));
+        }
+        if !self.base.is_object() {
+            return Err(err("base", "must be a job spec (a JSON object)"));
+        }
+        if self.variables.is_empty() || self.variables.len() > MAX_VARIABLES {
+            return Err(err(
+                "variables",
+                format!("must list 1 to {MAX_VARIABLES} variables"),
+            ));
+        }
+        for (i, v) in self.variables.iter().enumerate() {
+            let field = format!("variables[{i}]");
+            check_path(&format!("{field}.path"), &v.path)?;
+            if let Some(j) = self.variables[..i].iter().position(|o| o.path == v.path) {
+                return Err(err(
+                    format!("{field}.path"),
+                    format!(
+                        "duplicate variable: variables[{j}] varies {:?} already",
+                        v.path
+                    ),
+                ));
+            }
+            if v.path == "initial_roughness.seed" {
+                return Err(err(
+                    format!("{field}.path"),
+                    "the roughness seeds are fixed by `seeds` (common random numbers), not searched",
+                ));
+            }
+            if !v.min.is_finite() {
+                return Err(err(format!("{field}.min"), "must be a finite number"));
+            }
+            if !v.max.is_finite() {
+                return Err(err(format!("{field}.max"), "must be a finite number"));
+            }
+            if v.min >= v.max {
+                return Err(err(
+                    format!("{field}.max"),
+                    format!(
+                        "the bounds are empty or inverted: max must be > min ({})",
+                        v.min
+                    ),
+                ));
+            }
+            if v.scale == Scale::Log && v.min <= 0.0 {
+                return Err(err(
+                    format!("{field}.min"),
+                    format!("a log scale needs min > 0 (got {})", v.min),
+                ));
+            }
+            if v.integer && v.min.ceil() > v.max.floor() {
+                return Err(err(
+                    format!("{field}.max"),
+                    format!("no whole number lies from {} to {}", v.min, v.max),
+                ));
+            }
+        }
+        let seeds: Vec<u64> = match &self.seeds {
+            None => {
+                let spec = parse_spec(&self.base.to_string()).map_err(|e| base_err(&e))?;
+                vec![spec.initial_roughness.seed]
+            }
+            Some(Seeds::Count(n)) => {
+                if !(1..=MAX_SEEDS).contains(n) {
+                    return Err(err(
+                        "seeds",
+                        format!("must be from 1 to {MAX_SEEDS} (got {n})"),
+                    ));
+                }
+                (1..=*n as u64).collect()
+            }
+            Some(Seeds::List(list)) => {
+                if list.is_empty() || list.len() > MAX_SEEDS {
+                    return Err(err("seeds", format!("must list 1 to {MAX_SEEDS} seeds")));
+                }
+                for (i, s) in list.iter().enumerate() {
+                    if list[..i].contains(s) {
+                        return Err(err(format!("seeds[{i}]"), format!("duplicate seed {s}")));
+                    }
+                }
+                list.clone()
+            }
+        };
+        let max_budget = MAX_BUDGET.min(max_jobs / seeds.len());
+        if !(1..=max_budget).contains(&self.budget) {
+            return Err(err(
+                "budget",
+                format!(
+                    "must be from 1 to {max_budget} evaluations ({} seeds each; at most \
+                     {max_jobs} jobs and {MAX_BUDGET} evaluations; got {})",
+                    seeds.len(),
+                    self.budget
+                ),
+            ));
+        }
+        let swarm = match self.swarm {
+            Some(s) => {
+                if !(2..=MAX_SWARM).contains(&s) {
+                    return Err(err(
+                        "swarm",
+                        format!("must be from 2 to {MAX_SWARM} particles (got {s})"),
+                    ));
+                }
+                s
+            }
+            None => (4 + 2 * self.variables.len()).min(self.budget.max(2)),
+        };
+        let known = known_columns(&self.base)?;
+        let o = check_metric("objective.metric", &self.objective.metric, &known)?;
+        let (_, objective_unit, better) = known[o];
+        let direction = self.objective.direction.unwrap_or(match better {
+            Better::Lower => Direction::Minimise,
+            Better::Higher => Direction::Maximise,
+        });
+        let mut metrics = vec![self.objective.metric.clone()];
+        for (i, c) in self.constraints.iter().enumerate() {
+            let field = format!("constraints[{i}]");
+            check_constraint(&field, c)?;
+            if let Some(m) = &c.metric {
+                check_metric(&format!("{field}.metric"), m, &known)?;
+                metrics.push(m.clone());
+            }
+        }
+        let mut spec = self.clone();
+        spec.seeds = Some(Seeds::List(seeds.clone()));
+        let problem = Problem {
+            spec,
+            seeds,
+            swarm,
+            direction,
+            objective_unit,
+            metrics,
+        };
+        // Both corners of the box must make valid job specs (the path editor and the job
+        // spec's own ranges), blamed on the bound responsible.
+        for (corner, bound) in [(0.0, "min"), (1.0, "max")] {
+            let us = vec![corner; problem.dimension()];
+            let x = problem.point(&us);
+            let batch = problem.batch_study(std::slice::from_ref(&x));
+            if let Err(e) = batch.expand(usize::MAX) {
+                return Err(blame(e, bound));
+            }
+        }
+        check_fields_feasible(&problem)?;
+        Ok(problem)
+    }
+}
+
+/// `axes[i]…` of the batch study → `variables[i].min` / `.max`.
+fn blame(e: SpecError, bound: &str) -> SpecError {
+    if let Some(i) = e
+        .field
+        .strip_prefix("axes[")
+        .and_then(|rest| rest.split(']').next())
+    {
+        return err(format!("variables[{i}].{bound}"), e.message);
+    }
+    e
+}
+
+fn check_constraint(field: &str, c: &Constraint) -> Result<(), SpecError> {
+    match (&c.metric, &c.field) {
+        (Some(_), None) => {}
+        (None, Some(path)) => check_path(&format!("{field}.field"), path)?,
+        _ => return Err(err(field, "give exactly one of `metric` and `field`")),
+    }
+    for (name, b) in [("min", c.min), ("max", c.max)] {
+        if b.is_some_and(|b| !b.is_finite()) {
+            return Err(err(format!("{field}.{name}"), "must be a finite number"));
+        }
+    }
+    match (c.min, c.max) {
+        (None, None) => Err(err(field, "give `min`, `max` or both")),
+        (Some(lo), Some(hi)) if lo > hi => Err(err(
+            format!("{field}.max"),
+            format!("the constraint is empty: max must be ≥ min ({lo})"),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// A field constraint no point of the box can meet is bad input: a field that is not a
+/// variable has the base spec's value everywhere; a variable's field ranges over its bounds.
+fn check_fields_feasible(problem: &Problem) -> Result<(), SpecError> {
+    let lo = problem.field_values(&problem.point(&vec![0.0; problem.dimension()]));
+    let hi = problem.field_values(&problem.point(&vec![1.0; problem.dimension()]));
+    for (i, c) in problem.spec.constraints.iter().enumerate() {
+        let Some(path) = &c.field else { continue };
+        let field = format!("constraints[{i}].field");
+        let (Some(a), Some(b)) = (lo[i], hi[i]) else {
+            return Err(err(
+                field,
+                format!("{path:?} is not a number in the job spec (null or not numeric)"),
+            ));
+        };
+        let (a, b) = (a.min(b), a.max(b));
+        let empty = c.min.is_some_and(|m| b < m) || c.max.is_some_and(|m| a > m);
+        if empty {
+            let is_variable = problem.spec.variables.iter().any(|v| &v.path == path);
+            let why = if is_variable {
+                format!("the variable's bounds give {a} to {b}")
+            } else {
+                format!("{path} is {a} at every point (not a variable)")
+            };
+            return Err(err(
+                field,
+                format!(
+                    "infeasible: no point meets it ({why}; allowed {} to {})",
+                    c.min.map_or("−∞".to_string(), |m| m.to_string()),
+                    c.max.map_or("∞".to_string(), |m| m.to_string())
+                ),
+            ));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,289 @@
+//! The search loop: argmin's particle swarm over the unit cube of the variables, each
+//! generation one batch of evaluations, cached by rounded point, stopped by the budget.
+//!
+//! Why argmin's [`ParticleSwarm`] (and not a hand-written optimiser, nor egobox's EGO):
+//! - it is a global, derivative-free method with native box bounds — the objective (a growth
+//!   rate against a tuning frequency) has several local minima, one per band the absorber's
+//!   branches fall in, and no gradient;
+//! - each generation is one batch of independent points that argmin hands over at once
+//!   (`bulk_cost`), so a batch runs as parallel jobs; Nelder–Mead (also in argmin) proposes one
+//!   or two points at a time and is local, so it would leave the cores idle and stop in the
+//!   first basin;
+//! - argmin is already a dependency (Brent's method in the wear calibration); egobox's
+//!   surrogate-based EGO would be more frugal per evaluation but pulls ndarray and linfa and
+//!   adds minutes to every CI build.
+//!
+//! Common random numbers: every evaluation runs the same seeds, so the objective is a
+//! deterministic function of the point; the swarm's own random numbers come from
+//! `search_seed`, so the same spec evaluates the same points in the same order and gives a
+//! bit-identical result.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+
+use argmin::core::{
+    CostFunction, Error as ArgminError, Executor, KV, PopulationState, Problem as ArgminProblem,
+    Solver, TerminationReason, TerminationStatus,
+};
+use argmin::solver::particleswarm::{Particle, ParticleSwarm};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use rand_xoshiro::rand_core::SeedableRng;
+
+use super::evaluate::Evaluate;
+use super::problem::Problem;
+use super::result::{Evaluation, OptimisationResult};
+use super::rule::{cost, violation};
+use super::spec::Direction;
+use crate::engine::stat::Stat;
+
+/// Generations in a row that ask only for cached points before the search stops (the swarm
+/// has collapsed onto evaluated points, e.g. a small integer space).
+const STALL_GENERATIONS: usize = 20;
+
+type Swarm = ParticleSwarm<Vec<f64>, f64, Xoshiro256PlusPlus>;
+type SwarmState = PopulationState<Particle<Vec<f64>, f64>, f64>;
+
+/// What the search has done so far.
+struct Log {
+    evaluations: Vec<Evaluation>,
+    /// Rounded point (bit patterns) → evaluation index.
+    cache: HashMap<Vec<u64>, usize>,
+    generation: usize,
+    cache_hits: usize,
+    stalled: usize,
+}
+
+/// The swarm's cost function: a batch of unit-cube points → their costs, measuring the
+/// points not yet evaluated (at most the budget's remainder) in one call of the evaluator.
+struct Objective<'a> {
+    problem: &'a Problem,
+    evaluator: &'a dyn Evaluate,
+    log: &'a RefCell<Log>,
+    on_batch: &'a dyn Fn(&[Evaluation]),
+}
+
+impl Objective<'_> {
+    fn batch(&self, us: &[&Vec<f64>]) -> Vec<f64> {
+        let p = self.problem;
+        let points: Vec<Vec<f64>> = us.iter().map(|u| p.point(u)).collect();
+        let keys: Vec<Vec<u64>> = points
+            .iter()
+            .map(|x| x.iter().map(|v| v.to_bits()).collect())
+            .collect();
+        let mut log = self.log.borrow_mut();
+        let remaining = p.spec.budget.saturating_sub(log.evaluations.len());
+        // The distinct new points of this batch, in order, within the budget.
+        let mut new: Vec<usize> = Vec::new();
+        for (i, k) in keys.iter().enumerate() {
+            if log.cache.contains_key(k) || new.iter().any(|&j| keys[j] == *k) {
+                log.cache_hits += 1;
+            } else if new.len() < remaining {
+                new.push(i);
+            }
+        }
+        let batch: Vec<Vec<f64>> = new.iter().map(|&i| points[i].clone()).collect();
+        let measured = self.evaluator.evaluate(p, &batch);
+        let generation = log.generation;
+        let first = log.evaluations.len();
+        for (&i, m) in new.iter().zip(measured) {
+            let index = log.evaluations.len();
+            let e = evaluation(p, index, generation, &points[i], m);
+            log.cache.insert(keys[i].clone(), index);
+            log.evaluations.push(e);
+        }
+        log.generation += 1;
+        log.stalled = if new.is_empty() { log.stalled + 1 } else { 0 };
+        (self.on_batch)(&log.evaluations[first..]);
+        // A point beyond the budget is not run; it costs the most (the search stops now).
+        keys.iter()
+            .map(|k| {
+                log.cache
+                    .get(k)
+                    .map_or(f64::INFINITY, |&i| log.evaluations[i].cost)
+            })
+            .collect()
+    }
+}
+
+fn evaluation(
+    p: &Problem,
+    index: usize,
+    generation: usize,
+    x: &[f64],
+    m: super::evaluate::Measured,
+) -> Evaluation {
+    let mean = |vals: &[Option<f64>]| -> Option<f64> {
+        let v: Option<Vec<f64>> = vals.iter().copied().collect();
+        Stat::of(&v?).map(|s| s.mean)
+    };
+    let objective_per_seed = m.values.first().cloned().unwrap_or_default();
+    let objective = mean(&objective_per_seed);
+    let fields = p.field_values(x);
+    let mut metric = 1;
+    let constraints: Vec<Option<f64>> = p
+        .spec
+        .constraints
+        .iter()
+        .zip(fields)
+        .map(|(c, field)| {
+            if c.metric.is_some() {
+                let v = m.values.get(metric).and_then(|v| mean(v));
+                metric += 1;
+                v
+            } else {
+                field
+            }
+        })
+        .collect();
+    let total = p
+        .spec
+        .constraints
+        .iter()
+        .zip(&constraints)
+        .fold(0.0, |t, (c, v)| t + violation(*v, c.min, c.max));
+    let measured = m.problem.is_none() && objective.is_some();
+    Evaluation {
+        index,
+        generation,
+        variables: x.to_vec(),
+        objective,
+        objective_per_seed,
+        constraints,
+        violation: total,
+        feasible: measured && total == 0.0,
+        cost: cost(p.direction, objective, total),
+        problem: m.problem,
+    }
+}
+
+impl CostFunction for Objective<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, u: &Vec<f64>) -> Result<f64, ArgminError> {
+        Ok(self.batch(&[u])[0])
+    }
+
+    fn bulk_cost<P>(&self, params: &[P]) -> Result<Vec<f64>, ArgminError>
+    where
+        P: std::borrow::Borrow<Vec<f64>> + argmin::core::SyncAlias,
+    {
+        let us: Vec<&Vec<f64>> = params.iter().map(|p| p.borrow()).collect();
+        Ok(self.batch(&us))
+    }
+}
+
+/// argmin's particle swarm, stopped when the budget is spent or the swarm has stalled on
+/// cached points (the stopping rule only; every step is the swarm's own).
+struct Budgeted<'a> {
+    swarm: Swarm,
+    budget: usize,
+    log: &'a RefCell<Log>,
+}
+
+impl<'a> Solver<Objective<'a>, SwarmState> for Budgeted<'a> {
+    fn name(&self) -> &str {
+        "argmin ParticleSwarm"
+    }
+
+    fn init(
+        &mut self,
+        problem: &mut ArgminProblem<Objective<'a>>,
+        state: SwarmState,
+    ) -> Result<(SwarmState, Option<KV>), ArgminError> {
+        self.swarm.init(problem, state)
+    }
+
+    fn next_iter(
+        &mut self,
+        problem: &mut ArgminProblem<Objective<'a>>,
+        state: SwarmState,
+    ) -> Result<(SwarmState, Option<KV>), ArgminError> {
+        self.swarm.next_iter(problem, state)
+    }
+
+    fn terminate(&mut self, _state: &SwarmState) -> TerminationStatus {
+        let log = self.log.borrow();
+        if log.evaluations.len() >= self.budget {
+            TerminationStatus::Terminated(TerminationReason::SolverExit("budget spent".into()))
+        } else if log.stalled >= STALL_GENERATIONS {
+            TerminationStatus::Terminated(TerminationReason::SolverExit(format!(
+                "{STALL_GENERATIONS} generations without a new point"
+            )))
+        } else {
+            TerminationStatus::NotTerminated
+        }
+    }
+}
+
+/// Runs the optimisation `problem` with `evaluator` measuring each generation's new points;
+/// `on_batch` is called after each generation with its new evaluations.
+pub fn optimise(
+    problem: &Problem,
+    evaluator: &dyn Evaluate,
+    on_batch: &dyn Fn(&[Evaluation]),
+) -> Result<OptimisationResult, String> {
+    let d = problem.dimension();
+    let log = RefCell::new(Log {
+        evaluations: Vec::new(),
+        cache: HashMap::new(),
+        generation: 0,
+        cache_hits: 0,
+        stalled: 0,
+    });
+    let swarm = ParticleSwarm::new((vec![0.0; d], vec![1.0; d]), problem.swarm)
+        .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(problem.spec.search_seed));
+    let solver = Budgeted {
+        swarm,
+        budget: problem.spec.budget,
+        log: &log,
+    };
+    let objective = Objective {
+        problem,
+        evaluator,
+        log: &log,
+        on_batch,
+    };
+    // A backstop: generations enough to spend the budget many times over.
+    let max_generations = (20 * problem.spec.budget.div_ceil(problem.swarm) + 50) as u64;
+    let ran = Executor::new(objective, solver)
+        .configure(|s| s.max_iters(max_generations))
+        .run()
+        .map_err(|e| format!("particle swarm: {e}"))?;
+    let stopped = ran.state.termination_status.to_string();
+    let log = log.into_inner();
+    let better = |a: f64, b: f64| match problem.direction {
+        Direction::Minimise => a < b,
+        Direction::Maximise => a > b,
+    };
+    let mut best: Option<usize> = None;
+    let mut convergence = Vec::with_capacity(log.evaluations.len());
+    for e in &log.evaluations {
+        if let (true, Some(f)) = (e.feasible, e.objective) {
+            let current = best.and_then(|b| log.evaluations[b].objective);
+            if current.is_none_or(|c| better(f, c)) {
+                best = Some(e.index);
+            }
+        }
+        convergence.push(best.and_then(|b| log.evaluations[b].objective));
+    }
+    let spec = &problem.spec;
+    Ok(OptimisationResult {
+        name: spec.name.clone(),
+        algorithm: "argmin 0.11 ParticleSwarm (feasibility-first costs)".into(),
+        variables: spec.variables.iter().map(|v| v.path.clone()).collect(),
+        objective: spec.objective.metric.clone(),
+        objective_unit: problem.objective_unit.to_string(),
+        direction: problem.direction,
+        constraints: spec.constraints.clone(),
+        seeds: problem.seeds.clone(),
+        budget: spec.budget,
+        swarm: problem.swarm,
+        generations: log.generation,
+        stopped,
+        cache_hits: log.cache_hits,
+        evaluations: log.evaluations,
+        best,
+        convergence,
+    })
+}

@@ -1,0 +1,227 @@
+//! The optimiser on cheap synthetic objectives (no physics): known optima found within a
+//! stated tolerance within the budget, bit-identical reruns, the cache, and bad input.
+
+use super::*;
+
+fn problem(json: &str) -> Problem {
+    parse_optimisation(json)
+        .expect("parses")
+        .check(100_000)
+        .expect("checks")
+}
+
+fn run(p: &Problem, f: impl Fn(&[f64]) -> Vec<f64> + Sync) -> OptimisationResult {
+    optimise(p, &f, &|_| {}).expect("runs")
+}
+
+#[test]
+fn optimiser_finds_the_minimum_of_a_parabola_within_5_hz() {
+    let p = problem(
+        r#"{"base": {"track": {"damper": "lumped_mass"}},
+            "variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400}],
+            "objective": {"metric": "peak_corrugation_growth_per_pass"},
+            "budget": 120, "swarm": 6}"#,
+    );
+    let r = run(&p, |x| {
+        vec![1e-6 * (1.0 + ((x[0] - 777.0) / 100.0).powi(2))]
+    });
+    assert!(r.evaluations.len() <= 120);
+    let best = r.best_evaluation().expect("a best point");
+    assert!((best.variables[0] - 777.0).abs() < 5.0, "{best:?}");
+    assert_eq!(r.convergence.len(), r.evaluations.len());
+    // Best-so-far never worsens.
+    let c: Vec<f64> = r.convergence.iter().flatten().copied().collect();
+    assert!(c.windows(2).all(|w| w[1] <= w[0]));
+    assert_eq!(r.direction, Direction::Minimise);
+}
+
+#[test]
+fn optimiser_finds_an_optimum_on_two_constraint_boundaries() {
+    // Unconstrained minimum at (1000 Hz, 25 kg); the mass cap (field) and the synthetic decay
+    // floor (metric g = t / 100 ≥ 10.5, so t ≥ 1050 Hz) move it to the corner (1050, 15).
+    let p = problem(
+        r#"{"base": {"track": {"damper": "lumped_mass"}},
+            "variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400},
+                          {"path": "track.lumped_mass_kg", "min": 6, "max": 30, "scale": "log"}],
+            "objective": {"metric": "peak_corrugation_growth_per_pass"},
+            "constraints": [{"field": "track.lumped_mass_kg", "max": 15},
+                            {"metric": "decay_rate_500_2000_db_per_m", "min": 10.5}],
+            "seeds": 3, "budget": 300, "swarm": 12}"#,
+    );
+    let r = run(&p, |x| {
+        let f = ((x[0] - 1000.0) / 100.0).powi(2) + ((x[1] - 25.0) / 5.0).powi(2);
+        vec![f, x[0] / 100.0]
+    });
+    assert!(r.evaluations.len() <= 300);
+    let best = r.best_evaluation().expect("a feasible point");
+    assert!(best.feasible);
+    let (t, m) = (best.variables[0], best.variables[1]);
+    assert!((1050.0..1060.0).contains(&t), "tuning {t}");
+    assert!((14.7..=15.0).contains(&m), "mass {m}");
+    assert_eq!(best.constraints[0], Some(m));
+    assert_eq!(best.objective_per_seed.len(), 3);
+    // Infeasible points were evaluated and marked, with their violation.
+    assert!(
+        r.evaluations
+            .iter()
+            .any(|e| !e.feasible && e.violation > 0.0)
+    );
+}
+
+#[test]
+fn optimiser_gives_bit_identical_results_for_the_same_spec() {
+    let json = r#"{"variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400},
+                                 {"path": "track.lumped_mass_kg", "min": 6, "max": 30}],
+                   "base": {"track": {"damper": "lumped_mass"}},
+                   "objective": {"metric": "passes_to_limit"},
+                   "budget": 40, "search_seed": 7}"#;
+    let f = |x: &[f64]| vec![1e8 * (x[0] / 1000.0).sin() * x[1].ln()];
+    let a = run(&problem(json), f);
+    let b = run(&problem(json), f);
+    assert_eq!(a, b);
+    assert_eq!(
+        serde_json::to_string(&a).expect("json"),
+        serde_json::to_string(&b).expect("json")
+    );
+    assert_eq!(a.to_csv(), b.to_csv());
+    assert_eq!(a.direction, Direction::Maximise);
+    // Another search seed searches other points.
+    let c = run(
+        &problem(&json.replace("\"search_seed\": 7", "\"search_seed\": 8")),
+        f,
+    );
+    assert_ne!(a.evaluations[0].variables, c.evaluations[0].variables);
+}
+
+#[test]
+fn optimiser_caches_repeated_integer_points() {
+    let p = problem(
+        r#"{"variables": [{"path": "track.bays", "min": 40, "max": 44, "integer": true}],
+            "objective": {"metric": "peak_growth_per_pass"}, "budget": 50, "swarm": 4}"#,
+    );
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let r = run(&p, |x| {
+        calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        vec![(x[0] - 42.0).abs()]
+    });
+    // Five whole numbers: at most five evaluations however long the swarm flies.
+    assert!(r.evaluations.len() <= 5, "{}", r.evaluations.len());
+    assert_eq!(calls.into_inner(), r.evaluations.len());
+    assert!(r.cache_hits > 0);
+    assert!(r.evaluations.iter().all(|e| e.variables[0].fract() == 0.0));
+    assert_eq!(r.best_evaluation().map(|b| b.variables[0]), Some(42.0));
+    let json: serde_json::Value =
+        serde_json::from_str(&p.point_document(&[42.0]).expect("doc").to_string()).expect("j");
+    assert_eq!(json["track"]["bays"], 42);
+}
+
+#[test]
+fn optimiser_result_is_csv_with_one_line_per_evaluation() {
+    let p = problem(
+        r#"{"variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400}],
+            "base": {"track": {"damper": "lumped_mass"}},
+            "objective": {"metric": "final_exceedance_db"},
+            "constraints": [{"metric": "decay_rate_500_2000_db_per_m", "min": 5}],
+            "seeds": [4, 9], "budget": 8, "swarm": 4}"#,
+    );
+    let r = run(&p, |x| vec![x[0] / 100.0, x[0] / 100.0]);
+    let csv = r.to_csv();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), r.evaluations.len() + 1);
+    assert_eq!(
+        lines[0],
+        "evaluation,generation,track.tuning_hz,final_exceedance_db,final_exceedance_db.seed_4,\
+         final_exceedance_db.seed_9,constraint_0.decay_rate_500_2000_db_per_m,violation,\
+         feasible,best_so_far,problem"
+    );
+    assert!(lines.iter().all(|l| l.split(',').count() == 11));
+    assert!(r.evaluations.len() <= 8);
+}
+
+#[test]
+fn bad_optimisations_name_the_field_and_the_allowed_range() {
+    let base = r#""base": {"track": {"damper": "lumped_mass"}}, "budget": 10"#;
+    let field = |body: &str| -> (String, String) {
+        let json = format!("{{{base}, {body}}}");
+        match parse_optimisation(&json).and_then(|s| s.check(500)) {
+            Err(e) => (e.field, e.message),
+            Ok(_) => ("ok".into(), String::new()),
+        }
+    };
+    let obj = r#""objective": {"metric": "peak_growth_per_pass"}"#;
+    let var = |v: &str| format!(r#""variables": [{v}], {obj}"#);
+    let (f, m) = field(&var(
+        r#"{"path": "track.tunning_hz", "min": 400, "max": 900}"#,
+    ));
+    assert_eq!(f, "variables[0].path");
+    assert!(m.contains("track.tuning_hz"), "{m}");
+    let (f, m) = field(&var(
+        r#"{"path": "track.tuning_hz", "min": 900, "max": 400}"#,
+    ));
+    assert_eq!(f, "variables[0].max");
+    assert!(m.contains("> min"), "{m}");
+    assert_eq!(
+        field(&var(
+            r#"{"path": "track.tuning_hz", "min": 900, "max": 900}"#
+        ))
+        .0,
+        "variables[0].max"
+    );
+    let (f, m) = field(&var(
+        r#"{"path": "track.lumped_mass_kg", "min": 0, "max": 30, "scale": "log"}"#,
+    ));
+    assert_eq!(f, "variables[0].min");
+    assert!(m.contains("> 0"), "{m}");
+    // The job spec's own range for the field, blamed on the bound that leaves it.
+    let (f, m) = field(&var(
+        r#"{"path": "track.tuning_hz", "min": 400, "max": 1e6}"#,
+    ));
+    assert_eq!(f, "variables[0].max");
+    assert!(m.contains("5000"), "{m}");
+    assert_eq!(
+        field(r#""variables": [], "objective": {"metric": "x"}"#).0,
+        "variables"
+    );
+    let ok_var = r#""variables": [{"path": "track.tuning_hz", "min": 400, "max": 900}]"#;
+    let (f, m) = field(&format!(r#"{ok_var}, "objective": {{"metric": "growth"}}"#));
+    assert_eq!(f, "objective.metric");
+    assert!(m.contains("peak_growth_per_pass"), "{m}");
+    let (f, m) = field(&format!(r#"{ok_var}, {obj}, "seeds": 100"#));
+    assert_eq!(f, "budget");
+    assert!(m.contains("1 to 5 evaluations"), "{m}");
+    let with = |c: &str| field(&format!(r#"{ok_var}, {obj}, "constraints": [{c}]"#));
+    assert_eq!(
+        with(r#"{"metric": "decay", "min": 1}"#).0,
+        "constraints[0].metric"
+    );
+    assert_eq!(
+        with(r#"{"metric": "decay_rate_500_2000_db_per_m"}"#).0,
+        "constraints[0]"
+    );
+    assert_eq!(
+        with(r#"{"field": "track.lumped_mass_kg", "metric": "final_exceedance_db", "max": 1}"#).0,
+        "constraints[0]"
+    );
+    let (f, m) = with(r#"{"field": "track.lumped_mass_kg", "max": 1}"#);
+    assert_eq!(f, "constraints[0].field");
+    assert!(m.contains("infeasible"), "{m}");
+    assert_eq!(
+        with(r#"{"field": "track.lumped_mass_kg", "min": 5, "max": 1}"#).0,
+        "constraints[0].max"
+    );
+    assert_eq!(
+        with(r#"{"field": "track.pads", "max": 1}"#).0,
+        "constraints[0].field"
+    );
+    assert_eq!(field(&format!(r#"{ok_var}, {obj}, "swarm": 1"#)).0, "swarm");
+    assert_eq!(
+        field(&format!(r#"{ok_var}, {obj}, "budgett": 1"#)).0,
+        "budgett"
+    );
+    // Budget over the cap of 1000 evaluations.
+    let json = format!(r#"{{{ok_var}, {obj}, "budget": 5000}}"#);
+    let e = parse_optimisation(&json)
+        .and_then(|s| s.check(1_000_000))
+        .expect_err("over the cap");
+    assert_eq!(e.field, "budget");
+}

@@ -1,0 +1,98 @@
+//! The optimiser through the real engine and binary: one small run (tiny iterations, one seed,
+//! a budget of 4) writes its JSON and CSV, and bad input exits 2 naming the field.
+
+use std::process::Command;
+
+fn railwear(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+#[test]
+fn optimise_runs_a_small_damper_tuning_through_the_engine() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let spec = dir.path().join("spec.json");
+    std::fs::write(
+        &spec,
+        r#"{"name": "tiny",
+            "base": {"track": {"damper": "lumped_mass"}, "iterations": 1,
+                     "passes_per_iteration": 100000,
+                     "traffic": [{"train": "freight", "share": 1}]},
+            "variables": [{"path": "track.tuning_hz", "min": 500, "max": 1300}],
+            "objective": {"metric": "peak_corrugation_growth_per_pass"},
+            "constraints": [{"metric": "decay_rate_500_2000_db_per_m", "min": 0.1}],
+            "seeds": [3], "budget": 4, "swarm": 2}"#,
+    )
+    .expect("spec written");
+    let out_dir = dir.path().join("out");
+    let started = std::time::Instant::now();
+    let out = railwear(&[
+        "optimise",
+        spec.to_str().expect("utf-8"),
+        "--out",
+        out_dir.to_str().expect("utf-8"),
+        "--quiet",
+        "--threads",
+        "2",
+    ]);
+    let seconds = started.elapsed().as_secs_f64();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "stderr: {stderr}");
+    eprintln!("{stderr}({seconds:.1} s in all)");
+    let text = std::fs::read_to_string(out_dir.join("optimisation.json")).expect("json");
+    let v: serde_json::Value = serde_json::from_str(&text).expect("parses");
+    let evals = v["evaluations"].as_array().expect("evaluations");
+    assert!((1..=4).contains(&evals.len()), "{}", evals.len());
+    assert_eq!(v["seeds"], serde_json::json!([3]));
+    assert_eq!(v["direction"], "minimise");
+    for e in evals {
+        let t = e["variables"][0].as_f64().expect("tuning");
+        assert!((500.0..=1300.0).contains(&t), "{t}");
+        let g = e["objective"].as_f64().expect("measured");
+        assert!(g > 0.0 && g < 1.0, "{g}");
+        assert!(e["constraints"][0].as_f64().expect("decay rate") > 0.0);
+    }
+    let best = v["best"].as_u64().expect("a feasible best") as usize;
+    let best_g = evals[best]["objective"].as_f64().expect("best");
+    assert!(
+        evals
+            .iter()
+            .all(|e| e["objective"].as_f64() >= Some(best_g))
+    );
+    assert_eq!(v["convergence"].as_array().map(Vec::len), Some(evals.len()));
+    let csv = std::fs::read_to_string(out_dir.join("evaluations.csv")).expect("csv");
+    assert_eq!(csv.lines().count(), evals.len() + 1);
+    assert!(csv.starts_with("evaluation,generation,track.tuning_hz,"));
+}
+
+#[test]
+fn optimise_bad_input_exits_2_with_one_line_naming_the_field() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for (body, field) in [
+        (
+            r#"{"variables": [{"path": "track.tunning_hz", "min": 500, "max": 900}],
+                "objective": {"metric": "peak_growth_per_pass"}, "budget": 4}"#,
+            "variables[0].path",
+        ),
+        (
+            r#"{"variables": [{"path": "track.tuning_hz", "min": 900, "max": 500}],
+                "objective": {"metric": "peak_growth_per_pass"}, "budget": 4}"#,
+            "variables[0].max",
+        ),
+        (
+            r#"{"variables": [{"path": "track.tuning_hz", "min": 500, "max": 900}],
+                "objective": {"metric": "peak_growth_per_pass"}, "budget": 4000}"#,
+            "budget",
+        ),
+    ] {
+        let spec = dir.path().join("bad.json");
+        std::fs::write(&spec, body).expect("written");
+        let out = railwear(&["optimise", spec.to_str().expect("utf-8"), "--quiet"]);
+        assert_eq!(out.status.code(), Some(2), "{field}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(field), "{field}: {err}");
+    }
+}
