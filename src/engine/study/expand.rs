@@ -521,9 +521,9 @@ mod tests {
             field(r#"{"axes": [{"path": "track.tuning_hz", "range": {"start": 500, "stop": 600, "steps": 2}}]}"#).0,
             "ok"
         );
-        assert_ne!(
-            field(r#"{"axes": [{"path": "traffic[1].share", "range": {"start": 0.1, "stop": 0.2, "steps": 2}}]}"#).0,
-            "axes[0].range"
+        let (_, m) = field(
+            r#"{"axes": [{"path": "traffic[1].share", "range": {"start": 0.1, "stop": 0.2, "steps": 2}}]}"#,
         );
+        assert!(!m.contains("not a numeric field"), "{m}");
     }
 }

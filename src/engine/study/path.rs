@@ -29,7 +29,7 @@ pub fn numeric_paths() -> Vec<String> {
     collect_paths(&v, String::new(), &mut all);
     let mut out: Vec<String> = all
         .into_iter()
-        .filter(|p| value_at(&v, p).is_some_and(Value::is_number))
+        .filter(|p| get_path(&v, p).is_some_and(Value::is_number))
         .collect();
     out.push("track.tuning_hz".to_string());
     out
@@ -41,15 +41,6 @@ pub(super) fn is_numeric_path(path: &str) -> bool {
     numeric_paths()
         .iter()
         .any(|p| normalise_indices(p) == normalised)
-}
-
-/// The value at a path of [`valid_paths`] in `doc` (`None`: no such field).
-fn value_at<'a>(doc: &'a Value, path: &str) -> Option<&'a Value> {
-    segments(path)?.iter().try_fold(doc, |v, (key, indices)| {
-        indices
-            .iter()
-            .try_fold(v.get(key.as_str())?, |item, i| item.get(*i))
-    })
 }
 
 /// The default spec with every optional part filled in (a measured record, trains per day,
