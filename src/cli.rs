@@ -273,7 +273,7 @@ fn run_calibrate(args: &CalibrateArgs) -> ExitCode {
         Err(code) => return code,
     };
     let mut spec = match &args.spec {
-        Some(path) => match read_spec(path) {
+        Some(path) => match read_job(path) {
             Ok(s) => s.spec,
             Err(code) => return code,
         },
@@ -705,24 +705,13 @@ struct RunOutput<'a> {
     iterations: Vec<IterationResult>,
 }
 
-fn read_spec(path: &std::path::Path) -> Result<Scenario, ExitCode> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| usage_error(&format!("cannot read {}: {e}", path.display())))?;
-    parse_spec(&text).and_then(|s| s.validate()).map_err(|e| {
-        usage_error(&format!(
-            "{}: {}",
-            if e.field.is_empty() {
-                "(document)"
-            } else {
-                &e.field
-            },
-            e.message
-        ))
-    })
+/// Reads and validates a job spec file (see [`read_spec`]).
+fn read_job(path: &std::path::Path) -> Result<Scenario, ExitCode> {
+    read_spec(path, |t| parse_spec(t)?.validate())
 }
 
 fn run_job(args: &RunArgs) -> ExitCode {
-    let scenario = match read_spec(&args.job) {
+    let scenario = match read_job(&args.job) {
         Ok(s) => s,
         Err(code) => return code,
     };
@@ -812,7 +801,7 @@ struct SpecArgs {
 
 fn run_spec(args: &SpecArgs) -> ExitCode {
     let spec = match (&args.file, args.example) {
-        (Some(path), _) => match read_spec(path) {
+        (Some(path), _) => match read_job(path) {
             Ok(s) => s.spec,
             Err(code) => return code,
         },
@@ -885,25 +874,32 @@ struct StudyArgs {
     quiet: bool,
 }
 
+/// Reads the JSON document at `path` and parses it with `parse`; otherwise the usage error
+/// (exit 2) that names the file, or the field and its allowed range.
+fn read_spec<T>(
+    path: &std::path::Path,
+    parse: impl FnOnce(&str) -> Result<T, crate::engine::spec::SpecError>,
+) -> Result<T, ExitCode> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| usage_error(&format!("cannot read {}: {e}", path.display())))?;
+    parse(&text).map_err(|e| {
+        let field = if e.field.is_empty() {
+            "(document)"
+        } else {
+            &e.field
+        };
+        usage_error(&format!("{field}: {}", e.message))
+    })
+}
+
 /// Runs a study through the engine's own route (`engine::study::run_local`) and aggregates
 /// it with the function the service uses.
 fn run_study(args: &StudyArgs) -> ExitCode {
     use crate::engine::context::ContextCache;
     use crate::engine::study::{aggregate, facts_of, parse_study, run_local};
-    let text = match std::fs::read_to_string(&args.study) {
-        Ok(t) => t,
-        Err(e) => return usage_error(&format!("cannot read {}: {e}", args.study.display())),
-    };
-    let expanded = match parse_study(&text).and_then(|s| s.expand(100_000)) {
+    let expanded = match read_spec(&args.study, |t| parse_study(t)?.expand(100_000)) {
         Ok(e) => e,
-        Err(e) => {
-            let field = if e.field.is_empty() {
-                "(document)"
-            } else {
-                &e.field
-            };
-            return usage_error(&format!("{field}: {}", e.message));
-        }
+        Err(code) => return code,
     };
     let start = Instant::now();
     let total: u64 = expanded
@@ -1005,20 +1001,9 @@ struct OptimiseArgs {
 fn run_optimise(args: &OptimiseArgs) -> ExitCode {
     use crate::engine::context::ContextCache;
     use crate::engine::optimise::{EngineEvaluator, optimise, parse_optimisation};
-    let text = match std::fs::read_to_string(&args.spec) {
-        Ok(t) => t,
-        Err(e) => return usage_error(&format!("cannot read {}: {e}", args.spec.display())),
-    };
-    let problem = match parse_optimisation(&text).and_then(|s| s.check(100_000)) {
+    let problem = match read_spec(&args.spec, |t| parse_optimisation(t)?.check(100_000)) {
         Ok(p) => p,
-        Err(e) => {
-            let field = if e.field.is_empty() {
-                "(document)"
-            } else {
-                &e.field
-            };
-            return usage_error(&format!("{field}: {}", e.message));
-        }
+        Err(code) => return code,
     };
     let start = Instant::now();
     // Iterations of every job the budget allows (a cached point costs none).

@@ -10,7 +10,7 @@ use super::spec::{
 };
 use crate::engine::spec::{SpecError, parse_spec};
 use crate::engine::study::path::{check_path, get_path, set_path};
-use crate::engine::study::{Axis, Baseline, Better, Combine, MAX_SEEDS, Seeds, StudySpec, columns};
+use crate::engine::study::{Axis, Baseline, Better, Combine, Seeds, StudySpec, columns};
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
     SpecError {
@@ -246,32 +246,11 @@ impl OptimiseSpec {
                 ));
             }
         }
-        let seeds: Vec<u64> = match &self.seeds {
-            None => {
-                let spec = parse_spec(&self.base.to_string()).map_err(|e| base_err(&e))?;
-                vec![spec.initial_roughness.seed]
-            }
-            Some(Seeds::Count(n)) => {
-                if !(1..=MAX_SEEDS).contains(n) {
-                    return Err(err(
-                        "seeds",
-                        format!("must be from 1 to {MAX_SEEDS} (got {n})"),
-                    ));
-                }
-                (1..=*n as u64).collect()
-            }
-            Some(Seeds::List(list)) => {
-                if list.is_empty() || list.len() > MAX_SEEDS {
-                    return Err(err("seeds", format!("must list 1 to {MAX_SEEDS} seeds")));
-                }
-                for (i, s) in list.iter().enumerate() {
-                    if list[..i].contains(s) {
-                        return Err(err(format!("seeds[{i}]"), format!("duplicate seed {s}")));
-                    }
-                }
-                list.clone()
-            }
-        };
+        let seeds = Seeds::resolve(self.seeds.as_ref(), || {
+            parse_spec(&self.base.to_string())
+                .map(|spec| spec.initial_roughness.seed)
+                .map_err(|e| base_err(&e))
+        })?;
         let max_budget = MAX_BUDGET.min(max_jobs / seeds.len());
         if !(1..=max_budget).contains(&self.budget) {
             return Err(err(

@@ -6,9 +6,7 @@ use serde_json::Value;
 use sha2::{Digest, Sha256};
 
 use super::path::{check_path, is_numeric_path, set_path};
-use super::spec::{
-    AxisRange, Baseline, Combine, MAX_AXIS_VALUES, MAX_SEEDS, Scale, Seeds, StudySpec, err,
-};
+use super::spec::{AxisRange, Baseline, Combine, MAX_AXIS_VALUES, Scale, Seeds, StudySpec, err};
 use crate::engine::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec};
 
 /// One point of an expanded study.
@@ -194,32 +192,11 @@ impl StudySpec {
             };
             axis_values.push(values);
         }
-        let seeds: Vec<u64> = match &self.seeds {
-            None => {
-                let spec = parse_spec(&self.base.to_string()).map_err(|e| blame(e, &[]))?;
-                vec![spec.initial_roughness.seed]
-            }
-            Some(Seeds::Count(n)) => {
-                if !(1..=MAX_SEEDS).contains(n) {
-                    return Err(err(
-                        "seeds",
-                        format!("must be from 1 to {MAX_SEEDS} (got {n})"),
-                    ));
-                }
-                (1..=*n as u64).collect()
-            }
-            Some(Seeds::List(list)) => {
-                if list.is_empty() || list.len() > MAX_SEEDS {
-                    return Err(err("seeds", format!("must list 1 to {MAX_SEEDS} seeds")));
-                }
-                for (i, s) in list.iter().enumerate() {
-                    if list[..i].contains(s) {
-                        return Err(err(format!("seeds[{i}]"), format!("duplicate seed {s}")));
-                    }
-                }
-                list.clone()
-            }
-        };
+        let seeds = Seeds::resolve(self.seeds.as_ref(), || {
+            parse_spec(&self.base.to_string())
+                .map(|spec| spec.initial_roughness.seed)
+                .map_err(|e| blame(e, &[]))
+        })?;
         // The combinations: indices into each axis's values.
         let combos: Vec<Vec<usize>> = match self.combine {
             Combine::Grid => {

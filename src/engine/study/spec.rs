@@ -83,6 +83,40 @@ pub enum Seeds {
     List(Vec<u64>),
 }
 
+impl Seeds {
+    /// The seeds in run order, checked: a count from 1 to [`MAX_SEEDS`] means 1..=n; a list
+    /// has 1 to [`MAX_SEEDS`] distinct seeds. Without seeds (`None`), the one seed of the base
+    /// spec, which `base_seed` reads. Errors name `seeds` or `seeds[i]`.
+    pub fn resolve(
+        seeds: Option<&Seeds>,
+        base_seed: impl FnOnce() -> Result<u64, SpecError>,
+    ) -> Result<Vec<u64>, SpecError> {
+        match seeds {
+            None => Ok(vec![base_seed()?]),
+            Some(Seeds::Count(n)) => {
+                if !(1..=MAX_SEEDS).contains(n) {
+                    return Err(err(
+                        "seeds",
+                        format!("must be from 1 to {MAX_SEEDS} (got {n})"),
+                    ));
+                }
+                Ok((1..=*n as u64).collect())
+            }
+            Some(Seeds::List(list)) => {
+                if list.is_empty() || list.len() > MAX_SEEDS {
+                    return Err(err("seeds", format!("must list 1 to {MAX_SEEDS} seeds")));
+                }
+                for (i, s) in list.iter().enumerate() {
+                    if list[..i].contains(s) {
+                        return Err(err(format!("seeds[{i}]"), format!("duplicate seed {s}")));
+                    }
+                }
+                Ok(list.clone())
+            }
+        }
+    }
+}
+
 /// The baseline of the differences (an object with exactly one of its fields).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(untagged, deny_unknown_fields)]
