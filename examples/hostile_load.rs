@@ -41,7 +41,9 @@ async fn main() -> Result<(), String> {
     let base = server.base.clone();
     let client = reqwest::Client::new();
     run_job(&client, &base, &job_spec(1, 1)).await?;
+    let account0 = cpu_account(&client, &base).await;
     let undisturbed = run_job(&client, &base, &job_spec(ITERATIONS, 2)).await?;
+    let account1 = cpu_account(&client, &base).await;
     let cfg = AttackConfig {
         clients,
         duration: Duration::from_secs(seconds),
@@ -96,6 +98,7 @@ async fn main() -> Result<(), String> {
         }
         tokio::time::sleep(Duration::from_millis(100)).await;
     };
+    let account2 = cpu_account(&client, &base).await;
     let abandoned = metric(&client, &base, "railwear_compute_abandoned_total").await;
     let overrun_sum = metric(&client, &base, "railwear_compute_overrun_seconds_sum").await;
     println!("binary: {}", binary.display());
@@ -105,6 +108,14 @@ async fn main() -> Result<(), String> {
         ITERATIONS as f64 / undisturbed,
         ITERATIONS as f64 / disturbed,
         disturbed / undisturbed
+    );
+    println!(
+        "job iterations, scheduler's account: undisturbed {:.2} s on a CPU, {:.3} s waiting for one; \
+         under attack {:.2} s on a CPU, {:.3} s waiting",
+        account1.0 - account0.0,
+        account1.1 - account0.1,
+        account2.0 - account1.0,
+        account2.1 - account1.1
     );
     println!(
         "job polls: n {}, p50 {:.1} ms, p99 {:.1} ms",
@@ -135,4 +146,18 @@ async fn main() -> Result<(), String> {
         "abandoned computations: {abandoned:?}, summed overrun after the client left: {overrun_sum:?} s"
     );
     Ok(())
+}
+
+/// The worker's scheduler account of all iterations so far: (on a CPU, waiting), s (NaN
+/// where the kernel keeps no scheduler statistics).
+async fn cpu_account(client: &reqwest::Client, base: &str) -> (f64, f64) {
+    let get = |name| metric(client, base, name);
+    (
+        get("railwear_iteration_cpu_seconds_total")
+            .await
+            .unwrap_or(f64::NAN),
+        get("railwear_iteration_cpu_wait_seconds_total")
+            .await
+            .unwrap_or(f64::NAN),
+    )
 }

@@ -8,7 +8,13 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// Runs `task(i)` for every `i < n` on at most `threads` threads (at least one, at most `n`)
 /// and returns the results in index order. Each thread takes the next unstarted index, so
 /// uneven tasks keep every thread busy. A task that panics propagates its panic here.
+///
+/// With one thread (or one task) the tasks run on the calling thread, in order: no thread is
+/// spawned, so the caller's scheduling priority and accounting cover the work.
 pub fn map_indexed<R: Send>(n: usize, threads: usize, task: impl Fn(usize) -> R + Sync) -> Vec<R> {
+    if threads.clamp(1, n.max(1)) == 1 {
+        return (0..n).map(task).collect();
+    }
     let slots: Vec<Mutex<Option<R>>> = (0..n).map(|_| Mutex::new(None)).collect();
     let next = AtomicUsize::new(0);
     std::thread::scope(|scope| {

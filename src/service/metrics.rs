@@ -15,6 +15,8 @@
 //! | `queue_depth` | gauge | | queued jobs, the store, at scrape time |
 //! | `iterations_stored` | gauge | | stored iteration rows, the store, at scrape time |
 //! | `iteration_duration_seconds` | histogram | | the worker, per computed iteration |
+//! | `iteration_cpu_seconds_total` | counter | | the worker: time its iteration threads ran on a CPU (Linux scheduler statistics) |
+//! | `iteration_cpu_wait_seconds_total` | counter | | the worker: time its iteration threads were runnable but waited for a CPU — starvation of jobs by other work on the machine |
 //! | `lease_losses_total` | counter | | the worker, per job run that lost its lease |
 //! | `track_contexts_total` | counter | `provenance` (`built`, `cached`) | the worker, per job run: whether its track's modal basis was built or reused |
 //! | `change_listener_connects_total` | counter | | PostgreSQL only: each (re)connection of the `LISTEN` connection (more than one: it was lost and came back) |
@@ -29,6 +31,8 @@
 //! Label cardinality is bounded: `route` is the router's matched path template
 //! (`/v1/jobs/{id}`, never the raw URI; `unmatched` for the fallback), `method` is one of the
 //! standard methods or `other`, and `status` is a three-digit code.
+
+use std::sync::atomic::AtomicU64;
 
 use prometheus_client::encoding::EncodeLabelSet;
 use prometheus_client::metrics::counter::Counter;
@@ -113,6 +117,8 @@ pub struct Metrics {
     queue_depth: Gauge,
     iterations_stored: Gauge,
     iteration_duration: Histogram,
+    iteration_cpu: Counter<f64, AtomicU64>,
+    iteration_cpu_wait: Counter<f64, AtomicU64>,
     lease_losses: Counter,
     track_contexts: Family<ProvenanceLabels, Counter>,
     listener_connects: Counter,
@@ -176,6 +182,21 @@ impl Metrics {
             "Compute time of one job iteration (engine step, excluding the wait for a CPU permit and the store)",
             Unit::Seconds,
             iteration_duration.clone(),
+        );
+        let iteration_cpu = Counter::<f64, AtomicU64>::default();
+        registry.register_with_unit(
+            "iteration_cpu",
+            "Time job iterations ran on a CPU, as the Linux scheduler counts it (absent elsewhere)",
+            Unit::Seconds,
+            iteration_cpu.clone(),
+        );
+        let iteration_cpu_wait = Counter::<f64, AtomicU64>::default();
+        registry.register_with_unit(
+            "iteration_cpu_wait",
+            "Time job iterations were runnable but waited for a CPU held by other work \
+             (starvation); compare with iteration_cpu_seconds_total",
+            Unit::Seconds,
+            iteration_cpu_wait.clone(),
         );
         let lease_losses = Counter::default();
         registry.register(
@@ -261,6 +282,8 @@ impl Metrics {
             queue_depth,
             iterations_stored,
             iteration_duration,
+            iteration_cpu,
+            iteration_cpu_wait,
             lease_losses,
             track_contexts,
             listener_connects,
@@ -339,6 +362,12 @@ impl Metrics {
     /// Records the compute time of one iteration, s.
     pub fn observe_iteration(&self, seconds: f64) {
         self.iteration_duration.observe(seconds);
+    }
+
+    /// Adds one iteration's scheduler account: time on a CPU and time waiting for one.
+    pub fn observe_iteration_cpu(&self, on_cpu: std::time::Duration, waiting: std::time::Duration) {
+        self.iteration_cpu.inc_by(on_cpu.as_secs_f64());
+        self.iteration_cpu_wait.inc_by(waiting.as_secs_f64());
     }
 
     /// Counts a job run that lost its lease.

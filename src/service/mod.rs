@@ -17,7 +17,8 @@
 //! (typed ids, pagination, problem+json extractors), [`error`] (problem+json), [`auth`]
 //! (bearer token), [`metrics`] (Prometheus), [`admission`] (the on-demand compute pool: cost
 //! bounds, jobs first, fast refusal, abandoned work stops), [`ratelimit`] (per-client limits
-//! of the costly routes), [`study_results`] (a stored study's results).
+//! of the costly routes), [`study_results`] (a stored study's results), [`thread_time`] (a
+//! thread's CPU and run-queue time, for the job-starvation metrics).
 
 pub mod admission;
 pub mod app;
@@ -38,6 +39,7 @@ pub mod routes;
 pub mod state;
 pub mod store;
 pub mod study_results;
+pub mod thread_time;
 pub mod worker;
 
 use std::net::SocketAddr;

@@ -22,6 +22,7 @@ use super::store::{force_layout, scenario_of};
 use crate::engine::evolution::{Engine, IterationResult, State};
 use crate::engine::spec::PROFILE_DX_M;
 use crate::service::state::AppState;
+use crate::service::thread_time::ThreadTimes;
 
 /// Why a CPU task did not return a value.
 #[derive(Debug, thiserror::Error)]
@@ -341,19 +342,26 @@ async fn drive(state: &AppState, claim: &Claimed, lost: &CancellationToken) -> E
         let eng = engine.clone();
         let from = current;
         // Timed on the blocking thread: the compute alone, not the wait for a CPU permit.
+        // One train at a time, on this blocking thread itself (no thread is spawned for one
+        // task), so the thread's scheduler account is the iteration's.
         let stepped = run_cpu(&state.cpu, move || {
             let t0 = Instant::now();
+            let times0 = ThreadTimes::now();
             let stepped = eng.step(&from, 1);
-            (stepped, t0.elapsed())
+            let times = times0.zip(ThreadTimes::now()).map(|(a, b)| b.since(a));
+            (stepped, t0.elapsed(), times)
         })
         .instrument(span.clone())
         .await;
-        let (result, next, compute) = match stepped {
-            Ok((Ok((r, next)), compute)) => (r, next, compute),
-            Ok((Err(e), _)) => return Ended::Failed(format!("engine, iteration {n}: {e}")),
+        let (result, next, compute, times) = match stepped {
+            Ok((Ok((r, next)), compute, times)) => (r, next, compute, times),
+            Ok((Err(e), _, _)) => return Ended::Failed(format!("engine, iteration {n}: {e}")),
             Err(e) => return Ended::Failed(format!("iteration {n}: {e}")),
         };
         state.metrics.observe_iteration(compute.as_secs_f64());
+        if let Some(t) = times {
+            state.metrics.observe_iteration_cpu(t.on_cpu, t.waiting);
+        }
         let t1 = Instant::now();
         let keep = engine
             .scenario()
