@@ -96,3 +96,43 @@ fn optimise_bad_input_exits_2_with_one_line_naming_the_field() {
         assert!(err.contains(field), "{field}: {err}");
     }
 }
+
+/// Every committed example spec is one a user can run: it parses and passes the same checks
+/// the CLI applies (a renamed field or a tightened limit would otherwise break them silently).
+#[test]
+fn every_example_study_and_optimisation_parses_and_checks() {
+    use railwear::engine::optimise::parse_optimisation;
+    use railwear::engine::study::parse_study;
+    let read = |dir: &str| -> Vec<(String, String)> {
+        let mut files: Vec<_> = std::fs::read_dir(dir)
+            .expect("examples folder")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "json"))
+            .map(|p| {
+                let text = std::fs::read_to_string(&p).expect("readable");
+                (p.display().to_string(), text)
+            })
+            .collect();
+        files.sort();
+        files
+    };
+    let studies = read(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/studies"));
+    assert!(studies.len() >= 3);
+    for (path, text) in studies {
+        let study = parse_study(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+        study
+            .expand(100_000)
+            .unwrap_or_else(|e| panic!("{path}: {e}"));
+    }
+    let optimisations = read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/optimisations"
+    ));
+    assert!(optimisations.len() >= 3);
+    for (path, text) in optimisations {
+        parse_optimisation(&text)
+            .unwrap_or_else(|e| panic!("{path}: {e}"))
+            .check(100_000)
+            .unwrap_or_else(|e| panic!("{path}: {e}"));
+    }
+}

@@ -1,6 +1,7 @@
 //! Optimisations: the damper (or any job-spec field) that is best for an objective metric
 //! under constraints, found by argmin's particle swarm over 1–4 variables, each evaluation an
-//! ordinary study point run on a fixed seed set (docs/optimise.md).
+//! ordinary study point run on a fixed seed set (docs/optimise.md); argmin's Nelder–Mead is
+//! the alternative (`algorithm`), kept to measure which serves the objective better.
 //!
 //! One file per concept: [`spec`] (the optimisation as submitted), [`problem`] (its
 //! validation and the unit cube of the variables), [`evaluate`] (measuring a batch of points:
@@ -20,8 +21,8 @@ pub use problem::Problem;
 pub use result::{Evaluation, OptimisationResult};
 pub use search::optimise;
 pub use spec::{
-    Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, Objective, OptimiseSpec, Variable,
-    parse_optimisation,
+    Algorithm, Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, Objective,
+    OptimiseSpec, Variable, parse_optimisation,
 };
 
 #[cfg(test)]

@@ -1,14 +1,15 @@
-//! The search loop: argmin's particle swarm over the unit cube of the variables, each
-//! generation one batch of evaluations, cached by rounded point, stopped by the budget.
+//! The search loop: an argmin solver over the unit cube of the variables — the particle swarm
+//! (default; each generation one batch of evaluations) or Nelder–Mead (one point at a time) —
+//! every evaluation cached by rounded point, stopped by the budget.
 //!
-//! Why argmin's [`ParticleSwarm`] (and not a hand-written optimiser, nor egobox's EGO):
-//! - it is a global, derivative-free method with native box bounds — the objective (a growth
-//!   rate against a tuning frequency) has several local minima, one per band the absorber's
-//!   branches fall in, and no gradient;
-//! - each generation is one batch of independent points that argmin hands over at once
-//!   (`bulk_cost`), so a batch runs as parallel jobs; Nelder–Mead (also in argmin) proposes one
-//!   or two points at a time and is local, so it would leave the cores idle and stop in the
-//!   first basin;
+//! Why these two argmin solvers (and not a hand-written optimiser, nor egobox's EGO):
+//! - the objective (a growth rate against a tuning frequency) has no gradient and may have
+//!   several local minima, one per band the absorber's branches fall in: [`ParticleSwarm`] is
+//!   global, keeps the box bounds natively and hands a whole generation over at once
+//!   (`bulk_cost`), so a batch runs as parallel jobs;
+//! - [`NelderMead`] is local and sequential, but on a smooth one-basin objective it needs a
+//!   fraction of the swarm's evaluations (measured: `docs/studies/optimiser-1d-freight-soft.md`,
+//!   within 20 Hz after 5 evaluations against 33);
 //! - argmin is already a dependency (Brent's method in the wear calibration); egobox's
 //!   surrogate-based EGO would be more frugal per evaluation but pulls ndarray and linfa and
 //!   adds minutes to every CI build.
@@ -22,9 +23,10 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 
 use argmin::core::{
-    CostFunction, Error as ArgminError, Executor, KV, PopulationState, Problem as ArgminProblem,
-    Solver, TerminationReason, TerminationStatus,
+    CostFunction, Error as ArgminError, Executor, IterState, KV, PopulationState,
+    Problem as ArgminProblem, Solver, State, TerminationReason, TerminationStatus,
 };
+use argmin::solver::neldermead::NelderMead;
 use argmin::solver::particleswarm::{Particle, ParticleSwarm};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rand_xoshiro::rand_core::SeedableRng;
@@ -33,7 +35,7 @@ use super::evaluate::Evaluate;
 use super::problem::Problem;
 use super::result::{Evaluation, OptimisationResult};
 use super::rule::{cost, violation};
-use super::spec::Direction;
+use super::spec::{Algorithm, Direction};
 use crate::engine::stat::Stat;
 
 /// Generations in a row that ask only for cached points before the search stops (the swarm
@@ -42,6 +44,8 @@ const STALL_GENERATIONS: usize = 20;
 
 type Swarm = ParticleSwarm<Vec<f64>, f64, Xoshiro256PlusPlus>;
 type SwarmState = PopulationState<Particle<Vec<f64>, f64>, f64>;
+type Simplex = NelderMead<Vec<f64>, f64>;
+type SimplexState = IterState<Vec<f64>, (), (), (), (), f64>;
 
 /// What the search has done so far.
 struct Log {
@@ -173,36 +177,41 @@ impl CostFunction for Objective<'_> {
     }
 }
 
-/// argmin's particle swarm, stopped when the budget is spent or the swarm has stalled on
-/// cached points (the stopping rule only; every step is the swarm's own).
-struct Budgeted<'a> {
-    swarm: Swarm,
+/// An argmin solver stopped when the budget is spent or the search has stalled on cached
+/// points, or when the solver itself stops (Nelder–Mead: its simplex collapsed). Every step
+/// is the solver's own.
+struct Budgeted<'a, S> {
+    inner: S,
     budget: usize,
     log: &'a RefCell<Log>,
 }
 
-impl<'a> Solver<Objective<'a>, SwarmState> for Budgeted<'a> {
+impl<'a, S, I> Solver<Objective<'a>, I> for Budgeted<'a, S>
+where
+    S: Solver<Objective<'a>, I>,
+    I: State,
+{
     fn name(&self) -> &str {
-        "argmin ParticleSwarm"
+        self.inner.name()
     }
 
     fn init(
         &mut self,
         problem: &mut ArgminProblem<Objective<'a>>,
-        state: SwarmState,
-    ) -> Result<(SwarmState, Option<KV>), ArgminError> {
-        self.swarm.init(problem, state)
+        state: I,
+    ) -> Result<(I, Option<KV>), ArgminError> {
+        self.inner.init(problem, state)
     }
 
     fn next_iter(
         &mut self,
         problem: &mut ArgminProblem<Objective<'a>>,
-        state: SwarmState,
-    ) -> Result<(SwarmState, Option<KV>), ArgminError> {
-        self.swarm.next_iter(problem, state)
+        state: I,
+    ) -> Result<(I, Option<KV>), ArgminError> {
+        self.inner.next_iter(problem, state)
     }
 
-    fn terminate(&mut self, _state: &SwarmState) -> TerminationStatus {
+    fn terminate(&mut self, state: &I) -> TerminationStatus {
         let log = self.log.borrow();
         if log.evaluations.len() >= self.budget {
             TerminationStatus::Terminated(TerminationReason::SolverExit("budget spent".into()))
@@ -211,9 +220,23 @@ impl<'a> Solver<Objective<'a>, SwarmState> for Budgeted<'a> {
                 "{STALL_GENERATIONS} generations without a new point"
             )))
         } else {
-            TerminationStatus::NotTerminated
+            drop(log);
+            self.inner.terminate(state)
         }
     }
+}
+
+/// Nelder–Mead's starting simplex in the unit cube: the centre, and the centre moved a
+/// quarter of the range along each variable in turn.
+fn simplex(d: usize) -> Vec<Vec<f64>> {
+    let centre = vec![0.5; d];
+    let mut vertices = vec![centre.clone()];
+    for i in 0..d {
+        let mut v = centre.clone();
+        v[i] += 0.25;
+        vertices.push(v);
+    }
+    vertices
 }
 
 /// Runs the optimisation `problem` with `evaluator` measuring each generation's new points;
@@ -231,26 +254,45 @@ pub fn optimise(
         cache_hits: 0,
         stalled: 0,
     });
-    let swarm = ParticleSwarm::new((vec![0.0; d], vec![1.0; d]), problem.swarm)
-        .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(problem.spec.search_seed));
-    let solver = Budgeted {
-        swarm,
-        budget: problem.spec.budget,
-        log: &log,
-    };
     let objective = Objective {
         problem,
         evaluator,
         log: &log,
         on_batch,
     };
-    // A backstop: generations enough to spend the budget many times over.
-    let max_generations = (20 * problem.spec.budget.div_ceil(problem.swarm) + 50) as u64;
-    let ran = Executor::new(objective, solver)
-        .configure(|s| s.max_iters(max_generations))
-        .run()
-        .map_err(|e| format!("particle swarm: {e}"))?;
-    let stopped = ran.state.termination_status.to_string();
+    let budget = problem.spec.budget;
+    let stopped = match problem.spec.algorithm {
+        Algorithm::ParticleSwarm => {
+            let swarm: Swarm = ParticleSwarm::new((vec![0.0; d], vec![1.0; d]), problem.swarm)
+                .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(problem.spec.search_seed));
+            let solver = Budgeted {
+                inner: swarm,
+                budget,
+                log: &log,
+            };
+            // A backstop: generations enough to spend the budget many times over.
+            let max_generations = (20 * budget.div_ceil(problem.swarm) + 50) as u64;
+            let ran = Executor::new(objective, solver)
+                .configure(|s: SwarmState| s.max_iters(max_generations))
+                .run()
+                .map_err(|e| format!("particle swarm: {e}"))?;
+            ran.state.termination_status.to_string()
+        }
+        Algorithm::NelderMead => {
+            let solver = Budgeted {
+                inner: Simplex::new(simplex(d)),
+                budget,
+                log: &log,
+            };
+            // Each step asks for one to d + 1 points (a shrink); the backstop as above.
+            let max_steps = (20 * budget + 50) as u64;
+            let ran = Executor::new(objective, solver)
+                .configure(|s: SimplexState| s.max_iters(max_steps))
+                .run()
+                .map_err(|e| format!("Nelder-Mead: {e}"))?;
+            ran.state.termination_status.to_string()
+        }
+    };
     let log = log.into_inner();
     let better = |a: f64, b: f64| match problem.direction {
         Direction::Minimise => a < b,
@@ -270,7 +312,7 @@ pub fn optimise(
     let spec = &problem.spec;
     Ok(OptimisationResult {
         name: spec.name.clone(),
-        algorithm: "argmin 0.11 ParticleSwarm (feasibility-first costs)".into(),
+        algorithm: spec.algorithm.label().into(),
         variables: spec.variables.iter().map(|v| v.path.clone()).collect(),
         objective: spec.objective.metric.clone(),
         objective_unit: problem.objective_unit.to_string(),

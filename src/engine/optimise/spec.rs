@@ -90,6 +90,30 @@ impl Constraint {
     }
 }
 
+/// The search method (both argmin 0.11 solvers, driven through the same cached, budgeted
+/// cost function).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Algorithm {
+    /// `ParticleSwarm`: global; each generation of `swarm` particles is one parallel batch.
+    #[default]
+    ParticleSwarm,
+    /// `NelderMead`: local, one point at a time, from the simplex of the box's centre and the
+    /// centre moved a quarter of the range along each variable (a careful default for a
+    /// bounded search that knows nothing of the objective's shape).
+    NelderMead,
+}
+
+impl Algorithm {
+    /// The solver's name and version, as the result reports it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::ParticleSwarm => "argmin 0.11 ParticleSwarm (feasibility-first costs)",
+            Self::NelderMead => "argmin 0.11 NelderMead (feasibility-first costs)",
+        }
+    }
+}
+
 /// An optimisation as submitted.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -118,9 +142,12 @@ pub struct OptimiseSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub swarm: Option<usize>,
     /// Seed of the swarm's own random numbers (default 1): the same spec searches the same
-    /// points.
+    /// points. (Nelder–Mead draws none.)
     #[serde(default = "one")]
     pub search_seed: u64,
+    /// The search method (default `particle_swarm`).
+    #[serde(default)]
+    pub algorithm: Algorithm,
 }
 
 fn empty_object() -> Value {

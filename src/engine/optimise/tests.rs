@@ -36,6 +36,50 @@ fn optimiser_finds_the_minimum_of_a_parabola_within_5_hz() {
 }
 
 #[test]
+fn nelder_mead_finds_the_minimum_of_a_bowl_and_stops_in_the_first_basin_of_two() {
+    // A smooth 2-D bowl with its minimum at (777 Hz, 17 kg): Nelder–Mead from the box centre
+    // finds it within 2 Hz and 0.2 kg (the rounding to 6 digits is far finer) in 80 points.
+    let bowl = problem(
+        r#"{"base": {"track": {"damper": "lumped_mass"}},
+            "variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400},
+                          {"path": "track.lumped_mass_kg", "min": 6, "max": 30}],
+            "objective": {"metric": "peak_corrugation_growth_per_pass"},
+            "budget": 80, "algorithm": "nelder_mead"}"#,
+    );
+    let r = run(&bowl, |x| {
+        vec![((x[0] - 777.0) / 100.0).powi(2) + ((x[1] - 17.0) / 5.0).powi(2)]
+    });
+    assert_eq!(r.algorithm, Algorithm::NelderMead.label());
+    let best = r.best_evaluation().expect("a best point");
+    assert!((best.variables[0] - 777.0).abs() < 2.0, "{best:?}");
+    assert!((best.variables[1] - 17.0).abs() < 0.2, "{best:?}");
+    assert_eq!(
+        r,
+        run(&bowl, |x| {
+            vec![((x[0] - 777.0) / 100.0).powi(2) + ((x[1] - 17.0) / 5.0).powi(2)]
+        })
+    );
+    // Two basins, the deeper one (f = 0 at 450 Hz) far from the start, the shallower one
+    // (f = 0.75 at 950 Hz) around it: the local method settles in the near one; the swarm
+    // reaches the deep one (f < 0.5 only within about 80 Hz of 450 Hz).
+    let two = |x: &[f64]| {
+        let a = ((x[0] - 450.0) / 100.0).powi(2);
+        let b = ((x[0] - 950.0) / 100.0).powi(2);
+        vec![(1.0 - (-a).exp()) * (1.5 - 0.75 * (-b).exp())]
+    };
+    let spec = r#"{"base": {"track": {"damper": "lumped_mass"}},
+        "variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400}],
+        "objective": {"metric": "peak_corrugation_growth_per_pass"},
+        "budget": 40, "swarm": 6, "algorithm": "ALG"}"#;
+    let local = run(&problem(&spec.replace("ALG", "nelder_mead")), two);
+    let global = run(&problem(&spec.replace("ALG", "particle_swarm")), two);
+    let best = |r: &OptimisationResult| r.best_evaluation().expect("best").clone();
+    let (l, g) = (best(&local), best(&global));
+    assert!((l.variables[0] - 950.0).abs() < 20.0, "Nelder–Mead: {l:?}");
+    assert!(g.objective.is_some_and(|f| f < 0.5), "swarm: {g:?}");
+}
+
+#[test]
 fn optimiser_finds_an_optimum_on_two_constraint_boundaries() {
     // Unconstrained minimum at (1000 Hz, 25 kg); the mass cap (field) and the synthetic decay
     // floor (metric g = t / 100 ≥ 10.5, so t ≥ 1050 Hz) move it to the corner (1050, 15).
