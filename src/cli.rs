@@ -1062,6 +1062,34 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
             None => "no feasible point".into(),
         }
     );
+    if let Some(c) = &result.comparison {
+        let paired = |p: Option<crate::engine::study::Paired>| match p {
+            Some(p) => match p.interval {
+                Some([lo, hi]) => format!(
+                    "{:e} [{lo:e}, {hi:e}] {} (95 %, {} seeds paired)",
+                    p.mean,
+                    if p.called { "called" } else { "not called" },
+                    p.pairs
+                ),
+                None => format!("{:e} (one seed: no interval)", p.mean),
+            },
+            None => "no paired seeds".into(),
+        };
+        if let Some(b) = &c.baseline {
+            eprintln!("optimum − baseline: {}", paired(b.optimum_minus_baseline));
+        }
+        if let Some(g) = &c.grid {
+            eprintln!(
+                "optimum − best of the equal-budget grid ({} per variable, best {}): {}",
+                g.points_per_variable,
+                g.best.map_or("none feasible".into(), |i| format!(
+                    "{:?}",
+                    g.evaluations[i].variables
+                )),
+                paired(g.optimum_minus_best)
+            );
+        }
+    }
     let Some(dir) = &args.out else {
         let mut stdout = std::io::stdout().lock();
         return finish(write_json(&mut stdout, &result));

@@ -136,3 +136,103 @@ fn every_example_study_and_optimisation_parses_and_checks() {
             .unwrap_or_else(|e| panic!("{path}: {e}"));
     }
 }
+
+/// The optimum's comparisons through the binary, checked against a second route: a study of
+/// the grid's points with the same baseline and seeds must report, seed by seed and bit for
+/// bit, the values the optimisation's grid and baseline carry.
+#[test]
+fn optimise_baseline_and_reference_grid_agree_with_a_study_of_the_same_points() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let base = r#"{"track": {"damper": "lumped_mass"}, "iterations": 1,
+                   "passes_per_iteration": 100000,
+                   "traffic": [{"train": "freight", "share": 1}]}"#;
+    let baseline = r#"{"set": {"track.damper": "none", "track.tuning_hz": null}}"#;
+    let spec = dir.path().join("optimise.json");
+    std::fs::write(
+        &spec,
+        format!(
+            r#"{{"base": {base},
+                "variables": [{{"path": "track.tuning_hz", "min": 500, "max": 1300}}],
+                "objective": {{"metric": "peak_corrugation_growth_per_pass"}},
+                "seeds": [3, 4], "budget": 3, "algorithm": "nelder_mead",
+                "baseline": {baseline}, "reference_grid": true}}"#
+        ),
+    )
+    .expect("spec written");
+    let out = dir.path().join("opt");
+    let run = railwear(&[
+        "optimise",
+        spec.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+        "--quiet",
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("optimisation.json")).expect("json"),
+    )
+    .expect("parses");
+    let c = &v["comparison"];
+    let grid = c["grid"]["evaluations"].as_array().expect("grid");
+    let tunings: Vec<f64> = grid
+        .iter()
+        .map(|e| e["variables"][0].as_f64().expect("tuning"))
+        .collect();
+    assert_eq!(tunings, vec![500.0, 900.0, 1300.0]);
+    let paired = &c["baseline"]["optimum_minus_baseline"];
+    assert_eq!(paired["pairs"], 2);
+    assert!(paired["interval"].is_array(), "{paired}");
+    assert_eq!(c["grid"]["optimum_minus_best"]["pairs"], 2);
+
+    let study = dir.path().join("study.json");
+    std::fs::write(
+        &study,
+        format!(
+            r#"{{"base": {base},
+                "axes": [{{"path": "track.tuning_hz", "values": [500, 900, 1300]}}],
+                "seeds": [3, 4], "baseline": {baseline}}}"#
+        ),
+    )
+    .expect("study written");
+    let sout = dir.path().join("study");
+    let run = railwear(&[
+        "study",
+        study.to_str().expect("utf-8"),
+        "--out",
+        sout.to_str().expect("utf-8"),
+        "--quiet",
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(sout.join("results.json")).expect("results"))
+            .expect("parses");
+    let col = s["columns"]
+        .as_array()
+        .expect("columns")
+        .iter()
+        .position(|c| c[0] == "peak_corrugation_growth_per_pass")
+        .expect("column");
+    let rows = s["rows"].as_array().expect("rows");
+    for (i, e) in grid.iter().enumerate() {
+        assert_eq!(
+            e["objective_per_seed"], rows[i]["metrics"][col]["by_seed"],
+            "grid point {i}"
+        );
+    }
+    let base_row = rows
+        .iter()
+        .find(|r| r["baseline"] == true)
+        .expect("baseline row");
+    assert_eq!(
+        c["baseline"]["objective_per_seed"],
+        base_row["metrics"][col]["by_seed"]
+    );
+}

@@ -4,7 +4,7 @@
 
 use super::problem::Problem;
 use crate::engine::context::ContextCache;
-use crate::engine::study::{columns, facts_of, run_local};
+use crate::engine::study::{StudySpec, columns, facts_of, run_local};
 use crate::physics::decay::MAX_DECAY_THREADS;
 use crate::physics::interrupt::Interrupt;
 
@@ -24,6 +24,23 @@ pub trait Evaluate: Sync {
     /// variable order) on every seed; one [`Measured`] per point, in order. A batch is the
     /// unit of parallel work.
     fn evaluate(&self, problem: &Problem, points: &[Vec<f64>]) -> Vec<Measured>;
+
+    /// Measures the baseline of the point `x` ([`Problem::baseline_study`]'s point 1) on every
+    /// seed. An evaluator that cannot (a synthetic function) says so in `problem`.
+    fn evaluate_baseline(&self, problem: &Problem, x: &[f64]) -> Measured {
+        let _ = x;
+        Measured::failed(problem, "this evaluator cannot run a baseline")
+    }
+}
+
+impl Measured {
+    /// A point that could not be measured, for `why`.
+    pub fn failed(problem: &Problem, why: impl Into<String>) -> Self {
+        Self {
+            values: vec![vec![None; problem.seeds.len()]; problem.metrics.len()],
+            problem: Some(why.into()),
+        }
+    }
 }
 
 /// Any `Fn(&[f64]) -> Vec<f64>` giving the metrics' values of one point is an evaluator
@@ -57,11 +74,9 @@ pub struct EngineEvaluator<'a> {
 }
 
 impl EngineEvaluator<'_> {
-    fn measure(&self, problem: &Problem, points: &[Vec<f64>]) -> Result<Vec<Measured>, String> {
-        let study = problem
-            .batch_study(points)
-            .expand(usize::MAX)
-            .map_err(|e| e.to_string())?;
+    /// Every point of `study` (its own and its baselines), in the study's point order.
+    fn measure(&self, problem: &Problem, study: &StudySpec) -> Result<Vec<Measured>, String> {
+        let study = study.expand(usize::MAX).map_err(|e| e.to_string())?;
         let outcomes = run_local(&study, self.threads, &self.contexts, self.on_iteration);
         let facts = facts_of(&study, &self.contexts, &Interrupt::new(), MAX_DECAY_THREADS)
             .map_err(|e| format!("track facts: {e}"))?
@@ -111,14 +126,25 @@ impl Evaluate for EngineEvaluator<'_> {
         if points.is_empty() {
             return vec![];
         }
-        self.measure(problem, points).unwrap_or_else(|e| {
-            points
+        match self.measure(problem, &problem.batch_study(points)) {
+            Ok(mut all) => {
+                all.truncate(points.len());
+                all
+            }
+            Err(e) => points
                 .iter()
-                .map(|_| Measured {
-                    values: vec![vec![None; problem.seeds.len()]; problem.metrics.len()],
-                    problem: Some(e.clone()),
-                })
-                .collect()
-        })
+                .map(|_| Measured::failed(problem, &e))
+                .collect(),
+        }
+    }
+
+    fn evaluate_baseline(&self, problem: &Problem, x: &[f64]) -> Measured {
+        match self.measure(problem, &problem.baseline_study(x)) {
+            Ok(all) => all
+                .into_iter()
+                .nth(1)
+                .unwrap_or_else(|| Measured::failed(problem, "the study has no baseline point")),
+            Err(e) => Measured::failed(problem, e),
+        }
     }
 }

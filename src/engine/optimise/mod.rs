@@ -6,9 +6,10 @@
 //! One file per concept: [`spec`] (the optimisation as submitted), [`problem`] (its
 //! validation and the unit cube of the variables), [`evaluate`] (measuring a batch of points:
 //! the engine through the study machinery, or a synthetic function in tests), [`rule`] (the
-//! feasibility-first constraint rule), [`search`] (the swarm loop, the cache and the budget)
-//! and [`result`] (every evaluation, the best feasible point, the convergence; JSON and CSV).
+//! feasibility-first constraint rule), [`search`] (the swarm loop, the cache and the budget),
+//! [`compare`] (the optimum paired against the baseline and an equal-budget grid) and [`result`] (every evaluation, the best feasible point, the convergence; JSON and CSV).
 
+pub mod compare;
 pub mod evaluate;
 pub mod problem;
 pub mod result;
@@ -16,6 +17,7 @@ pub mod rule;
 pub mod search;
 pub mod spec;
 
+pub use compare::{BaselineComparison, Comparison, GridComparison};
 pub use evaluate::{EngineEvaluator, Evaluate, Measured};
 pub use problem::Problem;
 pub use result::{Evaluation, OptimisationResult};

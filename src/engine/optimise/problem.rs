@@ -160,6 +160,50 @@ impl Problem {
         }
     }
 
+    /// The study of the point `x` and its baseline (`spec.baseline`, a `set`): point 0 is
+    /// `x`, point 1 the baseline with the same seeds.
+    pub fn baseline_study(&self, x: &[f64]) -> StudySpec {
+        StudySpec {
+            baseline: self.spec.baseline.clone(),
+            ..self.batch_study(&[x.to_vec()])
+        }
+    }
+
+    /// Points per variable of the equal-budget reference grid: the largest k with
+    /// k^dimension ≤ budget.
+    pub fn grid_size(&self) -> usize {
+        let d = self.dimension() as u32;
+        let mut k = 1usize;
+        while (k + 1)
+            .checked_pow(d)
+            .is_some_and(|n| n <= self.spec.budget)
+        {
+            k += 1;
+        }
+        k
+    }
+
+    /// The reference grid's points (variables' own units): k values per variable, both bounds
+    /// included, evenly spaced on each variable's scale, the first variable slowest.
+    pub fn grid_points(&self) -> Vec<Vec<f64>> {
+        let k = self.grid_size();
+        if k < 2 {
+            return vec![];
+        }
+        let d = self.dimension();
+        let n = k.pow(d as u32);
+        (0..n)
+            .map(|mut i| {
+                let mut u = vec![0.0; d];
+                for j in (0..d).rev() {
+                    u[j] = (i % k) as f64 / (k - 1) as f64;
+                    i /= k;
+                }
+                self.point(&u)
+            })
+            .collect()
+    }
+
     /// The normalised job spec (JSON, defaults filled) of the point with values `x`.
     pub fn point_document(&self, x: &[f64]) -> Result<Value, String> {
         let mut doc = self.spec.base.clone();
@@ -312,6 +356,32 @@ impl OptimiseSpec {
             }
         }
         check_fields_feasible(&problem)?;
+        match &problem.spec.baseline {
+            None => {}
+            Some(Baseline::Point { .. }) => {
+                return Err(err(
+                    "baseline",
+                    "must be {\"set\": {path: value, …}}: an optimisation has no points to \
+                     name",
+                ));
+            }
+            Some(Baseline::Set { .. }) => {
+                let centre = problem.point(&vec![0.5; problem.dimension()]);
+                problem.baseline_study(&centre).expand(usize::MAX)?;
+            }
+        }
+        if problem.spec.reference_grid && problem.grid_size() < 2 {
+            return Err(err(
+                "reference_grid",
+                format!(
+                    "needs a budget of at least 2^{} = {} evaluations (two points per \
+                     variable; got {})",
+                    problem.dimension(),
+                    1usize << problem.dimension(),
+                    problem.spec.budget
+                ),
+            ));
+        }
         Ok(problem)
     }
 }

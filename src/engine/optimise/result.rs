@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use super::compare::Comparison;
 use super::spec::{Constraint, Direction};
 
 /// One evaluated point.
@@ -68,6 +69,9 @@ pub struct OptimisationResult {
     pub best: Option<usize>,
     /// Best feasible objective mean after each evaluation (`None` until one is feasible).
     pub convergence: Vec<Option<f64>>,
+    /// The optimum against the baseline and the equal-budget grid, when the spec asked.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<Comparison>,
 }
 
 impl OptimisationResult {

@@ -31,6 +31,7 @@ use argmin::solver::particleswarm::{Particle, ParticleSwarm};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rand_xoshiro::rand_core::SeedableRng;
 
+use super::compare::Comparison;
 use super::evaluate::Evaluate;
 use super::problem::Problem;
 use super::result::{Evaluation, OptimisationResult};
@@ -109,7 +110,9 @@ impl Objective<'_> {
     }
 }
 
-fn evaluation(
+/// One measured point as an evaluation: the objective's mean over the seeds, each
+/// constraint's value and the total violation, feasibility and the cost.
+pub(super) fn evaluation(
     p: &Problem,
     index: usize,
     generation: usize,
@@ -294,21 +297,20 @@ pub fn optimise(
         }
     };
     let log = log.into_inner();
-    let better = |a: f64, b: f64| match problem.direction {
-        Direction::Minimise => a < b,
-        Direction::Maximise => a > b,
+    let convergence: Vec<Option<f64>> = (1..=log.evaluations.len())
+        .map(|n| best_of(problem, &log.evaluations[..n]).and_then(|b| log.evaluations[b].objective))
+        .collect();
+    let best = best_of(problem, &log.evaluations);
+    let comparison = if problem.spec.baseline.is_some() || problem.spec.reference_grid {
+        Some(Comparison::run(
+            problem,
+            evaluator,
+            &log.evaluations,
+            best.map(|b| &log.evaluations[b]),
+        ))
+    } else {
+        None
     };
-    let mut best: Option<usize> = None;
-    let mut convergence = Vec::with_capacity(log.evaluations.len());
-    for e in &log.evaluations {
-        if let (true, Some(f)) = (e.feasible, e.objective) {
-            let current = best.and_then(|b| log.evaluations[b].objective);
-            if current.is_none_or(|c| better(f, c)) {
-                best = Some(e.index);
-            }
-        }
-        convergence.push(best.and_then(|b| log.evaluations[b].objective));
-    }
     let spec = &problem.spec;
     Ok(OptimisationResult {
         name: spec.name.clone(),
@@ -327,5 +329,24 @@ pub fn optimise(
         evaluations: log.evaluations,
         best,
         convergence,
+        comparison,
     })
+}
+
+/// Index (within `evaluations`) of the best feasible evaluation: the best objective mean
+/// in the problem's direction, the earliest of equals.
+pub(super) fn best_of(problem: &Problem, evaluations: &[Evaluation]) -> Option<usize> {
+    let better = |a: f64, b: f64| match problem.direction {
+        Direction::Minimise => a < b,
+        Direction::Maximise => a > b,
+    };
+    let mut best: Option<(usize, f64)> = None;
+    for (i, e) in evaluations.iter().enumerate() {
+        if let (true, Some(f)) = (e.feasible, e.objective)
+            && best.is_none_or(|(_, c)| better(f, c))
+        {
+            best = Some((i, f));
+        }
+    }
+    best.map(|(i, _)| i)
 }

@@ -6,7 +6,7 @@ use serde_json::Value;
 
 use crate::engine::spec::{SpecError, parse_with_path};
 pub use crate::engine::study::Scale;
-use crate::engine::study::Seeds;
+use crate::engine::study::{Baseline, Seeds};
 
 /// Most variables of one optimisation.
 pub const MAX_VARIABLES: usize = 4;
@@ -148,6 +148,18 @@ pub struct OptimiseSpec {
     /// The search method (default `particle_swarm`).
     #[serde(default)]
     pub algorithm: Algorithm,
+    /// The reference design the optimum is compared with, seed by seed: `{"set": {path:
+    /// value, …}}` applied to the optimum's job spec (as a study's baseline), e.g.
+    /// `{"set": {"track.damper": "none", "track.tuning_hz": null}}` for the undamped track.
+    /// Costs one run per seed. Default: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub baseline: Option<Baseline>,
+    /// Also run a grid of the same budget (k points per variable, the largest k with
+    /// k^variables ≤ budget, both bounds included) and compare the optimum with its best
+    /// point, seed by seed: what the optimiser bought over a sweep that cost as much. Costs
+    /// up to the budget again. Default: false.
+    #[serde(default)]
+    pub reference_grid: bool,
 }
 
 fn empty_object() -> Value {

@@ -269,3 +269,83 @@ fn bad_optimisations_name_the_field_and_the_allowed_range() {
         .expect_err("over the cap");
     assert_eq!(e.field, "budget");
 }
+
+#[test]
+fn reference_grid_has_the_equal_budget_size_reuses_searched_points_and_is_compared() {
+    let p = problem(
+        r#"{"base": {"track": {"damper": "lumped_mass"}},
+            "variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400},
+                          {"path": "track.lumped_mass_kg", "min": 6, "max": 30}],
+            "objective": {"metric": "peak_corrugation_growth_per_pass"},
+            "budget": 40, "swarm": 8, "reference_grid": true}"#,
+    );
+    // 6 × 6 = 36 ≤ 40 < 49: six values per variable, both bounds included.
+    assert_eq!(p.grid_size(), 6);
+    let grid = p.grid_points();
+    assert_eq!(grid.len(), 36);
+    assert_eq!(grid[0], vec![400.0, 6.0]);
+    assert_eq!(grid[1], vec![400.0, 10.8]);
+    assert_eq!(grid[35], vec![1400.0, 30.0]);
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let f = |x: &[f64]| {
+        calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        vec![((x[0] - 777.0) / 100.0).powi(2) + ((x[1] - 17.0) / 5.0).powi(2)]
+    };
+    let r = run(&p, f);
+    let c = r.comparison.as_ref().expect("a comparison");
+    assert!(c.baseline.is_none(), "no baseline was asked for");
+    let g = c.grid.as_ref().expect("the grid");
+    assert_eq!(g.evaluations.len(), 36);
+    // The grid's best is its point nearest the bowl's bottom: (800 Hz, 15.6 kg).
+    let best = &g.evaluations[g.best.expect("a best grid point")];
+    assert_eq!(best.variables, vec![800.0, 15.6]);
+    // Every point was computed once: the search's and the grid's together (a grid point the
+    // search had run is taken from it).
+    let searched = r.evaluations.len();
+    let reused = g
+        .evaluations
+        .iter()
+        .filter(|e| r.evaluations.iter().any(|s| s.variables == e.variables))
+        .count();
+    assert_eq!(calls.into_inner(), searched + 36 - reused);
+    // One seed (the base spec's), so one pair: the difference is the optimum's objective
+    // minus the grid's best, exactly, with no interval.
+    let o = r.best_evaluation().expect("an optimum");
+    let d = g.optimum_minus_best.expect("paired");
+    assert_eq!(d.pairs, 1);
+    assert_eq!(d.mean, o.objective.expect("o") - best.objective.expect("b"));
+    assert!(
+        !d.called && d.interval.is_none(),
+        "one pair has no interval"
+    );
+}
+
+#[test]
+fn comparison_options_are_checked() {
+    let base = r#"{"variables": [{"path": "track.tuning_hz", "min": 400, "max": 1400},
+                                 {"path": "track.lumped_mass_kg", "min": 6, "max": 30}],
+                   "base": {"track": {"damper": "lumped_mass"}},
+                   "objective": {"metric": "peak_growth_per_pass"}, "budget": 3, EXTRA}"#;
+    let field = |extra: &str| {
+        parse_optimisation(&base.replace("EXTRA", extra))
+            .expect("parses")
+            .check(100_000)
+            .expect_err("rejected")
+            .field
+    };
+    assert_eq!(field(r#""reference_grid": true"#), "reference_grid");
+    assert_eq!(field(r#""baseline": {"point": 0}"#), "baseline");
+    assert!(
+        field(r#""baseline": {"set": {"track.no_such_field": 1}}"#).starts_with("baseline"),
+        "an unknown baseline path is blamed on the baseline"
+    );
+    // A budget of 4 allows the 2 × 2 grid; the undamped track is a valid baseline.
+    parse_optimisation(&base.replace("\"budget\": 3", "\"budget\": 4").replace(
+        "EXTRA",
+        r#""reference_grid": true,
+           "baseline": {"set": {"track.damper": "none", "track.tuning_hz": null}}"#,
+    ))
+    .expect("parses")
+    .check(100_000)
+    .expect("checks");
+}
