@@ -159,23 +159,12 @@ fn optimise_baseline_and_reference_grid_agree_with_a_study_of_the_same_points() 
         ),
     )
     .expect("spec written");
-    let out = dir.path().join("opt");
-    let run = railwear(&[
+    let v = run_to_json(
         "optimise",
-        spec.to_str().expect("utf-8"),
-        "--out",
-        out.to_str().expect("utf-8"),
-        "--quiet",
-    ]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
+        &spec,
+        &dir.path().join("opt"),
+        "optimisation.json",
     );
-    let v: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(out.join("optimisation.json")).expect("json"),
-    )
-    .expect("parses");
     let c = &v["comparison"];
     let grid = c["grid"]["evaluations"].as_array().expect("grid");
     let tunings: Vec<f64> = grid
@@ -198,22 +187,7 @@ fn optimise_baseline_and_reference_grid_agree_with_a_study_of_the_same_points() 
         ),
     )
     .expect("study written");
-    let sout = dir.path().join("study");
-    let run = railwear(&[
-        "study",
-        study.to_str().expect("utf-8"),
-        "--out",
-        sout.to_str().expect("utf-8"),
-        "--quiet",
-    ]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(sout.join("results.json")).expect("results"))
-            .expect("parses");
+    let s = run_to_json("study", &study, &dir.path().join("study"), "results.json");
     let col = s["columns"]
         .as_array()
         .expect("columns")
@@ -235,4 +209,24 @@ fn optimise_baseline_and_reference_grid_agree_with_a_study_of_the_same_points() 
         c["baseline"]["objective_per_seed"],
         base_row["metrics"][col]["by_seed"]
     );
+}
+
+/// Runs `railwear COMMAND SPEC --out DIR --quiet`, which must succeed, and parses `DIR/FILE`.
+fn run_to_json(
+    command: &str,
+    spec: &std::path::Path,
+    dir: &std::path::Path,
+    file: &str,
+) -> serde_json::Value {
+    let run = railwear(&[
+        command,
+        spec.to_str().expect("utf-8"),
+        "--out",
+        dir.to_str().expect("utf-8"),
+        "--quiet",
+    ]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "railwear {command}: {stderr}");
+    let text = std::fs::read_to_string(dir.join(file)).expect("output written");
+    serde_json::from_str(&text).expect("output parses")
 }
