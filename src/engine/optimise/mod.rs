@@ -7,20 +7,22 @@
 //! validation and the unit cube of the variables), [`evaluate`] (measuring a batch of points:
 //! the engine through the study machinery, or a synthetic function in tests), [`rule`] (the
 //! feasibility-first constraint rule), [`search`] (the swarm loop, the cache and the budget),
-//! [`compare`] (the optimum paired against the baseline and an equal-budget grid) and [`result`] (every evaluation, the best feasible point, the convergence; JSON and CSV).
+//! [`score`] (a measured point as an evaluation; the best of several), [`compare`] (running
+//! the optimum's comparisons: the baseline and an equal-budget grid) and [`result`] (every
+//! evaluation, the best feasible point, the convergence, the comparisons; JSON and CSV).
 
 pub mod compare;
 pub mod evaluate;
 pub mod problem;
 pub mod result;
 pub mod rule;
+pub mod score;
 pub mod search;
 pub mod spec;
 
-pub use compare::{BaselineComparison, Comparison, GridComparison};
 pub use evaluate::{EngineEvaluator, Evaluate, Measured};
 pub use problem::Problem;
-pub use result::{Evaluation, OptimisationResult};
+pub use result::{BaselineComparison, Comparison, Evaluation, GridComparison, OptimisationResult};
 pub use search::optimise;
 pub use spec::{
     Algorithm, Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, Objective,

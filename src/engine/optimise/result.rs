@@ -1,10 +1,12 @@
-//! The result of an optimisation: every evaluated point, the best feasible one and the
-//! convergence series; as JSON (its serde form) and as CSV (one line per evaluation).
+//! The result of an optimisation: every evaluated point, the best feasible one, the
+//! convergence series and the optimum's comparisons; as JSON (its serde form) and as CSV (one
+//! line per evaluation).
 
 use serde::Serialize;
+use serde_json::{Map, Value};
 
-use super::compare::Comparison;
 use super::spec::{Constraint, Direction};
+use crate::engine::study::Paired;
 
 /// One evaluated point.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -127,4 +129,47 @@ fn csv_text(s: &str) -> String {
     } else {
         s.to_string()
     }
+}
+
+/// The optimum against its baseline.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BaselineComparison {
+    /// The fields set on the optimum's job spec (path → value).
+    pub set: Map<String, Value>,
+    /// The baseline's objective, mean over the seeds, in the objective's unit.
+    pub objective: Option<f64>,
+    /// Its objective on each seed, in seed order.
+    pub objective_per_seed: Vec<Option<f64>>,
+    /// Optimum − baseline, paired by seed, in the objective's unit (`called`: the interval
+    /// excludes zero). Negative is better when minimising.
+    pub optimum_minus_baseline: Option<Paired>,
+    /// Why the baseline could not be measured, if so.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub problem: Option<String>,
+}
+
+/// The optimum against the best point of the equal-budget grid.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GridComparison {
+    /// Points per variable (k; the grid has k^variables points, both bounds included).
+    pub points_per_variable: usize,
+    /// Every grid point, evaluated as the search's points are (`index` counts grid points;
+    /// a point the search had already run is taken from it).
+    pub evaluations: Vec<Evaluation>,
+    /// Index of the best feasible grid point (`None`: none is feasible).
+    pub best: Option<usize>,
+    /// Optimum − best grid point, paired by seed, in the objective's unit (`called`: the
+    /// interval excludes zero).
+    pub optimum_minus_best: Option<Paired>,
+}
+
+/// Both comparisons (each present when the spec asked for it).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Comparison {
+    /// Against the baseline.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub baseline: Option<BaselineComparison>,
+    /// Against the equal-budget grid.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grid: Option<GridComparison>,
 }

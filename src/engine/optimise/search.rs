@@ -31,13 +31,12 @@ use argmin::solver::particleswarm::{Particle, ParticleSwarm};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rand_xoshiro::rand_core::SeedableRng;
 
-use super::compare::Comparison;
+use super::compare::compare;
 use super::evaluate::Evaluate;
 use super::problem::Problem;
 use super::result::{Evaluation, OptimisationResult};
-use super::rule::{cost, violation};
-use super::spec::{Algorithm, Direction};
-use crate::engine::stat::Stat;
+use super::score::{best_of, evaluation};
+use super::spec::Algorithm;
 
 /// Generations in a row that ask only for cached points before the search stops (the swarm
 /// has collapsed onto evaluated points, e.g. a small integer space).
@@ -107,59 +106,6 @@ impl Objective<'_> {
                     .map_or(f64::INFINITY, |&i| log.evaluations[i].cost)
             })
             .collect()
-    }
-}
-
-/// One measured point as an evaluation: the objective's mean over the seeds, each
-/// constraint's value and the total violation, feasibility and the cost.
-pub(super) fn evaluation(
-    p: &Problem,
-    index: usize,
-    generation: usize,
-    x: &[f64],
-    m: super::evaluate::Measured,
-) -> Evaluation {
-    let mean = |vals: &[Option<f64>]| -> Option<f64> {
-        let v: Option<Vec<f64>> = vals.iter().copied().collect();
-        Stat::of(&v?).map(|s| s.mean)
-    };
-    let objective_per_seed = m.values.first().cloned().unwrap_or_default();
-    let objective = mean(&objective_per_seed);
-    let fields = p.field_values(x);
-    let mut metric = 1;
-    let constraints: Vec<Option<f64>> = p
-        .spec
-        .constraints
-        .iter()
-        .zip(fields)
-        .map(|(c, field)| {
-            if c.metric.is_some() {
-                let v = m.values.get(metric).and_then(|v| mean(v));
-                metric += 1;
-                v
-            } else {
-                field
-            }
-        })
-        .collect();
-    let total = p
-        .spec
-        .constraints
-        .iter()
-        .zip(&constraints)
-        .fold(0.0, |t, (c, v)| t + violation(*v, c.min, c.max));
-    let measured = m.problem.is_none() && objective.is_some();
-    Evaluation {
-        index,
-        generation,
-        variables: x.to_vec(),
-        objective,
-        objective_per_seed,
-        constraints,
-        violation: total,
-        feasible: measured && total == 0.0,
-        cost: cost(p.direction, objective, total),
-        problem: m.problem,
     }
 }
 
@@ -302,7 +248,7 @@ pub fn optimise(
         .collect();
     let best = best_of(problem, &log.evaluations);
     let comparison = if problem.spec.baseline.is_some() || problem.spec.reference_grid {
-        Some(Comparison::run(
+        Some(compare(
             problem,
             evaluator,
             &log.evaluations,
@@ -331,22 +277,4 @@ pub fn optimise(
         convergence,
         comparison,
     })
-}
-
-/// Index (within `evaluations`) of the best feasible evaluation: the best objective mean
-/// in the problem's direction, the earliest of equals.
-pub(super) fn best_of(problem: &Problem, evaluations: &[Evaluation]) -> Option<usize> {
-    let better = |a: f64, b: f64| match problem.direction {
-        Direction::Minimise => a < b,
-        Direction::Maximise => a > b,
-    };
-    let mut best: Option<(usize, f64)> = None;
-    for (i, e) in evaluations.iter().enumerate() {
-        if let (true, Some(f)) = (e.feasible, e.objective)
-            && best.is_none_or(|(_, c)| better(f, c))
-        {
-            best = Some((i, f));
-        }
-    }
-    best.map(|(i, _)| i)
 }
