@@ -16,7 +16,8 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use attack::{
-    AttackConfig, Server, attack, cpu_seconds, job_spec, metric, poll_latencies, quantile, run_job,
+    AttackConfig, Server, attack, cpu_account, cpu_seconds, job_spec, metric, poll_latencies,
+    quantile, run_job,
 };
 
 /// Iterations of the probe job.
@@ -41,9 +42,13 @@ async fn main() -> Result<(), String> {
     let base = server.base.clone();
     let client = reqwest::Client::new();
     run_job(&client, &base, &job_spec(1, 1)).await?;
-    let account0 = cpu_account(&client, &base).await;
+    let account0 = cpu_account(&client, &base)
+        .await
+        .unwrap_or((f64::NAN, f64::NAN));
     let undisturbed = run_job(&client, &base, &job_spec(ITERATIONS, 2)).await?;
-    let account1 = cpu_account(&client, &base).await;
+    let account1 = cpu_account(&client, &base)
+        .await
+        .unwrap_or((f64::NAN, f64::NAN));
     let cfg = AttackConfig {
         clients,
         duration: Duration::from_secs(seconds),
@@ -98,7 +103,9 @@ async fn main() -> Result<(), String> {
         }
         tokio::time::sleep(Duration::from_millis(100)).await;
     };
-    let account2 = cpu_account(&client, &base).await;
+    let account2 = cpu_account(&client, &base)
+        .await
+        .unwrap_or((f64::NAN, f64::NAN));
     let abandoned = metric(&client, &base, "railwear_compute_abandoned_total").await;
     let overrun_sum = metric(&client, &base, "railwear_compute_overrun_seconds_sum").await;
     println!("binary: {}", binary.display());
@@ -146,18 +153,4 @@ async fn main() -> Result<(), String> {
         "abandoned computations: {abandoned:?}, summed overrun after the client left: {overrun_sum:?} s"
     );
     Ok(())
-}
-
-/// The worker's scheduler account of all iterations so far: (on a CPU, waiting), s (NaN
-/// where the kernel keeps no scheduler statistics).
-async fn cpu_account(client: &reqwest::Client, base: &str) -> (f64, f64) {
-    let get = |name| metric(client, base, name);
-    (
-        get("railwear_iteration_cpu_seconds_total")
-            .await
-            .unwrap_or(f64::NAN),
-        get("railwear_iteration_cpu_wait_seconds_total")
-            .await
-            .unwrap_or(f64::NAN),
-    )
 }

@@ -942,13 +942,7 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         let mut stdout = std::io::stdout().lock();
         return finish(write_json(&mut stdout, &results));
     };
-    let written = (|| -> Result<(), String> {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        let write = |name: &str, bytes: &[u8]| {
-            std::fs::write(dir.join(name), bytes)
-                .map_err(|e| format!("cannot write {}: {e}", dir.join(name).display()))
-        };
+    write_outputs(dir, |write| {
         let json = serde_json::to_vec_pretty(&results).map_err(|e| e.to_string())?;
         write("results.json", &json)?;
         write("results.csv", results.to_csv().as_bytes())?;
@@ -973,7 +967,23 @@ fn run_study(args: &StudyArgs) -> ExitCode {
             }
         }
         Ok(())
-    })();
+    })
+}
+
+/// Creates `dir` and runs `files` with a writer of one file in it (name, bytes); exit 0, or
+/// a failure naming the file that could not be created or written.
+fn write_outputs(
+    dir: &std::path::Path,
+    files: impl FnOnce(&dyn Fn(&str, &[u8]) -> Result<(), String>) -> Result<(), String>,
+) -> ExitCode {
+    let written = std::fs::create_dir_all(dir)
+        .map_err(|e| format!("cannot create {}: {e}", dir.display()))
+        .and_then(|()| {
+            files(&|name: &str, bytes: &[u8]| {
+                std::fs::write(dir.join(name), bytes)
+                    .map_err(|e| format!("cannot write {}: {e}", dir.join(name).display()))
+            })
+        });
     match written {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => failure(&e),
@@ -1094,19 +1104,9 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
         let mut stdout = std::io::stdout().lock();
         return finish(write_json(&mut stdout, &result));
     };
-    let written = (|| -> Result<(), String> {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        let write = |name: &str, bytes: &[u8]| {
-            std::fs::write(dir.join(name), bytes)
-                .map_err(|e| format!("cannot write {}: {e}", dir.join(name).display()))
-        };
+    write_outputs(dir, |write| {
         let json = serde_json::to_vec_pretty(&result).map_err(|e| e.to_string())?;
         write("optimisation.json", &json)?;
         write("evaluations.csv", result.to_csv().as_bytes())
-    })();
-    match written {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => failure(&e),
-    }
+    })
 }

@@ -13,7 +13,9 @@ mod attack;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use attack::{AttackConfig, Server, attack, job_spec, metric, poll_latencies, quantile, run_job};
+use attack::{
+    AttackConfig, Server, attack, cpu_account, job_spec, metric, poll_latencies, quantile, run_job,
+};
 
 /// Iterations of the timed job (≈ 0.8 s each undisturbed on a 2-core machine).
 const ITERATIONS: u32 = 5;
@@ -31,7 +33,7 @@ async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_reques
     let undisturbed = run_job(&client, &base, &job_spec(ITERATIONS, 2))
         .await
         .expect("undisturbed job");
-    let (cpu_undisturbed, wait_undisturbed) = cpu_account(&client, &base).await.since(before);
+    let (cpu_undisturbed, wait_undisturbed) = since(cpu_account(&client, &base).await, before);
 
     let cfg = AttackConfig::default();
     let started = Instant::now();
@@ -65,7 +67,7 @@ async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_reques
     let disturbed = run_job(&client, &base, &job_spec(ITERATIONS, 3))
         .await
         .expect("job under attack");
-    let (cpu_disturbed, wait_disturbed) = cpu_account(&client, &base).await.since(before);
+    let (cpu_disturbed, wait_disturbed) = since(cpu_account(&client, &base).await, before);
     let during_attack = started.elapsed() < cfg.duration;
     let report = attacking.await.expect("attack");
     let polls = polls.await.expect("polls");
@@ -182,22 +184,8 @@ async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_reques
     }
 }
 
-/// The worker's scheduler account of all iterations so far: (on a CPU, waiting), s.
-#[derive(Clone, Copy)]
-struct CpuAccount(f64, f64);
-
-impl CpuAccount {
-    fn since(self, earlier: Self) -> (f64, f64) {
-        (self.0 - earlier.0, self.1 - earlier.1)
-    }
-}
-
-async fn cpu_account(client: &reqwest::Client, base: &str) -> CpuAccount {
-    let on_cpu = metric(client, base, "railwear_iteration_cpu_seconds_total")
-        .await
-        .expect("iteration CPU counter");
-    let waiting = metric(client, base, "railwear_iteration_cpu_wait_seconds_total")
-        .await
-        .expect("iteration wait counter");
-    CpuAccount(on_cpu, waiting)
+/// What the scheduler account gained since `before` (both must have been read).
+fn since(now: Option<(f64, f64)>, before: Option<(f64, f64)>) -> (f64, f64) {
+    let ((c1, w1), (c0, w0)) = now.zip(before).expect("the iteration CPU counters");
+    (c1 - c0, w1 - w0)
 }

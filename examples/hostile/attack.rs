@@ -341,3 +341,12 @@ pub fn job_spec(iterations: u32, seed: u64) -> Value {
         "initial_roughness": { "seed": seed }
     })
 }
+
+/// The worker's scheduler account of all job iterations so far, s: (on a CPU, waiting for
+/// one), from `railwear_iteration_cpu_seconds_total` and `…_cpu_wait_seconds_total` (`None`
+/// where the server's kernel keeps no scheduler statistics).
+pub async fn cpu_account(client: &reqwest::Client, base: &str) -> Option<(f64, f64)> {
+    let on_cpu = metric(client, base, "railwear_iteration_cpu_seconds_total").await?;
+    let waiting = metric(client, base, "railwear_iteration_cpu_wait_seconds_total").await?;
+    Some((on_cpu, waiting))
+}
