@@ -42,6 +42,10 @@ enum Command {
     Decay(DecayArgs),
     /// Wheel–rail interaction forces of one train over the default initial roughness.
     Forces(ForcesArgs),
+    /// The wear response of the quasi-steady and the non-steady tangential contact to a
+    /// harmonic normal load (gain and phase per wavelength), over the corrugation bands or at
+    /// one wavelength (docs/model.md §7a).
+    Contact(ContactArgs),
     /// Process a measured roughness record (CSV/TSV: distance and displacement with units in
     /// the header) by the EN 15610 chain: its one-third-octave spectrum against ISO 3095.
     Roughness(RoughnessArgs),
@@ -467,6 +471,99 @@ struct DecayArgs {
     format: FormatArg,
 }
 
+#[derive(clap::Args, Debug)]
+struct ContactArgs {
+    /// One wavelength, m (0.003 to 1); without it, every corrugation band centre
+    /// (0.063 to 0.016 m).
+    #[arg(long, allow_negative_numbers = true)]
+    wavelength_m: Option<f64>,
+    /// Rolling speed, m/s (1 to 100).
+    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
+    speed_m_s: f64,
+    /// Mean wheel load, N (1e3 to 5e5).
+    #[arg(long, default_value_t = 100e3, allow_negative_numbers = true)]
+    mean_load_n: f64,
+    /// Wheel radius, m (0.2 to 0.7).
+    #[arg(long, default_value_t = 0.46, allow_negative_numbers = true)]
+    radius_m: f64,
+    /// Strip element of the non-steady model, m (3.125e-5 to 5e-4).
+    #[arg(long, default_value_t = crate::physics::wear::WearParams::default().non_steady_element_m, allow_negative_numbers = true)]
+    element_m: f64,
+    /// Reference length of the 2D elastic kernel, m (0.005 to 1); default the width-averaged
+    /// 3D strip value (9.0 mm).
+    #[arg(long, allow_negative_numbers = true)]
+    reference_length_m: Option<f64>,
+    /// Output: a JSON report or a table.
+    #[arg(long, value_enum, default_value = "table")]
+    format: TableFormatArg,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum TableFormatArg {
+    Json,
+    Table,
+}
+
+fn run_contact(args: &ContactArgs) -> ExitCode {
+    use crate::engine::contact::{ContactRequest, contact_report};
+    let defaults = ContactRequest::default();
+    let req = ContactRequest {
+        wavelength_m: args.wavelength_m,
+        speed_m_s: args.speed_m_s,
+        mean_load_n: args.mean_load_n,
+        radius_m: args.radius_m,
+        wear: crate::physics::wear::WearParams {
+            non_steady_element_m: args.element_m,
+            reference_length_m: args.reference_length_m,
+            ..defaults.wear
+        },
+    };
+    let report = match contact_report(&req) {
+        Ok(r) => r,
+        Err(e) => {
+            return usage_error(&format!("--{} {}", e.field.replace('_', "-"), e.message));
+        }
+    };
+    let mut stdout = std::io::stdout().lock();
+    finish(match args.format {
+        TableFormatArg::Json => write_json(&mut stdout, &report),
+        TableFormatArg::Table => (|| {
+            writeln!(
+                stdout,
+                "V = {} m/s, F0 = {} N (±{:.0} %), R = {} m: a = {:.2} mm, c = {:.2} mm, \
+                 L = {:.2} mm, element {} mm; steady gain {:.3}",
+                report.speed_m_s,
+                report.mean_load_n,
+                report.load_fluctuation * 100.0,
+                report.radius_m,
+                report.semi_length_m * 1e3,
+                report.stick_half_length_m * 1e3,
+                report.reference_length_m * 1e3,
+                report.non_steady_element_m * 1e3,
+                report.steady_gain
+            )?;
+            writeln!(
+                stdout,
+                "{:>10} {:>7}   {:>12} {:>10}   {:>12} {:>10}",
+                "λ (m)", "λ/2a", "quasi gain", "phase (°)", "non-st gain", "phase (°)"
+            )?;
+            for r in &report.rows {
+                writeln!(
+                    stdout,
+                    "{:>10} {:>7.2}   {:>12.3} {:>10.1}   {:>12.3} {:>10.1}",
+                    r.wavelength_m,
+                    r.wavelength_over_contact_length,
+                    r.quasi_steady.gain,
+                    r.quasi_steady.phase_deg,
+                    r.non_steady.gain,
+                    r.non_steady.phase_deg
+                )?;
+            }
+            Ok(())
+        })(),
+    })
+}
+
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum PositionsArg {
     Dense,
@@ -865,6 +962,7 @@ pub fn main() -> ExitCode {
     match cli.command {
         Command::Receptance(args) => run_receptance(&args),
         Command::Decay(args) => run_decay(&args),
+        Command::Contact(args) => run_contact(&args),
         Command::Forces(args) => run_forces(&args),
         Command::Roughness(args) => run_roughness(&args),
         Command::Calibrate(args) => run_calibrate(&args),

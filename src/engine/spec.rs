@@ -1016,6 +1016,25 @@ impl JobSpec {
             1e-3,
             "m",
         )?;
+        finite_in(
+            "wear.non_steady_element_m",
+            w.non_steady_element_m,
+            0.03125e-3,
+            0.5e-3,
+            "m",
+        )?;
+        let per_sample = PROFILE_DX_M / w.non_steady_element_m;
+        if (per_sample - per_sample.round()).abs() > 1e-6 {
+            return Err(err(
+                "wear.non_steady_element_m",
+                "must divide 0.5 mm into a whole number of elements (0.5, 0.25, 0.125 … mm)",
+            ));
+        }
+        if let Some(l) = w.reference_length_m {
+            // Below about a quarter of the contact length the discrete 2D kernel is no longer
+            // positive definite (docs/model.md §7a): 5 mm keeps it so up to 2a = 20 mm.
+            finite_in("wear.reference_length_m", l, 0.005, 1.0, "m")?;
+        }
         finite_in("step_m", self.step_m, 1e-4, 1e-3, "m")?;
         let ratio = PROFILE_DX_M / self.step_m;
         if (ratio - ratio.round()).abs() > 1e-6 {

@@ -6,8 +6,10 @@
 //! [`bands`] (with the corrugation range), the rail [`profile`], rail [`roughness`] synthesis
 //! and the band [`spectrum`] estimator; the EN 15610 processing of a [`measured`] record; the
 //! trains ([`vehicle`]), the wheel–rail [`contact`] (Hertz geometry, contact filter, normal and
-//! tangential laws), the time-domain wheel–rail [`interaction`] and the frictional-work
-//! [`wear`]; the cooperative stop flag of long computations ([`interrupt`]).
+//! tangential laws), the time-domain wheel–rail [`interaction`], the frictional-work
+//! [`wear`] and its non-steady tangential contact ([`transient`]), with
+//! the [`wear_response`] to a harmonic load that compares the two; the cooperative stop flag
+//! of long computations ([`interrupt`]).
 
 pub mod analytic;
 pub mod bands;
@@ -24,5 +26,7 @@ pub mod receptance;
 pub mod roughness;
 pub mod spectrum;
 pub mod track;
+pub mod transient;
 pub mod vehicle;
 pub mod wear;
+pub mod wear_response;

@@ -12,6 +12,18 @@
 use super::contact::hertz_line_contact_semi_length_m;
 use serde::{Deserialize, Serialize};
 
+/// Which tangential contact model turns the normal force into frictional work.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TangentialModel {
+    /// Carter's steady solution at the instantaneous force (docs/model.md §7).
+    #[default]
+    QuasiSteady,
+    /// The paper's non-steady 2D model: the traction found progressively from the previous
+    /// position (docs/model.md §7a, [`super::transient`]).
+    NonSteady,
+}
+
 /// Wear and contact-mechanics parameters. `Default`: docs/model.md §7 (**choices** 2b = 8 mm,
 /// ξ_c = 0.001, μ = 0.3; K = 2.5e-9 kg/(N m), ρ = 7850 kg/m³).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -36,6 +48,16 @@ pub struct WearParams {
     /// sample is integrated exactly over the slip zone (see [`wheel_wear`]), so the sub-step
     /// only has to follow the force; halving it changes the Δz band levels by < 0.1 dB (tests).
     pub quadrature_step_m: f64,
+    /// Tangential contact model (default quasi-steady Carter).
+    pub tangential: TangentialModel,
+    /// Strip element of the non-steady model, m (default 0.125 mm, **choice** from the
+    /// refinement test: see docs/model.md §7a). The element used divides the 0.5 mm profile
+    /// spacing into a whole number (the nearest).
+    pub non_steady_element_m: f64,
+    /// Reference length L of the 2D elastic kernel of the non-steady model, m; `None` (the
+    /// default) is the width-averaged 3D strip value
+    /// [`super::transient::strip_reference_length_m`] (9.0 mm for 2b = 8 mm).
+    pub reference_length_m: Option<f64>,
 }
 
 impl Default for WearParams {
@@ -49,6 +71,9 @@ impl Default for WearParams {
             youngs_modulus_pa: 2.1e11,
             poisson: 0.3,
             quadrature_step_m: 0.125e-3,
+            tangential: TangentialModel::QuasiSteady,
+            non_steady_element_m: 0.125e-3,
+            reference_length_m: None,
         }
     }
 }
@@ -191,7 +216,31 @@ impl WearParams {
 
 /// Wear depth Δz (m, positive = material removed) on rail samples x = x0 + i·dx, i < count,
 /// caused by one wheel moving from `start_m` with the contact force `force_n[n]` at
-/// start_m + n·step_m (linear in between), at `speed_m_s`.
+/// start_m + n·step_m (linear in between), at `speed_m_s`, with the tangential model
+/// `params.tangential`: [`quasi_steady_wheel_wear`] or
+/// [`super::transient::non_steady_wheel_wear`].
+#[allow(clippy::too_many_arguments)]
+pub fn wheel_wear(
+    params: &WearParams,
+    force_n: &[f64],
+    start_m: f64,
+    step_m: f64,
+    speed_m_s: f64,
+    radius_m: f64,
+    x0_m: f64,
+    dx_m: f64,
+    count: usize,
+) -> Vec<f64> {
+    let route = match params.tangential {
+        TangentialModel::QuasiSteady => quasi_steady_wheel_wear,
+        TangentialModel::NonSteady => super::transient::non_steady_wheel_wear,
+    };
+    route(
+        params, force_n, start_m, step_m, speed_m_s, radius_m, x0_m, dx_m, count,
+    )
+}
+
+/// [`wheel_wear`] with Carter's quasi-steady solution at the instantaneous force.
 ///
 /// Quadrature: the passage is cut into sub-steps of `quadrature_step_m`, the force held at its
 /// mid-sub-step value. During a sub-step the contact advances by δ and a rail sample at x sees
@@ -200,7 +249,7 @@ impl WearParams {
 /// integrand, with its √ edges at both ends of the slip zone, left quadrature noise of several
 /// dB in the short-wavelength bands of Δz even at 8 µm sub-steps.)
 #[allow(clippy::too_many_arguments)]
-pub fn wheel_wear(
+pub fn quasi_steady_wheel_wear(
     params: &WearParams,
     force_n: &[f64],
     start_m: f64,

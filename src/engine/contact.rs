@@ -1,0 +1,191 @@
+//! The contact diagnostic (`railwear contact`, docs/model.md §7a): the wear response of the
+//! quasi-steady and the non-steady tangential contact to a harmonic normal load, side by side,
+//! at one wavelength or over the corrugation bands.
+
+use serde::Serialize;
+
+use crate::physics::bands::{corrugation_bands, nominal_centres_m};
+use crate::physics::transient::strip_reference_length_m;
+use crate::physics::wear::{TangentialModel, WearParams};
+use crate::physics::wear_response::{
+    HarmonicWearResponse, LOAD_FLUCTUATION, harmonic_wear_response, steady_gain,
+};
+
+/// What to compute. Units in the names.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactRequest {
+    /// One wavelength, m (0.003 to 1), or `None` for the nominal corrugation band centres
+    /// (0.063 to 0.016 m).
+    pub wavelength_m: Option<f64>,
+    /// Rolling speed V, m/s (1 to 100).
+    pub speed_m_s: f64,
+    /// Mean wheel load F₀, N (1e3 to 5e5).
+    pub mean_load_n: f64,
+    /// Wheel radius R, m (0.2 to 0.7).
+    pub radius_m: f64,
+    /// Contact parameters (friction, creepage, width, E, ν, the non-steady element and
+    /// reference length); the tangential model field is ignored (both are computed).
+    pub wear: WearParams,
+}
+
+impl Default for ContactRequest {
+    fn default() -> Self {
+        Self {
+            wavelength_m: None,
+            speed_m_s: 30.0,
+            mean_load_n: 100e3,
+            radius_m: 0.46,
+            wear: WearParams::default(),
+        }
+    }
+}
+
+/// A request field out of its range.
+#[derive(Debug, thiserror::Error)]
+#[error("{field} {message}")]
+pub struct ContactRequestError {
+    /// The field, as the CLI option without dashes (e.g. `wavelength_m`).
+    pub field: &'static str,
+    /// What is allowed.
+    pub message: String,
+}
+
+/// One model's response (see [`HarmonicWearResponse`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ModelResponse {
+    /// Gain T: relative wear fluctuation per relative load fluctuation.
+    pub gain: f64,
+    /// Phase φ, degrees; positive: the wear maximum lags (lies behind) the load maximum.
+    pub phase_deg: f64,
+    /// Mean wear per passage, m.
+    pub mean_wear_per_pass_m: f64,
+}
+
+impl From<HarmonicWearResponse> for ModelResponse {
+    fn from(r: HarmonicWearResponse) -> Self {
+        Self {
+            gain: r.gain,
+            phase_deg: r.phase_deg,
+            mean_wear_per_pass_m: r.mean_wear_m,
+        }
+    }
+}
+
+/// Both models at one wavelength.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ContactRow {
+    /// Wavelength λ, m.
+    pub wavelength_m: f64,
+    /// λ over the contact length 2a at the mean load.
+    pub wavelength_over_contact_length: f64,
+    /// Carter's quasi-steady model.
+    pub quasi_steady: ModelResponse,
+    /// The non-steady 2D model.
+    pub non_steady: ModelResponse,
+}
+
+/// The diagnostic's answer.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ContactReport {
+    /// Rolling speed, m/s.
+    pub speed_m_s: f64,
+    /// Mean wheel load, N.
+    pub mean_load_n: f64,
+    /// Wheel radius, m.
+    pub radius_m: f64,
+    /// Relative load fluctuation ε of the harmonic load.
+    pub load_fluctuation: f64,
+    /// Contact semi-length a at the mean load, m.
+    pub semi_length_m: f64,
+    /// Carter's stick half-length c at the mean load, m.
+    pub stick_half_length_m: f64,
+    /// Strip element of the non-steady model, m.
+    pub non_steady_element_m: f64,
+    /// Reference length L of the 2D kernel, m.
+    pub reference_length_m: f64,
+    /// The long-wavelength gain of both models, d ln W / d ln F (Carter).
+    pub steady_gain: f64,
+    /// One row per wavelength, longest first.
+    pub rows: Vec<ContactRow>,
+}
+
+fn check(
+    field: &'static str,
+    v: f64,
+    lo: f64,
+    hi: f64,
+    unit: &str,
+) -> Result<(), ContactRequestError> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(ContactRequestError {
+            field,
+            message: format!("must be from {lo} to {hi} {unit} (got {v})"),
+        })
+    }
+}
+
+/// The diagnostic: both models at `req.wavelength_m` or at every corrugation band centre.
+pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequestError> {
+    if let Some(l) = req.wavelength_m {
+        check("wavelength_m", l, 0.003, 1.0, "m")?;
+    }
+    check("speed_m_s", req.speed_m_s, 1.0, 100.0, "m/s")?;
+    check("mean_load_n", req.mean_load_n, 1e3, 5e5, "N")?;
+    check("radius_m", req.radius_m, 0.2, 0.7, "m")?;
+    check(
+        "element_m",
+        req.wear.non_steady_element_m,
+        0.03125e-3,
+        0.5e-3,
+        "m",
+    )?;
+    if let Some(l) = req.wear.reference_length_m {
+        check("reference_length_m", l, 0.005, 1.0, "m")?;
+    }
+    let wavelengths: Vec<f64> = match req.wavelength_m {
+        Some(l) => vec![l],
+        None => {
+            let centres = nominal_centres_m();
+            corrugation_bands().map(|i| centres[i]).collect()
+        }
+    };
+    let contact = req.wear.contact(req.mean_load_n, req.radius_m);
+    let rows = wavelengths
+        .iter()
+        .map(|&l| {
+            let at = |model| {
+                harmonic_wear_response(
+                    &req.wear,
+                    model,
+                    req.speed_m_s,
+                    req.radius_m,
+                    req.mean_load_n,
+                    l,
+                )
+                .into()
+            };
+            ContactRow {
+                wavelength_m: l,
+                wavelength_over_contact_length: l / (2.0 * contact.semi_length_m),
+                quasi_steady: at(TangentialModel::QuasiSteady),
+                non_steady: at(TangentialModel::NonSteady),
+            }
+        })
+        .collect();
+    Ok(ContactReport {
+        speed_m_s: req.speed_m_s,
+        mean_load_n: req.mean_load_n,
+        radius_m: req.radius_m,
+        load_fluctuation: LOAD_FLUCTUATION,
+        semi_length_m: contact.semi_length_m,
+        stick_half_length_m: contact.stick_half_length_m,
+        non_steady_element_m: req.wear.non_steady_element_m,
+        reference_length_m: req.wear.reference_length_m.unwrap_or_else(|| {
+            strip_reference_length_m(req.wear.contact_width_m, req.wear.poisson)
+        }),
+        steady_gain: steady_gain(&req.wear, req.radius_m, req.mean_load_n),
+        rows,
+    })
+}

@@ -1,0 +1,196 @@
+//! The non-steady tangential contact (docs/model.md §7a) against independent truth: Carter's
+//! closed form at constant load, convergence under refinement of the strip, and the
+//! long-wavelength limit in which it must agree with the quasi-steady route. Release mode.
+
+use railwear::physics::transient::{
+    NonSteadyContact, Zone, non_steady_wheel_wear, strip_reference_length_m,
+};
+use railwear::physics::wear::{TangentialModel, WearParams, quasi_steady_wheel_wear};
+use railwear::physics::wear_response::{harmonic_wear_response, steady_gain};
+
+const R: f64 = 0.46;
+
+/// Carter's traction at ξ (m from the centre, forward positive), Pa.
+fn carter_traction(w: &WearParams, force_n: f64, xi: f64) -> f64 {
+    let c = w.contact(force_n, R);
+    let (a, s) = (c.semi_length_m, c.stick_half_length_m);
+    if xi.abs() >= a {
+        return 0.0;
+    }
+    let full = w.friction * c.peak_pressure_pa * (1.0 - (xi / a).powi(2)).sqrt();
+    let d = a - s;
+    let inner = if s > 0.0 && (xi - d).abs() < s {
+        w.friction * c.peak_pressure_pa * (s / a) * (1.0 - ((xi - d) / s).powi(2)).sqrt()
+    } else {
+        0.0
+    };
+    full - inner
+}
+
+/// Constant load: after the contact has rolled 4 semi-lengths from rest the traction, the
+/// tangential force, the slip zone and the frictional work are Carter's, at the default strip
+/// element (0.125 mm). Tolerances: 1 % for Q′ and the frictional power; the traction within
+/// 1 % of μp₀ in rms over the contact and 3 % at worst (the worst element is the one at the
+/// stick/slip boundary, where Carter's traction has a kink the element average cannot follow);
+/// the slip zone — from the trailing edge −a to the rear edge of the first stick element —
+/// within one element (0.125 mm, 0.8 % of 2a at 100 kN) of Carter's 2(a − c).
+#[test]
+fn constant_load_reproduces_carter() {
+    for (force, creep) in [(100e3, 0.001), (60e3, 0.001), (40e3, 0.001), (100e3, 0.002)] {
+        let w = WearParams {
+            creepage: creep,
+            ..WearParams::default()
+        };
+        let c = w.contact(force, R);
+        let a = c.semi_length_m;
+        let h = w.non_steady_element_m;
+        let l = strip_reference_length_m(w.contact_width_m, w.poisson);
+        let mut strip = NonSteadyContact::new(&w, R, h, a, l);
+        for _ in 0..(8.0 * a / h) as usize {
+            let s = strip.step(force);
+            assert!(!s.unconverged);
+        }
+        let mu_p0 = w.friction * c.peak_pressure_pa;
+        let (mut worst, mut sum2, mut count) = (0.0_f64, 0.0, 0);
+        for (i, q) in strip.traction_pa().iter().enumerate() {
+            let x = strip.position_m(i);
+            if x.abs() < a {
+                let e = q - carter_traction(&w, force, x);
+                worst = worst.max(e.abs());
+                sum2 += e * e;
+                count += 1;
+            }
+        }
+        let rms = (sum2 / count as f64).sqrt();
+        let q_total = strip.traction_per_width_n_m();
+        let first_stick = strip
+            .zones()
+            .iter()
+            .position(|z| *z == Zone::Stick)
+            .expect("a stick zone");
+        let slip_len = strip.position_m(first_stick) - 0.5 * h + a;
+        let carter_slip = 2.0 * (a - c.stick_half_length_m);
+        // Σ|q S| (J/m² per step over elements of width h, per step of length h) is the
+        // frictional work per unit width and unit rolled distance; Carter: Q′ ξ_c.
+        let power: f64 = (0..strip.len())
+            .map(|i| strip.work_j_per_m2(i))
+            .sum::<f64>();
+        let carter_power = c.traction_per_width_n_m * creep;
+        println!(
+            "F {force} ξ {creep}: traction rms {:.4}, worst {:.4} of μp0; Q′/Carter {:.5}; \
+             slip zone {:.3} vs {:.3} mm; power/Carter {:.5}",
+            rms / mu_p0,
+            worst / mu_p0,
+            q_total / c.traction_per_width_n_m,
+            slip_len * 1e3,
+            carter_slip * 1e3,
+            power / carter_power
+        );
+        assert!(rms <= 0.01 * mu_p0 && worst <= 0.03 * mu_p0, "traction");
+        assert!(
+            (q_total / c.traction_per_width_n_m - 1.0).abs() <= 0.01,
+            "Q′"
+        );
+        assert!((slip_len - carter_slip).abs() <= h * 1.0001, "slip zone");
+        assert!((power / carter_power - 1.0).abs() <= 0.01, "power");
+    }
+}
+
+/// Constant load through the wear route: every sample loses (K/ρ) Q′ ξ_c (1 %), as the
+/// quasi-steady route does exactly.
+#[test]
+fn constant_load_wear_is_carters() {
+    let w = WearParams {
+        tangential: TangentialModel::NonSteady,
+        ..WearParams::default()
+    };
+    let f = vec![100e3; 2001];
+    let dz = non_steady_wheel_wear(&w, &f, 0.0, 0.5e-3, 30.0, R, 0.2, 0.5e-3, 600);
+    let quasi = quasi_steady_wheel_wear(&w, &f, 0.0, 0.5e-3, 30.0, R, 0.2, 0.5e-3, 600);
+    for (d, q) in dz.iter().zip(&quasi) {
+        assert!((d / q - 1.0).abs() <= 0.01, "{d} vs {q}");
+    }
+}
+
+/// The wear response to a harmonic load at corrugation wavelengths converges as the strip is
+/// refined: at the default element (0.125 mm) gain and phase are within 2 % and 1.5° of the
+/// results at half of it (measured worst 1.3 % and 0.9°; at 0.25 mm the gain is still up to
+/// 11 % off, which is why the default is 0.125 mm).
+#[test]
+fn harmonic_response_converges_under_refinement() {
+    let w = WearParams::default();
+    for lambda in [0.016, 0.025, 0.04, 0.063] {
+        let at = |h: f64| {
+            let w = WearParams {
+                non_steady_element_m: h,
+                ..w
+            };
+            harmonic_wear_response(&w, TangentialModel::NonSteady, 30.0, R, 100e3, lambda)
+        };
+        let (coarse, fine) = (at(w.non_steady_element_m), at(0.5 * w.non_steady_element_m));
+        println!(
+            "λ {lambda}: gain {:.4} / {:.4}, phase {:.2}° / {:.2}°",
+            coarse.gain, fine.gain, coarse.phase_deg, fine.phase_deg
+        );
+        assert!((coarse.gain / fine.gain - 1.0).abs() <= 0.02);
+        assert!((coarse.phase_deg - fine.phase_deg).abs() <= 1.5);
+    }
+}
+
+/// Far above the contact length the load changes slowly and both models must give Carter's
+/// steady response: gain d ln W / d ln F = 1 − (1 − β)/(2 − β) (β = ξ_c R/(μa), 0.553 at
+/// 100 kN) within 2 % at λ = 2 m, and the two models' phases within 1.5° of each other.
+/// The phases are not zero: a point is worn while the slip zone, centred c ≈ 6.4 mm behind
+/// the contact centre, passes it (k·c = 1.2° at 2 m), and in the quasi-steady model the zone's
+/// edges move with a(x), which modulates the time a point spends in it by ≈ (a k/2)/T (another
+/// 1.3°); they differ in O(k a) (at 0.5 m: 9.8° quasi-steady, 5.8° non-steady).
+#[test]
+fn long_wavelengths_give_carters_steady_gain() {
+    let w = WearParams::default();
+    let steady = steady_gain(&w, R, 100e3);
+    assert!((steady - 0.553).abs() < 0.001, "{steady}");
+    let mut phases = Vec::new();
+    for model in [TangentialModel::QuasiSteady, TangentialModel::NonSteady] {
+        let r = harmonic_wear_response(&w, model, 30.0, R, 100e3, 2.0);
+        println!(
+            "{model:?}: gain {:.4} (steady {steady:.4}), phase {:.2}°",
+            r.gain, r.phase_deg
+        );
+        assert!((r.gain / steady - 1.0).abs() <= 0.02);
+        phases.push(r.phase_deg);
+    }
+    assert!((phases[0] - phases[1]).abs() <= 1.5, "{phases:?}");
+}
+
+/// The reference length of the 2D kernel (module docs of `physics::transient`): the default
+/// is 9.0 mm for 2b = 8 mm, and the response depends on it — printed for docs/model.md,
+/// asserted only to stay finite and to differ (the constant does act in a non-steady state).
+/// Below a quarter of the contact length (≈ 4 mm at 100 kN) the discrete kernel is no longer
+/// positive definite and the answer is meaningless; the factors stay above that.
+#[test]
+fn reference_length_default_and_sensitivity() {
+    let w = WearParams::default();
+    let l = strip_reference_length_m(w.contact_width_m, w.poisson);
+    assert!((l - 9.035e-3).abs() < 0.005e-3, "{l}");
+    let mut gains = Vec::new();
+    for factor in [2.0 / 3.0, 1.0, 1.5, 3.0] {
+        let wl = WearParams {
+            reference_length_m: Some(l * factor),
+            ..w
+        };
+        for lambda in [0.016, 0.025, 0.04, 0.063] {
+            let r = harmonic_wear_response(&wl, TangentialModel::NonSteady, 30.0, R, 100e3, lambda);
+            println!(
+                "L = {:.2} mm, λ {lambda}: gain {:.4}, phase {:.2}°",
+                l * factor * 1e3,
+                r.gain,
+                r.phase_deg
+            );
+            assert!(r.gain.is_finite() && r.phase_deg.is_finite());
+            if lambda == 0.025 {
+                gains.push(r.gain);
+            }
+        }
+    }
+    assert!((gains[0] - gains[3]).abs() > 1e-3);
+}
