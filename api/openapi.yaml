@@ -4339,9 +4339,12 @@ components:
         - 'wear.contact_width_m'
         - 'wear.creepage'
         - 'wear.friction'
+        - 'wear.non_steady_element_m'
         - 'wear.poisson'
         - 'wear.quadrature_step_m'
         - 'wear.rail_density_kg_m3'
+        - 'wear.reference_length_m'
+        - 'wear.tangential'
         - 'wear.youngs_modulus_pa'
         - 'wear_calibration'
         - 'wear_calibration.id'
@@ -4406,6 +4409,7 @@ components:
         - 'wear.contact_width_m'
         - 'wear.creepage'
         - 'wear.friction'
+        - 'wear.non_steady_element_m'
         - 'wear.poisson'
         - 'wear.quadrature_step_m'
         - 'wear.rail_density_kg_m3'
@@ -4474,6 +4478,7 @@ components:
         - 'wear.contact_width_m'
         - 'wear.creepage'
         - 'wear.friction'
+        - 'wear.non_steady_element_m'
         - 'wear.poisson'
         - 'wear.quadrature_step_m'
         - 'wear.rail_density_kg_m3'
@@ -4588,6 +4593,10 @@ components:
                   path: { enum: ['wear.quadrature_step_m'] }
                   min: { minimum: 0.000001, maximum: 0.001 }
                   max: { minimum: 0.000001, maximum: 0.001 }
+              - properties:
+                  path: { enum: ['wear.non_steady_element_m'] }
+                  min: { minimum: 0.00003125, maximum: 0.0005 }
+                  max: { minimum: 0.00003125, maximum: 0.0005 }
               - properties:
                   path: { enum: ['window.end_m'] }
                   min: { minimum: 5.3 }
@@ -5197,6 +5206,34 @@ components:
             youngs_modulus_pa: { type: number, exclusiveMinimum: 0 }
             poisson: { type: number, minimum: 0, maximum: 0.49 }
             quadrature_step_m: { type: number, minimum: 0.000001, maximum: 0.001 }
+            tangential:
+              type: string
+              enum: [quasi_steady, non_steady]
+              description: 'Tangential contact model: Carter''s quasi-steady solution at the instantaneous force (default) or the paper''s non-steady 2D model (docs/model.md §7a).'
+            non_steady_element_m:
+              description: 'Strip element of the non-steady model, m (default 0.125 mm): 0.5 mm divided by a whole number from 1 to 16 (each within a ratio of 1e-6).'
+              oneOf:
+                - { type: number, minimum: 0.0004999995000005001, maximum: 0.0005 }
+                - { type: number, minimum: 0.00024999987500006247, maximum: 0.0002500001250000625 }
+                - { type: number, minimum: 0.00016666661111112963, maximum: 0.00016666672222224075 }
+                - { type: number, minimum: 0.0001249999687500078, maximum: 0.00012500003125000782 }
+                - { type: number, minimum: 9.9999980000004e-05, maximum: 0.000100000020000004 }
+                - { type: number, minimum: 8.333331944444676e-05, maximum: 8.333334722222453e-05 }
+                - { type: number, minimum: 7.142856122449126e-05, maximum: 7.142858163265452e-05 }
+                - { type: number, minimum: 6.249999218750098e-05, maximum: 6.250000781250097e-05 }
+                - { type: number, minimum: 5.555554938271674e-05, maximum: 5.5555561728395745e-05 }
+                - { type: number, minimum: 4.9999995000000503e-05, maximum: 5.00000050000005e-05 }
+                - { type: number, minimum: 4.545454132231443e-05, maximum: 4.545454958677723e-05 }
+                - { type: number, minimum: 4.166666319444474e-05, maximum: 4.1666670138889175e-05 }
+                - { type: number, minimum: 3.846153550295881e-05, maximum: 3.846154142011857e-05 }
+                - { type: number, minimum: 3.571428316326549e-05, maximum: 3.57142882653063e-05 }
+                - { type: number, minimum: 3.333333111111126e-05, maximum: 3.33333355555557e-05 }
+                - { type: number, minimum: 3.125e-05, maximum: 3.125000195312512e-05 }
+            reference_length_m:
+              type: [number, 'null']
+              minimum: 0.005
+              maximum: 1
+              description: 'Reference length of the non-steady model''s 2D elastic kernel, m; null or absent: the width-averaged 3D strip value (9.0 mm for an 8 mm contact width).'
         wear_calibration:
           type: [object, 'null']
           description: A stored calibration (`/v1/calibrations/{id}`) whose fitted K the job uses (null or absent, none); the service sets `wear.coefficient` and `coefficient_kg_per_n_m` at submission. An unknown id is a 422 naming `wear_calibration.id`.
