@@ -4595,8 +4595,8 @@ components:
                   max: { minimum: 0.000001, maximum: 0.001 }
               - properties:
                   path: { enum: ['wear.non_steady_element_m'] }
-                  min: { minimum: 0.00003125, maximum: 0.0005 }
-                  max: { minimum: 0.00003125, maximum: 0.0005 }
+                  min: { minimum: 0.000125, maximum: 0.0005 }
+                  max: { minimum: 0.000125, maximum: 0.0005 }
               - properties:
                   path: { enum: ['window.end_m'] }
                   min: { minimum: 5.3 }
@@ -5211,24 +5211,12 @@ components:
               enum: [quasi_steady, non_steady]
               description: 'Tangential contact model: Carter''s quasi-steady solution at the instantaneous force (default) or the paper''s non-steady 2D model (docs/model.md §7a).'
             non_steady_element_m:
-              description: 'Strip element of the non-steady model, m (default 0.125 mm): 0.5 mm divided by a whole number from 1 to 16 (each within a ratio of 1e-6).'
+              description: 'Strip element of the non-steady model, m (default 0.125 mm): 0.5 mm divided by a whole number from 1 to 4 (0.5, 0.25, 0.1667 or 0.125 mm, each within a ratio of 1e-6; the cost grows as 1/h³).'
               oneOf:
                 - { type: number, minimum: 0.0004999995000005001, maximum: 0.0005 }
                 - { type: number, minimum: 0.00024999987500006247, maximum: 0.0002500001250000625 }
                 - { type: number, minimum: 0.00016666661111112963, maximum: 0.00016666672222224075 }
-                - { type: number, minimum: 0.0001249999687500078, maximum: 0.00012500003125000782 }
-                - { type: number, minimum: 9.9999980000004e-05, maximum: 0.000100000020000004 }
-                - { type: number, minimum: 8.333331944444676e-05, maximum: 8.333334722222453e-05 }
-                - { type: number, minimum: 7.142856122449126e-05, maximum: 7.142858163265452e-05 }
-                - { type: number, minimum: 6.249999218750098e-05, maximum: 6.250000781250097e-05 }
-                - { type: number, minimum: 5.555554938271674e-05, maximum: 5.5555561728395745e-05 }
-                - { type: number, minimum: 4.9999995000000503e-05, maximum: 5.00000050000005e-05 }
-                - { type: number, minimum: 4.545454132231443e-05, maximum: 4.545454958677723e-05 }
-                - { type: number, minimum: 4.166666319444474e-05, maximum: 4.1666670138889175e-05 }
-                - { type: number, minimum: 3.846153550295881e-05, maximum: 3.846154142011857e-05 }
-                - { type: number, minimum: 3.571428316326549e-05, maximum: 3.57142882653063e-05 }
-                - { type: number, minimum: 3.333333111111126e-05, maximum: 3.33333355555557e-05 }
-                - { type: number, minimum: 3.125e-05, maximum: 3.125000195312512e-05 }
+                - { type: number, minimum: 0.000125, maximum: 0.00012500003125000782 }
             reference_length_m:
               type: [number, 'null']
               minimum: 0.005

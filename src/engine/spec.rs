@@ -1016,10 +1016,13 @@ impl JobSpec {
             1e-3,
             "m",
         )?;
+        // The cost of the non-steady contact grows as 1/h³ (steps and the strip's solve):
+        // a job is held to the default 0.125 mm or coarser (the diagnostic `railwear contact`
+        // goes finer).
         finite_in(
             "wear.non_steady_element_m",
             w.non_steady_element_m,
-            0.03125e-3,
+            0.125e-3,
             0.5e-3,
             "m",
         )?;
@@ -1027,7 +1030,7 @@ impl JobSpec {
         if (per_sample - per_sample.round()).abs() > 1e-6 {
             return Err(err(
                 "wear.non_steady_element_m",
-                "must divide 0.5 mm into a whole number of elements (0.5, 0.25, 0.125 … mm)",
+                "must divide 0.5 mm into a whole number of elements (0.5, 0.25, 0.1667 or 0.125 mm)",
             ));
         }
         if let Some(l) = w.reference_length_m {
@@ -1232,6 +1235,18 @@ mod tests {
         assert_eq!(
             field_of(r#"{"traffic": [{"train": "freight", "share": 0.5}]}"#),
             "traffic"
+        );
+        assert_eq!(
+            field_of(r#"{"wear": {"non_steady_element_m": 0.0003}}"#),
+            "wear.non_steady_element_m"
+        );
+        assert_eq!(
+            field_of(r#"{"wear": {"reference_length_m": 0.001}}"#),
+            "wear.reference_length_m"
+        );
+        assert_eq!(
+            field_of(r#"{"wear": {"tangential": "transient"}}"#),
+            "wear.tangential"
         );
         assert_eq!(
             field_of(

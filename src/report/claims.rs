@@ -72,9 +72,37 @@ impl Verdict {
     }
 }
 
+/// What a claim's verdict can show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Basis {
+    /// A test of the model: the verdict could have come out either way.
+    Tested,
+    /// Holds by construction: a parameter was fitted to the paper's own description (the
+    /// elastomer) or the mechanism is imposed (the contact filter); reported, not counted as
+    /// evidence.
+    ByConstruction,
+    /// Not a claim of the paper (the decay rates, the two-frequency damper whose parameters
+    /// are the model's own): reported in its own section, outside the tally.
+    BeyondPaper,
+}
+
+impl Basis {
+    /// The basis of claim `id` (the one table of it).
+    pub fn of(id: u32) -> Self {
+        match id {
+            1 | 2 | 13 => Basis::ByConstruction,
+            26 | 27 => Basis::BeyondPaper,
+            _ => Basis::Tested,
+        }
+    }
+}
+
 /// One claim of the paper, judged.
 #[derive(Debug, Clone, Serialize)]
 pub struct Claim {
+    /// Tested, by construction or beyond the paper ([`Basis::of`] its id).
+    pub basis: Basis,
     /// Number (stable across runs).
     pub id: u32,
     /// Where in the paper.
@@ -117,6 +145,10 @@ pub fn tally(v: &[Verdict]) -> String {
 
 /// The verdict of a claim made for several cases: all agree → agree; some (partly) agree →
 /// partly; none agrees and one disagrees → disagree; all within scatter → within scatter.
+/// Why one agreeing case out of many already makes "partly": the paper states each of these
+/// claims for every case, so a single resolved agreement shows that the model has the
+/// mechanism, while the cases that do not agree show that it does not hold generally — the
+/// tally in the reason gives the proportion, and only "agree" means every case.
 pub fn combine(v: &[Verdict]) -> Verdict {
     let v: Vec<Verdict> = v
         .iter()
@@ -243,10 +275,13 @@ fn grown_range(nominal: &[f64], initial: &[f64], fin: &[f64], db: f64) -> String
 }
 
 /// The designs with dampers, in [`DamperDesign::ALL`] order.
+/// The damper designs of the paper's claims: the two-frequency damper is not among them (the
+/// paper gives no masses or tunings for the test site's product; railwear's pair is its own
+/// choice), so it is judged apart, beyond the paper ([`two_frequency_claim`]).
 fn damped() -> impl Iterator<Item = DamperDesign> {
     DamperDesign::ALL
         .into_iter()
-        .filter(|d| *d != DamperDesign::None)
+        .filter(|d| !matches!(d, DamperDesign::None | DamperDesign::TwoFrequency))
 }
 
 fn tc(d: &PaperData, p: Pads, dd: DamperDesign, k: TrainKind) -> Option<&TrainCase> {
@@ -268,6 +303,7 @@ fn list<T>(v: &[T], f: impl Fn(&T) -> String) -> String {
 
 fn not_run(id: u32, topic: &'static str, paper: &'static str) -> Claim {
     Claim {
+        basis: Basis::of(id),
         id,
         topic,
         paper,
@@ -286,7 +322,64 @@ pub fn evaluate(d: &PaperData) -> Vec<Claim> {
     out.extend(growth(d));
     out.extend(mixed(d));
     out.push(decay_claim(d));
+    out.push(two_frequency_claim(d));
+    for c in &mut out {
+        c.basis = Basis::of(c.id);
+    }
     out
+}
+
+/// Beyond the paper: the two-frequency damper as railwear models it (two lumped absorbers on
+/// one clip, 600 + 1200 Hz, the model's own optimum, not the test site's product). Judged like
+/// the paper's designs: it lowers f_pp and reduces the freight peak growth rate (paired by
+/// seed).
+fn two_frequency_claim(d: &PaperData) -> Claim {
+    let paper = "(not the paper's) The two-frequency damper, with the model's own masses and tunings, lowers the pinned–pinned frequency and reduces the freight growth rate";
+    let topic = "beyond the paper";
+    let mut verdicts = Vec::new();
+    let mut notes = Vec::new();
+    for p in Pads::ALL {
+        if let (Some(base), Some(x)) = (
+            pp(d, p, DamperDesign::None),
+            pp(d, p, DamperDesign::TwoFrequency),
+        ) {
+            verdicts.push(if x.0 < base.0 {
+                Verdict::Agree
+            } else {
+                Verdict::Disagree
+            });
+            notes.push(format!("{}: f_pp {:.0} → {:.0} Hz", p.name(), base.0, x.0));
+        }
+        if let (Some(base), Some(x)) = (
+            tc(d, p, DamperDesign::None, TrainKind::Freight),
+            tc(d, p, DamperDesign::TwoFrequency, TrainKind::Freight),
+        ) {
+            let rel = Stat::of_any(&per_seed(base, |s| {
+                1.0 - peak_growth(x, s) / peak_growth(base, s)
+            }));
+            verdicts.push(sign_verdict(&rel, true));
+            notes.push(format!(
+                "{}: freight peak growth reduction {} %",
+                p.name(),
+                rel.show(100.0, 0)
+            ));
+        }
+    }
+    if verdicts.is_empty() {
+        return not_run(27, topic, paper);
+    }
+    Claim {
+        basis: Basis::BeyondPaper,
+        id: 27,
+        topic,
+        paper,
+        measured: notes.join("; "),
+        verdict: combine(&verdicts),
+        reason: format!(
+            "railwear's two-frequency parameters are its own (docs/model.md §2.2), so this is a property of the model, not a reproduction; {}",
+            tally(&verdicts)
+        ),
+    }
 }
 
 /// A rise of the decay rate counts as "around the tuning" when the band of the largest rise
@@ -359,6 +452,7 @@ fn decay_claim(d: &PaperData) -> Claim {
         return not_run(26, topic, paper);
     }
     Claim {
+        basis: Basis::Tested,
         id: 26,
         topic,
         paper,
@@ -382,6 +476,7 @@ fn elastomer(d: &PaperData) -> Vec<Claim> {
     let lf: Vec<f64> = idx.iter().map(|&i| f5.loss_factor[i]).collect();
     let (lmin, lmax) = (min(&lf), max(&lf));
     let mut out = vec![Claim {
+        basis: Basis::Tested,
         id: 1,
         topic: "§2.2, Fig. 5",
         paper: "Two Maxwell elements give a loss factor roughly constant (nominal 0.34) from 100 to 3000 Hz",
@@ -399,6 +494,7 @@ fn elastomer(d: &PaperData) -> Vec<Claim> {
     if let (Some(&a), Some(&b)) = (idx.first(), idx.last()) {
         let ratio = f5.stiffness_ratio[b] / f5.stiffness_ratio[a];
         out.push(Claim {
+            basis: Basis::Tested,
             id: 2,
             topic: "§2.2, Fig. 5",
             paper: "Stiffness rises with frequency by a factor of about two over 100–3000 Hz",
@@ -430,6 +526,7 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
     ) {
         let just_over = |f: f64| (1000.0..1250.0).contains(&f);
         out.push(Claim {
+            basis: Basis::Tested,
             id: 3,
             topic: "§2.3, Fig. 6",
             paper: "Without dampers the pinned–pinned antiresonance above a sleeper is just over 1000 Hz",
@@ -438,6 +535,7 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
             reason: "same track parameters as the paper; 4 Timoshenko elements per bay".into(),
         });
         out.push(Claim {
+            basis: Basis::Tested,
             id: 4,
             topic: "§2.3, Fig. 6",
             paper: "The antiresonance is stronger with the stiffer pads",
@@ -488,6 +586,7 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
     }
     let hits = |v: &[Verdict]| v.iter().filter(|x| **x == Verdict::Agree).count();
     out.push(Claim {
+        basis: Basis::Tested,
         id: 5,
         topic: "§2.3, Fig. 6",
         paper: "Every damper shifts the pinned–pinned antiresonance to a lower frequency",
@@ -500,6 +599,7 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
         ),
     });
     out.push(Claim {
+        basis: Basis::Tested,
         id: 6,
         topic: "§2.3, Fig. 6",
         paper: "The depth of the antiresonance is reduced",
@@ -545,6 +645,7 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
                 ),
             };
             out.push(Claim {
+                basis: Basis::Tested,
                 id: 7,
                 topic: "§2.3, Fig. 6",
                 paper: paper7,
@@ -621,6 +722,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = band_red.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
+            basis: Basis::Tested,
             id: 8,
             topic,
             paper: p8,
@@ -670,6 +772,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             ))
         );
         out.push(Claim {
+            basis: Basis::Tested,
             id: 9,
             topic,
             paper: p9,
@@ -695,6 +798,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = shifted.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
+            basis: Basis::Tested,
             id: 10,
             topic,
             paper: p10,
@@ -725,6 +829,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             Verdict::Partly
         };
         out.push(Claim {
+            basis: Basis::Tested,
             id: 11,
             topic: "§3",
             paper: "The effect on the pinned–pinned frequency is bigger with stiff pads",
@@ -771,6 +876,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         );
         let (similar, different) = SIMILAR_FORCE_DB;
         out.push(Claim {
+            basis: Basis::Tested,
             id: 12,
             topic: "§3, Fig. 7a",
             paper: p12,
@@ -795,6 +901,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             max(f) - f[band_of(0.005)]
         }));
         out.push(Claim {
+            basis: Basis::Tested,
             id: 13,
             topic: "§3",
             paper: "Forces at short wavelengths are low (contact patch filter)",
@@ -835,6 +942,7 @@ fn wavelengths(d: &PaperData) -> Claim {
         .map(|x| ((x.2 / x.1) - 1.0).abs().max((x.3 / x.1 - 1.0).abs()))
         .fold(0.0, f64::max);
     Claim {
+        basis: Basis::Tested,
         id: 14,
         topic: "§4",
         paper,
@@ -890,6 +998,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             })
             .collect();
         out.push(Claim {
+            basis: Basis::Tested,
             id: 15,
             topic: "§5, Fig. 10",
             paper: p15,
@@ -949,6 +1058,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         out.push(not_run(16, "§5, Fig. 10", p16));
     } else {
         out.push(Claim {
+            basis: Basis::Tested,
             id: 16,
             topic: "§5, Fig. 10",
             paper: p16,
@@ -989,6 +1099,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = red.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
+            basis: Basis::Tested,
             id: 17,
             topic: "§5, Fig. 11",
             paper: p17,
@@ -1057,6 +1168,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         });
         let verdict = designs_verdict(&rel);
         out.push(Claim {
+            basis: Basis::Tested,
             id,
             topic: "§5, Fig. 11",
             paper,
@@ -1113,6 +1225,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         let mut distinct = ranges.clone();
         distinct.dedup();
         out.push(Claim {
+            basis: Basis::Tested,
             id,
             topic: "§5, Fig. 12",
             paper,
@@ -1145,6 +1258,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             .iter()
             .all(|x| x.1.iter().all(|b| (0.02..=0.0315).contains(b)));
         out.push(Claim {
+            basis: Basis::Tested,
             id: 22,
             topic: "§5, Fig. 12",
             paper: p22,
@@ -1226,6 +1340,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             ];
             let holding = subs.iter().filter(|x| x.1).count();
             out.push(Claim {
+                basis: Basis::Tested,
                 id: 23,
                 topic: "§5, Figs. 12–13",
                 paper: p23,
@@ -1302,6 +1417,7 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = slower.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
+            basis: Basis::Tested,
             id: 24,
             topic: "§5, Fig. 14",
             paper: p24,
@@ -1318,6 +1434,7 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
     if !effect.is_empty() {
         let v: Vec<Verdict> = effect.iter().map(|x| sign_verdict(&x.3, true)).collect();
         out.push(Claim {
+            basis: Basis::Tested,
             id: 25,
             topic: "§5, Fig. 14",
             paper: p25,

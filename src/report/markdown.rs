@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::claims::{Claim, Verdict, evaluate};
+use super::claims::{Basis, Claim, Verdict, evaluate};
 use super::compute::{PaperData, TrackCase};
 use super::files::{ReportError, write_file};
 use crate::engine::spec::JobSpec;
@@ -249,7 +249,18 @@ pub fn write(
     files: &[String],
 ) -> Result<String, ReportError> {
     let cl: Vec<Claim> = evaluate(d);
-    let count = |v: Verdict| cl.iter().filter(|c| c.verdict == v).count();
+    let count = |v: Verdict| {
+        cl.iter()
+            .filter(|c| c.basis == Basis::Tested && c.verdict == v)
+            .count()
+    };
+    let ids = |b: Basis| {
+        cl.iter()
+            .filter(|c| c.basis == b)
+            .map(|c| c.id.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     let seeds = d
         .seeds
         .iter()
@@ -280,8 +291,8 @@ pub fn write(
     let _ = writeln!(s, "## Summary\n");
     let _ = writeln!(
         s,
-        "{} claims: **{} agree, {} partly, {} disagree, {} within scatter**{}.\n",
-        cl.len(),
+        "{} tested claims of the paper: **{} agree, {} partly, {} disagree, {} within scatter**{}. Held by construction and not counted as evidence: claims {} (the elastomer is fitted to the paper's own description of it; the contact filter is imposed). Beyond the paper, outside the tally: claims {} (section \"Beyond the paper\").\n",
+        cl.iter().filter(|c| c.basis == Basis::Tested).count(),
         count(Verdict::Agree),
         count(Verdict::Partly),
         count(Verdict::Disagree),
@@ -290,7 +301,13 @@ pub fn write(
             format!(", {} not run", count(Verdict::NotRun))
         } else {
             String::new()
-        }
+        },
+        ids(Basis::ByConstruction),
+        ids(Basis::BeyondPaper)
+    );
+    let _ = writeln!(
+        s,
+        "A claim the paper makes for several cases is **agree** only if every case agrees (resolved over the seeds), **partly** if at least one case agrees and not all do — one agreeing case shows the model has the mechanism, the others that it does not hold generally; the reason gives the tally — **disagree** if none agrees and one disagrees, **within scatter** if no case is resolved.\n"
     );
     let _ = writeln!(
         s,
@@ -298,22 +315,42 @@ pub fn write(
         machine()
     );
     let _ = writeln!(s, "## Claim table\n");
-    let _ = writeln!(
-        s,
-        "| # | where | paper | this model | verdict | reason |\n|---|---|---|---|---|---|"
-    );
-    for c in &cl {
+    let table = |s: &mut String, claims: &mut dyn Iterator<Item = &Claim>| {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | **{}** | {} |",
-            c.id,
-            c.topic,
-            c.paper,
-            cell(&c.measured),
-            c.verdict.text(),
-            cell(&c.reason)
+            "| # | where | paper | this model | verdict | basis | reason |\n|---|---|---|---|---|---|---|"
         );
-    }
+        for c in claims {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | **{}** | {} | {} |",
+                c.id,
+                c.topic,
+                c.paper,
+                cell(&c.measured),
+                c.verdict.text(),
+                match c.basis {
+                    Basis::Tested => "tested",
+                    Basis::ByConstruction => "by construction",
+                    Basis::BeyondPaper => "beyond the paper",
+                },
+                cell(&c.reason)
+            );
+        }
+    };
+    table(
+        &mut s,
+        &mut cl.iter().filter(|c| c.basis != Basis::BeyondPaper),
+    );
+    let _ = writeln!(s, "\n## Beyond the paper\n");
+    let _ = writeln!(
+        s,
+        "Claims the paper does not make, judged the same way and kept out of the tally: the track decay rates (the paper tuned its model against measured ones but shows none), and the two-frequency damper, whose masses and tunings the paper does not give — railwear's pair (600 + 1200 Hz) is its own choice, so its results are properties of this model, not a reproduction.\n"
+    );
+    table(
+        &mut s,
+        &mut cl.iter().filter(|c| c.basis == Basis::BeyondPaper),
+    );
     let _ = writeln!(s, "\n## Pinned–pinned frequencies and wavelengths\n");
     let _ = writeln!(
         s,

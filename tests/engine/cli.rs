@@ -302,3 +302,54 @@ fn spec_example_runs_and_a_bad_spec_names_its_field() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `railwear contact`: both models per corrugation band in JSON (the diagnostic of
+/// docs/model.md §7.5), one wavelength in the table, and bad options named with their range.
+#[test]
+fn contact_diagnostic_reports_both_models_and_names_bad_options() {
+    let report = json(&railwear(&["contact", "--format", "json"]));
+    let rows = report["rows"].as_array().expect("rows");
+    let wavelengths: Vec<f64> = rows
+        .iter()
+        .map(|r| r["wavelength_m"].as_f64().expect("λ"))
+        .collect();
+    assert_eq!(wavelengths, [0.063, 0.05, 0.04, 0.0315, 0.025, 0.02, 0.016]);
+    for r in rows {
+        for model in ["quasi_steady", "non_steady"] {
+            let gain = r[model]["gain"].as_f64().expect("gain");
+            let phase = r[model]["phase_deg"].as_f64().expect("phase");
+            assert!(gain > 0.0 && gain < 5.0 && phase.abs() <= 180.0, "{r}");
+        }
+    }
+    // The two models differ at corrugation wavelengths (docs/model.md §7.5: 1.1–2.9× in gain).
+    let at_16mm = &rows[6];
+    let ratio = at_16mm["quasi_steady"]["gain"].as_f64().unwrap()
+        / at_16mm["non_steady"]["gain"].as_f64().unwrap();
+    assert!(ratio > 2.0, "{ratio}");
+    assert!((report["steady_gain"].as_f64().unwrap() - 0.553).abs() < 0.001);
+
+    let table = railwear(&["contact", "--wavelength-m", "0.025"]);
+    assert!(table.status.success());
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert_eq!(text.lines().count(), 3, "{text}");
+    assert!(text.contains("0.025"), "{text}");
+
+    for (args, needle) in [
+        (
+            &["contact", "--wavelength-m", "-1"][..],
+            "--wavelength-m must be from 0.003 to 1",
+        ),
+        (&["contact", "--mean-load-n", "0"], "--mean-load-n"),
+        (
+            &["contact", "--reference-length-m", "0.001"],
+            "--reference-length-m",
+        ),
+        (&["contact", "--element-m", "0.01"], "--element-m"),
+    ] {
+        let out = railwear(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
