@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Growth spectra of the three trains with both tangential contact models (docs/model.md §7a).
+
+Runs `railwear run` (one iteration of 1e5 passages, one train at a time) for every train,
+pad stiffness, damper (none, lumped_mass), contact model (quasi_steady, non_steady) and seed
+1..5, two runs at a time, and writes the per-band growth rates, their means over the seeds
+and the paired (same seed) ratio non-steady / quasi-steady to OUT (JSON), printing a table.
+
+Usage: python3 tools/contact_growth.py [BIN] [OUT]
+(defaults target/release/railwear and docs/contact-model/growth.json).
+"""
+import concurrent.futures
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+BIN = sys.argv[1] if len(sys.argv) > 1 else "target/release/railwear"
+OUT = sys.argv[2] if len(sys.argv) > 2 else "docs/contact-model/growth.json"
+TRAINS = ["freight", "regional", "ice"]
+PADS = ["soft", "stiff"]
+DAMPERS = ["none", "lumped_mass"]
+MODELS = ["quasi_steady", "non_steady"]
+SEEDS = [1, 2, 3, 4, 5]
+BANDS = [0.08, 0.063, 0.05, 0.04, 0.0315, 0.025, 0.02, 0.016, 0.0125]
+
+
+def run(case):
+    train, pads, damper, model, seed = case
+    spec = {
+        "traffic": [{"train": train, "share": 1}],
+        "track": {"pads": pads, "damper": damper},
+        "wear": {"tangential": model},
+        "iterations": 1,
+        "passes_per_iteration": 100000,
+        "initial_roughness": {"seed": seed},
+    }
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "spec.json")
+        out = os.path.join(d, "out.json")
+        with open(path, "w") as f:
+            json.dump(spec, f)
+        subprocess.run([BIN, "run", path, "--quiet", "--threads", "1", "--out", out],
+                       check=True, stdout=subprocess.DEVNULL)
+        with open(out) as f:
+            result = json.load(f)
+    centres = result["band_centre_m"]
+    growth = result["iterations"][0]["growth_rate_per_pass"]
+    by_band = {}
+    for b in BANDS:
+        i = min(range(len(centres)), key=lambda k: abs(centres[k] - b))
+        by_band[str(b)] = growth[i]
+    return case, by_band
+
+
+def main():
+    cases = [(t, p, d, m, s) for t in TRAINS for p in PADS for d in DAMPERS for m in MODELS
+             for s in SEEDS]
+    results = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        for case, by_band in pool.map(run, cases):
+            results["/".join(map(str, case))] = by_band
+    summary = []
+    for t in TRAINS:
+        for p in PADS:
+            for d in DAMPERS:
+                row = {"train": t, "pads": p, "damper": d, "bands_m": BANDS}
+                for m in MODELS:
+                    row[m + "_mean_per_pass"] = [
+                        statistics.mean(results[f"{t}/{p}/{d}/{m}/{s}"][str(b)] for s in SEEDS)
+                        for b in BANDS]
+                row["peak_band_m"] = {
+                    m: BANDS[max(range(len(BANDS)), key=lambda i: row[m + "_mean_per_pass"][i])]
+                    for m in MODELS}
+                summary.append(row)
+    os.makedirs(os.path.dirname(OUT), exist_ok=True)
+    with open(OUT, "w") as f:
+        json.dump({"runs": results, "summary": summary}, f, indent=1)
+    for row in summary:
+        print(f"{row['train']:8} {row['pads']:5} {row['damper']:11} peak "
+              f"{row['peak_band_m']['quasi_steady']} / {row['peak_band_m']['non_steady']} m")
+        for m in MODELS:
+            vals = " ".join(f"{v * 1e7:6.2f}" for v in row[m + "_mean_per_pass"])
+            print(f"   {m:12} {vals}")
+
+
+if __name__ == "__main__":
+    main()
