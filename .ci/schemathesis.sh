@@ -97,6 +97,11 @@ for attempt in range(5):
         time.sleep(2)
 ' "$url" "$TOKEN" "$@"
 }
+# A short job, created first so that it has finished long before schemathesis reaches its
+# event stream: the stream of a finished job answers at once, where the stream of a running
+# job (schemathesis reuses the ids its generated jobs got) lasts until that job ends — with
+# generated jobs of hundreds of iterations that was most of this script's time.
+job=$(fixture POST /v1/jobs '{"name": "schemathesis fixture", "iterations": 1, "passes_per_iteration": 1000}' application/json)
 before=$(fixture POST /v1/roughness examples/roughness/synthetic-site.csv text/csv)
 after=$(fixture POST /v1/roughness examples/roughness/synthetic-site-after.csv text/csv)
 doomed_records=$(for _ in 1 2 3; do fixture POST /v1/roughness examples/roughness/synthetic-site.csv text/csv; done)
@@ -129,6 +134,8 @@ cat >"$work/schemathesis.toml" <<TOML
 [cache]
 enabled = false
 
+[dictionaries.jobs]
+values = ["$job"]
 [dictionaries.records]
 values = [$(quoted "$before" "$after")]
 [dictionaries.before]
@@ -149,6 +156,10 @@ values = ["$doomed_optimisation"]
 values = ["$calibration"]
 [dictionaries.doomed_calibrations]
 values = ["$doomed_calibration"]
+
+[[operations]]
+include-operation-id = "jobEvents"
+parameters = { "path.id" = { dictionary = "jobs", probability = 0.95 } }
 
 [[operations]]
 include-operation-id = ["getRoughness", "getRoughnessChart"]

@@ -240,7 +240,14 @@ async fn a_database_outage_fails_readyz_and_the_job_finishes_when_it_returns() {
     };
     let proxy = pg::Proxy::start(pg::host_port(&url)).await;
     let through = pg::via(&url, proxy.addr);
-    let app = TestApp::spawn_with(|c| c.database.url = Some(through.clone())).await;
+    // A lease far longer than the outage can last (detection under load + 3 s): the job must
+    // survive it on its first attempt whatever the machine's load; a 30 s lease let the
+    // reaper re-queue it once when readyz took long to notice the cut.
+    let app = TestApp::spawn_with(|c| {
+        c.database.url = Some(through.clone());
+        c.queue.lease_secs = 300;
+    })
+    .await;
     let spec = seeded_job(7, 4);
     let expected = tokio::spawn(references(vec![spec.clone()]));
     let id = app.submit_ok(&spec).await;

@@ -64,7 +64,11 @@ fn quick_paper_run_writes_figures_data_and_the_claim_table() {
 
     let report = std::fs::read_to_string(dir.join("REPORT.md")).expect("report");
     assert!(report.contains("## Claim table"));
-    assert!(report.contains("| # | where | paper | this model | verdict | reason |"));
+    assert!(report.contains("| # | where | paper | this model | verdict | basis | reason |"));
+    // The tally counts tested claims only; by-construction and beyond-the-paper ones apart.
+    assert!(report.contains("tested claims of the paper"));
+    assert!(report.contains("## Beyond the paper"));
+    assert!(report.contains("| by construction |"));
     let rows = report
         .lines()
         .filter(|l| {

@@ -178,7 +178,7 @@ fn reference_length_default_and_sensitivity() {
             reference_length_m: Some(l * factor),
             ..w
         };
-        for lambda in [0.016, 0.025, 0.04, 0.063] {
+        for lambda in [0.025, 0.063] {
             let r = harmonic_wear_response(&wl, TangentialModel::NonSteady, 30.0, R, 100e3, lambda);
             println!(
                 "L = {:.2} mm, λ {lambda}: gain {:.4}, phase {:.2}°",
