@@ -22,10 +22,10 @@ use super::parallel::map_indexed;
 use super::spec::{MeasuredMode, PROFILE_DX_M, Scenario, ScenarioTrain};
 use crate::physics::bands::BAND_COUNT;
 use crate::physics::interaction::{InteractionResult, felt_roughness, run};
+use crate::physics::passage::wheel_wear;
 use crate::physics::profile::Profile;
 use crate::physics::roughness::synthesize;
 use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_rms, rms_to_db};
-use crate::physics::wear::wheel_wear;
 
 /// What is needed to continue a job after `iteration` iterations.
 #[derive(Clone, Debug, PartialEq)]

@@ -7,9 +7,9 @@
 //! and the band [`spectrum`] estimator; the EN 15610 processing of a [`measured`] record; the
 //! trains ([`vehicle`]), the wheel–rail [`contact`] (Hertz geometry, contact filter, normal and
 //! tangential laws), the time-domain wheel–rail [`interaction`], the frictional-work
-//! [`wear`] and its non-steady tangential contact ([`transient`]), with
-//! the [`wear_response`] to a harmonic load that compares the two; the cooperative stop flag
-//! of long computations ([`interrupt`]).
+//! [`wear`] and its non-steady tangential contact ([`transient`]), the wear of a wheel
+//! [`passage`] by either, and the [`wear_response`] to a harmonic load that compares the two;
+//! the cooperative stop flag of long computations ([`interrupt`]).
 
 pub mod analytic;
 pub mod bands;
@@ -21,6 +21,7 @@ pub mod interaction;
 pub mod interrupt;
 pub mod measured;
 pub mod modal;
+pub mod passage;
 pub mod profile;
 pub mod receptance;
 pub mod roughness;

@@ -471,7 +471,7 @@ impl NonSteadyContact {
 /// from one wheel moving from `start_m` with the contact force `force_n[n]` at
 /// start_m + n·step_m (linear in between), at `speed_m_s`, with the non-steady tangential
 /// contact ([`NonSteadyContact`]): the same inputs and output as
-/// [`super::wear::wheel_wear`], the quasi-steady route.
+/// [`super::wear::quasi_steady_wheel_wear`], the quasi-steady route.
 ///
 /// The strip element is h = dx / round(dx / `wear.non_steady_element_m`), so every rail
 /// sample is the centre of one strip element as it passes. The contact starts unloaded

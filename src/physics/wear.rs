@@ -20,7 +20,7 @@ pub enum TangentialModel {
     #[default]
     QuasiSteady,
     /// The paper's non-steady 2D model: the traction found progressively from the previous
-    /// position (docs/model.md §7a, [`super::transient`]).
+    /// position (docs/model.md §7.5, `physics::transient`).
     NonSteady,
 }
 
@@ -56,7 +56,7 @@ pub struct WearParams {
     pub non_steady_element_m: f64,
     /// Reference length L of the 2D elastic kernel of the non-steady model, m; `None` (the
     /// default) is the width-averaged 3D strip value
-    /// [`super::transient::strip_reference_length_m`] (9.0 mm for 2b = 8 mm).
+    /// `physics::transient::strip_reference_length_m` (9.0 mm for 2b = 8 mm).
     pub reference_length_m: Option<f64>,
 }
 
@@ -216,31 +216,8 @@ impl WearParams {
 
 /// Wear depth Δz (m, positive = material removed) on rail samples x = x0 + i·dx, i < count,
 /// caused by one wheel moving from `start_m` with the contact force `force_n[n]` at
-/// start_m + n·step_m (linear in between), at `speed_m_s`, with the tangential model
-/// `params.tangential`: [`quasi_steady_wheel_wear`] or
-/// [`super::transient::non_steady_wheel_wear`].
-#[allow(clippy::too_many_arguments)]
-pub fn wheel_wear(
-    params: &WearParams,
-    force_n: &[f64],
-    start_m: f64,
-    step_m: f64,
-    speed_m_s: f64,
-    radius_m: f64,
-    x0_m: f64,
-    dx_m: f64,
-    count: usize,
-) -> Vec<f64> {
-    let route = match params.tangential {
-        TangentialModel::QuasiSteady => quasi_steady_wheel_wear,
-        TangentialModel::NonSteady => super::transient::non_steady_wheel_wear,
-    };
-    route(
-        params, force_n, start_m, step_m, speed_m_s, radius_m, x0_m, dx_m, count,
-    )
-}
-
-/// [`wheel_wear`] with Carter's quasi-steady solution at the instantaneous force.
+/// start_m + n·step_m (linear in between), at `speed_m_s`, with Carter's quasi-steady solution
+/// at the instantaneous force (the route of [`TangentialModel::QuasiSteady`]).
 ///
 /// Quadrature: the passage is cut into sub-steps of `quadrature_step_m`, the force held at its
 /// mid-sub-step value. During a sub-step the contact advances by δ and a rail sample at x sees
@@ -392,7 +369,7 @@ mod tests {
         // (≈ 4.2e-10 m at 100 kN); the quadrature is exact here (1e-9: rounding).
         let p = WearParams::default();
         let f = vec![100e3; 401];
-        let dz = wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.05, 0.5e-3, 200);
+        let dz = quasi_steady_wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.05, 0.5e-3, 200);
         let c = p.contact(100e3, 0.46);
         let expect = p.coefficient / p.rail_density_kg_m3 * c.traction_per_width_n_m * p.creepage;
         assert!((expect - 4.2e-10).abs() < 0.05e-10, "{expect}");
@@ -408,7 +385,7 @@ mod tests {
             ..WearParams::default()
         };
         let f = vec![100e3; 101];
-        let dz = wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.01, 0.5e-3, 40);
+        let dz = quasi_steady_wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.01, 0.5e-3, 40);
         assert!(dz.iter().all(|d| *d == 0.0));
     }
 }

@@ -14,7 +14,8 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::wear::{TangentialModel, WearParams, wheel_wear};
+use super::passage::wheel_wear;
+use super::wear::{TangentialModel, WearParams};
 
 /// The fitted response at one wavelength.
 #[derive(Clone, Copy, Debug, PartialEq)]

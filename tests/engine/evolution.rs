@@ -8,11 +8,12 @@ use railwear::engine::spec::{PROFILE_DX_M, Scenario, parse_spec};
 use railwear::physics::bands::{bands, default_initial_spectrum_db};
 use railwear::physics::interaction::{InteractionParams, MovingLoadModel, felt_roughness, run};
 use railwear::physics::modal::{ModalBasis, ModalParams};
+use railwear::physics::passage::wheel_wear;
 use railwear::physics::roughness::synthesize;
 use railwear::physics::spectrum::{band_levels_db, band_rms};
 use railwear::physics::track::{TrackModel, TrackParams};
 use railwear::physics::vehicle::TrainKind;
-use railwear::physics::wear::{WearParams, wheel_wear};
+use railwear::physics::wear::WearParams;
 
 fn scenario(json: &str) -> Scenario {
     parse_spec(json).expect("parse").validate().expect("valid")
