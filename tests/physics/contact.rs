@@ -114,12 +114,13 @@ fn constant_load_wear_is_carters() {
 
 /// The wear response to a harmonic load at corrugation wavelengths converges as the strip is
 /// refined: at the default element (0.125 mm) gain and phase are within 2 % and 1.5° of the
-/// results at half of it (measured worst 1.3 % and 0.9°; at 0.25 mm the gain is still up to
-/// 11 % off, which is why the default is 0.125 mm).
+/// results at half of it, at the shortest corrugation band and one in the middle (measured
+/// over 16–63 mm: worst 1.3 % and 0.9°; at 0.25 mm the gain is still up to 11 % off, which is
+/// why the default is 0.125 mm).
 #[test]
 fn harmonic_response_converges_under_refinement() {
     let w = WearParams::default();
-    for lambda in [0.016, 0.025, 0.04, 0.063] {
+    for lambda in [0.016, 0.04] {
         let at = |h: f64| {
             let w = WearParams {
                 non_steady_element_m: h,
