@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::physics::bands::{corrugation_bands, nominal_centres_m};
-use crate::physics::transient::strip_reference_length_m;
+use crate::physics::transient::{REFERENCE_LENGTH_RANGE_M, strip_reference_length_m};
 use crate::physics::wear::{TangentialModel, WearParams};
 use crate::physics::wear_response::{
     HarmonicWearResponse, LOAD_FLUCTUATION, harmonic_wear_response, steady_gain,
@@ -142,7 +142,8 @@ pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequ
         "m",
     )?;
     if let Some(l) = req.wear.reference_length_m {
-        check("reference_length_m", l, 0.005, 1.0, "m")?;
+        let (lo, hi) = REFERENCE_LENGTH_RANGE_M;
+        check("reference_length_m", l, lo, hi, "m")?;
     }
     let wavelengths: Vec<f64> = match req.wavelength_m {
         Some(l) => vec![l],

@@ -1034,9 +1034,8 @@ impl JobSpec {
             ));
         }
         if let Some(l) = w.reference_length_m {
-            // Below about a quarter of the contact length the discrete 2D kernel is no longer
-            // positive definite (docs/model.md §7a): 5 mm keeps it so up to 2a = 20 mm.
-            finite_in("wear.reference_length_m", l, 0.005, 1.0, "m")?;
+            let (lo, hi) = crate::physics::transient::REFERENCE_LENGTH_RANGE_M;
+            finite_in("wear.reference_length_m", l, lo, hi, "m")?;
         }
         finite_in("step_m", self.step_m, 1e-4, 1e-3, "m")?;
         let ratio = PROFILE_DX_M / self.step_m;

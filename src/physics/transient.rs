@@ -48,6 +48,11 @@ use nalgebra::{DMatrix, DVector};
 use super::contact::hertz_line_contact_semi_length_m;
 use super::wear::WearParams;
 
+/// The reference lengths the model is used with, m: below about a quarter of the contact
+/// length the discrete kernel is no longer positive definite (5 mm keeps it so up to
+/// 2a = 20 mm); above 1 m the constant swamps every other term.
+pub const REFERENCE_LENGTH_RANGE_M: (f64, f64) = (0.005, 1.0);
+
 /// The default reference length of the 2D kernel, m: L = (2w/e)·exp(ν/(1−ν)) for contact
 /// width w = 2b and Poisson ratio ν (the width-averaged 3D displacement of a strip load; see
 /// the module docs). 9.035 mm for w = 8 mm, ν = 0.3.

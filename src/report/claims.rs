@@ -43,6 +43,13 @@ pub const SIMILAR_FORCE_DB: (f64, f64) = (3.0, 6.0);
 /// Contact filter "low forces": the 0.005 m band more than 15 dB below the peak band.
 pub const SHORT_WAVELENGTH_DROP_DB: f64 = 15.0;
 
+impl Claim {
+    /// Tested, by construction or beyond the paper ([`Basis::of`] its id).
+    pub fn basis(&self) -> Basis {
+        Basis::of(self.id)
+    }
+}
+
 /// Verdict of one claim.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -101,8 +108,6 @@ impl Basis {
 /// One claim of the paper, judged.
 #[derive(Debug, Clone, Serialize)]
 pub struct Claim {
-    /// Tested, by construction or beyond the paper ([`Basis::of`] its id).
-    pub basis: Basis,
     /// Number (stable across runs).
     pub id: u32,
     /// Where in the paper.
@@ -303,7 +308,6 @@ fn list<T>(v: &[T], f: impl Fn(&T) -> String) -> String {
 
 fn not_run(id: u32, topic: &'static str, paper: &'static str) -> Claim {
     Claim {
-        basis: Basis::of(id),
         id,
         topic,
         paper,
@@ -323,9 +327,6 @@ pub fn evaluate(d: &PaperData) -> Vec<Claim> {
     out.extend(mixed(d));
     out.push(decay_claim(d));
     out.push(two_frequency_claim(d));
-    for c in &mut out {
-        c.basis = Basis::of(c.id);
-    }
     out
 }
 
@@ -369,7 +370,6 @@ fn two_frequency_claim(d: &PaperData) -> Claim {
         return not_run(27, topic, paper);
     }
     Claim {
-        basis: Basis::BeyondPaper,
         id: 27,
         topic,
         paper,
@@ -452,7 +452,6 @@ fn decay_claim(d: &PaperData) -> Claim {
         return not_run(26, topic, paper);
     }
     Claim {
-        basis: Basis::Tested,
         id: 26,
         topic,
         paper,
@@ -476,7 +475,6 @@ fn elastomer(d: &PaperData) -> Vec<Claim> {
     let lf: Vec<f64> = idx.iter().map(|&i| f5.loss_factor[i]).collect();
     let (lmin, lmax) = (min(&lf), max(&lf));
     let mut out = vec![Claim {
-        basis: Basis::Tested,
         id: 1,
         topic: "§2.2, Fig. 5",
         paper: "Two Maxwell elements give a loss factor roughly constant (nominal 0.34) from 100 to 3000 Hz",
@@ -494,7 +492,6 @@ fn elastomer(d: &PaperData) -> Vec<Claim> {
     if let (Some(&a), Some(&b)) = (idx.first(), idx.last()) {
         let ratio = f5.stiffness_ratio[b] / f5.stiffness_ratio[a];
         out.push(Claim {
-            basis: Basis::Tested,
             id: 2,
             topic: "§2.2, Fig. 5",
             paper: "Stiffness rises with frequency by a factor of about two over 100–3000 Hz",
@@ -526,7 +523,6 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
     ) {
         let just_over = |f: f64| (1000.0..1250.0).contains(&f);
         out.push(Claim {
-            basis: Basis::Tested,
             id: 3,
             topic: "§2.3, Fig. 6",
             paper: "Without dampers the pinned–pinned antiresonance above a sleeper is just over 1000 Hz",
@@ -535,7 +531,6 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
             reason: "same track parameters as the paper; 4 Timoshenko elements per bay".into(),
         });
         out.push(Claim {
-            basis: Basis::Tested,
             id: 4,
             topic: "§2.3, Fig. 6",
             paper: "The antiresonance is stronger with the stiffer pads",
@@ -586,7 +581,6 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
     }
     let hits = |v: &[Verdict]| v.iter().filter(|x| **x == Verdict::Agree).count();
     out.push(Claim {
-        basis: Basis::Tested,
         id: 5,
         topic: "§2.3, Fig. 6",
         paper: "Every damper shifts the pinned–pinned antiresonance to a lower frequency",
@@ -599,7 +593,6 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
         ),
     });
     out.push(Claim {
-        basis: Basis::Tested,
         id: 6,
         topic: "§2.3, Fig. 6",
         paper: "The depth of the antiresonance is reduced",
@@ -645,7 +638,6 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
                 ),
             };
             out.push(Claim {
-                basis: Basis::Tested,
                 id: 7,
                 topic: "§2.3, Fig. 6",
                 paper: paper7,
@@ -722,7 +714,6 @@ fn forces(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = band_red.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
-            basis: Basis::Tested,
             id: 8,
             topic,
             paper: p8,
@@ -772,7 +763,6 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             ))
         );
         out.push(Claim {
-            basis: Basis::Tested,
             id: 9,
             topic,
             paper: p9,
@@ -798,7 +788,6 @@ fn forces(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = shifted.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
-            basis: Basis::Tested,
             id: 10,
             topic,
             paper: p10,
@@ -829,7 +818,6 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             Verdict::Partly
         };
         out.push(Claim {
-            basis: Basis::Tested,
             id: 11,
             topic: "§3",
             paper: "The effect on the pinned–pinned frequency is bigger with stiff pads",
@@ -876,7 +864,6 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         );
         let (similar, different) = SIMILAR_FORCE_DB;
         out.push(Claim {
-            basis: Basis::Tested,
             id: 12,
             topic: "§3, Fig. 7a",
             paper: p12,
@@ -901,7 +888,6 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             max(f) - f[band_of(0.005)]
         }));
         out.push(Claim {
-            basis: Basis::Tested,
             id: 13,
             topic: "§3",
             paper: "Forces at short wavelengths are low (contact patch filter)",
@@ -942,7 +928,6 @@ fn wavelengths(d: &PaperData) -> Claim {
         .map(|x| ((x.2 / x.1) - 1.0).abs().max((x.3 / x.1 - 1.0).abs()))
         .fold(0.0, f64::max);
     Claim {
-        basis: Basis::Tested,
         id: 14,
         topic: "§4",
         paper,
@@ -998,7 +983,6 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             })
             .collect();
         out.push(Claim {
-            basis: Basis::Tested,
             id: 15,
             topic: "§5, Fig. 10",
             paper: p15,
@@ -1058,7 +1042,6 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         out.push(not_run(16, "§5, Fig. 10", p16));
     } else {
         out.push(Claim {
-            basis: Basis::Tested,
             id: 16,
             topic: "§5, Fig. 10",
             paper: p16,
@@ -1099,7 +1082,6 @@ fn growth(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = red.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
-            basis: Basis::Tested,
             id: 17,
             topic: "§5, Fig. 11",
             paper: p17,
@@ -1168,7 +1150,6 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         });
         let verdict = designs_verdict(&rel);
         out.push(Claim {
-            basis: Basis::Tested,
             id,
             topic: "§5, Fig. 11",
             paper,
@@ -1225,7 +1206,6 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         let mut distinct = ranges.clone();
         distinct.dedup();
         out.push(Claim {
-            basis: Basis::Tested,
             id,
             topic: "§5, Fig. 12",
             paper,
@@ -1258,7 +1238,6 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             .iter()
             .all(|x| x.1.iter().all(|b| (0.02..=0.0315).contains(b)));
         out.push(Claim {
-            basis: Basis::Tested,
             id: 22,
             topic: "§5, Fig. 12",
             paper: p22,
@@ -1340,7 +1319,6 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             ];
             let holding = subs.iter().filter(|x| x.1).count();
             out.push(Claim {
-                basis: Basis::Tested,
                 id: 23,
                 topic: "§5, Figs. 12–13",
                 paper: p23,
@@ -1417,7 +1395,6 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
     } else {
         let v: Vec<Verdict> = slower.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
-            basis: Basis::Tested,
             id: 24,
             topic: "§5, Fig. 14",
             paper: p24,
@@ -1434,7 +1411,6 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
     if !effect.is_empty() {
         let v: Vec<Verdict> = effect.iter().map(|x| sign_verdict(&x.3, true)).collect();
         out.push(Claim {
-            basis: Basis::Tested,
             id: 25,
             topic: "§5, Fig. 14",
             paper: p25,

@@ -251,12 +251,12 @@ pub fn write(
     let cl: Vec<Claim> = evaluate(d);
     let count = |v: Verdict| {
         cl.iter()
-            .filter(|c| c.basis == Basis::Tested && c.verdict == v)
+            .filter(|c| c.basis() == Basis::Tested && c.verdict == v)
             .count()
     };
     let ids = |b: Basis| {
         cl.iter()
-            .filter(|c| c.basis == b)
+            .filter(|c| c.basis() == b)
             .map(|c| c.id.to_string())
             .collect::<Vec<_>>()
             .join(", ")
@@ -292,7 +292,7 @@ pub fn write(
     let _ = writeln!(
         s,
         "{} tested claims of the paper: **{} agree, {} partly, {} disagree, {} within scatter**{}. Held by construction and not counted as evidence: claims {} (the elastomer is fitted to the paper's own description of it; the contact filter is imposed). Beyond the paper, outside the tally: claims {} (section \"Beyond the paper\").\n",
-        cl.iter().filter(|c| c.basis == Basis::Tested).count(),
+        cl.iter().filter(|c| c.basis() == Basis::Tested).count(),
         count(Verdict::Agree),
         count(Verdict::Partly),
         count(Verdict::Disagree),
@@ -329,7 +329,7 @@ pub fn write(
                 c.paper,
                 cell(&c.measured),
                 c.verdict.text(),
-                match c.basis {
+                match c.basis() {
                     Basis::Tested => "tested",
                     Basis::ByConstruction => "by construction",
                     Basis::BeyondPaper => "beyond the paper",
@@ -340,7 +340,7 @@ pub fn write(
     };
     table(
         &mut s,
-        &mut cl.iter().filter(|c| c.basis != Basis::BeyondPaper),
+        &mut cl.iter().filter(|c| c.basis() != Basis::BeyondPaper),
     );
     let _ = writeln!(s, "\n## Beyond the paper\n");
     let _ = writeln!(
@@ -349,7 +349,7 @@ pub fn write(
     );
     table(
         &mut s,
-        &mut cl.iter().filter(|c| c.basis == Basis::BeyondPaper),
+        &mut cl.iter().filter(|c| c.basis() == Basis::BeyondPaper),
     );
     let _ = writeln!(s, "\n## Pinned–pinned frequencies and wavelengths\n");
     let _ = writeln!(
