@@ -193,9 +193,16 @@ parameters = { "path.id" = { dictionary = "calibrations", probability = 0.9 } }
 include-operation-id = "deleteCalibration"
 parameters = { "path.id" = { dictionary = "doomed_calibrations", probability = 0.9 } }
 
+# A calibration's records are ids of stored records: the examples and fuzzing phases draw them
+# from the fixtures; the coverage phase (boundary and negative values of every field) takes no
+# dictionary, so its calibrations named records that do not exist and were, rightly, all
+# 422s, which schemathesis reports as a schema looser than the validation. The fields it
+# would vary are the request's own (`between`, `seeds`), which the fuzzing phase covers,
+# positive and negative.
 [[operations]]
 include-operation-id = "submitCalibration"
 parameters = { "body.before" = { dictionary = "before", probability = 0.9 }, "body.after" = { dictionary = "after", probability = 0.9 } }
+phases.coverage.enabled = false
 TOML
 status=0
 "$VENV/bin/st" --config-file "$work/schemathesis.toml" run api/openapi.yaml --url "$url" \

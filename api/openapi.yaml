@@ -837,7 +837,7 @@ paths:
           schema: { type: number, minimum: 100, maximum: 5000 }
         - name: rail_damping
           in: query
-          schema: { type: string, enum: [stiffness_proportional, hysteretic], default: stiffness_proportional }
+          schema: { type: string, enum: [stiffness_proportional, hysteretic], default: hysteretic }
         - name: loss_factor
           in: query
           description: The constant rail loss factor of `rail_damping=hysteretic` (0 to 1, default 0.02).
@@ -870,7 +870,7 @@ paths:
       parameters:
         - name: rail_damping
           in: query
-          schema: { type: string, enum: [stiffness_proportional, hysteretic], default: stiffness_proportional }
+          schema: { type: string, enum: [stiffness_proportional, hysteretic], default: hysteretic }
         - name: loss_factor
           in: query
           schema: { type: number, minimum: 0, maximum: 1 }
@@ -4302,6 +4302,7 @@ components:
         - 'track.rail.area_m2'
         - 'track.rail.density_kg_m3'
         - 'track.rail.loss_factor'
+        - 'track.rail.loss_model'
         - 'track.rail.loss_reference_hz'
         - 'track.rail.poisson'
         - 'track.rail.second_moment_m4'
@@ -5038,6 +5039,10 @@ components:
             second_moment_m4: { type: number, exclusiveMinimum: 0 }
             loss_factor: { type: number, minimum: 0, maximum: 1 }
             loss_reference_hz: { type: number, exclusiveMinimum: 0 }
+            loss_model:
+              type: string
+              enum: [constant, stiffness_proportional]
+              description: How `loss_factor` enters (docs/model.md §1.4) — `constant` (default; exact in frequency-domain solves, per-mode damping of the modal basis in the time domain) or `stiffness_proportional` (viscous β K_r, a loss factor `loss_factor`·f/`loss_reference_hz`).
         sleeper_spacing_m: { type: number, minimum: 0.1, maximum: 2 }
         bays: { type: integer, minimum: 20, maximum: 400 }
         elements_per_bay: { type: integer, minimum: 2, maximum: 16, multipleOf: 2 }

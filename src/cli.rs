@@ -442,9 +442,9 @@ struct DecayArgs {
     /// Rail damper design.
     #[arg(long, value_enum, default_value = "none")]
     damper: DamperArg,
-    /// Rail damping of the solve: the model's viscous β K_r (loss factor 0.02·f/1 kHz) or a
-    /// constant hysteretic loss factor (--loss-factor).
-    #[arg(long, value_enum, default_value = "stiffness_proportional")]
+    /// Rail damping of the solve: a constant hysteretic loss factor (--loss-factor; the
+    /// default) or the viscous β K_r (loss factor 0.02·f/1 kHz).
+    #[arg(long, value_enum, default_value = "hysteretic")]
     rail_damping: RailDampingArg,
     /// Hysteretic rail loss factor (0 to 1).
     #[arg(long, default_value_t = 0.02, allow_negative_numbers = true)]

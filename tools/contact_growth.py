@@ -1,13 +1,19 @@
 #!/usr/bin/env python3
-"""Growth spectra of the three trains with both tangential contact models (docs/model.md §7a).
+"""Growth spectra of the three trains under both options of one model choice (docs/model.md).
 
 Runs `railwear run` (one iteration of 1e5 passages, one train at a time) for every train,
-pad stiffness, damper (none, lumped_mass), contact model (quasi_steady, non_steady) and seed
-1..5, two runs at a time, and writes the per-band growth rates, their means over the seeds
-and the paired (same seed) ratio non-steady / quasi-steady to OUT (JSON), printing a table.
+pad stiffness, damper (none, lumped_mass), option of the choice and seed 1..5, two runs at a
+time, and writes the per-band growth rates, their means over the seeds and the paired (same
+seed) ratio second option / first option per band (mean and sd over the seeds) to OUT
+(JSON), printing a table. Choices:
 
-Usage: python3 tools/contact_growth.py [BIN] [OUT]
-(defaults target/release/railwear and docs/contact-model/growth.json).
+- `contact` (default): wear.tangential quasi_steady vs non_steady (§7.5),
+  default OUT docs/contact-model/growth.json;
+- `rail_loss`: track.rail.loss_model stiffness_proportional vs constant (§1.4),
+  default OUT docs/rail-loss/growth.json.
+
+Usage: python3 tools/contact_growth.py [--choice contact|rail_loss] [BIN] [OUT]
+(BIN defaults to target/release/railwear).
 """
 import concurrent.futures
 import json
@@ -17,12 +23,23 @@ import subprocess
 import sys
 import tempfile
 
-BIN = sys.argv[1] if len(sys.argv) > 1 else "target/release/railwear"
-OUT = sys.argv[2] if len(sys.argv) > 2 else "docs/contact-model/growth.json"
+ARGS = sys.argv[1:]
+CHOICE = "contact"
+if ARGS[:1] == ["--choice"]:
+    CHOICE, ARGS = ARGS[1], ARGS[2:]
+# choice → (spec section path, field, [first option, second option], default output)
+CHOICES = {
+    "contact": (["wear"], "tangential", ["quasi_steady", "non_steady"],
+                "docs/contact-model/growth.json"),
+    "rail_loss": (["track", "rail"], "loss_model", ["stiffness_proportional", "constant"],
+                  "docs/rail-loss/growth.json"),
+}
+SECTION, FIELD, MODELS, DEFAULT_OUT = CHOICES[CHOICE]
+BIN = ARGS[0] if len(ARGS) > 0 else "target/release/railwear"
+OUT = ARGS[1] if len(ARGS) > 1 else DEFAULT_OUT
 TRAINS = ["freight", "regional", "ice"]
 PADS = ["soft", "stiff"]
 DAMPERS = ["none", "lumped_mass"]
-MODELS = ["quasi_steady", "non_steady"]
 SEEDS = [1, 2, 3, 4, 5]
 BANDS = [0.08, 0.063, 0.05, 0.04, 0.0315, 0.025, 0.02, 0.016, 0.0125]
 
@@ -32,11 +49,14 @@ def run(case):
     spec = {
         "traffic": [{"train": train, "share": 1}],
         "track": {"pads": pads, "damper": damper},
-        "wear": {"tangential": model},
         "iterations": 1,
         "passes_per_iteration": 100000,
         "initial_roughness": {"seed": seed},
     }
+    section = spec
+    for key in SECTION:
+        section = section.setdefault(key, {})
+    section[FIELD] = model
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "spec.json")
         out = os.path.join(d, "out.json")
@@ -71,6 +91,11 @@ def main():
                     row[m + "_mean_per_pass"] = [
                         statistics.mean(results[f"{t}/{p}/{d}/{m}/{s}"][str(b)] for s in SEEDS)
                         for b in BANDS]
+                ratios = [[results[f"{t}/{p}/{d}/{MODELS[1]}/{s}"][str(b)]
+                           / results[f"{t}/{p}/{d}/{MODELS[0]}/{s}"][str(b)] for s in SEEDS]
+                          for b in BANDS]
+                row["paired_ratio_mean"] = [statistics.mean(r) for r in ratios]
+                row["paired_ratio_sd"] = [statistics.stdev(r) for r in ratios]
                 row["peak_band_m"] = {
                     m: BANDS[max(range(len(BANDS)), key=lambda i: row[m + "_mean_per_pass"][i])]
                     for m in MODELS}
@@ -80,10 +105,13 @@ def main():
         json.dump({"runs": results, "summary": summary}, f, indent=1)
     for row in summary:
         print(f"{row['train']:8} {row['pads']:5} {row['damper']:11} peak "
-              f"{row['peak_band_m']['quasi_steady']} / {row['peak_band_m']['non_steady']} m")
+              f"{row['peak_band_m'][MODELS[0]]} / {row['peak_band_m'][MODELS[1]]} m")
         for m in MODELS:
             vals = " ".join(f"{v * 1e7:6.2f}" for v in row[m + "_mean_per_pass"])
-            print(f"   {m:12} {vals}")
+            print(f"   {m:22} {vals}")
+        ratio = " ".join(f"{m:4.2f}±{sd:4.2f}" for m, sd in
+                         zip(row["paired_ratio_mean"], row["paired_ratio_sd"]))
+        print(f"   {'paired ratio':22} {ratio}")
 
 
 if __name__ == "__main__":

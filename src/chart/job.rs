@@ -237,9 +237,10 @@ pub fn receptance_figure(r: &TrackReceptance) -> Figure {
     )
 }
 
-/// Decay rate per band of the job's track: the model's stiffness-proportional rail damping and
-/// a constant loss factor of 0.02 (what measurements assume; they part above ≈ 2 kHz).
-pub fn decay_figure(model: &DecayReport, constant: &DecayReport) -> Figure {
+/// Decay rate per band of the job's track: the stiffness-proportional rail damping (a loss
+/// factor 0.02·f/1 kHz) and the default constant loss factor of 0.02 (what measurements
+/// assume; they part above ≈ 2 kHz). The caption's means are the constant one's.
+pub fn decay_figure(viscous: &DecayReport, constant: &DecayReport) -> Figure {
     let curve = |label: &str, r: &DecayReport, colour| Series {
         label: label.into(),
         points: r
@@ -255,8 +256,8 @@ pub fn decay_figure(model: &DecayReport, constant: &DecayReport) -> Figure {
         Panel {
             caption: format!(
                 "Track decay rate (EN 15461 summation), 500–2000 Hz mean {:.2} dB/m, harmonic mean {}",
-                model.mean_500_2000_db_per_m,
-                model
+                constant.mean_500_2000_db_per_m,
+                constant
                     .harmonic_mean_500_2000_db_per_m
                     .map_or("–".into(), |h| format!("{h:.2} dB/m"))
             ),
@@ -264,14 +265,21 @@ pub fn decay_figure(model: &DecayReport, constant: &DecayReport) -> Figure {
             x_desc: "Frequency (Hz), one-third-octave bands".into(),
             y_desc: "Decay rate (dB/m)".into(),
             series: vec![
-                curve("rail loss 0.02·f/1 kHz (the model's)", model, 2),
-                curve("constant rail loss factor 0.02", constant, 1),
+                curve(
+                    "rail loss 0.02·f/1 kHz (stiffness-proportional)",
+                    viscous,
+                    2,
+                ),
+                curve("constant rail loss factor 0.02 (the default)", constant, 1),
             ],
             // Bands reaching above this are outside the beam model (second branch, foot
             // flapping): the line says where.
             markers: vec![Marker {
-                x: model.validity_limit_hz.log10(),
-                label: format!("beam model valid below {:.0} Hz", model.validity_limit_hz),
+                x: constant.validity_limit_hz.log10(),
+                label: format!(
+                    "beam model valid below {:.0} Hz",
+                    constant.validity_limit_hz
+                ),
                 colour: 0,
             }],
             y_floor: None,

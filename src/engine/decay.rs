@@ -45,7 +45,8 @@ pub struct DecayOptions {
     /// Rail elements per bay of the decay track (4, 8, 12, …, 32: a multiple of 4 so that
     /// every damper sits on nodes); replaces the track's own `elements_per_bay`.
     pub elements_per_bay: usize,
-    /// Rail damping model of the frequency-domain solve.
+    /// Rail damping model of the frequency-domain solve (default the constant loss factor
+    /// 0.02, [`RailDamping::default`]; `stiffness_proportional` for the viscous β K_r).
     pub rail_damping: RailDamping,
     /// Frequencies per one-third-octave band (1 to 64).
     pub frequencies_per_band: usize,
@@ -68,7 +69,7 @@ impl Default for DecayOptions {
         Self {
             bays: DEFAULT_DECAY_BAYS,
             elements_per_bay: DEFAULT_DECAY_ELEMENTS_PER_BAY,
-            rail_damping: RailDamping::StiffnessProportional,
+            rail_damping: RailDamping::default(),
             frequencies_per_band: DecayParams::default().frequencies_per_band,
             foot_flapping_hz: DEFAULT_FOOT_FLAPPING_HZ,
             positions: Positions::Dense,

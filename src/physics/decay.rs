@@ -115,7 +115,8 @@ pub struct DecayParams {
     /// Frequencies per band (1 to 64). Default 9 (**choice**, measured in `tests/decay.rs`:
     /// 27 instead changes no band of the canonical tracks by more than the stated tolerance).
     pub frequencies_per_band: usize,
-    /// How the rail's own damping is modelled.
+    /// How the rail's own damping is modelled (default the constant η = 0.02,
+    /// [`RailDamping::default`]).
     pub rail_damping: RailDamping,
     /// Where the response is summed: every rail node (default) or the EN 15461 grid.
     pub positions: Positions,
@@ -127,7 +128,7 @@ impl Default for DecayParams {
             from_band_hz: 100.0,
             to_band_hz: 5000.0,
             frequencies_per_band: 9,
-            rail_damping: RailDamping::StiffnessProportional,
+            rail_damping: RailDamping::default(),
             positions: Positions::Dense,
         }
     }

@@ -34,6 +34,7 @@ use faer::prelude::*;
 use faer::{Mat, Side};
 use serde::{Deserialize, Serialize};
 
+use super::rail_loss::{RailLossModel, modal_rail_damping};
 use super::track::TrackModel;
 
 /// Controls of the modal basis.
@@ -117,23 +118,22 @@ pub struct ModalBasis {
     index_of_dof: Vec<usize>,
 }
 
-impl ModalBasis {
-    /// Builds the basis for `model`.
-    pub fn new(model: &TrackModel, params: &ModalParams) -> Result<Self, ModalError> {
-        if !(params.cutoff_hz.is_finite()
-            && params.cutoff_hz > 0.0
-            && params.reduction_cutoff_hz.is_finite()
-            && params.reduction_cutoff_hz >= params.cutoff_hz)
-        {
-            return Err(ModalError::BadCutoff {
-                cutoff_hz: params.cutoff_hz,
-                reduction_cutoff_hz: params.reduction_cutoff_hz,
-            });
-        }
+/// The undamped real modes of the mass-carrying DOFs that reduce the first-order system:
+/// (K_qq, M) with every Maxwell dashpot locked, mass-normalised (ΦᵀMΦ = I, ΦᵀK_qqΦ = Ω²),
+/// those up to a reduction cutoff.
+#[derive(Clone, Debug)]
+pub struct RealModes {
+    /// Mode shapes Φ (FE DOF × mode), mass-normalised.
+    pub phi: Mat<f64>,
+    /// Angular frequencies ω_n, rad/s, ascending.
+    pub omega: Vec<f64>,
+}
+
+impl RealModes {
+    /// The modes of `model` up to `reduction_cutoff_hz`.
+    pub fn new(model: &TrackModel, reduction_cutoff_hz: f64) -> Result<Self, ModalError> {
         let n = model.ndof();
         let two_pi = 2.0 * std::f64::consts::PI;
-
-        // --- Real modes of (K_qq, M).
         let m = model.mass.to_dense();
         let mut kqq = model.stiffness.to_dense();
         for b in &model.branches {
@@ -158,12 +158,12 @@ impl ModalBasis {
             .self_adjoint_eigen(Side::Lower)
             .map_err(|_| ModalError::EigenFailed)?;
         let w2 = evd.S().column_vector();
-        let omega_red = two_pi * params.reduction_cutoff_hz;
+        let omega_red = two_pi * reduction_cutoff_hz;
         let keep: Vec<usize> = (0..n).filter(|&i| w2[i] <= omega_red * omega_red).collect();
         let nm = keep.len();
         if nm == 0 {
             return Err(ModalError::NoModesBelowCutoff {
-                cutoff_hz: params.reduction_cutoff_hz,
+                cutoff_hz: reduction_cutoff_hz,
             });
         }
         // Φ = L⁻ᵀ V (mass-normalised).
@@ -179,13 +179,70 @@ impl ModalBasis {
             Par::Seq,
         );
         let omega: Vec<f64> = keep.iter().map(|&i| w2[i].max(0.0).sqrt()).collect();
+        Ok(Self { phi, omega })
+    }
+
+    /// ΦᵀAΦ of a symmetric FE matrix A.
+    pub fn project(&self, a: &Mat<f64>) -> Mat<f64> {
+        let aphi = a * &self.phi;
+        self.phi.transpose() * &aphi
+    }
+
+    /// The rail's own viscous damping in these coordinates, as `model`'s
+    /// [`RailLossModel`](super::rail_loss::RailLossModel) has it: β K̃_r (stiffness-proportional)
+    /// or the per-mode D̃_r of [`super::rail_loss`] (constant), given K̃_r = ΦᵀK_rΦ.
+    pub fn rail_damping(&self, model: &TrackModel, kr_modal: &Mat<f64>) -> Mat<f64> {
+        let rail = &model.params.rail;
+        match rail.loss_model {
+            RailLossModel::StiffnessProportional => {
+                let beta = rail.damping_beta_s();
+                Mat::from_fn(kr_modal.nrows(), kr_modal.ncols(), |i, j| {
+                    beta * kr_modal[(i, j)]
+                })
+            }
+            RailLossModel::Constant => {
+                modal_rail_damping(kr_modal.as_ref(), &self.omega, rail.loss_factor)
+            }
+        }
+    }
+
+    /// Every viscous damping of `model` in these coordinates, ΦᵀCΦ (rail, pads, ballast,
+    /// second-order dashpots), with the rail's per-mode damping added when its loss model is
+    /// constant (the FE damping matrix then holds no rail term).
+    pub fn damping(&self, model: &TrackModel) -> Mat<f64> {
+        let c = model.damping.to_dense();
+        let mut cr = self.project(&c);
+        if model.params.rail.loss_model == RailLossModel::Constant {
+            let kr = self.project(&model.rail_stiffness.to_dense());
+            cr += modal_rail_damping(kr.as_ref(), &self.omega, model.params.rail.loss_factor);
+        }
+        cr
+    }
+}
+
+impl ModalBasis {
+    /// Builds the basis for `model`.
+    pub fn new(model: &TrackModel, params: &ModalParams) -> Result<Self, ModalError> {
+        if !(params.cutoff_hz.is_finite()
+            && params.cutoff_hz > 0.0
+            && params.reduction_cutoff_hz.is_finite()
+            && params.reduction_cutoff_hz >= params.cutoff_hz)
+        {
+            return Err(ModalError::BadCutoff {
+                cutoff_hz: params.cutoff_hz,
+                reduction_cutoff_hz: params.reduction_cutoff_hz,
+            });
+        }
+        let n = model.ndof();
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let modes = RealModes::new(model, params.reduction_cutoff_hz)?;
+        let cr = modes.damping(model);
+        let RealModes { phi, omega } = modes;
+        let nm = omega.len();
 
         // --- Reduced first-order system, states [η̃ (nm), ỹ (nb), v (nm)].
         let nb = model.branches.len();
         let ns = 2 * nm + nb;
-        let c = model.damping.to_dense();
-        let cphi = &c * &phi;
-        let cr = phi.transpose() * &cphi;
         let mut s = Mat::<f64>::zeros(ns, ns);
         let (o_y, o_v) = (nm, nm + nb);
         for i in 0..nm {

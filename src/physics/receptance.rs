@@ -16,6 +16,7 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use num_complex::Complex64;
 
 use super::modal::ModalBasis;
+use super::rail_loss::RailLossModel;
 use super::track::TrackModel;
 
 /// Why a receptance could not be computed.
@@ -39,23 +40,45 @@ pub enum ReceptanceError {
 }
 
 /// How the rail's own damping enters a frequency-domain solve.
-#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case", tag = "kind", deny_unknown_fields)]
 pub enum RailDamping {
-    /// As the FE model (and the time domain) has it: viscous C_r = β K_r, β = η_r/(2π f_ref),
-    /// i.e. a loss factor η_r·f/f_ref growing with frequency (docs/model.md §1).
-    #[default]
+    /// Viscous C_r = β K_r, β = η_r/(2π f_ref), i.e. a loss factor η_r·f/f_ref growing with
+    /// frequency (the rail's `stiffness_proportional` loss model, docs/model.md §1.4).
     StiffnessProportional,
-    /// A constant (hysteretic) loss factor η: the rail's stiffness is K_r(1 + iη) and β K_r is
-    /// dropped, the damping model that measured track decay rates assume. Frequency domain
-    /// only (it is not causal in the time domain).
+    /// A constant (hysteretic) loss factor η: the rail's stiffness is K_r(1 + iη), the damping
+    /// model that measured track decay rates assume. Frequency domain only (it is not causal;
+    /// the time domain holds it per mode, [`super::rail_loss`]).
     Hysteretic {
         /// Loss factor η, dimensionless (≥ 0).
         loss_factor: f64,
     },
 }
 
+/// The default of a frequency-domain solve that is not given the track's own: the constant
+/// loss factor of the canonical rail, η = 0.02 (docs/model.md §1.4).
+impl Default for RailDamping {
+    fn default() -> Self {
+        RailDamping::Hysteretic {
+            loss_factor: super::track::RailParams::default().loss_factor,
+        }
+    }
+}
+
 impl RailDamping {
+    /// The frequency-domain form of `model`'s own rail loss: hysteretic with its η_r for the
+    /// constant model (exact where the modal basis holds the per-mode approximation), viscous
+    /// β K_r for the stiffness-proportional one.
+    pub fn of_model(model: &TrackModel) -> Self {
+        let rail = &model.params.rail;
+        match rail.loss_model {
+            RailLossModel::Constant => RailDamping::Hysteretic {
+                loss_factor: rail.loss_factor,
+            },
+            RailLossModel::StiffnessProportional => RailDamping::StiffnessProportional,
+        }
+    }
+
     /// Name in JSON and on the command line.
     pub fn name(self) -> &'static str {
         match self {
@@ -81,10 +104,10 @@ pub struct DirectSolver {
 }
 
 impl DirectSolver {
-    /// Prepares the solver for `model` (pattern and symbolic LU), with the model's own
-    /// (stiffness-proportional) rail damping.
+    /// Prepares the solver for `model` (pattern and symbolic LU), with the model's own rail
+    /// loss ([`RailDamping::of_model`]).
     pub fn new(model: &TrackModel) -> Result<Self, ReceptanceError> {
-        Self::with_rail_damping(model, RailDamping::StiffnessProportional)
+        Self::with_rail_damping(model, RailDamping::of_model(model))
     }
 
     /// As [`DirectSolver::new`], with the rail's damping modelled by `rail`: for
@@ -143,14 +166,22 @@ impl DirectSolver {
                 dst[pattern[&(j, i)]] += v;
             }
         }
+        // The FE damping matrix holds β_m K_r (β_m = 0 for a constant-loss model); the solve
+        // wants β K_r (stiffness-proportional) or iη K_r (hysteretic) instead.
         let mut h = Vec::new();
-        if let RailDamping::Hysteretic { loss_factor } = rail {
-            let beta = model.params.rail.damping_beta_s();
-            h = vec![0.0; nnz];
+        let in_matrix = model.params.rail.matrix_beta_s();
+        let (beta, eta) = match rail {
+            RailDamping::StiffnessProportional => (model.params.rail.damping_beta_s(), None),
+            RailDamping::Hysteretic { loss_factor } => (0.0, Some(loss_factor)),
+        };
+        if beta != in_matrix || eta.is_some() {
+            h = vec![0.0; if eta.is_some() { nnz } else { 0 }];
             for &(i, j, v) in &model.rail_stiffness.entries {
                 let slot = pattern[&(j, i)];
-                c[slot] -= beta * v;
-                h[slot] += loss_factor * v;
+                c[slot] += (beta - in_matrix) * v;
+                if let Some(eta) = eta {
+                    h[slot] += eta * v;
+                }
             }
         }
         let branch_slots = branch_entries

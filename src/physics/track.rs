@@ -14,6 +14,7 @@ use super::damper::{
     MAX_TUNING_HZ, MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
 };
 use super::element::{BeamSection, displacement_shape};
+use super::rail_loss::RailLossModel;
 
 /// The rail's material and section (UIC60, docs/model.md §1).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -31,12 +32,15 @@ pub struct RailParams {
     pub area_m2: f64,
     /// Second moment of area for vertical bending I, m⁴.
     pub second_moment_m4: f64,
-    /// Rail loss factor η_r, applied as stiffness-proportional damping C_r = β K_r with
-    /// β = η_r / (2π f_ref) (**choice**, docs/model.md §1): the loss factor is η_r at f_ref and grows
-    /// in proportion to frequency.
+    /// Rail loss factor η_r (dimensionless), applied as `loss_model` says.
     pub loss_factor: f64,
-    /// Reference frequency f_ref of the rail damping, Hz.
+    /// Reference frequency f_ref of the stiffness-proportional rail damping, Hz (the loss
+    /// factor is η_r at f_ref there; unused by the constant model).
     pub loss_reference_hz: f64,
+    /// How η_r enters the model ([`RailLossModel`], docs/model.md §1.4): `constant` (default;
+    /// exact in frequency-domain solves, per-mode damping in the time domain) or
+    /// `stiffness_proportional` (C_r = β K_r, β = η_r/(2π f_ref)).
+    pub loss_model: RailLossModel,
 }
 
 impl Default for RailParams {
@@ -50,6 +54,7 @@ impl Default for RailParams {
             second_moment_m4: 3.055e-5,
             loss_factor: 0.02,
             loss_reference_hz: 1000.0,
+            loss_model: RailLossModel::default(),
         }
     }
 }
@@ -70,6 +75,17 @@ impl RailParams {
     /// Stiffness-proportional damping coefficient β = η_r/(2π f_ref), s.
     pub fn damping_beta_s(&self) -> f64 {
         self.loss_factor / (2.0 * std::f64::consts::PI * self.loss_reference_hz)
+    }
+
+    /// The β of the FE damping matrix's rail term β K_r, s: [`Self::damping_beta_s`] for the
+    /// stiffness-proportional model, 0 for the constant one (whose rail loss is added where
+    /// each solve can represent it: hysteretic in the frequency domain, per mode in the
+    /// modal basis).
+    pub fn matrix_beta_s(&self) -> f64 {
+        match self.loss_model {
+            RailLossModel::StiffnessProportional => self.damping_beta_s(),
+            RailLossModel::Constant => 0.0,
+        }
     }
 }
 
@@ -315,14 +331,16 @@ pub struct TrackModel {
     pub params: TrackParams,
     /// Mass matrix, kg.
     pub mass: SymTriplets,
-    /// Viscous damping matrix (rail βK, pads, ballast; second-order Maxwell dashpots), N s/m.
+    /// Viscous damping matrix (rail βK_r for the stiffness-proportional rail loss, pads,
+    /// ballast; second-order Maxwell dashpots), N s/m.
     pub damping: SymTriplets,
     /// Stiffness matrix (rail, pads, ballast, damper beams, k_d; second-order Maxwell springs),
     /// N/m. Maxwell elements in first-order form are not in it (they carry no static force).
     pub stiffness: SymTriplets,
     /// The rail elements' own stiffness K_r (already part of `stiffness`), N/m; its viscous
-    /// damping β K_r is part of `damping`. Kept so that a frequency-domain solve can replace
-    /// β K_r by a hysteretic iη K_r ([`super::receptance::RailDamping`]).
+    /// damping β K_r is part of `damping` when the rail loss is stiffness-proportional. Kept
+    /// so that a frequency-domain solve can use a hysteretic iη K_r
+    /// ([`super::receptance::RailDamping`]) and the modal basis the per-mode form.
     pub rail_stiffness: SymTriplets,
     /// First-order Maxwell elements.
     pub branches: Vec<MaxwellBranch>,
@@ -634,14 +652,16 @@ impl TrackModel {
         let rail = params.rail.section();
         let ke = rail.stiffness(le);
         let me = rail.mass(le);
-        let beta = params.rail.damping_beta_s();
+        let beta = params.rail.matrix_beta_s();
         let mut rail_stiffness = SymTriplets::new(n);
         for e in 0..n_el {
             let dofs = [rail_w[e], rail_theta[e], rail_w[e + 1], rail_theta[e + 1]];
             stiffness.add_element(&dofs, &ke);
             rail_stiffness.add_element(&dofs, &ke);
             mass.add_element(&dofs, &me);
-            damping.add_element(&dofs, &(ke * beta));
+            if beta != 0.0 {
+                damping.add_element(&dofs, &(ke * beta));
+            }
         }
         total_mass += rail.mass_per_length_kg_m * params.rail_length_m();
 

@@ -153,16 +153,20 @@ fn decay_cases(pads_list: &[Pads], check: bool) -> Result<Vec<DecayCase>, String
         rail_damping: RailDamping::Hysteretic { loss_factor: 0.02 },
         ..DecayOptions::default()
     };
+    // The viscous series: the stiffness-proportional rail loss (η 0.02 at 1 kHz, rising).
+    let viscous = DecayOptions {
+        rail_damping: RailDamping::StiffnessProportional,
+        ..DecayOptions::default()
+    };
     map_indexed(jobs.len(), TRACK_THREADS, |i| {
         let (pads, design) = jobs[i];
         let label = format!("decay {}/{}", pads.name(), design.name());
         let track = TrackParams::canonical(pads, design);
-        let model =
-            track_decay(&track, &DecayOptions::default()).map_err(|e| format!("{label}: {e}"))?;
+        let model = track_decay(&track, &viscous).map_err(|e| format!("{label}: {e}"))?;
         let constant = track_decay(&track, &hysteretic).map_err(|e| format!("{label}: {e}"))?;
         let infinite = if check && design == DamperDesign::None {
             Some(
-                infinite_track_decay(&track, &DecayOptions::default())
+                infinite_track_decay(&track, &viscous)
                     .map_err(|e| format!("{label} (infinite track): {e}"))?,
             )
         } else {

@@ -73,7 +73,9 @@ fn decay_json_and_csv_have_the_documented_shape() {
         "two_frequency",
     ]));
     assert_eq!(v["damper"], "two_frequency");
-    assert_eq!(v["method"], "stiffness_proportional");
+    // The default rail damping of a decay rate is the constant loss factor (docs/decay.md).
+    assert_eq!(v["method"], "hysteretic");
+    assert_eq!(v["rail_loss_factor"], 0.02);
     assert_eq!(v["bays"], 100);
     assert_eq!(v["track_length_m"], 60.0);
     let centres = v["band_centre_hz"].as_array().expect("centres");

@@ -342,7 +342,10 @@ fn every_design_raises_the_mean_decay_rate_and_the_report_says_how() {
         for design in DamperDesign::ALL {
             let p = TrackParams::canonical(pads, design);
             let r = track_decay(&p, &DecayOptions::default()).expect("report");
-            assert_eq!(r.method, "stiffness_proportional");
+            assert_eq!(
+                r.method, "hysteretic",
+                "the default: a constant loss factor"
+            );
             assert_eq!(r.bays, DEFAULT_DECAY_BAYS);
             assert!((r.track_length_m - 0.6 * DEFAULT_DECAY_BAYS as f64).abs() < 1e-9);
             assert_eq!(r.band_centre_hz.len(), 18);
@@ -407,7 +410,8 @@ fn hysteretic_solve_at_the_matching_loss_factor_is_the_viscous_solve() {
         model.rail_w[model.nearest_node(15.0)].expect("free"),
         model.rail_w[model.nearest_node(17.1)].expect("free"),
     ];
-    let viscous = DirectSolver::new(&model).expect("solver");
+    let viscous = DirectSolver::with_rail_damping(&model, RailDamping::StiffnessProportional)
+        .expect("solver");
     for f in [300.0, 2000.0, 4500.0] {
         let w = 2.0 * std::f64::consts::PI * f;
         let matching = DirectSolver::with_rail_damping(

@@ -7,4 +7,5 @@ mod contact;
 mod decay;
 mod element;
 mod interaction;
+mod rail_loss;
 mod track_model;

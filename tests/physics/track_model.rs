@@ -7,6 +7,7 @@ use faer::Side;
 use faer::prelude::*;
 use railwear::physics::damper::{DamperDesign, MaxwellFormulation};
 use railwear::physics::modal::{ModalBasis, ModalParams};
+use railwear::physics::rail_loss::RailLossModel;
 use railwear::physics::receptance::{
     DirectSolver, Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid, point_receptances,
 };
@@ -95,13 +96,18 @@ fn low_frequency_receptance_is_the_static_flexibility() {
 #[test]
 fn modal_matches_direct_for_every_design_and_pad() {
     // docs/model.md §3: within 1 dB from 50 Hz to 2.5 kHz, dip included, above a sleeper and at
-    // mid-span. 1 dB is the spec's tolerance; the measured worst case is printed.
+    // mid-span. 1 dB is the spec's tolerance; the measured worst case is printed. The routes
+    // are compared with the same damping on both — the viscous (stiffness-proportional) rail;
+    // the default constant loss is exact on the direct route and per mode on the modal one,
+    // compared in tests/physics/rail_loss.rs.
     let freqs = log_frequencies(50.0, 2500.0, 300);
     let mut freqs_all = freqs.clone();
     freqs_all.extend(pinned_pinned_grid());
     for pads in Pads::ALL {
         for design in DamperDesign::ALL {
-            let model = TrackModel::new(&TrackParams::canonical(pads, design)).expect("model");
+            let mut p = TrackParams::canonical(pads, design);
+            p.rail.loss_model = RailLossModel::StiffnessProportional;
+            let model = TrackModel::new(&p).expect("model");
             let nodes = [model.nearest_node(15.0), model.nearest_node(15.3)];
             let solver = DirectSolver::new(&model).expect("solver");
             let basis = ModalBasis::new(&model, &ModalParams::default()).expect("basis");

@@ -190,7 +190,11 @@ async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, 
         }
         ChartKind::Growth => Ok(growth_figure(&state.store.spectra(id).await?)),
         ChartKind::Decay => {
-            let model = job_decay(state, &job, DecayOptions::default()).await?;
+            let viscous = DecayOptions {
+                rail_damping: RailDamping::StiffnessProportional,
+                ..DecayOptions::default()
+            };
+            let model = job_decay(state, &job, viscous).await?;
             let hysteretic = DecayOptions {
                 rail_damping: RailDamping::Hysteretic { loss_factor: 0.02 },
                 ..DecayOptions::default()

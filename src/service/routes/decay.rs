@@ -30,8 +30,8 @@ pub fn routes() -> Router<AppState> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 enum DampingName {
-    #[default]
     StiffnessProportional,
+    #[default]
     Hysteretic,
 }
 

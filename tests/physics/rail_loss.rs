@@ -1,0 +1,150 @@
+//! The rail's constant loss factor in the time domain (docs/model.md §1.4): the per-mode
+//! damping of the modal basis against η_r, measured over 100–5000 Hz as the loss factor a
+//! harmonic response sees, and against the exact hysteretic receptance; the
+//! stiffness-proportional rail (η_r f/f_ref, 5 η_r at 5 kHz) is the control of both.
+
+use faer::c64;
+use railwear::physics::damper::DamperDesign;
+use railwear::physics::modal::{ModalBasis, ModalParams};
+use railwear::physics::rail_loss::{RailLossModel, harmonic_rail_loss_factor};
+use railwear::physics::receptance::DirectSolver;
+use railwear::physics::track::{Pads, TrackModel, TrackParams};
+
+fn track(pads: Pads, damper: DamperDesign, loss: RailLossModel) -> TrackModel {
+    let mut p = TrackParams::canonical(pads, damper);
+    p.rail.loss_model = loss;
+    TrackModel::new(&p).expect("model")
+}
+
+#[test]
+fn per_mode_rail_damping_holds_a_constant_loss_factor() {
+    // η_eff(f) = ω Re(qᴴD̃_r q)/Re(qᴴK̃_r q) of the response to a unit force above a sleeper,
+    // at mid-span and over one bay (energies of the bay's nodes summed), at the one-third-
+    // octave centres 100–5000 Hz, all printed. Asserted on the bay: within ±20 % of η_r (the
+    // issue's bound) where the response is resonant — measured 0.85–1.05 — and not below the
+    // rail-on-pad resonance, where the response is quasi-static, made of modes above the
+    // forcing frequency, each damped at η_r ω/ω_n: 0.33–0.8 η_r there (docs/model.md §1.4).
+    // The stiffness-proportional rail is the control: η_r f/1000 Hz exactly.
+    let centres: Vec<f64> = (0..=17)
+        .map(|k| 100.0 * 10f64.powf(k as f64 / 10.0))
+        .collect();
+    let params = ModalParams::default();
+    for pads in [Pads::Soft, Pads::Stiff] {
+        for damper in [DamperDesign::None, DamperDesign::LumpedMass] {
+            let eta = TrackParams::default().rail.loss_factor;
+            for loss in [
+                RailLossModel::Constant,
+                RailLossModel::StiffnessProportional,
+            ] {
+                let model = track(pads, damper, loss);
+                let base = model.nearest_node(15.0);
+                let per_bay = model.params.elements_per_bay;
+                for (label, nodes) in [
+                    ("sleeper", vec![base]),
+                    ("mid-span", vec![base + per_bay / 2]),
+                    ("bay", (0..per_bay).map(|i| base + i).collect::<Vec<_>>()),
+                ] {
+                    let dofs: Vec<usize> = nodes
+                        .iter()
+                        .map(|&n| model.rail_w[n].expect("free node"))
+                        .collect();
+                    let r = harmonic_rail_loss_factor(&model, &params, &dofs, &centres)
+                        .expect("loss factor");
+                    let ratio: Vec<f64> = r.loss_factor.iter().map(|l| l / eta).collect();
+                    let (lo, hi) = ratio
+                        .iter()
+                        .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+                    println!(
+                        "{pads:?} {damper:?} {} {label}: η_eff/η_r {lo:.3}…{hi:.3}: {}",
+                        loss.name(),
+                        ratio
+                            .iter()
+                            .zip(&centres)
+                            .map(|(v, f)| format!("{f:.0}:{v:.2}"))
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    );
+                    for (v, &f) in ratio.iter().zip(&centres) {
+                        match loss {
+                            RailLossModel::Constant => {
+                                // Held where the response is resonant: the 1250–5000 Hz
+                                // bands on every track (the short-wavelength corrugation
+                                // bands of the regional and ICE trains), and from the rail-on-
+                                // pad resonance up on the bare track (module docs of
+                                // physics::rail_loss for why it is lower below).
+                                let from = match (damper, pads) {
+                                    (DamperDesign::None, Pads::Soft) => 390.0,
+                                    (DamperDesign::None, _) => 790.0,
+                                    _ => 1250.0,
+                                };
+                                if label == "bay" && f >= from {
+                                    assert!(
+                                        (0.8..=1.2).contains(v),
+                                        "{pads:?} {damper:?} {f} Hz: η_eff/η_r = {v}"
+                                    );
+                                }
+                            }
+                            RailLossModel::StiffnessProportional => {
+                                // η_r f/f_ref exactly: 0.1 to 5 over the band.
+                                assert!((v / (f / 1000.0) - 1.0).abs() < 1e-6, "{f} Hz: {v}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn modal_constant_loss_follows_the_exact_hysteretic_receptance() {
+    // Two routes for the constant-loss rail: the direct solve with the exact K_r(1 + iη_r)
+    // and the modal basis with the per-mode damping; point receptances above a sleeper and at
+    // mid-span, 100–4000 Hz in 2 % steps. The modal route has its own truncation error
+    // (5 kHz cutoff with static residual: up to 1.6 dB near the 3.1 kHz resonance, measured
+    // with the same viscous rail on both routes), so the damping approximation is judged on
+    // the ratio of the two errors: per-mode-vs-exact over viscous-modal-vs-viscous-direct,
+    // within 1.5 dB (measured worst 1.24 dB, lumped mass on stiff pads above a sleeper, at the
+    // lightly damped 3.1 kHz resonance whose height the rail's loss alone sets; 0.4–0.8 dB
+    // on the other tracks). Control: the stiffness-proportional rail differs from the exact
+    // constant loss by more than 2.5 dB on every track.
+    for pads in [Pads::Soft, Pads::Stiff] {
+        for damper in [DamperDesign::None, DamperDesign::LumpedMass] {
+            let model = track(pads, damper, RailLossModel::Constant);
+            let viscous = track(pads, damper, RailLossModel::StiffnessProportional);
+            let basis = ModalBasis::new(&model, &ModalParams::default()).expect("basis");
+            let vbasis = ModalBasis::new(&viscous, &ModalParams::default()).expect("basis");
+            let exact = DirectSolver::new(&model).expect("solver");
+            let vdirect = DirectSolver::new(&viscous).expect("solver");
+            let base = model.nearest_node(15.0);
+            for node in [base, base + model.params.elements_per_bay / 2] {
+                let dof = model.rail_w[node].expect("free");
+                let k = basis.index_of(dof).expect("kept");
+                let (mut worst, mut worst_f, mut control) = (0.0_f64, 0.0, 0.0_f64);
+                let mut f = 100.0;
+                while f <= 4000.0 {
+                    let w = 2.0 * std::f64::consts::PI * f;
+                    let db = |a: c64, b: c64| 20.0 * (a.norm() / b.norm()).log10();
+                    let he = exact.receptance_matrix(w, &[dof]).expect("direct")[(0, 0)];
+                    let hv = vdirect.receptance_matrix(w, &[dof]).expect("direct")[(0, 0)];
+                    let approximation = db(basis.receptance_at(w, k, k), he);
+                    let truncation = db(vbasis.receptance_at(w, k, k), hv);
+                    let d = approximation - truncation;
+                    if d.abs() > worst {
+                        (worst, worst_f) = (d.abs(), f);
+                    }
+                    control = control.max(db(hv, he).abs());
+                    f *= 1.02;
+                }
+                println!(
+                    "{pads:?} {damper:?} node {node}: per-mode vs exact (truncation removed) worst {worst:.3} dB at {worst_f:.0} Hz; stiffness-proportional vs exact {control:.2} dB"
+                );
+                assert!(
+                    worst <= 1.5,
+                    "{pads:?} {damper:?} node {node}: {worst} dB at {worst_f} Hz"
+                );
+                assert!(control > 2.5, "{pads:?} {damper:?}: control {control} dB");
+            }
+        }
+    }
+}
