@@ -130,7 +130,7 @@ pub struct DecayCase {
     pub tuning_hz: Vec<f64>,
     /// Nominal band centres, Hz.
     pub band_centre_hz: Vec<f64>,
-    /// Decay rate per band with the model's stiffness-proportional rail damping, dB/m.
+    /// Decay rate per band with the stiffness-proportional rail damping, dB/m.
     pub decay_rate_db_per_m: Vec<f64>,
     /// The same with a constant rail loss factor 0.02, dB/m.
     pub hysteretic_db_per_m: Vec<f64>,

@@ -12,6 +12,7 @@ use crate::engine::spec::PAPER_TRAFFIC_MIX;
 use crate::engine::stat::Stat;
 use crate::physics::damper::DamperParams;
 use crate::physics::modal::ModalParams;
+use crate::physics::rail_loss::RailLossModel;
 use crate::physics::track::{Pads, TrackParams};
 use crate::physics::vehicle::TrainKind;
 use crate::physics::wear::WearParams;
@@ -52,10 +53,16 @@ fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
         ),
         (
             "Rail damping",
-            format!(
-                "loss factor {} as stiffness-proportional damping at {} Hz (paper: none given)",
-                r.loss_factor, r.loss_reference_hz
-            ),
+            match r.loss_model {
+                RailLossModel::Constant => format!(
+                    "constant loss factor {} (hysteretic in the frequency domain, per mode in the time domain; paper: none given)",
+                    r.loss_factor
+                ),
+                RailLossModel::StiffnessProportional => format!(
+                    "loss factor {} as stiffness-proportional damping at {} Hz (paper: none given)",
+                    r.loss_factor, r.loss_reference_hz
+                ),
+            },
         ),
         (
             "Track",
@@ -568,7 +575,7 @@ fn decay_section(s: &mut String, d: &PaperData) {
     }
     let _ = writeln!(
         s,
-        "\n## Track decay rates\n\nVertical decay rate per one-third-octave band (EN 15461 summation, mid-span excitation, 60 m decay track with 16 elements per bay; `docs/decay.md`), Fig. 18. Mean over the 500–2000 Hz bands, dB/m, with the model's stiffness-proportional rail damping (loss factor 0.02·f/1 kHz) and with a constant rail loss factor 0.02 (what measurements assume; the two part above ≈ 2 kHz).\n"
+        "\n## Track decay rates\n\nVertical decay rate per one-third-octave band (EN 15461 summation, mid-span excitation, 60 m decay track with 16 elements per bay; `docs/decay.md`), Fig. 18. Mean over the 500–2000 Hz bands, dB/m, with the stiffness-proportional rail damping (loss factor 0.02·f/1 kHz) and with the default constant rail loss factor 0.02 (what measurements assume; the two part above ≈ 2 kHz).\n"
     );
     let _ = writeln!(
         s,
