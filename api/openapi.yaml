@@ -4272,6 +4272,7 @@ components:
         - 'track.ballast.damping_n_s_per_m'
         - 'track.ballast.stiffness_n_per_m'
         - 'track.bays'
+        - 'track.clip_length_m'
         - 'track.continuous_beam'
         - 'track.continuous_beam.bending_stiffness_n_m2'
         - 'track.continuous_beam.mass_per_length_kg_m'
@@ -4366,6 +4367,7 @@ components:
         - 'track.ballast.damping_n_s_per_m'
         - 'track.ballast.stiffness_n_per_m'
         - 'track.bays'
+        - 'track.clip_length_m'
         - 'track.continuous_beam.bending_stiffness_n_m2'
         - 'track.continuous_beam.mass_per_length_kg_m'
         - 'track.continuous_beam.radius_of_gyration_m'
@@ -4439,6 +4441,7 @@ components:
         - 'step_m'
         - 'track.ballast.damping_n_s_per_m'
         - 'track.ballast.stiffness_n_per_m'
+        - 'track.clip_length_m'
         - 'track.continuous_beam.bending_stiffness_n_m2'
         - 'track.continuous_beam.mass_per_length_kg_m'
         - 'track.continuous_beam.radius_of_gyration_m'
@@ -4539,7 +4542,7 @@ components:
                   min: { minimum: 0 }
                   max: { minimum: 0 }
               - properties:
-                  path: { enum: ['track.ballast.stiffness_n_per_m', 'track.continuous_beam.bending_stiffness_n_m2', 'track.continuous_beam.mass_per_length_kg_m', 'track.continuous_beam.shear_stiffness_n', 'track.discrete_beam.bending_stiffness_n_m2', 'track.discrete_beam.mass_per_length_kg_m', 'track.discrete_beam.shear_stiffness_n', 'track.elastomer.maxwell[0].damping_n_s_per_m', 'track.elastomer.maxwell[0].stiffness_n_per_m', 'track.elastomer.maxwell[1].damping_n_s_per_m', 'track.elastomer.maxwell[1].stiffness_n_per_m', 'track.elastomer.static_stiffness_n_per_m', 'track.lumped_mass_kg', 'track.rail.area_m2', 'track.rail.density_kg_m3', 'track.rail.loss_reference_hz', 'track.rail.second_moment_m4', 'track.rail.shear_coefficient', 'track.rail.youngs_modulus_pa', 'track.sleeper_mass_kg', 'wear.rail_density_kg_m3', 'wear.youngs_modulus_pa'] }
+                  path: { enum: ['track.ballast.stiffness_n_per_m', 'track.clip_length_m', 'track.continuous_beam.bending_stiffness_n_m2', 'track.continuous_beam.mass_per_length_kg_m', 'track.continuous_beam.shear_stiffness_n', 'track.discrete_beam.bending_stiffness_n_m2', 'track.discrete_beam.mass_per_length_kg_m', 'track.discrete_beam.shear_stiffness_n', 'track.elastomer.maxwell[0].damping_n_s_per_m', 'track.elastomer.maxwell[0].stiffness_n_per_m', 'track.elastomer.maxwell[1].damping_n_s_per_m', 'track.elastomer.maxwell[1].stiffness_n_per_m', 'track.elastomer.static_stiffness_n_per_m', 'track.lumped_mass_kg', 'track.rail.area_m2', 'track.rail.density_kg_m3', 'track.rail.loss_reference_hz', 'track.rail.second_moment_m4', 'track.rail.shear_coefficient', 'track.rail.youngs_modulus_pa', 'track.sleeper_mass_kg', 'wear.rail_density_kg_m3', 'wear.youngs_modulus_pa'] }
                   min: { exclusiveMinimum: 0 }
                   max: { exclusiveMinimum: 0 }
               - properties:
@@ -5047,6 +5050,7 @@ components:
         bays: { type: integer, minimum: 20, maximum: 400 }
         elements_per_bay: { type: integer, minimum: 2, maximum: 16, multipleOf: 2 }
         sleeper_mass_kg: { type: number, exclusiveMinimum: 0 }
+        clip_length_m: { type: number, minimum: 0, maximum: 2, description: 'Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the sleeper spacing and inside the bay; 0 = on one rail node); its mass and elastomer are shared by the rail nodes it covers (docs/model.md §2.2).' }
         ballast: { $ref: '#/components/schemas/SpringDamper' }
         elastomer:
           type: object

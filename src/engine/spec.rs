@@ -12,7 +12,8 @@ use serde::{Deserialize, Serialize};
 use crate::physics::bands::{BAND_COUNT, default_initial_spectrum_db};
 use crate::physics::contact::{ContactKind, PAPER_CONTACT_STIFFNESS_N_PER_M};
 use crate::physics::damper::{
-    DamperBeam, DamperDesign, DamperParams, Elastomer, MaxwellFormulation, TwoFrequencyParams,
+    DamperBeam, DamperDesign, DamperParams, Elastomer, LayoutError, MaxwellFormulation,
+    TwoFrequencyParams,
 };
 use crate::physics::interaction::InteractionParams;
 use crate::physics::modal::ModalParams;
@@ -77,6 +78,10 @@ pub struct TrackSpec {
     pub two_frequency: TwoFrequencyParams,
     /// Maxwell formulation (first order by default).
     pub maxwell_formulation: MaxwellFormulation,
+    /// Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the sleeper
+    /// spacing and inside the bay; 0 = on one rail node): its mass and elastomer shared by the
+    /// rail nodes it covers ([`DamperParams::clip_length_m`]).
+    pub clip_length_m: f64,
 }
 
 impl Default for TrackSpec {
@@ -100,6 +105,7 @@ impl Default for TrackSpec {
             continuous_beam: d.continuous_beam,
             two_frequency: d.two_frequency,
             maxwell_formulation: d.formulation,
+            clip_length_m: d.clip_length_m,
         }
     }
 }
@@ -124,6 +130,7 @@ impl TrackSpec {
                 continuous_beam: self.continuous_beam,
                 two_frequency: self.two_frequency,
                 formulation: self.maxwell_formulation,
+                clip_length_m: self.clip_length_m,
                 ..DamperParams::default()
             },
             clamped_ends: true,
@@ -688,6 +695,9 @@ fn track_error(e: TrackError) -> SpecError {
             Some(f) => err(f, format!("must be {allowed} (got {value})")),
             None => err("track", e.to_string()),
         },
+        TrackError::Layout(LayoutError::ClipOutsideBay { .. }) => {
+            err("track.clip_length_m", e.to_string())
+        }
         TrackError::Layout(_) => err("track", e.to_string()),
     }
 }
@@ -1242,6 +1252,17 @@ mod tests {
         assert_eq!(
             field_of(r#"{"wear": {"reference_length_m": 0.001}}"#),
             "wear.reference_length_m"
+        );
+        // A clip longer than the bay, and one that leaves it around its position.
+        assert_eq!(
+            field_of(r#"{"track": {"damper": "lumped_mass", "clip_length_m": 0.7}}"#),
+            "track.clip_length_m"
+        );
+        assert_eq!(
+            field_of(
+                r#"{"track": {"damper": "two_frequency", "clip_length_m": 0.6, "two_frequency": {"position_m": 0.15}}}"#
+            ),
+            "track.clip_length_m"
         );
         assert_eq!(
             field_of(r#"{"wear": {"tangential": "transient"}}"#),

@@ -275,6 +275,14 @@ pub struct DamperParams {
     pub two_frequency: TwoFrequencyParams,
     /// Maxwell formulation.
     pub formulation: MaxwellFormulation,
+    /// Length of rail a lumped or two-frequency absorber is clipped over, m, centred on its
+    /// position: its mass and elastomer are shared among the rail nodes the clip covers, each
+    /// node's share its tributary length inside the clip over the clip length, every share
+    /// tuned alike (the same mass-to-stiffness ratio, so the rigid-rail tuning is unchanged).
+    /// 0 puts the absorber on one rail node. The shares move independently: the clip's pitch
+    /// (a rigid block rocking on its elastomer) is not modelled. From 0 to the sleeper
+    /// spacing, inside the bay (docs/model.md §2.2).
+    pub clip_length_m: f64,
 }
 
 impl Default for DamperParams {
@@ -301,9 +309,13 @@ impl Default for DamperParams {
             },
             two_frequency: TwoFrequencyParams::default(),
             formulation: MaxwellFormulation::FirstOrder,
+            clip_length_m: DEFAULT_CLIP_LENGTH_M,
         }
     }
 }
+
+/// Default [`DamperParams::clip_length_m`], m.
+pub const DEFAULT_CLIP_LENGTH_M: f64 = 0.0;
 
 /// The tuning the canonical elastomer was fitted for, Hz (the fit's aim; 18 kg on the
 /// fitted constants actually resonates at 1027 Hz, [`DamperParams::natural_frequency_hz`]).
@@ -448,6 +460,56 @@ pub enum LayoutError {
         /// Element length, m.
         element_m: f64,
     },
+    /// A clip reaches outside its bay.
+    #[error(
+        "{what}: a clip of {clip_m} m centred {position_m} m from the sleeper leaves the bay of {bay_m} m"
+    )]
+    ClipOutsideBay {
+        /// Which absorber.
+        what: &'static str,
+        /// The absorber's position, m from the bay's first sleeper.
+        position_m: f64,
+        /// Clip length, m.
+        clip_m: f64,
+        /// Bay length, m.
+        bay_m: f64,
+    },
+}
+
+/// The rail nodes (offsets within a bay, 0 … elements_per_bay) a clip of `clip_m` centred at
+/// `position_m` covers, with each node's share: its tributary length (±½ element around the
+/// node) inside the clip over the clip length; the shares sum to 1. A zero clip is the node
+/// at the position, share 1.
+fn clip_shares(
+    what: &'static str,
+    position_m: f64,
+    clip_m: f64,
+    element_m: f64,
+    elements_per_bay: usize,
+) -> Result<Vec<(usize, f64)>, LayoutError> {
+    if clip_m <= 0.0 {
+        return Ok(vec![(
+            node_offset(what, position_m, element_m, elements_per_bay)?,
+            1.0,
+        )]);
+    }
+    let bay_m = element_m * elements_per_bay as f64;
+    let (a, b) = (position_m - 0.5 * clip_m, position_m + 0.5 * clip_m);
+    if a < -1e-9 || b > bay_m + 1e-9 {
+        return Err(LayoutError::ClipOutsideBay {
+            what,
+            position_m,
+            clip_m,
+            bay_m,
+        });
+    }
+    Ok((0..=elements_per_bay)
+        .filter_map(|k| {
+            let x = k as f64 * element_m;
+            let overlap = (x + 0.5 * element_m).min(b) - (x - 0.5 * element_m).max(a);
+            (overlap > 1e-12 * clip_m).then_some((k, overlap / clip_m))
+        })
+        .collect())
 }
 
 fn node_offset(
@@ -480,24 +542,27 @@ impl DamperParams {
         match self.design {
             DamperDesign::None => {}
             DamperDesign::LumpedMass => {
-                let off = node_offset(
+                let shares = clip_shares(
                     "lumped mass",
                     self.lumped_position_m,
+                    self.clip_length_m,
                     element_m,
                     elements_per_bay,
                 )?;
                 for bay in 0..bays {
-                    let node = bay * elements_per_bay + off;
-                    layout.bodies.push(DamperBody::Mass {
-                        node,
-                        mass_kg: self.lumped_mass_kg,
-                    });
-                    layout.attachments.push(Attachment {
-                        rail_node: node,
-                        body: bay,
-                        body_node: node,
-                        fraction: 1.0,
-                    });
+                    for &(off, share) in &shares {
+                        let node = bay * elements_per_bay + off;
+                        layout.attachments.push(Attachment {
+                            rail_node: node,
+                            body: layout.bodies.len(),
+                            body_node: node,
+                            fraction: share,
+                        });
+                        layout.bodies.push(DamperBody::Mass {
+                            node,
+                            mass_kg: self.lumped_mass_kg * share,
+                        });
+                    }
                 }
             }
             DamperDesign::DiscreteBeam => {
@@ -534,23 +599,29 @@ impl DamperParams {
             }
             DamperDesign::TwoFrequency => {
                 let tf = &self.two_frequency;
-                let off = node_offset(
+                let shares = clip_shares(
                     "two-frequency masses",
                     tf.position_m,
+                    self.clip_length_m,
                     element_m,
                     elements_per_bay,
                 )?;
                 let scales = tf.elastomer_scales(&self.elastomer);
                 for bay in 0..bays {
-                    let node = bay * elements_per_bay + off;
-                    for (i, (&mass_kg, &fraction)) in tf.masses_kg.iter().zip(&scales).enumerate() {
-                        layout.bodies.push(DamperBody::Mass { node, mass_kg });
-                        layout.attachments.push(Attachment {
-                            rail_node: node,
-                            body: 2 * bay + i,
-                            body_node: node,
-                            fraction,
-                        });
+                    for &(off, share) in &shares {
+                        let node = bay * elements_per_bay + off;
+                        for (&mass_kg, &fraction) in tf.masses_kg.iter().zip(&scales) {
+                            layout.attachments.push(Attachment {
+                                rail_node: node,
+                                body: layout.bodies.len(),
+                                body_node: node,
+                                fraction: fraction * share,
+                            });
+                            layout.bodies.push(DamperBody::Mass {
+                                node,
+                                mass_kg: mass_kg * share,
+                            });
+                        }
                     }
                 }
             }

@@ -1,7 +1,8 @@
 //! Pure numerics of the model: no I/O, no async, no parsing of user input.
 //!
 //! One file per concept, in pipeline order: the beam [`element`], the [`track`] assembly and its
-//! [`damper`]s, the first-order [`modal`] basis and the rail's own loss in it ([`rail_loss`]), the [`receptance`] and the track [`decay`]
+//! [`damper`]s, the first-order [`modal`] basis, the rail's own loss in it ([`rail_loss`]) and the loss
+//! factor a harmonic response shows ([`loss_factor`]), the [`receptance`] and the track [`decay`]
 //! rate; the independent [`analytic`] receptance used to check them; one-third-octave
 //! [`bands`] (with the corrugation range), the rail [`profile`], rail [`roughness`] synthesis
 //! and the band [`spectrum`] estimator; the EN 15610 processing of a [`measured`] record; the
@@ -19,6 +20,7 @@ pub mod decay;
 pub mod element;
 pub mod interaction;
 pub mod interrupt;
+pub mod loss_factor;
 pub mod measured;
 pub mod modal;
 pub mod passage;

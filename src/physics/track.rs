@@ -485,6 +485,32 @@ impl TrackParams {
         check_non_negative("damper.two_frequency.position_m", tf.position_m)?;
         check_positive("damper.lumped_mass_kg", d.lumped_mass_kg)?;
         check_non_negative("damper.lumped_position_m", d.lumped_position_m)?;
+        if !(d.clip_length_m.is_finite()
+            && d.clip_length_m >= 0.0
+            && d.clip_length_m <= self.sleeper_spacing_m)
+        {
+            return Err(TrackError::OutOfRange {
+                field: "damper.clip_length_m",
+                value: d.clip_length_m,
+                allowed: "0 to the sleeper spacing, m",
+            });
+        }
+        // The clip of a clipped design stays inside its bay around the absorber's position.
+        let clipped_at = match d.design {
+            DamperDesign::LumpedMass => Some(d.lumped_position_m),
+            DamperDesign::TwoFrequency => Some(d.two_frequency.position_m),
+            _ => None,
+        };
+        if let Some(x) = clipped_at
+            && (x - 0.5 * d.clip_length_m < -1e-9
+                || x + 0.5 * d.clip_length_m > self.sleeper_spacing_m + 1e-9)
+        {
+            return Err(TrackError::OutOfRange {
+                field: "damper.clip_length_m",
+                value: d.clip_length_m,
+                allowed: "a clip inside the bay around the absorber (at most twice its distance to the nearer sleeper), m",
+            });
+        }
         check_positive("damper.discrete_beam_length_m", d.discrete_beam_length_m)?;
         check_non_negative("damper.discrete_beam_start_m", d.discrete_beam_start_m)?;
         for (b, [mass, bending, shear, gyration]) in [

@@ -3,6 +3,7 @@
 //! per layer (they link and start once); run in release mode (`cargo test --release --test
 //! physics`).
 
+mod clip;
 mod contact;
 mod decay;
 mod element;

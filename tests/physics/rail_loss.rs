@@ -5,8 +5,9 @@
 
 use faer::c64;
 use railwear::physics::damper::DamperDesign;
+use railwear::physics::loss_factor::harmonic_rail_loss_factor;
 use railwear::physics::modal::{ModalBasis, ModalParams};
-use railwear::physics::rail_loss::{RailLossModel, harmonic_rail_loss_factor};
+use railwear::physics::rail_loss::RailLossModel;
 use railwear::physics::receptance::DirectSolver;
 use railwear::physics::track::{Pads, TrackModel, TrackParams};
 
