@@ -134,6 +134,13 @@ cat >"$work/schemathesis.toml" <<TOML
 [cache]
 enabled = false
 
+# The stateful phase follows the document's own links only. Inferred links (from Location
+# headers and from dependency analysis) led it from a generated job to that job's event
+# stream, which lasts until the job ends: one fresh-clone run spent 92 s there (8 s on the
+# next), a time set by what the generator drew, not by the service.
+[phases.stateful.inference]
+algorithms = []
+
 [dictionaries.jobs]
 values = ["$job"]
 [dictionaries.records]

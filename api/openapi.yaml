@@ -873,6 +873,7 @@ paths:
           schema: { type: string, enum: [stiffness_proportional, hysteretic], default: hysteretic }
         - name: loss_factor
           in: query
+          description: The constant rail loss factor of `rail_damping=hysteretic` (0 to 1; default the job's own `track.rail.loss_factor`).
           schema: { type: number, minimum: 0, maximum: 1 }
         - name: positions
           in: query

@@ -552,6 +552,18 @@ async fn responses_match_the_documented_schemas() {
         let (code, ct, body) = app.get(&path).await;
         check(&doc, "get", template, code, &ct, &body);
     }
+    // A job's decay rate takes the job's own rail loss factor unless the query gives one.
+    let mut lossy = small_job(1);
+    lossy["track"] = serde_json::json!({"rail": {"loss_factor": 0.03}});
+    let lossy_id = app.submit_ok(&lossy).await;
+    let (code, _, d) = app.get(&format!("/v1/jobs/{lossy_id}/decay")).await;
+    assert_eq!(code, 200, "{d}");
+    assert_eq!(d["method"], "hysteretic");
+    assert_eq!(d["rail_loss_factor"], 0.03);
+    let (_, _, d) = app
+        .get(&format!("/v1/jobs/{lossy_id}/decay?loss_factor=0.02"))
+        .await;
+    assert_eq!(d["rail_loss_factor"], 0.02);
     // A cached receptance answers the same JSON.
     let (_, _, a) = app.get("/v1/receptance?points=50").await;
     let (_, _, b) = app.get("/v1/receptance?points=50").await;

@@ -13,10 +13,10 @@ use crate::engine::decay::{DecayOptions, DecayRequest};
 use crate::physics::damper::DamperDesign;
 use crate::physics::decay::Positions;
 use crate::physics::receptance::RailDamping;
-use crate::physics::track::Pads;
+use crate::physics::track::{Pads, RailParams};
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
-use crate::service::reports::{canonical_decay, job_decay};
+use crate::service::reports::{canonical_decay, job_decay, stored_scenario};
 use crate::service::state::AppState;
 
 /// Routes of this resource.
@@ -35,11 +35,13 @@ enum DampingName {
     Hysteretic,
 }
 
-/// The options of a query: the rail damping (a hysteretic loss factor, default 0.02).
+/// The options of a query: the rail damping (a hysteretic loss factor, default
+/// `default_loss_factor`: the canonical 0.02, or a job's own `track.rail.loss_factor`).
 fn options(
     damping: Option<DampingName>,
     loss_factor: Option<f64>,
     positions: Option<Positions>,
+    default_loss_factor: f64,
 ) -> Result<DecayOptions, ApiError> {
     let rail_damping = match (damping.unwrap_or_default(), loss_factor) {
         (DampingName::StiffnessProportional, None) => RailDamping::StiffnessProportional,
@@ -50,7 +52,7 @@ fn options(
             });
         }
         (DampingName::Hysteretic, eta) => {
-            let eta = eta.unwrap_or(0.02);
+            let eta = eta.unwrap_or(default_loss_factor);
             if !(eta.is_finite() && (0.0..=1.0).contains(&eta)) {
                 return Err(ApiError::Validation {
                     field: "loss_factor".into(),
@@ -90,7 +92,12 @@ async fn decay(
         damper: q.damper.unwrap_or(d.damper),
         tuning_hz: q.tuning_hz,
         tunings_hz: None,
-        options: options(q.rail_damping, q.loss_factor, q.positions)?,
+        options: options(
+            q.rail_damping,
+            q.loss_factor,
+            q.positions,
+            RailParams::default().loss_factor,
+        )?,
     };
     let report = canonical_decay(&state, req).await?;
     Ok(axum::Json(&*report).into_response())
@@ -111,10 +118,11 @@ async fn job_track_decay(
     ApiQuery(q): ApiQuery<JobDecayQuery>,
 ) -> Result<Response, ApiError> {
     let job = state.store.job(&id).await?;
+    let own_loss_factor = stored_scenario(&job)?.track.rail.loss_factor;
     let report = job_decay(
         &state,
         &job,
-        options(q.rail_damping, q.loss_factor, q.positions)?,
+        options(q.rail_damping, q.loss_factor, q.positions, own_loss_factor)?,
     )
     .await?;
     Ok(axum::Json(&*report).into_response())
