@@ -122,14 +122,12 @@ doomed_optimisation=$(fixture POST /v1/optimisations "$optimisation_body" applic
 quoted() { printf '"%s", ' "$@" | sed 's/, $//'; }
 
 # No crash cache and no example database: every run starts from the seed alone, and nothing
-# is written into the repository. Warnings are shown, not failed on. Two are expected: the
-# generated uploads of `submitRoughness` (see the fixtures above) are negative data whatever
-# the body's schema can say; and a study is valid only when its base spec, every axis value,
-# its seeds and its baseline all are, while which values an axis may take depends on the
-# field its path names (a tuning in Hz, a step in m, a train by name). The schema types the
-# paths (every field, and the numeric ones a range may span), not each path's values, so
-# generated studies are mostly 422s naming the value; the study fixture above is what the
-# study operations work on.
+# is written into the repository. Warnings are shown, not failed on; none is expected (none
+# in the runs since 2026-12-18: the request schemas are as tight as the validation, the id
+# operations draw real ids from the fixtures above, and the document's links carry created
+# ids into the stateful phase). A generated roughness upload is negative data whatever its
+# schema says (a record needs a constant step), and a study's axis values depend on the field
+# its path names: those operations' fixtures are what the id operations work on.
 cat >"$work/schemathesis.toml" <<TOML
 [cache]
 enabled = false
