@@ -18,6 +18,9 @@
 //! v'  = −Ω η̃ + Σ_b √k_b Φᵀ B_b ỹ_b − ΦᵀCΦ v + Φᵀ F
 //! ```
 //!
+//! (ΦᵀCΦ: every viscous damping of the model; with the constant rail loss the rail's part is
+//! the per-mode D̃_r of [`super::rail_loss`], [`RealModes::damping`].)
+//!
 //! (B_b = e_damper − e_rail of branch b.) The eigenvectors X of this matrix and the rows of X⁻¹
 //! give, for each retained root, an output shape φ_j = Φ Ω⁻¹ X_η̃j and an input shape
 //! ψ_j = Φ (X⁻¹)_{j,v}ᵀ, so that
