@@ -122,12 +122,15 @@ doomed_optimisation=$(fixture POST /v1/optimisations "$optimisation_body" applic
 quoted() { printf '"%s", ' "$@" | sed 's/, $//'; }
 
 # No crash cache and no example database: every run starts from the seed alone, and nothing
-# is written into the repository. Warnings are shown, not failed on; none is expected (none
-# in the runs since 2026-12-18: the request schemas are as tight as the validation, the id
-# operations draw real ids from the fixtures above, and the document's links carry created
-# ids into the stateful phase). A generated roughness upload is negative data whatever its
-# schema says (a record needs a constant step), and a study's axis values depend on the field
-# its path names: those operations' fixtures are what the id operations work on.
+# is written into the repository. Warnings are shown, not failed on. Most runs show none (the
+# request schemas are as tight as the validation, the id operations draw real ids from the
+# fixtures above, the document's links carry created ids into the stateful phase); one of the
+# three fresh runs of 2026-12-18 warned that POST /v1/studies "mostly rejected generated
+# data": a study's axis values depend on the field its path names (a tuning in Hz, a step in
+# m, a train by name), which a schema over all paths cannot say, so generated studies are
+# mostly 422s naming the value. A generated roughness upload is negative data whatever its
+# schema says (a record needs a constant step). Those operations' fixtures are what the id
+# operations work on.
 cat >"$work/schemathesis.toml" <<TOML
 [cache]
 enabled = false
