@@ -151,7 +151,17 @@ fn support_of(pads: Pads) -> Support {
 }
 
 #[test]
-fn undamped_fe_matches_the_infinite_track() {
+fn undamped_fe_matches_the_infinite_track_soft() {
+    undamped_fe_matches_the_infinite_track(Pads::Soft);
+}
+
+#[test]
+fn undamped_fe_matches_the_infinite_track_stiff() {
+    undamped_fe_matches_the_infinite_track(Pads::Stiff);
+}
+
+/// One pad stiffness of the check (two tests, so that the two halves run side by side).
+fn undamped_fe_matches_the_infinite_track(pads: Pads) {
     // The FE decay track (100 bays, 16 elements per bay, clamped ends) against the infinite
     // Timoshenko beam on the same discrete supports, continued 30 m beyond the summed range
     // (so that no end reflection reaches it). What differs between the routes: (a) the clamped
@@ -160,7 +170,7 @@ fn undamped_fe_matches_the_infinite_track() {
     // low at 3.15–5 kHz: refining 16 → 32 elements per bay still raises them by ≈ 2 %
     // (hysteretic, soft: 1.09 → 1.11, 1.28 → 1.30, 1.54 → 1.57 dB/m). Tolerance: 5 % in every
     // band (with 4 elements per bay, the time-domain mesh, the 5 kHz band is 21 % low).
-    for pads in Pads::ALL {
+    {
         for rail in [STIFFNESS_PROPORTIONAL, HYSTERETIC] {
             let p = params(pads, DamperDesign::None, DEFAULT_DECAY_BAYS);
             let fe = dr_of(&p, rail, 9);

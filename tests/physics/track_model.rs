@@ -94,7 +94,17 @@ fn low_frequency_receptance_is_the_static_flexibility() {
 }
 
 #[test]
-fn modal_matches_direct_for_every_design_and_pad() {
+fn modal_matches_direct_for_every_design_on_soft_pads() {
+    modal_matches_direct_for_every_design(Pads::Soft);
+}
+
+#[test]
+fn modal_matches_direct_for_every_design_on_stiff_pads() {
+    modal_matches_direct_for_every_design(Pads::Stiff);
+}
+
+/// One pad stiffness of the check (two tests, so that the two halves run side by side).
+fn modal_matches_direct_for_every_design(pads: Pads) {
     // docs/model.md §3: within 1 dB from 50 Hz to 2.5 kHz, dip included, above a sleeper and at
     // mid-span. 1 dB is the spec's tolerance; the measured worst case is printed. The routes
     // are compared with the same damping on both — the viscous (stiffness-proportional) rail;
@@ -103,7 +113,7 @@ fn modal_matches_direct_for_every_design_and_pad() {
     let freqs = log_frequencies(50.0, 2500.0, 300);
     let mut freqs_all = freqs.clone();
     freqs_all.extend(pinned_pinned_grid());
-    for pads in Pads::ALL {
+    {
         for design in DamperDesign::ALL {
             let mut p = TrackParams::canonical(pads, design);
             p.rail.loss_model = RailLossModel::StiffnessProportional;
