@@ -102,6 +102,8 @@ for attempt in range(5):
 # job (schemathesis reuses the ids its generated jobs got) lasts until that job ends — with
 # generated jobs of hundreds of iterations that was most of this script's time.
 job=$(fixture POST /v1/jobs '{"name": "schemathesis fixture", "iterations": 1, "passes_per_iteration": 1000}' application/json)
+# Short jobs for DELETE /v1/jobs/{id} to remove (finished by the time it runs).
+doomed_jobs=$(for _ in 1 2 3; do fixture POST /v1/jobs '{"name": "schemathesis fixture (to delete)", "iterations": 1, "passes_per_iteration": 1000}' application/json; done)
 before=$(fixture POST /v1/roughness examples/roughness/synthetic-site.csv text/csv)
 after=$(fixture POST /v1/roughness examples/roughness/synthetic-site-after.csv text/csv)
 doomed_records=$(for _ in 1 2 3; do fixture POST /v1/roughness examples/roughness/synthetic-site.csv text/csv; done)
@@ -124,9 +126,10 @@ quoted() { printf '"%s", ' "$@" | sed 's/, $//'; }
 # No crash cache and no example database: every run starts from the seed alone, and nothing
 # is written into the repository. Warnings are shown, not failed on. Most runs show none (the
 # request schemas are as tight as the validation, the id operations draw real ids from the
-# fixtures above, the document's links carry created ids into the stateful phase); one of the
-# three fresh runs of 2026-12-18 warned that POST /v1/studies "mostly rejected generated
-# data": a study's axis values depend on the field its path names (a tuning in Hz, a step in
+# fixtures above, the document's links carry created ids into the stateful phase); two of
+# the five runs of 2026-12-18 warned that POST /v1/studies "mostly rejected generated
+# data" (and one, before the doomed-job fixtures, that DELETE /v1/jobs/{id} returned 404s):
+# a study's axis values depend on the field its path names (a tuning in Hz, a step in
 # m, a train by name), which a schema over all paths cannot say, so generated studies are
 # mostly 422s naming the value. A generated roughness upload is negative data whatever its
 # schema says (a record needs a constant step). Those operations' fixtures are what the id
@@ -144,6 +147,8 @@ algorithms = []
 
 [dictionaries.jobs]
 values = ["$job"]
+[dictionaries.doomed_jobs]
+values = [$(quoted $doomed_jobs)]
 [dictionaries.records]
 values = [$(quoted "$before" "$after")]
 [dictionaries.before]
@@ -168,6 +173,10 @@ values = ["$doomed_calibration"]
 [[operations]]
 include-operation-id = "jobEvents"
 parameters = { "path.id" = { dictionary = "jobs", probability = 0.95 } }
+
+[[operations]]
+include-operation-id = "deleteJob"
+parameters = { "path.id" = { dictionary = "doomed_jobs", probability = 0.9 } }
 
 [[operations]]
 include-operation-id = ["getRoughness", "getRoughnessChart"]
