@@ -26,6 +26,7 @@ use crate::physics::passage::wheel_wear;
 use crate::physics::profile::Profile;
 use crate::physics::roughness::synthesize;
 use crate::physics::spectrum::{ROUGHNESS_REFERENCE_M, band_rms, rms_to_db};
+use crate::physics::wear::{RailSamples, WheelPassage};
 
 /// What is needed to continue a job after `iteration` iterations.
 #[derive(Clone, Debug, PartialEq)]
@@ -459,14 +460,18 @@ impl Engine {
         for w in 0..wheels {
             let d = wheel_wear(
                 wear,
-                &r.force_n[w],
-                r.start_m + r.offsets_m[w],
-                r.step_m,
-                st.train.speed_m_s,
-                st.train.wheel_radius_m,
-                x0,
-                PROFILE_DX_M,
-                w1 - w0,
+                &WheelPassage {
+                    force_n: &r.force_n[w],
+                    start_m: r.start_m + r.offsets_m[w],
+                    step_m: r.step_m,
+                    speed_m_s: st.train.speed_m_s,
+                    radius_m: st.train.wheel_radius_m,
+                },
+                RailSamples {
+                    x0_m: x0,
+                    dx_m: PROFILE_DX_M,
+                    count: w1 - w0,
+                },
             );
             for (a, b) in dz.iter_mut().zip(d) {
                 *a += b / wheels as f64;

@@ -46,7 +46,7 @@ use std::f64::consts::{E, PI};
 use nalgebra::{DMatrix, DVector};
 
 use super::contact::hertz_line_contact_semi_length_m;
-use super::wear::WearParams;
+use super::wear::{RailSamples, WearParams, WheelPassage};
 
 /// The reference lengths the model is used with, m: below about a quarter of the contact
 /// length the discrete kernel is no longer positive definite (5 mm keeps it so up to
@@ -484,19 +484,20 @@ impl NonSteadyContact {
 /// contact has rolled over its own length: the tests check Carter's solution from then on) and
 /// runs until the last sample has left it. Forces beyond the ends of `force_n` are held at the
 /// end values. A sample's wear is (K/ρ)·Σ |q S| over the steps it spends in the contact.
-#[allow(clippy::too_many_arguments)]
 pub fn non_steady_wheel_wear(
     wear: &WearParams,
-    force_n: &[f64],
-    start_m: f64,
-    step_m: f64,
-    speed_m_s: f64,
-    radius_m: f64,
-    x0_m: f64,
-    dx_m: f64,
-    count: usize,
+    passage: &WheelPassage<'_>,
+    samples: RailSamples,
 ) -> Vec<f64> {
-    let _ = speed_m_s; // the slip distances per step do not depend on V (Δt = h/V)
+    // The slip distances per step do not depend on the speed V (Δt = h/V).
+    let WheelPassage {
+        force_n,
+        start_m,
+        step_m,
+        radius_m,
+        ..
+    } = *passage;
+    let RailSamples { x0_m, dx_m, count } = samples;
     let mut dz = vec![0.0; count];
     let positive = |v: f64| v.is_finite() && v > 0.0;
     if force_n.is_empty() || count == 0 || !positive(dx_m) || !positive(step_m) {

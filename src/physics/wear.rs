@@ -214,6 +214,34 @@ impl WearParams {
     }
 }
 
+/// One wheel's passage as the wear routes take it: the contact force `force_n[n]`, N, at
+/// start_m + n·step_m (m; linear in between), the wheel at `speed_m_s` (m/s) with radius
+/// `radius_m` (m).
+#[derive(Clone, Copy, Debug)]
+pub struct WheelPassage<'a> {
+    /// Contact force per step, N.
+    pub force_n: &'a [f64],
+    /// Position of the first force, m.
+    pub start_m: f64,
+    /// Distance between forces, m.
+    pub step_m: f64,
+    /// Train speed, m/s.
+    pub speed_m_s: f64,
+    /// Wheel radius, m.
+    pub radius_m: f64,
+}
+
+/// The rail samples a wear route returns its depth at: x = x0_m + i·dx_m, i < count.
+#[derive(Clone, Copy, Debug)]
+pub struct RailSamples {
+    /// First sample, m.
+    pub x0_m: f64,
+    /// Sample spacing, m.
+    pub dx_m: f64,
+    /// Number of samples.
+    pub count: usize,
+}
+
 /// Wear depth Δz (m, positive = material removed) on rail samples x = x0 + i·dx, i < count,
 /// caused by one wheel moving from `start_m` with the contact force `force_n[n]` at
 /// start_m + n·step_m (linear in between), at `speed_m_s`, with Carter's quasi-steady solution
@@ -225,18 +253,19 @@ impl WearParams {
 /// range is integrated exactly with [`SlipZone::cumulative`]. (Point evaluation of the
 /// integrand, with its √ edges at both ends of the slip zone, left quadrature noise of several
 /// dB in the short-wavelength bands of Δz even at 8 µm sub-steps.)
-#[allow(clippy::too_many_arguments)]
 pub fn quasi_steady_wheel_wear(
     params: &WearParams,
-    force_n: &[f64],
-    start_m: f64,
-    step_m: f64,
-    speed_m_s: f64,
-    radius_m: f64,
-    x0_m: f64,
-    dx_m: f64,
-    count: usize,
+    passage: &WheelPassage<'_>,
+    samples: RailSamples,
 ) -> Vec<f64> {
+    let WheelPassage {
+        force_n,
+        start_m,
+        step_m,
+        speed_m_s,
+        radius_m,
+    } = *passage;
+    let RailSamples { x0_m, dx_m, count } = samples;
     let mut dz = vec![0.0; count];
     if force_n.len() < 2 || count == 0 {
         return dz;
@@ -279,6 +308,22 @@ pub fn quasi_steady_wheel_wear(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn passage(
+        force_n: &[f64],
+        start_m: f64,
+        step_m: f64,
+        speed_m_s: f64,
+        radius_m: f64,
+    ) -> WheelPassage<'_> {
+        WheelPassage {
+            force_n,
+            start_m,
+            step_m,
+            speed_m_s,
+            radius_m,
+        }
+    }
 
     fn integral(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
         // Composite Simpson, 20000 intervals (the integrand has √ end behaviour: error ~ h^1.5,
@@ -369,7 +414,15 @@ mod tests {
         // (≈ 4.2e-10 m at 100 kN); the quadrature is exact here (1e-9: rounding).
         let p = WearParams::default();
         let f = vec![100e3; 401];
-        let dz = quasi_steady_wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.05, 0.5e-3, 200);
+        let dz = quasi_steady_wheel_wear(
+            &p,
+            &passage(&f, 0.0, 0.5e-3, 29.44, 0.46),
+            RailSamples {
+                x0_m: 0.05,
+                dx_m: 0.5e-3,
+                count: 200,
+            },
+        );
         let c = p.contact(100e3, 0.46);
         let expect = p.coefficient / p.rail_density_kg_m3 * c.traction_per_width_n_m * p.creepage;
         assert!((expect - 4.2e-10).abs() < 0.05e-10, "{expect}");
@@ -385,7 +438,15 @@ mod tests {
             ..WearParams::default()
         };
         let f = vec![100e3; 101];
-        let dz = quasi_steady_wheel_wear(&p, &f, 0.0, 0.5e-3, 29.44, 0.46, 0.01, 0.5e-3, 40);
+        let dz = quasi_steady_wheel_wear(
+            &p,
+            &passage(&f, 0.0, 0.5e-3, 29.44, 0.46),
+            RailSamples {
+                x0_m: 0.01,
+                dx_m: 0.5e-3,
+                count: 40,
+            },
+        );
         assert!(dz.iter().all(|d| *d == 0.0));
     }
 }

@@ -15,7 +15,7 @@ use std::f64::consts::{PI, TAU};
 use nalgebra::{Matrix3, Vector3};
 
 use super::passage::wheel_wear;
-use super::wear::{TangentialModel, WearParams};
+use super::wear::{RailSamples, TangentialModel, WearParams, WheelPassage};
 
 /// The fitted response at one wavelength.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,7 +67,19 @@ pub fn harmonic_wear_response(
         .map(|n| mean_load_n * (1.0 + eps * (k * (start + n as f64 * step)).sin()))
         .collect();
     let dz = wheel_wear(
-        &params, &force, start, step, speed_m_s, radius_m, x0, DX_M, count,
+        &params,
+        &WheelPassage {
+            force_n: &force,
+            start_m: start,
+            step_m: step,
+            speed_m_s,
+            radius_m,
+        },
+        RailSamples {
+            x0_m: x0,
+            dx_m: DX_M,
+            count,
+        },
     );
     // Least squares m + A cos kx + B sin kx over samples covering a whole number of waves
     // (the last sample, one wavelength after the first of its phase, is left out).

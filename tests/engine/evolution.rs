@@ -13,7 +13,7 @@ use railwear::physics::roughness::synthesize;
 use railwear::physics::spectrum::{band_levels_db, band_rms};
 use railwear::physics::track::{TrackModel, TrackParams};
 use railwear::physics::vehicle::TrainKind;
-use railwear::physics::wear::WearParams;
+use railwear::physics::wear::{RailSamples, WearParams, WheelPassage};
 
 fn scenario(json: &str) -> Scenario {
     parse_spec(json).expect("parse").validate().expect("valid")
@@ -37,14 +37,18 @@ fn refining_the_wear_quadrature_changes_the_wear_spectrum_by_less_than_a_tenth_o
         };
         let dz = wheel_wear(
             &p,
-            &r.force_n[0],
-            r.start_m,
-            r.step_m,
-            train.speed_m_s,
-            0.46,
-            12.0,
-            PROFILE_DX_M,
-            12_000,
+            &WheelPassage {
+                force_n: &r.force_n[0],
+                start_m: r.start_m,
+                step_m: r.step_m,
+                speed_m_s: train.speed_m_s,
+                radius_m: 0.46,
+            },
+            RailSamples {
+                x0_m: 12.0,
+                dx_m: PROFILE_DX_M,
+                count: 12_000,
+            },
         );
         band_levels_db(&dz, PROFILE_DX_M, 1e-12)
     };

@@ -5,7 +5,9 @@
 use railwear::physics::transient::{
     NonSteadyContact, Zone, non_steady_wheel_wear, strip_reference_length_m,
 };
-use railwear::physics::wear::{TangentialModel, WearParams, quasi_steady_wheel_wear};
+use railwear::physics::wear::{
+    RailSamples, TangentialModel, WearParams, WheelPassage, quasi_steady_wheel_wear,
+};
 use railwear::physics::wear_response::{harmonic_wear_response, steady_gain};
 
 const R: f64 = 0.46;
@@ -105,8 +107,20 @@ fn constant_load_wear_is_carters() {
         ..WearParams::default()
     };
     let f = vec![100e3; 2001];
-    let dz = non_steady_wheel_wear(&w, &f, 0.0, 0.5e-3, 30.0, R, 0.2, 0.5e-3, 600);
-    let quasi = quasi_steady_wheel_wear(&w, &f, 0.0, 0.5e-3, 30.0, R, 0.2, 0.5e-3, 600);
+    let passage = WheelPassage {
+        force_n: &f,
+        start_m: 0.0,
+        step_m: 0.5e-3,
+        speed_m_s: 30.0,
+        radius_m: R,
+    };
+    let samples = RailSamples {
+        x0_m: 0.2,
+        dx_m: 0.5e-3,
+        count: 600,
+    };
+    let dz = non_steady_wheel_wear(&w, &passage, samples);
+    let quasi = quasi_steady_wheel_wear(&w, &passage, samples);
     for (d, q) in dz.iter().zip(&quasi) {
         assert!((d / q - 1.0).abs() <= 0.01, "{d} vs {q}");
     }
