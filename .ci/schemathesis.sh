@@ -124,16 +124,12 @@ doomed_optimisation=$(fixture POST /v1/optimisations "$optimisation_body" applic
 quoted() { printf '"%s", ' "$@" | sed 's/, $//'; }
 
 # No crash cache and no example database: every run starts from the seed alone, and nothing
-# is written into the repository. Warnings are shown, not failed on. Most runs show none (the
-# request schemas are as tight as the validation, the id operations draw real ids from the
-# fixtures above, the document's links carry created ids into the stateful phase); two of
-# the five runs of 2026-12-18 warned that POST /v1/studies "mostly rejected generated
-# data" (and one, before the doomed-job fixtures, that DELETE /v1/jobs/{id} returned 404s):
-# a study's axis values depend on the field its path names (a tuning in Hz, a step in
-# m, a train by name), which a schema over all paths cannot say, so generated studies are
-# mostly 422s naming the value. A generated roughness upload is negative data whatever its
-# schema says (a record needs a constant step). Those operations' fixtures are what the id
-# operations work on.
+# is written into the repository. Warnings are shown, not failed on; there should be none:
+# the request schemas are as tight as the validation (a study axis has one variant per field
+# it may name, its values that field's own schema: tools/study_axes.py), the id operations
+# draw real ids from the fixtures above, and the document's links carry created ids into the
+# stateful phase. A generated roughness upload is negative data whatever its schema says (a
+# record needs a constant step); the record operations work on the fixtures.
 cat >"$work/schemathesis.toml" <<TOML
 [cache]
 enabled = false
@@ -144,6 +140,12 @@ enabled = false
 # next), a time set by what the generator drew, not by the service.
 [phases.stateful.inference]
 algorithms = []
+
+# Negative data may be refused by its size before anything reads it: a body above the
+# service's 256 KiB limit is a 413 whatever it holds (documented on every operation with a
+# body). A per-path study axis of 1000 generated train lists is such a body.
+[checks.negative_data_rejection]
+expected-statuses = ["400", "401", "403", "404", "405", "406", "409", "413", "415", "422", "428", "429", "5xx"]
 
 [dictionaries.jobs]
 values = ["$job"]
@@ -186,6 +188,15 @@ parameters = { "path.id" = { dictionary = "records", probability = 0.9 } }
 include-operation-id = "deleteRoughness"
 parameters = { "path.id" = { dictionary = "doomed_records", probability = 0.9 } }
 
+# A study axis has one schema per job-spec field it may name (StudyAxis), so the coverage
+# phase, which derives boundary and negative cases from every constraint of every branch,
+# made 9 400 cases for this one operation (three times the rest of the run's time), nearly
+# all of them the job spec's own boundaries again, which submitJob's coverage already
+# tests field by field. The examples and fuzzing phases test it, positive and negative.
+[[operations]]
+include-operation-id = "submitStudy"
+phases.coverage.enabled = false
+
 [[operations]]
 include-operation-id = ["getStudy", "studyEvents", "studyResults", "getStudyChart", "cancelStudy"]
 parameters = { "path.id" = { dictionary = "studies", probability = 0.9 } }
@@ -214,7 +225,7 @@ parameters = { "path.id" = { dictionary = "doomed_calibrations", probability = 0
 # from the fixtures; the coverage phase (boundary and negative values of every field) takes no
 # dictionary, so its calibrations named records that do not exist and were, rightly, all
 # 422s, which schemathesis reports as a schema looser than the validation. The fields it
-# would vary are the request's own (`between`, `seeds`), which the fuzzing phase covers,
+# would vary are the request's own (between, seeds), which the fuzzing phase covers,
 # positive and negative.
 [[operations]]
 include-operation-id = "submitCalibration"
@@ -225,7 +236,7 @@ status=0
 "$VENV/bin/st" --config-file "$work/schemathesis.toml" run api/openapi.yaml --url "$url" \
     --checks "$CHECKS" --max-examples "$EXAMPLES" --seed "$SEED" --generation-database none \
     --request-timeout 35 --no-color --header "Authorization: Bearer $TOKEN" \
-    --report json --report-json-path "$work/report.json" || status=$?
+    --report json --report-json-path "$work/report.json" "$@" || status=$?
 
 # Summary from the run report: passed = generated test cases without a failure or error;
 # failed = unique failures plus errored test cases.

@@ -603,7 +603,7 @@ pub const TRACK_LIMITS: [TrackLimit; 6] = [
         value: LimitValue::Real(
             |t| match t.maxwell_formulation {
                 MaxwellFormulation::InternalMass { mass_per_bay_kg } => Some(mass_per_bay_kg),
-                MaxwellFormulation::FirstOrder => None,
+                MaxwellFormulation::FirstOrder {} => None,
             },
             "kg",
         ),

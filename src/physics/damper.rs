@@ -166,18 +166,26 @@ impl DamperDesign {
 }
 
 /// How the Maxwell elements enter the equations of motion.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "kind", deny_unknown_fields)]
 pub enum MaxwellFormulation {
-    /// Massless internal node carried as a first-order state (exact Maxwell element).
-    #[default]
-    FirstOrder,
+    /// Massless internal node carried as a first-order state (exact Maxwell element). A
+    /// struct variant with no fields, not a unit one: serde ignores unknown fields beside the
+    /// tag of a unit variant even under `deny_unknown_fields`.
+    FirstOrder {},
     /// A small mass at each internal node (the paper's second-order FE formulation, 0.2 kg per
     /// bay, scaled with the attachment's share of the elastomer).
     InternalMass {
         /// Internal-node mass per bay, kg.
         mass_per_bay_kg: f64,
     },
+}
+
+/// The exact first-order formulation.
+impl Default for MaxwellFormulation {
+    fn default() -> Self {
+        MaxwellFormulation::FirstOrder {}
+    }
 }
 
 /// Lowest damper tuning frequency accepted, Hz (for `tuning_hz` and the two-frequency tunings).
@@ -308,7 +316,7 @@ impl Default for DamperParams {
                 radius_of_gyration_m: 0.009,
             },
             two_frequency: TwoFrequencyParams::default(),
-            formulation: MaxwellFormulation::FirstOrder,
+            formulation: MaxwellFormulation::FirstOrder {},
             clip_length_m: DEFAULT_CLIP_LENGTH_M,
         }
     }

@@ -742,7 +742,7 @@ impl TrackModel {
                 let k = f * m.stiffness_n_per_m;
                 let c = f * m.damping_n_s_per_m;
                 match formulation {
-                    MaxwellFormulation::FirstOrder => branches.push(MaxwellBranch {
+                    MaxwellFormulation::FirstOrder {} => branches.push(MaxwellBranch {
                         rail_dof: r,
                         damper_dof: d,
                         stiffness_n_per_m: k,
@@ -841,7 +841,7 @@ mod tests {
     fn the_dof_count_is_that_of_the_assembled_model() {
         for design in DamperDesign::ALL {
             for formulation in [
-                MaxwellFormulation::FirstOrder,
+                MaxwellFormulation::FirstOrder {},
                 MaxwellFormulation::InternalMass {
                     mass_per_bay_kg: 0.2,
                 },
@@ -870,7 +870,7 @@ mod tests {
         // (rail + sleepers + dampers + internal masses), to rounding.
         for design in DamperDesign::ALL {
             for formulation in [
-                MaxwellFormulation::FirstOrder,
+                MaxwellFormulation::FirstOrder {},
                 MaxwellFormulation::InternalMass {
                     mass_per_bay_kg: 0.2,
                 },
@@ -899,7 +899,7 @@ mod tests {
                         DamperDesign::ContinuousBeam => 30.0 * 30.0,
                     }
                     + match (design, formulation) {
-                        (DamperDesign::None, _) | (_, MaxwellFormulation::FirstOrder) => 0.0,
+                        (DamperDesign::None, _) | (_, MaxwellFormulation::FirstOrder {}) => 0.0,
                         // Internal masses scale with the elastomer share (the internal resonance
                         // stays at 5.8 kHz): s₁ + s₂ per bay for the two-frequency masses.
                         (DamperDesign::TwoFrequency, _) => {

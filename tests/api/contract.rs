@@ -284,6 +284,60 @@ fn the_documented_numeric_study_paths_are_the_numeric_spec_fields() {
     }
 }
 
+/// Each study path has its own `values` variant of `StudyAxis` (written by
+/// `tools/study_axes.py`, with one `range` variant per range path beside) whose values are
+/// that field's own schema: the default spec's value of every field it
+/// holds is valid there, and values the service refuses (a tuning below 100 Hz, a train
+/// that does not exist, a fractional bay count) are invalid there too.
+#[test]
+fn each_study_path_has_an_axis_variant_typed_like_its_field() {
+    let doc = document();
+    let paths: Vec<&str> = doc["components"]["schemas"]["StudyPath"]["enum"]
+        .as_array()
+        .expect("StudyPath has an enum")
+        .iter()
+        .map(|v| v.as_str().expect("a path is a string"))
+        .collect();
+    let variants = doc["components"]["schemas"]["StudyAxis"]["oneOf"]
+        .as_array()
+        .expect("StudyAxis has a oneOf");
+    let items_of = |path: &str| -> &Value {
+        let found: Vec<&Value> = variants
+            .iter()
+            .filter(|v| {
+                v["properties"]["path"]["const"] == path
+                    && v["properties"]["values"]["type"] == "array"
+            })
+            .collect();
+        assert_eq!(found.len(), 1, "{path}: {} `values` variants", found.len());
+        &found[0]["properties"]["values"]["items"]
+    };
+    let default = serde_json::to_value(railwear::engine::spec::JobSpec::default())
+        .expect("the default spec as JSON");
+    let mut checked = 0;
+    for path in &paths {
+        let items = items_of(path);
+        if let Some(value) = railwear::engine::study::path::get_path(&default, path) {
+            let mut errors = Vec::new();
+            validate(&doc, items, value, path, &mut errors);
+            assert!(errors.is_empty(), "{path} = {value}: {errors:?}");
+            checked += 1;
+        }
+    }
+    assert!(checked > 60, "only {checked} default values checked");
+    for (path, bad) in [
+        ("track.tuning_hz", json!(50.0)),
+        ("traffic[0].train", json!("tram")),
+        ("track.bays", json!(12.5)),
+        ("track.pads", json!(3)),
+        ("wear.friction", json!(-0.1)),
+    ] {
+        let mut errors = Vec::new();
+        validate(&doc, items_of(path), &bad, path, &mut errors);
+        assert!(!errors.is_empty(), "{path} = {bad} is valid in its variant");
+    }
+}
+
 #[test]
 fn every_route_is_documented_and_every_documented_operation_is_served() {
     let doc = document();

@@ -73,6 +73,11 @@ async fn bad_submissions_are_problems_and_write_nothing() {
         ),
         (r#"{"track": {"padz": "soft"}}"#, "track.padz"),
         (r#"{"bogus": 1}"#, "bogus"),
+        // A tagged choice refuses unknown fields beside its tag, the fieldless one too.
+        (
+            r#"{"track": {"maxwell_formulation": {"kind": "first_order", "extra": 1}}}"#,
+            "track.maxwell_formulation",
+        ),
         (r#"{"wear": {"friction": 5}}"#, "wear.friction"),
         (r#"[1, 2]"#, ""),
     ];

@@ -16,6 +16,7 @@ use railwear::engine::study::{
     IterationLevels, Kind, Paired, RunOutcome, StudyResults, TrackFacts, aggregate, parse_study,
 };
 use railwear::physics::bands::{BAND_COUNT, ISO3095_LIMIT_DB, nominal_centres_m};
+use serde_json::{Value, json};
 
 /// t₀.₉₇₅ with 2 and 1 degrees of freedom, from a printed table.
 const T2: f64 = 4.302_652_729_911_275;
@@ -338,4 +339,55 @@ fn the_results_are_bit_identical_whatever_the_order_of_the_outcomes() {
     assert_eq!(json(&a), json(&b));
     assert_eq!(a.to_csv(), b.to_csv());
     assert_eq!(a.to_markdown(), b.to_markdown());
+}
+
+/// Seeds are read as JSON Schema reads an integer (`5.0` is the count five, `[3.0, 7]` the
+/// seeds 3 and 7); a fraction, a negative number or a string is refused naming `seeds`.
+#[test]
+fn seeds_written_as_whole_floats_are_whole_numbers_and_fractions_are_refused() {
+    let seeds = |s: &str| {
+        parse_study(&format!(
+            r#"{{"axes": [{{"path": "track.tuning_hz", "values": [800]}}], "seeds": {s}}}"#
+        ))
+        .map(|spec| spec.seeds)
+    };
+    use railwear::engine::study::Seeds;
+    assert_eq!(seeds("5.0").expect("5.0"), Some(Seeds::Count(5)));
+    assert_eq!(seeds("5").expect("5"), Some(Seeds::Count(5)));
+    assert_eq!(
+        seeds("[3.0, 7]").expect("[3.0, 7]"),
+        Some(Seeds::List(vec![3, 7]))
+    );
+    for bad in ["5.5", "-1", "\"five\"", "[1, 2.5]", "1e300"] {
+        let e = seeds(bad).expect_err(bad);
+        assert_eq!(e.field, "seeds", "{bad}: {e}");
+        assert!(e.message.contains("whole number"), "{bad}: {e}");
+    }
+}
+
+/// A range of one step is its start alone, but its stop must still be a value of the field
+/// (named as `axes[0].range.stop`); `steps` written `3.0` is three.
+#[test]
+fn a_one_step_range_checks_its_stop_and_steps_may_be_a_whole_float() {
+    let expand = |range: &str| {
+        parse_study(&format!(
+            r#"{{"axes": [{{"path": "track.tuning_hz", "range": {range}}}]}}"#
+        ))
+        .and_then(|s| s.expand(400))
+    };
+    let e = expand(r#"{"start": 800, "stop": 50, "steps": 1}"#).expect_err("stop below 100 Hz");
+    assert_eq!(e.field, "axes[0].range.stop", "{e}");
+    let varied = |e: &railwear::engine::study::Expanded| -> Vec<Value> {
+        e.points
+            .iter()
+            .filter(|p| !p.baseline)
+            .map(|p| p.values[0].clone())
+            .collect()
+    };
+    let one = expand(r#"{"start": 800, "stop": 900, "steps": 1}"#).expect("one step");
+    assert_eq!(varied(&one), [json!(800.0)]);
+    let three = expand(r#"{"start": 800, "stop": 1000, "steps": 3.0}"#).expect("3.0 steps");
+    assert_eq!(varied(&three), [json!(800.0), json!(900.0), json!(1000.0)]);
+    let e = expand(r#"{"start": 800, "stop": 1000, "steps": 2.5}"#).expect_err("2.5 steps");
+    assert!(e.field.ends_with("steps"), "{e}");
 }

@@ -184,6 +184,15 @@ impl StudySpec {
                             ),
                         ));
                     }
+                    if r.steps == 1 {
+                        // One step is the start alone; the stop must still be a value the
+                        // field takes (the document says so), so that a typo there is named.
+                        let stop = serde_json::json!(r.stop);
+                        point_spec(
+                            &self.base,
+                            &[(axis.path.as_str(), &stop, format!("{field}.range.stop"))],
+                        )?;
+                    }
                     range_values(&format!("{field}.range"), r)?
                 }
                 _ => {

@@ -189,8 +189,9 @@ pub(crate) fn set_path(doc: &mut Value, path: &str, value: Value) -> Result<(), 
 }
 
 /// The value at `path` of the JSON document `doc` (`None` if the path is malformed or names
-/// nothing there): the reading side of [`set_path`], for the optimiser's field constraints.
-pub(crate) fn get_path<'a>(doc: &'a Value, path: &str) -> Option<&'a Value> {
+/// nothing there): the reading side of [`set_path`], for the optimiser's field constraints
+/// (and for the contract test that every field's value fits its documented axis schema).
+pub fn get_path<'a>(doc: &'a Value, path: &str) -> Option<&'a Value> {
     let mut cur = doc;
     for (key, idx) in segments(path)? {
         cur = cur.as_object()?.get(&key)?;

@@ -41,7 +41,9 @@ pub struct AxisRange {
     pub start: f64,
     /// Last value.
     pub stop: f64,
-    /// Number of values (1 to 1000).
+    /// Number of values (1 to 1000; one is `start` alone). A whole number, read as
+    /// [`Seeds`] are (`11.0` is eleven).
+    #[serde(deserialize_with = "whole_usize")]
     pub steps: usize,
     /// Spacing.
     #[serde(default)]
@@ -74,13 +76,62 @@ pub enum Combine {
 }
 
 /// The seeds: a list, or a count n meaning 1..=n.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+///
+/// Read as JSON Schema reads an integer: a number with no fractional part, so `5` and `5.0`
+/// are both the count five (a client computing seeds in floating point need not convert
+/// them). Anything else is refused naming what `seeds` takes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Seeds {
     /// A count.
     Count(usize),
     /// Explicit seeds.
     List(Vec<u64>),
+}
+
+/// A whole number from 0 to 2⁵³ (where every integer is exactly a float), written with or
+/// without a zero fraction.
+fn whole_number(v: &Value) -> Option<u64> {
+    const EXACT: f64 = 9_007_199_254_740_992.0; // 2^53
+    v.as_u64().or_else(|| {
+        v.as_f64()
+            .filter(|f| f.fract() == 0.0 && (0.0..=EXACT).contains(f))
+            .map(|f| f as u64)
+    })
+}
+
+/// A `usize` written as a whole number, with or without a zero fraction.
+fn whole_usize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
+    use serde::de::Error;
+    let v = Value::deserialize(d)?;
+    whole_number(&v)
+        .and_then(|n| usize::try_from(n).ok())
+        .ok_or_else(|| D::Error::custom(format!("must be a whole number (got {v})")))
+}
+
+impl<'de> Deserialize<'de> for Seeds {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        let v = Value::deserialize(d)?;
+        let refused = || {
+            D::Error::custom(format!(
+                "must be a count (a whole number from 1 to {MAX_SEEDS}) or a list of whole-number \
+                 seeds (got {v})"
+            ))
+        };
+        match &v {
+            Value::Array(items) => items
+                .iter()
+                .map(whole_number)
+                .collect::<Option<Vec<u64>>>()
+                .map(Seeds::List)
+                .ok_or_else(refused),
+            _ => whole_number(&v)
+                .and_then(|n| usize::try_from(n).ok())
+                .map(Seeds::Count)
+                .ok_or_else(refused),
+        }
+    }
 }
 
 impl Seeds {
