@@ -159,7 +159,7 @@ pub fn gradient(t: f64) -> usize {
     GRADIENT + (t * 1000.0).round() as usize
 }
 
-pub(crate) fn colour(index: usize) -> RGBColor {
+pub fn colour(index: usize) -> RGBColor {
     if index >= GRADIENT {
         let t = ((index - GRADIENT).min(1000)) as f64 / 1000.0;
         let lerp = |a: f64, b: f64| (a + (b - a) * t).round().clamp(0.0, 255.0) as u8;
@@ -169,7 +169,7 @@ pub(crate) fn colour(index: usize) -> RGBColor {
     }
 }
 
-const PALETTE: [RGBColor; 8] = [
+pub const PALETTE: [RGBColor; 8] = [
     RGBColor(0, 0, 0),
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
@@ -185,7 +185,7 @@ pub const GROWTH_UNIT: f64 = 1e-6;
 
 /// The factor and unit a metric is drawn in: growth rates in 10⁻⁶ per passage and passages in
 /// 10⁶, so that labels carry the digits (value drawn = value × factor).
-pub(crate) fn display_scale(unit: &str) -> (f64, String) {
+pub fn display_scale(unit: &str) -> (f64, String) {
     match unit {
         "1/wheel passage" => (1e6, "10⁻⁶ per wheel passage".to_string()),
         "wheel passages" => (1e-6, "10⁶ wheel passages".to_string()),
@@ -239,7 +239,7 @@ fn label_x(axis: XAxis, nominal: &[f64], v: f64) -> String {
 
 /// A tick of a log axis, the quantity to 3 significant digits without trailing zeros
 /// (`6.31`, `12.6`, `1000`).
-fn significant_tick(v: f64) -> String {
+pub fn significant_tick(v: f64) -> String {
     if !v.is_finite() || v == 0.0 {
         return String::new();
     }
@@ -254,7 +254,7 @@ fn significant_tick(v: f64) -> String {
 
 /// A tick of a linear axis: at most three decimals, without trailing zeros (`600`, `0.25`,
 /// `12.5`), never `-0`.
-fn linear_tick(v: f64) -> String {
+pub fn linear_tick(v: f64) -> String {
     let s = format!("{v:.3}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" {
@@ -464,87 +464,4 @@ pub fn render_svg(
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn linear_ticks_carry_no_trailing_zeros() {
-        assert_eq!(linear_tick(600.0), "600");
-        assert_eq!(linear_tick(0.25), "0.25");
-        assert_eq!(linear_tick(12.5), "12.5");
-        assert_eq!(linear_tick(-0.0001), "0");
-        assert_eq!(linear_tick(1.0 / 3.0), "0.333");
-        assert_eq!(significant_tick(6.309_573), "6.31");
-        assert_eq!(significant_tick(12.589), "12.6");
-        assert_eq!(significant_tick(1000.0), "1000");
-        assert_eq!(significant_tick(20.0), "20");
-        assert_eq!(significant_tick(0.050_12), "0.0501");
-    }
-
-    fn panel(series: Vec<Series>) -> Panel {
-        Panel {
-            caption: "caption <&>".into(),
-            x_axis: XAxis::Wavelength,
-            x_desc: "Wavelength (m)".into(),
-            y_desc: "Level (dB)".into(),
-            series,
-            markers: vec![Marker {
-                x: 3.0,
-                label: "pp".into(),
-                colour: 1,
-            }],
-            y_floor: None,
-            legend: LegendCorner::default(),
-            overlay: Default::default(),
-        }
-    }
-
-    #[test]
-    fn renders_one_polyline_per_series_and_escapes_text() {
-        let series = (0..3)
-            .map(|k| Series {
-                label: format!("s{k} <script>"),
-                points: (0..BAND_COUNT)
-                    .map(|i| (i as f64, (i + k) as f64))
-                    .collect(),
-                colour: gradient(k as f64 / 2.0),
-            })
-            .collect();
-        let fig = Figure {
-            name: "t".into(),
-            title: "title".into(),
-            panels: vec![panel(series)],
-        };
-        let nominal: Vec<f64> = (0..BAND_COUNT)
-            .map(|i| 0.25 * 10f64.powf(-0.1 * i as f64))
-            .collect();
-        let svg = render_svg(&fig, &nominal, 500, 400).expect("renders");
-        assert!(svg.starts_with("<svg"), "{}", &svg[..40.min(svg.len())]);
-        assert_eq!(curve_lines(&svg), 3 + 3, "3 curves + 3 legend lines");
-        assert!(!svg.contains("<script>"));
-        assert!(svg.contains("&lt;script&gt;"));
-    }
-
-    #[test]
-    fn gradient_ends_and_clamps() {
-        assert_eq!(colour(gradient(0.0)), RGBColor(49, 130, 189));
-        assert_eq!(colour(gradient(1.0)), RGBColor(215, 48, 39));
-        assert_eq!(gradient(2.0), gradient(1.0));
-        assert_eq!(gradient(f64::NAN), gradient(0.0));
-        assert_eq!(colour(3), PALETTE[3]);
-    }
-
-    #[test]
-    fn empty_panel_renders() {
-        let fig = Figure {
-            name: "e".into(),
-            title: String::new(),
-            panels: vec![panel(vec![])],
-        };
-        let svg = render_svg(&fig, &[], 400, 300).expect("renders");
-        assert!(svg.contains("caption &lt;&amp;&gt;"));
-    }
 }

@@ -393,7 +393,7 @@ struct Scratch {
 /// First-order-hold coefficients of ζ' = λζ + u over a step h with u linear:
 /// ζ(h) = e^{λh} ζ(0) + γ₀ u(0) + γ₁ u(h), γ₀ + γ₁ = (e^{λh} − 1)/λ,
 /// γ₁ = (e^{λh} − 1)/λ − e^{λh}/λ + (e^{λh} − 1)/(λ² h) (series for |λh| < 1e-3).
-fn foh(lambda: c64, h: f64) -> (c64, c64, c64) {
+pub fn foh(lambda: c64, h: f64) -> (c64, c64, c64) {
     let z = lambda * h;
     let e = z.exp();
     if z.norm() < 1e-3 {
@@ -617,7 +617,7 @@ pub fn run(
 
 /// Solves F_a = law(rhs_a − Σ_b G_ab F_b), F ≥ 0, for one or two wheels by Newton's method
 /// from `start`, with wheels out of contact held at zero force.
-fn solve_contact(
+pub fn solve_contact(
     law: &ContactLaw,
     g: &[[f64; 2]; 2],
     rhs: &[f64; 2],
@@ -660,52 +660,4 @@ fn solve_contact(
         }
     }
     None
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn foh_is_exact_for_linear_input() {
-        // ζ' = λζ + (u0 + (u1−u0) t/h) from ζ(0)=0, against a fine RK4 integration
-        // (error ~ (dt)⁴: < 1e-9 relative).
-        for lambda in [
-            c64::new(-50.0, 6000.0),
-            c64::new(-3000.0, 0.0),
-            c64::new(-1e-3, 10.0),
-        ] {
-            let h = 2e-5;
-            let (_, g0, g1) = foh(lambda, h);
-            let (u0, u1) = (1.0, -0.5);
-            let mut zeta = c64::new(0.0, 0.0);
-            let n = 2000;
-            let dt = h / n as f64;
-            let u = |t: f64| u0 + (u1 - u0) * t / h;
-            for i in 0..n {
-                let t = i as f64 * dt;
-                let k1 = lambda * zeta + u(t);
-                let k2 = lambda * (zeta + k1 * (dt / 2.0)) + u(t + dt / 2.0);
-                let k3 = lambda * (zeta + k2 * (dt / 2.0)) + u(t + dt / 2.0);
-                let k4 = lambda * (zeta + k3 * dt) + u(t + dt);
-                zeta += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
-            }
-            let got = g0 * u0 + g1 * u1;
-            assert!(
-                (got - zeta).norm() < 1e-9 * zeta.norm(),
-                "{lambda}: {got} vs {zeta}"
-            );
-        }
-    }
-
-    #[test]
-    fn newton_handles_loss_of_contact() {
-        let law = ContactLaw::new(ContactKind::Linear, 1.4e9, 1e5);
-        let g = [[1e-9, 0.0], [0.0, 1e-9]];
-        let f = solve_contact(&law, &g, &[-1e-4, 1e-4], &[1e5, 1e5], 2, 1e5).expect("converges");
-        assert_eq!(f[0], 0.0);
-        // F = k(r − G F) → F = k r/(1 + k G)
-        let exact = 1.4e9 * 1e-4 / (1.0 + 1.4e9 * 1e-9);
-        assert!((f[1] / exact - 1.0).abs() < 1e-9);
-    }
 }

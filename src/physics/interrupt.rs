@@ -26,17 +26,3 @@ impl Interrupt {
         self.0.load(Ordering::Acquire)
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_clone_sees_the_flag() {
-        let a = Interrupt::new();
-        let b = a.clone();
-        assert!(!b.is_set());
-        a.set();
-        assert!(b.is_set());
-    }
-}

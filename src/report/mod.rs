@@ -9,7 +9,7 @@
 //! ([`claims`]). Independent tracks run on two threads.
 
 pub mod claims;
-mod compute;
+pub mod compute;
 mod figures;
 mod files;
 mod markdown;

@@ -38,7 +38,7 @@ impl std::fmt::Debug for ClientLimits {
 const RETAIN_EVERY: u64 = 4096;
 
 /// The key of a client: its IPv4 address, or the /64 network of its IPv6 address.
-fn client_key(addr: IpAddr) -> IpAddr {
+pub fn client_key(addr: IpAddr) -> IpAddr {
     match addr {
         IpAddr::V4(_) => addr,
         IpAddr::V6(v6) => match v6.to_ipv4_mapped() {
@@ -81,45 +81,5 @@ impl ClientLimits {
             let wait = not_until.wait_time_from(self.clock.now());
             wait.as_secs_f64().ceil().max(1.0) as u64
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use std::net::Ipv4Addr;
-
-    #[test]
-    fn a_client_gets_its_burst_then_waits_and_others_are_not_affected() {
-        let limits = ClientLimits::new(3, 60);
-        let a = IpAddr::V4(Ipv4Addr::new(10, 0, 0, 1));
-        let b = IpAddr::V4(Ipv4Addr::new(10, 0, 0, 2));
-        for _ in 0..3 {
-            assert_eq!(limits.check(a), Ok(()));
-        }
-        // 60 a minute: the next token comes within a second.
-        assert_eq!(limits.check(a), Err(1));
-        assert_eq!(limits.check(b), Ok(()));
-    }
-
-    #[test]
-    fn ipv6_clients_are_keyed_by_their_64_and_mapped_v4_as_v4() {
-        let one: IpAddr = "2001:db8:1:2::1".parse().expect("v6");
-        let two: IpAddr = "2001:db8:1:2:ffff::9".parse().expect("v6");
-        assert_eq!(client_key(one), client_key(two));
-        let mapped: IpAddr = "::ffff:192.0.2.7".parse().expect("mapped");
-        assert_eq!(
-            client_key(mapped),
-            "192.0.2.7".parse::<IpAddr>().expect("v4")
-        );
-    }
-
-    #[test]
-    fn a_zero_burst_turns_the_limit_off() {
-        let limits = ClientLimits::new(0, 60);
-        let a = IpAddr::V4(Ipv4Addr::LOCALHOST);
-        for _ in 0..1000 {
-            assert_eq!(limits.check(a), Ok(()));
-        }
     }
 }

@@ -3,9 +3,25 @@
 //! the command line through the real binary. One test binary per layer; run in release mode
 //! (`cargo test --release --test engine`).
 
+mod chart;
+mod chart_job;
+mod chart_optimise;
+mod chart_study;
 mod cli;
+mod codec;
+mod context;
 mod evolution;
+mod limit;
 mod optimise;
+mod optimise_rule;
 mod paper;
+mod parallel;
+mod record;
+mod report_claims;
 mod report_route;
+mod spec;
+mod stat;
 mod study;
+mod study_expand;
+mod study_metrics;
+mod study_paired;

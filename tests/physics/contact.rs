@@ -209,3 +209,161 @@ fn reference_length_default_and_sensitivity() {
     }
     assert!((gains[0] - gains[3]).abs() > 1e-3);
 }
+
+/// Unit checks of `railwear::physics::contact` (moved from the module itself).
+mod unit {
+    use core::f64::consts::TAU;
+    use railwear::physics::contact::*;
+
+    use railwear::physics::profile::Profile;
+
+    /// Profile sampling of the filter tests, m.
+    const DX: f64 = 0.5e-3;
+
+    #[test]
+    fn hertz_has_the_linear_tangent_at_the_static_load() {
+        let p = 100e3;
+        let law = ContactLaw::new(ContactKind::Hertz, 1.4e9, p);
+        let d0 = law.compression(p);
+        assert!((law.force(d0) / p - 1.0).abs() < 1e-12);
+        assert!((law.stiffness(d0) / 1.4e9 - 1.0).abs() < 1e-12);
+        // Finite-difference tangent (central, h = 1e-9 m: truncation ~ (h/δ₀)² ≈ 1e-8).
+        let h = 1e-9;
+        let fd = (law.force(d0 + h) - law.force(d0 - h)) / (2.0 * h);
+        assert!((fd / 1.4e9 - 1.0).abs() < 1e-5);
+        assert_eq!(law.force(-1e-6), 0.0);
+        assert_eq!(law.stiffness(0.0), 0.0);
+    }
+
+    /// Hertz semi-length, docs/model.md §7: 7.97 mm at 100 kN, 8 mm width, R = 0.46 m, E = 2.1e11,
+    /// ν = 0.3. Independent hand value: N = 1.25e7 N/m, E* = 1.1538e11 Pa,
+    /// a = √(4·1.25e7·0.46/(π·1.1538e11)) = 7.966 mm. Tolerance ±0.01 mm (the docs/model.md figure is
+    /// quoted to 0.01 mm).
+    #[test]
+    fn hertz_semi_length() {
+        let a = hertz_line_contact_semi_length_m(100e3, 8e-3, 0.46, 2.1e11, 0.3);
+        assert!((a - 7.97e-3).abs() <= 0.01e-3, "{a}");
+        assert_eq!(
+            hertz_line_contact_semi_length_m(0.0, 8e-3, 0.46, 2.1e11, 0.3),
+            0.0
+        );
+        assert_eq!(
+            hertz_line_contact_semi_length_m(-5.0, 8e-3, 0.46, 2.1e11, 0.3),
+            0.0
+        );
+        assert!(hertz_line_contact_semi_length_m(1e5, 0.0, 0.46, 2.1e11, 0.3).is_nan());
+        assert!(hertz_line_contact_semi_length_m(1e5, 8e-3, 0.46, 2.1e11, 1.0).is_nan());
+        assert!(hertz_line_contact_semi_length_m(f64::NAN, 8e-3, 0.46, 2.1e11, 0.3).is_nan());
+        // a ∝ √F: quadrupling the load doubles a (1e-12 relative: one sqrt rounding each)
+        let a4 = hertz_line_contact_semi_length_m(400e3, 8e-3, 0.46, 2.1e11, 0.3);
+        assert!((a4 / a - 2.0).abs() < 1e-12);
+    }
+
+    /// Gain function against tabulated J₁ (Abramowitz & Stegun table 9.1): J₁(1) = 0.4400505857,
+    /// J₁(5) = −0.3275791376; H(1) = 0.8801011714, H(5) = −0.1310316550 (1e-9: table digits).
+    #[test]
+    fn gain_matches_table() {
+        assert_eq!(contact_filter_gain(0.0), 1.0);
+        assert!((contact_filter_gain(1.0) - 0.880_101_171_4).abs() < 1e-9);
+        assert!((contact_filter_gain(5.0) + 0.131_031_655_0).abs() < 1e-9);
+        // series / libm branch continuity at the switch (|z| = 1e-4): the series is exact there
+        // to 1e-20, libm j1 to ~1 ulp, so the two agree to 1e-14.
+        let z = 1e-4;
+        assert!((2.0 * libm::j1(z) / z - contact_filter_gain(z * 0.999_999)).abs() < 1e-14);
+    }
+
+    /// Contact filter on a sine of wavelength λ over 6 m: more than 2a₀ = 16 mm from the ends (the
+    /// averaging patch reaches a₀ past a point, so the mirror kink at the ends affects only the
+    /// first and last a₀) the output equals H(2π a₀/λ)·input within 1 % of |H|·a (brief
+    /// tolerance); λ chosen so that H spans 0.99 … −0.13 … 0.06, the sines deliberately not
+    /// periodic in the record length. Measured: worst error / (|H| a) 2e-7 (λ = 0.2 m) to 2e-5
+    /// (λ = 0.01 m) at 16 mm from the ends, 1e-10 … 6e-8 beyond 0.5 m.
+    #[test]
+    fn contact_filter_scales_sines() {
+        let a0 = hertz_line_contact_semi_length_m(100e3, 8e-3, 0.46, 2.1e11, 0.3);
+        let n = 12_001;
+        for lambda in [0.2, 0.1, 0.04, 0.02, 0.01, 0.0063] {
+            let k = TAU / lambda;
+            let amp = 1e-6;
+            let p = Profile {
+                x0_m: 0.0,
+                dx_m: DX,
+                heights_m: (0..n)
+                    .map(|i| amp * (k * i as f64 * DX + 0.3).sin())
+                    .collect(),
+            };
+            let f = contact_filter(&p, a0);
+            let h = contact_filter_gain(k * a0);
+            let mut worst: f64 = 0.0;
+            for i in 32..n - 32 {
+                let expect = h * p.heights_m[i];
+                worst = worst.max((f.heights_m[i] - expect).abs());
+            }
+            println!(
+                "λ={lambda}: H={h:.4}, worst error / (|H| a) = {:.2e}",
+                worst / (h.abs() * amp)
+            );
+            assert!(
+                worst <= 0.01 * h.abs() * amp,
+                "λ={lambda}: H={h}, worst {worst:e}"
+            );
+        }
+    }
+
+    /// A constant (plus nothing else) passes unchanged: H(0) = 1 exactly and the even extension has
+    /// no jump; tolerance 1e-12 relative (FFT rounding of length 2(N−1)).
+    #[test]
+    fn contact_filter_passes_constant() {
+        let p = Profile {
+            x0_m: 3.0,
+            dx_m: DX,
+            heights_m: vec![25e-6; 5000],
+        };
+        let f = contact_filter(&p, 8e-3);
+        assert_eq!(f.len(), p.len());
+        assert_eq!(f.x0_m, 3.0);
+        for &h in &f.heights_m {
+            assert!((h / 25e-6 - 1.0).abs() < 1e-12);
+        }
+        // degenerate inputs: no panic
+        let one = Profile {
+            x0_m: 0.0,
+            dx_m: DX,
+            heights_m: vec![1.0],
+        };
+        assert_eq!(contact_filter(&one, 8e-3), one);
+        assert!(
+            contact_filter(&p, f64::NAN)
+                .heights_m
+                .iter()
+                .all(|h| h.is_nan())
+        );
+        assert_eq!(contact_filter(&p, 0.0), p);
+    }
+
+    #[test]
+    fn upsampled_filter_agrees_on_the_coarse_grid_and_interpolates_sines() {
+        // A 3.5 mm sine (7 samples per wavelength at 0.5 mm) filtered and upsampled ×4: the
+        // coarse-grid samples equal the plain filter's (1e-12 of the amplitude: rounding), and
+        // every fine sample 5 cm or more from the ends equals the filtered sine H·a·sin(kx).
+        let (dx, n) = (0.5e-3, 4001);
+        let (k, a, a0) = (TAU / 3.5e-3, 1e-6, 2e-3);
+        let heights: Vec<f64> = (0..n).map(|i| a * (k * i as f64 * dx).sin()).collect();
+        let p = Profile::new(0.0, dx, heights).expect("profile");
+        let coarse = contact_filter(&p, a0);
+        let fine = contact_filter_upsampled(&p, a0, 4);
+        assert_eq!(fine.len(), 4 * (n - 1) + 1);
+        for i in 0..n {
+            assert!((fine.heights_m[4 * i] - coarse.heights_m[i]).abs() < 1e-12 * a);
+        }
+        let g = contact_filter_gain(k * a0);
+        let mut worst = 0.0f64;
+        for i in 400..fine.len() - 400 {
+            let x = fine.x_at(i);
+            worst = worst.max((fine.heights_m[i] - g * a * (k * x).sin()).abs());
+        }
+        // The slope kinks of the mirrored extension at the ends ring slowly in the trigonometric
+        // interpolant; 5 cm in, they are below 1e-3 of the amplitude (measured in the message).
+        assert!(worst < 1e-3 * a, "worst {}", worst / a);
+    }
+}

@@ -500,3 +500,129 @@ fn en15461_positions_read_the_dense_summation_where_the_grid_resolves_the_decay(
         assert!((me / md - 1.0).abs() < 0.10, "{pads:?}: mean {md} vs {me}");
     }
 }
+
+/// Unit checks of `railwear::physics::decay` (moved from the module itself).
+mod unit {
+    use railwear::physics::decay::*;
+
+    use railwear::physics::receptance::RailDamping;
+
+    #[test]
+    fn harmonic_mean_averages_the_radiating_lengths() {
+        // Bands 400 … 2500 Hz; the 500–2000 Hz ones hold 2, 4, 4, 8, 8, 8, 16 dB/m (7 bands).
+        // Arithmetic mean 50/7 = 7.143; harmonic 7 / (1/2 + 2/4 + 3/8 + 1/16) = 7/1.4375 =
+        // 4.870 (exact to rounding, 1e-12); a non-positive rate in range gives None.
+        let band_centre_hz = vec![
+            400.0, 500.0, 630.0, 800.0, 1000.0, 1250.0, 1600.0, 2000.0, 2500.0,
+        ];
+        let mut dr = DecayRate {
+            band_centre_hz,
+            decay_rate_db_per_m: vec![1.0, 2.0, 4.0, 4.0, 8.0, 8.0, 8.0, 16.0, 1.0],
+            rail_damping: RailDamping::StiffnessProportional,
+            frequencies_per_band: 9,
+            excitation_x_m: 0.0,
+            summed_distance_m: 0.0,
+            track_length_m: 0.0,
+            positions: Positions::Dense,
+            positions_used: 0,
+        };
+        let a = dr.mean_500_2000_db_per_m().expect("bands");
+        let h = dr.harmonic_mean_500_2000_db_per_m().expect("bands");
+        assert!((a - 50.0 / 7.0).abs() < 1e-12, "{a}");
+        assert!((h - 7.0 / 1.4375).abs() < 1e-12, "{h}");
+        dr.decay_rate_db_per_m[3] = 0.0;
+        assert_eq!(dr.harmonic_mean_500_2000_db_per_m(), None);
+    }
+
+    #[test]
+    fn en15461_grid_reads_an_exponential_decay() {
+        // |A|² = e^{−αx} on the standard's 29 positions (0.6 m bays, to 39.6 m) with its A.2
+        // weights. The grid is fine near the excitation and coarse far away, so it reads a
+        // pure exponential to within 1.5 % from 0.5 to 10 dB/m (computed by hand: +0.1 % at
+        // 0.5, −0.7 % at 1 and 2, −0.6 % at 5, −1.1 % at 10 dB/m); at 20 and 30 dB/m the
+        // quarter-bay spacing is no longer fine (−3.8 %, −8.1 %). A.2 differs from the
+        // trapezoid rule only at the last position (its interval is the whole spacing before
+        // it): with one interval the two differ by that half spacing.
+        let x: Vec<f64> = EN15461_POSITIONS_BAYS.iter().map(|k| k * 0.6).collect();
+        for (dr, expected) in [
+            (0.5, 0.0011),
+            (1.0, -0.0073),
+            (2.0, -0.0075),
+            (5.0, -0.0062),
+            (10.0, -0.0112),
+            (20.0, -0.0381),
+            (30.0, -0.0808),
+        ] {
+            let alpha = dr / TEN_LOG10_E;
+            let r: Vec<f64> = x.iter().map(|x| (-alpha * x).exp()).collect();
+            let got = en15461_decay_rate(&x, &r);
+            let err = got / dr - 1.0;
+            assert!(
+                (err - expected).abs() < 1e-3,
+                "{dr} dB/m: {got} ({err:+.4})"
+            );
+            if dr <= 10.0 {
+                assert!(err.abs() < 0.015, "{dr} dB/m: {err:+.4}");
+            }
+        }
+        // Two positions 0 and 1 m, ratios 1 and 1: A.2 sums 0.5 + 1.0, the trapezoid 0.5 + 0.5.
+        assert!((en15461_decay_rate(&[0.0, 1.0], &[1.0, 1.0]) - TEN_LOG10_E / 1.5).abs() < 1e-12);
+        assert!((summation_decay_rate(&[0.0, 1.0], &[1.0, 1.0]) - TEN_LOG10_E).abs() < 1e-12);
+        assert!(en15461_decay_rate(&[0.0], &[1.0]).is_nan());
+    }
+
+    #[test]
+    fn timoshenko_cut_on_of_the_canonical_rail() {
+        // UIC60 as in docs/model.md: κ G A / (ρ I) by hand, G = E / 2.6.
+        let rail = railwear::physics::track::TrackParams::canonical(
+            railwear::physics::track::Pads::Soft,
+            railwear::physics::damper::DamperDesign::None,
+        )
+        .rail;
+        let g = rail.youngs_modulus_pa / 2.6;
+        let hand = (rail.shear_coefficient * g * rail.area_m2
+            / (rail.density_kg_m3 * rail.second_moment_m4))
+            .sqrt()
+            / std::f64::consts::TAU;
+        let f = timoshenko_cut_on_hz(&rail);
+        assert!((f - hand).abs() < 1e-9 * hand, "{f} {hand}");
+        assert!((4500.0..6000.0).contains(&f), "cut-on {f} Hz");
+    }
+
+    #[test]
+    fn summation_of_an_exponential_is_its_decay() {
+        // |A|² = e^{−αx} sampled every h = 0.15 m to 450 m: the trapezoid sum of the infinite
+        // series is (h/2)·coth(αh/2) = (1/α)(1 + (αh)²/12 + …), so the rule reads DR low by
+        // (αh)²/12: 0.01 % at 1 dB/m, 1 % at 10 dB/m (the stop-band rates below 250 Hz). The
+        // tail beyond 450 m is below e^{−20} of the sum at 0.2 dB/m. Tolerance 1e-4 against
+        // the closed form, and the rule within (αh)²/12 + 1e-4 of the exact DR.
+        let h = 0.15;
+        for dr in [0.2, 1.0, 10.0] {
+            let alpha = dr / TEN_LOG10_E;
+            let x: Vec<f64> = (0..=3000).map(|i| h * f64::from(i)).collect();
+            let r: Vec<f64> = x.iter().map(|x| (-alpha * x).exp()).collect();
+            let got = summation_decay_rate(&x, &r);
+            let closed = TEN_LOG10_E / (0.5 * h / (0.5 * alpha * h).tanh());
+            assert!((got / closed - 1.0).abs() < 1e-4, "{dr}: {got} vs {closed}");
+            let bias = (alpha * h).powi(2) / 12.0;
+            assert!((got / dr - 1.0).abs() < bias + 1e-4, "{dr}: {got}");
+        }
+        assert!(summation_decay_rate(&[0.0], &[1.0]).is_nan());
+    }
+
+    #[test]
+    fn bands_are_one_third_octaves() {
+        let b = FrequencyBand::new(30).expect("1 kHz");
+        assert_eq!(b.nominal_hz, 1000.0);
+        assert!((b.centre_hz - 1000.0).abs() < 1e-9);
+        assert!((b.upper_hz / b.lower_hz - libm::pow(10.0, 0.1)).abs() < 1e-12);
+        let q = b.quadrature(9);
+        let width: f64 = q.iter().map(|(_, w)| w).sum();
+        assert!((width - (b.upper_hz - b.lower_hz)).abs() < 1e-9);
+        assert!(q.iter().all(|(f, _)| *f > b.lower_hz && *f < b.upper_hz));
+        assert_eq!(bands_between(100.0, 5000.0).expect("bands").len(), 18);
+        assert!(bands_between(110.0, 5000.0).is_err());
+        assert!(bands_between(1000.0, 500.0).is_err());
+        assert!(FrequencyBand::new(38).is_none());
+    }
+}

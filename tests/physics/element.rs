@@ -121,3 +121,148 @@ fn clamped_beam_converges_to_euler_bernoulli_in_the_shear_rigid_limit() {
         assert!(errs[3] < 5e-4, "mode {mode}: {errs:?}");
     }
 }
+
+/// Unit checks of `railwear::physics::element` (moved from the module itself).
+mod unit {
+    use nalgebra::{Matrix4, Vector4};
+    use railwear::physics::element::*;
+
+    fn rail() -> BeamSection {
+        BeamSection::from_material(2.1e11, 0.3, 0.4, 7850.0, 7.687e-3, 3.055e-5)
+    }
+
+    /// Gauss–Legendre nodes and weights on [0, 1], 5 points (exact to degree 9).
+    fn gauss5() -> [(f64, f64); 5] {
+        let x = [
+            0.0,
+            -0.538_469_310_105_683,
+            0.538_469_310_105_683,
+            -0.906_179_845_938_664,
+            0.906_179_845_938_664,
+        ];
+        let w = [
+            0.568_888_888_888_889,
+            0.478_628_670_499_366,
+            0.478_628_670_499_366,
+            0.236_926_885_056_189,
+            0.236_926_885_056_189,
+        ];
+        let mut out = [(0.0, 0.0); 5];
+        for i in 0..5 {
+            out[i] = (0.5 * (x[i] + 1.0), 0.5 * w[i]);
+        }
+        out
+    }
+
+    #[test]
+    fn translational_mass_is_the_shape_function_integral() {
+        // ∫ρA N_wᵀ N_w dx over the element: the integrand is a degree-6 polynomial in s, so
+        // 5-point Gauss is exact; only rounding remains (1e-12 relative).
+        let sec = rail();
+        for &l in &[0.15, 0.0375, 0.6] {
+            let p = sec.shear_parameter(l);
+            let mut m = Matrix4::zeros();
+            for (s, w) in gauss5() {
+                let n = displacement_shape(p, l, s);
+                m += n * n.transpose() * (w * l * sec.mass_per_length_kg_m);
+            }
+            let diff = (m - sec.translational_mass(l)).abs().max();
+            assert!(
+                diff <= 1e-12 * sec.translational_mass(l).abs().max(),
+                "L={l}: {diff}"
+            );
+        }
+    }
+
+    #[test]
+    fn euler_bernoulli_limit() {
+        // κGA → ∞ gives Φ → 0 and the classical Euler–Bernoulli matrices (Przemieniecki).
+        let mut sec = rail();
+        sec.shear_stiffness_n *= 1e9;
+        let l = 0.15;
+        let ei = sec.bending_stiffness_n_m2;
+        let k_eb = Matrix4::new(
+            12.0,
+            6.0 * l,
+            -12.0,
+            6.0 * l,
+            6.0 * l,
+            4.0 * l * l,
+            -6.0 * l,
+            2.0 * l * l,
+            -12.0,
+            -6.0 * l,
+            12.0,
+            -6.0 * l,
+            6.0 * l,
+            2.0 * l * l,
+            -6.0 * l,
+            4.0 * l * l,
+        ) * (ei / (l * l * l));
+        let m = sec.mass_per_length_kg_m * l / 420.0;
+        let m_eb = Matrix4::new(
+            156.0,
+            22.0 * l,
+            54.0,
+            -13.0 * l,
+            22.0 * l,
+            4.0 * l * l,
+            13.0 * l,
+            -3.0 * l * l,
+            54.0,
+            13.0 * l,
+            156.0,
+            -22.0 * l,
+            -13.0 * l,
+            -3.0 * l * l,
+            -22.0 * l,
+            4.0 * l * l,
+        ) * m;
+        assert!((sec.stiffness(l) - k_eb).abs().max() < 1e-6 * k_eb.abs().max());
+        assert!((sec.translational_mass(l) - m_eb).abs().max() < 1e-6 * m_eb.abs().max());
+    }
+
+    #[test]
+    fn free_free_element_has_two_rigid_body_modes() {
+        let sec = rail();
+        let k = sec.stiffness(0.15);
+        let eig = k.symmetric_eigen();
+        let max = eig.eigenvalues.abs().max();
+        let zeros = eig
+            .eigenvalues
+            .iter()
+            .filter(|v| v.abs() < 1e-9 * max)
+            .count();
+        assert_eq!(zeros, 2, "eigenvalues {:?}", eig.eigenvalues);
+        // Rigid translation and rotation produce no force.
+        let trans = Vector4::new(1.0, 0.0, 1.0, 0.0);
+        let rot = Vector4::new(0.0, 1.0, 0.15, 1.0);
+        assert!((k * trans).abs().max() < 1e-6);
+        assert!((k * rot).abs().max() < 1e-6);
+    }
+
+    #[test]
+    fn local_flexibility_matches_clamped_euler_beam_and_vanishes_at_nodes() {
+        // Euler limit: clamped–clamped span, load at a: w = P a³ b³ / (3 EI L³).
+        let mut sec = rail();
+        sec.shear_stiffness_n *= 1e9;
+        let l: f64 = 0.15;
+        for &s in &[0.25, 0.5, 0.8] {
+            let (a, b) = (s * l, (1.0 - s) * l);
+            let exact = a.powi(3) * b.powi(3) / (3.0 * sec.bending_stiffness_n_m2 * l.powi(3));
+            let got = sec.local_static_flexibility(l, s);
+            assert!((got / exact - 1.0).abs() < 1e-6, "s={s}: {got} vs {exact}");
+        }
+        assert_eq!(sec.local_static_flexibility(l, 0.0), 0.0);
+        assert_eq!(sec.local_static_flexibility(l, 1.0), 0.0);
+        // Pure shear adds P a b / (κGA L) at the load (checked at mid-span where the
+        // bending–shear coupling of the redundant moments vanishes by symmetry).
+        let rail = rail();
+        let s = 0.5;
+        let (a, b) = (s * l, (1.0 - s) * l);
+        let expect = a.powi(3) * b.powi(3) / (3.0 * rail.bending_stiffness_n_m2 * l.powi(3))
+            + a * b / (rail.shear_stiffness_n * l);
+        let got = rail.local_static_flexibility(l, s);
+        assert!((got / expect - 1.0).abs() < 1e-9, "{got} vs {expect}");
+    }
+}

@@ -377,3 +377,54 @@ fn lumped_mass_dampers_reduce_the_force_at_the_pinned_pinned_wavelength() {
         }
     }
 }
+
+/// Unit checks of `railwear::physics::interaction` (moved from the module itself).
+mod unit {
+    use num_complex::Complex64 as c64;
+    use railwear::physics::interaction::*;
+
+    use railwear::physics::contact::{ContactKind, ContactLaw};
+
+    #[test]
+    fn foh_is_exact_for_linear_input() {
+        // ζ' = λζ + (u0 + (u1−u0) t/h) from ζ(0)=0, against a fine RK4 integration
+        // (error ~ (dt)⁴: < 1e-9 relative).
+        for lambda in [
+            c64::new(-50.0, 6000.0),
+            c64::new(-3000.0, 0.0),
+            c64::new(-1e-3, 10.0),
+        ] {
+            let h = 2e-5;
+            let (_, g0, g1) = foh(lambda, h);
+            let (u0, u1) = (1.0, -0.5);
+            let mut zeta = c64::new(0.0, 0.0);
+            let n = 2000;
+            let dt = h / n as f64;
+            let u = |t: f64| u0 + (u1 - u0) * t / h;
+            for i in 0..n {
+                let t = i as f64 * dt;
+                let k1 = lambda * zeta + u(t);
+                let k2 = lambda * (zeta + k1 * (dt / 2.0)) + u(t + dt / 2.0);
+                let k3 = lambda * (zeta + k2 * (dt / 2.0)) + u(t + dt / 2.0);
+                let k4 = lambda * (zeta + k3 * dt) + u(t + dt);
+                zeta += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+            }
+            let got = g0 * u0 + g1 * u1;
+            assert!(
+                (got - zeta).norm() < 1e-9 * zeta.norm(),
+                "{lambda}: {got} vs {zeta}"
+            );
+        }
+    }
+
+    #[test]
+    fn newton_handles_loss_of_contact() {
+        let law = ContactLaw::new(ContactKind::Linear, 1.4e9, 1e5);
+        let g = [[1e-9, 0.0], [0.0, 1e-9]];
+        let f = solve_contact(&law, &g, &[-1e-4, 1e-4], &[1e5, 1e5], 2, 1e5).expect("converges");
+        assert_eq!(f[0], 0.0);
+        // F = k(r − G F) → F = k r/(1 + k G)
+        let exact = 1.4e9 * 1e-4 / (1.0 + 1.4e9 * 1e-9);
+        assert!((f[1] / exact - 1.0).abs() < 1e-9);
+    }
+}

@@ -3,10 +3,20 @@
 //! per layer (they link and start once); run in release mode (`cargo test --release --test
 //! physics`).
 
+mod analytic;
+mod bands;
 mod clip;
 mod contact;
+mod damper;
 mod decay;
 mod element;
 mod interaction;
+mod interrupt;
+mod measured;
+mod profile;
 mod rail_loss;
+mod roughness;
+mod spectrum;
+mod track;
 mod track_model;
+mod wear;

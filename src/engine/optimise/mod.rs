@@ -33,6 +33,3 @@ pub use spec::{
     Algorithm, Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, Objective,
     OptimiseSpec, Variable, parse_optimisation,
 };
-
-#[cfg(test)]
-pub(crate) mod tests;

@@ -54,24 +54,3 @@ pub fn cost(direction: Direction, objective: Option<f64>, violation: f64) -> f64
     };
     f / (1.0 + f.abs())
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn feasible_beats_infeasible_and_the_order_is_kept() {
-        let min = Direction::Minimise;
-        assert!(cost(min, Some(1e12), 0.0) < cost(min, Some(-1e12), 1e-9));
-        assert!(cost(min, Some(1e-7), 0.0) < cost(min, Some(2e-7), 0.0));
-        assert!(
-            cost(Direction::Maximise, Some(2e8), 0.0) < cost(Direction::Maximise, Some(1e8), 0.0)
-        );
-        assert!(cost(min, Some(0.0), 0.1) < cost(min, Some(0.0), 0.2));
-        assert!(cost(min, Some(0.0), 1e6) < cost(min, None, 0.0));
-        assert_eq!(violation(Some(3.0), Some(4.0), None), 0.25);
-        assert_eq!(violation(Some(30.0), None, Some(20.0)), 0.5);
-        assert_eq!(violation(Some(5.0), Some(4.0), Some(6.0)), 0.0);
-        assert_eq!(violation(None, Some(4.0), None), f64::INFINITY);
-    }
-}

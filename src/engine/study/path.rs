@@ -36,7 +36,7 @@ pub fn numeric_paths() -> Vec<String> {
 }
 
 /// Whether `path` names a numeric field ([`numeric_paths`], any list index).
-pub(super) fn is_numeric_path(path: &str) -> bool {
+pub fn is_numeric_path(path: &str) -> bool {
     let normalised = normalise_indices(path);
     numeric_paths()
         .iter()
@@ -149,7 +149,7 @@ pub(crate) fn segments(path: &str) -> Option<Vec<(String, Vec<usize>)>> {
 /// Sets the field at `path` of the JSON object `doc` to `value`, creating missing objects along
 /// the way (the base spec may omit them); array indices must exist. `Err` if the path is
 /// malformed or crosses a non-object.
-pub(crate) fn set_path(doc: &mut Value, path: &str, value: Value) -> Result<(), String> {
+pub fn set_path(doc: &mut Value, path: &str, value: Value) -> Result<(), String> {
     let segs = segments(path).ok_or_else(|| format!("{path:?} is not a field path"))?;
     let mut cur = doc;
     let n = segs.len();
@@ -203,7 +203,7 @@ pub fn get_path<'a>(doc: &'a Value, path: &str) -> Option<&'a Value> {
 }
 
 /// The path must name a field of the job spec (or an element of one of its lists).
-pub(crate) fn check_path(field: &str, path: &str) -> Result<(), SpecError> {
+pub fn check_path(field: &str, path: &str) -> Result<(), SpecError> {
     let normalised = normalise_indices(path);
     let known = valid_paths()
         .iter()

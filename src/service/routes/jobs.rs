@@ -319,28 +319,3 @@ async fn remove(
     state.hub.job_changed(&id);
     Ok(StatusCode::NO_CONTENT.into_response())
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn non_finite_inputs_are_refused() {
-        assert!(matches!(
-            parse_job_body(br#"{"passes_per_iteration": NaN}"#),
-            Err(ApiError::MalformedJson(_))
-        ));
-        assert!(matches!(
-            parse_job_body(br#"{"passes_per_iteration": Infinity}"#),
-            Err(ApiError::MalformedJson(_))
-        ));
-        match parse_job_body(br#"{"passes_per_iteration": 1e400}"#) {
-            Err(ApiError::Validation { field, .. }) => assert_eq!(field, "passes_per_iteration"),
-            other => panic!("expected 422, got {other:?}"),
-        }
-        match parse_job_body(br#"{"passes_per_iteration": "inf"}"#) {
-            Err(ApiError::Validation { field, .. }) => assert_eq!(field, "passes_per_iteration"),
-            other => panic!("expected 422, got {other:?}"),
-        }
-    }
-}
