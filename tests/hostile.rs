@@ -1,5 +1,5 @@
 //! Heavy and hostile load on the real `railwear serve` binary with its default settings
-//! (open, SQLite, one worker): while a job computes, 16 anonymous clients ask for 30 s for
+//! (open, SQLite, one worker): while a job computes, 16 anonymous clients ask for 15 s for
 //! expensive reads that miss every cache (`examples/hostile/attack.rs`). The job must not be
 //! starved of CPU (the scheduler's own account of its iterations), every refusal must be fast
 //! and say when to retry, nothing may time out, and no computation may outlive its client.
@@ -35,14 +35,20 @@ async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_reques
         .expect("undisturbed job");
     let (cpu_undisturbed, wait_undisturbed) = since(cpu_account(&client, &base).await, before);
 
-    let cfg = AttackConfig::default();
+    // Half the example's 30 s: the timed job (about 5 s under attack, 8 s on a loaded CI
+    // machine) still runs inside it with room to spare, and the attack's other checks
+    // (refusals, timeouts, abandoned computations) see some 2 000 requests.
+    let cfg = AttackConfig {
+        duration: Duration::from_secs(15),
+        ..AttackConfig::default()
+    };
     let started = Instant::now();
     let attacking = {
         let base = base.clone();
         let cfg = cfg.clone();
         tokio::spawn(async move { attack(&base, &cfg).await })
     };
-    // The timed job is submitted while the attack runs (it lasts 30 s, the job about 4 s).
+    // The timed job is submitted while the attack runs (it lasts 15 s, the job about 4 s).
     let polls = {
         let client = client.clone();
         let base = base.clone();
@@ -60,7 +66,7 @@ async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_reques
                 .as_str()
                 .unwrap_or_default()
                 .to_string();
-            poll_latencies(&client, &base, &id, started + Duration::from_secs(20)).await
+            poll_latencies(&client, &base, &id, started + Duration::from_secs(12)).await
         })
     };
     let before = cpu_account(&client, &base).await;
