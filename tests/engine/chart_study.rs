@@ -18,16 +18,10 @@ fn two_axis_results() -> StudyResults {
     let study = parse_study(spec)
         .and_then(|s| s.expand(100))
         .expect("expands");
+    // The study tests' track facts, without a decay rate.
     let facts = TrackFacts {
-        pinned_pinned_hz: None,
-        pinned_pinned_level_db: None,
-        pinned_pinned_depth_db: None,
-        undamped_pinned_pinned_hz: None,
-        trains: vec![("regional".to_string(), 37.78)],
-        absorber_natural_frequency_hz: None,
         decay_rate_500_2000_db_per_m: None,
-        decay_rate_db_per_m: vec![],
-        wheel_passages_per_day: None,
+        ..crate::study::facts(0.0)
     };
     let mut r = aggregate(&study, &vec![facts; study.points.len()], &[]);
     for row in &mut r.rows {

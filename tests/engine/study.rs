@@ -36,7 +36,8 @@ fn study() -> railwear::engine::study::Expanded {
     .expect("expands")
 }
 
-fn facts(decay: f64) -> TrackFacts {
+/// Track facts of a regional-train study with the given mean decay rate (dB/m).
+pub(crate) fn facts(decay: f64) -> TrackFacts {
     TrackFacts {
         pinned_pinned_hz: None,
         pinned_pinned_level_db: None,
