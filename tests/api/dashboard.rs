@@ -1,24 +1,29 @@
 //! The dashboard: its pages, the job receptance and chart endpoints over HTTP, and the whole
-//! page flow in a real headless Chromium (submit from the form with a field error first, watch
-//! the job page until the job finishes, check every chart rendered, no console errors).
+//! page flow in a real headless Chromium driven over WebDriver by chromedriver (submit from the
+//! form with a field error first, watch the job page until the job finishes, check every chart
+//! rendered, no console errors, exceptions or failed requests in the browser log).
 //!
-//! The browser test needs Debian's `chromium` (`.ci/run` installs it). It looks for
-//! `$RAILWEAR_CHROMIUM`, then `/usr/bin/chromium`, then `chromium` on `PATH`; without one it
-//! is skipped with a message, unless `RAILWEAR_REQUIRE_BROWSER=1` (set by `.ci/run`), where a
-//! missing browser fails the test.
+//! The browser tests need Debian's `chromium` and `chromium-driver` (`.ci/run` installs both).
+//! They look for `$RAILWEAR_CHROMIUM`, then `/usr/bin/chromium`, then `chromium` on `PATH`, and
+//! likewise for `$RAILWEAR_CHROMEDRIVER`, `/usr/bin/chromedriver`, `chromedriver` on `PATH`;
+//! without either they are skipped with a message, unless `RAILWEAR_REQUIRE_BROWSER=1` (set by
+//! `.ci/run`), where a missing one fails the test.
 
-use std::ffi::OsStr;
-use std::path::PathBuf;
-use std::sync::{Arc, Mutex};
+use std::cell::RefCell;
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::str::FromStr;
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use headless_chrome::protocol::cdp::Log::LogEntryLevel;
-use headless_chrome::protocol::cdp::Page::CaptureScreenshotFormatOption;
-use headless_chrome::protocol::cdp::Runtime::ConsoleAPICalledEventTypeOption;
-use headless_chrome::protocol::cdp::types::Event;
-use headless_chrome::{Browser, LaunchOptions, Tab};
+use fantoccini::error::CmdError;
+use fantoccini::wd::WebDriverCompatibleCommand;
+use fantoccini::{Client, ClientBuilder, Locator};
+use hyper_util::client::legacy::connect::HttpConnector;
 use railwear::chart::curve_lines;
 use railwear::service::config::ApiToken;
+use reqwest::{Method, Url};
 use serde_json::{Value, json};
 
 use crate::helpers::{BlockingApp as App, WAIT, small_job};
@@ -115,61 +120,118 @@ fn job_receptance_and_charts_follow_the_job() {
     assert_eq!(s, 404);
 }
 
-fn chromium() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("RAILWEAR_CHROMIUM") {
+/// The first of `$var`, `/usr/bin/NAME` (Debian's) and `NAME` on `PATH` that is there.
+fn find_program(var: &str, name: &str) -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os(var) {
         return Some(PathBuf::from(p));
     }
-    let debian = PathBuf::from("/usr/bin/chromium");
+    let debian = Path::new("/usr/bin").join(name);
     if debian.exists() {
         return Some(debian);
     }
     std::env::var_os("PATH").and_then(|paths| {
         std::env::split_paths(&paths)
-            .map(|d| d.join("chromium"))
+            .map(|d| d.join(name))
             .find(|p| p.exists())
     })
 }
 
-/// Evaluates `js` (an expression giving a string) in the page.
-fn eval_string(tab: &Tab, js: &str) -> String {
-    let v = tab.evaluate(js, false).expect("evaluate");
-    match v.value {
-        Some(Value::String(s)) => s,
-        other => panic!("{js} gave {other:?}"),
+fn chromium() -> Option<PathBuf> {
+    find_program("RAILWEAR_CHROMIUM", "chromium")
+}
+
+fn chromedriver() -> Option<PathBuf> {
+    find_program("RAILWEAR_CHROMEDRIVER", "chromedriver")
+}
+
+/// What `url::Url::parse` fails with (fantoccini's commands name it; reqwest re-exports only
+/// the `Url` itself).
+type UrlError = <Url as FromStr>::Err;
+
+/// One of chromedriver's own commands, outside the WebDriver standard: a POST of `body` to
+/// `/session/{id}/{path}`.
+#[derive(Debug)]
+struct ChromedriverCommand {
+    path: &'static str,
+    body: Value,
+}
+
+impl WebDriverCompatibleCommand for ChromedriverCommand {
+    fn endpoint(&self, base_url: &Url, session_id: Option<&str>) -> Result<Url, UrlError> {
+        let session = session_id.unwrap_or_default();
+        base_url.join(&format!("session/{session}/{}", self.path))
+    }
+
+    fn method_and_body(&self, _request_url: &Url) -> (Method, Option<String>) {
+        (Method::POST, Some(self.body.to_string()))
     }
 }
 
-/// Waits until the expression `js` is true in the page. An evaluation that fails because the
-/// page is navigating (a click that loads the next page, say) counts as "not yet".
-fn wait_true(tab: &Tab, js: &str, what: &str) {
-    let start = Instant::now();
-    loop {
-        match tab.evaluate(js, false) {
-            Ok(v) if v.value == Some(Value::Bool(true)) => return,
-            Ok(_) => {}
-            Err(e) => assert!(
-                start.elapsed() < WAIT,
-                "timed out waiting for {what}: last evaluation failed: {e}"
-            ),
-        }
-        assert!(start.elapsed() < WAIT, "timed out waiting for {what}");
-        std::thread::sleep(Duration::from_millis(100));
+/// A chromedriver process on an ephemeral loopback port (127.0.0.1 and ::1; it refuses other
+/// hosts), killed on drop.
+struct Chromedriver {
+    child: Child,
+    port: u16,
+}
+
+impl Chromedriver {
+    fn start(path: &Path) -> Self {
+        let mut child = Command::new(path)
+            .arg("--port=0")
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap_or_else(|e| panic!("{} does not start: {e}", path.display()));
+        let stdout = child.stdout.take().expect("chromedriver's stdout");
+        let mut driver = Chromedriver { child, port: 0 };
+        // "ChromeDriver was started successfully on port N." names the port it chose; the rest
+        // of its output is read (and dropped) so that it never blocks on a full pipe.
+        let (tx, rx) = mpsc::channel();
+        std::thread::spawn(move || {
+            let mut tx = Some(tx);
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                let port = line
+                    .strip_prefix("ChromeDriver was started successfully on port ")
+                    .and_then(|rest| rest.trim_end_matches('.').parse::<u16>().ok());
+                if let Some(port) = port
+                    && let Some(tx) = tx.take()
+                {
+                    let _ = tx.send(port);
+                }
+            }
+        });
+        driver.port = rx
+            .recv_timeout(WAIT)
+            .unwrap_or_else(|e| panic!("chromedriver said no port it listens on: {e}"));
+        driver
     }
 }
 
-/// A headless Chromium tab that records every console error, exception and error log entry
-/// (failed requests included), or None when there is no chromium and it is not required.
+impl Drop for Chromedriver {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// A headless Chromium window driven through chromedriver that records every console error,
+/// exception and failed request (the browser log's SEVERE entries), or None when there is no
+/// chromium or chromedriver and they are not required. Its methods block on the WebDriver
+/// client, like the tests.
 struct Page {
-    tab: Arc<Tab>,
-    problems: Arc<Mutex<Vec<String>>>,
-    _browser: Browser,
+    client: Option<Client>,
+    rt: tokio::runtime::Runtime,
+    problems: RefCell<Vec<String>>,
+    // Dropped after the session is closed (Chromium gone), in this order.
+    _driver: Chromedriver,
     _profile: tempfile::TempDir,
 }
 
 impl Page {
     fn open() -> Option<Self> {
-        let Some(path) = chromium() else {
-            let required = std::env::var("RAILWEAR_REQUIRE_BROWSER").is_ok_and(|v| v == "1");
+        let required = std::env::var("RAILWEAR_REQUIRE_BROWSER").is_ok_and(|v| v == "1");
+        let Some(browser) = chromium() else {
             assert!(
                 !required,
                 "RAILWEAR_REQUIRE_BROWSER=1 but no chromium found (apt-get install chromium, or set RAILWEAR_CHROMIUM)"
@@ -177,83 +239,178 @@ impl Page {
             eprintln!("SKIPPED: no chromium (install Debian's chromium or set RAILWEAR_CHROMIUM)");
             return None;
         };
+        let Some(driver) = chromedriver() else {
+            assert!(
+                !required,
+                "RAILWEAR_REQUIRE_BROWSER=1 but no chromedriver found (apt-get install chromium-driver, or set RAILWEAR_CHROMEDRIVER)"
+            );
+            eprintln!(
+                "SKIPPED: no chromedriver (install Debian's chromium-driver or set RAILWEAR_CHROMEDRIVER)"
+            );
+            return None;
+        };
         let profile = tempfile::tempdir().expect("profile dir");
-        let args: Vec<&OsStr> = [
+        let mut args: Vec<String> = [
+            "--headless=new",
+            "--no-sandbox",
             "--disable-gpu",
             "--disable-quic",
             "--no-first-run",
             "--disable-background-networking",
             "--disable-component-update",
             "--disable-sync",
+            "--window-size=1300,1500",
         ]
-        .iter()
-        .map(OsStr::new)
-        .collect();
-        let options = LaunchOptions::default_builder()
-            .path(Some(path))
-            .headless(true)
-            .sandbox(false)
-            .window_size(Some((1300, 1500)))
-            .user_data_dir(Some(profile.path().to_path_buf()))
-            .args(args)
-            .idle_browser_timeout(WAIT)
+        .map(String::from)
+        .to_vec();
+        args.push(format!("--user-data-dir={}", profile.path().display()));
+        let wait_ms = u64::try_from(WAIT.as_millis()).expect("WAIT in ms");
+        let Value::Object(capabilities) = json!({
+            "browserName": "chrome",
+            "goog:chromeOptions": {
+                "binary": browser.to_str().expect("a UTF-8 chromium path"),
+                "args": args,
+            },
+            // The console, uncaught exceptions and failed requests, read back by `collect_problems`.
+            "goog:loggingPrefs": { "browser": "ALL" },
+            "timeouts": { "pageLoad": wait_ms, "script": wait_ms },
+        }) else {
+            unreachable!("an object")
+        };
+        let driver = Chromedriver::start(&driver);
+        let rt = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
             .build()
-            .expect("launch options");
-        let browser = Browser::new(options).expect("chromium starts");
-        let tab = browser.new_tab().expect("tab");
-        tab.set_default_timeout(WAIT);
-        let problems: Arc<Mutex<Vec<String>>> = Arc::new(Mutex::new(Vec::new()));
-        let sink = problems.clone();
-        tab.enable_log().expect("log domain");
-        tab.enable_runtime().expect("runtime domain");
-        tab.add_event_listener(Arc::new(move |event: &Event| {
-            let text = match event {
-                Event::RuntimeConsoleAPICalled(e)
-                    if matches!(
-                        e.params.Type,
-                        ConsoleAPICalledEventTypeOption::Error
-                            | ConsoleAPICalledEventTypeOption::Assert
-                    ) =>
-                {
-                    Some(format!("console.{:?}: {:?}", e.params.Type, e.params.args))
-                }
-                Event::RuntimeExceptionThrown(e) => {
-                    Some(format!("exception: {:?}", e.params.exception_details))
-                }
-                Event::LogEntryAdded(e) if matches!(e.params.entry.level, LogEntryLevel::Error) => {
-                    Some(format!(
-                        "log {:?}: {} ({:?})",
-                        e.params.entry.source, e.params.entry.text, e.params.entry.url
-                    ))
-                }
-                _ => None,
-            };
-            if let Some(t) = text
-                && let Ok(mut p) = sink.lock()
-            {
-                p.push(t);
-            }
-        }))
-        .expect("listener");
+            .expect("runtime");
+        let client = rt
+            .block_on(
+                ClientBuilder::new(HttpConnector::new())
+                    .capabilities(capabilities)
+                    .connect(&format!("http://127.0.0.1:{}", driver.port)),
+            )
+            .expect("chromedriver starts chromium");
         Some(Page {
-            tab,
-            problems,
-            _browser: browser,
+            client: Some(client),
+            rt,
+            problems: RefCell::new(Vec::new()),
+            _driver: driver,
             _profile: profile,
         })
     }
 
+    fn client(&self) -> &Client {
+        self.client.as_ref().expect("an open session")
+    }
+
+    /// Loads `url` and waits for its load event.
     fn goto(&self, url: &str) {
-        self.tab
-            .navigate_to(url)
-            .expect("navigate")
-            .wait_until_navigated()
-            .expect("loaded");
+        self.rt
+            .block_on(self.client().goto(url))
+            .unwrap_or_else(|e| panic!("loading {url}: {e}"));
+    }
+
+    /// The page's URL.
+    fn url(&self) -> String {
+        self.rt
+            .block_on(self.client().current_url())
+            .expect("the page's URL")
+            .into()
+    }
+
+    /// Evaluates `js` in the page as `eval` does (an expression, or statements ending in
+    /// one) and gives its value.
+    fn eval(&self, js: &str) -> Result<Value, CmdError> {
+        self.rt.block_on(
+            self.client()
+                .execute("return eval(arguments[0]);", vec![json!(js)]),
+        )
+    }
+
+    /// Evaluates `js` (an expression giving a string) in the page.
+    fn eval_string(&self, js: &str) -> String {
+        match self.eval(js).expect("evaluate") {
+            Value::String(s) => s,
+            other => panic!("{js} gave {other:?}"),
+        }
+    }
+
+    /// Waits until the expression `js` is true in the page. An evaluation that fails because
+    /// the page is navigating (a click that loads the next page, say) counts as "not yet".
+    fn wait_true(&self, js: &str, what: &str) {
+        let start = Instant::now();
+        loop {
+            match self.eval(js) {
+                Ok(Value::Bool(true)) => return,
+                Ok(_) => {}
+                Err(e) => assert!(
+                    start.elapsed() < WAIT,
+                    "timed out waiting for {what}: last evaluation failed: {e}"
+                ),
+            }
+            assert!(start.elapsed() < WAIT, "timed out waiting for {what}");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
+    /// Chooses the file at the absolute `path` in the file input `selector`.
+    fn upload(&self, selector: &str, path: &str) {
+        self.rt
+            .block_on(async {
+                self.client()
+                    .find(Locator::Css(selector))
+                    .await?
+                    .send_keys(path)
+                    .await
+            })
+            .unwrap_or_else(|e| panic!("choosing {path} in {selector}: {e}"));
+    }
+
+    /// A PNG of the viewport.
+    fn screenshot(&self) -> Result<Vec<u8>, CmdError> {
+        self.rt.block_on(self.client().screenshot())
+    }
+
+    /// Emulates a screen of `width` × `height` CSS pixels at scale 1 (Chromium's device
+    /// metrics, through chromedriver's CDP passthrough), so that the page is exactly that wide.
+    fn set_viewport(&self, width: u32, height: u32) -> Result<Value, CmdError> {
+        self.rt
+            .block_on(self.client().issue_cmd(ChromedriverCommand {
+                path: "goog/cdp/execute",
+                body: json!({
+                    "cmd": "Emulation.setDeviceMetricsOverride",
+                    "params": {
+                        "width": width,
+                        "height": height,
+                        "deviceScaleFactor": 1.0,
+                        "mobile": false,
+                    },
+                }),
+            }))
+    }
+
+    /// Moves the browser log's new SEVERE entries (console.error and console.assert, uncaught
+    /// exceptions, failed requests: "URL - Failed to load resource: ...") into the problems.
+    /// chromedriver gives each entry once, on the first read after it.
+    fn collect_problems(&self) {
+        let entries = self
+            .rt
+            .block_on(self.client().issue_cmd(ChromedriverCommand {
+                path: "se/log",
+                body: json!({ "type": "browser" }),
+            }))
+            .expect("the browser log");
+        let mut problems = self.problems.borrow_mut();
+        for entry in entries.as_array().into_iter().flatten() {
+            if entry["level"] == "SEVERE" {
+                problems.push(entry["message"].as_str().unwrap_or_default().to_string());
+            }
+        }
     }
 
     /// Removes the recorded problems matching `expected`; returns how many there were.
     fn take_expected(&self, expected: impl Fn(&str) -> bool) -> usize {
-        let mut p = self.problems.lock().expect("lock");
+        self.collect_problems();
+        let mut p = self.problems.borrow_mut();
         let n = p.len();
         p.retain(|t| !expected(t));
         n - p.len()
@@ -264,11 +421,30 @@ impl Page {
         // page asks for its charts at once) is retried by the page after its Retry-After, so the browser's log
         // of the refusal is not a problem: the chart assertions check that it rendered.
         self.take_expected(|t| {
-            t.contains("status of 503") && (t.contains("/charts/") || t.ends_with("/limit\"))"))
+            t.contains("status of 503")
+                && failed_url(t).is_some_and(|u| u.contains("/charts/") || u.ends_with("/limit"))
         });
-        let problems = self.problems.lock().expect("lock").clone();
+        let problems = self.problems.borrow().clone();
         assert!(problems.is_empty(), "browser errors: {problems:#?}");
     }
+}
+
+impl Drop for Page {
+    fn drop(&mut self) {
+        // Ending the session closes Chromium before chromedriver is killed and the profile
+        // removed.
+        if let Some(client) = self.client.take() {
+            let close =
+                async { tokio::time::timeout(Duration::from_secs(20), client.close()).await };
+            let _ = self.rt.block_on(close);
+        }
+    }
+}
+
+/// The URL of a failed request's log entry ("URL - Failed to load resource: ...").
+fn failed_url(t: &str) -> Option<&str> {
+    t.split_once(" - Failed to load resource")
+        .map(|(url, _)| url)
 }
 
 /// The browser's log of a `/v1/jobs/{id}/limit` answered 404.
@@ -281,7 +457,6 @@ fn limit_404(t: &str) -> bool {
 /// it is; hidden while unknown. A service without the route (404) hides it too; returns
 /// whether the route exists.
 fn assert_limit_shown(page: &Page, app: &App, id: &str, headers: &[(&str, &str)]) -> bool {
-    let tab = &page.tab;
     let (s, _, body) = app.get_with(&format!("/v1/jobs/{id}/limit"), headers);
     assert!(matches!(s, 200 | 404), "{s} {body}");
     let limit: Value = if s == 200 {
@@ -290,16 +465,14 @@ fn assert_limit_shown(page: &Page, app: &App, id: &str, headers: &[(&str, &str)]
         Value::Null
     };
     if !limit["passes_to_limit"].is_number() {
-        wait_true(
-            tab,
+        page.wait_true(
             "document.body.dataset.limit === 'unknown' && document.getElementById('job-limit').hidden",
             "the limit line hidden while the crossing is unknown",
         );
         return s == 200;
     }
     let extrapolated = limit["extrapolated"] == json!(true);
-    wait_true(
-        tab,
+    page.wait_true(
         &format!(
             "document.body.dataset.limit === {} && !document.getElementById('job-limit').hidden",
             json!(if extrapolated {
@@ -310,7 +483,7 @@ fn assert_limit_shown(page: &Page, app: &App, id: &str, headers: &[(&str, &str)]
         ),
         "the limit line",
     );
-    let text = eval_string(tab, "document.getElementById('job-limit').textContent");
+    let text = page.eval_string("document.getElementById('job-limit').textContent");
     assert!(text.starts_with("ISO 3095 limit after "), "{text}");
     assert!(text.contains(" wheel passages"), "{text}");
     assert_eq!(
@@ -327,16 +500,13 @@ fn assert_limit_shown(page: &Page, app: &App, id: &str, headers: &[(&str, &str)]
 }
 
 /// Fills the form for regional traffic only, `iterations` × 1e4 passages, and submits it.
-fn submit_regional_job(tab: &Tab, name: &str, iterations: u32) {
+fn submit_regional_job(page: &Page, name: &str, iterations: u32) {
     let set = |id: &str, v: &str| {
-        tab.evaluate(
-            &format!(
-                "document.getElementById({}).value = {}; 'ok'",
-                json!(id),
-                json!(v)
-            ),
-            false,
-        )
+        page.eval(&format!(
+            "document.getElementById({}).value = {}; 'ok'",
+            json!(id),
+            json!(v)
+        ))
         .expect("fill the form");
     };
     set("f-name", name);
@@ -345,77 +515,64 @@ fn submit_regional_job(tab: &Tab, name: &str, iterations: u32) {
     set("f-share-ice", "0");
     set("f-iterations", &iterations.to_string());
     set("f-passes", "10000");
-    tab.evaluate("document.getElementById('submit').click(); 'ok'", false)
+    page.eval("document.getElementById('submit').click(); 'ok'")
         .expect("submit");
 }
 
 #[test]
 fn dashboard_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
-    let tab = &page.tab;
     let app = App::start();
 
     // The job list with the form, filled with the engine's defaults.
     page.goto(&format!("{}/", app.base));
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.jobsLoaded === '0' && document.getElementById('f-iterations').value === '10'",
         "the job list and the form defaults",
     );
     assert_eq!(
-        eval_string(tab, "document.getElementById('f-share-freight').value"),
+        page.eval_string("document.getElementById('f-share-freight').value"),
         "0.44"
     );
 
     // A wrong value: the service's 422 is shown next to the field it names.
-    tab.evaluate(
+    page.eval(
         "document.getElementById('f-iterations').value = '0';
          document.getElementById('submit').click(); 'ok'",
-        false,
     )
     .expect("submit");
-    wait_true(
-        tab,
+    page.wait_true(
         "document.getElementById('f-iterations').getAttribute('aria-invalid') === 'true'",
         "the iterations field error",
     );
-    let message = eval_string(
-        tab,
-        "document.querySelector('[data-error-for=\"iterations\"]').textContent",
-    );
+    let message =
+        page.eval_string("document.querySelector('[data-error-for=\"iterations\"]').textContent");
     assert!(
         message.contains("10000"),
         "names the allowed range: {message}"
     );
-    assert_eq!(
-        tab.get_url(),
-        format!("{}/", app.base),
-        "stayed on the form"
-    );
+    assert_eq!(page.url(), format!("{}/", app.base), "stayed on the form");
     // The browser logs the refused request itself; that is the only error allowed here.
     let expected_422 = page.take_expected(|t| t.contains("422") && t.contains("/v1/jobs"));
     assert!(expected_422 <= 1);
 
     // A correct job from the form: regional traffic only, 3 short iterations.
-    submit_regional_job(tab, "from the browser", 3);
-    wait_true(
-        tab,
+    submit_regional_job(&page, "from the browser", 3);
+    page.wait_true(
         "document.body.dataset.page === 'job'",
         "the job page after submitting",
     );
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.finished === 'succeeded'",
         "the job to finish on its page",
     );
-    let id = tab.get_url().rsplit('/').next().expect("id").to_string();
+    let id = page.url().rsplit('/').next().expect("id").to_string();
     let job = app.wait_finished(&id);
     assert_eq!(job["name"], "from the browser");
     assert_eq!(job["progress"]["iteration"], 3);
 
     // Every chart rendered as inline SVG, the live ones at the final iteration.
-    let charts: Value = serde_json::from_str(&eval_string(
-        tab,
+    let charts: Value = serde_json::from_str(&page.eval_string(
         "JSON.stringify([...document.querySelectorAll('figure.chart')].map(f => ({
             id: f.id, rendered: f.dataset.rendered, iteration: f.dataset.iteration,
             lines: f.querySelectorAll('.plot svg polyline[stroke-width=\"2\"]').length,
@@ -437,11 +594,11 @@ fn dashboard_in_a_real_browser() {
         }
     }
     assert_eq!(
-        eval_string(tab, "document.getElementById('job-status').textContent"),
+        page.eval_string("document.getElementById('job-status').textContent"),
         "succeeded"
     );
     let limit_route = assert_limit_shown(&page, &app, &id, &[]);
-    if let Ok(png) = tab.capture_screenshot(CaptureScreenshotFormatOption::Png, None, None, true) {
+    if let Ok(png) = page.screenshot() {
         let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("dashboard-job.png");
         let _ = std::fs::write(&out, png);
         eprintln!("screenshot: {}", out.display());
@@ -454,13 +611,12 @@ fn dashboard_in_a_real_browser() {
     let blocker = app.submit(&named_job("blocker", 1000));
     let live = app.submit(&named_job("followed live", 4));
     page.goto(&format!("{}/ui/jobs/{live}", app.base));
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.status === 'queued'
          && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5",
         "the queued job's page with its initial charts",
     );
-    tab.evaluate(
+    page.eval(
         "window.__seen = { iteration: [document.body.dataset.iteration], status: [document.body.dataset.status] };
          new MutationObserver((records) => {
            for (const r of records) {
@@ -468,20 +624,17 @@ fn dashboard_in_a_real_browser() {
              window.__seen[key].push(document.body.getAttribute(r.attributeName));
            }
          }).observe(document.body, { attributes: true, attributeFilter: ['data-iteration', 'data-status'] });
-         'ok'",
-        false,
-    )
+         'ok'")
     .expect("observer");
     // 202 while it runs (200 had the worker not claimed it yet: either way it stops).
     let cancelled = app.post(&format!("/v1/jobs/{blocker}/cancel"));
     assert!(matches!(cancelled, 200 | 202), "{cancelled}");
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.finished === 'succeeded' && document.getElementById('chart-roughness').dataset.iteration === '4'",
         "the live job to finish with its charts",
     );
     let seen: Value =
-        serde_json::from_str(&eval_string(tab, "JSON.stringify(window.__seen)")).expect("json");
+        serde_json::from_str(&page.eval_string("JSON.stringify(window.__seen)")).expect("json");
     let mut iterations: Vec<u64> = seen["iteration"]
         .as_array()
         .expect("array")
@@ -500,8 +653,7 @@ fn dashboard_in_a_real_browser() {
 
     // Back on the list, both jobs show as succeeded.
     page.goto(&format!("{}/", app.base));
-    wait_true(
-        tab,
+    page.wait_true(
         "document.querySelectorAll('#job-table tr[data-status=\"succeeded\"]').length === 2",
         "the list to show both jobs succeeded",
     );
@@ -514,15 +666,13 @@ fn dashboard_in_a_real_browser() {
 #[test]
 fn dashboard_with_a_token_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
-    let tab = &page.tab;
     let app = App::start_with(|cfg| {
         cfg.api.api_token = Some(ApiToken::new("dashboard-test-token"));
         cfg.api.protect_reads = true;
     });
     // Without the token the page loads but its data requests are refused: it says so.
     page.goto(&format!("{}/", app.base));
-    wait_true(
-        tab,
+    page.wait_true(
         "!document.getElementById('auth-error').hidden",
         "the token banner",
     );
@@ -531,15 +681,13 @@ fn dashboard_with_a_token_in_a_real_browser() {
     page.assert_no_problems();
     // With the token typed in, the list loads and a job runs to the end on its page: the
     // charts and the event stream carry the token too.
-    tab.evaluate(
+    page.eval(
         "const t = document.getElementById('token');
          t.value = 'dashboard-test-token';
          t.dispatchEvent(new Event('change')); 'ok'",
-        false,
     )
     .expect("token");
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.jobsLoaded === '0' && document.getElementById('auth-error').hidden",
         "the list with the token",
     );
@@ -548,15 +696,14 @@ fn dashboard_with_a_token_in_a_real_browser() {
     page.take_expected(|t| {
         t.contains("401") && (t.contains("/v1/jobs?limit") || t.contains("/v1/studies?limit"))
     });
-    submit_regional_job(tab, "with a token", 2);
-    wait_true(
-        tab,
+    submit_regional_job(&page, "with a token", 2);
+    page.wait_true(
         "document.body.dataset.finished === 'succeeded'
          && document.getElementById('chart-force').dataset.iteration === '2'
          && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5",
         "the job to finish with every chart, under --protect-reads",
     );
-    let id = tab.get_url().rsplit('/').next().expect("id").to_string();
+    let id = page.url().rsplit('/').next().expect("id").to_string();
     let limit_route = assert_limit_shown(
         &page,
         &app,
@@ -579,18 +726,14 @@ fn dashboard_with_a_token_in_a_real_browser() {
 #[test]
 fn study_pages_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
-    let tab = &page.tab;
     let app = App::start();
     page.goto(&format!("{}/", app.base));
     let fill = |study: &Value| {
-        tab.evaluate(
-            &format!(
-                "document.getElementById('f-study').value = {}; \
-                 document.getElementById('study-form').requestSubmit(); 'ok'",
-                json!(study.to_string())
-            ),
-            false,
-        )
+        page.eval(&format!(
+            "document.getElementById('f-study').value = {}; \
+             document.getElementById('study-form').requestSubmit(); 'ok'",
+            json!(study.to_string())
+        ))
         .expect("submit the study form");
     };
     let mut study = json!({
@@ -604,8 +747,7 @@ fn study_pages_in_a_real_browser() {
         "seeds": 2
     });
     fill(&study);
-    wait_true(
-        tab,
+    page.wait_true(
         "document.querySelector('[data-error-for=\"study\"]').textContent.startsWith('axes[0].path')",
         "the field error of a bad study",
     );
@@ -613,8 +755,7 @@ fn study_pages_in_a_real_browser() {
     assert!(refused >= 1, "the refused submission was seen");
     study["axes"][0]["path"] = json!("track.pads");
     fill(&study);
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.page === 'study' && document.body.dataset.finished === 'succeeded'
          && document.querySelectorAll('#results-table tbody tr').length === 3
          && document.querySelectorAll('#study-charts figure[data-rendered=\"1\"]').length === 7",
@@ -624,12 +765,9 @@ fn study_pages_in_a_real_browser() {
     // interval; the band is the band most seeds peak in with their count; the decay rate
     // (the same for every seed) has no interval; the legend explains the marks.
     let cell = |kind: &str| {
-        eval_string(
-            tab,
-            &format!(
-                "document.querySelector('#results-table tbody tr[data-point=\"1\"] td[data-kind=\"{kind}\"]').textContent"
-            ),
-        )
+        page.eval_string(&format!(
+            "document.querySelector('#results-table tbody tr[data-point=\"1\"] td[data-kind=\"{kind}\"]').textContent"
+        ))
     };
     let seeded = cell("seeded");
     assert!(
@@ -643,45 +781,22 @@ fn study_pages_in_a_real_browser() {
         cell("deterministic")
     );
     assert!(
-        eval_string(tab, "document.getElementById('results-legend').textContent")
+        page.eval_string("document.getElementById('results-legend').textContent")
             .contains("95 % interval")
     );
     assert_eq!(
-        eval_string(
-            tab,
-            "document.getElementById('study-progress-text').textContent"
-        ),
+        page.eval_string("document.getElementById('study-progress-text').textContent"),
         "8 of 8 iterations, 6 runs in 4 jobs"
     );
     // At a laptop's 1400 px the page reads at a glance: no page-wide horizontal scroll bar
     // (a wide results table scrolls inside its card), and a baseline row shows its settings.
-    tab.call_method(
-        headless_chrome::protocol::cdp::Emulation::SetDeviceMetricsOverride {
-            width: 1400,
-            height: 900,
-            device_scale_factor: 1.0,
-            mobile: false,
-            scale: None,
-            screen_width: None,
-            screen_height: None,
-            position_x: None,
-            position_y: None,
-            dont_set_visible_size: None,
-            screen_orientation: None,
-            viewport: None,
-            display_feature: None,
-            device_posture: None,
-        },
-    )
-    .expect("a 1400 px viewport");
-    wait_true(
-        tab,
+    page.set_viewport(1400, 900).expect("a 1400 px viewport");
+    page.wait_true(
         "window.innerWidth === 1400
          && document.documentElement.scrollWidth <= document.documentElement.clientWidth",
         "the study page fits 1400 px without a page-wide scroll bar",
     );
-    let baseline = eval_string(
-        tab,
+    let baseline = page.eval_string(
         "[...document.querySelectorAll('#results-table tbody tr.baseline')]
             .map((tr) => tr.children[1].textContent).sort().join(',')",
     );
@@ -705,8 +820,7 @@ fn study_pages_in_a_real_browser() {
         "the study page opened its event stream: {metrics}"
     );
     // One curve (mean over seeds) plus its legend sample per chart; bars have no legend.
-    let lines = eval_string(
-        tab,
+    let lines = page.eval_string(
         "String(document.querySelector('#study-charts figure[data-metric=\"peak_growth_per_pass\"] svg')
             .querySelectorAll('polyline[stroke-width=\"2\"]').length)",
     );
@@ -715,8 +829,7 @@ fn study_pages_in_a_real_browser() {
         "1 curve + 1 legend sample + 2 spread bars (the baseline has no axis value)"
     );
     page.goto(&format!("{}/", app.base));
-    wait_true(
-        tab,
+    page.wait_true(
         "document.querySelectorAll('#study-table tr[data-status=\"succeeded\"]').length === 1",
         "the study in the list",
     );
@@ -729,25 +842,20 @@ fn study_pages_in_a_real_browser() {
 #[test]
 fn optimisation_page_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
-    let tab = &page.tab;
     let app = App::start_with(|c| c.workers = 2);
     page.goto(&format!("{}/", app.base));
     let fill = |o: &Value| {
-        tab.evaluate(
-            &format!(
-                "document.getElementById('f-optimisation').value = {}; \
-                 document.getElementById('optimisation-form').requestSubmit(); 'ok'",
-                json!(o.to_string())
-            ),
-            false,
-        )
+        page.eval(&format!(
+            "document.getElementById('f-optimisation').value = {}; \
+             document.getElementById('optimisation-form').requestSubmit(); 'ok'",
+            json!(o.to_string())
+        ))
         .expect("submit the optimisation form");
     };
     let mut o = crate::optimisations::tiny_optimisation();
     o["variables"][0]["path"] = json!("track.tuning_hx");
     fill(&o);
-    wait_true(
-        tab,
+    page.wait_true(
         "document.querySelector('[data-error-for=\"optimisation\"]').textContent.startsWith('variables[0].path')",
         "the field error of a bad optimisation",
     );
@@ -755,39 +863,34 @@ fn optimisation_page_in_a_real_browser() {
     o["variables"][0]["path"] = json!("track.tuning_hz");
     fill(&o);
     // Live: the page shows the first generation's evaluations while the search runs on.
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.page === 'optimisation' && Number(document.body.dataset.evaluations) >= 2",
         "the first evaluations on the optimisation page",
     );
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.finished === 'succeeded'
          && document.querySelectorAll('#evaluations-table tbody tr').length === 4
          && document.querySelectorAll('#opt-charts figure[data-rendered=\"4\"]').length === 2",
         "the optimisation to finish with its 4 evaluations and 2 charts",
     );
-    let best = eval_string(tab, "document.getElementById('opt-best').textContent");
+    let best = page.eval_string("document.getElementById('opt-best').textContent");
     assert!(
         best.starts_with("Best feasible so far") && best.contains("track.tuning_hz = "),
         "{best}"
     );
     assert_eq!(
-        eval_string(
-            tab,
+        page.eval_string(
             "String(document.querySelectorAll('#evaluations-table tbody tr.best').length)"
         ),
         "1"
     );
     // The convergence chart draws every evaluation and the best-so-far line.
-    let svg = eval_string(
-        tab,
+    let svg = page.eval_string(
         "document.querySelector('#opt-charts figure[data-chart=\"convergence.svg\"] svg').outerHTML",
     );
     assert!(curve_lines(&svg) >= 1, "{svg}");
     page.goto(&format!("{}/", app.base));
-    wait_true(
-        tab,
+    page.wait_true(
         "document.querySelectorAll('#optimisation-table tr[data-status=\"succeeded\"]').length === 1",
         "the optimisation in the list",
     );
@@ -857,12 +960,10 @@ fn roughness_page_is_served_with_its_csp() {
 #[test]
 fn roughness_page_in_a_real_browser() {
     let Some(page) = Page::open() else { return };
-    let tab = &page.tab;
     let app = App::start();
     let calibrations = app.get("/v1/calibrations").0 != 404;
     page.goto(&format!("{}/ui/roughness", app.base));
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.recordsLoaded === '0'",
         "the empty record list",
     );
@@ -872,38 +973,26 @@ fn roughness_page_in_a_real_browser() {
         "/examples/roughness/synthetic-site.csv"
     );
     let upload = |path: &str| {
-        tab.find_element("#r-file")
-            .expect("the file input")
-            .set_input_files(&[path])
-            .expect("set the file");
-        tab.evaluate(
-            "document.getElementById('upload-form').requestSubmit(); 'ok'",
-            false,
-        )
-        .expect("upload");
+        page.upload("#r-file", path);
+        page.eval("document.getElementById('upload-form').requestSubmit(); 'ok'")
+            .expect("upload");
     };
-    tab.evaluate(
-        "document.getElementById('r-name').value = 'site A'; 'ok'",
-        false,
-    )
-    .expect("name");
+    page.eval("document.getElementById('r-name').value = 'site A'; 'ok'")
+        .expect("name");
     upload(site);
-    wait_true(
-        tab,
-        "!!document.body.dataset.recordId
+    page.wait_true("!!document.body.dataset.recordId
          && document.getElementById('record-chart').dataset.rendered === '1'
          && document.getElementById('record-chart').naturalWidth > 0
          && document.querySelector('#record-table tr[data-record-id=\"' + document.body.dataset.recordId + '\"]') !== null",
         "the uploaded record with its chart and its row in the list",
     );
-    let id = eval_string(tab, "document.body.dataset.recordId");
+    let id = page.eval_string("document.body.dataset.recordId");
     let (s, _, body) = app.get(&format!("/v1/roughness/{id}"));
     assert_eq!(s, 200, "{body}");
     let record: Value = serde_json::from_str(&body).expect("json");
     assert_eq!(record["name"], "site A");
     // The facts shown are the stored record's.
-    let facts: Value = serde_json::from_str(&eval_string(
-        tab,
+    let facts: Value = serde_json::from_str(&page.eval_string(
         "JSON.stringify(Object.fromEntries([...document.querySelectorAll('#record-facts dd')]
             .map(d => [d.dataset.fact, d.textContent])))",
     ))
@@ -924,9 +1013,7 @@ fn roughness_page_in_a_real_browser() {
         "{shown} for {exceedance}"
     );
     // The chart is the service's SVG at its own size (640 × 420), drawn at a readable width.
-    let size = eval_string(
-        tab,
-        "const i = document.getElementById('record-chart');
+    let size = page.eval_string("const i = document.getElementById('record-chart');
          i.naturalWidth + 'x' + i.naturalHeight + ' ' + Math.round(i.getBoundingClientRect().width)",
     );
     let (natural, drawn) = size.split_once(' ').expect("size");
@@ -934,26 +1021,21 @@ fn roughness_page_in_a_real_browser() {
     assert!(drawn.parse::<u32>().unwrap_or(0) >= 400, "{size}");
     // The list shows the id to paste into a job spec, and the calibration form offers it.
     assert_eq!(
-        eval_string(
-            tab,
-            &format!(
-                "document.querySelector('#record-table tr[data-record-id={}] code.id').textContent",
-                json!(id)
-            )
-        ),
+        page.eval_string(&format!(
+            "document.querySelector('#record-table tr[data-record-id={}] code.id').textContent",
+            json!(id)
+        )),
         id
     );
     assert_eq!(
-        eval_string(
-            tab,
+        page.eval_string(
             "[...document.querySelectorAll('#c-before option, #c-after option')].map(o => o.value).filter(v => v).join(' ')"
         ),
         format!("{id} {id}")
     );
     let mut uploaded = vec![id.clone()];
     if calibrations {
-        wait_true(
-            tab,
+        page.wait_true(
             "document.body.dataset.calibrations === '0' && !document.getElementById('cal-form').hidden",
             "the empty calibration list",
         );
@@ -963,8 +1045,7 @@ fn roughness_page_in_a_real_browser() {
             env!("CARGO_MANIFEST_DIR"),
             "/examples/roughness/synthetic-site-after.csv"
         ));
-        wait_true(
-            tab,
+        page.wait_true(
             &format!(
                 "!!document.body.dataset.recordId && document.body.dataset.recordId !== {}
                  && document.querySelectorAll('#c-after option[value]').length >= 2",
@@ -972,41 +1053,36 @@ fn roughness_page_in_a_real_browser() {
             ),
             "the second record",
         );
-        let after = eval_string(tab, "document.body.dataset.recordId");
+        let after = page.eval_string("document.body.dataset.recordId");
         uploaded.push(after.clone());
         let traffic = r#"{"traffic": [{"train": "freight", "trains_per_day": 30}, {"train": "regional", "trains_per_day": 50}, {"train": "ice", "trains_per_day": 40}]}"#;
-        tab.evaluate(
-            &format!(
-                "document.getElementById('c-before').value = {};
-                 document.getElementById('c-after').value = {};
-                 document.getElementById('c-between').value = '30';
-                 document.getElementById('c-unit').value = 'days';
-                 document.getElementById('c-spec').value = {};
-                 document.getElementById('cal-form').requestSubmit(); 'ok'",
-                json!(id),
-                json!(after),
-                json!(traffic)
-            ),
-            false,
-        )
+        page.eval(&format!(
+            "document.getElementById('c-before').value = {};
+             document.getElementById('c-after').value = {};
+             document.getElementById('c-between').value = '30';
+             document.getElementById('c-unit').value = 'days';
+             document.getElementById('c-spec').value = {};
+             document.getElementById('cal-form').requestSubmit(); 'ok'",
+            json!(id),
+            json!(after),
+            json!(traffic)
+        ))
         .expect("calibrate");
-        wait_true(
-            tab,
+        page.wait_true(
             "!!document.body.dataset.calibrationId
              && document.getElementById('cal-chart').naturalWidth > 0
              && document.querySelectorAll('#band-table tbody tr').length === 7
              && document.body.dataset.calibrations === '1'",
             "the calibration with its chart, its bands and its row",
         );
-        let cal = eval_string(tab, "document.body.dataset.calibrationId");
+        let cal = page.eval_string("document.body.dataset.calibrationId");
         let (s, _, body) = app.get(&format!("/v1/calibrations/{cal}"));
         assert_eq!(s, 200, "{body}");
         let fit: Value = serde_json::from_str(&body).expect("json");
         assert_eq!(fit["before"], json!(id));
         assert_eq!(fit["after"], json!(after));
         assert_eq!(fit["wheel_passages"], 30.0 * 4680.0);
-        let first_band = eval_string(
-            tab,
+        let first_band = page.eval_string(
             "document.querySelector('#band-table tbody tr td:nth-child(2)').textContent",
         );
         let measured = fit["bands"][0]["measured_growth_db"]
@@ -1014,8 +1090,7 @@ fn roughness_page_in_a_real_browser() {
             .expect("band");
         assert_eq!(first_band, format!("{measured:.2}"));
     } else {
-        wait_true(
-            tab,
+        page.wait_true(
             "document.body.dataset.calibrations === 'unavailable'
              && document.getElementById('cal-form').hidden
              && !document.getElementById('cal-unavailable').hidden",
@@ -1024,7 +1099,7 @@ fn roughness_page_in_a_real_browser() {
         let refused = page.take_expected(|t| t.contains("404") && t.contains("/v1/calibrations"));
         assert!(refused >= 1, "the refused calibration list was seen");
     }
-    if let Ok(png) = tab.capture_screenshot(CaptureScreenshotFormatOption::Png, None, None, true) {
+    if let Ok(png) = page.screenshot() {
         let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("dashboard-roughness.png");
         let _ = std::fs::write(&out, png);
         eprintln!("screenshot: {}", out.display());
@@ -1036,29 +1111,21 @@ fn roughness_page_in_a_real_browser() {
     let bad = dir.path().join("bad-site.csv");
     std::fs::write(&bad, "x [mm];z [µm]\n0,0;1,0\n0,5;1,2abc\n1,0;0,9\n").expect("write");
     upload(bad.to_str().expect("utf-8 path"));
-    wait_true(
-        tab,
+    page.wait_true(
         "!document.getElementById('upload-error').hidden",
         "the bad file's problem",
     );
     assert_eq!(
-        eval_string(
-            tab,
-            "document.querySelector('#upload-error .where').textContent"
-        ),
+        page.eval_string("document.querySelector('#upload-error .where').textContent"),
         "Line 3, column 2"
     );
-    let detail = eval_string(
-        tab,
-        "document.querySelector('#upload-error .detail').textContent",
-    );
+    let detail = page.eval_string("document.querySelector('#upload-error .detail').textContent");
     assert!(
         !detail.is_empty() && !detail.starts_with("line "),
         "{detail}"
     );
     assert_eq!(
-        eval_string(
-            tab,
+        page.eval_string(
             "document.getElementById('upload-error').dataset.line + ':' + document.getElementById('upload-error').dataset.column"
         ),
         "3:2"
@@ -1075,16 +1142,12 @@ fn roughness_page_in_a_real_browser() {
 
     // Deleting the records from their rows empties the list and closes the view.
     for (k, rid) in uploaded.iter().enumerate() {
-        tab.evaluate(
-            &format!(
-                "document.querySelector('#record-table tr[data-record-id={}] button.danger').click(); 'ok'",
-                json!(rid)
-            ),
-            false,
-        )
+        page.eval(&format!(
+            "document.querySelector('#record-table tr[data-record-id={}] button.danger').click(); 'ok'",
+            json!(rid)
+        ))
         .expect("delete");
-        wait_true(
-            tab,
+        page.wait_true(
             &format!(
                 "document.body.dataset.recordsLoaded === '{}'",
                 uploaded.len() - k - 1
@@ -1092,8 +1155,7 @@ fn roughness_page_in_a_real_browser() {
             "the row gone after its delete",
         );
     }
-    wait_true(
-        tab,
+    page.wait_true(
         "document.body.dataset.recordsLoaded === '0' && document.getElementById('record-view').hidden",
         "the list empty after the delete",
     );
