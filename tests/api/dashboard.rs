@@ -206,12 +206,16 @@ impl Chromedriver {
             .unwrap_or_else(|e| panic!("chromedriver said no port it listens on: {e}"));
         driver
     }
+
+    fn stop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
 }
 
 impl Drop for Chromedriver {
     fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
+        self.stop();
     }
 }
 
@@ -223,8 +227,10 @@ struct Page {
     client: Option<Client>,
     rt: tokio::runtime::Runtime,
     problems: RefCell<Vec<String>>,
-    // Dropped after the session is closed (Chromium gone), in this order.
-    _driver: Chromedriver,
+    /// Chromium's process (chromedriver's `goog:processID`), waited for on drop.
+    browser_pid: Option<u64>,
+    driver: Chromedriver,
+    /// Removed last, once Chromium is gone.
     _profile: tempfile::TempDir,
 }
 
@@ -289,11 +295,16 @@ impl Page {
                     .connect(&format!("http://127.0.0.1:{}", driver.port)),
             )
             .expect("chromedriver starts chromium");
+        let browser_pid = client
+            .capabilities()
+            .and_then(|c| c.get("goog:processID"))
+            .and_then(Value::as_u64);
         Some(Page {
             client: Some(client),
             rt,
             problems: RefCell::new(Vec::new()),
-            _driver: driver,
+            browser_pid,
+            driver,
             _profile: profile,
         })
     }
@@ -431,12 +442,26 @@ impl Page {
 
 impl Drop for Page {
     fn drop(&mut self) {
-        // Ending the session closes Chromium before chromedriver is killed and the profile
-        // removed.
+        // Ending the session closes Chromium; chromedriver goes next. Should Chromium still
+        // run (a session that would not close), it is killed, so that neither it nor its
+        // profile outlives the test.
         if let Some(client) = self.client.take() {
             let close =
                 async { tokio::time::timeout(Duration::from_secs(20), client.close()).await };
             let _ = self.rt.block_on(close);
+        }
+        self.driver.stop();
+        if let Some(pid) = self.browser_pid {
+            let alive = || Path::new(&format!("/proc/{pid}")).exists();
+            let start = Instant::now();
+            while alive() && start.elapsed() < Duration::from_secs(10) {
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            if alive() {
+                let _ = Command::new("kill")
+                    .args(["-KILL", &pid.to_string()])
+                    .status();
+            }
         }
     }
 }
