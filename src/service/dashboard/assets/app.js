@@ -29,8 +29,11 @@ class ApiProblem extends Error {
 }
 
 // A read refused for load (429: this browser's rate on the costly routes; 503: the compute
-// pool is full) is retried after its Retry-After, a few times, before it counts as an error.
-const LOAD_RETRIES = 4;
+// pool is full) is retried after its Retry-After until it has waited LOAD_PATIENCE_S in all;
+// only then does it count as an error. A page asks for all its charts at once, and on a busy
+// service (one compute slot, four waiting) the last of them may wait several rounds: four
+// retries (about 5 s) gave charts up as errors on a loaded 2-core machine.
+const LOAD_PATIENCE_S = 60;
 
 async function request(path, options) {
   const opts = Object.assign({}, options || {});
@@ -38,10 +41,12 @@ async function request(path, options) {
   const sent = token();
   const method = (opts.method || "GET").toUpperCase();
   let res = await fetch(path, opts);
-  for (let attempt = 0; attempt < LOAD_RETRIES && method === "GET" &&
-       (res.status === 429 || res.status === 503) && res.headers.has("Retry-After"); attempt++) {
+  let waited = 0;
+  while (method === "GET" && (res.status === 429 || res.status === 503) &&
+         res.headers.has("Retry-After") && waited < LOAD_PATIENCE_S) {
     const wait = Math.min(10, Math.max(1, Number(res.headers.get("Retry-After")) || 1));
     await new Promise((resolve) => setTimeout(resolve, wait * 1000));
+    waited += wait;
     res = await fetch(path, opts);
   }
   if (!res.ok) {
