@@ -835,6 +835,10 @@ paths:
           in: query
           description: Tuning of a single-frequency damper, Hz (100 to 5000).
           schema: { type: number, minimum: 100, maximum: 5000 }
+        - name: clip_length_m
+          in: query
+          description: Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the 0.6 m sleeper spacing; 0 puts it on one rail node; default 0.3, `docs/model.md` §2.2).
+          schema: { type: number, minimum: 0, maximum: 0.6, default: 0.3 }
         - name: rail_damping
           in: query
           schema: { type: string, enum: [stiffness_proportional, hysteretic], default: hysteretic }
@@ -1746,7 +1750,7 @@ components:
   schemas:
     DecayReport:
       type: object
-      required: [damper, method, rail_loss_factor, rail_loss_reference_hz, bays, elements_per_bay, track_length_m, excitation_x_m, summed_distance_m, frequencies_per_band, positions, positions_used, band_centre_hz, decay_rate_db_per_m, mean_500_2000_db_per_m, harmonic_mean_500_2000_db_per_m, validity_limit_hz, beyond_validity]
+      required: [damper, method, rail_loss_factor, rail_loss_reference_hz, bays, elements_per_bay, clip_length_m, track_length_m, excitation_x_m, summed_distance_m, frequencies_per_band, positions, positions_used, band_centre_hz, decay_rate_db_per_m, mean_500_2000_db_per_m, harmonic_mean_500_2000_db_per_m, validity_limit_hz, beyond_validity]
       properties:
         damper: { type: string }
         method: { type: string, enum: [stiffness_proportional, hysteretic], description: The rail damping model of the solve. }
@@ -1754,6 +1758,7 @@ components:
         rail_loss_reference_hz: { type: [number, 'null'] }
         bays: { type: integer, minimum: 1 }
         elements_per_bay: { type: integer, minimum: 1 }
+        clip_length_m: { type: number, minimum: 0, description: 'Length of rail a lumped or two-frequency absorber is clipped over, m (0 on one rail node).' }
         track_length_m: { type: number, minimum: 0 }
         excitation_x_m: { type: number, minimum: 0 }
         summed_distance_m: { type: number, minimum: 0 }
@@ -5199,7 +5204,7 @@ components:
         bays: { type: integer, minimum: 20, maximum: 400 }
         elements_per_bay: { type: integer, minimum: 2, maximum: 16, multipleOf: 2 }
         sleeper_mass_kg: { type: number, exclusiveMinimum: 0 }
-        clip_length_m: { type: number, minimum: 0, maximum: 2, description: 'Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the sleeper spacing and inside the bay; 0 = on one rail node); its mass and elastomer are shared by the rail nodes it covers (docs/model.md §2.2).' }
+        clip_length_m: { type: number, minimum: 0, maximum: 2, default: 0.3, description: 'Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the sleeper spacing and inside the bay; 0 = on one rail node; default 0.3 m, what a clip-on product spans); its mass and elastomer are shared by the rail nodes it covers (docs/model.md §2.2).' }
         ballast: { $ref: '#/components/schemas/SpringDamper' }
         elastomer:
           type: object

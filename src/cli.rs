@@ -463,6 +463,10 @@ struct DecayArgs {
         allow_negative_numbers = true
     )]
     tunings_hz: Option<Vec<f64>>,
+    /// Length of rail the lumped or two-frequency absorber is clipped over, m (0 to 0.6;
+    /// 0 puts it on one rail node) [default: 0.3].
+    #[arg(long, allow_negative_numbers = true)]
+    clip_length_m: Option<f64>,
     /// Response positions summed: every rail node (dense) or the 29 of EN 15461 (en15461).
     #[arg(long, value_enum, default_value = "dense")]
     positions: PositionsArg,
@@ -588,6 +592,7 @@ fn run_decay(args: &DecayArgs) -> ExitCode {
         damper: args.damper.into(),
         tuning_hz: args.tuning_hz,
         tunings_hz: args.tunings_hz.as_ref().map(|t| [t[0], t[t.len() - 1]]),
+        clip_length_m: args.clip_length_m,
         options: DecayOptions {
             bays,
             rail_damping: match args.rail_damping {

@@ -90,6 +90,10 @@ pub struct DecayRequest {
     pub tuning_hz: Option<f64>,
     /// The two tunings of the two-frequency design, Hz (each 100 to 5000; null: its defaults).
     pub tunings_hz: Option<[f64; 2]>,
+    /// Length of rail the lumped or two-frequency absorber is clipped over, m (0 to the
+    /// 0.6 m sleeper spacing; 0: on one rail node; null: the default 0.3 m,
+    /// [`DamperParams::clip_length_m`](crate::physics::damper::DamperParams::clip_length_m)).
+    pub clip_length_m: Option<f64>,
     /// How to compute.
     pub options: DecayOptions,
 }
@@ -101,6 +105,7 @@ impl Default for DecayRequest {
             damper: DamperDesign::None,
             tuning_hz: None,
             tunings_hz: None,
+            clip_length_m: None,
             options: DecayOptions::default(),
         }
     }
@@ -148,6 +153,11 @@ pub struct DecayReport {
     pub bays: usize,
     /// Rail elements per bay of the decay track.
     pub elements_per_bay: usize,
+    /// Length of rail a lumped or two-frequency absorber is clipped over, m (0: on one rail
+    /// node; also given for the designs it does not apply to). Absent in reports made before
+    /// it existed, which were all 0.
+    #[serde(default)]
+    pub clip_length_m: f64,
     /// Rail length of the decay track, m.
     pub track_length_m: f64,
     /// Excitation (mid-span) position, m.
@@ -294,6 +304,7 @@ pub fn track_decay_until(
         rail_loss_reference_hz,
         bays: track.bays,
         elements_per_bay: track.elements_per_bay,
+        clip_length_m: track.damper.clip_length_m,
         track_length_m: dr.track_length_m,
         excitation_x_m: dr.excitation_x_m,
         summed_distance_m: dr.summed_distance_m,
@@ -329,6 +340,18 @@ pub fn request_track(req: &DecayRequest) -> Result<TrackParams, DecayReportError
             ));
         }
         params.damper.tuning_hz = Some(f);
+    }
+    if let Some(c) = req.clip_length_m {
+        if !(c.is_finite() && (0.0..=params.sleeper_spacing_m).contains(&c)) {
+            return Err(invalid(
+                "clip_length_m",
+                format!(
+                    "must be from 0 to the sleeper spacing, {} m (got {c})",
+                    params.sleeper_spacing_m
+                ),
+            ));
+        }
+        params.damper.clip_length_m = c;
     }
     if let Some(t) = req.tunings_hz {
         for f in t {

@@ -79,8 +79,9 @@ pub struct TrackSpec {
     /// Maxwell formulation (first order by default).
     pub maxwell_formulation: MaxwellFormulation,
     /// Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the sleeper
-    /// spacing and inside the bay; 0 = on one rail node): its mass and elastomer shared by the
-    /// rail nodes it covers ([`DamperParams::clip_length_m`]).
+    /// spacing and inside the bay; 0 = on one rail node; default 0.3 m, what a clip-on product
+    /// spans): its mass and elastomer shared by the rail nodes it covers
+    /// ([`DamperParams::clip_length_m`]).
     pub clip_length_m: f64,
 }
 

@@ -201,8 +201,13 @@ pub const MIN_ABSORBER_MASS_KG: f64 = 0.1;
 pub const MAX_ABSORBER_MASS_KG: f64 = 100.0;
 
 /// The two-frequency damper of the paper's test site ("two beams and two tuning frequencies"),
-/// modelled as two absorber masses per bay, both joined to the same rail node, each through its
-/// own copy of the per-bay elastomer ([`DamperParams::elastomer`]) scaled by s_i.
+/// modelled as the product is built: two absorber masses per bay (the two tuned blocks), both
+/// clipped over the same length of rail ([`DamperParams::clip_length_m`], 0.3 m by default, so
+/// each mass and its elastomer are shared by the rail nodes the clip covers), each through its
+/// own copy of the per-bay elastomer ([`DamperParams::elastomer`]) scaled by s_i. **Its masses
+/// and tunings are this model's choice, not the paper's**: the paper names the product but
+/// gives none of its parameters, so the report keeps it out of the paper's claims ("beyond the
+/// paper").
 ///
 /// **Tuning rule.** s_i is chosen so that mass i on its elastomer, on a rigid rail, resonates at
 /// f_i: s_i · Re k*(2π f_i) = m_i (2π f_i)², with k* the elastomer's complex stiffness (paper
@@ -322,8 +327,14 @@ impl Default for DamperParams {
     }
 }
 
-/// Default [`DamperParams::clip_length_m`], m.
-pub const DEFAULT_CLIP_LENGTH_M: f64 = 0.0;
+/// Default [`DamperParams::clip_length_m`], m: 0.3 m, about the length of rail a clip-on
+/// tuned absorber product grips (its clamp and elastomer blocks span roughly half a sleeper
+/// bay). A choice: the paper gives no attachment length. With it the 0.6 m bay's mid-span
+/// absorber covers the nodes from 0.15 m to 0.45 m; on the point absorber (0) the 1250 Hz
+/// decay rate collapses because the single node sits on a node of the wave (docs/model.md
+/// §2.2). A lumped or two-frequency absorber on a bay shorter than twice its distance from the
+/// nearer sleeper plus the clip needs a shorter `clip_length_m` (a 422 names it).
+pub const DEFAULT_CLIP_LENGTH_M: f64 = 0.3;
 
 /// The tuning the canonical elastomer was fitted for, Hz (the fit's aim; 18 kg on the
 /// fitted constants actually resonates at 1027 Hz, [`DamperParams::natural_frequency_hz`]).

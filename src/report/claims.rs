@@ -331,7 +331,7 @@ pub fn evaluate(d: &PaperData) -> Vec<Claim> {
 }
 
 /// Beyond the paper: the two-frequency damper as railwear models it (two lumped absorbers on
-/// one clip, 600 + 1200 Hz, the model's own optimum, not the test site's product). Judged like
+/// one clip, 0.3 m by default, 600 + 1200 Hz, the model's own optimum, not the test site's product). Judged like
 /// the paper's designs: it lowers f_pp and reduces the freight peak growth rate (paired by
 /// seed).
 fn two_frequency_claim(d: &PaperData) -> Claim {

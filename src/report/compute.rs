@@ -20,6 +20,7 @@ use crate::physics::damper::{DamperDesign, DamperParams};
 use crate::physics::receptance::log_frequencies;
 use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;
+use crate::physics::wear::TangentialModel;
 
 /// Wheel passages of the paper's single wear step (1e5 two-wheel passages).
 pub const PAPER_PASSES: f64 = 2e5;
@@ -93,6 +94,20 @@ pub struct TrainCase {
     pub seeds: Vec<TrainSeed>,
 }
 
+/// The freight step of one track with the paper's non-steady tangential contact
+/// (`wear.tangential = non_steady`, docs/model.md §7.5), beside the default quasi-steady case
+/// of the same seeds on the same track context ([`TrainCase`] of freight).
+#[derive(Debug, Clone, Serialize)]
+pub struct NonSteadyCase {
+    /// Growth rate per band of every seed, per wheel passage, in the order of
+    /// [`PaperData::seeds`].
+    pub seed_growth_rate_per_pass: Vec<Vec<f64>>,
+    /// Ensemble mean of the growth rates, per wheel passage.
+    pub growth_rate_per_pass: Vec<f64>,
+    /// Time of these runs, s.
+    pub elapsed_s: f64,
+}
+
 /// One track (pads × damper design).
 #[derive(Debug, Clone, Serialize)]
 pub struct TrackCase {
@@ -112,6 +127,9 @@ pub struct TrackCase {
     pub modal_states: usize,
     /// Trains run on this track.
     pub trains: Vec<TrainCase>,
+    /// Freight with the non-steady contact model (undamped and lumped-mass tracks; soft
+    /// pads only with `--quick`), else `None`.
+    pub non_steady_freight: Option<NonSteadyCase>,
     /// Time to build the track context (model, basis, moving-load model), s.
     pub build_s: f64,
     /// Time of the single-train steps (all seeds), s.
@@ -284,8 +302,9 @@ impl TrackCase {
 }
 
 /// The validated default scenario for `pads`, `damper`, `traffic` (train, share) and the
-/// initial-roughness `seed`, with `iterations` of `passes` wheel passages: the engine's own
-/// parameters, exactly as a job with these fields would run.
+/// initial-roughness `seed`, with `iterations` of `passes` wheel passages and the tangential
+/// contact model `tangential` (the job field `wear.tangential`): the engine's own parameters,
+/// exactly as a job with these fields would run.
 pub fn paper_scenario(
     pads: Pads,
     damper: DamperDesign,
@@ -293,6 +312,7 @@ pub fn paper_scenario(
     iterations: u32,
     passes: f64,
     seed: u64,
+    tangential: TangentialModel,
 ) -> Result<Scenario, String> {
     let mut spec = JobSpec {
         name: format!("paper {} {}", pads.name(), damper.name()),
@@ -306,6 +326,7 @@ pub fn paper_scenario(
         ..JobSpec::default()
     };
     spec.initial_roughness.seed = seed;
+    spec.wear.tangential = tangential;
     spec.traffic = traffic
         .iter()
         .map(|(k, share)| TrafficEntry::with_share(TrainRef::Named(*k), *share))
@@ -323,6 +344,7 @@ pub fn track_context(pads: Pads, damper: DamperDesign) -> Result<Arc<TrackContex
         1,
         PAPER_PASSES,
         FULL_SEEDS[0],
+        TangentialModel::default(),
     )?;
     TrackContext::build(&s.track, &s.spec.modal)
         .map(Arc::new)
@@ -330,17 +352,19 @@ pub fn track_context(pads: Pads, damper: DamperDesign) -> Result<Arc<TrackContex
 }
 
 /// The paper's single step on `context`: one engine iteration of [`PAPER_PASSES`] wheel
-/// passages of `traffic` from the initial profile of `seed`. Returns the engine (for its
-/// initial profile and window), the iteration result and the state after it.
+/// passages of `traffic` from the initial profile of `seed`, with the tangential contact
+/// model `tangential`. Returns the engine (for its initial profile and window), the iteration
+/// result and the state after it.
 pub fn paper_step(
     context: &Arc<TrackContext>,
     pads: Pads,
     damper: DamperDesign,
     traffic: &[(TrainKind, f64)],
     seed: u64,
+    tangential: TangentialModel,
 ) -> Result<(Engine, IterationResult, State), String> {
     let label = format!("{}/{} seed {seed}", pads.name(), damper.name());
-    let scenario = paper_scenario(pads, damper, traffic, 1, PAPER_PASSES, seed)?;
+    let scenario = paper_scenario(pads, damper, traffic, 1, PAPER_PASSES, seed, tangential)?;
     let engine = Engine::with_context(scenario, Arc::clone(context))
         .map_err(|e| format!("{label}: engine: {e}"))?;
     let (result, state) = engine
@@ -357,7 +381,15 @@ pub fn mixed_step(
     damper: DamperDesign,
     seed: u64,
 ) -> Result<IterationResult, String> {
-    paper_step(context, pads, damper, &PAPER_TRAFFIC_MIX, seed).map(|(_, r, _)| r)
+    paper_step(
+        context,
+        pads,
+        damper,
+        &PAPER_TRAFFIC_MIX,
+        seed,
+        TangentialModel::default(),
+    )
+    .map(|(_, r, _)| r)
 }
 
 fn mean_of(rows: &[&[f64]]) -> Vec<f64> {
@@ -396,6 +428,8 @@ struct TrackJob {
     trains: Vec<TrainKind>,
     /// Mixed traffic: `Some(iterations)` of the evolution route.
     mixed_iterations: Option<u32>,
+    /// Freight also with the non-steady contact model.
+    non_steady: bool,
 }
 
 fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput, String> {
@@ -416,7 +450,14 @@ fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput
         let mut per_seed = Vec::new();
         let mut bay_final_um = Vec::new();
         for (si, &seed) in seeds.iter().enumerate() {
-            let (engine, r, state) = paper_step(&ctx, pads, damper, &[(kind, 1.0)], seed)?;
+            let (engine, r, state) = paper_step(
+                &ctx,
+                pads,
+                damper,
+                &[(kind, 1.0)],
+                seed,
+                TangentialModel::default(),
+            )?;
             let t = r
                 .trains
                 .first()
@@ -466,6 +507,28 @@ fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput
         });
     }
     let runs_s = t1.elapsed().as_secs_f64();
+    let non_steady_freight = if job.non_steady {
+        let t2 = Instant::now();
+        let mut per_seed = Vec::new();
+        for &seed in seeds {
+            let (_, r, _) = paper_step(
+                &ctx,
+                pads,
+                damper,
+                &[(TrainKind::Freight, 1.0)],
+                seed,
+                TangentialModel::NonSteady,
+            )?;
+            per_seed.push(r.growth_rate_per_pass);
+        }
+        Some(NonSteadyCase {
+            growth_rate_per_pass: mean_of(&per_seed.iter().map(Vec::as_slice).collect::<Vec<_>>()),
+            seed_growth_rate_per_pass: per_seed,
+            elapsed_s: t2.elapsed().as_secs_f64(),
+        })
+    } else {
+        None
+    };
     let mixed = match job.mixed_iterations {
         Some(iterations) => Some(mixed_case(&ctx, pads, damper, seeds, iterations)?),
         None => None,
@@ -482,6 +545,7 @@ fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput
         pinned_pinned_db: pp.level_db,
         modal_states: ctx.moving().states(),
         trains,
+        non_steady_freight,
         build_s: ctx.build_s(),
         runs_s,
     };
@@ -509,7 +573,15 @@ fn mixed_case(
     }
     let seed = seeds.first().copied().unwrap_or(FULL_SEEDS[0]);
     let per = PAPER_PASSES / iterations as f64;
-    let scenario = paper_scenario(pads, damper, &PAPER_TRAFFIC_MIX, iterations, per, seed)?;
+    let scenario = paper_scenario(
+        pads,
+        damper,
+        &PAPER_TRAFFIC_MIX,
+        iterations,
+        per,
+        seed,
+        TangentialModel::default(),
+    )?;
     let evo = Engine::with_context(scenario, Arc::clone(ctx))
         .map_err(|e| format!("{label}: engine: {e}"))?;
     let mut state = evo.initial_state();
@@ -545,7 +617,8 @@ fn mixed_case(
 
 /// The tracks of the run, in the order of [`Pads::ALL`] × [`DamperDesign::ALL`]. Undamped
 /// and lumped-mass tracks carry all three trains and the mixed traffic; the other designs
-/// freight only. `quick`: stiff pads only undamped and lumped mass, freight only, no mixed.
+/// freight only; undamped and lumped-mass tracks also run freight with the non-steady contact.
+/// `quick`: stiff pads only undamped and lumped mass, freight only, no mixed, no non-steady.
 fn jobs(quick: bool) -> Vec<TrackJob> {
     let iterations = if quick { 4 } else { 20 };
     let mut out = Vec::new();
@@ -566,6 +639,7 @@ fn jobs(quick: bool) -> Vec<TrackJob> {
                 damper,
                 trains,
                 mixed_iterations: (main && !reduced).then_some(iterations),
+                non_steady: main && !reduced,
             });
         }
     }
@@ -590,6 +664,7 @@ pub fn compute(quick: bool) -> Result<PaperData, String> {
             1,
             PAPER_PASSES,
             seed,
+            TangentialModel::default(),
         )?;
         seed_initial_levels_db
             .push(initial_levels_db(&s).map_err(|e| format!("initial roughness: {e}"))?);

@@ -99,9 +99,28 @@ fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
         ),
         (
             "Lumped damper",
+            if dp.clip_length_m > 0.0 {
+                format!(
+                    "{} kg per bay centred {} m from a sleeper, clipped over {} m of rail (mass and elastomer shared by the rail nodes the clip covers; paper: a clip-on product, no length given)",
+                    dp.lumped_mass_kg, dp.lumped_position_m, dp.clip_length_m
+                )
+            } else {
+                format!(
+                    "{} kg per bay on the rail node {} m from a sleeper (a point absorber)",
+                    dp.lumped_mass_kg, dp.lumped_position_m
+                )
+            },
+        ),
+        (
+            "Two-frequency damper (beyond the paper)",
             format!(
-                "{} kg per bay at {} m from a sleeper",
-                dp.lumped_mass_kg, dp.lumped_position_m
+                "{} + {} kg per bay tuned to {} and {} Hz, both centred {} m from a sleeper on the same {} m clip; the paper names its test site's product but gives no masses or tunings, so these are railwear's own (the best pair of its decay-rate grid) and the design stays out of the paper's claims",
+                dp.two_frequency.masses_kg[0],
+                dp.two_frequency.masses_kg[1],
+                dp.two_frequency.tunings_hz[0],
+                dp.two_frequency.tunings_hz[1],
+                dp.two_frequency.position_m,
+                dp.clip_length_m
             ),
         ),
         (
@@ -358,6 +377,7 @@ pub fn write(
         &mut s,
         &mut cl.iter().filter(|c| c.basis() == Basis::BeyondPaper),
     );
+    contact_section(&mut s, d);
     let _ = writeln!(s, "\n## Pinned–pinned frequencies and wavelengths\n");
     let _ = writeln!(
         s,
@@ -635,4 +655,136 @@ fn decay_section(s: &mut String, d: &PaperData) {
             );
         }
     }
+}
+
+/// The section comparing the default quasi-steady tangential contact with the paper's
+/// non-steady one: freight growth over the corrugation bands per track and the lumped-mass
+/// damper's reduction of the freight corrugation peak under each, paired by seed. Outside the
+/// tally: the claims are judged with the default model; this shows which freight verdicts
+/// would move with the paper's.
+fn contact_section(s: &mut String, d: &PaperData) {
+    use super::claims::{SCATTER_SIGMAS, corrugation_peak};
+    use crate::physics::bands::corrugation_bands;
+    use crate::physics::damper::DamperDesign;
+    let cases: Vec<(&TrackCase, &[Vec<f64>])> = d
+        .tracks
+        .iter()
+        .filter_map(|t| {
+            t.non_steady_freight
+                .as_ref()
+                .map(|n| (t, n.seed_growth_rate_per_pass.as_slice()))
+        })
+        .collect();
+    if cases.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "\n## Tangential contact: the paper's non-steady model beside the default\n"
+    );
+    let _ = writeln!(
+        s,
+        "The claims above use the default **quasi-steady** contact. The paper's own model is non-steady (the traction carried from the previous position, docs/model.md §7.5); it costs about 14× as much per pass, so it is an option (`\"wear\": {{\"tangential\": \"non_steady\"}}`), not the default. Here the paper's single freight step is run with both on the undamped and lumped-mass tracks, the same seeds and the same track: growth rate per band, ensemble mean, 10⁻⁶ per wheel passage; corrugation peak mean ± sd (min…max) over the seeds.\n"
+    );
+    let bands: Vec<usize> = corrugation_bands().collect();
+    let head: Vec<String> = bands
+        .iter()
+        .filter_map(|&i| d.band_nominal_m.get(i).map(|m| format!("{m}")))
+        .collect();
+    let _ = writeln!(
+        s,
+        "| pads | damper | model | {} | corrugation peak |\n|---|---|---|{}---|",
+        head.join(" | "),
+        "---|".repeat(head.len())
+    );
+    let quasi = |t: &TrackCase| -> Vec<Vec<f64>> {
+        t.train(TrainKind::Freight)
+            .map(|c| {
+                c.seeds
+                    .iter()
+                    .map(|x| x.growth_rate_per_pass.clone())
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    for (t, ns) in &cases {
+        for (model, seeds) in [("quasi-steady", quasi(t)), ("non-steady", ns.to_vec())] {
+            if seeds.is_empty() {
+                continue;
+            }
+            let mean: Vec<f64> = (0..seeds[0].len())
+                .map(|k| seeds.iter().map(|v| v[k]).sum::<f64>() / seeds.len() as f64)
+                .collect();
+            let cells: Vec<String> = bands
+                .iter()
+                .filter_map(|&i| mean.get(i).map(|g| format!("{:.2}", g * 1e6)))
+                .collect();
+            let peak = Stat::of_any(
+                &seeds
+                    .iter()
+                    .map(|v| corrugation_peak(v))
+                    .collect::<Vec<_>>(),
+            );
+            let _ = writeln!(
+                s,
+                "| {} | {} | {model} | {} | {} |",
+                t.pads,
+                t.damper,
+                cells.join(" | "),
+                peak.show(1e6, 2)
+            );
+        }
+    }
+    let _ = writeln!(s);
+    for pads in Pads::ALL {
+        let find = |dd: DamperDesign| {
+            cases
+                .iter()
+                .find(|(t, _)| t.pads == pads.name() && t.damper == dd.name())
+        };
+        let (Some((base, base_ns)), Some((lumped, lumped_ns))) =
+            (find(DamperDesign::None), find(DamperDesign::LumpedMass))
+        else {
+            continue;
+        };
+        let reduction = |b: &[Vec<f64>], l: &[Vec<f64>]| {
+            Stat::of_any(
+                &b.iter()
+                    .zip(l)
+                    .map(|(b, l)| 1.0 - corrugation_peak(l) / corrugation_peak(b))
+                    .collect::<Vec<_>>(),
+            )
+        };
+        let word = |r: &Stat| {
+            if r.resolved(SCATTER_SIGMAS) {
+                if r.mean > 0.0 {
+                    "resolved, lower"
+                } else {
+                    "resolved, higher"
+                }
+            } else {
+                "within scatter"
+            }
+        };
+        let q = reduction(&quasi(base), &quasi(lumped));
+        let n = reduction(base_ns, lumped_ns);
+        let _ = writeln!(
+            s,
+            "- {} pads: the lumped-mass damper lowers the freight corrugation peak by {} % quasi-steady ({}) and {} % non-steady ({}).",
+            pads.name(),
+            q.show(100.0, 0),
+            word(&q),
+            n.show(100.0, 0),
+            word(&n)
+        );
+    }
+    let runs: f64 = d
+        .tracks
+        .iter()
+        .filter_map(|t| t.non_steady_freight.as_ref().map(|n| n.elapsed_s))
+        .sum();
+    let _ = writeln!(
+        s,
+        "\nThe non-steady runs took {runs:.1} s of the report's compute time. docs/model.md §7.5 compares both models for all three trains.\n"
+    );
 }

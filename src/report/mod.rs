@@ -22,7 +22,7 @@ pub use files::ReportError;
 
 pub use compute::{
     FULL_SEEDS, PAPER_PASSES, PaperData, QUICK_SEEDS, compute, mixed_step, paper_scenario,
-    track_context,
+    paper_step, track_context,
 };
 
 /// Options of `railwear paper`.

@@ -240,6 +240,20 @@ async fn drive(state: AppState, row: OptimisationRow, owner: String) {
     stop.cancel();
     let _ = beat.await;
     let store = &state.store;
+    // A cancel stored after the last heartbeat still ends the optimisation cancelled: its
+    // jobs were cancelled at once, so the search may already have ended on them (their points
+    // unmeasurable) before a heartbeat could notice, and "succeeded" would misreport it.
+    let stopped = match stopped {
+        None => match store
+            .heartbeat_optimisation(&id, &owner, state.config.queue.lease_ms())
+            .await
+        {
+            Ok(true) => Some(Stop::Cancelled),
+            Err(StoreError::LeaseLost) => Some(Stop::LeaseLost),
+            _ => None,
+        },
+        s => s,
+    };
     let ended = match (stopped, searched) {
         (Some(Stop::LeaseLost), _) => {
             tracing::warn!("optimisation lease lost: another driver continues it");

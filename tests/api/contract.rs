@@ -600,6 +600,11 @@ async fn responses_match_the_documented_schemas() {
             "/v1/decay?damper=lumped_mass&rail_damping=hysteretic".to_string(),
         ),
         ("/v1/decay", "/v1/decay?tuning_hz=1e9".to_string()),
+        (
+            "/v1/decay",
+            "/v1/decay?damper=lumped_mass&clip_length_m=0".to_string(),
+        ),
+        ("/v1/decay", "/v1/decay?clip_length_m=0.9".to_string()),
         ("/v1/jobs/{id}/decay", format!("/v1/jobs/{id}/decay")),
     ];
     for (template, path) in cases {
@@ -618,6 +623,33 @@ async fn responses_match_the_documented_schemas() {
         .get(&format!("/v1/jobs/{lossy_id}/decay?loss_factor=0.02"))
         .await;
     assert_eq!(d["rail_loss_factor"], 0.02);
+    // The absorber's clip: 0.3 m by default, 0 the point absorber, whose 1250 Hz band
+    // collapses (docs/model.md §2.2: 1.41 against 6.75 dB/m on soft pads); out of range is
+    // refused naming the field.
+    let (code, _, clipped) = app.get("/v1/decay?damper=lumped_mass").await;
+    assert_eq!(code, 200, "{clipped}");
+    assert_eq!(clipped["clip_length_m"], 0.3);
+    let (code, _, point) = app
+        .get("/v1/decay?damper=lumped_mass&clip_length_m=0")
+        .await;
+    assert_eq!(code, 200, "{point}");
+    assert_eq!(point["clip_length_m"], 0.0);
+    let band_1250 = |d: &serde_json::Value| {
+        let i = d["band_centre_hz"]
+            .as_array()
+            .and_then(|b| b.iter().position(|f| f.as_f64() == Some(1250.0)))
+            .expect("a 1250 Hz band");
+        d["decay_rate_db_per_m"][i].as_f64().expect("a rate")
+    };
+    assert!(
+        band_1250(&point) < 2.0 && band_1250(&clipped) > 5.0,
+        "point {} clipped {}",
+        band_1250(&point),
+        band_1250(&clipped)
+    );
+    let (code, _, refused) = app.get("/v1/decay?clip_length_m=0.9").await;
+    assert!(matches!(code, 400 | 422), "{code} {refused}");
+    assert!(refused.to_string().contains("clip_length_m"), "{refused}");
     // A cached receptance answers the same JSON.
     let (_, _, a) = app.get("/v1/receptance?points=50").await;
     let (_, _, b) = app.get("/v1/receptance?points=50").await;

@@ -146,6 +146,26 @@ fn decay_json_and_csv_have_the_documented_shape() {
     );
     assert!(text.lines().last().is_some_and(|l| l.ends_with(",true")));
     assert!(text.lines().nth(17).is_some_and(|l| l.ends_with(",false")));
+    // The absorber's clip: the report names it (0.3 m by default); `--clip-length-m 0` is the
+    // point absorber, whose 1250 Hz band collapses (docs/model.md §2.2).
+    let clipped = json(&railwear(&["decay", "--damper", "lumped_mass"]));
+    let point = json(&railwear(&[
+        "decay",
+        "--damper",
+        "lumped_mass",
+        "--clip-length-m",
+        "0",
+    ]));
+    assert_eq!(clipped["clip_length_m"], 0.3);
+    assert_eq!(point["clip_length_m"], 0.0);
+    let at_1250 = |d: &serde_json::Value| d["decay_rate_db_per_m"][11].as_f64().expect("rate");
+    assert_eq!(clipped["band_centre_hz"][11], 1250.0);
+    assert!(
+        at_1250(&point) < 2.0 && at_1250(&clipped) > 5.0,
+        "{} {}",
+        at_1250(&point),
+        at_1250(&clipped)
+    );
 }
 
 #[test]
@@ -179,6 +199,11 @@ fn bad_decay_options_name_the_field_and_range() {
             ],
             "--loss-factor",
         ),
+        (
+            &["decay", "--damper", "lumped_mass", "--clip-length-m", "0.7"],
+            "--clip-length-m must be from 0 to the sleeper spacing, 0.6 m",
+        ),
+        (&["decay", "--clip-length-m", "-0.1"], "--clip-length-m"),
     ] {
         let out = railwear(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");

@@ -698,7 +698,7 @@ pub(crate) mod unit {
     fn a_result_stored_before_scales_existed_reads_back_as_linear_and_loses_nothing() {
         let text = include_str!(concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/docs/studies/optimiser-2d-mixed/soft/optimisation.json"
+            "/tests/fixtures/optimisation-before-scales.json"
         ));
         let r: OptimisationResult = serde_json::from_str(text).expect("reads");
         assert!(r.scales.is_empty());

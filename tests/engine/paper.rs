@@ -87,5 +87,24 @@ fn quick_paper_run_writes_figures_data_and_the_claim_table() {
         "choices table lacks the wear-model flag"
     );
     assert!(!report.contains("engine_vs_combination"));
+    // The paper's non-steady contact runs in the report beside the default (soft pads in
+    // --quick): its section, both models' rows and the damper line under each.
+    assert!(
+        report.contains("## Tangential contact: the paper's non-steady model beside the default")
+    );
+    assert!(report.contains("| soft | lumped_mass | non-steady |"));
+    assert!(report.contains("| soft | none | quasi-steady |"));
+    assert!(report.contains("% non-steady ("));
+    let v: serde_json::Value = serde_json::from_str(&data).expect("data");
+    let ns = v["tracks"]
+        .as_array()
+        .expect("tracks")
+        .iter()
+        .filter(|t| t["non_steady_freight"].is_object())
+        .count();
+    assert_eq!(
+        ns, 2,
+        "quick: soft undamped and lumped carry the non-steady freight step"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -7,7 +7,9 @@ use railwear::engine::spec::PAPER_TRAFFIC_MIX;
 use railwear::engine::spec::{JobSpec, TrackSpec};
 use railwear::physics::damper::DamperDesign;
 use railwear::physics::track::Pads;
-use railwear::report::{PAPER_PASSES, mixed_step, track_context};
+use railwear::physics::vehicle::TrainKind;
+use railwear::physics::wear::TangentialModel;
+use railwear::report::{PAPER_PASSES, mixed_step, paper_step, track_context};
 
 #[test]
 fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
@@ -50,5 +52,52 @@ fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
     assert_ne!(
         bits(&other.roughness_level_db),
         bits(&report.roughness_level_db)
+    );
+}
+
+/// The report's non-steady freight step (its "Tangential contact" section) goes through the
+/// engine too: bit-identical to an independent job asking for `wear.tangential = non_steady`.
+#[test]
+fn report_non_steady_step_is_bit_identical_to_an_independent_engine_job() {
+    let (pads, damper, seed) = (Pads::Stiff, DamperDesign::LumpedMass, 1);
+    let ctx = track_context(pads, damper).expect("context");
+    let (_, report, _) = paper_step(
+        &ctx,
+        pads,
+        damper,
+        &[(TrainKind::Freight, 1.0)],
+        seed,
+        TangentialModel::NonSteady,
+    )
+    .expect("report step");
+    let spec: JobSpec = serde_json::from_value(serde_json::json!({
+        "track": {"pads": "stiff", "damper": "lumped_mass"},
+        "traffic": [{"train": "freight", "share": 1.0}],
+        "wear": {"tangential": "non_steady"},
+        "initial_roughness": {"seed": seed},
+        "iterations": 1,
+        "passes_per_iteration": PAPER_PASSES,
+    }))
+    .expect("spec");
+    let engine = Engine::new(spec.validate().expect("spec")).expect("engine");
+    let (job, _) = engine.step(&engine.initial_state(), 1).expect("step");
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(
+        bits(&report.growth_rate_per_pass),
+        bits(&job.growth_rate_per_pass)
+    );
+    // And it is not the quasi-steady answer.
+    let (_, quasi, _) = paper_step(
+        &ctx,
+        pads,
+        damper,
+        &[(TrainKind::Freight, 1.0)],
+        seed,
+        TangentialModel::QuasiSteady,
+    )
+    .expect("quasi-steady step");
+    assert_ne!(
+        bits(&quasi.growth_rate_per_pass),
+        bits(&report.growth_rate_per_pass)
     );
 }

@@ -367,3 +367,67 @@ mod unit {
         assert!(worst < 1e-3 * a, "worst {}", worst / a);
     }
 }
+
+/// A step of the normal load, 60 → 100 kN, at constant creepage: the transient the
+/// quasi-steady model lacks (it jumps to the new Carter force at once). The non-steady traction
+/// is carried by the material, so right after the step Q′ still lies far below Carter's value
+/// at 100 kN (measured 0.78 of it). Measured after the step: 1.009 of it once the contact has
+/// rolled a quarter of its length 2a, an overshoot to 1.013 around half of it, still 1.012
+/// after 2a and 1.006 after 4a (the discrete steady state at constant load is within 0.7 %).
+/// Asserted: below 0.85 at the step, within 1.5 % of Carter's from 2a on and within 1 % (the
+/// constant-load tolerance) after 4a. (Not a published figure: docs/model.md §7.5 says which
+/// published check is still missing.)
+#[test]
+fn a_load_step_settles_on_the_new_steady_state_after_about_one_contact_length() {
+    let w = WearParams::default();
+    let (f1, f2) = (60e3, 100e3);
+    let (c1, c2) = (w.contact(f1, R), w.contact(f2, R));
+    let h = w.non_steady_element_m;
+    let l = strip_reference_length_m(w.contact_width_m, w.poisson);
+    let mut strip = NonSteadyContact::new(&w, R, h, c2.semi_length_m, l);
+    for _ in 0..(8.0 * c1.semi_length_m / h) as usize {
+        assert!(!strip.step(f1).unconverged);
+    }
+    let before = strip.traction_per_width_n_m();
+    assert!((before / c1.traction_per_width_n_m - 1.0).abs() <= 0.01);
+    let length_steps = (2.0 * c2.semi_length_m / h).ceil() as usize;
+    let mut history = Vec::new();
+    for _ in 0..2 * length_steps {
+        assert!(!strip.step(f2).unconverged);
+        history.push(strip.traction_per_width_n_m() / c2.traction_per_width_n_m);
+    }
+    let worst_from = |k: usize| {
+        history[k..]
+            .iter()
+            .map(|r| (r - 1.0).abs())
+            .fold(0.0_f64, f64::max)
+    };
+    let samples: Vec<String> = [
+        0,
+        length_steps / 4,
+        length_steps / 2,
+        length_steps,
+        2 * length_steps - 1,
+    ]
+    .iter()
+    .map(|&k| {
+        format!(
+            "{:.2}·2a {:.4}",
+            (k + 1) as f64 / length_steps as f64,
+            history[k]
+        )
+    })
+    .collect();
+    println!(
+        "step 60 → 100 kN, Q′/Carter(100 kN): {}; worst from 2a {:.4}, last {:.4}",
+        samples.join(", "),
+        worst_from(length_steps),
+        history[history.len() - 1]
+    );
+    assert!(history[0] < 0.85, "no lag at the step: {}", history[0]);
+    assert!(worst_from(length_steps) <= 0.015, "not settled after 2a");
+    assert!(
+        (history[history.len() - 1] - 1.0).abs() <= 0.01,
+        "not steady after 4a"
+    );
+}

@@ -107,16 +107,59 @@ fn layouts_sit_on_nodes_and_share_the_elastomer() {
     let c = DamperParams::with_design(DamperDesign::ContinuousBeam).layout(50, 4, 0.15);
     let c = c.expect("layout");
     assert_eq!(c.attachments.len(), 201);
-    let tf = DamperParams::with_design(DamperDesign::TwoFrequency);
+    // Point absorbers (clip 0): one rail node each, which must be a node.
+    let point = |design| DamperParams {
+        clip_length_m: 0.0,
+        ..DamperParams::with_design(design)
+    };
+    let tf = point(DamperDesign::TwoFrequency);
     let l = tf.layout(50, 4, 0.15).expect("layout");
     assert_eq!(l.bodies.len(), 100);
     assert_eq!(l.attachments[0].rail_node, 2);
     assert_eq!(l.attachments[1].rail_node, 2);
     assert_eq!(l.attachments[3].body, 3);
-    let lm = DamperParams::with_design(DamperDesign::LumpedMass);
+    let lm = point(DamperDesign::LumpedMass);
     assert!(lm.layout(50, 3, 0.2).is_err());
     assert_eq!(
         lm.layout(50, 8, 0.075).expect("layout").attachments[1].rail_node,
         12
+    );
+    // The default 0.3 m clip at mid-span on 0.15 m elements: ¼, ½, ¼ at nodes 1, 2, 3 of each
+    // bay, mass and elastomer alike; both two-frequency masses on the same three nodes.
+    let lm = DamperParams::with_design(DamperDesign::LumpedMass);
+    assert_eq!(lm.clip_length_m, 0.3);
+    let l = lm.layout(50, 4, 0.15).expect("layout");
+    assert_eq!(l.bodies.len(), 150);
+    let first: Vec<(usize, f64)> = l.attachments[..3]
+        .iter()
+        .map(|a| (a.rail_node, a.fraction))
+        .collect();
+    let nodes: Vec<usize> = first.iter().map(|a| a.0).collect();
+    assert_eq!(nodes, vec![1, 2, 3]);
+    for ((_, got), want) in first.iter().zip([0.25, 0.5, 0.25]) {
+        assert!((got - want).abs() < 1e-12, "{first:?}");
+    }
+    let mass: f64 = l
+        .bodies
+        .iter()
+        .map(|b| match b {
+            DamperBody::Mass { mass_kg, .. } => *mass_kg,
+            _ => 0.0,
+        })
+        .sum();
+    assert!((mass - 50.0 * 18.0).abs() < 1e-9, "{mass}");
+    let tf = DamperParams::with_design(DamperDesign::TwoFrequency);
+    let l = tf.layout(50, 4, 0.15).expect("layout");
+    assert_eq!(l.bodies.len(), 300);
+    // A clip needs no node at its centre: 0.3 m on 0.2 m elements covers half of each of the
+    // nodes at 0.2 and 0.4 m.
+    let shares: Vec<(usize, f64)> = lm.layout(50, 3, 0.2).expect("layout").attachments[..2]
+        .iter()
+        .map(|a| (a.rail_node, a.fraction))
+        .collect();
+    assert_eq!(shares.len(), 2);
+    assert!(
+        shares.iter().all(|&(_, f)| (f - 0.5).abs() < 1e-12),
+        "{shares:?}"
     );
 }

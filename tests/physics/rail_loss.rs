@@ -11,10 +11,36 @@ use railwear::physics::rail_loss::RailLossModel;
 use railwear::physics::receptance::DirectSolver;
 use railwear::physics::track::{Pads, TrackModel, TrackParams};
 
-fn track(pads: Pads, damper: DamperDesign, loss: RailLossModel) -> TrackModel {
-    let mut p = TrackParams::canonical(pads, damper);
+fn track(pads: Pads, damper: Damper, loss: RailLossModel) -> TrackModel {
+    let mut p = TrackParams::canonical(pads, damper.design());
     p.rail.loss_model = loss;
+    if damper == Damper::PointLumped {
+        p.damper.clip_length_m = 0.0;
+    }
     TrackModel::new(&p).expect("model")
+}
+
+/// The tracks the rail's loss is judged on: bare; the lumped absorber on one rail node (the
+/// hardest case for the approximation: the rail's own loss sets more of the response at
+/// 1–3 kHz); and the lumped absorber on its default 0.3 m clip, which damps the 1–1.3 kHz
+/// bands itself (docs/model.md §2.2), so that there the rail's share — and the per-mode
+/// loss a response sees — is smaller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Damper {
+    None,
+    PointLumped,
+    ClippedLumped,
+}
+
+impl Damper {
+    const ALL: [Damper; 3] = [Damper::None, Damper::PointLumped, Damper::ClippedLumped];
+
+    fn design(self) -> DamperDesign {
+        match self {
+            Damper::None => DamperDesign::None,
+            _ => DamperDesign::LumpedMass,
+        }
+    }
 }
 
 #[test]
@@ -31,7 +57,7 @@ fn per_mode_rail_damping_holds_a_constant_loss_factor() {
         .collect();
     let params = ModalParams::default();
     for pads in [Pads::Soft, Pads::Stiff] {
-        for damper in [DamperDesign::None, DamperDesign::LumpedMass] {
+        for damper in Damper::ALL {
             let eta = TrackParams::default().rail.loss_factor;
             for loss in [
                 RailLossModel::Constant,
@@ -74,9 +100,12 @@ fn per_mode_rail_damping_holds_a_constant_loss_factor() {
                                 // pad resonance up on the bare track (module docs of
                                 // physics::rail_loss for why it is lower below).
                                 let from = match (damper, pads) {
-                                    (DamperDesign::None, Pads::Soft) => 390.0,
-                                    (DamperDesign::None, _) => 790.0,
-                                    _ => 1250.0,
+                                    (Damper::None, Pads::Soft) => 390.0,
+                                    (Damper::None, _) => 790.0,
+                                    (Damper::PointLumped, _) => 1250.0,
+                                    // 0.75–0.80 η_r at 1000–1259 Hz on soft pads, where the
+                                    // clipped absorber, not the rail, damps the response.
+                                    (Damper::ClippedLumped, _) => 1580.0,
                                 };
                                 if label == "bay" && f >= from {
                                     assert!(
@@ -108,9 +137,11 @@ fn modal_constant_loss_follows_the_exact_hysteretic_receptance() {
     // within 1.5 dB (measured worst 1.24 dB, lumped mass on stiff pads above a sleeper, at the
     // lightly damped 3.1 kHz resonance whose height the rail's loss alone sets; 0.4–0.8 dB
     // on the other tracks). Control: the stiffness-proportional rail differs from the exact
-    // constant loss by more than 2.5 dB on every track.
+    // constant loss by more than 2.5 dB on every track but the clipped absorber's, and by more
+    // than 1.2 dB there (measured 1.59 dB on soft pads: the clip's damping leaves the rail's
+    // loss less of the response to set).
     for pads in [Pads::Soft, Pads::Stiff] {
-        for damper in [DamperDesign::None, DamperDesign::LumpedMass] {
+        for damper in Damper::ALL {
             let model = track(pads, damper, RailLossModel::Constant);
             let viscous = track(pads, damper, RailLossModel::StiffnessProportional);
             let basis = ModalBasis::new(&model, &ModalParams::default()).expect("basis");
@@ -144,7 +175,12 @@ fn modal_constant_loss_follows_the_exact_hysteretic_receptance() {
                     worst <= 1.5,
                     "{pads:?} {damper:?} node {node}: {worst} dB at {worst_f} Hz"
                 );
-                assert!(control > 2.5, "{pads:?} {damper:?}: control {control} dB");
+                let floor = if damper == Damper::ClippedLumped {
+                    1.2
+                } else {
+                    2.5
+                };
+                assert!(control > floor, "{pads:?} {damper:?}: control {control} dB");
             }
         }
     }

@@ -118,7 +118,20 @@ fn rejects_bad_parameters() {
     let mut p = TrackParams::default();
     p.rail.area_m2 = f64::NAN;
     assert!(TrackModel::new(&p).is_err());
+    // A point absorber (clip 0) off a rail node is refused; the default clip shares it out.
     let mut p = TrackParams::canonical(Pads::Soft, DamperDesign::LumpedMass);
     p.elements_per_bay = 3;
+    assert!(TrackModel::new(&p).is_ok());
+    p.damper.clip_length_m = 0.0;
     assert!(matches!(TrackModel::new(&p), Err(TrackError::Layout(_))));
+    // A clip that leaves the bay names the field.
+    let mut p = TrackParams::canonical(Pads::Soft, DamperDesign::LumpedMass);
+    p.damper.lumped_position_m = 0.1;
+    assert!(matches!(
+        TrackModel::new(&p),
+        Err(TrackError::OutOfRange {
+            field: "damper.clip_length_m",
+            ..
+        })
+    ));
 }

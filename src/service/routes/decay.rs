@@ -76,6 +76,8 @@ struct DecayQuery {
     damper: Option<DamperDesign>,
     /// Tuning of a single-frequency damper, Hz.
     tuning_hz: Option<f64>,
+    /// Clip length of a lumped or two-frequency absorber, m.
+    clip_length_m: Option<f64>,
     rail_damping: Option<DampingName>,
     loss_factor: Option<f64>,
     /// Response positions: `dense` (default) or `en15461`.
@@ -92,6 +94,7 @@ async fn decay(
         damper: q.damper.unwrap_or(d.damper),
         tuning_hz: q.tuning_hz,
         tunings_hz: None,
+        clip_length_m: q.clip_length_m,
         options: options(
             q.rail_damping,
             q.loss_factor,
