@@ -61,15 +61,19 @@ fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
 fn report_non_steady_step_is_bit_identical_to_an_independent_engine_job() {
     let (pads, damper, seed) = (Pads::Stiff, DamperDesign::LumpedMass, 1);
     let ctx = track_context(pads, damper).expect("context");
-    let (_, report, _) = paper_step(
-        &ctx,
-        pads,
-        damper,
-        &[(TrainKind::Freight, 1.0)],
-        seed,
-        TangentialModel::NonSteady,
-    )
-    .expect("report step");
+    let step = |model| {
+        paper_step(
+            &ctx,
+            pads,
+            damper,
+            &[(TrainKind::Freight, 1.0)],
+            seed,
+            model,
+        )
+        .expect("report step")
+        .1
+    };
+    let report = step(TangentialModel::NonSteady);
     let spec: JobSpec = serde_json::from_value(serde_json::json!({
         "track": {"pads": "stiff", "damper": "lumped_mass"},
         "traffic": [{"train": "freight", "share": 1.0}],
@@ -87,15 +91,7 @@ fn report_non_steady_step_is_bit_identical_to_an_independent_engine_job() {
         bits(&job.growth_rate_per_pass)
     );
     // And it is not the quasi-steady answer.
-    let (_, quasi, _) = paper_step(
-        &ctx,
-        pads,
-        damper,
-        &[(TrainKind::Freight, 1.0)],
-        seed,
-        TangentialModel::QuasiSteady,
-    )
-    .expect("quasi-steady step");
+    let quasi = step(TangentialModel::QuasiSteady);
     assert_ne!(
         bits(&quasi.growth_rate_per_pass),
         bits(&report.growth_rate_per_pass)
