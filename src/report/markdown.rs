@@ -663,17 +663,14 @@ fn decay_section(s: &mut String, d: &PaperData) {
 /// tally: the claims are judged with the default model; this shows which freight verdicts
 /// would move with the paper's.
 fn contact_section(s: &mut String, d: &PaperData) {
-    use super::claims::{SCATTER_SIGMAS, corrugation_peak};
+    use super::claims::{corrugation_peak, sign_verdict};
+    use super::compute::NonSteadyCase;
     use crate::physics::bands::corrugation_bands;
     use crate::physics::damper::DamperDesign;
-    let cases: Vec<(&TrackCase, &[Vec<f64>])> = d
+    let cases: Vec<(&TrackCase, &NonSteadyCase)> = d
         .tracks
         .iter()
-        .filter_map(|t| {
-            t.non_steady_freight
-                .as_ref()
-                .map(|n| (t, n.seed_growth_rate_per_pass.as_slice()))
-        })
+        .filter_map(|t| t.non_steady_freight.as_ref().map(|n| (t, n)))
         .collect();
     if cases.is_empty() {
         return;
@@ -708,13 +705,17 @@ fn contact_section(s: &mut String, d: &PaperData) {
             .unwrap_or_default()
     };
     for (t, ns) in &cases {
-        for (model, seeds) in [("quasi-steady", quasi(t)), ("non-steady", ns.to_vec())] {
-            if seeds.is_empty() {
-                continue;
-            }
-            let mean: Vec<f64> = (0..seeds[0].len())
-                .map(|k| seeds.iter().map(|v| v[k]).sum::<f64>() / seeds.len() as f64)
-                .collect();
+        let Some(freight) = t.train(TrainKind::Freight) else {
+            continue;
+        };
+        for (model, seeds, mean) in [
+            ("quasi-steady", quasi(t), &freight.growth_rate_per_pass),
+            (
+                "non-steady",
+                ns.seed_growth_rate_per_pass.clone(),
+                &ns.growth_rate_per_pass,
+            ),
+        ] {
             let cells: Vec<String> = bands
                 .iter()
                 .filter_map(|&i| mean.get(i).map(|g| format!("{:.2}", g * 1e6)))
@@ -755,19 +756,16 @@ fn contact_section(s: &mut String, d: &PaperData) {
                     .collect::<Vec<_>>(),
             )
         };
-        let word = |r: &Stat| {
-            if r.resolved(SCATTER_SIGMAS) {
-                if r.mean > 0.0 {
-                    "resolved, lower"
-                } else {
-                    "resolved, higher"
-                }
-            } else {
-                "within scatter"
-            }
+        let word = |r: &Stat| match sign_verdict(r, true) {
+            Verdict::Agree => "resolved, lower",
+            Verdict::Disagree => "resolved, higher",
+            _ => "within scatter",
         };
         let q = reduction(&quasi(base), &quasi(lumped));
-        let n = reduction(base_ns, lumped_ns);
+        let n = reduction(
+            &base_ns.seed_growth_rate_per_pass,
+            &lumped_ns.seed_growth_rate_per_pass,
+        );
         let _ = writeln!(
             s,
             "- {} pads: the lumped-mass damper lowers the freight corrugation peak by {} % quasi-steady ({}) and {} % non-steady ({}).",
