@@ -56,6 +56,14 @@ impl TestApp {
         let db_path = dir.path().join("railwear.db");
         let mut cfg = ServeArgs::with_db(format!("sqlite://{}", db_path.display()));
         cfg.queue.poll_ms = 100;
+        // The tests of one binary run side by side on a 2-core machine, and some start worker
+        // processes. The on-demand pool's default niceness 19 yields to *every* nice-0 thread,
+        // not only this service's job workers, so another test's job could stretch a 1 s
+        // calibration past the 30 s request timeout (seen once in CI: a 408). The test
+        // services therefore compute on demand at normal priority and allow 300 s per
+        // request; the tests of the pool's own rules set what they check.
+        cfg.admission.compute_nice = 0;
+        cfg.api.request_timeout_secs = 300;
         adjust(&mut cfg);
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
             .await
