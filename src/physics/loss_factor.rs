@@ -13,8 +13,37 @@ pub struct RailLossFactor {
     /// Frequencies, Hz.
     pub frequency_hz: Vec<f64>,
     /// η_eff(f) = ω uᴴ C_r u / uᴴ K_r u of the response u to a unit vertical force, with C_r
-    /// the rail's viscous damping of the model (dimensionless).
+    /// the rail's viscous damping of the model (dimensionless), the energies of every force
+    /// DOF summed.
     pub loss_factor: Vec<f64>,
+    /// Per frequency, per force DOF (in the order given): (ω Re(qᴴD̃_r q), Re(qᴴK̃_r q)) of
+    /// that force's response, W·s per cycle/2π and J per (N)² of force — the terms summed in
+    /// [`Self::loss_factor`], so that a subset of the forces is judged without a new solve
+    /// ([`Self::loss_factor_of`]).
+    pub energies: Vec<Vec<(f64, f64)>>,
+}
+
+impl RailLossFactor {
+    /// η_eff per frequency of the forces at positions `forces` of the `force_dofs` the
+    /// measurement was made with (their energies summed); `None` if a position is out of
+    /// range or `forces` is empty.
+    pub fn loss_factor_of(&self, forces: &[usize]) -> Option<Vec<f64>> {
+        if forces.is_empty() {
+            return None;
+        }
+        self.energies
+            .iter()
+            .map(|per_force| {
+                let (mut d, mut k) = (0.0, 0.0);
+                for &i in forces {
+                    let (di, ki) = per_force.get(i)?;
+                    d += di;
+                    k += ki;
+                }
+                Some(d / k)
+            })
+            .collect()
+    }
 }
 
 /// Effective rail loss factor of `model`'s causal rail damping under harmonic unit forces at
@@ -56,6 +85,7 @@ pub fn harmonic_rail_loss_factor(
         c64::new(modes.phi[(force_dofs[k], i)], 0.0)
     });
     let mut loss = Vec::with_capacity(frequency_hz.len());
+    let mut energies = Vec::with_capacity(frequency_hz.len());
     for &f in frequency_hz {
         let w = 2.0 * std::f64::consts::PI * f;
         let mut z = Mat::<c64>::from_fn(nm, nm, |i, j| c64::new(0.0, w * c_all[(i, j)]));
@@ -72,24 +102,30 @@ pub fn harmonic_rail_loss_factor(
             }
         }
         let q = z.partial_piv_lu().solve(&rhs);
-        // Σ_k Re(q_kᴴ A q_k) of a real symmetric A.
-        let energy = |a: &Mat<f64>| {
+        // Re(q_kᴴ A q_k) of a real symmetric A, per force k.
+        let energy = |a: &Mat<f64>, k: usize| {
             let mut s = 0.0;
-            for k in 0..q.ncols() {
-                for j in 0..nm {
-                    let mut aq = c64::new(0.0, 0.0);
-                    for i in 0..nm {
-                        aq += q[(i, k)] * a[(i, j)];
-                    }
-                    s += (q[(j, k)].conj() * aq).re;
+            for j in 0..nm {
+                let mut aq = c64::new(0.0, 0.0);
+                for i in 0..nm {
+                    aq += q[(i, k)] * a[(i, j)];
                 }
+                s += (q[(j, k)].conj() * aq).re;
             }
             s
         };
-        loss.push(w * energy(&cr) / energy(&kr));
+        let per_force: Vec<(f64, f64)> = (0..q.ncols())
+            .map(|k| (w * energy(&cr, k), energy(&kr, k)))
+            .collect();
+        let (d, k) = per_force
+            .iter()
+            .fold((0.0, 0.0), |(d, k), &(di, ki)| (d + di, k + ki));
+        loss.push(d / k);
+        energies.push(per_force);
     }
     Ok(RailLossFactor {
         frequency_hz: frequency_hz.to_vec(),
         loss_factor: loss,
+        energies,
     })
 }

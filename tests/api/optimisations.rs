@@ -14,12 +14,15 @@ use crate::helpers::{Binary, TestApp, WAIT, WorkerProcess};
 
 /// A cheap one-variable optimisation: the lumped absorber's tuning on a one-train,
 /// one-iteration job, two seeds, four evaluations in two generations of two, a decay-rate
-/// constraint and the undamped baseline.
+/// constraint and the undamped baseline. The absorber sits on one rail node
+/// (`clip_length_m: 0`): one body per bay instead of the clip's three, which halves each
+/// evaluation (CLI, 1 thread: 6.2 s against 13.6 s for the four); these tests are about the
+/// service's search, not the absorber's attachment.
 pub(crate) fn tiny_optimisation() -> Value {
     json!({
         "name": "tiny optimisation",
         "base": {
-            "track": { "damper": "lumped_mass" },
+            "track": { "damper": "lumped_mass", "clip_length_m": 0.0 },
             "traffic": [{ "train": "regional", "share": 1.0 }],
             "iterations": 1,
             "passes_per_iteration": 1e4

@@ -153,7 +153,9 @@ fn every_example_study_and_optimisation_parses_and_checks() {
 #[test]
 fn optimise_baseline_and_reference_grid_agree_with_a_study_of_the_same_points() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let base = r#"{"track": {"damper": "lumped_mass"}, "iterations": 1,
+    // The absorber on one rail node (clip 0): a third of the clip's bodies, half the time
+    // of each of its jobs; the two routes agree whatever the attachment.
+    let base = r#"{"track": {"damper": "lumped_mass", "clip_length_m": 0}, "iterations": 1,
                    "passes_per_iteration": 100000,
                    "traffic": [{"train": "freight", "share": 1}]}"#;
     let baseline = r#"{"set": {"track.damper": "none", "track.tuning_hz": null}}"#;

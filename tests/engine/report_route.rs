@@ -59,7 +59,8 @@ fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
 /// engine too: bit-identical to an independent job asking for `wear.tangential = non_steady`.
 #[test]
 fn report_non_steady_step_is_bit_identical_to_an_independent_engine_job() {
-    let (pads, damper, seed) = (Pads::Stiff, DamperDesign::LumpedMass, 1);
+    // The undamped track of the section (the cheaper of its two: no absorber bodies).
+    let (pads, damper, seed) = (Pads::Stiff, DamperDesign::None, 1);
     let ctx = track_context(pads, damper).expect("context");
     let step = |model| {
         paper_step(
@@ -75,7 +76,7 @@ fn report_non_steady_step_is_bit_identical_to_an_independent_engine_job() {
     };
     let report = step(TangentialModel::NonSteady);
     let spec: JobSpec = serde_json::from_value(serde_json::json!({
-        "track": {"pads": "stiff", "damper": "lumped_mass"},
+        "track": {"pads": "stiff", "damper": "none"},
         "traffic": [{"train": "freight", "share": 1.0}],
         "wear": {"tangential": "non_steady"},
         "initial_roughness": {"seed": seed},

@@ -59,25 +59,41 @@ fn per_mode_rail_damping_holds_a_constant_loss_factor() {
     for pads in [Pads::Soft, Pads::Stiff] {
         for damper in Damper::ALL {
             let eta = TrackParams::default().rail.loss_factor;
-            for loss in [
-                RailLossModel::Constant,
-                RailLossModel::StiffnessProportional,
-            ] {
+            // The control is an identity of the damping matrix (C_r = η_r K_r/ω_ref), true of
+            // any response: the bare track checks it.
+            let losses: &[RailLossModel] = if damper == Damper::None {
+                &[
+                    RailLossModel::Constant,
+                    RailLossModel::StiffnessProportional,
+                ]
+            } else {
+                &[RailLossModel::Constant]
+            };
+            for &loss in losses {
                 let model = track(pads, damper, loss);
                 let base = model.nearest_node(15.0);
                 let per_bay = model.params.elements_per_bay;
-                for (label, nodes) in [
-                    ("sleeper", vec![base]),
-                    ("mid-span", vec![base + per_bay / 2]),
-                    ("bay", (0..per_bay).map(|i| base + i).collect::<Vec<_>>()),
+                // One solve for the bay's nodes; the sleeper and mid-span figures are the
+                // energies of one of its forces.
+                let dofs: Vec<usize> = (0..per_bay)
+                    .map(|i| model.rail_w[base + i].expect("free node"))
+                    .collect();
+                let r = harmonic_rail_loss_factor(&model, &params, &dofs, &centres)
+                    .expect("loss factor");
+                let bay: Vec<usize> = (0..per_bay).collect();
+                // The subset sum of every force is the summed figure (same terms, same order).
+                assert_eq!(r.loss_factor_of(&bay).as_ref(), Some(&r.loss_factor));
+                for (label, forces) in [
+                    ("sleeper", vec![0]),
+                    ("mid-span", vec![per_bay / 2]),
+                    ("bay", bay),
                 ] {
-                    let dofs: Vec<usize> = nodes
+                    let ratio: Vec<f64> = r
+                        .loss_factor_of(&forces)
+                        .expect("forces in range")
                         .iter()
-                        .map(|&n| model.rail_w[n].expect("free node"))
+                        .map(|l| l / eta)
                         .collect();
-                    let r = harmonic_rail_loss_factor(&model, &params, &dofs, &centres)
-                        .expect("loss factor");
-                    let ratio: Vec<f64> = r.loss_factor.iter().map(|l| l / eta).collect();
                     let (lo, hi) = ratio
                         .iter()
                         .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
