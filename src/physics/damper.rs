@@ -219,13 +219,14 @@ pub const MAX_ABSORBER_MASS_KG: f64 = 100.0;
 ///
 /// **Defaults (choice).** 2 × 9 kg, so that the total mass per bay equals the lumped-mass
 /// design's 18 kg and the two designs compare at equal added mass; tunings 600 Hz and 1200 Hz,
-/// an octave apart, the best pair of a grid (lower 400–700 Hz × upper 900–1400 Hz) for the mean
-/// decay rate over the 500–2000 Hz bands on soft pads, where the undamped rail decays slowest
-/// (6.1 dB/m against 5.4 dB/m for the canonical lumped mass at 1027 Hz; 13.6 against 12.8 on stiff pads;
-/// `docs/decay.md`). The lower mass covers the 500–800 Hz bands just above the rail-on-pad
-/// resonance, which a single 1 kHz absorber barely reaches; the upper one the pinned–pinned
-/// region. Both masses at mid-span (0.3 m from the sleeper), where the test site's clip-on
-/// dampers sit in pairs.
+/// an octave apart, chosen on a grid (lower 400–700 Hz × upper 900–1400 Hz) of the mean decay
+/// rate over the 500–2000 Hz bands: with the 0.3 m clip and the hysteretic rail loss it is
+/// the grid's best on stiff pads (14.0 dB/m against 13.1 for the canonical lumped mass) and
+/// within 0.04 dB/m of the best on soft pads, where the undamped rail decays slowest (6.33
+/// against 6.37 at 600/1400 Hz, and 5.5 for the lumped mass; `docs/decay.md`). The lower mass
+/// covers the 500–800 Hz bands just above the rail-on-pad resonance, which a single 1 kHz
+/// absorber barely reaches; the upper one the pinned–pinned region. Both masses at mid-span
+/// (0.3 m from the sleeper), where the test site's clip-on dampers sit in pairs.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TwoFrequencyParams {

@@ -380,16 +380,17 @@ fn every_design_raises_the_mean_decay_rate_and_the_report_says_how() {
 #[ignore = "a parameter study for docs/decay.md, not a check; run with --ignored"]
 fn two_frequency_tuning_study() {
     // Mean 500–2000 Hz decay rate of the two-frequency design over a grid of tunings (2 × 9 kg),
-    // against the lumped 18 kg at 1050 Hz, both pads.
+    // against the lumped 18 kg at its default tuning, both pads, with the defaults of the
+    // decay route (0.3 m clip, hysteretic rail loss η_r = 0.02).
     for pads in Pads::ALL {
         let lumped = dr(
             pads,
             DamperDesign::LumpedMass,
             DEFAULT_DECAY_BAYS,
-            STIFFNESS_PROPORTIONAL,
+            HYSTERETIC,
         );
         println!(
-            "{pads:?} lumped 1050 Hz: {:.2}",
+            "{pads:?} lumped: {:.2}",
             lumped.mean_500_2000_db_per_m().expect("m")
         );
         for f1 in [400.0, 500.0, 600.0, 700.0] {
@@ -397,7 +398,7 @@ fn two_frequency_tuning_study() {
             for f2 in [900.0, 1000.0, 1100.0, 1200.0, 1400.0] {
                 let mut p = params(pads, DamperDesign::TwoFrequency, DEFAULT_DECAY_BAYS);
                 p.damper.two_frequency.tunings_hz = [f1, f2];
-                let d = dr_of(&p, STIFFNESS_PROPORTIONAL, 9);
+                let d = dr_of(&p, HYSTERETIC, 9);
                 line += &format!("  {f2:>4} → {:5.2}", d.mean_500_2000_db_per_m().expect("m"));
             }
             println!("{line}");
