@@ -37,7 +37,6 @@ fn report_mixed_traffic_step_is_bit_identical_to_an_independent_engine_job() {
     let engine = Engine::new(spec.validate().expect("spec")).expect("engine");
     let (job, _) = engine.step(&engine.initial_state(), 2).expect("step");
 
-    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(
         bits(&report.growth_rate_per_pass),
         bits(&job.growth_rate_per_pass)
@@ -86,7 +85,6 @@ fn report_non_steady_step_is_bit_identical_to_an_independent_engine_job() {
     .expect("spec");
     let engine = Engine::new(spec.validate().expect("spec")).expect("engine");
     let (job, _) = engine.step(&engine.initial_state(), 1).expect("step");
-    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(
         bits(&report.growth_rate_per_pass),
         bits(&job.growth_rate_per_pass)
@@ -97,4 +95,9 @@ fn report_non_steady_step_is_bit_identical_to_an_independent_engine_job() {
         bits(&quasi.growth_rate_per_pass),
         bits(&report.growth_rate_per_pass)
     );
+}
+
+/// The bit patterns of `v`, for exact comparison.
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
 }
