@@ -308,28 +308,45 @@ paths:
       operationId: getSpectra
       security: [ {}, { bearerAuth: [] } ]
       x-railwear-auth: protect-reads
-      summary: A band × iteration matrix for a heat map or waterfall chart.
+      summary: Band × iteration matrices for a heat map or waterfall chart, every series in one answer.
+      description: |
+        `series` holds one matrix per train and wheel asked for (`quantity=force`:
+        `train=all`, or no `train` on a job of several trains, and `wheel=both` give every
+        train's leading and trailing wheel); with one series its `train`, `wheel` and
+        `values` are also at the top. A roughness answer carries the job's initial roughness
+        (`initial_db`, iteration 0) and the ISO 3095 limit (`limit_db`). `format=csv`: one
+        line per series, iteration and band (`series,train,wheel,iteration,cumulative_passes,
+        wavelength_m,value,unit`; the initial roughness as series `initial` at iteration 0,
+        the limit as `iso3095_limit`).
       parameters:
         - name: quantity
           in: query
           schema: { type: string, enum: [roughness, growth, force], default: roughness }
         - name: train
           in: query
-          description: Train label (quantity=force; required when the job has several trains).
+          description: Train label or `all` (quantity=force; default every train).
           schema: { type: string }
         - name: wheel
           in: query
-          description: Wheel of the pair (quantity=force).
-          schema: { type: string, enum: [leading, trailing], default: leading }
+          description: Wheel of the pair, or `both` (quantity=force).
+          schema: { type: string, enum: [leading, trailing, both], default: leading }
+        - name: format
+          in: query
+          schema: { type: string, enum: [json, csv], default: json }
       responses:
         '200':
-          description: The matrix.
+          description: The matrices.
           content:
             application/json:
               schema: { $ref: '#/components/schemas/SpectraMatrix' }
+            text/csv:
+              schema: { type: string }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
   /v1/jobs/{id}/profile:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -744,6 +761,29 @@ paths:
           content:
             application/json:
               schema: { $ref: '#/components/schemas/Optimisation' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+  /v1/optimisations/{id}/events:
+    parameters:
+      - $ref: '#/components/parameters/OptimisationId'
+    get:
+      tags: [optimisations]
+      operationId: optimisationEvents
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: Live optimisation progress as Server-Sent Events.
+      description: |
+        A `progress` event whenever the optimisation's status, progress or best point changed
+        (`id` = evaluations done, `data` = `{status, cancel_requested, progress, best}` as in
+        `Optimisation`), then one `end` event (`data` = the final `Optimisation`, or
+        `{"deleted":true}`) and the stream closes. Progress is re-read on every change of a
+        job of its batches and at least every 2 s.
+      responses:
+        '200':
+          description: An event stream.
+          content:
+            text/event-stream:
+              schema: { $ref: '#/components/schemas/StudyEvent' }
         '401': { $ref: '#/components/responses/Unauthorized' }
         '404': { $ref: '#/components/responses/Problem' }
   /v1/optimisations/{id}/result:
@@ -4890,11 +4930,12 @@ components:
         finished_at: { type: string }
         links:
           type: object
-          required: [self, result, csv, convergence_chart, variable_charts, studies]
+          required: [self, result, csv, events, convergence_chart, variable_charts, studies]
           properties:
             self: { type: string }
             result: { type: string }
             csv: { type: string }
+            events: { type: string }
             convergence_chart: { type: string }
             variable_charts: { type: array, items: { type: string } }
             studies: { type: array, items: { type: string } }
@@ -5547,13 +5588,13 @@ components:
             max_fluctuation_m: { type: [number, 'null'] }
     SpectraMatrix:
       type: object
-      required: [job_id, quantity, unit, wavelength_m, iterations, cumulative_passes, values]
+      required: [job_id, quantity, unit, wavelength_m, iterations, cumulative_passes, series]
       properties:
         job_id: { type: string }
         quantity: { type: string, enum: [roughness, growth, force] }
         unit: { type: string }
-        train: { type: string }
-        wheel: { type: string, enum: [leading, trailing] }
+        train: { type: string, description: The one series' train (force, one series). }
+        wheel: { type: string, enum: [leading, trailing], description: The one series' wheel (force, one series). }
         wavelength_m:
           type: array
           description: Row labels, band centre wavelengths, m.
@@ -5566,11 +5607,37 @@ components:
           type: array
           items: { type: number }
         values:
+          description: The one series' values[band][column] (null where non-finite), when the answer has one series.
+          $ref: '#/components/schemas/BandMatrix'
+        series:
           type: array
-          description: values[band][column] (null where non-finite).
+          minItems: 1
           items:
-            type: array
-            items: { type: [number, 'null'] }
+            type: object
+            required: [values]
+            additionalProperties: false
+            properties:
+              train: { type: string }
+              wheel: { type: string, enum: [leading, trailing] }
+              values: { $ref: '#/components/schemas/BandMatrix' }
+        initial_db:
+          type: array
+          description: Roughness only. The job's initial roughness per band (iteration 0), dB re 1 µm.
+          minItems: 20
+          maxItems: 20
+          items: { type: [number, 'null'] }
+        limit_db:
+          type: array
+          description: Roughness only. The ISO 3095:2013 limit per band, dB re 1 µm.
+          minItems: 20
+          maxItems: 20
+          items: { type: number }
+    BandMatrix:
+      type: array
+      description: values[band][column] (null where non-finite).
+      items:
+        type: array
+        items: { type: [number, 'null'] }
     Profile:
       type: object
       required: [job_id, iteration, x0_m, dx_m, decimate, heights_m]

@@ -71,6 +71,59 @@ enum Command {
     Serve(crate::service::config::ServeArgs),
     /// Run workers only, on a PostgreSQL queue shared with `serve` nodes (no API).
     Worker(crate::service::config::WorkerArgs),
+    /// Back up the SQLite store while the service runs: a consistent, checked copy of every
+    /// job, iteration, study, optimisation, record and calibration (PostgreSQL: pg_dump).
+    Backup(BackupArgs),
+    /// Put a backup in place of an SQLite store no process has open, and apply this
+    /// release's migrations to it (running jobs resume from their last stored iteration).
+    Restore(RestoreArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct BackupArgs {
+    /// The live store: an SQLite URL or path (as `serve --db`).
+    #[arg(long = "db", env = "RAILWEAR_DB", value_name = "URL",
+          default_value = crate::service::config::DEFAULT_DB)]
+    db: String,
+    /// The backup file to write (must not exist).
+    #[arg(long, value_name = "FILE")]
+    out: std::path::PathBuf,
+}
+
+#[derive(clap::Args, Debug)]
+struct RestoreArgs {
+    /// The backup file (`railwear backup --out`).
+    backup: std::path::PathBuf,
+    /// The store to restore into: an SQLite URL or path (as `serve --db`).
+    #[arg(long = "db", env = "RAILWEAR_DB", value_name = "URL",
+          default_value = crate::service::config::DEFAULT_DB)]
+    db: String,
+    /// Replace an existing database (refused while a process has it open).
+    #[arg(long)]
+    force: bool,
+}
+
+/// `railwear backup` and `railwear restore`: the contents written, as JSON on stdout.
+fn run_backup_or_restore(
+    work: impl std::future::Future<
+        Output = Result<
+            crate::service::store::backup::Contents,
+            crate::service::store::backup::BackupError,
+        >,
+    >,
+) -> ExitCode {
+    let runtime = match tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(r) => r,
+        Err(e) => return failure(&format!("cannot start the runtime: {e}")),
+    };
+    match runtime.block_on(work) {
+        Ok(contents) => finish(write_json(&mut std::io::stdout().lock(), &contents)),
+        Err(e) if e.is_usage() => usage_error(&e.to_string()),
+        Err(e) => failure(&e.to_string()),
+    }
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -978,6 +1031,14 @@ pub fn main() -> ExitCode {
         Command::Paper(args) => crate::report::run(args),
         Command::Serve(args) => crate::service::run(args),
         Command::Worker(args) => crate::service::run_worker(args),
+        Command::Backup(args) => {
+            run_backup_or_restore(crate::service::store::backup::backup(&args.db, &args.out))
+        }
+        Command::Restore(args) => run_backup_or_restore(crate::service::store::backup::restore(
+            &args.backup,
+            &args.db,
+            args.force,
+        )),
     }
 }
 

@@ -36,6 +36,7 @@ const SERVED: &[(&str, &str)] = &[
     ("get", "/v1/optimisations/{id}"),
     ("delete", "/v1/optimisations/{id}"),
     ("post", "/v1/optimisations/{id}/cancel"),
+    ("get", "/v1/optimisations/{id}/events"),
     ("get", "/v1/optimisations/{id}/result"),
     ("get", "/v1/optimisations/{id}/charts/{chart}"),
     ("get", "/ui/optimisations/{id}"),
@@ -689,7 +690,7 @@ async fn responses_match_the_documented_schemas() {
 
 /// Parses a complete `text/event-stream` body as a client does: events separated by blank
 /// lines, `event`, `data` (lines joined by newlines) and `id` fields, comments ignored.
-fn parse_events(text: &str) -> Vec<Value> {
+pub(crate) fn parse_events(text: &str) -> Vec<Value> {
     let mut events = Vec::new();
     let mut fields = serde_json::Map::new();
     let mut data: Vec<&str> = Vec::new();

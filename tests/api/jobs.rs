@@ -162,6 +162,77 @@ async fn lifecycle_submit_run_succeed_with_contiguous_iterations() {
         f["values"][7][1],
         it["trains"][0]["force_level_db"]["trailing"][7]
     );
+    // Every train and wheel in one answer: one series each, no top-level `values` then.
+    let (code, _, both) = app
+        .get(&format!(
+            "/v1/jobs/{id}/spectra?quantity=force&train=all&wheel=both"
+        ))
+        .await;
+    assert_eq!(code, 200, "{both}");
+    assert!(both.get("values").is_none(), "{both}");
+    let series = both["series"].as_array().expect("series");
+    let labels: Vec<(&str, &str)> = series
+        .iter()
+        .map(|s| {
+            (
+                s["train"].as_str().unwrap_or(""),
+                s["wheel"].as_str().unwrap_or(""),
+            )
+        })
+        .collect();
+    assert_eq!(labels, [("regional", "leading"), ("regional", "trailing")]);
+    assert_eq!(series[1]["values"], f["values"]);
+    assert_eq!(
+        series[0]["values"][7][1],
+        it["trains"][0]["force_level_db"]["leading"][7]
+    );
+    // The roughness answer carries the initial roughness and the ISO 3095 limit.
+    assert_eq!(m["series"][0]["values"], m["values"]);
+    assert_eq!(
+        m["limit_db"],
+        json!(railwear::physics::bands::ISO3095_LIMIT_DB)
+    );
+    let initial = m["initial_db"].as_array().expect("initial_db");
+    assert_eq!(initial.len(), 20);
+    assert!(
+        initial[0].as_f64() > Some(-60.0) && initial[0].as_f64() < Some(40.0),
+        "{initial:?}"
+    );
+    // The same numbers as CSV: the initial, 3 iterations and the limit, 20 bands each.
+    let csv = app
+        .client
+        .get(app.url(&format!("/v1/jobs/{id}/spectra?format=csv")))
+        .send()
+        .await
+        .expect("csv");
+    assert!(
+        csv.headers()["content-type"]
+            .to_str()
+            .unwrap_or("")
+            .starts_with("text/csv")
+    );
+    let csv = csv.text().await.expect("csv text");
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "series,train,wheel,iteration,cumulative_passes,wavelength_m,value,unit"
+    );
+    assert_eq!(lines.len(), 1 + 20 * 5, "{csv}");
+    let cell = |line: &str, col: usize| line.split(',').nth(col).unwrap_or("").to_string();
+    assert_eq!(cell(lines[1], 0), "initial");
+    assert_eq!(cell(lines[1], 6).parse::<f64>().ok(), initial[0].as_f64());
+    // Iteration 2, band 5: line 1 + 20 (initial) + 20 (iteration 1) + 5.
+    let row = lines[1 + 20 + 20 + 5];
+    assert_eq!(
+        (cell(row, 0), cell(row, 3)),
+        ("roughness".into(), "2".into())
+    );
+    assert_eq!(
+        cell(row, 6).parse::<f64>().ok(),
+        it["roughness_level_db"][5].as_f64()
+    );
+    assert_eq!(cell(lines[100], 0), "iso3095_limit");
+    assert_eq!(cell(lines[100], 6), "-11");
     let (code, _, g) = app
         .get(&format!("/v1/jobs/{id}/spectra?quantity=growth"))
         .await;

@@ -3,6 +3,7 @@
 
 mod admission;
 mod auth;
+mod backup;
 mod conformance;
 mod contract;
 mod crash;

@@ -195,6 +195,21 @@ async fn an_optimisation_runs_as_studies_equals_the_cli_and_refuses_bad_input() 
         &o,
     );
     let id = o["id"].as_str().expect("id").to_string();
+    // Its progress streamed from the start: read until the stream closes after `end`.
+    let stream = {
+        let (client, url) = (
+            client.clone(),
+            format!("{base}/v1/optimisations/{id}/events"),
+        );
+        tokio::spawn(async move {
+            let r = client.get(url).send().await.expect("events");
+            let ct = r.headers()["content-type"]
+                .to_str()
+                .unwrap_or("")
+                .to_string();
+            (r.status().as_u16(), ct, r.text().await.expect("stream"))
+        })
+    };
     let (code, again) = post(&client, &base, &tiny_optimisation(), Some("opt-1")).await;
     assert_eq!((code, again["id"].as_str()), (200, Some(id.as_str())));
 
@@ -209,6 +224,44 @@ async fn an_optimisation_runs_as_studies_equals_the_cli_and_refuses_bad_input() 
     );
     assert_eq!(done["progress"]["evaluations"], 4, "{done}");
     assert!(done["best"].is_object(), "{done}");
+    // The stream: `progress` events with non-decreasing evaluation counts up to the budget,
+    // then `end` carrying the final optimisation.
+    let (code, ct, text) = tokio::time::timeout(WAIT, stream)
+        .await
+        .expect("the stream closes after its end event")
+        .expect("stream task");
+    assert_eq!(code, 200);
+    let events = crate::contract::parse_events(&text);
+    for e in &events {
+        check(&doc, "get", "/v1/optimisations/{id}/events", 200, &ct, e);
+    }
+    let kinds: Vec<&str> = events.iter().filter_map(|e| e["event"].as_str()).collect();
+    assert_eq!(kinds.last(), Some(&"end"), "{text}");
+    assert!(kinds.len() >= 3, "at least two progress events: {text}");
+    assert!(
+        kinds[..kinds.len() - 1].iter().all(|k| *k == "progress"),
+        "{text}"
+    );
+    let ids: Vec<u64> = events[..events.len() - 1]
+        .iter()
+        .map(|e| {
+            e["id"]
+                .as_str()
+                .and_then(|i| i.parse().ok())
+                .expect("an id")
+        })
+        .collect();
+    assert!(ids.windows(2).all(|w| w[0] <= w[1]), "{ids:?}");
+    assert!(ids.iter().all(|n| *n <= 4), "{ids:?}");
+    let end: Value = serde_json::from_str(events[events.len() - 1]["data"].as_str().expect("data"))
+        .expect("end data is JSON");
+    assert_eq!(end["status"], "succeeded", "{end}");
+    assert_eq!(end["best"], done["best"]);
+    assert_eq!(end["evaluations"], done["evaluations"]);
+    assert_eq!(
+        done["links"]["events"],
+        format!("/v1/optimisations/{id}/events")
+    );
     // Two generations and the baseline: three batches, each an ordinary study of its own.
     let studies = done["links"]["studies"]
         .as_array()
@@ -288,6 +341,8 @@ async fn an_optimisation_runs_as_studies_equals_the_cli_and_refuses_bad_input() 
     }
     let (code, _) = get(&client, &base, first).await;
     assert_eq!(code, 404);
+    let (code, _) = get(&client, &base, &format!("/v1/optimisations/{id}/events")).await;
+    assert_eq!(code, 404, "a deleted optimisation has no stream");
     assert_eq!(app.job_rows().await, 0);
     app.stop().await;
 }

@@ -14,6 +14,7 @@ pub mod health;
 pub mod iterations;
 pub mod jobs;
 pub mod limit;
+pub mod optimisation_events;
 pub mod optimisations;
 pub mod receptance;
 pub mod reference;
@@ -25,7 +26,7 @@ pub mod svg;
 
 /// Every API route (without the service-wide middleware). The costly ones — those that
 /// compute on request: receptance, decay, charts, study results, calibrations, a job's
-/// limit crossing — are behind the per-client
+/// limit crossing and spectra (with the initial roughness) — are behind the per-client
 /// rate limit ([`crate::service::ratelimit`]) and compute on the admission-controlled pool
 /// ([`crate::service::admission`]).
 pub fn routes(state: &AppState) -> Router<AppState> {
@@ -35,6 +36,7 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(studies::costly())
         .merge(calibrations::costly())
         .merge(limit::costly())
+        .merge(spectra::costly())
         .merge(charts::routes())
         .route_layer(from_fn_with_state(
             state.clone(),
@@ -44,9 +46,9 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(jobs::routes())
         .merge(events::routes())
         .merge(iterations::routes())
-        .merge(spectra::routes())
         .merge(studies::routes())
         .merge(optimisations::routes())
+        .merge(optimisation_events::routes())
         .merge(reference::routes())
         .merge(roughness::routes())
         .merge(calibrations::routes())

@@ -1,6 +1,7 @@
 //! `/v1/optimisations`: submit an optimisation (with `Idempotency-Key`), list, show (status,
 //! progress, the current best and every evaluation so far), cancel and delete (reaching every
-//! job of its batches), and the result (JSON, or `?format=csv`: one line per evaluation).
+//! job of its batches), and the result (JSON, or `?format=csv`: one line per evaluation);
+//! its progress as Server-Sent Events is [`super::optimisation_events`].
 //! The search runs in a driver ([`crate::service::optimiser`]), each batch an ordinary study
 //! of ordinary jobs; its charts are under `/charts/` ([`super::charts`]).
 
@@ -69,6 +70,8 @@ struct Links {
     this: String,
     result: String,
     csv: String,
+    /// Server-Sent Events of its progress ([`super::optimisation_events`]).
+    events: String,
     convergence_chart: String,
     variable_charts: Vec<String>,
     studies: Vec<String>,
@@ -76,7 +79,7 @@ struct Links {
 
 /// An optimisation as the API shows it.
 #[derive(Serialize)]
-struct OptimisationView {
+pub(super) struct OptimisationView {
     id: OptimisationId,
     name: String,
     /// `queued`, `running`, `succeeded`, `failed` or `cancelled`.
@@ -114,7 +117,7 @@ fn internal(e: impl std::fmt::Display) -> ApiError {
 
 /// The view of `row`; `full` adds the evaluations, the convergence, the spec and the newest
 /// batch's progress.
-async fn view(
+pub(super) async fn view(
     state: &AppState,
     row: &OptimisationRow,
     full: bool,
@@ -184,6 +187,7 @@ async fn view(
         links: Links {
             result: format!("{base}/result"),
             csv: format!("{base}/result?format=csv"),
+            events: format!("{base}/events"),
             convergence_chart: format!("{base}/charts/convergence.svg"),
             variable_charts: (0..r.variables.len())
                 .map(|i| format!("{base}/charts/variable-{i}.svg"))

@@ -26,6 +26,7 @@ macro_rules! on_backend {
     };
 }
 
+pub mod backup;
 pub mod calibrations;
 pub mod id;
 pub mod jobs;
