@@ -26,3 +26,4 @@ mod store_migrations;
 mod store_postgres;
 mod studies;
 mod thread_time;
+mod upgrade;
