@@ -23,6 +23,7 @@ pub mod roughness;
 pub mod spectra;
 pub mod studies;
 pub mod svg;
+pub mod watch;
 
 /// Every API route (without the service-wide middleware). The costly ones — those that
 /// compute on request: receptance, decay, charts, study results, calibrations, a job's

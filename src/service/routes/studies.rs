@@ -4,25 +4,22 @@
 //! `?format=csv`).
 
 use std::collections::{BTreeMap, HashMap, HashSet};
-use std::convert::Infallible;
 use std::time::Duration;
 
 use axum::Router;
 use axum::extract::State;
 use axum::http::{HeaderValue, StatusCode, header};
-use axum::response::sse::{Event, KeepAlive, Sse};
+use axum::response::sse::Event;
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
-use futures_util::stream::{self, Stream};
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
-use tokio::sync::broadcast;
 
 use super::jobs::check_service_caps;
+use super::watch::{Step, Watch, deleted, json_event, respond};
 use crate::engine::context::TrackKey;
 use crate::engine::study::{Expanded, parse_study};
 use crate::service::error::ApiError;
-use crate::service::events::{Woken, wait_for_change};
 use crate::service::extract::{
     ApiQuery, Format, FormatQuery, IdPath, IdempotencyKey, JsonBody, Listed, PageQuery,
     StudyIdPath, csv_answer,
@@ -366,79 +363,44 @@ async fn results(
 /// Fallback re-read period when no notification arrives.
 const POLL: Duration = Duration::from_secs(5);
 
-struct Cursor {
-    state: AppState,
+/// A study's stream: a `progress` event whenever the progress changed (event id = the
+/// iterations stored so far), then one `end` event when every job has finished.
+struct StudyWatch {
     id: StudyId,
     jobs: HashSet<JobId>,
     last: Option<StudyProgress>,
-    rx: broadcast::Receiver<crate::service::events::Change>,
-    done: bool,
 }
 
-impl Cursor {
-    /// The next event: a `progress` event whenever the progress changed (event id = the
-    /// iterations stored so far), then one `end` event when every job has finished.
-    async fn next(mut self) -> Option<(Result<Event, Infallible>, Self)> {
-        loop {
-            if self.done || self.state.shutdown.is_cancelled() {
-                return None;
-            }
-            let read = async {
-                let row = self.state.store.study(&self.id).await?;
-                let runs = self.state.store.study_runs(&self.id).await?;
-                Ok::<_, ApiError>((row, runs))
-            };
-            match read.await {
-                Ok((row, runs)) => {
-                    self.jobs = runs.iter().map(|r| r.job.id).collect();
-                    let (p, status) = progress(&runs);
-                    let finished = runs.iter().all(|r| r.job.status.is_terminal());
-                    if self.last.as_ref() != Some(&p) {
-                        self.last = Some(p.clone());
-                        let e = Event::default()
-                            .event("progress")
-                            .id(p.iterations_done.to_string());
-                        let data = serde_json::json!({ "status": status, "progress": p });
-                        if let Ok(e) = e.json_data(data) {
-                            return Some((Ok(e), self));
-                        }
-                    }
-                    if finished {
-                        self.done = true;
-                        let e = match view(&row, &runs, false)
-                            .ok()
-                            .and_then(|v| Event::default().event("end").json_data(v).ok())
-                        {
-                            Some(e) => e,
-                            None => Event::default().event("end").data("{}"),
-                        };
-                        return Some((Ok(e), self));
-                    }
-                }
-                Err(ApiError::NotFound(_)) => {
-                    self.done = true;
-                    let e = Event::default().event("end").data("{\"deleted\":true}");
-                    return Some((Ok(e), self));
-                }
-                Err(e) => tracing::warn!(error = %e, "study event stream read failed"),
-            }
-            let jobs = &self.jobs;
-            let woken = wait_for_change(
-                &mut self.rx,
-                |j| jobs.contains(j),
-                POLL,
-                &self.state.shutdown,
-            )
-            .await;
-            if woken == Woken::Stop {
-                return None;
-            }
+impl Watch for StudyWatch {
+    async fn read(&mut self, state: &AppState) -> Result<Step, ApiError> {
+        let row = match state.store.study(&self.id).await.map_err(ApiError::from) {
+            Ok(row) => row,
+            Err(ApiError::NotFound(_)) => return Ok(Step::one(deleted(), true)),
+            Err(e) => return Err(e),
+        };
+        let runs = state.store.study_runs(&self.id).await?;
+        self.jobs = runs.iter().map(|r| r.job.id).collect();
+        let (p, status) = progress(&runs);
+        let mut step = Step::idle();
+        if self.last.as_ref() != Some(&p) {
+            let id = p.iterations_done.to_string();
+            let data = serde_json::json!({ "status": status, "progress": p });
+            step.events.push(json_event("progress", Some(id), &data));
+            self.last = Some(p);
         }
+        if runs.iter().all(|r| r.job.status.is_terminal()) {
+            step.done = true;
+            step.events.push(match view(&row, &runs, false) {
+                Ok(v) => json_event("end", None, &v),
+                Err(_) => Event::default().event("end").data("{}"),
+            });
+        }
+        Ok(step)
     }
-}
 
-fn stream_of(cursor: Cursor) -> impl Stream<Item = Result<Event, Infallible>> {
-    stream::unfold(cursor, Cursor::next)
+    fn wakes_on(&self, job: &JobId) -> bool {
+        self.jobs.contains(job)
+    }
 }
 
 async fn events(
@@ -448,15 +410,10 @@ async fn events(
     // Subscribe before the first read so that no change in between is missed.
     let rx = state.hub.subscribe();
     state.store.study(&id).await?;
-    let cursor = Cursor {
-        state,
+    let watch = StudyWatch {
         id,
         jobs: HashSet::new(),
         last: None,
-        rx,
-        done: false,
     };
-    Ok(Sse::new(stream_of(cursor))
-        .keep_alive(KeepAlive::default())
-        .into_response())
+    Ok(respond(state, rx, watch, POLL))
 }
