@@ -9,8 +9,8 @@ use std::process::{Command, Output};
 use serde_json::{Value, json};
 
 use crate::helpers::{
-    Binary, Reference, Remote, STORED_COLUMNS, StoredRow, assert_rows_match, assert_stored_matches,
-    done, reference_run, small_job, status,
+    Binary, Reference, Remote, StoredRow, assert_rows_match, assert_stored_matches, done,
+    reference_run, small_job, status,
 };
 
 fn railwear(args: &[&str]) -> Output {
@@ -106,18 +106,24 @@ async fn sqlite_backup_while_a_job_computes_restores_and_resumes_to_the_same_bit
     let restored_s = restored.to_str().expect("utf-8");
     let out = railwear(&["restore", copy_s, "--db", restored_s]);
     assert!(out.status.success(), "{}", stderr(&out));
-    let bin = Binary::start(&restored, &dir.path().join("restored.log"), &[]);
-    let remote = Remote::of(&bin);
-    let (_, page) = remote.get("/v1/jobs").await;
-    assert_eq!(page["items"].as_array().map(Vec::len), Some(2), "{page}");
-    remote.wait_job(&long, |j| status(j) == "succeeded").await;
-    drop(remote);
-    bin.kill();
+    serve_restored(&restored, &dir.path().join("restored.log"), &long).await;
 
     let (want_short, want_long) = references().await;
     assert_stored_matches(&restored, &short, &want_short).await;
     assert_stored_matches(&restored, &long, &want_long).await;
     assert_stored_matches(&live, &long, &want_long).await;
+}
+
+/// Serves the restored store `db`: both jobs are there, and the one that was computing at
+/// backup time resumes and finishes.
+async fn serve_restored(db: impl AsRef<std::ffi::OsStr>, log: &std::path::Path, long: &str) {
+    let bin = Binary::start(db, log, &[]);
+    let remote = Remote::of(&bin);
+    let (_, page) = remote.get("/v1/jobs").await;
+    assert_eq!(page["items"].as_array().map(Vec::len), Some(2), "{page}");
+    remote.wait_job(long, |j| status(j) == "succeeded").await;
+    drop(remote);
+    bin.kill();
 }
 
 fn tool(name: &str, args: &[&str]) {
@@ -130,13 +136,7 @@ fn tool(name: &str, args: &[&str]) {
 
 async fn stored_rows(url: &str, job: &str) -> Vec<StoredRow> {
     let pool = crate::pg::pool(url).await;
-    let rows = sqlx::query_as(sqlx::AssertSqlSafe(format!(
-        "SELECT {STORED_COLUMNS} FROM iterations WHERE job_id = $1 ORDER BY iteration"
-    )))
-    .bind(job)
-    .fetch_all(&pool)
-    .await
-    .expect("rows");
+    let rows = crate::pg::stored_rows(&pool, job).await;
     pool.close().await;
     rows
 }
@@ -176,13 +176,7 @@ async fn postgres_pg_dump_while_a_job_computes_restores_and_resumes_to_the_same_
             dump_s,
         ],
     );
-    let bin = Binary::start(&restored, &dir.path().join("restored.log"), &[]);
-    let remote = Remote::of(&bin);
-    let (_, page) = remote.get("/v1/jobs").await;
-    assert_eq!(page["items"].as_array().map(Vec::len), Some(2), "{page}");
-    remote.wait_job(&long, |j| status(j) == "succeeded").await;
-    drop(remote);
-    bin.kill();
+    serve_restored(&restored, &dir.path().join("restored.log"), &long).await;
 
     let (want_short, want_long) = references().await;
     assert_rows_match(&stored_rows(&restored, &short).await, &want_short);

@@ -174,3 +174,15 @@ fn urls_are_rewritten_for_databases_and_proxies() {
     );
     assert_eq!(via("postgres://u@h/db", a), "postgres://u@127.0.0.1:9/db");
 }
+
+/// The stored iteration rows of a job on PostgreSQL (for [`crate::helpers::assert_rows_match`]).
+pub async fn stored_rows(pool: &PgPool, job: &str) -> Vec<crate::helpers::StoredRow> {
+    sqlx::query_as(sqlx::AssertSqlSafe(format!(
+        "SELECT {} FROM iterations WHERE job_id = $1 ORDER BY iteration",
+        crate::helpers::STORED_COLUMNS
+    )))
+    .bind(job)
+    .fetch_all(pool)
+    .await
+    .expect("rows")
+}

@@ -11,8 +11,8 @@ use railwear::engine::context::ContextCache;
 use serde_json::{Value, json};
 
 use crate::helpers::{
-    Binary, Reference, Remote, STORED_COLUMNS, StoredRow, TestApp, WAIT, WorkerProcess,
-    assert_rows_match, done, reference_run_on, small_job, status,
+    Binary, Reference, Remote, TestApp, WAIT, WorkerProcess, assert_rows_match, done,
+    reference_run_on, small_job, status,
 };
 use crate::jobs::read_events;
 use crate::pg;
@@ -23,17 +23,6 @@ fn seeded_job(seed: u64, iterations: u32) -> Value {
     spec["name"] = json!(format!("seed {seed}"));
     spec["initial_roughness"] = json!({ "seed": seed });
     spec
-}
-
-/// The stored iteration rows of a job on PostgreSQL.
-async fn stored_rows(pool: &sqlx::PgPool, job: &str) -> Vec<StoredRow> {
-    sqlx::query_as(sqlx::AssertSqlSafe(format!(
-        "SELECT {STORED_COLUMNS} FROM iterations WHERE job_id = $1 ORDER BY iteration"
-    )))
-    .bind(job)
-    .fetch_all(pool)
-    .await
-    .expect("rows")
 }
 
 /// Reference runs of `specs` on one shared track context (off the async threads).
@@ -152,7 +141,7 @@ async fn one_api_node_and_three_workers_share_one_queue_through_a_kill_and_lost_
 
     // Every job: iterations 1..N exactly once, bit-identical to a direct engine run.
     for (id, reference) in ids.iter().zip(&expected) {
-        assert_rows_match(&stored_rows(&admin, id).await, reference);
+        assert_rows_match(&pg::stored_rows(&admin, id).await, reference);
     }
     // Some job was picked up again after the kill (a second attempt), nothing failed.
     let attempts: Vec<i64> = finished
@@ -288,7 +277,7 @@ async fn a_database_outage_fails_readyz_and_the_job_finishes_when_it_returns() {
     assert_eq!(app.get("/readyz").await.0, 200);
     let admin = pg::pool(&url).await;
     let expected = expected.await.expect("reference");
-    assert_rows_match(&stored_rows(&admin, &id).await, &expected[0]);
+    assert_rows_match(&pg::stored_rows(&admin, &id).await, &expected[0]);
     admin.close().await;
     app.stop().await;
 }

@@ -21,8 +21,8 @@ use railwear::service::store::{Inserted, NewJob, Store};
 use serde_json::{Value, json};
 
 use crate::helpers::{
-    Binary, Remote, STORED_COLUMNS, StoredRow, WAIT, assert_rows_match, assert_stored_matches,
-    reference_run, small_job, status,
+    Binary, Remote, WAIT, assert_rows_match, assert_stored_matches, reference_run, small_job,
+    status,
 };
 
 fn fixtures() -> PathBuf {
@@ -296,13 +296,7 @@ async fn a_postgres_dump_of_the_previous_release_upgrades_keeps_everything_and_r
         .await
         .expect("reference");
     let pool = crate::pg::pool(&url).await;
-    let rows: Vec<StoredRow> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
-        "SELECT {STORED_COLUMNS} FROM iterations WHERE job_id = $1 ORDER BY iteration"
-    )))
-    .bind(&queued)
-    .fetch_all(&pool)
-    .await
-    .expect("rows");
+    let rows = crate::pg::stored_rows(&pool, &queued).await;
     pool.close().await;
     assert_rows_match(&rows, &want);
 }
