@@ -949,6 +949,14 @@ paths:
         - name: damper
           in: query
           schema: { type: string, enum: [none, lumped_mass, discrete_beam, continuous_beam, two_frequency], default: none }
+        - name: tuning_hz
+          in: query
+          description: Tuning of a single-frequency damper, Hz (100 to 5000; as `GET /v1/decay`).
+          schema: { type: number, minimum: 100, maximum: 5000 }
+        - name: clip_length_m
+          in: query
+          description: Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the 0.6 m sleeper spacing; 0 puts it on one rail node; default 0.3).
+          schema: { type: number, minimum: 0, maximum: 0.6, default: 0.3 }
         - name: method
           in: query
           schema: { type: string, enum: [direct, modal], default: direct }

@@ -10,9 +10,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
 use crate::engine::evolution::{Engine, IterationResult};
-use crate::engine::receptance::{
-    ReceptanceReport, ReceptanceReportError, ReceptanceRequest, receptance_report,
-};
+use crate::engine::receptance::{ReceptanceRequest, receptance_report};
 use crate::engine::spec::{
     JobSpec, RoughnessSpec, Scenario, TrackSpec, TrafficEntry, TrainRef, parse_spec,
 };
@@ -77,6 +75,22 @@ enum Command {
     /// Put a backup in place of an SQLite store no process has open, and apply this
     /// release's migrations to it (running jobs resume from their last stored iteration).
     Restore(RestoreArgs),
+}
+
+/// `--threads`: the one definition of how much of the machine a command may use.
+#[derive(clap::Args, Debug, Clone, Copy)]
+struct ThreadsArg {
+    /// Threads computing at once (1 to 64): the trains of a job or a calibration, the jobs
+    /// of a study, or the points × seeds of an optimisation's generation.
+    #[arg(long = "threads", default_value_t = 2,
+          value_parser = clap::value_parser!(u16).range(1..=64))]
+    count: u16,
+}
+
+impl ThreadsArg {
+    fn get(self) -> usize {
+        usize::from(self.count)
+    }
 }
 
 #[derive(clap::Args, Debug)]
@@ -178,14 +192,70 @@ impl From<DamperArg> for DamperDesign {
     }
 }
 
+/// The track a command computes on, the same options for `receptance`, `decay` and `forces`:
+/// the canonical track with its pads, damper, tuning and clip, or a job specification's track
+/// (`--spec`, which excludes the others).
+#[derive(clap::Args, Debug)]
+#[command(next_help_heading = "Track")]
+struct TrackArgs {
+    /// Compute on the track of this job specification (JSON, as `railwear run` takes; its
+    /// `track` is used, with every field it sets) instead of the canonical track.
+    #[arg(long, value_name = "FILE",
+          conflicts_with_all = ["pads", "damper", "tuning_hz", "tunings_hz", "clip_length_m"])]
+    spec: Option<std::path::PathBuf>,
+    /// Rail pads: soft (2e8 N/m) or stiff (8e8 N/m) [default: soft].
+    #[arg(long, value_enum)]
+    pads: Option<PadsArg>,
+    /// Rail damper design [default: none].
+    #[arg(long, value_enum)]
+    damper: Option<DamperArg>,
+    /// Tuning of lumped_mass, discrete_beam or continuous_beam, Hz (100 to 5000).
+    #[arg(long, allow_negative_numbers = true)]
+    tuning_hz: Option<f64>,
+    /// The two tunings of two_frequency, Hz, e.g. 500,1000 (each 100 to 5000).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 2,
+        allow_negative_numbers = true
+    )]
+    tunings_hz: Option<Vec<f64>>,
+    /// Length of rail the lumped or two-frequency absorber is clipped over, m (0 to 0.6;
+    /// 0 puts it on one rail node) [default: 0.3].
+    #[arg(long, allow_negative_numbers = true)]
+    clip_length_m: Option<f64>,
+}
+
+/// The track [`TrackArgs`] chose.
+enum ChosenTrack {
+    /// The canonical track with these choices.
+    Canonical(crate::engine::track_choice::CanonicalTrack),
+    /// A job specification's (validated) scenario, whose track is used.
+    Spec(Box<Scenario>),
+}
+
+impl TrackArgs {
+    /// The chosen track; a spec that cannot be read or is invalid is the exit status.
+    fn choose(&self) -> Result<ChosenTrack, ExitCode> {
+        if let Some(path) = &self.spec {
+            return read_job(path).map(|s| ChosenTrack::Spec(Box::new(s)));
+        }
+        Ok(ChosenTrack::Canonical(
+            crate::engine::track_choice::CanonicalTrack {
+                pads: self.pads.map_or(Pads::Soft, Pads::from),
+                damper: self.damper.map_or(DamperDesign::None, DamperDesign::from),
+                tuning_hz: self.tuning_hz,
+                tunings_hz: self.tunings_hz.as_ref().map(|t| [t[0], t[t.len() - 1]]),
+                clip_length_m: self.clip_length_m,
+            },
+        ))
+    }
+}
+
 #[derive(clap::Args, Debug)]
 struct ReceptanceArgs {
-    /// Rail pads: soft (2e8 N/m) or stiff (8e8 N/m).
-    #[arg(long, value_enum, default_value = "soft")]
-    pads: PadsArg,
-    /// Rail damper design.
-    #[arg(long, value_enum, default_value = "none")]
-    damper: DamperArg,
+    #[command(flatten)]
+    track: TrackArgs,
     /// Route: exact FE frequency response, or the truncated modal basis.
     #[arg(long, value_enum, default_value = "direct")]
     method: MethodArg,
@@ -302,9 +372,8 @@ struct CalibrateArgs {
     /// `spectrum`).
     #[arg(long, value_delimiter = ',')]
     seeds: Vec<u64>,
-    /// Trains computed at once.
-    #[arg(long, default_value_t = 2)]
-    threads: u8,
+    #[command(flatten)]
+    threads: ThreadsArg,
     #[command(flatten)]
     processing: ProcessingArgs,
 }
@@ -391,12 +460,7 @@ fn run_calibrate(args: &CalibrateArgs) -> ExitCode {
     };
     let contexts = crate::engine::context::ContextCache::new(1);
     let interrupt = crate::physics::interrupt::Interrupt::new();
-    match calibrate(
-        &input,
-        &contexts,
-        usize::from(args.threads.max(1)),
-        &interrupt,
-    ) {
+    match calibrate(&input, &contexts, args.threads.get(), &interrupt) {
         Ok(fit) => finish(write_json(&mut std::io::stdout().lock(), &fit)),
         Err(CalibrationError::Invalid { field, message }) => {
             usage_error(&format!("{field}: {message}"))
@@ -430,51 +494,106 @@ fn finish(written: std::io::Result<()>) -> ExitCode {
 }
 
 fn run_receptance(args: &ReceptanceArgs) -> ExitCode {
+    use crate::engine::receptance::{ReceptanceReportError as E, receptance_of_track};
+    use crate::physics::receptance::log_frequencies;
     if args.points < 1 {
         return usage_error(&format!(
             "--points must be between 1 and 100000 (got {})",
             args.points
         ));
     }
-    let req = ReceptanceRequest {
-        pads: args.pads.into(),
-        damper: args.damper.into(),
-        method: match args.method {
-            MethodArg::Direct => Method::Direct,
-            MethodArg::Modal => Method::Modal,
-        },
+    let method = match args.method {
+        MethodArg::Direct => Method::Direct,
+        MethodArg::Modal => Method::Modal,
+    };
+    let d = ReceptanceRequest::default();
+    let mut req = ReceptanceRequest {
+        method,
         from_hz: args.from,
         to_hz: args.to,
         points: args.points as usize,
+        ..d
     };
-    let out = match receptance_report(&req) {
-        Ok(o) => o,
-        Err(ReceptanceReportError::Invalid { field, message }) => {
-            return usage_error(&format!("--{field} {message}"));
+    let invalid = |e: E| match e {
+        E::Invalid { field, message } => {
+            usage_error(&format!("--{} {message}", field.replace('_', "-")))
         }
-        Err(e) => return failure(&e.to_string()),
+        e => failure(&e.to_string()),
     };
+    match args.track.choose() {
+        Err(code) => code,
+        Ok(ChosenTrack::Canonical(t)) => {
+            req.pads = t.pads;
+            req.damper = t.damper;
+            req.tuning_hz = t.tuning_hz;
+            req.tunings_hz = t.tunings_hz;
+            req.clip_length_m = t.clip_length_m;
+            match receptance_report(&req) {
+                Ok(o) => print_receptance(
+                    args.format,
+                    &o,
+                    &o.frequency_hz,
+                    &o.above_sleeper,
+                    &o.mid_span,
+                ),
+                Err(e) => invalid(e),
+            }
+        }
+        // A job's track: the same numbers as its `GET /v1/jobs/{id}/receptance`.
+        Ok(ChosenTrack::Spec(scenario)) => {
+            if let Err(e) = req.validate() {
+                return invalid(e);
+            }
+            let freqs = log_frequencies(req.from_hz, req.to_hz, req.points);
+            let track = (&scenario.track, &scenario.spec.modal);
+            match receptance_of_track(track.0, track.1, method, &freqs, &Interrupt::new()) {
+                Ok(r) => print_receptance(
+                    args.format,
+                    &r,
+                    &r.frequency_hz,
+                    &r.above_sleeper,
+                    &r.mid_span,
+                ),
+                Err(e) => invalid(e),
+            }
+        }
+    }
+}
+
+/// Prints a receptance as JSON (`value`) or as the CSV of its two curves.
+fn print_receptance(
+    format: FormatArg,
+    value: &impl Serialize,
+    frequency_hz: &[f64],
+    above: &crate::engine::receptance::Curve,
+    mid: &crate::engine::receptance::Curve,
+) -> ExitCode {
     let mut stdout = std::io::stdout().lock();
-    finish(match args.format {
-        FormatArg::Json => write_json(&mut stdout, &out),
-        FormatArg::Csv => write_receptance_csv(&mut stdout, &out),
+    finish(match format {
+        FormatArg::Json => write_json(&mut stdout, value),
+        FormatArg::Csv => write_receptance_csv(&mut stdout, frequency_hz, above, mid),
     })
 }
 
-fn write_receptance_csv(w: &mut impl Write, o: &ReceptanceReport) -> std::io::Result<()> {
+fn write_receptance_csv(
+    w: &mut impl Write,
+    frequency_hz: &[f64],
+    above: &crate::engine::receptance::Curve,
+    mid: &crate::engine::receptance::Curve,
+) -> std::io::Result<()> {
     writeln!(
         w,
         "frequency_hz,above_sleeper_magnitude_m_per_n,above_sleeper_phase_rad,mid_span_magnitude_m_per_n,mid_span_phase_rad"
     )?;
-    for i in 0..o.frequency_hz.len() {
+    for i in 0..frequency_hz.len() {
         writeln!(
             w,
             "{},{:e},{},{:e},{}",
-            o.frequency_hz[i],
-            o.above_sleeper.magnitude_m_per_n[i],
-            o.above_sleeper.phase_rad[i],
-            o.mid_span.magnitude_m_per_n[i],
-            o.mid_span.phase_rad[i]
+            frequency_hz[i],
+            above.magnitude_m_per_n[i],
+            above.phase_rad[i],
+            mid.magnitude_m_per_n[i],
+            mid.phase_rad[i]
         )?;
     }
     Ok(())
@@ -489,37 +608,19 @@ enum RailDampingArg {
 
 #[derive(clap::Args, Debug)]
 struct DecayArgs {
-    /// Rail pads: soft (2e8 N/m) or stiff (8e8 N/m).
-    #[arg(long, value_enum, default_value = "soft")]
-    pads: PadsArg,
-    /// Rail damper design.
-    #[arg(long, value_enum, default_value = "none")]
-    damper: DamperArg,
+    #[command(flatten)]
+    track: TrackArgs,
     /// Rail damping of the solve: a constant hysteretic loss factor (--loss-factor; the
     /// default) or the viscous β K_r (loss factor 0.02·f/1 kHz).
     #[arg(long, value_enum, default_value = "hysteretic")]
     rail_damping: RailDampingArg,
-    /// Hysteretic rail loss factor (0 to 1).
-    #[arg(long, default_value_t = 0.02, allow_negative_numbers = true)]
-    loss_factor: f64,
+    /// Hysteretic rail loss factor (0 to 1) [default: the track's own, 0.02 for the
+    /// canonical rail].
+    #[arg(long, allow_negative_numbers = true)]
+    loss_factor: Option<f64>,
     /// Bays of 0.6 m of the decay track (80 to 400; shorter tracks reflect too much).
     #[arg(long, default_value_t = crate::engine::decay::DEFAULT_DECAY_BAYS as i64, allow_negative_numbers = true)]
     bays: i64,
-    /// Tuning of lumped_mass, discrete_beam or continuous_beam, Hz (100 to 5000).
-    #[arg(long, allow_negative_numbers = true)]
-    tuning_hz: Option<f64>,
-    /// The two tunings of two_frequency, Hz, e.g. 500,1000 (each 100 to 5000).
-    #[arg(
-        long,
-        value_delimiter = ',',
-        num_args = 2,
-        allow_negative_numbers = true
-    )]
-    tunings_hz: Option<Vec<f64>>,
-    /// Length of rail the lumped or two-frequency absorber is clipped over, m (0 to 0.6;
-    /// 0 puts it on one rail node) [default: 0.3].
-    #[arg(long, allow_negative_numbers = true)]
-    clip_length_m: Option<f64>,
     /// Response positions summed: every rail node (dense) or the 29 of EN 15461 (en15461).
     #[arg(long, value_enum, default_value = "dense")]
     positions: PositionsArg,
@@ -631,6 +732,7 @@ enum PositionsArg {
 fn run_decay(args: &DecayArgs) -> ExitCode {
     use crate::engine::decay::{
         DecayOptions, DecayReportError, DecayRequest, MAX_DECAY_BAYS, MIN_DECAY_BAYS, decay_report,
+        track_decay,
     };
     use crate::physics::decay::Positions;
     use crate::physics::receptance::RailDamping;
@@ -640,28 +742,42 @@ fn run_decay(args: &DecayArgs) -> ExitCode {
             args.bays
         ));
     };
-    let req = DecayRequest {
-        pads: args.pads.into(),
-        damper: args.damper.into(),
-        tuning_hz: args.tuning_hz,
-        tunings_hz: args.tunings_hz.as_ref().map(|t| [t[0], t[t.len() - 1]]),
-        clip_length_m: args.clip_length_m,
-        options: DecayOptions {
-            bays,
-            rail_damping: match args.rail_damping {
-                RailDampingArg::StiffnessProportional => RailDamping::StiffnessProportional,
-                RailDampingArg::Hysteretic => RailDamping::Hysteretic {
-                    loss_factor: args.loss_factor,
-                },
-            },
-            positions: match args.positions {
-                PositionsArg::Dense => Positions::Dense,
-                PositionsArg::En15461 => Positions::En15461,
-            },
-            ..DecayOptions::default()
-        },
+    let chosen = match args.track.choose() {
+        Ok(c) => c,
+        Err(code) => return code,
     };
-    let out = match decay_report(&req) {
+    // The hysteretic loss factor defaults to the track's own (a job spec may set it).
+    let own_loss_factor = match &chosen {
+        ChosenTrack::Spec(scenario) => scenario.track.rail.loss_factor,
+        ChosenTrack::Canonical(_) => crate::physics::track::RailParams::default().loss_factor,
+    };
+    let options = DecayOptions {
+        bays,
+        rail_damping: match args.rail_damping {
+            RailDampingArg::StiffnessProportional => RailDamping::StiffnessProportional,
+            RailDampingArg::Hysteretic => RailDamping::Hysteretic {
+                loss_factor: args.loss_factor.unwrap_or(own_loss_factor),
+            },
+        },
+        positions: match args.positions {
+            PositionsArg::Dense => Positions::Dense,
+            PositionsArg::En15461 => Positions::En15461,
+        },
+        ..DecayOptions::default()
+    };
+    let report = match chosen {
+        ChosenTrack::Canonical(t) => decay_report(&DecayRequest {
+            pads: t.pads,
+            damper: t.damper,
+            tuning_hz: t.tuning_hz,
+            tunings_hz: t.tunings_hz,
+            clip_length_m: t.clip_length_m,
+            options,
+        }),
+        // A job's track: the same numbers as its `GET /v1/jobs/{id}/decay`.
+        ChosenTrack::Spec(scenario) => track_decay(&scenario.track, &options),
+    };
+    let out = match report {
         Ok(o) => o,
         Err(DecayReportError::Invalid { field, message }) => {
             return usage_error(&format!("--{} {message}", field.replace('_', "-")));
@@ -704,12 +820,8 @@ struct ForcesArgs {
     /// Train (the paper's Table 1).
     #[arg(long, value_enum, default_value = "freight")]
     train: TrainArg,
-    /// Rail pads: soft (2e8 N/m) or stiff (8e8 N/m).
-    #[arg(long, value_enum, default_value = "soft")]
-    pads: PadsArg,
-    /// Rail damper design.
-    #[arg(long, value_enum, default_value = "none")]
-    damper: DamperArg,
+    #[command(flatten)]
+    track: TrackArgs,
     /// Seed of the initial roughness (default spectrum: ISO 3095 limit − 5 dB).
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -755,15 +867,33 @@ fn run_forces(args: &ForcesArgs) -> ExitCode {
         TrainArg::Regional => TrainKind::Regional,
         TrainArg::Ice => TrainKind::Ice,
     };
-    let pads: Pads = args.pads.into();
-    let design: DamperDesign = args.damper.into();
+    // The track: a job spec's whole `track`, or the canonical one with the chosen options.
+    let track = match args.track.choose() {
+        Err(code) => return code,
+        Ok(ChosenTrack::Spec(scenario)) => scenario.spec.track.clone(),
+        Ok(ChosenTrack::Canonical(t)) => {
+            if let Err(e) = t.params() {
+                return usage_error(&format!("--{} {}", e.field.replace('_', "-"), e.message));
+            }
+            let mut track = TrackSpec {
+                pads: t.pads,
+                damper: t.damper,
+                tuning_hz: t.tuning_hz,
+                ..TrackSpec::default()
+            };
+            if let Some(c) = t.clip_length_m {
+                track.clip_length_m = c;
+            }
+            if let Some(f) = t.tunings_hz {
+                track.two_frequency.tunings_hz = f;
+            }
+            track
+        }
+    };
+    let (pads, design) = (track.pads, track.damper);
     let spec = JobSpec {
         name: format!("forces {} {} {}", kind.name(), pads.name(), design.name()),
-        track: TrackSpec {
-            pads,
-            damper: design,
-            ..TrackSpec::default()
-        },
+        track,
         traffic: vec![TrafficEntry::with_share(TrainRef::Named(kind), 1.0)],
         iterations: 1,
         initial_roughness: RoughnessSpec {
@@ -864,9 +994,8 @@ struct RunArgs {
     /// Write the full result here instead of standard output.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
-    /// Trains computed in parallel (1 to 64).
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=64))]
-    threads: u16,
+    #[command(flatten)]
+    threads: ThreadsArg,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -915,7 +1044,7 @@ fn run_job(args: &RunArgs) -> ExitCode {
     let outcome = engine.run(
         engine.initial_state(),
         iterations,
-        usize::from(args.threads),
+        args.threads.get(),
         &cancel,
         |r, _| {
             bar.set_position(u64::from(r.iteration));
@@ -1051,9 +1180,8 @@ struct StudyArgs {
     /// missing); without it the results JSON goes to standard output.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
-    /// Jobs computed in parallel (1 to 64).
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=64))]
-    threads: u16,
+    #[command(flatten)]
+    threads: ThreadsArg,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -1105,9 +1233,7 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         bar
     };
     let contexts = ContextCache::new(64);
-    let outcomes = run_local(&expanded, usize::from(args.threads), &contexts, &|| {
-        bar.inc(1)
-    });
+    let outcomes = run_local(&expanded, args.threads.get(), &contexts, &|| bar.inc(1));
     bar.finish_and_clear();
     // Nothing sets this interrupt: the command line computes to the end.
     let facts = match facts_of(&expanded, &contexts, &Interrupt::new(), MAX_DECAY_THREADS) {
@@ -1184,9 +1310,8 @@ struct OptimiseArgs {
     /// the result JSON goes to standard output.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
-    /// Jobs computed in parallel (1 to 64): a generation's points × seeds share them.
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=64))]
-    threads: u16,
+    #[command(flatten)]
+    threads: ThreadsArg,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -1223,7 +1348,7 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
         bar
     };
     let evaluator = EngineEvaluator {
-        threads: usize::from(args.threads),
+        threads: args.threads.get(),
         contexts: ContextCache::new(64),
         on_iteration: &|| bar.inc(1),
     };

@@ -37,7 +37,6 @@ use std::ops::Range;
 use argmin::core::{CostFunction, Error as ArgminError, Executor};
 use argmin::solver::brent::BrentOpt;
 use serde::{Deserialize, Serialize};
-use statrs::distribution::{ContinuousCDF, StudentsT};
 
 use super::context::ContextCache;
 use super::error::EngineError;
@@ -433,9 +432,7 @@ fn summarise(
     let interval = if m > 1 && sjj > 0.0 {
         let s2 = sse / (m - 1) as f64;
         let se = (s2 / sjj).sqrt();
-        let t = StudentsT::new(0.0, 1.0, (m - 1) as f64)
-            .map(|d| d.inverse_cdf(0.975))
-            .unwrap_or(f64::NAN);
+        let t = crate::engine::stat::t_quantile(m - 1).unwrap_or(f64::NAN);
         [k * (-t * se).exp(), k * (t * se).exp()]
     } else {
         [k, k]

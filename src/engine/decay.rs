@@ -12,7 +12,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::physics::damper::{DamperDesign, MAX_TUNING_HZ, MIN_TUNING_HZ, TwoFrequencyParams};
+use crate::engine::track_choice::CanonicalTrack;
+use crate::physics::damper::DamperDesign;
 use crate::physics::decay::{
     DecayError, DecayParams, FrequencyBand, MAX_DECAY_THREADS, Positions, decay_rate,
     decay_rate_until, timoshenko_cut_on_hz,
@@ -320,62 +321,18 @@ pub fn track_decay_until(
     })
 }
 
-/// The canonical track of a request (pads, damper, tunings), checked.
+/// The canonical track of a request (pads, damper, tunings, clip), checked
+/// ([`CanonicalTrack::params`]).
 pub fn request_track(req: &DecayRequest) -> Result<TrackParams, DecayReportError> {
-    let in_range = |f: f64| f.is_finite() && (MIN_TUNING_HZ..=MAX_TUNING_HZ).contains(&f);
-    let mut params = TrackParams::canonical(req.pads, req.damper);
-    if let Some(f) = req.tuning_hz {
-        if !in_range(f) {
-            return Err(invalid(
-                "tuning_hz",
-                format!(
-                    "must be a finite frequency from {MIN_TUNING_HZ} to {MAX_TUNING_HZ} Hz (got {f})"
-                ),
-            ));
-        }
-        if req.damper == DamperDesign::TwoFrequency {
-            return Err(invalid(
-                "tuning_hz",
-                "does not apply to two_frequency (give tunings_hz)".to_string(),
-            ));
-        }
-        params.damper.tuning_hz = Some(f);
+    CanonicalTrack {
+        pads: req.pads,
+        damper: req.damper,
+        tuning_hz: req.tuning_hz,
+        tunings_hz: req.tunings_hz,
+        clip_length_m: req.clip_length_m,
     }
-    if let Some(c) = req.clip_length_m {
-        if !(c.is_finite() && (0.0..=params.sleeper_spacing_m).contains(&c)) {
-            return Err(invalid(
-                "clip_length_m",
-                format!(
-                    "must be from 0 to the sleeper spacing, {} m (got {c})",
-                    params.sleeper_spacing_m
-                ),
-            ));
-        }
-        params.damper.clip_length_m = c;
-    }
-    if let Some(t) = req.tunings_hz {
-        for f in t {
-            if !in_range(f) {
-                return Err(invalid(
-                    "tunings_hz",
-                    format!(
-                        "each must be a finite frequency from {MIN_TUNING_HZ} to {MAX_TUNING_HZ} Hz (got {f})"
-                    ),
-                ));
-            }
-        }
-        if req.damper != DamperDesign::TwoFrequency {
-            return Err(invalid(
-                "tunings_hz",
-                "applies to two_frequency only (give tuning_hz)".to_string(),
-            ));
-        }
-        params.damper.two_frequency = TwoFrequencyParams {
-            tunings_hz: t,
-            ..params.damper.two_frequency
-        };
-    }
-    Ok(params)
+    .params()
+    .map_err(|e| invalid(e.field, e.message))
 }
 
 /// Decay rate of the canonical track with the requested pads, damper and tuning.
@@ -385,7 +342,7 @@ pub fn decay_report(req: &DecayRequest) -> Result<DecayReport, DecayReportError>
 }
 
 /// Per-band decay rate of the undamped `params` track by the independent infinite-track route:
-/// an infinite Timoshenko beam (UIC60, the same rail damping) on discrete pad–sleeper–ballast
+/// an infinite Timoshenko beam (the track's own rail, the same rail damping) on discrete pad–sleeper–ballast
 /// supports at the same sleeper positions (Green's functions, `physics::analytic`), with the
 /// same force position, summation positions and band quadrature as the FE route on the decay
 /// track of `options`; supports extend 30 m beyond the summed distance on each side (the beam
@@ -398,7 +355,7 @@ pub fn infinite_track_decay(
     use crate::physics::analytic::{
         Support, TimoshenkoBeam, discrete_support_receptances, stiffness_proportional_loss_factor,
     };
-    use crate::physics::decay::{TEN_LOG10_E, summation_decay_rate};
+    use crate::physics::decay::{summation_decay_rate, two_sided_decay_rate};
     let failed = |e: &dyn std::fmt::Display| DecayReportError::Failed(e.to_string());
     options.validate()?;
     let mut track = *params;
@@ -450,7 +407,7 @@ pub fn infinite_track_decay(
                 ),
                 RailDamping::Hysteretic { loss_factor } => loss_factor,
             };
-            let beam = TimoshenkoBeam::uic60().with_loss_factor(eta);
+            let beam = TimoshenkoBeam::of_rail(&rail).with_loss_factor(eta);
             let a = discrete_support_receptances(&beam, &supports, omega, x0, &xs)
                 .map_err(|e| failed(&e))?;
             for (e, a) in energy.iter_mut().zip(&a) {
@@ -460,9 +417,10 @@ pub fn infinite_track_decay(
         let (r, l) = energy.split_at(n + 1);
         let r: Vec<f64> = r.iter().map(|e| e / r[0]).collect();
         let l: Vec<f64> = l.iter().map(|e| e / l[0]).collect();
-        let sum = TEN_LOG10_E / summation_decay_rate(&distance, &r)
-            + TEN_LOG10_E / summation_decay_rate(&distance, &l);
-        out.push(TEN_LOG10_E / (0.5 * sum));
+        out.push(two_sided_decay_rate(
+            summation_decay_rate(&distance, &r),
+            summation_decay_rate(&distance, &l),
+        ));
     }
     Ok(out)
 }

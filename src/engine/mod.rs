@@ -26,3 +26,4 @@ pub mod record;
 pub mod spec;
 pub mod stat;
 pub mod study;
+pub mod track_choice;

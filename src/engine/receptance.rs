@@ -1,6 +1,7 @@
 //! The receptance report shared by the command line and the HTTP API: above-sleeper and
 //! mid-span point receptances of a canonical track, with its pinned–pinned antiresonance.
 
+use crate::engine::track_choice::CanonicalTrack;
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -31,6 +32,12 @@ pub struct ReceptanceRequest {
     pub to_hz: f64,
     /// Number of log-spaced frequencies (1 to 100 000).
     pub points: usize,
+    /// Tuning of the single-frequency absorbers, Hz ([`CanonicalTrack::tuning_hz`]).
+    pub tuning_hz: Option<f64>,
+    /// The two tunings of the two-frequency absorber, Hz ([`CanonicalTrack::tunings_hz`]).
+    pub tunings_hz: Option<[f64; 2]>,
+    /// Length of rail the absorber is clipped over, m ([`CanonicalTrack::clip_length_m`]).
+    pub clip_length_m: Option<f64>,
 }
 
 impl Default for ReceptanceRequest {
@@ -42,6 +49,9 @@ impl Default for ReceptanceRequest {
             from_hz: 50.0,
             to_hz: 5000.0,
             points: 400,
+            tuning_hz: None,
+            tunings_hz: None,
+            clip_length_m: None,
         }
     }
 }
@@ -132,7 +142,24 @@ impl ReceptanceRequest {
                 format!("must be between 1 and 100000 (got {})", self.points),
             );
         }
+        self.track()
+            .params()
+            .map_err(|e| ReceptanceReportError::Invalid {
+                field: e.field,
+                message: e.message,
+            })?;
         Ok(())
+    }
+
+    /// The canonical track this request computes on.
+    pub fn track(&self) -> CanonicalTrack {
+        CanonicalTrack {
+            pads: self.pads,
+            damper: self.damper,
+            tuning_hz: self.tuning_hz,
+            tunings_hz: self.tunings_hz,
+            clip_length_m: self.clip_length_m,
+        }
     }
 }
 
@@ -254,11 +281,41 @@ pub fn track_receptance(
 }
 
 /// The canonical track of a request (pads and damper presets, default modal controls).
-pub fn canonical_track(req: &ReceptanceRequest) -> (TrackParams, ModalParams) {
-    (
-        TrackParams::canonical(req.pads, req.damper),
-        ModalParams::default(),
-    )
+pub fn canonical_track(
+    req: &ReceptanceRequest,
+) -> Result<(TrackParams, ModalParams), ReceptanceReportError> {
+    let params = req
+        .track()
+        .params()
+        .map_err(|e| ReceptanceReportError::Invalid {
+            field: e.field,
+            message: e.message,
+        })?;
+    Ok((params, ModalParams::default()))
+}
+
+/// The receptances of any track (a job specification's, `railwear receptance --spec`) at
+/// `freqs` by `method`, building what the route needs: the FE model for the direct route, the
+/// model and its modal basis (`modal`) for the modal one. A job's `GET
+/// /v1/jobs/{id}/receptance` computes the same numbers on the same route.
+pub fn receptance_of_track(
+    track: &TrackParams,
+    modal: &ModalParams,
+    method: Method,
+    freqs: &[f64],
+    interrupt: &Interrupt,
+) -> Result<TrackReceptance, ReceptanceReportError> {
+    let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
+    match method {
+        Method::Direct => {
+            let model = TrackModel::new(track).map_err(|e| failed(&e))?;
+            track_receptance(TrackSource::Model(&model), method, freqs, interrupt)
+        }
+        Method::Modal => {
+            let ctx = TrackContext::build(track, modal).map_err(|e| failed(&e))?;
+            track_receptance(TrackSource::Context(&ctx), method, freqs, interrupt)
+        }
+    }
 }
 
 /// Computes the report for the canonical track with the requested pads and damper, building
@@ -268,7 +325,7 @@ pub fn receptance_report(
 ) -> Result<ReceptanceReport, ReceptanceReportError> {
     req.validate()?;
     let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
-    let (params, modal) = canonical_track(req);
+    let (params, modal) = canonical_track(req)?;
     match req.method {
         Method::Direct => {
             let model = TrackModel::new(&params).map_err(|e| failed(&e))?;

@@ -3,6 +3,30 @@
 //! peak in).
 
 use serde::Serialize;
+use statrs::distribution::{ContinuousCDF, StudentsT};
+
+/// Growth rates are shown ×10⁶, i.e. in 10⁻⁶ per wheel passage, in every table and report
+/// (the charts draw them in the same unit: [`crate::chart::GROWTH_UNIT`]).
+pub const GROWTH_DISPLAY_SCALE: f64 = 1e6;
+
+/// Confidence level of every interval railwear reports (paired comparisons, the wear
+/// coefficient's fit).
+pub const CONFIDENCE: f64 = 0.95;
+
+/// The quantile of the two-sided interval, (1 + [`CONFIDENCE`]) / 2.
+const QUANTILE: f64 = 0.975;
+
+/// The Student-t quantile t₀.₉₇₅ with `dof` degrees of freedom (statrs): the half-width of a
+/// 95 % interval in standard errors. `None` for no degrees of freedom.
+pub fn t_quantile(dof: usize) -> Option<f64> {
+    if dof == 0 {
+        return None;
+    }
+    StudentsT::new(0.0, 1.0, dof as f64)
+        .ok()
+        .map(|t| t.inverse_cdf(QUANTILE))
+        .filter(|q| q.is_finite())
+}
 
 /// Mean, sample standard deviation (n − 1) and range of some values (each in the unit of the
 /// quantity).

@@ -82,6 +82,8 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex;
 use std::f64::consts::PI;
 
+use super::track::RailParams;
+
 /// Complex double, the scalar of every receptance here.
 pub type C64 = Complex<f64>;
 
@@ -148,21 +150,25 @@ pub struct TimoshenkoBeam {
 }
 
 impl TimoshenkoBeam {
-    /// UIC60 rail, docs/model.md §1: `E = 2.1e11 Pa`, `ν = 0.3` so `G = E/(2(1+ν)) = 8.077e10 Pa`,
-    /// `κ = 0.4`, `ρ = 7850 kg/m³`, `A = 7.687e-3 m²` (60.34 kg/m), `I = 3.055e-5 m⁴`,
-    /// `η = 0.02`.
+    /// UIC60 rail, docs/model.md §1 (the default [`RailParams`]): `E = 2.1e11 Pa`, `ν = 0.3`
+    /// so `G = E/(2(1+ν)) = 8.077e10 Pa`, `κ = 0.4`, `ρ = 7850 kg/m³`, `A = 7.687e-3 m²`
+    /// (60.34 kg/m), `I = 3.055e-5 m⁴`, `η = 0.02`.
     #[must_use]
     pub fn uic60() -> Self {
-        let youngs_modulus_pa = 2.1e11;
-        let poisson_ratio = 0.3;
+        Self::of_rail(&RailParams::default())
+    }
+
+    /// The beam of a track's rail: its material, section and loss factor `η_r`; `G = E/(2(1+ν))`.
+    #[must_use]
+    pub fn of_rail(rail: &RailParams) -> Self {
         Self {
-            youngs_modulus_pa,
-            shear_modulus_pa: youngs_modulus_pa / (2.0 * (1.0 + poisson_ratio)),
-            shear_coefficient: 0.4,
-            density_kg_m3: 7850.0,
-            area_m2: 7.687e-3,
-            second_moment_m4: 3.055e-5,
-            loss_factor: 0.02,
+            youngs_modulus_pa: rail.youngs_modulus_pa,
+            shear_modulus_pa: rail.youngs_modulus_pa / (2.0 * (1.0 + rail.poisson)),
+            shear_coefficient: rail.shear_coefficient,
+            density_kg_m3: rail.density_kg_m3,
+            area_m2: rail.area_m2,
+            second_moment_m4: rail.second_moment_m4,
+            loss_factor: rail.loss_factor,
         }
     }
 

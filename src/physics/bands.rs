@@ -119,6 +119,30 @@ pub fn corrugation_bands() -> core::ops::RangeInclusive<usize> {
     first..=last
 }
 
+/// The band of the largest of `levels` and that level, one value per band (any quantity): the
+/// first of equal ones; a NaN never wins; `(0, −∞)` for no values. The one definition of "the
+/// peak band" for studies, the report and charts.
+pub fn peak(levels: &[f64]) -> (usize, f64) {
+    levels
+        .iter()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |(bi, bv), (i, x)| {
+            if *x > bv { (i, *x) } else { (bi, bv) }
+        })
+}
+
+/// The band of the largest of `levels` ([`peak`]).
+pub fn peak_band(levels: &[f64]) -> usize {
+    peak(levels).0
+}
+
+/// The largest of `levels` over the corrugation bands ([`corrugation_bands`]); −∞ for none.
+pub fn corrugation_peak(levels: &[f64]) -> f64 {
+    corrugation_bands()
+        .filter_map(|i| levels.get(i).copied())
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
 /// Default initial roughness spectrum, dB re 1 µm rms per band (longest first):
 /// `L_k = ISO3095_LIMIT_DB[k] − 5` dB (docs/model.md §5 **choice**).
 pub fn default_initial_spectrum_db() -> [f64; BAND_COUNT] {

@@ -312,6 +312,15 @@ pub fn timoshenko_cut_on_hz(rail: &crate::physics::track::RailParams) -> f64 {
         / (2.0 * std::f64::consts::PI)
 }
 
+/// The decay rate at the excitation from the decay rates of its two sides, dB/m: the mean of
+/// the two sides' radiating lengths 10·log10(e)/Δ (the energy integral ∫|A|²/|A₀|² dx of each
+/// side), turned back into a rate: Δ = 10·log10(e) / (½ (10·log10(e)/Δ_right +
+/// 10·log10(e)/Δ_left)) — the harmonic mean of the two sides.
+pub fn two_sided_decay_rate(right_db_per_m: f64, left_db_per_m: f64) -> f64 {
+    let sum = TEN_LOG10_E / right_db_per_m + TEN_LOG10_E / left_db_per_m;
+    TEN_LOG10_E / (0.5 * sum)
+}
+
 /// EN 15461 summation: DR = 10·log10(e) / Σₙ rₙ Δxₙ (dB/m) for mean-square transfer ratios
 /// `ratio[n]` = ⟨|A(xₙ)|²⟩/⟨|A(x₀)|²⟩ at distances `distance_m[n]` from the excitation
 /// (ascending, `distance_m[0]` = 0), with trapezoid weights Δxₙ. Non-finite if fewer than two
@@ -477,9 +486,10 @@ pub fn decay_rate_until(
         }
         let r: Vec<f64> = energy_right.iter().map(|e| e / energy_right[0]).collect();
         let l: Vec<f64> = energy_left.iter().map(|e| e / energy_left[0]).collect();
-        let sum = TEN_LOG10_E / sum_side(&used_distance, &picked(&r))
-            + TEN_LOG10_E / sum_side(&used_distance, &picked(&l));
-        Ok(TEN_LOG10_E / (0.5 * sum))
+        Ok(two_sided_decay_rate(
+            sum_side(&used_distance, &picked(&r)),
+            sum_side(&used_distance, &picked(&l)),
+        ))
     };
     // The bands are independent: spread them over up to 4 threads (band i on thread i mod n).
     // Each band is computed by the same arithmetic whatever the thread count, so the result is

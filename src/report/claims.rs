@@ -7,10 +7,8 @@
 use serde::Serialize;
 
 use super::compute::{PaperData, TrainCase};
-use crate::engine::stat::Stat;
-use crate::physics::bands::{
-    BAND_COUNT, CORRUGATION_RANGE_M, band_index_of_wavelength, corrugation_bands,
-};
+use crate::engine::stat::{GROWTH_DISPLAY_SCALE, Stat};
+use crate::physics::bands::{BAND_COUNT, CORRUGATION_RANGE_M, band_index_of_wavelength, peak_band};
 use crate::physics::damper::DamperDesign;
 use crate::physics::receptance::most_prominent_minimum;
 use crate::physics::track::Pads;
@@ -232,15 +230,6 @@ pub fn designs_verdict(rel: &Stat) -> Verdict {
 /// bands the nearer end band.
 fn band_of(lambda_m: f64) -> usize {
     band_index_of_wavelength(lambda_m).unwrap_or(if lambda_m < 0.01 { BAND_COUNT - 1 } else { 0 })
-}
-
-fn argmax(v: &[f64]) -> usize {
-    v.iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |(bi, bv), (i, x)| {
-            if *x > bv { (i, *x) } else { (bi, bv) }
-        })
-        .0
 }
 
 fn max(v: &[f64]) -> f64 {
@@ -655,13 +644,7 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
     out
 }
 
-/// Largest level over the corrugation bands ([`corrugation_bands`], the bands of
-/// [`CORRUGATION_RANGE_M`]).
-pub fn corrugation_peak(levels: &[f64]) -> f64 {
-    corrugation_bands()
-        .filter_map(|i| levels.get(i).copied())
-        .fold(f64::NEG_INFINITY, f64::max)
-}
+pub use crate::physics::bands::corrugation_peak;
 
 fn forces(d: &PaperData) -> Vec<Claim> {
     let nominal = &d.band_nominal_m;
@@ -754,7 +737,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         // Where the all-band peak of the undamped stiff-pad freight force sits (first seed).
         let stiff_peak = tc(d, Pads::Stiff, DamperDesign::None, TrainKind::Freight)
             .and_then(|c| c.seeds.first())
-            .map(|s| nominal[argmax(&s.force_leading_db)]);
+            .map(|s| nominal[peak_band(&s.force_leading_db)]);
         let all_text = format!(
             "the all-band peak force does not fall by 2–3 dB: on average it rises in {rises}/{} cases (by up to {worst_rise:.1} dB), because the absorber's lower branch (≈ 600–800 Hz here) adds force at longer wavelengths where the initial roughness (ISO 3095 − 5 dB, not the paper's measured spectrum) is largest{}",
             peak_all.len(),
@@ -988,7 +971,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             paper: p15,
             measured: format!(
                 "stiff − soft peak growth, e-6 per passage: {}",
-                list(&diffs, |(k, st)| format!("{} {}", k.name(), st.show(1e6, 2)))
+                list(&diffs, |(k, st)| format!("{} {}", k.name(), st.show(GROWTH_DISPLAY_SCALE, 2)))
             ),
             verdict: combine(&v),
             reason: format!("{}; {}", "peak growth depends on where the force peak meets the initial spectrum and the wear filter; freight counts as agreeing unless it is resolved higher on stiff pads", tally(&v)),
@@ -1016,7 +999,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         for s in 0..cases[0].seeds.len() {
             let peaks: Vec<usize> = cases
                 .iter()
-                .map(|c| argmax(&c.seeds[s].growth_rate_per_pass))
+                .map(|c| peak_band(&c.seeds[s].growth_rate_per_pass))
                 .collect();
             samples += 1;
             if is_progression(&peaks) {
@@ -1223,7 +1206,7 @@ fn growth(d: &PaperData) -> Vec<Claim> {
     for p in Pads::ALL {
         if let Some(n) = tc(d, p, DamperDesign::None, TrainKind::Freight) {
             let bands: Vec<f64> = (0..n.seeds.len())
-                .map(|s| nominal[argmax(&n.seeds[s].growth_rate_per_pass)])
+                .map(|s| nominal[peak_band(&n.seeds[s].growth_rate_per_pass)])
                 .collect();
             pk.push((p, bands));
         }
@@ -1285,8 +1268,8 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             };
             let moved = (0..seeds)
                 .filter(|&s| {
-                    argmax(&db.seeds[s].growth_rate_per_pass)
-                        < argmax(&n.seeds[s].growth_rate_per_pass)
+                    peak_band(&db.seeds[s].growth_rate_per_pass)
+                        < peak_band(&n.seeds[s].growth_rate_per_pass)
                 })
                 .count();
             let at_pp = Stat::of_any(&per_seed(db, |s| growth_db(db, s, b)));
@@ -1400,7 +1383,7 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
             paper: p24,
             measured: format!(
                 "lowest single-train peak growth − mixed peak growth, e-6 per passage: {}",
-                list(&slower, |x| format!("{} {} {}", x.0.name(), x.1.name(), x.2.show(1e6, 2)))
+                list(&slower, |x| format!("{} {} {}", x.0.name(), x.1.name(), x.2.show(GROWTH_DISPLAY_SCALE, 2)))
             ),
             verdict: combine(&v),
             reason: format!("{}; {}", "each train's peak sits in a different band, so the share-weighted sum spreads the growth", tally(&v)),
@@ -1416,7 +1399,7 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
             paper: p25,
             measured: format!(
                 "peak growth reduction by the lumped mass, e-6 per passage: {}",
-                list(&effect, |x| format!("{}: mixed {}, freight {}", x.0.name(), x.1.show(1e6, 2), x.2.show(1e6, 2)))
+                list(&effect, |x| format!("{}: mixed {}, freight {}", x.0.name(), x.1.show(GROWTH_DISPLAY_SCALE, 2), x.2.show(GROWTH_DISPLAY_SCALE, 2)))
             ),
             verdict: combine(&v),
             reason: format!(

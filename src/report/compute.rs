@@ -168,7 +168,7 @@ fn decay_cases(pads_list: &[Pads], check: bool) -> Result<Vec<DecayCase>, String
         .flat_map(|p| DamperDesign::ALL.map(|d| (*p, d)))
         .collect();
     let hysteretic = DecayOptions {
-        rail_damping: RailDamping::Hysteretic { loss_factor: 0.02 },
+        rail_damping: RailDamping::default(),
         ..DecayOptions::default()
     };
     // The viscous series: the stiffness-proportional rail loss (η 0.02 at 1 kHz, rising).

@@ -9,22 +9,14 @@ use super::compute::{PaperData, TrackCase};
 use super::files::{ReportError, write_file};
 use crate::engine::spec::JobSpec;
 use crate::engine::spec::PAPER_TRAFFIC_MIX;
-use crate::engine::stat::Stat;
+use crate::engine::stat::{GROWTH_DISPLAY_SCALE, Stat};
+use crate::physics::bands::peak_band;
 use crate::physics::damper::DamperParams;
 use crate::physics::modal::ModalParams;
 use crate::physics::rail_loss::RailLossModel;
 use crate::physics::track::{Pads, TrackParams};
 use crate::physics::vehicle::TrainKind;
 use crate::physics::wear::WearParams;
-
-fn argmax(v: &[f64]) -> usize {
-    v.iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |(bi, bv), (i, x)| {
-            if *x > bv { (i, *x) } else { (bi, bv) }
-        })
-        .0
-}
 
 /// The parameter choices that differ from or are absent in the paper, from the defaults the
 /// engine runs with.
@@ -255,7 +247,7 @@ fn peak_stats(d: &PaperData, t: &TrackCase, k: TrainKind) -> Option<(Stat, Strin
     let mut bands: Vec<f64> = c
         .seeds
         .iter()
-        .map(|s| d.band_nominal_m[argmax(&s.growth_rate_per_pass)])
+        .map(|s| d.band_nominal_m[peak_band(&s.growth_rate_per_pass)])
         .collect();
     bands.sort_by(|a, b| b.total_cmp(a));
     bands.dedup();
@@ -428,7 +420,7 @@ pub fn write(
                     t.pads,
                     t.damper,
                     k.name(),
-                    st.show(1e6, 2)
+                    st.show(GROWTH_DISPLAY_SCALE, 2)
                 );
             }
         }
@@ -444,8 +436,8 @@ pub fn write(
             "| {} | {} | mixed | {} | {} |",
             m.pads,
             m.damper,
-            Stat::of_any(&peaks).show(1e6, 2),
-            d.band_nominal_m[argmax(&m.growth_rate_per_pass)]
+            Stat::of_any(&peaks).show(GROWTH_DISPLAY_SCALE, 2),
+            d.band_nominal_m[peak_band(&m.growth_rate_per_pass)]
         );
     }
     decay_section(&mut s, d);
@@ -475,7 +467,7 @@ pub fn write(
             .seed_growth_rate_per_pass
             .first()
             .map_or(&[], Vec::as_slice);
-        let k = argmax(g);
+        let k = peak_band(g);
         let last = m.levels_db.last().cloned().unwrap_or_default();
         let diff = last
             .iter()
@@ -718,7 +710,10 @@ fn contact_section(s: &mut String, d: &PaperData) {
         ] {
             let cells: Vec<String> = bands
                 .iter()
-                .filter_map(|&i| mean.get(i).map(|g| format!("{:.2}", g * 1e6)))
+                .filter_map(|&i| {
+                    mean.get(i)
+                        .map(|g| format!("{:.2}", g * GROWTH_DISPLAY_SCALE))
+                })
                 .collect();
             let peak = Stat::of_any(
                 &seeds
@@ -732,7 +727,7 @@ fn contact_section(s: &mut String, d: &PaperData) {
                 t.pads,
                 t.damper,
                 cells.join(" | "),
-                peak.show(1e6, 2)
+                peak.show(GROWTH_DISPLAY_SCALE, 2)
             );
         }
     }

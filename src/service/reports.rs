@@ -80,9 +80,12 @@ fn check_cost(req: &ReceptanceRequest) -> Result<(), ApiError> {
 
 fn request_key(prefix: &str, req: &ReceptanceRequest) -> String {
     format!(
-        "{prefix}|{:?}|{:?}|{:?}|{:x}|{:x}|{}",
+        "{prefix}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:x}|{:x}|{}",
         req.pads,
         req.damper,
+        req.tuning_hz.map(f64::to_bits),
+        req.tunings_hz.map(|t| t.map(f64::to_bits)),
+        req.clip_length_m.map(f64::to_bits),
         req.method,
         req.from_hz.to_bits(),
         req.to_hz.to_bits(),
@@ -162,7 +165,7 @@ pub async fn canonical_receptance(
         key,
         span,
         move |interrupt| {
-            let (track, modal) = canonical_track(&req);
+            let (track, modal) = canonical_track(&req)?;
             let failed = |e: &dyn std::fmt::Display| ReceptanceReportError::Failed(e.to_string());
             match req.method {
                 // The direct route needs the FE model only (the context if cached).

@@ -26,4 +26,5 @@ mod store_migrations;
 mod store_postgres;
 mod studies;
 mod thread_time;
+mod track_interface;
 mod upgrade;

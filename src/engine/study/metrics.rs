@@ -10,7 +10,7 @@ use serde::ser::SerializeTuple;
 
 use crate::engine::limit::{IterationLevels, days, passes_to_limit};
 use crate::physics::bands::{
-    ISO3095_LIMIT_DB, band_index_of_wavelength, corrugation_bands, nominal_centres_m,
+    ISO3095_LIMIT_DB, band_index_of_wavelength, corrugation_peak, nominal_centres_m, peak,
 };
 
 /// What one finished (or failed) run produced.
@@ -88,16 +88,8 @@ impl RunOutcome {
         }
         let last = self.iterations.last()?;
         let g = &last.growth_per_pass;
-        let (mut peak, mut peak_band) = (f64::NEG_INFINITY, 0);
-        for (b, v) in g.iter().enumerate() {
-            if *v > peak {
-                peak = *v;
-                peak_band = b;
-            }
-        }
-        let corr = corrugation_bands()
-            .filter_map(|b| g.get(b).copied())
-            .fold(f64::NEG_INFINITY, f64::max);
+        let (peak_band, peak) = peak(g);
+        let corr = corrugation_peak(g);
         let pp_bands: Vec<Option<usize>> = facts
             .trains
             .iter()

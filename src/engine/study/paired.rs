@@ -5,15 +5,9 @@
 //! is most of it.
 
 use serde::{Deserialize, Serialize};
-use statrs::distribution::{ContinuousCDF, StudentsT};
 
 use crate::engine::stat::Stat;
-
-/// Confidence level of the paired intervals.
-pub const CONFIDENCE: f64 = 0.95;
-
-/// The quantile of the two-sided interval, (1 + [`CONFIDENCE`]) / 2.
-const QUANTILE: f64 = 0.975;
+pub use crate::engine::stat::{CONFIDENCE, t_quantile};
 
 /// The paired comparison of one metric at two points, `a − b`, over the seeds both ran.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -67,15 +61,4 @@ impl Paired {
             called: interval.is_some_and(|[lo, hi]| lo > 0.0 || hi < 0.0),
         })
     }
-}
-
-/// The Student-t quantile t₀.₉₇₅ with `dof` degrees of freedom (statrs); `None` for none.
-pub fn t_quantile(dof: usize) -> Option<f64> {
-    if dof == 0 {
-        return None;
-    }
-    StudentsT::new(0.0, 1.0, dof as f64)
-        .ok()
-        .map(|t| t.inverse_cdf(QUANTILE))
-        .filter(|q| q.is_finite())
 }

@@ -2,6 +2,7 @@
 //! the paired comparisons, the best points and the extrapolated values marked
 //! (docs/studies.md).
 
+use crate::engine::stat::GROWTH_DISPLAY_SCALE;
 use serde_json::Value;
 
 use super::aggregate::{MetricCell, ResultRow, StudyResults};
@@ -140,13 +141,13 @@ impl StudyResults {
             (
                 "peak growth (10⁻⁶/passage)",
                 col("peak_growth_per_pass"),
-                1e6,
+                GROWTH_DISPLAY_SCALE,
             ),
             ("peak band (m)", col("peak_growth_band_m"), 1.0),
             (
                 &corrugation_heading,
                 col("peak_corrugation_growth_per_pass"),
-                1e6,
+                GROWTH_DISPLAY_SCALE,
             ),
             ("ISO 3095 exceedance (dB)", col("final_exceedance_db"), 1.0),
             ("passages to limit (10⁶)", col("passes_to_limit"), 1e-6),

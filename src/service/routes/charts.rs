@@ -196,7 +196,7 @@ async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, 
             };
             let model = job_decay(state, &job, viscous).await?;
             let hysteretic = DecayOptions {
-                rail_damping: RailDamping::Hysteretic { loss_factor: 0.02 },
+                rail_damping: RailDamping::default(),
                 ..DecayOptions::default()
             };
             let constant = job_decay(state, &job, hysteretic).await?;

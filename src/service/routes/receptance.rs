@@ -1,4 +1,4 @@
-//! `GET /v1/receptance?pads=&damper=&method=&from=&to=&points=`: the same JSON as
+//! `GET /v1/receptance?pads=&damper=&tuning_hz=&clip_length_m=&method=&from=&to=&points=`: the same JSON as
 //! `railwear receptance`; `GET /v1/jobs/{id}/receptance?method=&from=&to=&points=`: the same
 //! curves for the track of a job (its spec may change any track parameter). Computed and
 //! cached by [`crate::service::reports`].
@@ -37,6 +37,10 @@ struct ReceptanceQuery {
     to: Option<f64>,
     /// Number of log-spaced frequencies.
     points: Option<usize>,
+    /// Tuning of the lumped or beam absorber, Hz (as `GET /v1/decay`).
+    tuning_hz: Option<f64>,
+    /// Length of rail the absorber is clipped over, m (as `GET /v1/decay`).
+    clip_length_m: Option<f64>,
 }
 
 async fn receptance(
@@ -51,6 +55,9 @@ async fn receptance(
         from_hz: q.from.unwrap_or(d.from_hz),
         to_hz: q.to.unwrap_or(d.to_hz),
         points: q.points.unwrap_or(d.points),
+        tuning_hz: q.tuning_hz,
+        clip_length_m: q.clip_length_m,
+        ..d
     };
     let report = canonical_receptance(&state, req).await?;
     Ok(axum::Json(&*report).into_response())
