@@ -646,9 +646,25 @@ fn receptance(d: &PaperData) -> Vec<Claim> {
 
 pub use crate::physics::bands::corrugation_peak;
 
-fn forces(d: &PaperData) -> Vec<Claim> {
-    let nominal = &d.band_nominal_m;
-    let mut out = Vec::new();
+/// The per-seed force effects of the lumped-mass damper, per pads and train, that claims 8–10
+/// judge: in the undamped pinned–pinned band, at the peak, at the corrugation peak, and the
+/// spectrum's centroid shift (each undamped − damped, dB or band positions).
+struct ForceEffects {
+    band_red: Vec<(Pads, TrainKind, Stat)>,
+    peak_all: Vec<(Pads, TrainKind, Stat)>,
+    peak_corr: Vec<(Pads, TrainKind, Stat)>,
+    shifted: Vec<(Pads, TrainKind, Stat)>,
+}
+
+/// The topic of the force claims.
+const FORCES_TOPIC: &str = "§3, Figs. 7–8";
+
+/// "pads train mean ± sd (min…max)" of one force effect.
+fn case(x: &(Pads, TrainKind, Stat), scale: f64, prec: usize) -> String {
+    format!("{} {} {}", x.0.name(), x.1.name(), x.2.show(scale, prec))
+}
+
+fn force_effects(d: &PaperData) -> ForceEffects {
     let mut band_red = Vec::new();
     let mut peak_all = Vec::new();
     let mut peak_corr = Vec::new();
@@ -687,18 +703,26 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             ));
         }
     }
-    let case = |x: &(Pads, TrainKind, Stat), scale: f64, prec: usize| {
-        format!("{} {} {}", x.0.name(), x.1.name(), x.2.show(scale, prec))
-    };
-    let topic = "§3, Figs. 7–8";
+    ForceEffects {
+        band_red,
+        peak_all,
+        peak_corr,
+        shifted,
+    }
+}
+
+/// Claim 8: dampers reduce the force in the band of the undamped pinned–pinned wavelength.
+fn claim_08_band_force_reduced(e: &ForceEffects) -> Vec<Claim> {
+    let band_red = &e.band_red;
+    let mut out = Vec::new();
     let p8 = "Dampers reduce the force in the band of the undamped pinned–pinned wavelength";
     if band_red.is_empty() {
-        out.push(not_run(8, topic, p8));
+        out.push(not_run(8, FORCES_TOPIC, p8));
     } else {
         let v: Vec<Verdict> = band_red.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
             id: 8,
-            topic,
+            topic: FORCES_TOPIC,
             paper: p8,
             measured: format!(
                 "lumped mass, reduction dB: {}",
@@ -712,16 +736,25 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             ),
         });
     }
+    out
+}
+
+/// Claim 9: the peak dynamic force falls by 2–3 dB for every train.
+fn claim_09_peak_force_falls(d: &PaperData, e: &ForceEffects) -> Vec<Claim> {
+    let nominal = &d.band_nominal_m;
+    let peak_all = &e.peak_all;
+    let peak_corr = &e.peak_corr;
+    let mut out = Vec::new();
     let p9 = "The peak dynamic force falls by 2–3 dB for all train types";
     if peak_all.is_empty() {
-        out.push(not_run(9, topic, p9));
+        out.push(not_run(9, FORCES_TOPIC, p9));
     } else {
         let (lo, hi) = PEAK_FALL_DB;
         // A case agrees when its mean fall is in the paper's range and resolved.
         let agrees = |s: &Stat| (lo..=hi).contains(&s.mean) && s.resolved(SCATTER_SIGMAS);
         let agreeing = peak_all
             .iter()
-            .chain(&peak_corr)
+            .chain(peak_corr)
             .filter(|x| agrees(&x.2))
             .count();
         let rises = peak_all.iter().filter(|x| x.2.mean < 0.0).count();
@@ -747,7 +780,7 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         );
         out.push(Claim {
             id: 9,
-            topic,
+            topic: FORCES_TOPIC,
             paper: p9,
             measured: format!(
                 "lumped mass, peak reduction dB over all bands: {}; over {cl}–{cs} m: {}",
@@ -765,14 +798,21 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             ),
         });
     }
+    out
+}
+
+/// Claim 10: dampers shift the force spectrum to longer wavelengths.
+fn claim_10_spectrum_shifts(e: &ForceEffects) -> Vec<Claim> {
+    let shifted = &e.shifted;
+    let mut out = Vec::new();
     let p10 = "Dampers shift the force spectrum to longer wavelengths";
     if shifted.is_empty() {
-        out.push(not_run(10, topic, p10));
+        out.push(not_run(10, FORCES_TOPIC, p10));
     } else {
         let v: Vec<Verdict> = shifted.iter().map(|x| sign_verdict(&x.2, true)).collect();
         out.push(Claim {
             id: 10,
-            topic,
+            topic: FORCES_TOPIC,
             paper: p10,
             measured: format!(
                 "power-weighted centroid shift towards longer wavelengths (bands): {}",
@@ -786,6 +826,12 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             ),
         });
     }
+    out
+}
+
+/// Claim 11: the pinned–pinned receptance dip with and without dampers.
+fn claim_11_pinned_pinned_depth(d: &PaperData) -> Vec<Claim> {
+    let mut out = Vec::new();
     if let (Some(s0), Some(s1), Some(h0), Some(h1)) = (
         pp(d, Pads::Soft, DamperDesign::None),
         pp(d, Pads::Soft, DamperDesign::LumpedMass),
@@ -824,6 +870,12 @@ fn forces(d: &PaperData) -> Vec<Claim> {
             ),
         });
     }
+    out
+}
+
+/// Claim 12: for freight the force spectra of the three designs are similar.
+fn claim_12_freight_designs_alike(d: &PaperData) -> Vec<Claim> {
+    let mut out = Vec::new();
     let p12 = "For freight the force spectra are similar for all three damper designs";
     let designs: Vec<&TrainCase> = damped()
         .filter_map(|dd| tc(d, Pads::Soft, dd, TrainKind::Freight))
@@ -865,6 +917,12 @@ fn forces(d: &PaperData) -> Vec<Claim> {
     } else {
         out.push(not_run(12, "§3, Fig. 7a", p12));
     }
+    out
+}
+
+/// Claim 13: forces at short wavelengths are low (the contact filter).
+fn claim_13_short_wavelengths_low(d: &PaperData) -> Vec<Claim> {
+    let mut out = Vec::new();
     if let Some(n) = tc(d, Pads::Soft, DamperDesign::None, TrainKind::Freight) {
         let drop = Stat::of_any(&per_seed(n, |s| {
             let f = &n.seeds[s].force_leading_db;
@@ -887,6 +945,19 @@ fn forces(d: &PaperData) -> Vec<Claim> {
         });
     }
     out
+}
+
+fn forces(d: &PaperData) -> Vec<Claim> {
+    let e = force_effects(d);
+    [
+        claim_08_band_force_reduced(&e),
+        claim_09_peak_force_falls(d, &e),
+        claim_10_spectrum_shifts(&e),
+        claim_11_pinned_pinned_depth(d),
+        claim_12_freight_designs_alike(d),
+        claim_13_short_wavelengths_low(d),
+    ]
+    .concat()
 }
 
 fn wavelengths(d: &PaperData) -> Claim {
@@ -932,8 +1003,8 @@ fn wavelengths(d: &PaperData) -> Claim {
     }
 }
 
-fn growth(d: &PaperData) -> Vec<Claim> {
-    let nominal = &d.band_nominal_m;
+/// Claim 15: peak growth is higher on stiff pads, except for freight.
+fn claim_15_stiff_pads_grow_faster(d: &PaperData) -> Vec<Claim> {
     let mut out = Vec::new();
     // 15: stiff higher than soft, except freight.
     let p15 = "Peak growth rates are higher on stiff pads, except for freight";
@@ -979,6 +1050,13 @@ fn growth(d: &PaperData) -> Vec<Claim> {
     } else {
         out.push(not_run(15, "§5, Fig. 10", p15));
     }
+    out
+}
+
+/// Claim 16: the growth peaks against speed and the pinned–pinned wavelength.
+fn claim_16_peaks_with_speed(d: &PaperData) -> Vec<Claim> {
+    let nominal = &d.band_nominal_m;
+    let mut out = Vec::new();
     // 16: progression of the growth peaks with speed.
     let p16 = "Growth peaks do not follow the pinned–pinned wavelength exactly (no clear progression to longer wavelengths with speed)";
     let mut by_speed = TrainKind::ALL.to_vec();
@@ -1044,6 +1122,12 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             },
         });
     }
+    out
+}
+
+/// Claim 17: every damper design reduces the freight growth rate.
+fn claim_17_every_design_reduces_freight(d: &PaperData) -> Vec<Claim> {
+    let mut out = Vec::new();
     // 17: every design reduces freight growth.
     let p17 = "Every damper design reduces the freight growth rate";
     let mut red = Vec::new();
@@ -1076,6 +1160,12 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             reason: format!("{}; {}", "less dynamic force at the undamped pinned–pinned wavelength, but where the absorber's lower branch meets large initial roughness the growth moves to longer wavelengths instead of falling", tally(&v)),
         });
     }
+    out
+}
+
+/// Claims 18 and 19: no design significantly better than the others, per pads.
+fn claims_18_19_no_design_better(d: &PaperData) -> Vec<Claim> {
+    let mut out = Vec::new();
     // 18, 19: no design significantly better (per pads).
     for (id, p) in [(18, Pads::Soft), (19, Pads::Stiff)] {
         let paper = "No damper design is significantly better than the others";
@@ -1155,6 +1245,13 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             },
         });
     }
+    out
+}
+
+/// Claims 20 and 21: the wavelength extent of significant growth.
+fn claims_20_21_extent_of_growth(d: &PaperData) -> Vec<Claim> {
+    let nominal = &d.band_nominal_m;
+    let mut out = Vec::new();
     // 20, 21: extent of significant growth.
     for (id, p, paper_range, paper) in [
         (
@@ -1200,6 +1297,13 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             reason: "'significant' read as > 3 dB; the wear constant is 'somewhat arbitrary' (paper) so the extent scales with it; the model's range is narrower than the paper's".into(),
         });
     }
+    out
+}
+
+/// Claim 22: the freight peak growth in the 0.025 m band.
+fn claim_22_freight_peak_band(d: &PaperData) -> Vec<Claim> {
+    let nominal = &d.band_nominal_m;
+    let mut out = Vec::new();
     // 22: freight peak growth in the 0.025 m band.
     let p22 = "Peak growth for freight is in the 0.025 m band on both pads (the freight pinned–pinned wavelength)";
     let mut pk = Vec::new();
@@ -1244,6 +1348,13 @@ fn growth(d: &PaperData) -> Vec<Claim> {
             reason: "V/f_pp for freight falls in the 0.025 m band here too".into(),
         });
     }
+    out
+}
+
+/// Claim 23: with dampers the peak moves to longer wavelengths (three sub-claims).
+fn claim_23_dampers_move_the_peak(d: &PaperData) -> Vec<Claim> {
+    let nominal = &d.band_nominal_m;
+    let mut out = Vec::new();
     // 23: with dampers (discrete beam, soft, freight) three sub-claims.
     let p23 = "With dampers the peak moves to longer wavelengths, the roughness does not grow significantly at the original pinned–pinned wavelength, and the peak level is lower";
     match (
@@ -1320,6 +1431,19 @@ fn growth(d: &PaperData) -> Vec<Claim> {
         _ => out.push(not_run(23, "§5, Figs. 12–13", p23)),
     }
     out
+}
+
+fn growth(d: &PaperData) -> Vec<Claim> {
+    [
+        claim_15_stiff_pads_grow_faster(d),
+        claim_16_peaks_with_speed(d),
+        claim_17_every_design_reduces_freight(d),
+        claims_18_19_no_design_better(d),
+        claims_20_21_extent_of_growth(d),
+        claim_22_freight_peak_band(d),
+        claim_23_dampers_move_the_peak(d),
+    ]
+    .concat()
 }
 
 fn mixed(d: &PaperData) -> Vec<Claim> {

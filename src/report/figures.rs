@@ -53,11 +53,56 @@ fn tracks_of(data: &PaperData, pads: Pads) -> Vec<(DamperDesign, &TrackCase)> {
         .collect()
 }
 
-/// Builds every figure from `data`, draws it and writes its JSON; returns the file names.
-pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportError> {
-    let nominal = data.band_nominal_m.clone();
-    let ens = format!("mean of {} roughness seeds", data.seeds.len());
-    let first = data.seeds.first().copied().unwrap_or(1);
+/// A growth-rate panel (Figs. 10, 11, 14): panel `i` of `pads`.
+fn growth_panel(i: usize, pads: Pads, series: Vec<Series>) -> Panel {
+    Panel {
+        caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(pads)),
+        x_axis: XAxis::Wavelength,
+        x_desc: WAVELENGTH_DESC.into(),
+        y_desc: "Growth rate γ (1e-6 per wheel passage)".into(),
+        series,
+        markers: vec![],
+        y_floor: None,
+        legend: LegendCorner::UpperRight,
+        overlay: Default::default(),
+    }
+}
+
+/// Growth rates as band points in the charts' unit ([`GROWTH_UNIT`]).
+fn scaled(g: &[f64]) -> Vec<(f64, f64)> {
+    band_points(&g.iter().map(|v| v / GROWTH_UNIT).collect::<Vec<_>>())
+}
+
+/// A roughness spectrum panel (Figs. 12, 15) with the initial roughness and the ISO limit.
+fn spectrum_panel(data: &PaperData, i: usize, pads: Pads, mut series: Vec<Series>) -> Panel {
+    series.insert(
+        0,
+        Series {
+            label: "initial roughness".into(),
+            points: band_points(&data.initial_levels_db),
+            colour: 0,
+        },
+    );
+    series.push(Series {
+        label: "ISO 3095 / TSI limit".into(),
+        points: band_points(&data.iso3095_limit_db),
+        colour: 7,
+    });
+    Panel {
+        caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(pads)),
+        x_axis: XAxis::Wavelength,
+        x_desc: WAVELENGTH_DESC.into(),
+        y_desc: "Roughness level (dB re 1 µm)".into(),
+        series,
+        markers: vec![],
+        y_floor: Some(-30.0),
+        legend: LegendCorner::UpperRight,
+        overlay: Default::default(),
+    }
+}
+
+/// Fig. 5: the damper elastomer's loss factor and stiffness.
+fn fig05_elastomer(data: &PaperData) -> Vec<Figure> {
     let mut figs = Vec::new();
     let fig5 = &data.fig5;
     let logf: Vec<f64> = fig5.frequency_hz.iter().map(|f| f.log10()).collect();
@@ -117,7 +162,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             },
         ],
     });
+    figs
+}
 
+/// Fig. 6: the point receptance above a sleeper, each design and pads.
+fn fig06_receptance(data: &PaperData) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let mut panels = Vec::new();
     for (i, pads) in Pads::ALL.iter().enumerate() {
         let series = tracks_of(data, *pads)
@@ -152,7 +202,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             .into(),
         panels,
     });
+    figs
+}
 
+/// Figs. 7 and 8: the dynamic force band spectra per train, soft and stiff pads.
+fn fig07_08_forces(data: &PaperData, ens: &str) -> Vec<Figure> {
+    let mut figs = Vec::new();
     for (num, pads) in [(7, Pads::Soft), (8, Pads::Stiff)] {
         let mut panels = Vec::new();
         for (i, kind) in TrainKind::ALL.iter().enumerate() {
@@ -204,19 +259,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
             panels,
         });
     }
+    figs
+}
 
-    let growth_panel = |i: usize, pads: Pads, series: Vec<Series>| Panel {
-        caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(pads)),
-        x_axis: XAxis::Wavelength,
-        x_desc: WAVELENGTH_DESC.into(),
-        y_desc: "Growth rate γ (1e-6 per wheel passage)".into(),
-        series,
-        markers: vec![],
-        y_floor: None,
-        legend: LegendCorner::UpperRight,
-        overlay: Default::default(),
-    };
-    let scaled = |g: &[f64]| band_points(&g.iter().map(|v| v / GROWTH_UNIT).collect::<Vec<_>>());
+/// Fig. 10: the growth rate without dampers, per train.
+fn fig10_growth_undamped(data: &PaperData, ens: &str) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let mut panels = Vec::new();
     for (i, pads) in Pads::ALL.iter().enumerate() {
         let mut series = Vec::new();
@@ -238,7 +286,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         title: format!("Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step; {ens})"),
         panels,
     });
+    figs
+}
 
+/// Fig. 11: the freight growth rate, each damper option.
+fn fig11_growth_freight_dampers(data: &PaperData) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let mut panels = Vec::new();
     for (i, pads) in Pads::ALL.iter().enumerate() {
         let series = tracks_of(data, *pads)
@@ -262,33 +315,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         ),
         panels,
     });
+    figs
+}
 
-    let spectrum_panel = |i: usize, pads: Pads, mut series: Vec<Series>| {
-        series.insert(
-            0,
-            Series {
-                label: "initial roughness".into(),
-                points: band_points(&data.initial_levels_db),
-                colour: 0,
-            },
-        );
-        series.push(Series {
-            label: "ISO 3095 / TSI limit".into(),
-            points: band_points(&data.iso3095_limit_db),
-            colour: 7,
-        });
-        Panel {
-            caption: format!("{} {}", PANEL_LETTERS[i], pads_caption(pads)),
-            x_axis: XAxis::Wavelength,
-            x_desc: WAVELENGTH_DESC.into(),
-            y_desc: "Roughness level (dB re 1 µm)".into(),
-            series,
-            markers: vec![],
-            y_floor: Some(-30.0),
-            legend: LegendCorner::UpperRight,
-            overlay: Default::default(),
-        }
-    };
+/// Fig. 12: the roughness spectrum after the freight step.
+fn fig12_roughness_freight(data: &PaperData, ens: &str) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let mut panels = Vec::new();
     for (i, pads) in Pads::ALL.iter().enumerate() {
         let mut series = Vec::new();
@@ -304,7 +336,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
                 });
             }
         }
-        panels.push(spectrum_panel(i, *pads, series));
+        panels.push(spectrum_panel(data, i, *pads, series));
     }
     figs.push(Figure {
         name: "fig12_roughness_freight".into(),
@@ -313,7 +345,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         ),
         panels,
     });
+    figs
+}
 
+/// Fig. 13: one sleeper bay's profile before and after the freight step.
+fn fig13_bay_profile(data: &PaperData, first: u64) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let mut panels = Vec::new();
     for (i, d) in [DamperDesign::None, DamperDesign::DiscreteBeam]
         .iter()
@@ -361,7 +398,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         title: format!("Fig. 13 — roughness profile of one sleeper bay before and after 2e5 freight wheel passages (seed {first})"),
         panels,
     });
+    figs
+}
 
+/// Figs. 14 and 15: mixed traffic growth rate and roughness spectrum.
+fn fig14_15_mixed(data: &PaperData, ens: &str) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let mut g14 = Vec::new();
     let mut g15 = Vec::new();
     for (i, pads) in Pads::ALL.iter().enumerate() {
@@ -383,7 +425,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         }
         if !gs.is_empty() {
             g14.push(growth_panel(i, *pads, gs));
-            g15.push(spectrum_panel(i, *pads, ls));
+            g15.push(spectrum_panel(data, i, *pads, ls));
         }
     }
     figs.push(Figure {
@@ -398,7 +440,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         ),
         panels: g15,
     });
+    figs
+}
 
+/// Beyond the paper (16, 17): the multi-iteration evolution against the single step.
+fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let mut e16 = Vec::new();
     let mut e17 = Vec::new();
     let tracked = [0.04, 0.025];
@@ -506,7 +553,12 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         title: format!("Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step (seed {first})"),
         panels: e17,
     });
+    figs
+}
 
+/// Fig. 18: the track decay rates of every design.
+fn fig18_decay(data: &PaperData) -> Vec<Figure> {
+    let mut figs = Vec::new();
     let decay_panels: Vec<Panel> = Pads::ALL
         .iter()
         .enumerate()
@@ -561,6 +613,27 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         title: "Beyond the paper — vertical track decay rate (EN 15461 summation) of every damper design".into(),
         panels: decay_panels,
     });
+    figs
+}
+
+/// Builds every figure from `data`, draws it and writes its JSON; returns the file names.
+pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportError> {
+    let nominal = data.band_nominal_m.clone();
+    let ens = format!("mean of {} roughness seeds", data.seeds.len());
+    let first = data.seeds.first().copied().unwrap_or(1);
+    let figs = [
+        fig05_elastomer(data),
+        fig06_receptance(data),
+        fig07_08_forces(data, &ens),
+        fig10_growth_undamped(data, &ens),
+        fig11_growth_freight_dampers(data),
+        fig12_roughness_freight(data, &ens),
+        fig13_bay_profile(data, first),
+        fig14_15_mixed(data, &ens),
+        evolution_16_17(data, &nominal, first),
+        fig18_decay(data),
+    ]
+    .concat();
 
     let mut files = Vec::new();
     for f in &figs {

@@ -260,13 +260,8 @@ fn peak_stats(d: &PaperData, t: &TrackCase, k: TrainKind) -> Option<(Stat, Strin
 }
 
 /// Writes `dir/REPORT.md`; returns its file name.
-pub fn write(
-    dir: &Path,
-    d: &PaperData,
-    elapsed_s: f64,
-    files: &[String],
-) -> Result<String, ReportError> {
-    let cl: Vec<Claim> = evaluate(d);
+/// REPORT.md: The title, what the run is, the seeds and the summary tally.
+fn summary(s: &mut String, d: &PaperData, cl: &[Claim], elapsed_s: f64) {
     let count = |v: Verdict| {
         cl.iter()
             .filter(|c| c.basis() == Basis::Tested && c.verdict == v)
@@ -285,7 +280,6 @@ pub fn write(
         .map(u64::to_string)
         .collect::<Vec<_>>()
         .join(", ");
-    let mut s = String::new();
     let _ = writeln!(
         s,
         "# railwear reproduction of Croft, Jones & Thompson (rail dampers and roughness growth)\n"
@@ -332,6 +326,10 @@ pub fn write(
         "Run time: {elapsed_s:.1} s wall clock for computation and drawing (this run); machine: {}.\n",
         machine()
     );
+}
+
+/// REPORT.md: The claim table and the claims beyond the paper.
+fn claim_tables(s: &mut String, cl: &[Claim]) {
     let _ = writeln!(s, "## Claim table\n");
     let table = |s: &mut String, claims: &mut dyn Iterator<Item = &Claim>| {
         let _ = writeln!(
@@ -357,7 +355,7 @@ pub fn write(
         }
     };
     table(
-        &mut s,
+        s,
         &mut cl.iter().filter(|c| c.basis() != Basis::BeyondPaper),
     );
     let _ = writeln!(s, "\n## Beyond the paper\n");
@@ -366,10 +364,13 @@ pub fn write(
         "Claims the paper does not make, judged the same way and kept out of the tally: the track decay rates (the paper tuned its model against measured ones but shows none), and the two-frequency damper, whose masses and tunings the paper does not give — railwear's pair (600 + 1200 Hz) is its own choice, so its results are properties of this model, not a reproduction.\n"
     );
     table(
-        &mut s,
+        s,
         &mut cl.iter().filter(|c| c.basis() == Basis::BeyondPaper),
     );
-    contact_section(&mut s, d);
+}
+
+/// REPORT.md: The pinned–pinned frequencies and wavelengths per track.
+fn pinned_pinned_section(s: &mut String, d: &PaperData) {
     let _ = writeln!(s, "\n## Pinned–pinned frequencies and wavelengths\n");
     let _ = writeln!(
         s,
@@ -397,6 +398,10 @@ pub fn write(
             wl(TrainKind::Ice)
         );
     }
+}
+
+/// REPORT.md: The peak growth rates over the seed ensemble.
+fn peak_growth_section(s: &mut String, d: &PaperData) {
     let _ = writeln!(
         s,
         "\nf_pp follows the docs/model.md §3 definition (the deepest minimum from 500 to 1400 Hz). With dampers the absorber splits the \
@@ -440,7 +445,10 @@ pub fn write(
             d.band_nominal_m[peak_band(&m.growth_rate_per_pass)]
         );
     }
-    decay_section(&mut s, d);
+}
+
+/// REPORT.md: The multi-iteration evolution against the single step.
+fn evolution_section(s: &mut String, d: &PaperData) {
     let _ = writeln!(
         s,
         "\n## Mixed traffic: the paper's single step against the evolution with feedback\n"
@@ -496,6 +504,10 @@ pub fn write(
          missing. A difference of a few tenths of a dB says the paper's extrapolation is adequate at these wear levels; larger \
          differences mark where the feedback matters (fig16, fig17).\n"
     );
+}
+
+/// REPORT.md: Where the model disagrees or cannot decide, and why.
+fn disagreements_section(s: &mut String, cl: &[Claim]) {
     let _ = writeln!(
         s,
         "## Where the model disagrees or cannot decide, and why\n"
@@ -529,6 +541,10 @@ pub fn write(
          uses a non-steady contact model; the paper's 3 kHz modal truncation misses the depth of the stiff-pad dip by ≈ 11 dB \
          (docs/model.md §3), which this model corrects. No parameter was tuned to agree.\n"
     );
+}
+
+/// REPORT.md: The parameter choices that differ from or are absent in the paper.
+fn choices_section(s: &mut String, d: &PaperData) {
     let _ = writeln!(
         s,
         "## Parameter choices that differ from or are absent in the paper\n\nGenerated from the defaults the engine runs with.\n"
@@ -537,6 +553,10 @@ pub fn write(
     for (a, b) in choices(d) {
         let _ = writeln!(s, "| {a} | {} |", cell(&b));
     }
+}
+
+/// REPORT.md: The cost of the run.
+fn cost_section(s: &mut String, d: &PaperData, elapsed_s: f64) {
     let _ = writeln!(s, "\n## Cost\n");
     let _ = writeln!(
         s,
@@ -566,6 +586,10 @@ pub fn write(
         "\nComputation {:.1} s; whole run {elapsed_s:.1} s (2 worker threads, one track per thread).\n",
         d.compute_s
     );
+}
+
+/// REPORT.md: The files written.
+fn files_section(s: &mut String, files: &[String]) {
     let _ = writeln!(s, "## Files\n");
     for f in files {
         if f.ends_with(".svg") {
@@ -574,6 +598,27 @@ pub fn write(
             let _ = writeln!(s, "- [{f}]({f})");
         }
     }
+}
+
+pub fn write(
+    dir: &Path,
+    d: &PaperData,
+    elapsed_s: f64,
+    files: &[String],
+) -> Result<String, ReportError> {
+    let cl: Vec<Claim> = evaluate(d);
+    let mut s = String::new();
+    summary(&mut s, d, &cl, elapsed_s);
+    claim_tables(&mut s, &cl);
+    contact_section(&mut s, d);
+    pinned_pinned_section(&mut s, d);
+    peak_growth_section(&mut s, d);
+    decay_section(&mut s, d);
+    evolution_section(&mut s, d);
+    disagreements_section(&mut s, &cl);
+    choices_section(&mut s, d);
+    cost_section(&mut s, d, elapsed_s);
+    files_section(&mut s, files);
     let path = dir.join("REPORT.md");
     write_file(&path, s.as_bytes())?;
     Ok("REPORT.md".into())
