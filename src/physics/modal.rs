@@ -334,31 +334,11 @@ impl ModalBasis {
         let eigenvalues: Vec<c64> = retained.iter().map(|&j| lam[j]).collect();
 
         // --- Static residual at the rail DOFs.
-        let mut residual = Mat::<f64>::zeros(nd, nd);
-        if params.residual_correction {
-            let ks = model.stiffness.to_dense();
-            let kllt = ks
-                .llt(Side::Lower)
-                .map_err(|_| ModalError::StiffnessNotPositive)?;
-            let mut e = Mat::<f64>::zeros(n, nd);
-            for (r, &d) in dofs.iter().enumerate() {
-                e[(d, r)] = 1.0;
-            }
-            let flex = kllt.solve(&e);
-            let mut scaled = output_shapes.clone();
-            for (col, l) in eigenvalues.iter().enumerate() {
-                let f = -1.0 / *l;
-                for r in 0..nd {
-                    scaled[(r, col)] *= f;
-                }
-            }
-            let retained_static = &scaled * input_shapes.transpose();
-            for (r, &d) in dofs.iter().enumerate() {
-                for cidx in 0..nd {
-                    residual[(r, cidx)] = flex[(d, cidx)] - retained_static[(r, cidx)].re;
-                }
-            }
-        }
+        let residual = if params.residual_correction {
+            static_residual(model, &dofs, &output_shapes, &input_shapes, &eigenvalues)?
+        } else {
+            Mat::<f64>::zeros(nd, nd)
+        };
         let mut index_of_dof = vec![usize::MAX; n];
         for (r, &d) in dofs.iter().enumerate() {
             index_of_dof[d] = r;
@@ -400,4 +380,40 @@ impl ModalBasis {
         }
         h
     }
+}
+
+/// The static residual flexibility at the rail DOFs `dofs`: the exact static flexibility K⁻¹
+/// less the static part of the retained roots, Σ_j (−1/λ_j) ψ_j ψ̃_jᵀ (m/N).
+fn static_residual(
+    model: &TrackModel,
+    dofs: &[usize],
+    output_shapes: &Mat<c64>,
+    input_shapes: &Mat<c64>,
+    eigenvalues: &[c64],
+) -> Result<Mat<f64>, ModalError> {
+    let (n, nd) = (model.ndof(), dofs.len());
+    let mut residual = Mat::<f64>::zeros(nd, nd);
+    let ks = model.stiffness.to_dense();
+    let kllt = ks
+        .llt(Side::Lower)
+        .map_err(|_| ModalError::StiffnessNotPositive)?;
+    let mut e = Mat::<f64>::zeros(n, nd);
+    for (r, &d) in dofs.iter().enumerate() {
+        e[(d, r)] = 1.0;
+    }
+    let flex = kllt.solve(&e);
+    let mut scaled = output_shapes.clone();
+    for (col, l) in eigenvalues.iter().enumerate() {
+        let f = -1.0 / *l;
+        for r in 0..nd {
+            scaled[(r, col)] *= f;
+        }
+    }
+    let retained_static = &scaled * input_shapes.transpose();
+    for (r, &d) in dofs.iter().enumerate() {
+        for cidx in 0..nd {
+            residual[(r, cidx)] = flex[(d, cidx)] - retained_static[(r, cidx)].re;
+        }
+    }
+    Ok(residual)
 }

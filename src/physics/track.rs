@@ -422,6 +422,11 @@ impl TrackParams {
         check_non_negative("pad.damping_n_s_per_m", self.pad.damping_n_s_per_m)?;
         check_positive("ballast.stiffness_n_per_m", self.ballast.stiffness_n_per_m)?;
         check_non_negative("ballast.damping_n_s_per_m", self.ballast.damping_n_s_per_m)?;
+        self.validate_damper()
+    }
+
+    /// Checks the damper's parameters (elastomer, tunings, masses, clip, beams).
+    fn validate_damper(&self) -> Result<(), TrackError> {
         let d = &self.damper;
         let e = &d.elastomer;
         check_positive(

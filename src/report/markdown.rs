@@ -18,29 +18,23 @@ use crate::physics::track::{Pads, TrackParams};
 use crate::physics::vehicle::TrainKind;
 use crate::physics::wear::WearParams;
 
-/// The parameter choices that differ from or are absent in the paper, from the defaults the
-/// engine runs with.
-fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
+/// REPORT.md's parameter choices: The track and the rail.
+fn track_choices() -> Vec<(&'static str, String)> {
     let t = TrackParams::default();
     let r = t.rail;
     let dp = DamperParams::default();
     let e = dp.elastomer;
-    let w = WearParams::default();
-    let m = ModalParams::default();
-    let j = JobSpec::default();
-    let (db, cb) = (dp.discrete_beam, dp.continuous_beam);
-    let seeds = d
-        .seeds
-        .iter()
-        .map(u64::to_string)
-        .collect::<Vec<_>>()
-        .join(", ");
     vec![
         (
             "Rail section",
             format!(
                 "UIC60 A = {:e} m², I = {:e} m⁴, κ = {}, E = {:e} Pa, ν = {}, ρ = {} kg/m³ (paper: 'UIC60', no values)",
-                r.area_m2, r.second_moment_m4, r.shear_coefficient, r.youngs_modulus_pa, r.poisson, r.density_kg_m3
+                r.area_m2,
+                r.second_moment_m4,
+                r.shear_coefficient,
+                r.youngs_modulus_pa,
+                r.poisson,
+                r.density_kg_m3
             ),
         ),
         (
@@ -89,6 +83,15 @@ fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
                 dp.formulation
             ),
         ),
+    ]
+}
+
+/// REPORT.md's parameter choices: The dampers and the modal basis.
+fn damper_choices() -> Vec<(&'static str, String)> {
+    let dp = DamperParams::default();
+    let m = ModalParams::default();
+    let (db, cb) = (dp.discrete_beam, dp.continuous_beam);
+    vec![
         (
             "Lumped damper",
             if dp.clip_length_m > 0.0 {
@@ -141,6 +144,20 @@ fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
                 m.cutoff_hz, m.reduction_cutoff_hz, m.residual_correction
             ),
         ),
+    ]
+}
+
+/// REPORT.md's parameter choices: The contact, the wear, the roughness and the traffic.
+fn run_choices(d: &PaperData) -> Vec<(&'static str, String)> {
+    let w = WearParams::default();
+    let j = JobSpec::default();
+    let seeds = d
+        .seeds
+        .iter()
+        .map(u64::to_string)
+        .collect::<Vec<_>>()
+        .join(", ");
+    vec![
         (
             "Mesh artefact",
             "closed-form local static flexibility of a load inside an element added to the interpolated rail displacement (the paper does not mention the artefact)".into(),
@@ -206,6 +223,12 @@ fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
             ),
         ),
     ]
+}
+
+/// The parameter choices that differ from or are absent in the paper, from the defaults the
+/// engine runs with.
+fn choices(d: &PaperData) -> Vec<(&'static str, String)> {
+    [track_choices(), damper_choices(), run_choices(d)].concat()
 }
 
 fn machine() -> String {

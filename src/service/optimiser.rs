@@ -131,6 +131,59 @@ enum Stop {
     Shutdown,
 }
 
+/// Records why the search stopped, the first reason only.
+fn set_stop(why: &Mutex<Option<Stop>>, s: Stop) {
+    if let Ok(mut w) = why.lock() {
+        w.get_or_insert(s);
+    }
+}
+
+/// The driver's heartbeat: renews the lease of optimisation `id`, and stops the search
+/// (`stop`, with the reason in `why`) on a cancel, the shutdown or a lost lease.
+fn spawn_heartbeat(
+    state: &AppState,
+    id: OptimisationId,
+    owner: &str,
+    stop: &CancellationToken,
+    why: &std::sync::Arc<Mutex<Option<Stop>>>,
+) -> tokio::task::JoinHandle<()> {
+    let (state, stop, why, owner) = (state.clone(), stop.clone(), why.clone(), owner.to_string());
+    let period = Duration::from_millis((state.config.queue.lease_ms() / 3).max(100) as u64);
+    tokio::spawn(async move {
+        loop {
+            tokio::select! {
+                _ = stop.cancelled() => return,
+                _ = state.shutdown.cancelled() => {
+                    set_stop(&why, Stop::Shutdown);
+                    stop.cancel();
+                    return;
+                }
+                _ = tokio::time::sleep(period) => {}
+            }
+            let lease_ms = state.config.queue.lease_ms();
+            match state
+                .store
+                .heartbeat_optimisation(&id, &owner, lease_ms)
+                .await
+            {
+                Ok(false) => {}
+                Ok(true) => {
+                    set_stop(&why, Stop::Cancelled);
+                    stop.cancel();
+                    return;
+                }
+                Err(StoreError::LeaseLost) => {
+                    set_stop(&why, Stop::LeaseLost);
+                    stop.cancel();
+                    return;
+                }
+                // A transient outage: the lease outlives a few missed beats.
+                Err(e) => tracing::warn!(error = %e, "optimisation heartbeat failed"),
+            }
+        }
+    })
+}
+
 /// Drives one claimed optimisation to its end (or until it must stop).
 async fn drive(state: AppState, row: OptimisationRow, owner: String) {
     let id = row.id;
@@ -148,49 +201,7 @@ async fn drive(state: AppState, row: OptimisationRow, owner: String) {
     tracing::info!(budget = problem.spec.budget, "optimisation driver started");
     let stop = CancellationToken::new();
     let why: std::sync::Arc<Mutex<Option<Stop>>> = std::sync::Arc::new(Mutex::new(None));
-    let set_stop = |why: &Mutex<Option<Stop>>, s: Stop| {
-        if let Ok(mut w) = why.lock() {
-            w.get_or_insert(s);
-        }
-    };
-    // The heartbeat: renews the lease, notices a cancel and the shutdown.
-    let beat = {
-        let (state, stop, why, owner) = (state.clone(), stop.clone(), why.clone(), owner.clone());
-        let period = Duration::from_millis((state.config.queue.lease_ms() / 3).max(100) as u64);
-        tokio::spawn(async move {
-            loop {
-                tokio::select! {
-                    _ = stop.cancelled() => return,
-                    _ = state.shutdown.cancelled() => {
-                        set_stop(&why, Stop::Shutdown);
-                        stop.cancel();
-                        return;
-                    }
-                    _ = tokio::time::sleep(period) => {}
-                }
-                let lease_ms = state.config.queue.lease_ms();
-                match state
-                    .store
-                    .heartbeat_optimisation(&id, &owner, lease_ms)
-                    .await
-                {
-                    Ok(false) => {}
-                    Ok(true) => {
-                        set_stop(&why, Stop::Cancelled);
-                        stop.cancel();
-                        return;
-                    }
-                    Err(StoreError::LeaseLost) => {
-                        set_stop(&why, Stop::LeaseLost);
-                        stop.cancel();
-                        return;
-                    }
-                    // A transient outage: the lease outlives a few missed beats.
-                    Err(e) => tracing::warn!(error = %e, "optimisation heartbeat failed"),
-                }
-            }
-        })
-    };
+    let beat = spawn_heartbeat(&state, id, &owner, &stop, &why);
     let searched = {
         let (state, stop, owner) = (state.clone(), stop.clone(), owner.clone());
         let problem = problem.clone();

@@ -10,6 +10,7 @@ mod chart_study;
 mod cli;
 mod codec;
 mod context;
+mod docs;
 mod evolution;
 mod limit;
 mod optimise;

@@ -230,20 +230,9 @@ impl Problem {
 }
 
 impl OptimiseSpec {
-    /// Checks the optimisation; `max_jobs` caps budget × seeds (the jobs it may run).
-    pub fn check(&self, max_jobs: usize) -> Result<Problem, SpecError> {
-        if self.name.chars().count() > 200 {
-            return Err(err("name", "at most 200 characters"));
-        }
-        if !self.base.is_object() {
-            return Err(err("base", "must be a job spec (a JSON object)"));
-        }
-        if self.variables.is_empty() || self.variables.len() > MAX_VARIABLES {
-            return Err(err(
-                "variables",
-                format!("must list 1 to {MAX_VARIABLES} variables"),
-            ));
-        }
+    /// Checks each variable: a known path, not twice, not the seed, finite bounds with
+    /// max > min (log: min > 0; integer: a whole number between them).
+    fn check_variables(&self) -> Result<(), SpecError> {
         for (i, v) in self.variables.iter().enumerate() {
             let field = format!("variables[{i}]");
             check_path(&format!("{field}.path"), &v.path)?;
@@ -290,6 +279,24 @@ impl OptimiseSpec {
                 ));
             }
         }
+        Ok(())
+    }
+
+    /// Checks the optimisation; `max_jobs` caps budget × seeds (the jobs it may run).
+    pub fn check(&self, max_jobs: usize) -> Result<Problem, SpecError> {
+        if self.name.chars().count() > 200 {
+            return Err(err("name", "at most 200 characters"));
+        }
+        if !self.base.is_object() {
+            return Err(err("base", "must be a job spec (a JSON object)"));
+        }
+        if self.variables.is_empty() || self.variables.len() > MAX_VARIABLES {
+            return Err(err(
+                "variables",
+                format!("must list 1 to {MAX_VARIABLES} variables"),
+            ));
+        }
+        self.check_variables()?;
         let seeds = Seeds::resolve(self.seeds.as_ref(), || {
             parse_spec(&self.base.to_string())
                 .map(|spec| spec.initial_roughness.seed)

@@ -137,17 +137,9 @@ fn blame(e: SpecError, overrides: &[(&str, &Value, String)]) -> SpecError {
 }
 
 impl StudySpec {
-    /// Checks the study and expands it into points and runs; `max_jobs` caps points × seeds.
-    pub fn expand(&self, max_jobs: usize) -> Result<Expanded, SpecError> {
-        if self.name.chars().count() > 200 {
-            return Err(err("name", "at most 200 characters"));
-        }
-        if !self.base.is_object() {
-            return Err(err("base", "must be a job spec (a JSON object)"));
-        }
-        if self.axes.is_empty() || self.axes.len() > 4 {
-            return Err(err("axes", "must list 1 to 4 axes"));
-        }
+    /// The values of each axis, each axis checked: a known path, not twice, not the seed,
+    /// exactly one of `values` (1 to [`MAX_AXIS_VALUES`]) and `range` (a numeric field).
+    fn axis_values(&self) -> Result<Vec<Vec<serde_json::Value>>, SpecError> {
         let mut axis_values = Vec::with_capacity(self.axes.len());
         for (a, axis) in self.axes.iter().enumerate() {
             let field = format!("axes[{a}]");
@@ -201,16 +193,20 @@ impl StudySpec {
             };
             axis_values.push(values);
         }
-        let seeds = Seeds::resolve(self.seeds.as_ref(), || {
-            parse_spec(&self.base.to_string())
-                .map(|spec| spec.initial_roughness.seed)
-                .map_err(|e| blame(e, &[]))
-        })?;
-        // The combinations: indices into each axis's values.
-        let combos: Vec<Vec<usize>> = match self.combine {
+        Ok(axis_values)
+    }
+
+    /// The points as indices into each axis's values: every combination (`grid`, cut short
+    /// once past `max_jobs`) or the i-th value of every axis (`zip`, all axes as long).
+    fn combinations(
+        &self,
+        axis_values: &[Vec<serde_json::Value>],
+        max_jobs: usize,
+    ) -> Result<Vec<Vec<usize>>, SpecError> {
+        Ok(match self.combine {
             Combine::Grid => {
                 let mut combos = vec![vec![]];
-                for values in &axis_values {
+                for values in axis_values {
                     let mut next = Vec::with_capacity(combos.len() * values.len());
                     for c in &combos {
                         for j in 0..values.len() {
@@ -242,46 +238,24 @@ impl StudySpec {
                 }
                 (0..n).map(|j| vec![j; axis_values.len()]).collect()
             }
-        };
-        let jobs_at_least = combos.len().saturating_mul(seeds.len());
-        if jobs_at_least > max_jobs {
-            return Err(err(
-                "axes",
-                format!(
-                    "the study has at least {jobs_at_least} runs (points × {} seeds); this \
-                     service accepts 1 to {max_jobs}",
-                    seeds.len()
-                ),
-            ));
-        }
-        let mut points = Vec::with_capacity(combos.len() + 1);
-        for combo in &combos {
-            let overrides: Vec<(&str, &Value, String)> = combo
-                .iter()
-                .enumerate()
-                .map(|(a, &j)| {
-                    let field = match &self.axes[a].values {
-                        Some(_) => format!("axes[{a}].values[{j}]"),
-                        None => format!("axes[{a}].range"),
-                    };
-                    (self.axes[a].path.as_str(), &axis_values[a][j], field)
-                })
-                .collect();
-            let spec = point_spec(&self.base, &overrides)?;
-            points.push(Point {
-                index: points.len(),
-                values: overrides.iter().map(|(_, v, _)| (*v).clone()).collect(),
-                baseline: false,
-                baseline_point: None,
-                spec,
-            });
-        }
+        })
+    }
+
+    /// Adds the baselines to the grid's `points` and points each grid point at its own: none
+    /// given, the base spec (a point of its own); `point`, that grid point; `set`, each grid
+    /// point with the fields of `set` changed (points with equal specs shared).
+    fn add_baselines(
+        &self,
+        points: &mut Vec<Point>,
+        combos: &[Vec<usize>],
+        axis_values: &[Vec<Value>],
+    ) -> Result<(), SpecError> {
         let grid = points.len();
         match &self.baseline {
             None => {
                 let spec = point_spec(&self.base, &[])?;
                 let index = grid;
-                for p in &mut points {
+                for p in points.iter_mut() {
                     p.baseline_point = Some(index);
                 }
                 points.push(Point {
@@ -299,7 +273,7 @@ impl StudySpec {
                         format!("must be a point index from 0 to {} (got {point})", grid - 1),
                     ));
                 }
-                for p in &mut points {
+                for p in points.iter_mut() {
                     if p.index != *point {
                         p.baseline_point = Some(*point);
                     }
@@ -350,6 +324,62 @@ impl StudySpec {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// Checks the study and expands it into points and runs; `max_jobs` caps points × seeds.
+    pub fn expand(&self, max_jobs: usize) -> Result<Expanded, SpecError> {
+        if self.name.chars().count() > 200 {
+            return Err(err("name", "at most 200 characters"));
+        }
+        if !self.base.is_object() {
+            return Err(err("base", "must be a job spec (a JSON object)"));
+        }
+        if self.axes.is_empty() || self.axes.len() > 4 {
+            return Err(err("axes", "must list 1 to 4 axes"));
+        }
+        let axis_values = self.axis_values()?;
+        let seeds = Seeds::resolve(self.seeds.as_ref(), || {
+            parse_spec(&self.base.to_string())
+                .map(|spec| spec.initial_roughness.seed)
+                .map_err(|e| blame(e, &[]))
+        })?;
+        // The combinations: indices into each axis's values.
+        let combos = self.combinations(&axis_values, max_jobs)?;
+        let jobs_at_least = combos.len().saturating_mul(seeds.len());
+        if jobs_at_least > max_jobs {
+            return Err(err(
+                "axes",
+                format!(
+                    "the study has at least {jobs_at_least} runs (points × {} seeds); this \
+                     service accepts 1 to {max_jobs}",
+                    seeds.len()
+                ),
+            ));
+        }
+        let mut points = Vec::with_capacity(combos.len() + 1);
+        for combo in &combos {
+            let overrides: Vec<(&str, &Value, String)> = combo
+                .iter()
+                .enumerate()
+                .map(|(a, &j)| {
+                    let field = match &self.axes[a].values {
+                        Some(_) => format!("axes[{a}].values[{j}]"),
+                        None => format!("axes[{a}].range"),
+                    };
+                    (self.axes[a].path.as_str(), &axis_values[a][j], field)
+                })
+                .collect();
+            let spec = point_spec(&self.base, &overrides)?;
+            points.push(Point {
+                index: points.len(),
+                values: overrides.iter().map(|(_, v, _)| (*v).clone()).collect(),
+                baseline: false,
+                baseline_point: None,
+                spec,
+            });
+        }
+        self.add_baselines(&mut points, &combos, &axis_values)?;
         let total = points.len() * seeds.len();
         if total > max_jobs {
             return Err(err(
