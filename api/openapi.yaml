@@ -1420,6 +1420,45 @@ paths:
           content:
             application/json:
               schema: { type: object }
+  /ui/labels.json:
+    get:
+      tags: [dashboard]
+      operationId: dashboardLabels
+      security: []
+      summary: The names and units the dashboard shows for the study metrics and the job-spec fields.
+      description: |
+        One table, the one the study and optimisation charts title their axes from: `metrics`
+        by name (`label`, `unit`, the `display_unit` shown and the `scale` it is shown with,
+        value shown = value × scale) and `fields` by spec path (`label`, `unit`, `numeric`:
+        whether a study axis may give a range of it or an optimisation vary it).
+      responses:
+        '200':
+          description: The labels.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [metrics, fields]
+                properties:
+                  metrics:
+                    type: object
+                    additionalProperties:
+                      type: object
+                      required: [label, unit, display_unit, scale]
+                      properties:
+                        label: { type: string }
+                        unit: { type: string }
+                        display_unit: { type: string }
+                        scale: { type: number }
+                  fields:
+                    type: object
+                    additionalProperties:
+                      type: object
+                      required: [label, unit, numeric]
+                      properties:
+                        label: { type: string }
+                        unit: { type: string }
+                        numeric: { type: boolean }
   /healthz:
     get:
       tags: [operations]

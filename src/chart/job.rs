@@ -61,13 +61,16 @@ fn scaled_band_points(values: &[f64], scale: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// "1.0e5" style count of wheel passages.
+/// A count of wheel passages at three significant digits, grouped as the dashboard writes it
+/// (`20,000`, `1,230,000`, `500`).
 fn passes_label(p: f64) -> String {
-    if p >= 1e4 {
-        format!("{p:.1e}")
+    let rounded = if p.is_finite() && p > 0.0 {
+        let mag = 10f64.powi(p.log10().floor() as i32 - 2);
+        (p / mag).round() * mag
     } else {
-        format!("{p:.0}")
-    }
+        p
+    };
+    super::linear_tick(rounded.round())
 }
 
 fn iteration_series<R: IterationSpectra>(
@@ -84,7 +87,7 @@ fn iteration_series<R: IterationSpectra>(
             let r = &rows[i];
             Series {
                 label: format!(
-                    "iteration {} ({} passes)",
+                    "iteration {} ({} passages)",
                     r.iteration(),
                     passes_label(r.cumulative_passes())
                 ),
@@ -254,8 +257,9 @@ pub fn decay_figure(viscous: &DecayReport, constant: &DecayReport) -> Figure {
     figure(
         "decay",
         Panel {
+            // Short enough for the chart's width (the page's caption names the chart).
             caption: format!(
-                "Track decay rate (EN 15461 summation), 500–2000 Hz mean {:.2} dB/m, harmonic mean {}",
+                "500–2000 Hz: mean {:.2} dB/m, harmonic mean {} (EN 15461)",
                 constant.mean_500_2000_db_per_m,
                 constant
                     .harmonic_mean_500_2000_db_per_m
@@ -265,12 +269,8 @@ pub fn decay_figure(viscous: &DecayReport, constant: &DecayReport) -> Figure {
             x_desc: "Frequency (Hz), one-third-octave bands".into(),
             y_desc: "Decay rate (dB/m)".into(),
             series: vec![
-                curve(
-                    "rail loss 0.02·f/1 kHz (stiffness-proportional)",
-                    viscous,
-                    2,
-                ),
-                curve("constant rail loss factor 0.02 (the default)", constant, 1),
+                curve("rail loss 0.02·f/1 kHz", viscous, 2),
+                curve("rail loss 0.02 (default)", constant, 1),
             ],
             // Bands reaching above this are outside the beam model (second branch, foot
             // flapping): the line says where.
@@ -283,7 +283,9 @@ pub fn decay_figure(viscous: &DecayReport, constant: &DecayReport) -> Figure {
                 colour: 0,
             }],
             y_floor: None,
-            legend: LegendCorner::UpperLeft,
+            // Low in the left corner: the decay peak (pads and sleepers, 250–315 Hz) is high
+            // on the left and the curves fall below the box only above it.
+            legend: LegendCorner::LowerLeft,
             overlay: Default::default(),
         },
     )

@@ -15,10 +15,12 @@
 //! user-chosen label cannot inject markup.
 
 pub mod job;
+pub mod labels;
 pub mod optimise;
 pub mod study;
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
 use crate::physics::bands::BAND_COUNT;
@@ -37,6 +39,8 @@ pub enum XAxis {
     Log10,
     /// Plain linear axis.
     Linear,
+    /// A linear axis of counts (evaluation numbers): ticks at whole numbers only.
+    Count,
 }
 
 /// One curve.
@@ -234,6 +238,13 @@ fn label_x(axis: XAxis, nominal: &[f64], v: f64) -> String {
         }
         XAxis::Log10 => significant_tick(10f64.powf(v)),
         XAxis::Linear => linear_tick(v),
+        XAxis::Count => {
+            if (v - v.round()).abs() < 1e-9 {
+                linear_tick(v.round())
+            } else {
+                String::new()
+            }
+        }
     }
 }
 
@@ -253,15 +264,56 @@ pub fn significant_tick(v: f64) -> String {
 }
 
 /// A tick of a linear axis: at most three decimals, without trailing zeros (`600`, `0.25`,
-/// `12.5`), never `-0`.
+/// `12.5`, `-160`), never `-0`, thousands grouped (`4,680`, `140,000`), as the dashboard
+/// writes its numbers (never `1.4e5`).
 pub fn linear_tick(v: f64) -> String {
     let s = format!("{v:.3}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s.to_string()
+    if s == "-0" || s.is_empty() {
+        return "0".to_string();
     }
+    let (sign, digits) = match s.strip_prefix('-') {
+        Some(d) => ("-", d),
+        None => ("", s),
+    };
+    let (int, frac) = match digits.split_once('.') {
+        Some((i, f)) => (i, Some(f)),
+        None => (digits, None),
+    };
+    let int = if int.len() > 3 {
+        let mut out = String::new();
+        for (k, c) in int.chars().enumerate() {
+            if k > 0 && (int.len() - k).is_multiple_of(3) {
+                out.push(',');
+            }
+            out.push(c);
+        }
+        out
+    } else {
+        int.to_string()
+    };
+    match frac {
+        Some(f) => format!("{sign}{int}.{f}"),
+        None => format!("{sign}{int}"),
+    }
+}
+
+/// The y range drawn for values from `lo` to `hi`: 5 % of the span added each side, and a
+/// span of at least 10 % of the largest magnitude, so that values within 1 % of each other
+/// (a decay rate from 5.43 to 5.49 dB/m) are drawn nearly level rather than as a steep change.
+fn y_range(lo: f64, hi: f64) -> (f64, f64) {
+    let (mut lo, mut hi) = (lo, hi);
+    let least = 0.1 * lo.abs().max(hi.abs());
+    if hi - lo < least {
+        let mid = 0.5 * (lo + hi);
+        lo = mid - 0.5 * least;
+        hi = mid + 0.5 * least;
+    }
+    if hi - lo < 1e-12 {
+        hi = lo + 1.0;
+    }
+    let pad = 0.05 * (hi - lo);
+    (lo - pad, hi + pad)
 }
 
 fn finite_range(values: impl Iterator<Item = f64>, floor: Option<f64>) -> Option<(f64, f64)> {
@@ -291,8 +343,12 @@ fn draw_panel(
         _ => match finite_range(xs, None).unwrap_or((0.0, 1.0)) {
             // One x value (a single point): a unit-wide range around it.
             (lo, hi) if hi - lo < 1e-12 => (lo - 0.5, hi + 0.5),
-            // Dots (5 px circles) at the ends are drawn whole: 3 % of the range each side.
-            (lo, hi) if !panel.overlay.dots.is_empty() => {
+            // Dots (5 px circles) and the point marks of short series at the ends are drawn
+            // whole: 3 % of the range each side.
+            (lo, hi)
+                if !panel.overlay.dots.is_empty()
+                    || panel.series.iter().any(|s| s.points.len() <= 40) =>
+            {
                 let pad = 0.03 * (hi - lo);
                 (lo - pad, hi + pad)
             }
@@ -305,15 +361,11 @@ fn draw_panel(
         .flat_map(|s| s.points.iter().map(|p| p.1))
         .chain(panel.overlay.dots.iter().map(|d| d.y))
         .chain(panel.overlay.y_lines.iter().copied());
-    let (mut y0, mut y1) = finite_range(ys, None).unwrap_or((0.0, 1.0));
+    let (mut y0, y1) = finite_range(ys, None).unwrap_or((0.0, 1.0));
     if let Some(f) = panel.y_floor {
         y0 = y0.max(f);
     }
-    if y1 - y0 < 1e-12 {
-        y1 = y0 + 1.0;
-    }
-    let pad = 0.05 * (y1 - y0);
-    let (y0, y1) = (y0 - pad, y1 + pad);
+    let (y0, y1) = y_range(y0, y1.max(y0));
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.caption, ("sans-serif", 16))
         .margin(12)
@@ -323,12 +375,19 @@ fn draw_panel(
         .map_err(|x| e(&x))?;
     let axis = panel.x_axis;
     let fmt = move |v: &f64| label_x(axis, nominal, *v);
+    let y_fmt = |v: &f64| linear_tick(*v);
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(panel.x_desc.as_str())
         .y_desc(panel.y_desc.as_str())
-        .x_label_formatter(&fmt);
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&y_fmt);
     if matches!(axis, XAxis::Wavelength) {
         mesh.x_labels(BAND_COUNT + 1);
+    }
+    if matches!(axis, XAxis::Count) {
+        // No more ticks than whole numbers in the range: plotters then steps by 1 or more.
+        let whole = (x1.floor() - x0.ceil()).max(0.0) as usize + 1;
+        mesh.x_labels(whole.clamp(2, 10));
     }
     mesh.draw().map_err(|x| e(&x))?;
     for m in &panel.markers {
@@ -339,11 +398,21 @@ fn draw_panel(
                 c.mix(0.6).stroke_width(1),
             )))
             .map_err(|x| e(&x))?;
+        // A label right of the middle is written to the left of its line, so that it ends
+        // inside the plot rather than running off its right edge.
+        let (anchor, gap) = if m.x > 0.5 * (x0 + x1) {
+            (HPos::Right, -0.01 * (x1 - x0))
+        } else {
+            (HPos::Left, 0.01 * (x1 - x0))
+        };
         chart
             .draw_series(std::iter::once(Text::new(
                 m.label.clone(),
-                (m.x, y1 - 0.04 * (y1 - y0)),
-                ("sans-serif", 13).into_font().color(&c),
+                (m.x + gap, y1 - 0.04 * (y1 - y0)),
+                ("sans-serif", 13)
+                    .into_font()
+                    .color(&c)
+                    .pos(Pos::new(anchor, VPos::Top)),
             )))
             .map_err(|x| e(&x))?;
     }

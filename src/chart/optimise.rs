@@ -15,6 +15,7 @@
 //! ([`display_scale`](super::display_scale)): growth rates (`1/wheel passage`) in 10⁻⁶ per
 //! wheel passage, passages to the limit in 10⁶ wheel passages, any other unit as it is.
 
+use super::labels::{field_desc, metric, metric_desc};
 use super::{Dot, Figure, LegendCorner, Marker, Overlay, Panel, Series, XAxis, display_scale};
 use crate::engine::optimise::{Direction, Evaluation, OptimisationResult};
 use crate::engine::study::Scale;
@@ -56,10 +57,10 @@ fn allowed(count: usize) -> String {
 /// The title of both figures: the direction, the objective and the optimisation's name.
 fn title(result: &OptimisationResult) -> String {
     let verb = match result.direction {
-        Direction::Minimise => "minimise",
-        Direction::Maximise => "maximise",
+        Direction::Minimise => "Minimise",
+        Direction::Maximise => "Maximise",
     };
-    let head = format!("{verb} {}", result.objective);
+    let head = format!("{verb}: {}", metric(&result.objective));
     let name = result.name.trim();
     // Room for the name after the head and " — ".
     let room = TITLE_CHARS.saturating_sub(head.chars().count() + 3);
@@ -156,7 +157,7 @@ pub fn best_so_far_steps(convergence: &[Option<f64>], scale: f64) -> Vec<(f64, f
 /// unit (growth rates in 10⁻⁶ per wheel passage); the title names the direction and the
 /// objective.
 pub fn convergence_figure(result: &OptimisationResult) -> Figure {
-    let (scale, unit) = display_scale(&result.objective_unit);
+    let (scale, _) = display_scale(&result.objective_unit);
     let number = |i: usize| (i + 1) as f64;
     let mut dots: Vec<Dot> = result
         .evaluations
@@ -191,9 +192,9 @@ pub fn convergence_figure(result: &OptimisationResult) -> Figure {
         title: title(result),
         panels: vec![Panel {
             caption,
-            x_axis: XAxis::Linear,
+            x_axis: XAxis::Count,
             x_desc: "Evaluation number".to_string(),
-            y_desc: format!("{} ({unit})", result.objective),
+            y_desc: metric_desc(&result.objective, &result.objective_unit),
             series,
             markers,
             y_floor: None,
@@ -263,7 +264,7 @@ pub fn variable_figure(
     // The x position of a value: log10 of it on a log axis (≤ 0 is not drawable there).
     let position = |v: f64| if log { v.log10() } else { v };
     let at = |e: &Evaluation| e.variables.get(variable).map_or(f64::NAN, |&v| position(v));
-    let (scale, unit) = display_scale(&result.objective_unit);
+    let (scale, _) = display_scale(&result.objective_unit);
     let mut series = Vec::new();
     let mut dots = Vec::new();
     let mut grid_note = "";
@@ -322,11 +323,11 @@ pub fn variable_figure(
             caption,
             x_axis: if log { XAxis::Log10 } else { XAxis::Linear },
             x_desc: if log {
-                format!("{path} (log scale)")
+                format!("{}, log scale", field_desc(path))
             } else {
-                path.clone()
+                field_desc(path)
             },
-            y_desc: format!("{} ({unit})", result.objective),
+            y_desc: metric_desc(&result.objective, &result.objective_unit),
             series,
             markers,
             y_floor: None,

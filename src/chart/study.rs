@@ -9,6 +9,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde_json::Value;
 
+use super::labels::{field, field_desc, metric as metric_label, metric_desc};
 use super::{
     Dot, Figure, GRADIENT, LegendCorner, Overlay, Panel, Series, XAxis, colour, display_scale,
 };
@@ -147,6 +148,7 @@ pub fn heatmap_svg(
     let c = &results.columns[column];
     let (name, better, kind) = (&c.name, &c.better, c.kind());
     let (scale, unit) = display_scale(c.unit);
+    let shown = metric_label(name);
     let mut cells: Vec<Vec<Option<HeatCell>>> = (0..ys.len())
         .map(|_| (0..xs.len()).map(|_| None).collect())
         .collect();
@@ -179,13 +181,13 @@ pub fn heatmap_svg(
     let seeds = results.seeds.len();
     let caption = match kind {
         Kind::Band => format!(
-            "{name} ({unit}): the band most of {seeds} seeds peak in{others}; blue = shorter"
+            "{shown} ({unit}): the band most of {seeds} seeds peak in{others}; blue = shorter"
         ),
         Kind::Deterministic => {
-            format!("{name} ({unit}): the same for every seed{others}; blue = better")
+            format!("{shown} ({unit}): the same for every seed{others}; blue = better")
         }
         Kind::Seeded => format!(
-            "{name} ({unit}): mean ± sd over {seeds} seeds{others}; * Δ baseline called{}; blue = better",
+            "{shown} ({unit}): mean ± sd over {seeds} seeds{others}; * Δ baseline called{}; blue = better",
             if c.extrapolates() {
                 ", † extrapolated"
             } else {
@@ -221,8 +223,8 @@ pub fn heatmap_svg(
             .y_labels(ny)
             .x_label_formatter(&xl)
             .y_label_formatter(&yl)
-            .x_desc(results.axes[x].as_str())
-            .y_desc(results.axes[y].as_str())
+            .x_desc(field_desc(&results.axes[x]))
+            .y_desc(field_desc(&results.axes[y]))
             .draw()
             .map_err(|x| e(&x))?;
         for (j, row) in cells.iter().enumerate() {
@@ -257,9 +259,12 @@ pub fn heatmap_svg(
     Ok(out)
 }
 
+/// An axis value as a reader reads it: a name with spaces (`lumped mass`), a number as
+/// written, null as "default".
 fn label(v: &Value) -> String {
     match v {
-        Value::String(s) => s.clone(),
+        Value::String(s) => s.replace('_', " "),
+        Value::Null => "default".to_string(),
         other => other.to_string(),
     }
 }
@@ -339,7 +344,7 @@ impl<'a> Layout<'a> {
 
     fn x_desc(&self, results: &StudyResults) -> String {
         if self.numeric {
-            results.axes[self.x].clone()
+            field_desc(&results.axes[self.x])
         } else {
             let names: Vec<String> = self
                 .x_values
@@ -347,7 +352,7 @@ impl<'a> Layout<'a> {
                 .enumerate()
                 .map(|(i, v)| format!("{i} = {}", label(v)))
                 .collect();
-            format!("{} ({})", results.axes[self.x], names.join(", "))
+            format!("{} ({})", field(&results.axes[self.x]).0, names.join(", "))
         }
     }
 }
@@ -368,7 +373,8 @@ pub fn metric_figure(
     let layout = Layout::new(results, x, group)?;
     let c = &results.columns[column];
     let (name, kind) = (&c.name, c.kind());
-    let (scale, unit) = display_scale(c.unit);
+    let (scale, _) = display_scale(c.unit);
+    let shown = metric_label(name);
     let mut series = Vec::new();
     let mut dots = Vec::new();
     for (k, g) in layout.groups.iter().enumerate() {
@@ -421,10 +427,10 @@ pub fn metric_figure(
     let seeds = results.seeds.len();
     let mut caption = match kind {
         Kind::Band => {
-            format!("{name}: the band most of {seeds} seeds peak in (ties: the longest)")
+            format!("{shown}: the band most of {seeds} seeds peak in (ties: the longest)")
         }
-        Kind::Deterministic => format!("{name}: the same for every seed (no spread)"),
-        Kind::Seeded => format!("{name}: mean over {seeds} seeds, bars ± 1 standard deviation"),
+        Kind::Deterministic => format!("{shown}: the same for every seed (no spread)"),
+        Kind::Seeded => format!("{shown}: mean over {seeds} seeds, bars ± 1 standard deviation"),
     };
     if !dots.is_empty() {
         caption.push_str("; hollow: some seeds extrapolated");
@@ -436,7 +442,7 @@ pub fn metric_figure(
             caption,
             x_axis: XAxis::Linear,
             x_desc: layout.x_desc(results),
-            y_desc: format!("{name} ({unit})"),
+            y_desc: metric_desc(name, c.unit),
             series,
             markers: vec![],
             y_floor: None,
@@ -481,7 +487,8 @@ pub fn difference_figure(
     }
     let layout = Layout::new(results, x, group)?;
     let name = &c.name;
-    let (scale, unit) = display_scale(c.unit);
+    let (scale, _) = display_scale(c.unit);
+    let shown = metric_label(name);
     let mut series = Vec::new();
     let mut dots = Vec::new();
     for (k, g) in layout.groups.iter().enumerate() {
@@ -533,12 +540,12 @@ pub fn difference_figure(
         title: String::new(),
         panels: vec![Panel {
             caption: format!(
-                "Δ {name} from the baseline, paired over {} seeds: bars 95 % interval, filled = called",
+                "Δ {shown} from the baseline, paired over {} seeds: bars 95 % interval, filled = called",
                 results.seeds.len()
             ),
             x_axis: XAxis::Linear,
             x_desc: layout.x_desc(results),
-            y_desc: format!("Δ {name} ({unit})"),
+            y_desc: format!("Δ {}", metric_desc(name, c.unit)),
             series,
             markers: vec![],
             y_floor: None,

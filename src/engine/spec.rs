@@ -507,13 +507,26 @@ pub fn parse_with_path<T: serde::de::DeserializeOwned>(json: &str) -> Result<T, 
     })
 }
 
+/// A value as a message shows it: at most 12 significant digits, so that a sum of decimal
+/// inputs reads as typed (`1.46`, not `1.4600000000000002`); non-finite values as they are.
+pub fn shown(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let rounded: f64 = format!("{v:.11e}").parse().unwrap_or(v);
+    format!("{rounded}")
+}
+
 fn finite_in(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), SpecError> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(())
     } else {
         Err(err(
             field,
-            format!("must be a finite number from {lo} to {hi} {unit} (got {v})"),
+            format!(
+                "must be a finite number from {lo} to {hi} {unit} (got {})",
+                shown(v)
+            ),
         ))
     }
 }
@@ -524,7 +537,7 @@ fn positive(field: &str, v: f64, unit: &str) -> Result<(), SpecError> {
     } else {
         Err(err(
             field,
-            format!("must be a finite number > 0 {unit} (got {v})"),
+            format!("must be a finite number > 0 {unit} (got {})", shown(v)),
         ))
     }
 }
@@ -928,7 +941,7 @@ impl JobSpec {
         if !derived && (total - 1.0).abs() > 1e-6 {
             return Err(err(
                 "traffic",
-                format!("the shares must sum to 1 (got {total})"),
+                format!("the shares must sum to 1 (got {})", shown(total)),
             ));
         }
         Ok((trains, derived.then_some(total_per_day), shares))

@@ -58,6 +58,43 @@ pub fn defaults<T: clap::Args + clap::FromArgMatches>() -> T {
     T::from_arg_matches(&matches).expect("the defaults parse")
 }
 
+/// Whether `s` is a browser origin as a page sends it in `Origin`: `http://` or `https://`,
+/// a host of letters, digits, `.`, `-` (or a bracketed IPv6 address) and an optional port, and
+/// nothing after it (no path, not even `/`).
+pub fn is_origin(s: &str) -> bool {
+    let Some(rest) = s
+        .strip_prefix("http://")
+        .or_else(|| s.strip_prefix("https://"))
+    else {
+        return false;
+    };
+    let (host_ok, port) = match rest.strip_prefix('[') {
+        Some(v6) => match v6.split_once(']') {
+            Some((addr, tail)) => (
+                !addr.is_empty() && addr.bytes().all(|b| b.is_ascii_hexdigit() || b == b':'),
+                tail,
+            ),
+            None => return false,
+        },
+        None => {
+            let cut = rest.find(':').unwrap_or(rest.len());
+            let host = &rest[..cut];
+            (
+                !host.is_empty()
+                    && host
+                        .bytes()
+                        .all(|b| b.is_ascii_alphanumeric() || b == b'.' || b == b'-'),
+                &rest[cut..],
+            )
+        }
+    };
+    let port_ok = port.is_empty()
+        || port.strip_prefix(':').is_some_and(|p| {
+            !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()) && p.parse::<u16>().is_ok()
+        });
+    host_ok && port_ok
+}
+
 /// Whether `url` names a PostgreSQL server (`postgres://` or `postgresql://`); anything else
 /// is an SQLite URL or file path.
 pub fn is_postgres_url(url: &str) -> bool {
@@ -225,6 +262,18 @@ pub struct ApiArgs {
           default_value_t = crate::engine::study::DEFAULT_MAX_STUDY_JOBS as u32,
           value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub max_study_runs: u32,
+    /// Origins (`scheme://host[:port]`, e.g. `https://dash.example.org`) whose pages may call
+    /// the API from a browser (CORS): their preflights are answered and their responses carry
+    /// `Access-Control-Allow-Origin`; any other origin gets no CORS headers (its browser
+    /// refuses the response). Repeat the flag or separate them with commas; unset: no CORS,
+    /// only the service's own dashboard can call it from a browser. No wildcard.
+    #[arg(
+        long = "cors-origin",
+        env = "RAILWEAR_CORS_ORIGINS",
+        value_name = "ORIGIN",
+        value_delimiter = ','
+    )]
+    pub cors_origins: Vec<String>,
 }
 
 /// `railwear serve`: the HTTP job service (REST API under /v1, live progress) on an SQLite
@@ -340,6 +389,15 @@ impl ServeArgs {
                  the jobs)"
                     .to_string(),
             ));
+        }
+        for origin in &self.api.cors_origins {
+            if !is_origin(origin) {
+                return Err(ConfigError(format!(
+                    "--cors-origin (RAILWEAR_CORS_ORIGINS) must be origins like \
+                     https://dash.example.org or http://127.0.0.1:3000 (http or https, a host, \
+                     an optional port, no path, no wildcard); got {origin:?}"
+                )));
+            }
         }
         if self.api.protect_reads && self.api.api_token.is_none() {
             return Err(ConfigError(

@@ -60,6 +60,7 @@ const SERVED: &[(&str, &str)] = &[
     ("get", "/ui/app.js"),
     ("get", "/ui/style.css"),
     ("get", "/ui/defaults.json"),
+    ("get", "/ui/labels.json"),
     ("get", "/healthz"),
     ("get", "/readyz"),
     ("get", "/openapi.yaml"),
@@ -402,6 +403,7 @@ const PUBLIC: &[&str] = &[
     "/ui/app.js",
     "/ui/style.css",
     "/ui/defaults.json",
+    "/ui/labels.json",
 ];
 
 #[test]
@@ -595,6 +597,7 @@ async fn responses_match_the_documented_schemas() {
             "/v1/jobs/nope/charts/growth.svg".to_string(),
         ),
         ("/ui/defaults.json", "/ui/defaults.json".to_string()),
+        ("/ui/labels.json", "/ui/labels.json".to_string()),
         (
             "/v1/decay",
             "/v1/decay?damper=lumped_mass&rail_damping=hysteretic".to_string(),

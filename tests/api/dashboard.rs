@@ -111,7 +111,7 @@ fn job_receptance_and_charts_follow_the_job() {
         assert_eq!(lines, 2 * min_curves, "{chart}: {lines} polylines");
     }
     let (_, _, svg) = app.get(&format!("/v1/jobs/{id}/charts/roughness.svg"));
-    assert!(svg.contains("iteration 2 (2.0e4 passes)"));
+    assert!(svg.contains("iteration 2 (20,000 passages)"), "{svg}");
     assert!(svg.contains("ISO 3095 limit"));
     let (s, _, body) = app.get(&format!("/v1/jobs/{id}/charts/nope.svg"));
     assert_eq!(s, 404, "{body}");
@@ -524,6 +524,79 @@ fn assert_limit_shown(page: &Page, app: &App, id: &str, headers: &[(&str, &str)]
     true
 }
 
+/// What a reader of the open page must not see, as the page's script finds it in the visible
+/// text (outside code, form controls and options): exponent notation (`4.0e+4`, `1.404e5`),
+/// `-0`, a singular count with a plural noun ("1 iterations"), `undefined`/`NaN`, raw spec
+/// paths and metric ids (`track.tuning_hz`, `peak_corrugation_growth_per_pass`), and chart
+/// ticks written with a useless `.0` (`10.0`, `-160.0`). Gives the offending texts.
+const READER_CHECK: &str = r#"(() => {
+  const bad = [];
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  while (walker.nextNode()) {
+    const n = walker.currentNode;
+    const host = n.parentElement;
+    if (!host || host.closest('code, input, textarea, select, option, script, style')) continue;
+    if (!host.checkVisibility()) continue;
+    const t = n.textContent;
+    const rules = [
+      [/(^|[\s(=:\[])[-+]?\d+(\.\d+)?e[+-]?\d+\b/i, 'exponent'],
+      [/(^|[^\w.])-0(\.0+)?(?![\d.])/, 'minus zero'],
+      [/(^|[^\d.,])1 (iterations|seeds|runs|jobs|evaluations|pairs|batches|points|passages)\b/, 'plural of 1'],
+      [/\b(undefined|NaN)\b/, 'no value'],
+      [/\b[a-z][a-z0-9]*(_[a-z0-9]+)+\b/, 'snake_case id'],
+      [/\b(track|traffic|modal|initial_roughness)\.[a-z]/, 'spec path'],
+    ];
+    for (const [re, what] of rules) if (re.test(t)) bad.push(what + ': ' + JSON.stringify(t.trim().slice(0, 120)));
+    if (host.closest('svg') && /^-?\d[\d,]*\.0+$/.test(t.trim())) bad.push('tick: ' + t.trim());
+  }
+  return JSON.stringify(bad);
+})()"#;
+
+/// The elements wider than the window (what makes the page scroll sideways), for a failure's
+/// message.
+const TOO_WIDE: &str = r#"JSON.stringify({
+  scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth,
+  wide: [...document.querySelectorAll('body *')]
+    .filter((e) => e.getBoundingClientRect().right > window.innerWidth + 0.5 && e.checkVisibility())
+    .slice(0, 8).map((e) => e.tagName.toLowerCase() + (e.id ? '#' + e.id : '') + (e.className && typeof e.className === 'string' ? '.' + e.className.split(' ')[0] : '')
+      + ' ' + Math.round(e.getBoundingClientRect().right))
+})"#;
+
+/// Checks the open page (`name` in the messages and screenshots) as a reader sees it at a
+/// laptop's 1400 px and a phone's 390 px: no page-wide horizontal scroll (a wide table scrolls
+/// inside its card), and none of [`READER_CHECK`]'s machine forms in its text. Saves a
+/// screenshot at each width (`dashboard-NAME-WIDTH.png` in the test's temp dir) and leaves the
+/// page at 1400 px. Gives the page's visible text.
+fn check_reading(page: &Page, name: &str) -> String {
+    // Tall windows, so that the screenshots show most of the page.
+    for (width, height) in [(390, 2400), (1400, 1800)] {
+        page.set_viewport(width, height).expect("the viewport");
+        page.wait_true(
+            &format!("window.innerWidth === {width}"),
+            "the emulated width",
+        );
+        // Layout after a resize is synchronous on the read of scrollWidth; nothing to wait for.
+        let fits = page
+            .eval("document.documentElement.scrollWidth <= window.innerWidth")
+            .expect("measure");
+        assert_eq!(
+            fits,
+            Value::Bool(true),
+            "{name} scrolls sideways at {width} px: {}",
+            page.eval_string(TOO_WIDE)
+        );
+        let bad: Vec<String> = serde_json::from_str(&page.eval_string(READER_CHECK)).expect("json");
+        assert!(bad.is_empty(), "{name} at {width} px reads: {bad:#?}");
+        if let Ok(png) = page.screenshot() {
+            let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+                .join(format!("dashboard-{name}-{width}.png"));
+            let _ = std::fs::write(&out, png);
+            eprintln!("screenshot: {}", out.display());
+        }
+    }
+    page.eval_string("document.body.innerText")
+}
+
 /// Fills the form for regional traffic only, `iterations` × 1e4 passages, and submits it.
 fn submit_regional_job(page: &Page, name: &str, iterations: u32) {
     let set = |id: &str, v: &str| {
@@ -580,6 +653,66 @@ fn dashboard_in_a_real_browser() {
     // The browser logs the refused request itself; that is the only error allowed here.
     let expected_422 = page.take_expected(|t| t.contains("422") && t.contains("/v1/jobs"));
     assert!(expected_422 <= 1);
+    // Shares that sum to 1.46 as typed: the message says 1.46, not 1.4600000000000002.
+    page.eval(
+        "document.getElementById('f-iterations').value = '3';
+         document.getElementById('f-share-regional').value = '0.5';
+         document.getElementById('f-share-ice').value = '0.52';
+         document.getElementById('submit').click(); 'ok'",
+    )
+    .expect("submit");
+    page.wait_true(
+        "document.querySelector('[data-error-for=\"traffic\"]').textContent.includes('sum to 1')",
+        "the traffic error",
+    );
+    let message =
+        page.eval_string("document.querySelector('[data-error-for=\"traffic\"]').textContent");
+    assert!(message.contains("(got 1.46)"), "{message}");
+    // The tuning of a lumped absorber, hidden without a damper, is refused out of range next
+    // to its own field, with the range.
+    assert_eq!(
+        page.eval("document.getElementById('tuning-field').checkVisibility()")
+            .expect("visible?"),
+        Value::Bool(false),
+        "no tuning field without a damper"
+    );
+    page.eval(
+        "document.getElementById('f-share-freight').value = '0.44';
+         document.getElementById('f-share-regional').value = '0.16';
+         document.getElementById('f-share-ice').value = '0.4';
+         const d = document.getElementById('f-damper');
+         d.value = 'lumped_mass'; d.dispatchEvent(new Event('change'));
+         document.getElementById('f-tuning').value = '50';
+         document.getElementById('submit').click(); 'ok'",
+    )
+    .expect("submit");
+    page.wait_true(
+        "document.getElementById('f-tuning').getAttribute('aria-invalid') === 'true'",
+        "the tuning field error",
+    );
+    let message = page
+        .eval_string("document.querySelector('[data-error-for=\"track.tuning_hz\"]').textContent");
+    assert!(
+        message.contains("100") && message.contains("5000"),
+        "names the allowed range: {message}"
+    );
+    assert_eq!(
+        page.eval_string("document.querySelector('label[for=\"f-tuning\"]').textContent")
+            .split(' ')
+            .take(3)
+            .collect::<Vec<_>>()
+            .join(" "),
+        "Absorber tuning (Hz;"
+    );
+    assert_eq!(
+        page.take_expected(|t| t.contains("422") && t.contains("/v1/jobs")),
+        2
+    );
+    page.eval(
+        "const d = document.getElementById('f-damper');
+         d.value = 'none'; d.dispatchEvent(new Event('change')); 'ok'",
+    )
+    .expect("no damper");
 
     // A correct job from the form: regional traffic only, 3 short iterations.
     submit_regional_job(&page, "from the browser", 3);
@@ -623,11 +756,27 @@ fn dashboard_in_a_real_browser() {
         "succeeded"
     );
     let limit_route = assert_limit_shown(&page, &app, &id, &[]);
-    if let Ok(png) = page.screenshot() {
-        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("dashboard-job.png");
-        let _ = std::fs::write(&out, png);
-        eprintln!("screenshot: {}", out.display());
-    }
+    // The job page reads as a user reads it: its settings named, the passages as counts.
+    let text = check_reading(&page, "job");
+    let progress = page.eval_string("document.getElementById('job-progress-text').textContent");
+    assert_eq!(
+        progress,
+        "iteration 3 of 3 · 30,000 of 30,000 wheel passages"
+    );
+    let spec: Value = serde_json::from_str(&page.eval_string(
+        "JSON.stringify(Object.fromEntries([...document.querySelectorAll('#job-spec dd')].map(d => [d.dataset.spec, d.textContent])))",
+    ))
+    .expect("json");
+    assert_eq!(spec["Iterations"], "3", "{spec}");
+    assert_eq!(spec["Wheel passages per iteration"], "10,000", "{spec}");
+    assert_eq!(spec["Rail damper"], "none", "{spec}");
+    assert!(
+        spec["Roughness seed"]
+            .as_str()
+            .is_some_and(|v| v.parse::<u64>().is_ok()),
+        "{spec}"
+    );
+    assert!(text.contains("regional 100 %"), "{text}");
 
     // A job followed live from its page. A long job holds the only worker, so the followed
     // job is certainly still queued when its page opens and subscribes; cancelling the long
@@ -682,9 +831,37 @@ fn dashboard_in_a_real_browser() {
         "document.querySelectorAll('#job-table tr[data-status=\"succeeded\"]').length === 2",
         "the list to show both jobs succeeded",
     );
+    let text = check_reading(&page, "home");
+    assert!(text.contains("jobs submitted alone (3)"), "{text}");
     if !limit_route {
         page.take_expected(limit_404);
     }
+    page.assert_no_problems();
+
+    // A job id that names no job: the page says so, with no "loading" badge and no charts.
+    page.goto(&format!(
+        "{}/ui/jobs/00000000-0000-4000-8000-000000000000",
+        app.base
+    ));
+    page.wait_true(
+        "document.body.dataset.status === 'missing'",
+        "the missing job's page",
+    );
+    assert_eq!(
+        page.eval_string("document.getElementById('job-status').textContent"),
+        "not found"
+    );
+    assert_eq!(
+        page.eval("document.querySelector('section.charts').checkVisibility()")
+            .expect("visible?"),
+        Value::Bool(false)
+    );
+    assert!(
+        page.eval_string("document.getElementById('job-error').textContent")
+            .starts_with("No job has this id")
+    );
+    check_reading(&page, "missing-job");
+    assert_eq!(page.take_expected(|t| t.contains("404")), 1);
     page.assert_no_problems();
 }
 
@@ -844,6 +1021,33 @@ fn study_pages_in_a_real_browser() {
         streams >= 1,
         "the study page opened its event stream: {metrics}"
     );
+    // The columns are named for a reader, with units; the runs are listed with their
+    // points' settings; the page fits a laptop and a phone.
+    let heads = page.eval_string(
+        "[...document.querySelectorAll('#results-table thead th')].map(t => t.textContent).join(' | ')",
+    );
+    assert!(
+        heads.starts_with("Point | Rail pads | Runs | Absorber natural frequency (Hz) | Peak growth rate (10⁻⁶ per wheel passage) | "),
+        "{heads}"
+    );
+    assert!(
+        heads.contains("Track decay rate, 500–2000 Hz (dB/m)"),
+        "{heads}"
+    );
+    let runs = page.eval_string(
+        "[...document.querySelectorAll('#runs-table tbody tr')].map(r => r.children[0].textContent + ': ' + r.children[1].textContent + ' ' + r.dataset.status).join(' | ')",
+    );
+    // Four jobs: the soft point is the base spec, which the baseline shares.
+    assert_eq!(runs.matches("succeeded").count(), 4, "{runs}");
+    assert!(
+        runs.contains("point 1, seed ") && runs.contains(": Rail pads stiff succeeded"),
+        "{runs}"
+    );
+    assert!(
+        page.eval_string("document.getElementById('results-baseline').textContent")
+            .starts_with("Δ is measured from the row's baseline — point 2: the base spec"),
+    );
+    check_reading(&page, "study");
     // One curve (mean over seeds) plus its legend sample per chart; bars have no legend.
     let lines = page.eval_string(
         "String(document.querySelector('#study-charts figure[data-metric=\"peak_growth_per_pass\"] svg')
@@ -853,11 +1057,27 @@ fn study_pages_in_a_real_browser() {
         lines, "4",
         "1 curve + 1 legend sample + 2 spread bars (the baseline has no axis value)"
     );
+    // A run's page is titled by its study, its point's settings and its seed.
+    let run = page.eval_string(
+        "document.querySelector('#runs-table tbody tr a[href^=\"/ui/jobs/\"]').getAttribute('href')",
+    );
+    page.goto(&format!("{}{run}", app.base));
+    page.wait_true(
+        "document.body.dataset.finished === 'succeeded' && document.getElementById('job-name').textContent.startsWith('browser study · ')",
+        "the run's page with its title",
+    );
+    let title = page.eval_string("document.getElementById('job-name').textContent");
+    assert!(
+        title.contains("Rail pads ") && title.contains(" · seed "),
+        "{title}"
+    );
+    check_reading(&page, "study-run");
     page.goto(&format!("{}/", app.base));
     page.wait_true(
         "document.querySelectorAll('#study-table tr[data-status=\"succeeded\"]').length === 1",
         "the study in the list",
     );
+    check_reading(&page, "home-study");
     page.assert_no_problems();
 }
 
@@ -898,11 +1118,94 @@ fn optimisation_page_in_a_real_browser() {
          && document.querySelectorAll('#opt-charts figure[data-rendered=\"4\"]').length === 2",
         "the optimisation to finish with its 4 evaluations and 2 charts",
     );
+    // The finished search says what it found, in the variables' names and units.
+    page.wait_true(
+        "document.getElementById('opt-comparison').dataset.comparison === 'baseline'",
+        "the comparison with the baseline",
+    );
     let best = page.eval_string("document.getElementById('opt-best').textContent");
     assert!(
-        best.starts_with("Best feasible so far") && best.contains("track.tuning_hz = "),
+        best.starts_with("Best feasible point found (evaluation ")
+            && best.contains(" of 4): Absorber tuning ")
+            && best.contains(" Hz → Peak corrugation growth rate ")
+            && best.ends_with(" × 10⁻⁶ per wheel passage"),
         "{best}"
     );
+    // Its settings: the variable's bounds, the constraint, the seeds, the baseline.
+    let settings: Value = serde_json::from_str(&page.eval_string(
+        "JSON.stringify(Object.fromEntries([...document.querySelectorAll('#opt-settings dd')].map(d => [d.dataset.setting, d.textContent])))",
+    ))
+    .expect("json");
+    assert_eq!(
+        settings["Absorber tuning"], "from 600 Hz to 1,400 Hz",
+        "{settings}"
+    );
+    assert_eq!(
+        settings["Constraints"], "Track decay rate, 500–2000 Hz ≥ 0.1 dB/m",
+        "{settings}"
+    );
+    assert_eq!(settings["Seeds"], "1, 2", "{settings}");
+    assert_eq!(
+        settings["Baseline"], "Rail damper none, Absorber tuning default",
+        "{settings}"
+    );
+    // The optimum against the baseline, as the result JSON has it.
+    let (_, _, result) = app.get(&format!(
+        "/v1/optimisations/{}/result",
+        page.url().rsplit('/').next().expect("id")
+    ));
+    let result: Value = serde_json::from_str(&result).expect("json");
+    let comparison = page.eval_string("document.getElementById('opt-comparison').textContent");
+    assert!(
+        comparison.starts_with(
+            "Baseline (Rail damper none, Absorber tuning default): Peak corrugation growth rate "
+        ),
+        "{comparison}"
+    );
+    assert_eq!(
+        comparison.contains("optimum − baseline Δ "),
+        result["comparison"]["baseline"]["optimum_minus_baseline"].is_object(),
+        "{comparison} for {result}"
+    );
+    // Each evaluation's constraint value is in the table, in its unit.
+    let head = page.eval_string(
+        "[...document.querySelectorAll('#evaluations-table thead th')].map(t => t.textContent).join(' | ')",
+    );
+    assert_eq!(
+        head,
+        "# | Generation | Absorber tuning (Hz) | Peak corrugation growth rate (10⁻⁶ per wheel passage) \
+         | Constraint: Track decay rate, 500–2000 Hz (dB/m) | Feasible | Note"
+    );
+    let decay = result["evaluations"][0]["constraints"][0]
+        .as_f64()
+        .expect("a decay rate");
+    let shown = page.eval_string(
+        "document.querySelector('#evaluations-table tbody tr[data-index=\"0\"] td[data-constraint=\"0\"]').textContent",
+    );
+    assert_eq!(shown, railwear::chart::significant_tick(decay));
+    // The batches are linked; the convergence chart counts evaluations in whole numbers.
+    let batches = page.eval_string(
+        "[...document.querySelectorAll('#opt-batches a')].map(a => a.textContent).join(', ')",
+    );
+    assert_eq!(
+        batches, "batch 1, batch 2, baseline comparison",
+        "two generations of two points, then the optimum against its baseline"
+    );
+    // The x tick labels are the numeric texts of the lowest row.
+    let ticks: Vec<String> = serde_json::from_str(&page.eval_string(
+        "const texts = [...document.querySelectorAll('#opt-charts figure[data-chart=\"convergence.svg\"] svg text')]
+           .filter(t => /^[\\d,.]+$/.test(t.textContent.trim()))
+           .map(t => [Number(t.getAttribute('y')), t.textContent.trim()]);
+         const bottom = Math.max(...texts.map(t => t[0]));
+         JSON.stringify(texts.filter(t => t[0] > bottom - 3).map(t => t[1]))",
+    ))
+    .expect("json");
+    assert!(ticks.len() >= 2, "{ticks:?}");
+    assert!(
+        ticks.iter().all(|t| t.parse::<u32>().is_ok()),
+        "whole evaluation numbers: {ticks:?}"
+    );
+    check_reading(&page, "optimisation");
     assert_eq!(
         page.eval_string(
             "String(document.querySelectorAll('#evaluations-table tbody tr.best').length)"
@@ -914,11 +1217,69 @@ fn optimisation_page_in_a_real_browser() {
         "document.querySelector('#opt-charts figure[data-chart=\"convergence.svg\"] svg').outerHTML",
     );
     assert!(curve_lines(&svg) >= 1, "{svg}");
+    // A batch study of the search: its baseline row is its first point at that point's own
+    // tuning (not "no damper"), and the page says what the Δ columns compare with.
+    page.eval("document.querySelector('#opt-batches a').click(); 'ok'")
+        .expect("open batch 1");
+    page.wait_true(
+        "document.body.dataset.page === 'study' && document.body.dataset.finished === 'succeeded'
+         && document.querySelectorAll('#results-table tbody tr').length === 2
+         && Number(document.body.dataset.runs) === 4",
+        "the batch study with its 2 points and its 4 runs",
+    );
+    let baseline = page.eval_string(
+        "document.querySelector('#results-table tbody tr.baseline').children[1].textContent",
+    );
+    assert!(
+        baseline.ends_with(" Hz") && baseline.parse::<f64>().is_err(),
+        "the baseline's own tuning: {baseline}"
+    );
+    let tuning: f64 = baseline
+        .trim_end_matches(" Hz")
+        .replace(',', "")
+        .parse()
+        .expect("a tuning");
+    assert!((600.0..=1400.0).contains(&tuning), "{tuning}");
+    let note = page.eval_string("document.getElementById('results-baseline').textContent");
+    assert!(
+        note.contains("point 0, one of the study's own points (Absorber tuning ")
+            && note.contains("not a track without a damper"),
+        "{note}"
+    );
+    assert_eq!(
+        page.eval_string("document.getElementById('study-name').textContent"),
+        "Batch 1 of “tiny optimisation”"
+    );
+    check_reading(&page, "batch-study");
     page.goto(&format!("{}/", app.base));
     page.wait_true(
-        "document.querySelectorAll('#optimisation-table tr[data-status=\"succeeded\"]').length === 1",
-        "the optimisation in the list",
+        "document.querySelectorAll('#optimisation-table tr[data-status=\"succeeded\"]').length === 1
+         && document.querySelectorAll('#study-table tr[data-study-id]').length === 3",
+        "the optimisation and its 3 studies (2 batches, the baseline comparison) in the lists",
     );
+    let studies = page.eval_string(
+        "[...document.querySelectorAll('#study-table tr[data-study-id] td:first-child')].map(t => t.textContent).sort().join(' | ')",
+    );
+    assert!(
+        studies.contains("Batch 1 of “tiny optimisation”")
+            && studies.contains("Batch 2 of “tiny optimisation”")
+            && studies.contains("Baseline comparison of “tiny optimisation”"),
+        "{studies}"
+    );
+    // The runs of the batches are not mixed with the jobs submitted alone, unless asked.
+    assert_eq!(page.eval_string("document.body.dataset.jobsShown"), "0");
+    page.eval(
+        "const f = document.getElementById('job-filter'); f.value = 'runs'; f.dispatchEvent(new Event('change')); 'ok'",
+    )
+    .expect("filter");
+    let parents = page.eval_string(
+        "[...document.querySelectorAll('#job-table td.parent')].map(t => t.textContent).join(' | ')",
+    );
+    assert!(
+        parents.contains("Batch 1 of ") && !parents.contains("–"),
+        "every run names its study: {parents}"
+    );
+    check_reading(&page, "home-optimisation");
     page.assert_no_problems();
 }
 
@@ -1024,7 +1385,12 @@ fn roughness_page_in_a_real_browser() {
     .expect("json");
     assert_eq!(facts["Name"], "site A");
     assert_eq!(facts["Id"], json!(id));
-    assert_eq!(facts["Samples"], json!(record["samples"].to_string()));
+    let samples = record["samples"].as_u64().expect("samples").to_string();
+    assert_eq!(
+        facts["Samples"].as_str().map(|s| s.replace(',', "")),
+        Some(samples),
+        "grouped in thousands: {facts}"
+    );
     let length = record["length_m"].as_f64().expect("length");
     assert_eq!(facts["Length"], json!(format!("{length:.3} m")));
     let exceedance = record["max_exceedance_db"].as_f64().expect("exceedance");
@@ -1124,11 +1490,7 @@ fn roughness_page_in_a_real_browser() {
         let refused = page.take_expected(|t| t.contains("404") && t.contains("/v1/calibrations"));
         assert!(refused >= 1, "the refused calibration list was seen");
     }
-    if let Ok(png) = page.screenshot() {
-        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("dashboard-roughness.png");
-        let _ = std::fs::write(&out, png);
-        eprintln!("screenshot: {}", out.display());
-    }
+    check_reading(&page, "roughness");
 
     // A bad file: a displacement that is not a number on line 3, column 2. The service's
     // line and column are shown next to the form, and nothing is stored.
@@ -1190,4 +1552,155 @@ fn roughness_page_in_a_real_browser() {
         page.take_expected(|t| t.contains("404") && t.contains("/v1/calibrations"));
     }
     page.assert_no_problems();
+}
+
+/// A page of another origin: a loopback HTTP server on its own ephemeral port answering
+/// every request with one small HTML page (no script of its own; the test runs its calls in
+/// it). Stops with the test process (its thread only accepts).
+fn other_origin_site() -> String {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").expect("a loopback port");
+    let port = listener.local_addr().expect("its address").port();
+    std::thread::spawn(move || {
+        for stream in listener.incoming() {
+            let Ok(mut stream) = stream else { continue };
+            std::thread::spawn(move || {
+                use std::io::{Read, Write};
+                // The request head (these are GETs without a body), then the page.
+                let mut head = Vec::new();
+                let mut byte = [0u8; 1];
+                while !head.ends_with(b"\r\n\r\n") && stream.read(&mut byte).is_ok_and(|n| n == 1) {
+                    head.push(byte[0]);
+                }
+                let body = "<!doctype html><html><head><title>another dashboard</title>\
+                            <link rel=\"icon\" href=\"data:,\"></head><body>another origin</body></html>";
+                let _ = write!(
+                    stream,
+                    "HTTP/1.1 200 OK\r\nContent-Type: text/html; charset=utf-8\r\n\
+                     Content-Length: {}\r\nConnection: close\r\n\r\n{body}",
+                    body.len()
+                );
+            });
+        }
+    });
+    format!("http://127.0.0.1:{port}")
+}
+
+/// What a page of `origin`'s script gets from `base`: a GET of the job list and a JSON POST
+/// (a preflighted request) of a job the service refuses by name. Either "ok LIST-STATUS
+/// POST-STATUS FIELD" or "refused: MESSAGE" (the browser's TypeError when CORS does not let
+/// the page read the answer).
+fn cross_origin_calls(page: &Page, base: &str) -> String {
+    page.eval(&format!(
+        "window.__cors = null;
+         (async () => {{
+           try {{
+             const list = await fetch({base} + '/v1/jobs?limit=1');
+             const items = (await list.json()).items;
+             const post = await fetch({base} + '/v1/jobs', {{
+               method: 'POST', headers: {{ 'Content-Type': 'application/json' }},
+               body: JSON.stringify({{ iterations: 0 }}) }});
+             const problem = await post.json();
+             window.__cors = 'ok ' + list.status + ' ' + Array.isArray(items) + ' ' + post.status + ' ' + problem.field
+               + ' ' + post.headers.get('content-type');
+           }} catch (e) {{
+             window.__cors = 'refused: ' + e.name + ': ' + e.message;
+           }}
+         }})(); 'started'",
+        base = json!(base)
+    ))
+    .expect("start the calls");
+    page.wait_true("window.__cors !== null", "the cross-origin calls to end");
+    page.eval_string("window.__cors")
+}
+
+/// CORS in a real browser: a page served from another local port calls the API with fetch.
+/// A service that lists that origin (`--cors-origin`) answers its preflight and lets it read
+/// the list and a 422 problem; a service without CORS (the default) and one that lists another
+/// origin are refused by the browser, and send no CORS header at all.
+#[test]
+fn cross_origin_pages_call_the_api_only_when_allowed() {
+    let Some(page) = Page::open() else { return };
+    let origin = other_origin_site();
+    let allowed = App::start_with(|c| c.api.cors_origins = vec![origin.clone()]);
+    let closed = App::start();
+    let elsewhere =
+        App::start_with(|c| c.api.cors_origins = vec!["https://dash.example.org".to_string()]);
+    page.goto(&format!("{origin}/"));
+    assert_eq!(
+        page.eval_string("document.body.textContent"),
+        "another origin"
+    );
+
+    assert_eq!(
+        cross_origin_calls(&page, &allowed.base),
+        "ok 200 true 422 iterations application/problem+json"
+    );
+    // The refused submission is logged by the browser like any failed request.
+    page.take_expected(|t| t.contains("422") && t.contains("/v1/jobs"));
+    for app in [&closed, &elsewhere] {
+        let out = cross_origin_calls(&page, &app.base);
+        assert!(out.starts_with("refused: TypeError"), "{out}");
+        // Chromium logs the blocked read ("... has been blocked by CORS policy") and its
+        // failed load.
+        let blocked = page.take_expected(|t| {
+            t.contains(&app.base) && (t.contains("CORS") || t.contains("Failed to load resource"))
+        });
+        assert!(blocked >= 1, "the blocked call was logged");
+    }
+    page.assert_no_problems();
+
+    // The preflight itself: answered for the allowed origin with its methods and headers,
+    // without a token (it carries none); another origin's gets no CORS header at all.
+    let preflight = |app: &App, from: &str| {
+        app.send(
+            Method::OPTIONS,
+            "/v1/jobs",
+            &[
+                ("origin", from),
+                ("access-control-request-method", "POST"),
+                (
+                    "access-control-request-headers",
+                    "authorization,content-type",
+                ),
+            ],
+            None,
+        )
+    };
+    let (s, h, _) = preflight(&allowed, &origin);
+    assert_eq!(s, 200);
+    let header = |h: &reqwest::header::HeaderMap, name: &str| {
+        h.get(name)
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_ascii_lowercase()
+    };
+    assert_eq!(header(&h, "access-control-allow-origin"), origin);
+    assert!(header(&h, "access-control-allow-methods").contains("post"));
+    let allowed_headers = header(&h, "access-control-allow-headers");
+    assert!(
+        allowed_headers.contains("authorization") && allowed_headers.contains("content-type"),
+        "{allowed_headers}"
+    );
+    for (app, from) in [
+        (&allowed, "http://127.0.0.1:1"),
+        (&elsewhere, origin.as_str()),
+    ] {
+        let (_, h, _) = preflight(app, from);
+        let cors: Vec<&str> = h
+            .keys()
+            .map(|k| k.as_str())
+            .filter(|k| k.starts_with("access-control-"))
+            .collect();
+        assert!(cors.is_empty(), "{from}: {cors:?}");
+    }
+    // Without --cors-origin there is no CORS at all: a preflight is not a route (405).
+    let (s, h, _) = preflight(&closed, &origin);
+    assert_eq!(s, 405);
+    assert!(h.get("access-control-allow-origin").is_none());
+    // A simple GET from the allowed origin is marked for it.
+    let (s, h, _) = allowed.get_with("/v1/jobs?limit=1", &[("origin", origin.as_str())]);
+    assert_eq!(
+        (s, header(&h, "access-control-allow-origin")),
+        (200, origin)
+    );
 }

@@ -247,6 +247,30 @@ impl BlockingApp {
         })
     }
 
+    /// Any request with extra headers and an optional JSON body: status, the response
+    /// headers and the body as text.
+    pub fn send(
+        &self,
+        method: reqwest::Method,
+        path: &str,
+        headers: &[(&str, &str)],
+        body: Option<&Value>,
+    ) -> (u16, reqwest::header::HeaderMap, String) {
+        self.rt.block_on(async {
+            let mut req = self.app().client.request(method, self.app().url(path));
+            for (k, v) in headers {
+                req = req.header(*k, *v);
+            }
+            if let Some(b) = body {
+                req = req.json(b);
+            }
+            let r = req.send().await.expect("request");
+            let status = r.status().as_u16();
+            let headers = r.headers().clone();
+            (status, headers, r.text().await.expect("body"))
+        })
+    }
+
     /// Submits a job (201 expected); its id.
     pub fn submit(&self, body: &Value) -> String {
         self.rt.block_on(self.app().submit_ok(body))

@@ -507,6 +507,35 @@ async fn protect_reads_without_a_token_is_refused_at_start_up() {
         Ok(_) => panic!("the service started without a token"),
     }
     assert!(!db.exists(), "nothing was opened");
+    // A CORS origin must be an origin (no path, no wildcard); a good list starts.
+    for bad in [
+        "https://dash.example.org/",
+        "*",
+        "dash.example.org",
+        "http://a b",
+    ] {
+        let mut cfg = ServeArgs::with_db(format!("sqlite://{}", db.display()));
+        cfg.api.cors_origins = vec!["http://127.0.0.1:3000".to_string(), bad.to_string()];
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+            .await
+            .expect("bind");
+        match launch(listener, cfg, CancellationToken::new()).await {
+            Err(LaunchError::Config(e)) => {
+                let msg = e.to_string();
+                assert!(msg.contains("--cors-origin") && msg.contains(bad), "{msg}");
+            }
+            Err(other) => panic!("expected a configuration error, got {other}"),
+            Ok(_) => panic!("the service started with the CORS origin {bad:?}"),
+        }
+    }
+    assert!(!db.exists(), "nothing was opened");
+    for good in [
+        "https://dash.example.org",
+        "http://127.0.0.1:3000",
+        "http://[::1]:8080",
+    ] {
+        assert!(railwear::service::config::is_origin(good), "{good}");
+    }
 
     // The binary: exit status 2 and one clear line, by flag or by environment.
     let bin = env!("CARGO_BIN_EXE_railwear");
@@ -561,6 +590,7 @@ fn help_documents_every_operations_flag_and_hides_the_token() {
     for (flag, env) in [
         ("--api-token", "RAILWEAR_API_TOKEN"),
         ("--protect-reads", "RAILWEAR_PROTECT_READS"),
+        ("--cors-origin", "RAILWEAR_CORS_ORIGINS"),
         ("--metrics-bind", "RAILWEAR_METRICS_BIND"),
         ("--max-queued-jobs", "RAILWEAR_MAX_QUEUED_JOBS"),
         ("--max-iterations", "RAILWEAR_MAX_ITERATIONS"),

@@ -12,6 +12,10 @@ fn linear_ticks_carry_no_trailing_zeros() {
     assert_eq!(linear_tick(12.5), "12.5");
     assert_eq!(linear_tick(-0.0001), "0");
     assert_eq!(linear_tick(1.0 / 3.0), "0.333");
+    assert_eq!(linear_tick(-160.0), "-160");
+    assert_eq!(linear_tick(10.0), "10");
+    assert_eq!(linear_tick(140_400.0), "140,400");
+    assert_eq!(linear_tick(-1234.5), "-1,234.5");
     assert_eq!(significant_tick(6.309_573), "6.31");
     assert_eq!(significant_tick(12.589), "12.6");
     assert_eq!(significant_tick(1000.0), "1000");

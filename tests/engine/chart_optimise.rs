@@ -59,13 +59,13 @@ fn a_1d_result_draws_one_dot_per_evaluation_the_best_so_far_and_the_grid() {
     let fig = convergence_figure(&r);
     assert!(
         fig.title
-            .starts_with("minimise peak_corrugation_growth_per_pass")
+            .starts_with("Minimise: Peak corrugation growth rate")
     );
     assert!(fig.title.contains("parabola"));
     let panel = &fig.panels[0];
     assert_eq!(
         panel.y_desc,
-        "peak_corrugation_growth_per_pass (10⁻⁶ per wheel passage)"
+        "Peak corrugation growth rate (10⁻⁶ per wheel passage)"
     );
     assert_eq!(panel.overlay.dots.len(), n, "every evaluation was measured");
     // Evaluation numbers 1..=n; the optimum is red and marked, in the display unit.
@@ -102,7 +102,7 @@ fn a_1d_result_draws_one_dot_per_evaluation_the_best_so_far_and_the_grid() {
     let fig = variable_figure(&r, 0).expect("variable 0");
     let panel = &fig.panels[0];
     assert!(matches!(panel.x_axis, XAxis::Linear));
-    assert_eq!(panel.x_desc, "track.tuning_hz");
+    assert_eq!(panel.x_desc, "Absorber tuning (Hz)");
     let grid = &r
         .comparison
         .as_ref()
@@ -161,7 +161,7 @@ fn a_2d_result_draws_a_log_variable_on_a_log_axis_and_projects_the_grid() {
     let fig = variable_figure(&r, 1).expect("variable 1");
     let panel = &fig.panels[0];
     assert!(matches!(panel.x_axis, XAxis::Log10));
-    assert_eq!(panel.x_desc, "track.lumped_mass_kg (log scale)");
+    assert_eq!(panel.x_desc, "Absorber mass (kg), log scale");
     assert_eq!(panel.overlay.dots.len(), drawn);
     let hollow = r
         .evaluations

@@ -52,9 +52,9 @@ fn a_heat_map_colours_each_point_from_best_to_worst_and_names_its_axes() {
         "soft",
         "stiff",
         "none",
-        "lumped_mass",
-        "discrete_beam",
-        "track.pads",
+        "lumped mass",
+        "discrete beam",
+        "Rail pads",
     ] {
         assert!(svg.contains(name), "{name} in the heat map");
     }

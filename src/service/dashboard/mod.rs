@@ -49,6 +49,7 @@ pub fn routes() -> Router<AppState> {
             get(|| async { asset("text/css; charset=utf-8", STYLE_CSS) }),
         )
         .route("/ui/defaults.json", get(defaults))
+        .route("/ui/labels.json", get(labels))
 }
 
 fn page(html: &'static str) -> Response {
@@ -125,4 +126,21 @@ async fn defaults() -> Response {
             .into_response(),
         Err(e) => ApiError::Internal(format!("default spec: {e}")).into_response(),
     }
+}
+
+/// The names the pages show for metrics and spec fields, with their units
+/// ([`crate::chart::labels`], the table the charts use too).
+async fn labels() -> Response {
+    (
+        StatusCode::OK,
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("application/json"),
+            ),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
+        ],
+        crate::chart::labels::labels_json().to_string(),
+    )
+        .into_response()
 }

@@ -103,14 +103,162 @@ function statusBadge(status) {
   return el("span", { class: "status " + status, text: status });
 }
 
-function fmtPasses(p) {
-  return p >= 1e4 ? p.toExponential(1) : String(Math.round(p));
+// ---------------------------------------------------------------------------------------------
+// Numbers and names: every number on the pages is written by `fmt`, every metric and spec
+// field is named by `names` (the service's table, the one its charts use).
+// ---------------------------------------------------------------------------------------------
+
+const SUPERSCRIPT = { "-": "⁻", "0": "⁰", "1": "¹", "2": "²", "3": "³", "4": "⁴", "5": "⁵", "6": "⁶", "7": "⁷", "8": "⁸", "9": "⁹" };
+const numberFormats = new Map();
+
+/** Intl.NumberFormat in English (grouped thousands, "-" never before a zero), cached. */
+function numberFormat(options) {
+  const key = JSON.stringify(options);
+  if (!numberFormats.has(key)) {
+    numberFormats.set(key, new Intl.NumberFormat("en", Object.assign({ signDisplay: "negative" }, options)));
+  }
+  return numberFormats.get(key);
 }
 
-function fmtTime(iso) {
-  if (!iso) return "";
-  const d = new Date(iso);
-  return isNaN(d) ? iso : d.toLocaleString();
+const isNum = (v) => typeof v === "number" && Number.isFinite(v);
+
+const fmt = {
+  /** `digits` significant digits, whole numbers from 10^digits: 1.23, 0.0456, 1,212, 116,000. */
+  num(v, digits) {
+    if (!isNum(v)) return "–";
+    const d = digits || 3;
+    if (Math.abs(v) >= 10 ** d) return numberFormat({ maximumFractionDigits: 0 }).format(v);
+    if (Math.abs(v) > 0 && Math.abs(v) < 1e-3) return fmt.sci(v, d);
+    return numberFormat({ maximumSignificantDigits: d }).format(v);
+  },
+  /** A count at three significant digits: 40,000 · 2,340,000 · 7. */
+  count(n) {
+    if (!isNum(n)) return "–";
+    return numberFormat({ maximumFractionDigits: 0 }).format(Number(n.toPrecision(3)));
+  },
+  /** A whole number, grouped: 4,680. */
+  int(n) {
+    return isNum(n) ? numberFormat({ maximumFractionDigits: 0 }).format(n) : "–";
+  },
+  /** Exactly `decimals` decimals: 5.46. */
+  fixed(v, decimals) {
+    return isNum(v) ? numberFormat({ minimumFractionDigits: decimals, maximumFractionDigits: decimals }).format(v) : "–";
+  },
+  /** Scientific, as people write it: 1.23 × 10⁻¹³ (never 1.23e-13). */
+  sci(v, digits) {
+    if (!isNum(v)) return "–";
+    if (v === 0) return "0";
+    const [raw, e] = v.toExponential((digits || 3) - 1).split("e");
+    const m = raw.includes(".") ? raw.replace(/0+$/, "").replace(/\.$/, "") : raw;
+    const exp = String(Number(e)).replace(/./g, (c) => SUPERSCRIPT[c] || c);
+    return m + " × 10" + exp;
+  },
+  /** A level in dB with its sign: +1.2 dB, -3.4 dB. */
+  db(v) {
+    if (!isNum(v)) return "–";
+    const t = fmt.fixed(v, 1);
+    return (v > 0 && t !== "0.0" ? "+" : "") + t + " dB";
+  },
+  /** A whole share in per cent: 44 %. */
+  percent(share) {
+    return isNum(share) ? numberFormat({ maximumFractionDigits: 0 }).format(share * 100) + " %" : "–";
+  },
+  /** "1 iteration", "3 iterations", "40,000 wheel passages" (the plural by adding "s"). */
+  plural(n, noun, text) {
+    return (text !== undefined ? text : fmt.int(n)) + " " + noun + (n === 1 ? "" : "s");
+  },
+  time(iso) {
+    if (!iso) return "";
+    const d = new Date(iso);
+    return isNaN(d) ? iso : d.toLocaleString("en-GB", { dateStyle: "medium", timeStyle: "short" });
+  },
+};
+
+// The names of metrics and spec fields with their units (`/ui/labels.json`: the service's one
+// table, which titles its charts too), loaded once per page before anything is drawn.
+const names = { metrics: {}, fields: {} };
+
+async function loadNames() {
+  try {
+    const n = await getJson("/ui/labels.json");
+    names.metrics = n.metrics || {};
+    names.fields = n.fields || {};
+  } catch (_) {
+    // Without the table the fields are named from their paths below.
+  }
+}
+
+/** A path's last part without its unit suffix, as words: "sleeper spacing". */
+function words(id) {
+  return String(id).replace(/_(hz|kg|m|n|db|pa|n_per_m|n_s_per_m)$/, "").replace(/[._]/g, " ");
+}
+
+function capitalised(t) {
+  return t ? t[0].toUpperCase() + t.slice(1) : t;
+}
+
+/** A spec field: { label, unit }; a list index is matched as its first entry's field. */
+function fieldInfo(path) {
+  const f = names.fields[path] || names.fields[String(path).replace(/\[\d+\]/g, "[0]")];
+  if (f) return f;
+  const last = String(path).split(".").pop();
+  const unit = (/_hz$/.test(last) && "Hz") || (/_kg$/.test(last) && "kg") || (/_m$/.test(last) && "m") || "";
+  return { label: capitalised(words(last)), unit };
+}
+
+/** A metric (or a per-train column `name.train`): { label, unit as shown, scale }. */
+function metricInfo(name) {
+  const [base, train] = String(name).split(/\.(.*)/s);
+  const m = names.metrics[base];
+  if (!m) return { label: capitalised(words(name)), unit: "", scale: 1 };
+  return { label: m.label + (train ? ", " + train : ""), unit: m.display_unit, scale: m.scale };
+}
+
+const withUnit = (label, unit) => (unit ? label + " (" + unit + ")" : label);
+
+/** "Absorber tuning (Hz)". */
+function fieldHead(path) {
+  const f = fieldInfo(path);
+  return withUnit(f.label, f.unit);
+}
+
+/** "Peak growth rate (10⁻⁶ per wheel passage)". */
+function metricHead(name) {
+  const m = metricInfo(name);
+  return withUnit(m.label, m.unit);
+}
+
+/** A metric's value in the unit it is shown in, without the unit: 1.23. */
+function metricValue(name, v, digits) {
+  return fmt.num(isNum(v) ? v * metricInfo(name).scale : v, digits);
+}
+
+/** A value and its unit as read: "5.46 dB/m", "4.52 × 10⁻⁶ per wheel passage". */
+function valueWithUnit(text, unit) {
+  if (!unit || text === "–") return text;
+  return text + (/^10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]/.test(unit) ? " × " : " ") + unit;
+}
+
+/** A metric's value with the unit it is shown in. */
+function metricWithUnit(name, v, digits) {
+  return valueWithUnit(metricValue(name, v, digits), metricInfo(name).unit);
+}
+
+/** A field's value as read: "1,211.6 Hz", "lumped mass"; null (a field left to its default,
+ * like the tuning of a damper with its own constants) "default". */
+function fieldValue(path, v) {
+  if (v === null || v === undefined) return "default";
+  if (isNum(v)) {
+    const unit = fieldInfo(path).unit;
+    return fmt.num(v, 5) + (unit ? " " + unit : "");
+  }
+  if (typeof v === "string") return v.replace(/_/g, " ");
+  return JSON.stringify(v);
+}
+
+/** "Absorber tuning 1,211.6 Hz". */
+function fieldSetting(path, v) {
+  return fieldInfo(path).label + " " + fieldValue(path, v);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -166,6 +314,18 @@ async function loadDefaults() {
   }
   document.getElementById("f-iterations").value = d.iterations;
   document.getElementById("f-passes").value = d.passes_per_iteration;
+  document.getElementById("f-tuning").value = isNum(d.track.tuning_hz) ? d.track.tuning_hz : "";
+  showTuning();
+}
+
+/** The tuning field is there for the dampers that have one tuning (not "none", not the
+ * two-frequency damper, which has two of its own). */
+function tunedDamper(damper) {
+  return damper !== "none" && damper !== "two_frequency";
+}
+
+function showTuning() {
+  document.getElementById("tuning-field").hidden = !tunedDamper(document.getElementById("f-damper").value);
 }
 
 function numberOf(id) {
@@ -195,6 +355,9 @@ function buildSpec() {
     iterations: numberOf("f-iterations"),
     passes_per_iteration: numberOf("f-passes"),
   };
+  // An empty tuning keeps the damper's own; a tuning of no damper is not sent.
+  const tuning = numberOf("f-tuning");
+  if (tunedDamper(spec.track.damper) && tuning !== null) spec.track.tuning_hz = tuning;
   return spec;
 }
 
@@ -227,25 +390,94 @@ async function submitJob(event) {
   }
 }
 
+// What the index page knows of the studies and optimisations, for the jobs' "Part of" column
+// and the batch names: study id → { name, optimisation id }, optimisation id → { name, studies }.
+const parents = { studies: new Map(), optimisations: new Map(), jobs: [] };
+
+/** Whether the study `s` of an optimisation is its comparison with the spec's baseline (a
+ * `set` baseline, a point without axis values: the undamped track, say) rather than a batch of
+ * its search (whose first point is the baseline of its Δ). */
+function isComparison(s) {
+  return Array.isArray(s.points) && s.points.some((p) => p.baseline && p.values.length === 0);
+}
+
+/** The title of the optimisation `opt`'s study `s`: "Batch 2 of “NAME”" (counting the batches
+ * among `studies`, the optimisation's studies in order, known ones by id in `known`), or
+ * "Baseline comparison of “NAME”". */
+function batchTitle(s, optName, studies, known) {
+  if (isComparison(s)) return "Baseline comparison of “" + optName + "”";
+  const batches = studies.filter((id) => !(known.has(id) && isComparison(known.get(id))));
+  const k = batches.indexOf(s.id);
+  return "Batch " + (k >= 0 ? k + 1 + " " : "") + "of “" + optName + "”";
+}
+
+/** The optimisation id a study is a batch of, or null. */
+function optimisationOf(s) {
+  return s.links && s.links.optimisation ? s.links.optimisation.split("/").pop() : null;
+}
+
+/** The name a study is listed under: its own, or its place in its optimisation (its batches
+ * numbered in the order they were created, among the listed studies). */
+function studyTitle(s) {
+  const optId = optimisationOf(s);
+  if (!optId) return s.name || s.id;
+  const opt = parents.optimisations.get(optId);
+  const siblings = [...parents.studies.values()]
+    .filter((x) => optimisationOf(x) === optId)
+    .sort((a, b) => String(a.created_at).localeCompare(String(b.created_at)))
+    .map((x) => x.id);
+  return batchTitle(s, opt ? opt.name : s.name, siblings, parents.studies);
+}
+
+/** The studies of the optimisation `optId` by id (from the newest 100 studies). */
+async function studiesOf(optId) {
+  const page = await getJson("/v1/studies?limit=100");
+  return new Map(page.items
+    .filter((x) => x.links && x.links.optimisation && x.links.optimisation.split("/").pop() === optId)
+    .map((x) => [x.id, x]));
+}
+
 function jobRow(job) {
   const p = job.progress;
   const bar = el("progress", { max: "1", value: String(p.fraction) });
   const link = el("a", { href: "/ui/jobs/" + encodeURIComponent(job.id), text: job.name });
+  let parent = el("span", { class: "muted", text: "–" });
+  if (job.study_id) {
+    const st = parents.studies.get(job.study_id);
+    parent = el("a", { href: "/ui/studies/" + encodeURIComponent(job.study_id), text: st ? studyTitle(st) : "a study" });
+  }
   return el("tr", { "data-job-id": job.id, "data-status": job.status }, [
     el("td", {}, [link]),
+    el("td", { class: "parent" }, [parent]),
     el("td", {}, [statusBadge(job.status)]),
-    el("td", {}, [bar, el("span", { class: "muted", text: " " + p.iteration + " / " + p.iterations })]),
-    el("td", { class: "muted", text: fmtTime(job.created_at) }),
+    el("td", {}, [bar, el("span", { class: "muted", text: " " + fmt.int(p.iteration) + " of " + fmt.int(p.iterations) })]),
+    el("td", { class: "muted", text: fmt.time(job.created_at) }),
   ]);
+}
+
+/** Redraws the job list under the chosen filter (jobs alone, runs of studies, or all). */
+function showJobs() {
+  const filter = document.getElementById("job-filter").value;
+  const all = parents.jobs;
+  const runs = all.filter((j) => j.study_id);
+  const shown = filter === "all" ? all : filter === "runs" ? runs : all.filter((j) => !j.study_id);
+  document.querySelector("#job-table tbody").replaceChildren(...shown.map(jobRow));
+  const options = document.getElementById("job-filter").options;
+  options[0].textContent = "jobs submitted alone (" + (all.length - runs.length) + ")";
+  options[1].textContent = "runs of studies and optimisations (" + runs.length + ")";
+  options[2].textContent = "all jobs (" + all.length + ")";
+  const empty = document.getElementById("jobs-empty");
+  empty.hidden = shown.length > 0;
+  empty.textContent = all.length === 0 ? "No jobs yet." : "None of the listed jobs is shown under this filter.";
+  document.body.dataset.jobsShown = String(shown.length);
 }
 
 async function refreshJobs() {
   const errorEl = document.getElementById("jobs-error");
   try {
     const page = await getJson("/v1/jobs?limit=50");
-    const body = document.querySelector("#job-table tbody");
-    body.replaceChildren(...page.items.map(jobRow));
-    document.getElementById("jobs-empty").hidden = page.items.length > 0;
+    parents.jobs = page.items;
+    showJobs();
     document.body.dataset.jobsLoaded = String(page.items.length);
     errorEl.hidden = true;
   } catch (e) {
@@ -257,6 +489,8 @@ async function refreshJobs() {
 function jobsPage() {
   setupToken(refreshJobs);
   document.getElementById("job-form").addEventListener("submit", submitJob);
+  document.getElementById("job-filter").addEventListener("change", showJobs);
+  document.getElementById("f-damper").addEventListener("change", showTuning);
   loadDefaults().catch((e) => showFieldError("", "cannot load the defaults: " + e.message));
   refreshJobs();
   setInterval(refreshJobs, 2000);
@@ -303,6 +537,7 @@ async function readEvents(url, lastId, onEvent) {
 
 const job = {
   id: null,
+  studyName: null,
   status: null,
   iteration: 0,
   chartsBusy: false,
@@ -315,8 +550,10 @@ function showJob(j) {
   job.status = j.status;
   // A job fetched after an event may answer with an older progress: never go back.
   job.iteration = Math.max(job.iteration, j.progress.iteration);
-  document.title = "railwear — " + j.name;
-  document.getElementById("job-name").textContent = j.name;
+  if (!job.studyName) {
+    document.title = "railwear — " + j.name;
+    document.getElementById("job-name").textContent = j.name;
+  }
   const badge = document.getElementById("job-status");
   badge.textContent = j.status;
   badge.className = "status " + j.status;
@@ -325,8 +562,8 @@ function showJob(j) {
     : job.iteration * (p.total_passes / Math.max(p.iterations, 1));
   document.getElementById("job-progress").value = p.iterations > 0 ? job.iteration / p.iterations : 0;
   document.getElementById("job-progress-text").textContent =
-    "iteration " + job.iteration + " of " + p.iterations + " · " +
-    fmtPasses(passes) + " of " + fmtPasses(p.total_passes) + " wheel passages";
+    "iteration " + fmt.int(job.iteration) + " of " + fmt.int(p.iterations) + " · " +
+    fmt.count(passes) + " of " + fmt.count(p.total_passes) + " wheel passages";
   const err = document.getElementById("job-error");
   err.hidden = !j.error;
   err.textContent = j.error || "";
@@ -337,7 +574,7 @@ function showJob(j) {
     study.hidden = false;
     const a = study.querySelector("a");
     a.href = "/ui/studies/" + j.study_id;
-    a.textContent = "study " + j.study_id.slice(0, 8);
+    if (!job.studyName) a.textContent = "its study";
   }
   document.getElementById("delete").hidden = !TERMINAL.has(j.status) || Boolean(j.study_id);
   document.body.dataset.status = j.status;
@@ -348,17 +585,48 @@ function showSpec(spec) {
   if (!spec) return;
   const dl = document.getElementById("job-spec");
   const traffic = spec.traffic
-    .map((t) => (t.label || (typeof t.train === "string" ? t.train : "custom")) + " " +
-      Math.round(t.share * 100) + " %")
+    .map((t) => (t.label || (typeof t.train === "string" ? t.train : "custom")) + " " + fmt.percent(t.share))
     .join(", ");
+  const track = spec.track;
   const rows = [
-    ["Pads", spec.track.pads],
-    ["Damper", spec.track.damper.replace(/_/g, " ")],
-    ["Traffic", traffic],
-    ["Passages per iteration", fmtPasses(spec.passes_per_iteration)],
-    ["Contact", spec.contact],
+    [fieldInfo("track.pads").label, track.pads],
+    [fieldInfo("track.damper").label, track.damper.replace(/_/g, " ")],
   ];
-  dl.replaceChildren(...rows.flatMap(([k, v]) => [el("dt", { text: k }), el("dd", { text: String(v) })]));
+  if (track.damper !== "none" && track.damper !== "two_frequency") {
+    rows.push([fieldHead("track.tuning_hz"), isNum(track.tuning_hz) ? fmt.num(track.tuning_hz, 5)
+      : "the damper's own (canonical constants)"]);
+  } else if (track.damper === "two_frequency" && track.two_frequency && Array.isArray(track.two_frequency.tunings_hz)) {
+    rows.push(["Absorber tunings (Hz)", track.two_frequency.tunings_hz.map((f) => fmt.num(f, 5)).join(" and ")]);
+  }
+  rows.push(
+    [fieldInfo("traffic").label, traffic],
+    [fieldInfo("iterations").label, fmt.int(spec.iterations)],
+    [fieldInfo("passes_per_iteration").label, fmt.count(spec.passes_per_iteration)],
+    [fieldInfo("initial_roughness.seed").label, spec.initial_roughness && spec.initial_roughness.seed !== undefined
+      ? String(spec.initial_roughness.seed) : "–"],
+    [fieldInfo("contact").label, String(spec.contact).replace(/_/g, " ")],
+  );
+  dl.replaceChildren(...rows.flatMap(([k, v]) => [el("dt", { text: k }), el("dd", { "data-spec": k, text: String(v) })]));
+}
+
+/** A run of a study is titled by its study and its point's settings (read from its own spec
+ * at the study's axis paths) with its seed, not by the engine's "#0 seed 1". */
+async function titleStudyRun(j) {
+  let s;
+  try { s = await getJson("/v1/studies/" + encodeURIComponent(j.study_id)); } catch (_) { return; }
+  const axes = s.spec && Array.isArray(s.spec.axes) ? s.spec.axes.map((a) => a.path) : [];
+  const m = / #(\d+) seed (\d+)$/.exec(j.name);
+  const point = m ? s.points.find((p) => p.index === Number(m[1])) : null;
+  let what;
+  if (point && point.baseline && point.values.length !== axes.length) what = "baseline";
+  else if (point) what = pointText(axes, point.values);
+  else what = j.name;
+  const title = (s.name || "study") + " · " + what + (m ? " · seed " + m[2] : "");
+  job.studyName = s.name || s.id;
+  document.getElementById("job-name").textContent = title;
+  document.title = "railwear — " + title;
+  const a = document.querySelector("#job-study a");
+  a.textContent = "the study “" + job.studyName + "”" + (m ? " (point " + m[1] + ")" : "");
 }
 
 async function loadChart(figure) {
@@ -458,13 +726,8 @@ async function loadLimit() {
   }
 }
 
-/** A count at 3 significant digits with thousands separators: 2,340,000. */
-function fmtCount(n) {
-  return Number(n.toPrecision(3)).toLocaleString("en");
-}
-
 function fmtDays(d) {
-  return d < 10 ? d.toFixed(1) : fmtCount(d);
+  return d < 10 ? fmt.fixed(d, 1) : fmt.count(d);
 }
 
 function showLimit(l) {
@@ -477,11 +740,11 @@ function showLimit(l) {
     p.replaceChildren();
     return;
   }
-  let text = "ISO 3095 limit after " + fmtCount(l.passes_to_limit) + " wheel passages";
+  let text = "ISO 3095 limit after " + fmt.count(l.passes_to_limit) + " wheel passages";
   if (typeof l.days_to_limit === "number" && Number.isFinite(l.days_to_limit)) {
     text += " (≈ " + fmtDays(l.days_to_limit) + " days";
     if (typeof l.wheel_passages_per_day === "number") {
-      text += " at " + fmtCount(l.wheel_passages_per_day) + " passages a day";
+      text += " at " + fmt.count(l.wheel_passages_per_day) + " passages a day";
     }
     text += ")";
   }
@@ -504,15 +767,26 @@ async function jobPage() {
   const start = async () => {
     try {
       const j = await getJson(base);
+      document.querySelector("section.charts").hidden = false;
       showJob(j);
       showSpec(j.spec);
+      if (j.study_id) titleStudyRun(j);
       scheduleLimit();
       await refreshCharts(true);
       if (!TERMINAL.has(j.status)) await follow();
     } catch (e) {
       const err = document.getElementById("job-error");
-      err.textContent = e instanceof ApiProblem && e.status === 404 ? "No such job." : "Cannot load the job: " + e.message;
+      const gone = e instanceof ApiProblem && e.status === 404;
+      err.textContent = gone ? "No job has this id: it was deleted, or the link is wrong." : "Cannot load the job: " + e.message;
       err.hidden = false;
+      // Nothing to draw or follow: no "loading" badge, no empty charts.
+      const badge = document.getElementById("job-status");
+      badge.textContent = gone ? "not found" : "unavailable";
+      badge.className = "status failed";
+      document.getElementById("job-name").textContent = gone ? "Job not found" : "Job unavailable";
+      document.getElementById("job-progress").hidden = true;
+      document.querySelector("section.charts").hidden = true;
+      document.body.dataset.status = gone ? "missing" : "error";
     }
   };
   setupToken(start);
@@ -541,15 +815,23 @@ async function jobPage() {
 // ---------------------------------------------------------------------------------------------
 
 function studyRow(s) {
-  const link = el("a", { href: "/ui/studies/" + encodeURIComponent(s.id), text: s.name || s.id });
-  const tr = el("tr", { "data-status": s.status }, [
+  const link = el("a", { href: "/ui/studies/" + encodeURIComponent(s.id), text: studyTitle(s) });
+  const tr = el("tr", { "data-status": s.status, "data-study-id": s.id }, [
     el("td", {}, [link]),
     el("td", {}, [statusBadge(s.status)]),
-    el("td", { text: Math.round(100 * s.progress.fraction) + " %" }),
-    el("td", { text: String(s.progress.runs) }),
-    el("td", { text: fmtTime(s.created_at) }),
+    el("td", { class: "num", text: fmt.percent(s.progress.fraction) }),
+    el("td", { class: "num", text: fmt.int(s.progress.runs) }),
+    el("td", { class: "muted", text: fmt.time(s.created_at) }),
   ]);
   return tr;
+}
+
+/** Redraws the study list and the jobs' "Part of" column from what is known. */
+function showStudies() {
+  const items = [...parents.studies.values()];
+  document.querySelector("#study-table tbody").replaceChildren(...items.map(studyRow));
+  document.getElementById("studies-empty").hidden = items.length > 0;
+  showJobs();
 }
 
 async function refreshStudies() {
@@ -557,8 +839,8 @@ async function refreshStudies() {
   if (!body) return;
   try {
     const page = await getJson("/v1/studies?limit=50");
-    body.replaceChildren(...page.items.map(studyRow));
-    document.getElementById("studies-empty").hidden = page.items.length > 0;
+    parents.studies = new Map(page.items.map((s) => [s.id, s]));
+    showStudies();
   } catch (_) {
     // The job list shows the service's problem; the study list stays as it was.
   }
@@ -589,41 +871,30 @@ async function submitStudy(event) {
   }
 }
 
-const study = { id: "", results: null, charted: false };
-
-// A number of a results cell at three significant digits (whole numbers from 100).
-function fmtNum(v, scale) {
-  const x = v * scale;
-  return Math.abs(x) >= 100 ? x.toFixed(0) : x.toPrecision(3);
-}
-
-function fmtStat(stat, scale) {
-  if (!stat) return "–";
-  return fmtNum(stat.mean, scale) + " ± " + fmtNum(stat.sd, scale);
-}
+const study = { id: "", results: null, charted: false, study: null, runsAt: 0 };
 
 // One results cell by its column's kind (docs/studies.md): a band is the band most seeds peak
 // in with their count; a deterministic value has its exact difference and no interval; a
 // seeded one its mean ± sd and the paired difference from the baseline with its 95 %
 // interval, `*` where it is called. Passages and days to the limit mark their extrapolated
 // seeds (†k/n); the best point of the column and those tied with it are marked too.
-function resultCell(r, row, m, col) {
-  const [name, scale, , kind] = col;
+function resultCell(r, row, m, name, kind) {
+  const v = (x) => metricValue(name, x);
   const lines = [];
   let delta = "";
   if (kind === "band") {
-    lines.push(m.mode ? fmtNum(m.mode.value, scale) + " (" + m.mode.seeds + "/" + m.mode.of + " seeds)" : "–");
+    lines.push(m.mode ? v(m.mode.value) + " (" + m.mode.seeds + "/" + fmt.plural(m.mode.of, "seed") + ")" : "–");
   } else if (kind === "deterministic") {
-    lines.push(m.stat ? fmtNum(m.stat.mean, scale) : "–");
-    if (m.difference !== null && m.stat) delta = "Δ " + fmtNum(m.difference, scale) + " (exact)";
+    lines.push(m.stat ? v(m.stat.mean) : "–");
+    if (m.difference !== null && m.stat) delta = "Δ " + v(m.difference) + " (exact)";
   } else {
-    lines.push(fmtStat(m.stat, scale));
+    lines.push(m.stat ? v(m.stat.mean) + " ± " + v(m.stat.sd) : "–");
     const p = m.paired;
     if (p) {
-      delta = "Δ " + fmtNum(p.mean, scale)
-        + (p.interval ? " [" + fmtNum(p.interval[0], scale) + ", " + fmtNum(p.interval[1], scale) + "]" : " (no interval)")
+      delta = "Δ " + v(p.mean)
+        + (p.interval ? " [" + v(p.interval[0]) + ", " + v(p.interval[1]) + "]" : " (no interval)")
         + (p.called ? " *" : "")
-        + (p.pairs < row.runs ? " (" + p.pairs + " pairs)" : "");
+        + (p.pairs < row.runs ? " (" + fmt.plural(p.pairs, "pair") + ")" : "");
     }
   }
   if (m.extrapolated && m.stat) lines[0] += " †" + m.extrapolated + "/" + m.stat.n;
@@ -642,47 +913,103 @@ function resultCell(r, row, m, col) {
   }, children);
 }
 
-function scaleOf(unit) {
-  if (unit === "1/wheel passage") return [1e6, "10⁻⁶/passage"];
-  if (unit === "wheel passages") return [1e-6, "10⁶ passages"];
-  return [1, unit];
+/**
+ * The settings of each row, one per axis: a point's own axis values; a baseline that is one
+ * of the points (`baseline.point`, an optimisation's batch) its own values too; a `set`
+ * baseline the value it sets on an axis it sets (`track.damper` none), else the value all
+ * the points it serves share, or "as the base spec" where they differ; the default baseline
+ * (the base spec itself) "as the base spec".
+ */
+function rowSettings(r, row, spec) {
+  if (!row.baseline || row.values.length === r.axes.length) {
+    return r.axes.map((axis, i) => fieldValue(axis, row.values[i]));
+  }
+  const set = (spec && spec.baseline && spec.baseline.set) || {};
+  const served = r.rows.filter((p) => p.baseline_point === row.point);
+  return r.axes.map((axis, i) => {
+    if (Object.prototype.hasOwnProperty.call(set, axis)) return fieldValue(axis, set[axis]);
+    const vals = new Set(served.map((p) => fieldValue(axis, p.values[i])));
+    return vals.size === 1 && Object.keys(set).length ? [...vals][0] : "as the base spec";
+  });
 }
 
-function showResults(r) {
+/** What each Δ is measured from, in words: the baseline rows with their settings. */
+function baselineText(r, spec) {
+  const bases = r.rows.filter((row) => row.baseline);
+  const set = spec && spec.baseline && spec.baseline.set;
+  const parts = bases.map((row) => {
+    let what;
+    if (row.values.length === r.axes.length) {
+      what = "point " + row.point + ", one of the study's own points (" + pointText(r.axes, row.values)
+        + "), not a track without a damper";
+    } else if (set) {
+      what = "point " + row.point + ": " + Object.entries(set).map(([k, v]) => fieldSetting(k, v)).join(", ")
+        + (r.axes.some((a) => !(a in set)) ? ", the other settings as the points it serves" : "");
+    } else {
+      what = "point " + row.point + ": the base spec";
+    }
+    return what;
+  });
+  return "Δ is measured from the row's baseline — " + parts.join("; ") + ".";
+}
+
+function showResults(r, spec) {
   const head = document.querySelector("#results-table thead");
   const body = document.querySelector("#results-table tbody");
-  const cols = r.columns.map((c) => [c[0], ...scaleOf(c[1]), c[3]]);
   head.replaceChildren(el("tr", {}, [
-    el("th", { text: "point" }),
-    ...r.axes.map((a) => el("th", { text: a })),
-    el("th", { text: "runs" }),
-    el("th", { text: "actual tuning (Hz)" }),
-    ...cols.map((c) => el("th", { text: c[0] + " (" + c[2] + ")" })),
+    el("th", { text: "Point" }),
+    ...r.axes.map((a) => el("th", { "data-axis": a, text: fieldHead(a) })),
+    el("th", { text: "Runs" }),
+    el("th", { text: "Absorber natural frequency (Hz)" }),
+    ...r.columns.map((c) => el("th", { "data-metric": c[0], text: metricHead(c[0]) })),
   ]));
-  const shown = (v) => (typeof v === "string" ? v : JSON.stringify(v));
-  // A baseline row has no axis values of its own: it is its points' track without the
-  // damper, so a damper axis shows "no damper", another axis the value all its points share
-  // (the pads, say), or "as the base spec" where they differ (one baseline for all).
-  const settingsOf = (row) => {
-    if (!row.baseline) return row.values.map(shown);
-    const served = r.rows.filter((p) => p.baseline_point === row.point);
-    return r.axes.map((axis, i) => {
-      const vals = new Set(served.map((p) => shown(p.values[i])));
-      if (/damper|tuning|absorber/.test(axis)) return "no damper";
-      return vals.size === 1 ? [...vals][0] : "as the base spec";
-    });
-  };
   body.replaceChildren(...r.rows.map((row) => el("tr", {
     "data-point": String(row.point), class: row.baseline ? "baseline" : "",
   }, [
     el("td", { text: row.baseline ? row.point + " (baseline)" : String(row.point) }),
-    ...settingsOf(row).map((v) => el("td", { text: v })),
+    ...rowSettings(r, row, spec).map((v) => el("td", { text: v })),
     el("td", { text: row.succeeded + "/" + row.runs
       + (row.extrapolated_seeds ? ", " + row.extrapolated_seeds + " extrapolated" : "")
       + (row.problems.length ? " — " + row.problems.join("; ") : "") }),
-    el("td", { text: row.track.absorber_natural_frequency_hz ? row.track.absorber_natural_frequency_hz.toFixed(0) : "–" }),
-    ...row.metrics.map((m, i) => resultCell(r, row, m, cols[i])),
+    el("td", { class: "num", text: isNum(row.track.absorber_natural_frequency_hz) ? fmt.num(row.track.absorber_natural_frequency_hz, 4) : "–" }),
+    ...row.metrics.map((m, i) => resultCell(r, row, m, r.columns[i][0], r.columns[i][3])),
   ])));
+  document.getElementById("results-baseline").textContent = baselineText(r, spec);
+}
+
+/** The runs of the study (its jobs), found in the job list's pages (newest first, at most
+ * five pages of 100), each with its point's settings, its seed and its status. */
+async function showRuns(s, r) {
+  const wanted = new Set((s.links.jobs || []).map((u) => u.split("/").pop()));
+  const found = [];
+  let cursor = null;
+  for (let page = 0; page < 5 && found.length < wanted.size; page++) {
+    const list = await getJson("/v1/jobs?limit=100" + (cursor ? "&cursor=" + encodeURIComponent(cursor) : ""));
+    for (const j of list.items) if (wanted.has(j.id)) found.push(j);
+    cursor = list.next_cursor;
+    if (!cursor) break;
+  }
+  const axes = r ? r.axes : [];
+  const rows = found.map((j) => {
+    // The engine names a run "STUDY #POINT seed SEED".
+    const m = / #(\d+) seed (\d+)$/.exec(j.name);
+    const point = m ? Number(m[1]) : null;
+    const row = r && point !== null ? r.rows.find((x) => x.point === point) : null;
+    const settings = row ? (row.baseline && row.values.length !== axes.length ? "baseline" : pointText(axes, row.values)) : "";
+    return { j, point, seed: m ? m[2] : "", settings };
+  }).sort((a, b) => (a.point - b.point) || (Number(a.seed) - Number(b.seed)));
+  document.querySelector("#runs-table tbody").replaceChildren(...rows.map(({ j, point, seed, settings }) => el("tr", {
+    "data-job-id": j.id, "data-status": j.status,
+  }, [
+    el("td", {}, [el("a", { href: "/ui/jobs/" + encodeURIComponent(j.id), text: point !== null ? "point " + point + ", seed " + seed : j.name })]),
+    el("td", { text: settings }),
+    el("td", {}, [statusBadge(j.status)]),
+    el("td", { class: "num", text: fmt.int(j.progress.iteration) + " of " + fmt.plural(j.progress.iterations, "iteration") }),
+  ])));
+  const missing = wanted.size - found.length;
+  document.getElementById("runs-note").textContent = missing > 0
+    ? fmt.plural(missing, "older job") + " not listed here (see the study's JSON)." : "";
+  document.body.dataset.runs = String(found.length);
 }
 
 async function loadStudyChart(figure, chart) {
@@ -706,10 +1033,11 @@ async function showStudyCharts(r) {
   // A line chart per metric, the paired difference from the baseline for a metric that
   // varies with the seed, and with two or more axes the heat map over the first two.
   const kind = (m) => (r.columns.find((c) => c[0] === m) || [])[3];
+  const label = (m) => metricInfo(m).label;
   const charts = metrics.flatMap((m) => [
-    [m, m + ".svg", m],
-    ...(kind(m) === "seeded" ? [[m, m + ".difference.svg", "Δ " + m + " from the baseline (paired, 95 %)"]] : []),
-    ...(r.axes.length > 1 ? [[m, m + ".heatmap.svg", m + " over " + r.axes[0] + " × " + r.axes[1]]] : []),
+    [m, m + ".svg", label(m)],
+    ...(kind(m) === "seeded" ? [[m, m + ".difference.svg", "Δ " + label(m).toLowerCase() + " from the baseline (paired, 95 %)"]] : []),
+    ...(r.axes.length > 1 ? [[m, m + ".heatmap.svg", label(m) + " over " + fieldInfo(r.axes[0]).label.toLowerCase() + " × " + fieldInfo(r.axes[1]).label.toLowerCase()]] : []),
   ]);
   const figures = charts.map(([m, chart, caption]) => el("figure", {
     class: "chart card", "data-metric": m, "data-chart": chart,
@@ -729,13 +1057,36 @@ async function studyPage() {
   const refresh = async () => {
     try {
       const s = await getJson(base);
+      study.study = s;
       document.getElementById("study-name").textContent = s.name || s.id;
       const of = document.getElementById("study-optimisation");
-      if (s.links.optimisation && of) {
-        of.replaceChildren("A batch of ", el("a", {
-          href: "/ui/optimisations/" + encodeURIComponent(s.links.optimisation.split("/").pop()),
-          text: "an optimisation",
-        }), " (deleted with it).");
+      if (s.links.optimisation && of && !study.batchShown) {
+        study.batchShown = true;
+        const optId = s.links.optimisation.split("/").pop();
+        let o = null, known = new Map();
+        try {
+          o = await getJson("/v1/optimisations/" + encodeURIComponent(optId));
+          known = await studiesOf(optId);
+        } catch (_) { /* titled by its own name */ }
+        const ids = o ? (o.links.studies || []).map((u) => u.split("/").pop()) : [];
+        const title = batchTitle(s, o ? o.name : s.name, ids, known);
+        document.getElementById("study-name").textContent = title;
+        document.title = "railwear — " + title;
+        const comparison = isComparison(s);
+        const reference = [...known.values()].find(isComparison);
+        const children = [comparison ? "The comparison of the optimum with its baseline, for " : "One batch of points of ", el("a", {
+          href: "/ui/optimisations/" + encodeURIComponent(optId),
+          text: "the optimisation " + (o ? "“" + o.name + "”" : ""),
+        }), " (deleted with it)."];
+        if (!comparison) {
+          children.push(" Its first point is the baseline of its Δ columns; the search has no undamped point in a batch.");
+          if (reference) {
+            children.push(" The optimum against the spec's baseline: ", el("a", {
+              href: "/ui/studies/" + encodeURIComponent(reference.id), text: "the baseline comparison",
+            }), ".");
+          }
+        }
+        of.replaceChildren(...children);
         of.hidden = false;
       }
       const badge = document.getElementById("study-status");
@@ -745,10 +1096,15 @@ async function studyPage() {
       const p = s.progress;
       document.getElementById("study-progress").value = p.fraction;
       document.getElementById("study-progress-text").textContent =
-        p.iterations_done + " of " + p.iterations + " iterations, " + p.runs + " runs in " + p.jobs + " jobs";
+        fmt.int(p.iterations_done) + " of " + fmt.plural(p.iterations, "iteration") + ", " + fmt.plural(p.runs, "run") + " in " + fmt.plural(p.jobs, "job");
       document.getElementById("study-cancel").hidden = TERMINAL.has(s.status);
       const r = await getJson(base + "/results");
-      showResults(r);
+      showResults(r, s.spec);
+      // The runs' statuses: at most every 3 s while it runs, and once at the end.
+      if (TERMINAL.has(s.status) || Date.now() - study.runsAt > 3000) {
+        study.runsAt = Date.now();
+        await showRuns(s, r).catch(() => {});
+      }
       if (TERMINAL.has(s.status) && !study.charted) {
         study.charted = true;
         await showStudyCharts(r);
@@ -818,21 +1174,13 @@ const rough = {
   calibrations: true,
 };
 
-function fmtFixed(v, digits, unit) {
-  return typeof v === "number" && Number.isFinite(v) ? v.toFixed(digits) + (unit || "") : "–";
-}
-
-function fmtSci(v) {
-  return typeof v === "number" && Number.isFinite(v) ? v.toExponential(3) : "–";
-}
-
-function fmtDb(db) {
-  if (typeof db !== "number" || !Number.isFinite(db)) return "–";
-  return (db > 0 ? "+" : "") + db.toFixed(1) + " dB";
+/** A value with `digits` decimals and its unit: "12.500 m". */
+function fixedWith(v, digits, unit) {
+  return isNum(v) ? fmt.fixed(v, digits) + (unit || "") : "–";
 }
 
 function fmtExceedance(db) {
-  const text = fmtDb(db);
+  const text = fmt.db(db);
   if (text === "–") return text;
   return text + (db > 0 ? " (over the limit)" : " (below it in every band)");
 }
@@ -921,11 +1269,11 @@ function showRecord(r) {
   const rows = [
     ["Name", r.name],
     ["Id", el("code", { class: "id", text: r.id })],
-    ["Length", fmtFixed(r.length_m, 3, " m")],
-    ["Samples", String(r.samples)],
-    ["Step", fmtFixed(r.dx_m * 1000, 3, " mm")],
+    ["Length", fixedWith(r.length_m, 3, " m")],
+    ["Samples", fmt.int(r.samples)],
+    ["Step", fixedWith(r.dx_m * 1000, 3, " mm")],
     ["Max. exceedance of the ISO 3095 limit", fmtExceedance(r.max_exceedance_db)],
-    ["Stored", fmtTime(r.created_at)],
+    ["Stored", fmt.time(r.created_at)],
   ];
   document.getElementById("record-facts").replaceChildren(...rows.flatMap(([k, v]) => [
     el("dt", { text: k }),
@@ -977,10 +1325,10 @@ function recordRow(r) {
   return el("tr", { "data-record-id": r.id }, [
     el("td", { text: r.name }),
     el("td", {}, [el("code", { class: "id", text: r.id })]),
-    el("td", { class: "num", text: fmtFixed(r.length_m, 2, " m") }),
-    el("td", { class: "num", "data-col": "samples", text: String(r.samples) }),
-    el("td", { class: "num", text: fmtDb(r.max_exceedance_db) }),
-    el("td", { class: "muted", text: fmtTime(r.created_at) }),
+    el("td", { class: "num", text: fixedWith(r.length_m, 2, " m") }),
+    el("td", { class: "num", "data-col": "samples", text: fmt.int(r.samples) }),
+    el("td", { class: "num", text: fmt.db(r.max_exceedance_db) }),
+    el("td", { class: "muted", text: fmt.time(r.created_at) }),
     el("td", { class: "row-actions" }, [chart, " ", remove]),
   ]);
 }
@@ -989,7 +1337,7 @@ function recordRow(r) {
 function fillRecordSelect(select, records, fallback) {
   const keep = select.value;
   select.replaceChildren(el("option", { value: "", text: "— choose a record —" }),
-    ...records.map((r) => el("option", { value: r.id, text: r.name + " · " + fmtTime(r.created_at) })));
+    ...records.map((r) => el("option", { value: r.id, text: r.name + " · " + fmt.time(r.created_at) })));
   if (records.some((r) => r.id === keep)) select.value = keep;
   else if (fallback) select.value = fallback.id;
 }
@@ -1052,23 +1400,23 @@ function recordLabel(id) {
 function showCalibration(c) {
   document.getElementById("cal-view-title").textContent = "Calibration: " + (c.name || c.id);
   const interval = Array.isArray(c.interval_95_kg_per_n_m) && c.interval_95_kg_per_n_m.length === 2
-    ? " (95 %: " + fmtSci(c.interval_95_kg_per_n_m[0]) + " … " + fmtSci(c.interval_95_kg_per_n_m[1]) + ")"
+    ? " (95 %: " + fmt.sci(c.interval_95_kg_per_n_m[0]) + " … " + fmt.sci(c.interval_95_kg_per_n_m[1]) + ")"
     : "";
   const ratio = typeof c.coefficient_kg_per_n_m === "number" && typeof c.reference_coefficient_kg_per_n_m === "number" &&
     c.reference_coefficient_kg_per_n_m !== 0
-    ? " — " + (c.coefficient_kg_per_n_m / c.reference_coefficient_kg_per_n_m).toPrecision(3) + " × the reference"
+    ? " — " + fmt.num(c.coefficient_kg_per_n_m / c.reference_coefficient_kg_per_n_m) + " × the reference"
     : "";
   const rows = [
     ["Id", el("code", { class: "id", text: c.id })],
     ["Before", recordLabel(c.before)],
     ["After", recordLabel(c.after)],
-    ["Wheel passages between", typeof c.wheel_passages === "number" ? fmtCount(c.wheel_passages) : "–"],
+    ["Wheel passages between", typeof c.wheel_passages === "number" ? fmt.count(c.wheel_passages) : "–"],
     ["Mode", c.mode || "–"],
     ["Seeds", Array.isArray(c.seeds) ? c.seeds.join(", ") : "–"],
-    ["Wear coefficient K", fmtSci(c.coefficient_kg_per_n_m) + " kg/(N·m)" + interval],
-    ["Reference K", fmtSci(c.reference_coefficient_kg_per_n_m) + " kg/(N·m)" + ratio],
-    ["R²", fmtFixed(c.r_squared, 3)],
-    ["RMS residual", fmtFixed(c.rms_residual_db, 2, " dB")],
+    ["Wear coefficient K", fmt.sci(c.coefficient_kg_per_n_m) + " kg/(N·m)" + interval],
+    ["Reference K", fmt.sci(c.reference_coefficient_kg_per_n_m) + " kg/(N·m)" + ratio],
+    ["R²", fixedWith(c.r_squared, 3)],
+    ["RMS residual", fixedWith(c.rms_residual_db, 2, " dB")],
   ];
   document.getElementById("cal-facts").replaceChildren(...rows.flatMap(([k, v]) => [
     el("dt", { text: k }),
@@ -1078,9 +1426,9 @@ function showCalibration(c) {
   const bands = Array.isArray(c.bands) ? c.bands : [];
   document.querySelector("#band-table tbody").replaceChildren(...bands.map((b) => el("tr", {}, [
     el("td", { class: "num", text: String(b.wavelength_m) }),
-    el("td", { class: "num", text: fmtFixed(b.measured_growth_db, 2) }),
-    el("td", { class: "num", text: fmtFixed(b.predicted_growth_db, 2) }),
-    el("td", { class: "num", text: fmtFixed(b.residual_db, 2) }),
+    el("td", { class: "num", text: fixedWith(b.measured_growth_db, 2) }),
+    el("td", { class: "num", text: fixedWith(b.predicted_growth_db, 2) }),
+    el("td", { class: "num", text: fixedWith(b.residual_db, 2) }),
   ])));
   const view = document.getElementById("cal-view");
   view.dataset.calibrationId = c.id;
@@ -1129,10 +1477,10 @@ function calibrationRow(c) {
   remove.addEventListener("click", () => deleteCalibration(c.id));
   return el("tr", { "data-calibration-id": c.id }, [
     el("td", { text: c.name || c.id }),
-    el("td", { class: "num", text: fmtSci(c.coefficient_kg_per_n_m) }),
-    el("td", { class: "num", text: fmtFixed(c.r_squared, 3) }),
-    el("td", { class: "num", text: typeof c.wheel_passages === "number" ? fmtCount(c.wheel_passages) : "–" }),
-    el("td", { class: "muted", text: fmtTime(c.created_at) }),
+    el("td", { class: "num", text: fmt.sci(c.coefficient_kg_per_n_m) }),
+    el("td", { class: "num", text: fixedWith(c.r_squared, 3) }),
+    el("td", { class: "num", text: typeof c.wheel_passages === "number" ? fmt.count(c.wheel_passages) : "–" }),
+    el("td", { class: "muted", text: fmt.time(c.created_at) }),
     el("td", { class: "row-actions" }, [show, " ", remove]),
   ]);
 }
@@ -1228,14 +1576,9 @@ function roughnessPage() {
 // Optimisations (`/` list and form, `/ui/optimisations/{id}`)
 // ---------------------------------------------------------------------------------------------
 
-// An objective value in its display unit: growth rates in 10⁻⁶ per wheel passage.
-function fmtObjective(v, unit) {
-  if (typeof v !== "number") return "–";
-  return unit === "1/wheel passage" ? (v * 1e6).toPrecision(4) + "e-6" : v.toPrecision(4);
-}
-
-function fmtPoint(names, values) {
-  return names.map((n, i) => n + " = " + (Number.isInteger(values[i]) ? values[i] : values[i].toPrecision(5))).join(", ");
+/** "Absorber tuning 1,211.6 Hz, Absorber mass 18 kg". */
+function pointText(paths, values) {
+  return paths.map((p, i) => fieldSetting(p, values[i])).join(", ");
 }
 
 function optimisationRow(o) {
@@ -1243,9 +1586,9 @@ function optimisationRow(o) {
   return el("tr", { "data-status": o.status }, [
     el("td", {}, [link]),
     el("td", {}, [statusBadge(o.status)]),
-    el("td", { text: o.progress.evaluations + " / " + o.progress.budget }),
-    el("td", { text: o.best ? fmtObjective(o.best.objective, o.objective_unit) : "–" }),
-    el("td", { text: fmtTime(o.created_at) }),
+    el("td", { class: "num", text: fmt.int(o.progress.evaluations) + " of " + fmt.int(o.progress.budget) }),
+    el("td", { class: "num", text: o.best ? metricWithUnit(o.objective, o.best.objective, 4) : "–" }),
+    el("td", { class: "muted", text: fmt.time(o.created_at) }),
   ]);
 }
 
@@ -1254,7 +1597,9 @@ async function refreshOptimisations() {
   if (!body) return;
   try {
     const page = await getJson("/v1/optimisations?limit=50");
+    parents.optimisations = new Map(page.items.map((o) => [o.id, { name: o.name || o.id }]));
     body.replaceChildren(...page.items.map(optimisationRow));
+    showStudies();
     document.getElementById("optimisations-empty").hidden = page.items.length > 0;
   } catch (_) {
     // The job list shows the service's problem.
@@ -1286,31 +1631,128 @@ async function submitOptimisation(event) {
   }
 }
 
-const optimisation = { id: "", shown: -1, charts: null };
+const optimisation = { id: "", shown: -1, charts: null, constraints: [], compared: false, studyCount: 0, studies: null };
+
+/** A constraint as read: "Absorber mass ≤ 20 kg", "Peak growth rate ≤ 1.2 10⁻⁶ per wheel passage". */
+function constraintText(c) {
+  const bound = (v) => (c.metric ? metricWithUnit(c.metric, v) : fieldValue(c.field, v));
+  const label = c.metric ? metricInfo(c.metric).label : fieldInfo(c.field).label;
+  const parts = [];
+  if (isNum(c.min)) parts.push("≥ " + bound(c.min));
+  if (isNum(c.max)) parts.push("≤ " + bound(c.max));
+  return label + " " + parts.join(" and ");
+}
+
+/** A constraint's value at an evaluation, in the unit its column head names. */
+function constraintValue(c, v) {
+  if (!isNum(v)) return "–";
+  return c.metric ? metricValue(c.metric, v) : fmt.num(v, 5);
+}
 
 function showEvaluations(o) {
   const table = document.getElementById("evaluations-table");
+  const cons = optimisation.constraints;
   const head = el("tr", {}, [
     el("th", { text: "#" }),
-    el("th", { text: "gen." }),
-    ...o.variables.map((v) => el("th", { text: v })),
-    el("th", { text: o.objective + " (" + o.objective_unit + ")" }),
-    el("th", { text: "feasible" }),
-    el("th", { text: "note" }),
+    el("th", { text: "Generation" }),
+    ...o.variables.map((v) => el("th", { text: fieldHead(v) })),
+    el("th", { text: metricHead(o.objective) }),
+    ...cons.map((c) => el("th", { text: "Constraint: " + (c.metric ? metricHead(c.metric) : fieldHead(c.field)) })),
+    el("th", { text: "Feasible" }),
+    el("th", { text: "Note" }),
   ]);
   table.tHead.replaceChildren(head);
   const best = o.best ? o.best.index : -1;
   const rows = (o.evaluations || []).map((e) => el("tr", {
     "data-index": String(e.index), class: e.index === best ? "best" : "",
   }, [
-    el("td", { text: String(e.index + 1) + (e.index === best ? " ★" : "") }),
-    el("td", { text: String(e.generation) }),
-    ...e.variables.map((x) => el("td", { text: Number.isInteger(x) ? String(x) : x.toPrecision(5) })),
-    el("td", { text: fmtObjective(e.objective, o.objective_unit) }),
+    el("td", { text: fmt.int(e.index + 1) + (e.index === best ? " ★" : "") }),
+    el("td", { text: fmt.int(e.generation) }),
+    ...e.variables.map((x) => el("td", { class: "num", text: fmt.num(x, 5) })),
+    el("td", { class: "num", text: metricValue(o.objective, e.objective, 4) }),
+    ...cons.map((c, i) => el("td", { class: "num", "data-constraint": String(i), text: constraintValue(c, (e.constraints || [])[i]) })),
     el("td", { text: e.feasible ? "yes" : "no" }),
     el("td", { text: e.problem || "" }),
   ]));
   table.tBodies[0].replaceChildren(...rows);
+}
+
+/** The search's settings: each variable with its bounds and scale, the objective, the
+ * constraints, the seeds and the baseline. */
+function showSettings(o) {
+  const spec = o.spec || {};
+  const vars = Array.isArray(spec.variables) ? spec.variables : [];
+  const rows = [];
+  for (const v of vars) {
+    rows.push([fieldInfo(v.path).label, "from " + fieldValue(v.path, v.min) + " to " + fieldValue(v.path, v.max)
+      + (v.scale === "log" ? ", log scale" : "") + (v.integer ? ", whole numbers" : "")]);
+  }
+  rows.push(["Objective", (o.direction === "maximise" ? "maximise " : "minimise ") + metricInfo(o.objective).label.toLowerCase()
+    + " (mean over the seeds)"]);
+  optimisation.constraints = Array.isArray(spec.constraints) ? spec.constraints : [];
+  rows.push(["Constraints", optimisation.constraints.length ? optimisation.constraints.map(constraintText).join("; ") : "none"]);
+  rows.push(["Seeds", o.seeds.join(", ")]);
+  rows.push(["Baseline", spec.baseline && spec.baseline.set
+    ? Object.entries(spec.baseline.set).map(([k, v]) => fieldSetting(k, v)).join(", ")
+    : "none given"]);
+  document.getElementById("opt-settings").replaceChildren(...rows.flatMap(([k, v]) => [
+    el("dt", { text: k }), el("dd", { "data-setting": k, text: v }),
+  ]));
+}
+
+/** The studies of the search, linked: its batches and its comparison with the baseline. */
+async function showBatches(o) {
+  const ids = (o.links.studies || []).map((u) => u.split("/").pop());
+  const box = document.getElementById("opt-batches");
+  if (!ids.length) {
+    box.replaceChildren("No batch has started yet.");
+    return;
+  }
+  if (ids.length !== optimisation.studyCount) {
+    optimisation.studyCount = ids.length;
+    try { optimisation.studies = await studiesOf(optimisation.id); } catch (_) { /* labelled as batches */ }
+  }
+  const known = optimisation.studies || new Map();
+  let k = 0;
+  const links = ids.flatMap((id, i) => {
+    const comparison = known.has(id) && isComparison(known.get(id));
+    const text = comparison ? "baseline comparison" : "batch " + (++k);
+    return [i ? ", " : "", el("a", { href: "/ui/studies/" + encodeURIComponent(id), "data-kind": comparison ? "comparison" : "batch", text })];
+  });
+  box.replaceChildren("Studies of this search (each with its runs): ", ...links);
+}
+
+/** What the optimum is worth against the spec's baseline and the equal-budget grid (the
+ * result's `comparison`, paired seed by seed). */
+function showComparison(o, r) {
+  const box = document.getElementById("opt-comparison");
+  const c = r && r.comparison;
+  const unit = metricInfo(o.objective).unit;
+  const label = metricInfo(o.objective).label;
+  const paired = (p) => valueWithUnit(metricValue(o.objective, p.mean) + (p.interval
+    ? " [" + metricValue(o.objective, p.interval[0]) + ", " + metricValue(o.objective, p.interval[1]) + "]" : " (no interval)"), unit)
+    + (p.called ? ", called: the 95 % interval excludes 0" : ", not called: the 95 % interval includes 0")
+    + ", over " + fmt.plural(p.pairs, "seed");
+  const lines = [];
+  if (c && c.baseline) {
+    const b = c.baseline;
+    const set = Object.entries(b.set || {}).map(([k, v]) => fieldSetting(k, v)).join(", ");
+    lines.push("Baseline (" + set + "): " + label + " " + metricWithUnit(o.objective, b.objective, 4)
+      + (b.optimum_minus_baseline ? "; optimum − baseline Δ " + paired(b.optimum_minus_baseline) : "")
+      + (b.problem ? " (" + b.problem + ")" : "") + ".");
+  }
+  if (c && c.grid) {
+    const g = c.grid;
+    lines.push("Equal-budget grid (" + fmt.plural(g.points_per_variable, "point") + " per variable)"
+      + (g.optimum_minus_best ? ": optimum − grid best Δ " + paired(g.optimum_minus_best) : ": nothing to pair") + ".");
+  }
+  if (!lines.length) {
+    lines.push(TERMINAL.has(o.status)
+      ? "No comparison: the spec gives no baseline and no reference grid."
+      : "The optimum is compared with the baseline once the search ends.");
+  }
+  box.replaceChildren(...lines.map((t) => el("p", { text: t })));
+  box.dataset.comparison = c && c.baseline ? "baseline" : c && c.grid ? "grid" : "none";
 }
 
 async function loadOptimisationChart(figure) {
@@ -1331,7 +1773,7 @@ async function showOptimisationCharts(o) {
   const box = document.getElementById("opt-charts");
   if (!optimisation.charts) {
     const charts = [["convergence.svg", "Convergence: each evaluation's objective and the best feasible so far"],
-      ...o.variables.map((v, i) => ["variable-" + i + ".svg", o.objective + " against " + v])];
+      ...o.variables.map((v, i) => ["variable-" + i + ".svg", metricInfo(o.objective).label + " against " + fieldInfo(v).label.toLowerCase()])];
     optimisation.charts = charts.map(([chart, caption]) => el("figure", { class: "chart card", "data-chart": chart }, [
       el("figcaption", { text: caption }),
       el("div", { class: "plot" }),
@@ -1358,13 +1800,23 @@ async function optimisationPage() {
       const p = o.progress;
       document.getElementById("opt-progress").value = p.fraction;
       document.getElementById("opt-progress-text").textContent =
-        p.evaluations + " of at most " + p.budget + " evaluations, " + o.seeds.length + " seeds each, " + p.batches + " batches (" + o.algorithm + ")";
+        fmt.int(p.evaluations) + " of at most " + fmt.plural(p.budget, "evaluation") + ", " + fmt.plural(o.seeds.length, "seed") + " each, "
+        + fmt.plural(p.batches, "study", undefined).replace(/studys$/, "studies") + " (" + o.algorithm + ")";
       document.getElementById("opt-batch-text").textContent = p.batch
-        ? "Batch running: " + p.batch.iterations_done + " of " + p.batch.iterations + " iterations stored" : "";
+        ? "Batch running: " + fmt.int(p.batch.iterations_done) + " of " + fmt.plural(p.batch.iterations, "iteration") + " stored" : "";
+      const finished = TERMINAL.has(o.status);
+      const bestHead = !finished ? "Best feasible point so far"
+        : o.status === "succeeded" ? "Best feasible point found" : "Best feasible point before the search " + o.status;
+      const m = metricInfo(o.objective);
       document.getElementById("opt-best").textContent = o.best
-        ? "Best feasible so far (evaluation " + (o.best.index + 1) + "): " + fmtPoint(o.variables, o.best.variables) +
-          " → " + o.objective + " = " + fmtObjective(o.best.objective, o.objective_unit) + " " + o.objective_unit
-        : "No feasible point yet.";
+        ? bestHead + " (evaluation " + fmt.int(o.best.index + 1) + " of " + fmt.int(p.evaluations) + "): " + pointText(o.variables, o.best.variables) +
+          " → " + m.label + " " + metricWithUnit(o.objective, o.best.objective, 4)
+        : finished ? "No feasible point was found." : "No feasible point yet.";
+      if (!optimisation.settings) {
+        optimisation.settings = true;
+        showSettings(o);
+      }
+      await showBatches(o);
       document.getElementById("opt-cancel").hidden = TERMINAL.has(o.status);
       if (o.error) {
         const err = document.getElementById("opt-error");
@@ -1372,12 +1824,19 @@ async function optimisationPage() {
         err.hidden = false;
       }
       const n = p.evaluations;
-      const finished = TERMINAL.has(o.status);
       if (n !== optimisation.shown || (finished && document.body.dataset.finished !== o.status)) {
         optimisation.shown = n;
         showEvaluations(o);
         document.body.dataset.evaluations = String(n);
         await showOptimisationCharts(o);
+      }
+      if (finished && !optimisation.compared) {
+        optimisation.compared = true;
+        let r = null;
+        try { r = await getJson(base + "/result"); } catch (_) { r = null; }
+        showComparison(o, r);
+      } else if (!finished) {
+        showComparison(o, null);
       }
       document.body.dataset.status = o.status;
       if (finished) document.body.dataset.finished = o.status;
@@ -1409,7 +1868,8 @@ async function optimisationPage() {
   tick();
 }
 
-document.addEventListener("DOMContentLoaded", () => {
+document.addEventListener("DOMContentLoaded", async () => {
+  await loadNames();
   if (document.body.dataset.page === "jobs") {
     jobsPage();
     document.getElementById("study-form").addEventListener("submit", submitStudy);
