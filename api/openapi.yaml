@@ -1429,7 +1429,7 @@ paths:
       description: |
         One table, the one the study and optimisation charts title their axes from: `metrics`
         by name (`label`, `unit`, the `display_unit` shown and the `scale` it is shown with,
-        value shown = value × scale) and `fields` by spec path (`label`, `unit`, `numeric`:
+        value shown = value × scale; `per_train`, `needs_days`) and `fields` by spec path (`label`, `unit`, `numeric`:
         whether a study axis may give a range of it or an optimisation vary it).
       responses:
         '200':
@@ -1444,12 +1444,14 @@ paths:
                     type: object
                     additionalProperties:
                       type: object
-                      required: [label, unit, display_unit, scale]
+                      required: [label, unit, display_unit, scale, per_train, needs_days]
                       properties:
                         label: { type: string }
                         unit: { type: string }
                         display_unit: { type: string }
                         scale: { type: number }
+                        per_train: { type: boolean, description: 'Its columns are per train (`NAME.TRAIN`).' }
+                        needs_days: { type: boolean, description: 'Only with trains per day in the traffic.' }
                   fields:
                     type: object
                     additionalProperties:

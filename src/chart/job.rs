@@ -140,6 +140,7 @@ pub fn roughness_figure<R: IterationSpectra>(initial_db: &[f64], rows: &[R]) -> 
     ];
     series.extend(iteration_series(rows, 1.0, |r| r.roughness_db()));
     let caption = match rows.last() {
+        Some(r) if r.iteration() == 1 => "Rail roughness after 1 iteration".to_string(),
         Some(r) => format!("Rail roughness after {} iterations", r.iteration()),
         None => "Rail roughness (initial; no iteration stored yet)".into(),
     };

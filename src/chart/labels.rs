@@ -7,7 +7,7 @@
 use serde_json::{Map, Value, json};
 
 use super::display_scale;
-use crate::engine::study::{METRICS, numeric_paths};
+use crate::engine::study::{Extract, METRICS, numeric_paths};
 
 /// Study metrics and optimisation objectives: (name, label).
 const METRIC_LABELS: &[(&str, &str)] = &[
@@ -174,8 +174,8 @@ pub fn metric_desc(name: &str, unit: &str) -> String {
     }
 }
 
-/// The table as the dashboard reads it: `metrics` by name (label, unit, the unit shown and
-/// the factor it is shown with) and `fields` by path (label, unit) for every listed field and
+/// The table as the dashboard reads it: `metrics` by name (label, unit, the unit shown, the
+/// factor it is shown with, whether it is per train or needs trains per day) and `fields` by path (label, unit) for every listed field and
 /// every numeric field a study axis or an optimisation variable may name (`numeric`: true).
 pub fn labels_json() -> Value {
     let mut metrics = Map::new();
@@ -183,7 +183,16 @@ pub fn labels_json() -> Value {
         let (scale, shown) = display_scale(m.unit);
         metrics.insert(
             m.name.to_string(),
-            json!({ "label": metric(m.name), "unit": m.unit, "display_unit": shown, "scale": scale }),
+            json!({
+                "label": metric(m.name),
+                "unit": m.unit,
+                "display_unit": shown,
+                "scale": scale,
+                // What a form may offer as an objective or constraint without more: a
+                // per-train metric needs a train's label, days to the limit trains per day.
+                "per_train": matches!(m.value, Extract::PerTrain(_)),
+                "needs_days": m.needs_days,
+            }),
         );
     }
     let numeric = numeric_paths();

@@ -178,16 +178,16 @@ pub fn heatmap_svg(
     } else {
         ""
     };
-    let seeds = results.seeds.len();
+    let seeds = seeds_text(results.seeds.len());
     let caption = match kind {
         Kind::Band => format!(
-            "{shown} ({unit}): the band most of {seeds} seeds peak in{others}; blue = shorter"
+            "{shown} ({unit}): the band most seeds peak in ({seeds}){others}; blue = shorter"
         ),
         Kind::Deterministic => {
             format!("{shown} ({unit}): the same for every seed{others}; blue = better")
         }
         Kind::Seeded => format!(
-            "{shown} ({unit}): mean ± sd over {seeds} seeds{others}; * Δ baseline called{}; blue = better",
+            "{shown} ({unit}): mean ± sd over {seeds}{others}; * Δ baseline called{}; blue = better",
             if c.extrapolates() {
                 ", † extrapolated"
             } else {
@@ -257,6 +257,15 @@ pub fn heatmap_svg(
         root.present().map_err(|x| e(&x))?;
     }
     Ok(out)
+}
+
+/// "1 seed", "3 seeds".
+fn seeds_text(n: usize) -> String {
+    if n == 1 {
+        "1 seed".to_string()
+    } else {
+        format!("{n} seeds")
+    }
 }
 
 /// An axis value as a reader reads it: a name with spaces (`lumped mass`), a number as
@@ -374,7 +383,6 @@ pub fn metric_figure(
     let c = &results.columns[column];
     let (name, kind) = (&c.name, c.kind());
     let (scale, _) = display_scale(c.unit);
-    let shown = metric_label(name);
     let mut series = Vec::new();
     let mut dots = Vec::new();
     for (k, g) in layout.groups.iter().enumerate() {
@@ -424,13 +432,13 @@ pub fn metric_figure(
             });
         }
     }
-    let seeds = results.seeds.len();
+    // The page's caption names the metric; the chart's says how it is drawn, short enough
+    // for its width.
+    let seeds = seeds_text(results.seeds.len());
     let mut caption = match kind {
-        Kind::Band => {
-            format!("{shown}: the band most of {seeds} seeds peak in (ties: the longest)")
-        }
-        Kind::Deterministic => format!("{shown}: the same for every seed (no spread)"),
-        Kind::Seeded => format!("{shown}: mean over {seeds} seeds, bars ± 1 standard deviation"),
+        Kind::Band => format!("the band most seeds peak in, ties the longest ({seeds})"),
+        Kind::Deterministic => "the same for every seed (no spread)".to_string(),
+        Kind::Seeded => format!("mean over {seeds}, bars ± 1 standard deviation"),
     };
     if !dots.is_empty() {
         caption.push_str("; hollow: some seeds extrapolated");
@@ -488,7 +496,6 @@ pub fn difference_figure(
     let layout = Layout::new(results, x, group)?;
     let name = &c.name;
     let (scale, _) = display_scale(c.unit);
-    let shown = metric_label(name);
     let mut series = Vec::new();
     let mut dots = Vec::new();
     for (k, g) in layout.groups.iter().enumerate() {
@@ -540,8 +547,8 @@ pub fn difference_figure(
         title: String::new(),
         panels: vec![Panel {
             caption: format!(
-                "Δ {shown} from the baseline, paired over {} seeds: bars 95 % interval, filled = called",
-                results.seeds.len()
+                "paired over {}: bars 95 % interval, filled = called",
+                seeds_text(results.seeds.len())
             ),
             x_axis: XAxis::Linear,
             x_desc: layout.x_desc(results),

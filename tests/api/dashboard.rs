@@ -938,6 +938,56 @@ fn study_pages_in_a_real_browser() {
         ))
         .expect("submit the study form");
     };
+    page.wait_true(
+        "document.body.dataset.formsReady === '1'",
+        "the guided forms",
+    );
+    // The guided form: the field varied is picked from the numeric fields, named with its
+    // unit; a value out of its range is refused beside the values, with the range.
+    page.eval(
+        "const a = document.getElementById('s-axis'); a.value = 'track.tuning_hz'; a.dispatchEvent(new Event('change'));
+         const v = document.getElementById('s-values'); v.value = '50, 800'; v.dispatchEvent(new Event('input'));
+         document.getElementById('study-form').requestSubmit(); 'ok'",
+    )
+    .expect("the guided study");
+    page.wait_true(
+        "document.getElementById('s-values').getAttribute('aria-invalid') === 'true'",
+        "the error beside the values",
+    );
+    let message = page.eval_string(
+        "document.querySelector('#study-form [data-error-for=\"axes[0].values\"]').textContent",
+    );
+    assert!(
+        message.starts_with("Absorber tuning: ")
+            && message.contains("100")
+            && message.contains("5000"),
+        "{message}"
+    );
+    assert_eq!(
+        page.eval_string("document.getElementById('s-values-label').textContent"),
+        "Values (Hz), comma-separated"
+    );
+    let axes = page.eval_string(
+        "[...document.getElementById('s-axis').options].map(o => o.textContent).join(' | ')",
+    );
+    assert!(
+        axes.contains("Absorber tuning (Hz)")
+            && axes.contains("Sleeper spacing (m)")
+            && !axes.contains("Rail pads"),
+        "numeric fields only, with units: {axes}"
+    );
+    let sent: Value =
+        serde_json::from_str(&page.eval_string("document.getElementById('f-study').value"))
+            .expect("the form's JSON");
+    assert_eq!(
+        sent["axes"][0],
+        json!({ "path": "track.tuning_hz", "values": [50, 800] })
+    );
+    assert_eq!(
+        sent["baseline"],
+        json!({ "set": { "track.damper": "none", "track.tuning_hz": null } })
+    );
+    assert_eq!(page.take_expected(|t| t.contains("422")), 1);
     let mut study = json!({
         "name": "browser study",
         "base": {
@@ -1097,6 +1147,49 @@ fn optimisation_page_in_a_real_browser() {
         ))
         .expect("submit the optimisation form");
     };
+    page.wait_true(
+        "document.body.dataset.formsReady === '1'",
+        "the guided forms",
+    );
+    // The guided form: a budget out of range is refused beside the budget, with the range;
+    // the objective and constraint are offered by their names with units.
+    page.eval(
+        "const b = document.getElementById('o-budget'); b.value = '0'; b.dispatchEvent(new Event('input'));
+         const c = document.getElementById('o-constraint'); c.value = 'decay_rate_500_2000_db_per_m'; c.dispatchEvent(new Event('change'));
+         document.getElementById('o-cmin').value = '0.1'; document.getElementById('o-cmin').dispatchEvent(new Event('input'));
+         document.getElementById('optimisation-form').requestSubmit(); 'ok'",
+    )
+    .expect("the guided optimisation");
+    page.wait_true(
+        "document.getElementById('o-budget').getAttribute('aria-invalid') === 'true'",
+        "the error beside the budget",
+    );
+    let message = page.eval_string(
+        "document.querySelector('#optimisation-form [data-error-for=\"budget\"]').textContent",
+    );
+    assert!(
+        message.contains("from 1 to ") && message.contains("got 0"),
+        "{message}"
+    );
+    assert_eq!(
+        page.eval_string("document.getElementById('o-cmin-label').textContent"),
+        "at least (dB/m)"
+    );
+    let objective =
+        page.eval_string("document.getElementById('o-objective').selectedOptions[0].textContent");
+    assert_eq!(
+        objective,
+        "Peak corrugation growth rate (10⁻⁶ per wheel passage)"
+    );
+    let sent: Value =
+        serde_json::from_str(&page.eval_string("document.getElementById('f-optimisation').value"))
+            .expect("the form's JSON");
+    assert_eq!(
+        sent["constraints"],
+        json!([{ "metric": "decay_rate_500_2000_db_per_m", "min": 0.1 }])
+    );
+    assert_eq!(sent["variables"][0]["path"], "track.tuning_hz");
+    assert_eq!(page.take_expected(|t| t.contains("422")), 1);
     let mut o = crate::optimisations::tiny_optimisation();
     o["variables"][0]["path"] = json!("track.tuning_hx");
     fill(&o);
@@ -1251,6 +1344,25 @@ fn optimisation_page_in_a_real_browser() {
         "Batch 1 of “tiny optimisation”"
     );
     check_reading(&page, "batch-study");
+    // One of its runs (1 iteration each): titled by its point, read as a user reads it.
+    let run = page.eval_string(
+        "document.querySelector('#runs-table tbody tr a[href^=\"/ui/jobs/\"]').getAttribute('href')",
+    );
+    page.goto(&format!("{}{run}", app.base));
+    page.wait_true(
+        "document.body.dataset.finished === 'succeeded'
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5
+         && document.getElementById('job-name').textContent.startsWith('tiny optimisation · Absorber tuning ')",
+        "the batch run's page with its charts and its title",
+    );
+    let tuning = page.eval_string(
+        "document.querySelector('#job-spec dd[data-spec=\"Absorber tuning (Hz)\"]').textContent",
+    );
+    assert!(
+        tuning.parse::<f64>().is_ok() || tuning.contains(','),
+        "{tuning}"
+    );
+    check_reading(&page, "batch-run");
     page.goto(&format!("{}/", app.base));
     page.wait_true(
         "document.querySelectorAll('#optimisation-table tr[data-status=\"succeeded\"]').length === 1

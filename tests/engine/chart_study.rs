@@ -188,7 +188,13 @@ fn extrapolated_points_are_hollow_and_a_band_is_drawn_as_its_mode() {
     assert!(panel.series.iter().all(|s| !s.label.is_empty()), "no bars");
     let points: Vec<(f64, f64)> = panel.series.iter().flat_map(|s| s.points.clone()).collect();
     assert_eq!(points, vec![(0.0, 0.04)]);
-    assert!(panel.caption.contains("the band most of 1 seeds peak in"));
+    assert!(
+        panel
+            .caption
+            .contains("the band most seeds peak in, ties the longest (1 seed)"),
+        "{}",
+        panel.caption
+    );
     let svg = heatmap_svg(&r, "peak_growth_band_m", 1, 0, 720, 400).expect("heat map");
     assert!(svg.contains("0.040 (3/5)"));
 }

@@ -193,6 +193,11 @@ function words(id) {
   return String(id).replace(/_(hz|kg|m|n|db|pa|n_per_m|n_s_per_m)$/, "").replace(/[._]/g, " ");
 }
 
+/** A label inside a sentence: "absorber tuning", but "ISO 3095 exceedance" kept. */
+function inSentence(t) {
+  return t && !/^[A-Z]{2}/.test(t) ? t[0].toLowerCase() + t.slice(1) : t;
+}
+
 function capitalised(t) {
   return t ? t[0].toUpperCase() + t.slice(1) : t;
 }
@@ -440,7 +445,10 @@ async function studiesOf(optId) {
 function jobRow(job) {
   const p = job.progress;
   const bar = el("progress", { max: "1", value: String(p.fraction) });
-  const link = el("a", { href: "/ui/jobs/" + encodeURIComponent(job.id), text: job.name });
+  // A run of a study is named by its point and seed (the engine's "NAME #POINT seed SEED";
+  // its study is in the next column).
+  const run = job.study_id ? / #(\d+) seed (\d+)$/.exec(job.name) : null;
+  const link = el("a", { href: "/ui/jobs/" + encodeURIComponent(job.id), text: run ? "point " + run[1] + ", seed " + run[2] : job.name });
   let parent = el("span", { class: "muted", text: "–" });
   if (job.study_id) {
     const st = parents.studies.get(job.study_id);
@@ -846,29 +854,185 @@ async function refreshStudies() {
   }
 }
 
-async function submitStudy(event) {
-  event.preventDefault();
-  const err = document.querySelector('[data-error-for="study"]');
-  err.textContent = "";
-  let body;
-  try {
-    body = JSON.parse(document.getElementById("f-study").value);
-  } catch (e) {
-    err.textContent = "not JSON: " + e.message;
-    return;
+// ---------------------------------------------------------------------------------------------
+// Guided study and optimisation forms: their fields build the JSON shown (and editable) in the
+// form's JSON box, and submitting sends that JSON. A refusal (the 422 problem+json names the
+// field) is shown beside the guided field whose `data-field` is the longest prefix of the
+// problem's field, or beside the JSON box when the JSON was edited by hand or no field is its.
+// ---------------------------------------------------------------------------------------------
+
+const guided = {};
+
+function valueOf(id) {
+  return document.getElementById(id).value;
+}
+
+/** A list typed as "600, 800, 1000": numbers where they are numbers, the rest as text. */
+function listOf(id) {
+  return valueOf(id).split(/[,;\s]+/).filter((t) => t !== "").map((t) => (Number.isFinite(Number(t)) ? Number(t) : t));
+}
+
+function buildStudy() {
+  const study = {
+    name: valueOf("s-name"),
+    base: {
+      track: { damper: valueOf("s-damper"), pads: valueOf("s-pads") },
+      iterations: numberOf("s-iterations"),
+      passes_per_iteration: numberOf("s-passes"),
+    },
+    axes: [{ path: valueOf("s-axis"), values: listOf("s-values") }],
+    seeds: numberOf("s-seeds"),
+  };
+  const baseline = valueOf("s-baseline");
+  if (baseline === "undamped") study.baseline = { set: { "track.damper": "none", "track.tuning_hz": null } };
+  else if (baseline === "first") study.baseline = { point: 0 };
+  return study;
+}
+
+function buildOptimisation() {
+  const o = {
+    name: valueOf("o-name"),
+    base: {
+      track: { damper: valueOf("o-damper"), pads: valueOf("o-pads") },
+      iterations: numberOf("o-iterations"),
+      passes_per_iteration: numberOf("o-passes"),
+    },
+    variables: [{ path: valueOf("o-variable"), min: numberOf("o-min"), max: numberOf("o-max") }],
+    objective: { metric: valueOf("o-objective") },
+    seeds: numberOf("o-seeds"),
+    budget: numberOf("o-budget"),
+  };
+  if (valueOf("o-direction")) o.objective.direction = valueOf("o-direction");
+  const c = valueOf("o-constraint");
+  if (c) {
+    const constraint = { metric: c };
+    if (numberOf("o-cmin") !== null) constraint.min = numberOf("o-cmin");
+    if (numberOf("o-cmax") !== null) constraint.max = numberOf("o-cmax");
+    o.constraints = [constraint];
   }
-  try {
-    const res = await request("/v1/studies", {
-      method: "POST",
-      headers: { "content-type": "application/json" },
-      body: JSON.stringify(body),
-    });
-    const s = await res.json();
-    window.location.assign("/ui/studies/" + encodeURIComponent(s.id));
-  } catch (e) {
-    const p = e instanceof ApiProblem ? e.problem : {};
-    err.textContent = (p.field ? p.field + ": " : "") + e.message;
+  if (document.getElementById("o-baseline").checked) {
+    o.baseline = { set: { "track.damper": "none", "track.tuning_hz": null } };
   }
+  return o;
+}
+
+/** Fills a select with `entries` ([value, text]), keeping `keep` chosen when it is one. */
+function fillSelect(select, entries, keep) {
+  select.replaceChildren(...entries.map(([v, t]) => el("option", { value: v, text: t })));
+  if (entries.some(([v]) => v === keep)) select.value = keep;
+}
+
+/** The fields a study may vary and an optimisation search: the numeric ones of the table. */
+function numericFields() {
+  return Object.entries(names.fields)
+    .filter(([p, f]) => f.numeric && p !== "initial_roughness.seed")
+    .map(([p]) => [p, fieldHead(p)])
+    .sort((a, b) => a[1].localeCompare(b[1]));
+}
+
+/** The metrics an objective or a constraint may name without more (not per train, no days). */
+function plainMetrics() {
+  return Object.entries(names.metrics)
+    .filter(([, m]) => !m.per_train && !m.needs_days)
+    .map(([n]) => [n, metricHead(n)]);
+}
+
+/** The unit labels of the guided fields follow the field or metric chosen. */
+function showGuidedUnits() {
+  const unit = (u) => (u ? " (" + u + ")" : "");
+  document.getElementById("s-values-label").textContent = "Values" + unit(fieldInfo(valueOf("s-axis")).unit) + ", comma-separated";
+  const v = fieldInfo(valueOf("o-variable")).unit;
+  document.getElementById("o-min-label").textContent = "From" + unit(v);
+  document.getElementById("o-max-label").textContent = "To" + unit(v);
+  const c = valueOf("o-constraint");
+  const cu = c ? metricInfo(c).unit : "";
+  document.getElementById("o-cmin-label").textContent = "at least" + unit(cu);
+  document.getElementById("o-cmax-label").textContent = "at most" + unit(cu);
+}
+
+function clearFormErrors(form) {
+  for (const e of form.querySelectorAll(".field-error")) e.textContent = "";
+  for (const i of form.querySelectorAll("[aria-invalid]")) i.removeAttribute("aria-invalid");
+}
+
+/** Shows `message` beside the field of `form` that `field` names (see above). */
+function showFormError(form, field, message, jsonKey, edited) {
+  let best = null;
+  if (field && !edited) {
+    for (const input of form.querySelectorAll("[data-field]")) {
+      const f = input.dataset.field;
+      const matches = field === f || field.startsWith(f + ".") || field.startsWith(f + "[");
+      if (matches && (!best || f.length > best.dataset.field.length)) best = input;
+    }
+  }
+  const key = best ? best.dataset.field : jsonKey;
+  // Beside a guided field the problem's own field goes without saying, and a spec path the
+  // message then starts with is named as the form names it.
+  let shown = message;
+  if (best) {
+    if (shown.startsWith(field + ": ")) shown = shown.slice(field.length + 2);
+    shown = shown.replace(/^([a-z][\w.[\]]*): /, (_, path) => fieldInfo(path).label + ": ");
+  }
+  form.querySelector('[data-error-for="' + CSS.escape(key) + '"]').textContent =
+    (best ? "" : (field ? field + ": " : "")) + shown;
+  if (best) {
+    best.setAttribute("aria-invalid", "true");
+    best.focus();
+  } else {
+    document.getElementById(guided[form.id].box).closest("details").open = true;
+  }
+}
+
+function setupGuided(formId, boxId, jsonKey, build, url, page) {
+  const form = document.getElementById(formId);
+  const box = document.getElementById(boxId);
+  const g = (guided[formId] = { box: boxId, generated: "" });
+  const regenerate = () => {
+    g.generated = JSON.stringify(build(), null, 1);
+    box.value = g.generated;
+  };
+  for (const input of form.querySelectorAll("input, select")) {
+    input.addEventListener("input", () => { showGuidedUnits(); regenerate(); });
+    input.addEventListener("change", () => { showGuidedUnits(); regenerate(); });
+  }
+  regenerate();
+  form.addEventListener("submit", async (event) => {
+    event.preventDefault();
+    clearFormErrors(form);
+    const edited = box.value !== g.generated;
+    let body;
+    try {
+      body = JSON.parse(box.value);
+    } catch (e) {
+      showFormError(form, "", "not JSON: " + e.message, jsonKey, true);
+      return;
+    }
+    try {
+      const res = await request(url, {
+        method: "POST",
+        headers: { "content-type": "application/json" },
+        body: JSON.stringify(body),
+      });
+      const made = await res.json();
+      window.location.assign(page + encodeURIComponent(made.id));
+    } catch (e) {
+      const p = e instanceof ApiProblem ? e.problem : {};
+      showFormError(form, p.field || "", e instanceof ApiProblem ? e.message : "could not reach the service: " + e.message, jsonKey, edited);
+    }
+  });
+}
+
+function setupGuidedForms() {
+  const fields = numericFields();
+  fillSelect(document.getElementById("s-axis"), fields, "track.tuning_hz");
+  fillSelect(document.getElementById("o-variable"), fields, "track.tuning_hz");
+  const metrics = plainMetrics();
+  fillSelect(document.getElementById("o-objective"), metrics, "peak_corrugation_growth_per_pass");
+  fillSelect(document.getElementById("o-constraint"), [["", "none"], ...metrics], "");
+  showGuidedUnits();
+  setupGuided("study-form", "f-study", "study", buildStudy, "/v1/studies", "/ui/studies/");
+  setupGuided("optimisation-form", "f-optimisation", "optimisation", buildOptimisation, "/v1/optimisations", "/ui/optimisations/");
+  document.body.dataset.formsReady = "1";
 }
 
 const study = { id: "", results: null, charted: false, study: null, runsAt: 0 };
@@ -1036,8 +1200,8 @@ async function showStudyCharts(r) {
   const label = (m) => metricInfo(m).label;
   const charts = metrics.flatMap((m) => [
     [m, m + ".svg", label(m)],
-    ...(kind(m) === "seeded" ? [[m, m + ".difference.svg", "Δ " + label(m).toLowerCase() + " from the baseline (paired, 95 %)"]] : []),
-    ...(r.axes.length > 1 ? [[m, m + ".heatmap.svg", label(m) + " over " + fieldInfo(r.axes[0]).label.toLowerCase() + " × " + fieldInfo(r.axes[1]).label.toLowerCase()]] : []),
+    ...(kind(m) === "seeded" ? [[m, m + ".difference.svg", "Δ " + label(m) + ", from the baseline (paired, 95 %)"]] : []),
+    ...(r.axes.length > 1 ? [[m, m + ".heatmap.svg", label(m) + " over " + inSentence(fieldInfo(r.axes[0]).label) + " × " + inSentence(fieldInfo(r.axes[1]).label)]] : []),
   ]);
   const figures = charts.map(([m, chart, caption]) => el("figure", {
     class: "chart card", "data-metric": m, "data-chart": chart,
@@ -1606,31 +1770,6 @@ async function refreshOptimisations() {
   }
 }
 
-async function submitOptimisation(event) {
-  event.preventDefault();
-  const err = document.querySelector('[data-error-for="optimisation"]');
-  err.textContent = "";
-  let body;
-  try {
-    body = JSON.parse(document.getElementById("f-optimisation").value);
-  } catch (e) {
-    err.textContent = "not JSON: " + e.message;
-    return;
-  }
-  try {
-    const res = await request("/v1/optimisations", {
-      method: "POST",
-      headers: { "content-type": "application/json" },
-      body: JSON.stringify(body),
-    });
-    const o = await res.json();
-    window.location.assign("/ui/optimisations/" + encodeURIComponent(o.id));
-  } catch (e) {
-    const p = e instanceof ApiProblem ? e.problem : {};
-    err.textContent = (p.field ? p.field + ": " : "") + e.message;
-  }
-}
-
 const optimisation = { id: "", shown: -1, charts: null, constraints: [], compared: false, studyCount: 0, studies: null };
 
 /** A constraint as read: "Absorber mass ≤ 20 kg", "Peak growth rate ≤ 1.2 10⁻⁶ per wheel passage". */
@@ -1687,7 +1826,7 @@ function showSettings(o) {
     rows.push([fieldInfo(v.path).label, "from " + fieldValue(v.path, v.min) + " to " + fieldValue(v.path, v.max)
       + (v.scale === "log" ? ", log scale" : "") + (v.integer ? ", whole numbers" : "")]);
   }
-  rows.push(["Objective", (o.direction === "maximise" ? "maximise " : "minimise ") + metricInfo(o.objective).label.toLowerCase()
+  rows.push(["Objective", (o.direction === "maximise" ? "maximise " : "minimise ") + inSentence(metricInfo(o.objective).label)
     + " (mean over the seeds)"]);
   optimisation.constraints = Array.isArray(spec.constraints) ? spec.constraints : [];
   rows.push(["Constraints", optimisation.constraints.length ? optimisation.constraints.map(constraintText).join("; ") : "none"]);
@@ -1773,7 +1912,7 @@ async function showOptimisationCharts(o) {
   const box = document.getElementById("opt-charts");
   if (!optimisation.charts) {
     const charts = [["convergence.svg", "Convergence: each evaluation's objective and the best feasible so far"],
-      ...o.variables.map((v, i) => ["variable-" + i + ".svg", metricInfo(o.objective).label + " against " + fieldInfo(v).label.toLowerCase()])];
+      ...o.variables.map((v, i) => ["variable-" + i + ".svg", metricInfo(o.objective).label + " against " + inSentence(fieldInfo(v).label)])];
     optimisation.charts = charts.map(([chart, caption]) => el("figure", { class: "chart card", "data-chart": chart }, [
       el("figcaption", { text: caption }),
       el("div", { class: "plot" }),
@@ -1872,10 +2011,9 @@ document.addEventListener("DOMContentLoaded", async () => {
   await loadNames();
   if (document.body.dataset.page === "jobs") {
     jobsPage();
-    document.getElementById("study-form").addEventListener("submit", submitStudy);
+    setupGuidedForms();
     refreshStudies();
     setInterval(refreshStudies, 2000);
-    document.getElementById("optimisation-form").addEventListener("submit", submitOptimisation);
     refreshOptimisations();
     setInterval(refreshOptimisations, 2000);
   } else if (document.body.dataset.page === "job") jobPage();
