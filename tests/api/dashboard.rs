@@ -569,7 +569,7 @@ const TOO_WIDE: &str = r#"JSON.stringify({
 /// page at 1400 px. Gives the page's visible text.
 fn check_reading(page: &Page, name: &str) -> String {
     // Tall windows, so that the screenshots show most of the page.
-    for (width, height) in [(390, 2400), (1400, 1800)] {
+    for (width, height) in [(390, 2400), (1400, 2600)] {
         page.set_viewport(width, height).expect("the viewport");
         page.wait_true(
             &format!("window.innerWidth === {width}"),

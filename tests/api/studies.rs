@@ -389,7 +389,13 @@ async fn a_two_axis_study_has_heat_maps_and_a_one_axis_study_has_none() {
     );
     let svg = r.text().await.expect("svg");
     assert!(svg.starts_with("<svg"));
-    for text in ["track.pads", "passes_per_iteration", "soft", "stiff", " ± "] {
+    for text in [
+        "Rail pads",
+        "Wheel passages per iteration",
+        "soft",
+        "stiff",
+        " ± ",
+    ] {
         assert!(svg.contains(text), "{text} in the heat map");
     }
     // Every one of the 2 × 2 points has a value: no grey (empty) cell.
