@@ -351,6 +351,16 @@ impl<'a> Layout<'a> {
         }
     }
 
+    /// A numeric axis at its values; another at the positions of its values (whole
+    /// numbers: ticks only there).
+    fn x_axis(&self) -> XAxis {
+        if self.numeric {
+            XAxis::Linear
+        } else {
+            XAxis::Count
+        }
+    }
+
     fn x_desc(&self, results: &StudyResults) -> String {
         if self.numeric {
             field_desc(&results.axes[self.x])
@@ -448,7 +458,7 @@ pub fn metric_figure(
         title: String::new(),
         panels: vec![Panel {
             caption,
-            x_axis: XAxis::Linear,
+            x_axis: layout.x_axis(),
             x_desc: layout.x_desc(results),
             y_desc: metric_desc(name, c.unit),
             series,
@@ -550,7 +560,7 @@ pub fn difference_figure(
                 "paired over {}: bars 95 % interval, filled = called",
                 seeds_text(results.seeds.len())
             ),
-            x_axis: XAxis::Linear,
+            x_axis: layout.x_axis(),
             x_desc: layout.x_desc(results),
             y_desc: format!("Δ {}", metric_desc(name, c.unit)),
             series,

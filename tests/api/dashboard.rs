@@ -597,6 +597,19 @@ fn check_reading(page: &Page, name: &str) -> String {
     page.eval_string("document.body.innerText")
 }
 
+/// The x tick labels of the inline SVG chart `selector`: its numeric texts of the lowest row.
+fn x_ticks(page: &Page, selector: &str) -> Vec<String> {
+    serde_json::from_str(&page.eval_string(&format!(
+        "const texts = [...document.querySelector({}).querySelectorAll('text')]
+           .filter(t => /^[\\d,.]+$/.test(t.textContent.trim()))
+           .map(t => [Number(t.getAttribute('y')), t.textContent.trim()]);
+         const bottom = Math.max(...texts.map(t => t[0]));
+         JSON.stringify(texts.filter(t => t[0] > bottom - 3).map(t => t[1]))",
+        json!(selector)
+    )))
+    .expect("json")
+}
+
 /// Fills the form for regional traffic only, `iterations` × 1e4 passages, and submits it.
 fn submit_regional_job(page: &Page, name: &str, iterations: u32) {
     let set = |id: &str, v: &str| {
@@ -1098,6 +1111,12 @@ fn study_pages_in_a_real_browser() {
             .starts_with("Δ is measured from the row's baseline — point 2: the base spec"),
     );
     check_reading(&page, "study");
+    // The pads are drawn at their positions, ticked at whole numbers only.
+    let ticks = x_ticks(
+        &page,
+        "#study-charts figure[data-chart=\"peak_growth_per_pass.svg\"] svg",
+    );
+    assert_eq!(ticks, ["0", "1"], "the soft and the stiff point");
     // One curve (mean over seeds) plus its legend sample per chart; bars have no legend.
     let lines = page.eval_string(
         "String(document.querySelector('#study-charts figure[data-metric=\"peak_growth_per_pass\"] svg')
@@ -1284,15 +1303,10 @@ fn optimisation_page_in_a_real_browser() {
         batches, "batch 1, batch 2, baseline comparison",
         "two generations of two points, then the optimum against its baseline"
     );
-    // The x tick labels are the numeric texts of the lowest row.
-    let ticks: Vec<String> = serde_json::from_str(&page.eval_string(
-        "const texts = [...document.querySelectorAll('#opt-charts figure[data-chart=\"convergence.svg\"] svg text')]
-           .filter(t => /^[\\d,.]+$/.test(t.textContent.trim()))
-           .map(t => [Number(t.getAttribute('y')), t.textContent.trim()]);
-         const bottom = Math.max(...texts.map(t => t[0]));
-         JSON.stringify(texts.filter(t => t[0] > bottom - 3).map(t => t[1]))",
-    ))
-    .expect("json");
+    let ticks = x_ticks(
+        &page,
+        "#opt-charts figure[data-chart=\"convergence.svg\"] svg",
+    );
     assert!(ticks.len() >= 2, "{ticks:?}");
     assert!(
         ticks.iter().all(|t| t.parse::<u32>().is_ok()),
