@@ -1393,11 +1393,24 @@ fn optimisation_page_in_a_real_browser() {
         "{studies}"
     );
     // The runs of the batches are not mixed with the jobs submitted alone, unless asked.
+    let (_, _, jobs) = app.get("/v1/jobs?limit=50");
+    let runs = serde_json::from_str::<Value>(&jobs).expect("json")["items"]
+        .as_array()
+        .map_or(0, Vec::len);
+    assert!(runs >= 8, "{jobs}");
+    page.wait_true(
+        &format!("document.body.dataset.jobsLoaded === '{runs}'"),
+        "the job list",
+    );
     assert_eq!(page.eval_string("document.body.dataset.jobsShown"), "0");
     page.eval(
         "const f = document.getElementById('job-filter'); f.value = 'runs'; f.dispatchEvent(new Event('change')); 'ok'",
     )
     .expect("filter");
+    page.wait_true(
+        &format!("document.body.dataset.jobsShown === '{runs}'"),
+        "every run listed",
+    );
     let parents = page.eval_string(
         "[...document.querySelectorAll('#job-table td.parent')].map(t => t.textContent).join(' | ')",
     );
