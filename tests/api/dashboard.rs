@@ -537,7 +537,8 @@ const READER_CHECK: &str = r#"(() => {
     const host = n.parentElement;
     if (!host || host.closest('code, input, textarea, select, option, script, style')) continue;
     if (!host.checkVisibility()) continue;
-    const t = n.textContent;
+    // Ids (UUIDs) may hold anything that looks like a number.
+    const t = n.textContent.replace(/[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}/gi, 'ID');
     const rules = [
       [/(^|[\s(=:\[])[-+]?\d+(\.\d+)?e[+-]?\d+\b/i, 'exponent'],
       [/(^|[^\w.])-0(\.0+)?(?![\d.])/, 'minus zero'],
@@ -1375,6 +1376,10 @@ fn optimisation_page_in_a_real_browser() {
     assert!(
         tuning.parse::<f64>().is_ok() || tuning.contains(','),
         "{tuning}"
+    );
+    page.wait_true(
+        "document.getElementById('job-study').textContent.includes('A run of batch 1 of “tiny optimisation” (point ')",
+        "the run's study named as the batch it is",
     );
     check_reading(&page, "batch-run");
     page.goto(&format!("{}/", app.base));

@@ -629,12 +629,21 @@ async function titleStudyRun(j) {
   if (point && point.baseline && point.values.length !== axes.length) what = "baseline";
   else if (point) what = pointText(axes, point.values);
   else what = j.name;
+  let studyName = s.name || s.id;
+  const optId = optimisationOf(s);
+  if (optId) {
+    try {
+      const o = await getJson("/v1/optimisations/" + encodeURIComponent(optId));
+      const ids = (o.links.studies || []).map((u) => u.split("/").pop());
+      studyName = batchTitle(s, o.name || o.id, ids, await studiesOf(optId));
+    } catch (_) { /* its own name */ }
+  }
   const title = (s.name || "study") + " · " + what + (m ? " · seed " + m[2] : "");
-  job.studyName = s.name || s.id;
+  job.studyName = studyName;
   document.getElementById("job-name").textContent = title;
   document.title = "railwear — " + title;
   const a = document.querySelector("#job-study a");
-  a.textContent = "the study “" + job.studyName + "”" + (m ? " (point " + m[1] + ")" : "");
+  a.textContent = (optId ? inSentence(job.studyName) : "the study “" + job.studyName + "”") + (m ? " (point " + m[1] + ")" : "");
 }
 
 async function loadChart(figure) {
@@ -1888,7 +1897,8 @@ function showComparison(o, r) {
   if (!lines.length) {
     lines.push(TERMINAL.has(o.status)
       ? "No comparison: the spec gives no baseline and no reference grid."
-      : "The optimum is compared with the baseline once the search ends.");
+      : o.spec && o.spec.baseline ? "The optimum is compared with the baseline once the search ends."
+        : "No baseline is given: the optimum is not compared with one.");
   }
   box.replaceChildren(...lines.map((t) => el("p", { text: t })));
   box.dataset.comparison = c && c.baseline ? "baseline" : c && c.grid ? "grid" : "none";
