@@ -563,9 +563,20 @@ const TOO_WIDE: &str = r#"JSON.stringify({
       + ' ' + Math.round(e.getBoundingClientRect().right))
 })"#;
 
+/// The elements that stick out of their card on the right (a wide table must scroll inside
+/// its `.table-wrap` instead; what is inside a scroll box or a chart is not counted).
+const OUT_OF_CARD: &str = r#"JSON.stringify([...document.querySelectorAll('.card')].flatMap((card) => {
+  const edge = card.getBoundingClientRect().right + 0.5;
+  return [...card.querySelectorAll('*')]
+    .filter((e) => !e.parentElement.closest('.table-wrap, svg') && e.checkVisibility())
+    .filter((e) => e.getBoundingClientRect().right > edge)
+    .map((e) => e.tagName.toLowerCase() + (e.id ? '#' + e.id : '') + ' ' + Math.round(e.getBoundingClientRect().right)
+      + ' > ' + Math.round(edge));
+}).slice(0, 8))"#;
+
 /// Checks the open page (`name` in the messages and screenshots) as a reader sees it at a
-/// laptop's 1400 px and a phone's 390 px: no page-wide horizontal scroll (a wide table scrolls
-/// inside its card), and none of [`READER_CHECK`]'s machine forms in its text. Saves a
+/// laptop's 1400 px and a phone's 390 px: no page-wide horizontal scroll and nothing out of its
+/// card ([`OUT_OF_CARD`]: a wide table scrolls inside its card), and none of [`READER_CHECK`]'s machine forms in its text. Saves a
 /// screenshot at each width (`dashboard-NAME-WIDTH.png` in the test's temp dir) and leaves the
 /// page at 1400 px. Gives the page's visible text.
 fn check_reading(page: &Page, name: &str) -> String {
@@ -585,6 +596,11 @@ fn check_reading(page: &Page, name: &str) -> String {
             Value::Bool(true),
             "{name} scrolls sideways at {width} px: {}",
             page.eval_string(TOO_WIDE)
+        );
+        let out: Vec<String> = serde_json::from_str(&page.eval_string(OUT_OF_CARD)).expect("json");
+        assert!(
+            out.is_empty(),
+            "{name} at {width} px: out of their cards: {out:?}"
         );
         let bad: Vec<String> = serde_json::from_str(&page.eval_string(READER_CHECK)).expect("json");
         assert!(bad.is_empty(), "{name} at {width} px reads: {bad:#?}");

@@ -459,7 +459,7 @@ function jobRow(job) {
     el("td", { class: "parent" }, [parent]),
     el("td", {}, [statusBadge(job.status)]),
     el("td", {}, [bar, el("span", { class: "muted", text: " " + fmt.int(p.iteration) + " of " + fmt.int(p.iterations) })]),
-    el("td", { class: "muted", text: fmt.time(job.created_at) }),
+    el("td", { class: "muted wide-only", text: fmt.time(job.created_at) }),
   ]);
 }
 
@@ -476,6 +476,7 @@ function showJobs() {
   options[2].textContent = "all jobs (" + all.length + ")";
   const empty = document.getElementById("jobs-empty");
   empty.hidden = shown.length > 0;
+  document.getElementById("job-table").hidden = shown.length === 0;
   empty.textContent = all.length === 0 ? "No jobs yet." : "None of the listed jobs is shown under this filter.";
   document.body.dataset.jobsShown = String(shown.length);
 }
@@ -838,7 +839,7 @@ function studyRow(s) {
     el("td", {}, [statusBadge(s.status)]),
     el("td", { class: "num", text: fmt.percent(s.progress.fraction) }),
     el("td", { class: "num", text: fmt.int(s.progress.runs) }),
-    el("td", { class: "muted", text: fmt.time(s.created_at) }),
+    el("td", { class: "muted wide-only", text: fmt.time(s.created_at) }),
   ]);
   return tr;
 }
@@ -848,6 +849,7 @@ function showStudies() {
   const items = [...parents.studies.values()];
   document.querySelector("#study-table tbody").replaceChildren(...items.map(studyRow));
   document.getElementById("studies-empty").hidden = items.length > 0;
+  document.getElementById("study-table").hidden = items.length === 0;
   showJobs();
 }
 
@@ -1761,7 +1763,7 @@ function optimisationRow(o) {
     el("td", {}, [statusBadge(o.status)]),
     el("td", { class: "num", text: fmt.int(o.progress.evaluations) + " of " + fmt.int(o.progress.budget) }),
     el("td", { class: "num", text: o.best ? metricWithUnit(o.objective, o.best.objective, 4) : "–" }),
-    el("td", { class: "muted", text: fmt.time(o.created_at) }),
+    el("td", { class: "muted wide-only", text: fmt.time(o.created_at) }),
   ]);
 }
 
@@ -1774,6 +1776,7 @@ async function refreshOptimisations() {
     body.replaceChildren(...page.items.map(optimisationRow));
     showStudies();
     document.getElementById("optimisations-empty").hidden = page.items.length > 0;
+    document.getElementById("optimisation-table").hidden = page.items.length === 0;
   } catch (_) {
     // The job list shows the service's problem.
   }
