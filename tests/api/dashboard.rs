@@ -722,8 +722,9 @@ fn dashboard_in_a_real_browser() {
     );
     let message = page
         .eval_string("document.querySelector('[data-error-for=\"track.tuning_hz\"]').textContent");
+    // Beside its field, without the field's path in front.
     assert!(
-        message.contains("100") && message.contains("5000"),
+        message.starts_with("must be ") && message.contains("100") && message.contains("5000"),
         "names the allowed range: {message}"
     );
     assert_eq!(

@@ -293,12 +293,23 @@ function clearErrors() {
   for (const i of document.querySelectorAll("[aria-invalid]")) i.removeAttribute("aria-invalid");
 }
 
+/**
+ * A problem's message as shown beside the field it names: without the field's own path in
+ * front ("iterations: must be …" → "must be …"), and a spec path it then starts with named as
+ * the form names it ("track.tuning_hz: …" → "Absorber tuning: …").
+ */
+function besideField(field, message) {
+  let shown = message;
+  if (field && shown.startsWith(field + ": ")) shown = shown.slice(field.length + 2);
+  return shown.replace(/^([a-z][\w.[\]]*): /, (_, path) => fieldInfo(path).label + ": ");
+}
+
 function showFieldError(path, message) {
   const target = fieldInput(path || "");
   const key = target ? target.key : "";
   const slot = document.querySelector('[data-error-for="' + CSS.escape(key) + '"]') ||
     document.getElementById("form-error");
-  slot.textContent = (target ? "" : (path ? path + ": " : "")) + message;
+  slot.textContent = target ? besideField(path, message) : (path ? path + ": " : "") + message;
   if (target && target.input) {
     target.input.setAttribute("aria-invalid", "true");
     target.input.focus();
@@ -979,11 +990,7 @@ function showFormError(form, field, message, jsonKey, edited) {
   const key = best ? best.dataset.field : jsonKey;
   // Beside a guided field the problem's own field goes without saying, and a spec path the
   // message then starts with is named as the form names it.
-  let shown = message;
-  if (best) {
-    if (shown.startsWith(field + ": ")) shown = shown.slice(field.length + 2);
-    shown = shown.replace(/^([a-z][\w.[\]]*): /, (_, path) => fieldInfo(path).label + ": ");
-  }
+  const shown = best ? besideField(field, message) : message;
   form.querySelector('[data-error-for="' + CSS.escape(key) + '"]').textContent =
     (best ? "" : (field ? field + ": " : "")) + shown;
   if (best) {
