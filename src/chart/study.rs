@@ -9,6 +9,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde_json::Value;
 
+use super::labels::{field, field_desc, metric as metric_label, metric_desc};
 use super::{
     Dot, Figure, GRADIENT, LegendCorner, Overlay, Panel, Series, XAxis, colour, display_scale,
 };
@@ -147,6 +148,7 @@ pub fn heatmap_svg(
     let c = &results.columns[column];
     let (name, better, kind) = (&c.name, &c.better, c.kind());
     let (scale, unit) = display_scale(c.unit);
+    let shown = metric_label(name);
     let mut cells: Vec<Vec<Option<HeatCell>>> = (0..ys.len())
         .map(|_| (0..xs.len()).map(|_| None).collect())
         .collect();
@@ -176,16 +178,16 @@ pub fn heatmap_svg(
     } else {
         ""
     };
-    let seeds = results.seeds.len();
+    let seeds = seeds_text(results.seeds.len());
     let caption = match kind {
         Kind::Band => format!(
-            "{name} ({unit}): the band most of {seeds} seeds peak in{others}; blue = shorter"
+            "{shown} ({unit}): the band most seeds peak in ({seeds}){others}; blue = shorter"
         ),
         Kind::Deterministic => {
-            format!("{name} ({unit}): the same for every seed{others}; blue = better")
+            format!("{shown} ({unit}): the same for every seed{others}; blue = better")
         }
         Kind::Seeded => format!(
-            "{name} ({unit}): mean ± sd over {seeds} seeds{others}; * Δ baseline called{}; blue = better",
+            "{shown} ({unit}): mean ± sd over {seeds}{others}; * Δ baseline called{}; blue = better",
             if c.extrapolates() {
                 ", † extrapolated"
             } else {
@@ -221,8 +223,8 @@ pub fn heatmap_svg(
             .y_labels(ny)
             .x_label_formatter(&xl)
             .y_label_formatter(&yl)
-            .x_desc(results.axes[x].as_str())
-            .y_desc(results.axes[y].as_str())
+            .x_desc(field_desc(&results.axes[x]))
+            .y_desc(field_desc(&results.axes[y]))
             .draw()
             .map_err(|x| e(&x))?;
         for (j, row) in cells.iter().enumerate() {
@@ -257,9 +259,21 @@ pub fn heatmap_svg(
     Ok(out)
 }
 
+/// "1 seed", "3 seeds".
+fn seeds_text(n: usize) -> String {
+    if n == 1 {
+        "1 seed".to_string()
+    } else {
+        format!("{n} seeds")
+    }
+}
+
+/// An axis value as a reader reads it: a name with spaces (`lumped mass`), a number as
+/// written, null as "default".
 fn label(v: &Value) -> String {
     match v {
-        Value::String(s) => s.clone(),
+        Value::String(s) => s.replace('_', " "),
+        Value::Null => "default".to_string(),
         other => other.to_string(),
     }
 }
@@ -337,9 +351,19 @@ impl<'a> Layout<'a> {
         }
     }
 
+    /// A numeric axis at its values; another at the positions of its values (whole
+    /// numbers: ticks only there).
+    fn x_axis(&self) -> XAxis {
+        if self.numeric {
+            XAxis::Linear
+        } else {
+            XAxis::Count
+        }
+    }
+
     fn x_desc(&self, results: &StudyResults) -> String {
         if self.numeric {
-            results.axes[self.x].clone()
+            field_desc(&results.axes[self.x])
         } else {
             let names: Vec<String> = self
                 .x_values
@@ -347,7 +371,7 @@ impl<'a> Layout<'a> {
                 .enumerate()
                 .map(|(i, v)| format!("{i} = {}", label(v)))
                 .collect();
-            format!("{} ({})", results.axes[self.x], names.join(", "))
+            format!("{} ({})", field(&results.axes[self.x]).0, names.join(", "))
         }
     }
 }
@@ -368,7 +392,7 @@ pub fn metric_figure(
     let layout = Layout::new(results, x, group)?;
     let c = &results.columns[column];
     let (name, kind) = (&c.name, c.kind());
-    let (scale, unit) = display_scale(c.unit);
+    let (scale, _) = display_scale(c.unit);
     let mut series = Vec::new();
     let mut dots = Vec::new();
     for (k, g) in layout.groups.iter().enumerate() {
@@ -418,13 +442,13 @@ pub fn metric_figure(
             });
         }
     }
-    let seeds = results.seeds.len();
+    // The page's caption names the metric; the chart's says how it is drawn, short enough
+    // for its width.
+    let seeds = seeds_text(results.seeds.len());
     let mut caption = match kind {
-        Kind::Band => {
-            format!("{name}: the band most of {seeds} seeds peak in (ties: the longest)")
-        }
-        Kind::Deterministic => format!("{name}: the same for every seed (no spread)"),
-        Kind::Seeded => format!("{name}: mean over {seeds} seeds, bars ± 1 standard deviation"),
+        Kind::Band => format!("the band most seeds peak in, ties the longest ({seeds})"),
+        Kind::Deterministic => "the same for every seed (no spread)".to_string(),
+        Kind::Seeded => format!("mean over {seeds}, bars ± 1 standard deviation"),
     };
     if !dots.is_empty() {
         caption.push_str("; hollow: some seeds extrapolated");
@@ -434,9 +458,9 @@ pub fn metric_figure(
         title: String::new(),
         panels: vec![Panel {
             caption,
-            x_axis: XAxis::Linear,
+            x_axis: layout.x_axis(),
             x_desc: layout.x_desc(results),
-            y_desc: format!("{name} ({unit})"),
+            y_desc: metric_desc(name, c.unit),
             series,
             markers: vec![],
             y_floor: None,
@@ -481,7 +505,7 @@ pub fn difference_figure(
     }
     let layout = Layout::new(results, x, group)?;
     let name = &c.name;
-    let (scale, unit) = display_scale(c.unit);
+    let (scale, _) = display_scale(c.unit);
     let mut series = Vec::new();
     let mut dots = Vec::new();
     for (k, g) in layout.groups.iter().enumerate() {
@@ -533,12 +557,12 @@ pub fn difference_figure(
         title: String::new(),
         panels: vec![Panel {
             caption: format!(
-                "Δ {name} from the baseline, paired over {} seeds: bars 95 % interval, filled = called",
-                results.seeds.len()
+                "paired over {}: bars 95 % interval, filled = called",
+                seeds_text(results.seeds.len())
             ),
-            x_axis: XAxis::Linear,
+            x_axis: layout.x_axis(),
             x_desc: layout.x_desc(results),
-            y_desc: format!("Δ {name} ({unit})"),
+            y_desc: format!("Δ {}", metric_desc(name, c.unit)),
             series,
             markers: vec![],
             y_floor: None,
