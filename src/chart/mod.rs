@@ -327,18 +327,15 @@ fn finite_range(values: impl Iterator<Item = f64>, floor: Option<f64>) -> Option
     (lo <= hi).then_some((lo, hi))
 }
 
-fn draw_panel(
-    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
-    panel: &Panel,
-    nominal: &[f64],
-) -> Result<(), String> {
-    let e = |e: &dyn std::fmt::Display| e.to_string();
+/// The x range of `panel`: the 20 bands of a wavelength axis, otherwise its data with room
+/// for the end markers of short series and dots.
+fn x_range(panel: &Panel) -> (f64, f64) {
     let xs = panel
         .series
         .iter()
         .flat_map(|s| s.points.iter().map(|p| p.0))
         .chain(panel.overlay.dots.iter().map(|d| d.x));
-    let (x0, x1) = match panel.x_axis {
+    match panel.x_axis {
         XAxis::Wavelength => (-0.5, BAND_COUNT as f64 - 0.5),
         _ => match finite_range(xs, None).unwrap_or((0.0, 1.0)) {
             // One x value (a single point): a unit-wide range around it.
@@ -354,7 +351,16 @@ fn draw_panel(
             }
             range => range,
         },
-    };
+    }
+}
+
+fn draw_panel(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    panel: &Panel,
+    nominal: &[f64],
+) -> Result<(), String> {
+    let e = |e: &dyn std::fmt::Display| e.to_string();
+    let (x0, x1) = x_range(panel);
     let ys = panel
         .series
         .iter()

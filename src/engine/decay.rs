@@ -6,7 +6,7 @@
 //! ([`DEFAULT_DECAY_BAYS`] bays) because a clamped rail end reflects: on the undamped track the
 //! waves above 500 Hz decay by only ≈ 0.7–2 dB/m, and 15 m each side leave a 12 % error in the
 //! 1 kHz band. The shortest track accepted, [`MIN_DECAY_BAYS`], is one the
-//! length-convergence test in `tests/decay.rs` shows converged. The mesh is finer than the
+//! length-convergence test in `tests/physics/decay.rs` shows converged. The mesh is finer than the
 //! time-domain model's 4 elements per bay ([`DEFAULT_DECAY_ELEMENTS_PER_BAY`]): with 4 the
 //! rates above 2.5 kHz are up to 20 % low against the infinite-track route (`docs/decay.md`).
 
@@ -26,7 +26,7 @@ use crate::physics::track::{Pads, TrackError, TrackModel, TrackParams};
 pub const DEFAULT_DECAY_BAYS: usize = 100;
 
 /// Shortest decay track accepted, bays (48 m): every band of the undamped canonical tracks is
-/// then within 3 % (measured 0.7 %) of its value on a 400-bay track (`tests/decay.rs`).
+/// then within 3 % (measured 0.7 %) of its value on a 400-bay track (`tests/physics/decay.rs`).
 pub const MIN_DECAY_BAYS: usize = 80;
 
 /// Default rail elements per bay of the decay track (0.0375 m elements, ≥ 12 per bending
@@ -346,7 +346,7 @@ pub fn decay_report(req: &DecayRequest) -> Result<DecayReport, DecayReportError>
 /// supports at the same sleeper positions (Green's functions, `physics::analytic`), with the
 /// same force position, summation positions and band quadrature as the FE route on the decay
 /// track of `options`; supports extend 30 m beyond the summed distance on each side (the beam
-/// is infinite and free beyond). For the check of the FE route (`tests/decay.rs`, the paper
+/// is infinite and free beyond). For the check of the FE route (`tests/physics/decay.rs`, the paper
 /// report): only the undamped track has an analytic counterpart.
 pub fn infinite_track_decay(
     params: &TrackParams,

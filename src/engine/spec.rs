@@ -812,6 +812,100 @@ impl JobSpec {
         Ok(Some(out))
     }
 
+    /// Checks that the result window leaves every wheel of `trains` clear of the clamped ends
+    /// of the `rail_length` (m) rail, with a lead-in before it.
+    fn validate_window_span(
+        &self,
+        trains: &[ScenarioTrain],
+        rail_length: f64,
+    ) -> Result<(), SpecError> {
+        let win = &self.window;
+        let longest_spacing = trains
+            .iter()
+            .map(|t| t.train.wheel_spacing_m)
+            .fold(0.0, f64::max);
+        let last_end = rail_length - END_CLEARANCE_M - RUN_OVERRUN_M - longest_spacing;
+        let first_start = END_CLEARANCE_M + MIN_LEAD_IN_M;
+        if !(win.start_m.is_finite() && win.start_m >= first_start && win.start_m < last_end) {
+            return Err(err(
+                "window.start_m",
+                format!(
+                    "must be from {first_start} m to below {last_end} m (got {}): every wheel \
+                     stays at least {END_CLEARANCE_M} m from both clamped rail ends and the \
+                     run has a lead-in of at least {MIN_LEAD_IN_M} m before the window",
+                    win.start_m
+                ),
+            ));
+        }
+        if !(win.end_m.is_finite() && win.end_m >= win.start_m + 0.5 && win.end_m <= last_end) {
+            return Err(err(
+                "window.end_m",
+                format!(
+                    "must be from window.start_m + 0.5 = {} m to {last_end} m (got {}): the \
+                     leading wheel ({longest_spacing} m ahead) must end the run at least \
+                     {END_CLEARANCE_M} m from the clamped end of the {rail_length} m rail",
+                    win.start_m + 0.5,
+                    win.end_m
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Checks the wear parameters (and that a calibration's K is the coefficient used).
+    fn validate_wear(&self) -> Result<(), SpecError> {
+        let w = &self.wear;
+        if let Some(c) = &self.wear_calibration
+            && let Some(k) = c.coefficient_kg_per_n_m
+            && k != w.coefficient
+        {
+            return Err(err(
+                "wear.coefficient",
+                format!(
+                    "must equal the K of wear_calibration {} ({k} kg/(N m)); leave the \
+                     coefficient out",
+                    c.id
+                ),
+            ));
+        }
+        finite_in("wear.coefficient", w.coefficient, 0.0, 1e-6, "kg/(N m)")?;
+        finite_in("wear.creepage", w.creepage, 0.0, 0.1, "")?;
+        finite_in("wear.friction", w.friction, 0.01, 1.0, "")?;
+        finite_in("wear.contact_width_m", w.contact_width_m, 1e-3, 0.05, "m")?;
+        positive("wear.rail_density_kg_m3", w.rail_density_kg_m3, "kg/m³")?;
+        positive("wear.youngs_modulus_pa", w.youngs_modulus_pa, "Pa")?;
+        finite_in("wear.poisson", w.poisson, 0.0, 0.49, "")?;
+        finite_in(
+            "wear.quadrature_step_m",
+            w.quadrature_step_m,
+            1e-6,
+            1e-3,
+            "m",
+        )?;
+        // The cost of the non-steady contact grows as 1/h³ (steps and the strip's solve):
+        // a job is held to the default 0.125 mm or coarser (the diagnostic `railwear contact`
+        // goes finer).
+        finite_in(
+            "wear.non_steady_element_m",
+            w.non_steady_element_m,
+            0.125e-3,
+            0.5e-3,
+            "m",
+        )?;
+        let per_sample = PROFILE_DX_M / w.non_steady_element_m;
+        if (per_sample - per_sample.round()).abs() > 1e-6 {
+            return Err(err(
+                "wear.non_steady_element_m",
+                "must divide 0.5 mm into a whole number of elements (0.5, 0.25, 0.1667 or 0.125 mm)",
+            ));
+        }
+        if let Some(l) = w.reference_length_m {
+            let (lo, hi) = crate::physics::transient::REFERENCE_LENGTH_RANGE_M;
+            finite_in("wear.reference_length_m", l, lo, hi, "m")?;
+        }
+        Ok(())
+    }
+
     /// Checks the traffic: the trains, their labels and their shares — given, or derived from
     /// trains per day × axles per train. Returns the trains, the wheel passages per day (when
     /// known) and the share of each entry.
@@ -1012,55 +1106,7 @@ impl JobSpec {
             1e11,
             "N/m",
         )?;
-        let w = &self.wear;
-        if let Some(c) = &self.wear_calibration
-            && let Some(k) = c.coefficient_kg_per_n_m
-            && k != w.coefficient
-        {
-            return Err(err(
-                "wear.coefficient",
-                format!(
-                    "must equal the K of wear_calibration {} ({k} kg/(N m)); leave the \
-                     coefficient out",
-                    c.id
-                ),
-            ));
-        }
-        finite_in("wear.coefficient", w.coefficient, 0.0, 1e-6, "kg/(N m)")?;
-        finite_in("wear.creepage", w.creepage, 0.0, 0.1, "")?;
-        finite_in("wear.friction", w.friction, 0.01, 1.0, "")?;
-        finite_in("wear.contact_width_m", w.contact_width_m, 1e-3, 0.05, "m")?;
-        positive("wear.rail_density_kg_m3", w.rail_density_kg_m3, "kg/m³")?;
-        positive("wear.youngs_modulus_pa", w.youngs_modulus_pa, "Pa")?;
-        finite_in("wear.poisson", w.poisson, 0.0, 0.49, "")?;
-        finite_in(
-            "wear.quadrature_step_m",
-            w.quadrature_step_m,
-            1e-6,
-            1e-3,
-            "m",
-        )?;
-        // The cost of the non-steady contact grows as 1/h³ (steps and the strip's solve):
-        // a job is held to the default 0.125 mm or coarser (the diagnostic `railwear contact`
-        // goes finer).
-        finite_in(
-            "wear.non_steady_element_m",
-            w.non_steady_element_m,
-            0.125e-3,
-            0.5e-3,
-            "m",
-        )?;
-        let per_sample = PROFILE_DX_M / w.non_steady_element_m;
-        if (per_sample - per_sample.round()).abs() > 1e-6 {
-            return Err(err(
-                "wear.non_steady_element_m",
-                "must divide 0.5 mm into a whole number of elements (0.5, 0.25, 0.1667 or 0.125 mm)",
-            ));
-        }
-        if let Some(l) = w.reference_length_m {
-            let (lo, hi) = crate::physics::transient::REFERENCE_LENGTH_RANGE_M;
-            finite_in("wear.reference_length_m", l, lo, hi, "m")?;
-        }
+        self.validate_wear()?;
         finite_in("step_m", self.step_m, 1e-4, 1e-3, "m")?;
         let ratio = PROFILE_DX_M / self.step_m;
         if (ratio - ratio.round()).abs() > 1e-6 {
@@ -1069,36 +1115,8 @@ impl JobSpec {
                 "must divide 0.5 mm into a whole number of steps (0.5, 0.25, 0.125 … mm)",
             ));
         }
+        self.validate_window_span(&trains, rail_length)?;
         let win = &self.window;
-        let longest_spacing = trains
-            .iter()
-            .map(|t| t.train.wheel_spacing_m)
-            .fold(0.0, f64::max);
-        let last_end = rail_length - END_CLEARANCE_M - RUN_OVERRUN_M - longest_spacing;
-        let first_start = END_CLEARANCE_M + MIN_LEAD_IN_M;
-        if !(win.start_m.is_finite() && win.start_m >= first_start && win.start_m < last_end) {
-            return Err(err(
-                "window.start_m",
-                format!(
-                    "must be from {first_start} m to below {last_end} m (got {}): every wheel \
-                     stays at least {END_CLEARANCE_M} m from both clamped rail ends and the \
-                     run has a lead-in of at least {MIN_LEAD_IN_M} m before the window",
-                    win.start_m
-                ),
-            ));
-        }
-        if !(win.end_m.is_finite() && win.end_m >= win.start_m + 0.5 && win.end_m <= last_end) {
-            return Err(err(
-                "window.end_m",
-                format!(
-                    "must be from window.start_m + 0.5 = {} m to {last_end} m (got {}): the \
-                     leading wheel ({longest_spacing} m ahead) must end the run at least \
-                     {END_CLEARANCE_M} m from the clamped end of the {rail_length} m rail",
-                    win.start_m + 0.5,
-                    win.end_m
-                ),
-            ));
-        }
         finite_in(
             "window.taper_m",
             win.taper_m,

@@ -77,10 +77,23 @@ impl Stat {
         }
     }
 
-    /// Whether the sign of the mean is resolved by the ensemble: there are values, every one
-    /// has that sign, and |mean| > `sigmas` × sd.
-    pub fn resolved(&self, sigmas: f64) -> bool {
-        self.n > 0 && (self.min > 0.0 || self.max < 0.0) && self.mean.abs() > sigmas * self.sd
+    /// The 95 % Student-t interval of the mean, `[mean − h, mean + h]` with
+    /// h = t₀.₉₇₅,ₙ₋₁ · sd / √n, in the unit of the values; `None` for fewer than two values
+    /// or a bound that is not finite.
+    pub fn interval(&self) -> Option<[f64; 2]> {
+        let t = t_quantile(self.n.saturating_sub(1))?;
+        let half = t * self.sd / (self.n as f64).sqrt();
+        let i = [self.mean - half, self.mean + half];
+        i.iter().all(|v| v.is_finite()).then_some(i)
+    }
+
+    /// **The one verdict rule** of railwear, for studies (on the per-seed differences of two
+    /// points, [`crate::engine::study::Paired`]) and the paper report's claims alike: a mean —
+    /// of a quantity paired by seed — is *called* (resolved, its sign a finding) when its 95 %
+    /// interval ([`Stat::interval`]) excludes zero, and is *within scatter* otherwise (never
+    /// with fewer than two seeds).
+    pub fn called(&self) -> bool {
+        self.interval().is_some_and(|[lo, hi]| lo > 0.0 || hi < 0.0)
     }
 
     /// "mean ± sd (min…max)" with `decimals` decimals, every number multiplied by `scale`;

@@ -17,7 +17,7 @@
 //!   averaged, which cancels the half-bay asymmetry of a mid-span force on a rail of whole bays.
 //!   The sum runs to the clamped end: the wave reflected there adds about as much as the tail
 //!   beyond the end would have (both ∝ e^{−αD}), and the length-convergence test in
-//!   `tests/decay.rs` shows the default track (`docs/decay.md`) is long enough.
+//!   `tests/physics/decay.rs` shows the default track (`docs/decay.md`) is long enough.
 //! * **Band average.** ⟨·⟩ is the band energy, ∫|A|² df over the band, evaluated at
 //!   [`DecayParams::frequencies_per_band`] frequencies: the midpoints of equal sub-intervals in
 //!   log f, each weighted by its width df (∝ f). Numerator and denominator are averaged
@@ -112,7 +112,7 @@ pub struct DecayParams {
     pub from_band_hz: f64,
     /// Nominal centre of the highest band, Hz (default 5000).
     pub to_band_hz: f64,
-    /// Frequencies per band (1 to 64). Default 9 (**choice**, measured in `tests/decay.rs`:
+    /// Frequencies per band (1 to 64). Default 9 (**choice**, measured in `tests/physics/decay.rs`:
     /// 27 instead changes no band of the canonical tracks by more than the stated tolerance).
     pub frequencies_per_band: usize,
     /// How the rail's own damping is modelled (default the constant η = 0.02,

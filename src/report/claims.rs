@@ -14,10 +14,6 @@ use crate::physics::receptance::most_prominent_minimum;
 use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;
 
-/// A difference is resolved only if its ensemble mean exceeds this many standard deviations
-/// of the per-seed values (and every seed has the same sign): one seed is one sample of the
-/// random phases, and band levels scatter by 1–3 dB between seeds.
-pub const SCATTER_SIGMAS: f64 = 1.0;
 /// 'Significant' roughness growth in the paper's Fig. 12 read as more than 3 dB (a doubling
 /// of power) over the 2e5 passages.
 pub const SIGNIFICANT_GROWTH_DB: f64 = 3.0;
@@ -121,11 +117,12 @@ pub struct Claim {
 }
 
 /// The verdict on a difference expected to be positive (`expect_positive`) or negative:
-/// within scatter unless resolved, then agree or disagree by its sign.
+/// within scatter unless called ([`Stat::called`]: its 95 % interval over the seeds excludes
+/// zero), then agree or disagree by its sign.
 pub fn sign_verdict(diff: &Stat, expect_positive: bool) -> Verdict {
     if diff.n == 0 {
         Verdict::NotRun
-    } else if !diff.resolved(SCATTER_SIGMAS) {
+    } else if !diff.called() {
         Verdict::WithinScatter
     } else if (diff.mean > 0.0) == expect_positive {
         Verdict::Agree
@@ -217,7 +214,7 @@ pub fn is_progression(peak_bands_by_speed: &[usize]) -> bool {
 pub fn designs_verdict(rel: &Stat) -> Verdict {
     if rel.n == 0 {
         Verdict::NotRun
-    } else if !rel.resolved(SCATTER_SIGMAS) {
+    } else if !rel.called() {
         Verdict::WithinScatter
     } else if rel.mean > SIGNIFICANT_DESIGN_DIFFERENCE {
         Verdict::Disagree
@@ -397,25 +394,20 @@ fn decay_claim(d: &PaperData) -> Claim {
             .iter()
             .filter(|c| c.pads == p.name() && c.damper != DamperDesign::None.name())
         {
+            // The default rail loss (constant η), as the decay route reports it.
             let rise: Vec<f64> = c
-                .decay_rate_db_per_m
+                .hysteretic_db_per_m
                 .iter()
-                .zip(&none.decay_rate_db_per_m)
+                .zip(&none.hysteretic_db_per_m)
                 .map(|(a, b)| a - b)
                 .collect();
-            let (mut best, mut band) = (f64::NEG_INFINITY, 0);
-            for (i, r) in rise.iter().enumerate() {
-                if *r > best {
-                    best = *r;
-                    band = i;
-                }
-            }
+            let (band, best) = crate::physics::bands::peak(&rise);
             let f_max = c.band_centre_hz.get(band).copied().unwrap_or(f64::NAN);
             let near = c
                 .tuning_hz
                 .iter()
                 .any(|t| (f_max / t).log2().abs() <= DECAY_TUNING_OCTAVES);
-            let raised = c.mean_500_2000_db_per_m > none.mean_500_2000_db_per_m;
+            let raised = c.constant_mean_500_2000_db_per_m > none.constant_mean_500_2000_db_per_m;
             verdicts.push(match (raised, near) {
                 (true, true) => Verdict::Agree,
                 (true, false) => Verdict::Partly,
@@ -425,8 +417,8 @@ fn decay_claim(d: &PaperData) -> Claim {
                 "{} {}: {:.2} → {:.2} dB/m, largest rise +{:.1} dB/m at {:.0} Hz (tuning {})",
                 p.name(),
                 c.damper,
-                none.mean_500_2000_db_per_m,
-                c.mean_500_2000_db_per_m,
+                none.constant_mean_500_2000_db_per_m,
+                c.constant_mean_500_2000_db_per_m,
                 best,
                 f_max,
                 c.tuning_hz
@@ -445,7 +437,7 @@ fn decay_claim(d: &PaperData) -> Claim {
         topic,
         paper,
         measured: format!(
-            "mean decay rate 500–2000 Hz, undamped → damped: {}",
+            "mean decay rate 500–2000 Hz (default constant rail loss), undamped → damped: {}",
             notes.join("; ")
         ),
         verdict: combine(&verdicts),
@@ -751,7 +743,7 @@ fn claim_09_peak_force_falls(d: &PaperData, e: &ForceEffects) -> Vec<Claim> {
     } else {
         let (lo, hi) = PEAK_FALL_DB;
         // A case agrees when its mean fall is in the paper's range and resolved.
-        let agrees = |s: &Stat| (lo..=hi).contains(&s.mean) && s.resolved(SCATTER_SIGMAS);
+        let agrees = |s: &Stat| (lo..=hi).contains(&s.mean) && s.called();
         let agreeing = peak_all
             .iter()
             .chain(peak_corr)
@@ -764,7 +756,7 @@ fn claim_09_peak_force_falls(d: &PaperData, e: &ForceEffects) -> Vec<Claim> {
             .fold(f64::NEG_INFINITY, f64::max);
         let corr_falls = peak_corr
             .iter()
-            .filter(|x| x.2.resolved(SCATTER_SIGMAS) && x.2.mean > 0.0)
+            .filter(|x| x.2.called() && x.2.mean > 0.0)
             .count();
         let (cl, cs) = CORRUGATION_RANGE_M;
         // Where the all-band peak of the undamped stiff-pad freight force sits (first seed).
@@ -1026,7 +1018,7 @@ fn claim_15_stiff_pads_grow_faster(d: &PaperData) -> Vec<Claim> {
             .map(|(k, st)| {
                 if *k == TrainKind::Freight {
                     // "Except freight": a freight rate that is not higher on stiff pads.
-                    if st.resolved(SCATTER_SIGMAS) && st.mean > 0.0 {
+                    if st.called() && st.mean > 0.0 {
                         Verdict::Disagree
                     } else {
                         Verdict::Agree
@@ -1528,9 +1520,9 @@ fn mixed(d: &PaperData) -> Vec<Claim> {
             verdict: combine(&v),
             reason: format!(
                 "compared with freight, the paper's single-train reference; the mixed-traffic benefit is resolved smaller than the freight benefit in {}/{} pads, larger in {}/{}",
-                effect.iter().filter(|x| x.3.resolved(SCATTER_SIGMAS) && x.3.mean > 0.0).count(),
+                effect.iter().filter(|x| x.3.called() && x.3.mean > 0.0).count(),
                 effect.len(),
-                effect.iter().filter(|x| x.3.resolved(SCATTER_SIGMAS) && x.3.mean < 0.0).count(),
+                effect.iter().filter(|x| x.3.called() && x.3.mean < 0.0).count(),
                 effect.len()
             ),
         });

@@ -154,6 +154,9 @@ pub struct DecayCase {
     pub hysteretic_db_per_m: Vec<f64>,
     /// Mean over the 500–2000 Hz bands (stiffness-proportional), dB/m.
     pub mean_500_2000_db_per_m: f64,
+    /// Mean over the 500–2000 Hz bands with the default constant rail loss, dB/m (what the
+    /// decay route and the studies report by default).
+    pub constant_mean_500_2000_db_per_m: f64,
     /// The independent infinite-track route (undamped only, full run), dB/m.
     pub infinite_track_db_per_m: Option<Vec<f64>>,
 }
@@ -206,6 +209,7 @@ fn decay_cases(pads_list: &[Pads], check: bool) -> Result<Vec<DecayCase>, String
             decay_rate_db_per_m: model.decay_rate_db_per_m,
             hysteretic_db_per_m: constant.decay_rate_db_per_m,
             mean_500_2000_db_per_m: model.mean_500_2000_db_per_m,
+            constant_mean_500_2000_db_per_m: constant.mean_500_2000_db_per_m,
             infinite_track_db_per_m: infinite,
         })
     })

@@ -319,9 +319,8 @@ fn summary(s: &mut String, d: &PaperData, cl: &[Claim], elapsed_s: f64) {
     );
     let _ = writeln!(
         s,
-        "Every quantity that depends on the initial roughness is computed for {} roughness seeds ({seeds}): one seed is one sample of the random phases, and band levels over the 6 m window scatter by 1–3 dB between seeds. Tables give the ensemble mean ± standard deviation (min…max). A difference whose sign is not the same in every seed, or whose mean is not larger than {} standard deviation of the per-seed values, is judged **within scatter**, not agreement. Figures show ensemble means, except Fig. 13 and the evolution figures (first seed). All numbers come from the engine (`Engine::step` on one shared track context per track): a single-train case is one engine step of a one-train scenario, the mixed cases are engine steps of the 44/22/34 mix.\n",
-        d.seeds.len(),
-        super::claims::SCATTER_SIGMAS
+        "Every quantity that depends on the initial roughness is computed for {} roughness seeds ({seeds}): one seed is one sample of the random phases, and band levels over the 6 m window scatter by 1–3 dB between seeds. Tables give the ensemble mean ± standard deviation (min…max). **Verdict rule** (the one the studies use, `Stat::called` in `src/engine/stat.rs`): a difference is taken per seed (paired, the same seeds at both cases) and is **called** when the 95 % Student-t interval of its mean over the seeds excludes zero; otherwise it is **within scatter**, not agreement. Figures show ensemble means, except Fig. 13 and the evolution figures (first seed). All numbers come from the engine (`Engine::step` on one shared track context per track): a single-train case is one engine step of a one-train scenario, the mixed cases are engine steps of the 44/22/34 mix.\n",
+        d.seeds.len()
     );
     let _ = writeln!(s, "## Summary\n");
     let _ = writeln!(
@@ -661,15 +660,6 @@ fn decay_section(s: &mut String, d: &PaperData) {
         s,
         "| pads | damper | tuning (Hz) | mean 500–2000 Hz | constant loss factor | 5 kHz band (model / constant) |\n|---|---|---|---|---|---|"
     );
-    let mean = |v: &[f64], f: &[f64]| {
-        let sel: Vec<f64> = v
-            .iter()
-            .zip(f)
-            .filter(|(_, f)| (**f >= 499.0) && (**f <= 2001.0))
-            .map(|(v, _)| *v)
-            .collect();
-        sel.iter().sum::<f64>() / sel.len().max(1) as f64
-    };
     for c in &d.decay {
         let tuning = if c.tuning_hz.is_empty() {
             "–".to_string()
@@ -688,7 +678,7 @@ fn decay_section(s: &mut String, d: &PaperData) {
             c.damper,
             tuning,
             c.mean_500_2000_db_per_m,
-            mean(&c.hysteretic_db_per_m, &c.band_centre_hz),
+            c.constant_mean_500_2000_db_per_m,
             last(&c.decay_rate_db_per_m),
             last(&c.hysteretic_db_per_m)
         );
@@ -709,7 +699,7 @@ fn decay_section(s: &mut String, d: &PaperData) {
             }
             let _ = writeln!(
                 s,
-                "\nCheck, {} pads without dampers: the FE route against the independent infinite-track route (Green's functions on the same discrete supports) differs by at most {:.1} % (at {at:.0} Hz; tolerance 5 % in `tests/decay.rs`: the FE mesh is slightly stiff at the shortest wavelengths).",
+                "\nCheck, {} pads without dampers: the FE route against the independent infinite-track route (Green's functions on the same discrete supports) differs by at most {:.1} % (at {at:.0} Hz; tolerance 5 % in `tests/physics/decay.rs`: the FE mesh is slightly stiff at the shortest wavelengths).",
                 c.pads,
                 100.0 * worst
             );

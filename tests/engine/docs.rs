@@ -236,3 +236,40 @@ fn every_example_block_is_its_file() {
     }
     assert!(checked >= 1, "no example block found");
 }
+
+/// Every source or test file a document names (`src/….rs`, `tests/….rs`) exists.
+#[test]
+fn every_named_source_file_exists() {
+    let mut docs = vec![root().join("README.md")];
+    let mut dirs = vec![root().join("docs")];
+    while let Some(dir) = dirs.pop() {
+        for entry in std::fs::read_dir(&dir).expect("docs").flatten() {
+            let p = entry.path();
+            if p.is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|e| e == "md") {
+                docs.push(p);
+            }
+        }
+    }
+    let mut stale = Vec::new();
+    for doc in docs {
+        let text = std::fs::read_to_string(&doc).expect("doc");
+        for (i, _) in text.match_indices(".rs") {
+            let start = text[..i]
+                .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '/'))
+                .map_or(0, |s| s + 1);
+            let path = &text[start..i + 3];
+            if (path.starts_with("src/") || path.starts_with("tests/"))
+                && !root().join(path).exists()
+            {
+                stale.push(format!("{}: {path}", doc.display()));
+            }
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "named files that do not exist:\n{}",
+        stale.join("\n")
+    );
+}

@@ -7,11 +7,11 @@ use railwear::report::claims::*;
 
 #[test]
 fn a_difference_inside_the_seed_spread_is_within_scatter_not_agreement() {
-    // Mean 0.2, values of both signs: not resolved.
+    // Mean 0.2, values of both signs: its 95 % interval holds zero.
     let inside = Stat::of_any(&[1.0, -0.8, 0.5, -0.3, 0.6]);
-    assert!(!inside.resolved(SCATTER_SIGMAS));
+    assert!(!inside.called());
     assert_eq!(sign_verdict(&inside, true), Verdict::WithinScatter);
-    // Same sign in every seed but the mean (0.5) below one sd (≈ 0.55): not resolved.
+    // Same sign in every seed, but the mean (0.4) within t·sd/√n (≈ 0.81) of zero.
     let wide = Stat::of_any(&[0.05, 0.1, 0.1, 0.2, 1.55]);
     assert!(wide.mean < wide.sd);
     assert_eq!(sign_verdict(&wide, true), Verdict::WithinScatter);
@@ -20,7 +20,7 @@ fn a_difference_inside_the_seed_spread_is_within_scatter_not_agreement() {
 #[test]
 fn a_difference_outside_the_seed_spread_agrees_or_disagrees_by_its_sign() {
     let outside = Stat::of_any(&[2.0, 2.4, 1.8, 2.2, 2.1]);
-    assert!(outside.resolved(SCATTER_SIGMAS));
+    assert!(outside.called());
     assert_eq!(sign_verdict(&outside, true), Verdict::Agree);
     assert_eq!(sign_verdict(&outside, false), Verdict::Disagree);
     let neg = Stat::of_any(&[-2.0, -2.4, -1.8]);

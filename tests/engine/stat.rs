@@ -23,14 +23,34 @@ fn the_empty_case_of_of_any_is_nan_with_an_empty_range() {
         (0, 0.0, f64::INFINITY, f64::NEG_INFINITY)
     );
     assert!(e.mean.is_nan());
-    assert!(!e.resolved(1.0));
+    assert!(!e.called());
     assert_eq!(e.show(1.0, 1), "NaN");
 }
 
 #[test]
-fn a_sign_is_resolved_only_by_a_consistent_ensemble() {
-    assert!(Stat::of_any(&[0.20, 0.18, 0.22]).resolved(1.0));
-    assert!(!Stat::of_any(&[0.3, -0.1, 0.25]).resolved(1.0));
+fn a_sign_is_called_only_when_its_interval_excludes_zero() {
+    // 0.20 ± 0.02 over 3 seeds: t₀.₉₇₅,₂ = 4.303, half-width 4.303 · 0.02 / √3 = 0.0497.
+    let s = Stat::of_any(&[0.20, 0.18, 0.22]);
+    let [lo, hi] = s.interval().expect("an interval");
+    assert!(
+        (0.2 - lo - 4.302_652_729_911_275 * 0.02 / 3f64.sqrt()).abs() < 1e-9,
+        "{lo}"
+    );
+    assert!((hi - 0.2 - (0.2 - lo)).abs() < 1e-12);
+    assert!(s.called());
+    assert!(!Stat::of_any(&[0.3, -0.1, 0.25]).called());
+    // One seed: no interval, never called.
+    assert!(!Stat::of_any(&[5.0]).called());
+    // The report's rule is the studies' rule: the same call on the same differences.
+    for d in [
+        &[0.3, 0.1, 0.25][..],
+        &[0.5, -0.1, 0.2, 0.4],
+        &[1.0, 1.1, 0.9, 1.0, 1.2],
+    ] {
+        let paired = railwear::engine::study::Paired::of_differences(d).expect("paired");
+        assert_eq!(Stat::of_any(d).called(), paired.called, "{d:?}");
+        assert_eq!(Stat::of_any(d).interval(), paired.interval, "{d:?}");
+    }
     assert_eq!(Stat::of_any(&[1.0, 3.0]).show(10.0, 0), "20 ± 14 (10…30)");
 }
 

@@ -87,6 +87,7 @@ fn a_clip_shares_the_mass_and_keeps_the_tuning() {
 }
 
 #[test]
+#[ignore = "a measurement printed for docs/model.md §2.2 (32 solves), not a check; run with --ignored"]
 fn the_clip_length_on_decay_and_pinned_pinned() {
     // Measured, printed for docs/model.md §2.2: the 1000–1600 Hz decay rates and the
     // 500–2000 Hz mean (default decay options: 100 bays of 16 elements, so a 0.3 m clip

@@ -48,17 +48,12 @@ impl Paired {
     /// any is not finite).
     pub fn of_differences(differences: &[f64]) -> Option<Self> {
         let s = Stat::of(differences)?;
-        let interval = t_quantile(s.n.saturating_sub(1)).and_then(|t| {
-            let half = t * s.sd / (s.n as f64).sqrt();
-            let i = [s.mean - half, s.mean + half];
-            i.iter().all(|v| v.is_finite()).then_some(i)
-        });
         Some(Self {
             pairs: s.n,
             mean: s.mean,
             sd: s.sd,
-            interval,
-            called: interval.is_some_and(|[lo, hi]| lo > 0.0 || hi < 0.0),
+            interval: s.interval(),
+            called: s.called(),
         })
     }
 }
