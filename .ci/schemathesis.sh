@@ -206,7 +206,7 @@ include-operation-id = "deleteStudy"
 parameters = { "path.id" = { dictionary = "doomed_studies", probability = 0.9 } }
 
 [[operations]]
-include-operation-id = ["getOptimisation", "optimisationResult", "getOptimisationChart", "cancelOptimisation", "optimisationPage"]
+include-operation-id = ["getOptimisation", "optimisationEvents", "optimisationResult", "getOptimisationChart", "cancelOptimisation", "optimisationPage"]
 parameters = { "path.id" = { dictionary = "optimisations", probability = 0.9 } }
 
 [[operations]]

@@ -13,6 +13,7 @@ use super::labels::{field, field_desc, metric as metric_label, metric_desc};
 use super::{
     Dot, Figure, GRADIENT, LegendCorner, Overlay, Panel, Series, XAxis, colour, display_scale,
 };
+use crate::engine::stat::Stat;
 use crate::engine::study::{Better, Kind, MetricCell, Mode, ResultRow, StudyResults};
 
 /// Why a chart cannot be drawn.
@@ -68,7 +69,7 @@ struct HeatCell {
 /// multiplied by `scale`: a band metric shows its mode with the seeds that peak there, a
 /// deterministic one its value, a seeded one its mean ± sd with `*` where the paired
 /// difference from the baseline is called and `†` where some seeds are extrapolated (marks
-/// only when the cell holds one point; more are averaged as the mean of their means).
+/// only when the cell holds one point; several show the mean ± sd of their means).
 fn heat_cell(cell: &[&MetricCell], kind: Kind, scale: f64) -> Option<HeatCell> {
     if kind == Kind::Band {
         let modes: Vec<Mode> = cell.iter().filter_map(|m| m.mode).collect();
@@ -86,18 +87,22 @@ fn heat_cell(cell: &[&MetricCell], kind: Kind, scale: f64) -> Option<HeatCell> {
             }
         };
     }
-    let stats: Vec<(f64, f64)> = cell
+    let stats: Vec<Stat> = cell
         .iter()
         .filter_map(|m| m.stat)
-        .map(|s| (s.mean * scale, s.sd * scale))
-        .filter(|(m, _)| m.is_finite())
+        .filter(|s| s.mean.is_finite())
         .collect();
-    if stats.is_empty() {
-        return None;
-    }
-    let n = stats.len() as f64;
-    let mean = stats.iter().map(|s| s.0).sum::<f64>() / n;
-    let sd = stats.iter().map(|s| s.1).sum::<f64>() / n;
+    // One point: its mean ± sd over the seeds; several: the mean and sd of their means
+    // (engine::stat, the one home of the statistics), not an average of spreads.
+    let (mean, sd) = match stats.as_slice() {
+        [] => return None,
+        [one] => (one.mean * scale, one.sd * scale),
+        many => {
+            let means: Vec<f64> = many.iter().map(|s| s.mean * scale).collect();
+            let of_means = Stat::of_any(&means);
+            (of_means.mean, of_means.sd)
+        }
+    };
     let mut text = match kind {
         Kind::Deterministic => format!("{mean:.3}"),
         _ => format!("{mean:.3} ± {sd:.3}"),

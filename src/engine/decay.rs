@@ -214,14 +214,14 @@ impl DecayOptions {
             ));
         }
         if let RailDamping::Hysteretic { loss_factor } = self.rail_damping
-            && !(loss_factor.is_finite() && (0.0..=1.0).contains(&loss_factor))
+            && !crate::physics::receptance::is_loss_factor(loss_factor)
         {
             return Err(invalid(
                 "loss_factor",
                 format!("must be a finite number from 0 to 1 (got {loss_factor})"),
             ));
         }
-        if !(1..=64).contains(&self.frequencies_per_band) {
+        if !crate::physics::decay::FREQUENCIES_PER_BAND_RANGE.contains(&self.frequencies_per_band) {
             return Err(invalid(
                 "frequencies_per_band",
                 format!("must be from 1 to 64 (got {})", self.frequencies_per_band),

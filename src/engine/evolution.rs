@@ -18,10 +18,10 @@ use super::error::EngineError;
 
 use super::codec::{bytes_to_f64s, f64s_to_bytes};
 use super::context::{TrackContext, TrackKey};
-use super::parallel::map_indexed;
 use super::spec::{MeasuredMode, PROFILE_DX_M, Scenario, ScenarioTrain};
 use crate::physics::bands::BAND_COUNT;
 use crate::physics::interaction::{InteractionResult, felt_roughness, run};
+use crate::physics::parallel::map_indexed;
 use crate::physics::passage::wheel_wear;
 use crate::physics::profile::Profile;
 use crate::physics::roughness::synthesize;

@@ -4,7 +4,7 @@
 //!
 //! The job [`spec`] and its validation into a scenario; the engine's [`error`]; the track
 //! [`context`] cache; the [`evolution`] loop (resumable iterations) and its jobs run in
-//! [`parallel`] within a thread budget; passages and days to the ISO 3095 [`limit`]; the
+//! [`crate::physics::parallel`] within a thread budget; passages and days to the ISO 3095 [`limit`]; the
 //! [`receptance`] and [`decay`] reports of a track; the tangential [`contact`] diagnostic; the analysis of a measured [`record`] and
 //! the wear-coefficient fit to two of them ([`calibrate`]); [`study`] expansion, metrics and
 //! aggregation; the [`optimise`]r that searches job-spec fields for the best metric under
@@ -20,7 +20,6 @@ pub mod error;
 pub mod evolution;
 pub mod limit;
 pub mod optimise;
-pub mod parallel;
 pub mod receptance;
 pub mod record;
 pub mod spec;

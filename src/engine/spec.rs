@@ -582,8 +582,8 @@ pub const TRACK_LIMITS: [TrackLimit; 6] = [
     },
     TrackLimit {
         field: "track.rail.loss_factor",
-        min: 0.0,
-        max: 1.0,
+        min: crate::physics::receptance::LOSS_FACTOR_RANGE.0,
+        max: crate::physics::receptance::LOSS_FACTOR_RANGE.1,
         value: LimitValue::Real(|t| Some(t.rail.loss_factor), ""),
         why: "a rail's damping; a loss factor above 1 is no rail",
     },

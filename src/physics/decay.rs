@@ -370,10 +370,13 @@ pub fn bands_between(from_band_hz: f64, to_band_hz: f64) -> Result<Vec<Frequency
     Ok((from.n..=to.n).filter_map(FrequencyBand::new).collect())
 }
 
+/// How many quadrature frequencies a band may be averaged over ([`FrequencyBand::quadrature`]).
+pub const FREQUENCIES_PER_BAND_RANGE: std::ops::RangeInclusive<usize> = 1..=64;
+
 impl DecayParams {
     /// Checks the controls and returns the bands.
     pub fn validate(&self) -> Result<Vec<FrequencyBand>, DecayError> {
-        if !(1..=64).contains(&self.frequencies_per_band) {
+        if !FREQUENCIES_PER_BAND_RANGE.contains(&self.frequencies_per_band) {
             return Err(DecayError::OutOfRange {
                 field: "frequencies_per_band",
                 value: self.frequencies_per_band as f64,
@@ -381,7 +384,7 @@ impl DecayParams {
             });
         }
         if let RailDamping::Hysteretic { loss_factor } = self.rail_damping
-            && !(loss_factor.is_finite() && (0.0..=1.0).contains(&loss_factor))
+            && !super::receptance::is_loss_factor(loss_factor)
         {
             return Err(DecayError::OutOfRange {
                 field: "rail_damping.loss_factor",
@@ -491,37 +494,15 @@ pub fn decay_rate_until(
             sum_side(&used_distance, &picked(&l)),
         ))
     };
-    // The bands are independent: spread them over up to 4 threads (band i on thread i mod n).
+    // The bands are independent: spread them over up to 4 threads (the crate's work queue).
     // Each band is computed by the same arithmetic whatever the thread count, so the result is
     // bit-identical.
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .clamp(1, max_threads.clamp(1, MAX_DECAY_THREADS))
         .min(bands.len());
-    let mut done: Vec<(usize, Result<f64, DecayError>)> = std::thread::scope(|scope| {
-        let band_rate = &band_rate;
-        let bands = &bands;
-        let workers: Vec<_> = (0..threads)
-            .map(|t| {
-                scope.spawn(move || {
-                    (t..bands.len())
-                        .step_by(threads)
-                        .map(|i| (i, band_rate(&bands[i])))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        workers
-            .into_iter()
-            // A worker only panics if the numerics do; propagate it.
-            .flat_map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
-            .collect()
-    });
-    done.sort_by_key(|(i, _)| *i);
-    let rates = done
-        .into_iter()
-        .map(|(_, r)| r)
-        .collect::<Result<Vec<f64>, DecayError>>()?;
+    let done = super::parallel::map_indexed(bands.len(), threads, |i| band_rate(&bands[i]));
+    let rates = done.into_iter().collect::<Result<Vec<f64>, DecayError>>()?;
     Ok(DecayRate {
         band_centre_hz: bands.iter().map(|b| b.nominal_hz).collect(),
         decay_rate_db_per_m: rates,

@@ -23,6 +23,7 @@ pub mod interrupt;
 pub mod loss_factor;
 pub mod measured;
 pub mod modal;
+pub mod parallel;
 pub mod passage;
 pub mod profile;
 pub mod rail_loss;

@@ -55,6 +55,15 @@ pub enum RailDamping {
     },
 }
 
+/// The loss factors a damping model here accepts (the rail's η_r, a hysteretic solve's η),
+/// dimensionless: 0 (undamped) to 1 (no structural material damps more).
+pub const LOSS_FACTOR_RANGE: (f64, f64) = (0.0, 1.0);
+
+/// Whether `eta` is a finite loss factor in [`LOSS_FACTOR_RANGE`].
+pub fn is_loss_factor(eta: f64) -> bool {
+    eta.is_finite() && (LOSS_FACTOR_RANGE.0..=LOSS_FACTOR_RANGE.1).contains(&eta)
+}
+
 /// The default of a frequency-domain solve that is not given the track's own: the constant
 /// loss factor of the canonical rail, η = 0.02 (docs/model.md §1.4).
 impl Default for RailDamping {

@@ -11,12 +11,12 @@ use serde::Serialize;
 
 use crate::engine::context::TrackContext;
 use crate::engine::evolution::{Engine, IterationResult, State, initial_levels_db};
-use crate::engine::parallel::map_indexed;
 use crate::engine::spec::{
     JobSpec, PAPER_TRAFFIC_MIX, Scenario, TrackSpec, TrafficEntry, TrainRef,
 };
 use crate::physics::bands::{ISO3095_LIMIT_DB, nominal_centres_m};
 use crate::physics::damper::{DamperDesign, DamperParams};
+use crate::physics::parallel::map_indexed;
 use crate::physics::receptance::log_frequencies;
 use crate::physics::track::Pads;
 use crate::physics::vehicle::TrainKind;

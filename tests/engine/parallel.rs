@@ -1,7 +1,7 @@
-//! Unit checks of `railwear::engine::parallel` (moved from the module itself: one test binary per
+//! Unit checks of `railwear::physics::parallel` (moved from the module itself: one test binary per
 //! layer, no second compile of the library for its own tests).
 
-use railwear::engine::parallel::*;
+use railwear::physics::parallel::*;
 
 #[test]
 fn results_come_back_in_task_order_for_any_thread_count() {

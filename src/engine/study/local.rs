@@ -8,10 +8,10 @@ use crate::engine::decay::{DecayOptions, DecayReport, DecayReportError, track_de
 use crate::engine::error::EngineError;
 use crate::engine::evolution::Engine;
 use crate::engine::limit::IterationLevels;
-use crate::engine::parallel::map_indexed;
 use crate::engine::spec::Scenario;
 use crate::physics::damper::{DamperDesign, DamperParams};
 use crate::physics::interrupt::Interrupt;
+use crate::physics::parallel::map_indexed;
 use crate::physics::track::TrackParams;
 
 /// The track facts of a point from its track context and the context of the same track

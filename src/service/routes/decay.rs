@@ -53,7 +53,7 @@ fn options(
         }
         (DampingName::Hysteretic, eta) => {
             let eta = eta.unwrap_or(default_loss_factor);
-            if !(eta.is_finite() && (0.0..=1.0).contains(&eta)) {
+            if !crate::physics::receptance::is_loss_factor(eta) {
                 return Err(ApiError::Validation {
                     field: "loss_factor".into(),
                     message: format!("must be a finite loss factor from 0 to 1 (got {eta})"),

@@ -1,6 +1,8 @@
 //! The one work queue of the crate: `n` independent tasks on at most `threads` scoped threads,
-//! results in task order. Used by the engine (trains of an iteration) and the paper report
-//! (independent tracks), so results never depend on the thread count or on scheduling.
+//! results in task order. Used by the decay rate (its bands), the engine (trains of an
+//! iteration, runs of a study) and the paper report (independent tracks), so results never
+//! depend on the thread count or on scheduling. It lives with the numerics, the lowest layer,
+//! so that every layer above can use it.
 
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
