@@ -6,7 +6,8 @@
 //! k*(ω) = k_d + Σ_i k_i · iωτ_i / (1 + iωτ_i),   τ_i = c_i / k_i.
 //!
 //! The three designs of the paper's Fig. 2 (lumped mass, discrete beam, continuous beam), and the
-//! two-frequency design of the paper's test site ("two beams and two tuning frequencies": here two
+//! two-frequency design (the kind the paper's test site used, "two beams and two tuning
+//! frequencies", with railwear's own masses and tunings, which the paper does not give: two
 //! absorber masses per bay, each on its own elastomer, see [`TwoFrequencyParams`]), are
 //! described here as *layouts*: the bodies (point masses or beams) and where each is attached to
 //! the rail, with the fraction of the per-bay elastomer each attachment carries. The track
@@ -124,8 +125,8 @@ impl DamperBeam {
     }
 }
 
-/// Which damper design is fitted (the paper's Fig. 2 a–c, the test site's two-frequency design,
-/// or none).
+/// Which damper design is fitted (the paper's Fig. 2 a–c, railwear's two-frequency design of
+/// the test site's kind, or none).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum DamperDesign {
@@ -144,7 +145,7 @@ pub enum DamperDesign {
 }
 
 impl DamperDesign {
-    /// All designs: the paper's Fig. 2 order, then the test site's two-frequency design.
+    /// All designs: the paper's Fig. 2 order, then the two-frequency design.
     pub const ALL: [DamperDesign; 5] = [
         DamperDesign::None,
         DamperDesign::LumpedMass,
@@ -200,8 +201,9 @@ pub const MIN_ABSORBER_MASS_KG: f64 = 0.1;
 /// Largest two-frequency absorber mass accepted, kg.
 pub const MAX_ABSORBER_MASS_KG: f64 = 100.0;
 
-/// The two-frequency damper of the paper's test site ("two beams and two tuning frequencies"),
-/// modelled as the product is built: two absorber masses per bay (the two tuned blocks), both
+/// A two-frequency damper of the kind of the paper's test site ("two beams and two tuning
+/// frequencies"; its masses and tunings are railwear's own, the paper gives none), modelled as
+/// the product is built: two absorber masses per bay (the two tuned blocks), both
 /// clipped over the same length of rail ([`DamperParams::clip_length_m`], 0.3 m by default, so
 /// each mass and its elastomer are shared by the rail nodes the clip covers), each through its
 /// own copy of the per-bay elastomer ([`DamperParams::elastomer`]) scaled by s_i. **Its masses

@@ -147,16 +147,20 @@ fn damper_choices() -> Vec<(&'static str, String)> {
     ]
 }
 
+/// The roughness seeds of the run, comma-separated.
+fn seed_list(d: &PaperData) -> String {
+    d.seeds
+        .iter()
+        .map(u64::to_string)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// REPORT.md's parameter choices: The contact, the wear, the roughness and the traffic.
 fn run_choices(d: &PaperData) -> Vec<(&'static str, String)> {
     let w = WearParams::default();
     let j = JobSpec::default();
-    let seeds = d
-        .seeds
-        .iter()
-        .map(u64::to_string)
-        .collect::<Vec<_>>()
-        .join(", ");
+    let seeds = seed_list(d);
     vec![
         (
             "Mesh artefact",
@@ -297,12 +301,7 @@ fn summary(s: &mut String, d: &PaperData, cl: &[Claim], elapsed_s: f64) {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let seeds = d
-        .seeds
-        .iter()
-        .map(u64::to_string)
-        .collect::<Vec<_>>()
-        .join(", ");
+    let seeds = seed_list(d);
     let _ = writeln!(
         s,
         "# railwear reproduction of Croft, Jones & Thompson (rail dampers and roughness growth)\n"
