@@ -125,6 +125,14 @@ pub struct NonSteadyContact {
     hull_rhs: Vec<f64>,
     hull_y: Vec<f64>,
     gaps: Vec<usize>,
+    /// Scratch of the sums over elements: the Δ of `known`; the elements whose Δ the slip
+    /// sums over (stick, then known) and their Δ; the slipping elements; the columns
+    /// (index, coefficient) of a hull product.
+    known_delta: Vec<f64>,
+    sources: Vec<usize>,
+    source_delta: Vec<f64>,
+    slipping: Vec<usize>,
+    columns: Vec<(usize, f64)>,
     /// Friction μ, creepage ξ_c, width 2b (m), E (Pa), ν, radius R (m).
     friction: f64,
     creepage: f64,
@@ -181,6 +189,11 @@ impl NonSteadyContact {
             hull_rhs: Vec::with_capacity(n),
             hull_y: Vec::with_capacity(n),
             gaps: Vec::with_capacity(n),
+            known_delta: Vec::with_capacity(n),
+            sources: Vec::with_capacity(n),
+            source_delta: Vec::with_capacity(n),
+            slipping: Vec::with_capacity(n),
+            columns: Vec::with_capacity(n),
             friction: wear.friction,
             creepage: wear.creepage,
             width_m: wear.contact_width_m,
@@ -365,17 +378,31 @@ impl NonSteadyContact {
 
     /// Slip distance S_i = −ξ_c h + (A Δ)_i of the slip elements; 0 in stick and outside.
     fn compute_slip(&mut self) {
+        self.sources.clear();
+        self.sources.extend(self.stick.iter().chain(&self.known));
+        self.source_delta.clear();
+        self.source_delta
+            .extend(self.sources.iter().map(|&j| self.delta[j]));
+        self.slipping.clear();
         for i in 0..self.n {
-            self.slip[i] = match self.trial[i] {
-                Zone::Out | Zone::Stick => 0.0,
-                _ => {
-                    let mut u = 0.0;
-                    for j in self.stick.iter().chain(&self.known) {
-                        u += self.kernel[i.abs_diff(*j)] * self.delta[*j];
-                    }
-                    -self.creepage * self.h + u
-                }
-            };
+            match self.trial[i] {
+                Zone::Out | Zone::Stick => self.slip[i] = 0.0,
+                _ => self.slipping.push(i),
+            }
+        }
+        let base = -self.creepage * self.h;
+        for rows in self.slipping.chunks(4) {
+            let u = kernel_sums(
+                &self.kernel,
+                rows,
+                &self.sources,
+                &self.source_delta,
+                0.0,
+                false,
+            );
+            for (&i, u) in rows.iter().zip(u) {
+                self.slip[i] = base + u;
+            }
         }
     }
 
@@ -406,12 +433,20 @@ impl NonSteadyContact {
             return;
         }
         self.rhs.clear();
-        for &i in &self.stick {
-            let mut r = self.creepage * self.h;
-            for &j in &self.known {
-                r -= self.kernel[i.abs_diff(j)] * self.delta[j];
-            }
-            self.rhs.push(r);
+        self.known_delta.clear();
+        self.known_delta
+            .extend(self.known.iter().map(|&j| self.delta[j]));
+        let base = self.creepage * self.h;
+        for rows in self.stick.chunks(4) {
+            let r = kernel_sums(
+                &self.kernel,
+                rows,
+                &self.known,
+                &self.known_delta,
+                base,
+                true,
+            );
+            self.rhs.extend_from_slice(&r[..rows.len()]);
         }
         // Solve on the stick set's hull [first, last], a contiguous Toeplitz block whose
         // inverse B depends only on its length and is cached. Elements of the hull that do not
@@ -437,14 +472,15 @@ impl NonSteadyContact {
         let bs = b.as_slice(); // column-major m × m, symmetric
         self.hull_y.clear();
         self.hull_y.resize(m, 0.0);
-        for (c, &v) in self.hull_rhs.iter().enumerate() {
-            if v != 0.0 {
-                let col = &bs[c * m..(c + 1) * m];
-                for (y, &bv) in self.hull_y.iter_mut().zip(col) {
-                    *y += bv * v;
-                }
-            }
-        }
+        self.columns.clear();
+        self.columns.extend(
+            self.hull_rhs
+                .iter()
+                .enumerate()
+                .filter(|&(_, &v)| v != 0.0)
+                .map(|(c, &v)| (c, v)),
+        );
+        add_columns(bs, m, &self.columns, &mut self.hull_y);
         self.gaps.clear();
         self.gaps.extend(
             (first..first + m)
@@ -459,15 +495,110 @@ impl NonSteadyContact {
             if !small.lu().solve_mut(&mut lambda) {
                 return;
             }
-            for (r, &k) in self.gaps.iter().enumerate() {
-                let col = &bs[k * m..(k + 1) * m];
-                for (y, &bv) in self.hull_y.iter_mut().zip(col) {
-                    *y += bv * lambda[r];
-                }
-            }
+            self.columns.clear();
+            self.columns
+                .extend(self.gaps.iter().enumerate().map(|(r, &k)| (k, lambda[r])));
+            add_columns(bs, m, &self.columns, &mut self.hull_y);
         }
         for &i in &self.stick {
             self.delta[i] = self.hull_y[i - first];
+        }
+    }
+}
+
+/// For up to four elements `rows` (i), the sums start ± Σ_t A(|i − j_t|) d_t over the elements
+/// j_t of `cols` with values d_t, in the order of `cols`: start − Σ when `subtract` (the stick
+/// right-hand side, ξ_c h − A_HK Δ_K), else start + Σ (the slip sum (A Δ)_i, start 0). Each
+/// row is its own chain of additions in that order, the same bits as one row at a time; four
+/// chains at once hide the latency of the additions.
+fn kernel_sums(
+    kernel: &[f64],
+    rows: &[usize],
+    cols: &[usize],
+    values: &[f64],
+    start: f64,
+    subtract: bool,
+) -> [f64; 4] {
+    let mut r = [start; 4];
+    if let &[i0, i1, i2, i3] = rows {
+        for (&j, &d) in cols.iter().zip(values) {
+            let t = [
+                kernel[i0.abs_diff(j)] * d,
+                kernel[i1.abs_diff(j)] * d,
+                kernel[i2.abs_diff(j)] * d,
+                kernel[i3.abs_diff(j)] * d,
+            ];
+            if subtract {
+                for (rk, tk) in r.iter_mut().zip(t) {
+                    *rk -= tk;
+                }
+            } else {
+                for (rk, tk) in r.iter_mut().zip(t) {
+                    *rk += tk;
+                }
+            }
+        }
+    } else {
+        for (k, &i) in rows.iter().enumerate() {
+            for (&j, &d) in cols.iter().zip(values) {
+                let t = kernel[i.abs_diff(j)] * d;
+                if subtract {
+                    r[k] -= t;
+                } else {
+                    r[k] += t;
+                }
+            }
+        }
+    }
+    r
+}
+
+/// y += Σ v_c B[:, c] over `columns` (c, v_c) of the column-major m × m `b`, in the order
+/// given. Four columns a pass over y: each y_r still takes its terms one at a time in column
+/// order (the same bits as one column at a time), with a quarter of the loads and stores of y.
+fn add_columns(b: &[f64], m: usize, columns: &[(usize, f64)], y: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU was detected to have AVX2.
+        unsafe { add_columns_avx2(b, m, columns, y) };
+        return;
+    }
+    add_columns_body(b, m, columns, y);
+}
+
+/// [`add_columns_body`] compiled for AVX2 (no FMA, so the same bits).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn add_columns_avx2(b: &[f64], m: usize, columns: &[(usize, f64)], y: &mut [f64]) {
+    add_columns_body(b, m, columns, y);
+}
+
+// Indexing five slices of length m by one index is what lets the loop vectorise.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn add_columns_body(b: &[f64], m: usize, columns: &[(usize, f64)], y: &mut [f64]) {
+    let y = &mut y[..m];
+    let mut quads = columns.chunks_exact(4);
+    for q in &mut quads {
+        let [(c0, v0), (c1, v1), (c2, v2), (c3, v3)] = [q[0], q[1], q[2], q[3]];
+        let (k0, k1, k2, k3) = (
+            &b[c0 * m..][..m],
+            &b[c1 * m..][..m],
+            &b[c2 * m..][..m],
+            &b[c3 * m..][..m],
+        );
+        for r in 0..m {
+            let mut t = y[r];
+            t += k0[r] * v0;
+            t += k1[r] * v1;
+            t += k2[r] * v2;
+            t += k3[r] * v3;
+            y[r] = t;
+        }
+    }
+    for &(c, v) in quads.remainder() {
+        for (yr, &bv) in y.iter_mut().zip(&b[c * m..][..m]) {
+            *yr += bv * v;
         }
     }
 }

@@ -14,7 +14,9 @@ use railwear::physics::receptance::{
 };
 use railwear::physics::roughness::synthesize;
 use railwear::physics::track::{Pads, TrackModel, TrackParams};
+use railwear::physics::transient::non_steady_wheel_wear;
 use railwear::physics::vehicle::{Train, TrainKind};
+use railwear::physics::wear::{RailSamples, TangentialModel, WearParams, WheelPassage};
 
 struct Track {
     model: TrackModel,
@@ -288,6 +290,77 @@ fn same_seed_gives_bit_identical_forces() {
         let bits =
             |r: &InteractionResult| r.force_n[w].iter().map(|f| f.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&a), bits(&b));
+    }
+}
+
+/// FNV-1a over the bits of `v`.
+fn bits_digest(v: impl IntoIterator<Item = f64>) -> u64 {
+    v.into_iter().fold(0xcbf2_9ce4_8422_2325, |h, x| {
+        (h ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The freight pass (forces of both wheels; no dampers and lumped-mass dampers, soft pads,
+/// roughness seed 1) and the non-steady wear of each wheel over the first 0.5 m of the window
+/// keep the bits of the reference route: the digests were taken from the scalar complex loop
+/// and the one-row-at-a-time strip sums of commit 08c7e99 (x86-64; libm's exp and asin enter
+/// both). A change of rounding in the loops (a reassociated sum, an FMA) fails here; a change
+/// of physics must say so and take new digests.
+#[test]
+fn freight_pass_and_its_non_steady_wear_keep_the_reference_bits() {
+    let train = TrainKind::Freight.train();
+    let rough = synthesize(&default_initial_spectrum_db(), 30.0, 0.5e-3, 1).expect("roughness");
+    let felt = felt_roughness(&rough, &train, 0.008, 2.1e11, 0.3);
+    let wear = WearParams {
+        tangential: TangentialModel::NonSteady,
+        ..WearParams::default()
+    };
+    let reference: [(DamperDesign, u64, [u64; 2]); 2] = [
+        (
+            DamperDesign::None,
+            0xe6f6_1330_c044_abda,
+            [0xbaca_c8a0_dcc4_a96a, 0x3295_33eb_5cdb_4da3],
+        ),
+        (
+            DamperDesign::LumpedMass,
+            0xb86d_a5b9_7c18_c6ba,
+            [0x7fa9_a4c1_16af_e84e, 0xe147_d1cd_5af0_26d4],
+        ),
+    ];
+    for (design, forces, wear_digests) in reference {
+        let t = track(&TrackParams::canonical(Pads::Soft, design));
+        let r = run(&t.moving, &train, &felt, &InteractionParams::default()).expect("run");
+        let got = bits_digest(r.force_n.iter().flatten().copied());
+        assert_eq!(got, forces, "{} forces: {got:#018x}", design.name());
+        for (w, &expected) in wear_digests.iter().enumerate() {
+            let dz = non_steady_wheel_wear(
+                &wear,
+                &WheelPassage {
+                    force_n: &r.force_n[w],
+                    start_m: r.start_m + r.offsets_m[w],
+                    step_m: r.step_m,
+                    speed_m_s: train.speed_m_s,
+                    radius_m: train.wheel_radius_m,
+                },
+                RailSamples {
+                    x0_m: 12.0,
+                    dx_m: 0.5e-3,
+                    count: 1000,
+                },
+            );
+            assert!(
+                dz.iter().any(|&d| d > 0.0),
+                "{} wheel {w}: no wear",
+                design.name()
+            );
+            let got = bits_digest(dz);
+            assert_eq!(
+                got,
+                expected,
+                "{} wheel {w} wear: {got:#018x}",
+                design.name()
+            );
+        }
     }
 }
 
