@@ -585,11 +585,11 @@ fn write_receptance_csv(
         w,
         "frequency_hz,above_sleeper_magnitude_m_per_n,above_sleeper_phase_rad,mid_span_magnitude_m_per_n,mid_span_phase_rad"
     )?;
-    for i in 0..frequency_hz.len() {
+    for (i, f) in frequency_hz.iter().enumerate() {
         writeln!(
             w,
             "{},{:e},{},{:e},{}",
-            frequency_hz[i],
+            f,
             above.magnitude_m_per_n[i],
             above.phase_rad[i],
             mid.magnitude_m_per_n[i],

@@ -718,7 +718,7 @@ fn claim_08_band_force_reduced(e: &ForceEffects) -> Vec<Claim> {
             paper: p8,
             measured: format!(
                 "lumped mass, reduction dB: {}",
-                list(&band_red, |x| case(x, 1.0, 1))
+                list(band_red, |x| case(x, 1.0, 1))
             ),
             verdict: combine(&v),
             reason: format!(
@@ -776,8 +776,8 @@ fn claim_09_peak_force_falls(d: &PaperData, e: &ForceEffects) -> Vec<Claim> {
             paper: p9,
             measured: format!(
                 "lumped mass, peak reduction dB over all bands: {}; over {cl}–{cs} m: {}",
-                list(&peak_all, |x| case(x, 1.0, 1)),
-                list(&peak_corr, |x| case(x, 1.0, 1))
+                list(peak_all, |x| case(x, 1.0, 1)),
+                list(peak_corr, |x| case(x, 1.0, 1))
             ),
             // Judged on both peaks (the paper's claim is about "the peak"; its own spectra peak
             // in the corrugation range): agree if every case of both agrees, partly if more
@@ -808,7 +808,7 @@ fn claim_10_spectrum_shifts(e: &ForceEffects) -> Vec<Claim> {
             paper: p10,
             measured: format!(
                 "power-weighted centroid shift towards longer wavelengths (bands): {}",
-                list(&shifted, |x| case(x, 1.0, 2))
+                list(shifted, |x| case(x, 1.0, 2))
             ),
             verdict: combine(&v),
             reason: format!(

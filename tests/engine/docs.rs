@@ -51,7 +51,7 @@ fn at<'a>(v: &'a Value, path: &str) -> Result<&'a Value, String> {
                     items.iter().find(|item| {
                         wanted.iter().all(|(k, want)| match &item[*k] {
                             Value::String(s) => s == want,
-                            other => other.to_string() == *want,
+                            other => serde_json::from_str::<Value>(want).is_ok_and(|w| &w == other),
                         })
                     })
                 })
