@@ -3,59 +3,18 @@
 brace) and exits 1 if there is one: the long-function lint of `.ci/lint`.
 
 A function is found by its `fn NAME` line; its end is the brace that closes the first `{`
-after it, counted over the code with strings, chars and comments blanked out (Rust raw
-strings included), so braces in text do not count.
+after it, counted over the code with strings, chars and comments blanked out by modcycles.py's
+blanker, so braces in text do not count.
 """
 import re
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from modcycles import strip_comments_and_strings as blank  # noqa: E402  (the one Rust blanker)
+
 LIMIT = int(sys.argv[1]) if len(sys.argv) > 1 else 150
 FN = re.compile(r"^\s*(pub(\([^)]*\))?\s+)?(const\s+)?(async\s+)?(unsafe\s+)?fn\s+(\w+)")
-
-
-def blank(text: str) -> str:
-    """The text with comments, strings and char literals replaced by spaces (newlines kept)."""
-    out = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            out.append(" " * (j - i))
-            i = j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            j = n if j < 0 else j + 2
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == "r" and re.match(r'r#*"', text[i:]) and (i == 0 or not text[i - 1].isalnum()):
-            hashes = re.match(r"r(#*)\"", text[i:]).group(1)
-            end = '"' + hashes
-            j = text.find(end, i + 2 + len(hashes))
-            j = n if j < 0 else j + len(end)
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == '"':
-            j = i + 1
-            while j < n and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            j = min(j + 1, n)
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == "'" and re.match(r"'(\\.|[^\\'])'", text[i:]):
-            m = re.match(r"'(\\.|[^\\'])'", text[i:])
-            out.append(" " * len(m.group(0)))
-            i += len(m.group(0))
-        elif c == "'" and re.match(r"'\\u\{[0-9a-fA-F]+\}'", text[i:]):
-            m = re.match(r"'\\u\{[0-9a-fA-F]+\}'", text[i:])
-            out.append(" " * len(m.group(0)))
-            i += len(m.group(0))
-        else:
-            out.append(c)
-            i += 1
-    return "".join(out)
 
 
 def long_functions(path: Path):
