@@ -5461,15 +5461,31 @@ components:
             quadrature_step_m: { type: number, minimum: 0.000001, maximum: 0.001 }
             tangential:
               type: string
-              enum: [quasi_steady, non_steady]
-              description: 'Tangential contact model: Carter''s quasi-steady solution at the instantaneous force (default) or the paper''s non-steady 2D model (docs/model.md §7a).'
+              enum: [quasi_steady, non_steady, kalker3d]
+              description: 'Tangential contact model: Carter''s quasi-steady solution at the instantaneous force (default), the paper''s non-steady 2D model (docs/model.md §7a), or Kalker''s exact 3D non-steady theory on the model''s patch (§7.6; slow: the ground truth).'
             non_steady_element_m:
-              description: 'Strip element of the non-steady model, m (default 0.125 mm): 0.5 mm divided by a whole number from 1 to 4 (0.5, 0.25, 0.1667 or 0.125 mm, each within a ratio of 1e-6; the cost grows as 1/h³).'
+              description: 'Element along the rail of the non-steady models, m (default 0.125 mm): 0.5 mm divided by a whole number from 1 to 16 (each within a ratio of 1e-6; the cost grows as 1/h² to 1/h³).'
               oneOf:
                 - { type: number, minimum: 0.0004999995000005001, maximum: 0.0005 }
-                - { type: number, minimum: 0.00024999987500006247, maximum: 0.0002500001250000625 }
-                - { type: number, minimum: 0.00016666661111112963, maximum: 0.00016666672222224075 }
-                - { type: number, minimum: 0.000125, maximum: 0.00012500003125000782 }
+                - { type: number, minimum: 0.00024999975000025005, maximum: 0.00025000025 }
+                - { type: number, minimum: 0.00016666650000016667, maximum: 0.00016666683333333332 }
+                - { type: number, minimum: 0.00012499987500012502, maximum: 0.000125000125 }
+                - { type: number, minimum: 9.999990000010002e-05, maximum: 0.0001000001 }
+                - { type: number, minimum: 8.333325000008333e-05, maximum: 8.333341666666666e-05 }
+                - { type: number, minimum: 7.142850000007144e-05, maximum: 7.142864285714285e-05 }
+                - { type: number, minimum: 6.249993750006251e-05, maximum: 6.25000625e-05 }
+                - { type: number, minimum: 5.5555500000055566e-05, maximum: 5.555561111111111e-05 }
+                - { type: number, minimum: 4.999995000005001e-05, maximum: 5.000005e-05 }
+                - { type: number, minimum: 4.5454500000045465e-05, maximum: 4.545459090909091e-05 }
+                - { type: number, minimum: 4.166662500004167e-05, maximum: 4.166670833333333e-05 }
+                - { type: number, minimum: 3.8461500000038466e-05, maximum: 3.846157692307692e-05 }
+                - { type: number, minimum: 3.571425000003572e-05, maximum: 3.5714321428571426e-05 }
+                - { type: number, minimum: 3.333330000003334e-05, maximum: 3.333336666666667e-05 }
+                - { type: number, minimum: 3.1249968750031256e-05, maximum: 3.125003125e-05 }
+            non_steady_offsets: { type: integer, minimum: 1, maximum: 128, description: 'Strip grids of the 2D non-steady model, each shifted by a fraction of an element, whose wear is averaged (default 1; docs/model.md §7a: 64 grids of 0.25 mm converge at the load fluctuations of a passage).' }
+            lateral_elements: { type: integer, minimum: 2, maximum: 64, description: 'Elements across the contact width of the 3D model (default 8).' }
+            width_pressure: { type: string, enum: [uniform, elliptic], description: 'Pressure across the width of the 3D model''s patch (default elliptic).' }
+            staggered_rows: { type: boolean, description: 'Rows of the 3D model staggered along the rail (default true; docs/model.md §7.6).' }
             reference_length_m:
               type: [number, 'null']
               minimum: 0.005

@@ -647,6 +647,19 @@ struct ContactArgs {
     /// Strip element of the non-steady model, m (3.125e-5 to 5e-4).
     #[arg(long, default_value_t = crate::physics::wear::WearParams::default().non_steady_element_m, allow_negative_numbers = true)]
     element_m: f64,
+    /// Shifted strip grids the 2D model averages (1 to 128; docs/model.md §7a).
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
+    offsets: i64,
+    /// Relative load fluctuation ε of the harmonic load (0.001 to 0.2).
+    #[arg(long, default_value_t = crate::physics::wear_response::LOAD_FLUCTUATION, allow_negative_numbers = true)]
+    load_fluctuation: f64,
+    /// Also compute Kalker's exact 3D model with this element along the rail, m (1e-4 to
+    /// 1e-3; 5e-4 takes about a second per wavelength, 2.5e-4 about five).
+    #[arg(long, allow_negative_numbers = true)]
+    element_3d_m: Option<f64>,
+    /// Elements across the contact width of the 3D model (2 to 64).
+    #[arg(long, default_value_t = crate::physics::kalker3d::DEFAULT_LATERAL_ELEMENTS as i64, allow_negative_numbers = true)]
+    lateral_elements: i64,
     /// Reference length of the 2D elastic kernel, m (0.005 to 1); default the width-averaged
     /// 3D strip value (9.0 mm).
     #[arg(long, allow_negative_numbers = true)]
@@ -673,8 +686,12 @@ fn run_contact(args: &ContactArgs) -> ExitCode {
         wear: crate::physics::wear::WearParams {
             non_steady_element_m: args.element_m,
             reference_length_m: args.reference_length_m,
+            non_steady_offsets: usize::try_from(args.offsets).unwrap_or(0),
+            lateral_elements: usize::try_from(args.lateral_elements).unwrap_or(0),
             ..defaults.wear
         },
+        load_fluctuation: args.load_fluctuation,
+        kalker3d_element_m: args.element_3d_m,
     };
     let report = match contact_report(&req) {
         Ok(r) => r,
@@ -700,13 +717,18 @@ fn run_contact(args: &ContactArgs) -> ExitCode {
                 report.non_steady_element_m * 1e3,
                 report.steady_gain
             )?;
-            writeln!(
+            let three_d = report.kalker3d_element_m.is_some();
+            write!(
                 stdout,
                 "{:>10} {:>7}   {:>12} {:>10}   {:>12} {:>10}",
-                "λ (m)", "λ/2a", "quasi gain", "phase (°)", "non-st gain", "phase (°)"
+                "λ (m)", "λ/2a", "quasi gain", "phase (°)", "2D gain", "phase (°)"
             )?;
+            if three_d {
+                write!(stdout, "   {:>12} {:>10}", "3D gain", "phase (°)")?;
+            }
+            writeln!(stdout)?;
             for r in &report.rows {
-                writeln!(
+                write!(
                     stdout,
                     "{:>10} {:>7.2}   {:>12.3} {:>10.1}   {:>12.3} {:>10.1}",
                     r.wavelength_m,
@@ -716,6 +738,10 @@ fn run_contact(args: &ContactArgs) -> ExitCode {
                     r.non_steady.gain,
                     r.non_steady.phase_deg
                 )?;
+                if let Some(k) = r.kalker3d {
+                    write!(stdout, "   {:>12.3} {:>10.1}", k.gain, k.phase_deg)?;
+                }
+                writeln!(stdout)?;
             }
             Ok(())
         })(),

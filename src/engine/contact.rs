@@ -5,10 +5,13 @@
 use serde::Serialize;
 
 use crate::physics::bands::{corrugation_bands, nominal_centres_m};
-use crate::physics::transient::{REFERENCE_LENGTH_RANGE_M, strip_reference_length_m};
+use crate::physics::kalker3d::LATERAL_ELEMENTS_RANGE;
+use crate::physics::transient::{
+    OFFSETS_RANGE, REFERENCE_LENGTH_RANGE_M, strip_reference_length_m,
+};
 use crate::physics::wear::{TangentialModel, WearParams};
 use crate::physics::wear_response::{
-    HarmonicWearResponse, LOAD_FLUCTUATION, harmonic_wear_response, steady_gain,
+    HarmonicLoad, HarmonicWearResponse, LOAD_FLUCTUATION, harmonic_wear_response_at, steady_gain,
 };
 
 /// What to compute. Units in the names.
@@ -26,6 +29,11 @@ pub struct ContactRequest {
     /// Contact parameters (friction, creepage, width, E, ν, the non-steady element and
     /// reference length); the tangential model field is ignored (both are computed).
     pub wear: WearParams,
+    /// Relative load fluctuation ε of the harmonic load (0.001 to 0.2; default 0.05).
+    pub load_fluctuation: f64,
+    /// Element along the rail of the 3D model, m (0.1 to 1 mm, 0.5 mm divided by a whole
+    /// number), or `None` to leave the 3D model out (it costs seconds per wavelength).
+    pub kalker3d_element_m: Option<f64>,
 }
 
 impl Default for ContactRequest {
@@ -36,6 +44,8 @@ impl Default for ContactRequest {
             mean_load_n: 100e3,
             radius_m: 0.46,
             wear: WearParams::default(),
+            load_fluctuation: LOAD_FLUCTUATION,
+            kalker3d_element_m: None,
         }
     }
 }
@@ -82,6 +92,9 @@ pub struct ContactRow {
     pub quasi_steady: ModelResponse,
     /// The non-steady 2D model.
     pub non_steady: ModelResponse,
+    /// Kalker's exact 3D non-steady theory on the model's patch, when asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kalker3d: Option<ModelResponse>,
 }
 
 /// The diagnostic's answer.
@@ -103,6 +116,14 @@ pub struct ContactReport {
     pub non_steady_element_m: f64,
     /// Reference length L of the 2D kernel, m.
     pub reference_length_m: f64,
+    /// Shifted strip grids the 2D model averages.
+    pub non_steady_offsets: usize,
+    /// Element along the rail of the 3D model, m, and its elements across the width, when
+    /// the 3D model was computed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kalker3d_element_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kalker3d_lateral_elements: Option<usize>,
     /// The long-wavelength gain of both models, d ln W / d ln F (Carter).
     pub steady_gain: f64,
     /// One row per wavelength, longest first.
@@ -145,6 +166,26 @@ pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequ
         let (lo, hi) = REFERENCE_LENGTH_RANGE_M;
         check("reference_length_m", l, lo, hi, "m")?;
     }
+    check("load_fluctuation", req.load_fluctuation, 0.001, 0.2, "")?;
+    let (lo, hi) = OFFSETS_RANGE;
+    check(
+        "offsets",
+        req.wear.non_steady_offsets as f64,
+        lo as f64,
+        hi as f64,
+        "",
+    )?;
+    if let Some(h) = req.kalker3d_element_m {
+        check("element_3d_m", h, 0.1e-3, 1e-3, "m")?;
+        let (lo, hi) = LATERAL_ELEMENTS_RANGE;
+        check(
+            "lateral_elements",
+            req.wear.lateral_elements as f64,
+            lo as f64,
+            hi as f64,
+            "",
+        )?;
+    }
     let wavelengths: Vec<f64> = match req.wavelength_m {
         Some(l) => vec![l],
         None => {
@@ -156,22 +197,27 @@ pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequ
     let rows = wavelengths
         .iter()
         .map(|&l| {
-            let at = |model| {
-                harmonic_wear_response(
-                    &req.wear,
-                    model,
-                    req.speed_m_s,
-                    req.radius_m,
-                    req.mean_load_n,
-                    l,
-                )
-                .into()
+            let load = HarmonicLoad {
+                speed_m_s: req.speed_m_s,
+                radius_m: req.radius_m,
+                mean_load_n: req.mean_load_n,
+                wavelength_m: l,
+                load_fluctuation: req.load_fluctuation,
             };
+            let at =
+                |wear: &WearParams, model| harmonic_wear_response_at(wear, model, &load).into();
             ContactRow {
                 wavelength_m: l,
                 wavelength_over_contact_length: l / (2.0 * contact.semi_length_m),
-                quasi_steady: at(TangentialModel::QuasiSteady),
-                non_steady: at(TangentialModel::NonSteady),
+                quasi_steady: at(&req.wear, TangentialModel::QuasiSteady),
+                non_steady: at(&req.wear, TangentialModel::NonSteady),
+                kalker3d: req.kalker3d_element_m.map(|h| {
+                    let wear = WearParams {
+                        non_steady_element_m: h,
+                        ..req.wear
+                    };
+                    at(&wear, TangentialModel::Kalker3d)
+                }),
             }
         })
         .collect();
@@ -179,13 +225,16 @@ pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequ
         speed_m_s: req.speed_m_s,
         mean_load_n: req.mean_load_n,
         radius_m: req.radius_m,
-        load_fluctuation: LOAD_FLUCTUATION,
+        load_fluctuation: req.load_fluctuation,
         semi_length_m: contact.semi_length_m,
         stick_half_length_m: contact.stick_half_length_m,
         non_steady_element_m: req.wear.non_steady_element_m,
         reference_length_m: req.wear.reference_length_m.unwrap_or_else(|| {
             strip_reference_length_m(req.wear.contact_width_m, req.wear.poisson)
         }),
+        non_steady_offsets: req.wear.non_steady_offsets,
+        kalker3d_element_m: req.kalker3d_element_m,
+        kalker3d_lateral_elements: req.kalker3d_element_m.map(|_| req.wear.lateral_elements),
         steady_gain: steady_gain(&req.wear, req.radius_m, req.mean_load_n),
         rows,
     })

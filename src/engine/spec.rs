@@ -882,13 +882,12 @@ impl JobSpec {
             1e-3,
             "m",
         )?;
-        // The cost of the non-steady contact grows as 1/h³ (steps and the strip's solve):
-        // a job is held to the default 0.125 mm or coarser (the diagnostic `railwear contact`
-        // goes finer).
+        // Any element the diagnostic allows (0.5 mm / n, n = 1 to 16): a user must be able to
+        // check convergence in a job. The cost grows as 1/h² to 1/h³.
         finite_in(
             "wear.non_steady_element_m",
             w.non_steady_element_m,
-            0.125e-3,
+            0.03125e-3,
             0.5e-3,
             "m",
         )?;
@@ -896,7 +895,21 @@ impl JobSpec {
         if (per_sample - per_sample.round()).abs() > 1e-6 {
             return Err(err(
                 "wear.non_steady_element_m",
-                "must divide 0.5 mm into a whole number of elements (0.5, 0.25, 0.1667 or 0.125 mm)",
+                "must divide 0.5 mm into a whole number of elements (0.5 mm / n, n = 1 to 16)",
+            ));
+        }
+        let (lo, hi) = crate::physics::transient::OFFSETS_RANGE;
+        if !(lo..=hi).contains(&w.non_steady_offsets) {
+            return Err(err(
+                "wear.non_steady_offsets",
+                format!("must be a whole number from {lo} to {hi}"),
+            ));
+        }
+        let (lo, hi) = crate::physics::kalker3d::LATERAL_ELEMENTS_RANGE;
+        if !(lo..=hi).contains(&w.lateral_elements) {
+            return Err(err(
+                "wear.lateral_elements",
+                format!("must be a whole number from {lo} to {hi}"),
             ));
         }
         if let Some(l) = w.reference_length_m {

@@ -20,6 +20,7 @@ pub mod decay;
 pub mod element;
 pub mod interaction;
 pub mod interrupt;
+pub mod kalker3d;
 pub mod loss_factor;
 pub mod measured;
 pub mod modal;

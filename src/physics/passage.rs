@@ -17,5 +17,6 @@ pub fn wheel_wear(
     match params.tangential {
         TangentialModel::QuasiSteady => quasi_steady_wheel_wear(params, passage, samples),
         TangentialModel::NonSteady => non_steady_wheel_wear(params, passage, samples),
+        TangentialModel::Kalker3d => super::kalker3d::kalker3d_wheel_wear(params, passage, samples),
     }
 }

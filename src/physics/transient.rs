@@ -53,6 +53,9 @@ use super::wear::{RailSamples, WearParams, WheelPassage};
 /// 2a = 20 mm); above 1 m the constant swamps every other term.
 pub const REFERENCE_LENGTH_RANGE_M: (f64, f64) = (0.005, 1.0);
 
+/// The number of shifted strip grids a wear march may average (`WearParams::non_steady_offsets`).
+pub const OFFSETS_RANGE: (usize, usize) = (1, 128);
+
 /// The default reference length of the 2D kernel, m: L = (2w/e)·exp(ν/(1−ν)) for contact
 /// width w = 2b and Poisson ratio ν (the width-averaged 3D displacement of a strip load; see
 /// the module docs). 9.035 mm for w = 8 mm, ν = 0.3.
@@ -140,6 +143,8 @@ pub struct NonSteadyContact {
     youngs_pa: f64,
     poisson: f64,
     radius_m: f64,
+    /// Shift of the grid against the contact centre, in elements (−½ to ½).
+    offset: f64,
 }
 
 /// The most active-set passes per step before giving up (never reached in the tests).
@@ -200,7 +205,15 @@ impl NonSteadyContact {
             youngs_pa: wear.youngs_modulus_pa,
             poisson: wear.poisson,
             radius_m,
+            offset: 0.0,
         }
+    }
+
+    /// The same strip with its grid shifted by `offset` elements (−½ to ½) against the
+    /// contact centre: element i's centre at (i − (N−1)/2 + offset)·h.
+    pub fn with_offset(mut self, offset: f64) -> Self {
+        self.offset = offset.clamp(-0.5, 0.5);
+        self
     }
 
     /// Number of elements N.
@@ -220,7 +233,7 @@ impl NonSteadyContact {
 
     /// Position of element `i`'s centre relative to the contact centre, m (forward positive).
     pub fn position_m(&self, i: usize) -> f64 {
-        (i as f64 - (self.n - 1) as f64 / 2.0) * self.h
+        (i as f64 - (self.n - 1) as f64 / 2.0 + self.offset) * self.h
     }
 
     /// Traction of the last step, Pa (on the rail, forward positive).
@@ -278,23 +291,8 @@ impl NonSteadyContact {
             return;
         }
         let p0 = 2.0 * force_n / self.width_m / (PI * a);
-        let primitive = |x: f64| {
-            let s = (x / a).clamp(-1.0, 1.0);
-            0.5 * p0 * a * (s * (1.0 - s * s).max(0.0).sqrt() + s.asin())
-        };
         for i in 0..self.n {
-            let x = self.position_m(i);
-            self.pressure[i] = if x.abs() + 0.5 * h >= a {
-                if x.abs() - 0.5 * h >= a {
-                    0.0
-                } else {
-                    ((primitive(x + 0.5 * h) - primitive(x - 0.5 * h)) / h).max(0.0)
-                }
-            } else if x.abs() + 2.0 * h >= a {
-                (primitive(x + 0.5 * h) - primitive(x - 0.5 * h)) / h
-            } else {
-                p0 * (1.0 - (x / a) * (x / a)).sqrt()
-            };
+            self.pressure[i] = hertz_element_pressure_pa(self.position_m(i), h, a, p0);
         }
     }
 
@@ -506,6 +504,30 @@ impl NonSteadyContact {
     }
 }
 
+/// The Hertz line pressure p₀√(1 − x²/a²) averaged over the element of length `h` (m)
+/// centred at `x` (m from the contact centre): (1/h)∫ p dx over the element's part of
+/// [−a, a], with ∫ p₀√(1 − x²/a²) dx = (p₀a/2)(s√(1 − s²) + asin s), s = x/a — continuous in
+/// a, so an element joins and leaves the contact without a jump, and h Σ p̄ = N exactly.
+/// Elements more than 2h inside the edges take the point value (the average differs by
+/// h² p″/24, < 1e-4 p₀ there). Pa.
+pub fn hertz_element_pressure_pa(x: f64, h: f64, a: f64, p0: f64) -> f64 {
+    let primitive = |x: f64| {
+        let s = (x / a).clamp(-1.0, 1.0);
+        0.5 * p0 * a * (s * (1.0 - s * s).max(0.0).sqrt() + s.asin())
+    };
+    if x.abs() + 0.5 * h >= a {
+        if x.abs() - 0.5 * h >= a {
+            0.0
+        } else {
+            ((primitive(x + 0.5 * h) - primitive(x - 0.5 * h)) / h).max(0.0)
+        }
+    } else if x.abs() + 2.0 * h >= a {
+        (primitive(x + 0.5 * h) - primitive(x - 0.5 * h)) / h
+    } else {
+        p0 * (1.0 - (x / a) * (x / a)).sqrt()
+    }
+}
+
 /// For up to four elements `rows` (i), the sums start ± Σ_t A(|i − j_t|) d_t over the elements
 /// j_t of `cols` with values d_t, in the order of `cols`: start − Σ when `subtract` (the stick
 /// right-hand side, ξ_c h − A_HK Δ_K), else start + Σ (the slip sum (A Δ)_i, start 0). Each
@@ -623,12 +645,11 @@ pub fn non_steady_wheel_wear(
     // The slip distances per step do not depend on the speed V (Δt = h/V).
     let WheelPassage {
         force_n,
-        start_m,
         step_m,
         radius_m,
         ..
     } = *passage;
-    let RailSamples { x0_m, dx_m, count } = samples;
+    let RailSamples { dx_m, count, .. } = samples;
     let mut dz = vec![0.0; count];
     let positive = |v: f64| v.is_finite() && v > 0.0;
     if force_n.is_empty() || count == 0 || !positive(dx_m) || !positive(step_m) {
@@ -650,14 +671,80 @@ pub fn non_steady_wheel_wear(
     let reference = wear
         .reference_length_m
         .unwrap_or_else(|| strip_reference_length_m(wear.contact_width_m, wear.poisson));
-    let mut strip = NonSteadyContact::new(wear, radius_m, h, a_max, reference);
-    let n = strip.len();
+    let grids = wear.non_steady_offsets.max(1);
+    for g in 0..grids {
+        // Offsets centred on zero: (g + ½)/G − ½ elements.
+        let offset = if grids == 1 {
+            0.0
+        } else {
+            (g as f64 + 0.5) / grids as f64 - 0.5
+        };
+        let strip = NonSteadyContact::new(wear, radius_m, h, a_max, reference).with_offset(offset);
+        let weight = wear.coefficient / wear.rail_density_kg_m3 / grids as f64;
+        march_wheel_wear(strip, passage, samples, a_max, weight, &mut dz);
+    }
+    dz
+}
+
+/// A discretised non-steady tangential contact moving one element per step, as
+/// [`march_wheel_wear`] drives it: the 2D strip ([`NonSteadyContact`]) or the 3D patch
+/// (`physics::kalker3d`).
+pub trait Marching {
+    /// Advances the contact by one element under wheel force `force_n` (N).
+    fn advance(&mut self, force_n: f64);
+    /// Number of elements along the rolling direction (odd; the centre one at the contact
+    /// centre).
+    fn elements(&self) -> usize;
+    /// Element length along the rolling direction, m.
+    fn element_length_m(&self) -> f64;
+    /// Frictional work per unit area on the material of element column `i` during the last
+    /// step, averaged over the contact width, J/m².
+    fn column_work_j_per_m2(&self, i: usize) -> f64;
+}
+
+impl Marching for NonSteadyContact {
+    fn advance(&mut self, force_n: f64) {
+        self.step(force_n);
+    }
+    fn elements(&self) -> usize {
+        self.n
+    }
+    fn element_length_m(&self) -> f64 {
+        self.h
+    }
+    fn column_work_j_per_m2(&self, i: usize) -> f64 {
+        self.work[i]
+    }
+}
+
+/// One march of a wheel over the rail samples (see [`non_steady_wheel_wear`]): the contact
+/// starts unloaded 4 semi-lengths (`a_max`, m) before the first sample enters it and runs
+/// until the last has left it; each sample at the centre of an element column gets `weight`
+/// (m³/J: K/ρ, divided by the number of grids averaged) times the work on it, added to `dz`.
+/// The element length must divide the sample spacing into a whole number.
+pub fn march_wheel_wear<S: Marching>(
+    mut strip: S,
+    passage: &WheelPassage<'_>,
+    samples: RailSamples,
+    a_max: f64,
+    weight: f64,
+    dz: &mut [f64],
+) {
+    let WheelPassage {
+        force_n,
+        start_m,
+        step_m,
+        ..
+    } = *passage;
+    let RailSamples { x0_m, dx_m, count } = samples;
+    let h = strip.element_length_m();
+    let sub = (dx_m / h).round().max(1.0) as usize;
+    let n = strip.elements();
     let half = (n - 1) / 2;
     // Fine rail index k of element i at step t: k = t − lead + i − half; sample j = k / sub.
     let lead = half + (4.0 * a_max / h).ceil() as usize;
     let last_fine = (count - 1) * sub;
     let steps = last_fine + lead + half + 1;
-    let scale = wear.coefficient / wear.rail_density_kg_m3;
     let last = (force_n.len() - 1) as f64;
     for t in 0..steps {
         let centre = x0_m + (t as f64 - lead as f64) * h;
@@ -666,17 +753,16 @@ pub fn non_steady_wheel_wear(
         let k1 = (k0 + 1).min(force_n.len() - 1);
         let frac = pos - k0 as f64;
         let f = force_n[k0] + (force_n[k1] - force_n[k0]) * frac;
-        strip.step(f);
+        strip.advance(f);
         for i in 0..n {
             let k = t as i64 - lead as i64 + i as i64 - half as i64;
             if k < 0 || k as usize > last_fine || !(k as usize).is_multiple_of(sub) {
                 continue;
             }
-            let w = strip.work_j_per_m2(i);
+            let w = strip.column_work_j_per_m2(i);
             if w != 0.0 {
-                dz[k as usize / sub] += scale * w;
+                dz[k as usize / sub] += weight * w;
             }
         }
     }
-    dz
 }

@@ -22,6 +22,9 @@ pub enum TangentialModel {
     /// The paper's non-steady 2D model: the traction found progressively from the previous
     /// position (docs/model.md §7.5, `physics::transient`).
     NonSteady,
+    /// Kalker's exact 3D theory of the non-steady contact on the model's patch
+    /// (docs/model.md §7.6, `physics::kalker3d`): the ground truth, slow.
+    Kalker3d,
 }
 
 /// Wear and contact-mechanics parameters. `Default`: docs/model.md §7 (**choices** 2b = 8 mm,
@@ -58,6 +61,17 @@ pub struct WearParams {
     /// default) is the width-averaged 3D strip value
     /// `physics::transient::strip_reference_length_m` (9.0 mm for 2b = 8 mm).
     pub reference_length_m: Option<f64>,
+    /// Number of strip grids of the non-steady model, each shifted by a fraction of an element
+    /// against the contact centre, whose wear is averaged (default 1: one grid centred on the
+    /// contact). See `physics::transient::non_steady_wheel_wear`.
+    pub non_steady_offsets: usize,
+    /// Lateral elements of the 3D patch ([`TangentialModel::Kalker3d`]), default 8.
+    pub lateral_elements: usize,
+    /// Pressure across the width of the 3D patch (default elliptic).
+    pub width_pressure: super::kalker3d::WidthPressure,
+    /// Rows of the 3D patch staggered along the rail (default true; see
+    /// `physics::kalker3d`).
+    pub staggered_rows: bool,
 }
 
 impl Default for WearParams {
@@ -74,6 +88,10 @@ impl Default for WearParams {
             tangential: TangentialModel::QuasiSteady,
             non_steady_element_m: 0.125e-3,
             reference_length_m: None,
+            non_steady_offsets: 1,
+            lateral_elements: super::kalker3d::DEFAULT_LATERAL_ELEMENTS,
+            width_pressure: super::kalker3d::WidthPressure::Elliptic,
+            staggered_rows: true,
         }
     }
 }

@@ -47,6 +47,48 @@ pub fn harmonic_wear_response(
     mean_load_n: f64,
     wavelength_m: f64,
 ) -> HarmonicWearResponse {
+    harmonic_wear_response_at(
+        wear,
+        model,
+        &HarmonicLoad {
+            speed_m_s,
+            radius_m,
+            mean_load_n,
+            wavelength_m,
+            load_fluctuation: LOAD_FLUCTUATION,
+        },
+    )
+}
+
+/// The harmonic load of [`harmonic_wear_response_at`]: F(x) = F₀(1 + ε sin kx) on a wheel of
+/// radius R at speed V. Units in the names.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HarmonicLoad {
+    /// Rolling speed V, m/s.
+    pub speed_m_s: f64,
+    /// Wheel radius R, m.
+    pub radius_m: f64,
+    /// Mean load F₀, N.
+    pub mean_load_n: f64,
+    /// Wavelength λ = 2π/k, m.
+    pub wavelength_m: f64,
+    /// Relative load fluctuation ε (dimensionless; the tests use 0.002 to 0.05).
+    pub load_fluctuation: f64,
+}
+
+/// The wear response of `model` to the harmonic `load` (see the module docs).
+pub fn harmonic_wear_response_at(
+    wear: &WearParams,
+    model: TangentialModel,
+    load: &HarmonicLoad,
+) -> HarmonicWearResponse {
+    let HarmonicLoad {
+        speed_m_s,
+        radius_m,
+        mean_load_n,
+        wavelength_m,
+        load_fluctuation: eps,
+    } = *load;
     let params = WearParams {
         tangential: model,
         ..*wear
@@ -62,7 +104,6 @@ pub fn harmonic_wear_response(
     let start = 0.0;
     let end = x0 + fit_len + 0.05;
     let n_force = (end / step).ceil() as usize + 1;
-    let eps = LOAD_FLUCTUATION;
     let force: Vec<f64> = (0..n_force)
         .map(|n| mean_load_n * (1.0 + eps * (k * (start + n as f64 * step)).sin()))
         .collect();

@@ -12,6 +12,7 @@ mod decay;
 mod element;
 mod interaction;
 mod interrupt;
+mod kalker3d;
 mod measured;
 mod profile;
 mod rail_loss;
