@@ -4411,12 +4411,16 @@ components:
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.contact_width_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/contact_width_m' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.creepage' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/creepage' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.friction' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/friction' } }, range: { type: 'null' } } }
+        - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.lateral_elements' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/lateral_elements' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.non_steady_element_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/non_steady_element_m' } }, range: { type: 'null' } } }
+        - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.non_steady_offsets' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/non_steady_offsets' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.poisson' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/poisson' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.quadrature_step_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/quadrature_step_m' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.rail_density_kg_m3' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/rail_density_kg_m3' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.reference_length_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/reference_length_m' } }, range: { type: 'null' } } }
+        - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.staggered_rows' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/staggered_rows' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.tangential' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/tangential' } }, range: { type: 'null' } } }
+        - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.width_pressure' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/width_pressure' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear.youngs_modulus_pa' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear/properties/youngs_modulus_pa' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear_calibration' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear_calibration' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'wear_calibration.id' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/wear_calibration/properties/id' } }, range: { type: 'null' } } }
@@ -4472,7 +4476,9 @@ components:
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.contact_width_m' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/contact_width_m' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/contact_width_m' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.creepage' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/creepage' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/creepage' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.friction' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/friction' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/friction' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
+        - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.lateral_elements' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/lateral_elements' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/lateral_elements' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.non_steady_element_m' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/non_steady_element_m' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/non_steady_element_m' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
+        - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.non_steady_offsets' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/non_steady_offsets' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/non_steady_offsets' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.poisson' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/poisson' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/poisson' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.quadrature_step_m' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/quadrature_step_m' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/quadrature_step_m' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'wear.rail_density_kg_m3' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/rail_density_kg_m3' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/wear/properties/rail_density_kg_m3' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
@@ -4584,12 +4590,16 @@ components:
         - 'wear.contact_width_m'
         - 'wear.creepage'
         - 'wear.friction'
+        - 'wear.lateral_elements'
         - 'wear.non_steady_element_m'
+        - 'wear.non_steady_offsets'
         - 'wear.poisson'
         - 'wear.quadrature_step_m'
         - 'wear.rail_density_kg_m3'
         - 'wear.reference_length_m'
+        - 'wear.staggered_rows'
         - 'wear.tangential'
+        - 'wear.width_pressure'
         - 'wear.youngs_modulus_pa'
         - 'wear_calibration'
         - 'wear_calibration.id'
@@ -4655,7 +4665,9 @@ components:
         - 'wear.contact_width_m'
         - 'wear.creepage'
         - 'wear.friction'
+        - 'wear.lateral_elements'
         - 'wear.non_steady_element_m'
+        - 'wear.non_steady_offsets'
         - 'wear.poisson'
         - 'wear.quadrature_step_m'
         - 'wear.rail_density_kg_m3'
@@ -4725,7 +4737,9 @@ components:
         - 'wear.contact_width_m'
         - 'wear.creepage'
         - 'wear.friction'
+        - 'wear.lateral_elements'
         - 'wear.non_steady_element_m'
+        - 'wear.non_steady_offsets'
         - 'wear.poisson'
         - 'wear.quadrature_step_m'
         - 'wear.rail_density_kg_m3'
