@@ -41,29 +41,11 @@
 use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector};
-use serde::{Deserialize, Serialize};
 
 use super::contact::hertz_line_contact_semi_length_m;
 use super::transient::{Marching, Zone, hertz_element_pressure_pa, march_wheel_wear};
+pub use super::wear::{DEFAULT_LATERAL_ELEMENTS, LATERAL_ELEMENTS_RANGE, WidthPressure};
 use super::wear::{RailSamples, WearParams, WheelPassage};
-
-/// How the pressure is spread across the width of the 3D patch.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum WidthPressure {
-    /// Uniform across the width (the 2D model's own patch).
-    Uniform,
-    /// Elliptic across the width, (4/π)√(1 − y²/b²) times the line pressure (default).
-    #[default]
-    Elliptic,
-}
-
-/// The lateral elements of the 3D patch allowed, and the default (**choice**: 8 elements of
-/// 1 mm across 2b = 8 mm; the refinement test shows 16 changes the wear response by < 1 %).
-pub const LATERAL_ELEMENTS_RANGE: (usize, usize) = (2, 64);
-
-/// Default lateral elements of the 3D patch.
-pub const DEFAULT_LATERAL_ELEMENTS: usize = 8;
 
 /// The patch's outline and pressure, as [`Contact3d`] computes it each step.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -27,6 +27,24 @@ pub enum TangentialModel {
     Kalker3d,
 }
 
+/// How the pressure is spread across the width of the 3D patch.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WidthPressure {
+    /// Uniform across the width (the 2D model's own patch).
+    Uniform,
+    /// Elliptic across the width, (4/π)√(1 − y²/b²) times the line pressure (default).
+    #[default]
+    Elliptic,
+}
+
+/// The lateral elements of the 3D patch allowed, and the default (**choice**: 8 elements of
+/// 1 mm across 2b = 8 mm; the refinement test shows 16 changes the wear response by < 1 %).
+pub const LATERAL_ELEMENTS_RANGE: (usize, usize) = (2, 64);
+
+/// Default lateral elements of the 3D patch.
+pub const DEFAULT_LATERAL_ELEMENTS: usize = 8;
+
 /// Wear and contact-mechanics parameters. `Default`: docs/model.md §7 (**choices** 2b = 8 mm,
 /// ξ_c = 0.001, μ = 0.3; K = 2.5e-9 kg/(N m), ρ = 7850 kg/m³).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -68,7 +86,7 @@ pub struct WearParams {
     /// Lateral elements of the 3D patch ([`TangentialModel::Kalker3d`]), default 8.
     pub lateral_elements: usize,
     /// Pressure across the width of the 3D patch (default elliptic).
-    pub width_pressure: super::kalker3d::WidthPressure,
+    pub width_pressure: WidthPressure,
     /// Rows of the 3D patch staggered along the rail (default true; see
     /// `physics::kalker3d`).
     pub staggered_rows: bool,
@@ -89,8 +107,8 @@ impl Default for WearParams {
             non_steady_element_m: 0.125e-3,
             reference_length_m: None,
             non_steady_offsets: 1,
-            lateral_elements: super::kalker3d::DEFAULT_LATERAL_ELEMENTS,
-            width_pressure: super::kalker3d::WidthPressure::Elliptic,
+            lateral_elements: DEFAULT_LATERAL_ELEMENTS,
+            width_pressure: WidthPressure::Elliptic,
             staggered_rows: true,
         }
     }
