@@ -5475,8 +5475,8 @@ components:
             quadrature_step_m: { type: number, minimum: 0.000001, maximum: 0.001 }
             tangential:
               type: string
-              enum: [quasi_steady, non_steady, kalker3d]
-              description: 'Tangential contact model: Carter''s quasi-steady solution at the instantaneous force (default), the paper''s non-steady 2D model (docs/model.md §7a), or Kalker''s exact 3D non-steady theory on the model''s patch (§7.6; slow: the ground truth).'
+              enum: [quasi_steady, non_steady, kalker3d, linear_3d]
+              description: 'Tangential contact model: Carter''s quasi-steady solution at the instantaneous force (default), the paper''s non-steady 2D model (docs/model.md §7a), Kalker''s exact 3D non-steady theory on the model''s patch (§7.6; slow: the ground truth), or Carter''s wear plus the 3D response to load fluctuations as a linear filter (linear_3d, §7.7; the cost of a pass).'
             non_steady_element_m:
               description: 'Element along the rail of the non-steady models, m (default 0.125 mm): 0.5 mm divided by a whole number from 1 to 16 (each within a ratio of 1e-6; the cost grows as 1/h² to 1/h³).'
               oneOf:

@@ -1,12 +1,13 @@
 //! Convergence of the 2D non-steady march under refinement at small load fluctuations:
 //! gain and phase at the corrugation band centres for elements h, h/2, h/4 and several
-//! grid offsets. `cargo run --release --example contact_convergence -- 2d|3d|qs EPS GRIDS H_MM...`
+//! grid offsets. `cargo run --release --example contact_convergence -- 2d|3d|l3d|qs EPS GRIDS H_MM...`
 use railwear::physics::wear::{TangentialModel, WearParams};
 use railwear::physics::wear_response::{HarmonicLoad, harmonic_wear_response_at};
 
 fn main() {
     let model = match std::env::args().nth(1).as_deref() {
         Some("3d") => TangentialModel::Kalker3d,
+        Some("l3d") => TangentialModel::Linear3d,
         Some("qs") => TangentialModel::QuasiSteady,
         _ => TangentialModel::NonSteady,
     };

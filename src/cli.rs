@@ -647,7 +647,7 @@ struct ContactArgs {
     /// Strip element of the non-steady model, m (3.125e-5 to 5e-4).
     #[arg(long, default_value_t = crate::physics::wear::WearParams::default().non_steady_element_m, allow_negative_numbers = true)]
     element_m: f64,
-    /// Shifted strip grids the 2D model averages (1 to 128; docs/model.md §7a).
+    /// Shifted grids the 2D model and the 3D march average (1 to 128; docs/model.md §7.6).
     #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
     offsets: i64,
     /// Relative load fluctuation ε of the harmonic load (0.001 to 0.2).
@@ -724,7 +724,11 @@ fn run_contact(args: &ContactArgs) -> ExitCode {
                 "λ (m)", "λ/2a", "quasi gain", "phase (°)", "2D gain", "phase (°)"
             )?;
             if three_d {
-                write!(stdout, "   {:>12} {:>10}", "3D gain", "phase (°)")?;
+                write!(
+                    stdout,
+                    "   {:>12} {:>10}   {:>12} {:>10}",
+                    "3D gain", "phase (°)", "linear-3D", "phase (°)"
+                )?;
             }
             writeln!(stdout)?;
             for r in &report.rows {
@@ -738,7 +742,7 @@ fn run_contact(args: &ContactArgs) -> ExitCode {
                     r.non_steady.gain,
                     r.non_steady.phase_deg
                 )?;
-                if let Some(k) = r.kalker3d {
+                for k in [r.kalker3d, r.linear_3d].into_iter().flatten() {
                     write!(stdout, "   {:>12.3} {:>10.1}", k.gain, k.phase_deg)?;
                 }
                 writeln!(stdout)?;

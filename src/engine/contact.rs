@@ -95,6 +95,10 @@ pub struct ContactRow {
     /// Kalker's exact 3D non-steady theory on the model's patch, when asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kalker3d: Option<ModelResponse>,
+    /// The 3D response as a linear filter around Carter's wear (`linear_3d`), with the 3D
+    /// model.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linear_3d: Option<ModelResponse>,
 }
 
 /// The diagnostic's answer.
@@ -218,6 +222,9 @@ pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequ
                     };
                     at(&wear, TangentialModel::Kalker3d)
                 }),
+                linear_3d: req
+                    .kalker3d_element_m
+                    .map(|_| at(&req.wear, TangentialModel::Linear3d)),
             }
         })
         .collect();

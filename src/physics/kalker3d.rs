@@ -72,6 +72,8 @@ pub struct Contact3d {
     kernel: Vec<f64>,
     /// Shift of row j's elements along the rail, in elements (−½ to ½, mean 0).
     stagger: Vec<f64>,
+    /// Shift of the whole grid along the rail, in elements (−½ to ½; see [`Self::with_offset`]).
+    offset: f64,
     /// Per element (index i·M + j): traction, traction change, carried traction, slip,
     /// pressure, work of the last step.
     q: Vec<f64>,
@@ -271,6 +273,7 @@ impl Contact3d {
             ny,
             kernel,
             stagger,
+            offset: 0.0,
             q: vec![0.0; n],
             delta: vec![0.0; n],
             carried: vec![0.0; n],
@@ -296,6 +299,14 @@ impl Contact3d {
         }
     }
 
+    /// The same patch with its whole grid shifted by `offset` elements (−½ to ½) against the
+    /// contact centre, on top of the row stagger (the shifted-grid average of
+    /// [`kalker3d_wheel_wear`]).
+    pub fn with_offset(mut self, offset: f64) -> Self {
+        self.offset = offset.clamp(-0.5, 0.5);
+        self
+    }
+
     /// Elements along the rail N and across M.
     pub fn grid(&self) -> (usize, usize) {
         (self.nx, self.ny)
@@ -304,7 +315,7 @@ impl Contact3d {
     /// Element (i, j)'s centre, m from the contact centre (x forward, y across).
     pub fn position_m(&self, i: usize, j: usize) -> (f64, f64) {
         (
-            (i as f64 - (self.nx - 1) as f64 / 2.0 + self.stagger[j]) * self.h,
+            (i as f64 - (self.nx - 1) as f64 / 2.0 + self.stagger[j] + self.offset) * self.h,
             -0.5 * self.width_m + (j as f64 + 0.5) * self.dy,
         )
     }
@@ -560,7 +571,8 @@ impl Marching for Contact3d {
 /// Wear depth Δz (m) at `samples` from one wheel's `passage` with the 3D non-steady contact
 /// (the same inputs and output as the other routes of `physics::passage::wheel_wear`): the
 /// element along the rail divides the sample spacing as in 2D (`wear.non_steady_element_m`),
-/// `wear.lateral_elements` across, `wear.width_pressure` across the width. A sample's wear is
+/// `wear.lateral_elements` across, `wear.width_pressure` across the width, the wear averaged
+/// over `wear.non_steady_offsets` shifted grids. A sample's wear is
 /// (K/ρ) times the width-averaged frictional work on its material.
 pub fn kalker3d_wheel_wear(
     wear: &WearParams,
@@ -589,16 +601,31 @@ pub fn kalker3d_wheel_wear(
         wear.youngs_modulus_pa,
         wear.poisson,
     );
-    let patch = Contact3d::new(
-        wear,
-        passage.radius_m,
-        h,
-        a_max,
-        wear.lateral_elements,
-        wear.width_pressure,
-        wear.staggered_rows,
-    );
-    let weight = wear.coefficient / wear.rail_density_kg_m3;
-    march_wheel_wear(patch, passage, samples, a_max, weight, &mut dz);
+    // Shifted grids as in 2D (`wear.non_steady_offsets`), each offset by (g + ½)/(G·M) − ½/M
+    // elements so that with the row stagger the G·M rows' boundaries fall on a regular
+    // 1/(G·M) grid.
+    let grids = wear.non_steady_offsets.max(1);
+    let rows = wear
+        .lateral_elements
+        .clamp(LATERAL_ELEMENTS_RANGE.0, LATERAL_ELEMENTS_RANGE.1);
+    let weight = wear.coefficient / wear.rail_density_kg_m3 / grids as f64;
+    for g in 0..grids {
+        let offset = if grids == 1 {
+            0.0
+        } else {
+            (g as f64 + 0.5) / (grids * rows) as f64 - 0.5 / rows as f64
+        };
+        let patch = Contact3d::new(
+            wear,
+            passage.radius_m,
+            h,
+            a_max,
+            rows,
+            wear.width_pressure,
+            wear.staggered_rows,
+        )
+        .with_offset(offset);
+        march_wheel_wear(patch, passage, samples, a_max, weight, &mut dz);
+    }
     dz
 }

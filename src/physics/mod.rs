@@ -35,4 +35,5 @@ pub mod track;
 pub mod transient;
 pub mod vehicle;
 pub mod wear;
+pub mod wear_filter;
 pub mod wear_response;

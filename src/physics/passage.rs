@@ -18,5 +18,8 @@ pub fn wheel_wear(
         TangentialModel::QuasiSteady => quasi_steady_wheel_wear(params, passage, samples),
         TangentialModel::NonSteady => non_steady_wheel_wear(params, passage, samples),
         TangentialModel::Kalker3d => super::kalker3d::kalker3d_wheel_wear(params, passage, samples),
+        TangentialModel::Linear3d => {
+            super::wear_filter::linear_3d_wheel_wear(params, passage, samples)
+        }
     }
 }

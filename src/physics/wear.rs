@@ -25,6 +25,10 @@ pub enum TangentialModel {
     /// Kalker's exact 3D theory of the non-steady contact on the model's patch
     /// (docs/model.md §7.6, `physics::kalker3d`): the ground truth, slow.
     Kalker3d,
+    /// Carter's wear plus the 3D march's linear response to load fluctuations, by FFT
+    /// (docs/model.md §7.7, `physics::wear_filter`): the 3D answer at the cost of a pass.
+    #[serde(rename = "linear_3d")]
+    Linear3d,
 }
 
 /// How the pressure is spread across the width of the 3D patch.

@@ -175,3 +175,41 @@ fn shifted_grids_converge_at_a_passage_load_fluctuation() {
         "{single:?} against {fine:?}"
     );
 }
+
+/// Two routes to the 3D response at the corrugation band centres 63, 40, 25 and 16 mm
+/// (75 kN, ε = 5 %, 0.25 mm × 8 staggered rows): the linear filter (its table identified by
+/// one multi-sine march, applied by FFT to a single-sine load) against the 3D march under that
+/// single sine. Tolerance: the gain within 0.03 + 5 % and the phase within 5° where the gain
+/// exceeds 0.1 (the 40 mm dip makes the phase ill-defined below).
+#[test]
+fn the_linear_filter_reproduces_the_3d_march() {
+    let w = WearParams {
+        non_steady_element_m: 0.25e-3,
+        ..WearParams::default()
+    };
+    for l in [0.063, 0.04, 0.025, 0.016] {
+        let load = HarmonicLoad {
+            speed_m_s: 22.2,
+            radius_m: R,
+            mean_load_n: 75e3,
+            wavelength_m: l,
+            load_fluctuation: 0.05,
+        };
+        let march = harmonic_wear_response_at(&w, TangentialModel::Kalker3d, &load);
+        let filter = harmonic_wear_response_at(&w, TangentialModel::Linear3d, &load);
+        let carter = harmonic_wear_response_at(&w, TangentialModel::QuasiSteady, &load);
+        assert!(
+            (filter.gain - march.gain).abs() < 0.03 + 0.05 * march.gain,
+            "{l} m: filter {filter:?}, march {march:?}"
+        );
+        if march.gain > 0.1 {
+            let dphi = (filter.phase_deg - march.phase_deg + 540.0).rem_euclid(360.0) - 180.0;
+            assert!(
+                dphi.abs() < 5.0,
+                "{l} m: filter {filter:?}, march {march:?}"
+            );
+        }
+        // The mean wear is Carter's by construction.
+        assert!((filter.mean_wear_m - carter.mean_wear_m).abs() < 1e-3 * carter.mean_wear_m);
+    }
+}
