@@ -1857,7 +1857,7 @@ components:
         band_centre_hz: { type: array, items: { type: number } }
         decay_rate_db_per_m: { type: array, items: { type: [number, 'null'] } }
         mean_500_2000_db_per_m: { type: number, description: 'Arithmetic mean of the 500–2000 Hz band decay rates, dB/m.' }
-        harmonic_mean_500_2000_db_per_m: { type: [number, 'null'], description: 'Harmonic mean 1 / mean(1/DR) of the 500–2000 Hz bands, dB/m: the mean that matters for radiated power (null if a rate there is not positive).' }
+        harmonic_mean_500_2000_db_per_m: { type: [number, 'null'], description: 'Harmonic mean 1 / mean(1/DR) of the 500–2000 Hz bands, dB/m: the band-averaged radiating length were every band''s vibration power the same; reported, used for no decision (docs/decay.md). Null if a rate there is not positive.' }
         validity_limit_hz: { type: number, description: 'Upper limit of the beam model''s validity, Hz: the lower of the rail''s Timoshenko second-branch cut-on and the foot-flapping frequency (5000 Hz).' }
         beyond_validity: { type: array, items: { type: boolean }, description: 'Per band: its upper edge lies above validity_limit_hz (outside what the beam model describes).' }
     RoughnessFile:

@@ -1027,18 +1027,11 @@ fn run_job(args: &RunArgs) -> ExitCode {
         Ok(e) => e,
         Err(e) => return failure(&e.to_string()),
     };
-    let bar = if args.quiet {
-        ProgressBar::hidden()
-    } else {
-        let bar = ProgressBar::new(u64::from(iterations));
-        let style = ProgressStyle::with_template(
-            "{spinner} iteration {pos}/{len} [{bar:30}] {msg} elapsed {elapsed_precise} eta {eta_precise}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
-        bar.set_style(style);
-        bar
-    };
+    let bar = progress_bar(
+        args.quiet,
+        u64::from(iterations),
+        "{spinner} iteration {pos}/{len} [{bar:30}] {msg} elapsed {elapsed_precise} eta {eta_precise}",
+    );
     let cancel = AtomicBool::new(false);
     let mut results = Vec::with_capacity(iterations as usize);
     let outcome = engine.run(
@@ -1187,6 +1180,20 @@ struct StudyArgs {
     quiet: bool,
 }
 
+/// The progress bar of a long command: `total` steps drawn with `template` (indicatif's), or
+/// none with `--quiet`.
+fn progress_bar(quiet: bool, total: u64, template: &str) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(total);
+    let style = ProgressStyle::with_template(template)
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+    bar.set_style(style);
+    bar
+}
+
 /// Reads the JSON document at `path` and parses it with `parse`; otherwise the usage error
 /// (exit 2) that names the file, or the field and its allowed range.
 fn read_spec<T>(
@@ -1214,24 +1221,18 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         Ok(e) => e,
         Err(code) => return code,
     };
+    let provenance = provenance("study", &expanded.spec, &expanded.spec.base);
     let start = Instant::now();
     let total: u64 = expanded
         .runs
         .iter()
         .map(|r| u64::from(r.scenario.spec.iterations))
         .sum();
-    let bar = if args.quiet {
-        ProgressBar::hidden()
-    } else {
-        let bar = ProgressBar::new(total);
-        let style = ProgressStyle::with_template(
-            "{spinner} study iterations {pos}/{len} [{bar:30}] elapsed {elapsed_precise} eta {eta_precise}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
-        bar.set_style(style);
-        bar
-    };
+    let bar = progress_bar(
+        args.quiet,
+        total,
+        "{spinner} study iterations {pos}/{len} [{bar:30}] elapsed {elapsed_precise} eta {eta_precise}",
+    );
     let contexts = ContextCache::new(64);
     let outcomes = run_local(&expanded, args.threads.get(), &contexts, &|| bar.inc(1));
     bar.finish_and_clear();
@@ -1258,6 +1259,7 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         write("results.json", &json)?;
         write("results.csv", results.to_csv().as_bytes())?;
         write("results.md", results.to_markdown().as_bytes())?;
+        write("provenance.json", &provenance)?;
         let group = (results.axes.len() > 1).then_some(1);
         for column in &results.columns {
             let name = &column.name;
@@ -1279,6 +1281,23 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         }
         Ok(())
     })
+}
+
+/// `provenance.json` of a study or an optimisation (`crate::provenance`): the spec as run,
+/// its base job spec with every default, and the version and commit it is made with.
+fn provenance(command: &'static str, spec: &impl Serialize, base: &serde_json::Value) -> Vec<u8> {
+    let record = crate::provenance::Provenance {
+        command,
+        spec: serde_json::to_value(spec).unwrap_or_default(),
+        base: crate::engine::spec::parse_spec(&base.to_string())
+            .ok()
+            .and_then(|b| serde_json::to_value(b).ok())
+            .unwrap_or_default(),
+        made_with: crate::provenance::MadeWith::here(),
+    };
+    let mut json = serde_json::to_vec_pretty(&record).unwrap_or_default();
+    json.push(b'\n');
+    json
 }
 
 /// Creates `dir` and runs `files` with a writer of one file in it (name, bytes); exit 0, or
@@ -1326,6 +1345,9 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
         Ok(p) => p,
         Err(code) => return code,
     };
+    let mut spec = problem.spec.clone();
+    spec.seeds = Some(crate::engine::study::Seeds::List(problem.seeds.clone()));
+    let provenance = provenance("optimise", &spec, &spec.base);
     let start = Instant::now();
     // Iterations of every job the budget allows (a cached point costs none).
     let per_job = problem
@@ -1335,18 +1357,11 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
         .and_then(serde_json::Value::as_u64)
         .unwrap_or_else(|| u64::from(JobSpec::default().iterations));
     let total = per_job * (problem.spec.budget * problem.seeds.len()) as u64;
-    let bar = if args.quiet {
-        ProgressBar::hidden()
-    } else {
-        let bar = ProgressBar::new(total);
-        let style = ProgressStyle::with_template(
-            "{spinner} optimise iterations {pos}/{len} [{bar:30}] elapsed {elapsed_precise} {msg}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
-        bar.set_style(style);
-        bar
-    };
+    let bar = progress_bar(
+        args.quiet,
+        total,
+        "{spinner} optimise iterations {pos}/{len} [{bar:30}] elapsed {elapsed_precise} {msg}",
+    );
     let evaluator = EngineEvaluator {
         threads: args.threads.get(),
         contexts: ContextCache::new(64),
@@ -1419,6 +1434,7 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
         let json = serde_json::to_vec_pretty(&result).map_err(|e| e.to_string())?;
         write("optimisation.json", &json)?;
         write("evaluations.csv", result.to_csv().as_bytes())?;
+        write("provenance.json", &provenance)?;
         let fig = crate::chart::optimise::convergence_figure(&result);
         let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
         write("convergence.svg", svg.as_bytes())?;

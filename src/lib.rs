@@ -9,12 +9,13 @@
 //! Data flows one way: [`physics`] (pure numerics) ← [`engine`] (the one route that runs a
 //! step: track contexts, the evolution loop, studies) ← [`cli`], [`service`] and [`report`].
 //! [`chart`] draws the SVG figures of the report, the studies ([`chart::study`]) and the
-//! dashboard. The modules: [`physics`], [`engine`], [`chart`], [`cli`], [`service`],
-//! [`report`].
+//! dashboard; [`provenance`] records what a committed result was made with. The modules:
+//! [`physics`], [`engine`], [`chart`], [`cli`], [`service`], [`report`], [`provenance`].
 
 pub mod chart;
 pub mod cli;
 pub mod engine;
 pub mod physics;
+pub mod provenance;
 pub mod report;
 pub mod service;

@@ -13,10 +13,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::engine::track_choice::CanonicalTrack;
+use crate::physics::bands::FrequencyBand;
 use crate::physics::damper::DamperDesign;
 use crate::physics::decay::{
-    DecayError, DecayParams, FrequencyBand, MAX_DECAY_THREADS, Positions, decay_rate,
-    decay_rate_until, timoshenko_cut_on_hz,
+    DecayError, DecayParams, MAX_DECAY_THREADS, Positions, decay_rate, decay_rate_until,
+    timoshenko_cut_on_hz,
 };
 use crate::physics::interrupt::Interrupt;
 use crate::physics::receptance::RailDamping;
@@ -176,11 +177,13 @@ pub struct DecayReport {
     pub band_centre_hz: Vec<f64>,
     /// Decay rate per band, dB/m.
     pub decay_rate_db_per_m: Vec<f64>,
-    /// Mean of the 500–2000 Hz band decay rates, dB/m.
+    /// Arithmetic mean of the 500–2000 Hz band decay rates, dB/m: railwear's single-figure
+    /// decay rate, the one the studies, the optimiser and the report use
+    /// (`DecayRate::mean_500_2000_db_per_m` says why).
     pub mean_500_2000_db_per_m: f64,
-    /// Harmonic mean of the 500–2000 Hz band decay rates, 1 / mean(1/DR), dB/m: the mean
-    /// that matters for radiated power (the radiating length goes as 1/DR). Null if a rate
-    /// there is not positive.
+    /// Harmonic mean of the 500–2000 Hz band decay rates, 1 / mean(1/DR), dB/m: the
+    /// band-averaged radiating length (it goes as 1/DR) were every band's vibration power the
+    /// same; reported, used for no decision. Null if a rate there is not positive.
     pub harmonic_mean_500_2000_db_per_m: Option<f64>,
     /// Upper limit of the model's validity, Hz: the lower of the rail's Timoshenko
     /// second-branch cut-on and [`DecayOptions::foot_flapping_hz`].

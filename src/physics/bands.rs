@@ -1,20 +1,100 @@
-//! One-third-octave wavelength bands (docs/model.md §5).
+//! One-third-octave bands — the wavelength bands of the roughness and growth spectra
+//! (docs/model.md §5) and the frequency bands of the track decay rate (docs/decay.md) — with one
+//! numbering and one edge convention.
 //!
-//! The model uses the 20 one-third-octave bands with exact centre wavelengths
-//! λ_c = 10^(−n/10) m for band numbers n = 6 ..= 25 (0.25 m down to 0.00315 m nominal), ordered
-//! **longest wavelength first**: array position `i` holds band number `n = i + 6`.
+//! **The convention.** Band number n has the exact base-10 centre 10^(n/10) (Hz) or
+//! 10^(−n/10) (m), and the base-10 edges 10^((2n ± 1)/20), the geometric midpoints between
+//! neighbouring centres ([`third_octave_edge`], IEC 61260-1:2014): the frequency bands n = 20 ..= 37
+//! (100 … 5000 Hz nominal, [`FrequencyBand`]) use these edges, and so does the assignment of a
+//! wavelength to its band (n = 6 ..= 25, 0.25 m down to 0.00315 m nominal, ordered **longest
+//! wavelength first**: array position `i` holds band number `n = i + 6`).
 //!
-//! Edges (docs/model.md §5): λ_lower = λ_c·2^(−1/6), λ_upper = λ_c·2^(+1/6). Because the centres are
-//! base-10 (ratio 10^(1/10) = 1.2589) but the edges are base-2 (ratio 2^(1/3) = 1.2599), the
-//! nominal edges of neighbouring bands overlap by a factor 10^(−1/10)·2^(1/3) = 1.00079 (0.08 %).
-//! A wavelength must belong to exactly one band, so for *assignment* (used by
-//! [`band_index_of_wavelength`], the spectrum estimator and the roughness synthesis) every overlap
-//! is split at its geometric midpoint, which is the base-10 edge √(λ_c,n · λ_c,n+1) =
-//! 10^(−(2n+1)/20) m. The outer edges (upper edge of 0.25 m, lower edge of 0.00315 m) are the
-//! nominal base-2 edges. See [`band_assignment_edges_m`].
+//! **The one exception, and why.** A wavelength [`Band`] also carries the nominal base-2 edges
+//! λ_c·2^(±1/6) (ratio 2^(1/3) = 1.2599 against the centres' 10^(1/10) = 1.2589, so neighbouring
+//! base-2 bands overlap by 10^(−1/10)·2^(1/3) = 1.00079, 0.08 %). The roughness synthesis spaces
+//! its sines inside them (`physics::roughness`), and the two outermost assignment edges (above
+//! 0.25 m, below 0.00315 m) are base 2. Every sine still lies inside its band's base-10
+//! assignment edges (the outermost sine sits half a sine spacing, 1/180 octave, inside the
+//! base-2 edge, five times the 0.04 % by which it overhangs the base-10 one), so the
+//! difference changes no band a sine belongs to; it is kept because moving the sines by < 0.04 %
+//! would change every synthesised profile, and so every committed result, to the last bit for
+//! no physical difference. For *assignment* (used by [`band_index_of_wavelength`], the
+//! spectrum estimator and the roughness synthesis) see [`band_assignment_edges_m`].
 //!
 //! Powers of ten are evaluated with `libm::pow` (pure Rust) so that band edges, and therefore the
 //! synthesised profiles that depend on them, are bit-identical on every platform.
+
+/// The base-10 one-third-octave edge 10^(e/20) of the half-band number `e` (= 2n ± 1 for the
+/// edges of band n; negative for wavelengths in m): the geometric midpoint between the exact
+/// centres of band numbers (e − 1)/2 and (e + 1)/2. The one edge formula of both band families.
+pub fn third_octave_edge(e: i32) -> f64 {
+    pow10(f64::from(e) / 20.0)
+}
+
+/// Band number n of the lowest frequency band offered (100 Hz: centre 10^(n/10) Hz).
+pub const FIRST_FREQUENCY_BAND_NUMBER: i32 = 20;
+
+/// Band number n of the highest frequency band offered (5000 Hz).
+pub const LAST_FREQUENCY_BAND_NUMBER: i32 = 37;
+
+/// Nominal centres of frequency bands 20 ..= 37, Hz.
+const NOMINAL_CENTRES_HZ: [f64; 18] = [
+    100.0, 125.0, 160.0, 200.0, 250.0, 315.0, 400.0, 500.0, 630.0, 800.0, 1000.0, 1250.0, 1600.0,
+    2000.0, 2500.0, 3150.0, 4000.0, 5000.0,
+];
+
+/// One one-third-octave frequency band (the track decay rate's).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrequencyBand {
+    /// Band number n.
+    pub n: i32,
+    /// Nominal centre, Hz (100, 125, …, 5000).
+    pub nominal_hz: f64,
+    /// Exact centre 10^(n/10), Hz.
+    pub centre_hz: f64,
+    /// Lower edge 10^((2n−1)/20), Hz ([`third_octave_edge`]).
+    pub lower_hz: f64,
+    /// Upper edge 10^((2n+1)/20), Hz.
+    pub upper_hz: f64,
+}
+
+impl FrequencyBand {
+    /// Band number `n` (20 ..= 37), `None` outside.
+    pub fn new(n: i32) -> Option<Self> {
+        if !(FIRST_FREQUENCY_BAND_NUMBER..=LAST_FREQUENCY_BAND_NUMBER).contains(&n) {
+            return None;
+        }
+        Some(Self {
+            n,
+            nominal_hz: NOMINAL_CENTRES_HZ[(n - FIRST_FREQUENCY_BAND_NUMBER) as usize],
+            centre_hz: pow10(f64::from(n) / 10.0),
+            lower_hz: third_octave_edge(2 * n - 1),
+            upper_hz: third_octave_edge(2 * n + 1),
+        })
+    }
+
+    /// The band whose nominal centre is `nominal_hz` (within 1 %), if offered.
+    pub fn from_nominal(nominal_hz: f64) -> Option<Self> {
+        NOMINAL_CENTRES_HZ
+            .iter()
+            .position(|&c| (nominal_hz / c - 1.0).abs() < 0.01)
+            .and_then(|i| Self::new(FIRST_FREQUENCY_BAND_NUMBER + i as i32))
+    }
+
+    /// `count` frequencies (Hz) with their weights (Hz, summing to the bandwidth): the midpoints
+    /// of `count` equal sub-intervals of the band in log f, each weighted by its width df.
+    pub fn quadrature(&self, count: usize) -> Vec<(f64, f64)> {
+        let (a, b) = (self.lower_hz.ln(), self.upper_hz.ln());
+        let h = (b - a) / count as f64;
+        (0..count)
+            .map(|j| {
+                let lo = (a + h * j as f64).exp();
+                let hi = (a + h * (j + 1) as f64).exp();
+                ((a + h * (j as f64 + 0.5)).exp(), hi - lo)
+            })
+            .collect()
+    }
+}
 
 /// Number of one-third-octave bands in the model (band numbers 6 ..= 25).
 pub const BAND_COUNT: usize = 20;
@@ -165,8 +245,8 @@ pub fn band_assignment_edges_m() -> [f64; BAND_COUNT + 1] {
             pow10(-(LAST_BAND_NUMBER as f64) / 10.0) / half
         } else {
             // boundary between band numbers n = 5 + j and n + 1: 10^(−(2n+1)/20)
-            let n = FIRST_BAND_NUMBER as f64 + j as f64 - 1.0;
-            pow10(-(2.0 * n + 1.0) / 20.0)
+            let n = FIRST_BAND_NUMBER as i32 + j as i32 - 1;
+            third_octave_edge(-(2 * n + 1))
         }
     })
 }

@@ -22,7 +22,8 @@
 //!   [`DecayParams::frequencies_per_band`] frequencies: the midpoints of equal sub-intervals in
 //!   log f, each weighted by its width df (∝ f). Numerator and denominator are averaged
 //!   separately before the ratio is taken, as a measurement with one-third-octave band levels
-//!   does. Band edges are base 10: f_c·10^{±1/20}, with exact centres f_c = 10^{n/10} Hz.
+//!   does. The bands are [`FrequencyBand`]s of `physics::bands`, the one home of the
+//!   one-third-octave convention (base-10 edges f_c·10^{±1/20}, exact centres 10^{n/10} Hz).
 //! * **Rail damping.** The FE model's viscous β K_r (loss factor growing with frequency, needed
 //!   by the time domain) or a constant hysteretic loss factor ([`RailDamping`]); the result
 //!   records which.
@@ -31,78 +32,13 @@ use faer::Mat;
 use faer::c64;
 use serde::{Deserialize, Serialize};
 
+use super::bands::FrequencyBand;
 use super::interrupt::Interrupt;
 use super::receptance::{DirectSolver, RailDamping, ReceptanceError};
 use super::track::TrackModel;
 
 /// 10·log10(e): the level drop in dB of |A|² ∝ e^{−αx} over 1/α.
 pub const TEN_LOG10_E: f64 = 4.342_944_819_032_518;
-
-/// Band number n of the lowest band offered (100 Hz: centre 10^{n/10} Hz).
-pub const FIRST_BAND_NUMBER: i32 = 20;
-
-/// Band number n of the highest band offered (5000 Hz).
-pub const LAST_BAND_NUMBER: i32 = 37;
-
-/// Nominal centres of bands 20 ..= 37, Hz.
-const NOMINAL_CENTRES_HZ: [f64; 18] = [
-    100.0, 125.0, 160.0, 200.0, 250.0, 315.0, 400.0, 500.0, 630.0, 800.0, 1000.0, 1250.0, 1600.0,
-    2000.0, 2500.0, 3150.0, 4000.0, 5000.0,
-];
-
-/// One one-third-octave frequency band.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FrequencyBand {
-    /// Band number n.
-    pub n: i32,
-    /// Nominal centre, Hz (100, 125, …, 5000).
-    pub nominal_hz: f64,
-    /// Exact centre 10^{n/10}, Hz.
-    pub centre_hz: f64,
-    /// Lower edge 10^{(2n−1)/20}, Hz.
-    pub lower_hz: f64,
-    /// Upper edge 10^{(2n+1)/20}, Hz.
-    pub upper_hz: f64,
-}
-
-impl FrequencyBand {
-    /// Band number `n` (20 ..= 37), `None` outside.
-    pub fn new(n: i32) -> Option<Self> {
-        if !(FIRST_BAND_NUMBER..=LAST_BAND_NUMBER).contains(&n) {
-            return None;
-        }
-        let p = |e: f64| libm::pow(10.0, e);
-        Some(Self {
-            n,
-            nominal_hz: NOMINAL_CENTRES_HZ[(n - FIRST_BAND_NUMBER) as usize],
-            centre_hz: p(f64::from(n) / 10.0),
-            lower_hz: p(f64::from(2 * n - 1) / 20.0),
-            upper_hz: p(f64::from(2 * n + 1) / 20.0),
-        })
-    }
-
-    /// The band whose nominal centre is `nominal_hz` (within 1 %), if offered.
-    pub fn from_nominal(nominal_hz: f64) -> Option<Self> {
-        NOMINAL_CENTRES_HZ
-            .iter()
-            .position(|&c| (nominal_hz / c - 1.0).abs() < 0.01)
-            .and_then(|i| Self::new(FIRST_BAND_NUMBER + i as i32))
-    }
-
-    /// `count` frequencies (Hz) with their weights (Hz, summing to the bandwidth): the midpoints
-    /// of `count` equal sub-intervals of the band in log f, each weighted by its width df.
-    pub fn quadrature(&self, count: usize) -> Vec<(f64, f64)> {
-        let (a, b) = (self.lower_hz.ln(), self.upper_hz.ln());
-        let h = (b - a) / count as f64;
-        (0..count)
-            .map(|j| {
-                let lo = (a + h * j as f64).exp();
-                let hi = (a + h * (j + 1) as f64).exp();
-                ((a + h * (j as f64 + 0.5)).exp(), hi - lo)
-            })
-            .collect()
-    }
-}
 
 /// Controls of a decay-rate computation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -274,7 +210,16 @@ impl DecayRate {
         (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
     }
 
-    /// The usual single-figure metric: mean over the 500–2000 Hz bands, dB/m.
+    /// railwear's single-figure decay rate, the one every decision uses (the study metric
+    /// `decay_rate_500_2000_db_per_m`, the optimiser's decay floors, the choice of the
+    /// two-frequency pair, the report's claim 26): the **arithmetic** mean over the 500–2000 Hz
+    /// bands, dB/m. Why arithmetic (docs/decay.md, "Two means"): it is a property of the track
+    /// alone, as the band rates are (EN 15461 reports them per band, the TSI sets a minimum per
+    /// band), and it is linear in every band's rate, so a gain in any band counts in proportion.
+    /// The harmonic mean ([`Self::harmonic_mean_500_2000_db_per_m`]) is the band-averaged
+    /// radiating length only under an equal vibration power in every band — a noise spectrum
+    /// railwear does not compute — so it is reported beside this one, as the warning that one
+    /// slowly decaying band limits the noise benefit, and decides nothing.
     pub fn mean_500_2000_db_per_m(&self) -> Option<f64> {
         self.mean_db_per_m(500.0, 2000.0)
     }
@@ -290,11 +235,12 @@ impl DecayRate {
         Some(v.len() as f64 / v.iter().map(|d| 1.0 / d).sum::<f64>())
     }
 
-    /// The mean that matters for radiated power, over the 500–2000 Hz bands, dB/m: the rail's
-    /// radiated power at a given excitation is proportional to its effective radiating length,
-    /// ∫|A(x)|²/|A(x₀)|² dx = 2·10·log10(e)/DR over both sides (docs/decay.md), so the power
-    /// averaged over the bands follows the mean of 1/DR, not of DR.
-    /// Never above the arithmetic mean; a single slowly decaying band pulls it down.
+    /// The harmonic mean over the 500–2000 Hz bands, dB/m, reported beside the arithmetic
+    /// [`Self::mean_500_2000_db_per_m`] and used for no decision: the rail's radiated power at a
+    /// given excitation is proportional to its effective radiating length,
+    /// ∫|A(x)|²/|A(x₀)|² dx = 2·10·log10(e)/DR over both sides (docs/decay.md), so *if every band
+    /// carried the same vibration power* the power averaged over the bands would follow the mean
+    /// of 1/DR. Never above the arithmetic mean; a single slowly decaying band pulls it down.
     pub fn harmonic_mean_500_2000_db_per_m(&self) -> Option<f64> {
         self.harmonic_mean_db_per_m(500.0, 2000.0)
     }

@@ -233,18 +233,21 @@ pub struct MixedCase {
     pub seed_growth_rate_per_pass: Vec<Vec<f64>>,
     /// Paper route, per seed: band levels after the passages, dB re 1 µm.
     pub seed_final_levels_db: Vec<Vec<f64>>,
-    /// Seed of the evolution route (the first of the ensemble).
-    pub evolution_seed: u64,
-    /// Evolution route: iterations.
+    /// Evolution route: iterations (run for every seed of [`PaperData::seeds`]).
     pub iterations: u32,
     /// Evolution route: wheel passages per iteration.
     pub passes_per_iteration: f64,
     /// Evolution route: cumulative passages after each iteration (0 first).
     pub passes: Vec<f64>,
-    /// Evolution route: band levels after each iteration (initial first), dB re 1 µm.
+    /// Evolution route: ensemble mean band levels after each iteration (initial first),
+    /// dB re 1 µm.
     pub levels_db: Vec<Vec<f64>>,
-    /// Evolution route: growth rate per band at the end, per wheel passage.
+    /// Evolution route, per seed: band levels after each iteration (initial first), dB re 1 µm.
+    pub seed_levels_db: Vec<Vec<Vec<f64>>>,
+    /// Evolution route: ensemble mean growth rate per band at the end, per wheel passage.
     pub evolution_growth_rate_per_pass: Vec<f64>,
+    /// Evolution route, per seed: growth rate per band at the end, per wheel passage.
+    pub seed_evolution_growth_rate_per_pass: Vec<Vec<f64>>,
     /// Time of this case (all seeds and the evolution), s.
     pub elapsed_s: f64,
 }
@@ -280,6 +283,8 @@ pub struct PaperData {
     pub decay: Vec<DecayCase>,
     /// Wall time of the computation, s.
     pub compute_s: f64,
+    /// The version and commit it was computed with.
+    pub made_with: crate::provenance::MadeWith,
 }
 
 impl PaperData {
@@ -556,9 +561,9 @@ fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput
     Ok(TrackOutput { track, mixed, bay })
 }
 
-/// Mixed traffic on one track: the paper step for every seed, then on the first seed
-/// `iterations` engine iterations of `PAPER_PASSES / iterations` (forces recomputed on the
-/// worn profile each time).
+/// Mixed traffic on one track: for every seed the paper step, then `iterations` engine
+/// iterations of `PAPER_PASSES / iterations` (forces recomputed on the worn profile each
+/// time), so that the two routes are compared paired by seed.
 fn mixed_case(
     ctx: &Arc<TrackContext>,
     pads: Pads,
@@ -570,13 +575,68 @@ fn mixed_case(
     let label = format!("{}/{}", pads.name(), damper.name());
     let mut growth = Vec::new();
     let mut levels = Vec::new();
+    let mut evolutions = Vec::new();
+    let per = PAPER_PASSES / iterations as f64;
     for &seed in seeds {
         let r = mixed_step(ctx, pads, damper, seed)?;
         growth.push(r.growth_rate_per_pass);
         levels.push(r.roughness_level_db);
+        evolutions.push(
+            evolution(ctx, pads, damper, seed, iterations, per)
+                .map_err(|e| format!("{label}: {e}"))?,
+        );
     }
-    let seed = seeds.first().copied().unwrap_or(FULL_SEEDS[0]);
-    let per = PAPER_PASSES / iterations as f64;
+    let as_rows = |v: &[Vec<f64>]| mean_of(&v.iter().map(Vec::as_slice).collect::<Vec<_>>());
+    let steps = evolutions.first().map_or(0, |e| e.levels_db.len());
+    let levels_db = (0..steps)
+        .map(|i| {
+            mean_of(
+                &evolutions
+                    .iter()
+                    .map(|e| e.levels_db[i].as_slice())
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .collect();
+    let seed_growth: Vec<Vec<f64>> = evolutions.iter().map(|e| e.growth.clone()).collect();
+    Ok(MixedCase {
+        pads: pads.name().to_string(),
+        damper: damper.name().to_string(),
+        growth_rate_per_pass: as_rows(&growth),
+        final_levels_db: as_rows(&levels),
+        seed_growth_rate_per_pass: growth,
+        seed_final_levels_db: levels,
+        iterations,
+        passes_per_iteration: per,
+        passes: evolutions
+            .first()
+            .map(|e| e.passes.clone())
+            .unwrap_or_default(),
+        levels_db,
+        seed_levels_db: evolutions.into_iter().map(|e| e.levels_db).collect(),
+        evolution_growth_rate_per_pass: as_rows(&seed_growth),
+        seed_evolution_growth_rate_per_pass: seed_growth,
+        elapsed_s: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// One seed's evolution route: cumulative passages, band levels after each iteration
+/// (initial first) and the growth rate per band at the end.
+struct Evolution {
+    passes: Vec<f64>,
+    levels_db: Vec<Vec<f64>>,
+    growth: Vec<f64>,
+}
+
+/// `iterations` engine iterations of `per` wheel passages of the mixed traffic from `seed`.
+fn evolution(
+    ctx: &Arc<TrackContext>,
+    pads: Pads,
+    damper: DamperDesign,
+    seed: u64,
+    iterations: u32,
+    per: f64,
+) -> Result<Evolution, String> {
     let scenario = paper_scenario(
         pads,
         damper,
@@ -586,37 +646,22 @@ fn mixed_case(
         seed,
         TangentialModel::default(),
     )?;
-    let evo = Engine::with_context(scenario, Arc::clone(ctx))
-        .map_err(|e| format!("{label}: engine: {e}"))?;
+    let evo =
+        Engine::with_context(scenario, Arc::clone(ctx)).map_err(|e| format!("engine: {e}"))?;
     let mut state = evo.initial_state();
-    let mut passes = vec![0.0];
-    let mut levels_db = vec![evo.initial_levels_db()];
-    let mut evo_growth = vec![0.0; evo.initial_levels_db().len()];
+    let mut out = Evolution {
+        passes: vec![0.0],
+        levels_db: vec![evo.initial_levels_db()],
+        growth: vec![0.0; evo.initial_levels_db().len()],
+    };
     for _ in 0..iterations {
-        let (r, next) = evo
-            .step(&state, 1)
-            .map_err(|e| format!("{label}: engine: {e}"))?;
-        passes.push(r.cumulative_passes);
-        levels_db.push(r.roughness_level_db);
-        evo_growth = r.growth_rate_per_pass;
+        let (r, next) = evo.step(&state, 1).map_err(|e| format!("engine: {e}"))?;
+        out.passes.push(r.cumulative_passes);
+        out.levels_db.push(r.roughness_level_db);
+        out.growth = r.growth_rate_per_pass;
         state = next;
     }
-    let as_rows = |v: &[Vec<f64>]| mean_of(&v.iter().map(Vec::as_slice).collect::<Vec<_>>());
-    Ok(MixedCase {
-        pads: pads.name().to_string(),
-        damper: damper.name().to_string(),
-        growth_rate_per_pass: as_rows(&growth),
-        final_levels_db: as_rows(&levels),
-        seed_growth_rate_per_pass: growth,
-        seed_final_levels_db: levels,
-        evolution_seed: seed,
-        iterations,
-        passes_per_iteration: per,
-        passes,
-        levels_db,
-        evolution_growth_rate_per_pass: evo_growth,
-        elapsed_s: t0.elapsed().as_secs_f64(),
-    })
+    Ok(out)
 }
 
 /// The tracks of the run, in the order of [`Pads::ALL`] × [`DamperDesign::ALL`]. Undamped
@@ -654,6 +699,7 @@ fn jobs(quick: bool) -> Vec<TrackJob> {
 /// with `quick`). Independent tracks run on two threads; each track's context is built once.
 pub fn compute(quick: bool) -> Result<PaperData, String> {
     let t0 = Instant::now();
+    let made_with = crate::provenance::MadeWith::here();
     let seeds: Vec<u64> = if quick {
         QUICK_SEEDS.to_vec()
     } else {
@@ -741,5 +787,6 @@ pub fn compute(quick: bool) -> Result<PaperData, String> {
         mixed,
         decay,
         compute_s: t0.elapsed().as_secs_f64(),
+        made_with,
     })
 }

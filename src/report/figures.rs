@@ -444,7 +444,7 @@ fn fig14_15_mixed(data: &PaperData, ens: &str) -> Vec<Figure> {
 }
 
 /// Beyond the paper (16, 17): the multi-iteration evolution against the single step.
-fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure> {
+fn evolution_16_17(data: &PaperData, nominal: &[f64], ens: &str) -> Vec<Figure> {
     let mut figs = Vec::new();
     let mut e16 = Vec::new();
     let mut e17 = Vec::new();
@@ -459,8 +459,8 @@ fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure>
             let Some(m) = data.mixed(*pads, *d) else {
                 continue;
             };
-            // The one-step route of the evolution's own seed (the evolution runs on one seed).
-            let one_step: &[f64] = m.seed_final_levels_db.first().map_or(&[], Vec::as_slice);
+            // Both routes as ensemble means (the evolution runs on every seed).
+            let one_step: &[f64] = &m.final_levels_db;
             for (bi, lambda) in tracked.iter().enumerate() {
                 let Some(k) = nominal.iter().position(|n| (n - lambda).abs() < 1e-9) else {
                     continue;
@@ -520,13 +520,9 @@ fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure>
                 legend: LegendCorner::UpperRight,
                 overlay: Default::default(),
             });
-            let evo_initial = data
-                .seed_initial_levels_db
-                .first()
-                .map_or(&data.initial_levels_db, |l| l);
             let mut with_initial = vec![Series {
                 label: "initial roughness".into(),
-                points: band_points(evo_initial),
+                points: band_points(&data.initial_levels_db),
                 colour: 0,
             }];
             with_initial.extend(s17);
@@ -545,12 +541,12 @@ fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure>
     }
     figs.push(Figure {
         name: "fig16_evolution_bands".into(),
-        title: format!("Beyond the paper — mixed traffic: band level vs passages, multi-iteration evolution vs the single-step extrapolation (seed {first})"),
+        title: format!("Beyond the paper — mixed traffic: band level vs passages, multi-iteration evolution vs the single-step extrapolation ({ens})"),
         panels: e16,
     });
     figs.push(Figure {
         name: "fig17_evolution_spectra".into(),
-        title: format!("Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step (seed {first})"),
+        title: format!("Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step ({ens})"),
         panels: e17,
     });
     figs
@@ -630,7 +626,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         fig12_roughness_freight(data, &ens),
         fig13_bay_profile(data, first),
         fig14_15_mixed(data, &ens),
-        evolution_16_17(data, &nominal, first),
+        evolution_16_17(data, &nominal, &ens),
         fig18_decay(data),
     ]
     .concat();

@@ -10,8 +10,9 @@ use railwear::engine::decay::{
 use railwear::physics::analytic::{
     FreeBeamGreen, Support, TimoshenkoBeam, stiffness_proportional_loss_factor,
 };
+use railwear::physics::bands::FrequencyBand;
 use railwear::physics::damper::DamperDesign;
-use railwear::physics::decay::{DecayParams, DecayRate, FrequencyBand, Positions, decay_rate};
+use railwear::physics::decay::{DecayParams, DecayRate, Positions, decay_rate};
 use railwear::physics::receptance::RailDamping;
 use railwear::physics::track::{Pads, TrackModel, TrackParams};
 
@@ -504,6 +505,7 @@ fn en15461_positions_read_the_dense_summation_where_the_grid_resolves_the_decay(
 
 /// Unit checks of `railwear::physics::decay` (moved from the module itself).
 mod unit {
+    use railwear::physics::bands::FrequencyBand;
     use railwear::physics::decay::*;
 
     use railwear::physics::receptance::RailDamping;

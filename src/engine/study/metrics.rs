@@ -47,7 +47,9 @@ pub struct TrackFacts {
     /// Natural frequency of one bay's absorber on its elastomer (rigid rail), Hz: the actual
     /// tuning (`None` without a single absorber mass).
     pub absorber_natural_frequency_hz: Option<f64>,
-    /// Mean track decay rate over the 500–2000 Hz bands, dB/m (`docs/decay.md`).
+    /// Mean track decay rate over the 500–2000 Hz bands, dB/m: the arithmetic mean, railwear's
+    /// one single-figure decay rate (`DecayRate::mean_500_2000_db_per_m` says why;
+    /// `docs/decay.md`).
     pub decay_rate_500_2000_db_per_m: Option<f64>,
     /// Decay rate per one-third-octave band 100–5000 Hz, dB/m.
     pub decay_rate_db_per_m: Vec<f64>,
