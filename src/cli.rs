@@ -1250,37 +1250,36 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         start.elapsed().as_secs_f64(),
         contexts.builds()
     );
-    let Some(dir) = &args.out else {
-        let mut stdout = std::io::stdout().lock();
-        return finish(write_json(&mut stdout, &results));
-    };
-    write_outputs(dir, |write| {
-        let json = serde_json::to_vec_pretty(&results).map_err(|e| e.to_string())?;
-        write("results.json", &json)?;
-        write("results.csv", results.to_csv().as_bytes())?;
-        write("results.md", results.to_markdown().as_bytes())?;
-        write("provenance.json", &provenance)?;
-        let group = (results.axes.len() > 1).then_some(1);
-        for column in &results.columns {
-            let name = &column.name;
-            let fig = crate::chart::study::metric_figure(&results, name, 0, group)
-                .map_err(|e| e.to_string())?;
-            let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
-            write(&format!("{name}.svg"), svg.as_bytes())?;
-            if column.kind() == crate::engine::study::Kind::Seeded {
-                let fig = crate::chart::study::difference_figure(&results, name, 0, group)
+    write_results(
+        args.out.as_deref(),
+        &results,
+        "results.json",
+        &provenance,
+        |write| {
+            write("results.csv", results.to_csv().as_bytes())?;
+            write("results.md", results.to_markdown().as_bytes())?;
+            let group = (results.axes.len() > 1).then_some(1);
+            for column in &results.columns {
+                let name = &column.name;
+                let fig = crate::chart::study::metric_figure(&results, name, 0, group)
                     .map_err(|e| e.to_string())?;
                 let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
-                write(&format!("{name}.difference.svg"), svg.as_bytes())?;
+                write(&format!("{name}.svg"), svg.as_bytes())?;
+                if column.kind() == crate::engine::study::Kind::Seeded {
+                    let fig = crate::chart::study::difference_figure(&results, name, 0, group)
+                        .map_err(|e| e.to_string())?;
+                    let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
+                    write(&format!("{name}.difference.svg"), svg.as_bytes())?;
+                }
+                if results.axes.len() > 1 {
+                    let map = crate::chart::study::heatmap_svg(&results, name, 0, 1, 720, 440)
+                        .map_err(|e| e.to_string())?;
+                    write(&format!("{name}.heatmap.svg"), map.as_bytes())?;
+                }
             }
-            if results.axes.len() > 1 {
-                let map = crate::chart::study::heatmap_svg(&results, name, 0, 1, 720, 440)
-                    .map_err(|e| e.to_string())?;
-                write(&format!("{name}.heatmap.svg"), map.as_bytes())?;
-            }
-        }
-        Ok(())
-    })
+            Ok(())
+        },
+    )
 }
 
 /// `provenance.json` of a study or an optimisation (`crate::provenance`): the spec as run,
@@ -1298,6 +1297,27 @@ fn provenance(command: &'static str, spec: &impl Serialize, base: &serde_json::V
     let mut json = serde_json::to_vec_pretty(&record).unwrap_or_default();
     json.push(b'\n');
     json
+}
+
+/// The results of a study or an optimisation: as JSON on standard output without `--out`;
+/// with it, into that directory as `name` (pretty JSON) and `provenance.json`, then the files
+/// `more` writes (CSV, Markdown, charts).
+fn write_results(
+    out: Option<&std::path::Path>,
+    value: &impl Serialize,
+    name: &str,
+    provenance: &[u8],
+    more: impl FnOnce(&dyn Fn(&str, &[u8]) -> Result<(), String>) -> Result<(), String>,
+) -> ExitCode {
+    let Some(dir) = out else {
+        return finish(write_json(&mut std::io::stdout().lock(), value));
+    };
+    write_outputs(dir, |write| {
+        let json = serde_json::to_vec_pretty(value).map_err(|e| e.to_string())?;
+        write(name, &json)?;
+        write("provenance.json", provenance)?;
+        more(write)
+    })
 }
 
 /// Creates `dir` and runs `files` with a writer of one file in it (name, bytes); exit 0, or
@@ -1426,24 +1446,23 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
             );
         }
     }
-    let Some(dir) = &args.out else {
-        let mut stdout = std::io::stdout().lock();
-        return finish(write_json(&mut stdout, &result));
-    };
-    write_outputs(dir, |write| {
-        let json = serde_json::to_vec_pretty(&result).map_err(|e| e.to_string())?;
-        write("optimisation.json", &json)?;
-        write("evaluations.csv", result.to_csv().as_bytes())?;
-        write("provenance.json", &provenance)?;
-        let fig = crate::chart::optimise::convergence_figure(&result);
-        let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
-        write("convergence.svg", svg.as_bytes())?;
-        for i in 0..result.variables.len() {
-            let fig =
-                crate::chart::optimise::variable_figure(&result, i).map_err(|e| e.to_string())?;
+    write_results(
+        args.out.as_deref(),
+        &result,
+        "optimisation.json",
+        &provenance,
+        |write| {
+            write("evaluations.csv", result.to_csv().as_bytes())?;
+            let fig = crate::chart::optimise::convergence_figure(&result);
             let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
-            write(&format!("variable-{i}.svg"), svg.as_bytes())?;
-        }
-        Ok(())
-    })
+            write("convergence.svg", svg.as_bytes())?;
+            for i in 0..result.variables.len() {
+                let fig = crate::chart::optimise::variable_figure(&result, i)
+                    .map_err(|e| e.to_string())?;
+                let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
+                write(&format!("variable-{i}.svg"), svg.as_bytes())?;
+            }
+            Ok(())
+        },
+    )
 }

@@ -118,6 +118,23 @@ fn heat_cell(cell: &[&MetricCell], kind: Kind, scale: f64) -> Option<HeatCell> {
     Some(HeatCell { value: mean, text })
 }
 
+/// The rows of `results` that are points of the grid (all axis values set; baselines of a
+/// `set` have none), after checking that every axis of `used` exists.
+fn points_on(
+    results: &StudyResults,
+    used: impl IntoIterator<Item = usize>,
+) -> Result<Vec<&ResultRow>, StudyChartError> {
+    let axes = results.axes.len();
+    if let Some(a) = used.into_iter().find(|a| *a >= axes) {
+        return Err(StudyChartError::UnknownAxis(a, axes));
+    }
+    Ok(results
+        .rows
+        .iter()
+        .filter(|r| r.values.len() == axes)
+        .collect())
+}
+
 /// A heat map of `metric` over axes `x` (columns) and `y` (rows): one cell per point with
 /// the mean over the seeds and its standard deviation written in it — `*` where the paired
 /// difference from the baseline is called, `†` where some seeds' values are extrapolated —
@@ -139,16 +156,7 @@ pub fn heatmap_svg(
     if axes < 2 || x == y {
         return Err(StudyChartError::NeedsTwoAxes(axes));
     }
-    for a in [x, y] {
-        if a >= axes {
-            return Err(StudyChartError::UnknownAxis(a, axes));
-        }
-    }
-    let rows: Vec<_> = results
-        .rows
-        .iter()
-        .filter(|r| r.values.len() == axes)
-        .collect();
+    let rows = points_on(results, [x, y])?;
     let (xs, ys) = (distinct(&rows, x), distinct(&rows, y));
     let c = &results.columns[column];
     let (name, better, kind) = (&c.name, &c.better, c.kind());
@@ -300,17 +308,7 @@ impl<'a> Layout<'a> {
         x: usize,
         group: Option<usize>,
     ) -> Result<Self, StudyChartError> {
-        let axes = results.axes.len();
-        for a in std::iter::once(x).chain(group) {
-            if a >= axes {
-                return Err(StudyChartError::UnknownAxis(a, axes));
-            }
-        }
-        let rows: Vec<_> = results
-            .rows
-            .iter()
-            .filter(|r| r.values.len() == axes)
-            .collect();
+        let rows = points_on(results, std::iter::once(x).chain(group))?;
         let numeric = rows.iter().all(|r| r.values[x].is_number());
         let mut x_values: Vec<Value> = Vec::new();
         let mut groups: Vec<Value> = Vec::new();

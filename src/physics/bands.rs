@@ -13,12 +13,10 @@
 //! λ_c·2^(±1/6) (ratio 2^(1/3) = 1.2599 against the centres' 10^(1/10) = 1.2589, so neighbouring
 //! base-2 bands overlap by 10^(−1/10)·2^(1/3) = 1.00079, 0.08 %). The roughness synthesis spaces
 //! its sines inside them (`physics::roughness`), and the two outermost assignment edges (above
-//! 0.25 m, below 0.00315 m) are base 2. Every sine still lies inside its band's base-10
-//! assignment edges (the outermost sine sits half a sine spacing, 1/180 octave, inside the
-//! base-2 edge, five times the 0.04 % by which it overhangs the base-10 one), so the
-//! difference changes no band a sine belongs to; it is kept because moving the sines by < 0.04 %
-//! would change every synthesised profile, and so every committed result, to the last bit for
-//! no physical difference. For *assignment* (used by [`band_index_of_wavelength`], the
+//! 0.25 m, below 0.00315 m) are base 2. The synthesis keeps a sine only where it lies inside
+//! its band's base-10 assignment edges, so the 0.04 % between the two edges changes no band a
+//! sine belongs to; it is kept because moving the sines would change every synthesised
+//! profile, and so every committed result, to the last bit for no physical difference. For *assignment* (used by [`band_index_of_wavelength`], the
 //! spectrum estimator and the roughness synthesis) see [`band_assignment_edges_m`].
 //!
 //! Powers of ten are evaluated with `libm::pow` (pure Rust) so that band edges, and therefore the

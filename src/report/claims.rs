@@ -1145,7 +1145,7 @@ fn claim_17_every_design_reduces_freight(d: &PaperData) -> Vec<Claim> {
             topic: "§5, Fig. 11",
             paper: p17,
             measured: format!(
-                "reduction of the freight peak growth rate against no dampers, %: {}",
+                "reduction of the freight peak growth rate against no dampers after one step of 2e5 passages (docs/studies/freight-benefit.md: the same benefit read after other passages), %: {}",
                 list(&red, |x| format!("{} {} {}", x.0.name(), x.1.name(), x.2.show(100.0, 0)))
             ),
             verdict: combine(&v),

@@ -157,6 +157,10 @@ pub struct DecayCase {
     /// Mean over the 500–2000 Hz bands with the default constant rail loss, dB/m (what the
     /// decay route and the studies report by default).
     pub constant_mean_500_2000_db_per_m: f64,
+    /// Harmonic mean 1 / mean(1/DR) of the 500–2000 Hz bands with the constant loss factor,
+    /// dB/m (reported beside the arithmetic mean, docs/decay.md "Two means"; `None` if a rate
+    /// there is not positive).
+    pub constant_harmonic_mean_500_2000_db_per_m: Option<f64>,
     /// The independent infinite-track route (undamped only, full run), dB/m.
     pub infinite_track_db_per_m: Option<Vec<f64>>,
 }
@@ -210,6 +214,7 @@ fn decay_cases(pads_list: &[Pads], check: bool) -> Result<Vec<DecayCase>, String
             hysteretic_db_per_m: constant.decay_rate_db_per_m,
             mean_500_2000_db_per_m: model.mean_500_2000_db_per_m,
             constant_mean_500_2000_db_per_m: constant.mean_500_2000_db_per_m,
+            constant_harmonic_mean_500_2000_db_per_m: constant.harmonic_mean_500_2000_db_per_m,
             infinite_track_db_per_m: infinite,
         })
     })

@@ -262,60 +262,68 @@ fn fig07_08_forces(data: &PaperData, ens: &str) -> Vec<Figure> {
     figs
 }
 
+/// A growth-rate figure of one panel per pad type, each drawing `series(pads)`.
+fn growth_figure(name: &str, title: String, series: impl Fn(Pads) -> Vec<Series>) -> Vec<Figure> {
+    let panels = Pads::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, pads)| growth_panel(i, *pads, series(*pads)))
+        .collect();
+    vec![Figure {
+        name: name.into(),
+        title,
+        panels,
+    }]
+}
+
 /// Fig. 10: the growth rate without dampers, per train.
 fn fig10_growth_undamped(data: &PaperData, ens: &str) -> Vec<Figure> {
-    let mut figs = Vec::new();
-    let mut panels = Vec::new();
-    for (i, pads) in Pads::ALL.iter().enumerate() {
-        let mut series = Vec::new();
-        if let Some(t) = data.track(*pads, DamperDesign::None) {
-            for (c, kind) in TrainKind::ALL.iter().enumerate() {
-                if let Some(tc) = t.train(*kind) {
-                    series.push(Series {
+    growth_figure(
+        "fig10_growth_undamped",
+        format!(
+            "Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step; {ens})"
+        ),
+        |pads| {
+            let Some(t) = data.track(pads, DamperDesign::None) else {
+                return Vec::new();
+            };
+            TrainKind::ALL
+                .iter()
+                .enumerate()
+                .filter_map(|(c, kind)| {
+                    t.train(*kind).map(|tc| Series {
                         label: kind.name().into(),
                         points: scaled(&tc.growth_rate_per_pass),
                         colour: c,
-                    });
-                }
-            }
-        }
-        panels.push(growth_panel(i, *pads, series));
-    }
-    figs.push(Figure {
-        name: "fig10_growth_undamped".into(),
-        title: format!("Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step; {ens})"),
-        panels,
-    });
-    figs
+                    })
+                })
+                .collect()
+        },
+    )
 }
 
 /// Fig. 11: the freight growth rate, each damper option.
 fn fig11_growth_freight_dampers(data: &PaperData) -> Vec<Figure> {
-    let mut figs = Vec::new();
-    let mut panels = Vec::new();
-    for (i, pads) in Pads::ALL.iter().enumerate() {
-        let series = tracks_of(data, *pads)
-            .iter()
-            .enumerate()
-            .filter_map(|(c, (d, t))| {
-                t.train(TrainKind::Freight).map(|tc| Series {
-                    label: design_label(*d),
-                    points: scaled(&tc.growth_rate_per_pass),
-                    colour: c,
-                })
-            })
-            .collect();
-        panels.push(growth_panel(i, *pads, series));
-    }
-    figs.push(Figure {
-        name: "fig11_growth_freight_dampers".into(),
-        title: format!(
+    growth_figure(
+        "fig11_growth_freight_dampers",
+        format!(
             "Fig. 11 — freight roughness growth rate, each damper option (2e5 wheel passages, mean of {} seeds)",
             data.seeds.len()
         ),
-        panels,
-    });
-    figs
+        |pads| {
+            tracks_of(data, pads)
+                .iter()
+                .enumerate()
+                .filter_map(|(c, (d, t))| {
+                    t.train(TrainKind::Freight).map(|tc| Series {
+                        label: design_label(*d),
+                        points: scaled(&tc.growth_rate_per_pass),
+                        colour: c,
+                    })
+                })
+                .collect()
+        },
+    )
 }
 
 /// Fig. 12: the roughness spectrum after the freight step.

@@ -685,11 +685,11 @@ fn decay_section(s: &mut String, d: &PaperData) {
     }
     let _ = writeln!(
         s,
-        "\n## Track decay rates\n\nVertical decay rate per one-third-octave band (EN 15461 summation, mid-span excitation, 60 m decay track with 16 elements per bay; `docs/decay.md`), Fig. 18. Mean over the 500–2000 Hz bands, dB/m, with the stiffness-proportional rail damping (loss factor 0.02·f/1 kHz) and with the default constant rail loss factor 0.02 (what measurements assume; the two part above ≈ 2 kHz).\n"
+        "\n## Track decay rates\n\nVertical decay rate per one-third-octave band (EN 15461 summation, mid-span excitation, 60 m decay track with 16 elements per bay; `docs/decay.md`), Fig. 18. Mean over the 500–2000 Hz bands, dB/m, with the stiffness-proportional rail damping (loss factor 0.02·f/1 kHz) and with the default constant rail loss factor 0.02 (what measurements assume; the two part above ≈ 2 kHz); the arithmetic mean is the one single-figure decay rate every verdict uses, the harmonic mean 1/mean(1/DR) beside it a warning that one slowly decaying band limits the noise benefit (`docs/decay.md`, \"Two means\").\n"
     );
     let _ = writeln!(
         s,
-        "| pads | damper | tuning (Hz) | mean 500–2000 Hz | constant loss factor | 5 kHz band (model / constant) |\n|---|---|---|---|---|---|"
+        "| pads | damper | tuning (Hz) | mean 500–2000 Hz | constant loss factor | harmonic mean, constant loss factor | 5 kHz band (model / constant) |\n|---|---|---|---|---|---|---|"
     );
     for c in &d.decay {
         let tuning = if c.tuning_hz.is_empty() {
@@ -704,12 +704,14 @@ fn decay_section(s: &mut String, d: &PaperData) {
         let last = |v: &[f64]| v.last().map_or("–".into(), |x| format!("{x:.2}"));
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.2} | {:.2} | {} / {} |",
+            "| {} | {} | {} | {:.2} | {:.2} | {} | {} / {} |",
             c.pads,
             c.damper,
             tuning,
             c.mean_500_2000_db_per_m,
             c.constant_mean_500_2000_db_per_m,
+            c.constant_harmonic_mean_500_2000_db_per_m
+                .map_or("–".into(), |h| format!("{h:.2}")),
             last(&c.decay_rate_db_per_m),
             last(&c.hysteretic_db_per_m)
         );

@@ -24,6 +24,19 @@ pub struct Point {
     pub spec: JobSpec,
 }
 
+impl Point {
+    /// A baseline point: no axis values, compared with nothing.
+    fn baseline(index: usize, spec: JobSpec) -> Self {
+        Self {
+            index,
+            values: vec![],
+            baseline: true,
+            baseline_point: None,
+            spec,
+        }
+    }
+}
+
 /// One run of a point (one job).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
@@ -258,13 +271,7 @@ impl StudySpec {
                 for p in points.iter_mut() {
                     p.baseline_point = Some(index);
                 }
-                points.push(Point {
-                    index,
-                    values: vec![],
-                    baseline: true,
-                    baseline_point: None,
-                    spec,
-                });
+                points.push(Point::baseline(index, spec));
             }
             Some(Baseline::Point { point }) => {
                 if *point >= grid {
@@ -310,13 +317,7 @@ impl StudySpec {
                         Some(j) => j,
                         None => {
                             let index = points.len();
-                            points.push(Point {
-                                index,
-                                values: vec![],
-                                baseline: true,
-                                baseline_point: None,
-                                spec,
-                            });
+                            points.push(Point::baseline(index, spec));
                             index
                         }
                     };

@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 
 use super::jobs::{insert_job_row, replayed};
+use super::resource::{Table, decoder};
 use super::rows::{self, SPECTRA_COLUMNS, STUDY_COLUMNS, job_columns_of_j, same_body};
 use super::{
     JobId, NewJob, NewStudy, SpectraRow, Store, StoreError, StudyId, StudyInserted, StudyRow,
@@ -26,6 +27,14 @@ macro_rules! study_exists_or_return {
         }
     }};
 }
+
+/// The studies table, for the reads every resource table shares (`super::resource`).
+const TABLE: Table<StudyRow, super::id::Study> = Table {
+    name: "studies",
+    columns: STUDY_COLUMNS,
+    decode: decoder!(rows::study),
+    kind: std::marker::PhantomData,
+};
 
 impl Store {
     /// Inserts a study and all its jobs in one transaction. The idempotency key works as for
@@ -113,17 +122,7 @@ impl Store {
 
     /// One study ([`StoreError::NotFound`] if there is none).
     pub async fn study(&self, id: &StudyId) -> Result<StudyRow, StoreError> {
-        let sql = format!("SELECT {STUDY_COLUMNS} FROM studies WHERE id = $1");
-        on_backend!(self, db => {
-            let row = sqlx::query(sqlx::AssertSqlSafe(sql))
-                .bind(id.to_string())
-                .fetch_optional(db.reader())
-                .await?;
-            match row {
-                Some(r) => Ok(rows::study(&r)?),
-                None => Err(StoreError::NotFound(format!("study {id}"))),
-            }
-        })
+        self.row_by_id(&TABLE, id).await
     }
 
     /// Studies newest first, strictly older than `before_seq`.
@@ -132,17 +131,7 @@ impl Store {
         before_seq: Option<i64>,
         limit: u32,
     ) -> Result<Vec<StudyRow>, StoreError> {
-        let sql = format!(
-            "SELECT {STUDY_COLUMNS} FROM studies WHERE seq < $1 ORDER BY seq DESC LIMIT $2"
-        );
-        on_backend!(self, db => {
-            let found = sqlx::query(sqlx::AssertSqlSafe(sql))
-                .bind(before_seq.unwrap_or(i64::MAX))
-                .bind(i64::from(limit))
-                .fetch_all(db.reader())
-                .await?;
-            Ok(found.iter().map(rows::study).collect::<Result<_, _>>()?)
-        })
+        self.rows_newest(&TABLE, before_seq, limit).await
     }
 
     /// Every run of a study with its job, in (point, seed) order.
