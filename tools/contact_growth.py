@@ -14,6 +14,12 @@ seed) ratio second option / first option per band (mean and sd over the seeds) t
 
 Usage: python3 tools/contact_growth.py [--choice contact|rail_loss] [BIN] [OUT]
 (BIN defaults to target/release/railwear).
+
+The tables of docs/model.md that quote OUT (§7.5: the growth per band and the damper verdict;
+§1.4: the ratio range) are not copied from what this prints: the docs test
+(tests/engine/docs.rs) renders them from the committed OUT and fails where the document
+differs. After a new OUT, `RAILWEAR_BLESS_DOCS=1 cargo test --release --test engine docs::`
+writes the generated tables; the figures quoted in prose (docs/figures.json) must be edited.
 """
 import concurrent.futures
 import json

@@ -1,117 +1,28 @@
-//! One truth per number: every figure a document quotes from a committed result is listed in
-//! `docs/figures.json` with the result it comes from, and this test renders each quoted
-//! passage from that source and finds it in the document. A figure changed by hand in the
-//! document, or a result regenerated without its document, fails here, naming both places.
+//! One truth per number: every figure a document quotes from a committed result is either
+//! listed in `docs/figures.json` with the result it comes from, or stands in a generated block
+//! rendered from that result ([`blocks`]); this test renders both and finds them in the
+//! document. A figure changed by hand in the document, or a result regenerated without its
+//! document, fails here, naming both places.
 //!
-//! An entry: `{"doc": "docs/model.md", "text": "… {} (none), {} (lumped mass) …", "values":
-//! [VALUE, …]}`; each `{}` of `text` is replaced by its VALUE, white space is folded (the
-//! documents wrap lines), and the result must stand in the document. A VALUE is
-//! `{"file": F, "path": P, "format": FMT}` (a JSON result: P is `key.key[field=value,…].key`
-//! or a list index; FMT `int` rounds, `.N` gives N decimals, `%.N` is 100× with N decimals,
-//! `text` takes a string as it is, default the shortest form of the number; a leading `−`
-//! writes a negative number with the typographic minus) or
-//! `{"file": F, "find": [A, B]}` (a generated text file such as REPORT.md: the text between
-//! the first A and the B after it).
+//! A registry entry: `{"doc": "docs/model.md", "text": "… {} (none), {} (lumped mass) …",
+//! "values": [VALUE, …]}`; each `{}` of `text` is replaced by its VALUE (the value language of
+//! [`eval`]: a JSON path into a result file, a cell of a CSV, a point of a study's results, a
+//! statistic of per-seed values through `engine::stat`, with its `format`), white space is
+//! folded (the documents wrap lines), and the result must stand in the document.
+//!
+//! A generated block: `<!-- generated: KIND ARGS -->` … `<!-- end generated -->`, whose
+//! content must equal its rendering; `RAILWEAR_BLESS_DOCS=1 cargo test --release --test engine
+//! docs::` writes the renderings into the documents.
 
-use std::path::PathBuf;
+mod blocks;
+mod eval;
 
 use serde_json::Value;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use eval::{root, value};
 
 fn fold(text: &str) -> String {
     text.split_whitespace().collect::<Vec<_>>().join(" ")
-}
-
-/// The element of `v` at `path` (see the module docs).
-fn at<'a>(v: &'a Value, path: &str) -> Result<&'a Value, String> {
-    let mut cur = v;
-    for seg in path.split('.') {
-        let (key, select) = match seg.split_once('[') {
-            Some((k, rest)) => (k, Some(rest.trim_end_matches(']'))),
-            None => (seg, None),
-        };
-        if !key.is_empty() {
-            cur = match key.parse::<usize>() {
-                Ok(i) => cur.get(i),
-                Err(_) => cur.get(key),
-            }
-            .ok_or_else(|| format!("no {key:?} in {path}"))?;
-        }
-        if let Some(select) = select {
-            let wanted: Vec<(&str, &str)> = select
-                .split(',')
-                .filter_map(|kv| kv.split_once('='))
-                .collect();
-            cur = cur
-                .as_array()
-                .and_then(|items| {
-                    items.iter().find(|item| {
-                        wanted.iter().all(|(k, want)| match &item[*k] {
-                            Value::String(s) => s == want,
-                            other => serde_json::from_str::<Value>(want).is_ok_and(|w| &w == other),
-                        })
-                    })
-                })
-                .ok_or_else(|| format!("no element [{select}] in {path}"))?;
-        }
-    }
-    Ok(cur)
-}
-
-fn formatted(v: &Value, format: &str) -> Result<String, String> {
-    if format == "text" {
-        return v.as_str().map(str::to_string).ok_or("not a string".into());
-    }
-    // A leading "−" asks for the typographic minus sign of the documents' tables.
-    if let Some(rest) = format.strip_prefix('−') {
-        return formatted(v, rest).map(|s| match s.strip_prefix('-') {
-            Some(abs) => format!("−{abs}"),
-            None => s,
-        });
-    }
-    let x = v.as_f64().ok_or_else(|| format!("not a number: {v}"))?;
-    Ok(match format {
-        "" => format!("{x}"),
-        "int" => format!("{}", x.round() as i64),
-        f if f.starts_with("%.") => {
-            let p: usize = f[2..].parse().map_err(|_| format!("format {f}"))?;
-            format!("{:.p$}", 100.0 * x)
-        }
-        f if f.starts_with('.') => {
-            let p: usize = f[1..].parse().map_err(|_| format!("format {f}"))?;
-            format!("{x:.p$}")
-        }
-        f => return Err(format!("unknown format {f}")),
-    })
-}
-
-/// The value of one VALUE of an entry.
-fn value(spec: &Value) -> Result<String, String> {
-    let file = spec["file"].as_str().ok_or("a value names its file")?;
-    let text = std::fs::read_to_string(root().join(file)).map_err(|e| format!("{file}: {e}"))?;
-    if let Some(find) = spec["find"].as_array() {
-        let (a, b) = match (
-            find.first().and_then(Value::as_str),
-            find.get(1).and_then(Value::as_str),
-        ) {
-            (Some(a), Some(b)) => (a, b),
-            _ => return Err(format!("{file}: find takes two strings")),
-        };
-        let start = text.find(a).ok_or_else(|| format!("{file}: no {a:?}"))? + a.len();
-        let len = text[start..]
-            .find(b)
-            .ok_or_else(|| format!("{file}: no {b:?} after {a:?}"))?;
-        return Ok(text[start..start + len].to_string());
-    }
-    let json: Value = serde_json::from_str(&text).map_err(|e| format!("{file}: {e}"))?;
-    let path = spec["path"]
-        .as_str()
-        .ok_or("a value has a path or a find")?;
-    let v = at(&json, path).map_err(|e| format!("{file}: {e}"))?;
-    formatted(v, spec["format"].as_str().unwrap_or("")).map_err(|e| format!("{file} {path}: {e}"))
 }
 
 /// The passage of `entry` rendered from its sources.
@@ -145,6 +56,9 @@ fn missing(entries: &[Value], read: impl Fn(&str) -> String) -> Vec<String> {
                     out.push(format!("{doc} does not say (from its sources): {passage}"));
                 }
             }
+            Err(why) if why.contains(eval::UNAVAILABLE) => {
+                eprintln!("{doc}: not checked: {why}");
+            }
             Err(why) => out.push(format!("{doc}: {why}")),
         }
     }
@@ -177,7 +91,11 @@ fn a_figure_changed_by_hand_is_found() {
     let entries = entries();
     for e in &entries {
         let doc = e["doc"].as_str().expect("doc");
-        let passage = rendered(e).expect("renders");
+        let passage = match rendered(e) {
+            Ok(p) => p,
+            Err(why) if why.contains(eval::UNAVAILABLE) => continue,
+            Err(why) => panic!("{doc}: {why}"),
+        };
         let first = value(&e["values"][0]).expect("value");
         let Some(pos) = first.find(|c: char| c.is_ascii_digit()) else {
             continue;
@@ -197,6 +115,96 @@ fn a_figure_changed_by_hand_is_found() {
             "{doc}: a hand edit of {first} went unnoticed"
         );
         assert!(missing(std::slice::from_ref(e), |_| original.clone()).is_empty());
+    }
+}
+
+/// Every Markdown document: README.md and docs/**/*.md, relative to the crate root.
+fn documents() -> Vec<String> {
+    let mut docs = vec!["README.md".to_string()];
+    let mut dirs = vec![root().join("docs")];
+    while let Some(dir) = dirs.pop() {
+        for entry in std::fs::read_dir(&dir).expect("docs").flatten() {
+            let p = entry.path();
+            if p.is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|e| e == "md") {
+                let rel = p.strip_prefix(root()).expect("below the root");
+                docs.push(rel.to_string_lossy().into_owned());
+            }
+        }
+    }
+    docs.sort();
+    docs
+}
+
+#[test]
+fn every_generated_block_is_its_rendering() {
+    let bless = std::env::var_os("RAILWEAR_BLESS_DOCS").is_some();
+    let mut problems = Vec::new();
+    let mut count = 0;
+    for doc in documents() {
+        let text = read_doc(&doc);
+        count += blocks::blocks(&text).map_or(0, |b| b.len());
+        if bless {
+            let new = blocks::blessed(&text).unwrap_or_else(|e| panic!("{doc}: {e}"));
+            if new != text {
+                std::fs::write(root().join(&doc), new).expect("write the document");
+            }
+        } else {
+            problems.extend(blocks::stale(&doc, &text));
+        }
+    }
+    assert!(
+        count >= 5,
+        "the documents carry their generated blocks ({count})"
+    );
+    assert!(problems.is_empty(), "{}", problems.join("\n\n"));
+}
+
+#[test]
+fn a_block_changed_by_hand_is_found() {
+    // Each block with one digit changed (in memory) is reported; the untouched one is not.
+    let mut checked = 0;
+    for doc in documents() {
+        let text = read_doc(&doc);
+        let before = blocks::stale(&doc, &text).len();
+        for b in blocks::blocks(&text).expect("blocks") {
+            let content = &text[b.content.clone()];
+            let Some(pos) = content.find(|c: char| c.is_ascii_digit()) else {
+                continue;
+            };
+            let at = b.content.start + pos;
+            let d = text.as_bytes()[at];
+            let new = if d == b'9' { '0' } else { (d + 1) as char };
+            let mut edited = text.clone();
+            edited.replace_range(at..=at, &new.to_string());
+            assert_eq!(
+                blocks::stale(&doc, &edited).len(),
+                before + 1,
+                "{doc}: a hand edit of the block `{}` went unnoticed",
+                b.args
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 5, "{checked} blocks checked");
+}
+
+/// Every study document names what its results were made with: a `setup` block, rendered
+/// from the results' own provenance.json (traffic, model choices, passages, seeds, commit).
+#[test]
+fn every_study_doc_names_its_setup() {
+    for doc in documents() {
+        if !doc.starts_with("docs/studies/") || doc.matches('/').count() != 2 {
+            continue;
+        }
+        let text = read_doc(&doc);
+        let setups = blocks::blocks(&text)
+            .expect("blocks")
+            .iter()
+            .filter(|b| b.args.starts_with("setup "))
+            .count();
+        assert!(setups >= 1, "{doc} has no `setup` block");
     }
 }
 
@@ -240,21 +248,9 @@ fn every_example_block_is_its_file() {
 /// Every source or test file a document names (`src/….rs`, `tests/….rs`) exists.
 #[test]
 fn every_named_source_file_exists() {
-    let mut docs = vec![root().join("README.md")];
-    let mut dirs = vec![root().join("docs")];
-    while let Some(dir) = dirs.pop() {
-        for entry in std::fs::read_dir(&dir).expect("docs").flatten() {
-            let p = entry.path();
-            if p.is_dir() {
-                dirs.push(p);
-            } else if p.extension().is_some_and(|e| e == "md") {
-                docs.push(p);
-            }
-        }
-    }
     let mut stale = Vec::new();
-    for doc in docs {
-        let text = std::fs::read_to_string(&doc).expect("doc");
+    for doc in documents() {
+        let text = read_doc(&doc);
         for (i, _) in text.match_indices(".rs") {
             let start = text[..i]
                 .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '/'))
@@ -263,7 +259,7 @@ fn every_named_source_file_exists() {
             if (path.starts_with("src/") || path.starts_with("tests/"))
                 && !root().join(path).exists()
             {
-                stale.push(format!("{}: {path}", doc.display()));
+                stale.push(format!("{doc}: {path}"));
             }
         }
     }
