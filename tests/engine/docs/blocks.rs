@@ -47,12 +47,18 @@ pub struct Block {
 const START: &str = "<!-- generated: ";
 const END: &str = "<!-- end generated -->";
 
-/// Every generated block of `text`.
+/// Every generated block of `text` (a start marker begins its line, after any indentation).
 pub fn blocks(text: &str) -> Result<Vec<Block>, String> {
     let mut out = Vec::new();
     let mut from = 0;
     while let Some(i) = text[from..].find(START) {
         let head = from + i;
+        let line_start = text[..head].rfind('\n').map_or(0, |j| j + 1);
+        if !text[line_start..head].trim().is_empty() {
+            // A marker quoted inside a line of prose, not a block.
+            from = head + START.len();
+            continue;
+        }
         let line_end = text[head..]
             .find('\n')
             .map(|j| head + j)
@@ -67,7 +73,6 @@ pub fn blocks(text: &str) -> Result<Vec<Block>, String> {
             .find(END)
             .map(|j| line_end + j)
             .ok_or_else(|| format!("no end marker after {args}"))?;
-        let line_start = text[..head].rfind('\n').map_or(0, |j| j + 1);
         out.push(Block {
             args,
             content: line_end + 1..end,
@@ -236,8 +241,8 @@ fn axis_text(a: &Value) -> String {
     // An optimisation variable.
     format!(
         "`{path}` {} to {}{}{}",
-        plain(&a["lower"]),
-        plain(&a["upper"]),
+        plain(&a["min"]),
+        plain(&a["max"]),
         match a["scale"].as_str() {
             Some("log") => ", log",
             _ => "",
@@ -286,8 +291,12 @@ fn damper_text(varied: &[String], t: &Value) -> String {
     );
     match design {
         "lumped_mass" => format!(
-            "{design_text}: {} kg per bay, tuning {}, {clip}",
-            field(varied, "track.lumped_mass_kg", plain(&t["lumped_mass_kg"])),
+            "{design_text}: mass {}, tuning {}, {clip}",
+            field(
+                varied,
+                "track.lumped_mass_kg",
+                format!("{} kg per bay", plain(&t["lumped_mass_kg"]))
+            ),
             field(
                 varied,
                 "track.tuning_hz",
@@ -502,6 +511,15 @@ struct Group<'a> {
     points: Vec<(&'a Value, &'a Value)>,
 }
 
+impl Group<'_> {
+    /// ", VALUE" of the group's second-axis value (empty without one), after a study's label.
+    fn suffix(&self) -> String {
+        self.value
+            .as_ref()
+            .map_or(String::new(), |v| format!(", {}", plain(v)))
+    }
+}
+
 fn groups(results: &Value) -> Vec<Group<'_>> {
     let mut out: Vec<Group> = Vec::new();
     for r in results["rows"].as_array().into_iter().flatten() {
@@ -705,10 +723,7 @@ fn best_summary(args: &[&str]) -> Result<String, String> {
                         .is_ok_and(|c| c["paired"]["called"] == Value::Bool(false))
                 })
                 .collect();
-            let name = g
-                .value
-                .as_ref()
-                .map_or(String::new(), |v| format!(", {}", plain(v)));
+            let name = g.suffix();
             s += &format!(
                 "- **{label}{name}**: best **{}{unit}**, {:.2} ± {:.2}, {} [{}, {}] against {baseline} ({} %); not told apart from it: {}; called worse: {}; not resolved from {baseline}: {}.\n",
                 xs[best],
@@ -761,10 +776,7 @@ fn mode_ranges(args: &[&str]) -> Result<String, String> {
                 parts.push(format!("{} m at {at}{unit}", modes[start]));
                 i += 1;
             }
-            let name = g
-                .value
-                .as_ref()
-                .map_or(String::new(), |v| format!(", {}", plain(v)));
+            let name = g.suffix();
             s += &format!("- {label}{name}: {}.\n", parts.join("; "));
         }
     }
@@ -938,10 +950,7 @@ fn best_reduction(args: &[&str]) -> Result<String, String> {
                 let other = gs.get(gi).ok_or("the files have different groups")?;
                 cells.push(cell(results, other, metric)?);
             }
-            let name = g
-                .value
-                .as_ref()
-                .map_or(String::new(), |v| format!(", {}", plain(v)));
+            let name = g.suffix();
             s += &format!("| {label}{name} | {} |\n", cells.join(" | "));
         }
     }
