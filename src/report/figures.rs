@@ -262,60 +262,68 @@ fn fig07_08_forces(data: &PaperData, ens: &str) -> Vec<Figure> {
     figs
 }
 
+/// A growth-rate figure of one panel per pad type, each drawing `series(pads)`.
+fn growth_figure(name: &str, title: String, series: impl Fn(Pads) -> Vec<Series>) -> Vec<Figure> {
+    let panels = Pads::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, pads)| growth_panel(i, *pads, series(*pads)))
+        .collect();
+    vec![Figure {
+        name: name.into(),
+        title,
+        panels,
+    }]
+}
+
 /// Fig. 10: the growth rate without dampers, per train.
 fn fig10_growth_undamped(data: &PaperData, ens: &str) -> Vec<Figure> {
-    let mut figs = Vec::new();
-    let mut panels = Vec::new();
-    for (i, pads) in Pads::ALL.iter().enumerate() {
-        let mut series = Vec::new();
-        if let Some(t) = data.track(*pads, DamperDesign::None) {
-            for (c, kind) in TrainKind::ALL.iter().enumerate() {
-                if let Some(tc) = t.train(*kind) {
-                    series.push(Series {
+    growth_figure(
+        "fig10_growth_undamped",
+        format!(
+            "Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step; {ens})"
+        ),
+        |pads| {
+            let Some(t) = data.track(pads, DamperDesign::None) else {
+                return Vec::new();
+            };
+            TrainKind::ALL
+                .iter()
+                .enumerate()
+                .filter_map(|(c, kind)| {
+                    t.train(*kind).map(|tc| Series {
                         label: kind.name().into(),
                         points: scaled(&tc.growth_rate_per_pass),
                         colour: c,
-                    });
-                }
-            }
-        }
-        panels.push(growth_panel(i, *pads, series));
-    }
-    figs.push(Figure {
-        name: "fig10_growth_undamped".into(),
-        title: format!("Fig. 10 — roughness growth rate without rail dampers, per train (2e5 wheel passages, one step; {ens})"),
-        panels,
-    });
-    figs
+                    })
+                })
+                .collect()
+        },
+    )
 }
 
 /// Fig. 11: the freight growth rate, each damper option.
 fn fig11_growth_freight_dampers(data: &PaperData) -> Vec<Figure> {
-    let mut figs = Vec::new();
-    let mut panels = Vec::new();
-    for (i, pads) in Pads::ALL.iter().enumerate() {
-        let series = tracks_of(data, *pads)
-            .iter()
-            .enumerate()
-            .filter_map(|(c, (d, t))| {
-                t.train(TrainKind::Freight).map(|tc| Series {
-                    label: design_label(*d),
-                    points: scaled(&tc.growth_rate_per_pass),
-                    colour: c,
-                })
-            })
-            .collect();
-        panels.push(growth_panel(i, *pads, series));
-    }
-    figs.push(Figure {
-        name: "fig11_growth_freight_dampers".into(),
-        title: format!(
+    growth_figure(
+        "fig11_growth_freight_dampers",
+        format!(
             "Fig. 11 — freight roughness growth rate, each damper option (2e5 wheel passages, mean of {} seeds)",
             data.seeds.len()
         ),
-        panels,
-    });
-    figs
+        |pads| {
+            tracks_of(data, pads)
+                .iter()
+                .enumerate()
+                .filter_map(|(c, (d, t))| {
+                    t.train(TrainKind::Freight).map(|tc| Series {
+                        label: design_label(*d),
+                        points: scaled(&tc.growth_rate_per_pass),
+                        colour: c,
+                    })
+                })
+                .collect()
+        },
+    )
 }
 
 /// Fig. 12: the roughness spectrum after the freight step.
@@ -444,7 +452,7 @@ fn fig14_15_mixed(data: &PaperData, ens: &str) -> Vec<Figure> {
 }
 
 /// Beyond the paper (16, 17): the multi-iteration evolution against the single step.
-fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure> {
+fn evolution_16_17(data: &PaperData, nominal: &[f64], ens: &str) -> Vec<Figure> {
     let mut figs = Vec::new();
     let mut e16 = Vec::new();
     let mut e17 = Vec::new();
@@ -459,8 +467,8 @@ fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure>
             let Some(m) = data.mixed(*pads, *d) else {
                 continue;
             };
-            // The one-step route of the evolution's own seed (the evolution runs on one seed).
-            let one_step: &[f64] = m.seed_final_levels_db.first().map_or(&[], Vec::as_slice);
+            // Both routes as ensemble means (the evolution runs on every seed).
+            let one_step: &[f64] = &m.final_levels_db;
             for (bi, lambda) in tracked.iter().enumerate() {
                 let Some(k) = nominal.iter().position(|n| (n - lambda).abs() < 1e-9) else {
                     continue;
@@ -520,13 +528,9 @@ fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure>
                 legend: LegendCorner::UpperRight,
                 overlay: Default::default(),
             });
-            let evo_initial = data
-                .seed_initial_levels_db
-                .first()
-                .map_or(&data.initial_levels_db, |l| l);
             let mut with_initial = vec![Series {
                 label: "initial roughness".into(),
-                points: band_points(evo_initial),
+                points: band_points(&data.initial_levels_db),
                 colour: 0,
             }];
             with_initial.extend(s17);
@@ -545,12 +549,12 @@ fn evolution_16_17(data: &PaperData, nominal: &[f64], first: u64) -> Vec<Figure>
     }
     figs.push(Figure {
         name: "fig16_evolution_bands".into(),
-        title: format!("Beyond the paper — mixed traffic: band level vs passages, multi-iteration evolution vs the single-step extrapolation (seed {first})"),
+        title: format!("Beyond the paper — mixed traffic: band level vs passages, multi-iteration evolution vs the single-step extrapolation ({ens})"),
         panels: e16,
     });
     figs.push(Figure {
         name: "fig17_evolution_spectra".into(),
-        title: format!("Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step (seed {first})"),
+        title: format!("Beyond the paper — mixed traffic roughness after 2e5 passages: evolution vs single step ({ens})"),
         panels: e17,
     });
     figs
@@ -630,7 +634,7 @@ pub fn write_all(dir: &Path, data: &PaperData) -> Result<Vec<String>, ReportErro
         fig12_roughness_freight(data, &ens),
         fig13_bay_profile(data, first),
         fig14_15_mixed(data, &ens),
-        evolution_16_17(data, &nominal, first),
+        evolution_16_17(data, &nominal, &ens),
         fig18_decay(data),
     ]
     .concat();
