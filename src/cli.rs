@@ -631,6 +631,16 @@ struct DecayArgs {
 
 #[derive(clap::Args, Debug)]
 struct ContactArgs {
+    /// Take the contact parameters (`wear`, every field it sets) and the speed, static wheel
+    /// load and wheel radius of train `--train` from this job specification (JSON, as
+    /// `railwear run` takes) instead of the options.
+    #[arg(long, value_name = "FILE",
+          conflicts_with_all = ["speed_m_s", "mean_load_n", "radius_m", "element_m",
+                                "reference_length_m", "offsets", "lateral_elements"])]
+    spec: Option<std::path::PathBuf>,
+    /// With `--spec`: the train, by its index in the job's traffic (from 0).
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
+    train: i64,
     /// One wavelength, m (0.003 to 1); without it, every corrugation band centre
     /// (0.063 to 0.016 m).
     #[arg(long, allow_negative_numbers = true)]
@@ -676,8 +686,35 @@ enum TableFormatArg {
 }
 
 fn run_contact(args: &ContactArgs) -> ExitCode {
-    use crate::engine::contact::{ContactRequest, contact_report};
+    use crate::engine::contact::ContactRequest;
     let defaults = ContactRequest::default();
+    if let Some(path) = &args.spec {
+        let scenario = match read_job(path) {
+            Ok(s) => s,
+            Err(code) => return code,
+        };
+        let count = scenario.trains.len();
+        let Some(t) = usize::try_from(args.train)
+            .ok()
+            .and_then(|i| scenario.trains.get(i))
+        else {
+            return usage_error(&format!(
+                "--train must be from 0 to {} (the job's trains; got {})",
+                count.saturating_sub(1),
+                args.train
+            ));
+        };
+        let req = ContactRequest {
+            wavelength_m: args.wavelength_m,
+            speed_m_s: t.train.speed_m_s,
+            mean_load_n: t.train.static_load_n,
+            radius_m: t.train.wheel_radius_m,
+            wear: scenario.spec.wear,
+            load_fluctuation: args.load_fluctuation,
+            kalker3d_element_m: args.element_3d_m,
+        };
+        return print_contact(&req, args.format);
+    }
     let req = ContactRequest {
         wavelength_m: args.wavelength_m,
         speed_m_s: args.speed_m_s,
@@ -693,14 +730,20 @@ fn run_contact(args: &ContactArgs) -> ExitCode {
         load_fluctuation: args.load_fluctuation,
         kalker3d_element_m: args.element_3d_m,
     };
-    let report = match contact_report(&req) {
+    print_contact(&req, args.format)
+}
+
+/// Computes the contact diagnostic of `req` and prints it as `format`.
+fn print_contact(req: &crate::engine::contact::ContactRequest, format: TableFormatArg) -> ExitCode {
+    use crate::engine::contact::contact_report;
+    let report = match contact_report(req) {
         Ok(r) => r,
         Err(e) => {
             return usage_error(&format!("--{} {}", e.field.replace('_', "-"), e.message));
         }
     };
     let mut stdout = std::io::stdout().lock();
-    finish(match args.format {
+    finish(match format {
         TableFormatArg::Json => write_json(&mut stdout, &report),
         TableFormatArg::Table => (|| {
             writeln!(

@@ -43,7 +43,10 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 
 use super::contact::hertz_line_contact_semi_length_m;
-use super::transient::{Marching, Zone, hertz_element_pressure_pa, march_wheel_wear};
+use super::transient::{
+    Marching, Traction, Zone, close_step, hertz_element_pressure_pa, march_wheel_wear,
+    slip_to_stick,
+};
 pub use super::wear::{DEFAULT_LATERAL_ELEMENTS, LATERAL_ELEMENTS_RANGE, WidthPressure};
 use super::wear::{RailSamples, WearParams, WheelPassage};
 
@@ -439,43 +442,27 @@ impl Contact3d {
             if passes >= MAX_PASSES {
                 break;
             }
-            let mut moved = false;
-            for k in 0..self.stick.len() {
-                let e = self.stick[k];
-                let q = self.carried[e] + self.delta[e];
-                let bound = self.friction * self.pressure[e];
-                if q > bound {
-                    self.trial[e] = Zone::SlipPositive;
-                    moved = true;
-                } else if q < -bound {
-                    self.trial[e] = Zone::SlipNegative;
-                    moved = true;
-                }
-            }
-            if moved {
+            let traction = Traction {
+                carried: &self.carried,
+                delta: &self.delta,
+                pressure: &self.pressure,
+                friction: self.friction,
+            };
+            if traction.stick_to_slip(&self.stick, &mut self.trial) {
                 continue;
             }
             self.compute_slip();
-            for e in 0..nx * ny {
-                let wrong = match self.trial[e] {
-                    Zone::SlipPositive => self.slip[e] > tol,
-                    Zone::SlipNegative => self.slip[e] < -tol,
-                    _ => false,
-                };
-                if wrong {
-                    self.trial[e] = Zone::Stick;
-                    moved = true;
-                }
-            }
-            if !moved {
+            if !slip_to_stick(&self.slip, tol, &mut self.trial) {
                 break;
             }
         }
-        for e in 0..nx * ny {
-            let q = self.carried[e] + self.delta[e];
-            self.work[e] = (0.5 * (q + self.carried[e]) * self.slip[e]).abs();
-            self.q[e] = q;
-        }
+        close_step(
+            &self.carried,
+            &self.delta,
+            &self.slip,
+            &mut self.work,
+            &mut self.q,
+        );
         std::mem::swap(&mut self.zones, &mut self.trial);
         passes
     }

@@ -328,35 +328,18 @@ impl NonSteadyContact {
                 break;
             }
             // Stick elements above the traction bound go to slip (all at once).
-            let mut moved = false;
-            for &i in &self.stick {
-                let q = self.carried[i] + self.delta[i];
-                let bound = self.friction * self.pressure[i];
-                if q > bound {
-                    self.trial[i] = Zone::SlipPositive;
-                    moved = true;
-                } else if q < -bound {
-                    self.trial[i] = Zone::SlipNegative;
-                    moved = true;
-                }
-            }
-            if moved {
+            let traction = Traction {
+                carried: &self.carried,
+                delta: &self.delta,
+                pressure: &self.pressure,
+                friction: self.friction,
+            };
+            if traction.stick_to_slip(&self.stick, &mut self.trial) {
                 continue;
             }
             // Slip elements whose slip runs with their traction go back to stick.
             self.compute_slip();
-            for i in 0..n {
-                let wrong = match self.trial[i] {
-                    Zone::SlipPositive => self.slip[i] > tol,
-                    Zone::SlipNegative => self.slip[i] < -tol,
-                    _ => false,
-                };
-                if wrong {
-                    self.trial[i] = Zone::Stick;
-                    moved = true;
-                }
-            }
-            if !moved {
+            if !slip_to_stick(&self.slip, tol, &mut self.trial) {
                 break;
             }
         }
@@ -365,11 +348,13 @@ impl NonSteadyContact {
         // alone would lose frictional power to the one-sided difference of the scheme
         // (8 % at h = 0.25 mm); the trapezoidal sum balances creep power in the steady state
         // to rounding, since the Toeplitz kernel commutes with the shift.
-        for i in 0..n {
-            let q = self.carried[i] + self.delta[i];
-            self.work[i] = (0.5 * (q + self.carried[i]) * self.slip[i]).abs();
-            self.q[i] = q;
-        }
+        close_step(
+            &self.carried,
+            &self.delta,
+            &self.slip,
+            &mut self.work,
+            &mut self.q,
+        );
         std::mem::swap(&mut self.zones, &mut self.trial);
         stats
     }
@@ -501,6 +486,69 @@ impl NonSteadyContact {
         for &i in &self.stick {
             self.delta[i] = self.hull_y[i - first];
         }
+    }
+}
+
+/// One active-set pass's view of the traction: the carried traction q̃, the change Δ being
+/// solved, the pressure p (Pa) and the friction μ, element by element (2D strip or 3D patch).
+pub(crate) struct Traction<'a> {
+    pub carried: &'a [f64],
+    pub delta: &'a [f64],
+    pub pressure: &'a [f64],
+    pub friction: f64,
+}
+
+impl Traction<'_> {
+    /// Moves the `stick` elements whose traction q̃ + Δ exceeds the bound ±μp to slip on that
+    /// bound (all at once); true if any moved.
+    pub fn stick_to_slip(&self, stick: &[usize], trial: &mut [Zone]) -> bool {
+        let mut moved = false;
+        for &i in stick {
+            let q = self.carried[i] + self.delta[i];
+            let bound = self.friction * self.pressure[i];
+            if q > bound {
+                trial[i] = Zone::SlipPositive;
+                moved = true;
+            } else if q < -bound {
+                trial[i] = Zone::SlipNegative;
+                moved = true;
+            }
+        }
+        moved
+    }
+}
+
+/// Moves the slip elements whose slip S runs with their traction (beyond `tol`, m) back to
+/// stick; true if any moved.
+pub(crate) fn slip_to_stick(slip: &[f64], tol: f64, trial: &mut [Zone]) -> bool {
+    let mut moved = false;
+    for (z, &s) in trial.iter_mut().zip(slip) {
+        let wrong = match *z {
+            Zone::SlipPositive => s > tol,
+            Zone::SlipNegative => s < -tol,
+            _ => false,
+        };
+        if wrong {
+            *z = Zone::Stick;
+            moved = true;
+        }
+    }
+    moved
+}
+
+/// The end of a step: q = q̃ + Δ, and the work on the material over the step with the traction
+/// at its two ends (trapezoidal), ½|q + q̃|·|S| (J/m²).
+pub(crate) fn close_step(
+    carried: &[f64],
+    delta: &[f64],
+    slip: &[f64],
+    work: &mut [f64],
+    q: &mut [f64],
+) {
+    for i in 0..q.len() {
+        let qi = carried[i] + delta[i];
+        work[i] = (0.5 * (qi + carried[i]) * slip[i]).abs();
+        q[i] = qi;
     }
 }
 

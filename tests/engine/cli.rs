@@ -372,6 +372,15 @@ fn contact_diagnostic_reports_both_models_and_names_bad_options() {
             "--reference-length-m",
         ),
         (&["contact", "--element-m", "0.01"], "--element-m"),
+        (
+            &["contact", "--offsets", "0"],
+            "--offsets must be from 1 to 128",
+        ),
+        (
+            &["contact", "--load-fluctuation", "0.5"],
+            "--load-fluctuation must be from 0.001 to 0.2",
+        ),
+        (&["contact", "--element-3d-m", "0.01"], "--element-3d-m"),
     ] {
         let out = railwear(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
@@ -379,4 +388,73 @@ fn contact_diagnostic_reports_both_models_and_names_bad_options() {
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {err}");
     }
+}
+
+/// `railwear contact --spec job.json --train N`: the job's contact parameters and the train's
+/// speed, static wheel load and radius, the same answer as the options giving them; the
+/// 3D and linear-3D columns when asked for; a train out of range named with its range.
+#[test]
+fn contact_takes_a_job_spec() {
+    let dir = std::env::temp_dir().join(format!("railwear-contact-spec-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let spec = dir.join("job.json");
+    std::fs::write(
+        &spec,
+        r#"{"wear": {"creepage": 0.002, "non_steady_element_m": 0.00025}}"#,
+    )
+    .expect("spec");
+    let path = spec.to_str().expect("utf-8 path");
+    let from_spec = json(&railwear(&[
+        "contact",
+        "--spec",
+        path,
+        "--train",
+        "0",
+        "--wavelength-m",
+        "0.04",
+        "--format",
+        "json",
+    ]));
+    let scenario = railwear::engine::spec::parse_spec("{}")
+        .and_then(|s| s.validate())
+        .expect("the default job");
+    let train = &scenario.trains[0].train;
+    let number = |v: f64| serde_json::Value::from(v).to_string();
+    let (speed, load, radius) = (
+        number(train.speed_m_s),
+        number(train.static_load_n),
+        number(train.wheel_radius_m),
+    );
+    // The same contact through the options: creepage has no option, so compare the fields the
+    // options set and the creepage's effect (Carter's stick half-length).
+    assert_eq!(from_spec["speed_m_s"].to_string(), speed);
+    assert_eq!(from_spec["mean_load_n"].to_string(), load);
+    assert_eq!(from_spec["radius_m"].to_string(), radius);
+    assert_eq!(from_spec["non_steady_element_m"].as_f64(), Some(0.00025));
+    let by_options = json(&railwear(&[
+        "contact",
+        "--speed-m-s",
+        &speed,
+        "--mean-load-n",
+        &load,
+        "--radius-m",
+        &radius,
+        "--element-m",
+        "0.00025",
+        "--wavelength-m",
+        "0.04",
+        "--format",
+        "json",
+    ]));
+    let a = |r: &serde_json::Value| r["semi_length_m"].as_f64().expect("a");
+    let c = |r: &serde_json::Value| r["stick_half_length_m"].as_f64().expect("c");
+    assert_eq!(a(&from_spec), a(&by_options));
+    assert!(
+        c(&from_spec) < c(&by_options),
+        "doubled creepage, shorter stick zone"
+    );
+    let bad = railwear(&["contact", "--spec", path, "--train", "7"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--train must be from 0 to"));
+    let _ = std::fs::remove_dir_all(&dir);
 }
