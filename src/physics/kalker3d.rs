@@ -44,8 +44,8 @@ use nalgebra::{DMatrix, DVector};
 
 use super::contact::hertz_line_contact_semi_length_m;
 use super::transient::{
-    Marching, Traction, Zone, close_step, hertz_element_pressure_pa, march_wheel_wear,
-    slip_to_stick,
+    ActiveSet, Marching, Traction, Zone, active_set, close_step, hertz_element_pressure_pa,
+    march_wheel_wear, slip_to_stick,
 };
 pub use super::wear::{DEFAULT_LATERAL_ELEMENTS, LATERAL_ELEMENTS_RANGE, WidthPressure};
 use super::wear::{RailSamples, WearParams, WheelPassage};
@@ -435,27 +435,7 @@ impl Contact3d {
             };
         }
         let tol = 1e-9 * (self.creepage * self.h).max(1e-15);
-        let mut passes = 0;
-        loop {
-            passes += 1;
-            self.solve_stick();
-            if passes >= MAX_PASSES {
-                break;
-            }
-            let traction = Traction {
-                carried: &self.carried,
-                delta: &self.delta,
-                pressure: &self.pressure,
-                friction: self.friction,
-            };
-            if traction.stick_to_slip(&self.stick, &mut self.trial) {
-                continue;
-            }
-            self.compute_slip();
-            if !slip_to_stick(&self.slip, tol, &mut self.trial) {
-                break;
-            }
-        }
+        let (passes, _) = active_set(self, tol, MAX_PASSES);
         close_step(
             &self.carried,
             &self.delta,
@@ -487,24 +467,18 @@ impl Contact3d {
     /// The trial traction change: slip elements on the bound, elements outside to zero, and
     /// the stick block solved, A_SS Δ_S = ξ_c h − A_SK Δ_K.
     fn solve_stick(&mut self) {
-        self.stick.clear();
-        self.known.clear();
-        for e in 0..self.nx * self.ny {
-            let bound = self.friction * self.pressure[e];
-            let d = match self.trial[e] {
-                Zone::Out => -self.carried[e],
-                Zone::SlipPositive => bound - self.carried[e],
-                Zone::SlipNegative => -bound - self.carried[e],
-                Zone::Stick => {
-                    self.stick.push(e);
-                    0.0
-                }
-            };
-            self.delta[e] = d;
-            if d != 0.0 {
-                self.known.push(e);
-            }
+        Traction {
+            carried: &self.carried,
+            delta: &[],
+            pressure: &self.pressure,
+            friction: self.friction,
         }
+        .partition(
+            &self.trial,
+            &mut self.delta,
+            &mut self.stick,
+            &mut self.known,
+        );
         let m = self.stick.len();
         if m == 0 {
             return;
@@ -534,6 +508,27 @@ impl Contact3d {
         for (k, &s) in self.stick.iter().enumerate() {
             self.delta[s] = rhs[k];
         }
+    }
+}
+
+impl ActiveSet for Contact3d {
+    fn solve_stick(&mut self) {
+        Contact3d::solve_stick(self);
+    }
+    fn stick_to_slip(&mut self) -> bool {
+        Traction {
+            carried: &self.carried,
+            delta: &self.delta,
+            pressure: &self.pressure,
+            friction: self.friction,
+        }
+        .stick_to_slip(&self.stick, &mut self.trial)
+    }
+    fn compute_slip(&mut self) {
+        Contact3d::compute_slip(self);
+    }
+    fn slip_to_stick(&mut self, tol: f64) -> bool {
+        slip_to_stick(&self.slip, tol, &mut self.trial)
     }
 }
 

@@ -318,31 +318,12 @@ impl NonSteadyContact {
                 Zone::Stick
             };
         }
-        let mut stats = StepStats::default();
         let tol = 1e-9 * (self.creepage * self.h).max(1e-15);
-        loop {
-            stats.passes += 1;
-            self.solve_stick();
-            if stats.passes >= MAX_PASSES {
-                stats.unconverged = true;
-                break;
-            }
-            // Stick elements above the traction bound go to slip (all at once).
-            let traction = Traction {
-                carried: &self.carried,
-                delta: &self.delta,
-                pressure: &self.pressure,
-                friction: self.friction,
-            };
-            if traction.stick_to_slip(&self.stick, &mut self.trial) {
-                continue;
-            }
-            // Slip elements whose slip runs with their traction go back to stick.
-            self.compute_slip();
-            if !slip_to_stick(&self.slip, tol, &mut self.trial) {
-                break;
-            }
-        }
+        let (passes, unconverged) = active_set(self, tol, MAX_PASSES);
+        let stats = StepStats {
+            passes,
+            unconverged,
+        };
         // Work on the material element over the step, with the traction at its two ends
         // (trapezoidal): ½|q_i(t) + q_{i+1}(t − 1)|·|S_i|. The product with one end's traction
         // alone would lose frictional power to the one-sided difference of the scheme
@@ -393,24 +374,18 @@ impl NonSteadyContact {
     /// contact to −q̃, and on the stick elements the solution of
     /// A_HH Δ_H = ξ_c h − A_HK Δ_K (K the slip and leaving elements).
     fn solve_stick(&mut self) {
-        self.stick.clear();
-        self.known.clear();
-        for i in 0..self.n {
-            let bound = self.friction * self.pressure[i];
-            let d = match self.trial[i] {
-                Zone::Out => -self.carried[i],
-                Zone::SlipPositive => bound - self.carried[i],
-                Zone::SlipNegative => -bound - self.carried[i],
-                Zone::Stick => {
-                    self.stick.push(i);
-                    0.0
-                }
-            };
-            self.delta[i] = d;
-            if d != 0.0 {
-                self.known.push(i);
-            }
+        Traction {
+            carried: &self.carried,
+            delta: &[],
+            pressure: &self.pressure,
+            friction: self.friction,
         }
+        .partition(
+            &self.trial,
+            &mut self.delta,
+            &mut self.stick,
+            &mut self.known,
+        );
         let count = self.stick.len();
         if count == 0 {
             return;
@@ -499,6 +474,37 @@ pub(crate) struct Traction<'a> {
 }
 
 impl Traction<'_> {
+    /// The known traction changes of a pass into `delta` — slip elements to their bound
+    /// (±μp − q̃), elements outside the contact to zero (−q̃), stick elements 0 for now — with
+    /// the stick elements listed in `stick` and those with a known non-zero change in `known`.
+    /// (`self.delta` is not read.)
+    pub fn partition(
+        &self,
+        trial: &[Zone],
+        delta: &mut [f64],
+        stick: &mut Vec<usize>,
+        known: &mut Vec<usize>,
+    ) {
+        stick.clear();
+        known.clear();
+        for (i, z) in trial.iter().enumerate() {
+            let bound = self.friction * self.pressure[i];
+            let d = match z {
+                Zone::Out => -self.carried[i],
+                Zone::SlipPositive => bound - self.carried[i],
+                Zone::SlipNegative => -bound - self.carried[i],
+                Zone::Stick => {
+                    stick.push(i);
+                    0.0
+                }
+            };
+            delta[i] = d;
+            if d != 0.0 {
+                known.push(i);
+            }
+        }
+    }
+
     /// Moves the `stick` elements whose traction q̃ + Δ exceeds the bound ±μp to slip on that
     /// bound (all at once); true if any moved.
     pub fn stick_to_slip(&self, stick: &[usize], trial: &mut [Zone]) -> bool {
@@ -515,6 +521,40 @@ impl Traction<'_> {
             }
         }
         moved
+    }
+}
+
+/// One step's active-set solve as [`active_set`] drives it (2D strip and 3D patch).
+pub(crate) trait ActiveSet {
+    /// Solves the stick block for the trial zones.
+    fn solve_stick(&mut self);
+    /// Moves stick elements above their traction bound to slip; true if any moved.
+    fn stick_to_slip(&mut self) -> bool;
+    /// Computes the slip of the slip elements.
+    fn compute_slip(&mut self);
+    /// Moves slip elements whose slip runs with their traction back to stick; true if any.
+    fn slip_to_stick(&mut self, tol: f64) -> bool;
+}
+
+/// Kalker's active-set iteration: solve the stick block; move every stick element above its
+/// bound to slip and solve again; else move every slip element whose slip (beyond `tol`, m)
+/// runs with its traction back to stick and solve again; stop when nothing moves or after
+/// `max_passes`. Returns the passes and whether the zones still moved at the limit.
+pub(crate) fn active_set(s: &mut impl ActiveSet, tol: f64, max_passes: usize) -> (usize, bool) {
+    let mut passes = 0;
+    loop {
+        passes += 1;
+        s.solve_stick();
+        if passes >= max_passes {
+            return (passes, true);
+        }
+        if s.stick_to_slip() {
+            continue;
+        }
+        s.compute_slip();
+        if !s.slip_to_stick(tol) {
+            return (passes, false);
+        }
     }
 }
 
@@ -748,6 +788,27 @@ pub trait Marching {
     /// Frictional work per unit area on the material of element column `i` during the last
     /// step, averaged over the contact width, J/m².
     fn column_work_j_per_m2(&self, i: usize) -> f64;
+}
+
+impl ActiveSet for NonSteadyContact {
+    fn solve_stick(&mut self) {
+        NonSteadyContact::solve_stick(self);
+    }
+    fn stick_to_slip(&mut self) -> bool {
+        Traction {
+            carried: &self.carried,
+            delta: &self.delta,
+            pressure: &self.pressure,
+            friction: self.friction,
+        }
+        .stick_to_slip(&self.stick, &mut self.trial)
+    }
+    fn compute_slip(&mut self) {
+        NonSteadyContact::compute_slip(self);
+    }
+    fn slip_to_stick(&mut self, tol: f64) -> bool {
+        slip_to_stick(&self.slip, tol, &mut self.trial)
+    }
 }
 
 impl Marching for NonSteadyContact {
