@@ -151,6 +151,15 @@ fn check(
     }
 }
 
+/// [`check`] for a whole number within `range` (inclusive).
+fn check_count(
+    field: &'static str,
+    v: usize,
+    (lo, hi): (usize, usize),
+) -> Result<(), ContactRequestError> {
+    check(field, v as f64, lo as f64, hi as f64, "")
+}
+
 /// The diagnostic: both models at `req.wavelength_m` or at every corrugation band centre.
 pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequestError> {
     if let Some(l) = req.wavelength_m {
@@ -171,23 +180,13 @@ pub fn contact_report(req: &ContactRequest) -> Result<ContactReport, ContactRequ
         check("reference_length_m", l, lo, hi, "m")?;
     }
     check("load_fluctuation", req.load_fluctuation, 0.001, 0.2, "")?;
-    let (lo, hi) = OFFSETS_RANGE;
-    check(
-        "offsets",
-        req.wear.non_steady_offsets as f64,
-        lo as f64,
-        hi as f64,
-        "",
-    )?;
+    check_count("offsets", req.wear.non_steady_offsets, OFFSETS_RANGE)?;
     if let Some(h) = req.kalker3d_element_m {
         check("element_3d_m", h, 0.1e-3, 1e-3, "m")?;
-        let (lo, hi) = LATERAL_ELEMENTS_RANGE;
-        check(
+        check_count(
             "lateral_elements",
-            req.wear.lateral_elements as f64,
-            lo as f64,
-            hi as f64,
-            "",
+            req.wear.lateral_elements,
+            LATERAL_ELEMENTS_RANGE,
         )?;
     }
     let wavelengths: Vec<f64> = match req.wavelength_m {
