@@ -5476,9 +5476,10 @@ components:
             tangential:
               type: string
               enum: [quasi_steady, non_steady, kalker3d, linear_3d]
-              description: 'Tangential contact model: Carter''s quasi-steady solution at the instantaneous force (default), the paper''s non-steady 2D model (docs/model.md §7a), Kalker''s exact 3D non-steady theory on the model''s patch (§7.6; slow: the ground truth), or Carter''s wear plus the 3D response to load fluctuations as a linear filter (linear_3d, §7.7; the cost of a pass).'
+              default: linear_3d
+              description: 'Tangential contact model: the 3D non-steady contact as a linear filter of the load history (linear_3d, the default since 2026-12-24, docs/model.md §7.7: the 3D march''s steady wear and its linear response to load fluctuations, at the cost of a pass), Carter''s quasi-steady solution at the instantaneous force (quasi_steady, the default before), the paper''s non-steady 2D model (non_steady, §7.5), or Kalker''s exact 3D non-steady theory on the model''s patch (kalker3d, §7.6; slow: the ground truth).'
             non_steady_element_m:
-              description: 'Element along the rail of the non-steady models, m (default 0.125 mm): 0.5 mm divided by a whole number from 1 to 16 (each within a ratio of 1e-6; the cost grows as 1/h² to 1/h³).'
+              description: 'Element along the rail of the non-steady models, m (default 0.25 mm, with 8 shifted grids): 0.5 mm divided by a whole number from 1 to 16 (each within a ratio of 1e-6; the cost grows as 1/h² to 1/h³).'
               oneOf:
                 - { type: number, minimum: 0.0004999995000005001, maximum: 0.0005 }
                 - { type: number, minimum: 0.00024999975000025005, maximum: 0.00025000025 }
@@ -5496,7 +5497,7 @@ components:
                 - { type: number, minimum: 3.571425000003572e-05, maximum: 3.5714321428571426e-05 }
                 - { type: number, minimum: 3.333330000003334e-05, maximum: 3.333336666666667e-05 }
                 - { type: number, minimum: 3.1249968750031256e-05, maximum: 3.125003125e-05 }
-            non_steady_offsets: { type: integer, minimum: 1, maximum: 128, description: 'Strip grids of the 2D non-steady model, each shifted by a fraction of an element, whose wear is averaged (default 1; docs/model.md §7a: 64 grids of 0.25 mm converge at the load fluctuations of a passage).' }
+            non_steady_offsets: { type: integer, minimum: 1, maximum: 128, description: 'Strip grids of the 2D non-steady model, each shifted by a fraction of an element, whose wear is averaged (default 8; docs/model.md §7.6: 8 grids of 0.25 mm converge a freight passage, within 1 % of the peak band of 0.125 mm).' }
             lateral_elements: { type: integer, minimum: 2, maximum: 64, description: 'Elements across the contact width of the 3D model (default 8).' }
             width_pressure: { type: string, enum: [uniform, elliptic], description: 'Pressure across the width of the 3D model''s patch (default elliptic).' }
             staggered_rows: { type: boolean, description: 'Rows of the 3D model staggered along the rail (default true; docs/model.md §7.6).' }

@@ -826,8 +826,16 @@ impl Marching for NonSteadyContact {
     }
 }
 
+/// Semi-lengths (of the largest contact, `a_max`) the contact rolls before the first sample
+/// enters it, so that the start transient has died out (**choice**, measured: started
+/// unloaded, the 3D patch's wear is still 1.2 % below its steady value 4 semi-lengths in and
+/// decays by e every ≈ 0.95 semi-length; the 2D strip's is 8e-4 at 4 and decays faster; at 16
+/// both are below 1e-7, far under the 0.2 % load fluctuation of the convergence checks).
+pub const SETTLE_SEMI_LENGTHS: f64 = 16.0;
+
 /// One march of a wheel over the rail samples (see [`non_steady_wheel_wear`]): the contact
-/// starts unloaded 4 semi-lengths (`a_max`, m) before the first sample enters it and runs
+/// starts unloaded [`SETTLE_SEMI_LENGTHS`] semi-lengths (`a_max`, m) before the first sample
+/// enters it and runs
 /// until the last has left it; each sample at the centre of an element column gets `weight`
 /// (m³/J: K/ρ, divided by the number of grids averaged) times the work on it, added to `dz`.
 /// The element length must divide the sample spacing into a whole number.
@@ -851,7 +859,7 @@ pub fn march_wheel_wear<S: Marching>(
     let n = strip.elements();
     let half = (n - 1) / 2;
     // Fine rail index k of element i at step t: k = t − lead + i − half; sample j = k / sub.
-    let lead = half + (4.0 * a_max / h).ceil() as usize;
+    let lead = half + (SETTLE_SEMI_LENGTHS * a_max / h).ceil() as usize;
     let last_fine = (count - 1) * sub;
     let steps = last_fine + lead + half + 1;
     let last = (force_n.len() - 1) as f64;

@@ -16,8 +16,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum TangentialModel {
-    /// Carter's steady solution at the instantaneous force (docs/model.md §7).
-    #[default]
+    /// Carter's steady solution at the instantaneous force (docs/model.md §7); the default
+    /// until 2026-12-24, kept for comparison and for the paper's own setup.
     QuasiSteady,
     /// The paper's non-steady 2D model: the traction found progressively from the previous
     /// position (docs/model.md §7.5, `physics::transient`).
@@ -27,6 +27,8 @@ pub enum TangentialModel {
     Kalker3d,
     /// Carter's wear plus the 3D march's linear response to load fluctuations, by FFT
     /// (docs/model.md §7.7, `physics::wear_filter`): the 3D answer at the cost of a pass.
+    /// The default.
+    #[default]
     #[serde(rename = "linear_3d")]
     Linear3d,
 }
@@ -73,19 +75,23 @@ pub struct WearParams {
     /// sample is integrated exactly over the slip zone (see [`wheel_wear`]), so the sub-step
     /// only has to follow the force; halving it changes the Δz band levels by < 0.1 dB (tests).
     pub quadrature_step_m: f64,
-    /// Tangential contact model (default quasi-steady Carter).
+    /// Tangential contact model (default [`TangentialModel::Linear3d`]; quasi-steady Carter
+    /// before 2026-12-24).
     pub tangential: TangentialModel,
-    /// Strip element of the non-steady model, m (default 0.125 mm, **choice** from the
-    /// refinement test: see docs/model.md §7a). The element used divides the 0.5 mm profile
-    /// spacing into a whole number (the nearest).
+    /// Element along the rail of the non-steady models (2D strip and 3D patch), m (default
+    /// 0.25 mm, **choice** with 8 shifted grids from the refinement of a freight passage: the
+    /// growth per corrugation band at 0.125 mm differs by < 1 % of the peak band's, while one
+    /// grid of 0.125 mm is 8 % off; docs/model.md §7.6). The element used divides the 0.5 mm
+    /// profile spacing into a whole number (the nearest).
     pub non_steady_element_m: f64,
     /// Reference length L of the 2D elastic kernel of the non-steady model, m; `None` (the
     /// default) is the width-averaged 3D strip value
     /// `physics::transient::strip_reference_length_m` (9.0 mm for 2b = 8 mm).
     pub reference_length_m: Option<f64>,
     /// Number of strip grids of the non-steady model, each shifted by a fraction of an element
-    /// against the contact centre, whose wear is averaged (default 1: one grid centred on the
-    /// contact). See `physics::transient::non_steady_wheel_wear`.
+    /// against the contact centre, whose wear is averaged (default 8, with the 0.25 mm element:
+    /// see [`Self::non_steady_element_m`]; the 3D march of a job takes them too). See
+    /// `physics::transient::non_steady_wheel_wear`.
     pub non_steady_offsets: usize,
     /// Lateral elements of the 3D patch ([`TangentialModel::Kalker3d`]), default 8.
     pub lateral_elements: usize,
@@ -107,10 +113,10 @@ impl Default for WearParams {
             youngs_modulus_pa: 2.1e11,
             poisson: 0.3,
             quadrature_step_m: 0.125e-3,
-            tangential: TangentialModel::QuasiSteady,
-            non_steady_element_m: 0.125e-3,
+            tangential: TangentialModel::Linear3d,
+            non_steady_element_m: 0.25e-3,
             reference_length_m: None,
-            non_steady_offsets: 1,
+            non_steady_offsets: 8,
             lateral_elements: DEFAULT_LATERAL_ELEMENTS,
             width_pressure: WidthPressure::Elliptic,
             staggered_rows: true,

@@ -12,11 +12,15 @@
 //! diagnostic's gain and phase, `physics::wear_response`: a component ε sin kx of the relative
 //! load gives m̄·ε·T sin(kx + φ)), the wear of a passage is
 //!
-//! Δz(x) = Δz_Carter(x) + m̄ · F⁻¹[(H_3D(k) − H_Carter(k)) · F[δF/F̄](k)](x),
+//! Δz(x) = r · {Δz_Carter(x) + m̄ · F⁻¹[(H_3D(k) − H_Carter(k)) · F[δF/F̄](k)](x)},
 //!
-//! m̄ the mean of Δz_Carter over the samples and F̄ the mean force over the passage. So the mean
-//! wear is Carter's (the wear coefficient, the calibration and the days keep their meaning) and
-//! the fluctuation is the 3D march's at every tabulated wavelength, to first order in δF/F̄.
+//! m̄ the mean of Δz_Carter over the samples and F̄ the mean force over the passage, all times
+//! the steady ratio r = W̄_3D/W̄_Carter of the two marches under the identification load
+//! ([`WearTransfer::steady_ratio`]). So the mean wear is the 3D patch's (≈ 1.4 × Carter's at the
+//! freight load: the elliptic pressure across the width slips more of the patch than Carter's
+//! strip does) and the fluctuation is the 3D march's at every tabulated wavelength, to first
+//! order in δF/F̄: the wear of the 3D time-domain march, at the cost of a Carter pass
+//! (docs/model.md §7.7 says what r does to the wear coefficient, the calibration and the days).
 //!
 //! **The table.** H_3D and H_Carter are identified at [`TABLE_WAVELENGTHS`] wavelengths at once,
 //! by one march under a multi-sine load (Schroeder phases, rms [`IDENTIFICATION_RMS`]) and a
@@ -49,14 +53,19 @@ pub const IDENTIFICATION_ELEMENT_M: f64 = 0.25e-3;
 pub const IDENTIFICATION_RMS: f64 = 0.035;
 
 /// One contact's identified responses.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WearTransfer {
     /// Wavelengths, m, shortest first.
     pub wavelengths_m: Vec<f64>,
     /// H_3D at each wavelength (gain·e^{iφ}).
+    #[serde(with = "complex_pairs")]
     pub kalker3d: Vec<Complex<f64>>,
     /// H_Carter at each wavelength.
+    #[serde(with = "complex_pairs")]
     pub quasi_steady: Vec<Complex<f64>>,
+    /// The 3D march's mean wear over Carter's under the same load history, W̄_3D/W̄_Carter
+    /// (dimensionless; ≈ 1.4 at the freight load with the default parameters).
+    pub steady_ratio: f64,
 }
 
 impl WearTransfer {
@@ -108,13 +117,14 @@ const DX_M: f64 = 0.5e-3;
 /// mean load `mean_load_n` (N) on a wheel of radius `radius_m` (m): one march under
 /// F₀(1 + Σ ε sin(k_i x + θ_i)), θ_i Schroeder phases, Σ rms [`IDENTIFICATION_RMS`], and a
 /// least-squares fit of m + Σ (a_i cos k_i x + b_i sin k_i x) over 4 of the longest
-/// wavelengths after a 0.1 m lead-in; H_i = (b_i + i a_i)/(m ε)·e^{−iθ_i}.
+/// wavelengths after a 0.1 m lead-in; H_i = (b_i + i a_i)/(m ε)·e^{−iθ_i}. Returns the mean
+/// wear m (m) and the H_i.
 pub fn identify_response(
     wear_of: &dyn Fn(&WheelPassage<'_>, RailSamples) -> Vec<f64>,
     radius_m: f64,
     mean_load_n: f64,
     wavelengths: &[f64],
-) -> Vec<Complex<f64>> {
+) -> (f64, Vec<Complex<f64>>) {
     let n = wavelengths.len();
     let eps = IDENTIFICATION_RMS * (2.0 / n as f64).sqrt();
     let theta: Vec<f64> = (0..n)
@@ -173,12 +183,33 @@ pub fn identify_response(
         .solve(&(design.transpose() * rhs))
         .unwrap_or_else(|| DVector::repeat(cols, f64::NAN));
     let m = fit[0];
-    (0..n)
+    let responses = (0..n)
         .map(|i| {
             let (a, b) = (fit[1 + 2 * i], fit[2 + 2 * i]);
             Complex::new(b, a) / (m * eps) * Complex::from_polar(1.0, -theta[i])
         })
-        .collect()
+        .collect();
+    (m, responses)
+}
+
+/// Complex numbers as `[re, im]` pairs in JSON (f64 round-trips exactly).
+mod complex_pairs {
+    use rustfft::num_complex::Complex;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &[Complex<f64>], s: S) -> Result<S::Ok, S::Error> {
+        v.iter()
+            .map(|c| [c.re, c.im])
+            .collect::<Vec<_>>()
+            .serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Complex<f64>>, D::Error> {
+        Ok(Vec::<[f64; 2]>::deserialize(d)?
+            .into_iter()
+            .map(|[re, im]| Complex::new(re, im))
+            .collect())
+    }
 }
 
 /// The contact a table belongs to: the bits of every wear parameter the responses depend on,
@@ -191,6 +222,60 @@ struct Key {
     load_bin: i64,
 }
 
+impl Key {
+    fn of(wear: &WearParams, radius_m: f64, load_bin: i64) -> Self {
+        Key {
+            params: [
+                wear.creepage.to_bits(),
+                wear.friction.to_bits(),
+                wear.contact_width_m.to_bits(),
+                wear.youngs_modulus_pa.to_bits(),
+                wear.poisson.to_bits(),
+                wear.quadrature_step_m.to_bits(),
+            ],
+            shape: (
+                wear.lateral_elements,
+                0,
+                wear.staggered_rows,
+                wear.width_pressure as u8,
+            ),
+            radius: radius_m.to_bits(),
+            load_bin,
+        }
+    }
+}
+
+/// The 1 % load bin of a mean load `mean_load_n` (N): round(ln F / ln 1.01).
+pub fn load_bin(mean_load_n: f64) -> i64 {
+    (mean_load_n.max(1.0).ln() / 1.01_f64.ln()).round() as i64
+}
+
+/// One entry of the committed tables: a wheel radius (m), a load bin ([`load_bin`]) and its
+/// table.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct CommittedTransfer {
+    /// Wheel radius, m.
+    pub radius_m: f64,
+    /// The mean load's 1 % bin.
+    pub load_bin: i64,
+    /// The identified table.
+    pub table: WearTransfer,
+}
+
+/// The tables of the default wear parameters for the three trains' wheels at the bins of
+/// their static loads and one bin either side, identified by
+/// `cargo run --release --example wear_transfer_table` and committed, so that a process
+/// running default jobs does not spend the identification (≈ 3 s a contact) first. The test
+/// `kalker3d::the_committed_transfer_tables_are_current` identifies them again and compares
+/// every bit.
+const COMMITTED_JSON: &str = include_str!("wear_transfer_default.json");
+
+/// The committed tables ([`COMMITTED_JSON`]); empty if the file does not parse.
+pub fn committed_transfers() -> &'static [CommittedTransfer] {
+    static TABLES: OnceLock<Vec<CommittedTransfer>> = OnceLock::new();
+    TABLES.get_or_init(|| serde_json::from_str(COMMITTED_JSON).unwrap_or_default())
+}
+
 fn cache() -> &'static quick_cache::sync::Cache<Key, Arc<WearTransfer>> {
     static CACHE: OnceLock<quick_cache::sync::Cache<Key, Arc<WearTransfer>>> = OnceLock::new();
     CACHE.get_or_init(|| quick_cache::sync::Cache::new(256))
@@ -200,56 +285,53 @@ fn cache() -> &'static quick_cache::sync::Cache<Key, Arc<WearTransfer>> {
 /// per contact and 1 % load bin (the bin's centre load is the one identified), shared by
 /// every passage, train and job of the process.
 pub fn wear_transfer(wear: &WearParams, radius_m: f64, mean_load_n: f64) -> Arc<WearTransfer> {
-    let load_bin = (mean_load_n.max(1.0).ln() / 1.01_f64.ln()).round() as i64;
-    let key = Key {
-        params: [
-            wear.creepage.to_bits(),
-            wear.friction.to_bits(),
-            wear.contact_width_m.to_bits(),
-            wear.youngs_modulus_pa.to_bits(),
-            wear.poisson.to_bits(),
-            wear.quadrature_step_m.to_bits(),
-        ],
-        shape: (
-            wear.lateral_elements,
-            0,
-            wear.staggered_rows,
-            wear.width_pressure as u8,
-        ),
-        radius: radius_m.to_bits(),
-        load_bin,
-    };
+    let load_bin = load_bin(mean_load_n);
+    let key = Key::of(wear, radius_m, load_bin);
     let build = || -> Result<Arc<WearTransfer>, std::convert::Infallible> {
-        let load = 1.01_f64.powi(load_bin as i32);
-        let wavelengths = table_wavelengths_m();
-        // The 3D march at 0.25 mm (**choice**: with the row stagger and the multi-sine load
-        // the response is converged there, docs/model.md §7.7; 0.125 mm costs eight times).
-        let marched = WearParams {
-            non_steady_element_m: IDENTIFICATION_ELEMENT_M,
-            non_steady_offsets: 1,
-            ..*wear
-        };
-        let kalker3d = identify_response(
-            &|p, s| kalker3d_wheel_wear(&marched, p, s),
-            radius_m,
-            load,
-            &wavelengths,
-        );
-        let quasi_steady = identify_response(
-            &|p, s| quasi_steady_wheel_wear(wear, p, s),
-            radius_m,
-            load,
-            &wavelengths,
-        );
-        Ok(Arc::new(WearTransfer {
-            wavelengths_m: wavelengths,
-            kalker3d,
-            quasi_steady,
-        }))
+        if key == Key::of(&WearParams::default(), radius_m, load_bin)
+            && let Some(c) = committed_transfers()
+                .iter()
+                .find(|c| c.radius_m.to_bits() == radius_m.to_bits() && c.load_bin == load_bin)
+        {
+            return Ok(Arc::new(c.table.clone()));
+        }
+        Ok(Arc::new(identify_transfer(wear, radius_m, load_bin)))
     };
     match cache().get_or_insert_with(&key, build) {
         Ok(t) => t,
         Err(never) => match never {},
+    }
+}
+
+/// Identifies the table of `wear` on a wheel of radius `radius_m` (m) at the centre load of
+/// `load_bin` (N; [`load_bin`]): the 3D and the Carter march under the same multi-sine load.
+pub fn identify_transfer(wear: &WearParams, radius_m: f64, load_bin: i64) -> WearTransfer {
+    let load = 1.01_f64.powi(load_bin as i32);
+    let wavelengths = table_wavelengths_m();
+    // The 3D march at 0.25 mm (**choice**: with the row stagger and the multi-sine load
+    // the response is converged there, docs/model.md §7.7; 0.125 mm costs eight times).
+    let marched = WearParams {
+        non_steady_element_m: IDENTIFICATION_ELEMENT_M,
+        non_steady_offsets: 1,
+        ..*wear
+    };
+    let (mean_3d, kalker3d) = identify_response(
+        &|p, s| kalker3d_wheel_wear(&marched, p, s),
+        radius_m,
+        load,
+        &wavelengths,
+    );
+    let (mean_carter, quasi_steady) = identify_response(
+        &|p, s| quasi_steady_wheel_wear(wear, p, s),
+        radius_m,
+        load,
+        &wavelengths,
+    );
+    WearTransfer {
+        wavelengths_m: wavelengths,
+        kalker3d,
+        quasi_steady,
+        steady_ratio: mean_3d / mean_carter,
     }
 }
 
@@ -295,17 +377,23 @@ pub fn linear_3d_wheel_wear(
     }
     planner.plan_fft_inverse(len).process(&mut spectrum);
     let scale = mean_dz / len as f64;
+    let ratio = if positive(table.steady_ratio) {
+        table.steady_ratio
+    } else {
+        1.0
+    };
     for (i, d) in dz.iter_mut().enumerate() {
         let x = samples.x0_m + i as f64 * samples.dx_m;
         let pos = (x - passage.start_m) / passage.step_m;
         if pos < 0.0 || pos > (force.len() - 1) as f64 {
+            *d *= ratio;
             continue;
         }
         let k0 = pos.floor() as usize;
         let k1 = (k0 + 1).min(force.len() - 1);
         let t = pos - k0 as f64;
         let v = spectrum[k0].re * (1.0 - t) + spectrum[k1].re * t;
-        *d += scale * v;
+        *d = ratio * (*d + scale * v);
     }
     dz
 }

@@ -94,11 +94,14 @@ pub struct TrainCase {
     pub seeds: Vec<TrainSeed>,
 }
 
-/// The freight step of one track with the paper's non-steady tangential contact
-/// (`wear.tangential = non_steady`, docs/model.md §7.5), beside the default quasi-steady case
-/// of the same seeds on the same track context ([`TrainCase`] of freight).
+/// The freight step of one track with another tangential contact model than the default
+/// (Carter's quasi-steady one, the default before 2026-12-24, and the paper's non-steady 2D
+/// one, docs/model.md §7), beside the default case of the same seeds on the same track
+/// context ([`TrainCase`] of freight).
 #[derive(Debug, Clone, Serialize)]
-pub struct NonSteadyCase {
+pub struct ContactCase {
+    /// The model (`wear.tangential`).
+    pub model: TangentialModel,
     /// Growth rate per band of every seed, per wheel passage, in the order of
     /// [`PaperData::seeds`].
     pub seed_growth_rate_per_pass: Vec<Vec<f64>>,
@@ -107,6 +110,11 @@ pub struct NonSteadyCase {
     /// Time of these runs, s.
     pub elapsed_s: f64,
 }
+
+/// The contact models the report runs the freight step with beside the default: Carter's
+/// quasi-steady one (the default before 2026-12-24) and the paper's own non-steady 2D one.
+pub const OTHER_CONTACTS: [TangentialModel; 2] =
+    [TangentialModel::QuasiSteady, TangentialModel::NonSteady];
 
 /// One track (pads × damper design).
 #[derive(Debug, Clone, Serialize)]
@@ -127,9 +135,9 @@ pub struct TrackCase {
     pub modal_states: usize,
     /// Trains run on this track.
     pub trains: Vec<TrainCase>,
-    /// Freight with the non-steady contact model (undamped and lumped-mass tracks; soft
-    /// pads only with `--quick`), else `None`.
-    pub non_steady_freight: Option<NonSteadyCase>,
+    /// Freight under the other contact models of [`OTHER_CONTACTS`] (undamped and
+    /// lumped-mass tracks; soft pads only with `--quick`), else empty.
+    pub other_contacts: Vec<ContactCase>,
     /// Time to build the track context (model, basis, moving-load model), s.
     pub build_s: f64,
     /// Time of the single-train steps (all seeds), s.
@@ -521,7 +529,8 @@ fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput
         });
     }
     let runs_s = t1.elapsed().as_secs_f64();
-    let non_steady_freight = if job.non_steady {
+    let mut other_contacts = Vec::new();
+    for model in OTHER_CONTACTS.iter().copied().filter(|_| job.non_steady) {
         let t2 = Instant::now();
         let mut per_seed = Vec::new();
         for &seed in seeds {
@@ -531,18 +540,17 @@ fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput
                 damper,
                 &[(TrainKind::Freight, 1.0)],
                 seed,
-                TangentialModel::NonSteady,
+                model,
             )?;
             per_seed.push(r.growth_rate_per_pass);
         }
-        Some(NonSteadyCase {
+        other_contacts.push(ContactCase {
+            model,
             growth_rate_per_pass: mean_of(&per_seed.iter().map(Vec::as_slice).collect::<Vec<_>>()),
             seed_growth_rate_per_pass: per_seed,
             elapsed_s: t2.elapsed().as_secs_f64(),
-        })
-    } else {
-        None
-    };
+        });
+    }
     let mixed = match job.mixed_iterations {
         Some(iterations) => Some(mixed_case(&ctx, pads, damper, seeds, iterations)?),
         None => None,
@@ -559,7 +567,7 @@ fn track_job(job: &TrackJob, seeds: &[u64], freqs: &[f64]) -> Result<TrackOutput
         pinned_pinned_db: pp.level_db,
         modal_states: ctx.moving().states(),
         trains,
-        non_steady_freight,
+        other_contacts,
         build_s: ctx.build_s(),
         runs_s,
     };

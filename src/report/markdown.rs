@@ -16,7 +16,7 @@ use crate::physics::modal::ModalParams;
 use crate::physics::rail_loss::RailLossModel;
 use crate::physics::track::{Pads, TrackParams};
 use crate::physics::vehicle::TrainKind;
-use crate::physics::wear::WearParams;
+use crate::physics::wear::{TangentialModel, WearParams};
 
 /// REPORT.md's parameter choices: The track and the rail.
 fn track_choices() -> Vec<(&'static str, String)> {
@@ -201,7 +201,12 @@ fn run_choices(d: &PaperData) -> Vec<(&'static str, String)> {
         (
             "Wear model",
             format!(
-                "**quasi-steady** Carter stick/slip evaluated at each instant from the current normal force (docs/model.md §7), where the paper speaks of a 'non-steady' contact model (the tangential stress carried from one location to the next); line contact of constant width 2b = {} mm; creepage {} (paper); μ = {} (paper: not given); K = {:e} kg/(N m); quadrature sub-step {} mm",
+                "**{}** tangential contact (`wear.tangential = {}`; docs/model.md §7.7: the 3D non-steady contact of Kalker's theory on the model's patch, its steady wear and its linear response to load fluctuations applied to Carter's quasi-steady wear, where the paper uses a 2D non-steady model, compared in the section on the tangential contact); contact of width 2b = {} mm; creepage {} (paper); μ = {} (paper: not given); K = {:e} kg/(N m); quadrature sub-step {} mm",
+                contact_label(w.tangential),
+                serde_json::to_value(w.tangential)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_string))
+                    .unwrap_or_default(),
                 w.contact_width_m * 1e3,
                 w.creepage,
                 w.friction,
@@ -740,31 +745,42 @@ fn decay_section(s: &mut String, d: &PaperData) {
     }
 }
 
-/// The section comparing the default quasi-steady tangential contact with the paper's
-/// non-steady one: freight growth over the corrugation bands per track and the lumped-mass
-/// damper's reduction of the freight corrugation peak under each, paired by seed. Outside the
-/// tally: the claims are judged with the default model; this shows which freight verdicts
-/// would move with the paper's.
+/// A short name of a tangential contact model for the report's tables.
+fn contact_label(m: TangentialModel) -> &'static str {
+    match m {
+        TangentialModel::QuasiSteady => "quasi-steady",
+        TangentialModel::NonSteady => "non-steady 2D",
+        TangentialModel::Kalker3d => "3D march",
+        TangentialModel::Linear3d => "linear 3D",
+    }
+}
+
+/// The section comparing the default tangential contact (linear 3D) with Carter's
+/// quasi-steady model and the paper's non-steady 2D one: freight growth over the corrugation
+/// bands per track and the lumped-mass damper's reduction of the freight corrugation peak
+/// under each, paired by seed. Outside the tally: the claims are judged with the default
+/// model; this shows which freight verdicts would move with another.
 fn contact_section(s: &mut String, d: &PaperData) {
     use super::claims::{corrugation_peak, sign_verdict};
-    use super::compute::NonSteadyCase;
     use crate::physics::bands::corrugation_bands;
     use crate::physics::damper::DamperDesign;
-    let cases: Vec<(&TrackCase, &NonSteadyCase)> = d
+    let cases: Vec<&TrackCase> = d
         .tracks
         .iter()
-        .filter_map(|t| t.non_steady_freight.as_ref().map(|n| (t, n)))
+        .filter(|t| !t.other_contacts.is_empty())
         .collect();
     if cases.is_empty() {
         return;
     }
+    let default = TangentialModel::default();
     let _ = writeln!(
         s,
-        "\n## Tangential contact: the paper's non-steady model beside the default\n"
+        "\n## Tangential contact: the default beside Carter's and the paper's model\n"
     );
     let _ = writeln!(
         s,
-        "The claims above use the default **quasi-steady** contact. The paper's own model is non-steady (the traction carried from the previous position, docs/model.md §7.5); it costs about 14× as much per pass, so it is an option (`\"wear\": {{\"tangential\": \"non_steady\"}}`), not the default. Here the paper's single freight step is run with both on the undamped and lumped-mass tracks, the same seeds and the same track: growth rate per band, ensemble mean, 10⁻⁶ per wheel passage; corrugation peak mean ± sd (min…max) over the seeds.\n"
+        "The claims above use the default **{}** contact (the 3D non-steady contact as a linear filter of the load history, docs/model.md §7.7). Beside it, the paper's single freight step is run with Carter's **quasi-steady** model (the default before 2026-12-24, `\"wear\": {{\"tangential\": \"quasi_steady\"}}`) and the paper's own **non-steady 2D** model (`\"non_steady\"`, docs/model.md §7.5) on the undamped and lumped-mass tracks, the same seeds and the same track: growth rate per band, ensemble mean, 10⁻⁶ per wheel passage; corrugation peak mean ± sd (min…max) over the seeds.\n",
+        contact_label(default)
     );
     let bands: Vec<usize> = corrugation_bands().collect();
     let head: Vec<String> = bands
@@ -777,28 +793,30 @@ fn contact_section(s: &mut String, d: &PaperData) {
         head.join(" | "),
         "---|".repeat(head.len())
     );
-    let quasi = |t: &TrackCase| -> Vec<Vec<f64>> {
-        t.train(TrainKind::Freight)
-            .map(|c| {
+    // Every model's per-seed freight growth on track `t`, the default first.
+    let models = |t: &TrackCase| -> Vec<(TangentialModel, Vec<Vec<f64>>, Vec<f64>)> {
+        let mut out = Vec::new();
+        if let Some(c) = t.train(TrainKind::Freight) {
+            out.push((
+                default,
                 c.seeds
                     .iter()
                     .map(|x| x.growth_rate_per_pass.clone())
-                    .collect()
-            })
-            .unwrap_or_default()
+                    .collect(),
+                c.growth_rate_per_pass.clone(),
+            ));
+        }
+        for o in &t.other_contacts {
+            out.push((
+                o.model,
+                o.seed_growth_rate_per_pass.clone(),
+                o.growth_rate_per_pass.clone(),
+            ));
+        }
+        out
     };
-    for (t, ns) in &cases {
-        let Some(freight) = t.train(TrainKind::Freight) else {
-            continue;
-        };
-        for (model, seeds, mean) in [
-            ("quasi-steady", quasi(t), &freight.growth_rate_per_pass),
-            (
-                "non-steady",
-                ns.seed_growth_rate_per_pass.clone(),
-                &ns.growth_rate_per_pass,
-            ),
-        ] {
+    for t in &cases {
+        for (model, seeds, mean) in models(t) {
             let cells: Vec<String> = bands
                 .iter()
                 .filter_map(|&i| {
@@ -814,9 +832,10 @@ fn contact_section(s: &mut String, d: &PaperData) {
             );
             let _ = writeln!(
                 s,
-                "| {} | {} | {model} | {} | {} |",
+                "| {} | {} | {} | {} | {} |",
                 t.pads,
                 t.damper,
+                contact_label(model),
                 cells.join(" | "),
                 peak.show(GROWTH_DISPLAY_SCALE, 2)
             );
@@ -827,48 +846,44 @@ fn contact_section(s: &mut String, d: &PaperData) {
         let find = |dd: DamperDesign| {
             cases
                 .iter()
-                .find(|(t, _)| t.pads == pads.name() && t.damper == dd.name())
+                .find(|t| t.pads == pads.name() && t.damper == dd.name())
         };
-        let (Some((base, base_ns)), Some((lumped, lumped_ns))) =
-            (find(DamperDesign::None), find(DamperDesign::LumpedMass))
+        let (Some(base), Some(lumped)) = (find(DamperDesign::None), find(DamperDesign::LumpedMass))
         else {
             continue;
-        };
-        let reduction = |b: &[Vec<f64>], l: &[Vec<f64>]| {
-            Stat::of_any(
-                &b.iter()
-                    .zip(l)
-                    .map(|(b, l)| 1.0 - corrugation_peak(l) / corrugation_peak(b))
-                    .collect::<Vec<_>>(),
-            )
         };
         let word = |r: &Stat| match sign_verdict(r, true) {
             Verdict::Agree => "resolved, lower",
             Verdict::Disagree => "resolved, higher",
             _ => "within scatter",
         };
-        let q = reduction(&quasi(base), &quasi(lumped));
-        let n = reduction(
-            &base_ns.seed_growth_rate_per_pass,
-            &lumped_ns.seed_growth_rate_per_pass,
-        );
+        let parts: Vec<String> = models(base)
+            .into_iter()
+            .zip(models(lumped))
+            .map(|((m, b, _), (_, l, _))| {
+                let r = Stat::of_any(
+                    &b.iter()
+                        .zip(&l)
+                        .map(|(b, l)| 1.0 - corrugation_peak(l) / corrugation_peak(b))
+                        .collect::<Vec<_>>(),
+                );
+                format!("{} % {} ({})", r.show(100.0, 0), contact_label(m), word(&r))
+            })
+            .collect();
         let _ = writeln!(
             s,
-            "- {} pads: the lumped-mass damper lowers the freight corrugation peak by {} % quasi-steady ({}) and {} % non-steady ({}).",
+            "- {} pads: the lumped-mass damper lowers the freight corrugation peak by {}.",
             pads.name(),
-            q.show(100.0, 0),
-            word(&q),
-            n.show(100.0, 0),
-            word(&n)
+            parts.join(", ")
         );
     }
     let runs: f64 = d
         .tracks
         .iter()
-        .filter_map(|t| t.non_steady_freight.as_ref().map(|n| n.elapsed_s))
+        .flat_map(|t| t.other_contacts.iter().map(|n| n.elapsed_s))
         .sum();
     let _ = writeln!(
         s,
-        "\nThe non-steady runs took {runs:.1} s of the report's compute time. docs/model.md §7.5 compares both models for all three trains.\n"
+        "\nThese runs under the other models took {runs:.1} s of the report's compute time. docs/model.md §7.5 compares the models for all three trains.\n"
     );
 }

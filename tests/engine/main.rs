@@ -9,6 +9,7 @@ mod chart_optimise;
 mod chart_study;
 mod cli;
 mod codec;
+mod contact_passage;
 mod context;
 mod docs;
 mod evolution;

@@ -87,24 +87,32 @@ fn quick_paper_run_writes_figures_data_and_the_claim_table() {
         "choices table lacks the wear-model flag"
     );
     assert!(!report.contains("engine_vs_combination"));
-    // The paper's non-steady contact runs in the report beside the default (soft pads in
-    // --quick): its section, both models' rows and the damper line under each.
+    // Carter's and the paper's non-steady contact run in the report beside the default
+    // (soft pads in --quick): their section, every model's rows and the damper line.
     assert!(
-        report.contains("## Tangential contact: the paper's non-steady model beside the default")
+        report.contains("## Tangential contact: the default beside Carter's and the paper's model")
     );
-    assert!(report.contains("| soft | lumped_mass | non-steady |"));
+    assert!(report.contains("| soft | lumped_mass | non-steady 2D |"));
     assert!(report.contains("| soft | none | quasi-steady |"));
-    assert!(report.contains("% non-steady ("));
+    assert!(report.contains("| soft | none | linear 3D |"));
+    assert!(report.contains("% non-steady 2D ("));
     let v: serde_json::Value = serde_json::from_str(&data).expect("data");
-    let ns = v["tracks"]
+    let other: Vec<Vec<String>> = v["tracks"]
         .as_array()
         .expect("tracks")
         .iter()
-        .filter(|t| t["non_steady_freight"].is_object())
-        .count();
+        .filter_map(|t| t["other_contacts"].as_array())
+        .filter(|o| !o.is_empty())
+        .map(|o| {
+            o.iter()
+                .map(|c| c["model"].as_str().unwrap_or("").to_string())
+                .collect()
+        })
+        .collect();
     assert_eq!(
-        ns, 2,
-        "quick: soft undamped and lumped carry the non-steady freight step"
+        other,
+        vec![vec!["quasi_steady".to_string(), "non_steady".to_string()]; 2],
+        "quick: soft undamped and lumped carry the freight step under both other models"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

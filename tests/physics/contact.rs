@@ -10,6 +10,11 @@ use railwear::physics::wear::{
 };
 use railwear::physics::wear_response::{harmonic_wear_response, steady_gain};
 
+/// The strip element of the single-strip checks below, m: the one-grid element at which the
+/// strip meets Carter's steady state and its own refinement (the job default, 0.25 mm, relies
+/// on 8 shifted grids for a passage: `tests/engine/contact_passage.rs`).
+const STRIP_ELEMENT_M: f64 = 0.125e-3;
+
 const R: f64 = 0.46;
 
 /// Carter's traction at ξ (m from the centre, forward positive), Pa.
@@ -30,8 +35,8 @@ fn carter_traction(w: &WearParams, force_n: f64, xi: f64) -> f64 {
 }
 
 /// Constant load: after the contact has rolled 4 semi-lengths from rest the traction, the
-/// tangential force, the slip zone and the frictional work are Carter's, at the default strip
-/// element (0.125 mm). Tolerances: 1 % for Q′ and the frictional power; the traction within
+/// tangential force, the slip zone and the frictional work are Carter's, at the strip element
+/// [`STRIP_ELEMENT_M`] (0.125 mm). Tolerances: 1 % for Q′ and the frictional power; the traction within
 /// 1 % of μp₀ in rms over the contact and 3 % at worst (the worst element is the one at the
 /// stick/slip boundary, where Carter's traction has a kink the element average cannot follow);
 /// the slip zone — from the trailing edge −a to the rear edge of the first stick element —
@@ -45,7 +50,7 @@ fn constant_load_reproduces_carter() {
         };
         let c = w.contact(force, R);
         let a = c.semi_length_m;
-        let h = w.non_steady_element_m;
+        let h = STRIP_ELEMENT_M;
         let l = strip_reference_length_m(w.contact_width_m, w.poisson);
         let mut strip = NonSteadyContact::new(&w, R, h, a, l);
         for _ in 0..(8.0 * a / h) as usize {
@@ -126,14 +131,18 @@ fn constant_load_wear_is_carters() {
     }
 }
 
-/// The wear response to a harmonic load at corrugation wavelengths converges as the strip is
-/// refined: at the default element (0.125 mm) gain and phase are within 2 % and 1.5° of the
+/// The wear response to a harmonic load at corrugation wavelengths converges as one strip grid
+/// is refined (ε = 5 %): at 0.125 mm gain and phase are within 2 % and 1.5° of the
 /// results at half of it, at the shortest corrugation band and one in the middle (measured
-/// over 16–63 mm: worst 1.3 % and 0.9°; at 0.25 mm the gain is still up to 11 % off, which is
-/// why the default is 0.125 mm).
+/// over 16–63 mm: worst 1.3 % and 0.9°; one grid of 0.25 mm is still up to 11 % off; the job
+/// default, 8 shifted grids of 0.25 mm, is within 0.4 % and 2.2° of 8 of 0.125 mm at 16 mm).
 #[test]
 fn harmonic_response_converges_under_refinement() {
-    let w = WearParams::default();
+    let w = WearParams {
+        non_steady_element_m: STRIP_ELEMENT_M,
+        non_steady_offsets: 1,
+        ..WearParams::default()
+    };
     for lambda in [0.016, 0.04] {
         let at = |h: f64| {
             let w = WearParams {
@@ -382,7 +391,7 @@ fn a_load_step_settles_on_the_new_steady_state_after_about_one_contact_length() 
     let w = WearParams::default();
     let (f1, f2) = (60e3, 100e3);
     let (c1, c2) = (w.contact(f1, R), w.contact(f2, R));
-    let h = w.non_steady_element_m;
+    let h = STRIP_ELEMENT_M;
     let l = strip_reference_length_m(w.contact_width_m, w.poisson);
     let mut strip = NonSteadyContact::new(&w, R, h, c2.semi_length_m, l);
     for _ in 0..(8.0 * c1.semi_length_m / h) as usize {

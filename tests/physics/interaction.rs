@@ -304,29 +304,36 @@ fn bits_digest(v: impl IntoIterator<Item = f64>) -> u64 {
 /// roughness seed 1) and the non-steady wear of each wheel over the first 0.5 m of the window
 /// keep the bits of the reference route: the digests were taken from the scalar complex loop
 /// and the one-row-at-a-time strip sums of commit 08c7e99 (x86-64; libm's exp and asin enter
-/// both). A change of rounding in the loops (a reassociated sum, an FMA) fails here; a change
-/// of physics must say so and take new digests.
+/// both); the wear digests were retaken when the march's settling run grew from 4 to 16
+/// semi-lengths (`transient::SETTLE_SEMI_LENGTHS`, a change of physics: the start transient no
+/// longer reaches the first samples). A change of rounding in the loops (a reassociated sum,
+/// an FMA) fails here; a change of physics must say so and take new digests.
 #[test]
 fn freight_pass_and_its_non_steady_wear_keep_the_reference_bits() {
     let train = TrainKind::Freight.train();
     let rough = synthesize(&default_initial_spectrum_db(), 30.0, 0.5e-3, 1).expect("roughness");
     let felt = felt_roughness(&rough, &train, 0.008, 2.1e11, 0.3);
+    // One strip grid of 0.125 mm (the settings the digests were taken with; the job default
+    // averages 8 grids of 0.25 mm over the same loops).
     let wear = WearParams {
         tangential: TangentialModel::NonSteady,
+        non_steady_element_m: 0.125e-3,
+        non_steady_offsets: 1,
         ..WearParams::default()
     };
     let reference: [(DamperDesign, u64, [u64; 2]); 2] = [
         (
             DamperDesign::None,
             0xe6f6_1330_c044_abda,
-            [0xbaca_c8a0_dcc4_a96a, 0x3295_33eb_5cdb_4da3],
+            [0x1e9a_1527_c456_445d, 0x7f6c_fe9b_20f0_5674],
         ),
         (
             DamperDesign::LumpedMass,
             0xb86d_a5b9_7c18_c6ba,
-            [0x7fa9_a4c1_16af_e84e, 0xe147_d1cd_5af0_26d4],
+            [0x0a17_235c_6361_9c87, 0xefb7_f66b_76cb_3b2a],
         ),
     ];
+    let mut mismatches = Vec::new();
     for (design, forces, wear_digests) in reference {
         let t = track(&TrackParams::canonical(Pads::Soft, design));
         let r = run(&t.moving, &train, &felt, &InteractionParams::default()).expect("run");
@@ -354,14 +361,12 @@ fn freight_pass_and_its_non_steady_wear_keep_the_reference_bits() {
                 design.name()
             );
             let got = bits_digest(dz);
-            assert_eq!(
-                got,
-                expected,
-                "{} wheel {w} wear: {got:#018x}",
-                design.name()
-            );
+            if got != expected {
+                mismatches.push(format!("{} wheel {w} wear: {got:#018x}", design.name()));
+            }
         }
     }
+    assert!(mismatches.is_empty(), "{mismatches:?}");
 }
 
 /// Power-weighted mean of log10(wavelength) over the bands of 0.1 m and shorter (the

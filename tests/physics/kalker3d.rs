@@ -198,6 +198,7 @@ fn the_linear_filter_reproduces_the_3d_march() {
         let march = harmonic_wear_response_at(&w, TangentialModel::Kalker3d, &load);
         let filter = harmonic_wear_response_at(&w, TangentialModel::Linear3d, &load);
         let carter = harmonic_wear_response_at(&w, TangentialModel::QuasiSteady, &load);
+        eprintln!("{l} m: filter {filter:?}\n  march {march:?}");
         assert!(
             (filter.gain - march.gain).abs() < 0.03 + 0.05 * march.gain,
             "{l} m: filter {filter:?}, march {march:?}"
@@ -209,7 +210,54 @@ fn the_linear_filter_reproduces_the_3d_march() {
                 "{l} m: filter {filter:?}, march {march:?}"
             );
         }
-        // The mean wear is Carter's by construction.
-        assert!((filter.mean_wear_m - carter.mean_wear_m).abs() < 1e-3 * carter.mean_wear_m);
+        // The mean wear is the 3D march's (Carter's times the identified steady ratio, at the
+        // load's 1 % bin: the ratio's load dependence over half a bin, and the second-order
+        // effect of the load fluctuation on the mean, stay below 0.5 %), ≈ 1.4 × Carter's.
+        let ratio = filter.mean_wear_m / march.mean_wear_m;
+        assert!((ratio - 1.0).abs() < 5e-3, "{l} m: mean ratio {ratio}");
+        let over = march.mean_wear_m / carter.mean_wear_m;
+        assert!(over > 1.2 && over < 1.6, "{l} m: 3D over Carter {over}");
+        eprintln!("{l} m: filter/march mean {ratio:.5}, 3D/Carter {over:.4}");
+    }
+}
+
+/// The committed linear-3D tables of the default wear parameters
+/// (`src/physics/wear_transfer_default.json`, written by the example `wear_transfer_table`)
+/// are what the identification gives today, bit for bit, at each train's static-load bin; and
+/// every train's bin and its neighbours are there (a default job never identifies).
+#[test]
+fn the_committed_transfer_tables_are_current() {
+    use railwear::physics::vehicle::TrainKind;
+    use railwear::physics::wear_filter::{committed_transfers, identify_transfer, load_bin};
+    let committed = committed_transfers();
+    let wear = WearParams::default();
+    let mut checked = Vec::new();
+    for kind in TrainKind::ALL {
+        let train = kind.train();
+        let bin = load_bin(train.static_load_n);
+        for b in [bin - 1, bin, bin + 1] {
+            assert!(
+                committed
+                    .iter()
+                    .any(|c| c.radius_m == train.wheel_radius_m && c.load_bin == b),
+                "{}: bin {b} missing; run the example wear_transfer_table",
+                kind.name()
+            );
+        }
+        if checked.contains(&(train.wheel_radius_m.to_bits(), bin)) {
+            continue;
+        }
+        checked.push((train.wheel_radius_m.to_bits(), bin));
+        let fresh = identify_transfer(&wear, train.wheel_radius_m, bin);
+        let stored = committed
+            .iter()
+            .find(|c| c.radius_m == train.wheel_radius_m && c.load_bin == bin)
+            .map(|c| &c.table);
+        assert_eq!(
+            stored,
+            Some(&fresh),
+            "{}: the committed table is stale; run the example wear_transfer_table",
+            kind.name()
+        );
     }
 }
