@@ -19,6 +19,7 @@ pub mod decay;
 pub mod error;
 pub mod evolution;
 pub mod limit;
+pub mod noise;
 pub mod optimise;
 pub mod receptance;
 pub mod record;

@@ -10,7 +10,7 @@
 //! tangential laws), the time-domain wheel–rail [`interaction`], the frictional-work
 //! [`wear`] and its non-steady tangential contact ([`transient`]), the wear of a wheel
 //! [`passage`] by either, and the [`wear_response`] to a harmonic load that compares the two;
-//! the cooperative stop flag of long computations ([`interrupt`]).
+//! the rolling [`noise`] the roughness radiates (TWINS-type); the cooperative stop flag of long computations ([`interrupt`]).
 
 pub mod analytic;
 pub mod bands;
@@ -24,6 +24,7 @@ pub mod kalker3d;
 pub mod loss_factor;
 pub mod measured;
 pub mod modal;
+pub mod noise;
 pub mod parallel;
 pub mod passage;
 pub mod profile;
