@@ -14,6 +14,7 @@ mod interaction;
 mod interrupt;
 mod kalker3d;
 mod measured;
+mod noise;
 mod profile;
 mod rail_loss;
 mod roughness;
