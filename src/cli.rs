@@ -38,6 +38,10 @@ enum Command {
     Receptance(ReceptanceArgs),
     /// Vertical track decay rate per one-third-octave band, 100–5000 Hz (EN 15461 summation).
     Decay(DecayArgs),
+    /// Rolling noise (TWINS-type, docs/noise.md): per one-third-octave band the rail and
+    /// sleeper sound power, the A-weighted pass-by level at 7.5 m of each train, and the
+    /// traffic's equivalent level over the day (with trains per day).
+    Noise(NoiseArgs),
     /// Wheel–rail interaction forces of one train over the default initial roughness.
     Forces(ForcesArgs),
     /// The wear response of the quasi-steady and the non-steady tangential contact to a
@@ -875,6 +879,245 @@ fn run_decay(args: &DecayArgs) -> ExitCode {
     })
 }
 
+#[derive(clap::Args, Debug)]
+struct NoiseArgs {
+    #[command(flatten)]
+    track: TrackArgs,
+    /// Without --spec: the train (the paper's Table 1). With --spec the job's traffic is used.
+    #[arg(long, value_enum, default_value = "freight", conflicts_with = "spec")]
+    train: TrainArg,
+    /// Without --spec: trains per day (0 to 10000), for the day's equivalent level.
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "spec")]
+    trains_per_day: Option<f64>,
+    /// Rail roughness, dB re 1 µm: 20 comma-separated band levels from 0.25 m to 0.00315 m
+    /// [default: the job's initial roughness with --spec, else the ISO 3095 limit − 5 dB].
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    rail_roughness_db: Option<Vec<f64>>,
+    /// Wheel roughness, dB re 1 µm: 20 band levels [default: the ISO 3095 limit].
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        conflicts_with = "smooth_wheel"
+    )]
+    wheel_roughness_db: Option<Vec<f64>>,
+    /// A smooth wheel: the rail's roughness alone.
+    #[arg(long)]
+    smooth_wheel: bool,
+    /// Receiver distance from the track centre line, m (1 to 1000).
+    #[arg(long, default_value_t = 7.5, allow_negative_numbers = true)]
+    receiver_distance_m: f64,
+    /// Output: a JSON report, CSV (one row per train and band) or a table.
+    #[arg(long, value_enum, default_value = "json")]
+    format: NoiseFormatArg,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum NoiseFormatArg {
+    Json,
+    Csv,
+    Table,
+}
+
+/// The traffic, contact, rail roughness and noise parameters `railwear noise` computes with.
+fn noise_inputs(
+    args: &NoiseArgs,
+    chosen: &ChosenTrack,
+) -> Result<
+    (
+        Vec<crate::engine::noise::NoiseTraffic>,
+        crate::engine::noise::ContactSpec,
+        Vec<f64>,
+        crate::physics::noise::NoiseParams,
+    ),
+    ExitCode,
+> {
+    use crate::engine::noise::{ContactSpec, named_traffic, scenario_traffic};
+    use crate::physics::bands::{BAND_COUNT, default_initial_spectrum_db};
+    let (traffic, contact, initial) = match chosen {
+        ChosenTrack::Spec(s) => (
+            scenario_traffic(s),
+            ContactSpec::of_scenario(s),
+            s.initial_levels_db.to_vec(),
+        ),
+        ChosenTrack::Canonical(_) => {
+            let kind = match args.train {
+                TrainArg::Freight => TrainKind::Freight,
+                TrainArg::Regional => TrainKind::Regional,
+                TrainArg::Ice => TrainKind::Ice,
+            };
+            let t = named_traffic(kind, args.trains_per_day)
+                .map_err(|e| usage_error(&format!("--{}", e.to_string().replace('_', "-"))))?;
+            (
+                vec![t],
+                ContactSpec::default(),
+                default_initial_spectrum_db().to_vec(),
+            )
+        }
+    };
+    let rail = args.rail_roughness_db.clone().unwrap_or(initial);
+    if rail.len() != BAND_COUNT
+        || rail
+            .iter()
+            .any(|l| !(l.is_finite() && (-60.0..=40.0).contains(l)))
+    {
+        return Err(usage_error(&format!(
+            "--rail-roughness-db must be 20 band levels (0.25 m to 0.00315 m), each from -60 to 40 dB (got {} values)",
+            rail.len()
+        )));
+    }
+    let mut params = crate::physics::noise::NoiseParams {
+        receiver_distance_m: args.receiver_distance_m,
+        ..Default::default()
+    };
+    if args.smooth_wheel {
+        params.wheel_roughness_db = vec![-400.0; BAND_COUNT];
+    } else if let Some(w) = &args.wheel_roughness_db {
+        if w.len() != BAND_COUNT
+            || w.iter()
+                .any(|l| !(l.is_finite() && (-60.0..=40.0).contains(l)))
+        {
+            return Err(usage_error(&format!(
+                "--wheel-roughness-db must be 20 band levels (0.25 m to 0.00315 m), each from -60 to 40 dB (got {} values)",
+                w.len()
+            )));
+        }
+        params.wheel_roughness_db = w.clone();
+    }
+    if let Err(e) = params.validate() {
+        return Err(usage_error(&format!(
+            "--{}",
+            e.to_string().replace('_', "-")
+        )));
+    }
+    Ok((traffic, contact, rail, params))
+}
+
+fn run_noise(args: &NoiseArgs) -> ExitCode {
+    use crate::engine::decay::DecayOptions;
+    use crate::engine::noise::{NoiseReportError, noise_report, noise_track};
+    let chosen = match args.track.choose() {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
+    let (traffic, contact, rail, params) = match noise_inputs(args, &chosen) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let track = match &chosen {
+        ChosenTrack::Spec(s) => Ok(s.track),
+        ChosenTrack::Canonical(t) => t.params().map_err(|e| NoiseReportError::Invalid {
+            field: e.field.to_string(),
+            message: e.message,
+        }),
+    };
+    let report = track
+        .and_then(|t| {
+            noise_track(
+                &t,
+                &DecayOptions::default(),
+                &Interrupt::new(),
+                MAX_DECAY_THREADS,
+            )
+        })
+        .and_then(|t| noise_report(&t, &traffic, &contact, &rail, &params));
+    let report = match report {
+        Ok(r) => r,
+        Err(NoiseReportError::Invalid { field, message }) => {
+            return usage_error(&format!("--{} {message}", field.replace('_', "-")));
+        }
+        Err(e) => return failure(&e.to_string()),
+    };
+    let mut stdout = std::io::stdout().lock();
+    finish(match args.format {
+        NoiseFormatArg::Json => write_json(&mut stdout, &report),
+        NoiseFormatArg::Csv => write_noise_csv(&mut stdout, &report),
+        NoiseFormatArg::Table => write_noise_table(&mut stdout, &report),
+    })
+}
+
+/// A CSV cell of an optional level (empty when absent).
+fn cell(v: Option<f64>) -> String {
+    v.map_or_else(String::new, |x| x.to_string())
+}
+
+fn write_noise_csv(
+    out: &mut impl Write,
+    report: &crate::engine::noise::NoiseReport,
+) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "train,band_centre_hz,wavelength_m,roughness_db,contact_filter_db,decay_rate_db_per_m,\
+         rail_velocity_db,wheel_velocity_db,rail_power_db,sleeper_power_db,total_power_db"
+    )?;
+    for t in &report.trains {
+        for b in &t.bands {
+            let n = &b.noise;
+            writeln!(
+                out,
+                "{},{},{},{},{},{},{},{},{},{},{}",
+                t.label,
+                n.band_centre_hz,
+                n.wavelength_m,
+                cell(n.roughness_db),
+                n.contact_filter_db,
+                n.decay_rate_db_per_m,
+                cell(n.rail_velocity_db),
+                cell(n.wheel_velocity_db),
+                cell(b.rail_power_db),
+                cell(b.sleeper_power_db),
+                cell(b.total_power_db)
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn write_noise_table(
+    out: &mut impl Write,
+    report: &crate::engine::noise::NoiseReport,
+) -> std::io::Result<()> {
+    let shown = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |x| format!("{x:.1}"));
+    for t in &report.trains {
+        writeln!(
+            out,
+            "{} at {} m/s: pass-by at {} m {:.1} dB(A) (rail {:.1}, sleepers {:.1}); \
+             day level {}",
+            t.label,
+            t.speed_m_s,
+            report.receiver_distance_m,
+            t.passby_dba,
+            t.rail_passby_dba,
+            t.sleeper_passby_dba,
+            shown(t.day_level_dba)
+        )?;
+        writeln!(
+            out,
+            "{:>8} {:>9} {:>9} {:>8} {:>10} {:>10} {:>10}",
+            "f (Hz)", "λ (m)", "L_r (dB)", "DR dB/m", "rail (dB)", "sleeper", "total"
+        )?;
+        for b in &t.bands {
+            writeln!(
+                out,
+                "{:>8} {:>9.4} {:>9} {:>8.2} {:>10} {:>10} {:>10}",
+                b.noise.band_centre_hz,
+                b.noise.wavelength_m,
+                shown(b.noise.roughness_db),
+                b.noise.decay_rate_db_per_m,
+                shown(b.rail_power_db),
+                shown(b.sleeper_power_db),
+                shown(b.total_power_db)
+            )?;
+        }
+    }
+    writeln!(
+        out,
+        "day level of the traffic: {} dB(A)",
+        shown(report.day_level_dba)
+    )?;
+    writeln!(out, "wheel: {}", report.wheel_component)
+}
+
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum TrainArg {
     Freight,
@@ -1215,6 +1458,7 @@ pub fn main() -> ExitCode {
     match cli.command {
         Command::Receptance(args) => run_receptance(&args),
         Command::Decay(args) => run_decay(&args),
+        Command::Noise(args) => run_noise(&args),
         Command::Contact(args) => run_contact(&args),
         Command::Forces(args) => run_forces(&args),
         Command::Roughness(args) => run_roughness(&args),

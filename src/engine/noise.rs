@@ -146,6 +146,29 @@ pub fn scenario_traffic(scenario: &Scenario) -> Vec<NoiseTraffic> {
         .collect()
 }
 
+/// A named train of the paper with its default axles ([`default_axles_per_train`]) and
+/// `trains_per_day` (0 to 10 000, when given).
+pub fn named_traffic(
+    kind: crate::physics::vehicle::TrainKind,
+    trains_per_day: Option<f64>,
+) -> Result<NoiseTraffic, NoiseReportError> {
+    if let Some(n) = trains_per_day
+        && !(n.is_finite() && (0.0..=10_000.0).contains(&n))
+    {
+        return Err(NoiseReportError::Invalid {
+            field: "trains_per_day".into(),
+            message: format!("must be from 0 to 10000 (got {n})"),
+        });
+    }
+    let named = crate::engine::spec::TrainRef::Named(kind);
+    Ok(NoiseTraffic {
+        label: kind.name().to_string(),
+        train: kind.train(),
+        axles_per_train: default_axles_per_train(&named).map_or(1.0, f64::from),
+        trains_per_day,
+    })
+}
+
 /// How the contact of every train is modelled.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactSpec {
@@ -157,6 +180,19 @@ pub struct ContactSpec {
     pub youngs_modulus_pa: f64,
     /// Poisson ratio.
     pub poisson: f64,
+}
+
+impl Default for ContactSpec {
+    /// The default job's contact: the paper's k_H, the 8 mm line contact, steel.
+    fn default() -> Self {
+        let wear = crate::physics::wear::WearParams::default();
+        Self {
+            stiffness_n_per_m: crate::physics::contact::PAPER_CONTACT_STIFFNESS_N_PER_M,
+            width_m: wear.contact_width_m,
+            youngs_modulus_pa: wear.youngs_modulus_pa,
+            poisson: wear.poisson,
+        }
+    }
 }
 
 impl ContactSpec {

@@ -8,6 +8,7 @@ mod chart_job;
 mod chart_optimise;
 mod chart_study;
 mod cli;
+mod cli_noise;
 mod codec;
 mod context;
 mod docs;
