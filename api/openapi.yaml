@@ -111,6 +111,7 @@ paths:
             GetJobReceptance: { $ref: '#/components/links/GetJobReceptance' }
             GetJobChart: { $ref: '#/components/links/GetJobChart' }
             GetJobLimit: { $ref: '#/components/links/GetJobLimit' }
+            GetJobNoise: { $ref: '#/components/links/GetJobNoise' }
             JobPage: { $ref: '#/components/links/JobPage' }
         '201':
           description: Queued.
@@ -133,6 +134,7 @@ paths:
             GetJobReceptance: { $ref: '#/components/links/GetJobReceptance' }
             GetJobChart: { $ref: '#/components/links/GetJobChart' }
             GetJobLimit: { $ref: '#/components/links/GetJobLimit' }
+            GetJobNoise: { $ref: '#/components/links/GetJobNoise' }
             JobPage: { $ref: '#/components/links/JobPage' }
         '400': { $ref: '#/components/responses/Problem' }
         '401': { $ref: '#/components/responses/Unauthorized' }
@@ -1315,6 +1317,46 @@ paths:
         '408': { $ref: '#/components/responses/Timeout' }
         '429': { $ref: '#/components/responses/RateLimited' }
         '503': { $ref: '#/components/responses/Busy' }
+  /v1/jobs/{id}/noise:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [results]
+      operationId: getJobNoise
+      security: [ {}, { bearerAuth: [] } ]
+      x-railwear-auth: protect-reads
+      summary: Rolling noise of the job's rail over its history, and when it has risen by a margin.
+      description: |
+        A TWINS-type rolling-noise model (docs/noise.md) on the job's own track and traffic:
+        for the initial roughness (iteration 0) and every stored iteration, per train the sound
+        power per wheel–rail contact of the rail and the sleepers per one-third-octave band
+        (100–5000 Hz; null where the roughness spectrum does not reach the band's wavelength
+        V/f), the A-weighted pass-by level at 7.5 m, and — when the traffic gives trains per
+        day — each train's and the mix's equivalent level over 24 h. The wheel's own radiation
+        is not modelled (`wheel_component` says so). Computed on request from the stored
+        spectra; the track's decay rate and contact response are computed once per track and
+        cached. `rise` is the first rise of the mix's day level (or, without trains per day,
+        the first train's pass-by level) by `margin_db` over iteration 0, interpolated linearly
+        in dB between iterations (no extrapolation: null until it happens);
+        `days_until_noise_rises_by_3_db` is the same for 3 dB, whatever `margin_db`.
+      parameters:
+        - name: margin_db
+          in: query
+          description: The rise looked for, dB (0.1 to 30).
+          schema: { type: number, minimum: 0.1, maximum: 30, default: 3 }
+      responses:
+        '200':
+          description: The noise history.
+          content:
+            application/json:
+              schema: { $ref: '#/components/schemas/JobNoise' }
+        '400': { $ref: '#/components/responses/Problem' }
+        '401': { $ref: '#/components/responses/Unauthorized' }
+        '404': { $ref: '#/components/responses/Problem' }
+        '408': { $ref: '#/components/responses/Timeout' }
+        '422': { $ref: '#/components/responses/Problem' }
+        '429': { $ref: '#/components/responses/RateLimited' }
+        '503': { $ref: '#/components/responses/Busy' }
   /v1/jobs/{id}/receptance:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -1729,6 +1771,11 @@ components:
       description: Its passages to the roughness limit.
       parameters:
         id: '$response.body#/id'
+    GetJobNoise:
+      operationId: getJobNoise
+      description: Its rolling-noise history.
+      parameters:
+        id: '$response.body#/id'
     JobPage:
       operationId: dashboardJob
       description: Its dashboard page.
@@ -1837,6 +1884,57 @@ components:
       parameters:
         id: '$response.body#/id'
   schemas:
+    JobNoise:
+      type: object
+      additionalProperties: false
+      required: [job_id, iterations_stored, wheel_component, receiver_distance_m, period_s, band_centre_hz, decay_rate_db_per_m, iterations, rise, days_until_noise_rises_by_3_db]
+      properties:
+        job_id: { type: string }
+        iterations_stored: { type: integer, minimum: 0 }
+        wheel_component: { type: string, description: What the wheel component is (not modelled). }
+        receiver_distance_m: { type: number, description: Pass-by receiver distance from the track centre line, m. }
+        period_s: { type: number, description: Averaging period of the day levels, s. }
+        band_centre_hz: { type: array, items: { type: number }, minItems: 18, maxItems: 18, description: Nominal one-third-octave centres, Hz (100 … 5000). }
+        decay_rate_db_per_m: { type: array, items: { type: number }, minItems: 18, maxItems: 18 }
+        iterations:
+          type: array
+          description: Iteration 0 (the initial roughness) and every stored iteration.
+          items:
+            type: object
+            additionalProperties: false
+            required: [iteration, cumulative_passes, day_level_dba, rail_day_level_dba, sleeper_day_level_dba, trains]
+            properties:
+              iteration: { type: integer, minimum: 0 }
+              cumulative_passes: { type: number, minimum: 0 }
+              day_level_dba: { type: [number, 'null'], description: 'L_Aeq,24h of the mix at the receiver, rail + sleepers, dB(A) (null without trains per day).' }
+              rail_day_level_dba: { type: [number, 'null'] }
+              sleeper_day_level_dba: { type: [number, 'null'] }
+              trains:
+                type: array
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [label, rail_power_db, sleeper_power_db, total_power_db, rail_passby_dba, sleeper_passby_dba, passby_dba, day_level_dba]
+                  properties:
+                    label: { type: string }
+                    rail_power_db: { type: array, items: { type: [number, 'null'] }, minItems: 18, maxItems: 18, description: Rail sound power per contact, dB re 1 pW, per band. }
+                    sleeper_power_db: { type: array, items: { type: [number, 'null'] }, minItems: 18, maxItems: 18 }
+                    total_power_db: { type: array, items: { type: [number, 'null'] }, minItems: 18, maxItems: 18 }
+                    rail_passby_dba: { type: number }
+                    sleeper_passby_dba: { type: number }
+                    passby_dba: { type: number, description: 'L_pAeq,Tp at the receiver, rail + sleepers, dB(A).' }
+                    day_level_dba: { type: [number, 'null'] }
+        rise:
+          type: object
+          additionalProperties: false
+          required: [margin_db, level, passes, wheel_passages_per_day, days]
+          properties:
+            margin_db: { type: number }
+            level: { type: string, enum: [day_level_dba, passby_dba] }
+            passes: { type: [number, 'null'], description: Wheel passages until the rise (null until it happens). }
+            wheel_passages_per_day: { type: [number, 'null'] }
+            days: { type: [number, 'null'] }
+        days_until_noise_rises_by_3_db: { type: [number, 'null'] }
     DecayReport:
       type: object
       required: [damper, method, rail_loss_factor, rail_loss_reference_hz, bays, elements_per_bay, clip_length_m, track_length_m, excitation_x_m, summed_distance_m, frequencies_per_band, positions, positions_used, band_centre_hz, decay_rate_db_per_m, mean_500_2000_db_per_m, harmonic_mean_500_2000_db_per_m, validity_limit_hz, beyond_validity]

@@ -445,21 +445,24 @@ pub fn noise_rise(
     }
 }
 
-/// The noise history of a job: the initial levels (iteration 0) and every stored iteration.
+/// The noise history of a job: its initial band levels `initial_db` (iteration 0: the
+/// levels of the synthesised or measured initial profile, as the limit crossing starts from)
+/// and every stored iteration (numbered from 1).
 pub fn noise_history(
     track: &NoiseTrack,
     scenario: &Scenario,
-    iterations: &[(u32, IterationLevels)],
+    initial_db: &[f64],
+    iterations: &[IterationLevels],
     params: &NoiseParams,
 ) -> Result<Vec<NoiseIteration>, NoiseReportError> {
     let traffic = scenario_traffic(scenario);
     let contact = ContactSpec::of_scenario(scenario);
-    let initial = (0u32, scenario.initial_levels_db.to_vec(), 0.0);
+    let initial = (0u32, initial_db.to_vec(), 0.0);
     std::iter::once(initial)
         .chain(
-            iterations
-                .iter()
-                .map(|(i, l)| (*i, l.roughness_db.clone(), l.cumulative_passes)),
+            (1u32..)
+                .zip(iterations)
+                .map(|(i, l)| (i, l.roughness_db.clone(), l.cumulative_passes)),
         )
         .map(|(iteration, levels, passes)| {
             Ok(NoiseIteration {

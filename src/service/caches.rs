@@ -1,4 +1,4 @@
-//! The typed caches of computed reports (receptance curves, decay rates, initial spectra,
+//! The typed caches of computed reports (receptance curves, decay rates, noise tracks, initial spectra,
 //! study facts and results) and the key of a study's results: what the shared state holds,
 //! apart from the functions that fill them ([`super::reports`], [`super::study_results`]).
 
@@ -17,6 +17,8 @@ pub struct Reports {
     pub(super) job_receptance: Cache<String, Arc<TrackReceptance>>,
     pub(super) initial: Cache<JobId, Arc<Vec<f64>>>,
     pub(super) decay: Cache<String, Arc<DecayReport>>,
+    /// Decay rate and contact response of each track the noise route was asked for.
+    pub(super) noise_track: Cache<String, Arc<crate::engine::noise::NoiseTrack>>,
     /// Track facts (pinned–pinned, decay rate) of each study's points, by study.
     pub study_facts: Cache<StudyId, Arc<Vec<crate::engine::study::TrackFacts>>>,
     /// Results of each study, by study and progress.
@@ -32,6 +34,7 @@ impl Reports {
             job_receptance: Cache::new(n),
             initial: Cache::new(n),
             decay: Cache::new(n),
+            noise_track: Cache::new(n),
             study_facts: Cache::new(n),
             study_results: Cache::new(n),
         }

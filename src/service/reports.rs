@@ -379,3 +379,36 @@ pub async fn job_decay(
     let scenario = stored_scenario(job)?;
     cached_decay(state, scenario.track, options).await
 }
+
+/// Maps a noise failure to the edge: a field out of range is 422 naming it.
+pub fn noise_error(e: crate::engine::noise::NoiseReportError) -> ApiError {
+    use crate::engine::noise::NoiseReportError as E;
+    match e {
+        E::Invalid { field, message } => ApiError::Validation { field, message },
+        E::Failed(m) => ApiError::Internal(format!("noise: {m}")),
+        E::Interrupted => abandoned(),
+    }
+}
+
+/// The decay rate and contact response of `job`'s own track on the default decay track
+/// ([`crate::engine::noise::noise_track`]), cached by the track's canonical key.
+pub async fn job_noise_track(
+    state: &AppState,
+    job: &JobRow,
+) -> Result<Arc<crate::engine::noise::NoiseTrack>, ApiError> {
+    let track = stored_scenario(job)?.track;
+    let options = DecayOptions::default();
+    let key = TrackKey::of(&track, &crate::physics::modal::ModalParams::default())
+        .as_str()
+        .to_string();
+    let span = tracing::info_span!("noise_track", job_id = %job.id);
+    computed(
+        state,
+        &state.reports.noise_track,
+        key,
+        span,
+        move |interrupt| crate::engine::noise::noise_track(&track, &options, interrupt, 1),
+        noise_error,
+    )
+    .await
+}

@@ -55,6 +55,7 @@ const SERVED: &[(&str, &str)] = &[
     ("delete", "/v1/calibrations/{id}"),
     ("get", "/v1/calibrations/{id}/chart.svg"),
     ("get", "/v1/jobs/{id}/limit"),
+    ("get", "/v1/jobs/{id}/noise"),
     ("get", "/"),
     ("get", "/ui/jobs/{id}"),
     ("get", "/ui/roughness"),
@@ -610,6 +611,11 @@ async fn responses_match_the_documented_schemas() {
         ),
         ("/v1/decay", "/v1/decay?clip_length_m=0.9".to_string()),
         ("/v1/jobs/{id}/decay", format!("/v1/jobs/{id}/decay")),
+        ("/v1/jobs/{id}/noise", format!("/v1/jobs/{id}/noise")),
+        (
+            "/v1/jobs/{id}/noise",
+            format!("/v1/jobs/{id}/noise?margin_db=0"),
+        ),
     ];
     for (template, path) in cases {
         let (code, ct, body) = app.get(&path).await;

@@ -13,6 +13,7 @@ mod extract;
 mod helpers;
 mod input;
 mod jobs;
+mod noise;
 mod ops;
 mod optimisations;
 mod pg;

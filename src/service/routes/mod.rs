@@ -14,6 +14,7 @@ pub mod health;
 pub mod iterations;
 pub mod jobs;
 pub mod limit;
+pub mod noise;
 pub mod optimisation_events;
 pub mod optimisations;
 pub mod receptance;
@@ -27,7 +28,7 @@ pub mod watch;
 
 /// Every API route (without the service-wide middleware). The costly ones — those that
 /// compute on request: receptance, decay, charts, study results, calibrations, a job's
-/// limit crossing and spectra (with the initial roughness) — are behind the per-client
+/// limit crossing, noise history and spectra (with the initial roughness) — are behind the per-client
 /// rate limit ([`crate::service::ratelimit`]) and compute on the admission-controlled pool
 /// ([`crate::service::admission`]).
 pub fn routes(state: &AppState) -> Router<AppState> {
@@ -37,6 +38,7 @@ pub fn routes(state: &AppState) -> Router<AppState> {
         .merge(studies::costly())
         .merge(calibrations::costly())
         .merge(limit::costly())
+        .merge(noise::costly())
         .merge(spectra::costly())
         .merge(charts::routes())
         .route_layer(from_fn_with_state(
