@@ -14,6 +14,7 @@ mod context;
 mod docs;
 mod evolution;
 mod limit;
+mod noise;
 mod optimise;
 mod optimise_rule;
 mod paper;

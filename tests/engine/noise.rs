@@ -1,0 +1,127 @@
+//! The engine's noise route (`railwear::engine::noise`): the rise by a margin interpolated as
+//! the roughness limit is, a uniform roughness rise carried through exactly, and the history
+//! of a job numbered from its initial roughness.
+
+use railwear::engine::decay::DecayOptions;
+use railwear::engine::limit::IterationLevels;
+use railwear::engine::noise::*;
+use railwear::engine::spec::parse_spec;
+use railwear::physics::bands::BAND_COUNT;
+use railwear::physics::interrupt::Interrupt;
+use railwear::physics::noise::NoiseParams;
+
+/// A history entry whose followed level is `day` (or, with `None`, a first train passing at
+/// `passby`).
+fn entry(iteration: u32, passes: f64, day: Option<f64>, passby: f64) -> NoiseIteration {
+    NoiseIteration {
+        iteration,
+        cumulative_passes: passes,
+        noise: NoiseReport {
+            band_centre_hz: vec![],
+            decay_rate_db_per_m: vec![],
+            rail_roughness_db: vec![],
+            wheel_roughness_db: vec![],
+            wheel_component: String::new(),
+            receiver_distance_m: 7.5,
+            period_s: 86_400.0,
+            trains: vec![TrainNoiseReport {
+                label: "t".into(),
+                speed_m_s: 30.0,
+                bands: vec![],
+                rail_power_dba: 0.0,
+                sleeper_power_dba: 0.0,
+                rail_passby_dba: passby,
+                sleeper_passby_dba: passby,
+                passby_dba: passby,
+                trains_per_day: None,
+                axles_per_train: 4.0,
+                day_level_dba: day,
+            }],
+            day_level_dba: day,
+            rail_day_level_dba: day,
+            sleeper_day_level_dba: day,
+        },
+    }
+}
+
+#[test]
+fn noise_rise_is_interpolated_in_db_between_iterations() {
+    let h = [
+        entry(0, 0.0, Some(60.0), 0.0),
+        entry(1, 1e5, Some(61.0), 0.0),
+        entry(2, 2e5, Some(64.0), 0.0),
+    ];
+    // +3 dB = 63 dB: two thirds of the way from 61 to 64.
+    let r = noise_rise(&h, 3.0, Some(1000.0));
+    assert_eq!(r.level, "day_level_dba");
+    let p = r.passes.expect("reached");
+    assert!((p - (1e5 + 2e5 / 3.0)).abs() < 1e-6, "{p}");
+    assert!((r.days.expect("days") - p / 1000.0).abs() < 1e-12);
+    // Not reached: no extrapolation.
+    assert_eq!(noise_rise(&h, 5.0, Some(1000.0)).passes, None);
+    // Without a traffic per day: passes but no days.
+    assert_eq!(noise_rise(&h, 1.0, None).days, None);
+    assert_eq!(noise_rise(&h, 1.0, None).passes, Some(1e5));
+    // Without trains per day the first train's pass-by level is followed.
+    let p = [entry(0, 0.0, None, 80.0), entry(1, 4e4, None, 84.0)];
+    let r = noise_rise(&p, 3.0, None);
+    assert_eq!(r.level, "passby_dba");
+    assert_eq!(r.passes, Some(3e4));
+}
+
+#[test]
+fn noise_history_carries_a_uniform_roughness_rise_exactly() {
+    let spec = r#"{"traffic": [{"train": "freight", "trains_per_day": 30},
+                               {"train": "ice", "trains_per_day": 40}]}"#;
+    let scenario = parse_spec(spec).expect("spec").validate().expect("valid");
+    let track = noise_track(
+        &scenario.track,
+        &DecayOptions::default(),
+        &Interrupt::new(),
+        2,
+    )
+    .expect("track");
+    // A smooth wheel: the rail's roughness alone, so +10 dB of roughness is +10 dB of noise.
+    let params = NoiseParams {
+        wheel_roughness_db: vec![-400.0; BAND_COUNT],
+        ..NoiseParams::default()
+    };
+    let initial = scenario.initial_levels_db.to_vec();
+    let level = |shift: f64| IterationLevels {
+        cumulative_passes: 1e5 * shift,
+        roughness_db: initial.iter().map(|l| l + shift).collect(),
+        growth_per_pass: vec![0.0; BAND_COUNT],
+    };
+    let h = noise_history(
+        &track,
+        &scenario,
+        &initial,
+        &[level(1.0), level(10.0)],
+        &params,
+    )
+    .expect("history");
+    assert_eq!(
+        h.iter().map(|e| e.iteration).collect::<Vec<_>>(),
+        vec![0, 1, 2]
+    );
+    let day: Vec<f64> = h
+        .iter()
+        .map(|e| e.noise.day_level_dba.expect("day"))
+        .collect();
+    assert!((day[2] - day[0] - 10.0).abs() < 1e-9, "{day:?}");
+    assert!((day[1] - day[0] - 1.0).abs() < 1e-9);
+    // The day level of the mix is the energy sum of the trains'.
+    let sum: f64 = h[0]
+        .noise
+        .trains
+        .iter()
+        .map(|t| 10f64.powf(t.day_level_dba.expect("day") / 10.0))
+        .sum();
+    assert!((10.0 * sum.log10() - day[0]).abs() < 1e-9);
+    // +3 dB is reached between the first iteration (+1 dB) and the second (+10 dB).
+    let r = noise_rise(&h, 3.0, scenario.wheel_passages_per_day);
+    let expected = 1e5 + (2.0 / 9.0) * 9e5;
+    assert!((r.passes.expect("reached") - expected).abs() < 1e-3);
+    // 30 × 100 + 40 × 32 = 4280 wheel passages a day.
+    assert_eq!(r.wheel_passages_per_day, Some(4280.0));
+}
