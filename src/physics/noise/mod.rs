@@ -23,6 +23,7 @@
 //! per unit length ρ₀c₀ σ_R π a v² of [`radiation`], halving Δ doubles W_R (+3.01 dB).
 //! The wheel's own radiation is **not modelled** (its modes are not), and every output says so.
 
+pub mod error;
 pub mod passby;
 pub mod radiation;
 pub mod track_response;
@@ -34,7 +35,7 @@ use serde::{Deserialize, Serialize};
 use crate::physics::bands::{BAND_COUNT, FIRST_BAND_NUMBER, ISO3095_LIMIT_DB};
 use crate::physics::contact::contact_filter_gain;
 use crate::physics::decay::TEN_LOG10_E;
-use crate::physics::receptance::ReceptanceError;
+pub use error::NoiseError;
 use track_response::{BandResponse, TrackResponse};
 
 /// Reference sound power of the levels, W.
@@ -89,27 +90,6 @@ impl Default for NoiseParams {
             period_s: 86_400.0,
         }
     }
-}
-
-/// Why noise could not be computed.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum NoiseError {
-    /// A parameter or input is out of range.
-    #[error("{field} = {value} is out of range: {allowed}")]
-    OutOfRange {
-        /// Field name.
-        field: String,
-        /// Value given.
-        value: f64,
-        /// What is allowed.
-        allowed: &'static str,
-    },
-    /// A frequency response failed.
-    #[error(transparent)]
-    Receptance(#[from] ReceptanceError),
-    /// The caller's interrupt was set.
-    #[error("interrupted")]
-    Interrupted,
 }
 
 fn check(

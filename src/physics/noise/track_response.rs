@@ -10,7 +10,7 @@
 
 use faer::{Mat, c64};
 
-use super::NoiseError;
+use super::error::NoiseError;
 use crate::physics::bands::FrequencyBand;
 use crate::physics::decay::summation_nodes;
 use crate::physics::interrupt::Interrupt;
