@@ -104,6 +104,7 @@ pub fn noise_track(
         options.frequencies_per_band,
         options.rail_damping,
         interrupt,
+        max_threads,
     )?;
     Ok(NoiseTrack {
         band_centre_hz: decay.band_centre_hz,

@@ -64,13 +64,15 @@ pub fn contact_nodes(model: &TrackModel) -> [usize; 2] {
 
 /// The contact response of `model` over `bands`, `frequencies_per_band` quadrature
 /// frequencies each ([`FrequencyBand::quadrature`]), with the rail's damping `rail_damping`.
-/// Stops with [`NoiseError::Interrupted`] at the first frequency after `interrupt` is set.
+/// Stops with [`NoiseError::Interrupted`] at the first frequency after `interrupt` is set;
+/// the bands are spread over at most `max_threads` threads (bit-identical for any count).
 pub fn track_response(
     model: &TrackModel,
     bands: &[FrequencyBand],
     frequencies_per_band: usize,
     rail_damping: RailDamping,
     interrupt: &Interrupt,
+    max_threads: usize,
 ) -> Result<TrackResponse, NoiseError> {
     let solver = DirectSolver::with_rail_damping(model, rail_damping)?;
     let nodes = contact_nodes(model);
@@ -84,8 +86,7 @@ pub fn track_response(
         force_dofs.push(dof);
     }
     let sleepers: Vec<usize> = model.sleeper.iter().flatten().copied().collect();
-    let mut out = Vec::with_capacity(bands.len());
-    for band in bands {
+    let band_response = |band: &FrequencyBand| -> Result<BandResponse, NoiseError> {
         let mut frequencies = Vec::with_capacity(frequencies_per_band);
         for (f, w) in band.quadrature(frequencies_per_band) {
             if interrupt.is_set() {
@@ -106,11 +107,21 @@ pub fn track_response(
                 at,
             });
         }
-        out.push(BandResponse {
+        Ok(BandResponse {
             band: *band,
             frequencies,
-        });
-    }
+        })
+    };
+    // The bands are independent: spread over up to `max_threads` threads (never more than the
+    // machine's cores); each band is the same arithmetic whatever the count, so bit-identical.
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .clamp(1, max_threads.max(1))
+        .min(bands.len().max(1));
+    let out =
+        crate::physics::parallel::map_indexed(bands.len(), threads, |i| band_response(&bands[i]))
+            .into_iter()
+            .collect::<Result<Vec<_>, _>>()?;
     Ok(TrackResponse {
         contact_x_m: nodes.iter().map(|&n| model.node_x_m(n)).collect(),
         bands: out,
