@@ -63,9 +63,9 @@ pub struct NoiseParams {
     /// concrete monobloc sleeper's upper face).
     pub sleeper_area_m2: f64,
     /// Wheel roughness, dB re 1 µm, 20 bands from 0.25 m to 0.00315 m. Default: the
-    /// ISO 3095:2013 limit curve, which is set at the roughness of a smooth (disc-braked)
-    /// wheel so that a reference track adds no more than the wheel (**choice**, to be replaced
-    /// by a measured spectrum).
+    /// ISO 3095:2013 limit curve, which keeps a reference track's roughness from dominating
+    /// that of smooth (disc-braked) wheels, as a stand-in for such a wheel (**choice**, to be
+    /// replaced by a measured spectrum).
     pub wheel_roughness_db: Vec<f64>,
     /// Distance of the pass-by receiver from the track centre line, m (7.5, ISO 3095).
     pub receiver_distance_m: f64,

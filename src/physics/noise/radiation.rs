@@ -4,9 +4,10 @@
 //! (S the surface, ⟨v_n²⟩ the mean-square normal velocity over it).
 //!
 //! * **Rail** (**choice**): a rigid circular cylinder of radius a oscillating transversely,
-//!   the two-dimensional n = 1 radiator (Junger & Feit, *Sound, Structures and Their
-//!   Interaction*, §4; Thompson, *Railway Noise and Vibration*, 2009, §6.6 uses the same
-//!   idealisation for a first estimate of the rail):
+//!   the two-dimensional n = 1 radiator (the textbook cylinder result, e.g. Junger & Feit,
+//!   *Sound, Structures and Their Interaction*; TWINS uses efficiencies computed for the real
+//!   rail section, Thompson, *Railway Noise and Vibration*, 2009, ch. 6, which this
+//!   approximates):
 //!   σ₁(ka) = 2 / (π ka |H₁⁽²⁾′(ka)|²), so σ₁ → (π/2)(ka)³ for ka ≪ 1 and → 1 for ka ≫ 1.
 //!   With a rigid-body velocity of rms v, ⟨v_n²⟩ = v²/2 over the perimeter 2πa, and the power
 //!   per unit length is W′ = ρ₀c₀ σ₁ π a v².
