@@ -1407,7 +1407,7 @@ paths:
       - name: chart
         in: path
         required: true
-        schema: { type: string, enum: [roughness.svg, growth.svg, force.svg, receptance.svg, decay.svg] }
+        schema: { type: string, enum: [roughness.svg, growth.svg, force.svg, receptance.svg, decay.svg, noise.svg] }
     get:
       tags: [results]
       operationId: getJobChart
@@ -1421,8 +1421,11 @@ paths:
         train's two wheels in the last iteration. `receptance.svg`: the job track's point
         receptance (dB re 1 m/N), 50 Hz–5 kHz, pinned–pinned frequency marked. `decay.svg`:
         the job track's decay rate per band (dB/m) with the model's stiffness-proportional rail
-        damping and with a constant rail loss factor of 0.02. Wavelength axes are logarithmic
-        (one-third-octave bands).
+        damping and with a constant rail loss factor of 0.02. `noise.svg`: the track component
+        of rolling noise (rail + sleepers, sound power per wheel–rail contact per band, dB re
+        1 pW) of each train at iteration 0 and at the last stored iteration, with the pass-by
+        levels (`GET /v1/jobs/{id}/noise`). Wavelength axes are logarithmic (one-third-octave
+        bands).
       responses:
         '200':
           description: The chart.

@@ -9,7 +9,10 @@
 //! - `receptance.svg`: point receptance (dB re 1 m/N) of the job's track above a sleeper and at
 //!   mid-span, 50 Hz to 5 kHz, with the pinned–pinned frequency marked;
 //! - `decay.svg`: the track decay rate per band, the model's rail damping and a constant loss
-//!   factor.
+//!   factor;
+//! - `noise.svg`: the track component of rolling noise (rail + sleepers, sound power per
+//!   wheel–rail contact per band, dB re 1 pW) of each train at iteration 0 and at the last
+//!   stored iteration, with the pass-by levels in the caption (docs/noise.md).
 //!
 //! Wavelength axes are logarithmic (one-third-octave band positions, longest wavelength on
 //! the left), the frequency axis is log10 f.
@@ -287,6 +290,63 @@ pub fn decay_figure(viscous: &DecayReport, constant: &DecayReport) -> Figure {
             // Low in the left corner: the decay peak (pads and sleepers, 250–315 Hz) is high
             // on the left and the curves fall below the box only above it.
             legend: LegendCorner::LowerLeft,
+            overlay: Default::default(),
+        },
+    )
+}
+
+/// The track component of rolling noise per band for each train: iteration 0 (the initial
+/// roughness) and the last entry of `history`; bands the roughness spectrum does not reach
+/// are left out of the curve.
+pub fn noise_figure(history: &[crate::engine::noise::NoiseIteration]) -> Figure {
+    let ends: Vec<&crate::engine::noise::NoiseIteration> = match (history.first(), history.last()) {
+        (Some(a), Some(b)) if history.len() > 1 => vec![a, b],
+        (Some(a), _) => vec![a],
+        _ => vec![],
+    };
+    let mut series = Vec::new();
+    for (k, it) in ends.iter().enumerate() {
+        for (t, train) in it.noise.trains.iter().enumerate() {
+            series.push(Series {
+                label: format!("{}, iteration {}", train.label, it.iteration),
+                points: it
+                    .noise
+                    .band_centre_hz
+                    .iter()
+                    .zip(&train.bands)
+                    .filter_map(|(f, b)| b.total_power_db.map(|l| (f.log10(), l)))
+                    .collect(),
+                colour: 2 * t + k,
+            });
+        }
+    }
+    let caption = match (ends.first(), ends.last()) {
+        (Some(a), Some(b)) => a
+            .noise
+            .trains
+            .iter()
+            .zip(&b.noise.trains)
+            .map(|(x, y)| {
+                format!(
+                    "{} {:.1} → {:.1} dB(A)",
+                    x.label, x.passby_dba, y.passby_dba
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", "),
+        _ => "no iterations".into(),
+    };
+    figure(
+        "noise",
+        Panel {
+            caption: format!("pass-by at 7.5 m: {caption}"),
+            x_axis: XAxis::LogFrequency,
+            x_desc: "Frequency (Hz), one-third-octave bands".into(),
+            y_desc: "Sound power per contact, rail + sleepers (dB re 1 pW)".into(),
+            series,
+            markers: vec![],
+            y_floor: None,
+            legend: LegendCorner::LowerRight,
             overlay: Default::default(),
         },
     )

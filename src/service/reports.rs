@@ -412,3 +412,39 @@ pub async fn job_noise_track(
     )
     .await
 }
+
+/// The noise history of `job` ([`crate::engine::noise::noise_history`]): its initial levels
+/// (iteration 0) and every stored iteration, on its track's cached decay rate and contact
+/// response, with the default noise parameters; also the wheel passages per day of its
+/// traffic. One home for the noise route and the job page's chart.
+pub async fn job_noise_history(
+    state: &AppState,
+    job: &JobRow,
+) -> Result<
+    (
+        Arc<crate::engine::noise::NoiseTrack>,
+        Vec<crate::engine::noise::NoiseIteration>,
+        Option<f64>,
+    ),
+    ApiError,
+> {
+    let scenario = stored_scenario(job)?;
+    let initial = initial_levels(state, job).await?;
+    let iterations: Vec<crate::engine::limit::IterationLevels> = state
+        .store
+        .spectra(&job.id)
+        .await?
+        .into_iter()
+        .map(crate::engine::limit::IterationLevels::from)
+        .collect();
+    let track = job_noise_track(state, job).await?;
+    let history = crate::engine::noise::noise_history(
+        &track,
+        &scenario,
+        &initial,
+        &iterations,
+        &crate::physics::noise::NoiseParams::default(),
+    )
+    .map_err(noise_error)?;
+    Ok((track, history, scenario.wheel_passages_per_day))
+}

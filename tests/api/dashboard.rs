@@ -102,6 +102,8 @@ fn job_receptance_and_charts_follow_the_job() {
         ("force", 2),
         ("receptance", 2),
         ("decay", 2),
+        // The one train at iteration 0 and at the last iteration.
+        ("noise", 2),
     ] {
         let (s, ct, svg) = app.get(&format!("/v1/jobs/{id}/charts/{chart}.svg"));
         assert_eq!((s, ct.as_str()), (200, "image/svg+xml"), "{chart}");
@@ -113,6 +115,9 @@ fn job_receptance_and_charts_follow_the_job() {
     let (_, _, svg) = app.get(&format!("/v1/jobs/{id}/charts/roughness.svg"));
     assert!(svg.contains("iteration 2 (20,000 passages)"), "{svg}");
     assert!(svg.contains("ISO 3095 limit"));
+    let (_, _, svg) = app.get(&format!("/v1/jobs/{id}/charts/noise.svg"));
+    assert!(svg.contains("regional, iteration 2"), "{svg}");
+    assert!(svg.contains("pass-by at 7.5 m: regional"), "{svg}");
     let (s, _, body) = app.get(&format!("/v1/jobs/{id}/charts/nope.svg"));
     assert_eq!(s, 404, "{body}");
     assert!(body.contains("roughness.svg"), "lists the charts: {body}");
@@ -770,8 +775,8 @@ fn dashboard_in_a_real_browser() {
     ))
     .expect("json");
     let charts = charts.as_array().expect("array");
-    assert_eq!(charts.len(), 5, "{charts:?}");
-    for (c, curves) in charts.iter().zip([2 + 3, 3, 2, 2, 2]) {
+    assert_eq!(charts.len(), 6, "{charts:?}");
+    for (c, curves) in charts.iter().zip([2 + 3, 3, 2, 2, 2, 2]) {
         assert_eq!(c["rendered"], "1", "{c}");
         assert_eq!(c["lines"], 2 * curves, "{c}");
         assert!(
@@ -818,7 +823,7 @@ fn dashboard_in_a_real_browser() {
     page.goto(&format!("{}/ui/jobs/{live}", app.base));
     page.wait_true(
         "document.body.dataset.status === 'queued'
-         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5",
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 6",
         "the queued job's page with its initial charts",
     );
     page.eval(
@@ -933,7 +938,7 @@ fn dashboard_with_a_token_in_a_real_browser() {
     page.wait_true(
         "document.body.dataset.finished === 'succeeded'
          && document.getElementById('chart-force').dataset.iteration === '2'
-         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5",
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 6",
         "the job to finish with every chart, under --protect-reads",
     );
     let id = page.url().rsplit('/').next().expect("id").to_string();
@@ -1383,7 +1388,7 @@ fn optimisation_page_in_a_real_browser() {
     page.goto(&format!("{}{run}", app.base));
     page.wait_true(
         "document.body.dataset.finished === 'succeeded'
-         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 5
+         && document.querySelectorAll('figure.chart[data-rendered=\"1\"]').length === 6
          && document.getElementById('job-name').textContent.startsWith('tiny optimisation · Absorber tuning ')",
         "the batch run's page with its charts and its title",
     );

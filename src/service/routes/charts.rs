@@ -12,7 +12,7 @@ use axum::routing::get;
 
 use crate::chart::Figure;
 use crate::chart::job::{
-    IterationSpectra, decay_figure, force_figure, growth_figure, receptance_figure,
+    IterationSpectra, decay_figure, force_figure, growth_figure, noise_figure, receptance_figure,
     roughness_figure,
 };
 use crate::chart::optimise::{convergence_figure, variable_figure};
@@ -24,7 +24,9 @@ use crate::physics::receptance::RailDamping;
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiPath, IdPath, JobIdPath, StudyIdPath};
 use crate::service::optimiser::current_result;
-use crate::service::reports::{FrequencyQuery, initial_levels, job_decay, job_receptance};
+use crate::service::reports::{
+    FrequencyQuery, initial_levels, job_decay, job_noise_history, job_receptance,
+};
 use crate::service::routes::optimisations::OptimisationIdPath;
 use crate::service::state::AppState;
 use crate::service::store::{JobId, SpectraRow, Wheel};
@@ -46,16 +48,19 @@ pub enum ChartKind {
     Receptance,
     /// Decay rate of the job's track.
     Decay,
+    /// Rolling noise (track component) per train, initial and latest iteration.
+    Noise,
 }
 
 impl ChartKind {
     /// Every chart, in page order.
-    pub const ALL: [ChartKind; 5] = [
+    pub const ALL: [ChartKind; 6] = [
         ChartKind::Roughness,
         ChartKind::Growth,
         ChartKind::Force,
         ChartKind::Receptance,
         ChartKind::Decay,
+        ChartKind::Noise,
     ];
 
     /// The file name in the URL (`roughness.svg`, …).
@@ -66,6 +71,7 @@ impl ChartKind {
             ChartKind::Force => "force.svg",
             ChartKind::Receptance => "receptance.svg",
             ChartKind::Decay => "decay.svg",
+            ChartKind::Noise => "noise.svg",
         }
     }
 
@@ -205,6 +211,10 @@ async fn build(state: &AppState, id: &JobId, kind: ChartKind) -> Result<Figure, 
         ChartKind::Force => {
             let labels = job.train_labels()?;
             Ok(force_figure(&labels, &state.store.spectra(id).await?))
+        }
+        ChartKind::Noise => {
+            let (_, history, _) = job_noise_history(state, &job).await?;
+            Ok(noise_figure(&history))
         }
     }
 }

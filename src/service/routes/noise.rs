@@ -13,12 +13,11 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::{Deserialize, Serialize};
 
-use crate::engine::limit::IterationLevels;
-use crate::engine::noise::{NoiseIteration, NoiseRise, noise_history, noise_rise};
+use crate::engine::noise::{NoiseIteration, NoiseRise, noise_rise};
 use crate::physics::noise::{NoiseParams, WHEEL_COMPONENT};
 use crate::service::error::ApiError;
 use crate::service::extract::{ApiQuery, IdPath, JobIdPath};
-use crate::service::reports::{initial_levels, job_noise_track, noise_error, stored_scenario};
+use crate::service::reports::job_noise_history;
 use crate::service::state::AppState;
 use crate::service::store::JobId;
 
@@ -119,25 +118,13 @@ async fn show(
         });
     }
     let job = state.store.job(&id).await?;
-    let scenario = stored_scenario(&job)?;
-    let initial = initial_levels(&state, &job).await?;
-    let iterations: Vec<IterationLevels> = state
-        .store
-        .spectra(&id)
-        .await?
-        .into_iter()
-        .map(IterationLevels::from)
-        .collect();
-    let track = job_noise_track(&state, &job).await?;
+    let (track, history, per_day) = job_noise_history(&state, &job).await?;
     let params = NoiseParams::default();
-    let history =
-        noise_history(&track, &scenario, &initial, &iterations, &params).map_err(noise_error)?;
-    let per_day = scenario.wheel_passages_per_day;
     let rise = noise_rise(&history, margin, per_day);
     let three = noise_rise(&history, 3.0, per_day).days;
     Ok(axum::Json(NoiseView {
         job_id: id,
-        iterations_stored: iterations.len(),
+        iterations_stored: history.len().saturating_sub(1),
         wheel_component: WHEEL_COMPONENT,
         receiver_distance_m: params.receiver_distance_m,
         period_s: params.period_s,
