@@ -1339,6 +1339,8 @@ paths:
         the first train's pass-by level) by `margin_db` over iteration 0, interpolated linearly
         in dB between iterations (no extrapolation: null until it happens);
         `days_until_noise_rises_by_3_db` is the same for 3 dB, whatever `margin_db`.
+        A level of no sound at all (0 trains a day) is −300 dB, never null: null means not
+        known (no trains per day in the traffic).
       parameters:
         - name: margin_db
           in: query

@@ -346,7 +346,9 @@ pub fn noise_figure(history: &[crate::engine::noise::NoiseIteration]) -> Figure 
             series,
             markers: vec![],
             y_floor: None,
-            legend: LegendCorner::LowerRight,
+            // The low-frequency bands sit mid-height and the high ones fall to the bottom
+            // right: the lower left is free.
+            legend: LegendCorner::LowerLeft,
             overlay: Default::default(),
         },
     )

@@ -282,8 +282,17 @@ fn level(w: f64) -> Option<f64> {
     (w > 0.0).then(|| 10.0 * libm::log10(w / POWER_REFERENCE_W))
 }
 
+/// The level reported for no sound at all (zero power: a sleeper area of 0, no trains in a
+/// day), dB: JSON has no −∞, and null means "not known" in these reports.
+pub const SILENT_DB: f64 = -300.0;
+
 fn level_or_floor(w: f64) -> f64 {
-    level(w).unwrap_or(-300.0)
+    level(w).unwrap_or(SILENT_DB)
+}
+
+/// `l` where finite, else [`SILENT_DB`] (the level of zero power is −∞).
+fn floored(l: f64) -> f64 {
+    if l.is_finite() { l } else { SILENT_DB }
 }
 
 /// The noise of `traffic` on `track` for the rail roughness `rail_roughness_db` (20 bands,
@@ -335,7 +344,10 @@ pub fn noise_report(
         let day_level = t.trains_per_day.map(|n| {
             day[0] += n * exposure(rail_a);
             day[1] += n * exposure(sleeper_a);
-            equivalent_level_db(n * exposure(rail_a + sleeper_a), params)
+            floored(equivalent_level_db(
+                n * exposure(rail_a + sleeper_a),
+                params,
+            ))
         });
         trains.push(TrainNoiseReport {
             label: t.label.clone(),
@@ -351,16 +363,16 @@ pub fn noise_report(
                 .collect(),
             rail_power_dba: level_or_floor(rail_a),
             sleeper_power_dba: level_or_floor(sleeper_a),
-            rail_passby_dba: passby_level_db(rail_a, params),
-            sleeper_passby_dba: passby_level_db(sleeper_a, params),
-            passby_dba: passby_level_db(rail_a + sleeper_a, params),
+            rail_passby_dba: floored(passby_level_db(rail_a, params)),
+            sleeper_passby_dba: floored(passby_level_db(sleeper_a, params)),
+            passby_dba: floored(passby_level_db(rail_a + sleeper_a, params)),
             trains_per_day: t.trains_per_day,
             axles_per_train: t.axles_per_train,
             day_level_dba: day_level,
         });
     }
     let every_day = !traffic.is_empty() && traffic.iter().all(|t| t.trains_per_day.is_some());
-    let day_of = |e: f64| every_day.then(|| equivalent_level_db(e, params));
+    let day_of = |e: f64| every_day.then(|| floored(equivalent_level_db(e, params)));
     Ok(NoiseReport {
         band_centre_hz: track.band_centre_hz.clone(),
         decay_rate_db_per_m: track.decay_rate_db_per_m.clone(),

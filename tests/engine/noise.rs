@@ -125,3 +125,39 @@ fn noise_history_carries_a_uniform_roughness_rise_exactly() {
     // 30 × 100 + 40 × 32 = 4280 wheel passages a day.
     assert_eq!(r.wheel_passages_per_day, Some(4280.0));
 }
+
+#[test]
+fn no_sound_is_the_silent_level_not_null() {
+    // No freight today (the traffic needs some trains a day: ICE gives them).
+    let spec = r#"{"traffic": [{"train": "freight", "trains_per_day": 0},
+                               {"train": "ice", "trains_per_day": 10}]}"#;
+    let scenario = parse_spec(spec).expect("spec").validate().expect("valid");
+    let track = noise_track(
+        &scenario.track,
+        &DecayOptions::default(),
+        &Interrupt::new(),
+        2,
+    )
+    .expect("track");
+    let params = NoiseParams {
+        sleeper_area_m2: 0.0,
+        ..NoiseParams::default()
+    };
+    let r = noise_report(
+        &track,
+        &scenario_traffic(&scenario),
+        &ContactSpec::of_scenario(&scenario),
+        &scenario.initial_levels_db,
+        &params,
+    )
+    .expect("report");
+    assert_eq!(r.trains[0].day_level_dba, Some(SILENT_DB));
+    assert_eq!(r.trains[0].sleeper_passby_dba, SILENT_DB);
+    assert_eq!(r.sleeper_day_level_dba, Some(SILENT_DB));
+    assert!(r.trains[0].rail_passby_dba > 60.0);
+    // The mix's level is the ICE's alone.
+    assert_eq!(r.day_level_dba, r.trains[1].day_level_dba);
+    // And it stays a number in JSON.
+    let v = serde_json::to_value(&r).expect("json");
+    assert_eq!(v["trains"][0]["day_level_dba"], -300.0);
+}
