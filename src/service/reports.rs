@@ -379,3 +379,72 @@ pub async fn job_decay(
     let scenario = stored_scenario(job)?;
     cached_decay(state, scenario.track, options).await
 }
+
+/// Maps a noise failure to the edge: a field out of range is 422 naming it.
+pub fn noise_error(e: crate::engine::noise::NoiseReportError) -> ApiError {
+    use crate::engine::noise::NoiseReportError as E;
+    match e {
+        E::Invalid { field, message } => ApiError::Validation { field, message },
+        E::Failed(m) => ApiError::Internal(format!("noise: {m}")),
+        E::Interrupted => abandoned(),
+    }
+}
+
+/// The decay rate and contact response of `job`'s own track on the default decay track
+/// ([`crate::engine::noise::noise_track`]), cached by the track's canonical key.
+pub async fn job_noise_track(
+    state: &AppState,
+    job: &JobRow,
+) -> Result<Arc<crate::engine::noise::NoiseTrack>, ApiError> {
+    let track = stored_scenario(job)?.track;
+    let options = DecayOptions::default();
+    let key = TrackKey::of(&track, &crate::physics::modal::ModalParams::default())
+        .as_str()
+        .to_string();
+    let span = tracing::info_span!("noise_track", job_id = %job.id);
+    computed(
+        state,
+        &state.reports.noise_track,
+        key,
+        span,
+        move |interrupt| crate::engine::noise::noise_track(&track, &options, interrupt, 1),
+        noise_error,
+    )
+    .await
+}
+
+/// The noise history of `job` ([`crate::engine::noise::noise_history`]): its initial levels
+/// (iteration 0) and every stored iteration, on its track's cached decay rate and contact
+/// response, with the default noise parameters; also the wheel passages per day of its
+/// traffic. One home for the noise route and the job page's chart.
+pub async fn job_noise_history(
+    state: &AppState,
+    job: &JobRow,
+) -> Result<
+    (
+        Arc<crate::engine::noise::NoiseTrack>,
+        Vec<crate::engine::noise::NoiseIteration>,
+        Option<f64>,
+    ),
+    ApiError,
+> {
+    let scenario = stored_scenario(job)?;
+    let initial = initial_levels(state, job).await?;
+    let iterations: Vec<crate::engine::limit::IterationLevels> = state
+        .store
+        .spectra(&job.id)
+        .await?
+        .into_iter()
+        .map(crate::engine::limit::IterationLevels::from)
+        .collect();
+    let track = job_noise_track(state, job).await?;
+    let history = crate::engine::noise::noise_history(
+        &track,
+        &scenario,
+        &initial,
+        &iterations,
+        &crate::physics::noise::NoiseParams::default(),
+    )
+    .map_err(noise_error)?;
+    Ok((track, history, scenario.wheel_passages_per_day))
+}
