@@ -883,8 +883,16 @@ fn decay_bands(args: &[&str]) -> Result<String, String> {
     Ok(s)
 }
 
+/// The unit of a study's first axis, with its leading space (" Hz" for a tuning).
+fn first_axis_unit(results: &Value) -> &'static str {
+    results["axes"]
+        .get(0)
+        .and_then(Value::as_str)
+        .map_or("", axis_unit)
+}
+
 /// "value Hz, −22 % [−28, −17]": the best point of a group and its paired difference from
-/// its baseline in percent of the baseline's mean.
+/// its baseline in percent of the baseline's mean (the unit the first axis's).
 fn best_cell(results: &Value, g: &Group, metric: &str) -> Result<String, String> {
     let (best, _) = best_of(results, g, metric)?;
     let (x, r) = g.points[best];
@@ -898,8 +906,9 @@ fn best_cell(results: &Value, g: &Group, metric: &str) -> Result<String, String>
         format(&Value::from(100.0 * d / base), "−int")
     };
     Ok(format!(
-        "{} Hz, {} % [{}, {}]",
+        "{}{}, {} % [{}, {}]",
         plain(x),
+        first_axis_unit(results),
         pct("paired.mean")?,
         pct("paired.interval.0")?,
         pct("paired.interval.1")?
@@ -914,8 +923,9 @@ fn best_tied_cell(results: &Value, g: &Group, metric: &str) -> Result<String, St
     let xs: Vec<String> = g.points.iter().map(|(x, _)| plain(x)).collect();
     let others: Vec<bool> = (0..xs.len()).map(|i| i != best && tied[i]).collect();
     Ok(format!(
-        "{} Hz, {:.2}; tied {}",
+        "{}{}, {:.2}; tied {}",
         plain(x),
+        first_axis_unit(results),
         mean(study_cell(results, r, metric)?) * GROWTH_DISPLAY_SCALE,
         ranges(&xs, &others, "")
     ))
