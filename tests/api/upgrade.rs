@@ -30,10 +30,13 @@ fn fixtures() -> PathBuf {
 }
 
 /// The job left queued in the fixtures (a study or optimisation run is never left queued).
+/// The previous release stored it normalised, with the default tangential contact of its
+/// time, quasi-steady Carter: an upgrade keeps the model a job was submitted with.
 fn queued_job() -> Value {
     let mut spec = small_job(2);
     spec["name"] = json!("queued before the upgrade");
     spec["initial_roughness"] = json!({ "seed": 5 });
+    spec["wear"] = json!({ "tangential": "quasi_steady" });
     spec
 }
 
