@@ -183,8 +183,11 @@ fn shifted_grids_converge_at_a_passage_load_fluctuation() {
 /// exceeds 0.1 (the 40 mm dip makes the phase ill-defined below).
 #[test]
 fn the_linear_filter_reproduces_the_3d_march() {
+    // One grid, as the identification marches (the job default averages 8; docs/model.md
+    // §7.7's table is of one grid).
     let w = WearParams {
         non_steady_element_m: 0.25e-3,
+        non_steady_offsets: 1,
         ..WearParams::default()
     };
     for l in [0.063, 0.04, 0.025, 0.016] {
