@@ -2,14 +2,16 @@
 
 use std::process::Command;
 
-fn railwear(args: &[&str]) -> std::process::Output {
+/// Runs the real binary with `args` (shared with the other command tests).
+pub(crate) fn railwear(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_railwear"))
         .args(args)
         .output()
         .expect("binary runs")
 }
 
-fn json(out: &std::process::Output) -> serde_json::Value {
+/// The JSON a successful run printed (shared with the other command tests).
+pub(crate) fn json(out: &std::process::Output) -> serde_json::Value {
     assert!(
         out.status.success(),
         "stderr: {}",

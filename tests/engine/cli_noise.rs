@@ -2,23 +2,7 @@
 //! recomputed from the printed pass-by level, a job specification's traffic, determinism,
 //! and bad options named with their range (exit status 2).
 
-use std::process::Command;
-
-fn railwear(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_railwear"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn json(out: &std::process::Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
-}
+use super::cli::{json, railwear};
 
 fn num(v: &serde_json::Value) -> f64 {
     v.as_f64().unwrap_or(f64::NAN)
