@@ -27,6 +27,9 @@ use serde::{Deserialize, Serialize};
 use super::bands::BAND_COUNT;
 use super::contact::{ContactKind, ContactLaw, PAPER_CONTACT_STIFFNESS_N_PER_M};
 use super::modal::ModalBasis;
+use super::modal_step::{
+    Coeffs, LANES, ShapeBlock, Simd, States, StepInput, StepSums, advance, blocks, shape_at,
+};
 use super::profile::Profile;
 use super::spectrum::{FORCE_REFERENCE_N, band_levels_db};
 use super::track::TrackModel;
@@ -117,11 +120,11 @@ pub struct MovingLoadModel {
     lambda: Vec<c64>,
     weight: Vec<f64>,
     scale: Vec<c64>,
-    /// Real parts of the mode shapes, shapes_re[(2·node + k)·nh + j], k = 0 (w) or 1 (θ);
-    /// zero at clamped DOFs (structure of arrays, so the loop over states vectorises).
-    shapes_re: Vec<f64>,
-    /// Imaginary parts, laid out as `shapes_re`.
-    shapes_im: Vec<f64>,
+    /// The mode shapes, `blocks` blocks of states per rail node (block b of node i at
+    /// `i·blocks + b`); zero at clamped DOFs and in the padding of the last block.
+    shapes: Vec<ShapeBlock>,
+    /// Blocks of [`LANES`] states.
+    blocks: usize,
     /// residual[(2·node_a + k_a)·nr + 2·node_b + k_b], nr = 2·nodes.
     residual: Vec<f64>,
     nodes: usize,
@@ -144,8 +147,8 @@ impl MovingLoadModel {
         }
         let nh = keep.len();
         let nodes = model.rail_nodes();
-        let mut shapes_re = vec![0.0; 2 * nodes * nh];
-        let mut shapes_im = vec![0.0; 2 * nodes * nh];
+        let nb = blocks(nh);
+        let mut shapes = vec![ShapeBlock::default(); nodes * nb];
         let nr = 2 * nodes;
         let mut residual = vec![0.0; nr * nr];
         let row_of = |dof: usize| -> Option<usize> { basis.index_of(dof) };
@@ -156,10 +159,12 @@ impl MovingLoadModel {
         }
         for (r, row) in rows.iter().enumerate() {
             if let Some(a) = row {
+                let (node, k) = (r / 2, r % 2);
                 for (h, &(j, _)) in keep.iter().enumerate() {
                     let v: c64 = basis.output_shapes[(*a, j)];
-                    shapes_re[r * nh + h] = v.re;
-                    shapes_im[r * nh + h] = v.im;
+                    let block = &mut shapes[node * nb + h / LANES];
+                    block.re[k][h % LANES] = v.re;
+                    block.im[k][h % LANES] = v.im;
                 }
                 for (c, col) in rows.iter().enumerate() {
                     if let Some(b) = col {
@@ -172,8 +177,8 @@ impl MovingLoadModel {
             lambda: keep.iter().map(|&(j, _)| basis.eigenvalues[j]).collect(),
             weight: keep.iter().map(|&(_, w)| w).collect(),
             scale: keep.iter().map(|&(j, _)| basis.input_scale[j]).collect(),
-            shapes_re,
-            shapes_im,
+            shapes,
+            blocks: nb,
             residual,
             nodes,
             element_length_m: model.element_length_m,
@@ -425,279 +430,6 @@ pub fn felt_roughness(
     super::contact::contact_filter_upsampled(profile, a0, ROUGHNESS_UPSAMPLING)
 }
 
-/// Per-state coefficients of one run, real and imaginary parts in separate arrays (structure of
-/// arrays, so that the loop over states vectorises). Index j is the state of
-/// [`MovingLoadModel`].
-struct Coeffs {
-    /// e^{λh}.
-    e_re: Vec<f64>,
-    e_im: Vec<f64>,
-    /// γ₀, s.
-    g0_re: Vec<f64>,
-    g0_im: Vec<f64>,
-    /// γ₁ s_j: the end-of-step input coefficient times the input scale.
-    g1s_re: Vec<f64>,
-    g1s_im: Vec<f64>,
-    /// w_j γ₁ s_j: the same times the pair weight, for the coupling G.
-    cp_re: Vec<f64>,
-    cp_im: Vec<f64>,
-    /// Input scale s_j.
-    sc_re: Vec<f64>,
-    sc_im: Vec<f64>,
-    /// Pair weight w_j.
-    wt: Vec<f64>,
-}
-
-impl Coeffs {
-    fn new(track: &MovingLoadModel, h: f64) -> Self {
-        let nh = track.states();
-        let mut c = Self {
-            e_re: Vec::with_capacity(nh),
-            e_im: Vec::with_capacity(nh),
-            g0_re: Vec::with_capacity(nh),
-            g0_im: Vec::with_capacity(nh),
-            g1s_re: Vec::with_capacity(nh),
-            g1s_im: Vec::with_capacity(nh),
-            cp_re: Vec::with_capacity(nh),
-            cp_im: Vec::with_capacity(nh),
-            sc_re: track.scale.iter().map(|s| s.re).collect(),
-            sc_im: track.scale.iter().map(|s| s.im).collect(),
-            wt: track.weight.clone(),
-        };
-        for j in 0..nh {
-            let (e, g0, g1) = foh(track.lambda[j], h);
-            let g1s = g1 * track.scale[j];
-            let cp = g1 * track.scale[j] * track.weight[j];
-            c.e_re.push(e.re);
-            c.e_im.push(e.im);
-            c.g0_re.push(g0.re);
-            c.g0_im.push(g0.im);
-            c.g1s_re.push(g1s.re);
-            c.g1s_im.push(g1s.im);
-            c.cp_re.push(cp.re);
-            c.cp_im.push(cp.im);
-        }
-        c
-    }
-}
-
-/// Reusable per-state buffers of the moving-load loop (no allocation inside the loop), real and
-/// imaginary parts apart.
-struct States {
-    /// ζ and the modal input g = s_j ψᵀF at step 0 (the later steps carry them implicitly as
-    /// `pred` + γ₁s·u of the previous step).
-    zeta_re: Vec<f64>,
-    zeta_im: Vec<f64>,
-    g_re: Vec<f64>,
-    g_im: Vec<f64>,
-    /// The predictor e^{λh}ζ + γ₀g of the current step.
-    pred_re: Vec<f64>,
-    pred_im: Vec<f64>,
-    /// Mode shapes at each wheel's contact, current step.
-    phi_re: [Vec<f64>; 2],
-    phi_im: [Vec<f64>; 2],
-    /// Per-state terms of the sums w φ_a·pred (a = 0, 1) and G_00, G_01, G_11, summed in
-    /// state order by [`sums`] (the order of the scalar loop, so the bits do not change).
-    terms: [Vec<f64>; 5],
-}
-
-impl States {
-    fn new(nh: usize) -> Self {
-        let z = || vec![0.0; nh];
-        Self {
-            zeta_re: z(),
-            zeta_im: z(),
-            g_re: z(),
-            g_im: z(),
-            pred_re: z(),
-            pred_im: z(),
-            phi_re: [z(), z()],
-            phi_im: [z(), z()],
-            terms: [z(), z(), z(), z(), z()],
-        }
-    }
-}
-
-/// Where the wheels are in one step: the first rail row of each wheel's 4-DOF stencil, its
-/// shape-function weights, and the contact forces of the previous step (N).
-struct StepInput {
-    rows: [usize; 2],
-    n: [[f64; 4]; 2],
-    f: [f64; 2],
-}
-
-/// The four consecutive rows `first..first + 4` of a row-major array with rows of `nh`.
-fn four_rows(v: &[f64], first: usize, nh: usize) -> [&[f64]; 4] {
-    let o = first * nh;
-    [
-        &v[o..][..nh],
-        &v[o + nh..][..nh],
-        &v[o + 2 * nh..][..nh],
-        &v[o + 3 * nh..][..nh],
-    ]
-}
-
-/// One pass over the states: the update of the previous step (when `UPD`; else ζ and g are
-/// read from `States`), the predictor, the mode shapes at the new contacts and the terms of
-/// the sums. The operations per state are those of the complex arithmetic of num_complex, in
-/// its order, so the results are the same bits.
-// One index into some thirty slices of length nh: what lets the loop vectorise.
-#[allow(clippy::needless_range_loop)]
-#[inline(always)]
-fn advance_body<const TWO: bool, const UPD: bool>(
-    track: &MovingLoadModel,
-    c: &Coeffs,
-    s: &mut States,
-    inp: &StepInput,
-) {
-    let nh = c.wt.len();
-    let (e_re, e_im) = (&c.e_re[..nh], &c.e_im[..nh]);
-    let (g0_re, g0_im) = (&c.g0_re[..nh], &c.g0_im[..nh]);
-    let (g1_re, g1_im) = (&c.g1s_re[..nh], &c.g1s_im[..nh]);
-    let (cp_re, cp_im) = (&c.cp_re[..nh], &c.cp_im[..nh]);
-    let (sc_re, sc_im) = (&c.sc_re[..nh], &c.sc_im[..nh]);
-    let wt = &c.wt[..nh];
-    let [a0r, a1r, a2r, a3r] = four_rows(&track.shapes_re, inp.rows[0], nh);
-    let [a0i, a1i, a2i, a3i] = four_rows(&track.shapes_im, inp.rows[0], nh);
-    let [b0r, b1r, b2r, b3r] = four_rows(&track.shapes_re, inp.rows[1], nh);
-    let [b0i, b1i, b2i, b3i] = four_rows(&track.shapes_im, inp.rows[1], nh);
-    let [na0, na1, na2, na3] = inp.n[0];
-    let [nb0, nb1, nb2, nb3] = inp.n[1];
-    let [f0, f1] = inp.f;
-    let (z_re, z_im) = (&s.zeta_re[..nh], &s.zeta_im[..nh]);
-    let (gi_re, gi_im) = (&s.g_re[..nh], &s.g_im[..nh]);
-    let (pr, pi) = (&mut s.pred_re[..nh], &mut s.pred_im[..nh]);
-    let [p0r, p1r] = &mut s.phi_re;
-    let [p0i, p1i] = &mut s.phi_im;
-    let (p0r, p1r, p0i, p1i) = (
-        &mut p0r[..nh],
-        &mut p1r[..nh],
-        &mut p0i[..nh],
-        &mut p1i[..nh],
-    );
-    let [t0, t1, t2, t3, t4] = &mut s.terms;
-    let (t0, t1, t2, t3, t4) = (
-        &mut t0[..nh],
-        &mut t1[..nh],
-        &mut t2[..nh],
-        &mut t3[..nh],
-        &mut t4[..nh],
-    );
-    for j in 0..nh {
-        // ζ and g: u = φ_0 F_0 + φ_1 F_1, ζ = pred + γ₁s u, g = u s.
-        let (zr, zi, gr, gi) = if UPD {
-            let (mut ur, mut ui) = (p0r[j] * f0, p0i[j] * f0);
-            if TWO {
-                ur += p1r[j] * f1;
-                ui += p1i[j] * f1;
-            }
-            (
-                pr[j] + (g1_re[j] * ur - g1_im[j] * ui),
-                pi[j] + (g1_re[j] * ui + g1_im[j] * ur),
-                ur * sc_re[j] - ui * sc_im[j],
-                ur * sc_im[j] + ui * sc_re[j],
-            )
-        } else {
-            (z_re[j], z_im[j], gi_re[j], gi_im[j])
-        };
-        // Predictor e ζ + γ₀ g.
-        let qr = (e_re[j] * zr - e_im[j] * zi) + (g0_re[j] * gr - g0_im[j] * gi);
-        let qi = (e_re[j] * zi + e_im[j] * zr) + (g0_re[j] * gi + g0_im[j] * gr);
-        pr[j] = qr;
-        pi[j] = qi;
-        // Mode shape at wheel 0 and its terms.
-        let ar = a0r[j] * na0 + a1r[j] * na1 + a2r[j] * na2 + a3r[j] * na3;
-        let ai = a0i[j] * na0 + a1i[j] * na1 + a2i[j] * na2 + a3i[j] * na3;
-        p0r[j] = ar;
-        p0i[j] = ai;
-        let w = wt[j];
-        t0[j] = w * (ar * qr - ai * qi);
-        let car = cp_re[j] * ar - cp_im[j] * ai;
-        let cai = cp_re[j] * ai + cp_im[j] * ar;
-        t1[j] = car * ar - cai * ai;
-        if TWO {
-            let br = b0r[j] * nb0 + b1r[j] * nb1 + b2r[j] * nb2 + b3r[j] * nb3;
-            let bi = b0i[j] * nb0 + b1i[j] * nb1 + b2i[j] * nb2 + b3i[j] * nb3;
-            p1r[j] = br;
-            p1i[j] = bi;
-            t2[j] = w * (br * qr - bi * qi);
-            t3[j] = car * br - cai * bi;
-            let cbr = cp_re[j] * br - cp_im[j] * bi;
-            let cbi = cp_re[j] * bi + cp_im[j] * br;
-            t4[j] = cbr * br - cbi * bi;
-        }
-    }
-}
-
-/// [`advance_body`] compiled for AVX2 (4 doubles a vector instead of SSE2's 2; no FMA, so the
-/// same bits).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn advance_avx2<const TWO: bool, const UPD: bool>(
-    track: &MovingLoadModel,
-    c: &Coeffs,
-    s: &mut States,
-    inp: &StepInput,
-) {
-    advance_body::<TWO, UPD>(track, c, s, inp);
-}
-
-fn advance_as<const TWO: bool, const UPD: bool>(
-    track: &MovingLoadModel,
-    c: &Coeffs,
-    s: &mut States,
-    inp: &StepInput,
-    avx2: bool,
-) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: `avx2` is true only where the CPU was detected to have AVX2.
-        unsafe { advance_avx2::<TWO, UPD>(track, c, s, inp) };
-        return;
-    }
-    let _ = avx2;
-    advance_body::<TWO, UPD>(track, c, s, inp);
-}
-
-/// The sums of the terms of [`advance_body`] in state order: (w φ_a·pred for a = 0, 1; G).
-#[allow(clippy::needless_range_loop)]
-fn sums(s: &States, two: bool) -> ([f64; 2], [[f64; 2]; 2]) {
-    let nh = s.pred_re.len();
-    let [t0, t1, t2, t3, t4] = &s.terms;
-    let (t0, t1, t2, t3, t4) = (&t0[..nh], &t1[..nh], &t2[..nh], &t3[..nh], &t4[..nh]);
-    let mut wp = [0.0f64; 2];
-    let mut gm = [[0.0f64; 2]; 2];
-    if two {
-        for j in 0..nh {
-            wp[0] += t0[j];
-            gm[0][0] += t1[j];
-            wp[1] += t2[j];
-            gm[0][1] += t3[j];
-            gm[1][1] += t4[j];
-        }
-    } else {
-        for j in 0..nh {
-            wp[0] += t0[j];
-            gm[0][0] += t1[j];
-        }
-    }
-    (wp, gm)
-}
-
-/// The mode shapes at a stencil, φ = Σ_k N_k shape_k (the same operations as
-/// [`advance_body`]).
-#[allow(clippy::needless_range_loop)]
-fn interp_into(track: &MovingLoadModel, st: &Stencil, re: &mut [f64], im: &mut [f64]) {
-    let nh = track.states();
-    let [n0, n1, n2, n3] = st.n;
-    for (v, out) in [(&track.shapes_re, re), (&track.shapes_im, im)] {
-        let [s0, s1, s2, s3] = four_rows(v, st.rows[0], nh);
-        for j in 0..nh {
-            out[j] = s0[j] * n0 + s1[j] * n1 + s2[j] * n2 + s3[j] * n3;
-        }
-    }
-}
-
 /// The state of one passage between steps.
 struct Pass<'a> {
     track: &'a MovingLoadModel,
@@ -713,6 +445,8 @@ struct Pass<'a> {
     c_f: f64,
     coeffs: Coeffs,
     states: States,
+    /// The vector width of the pass over the states.
+    simd: Simd,
     st: [Stencil; 2],
     /// Wheel displacement (m), velocity (m/s) and contact force (N).
     z: [f64; 2],
@@ -720,7 +454,6 @@ struct Pass<'a> {
     f: [f64; 2],
     force_n: Vec<Vec<f64>>,
     contact_lost: bool,
-    avx2: bool,
 }
 
 impl<'a> Pass<'a> {
@@ -740,10 +473,6 @@ impl<'a> Pass<'a> {
         let h = params.step_m / train.speed_m_s;
         let m = train.unsprung_mass_kg;
         let p = train.static_load_n;
-        #[cfg(target_arch = "x86_64")]
-        let avx2 = std::arch::is_x86_feature_detected!("avx2");
-        #[cfg(not(target_arch = "x86_64"))]
-        let avx2 = false;
         Self {
             track,
             roughness,
@@ -757,8 +486,9 @@ impl<'a> Pass<'a> {
             // Wheel, exact for F linear over the step: z(h) = z + h v + (h²/m)(P/2 − F₀/3 − F₁/6),
             // v(h) = v + (h/m)(P − (F₀ + F₁)/2).
             c_f: h * h / (6.0 * m),
-            coeffs: Coeffs::new(track, h),
+            coeffs: Coeffs::new(&track.lambda, &track.scale, &track.weight, |l| foh(l, h)),
             states: States::new(track.states()),
+            simd: Simd::detect(),
             st: [Stencil {
                 rows: [0; 4],
                 n: [0.0; 4],
@@ -769,7 +499,6 @@ impl<'a> Pass<'a> {
             f: [p, if nw == 2 { p } else { 0.0 }],
             force_n: (0..nw).map(|_| Vec::with_capacity(steps + 1)).collect(),
             contact_lost: false,
-            avx2,
         }
     }
 
@@ -777,25 +506,25 @@ impl<'a> Pass<'a> {
     fn equilibrium(&mut self) {
         let (track, nw, p) = (self.track, self.nw, self.p);
         let nh = track.states();
-        let s = &mut self.states;
         for w in 0..nw {
             self.st[w] = track.stencil(
                 self.params.start_m + self.offsets[w],
                 self.params.local_correction,
             );
-            interp_into(track, &self.st[w], &mut s.phi_re[w], &mut s.phi_im[w]);
         }
-        let phi = |w: usize, j: usize| c64::new(s.phi_re[w][j], s.phi_im[w][j]);
+        let st = self.st;
+        let phi = |w: usize, j: usize| {
+            shape_at(&track.shapes, track.blocks, st[w].rows[0] / 2, &st[w].n, j)
+        };
         let mut zeta = vec![c64::new(0.0, 0.0); nh];
-        let mut g_all = vec![c64::new(0.0, 0.0); nh];
-        for j in 0..nh {
+        for (j, zj) in zeta.iter_mut().enumerate() {
             let mut g = c64::new(0.0, 0.0);
             for w in 0..nw {
                 g += phi(w, j) * p;
             }
             g *= track.scale[j];
-            g_all[j] = g;
-            zeta[j] = -g / track.lambda[j];
+            *zj = -g / track.lambda[j];
+            self.states.set_initial(j, *zj, g);
         }
         let d0 = self.law.compression(p);
         for a in 0..nw {
@@ -809,12 +538,6 @@ impl<'a> Pass<'a> {
             wr += self.st[a].local_flex * p;
             let x = self.params.start_m + self.offsets[a];
             self.z[a] = wr + d0 - self.roughness.height_at(x);
-        }
-        for j in 0..nh {
-            s.zeta_re[j] = zeta[j].re;
-            s.zeta_im[j] = zeta[j].im;
-            s.g_re[j] = g_all[j].re;
-            s.g_im[j] = g_all[j].im;
         }
         for w in 0..nw {
             self.force_n[w].push(self.f[w]);
@@ -833,19 +556,23 @@ impl<'a> Pass<'a> {
         }
         let last = nw - 1;
         let inp = StepInput {
-            rows: [self.st[0].rows[0], self.st[last].rows[0]],
+            nodes: [self.st[0].rows[0] / 2, self.st[last].rows[0] / 2],
             n: [self.st[0].n, self.st[last].n],
             f: self.f,
         };
-        let (track, c, s, avx2) = (self.track, &self.coeffs, &mut self.states, self.avx2);
-        match (nw == 2, n > 1) {
-            (true, true) => advance_as::<true, true>(track, c, s, &inp, avx2),
-            (true, false) => advance_as::<true, false>(track, c, s, &inp, avx2),
-            (false, true) => advance_as::<false, true>(track, c, s, &inp, avx2),
-            (false, false) => advance_as::<false, false>(track, c, s, &inp, avx2),
-        }
+        let track = self.track;
         // Predictor and coupling G_ab.
-        let (wpred, mut gm) = sums(s, nw == 2);
+        let StepSums {
+            wpred, g: mut gm, ..
+        } = advance(
+            &track.shapes,
+            &self.coeffs,
+            &mut self.states,
+            &inp,
+            nw == 2,
+            n > 1,
+            self.simd,
+        );
         gm[1][0] = gm[0][1];
         let mut rhs = [0.0f64; 2];
         let (z, v, f) = (&mut self.z, &mut self.v, &mut self.f);

@@ -24,6 +24,7 @@ pub mod kalker3d;
 pub mod loss_factor;
 pub mod measured;
 pub mod modal;
+pub mod modal_step;
 pub mod noise;
 pub mod parallel;
 pub mod passage;
