@@ -143,6 +143,7 @@ paths:
         '413': { $ref: '#/components/responses/Problem' }
         '415': { $ref: '#/components/responses/Problem' }
         '422': { $ref: '#/components/responses/Problem' }
+        '503': { $ref: '#/components/responses/Busy' }
         '429': { $ref: '#/components/responses/TooManyRequests' }
     get:
       tags: [jobs]
@@ -448,6 +449,7 @@ paths:
         '413': { $ref: '#/components/responses/Problem' }
         '415': { $ref: '#/components/responses/Problem' }
         '422': { $ref: '#/components/responses/Problem' }
+        '503': { $ref: '#/components/responses/Busy' }
     get:
       tags: [studies]
       operationId: listStudies
@@ -1096,6 +1098,7 @@ paths:
         '408': { $ref: '#/components/responses/Timeout' }
         '413': { $ref: '#/components/responses/Problem' }
         '422': { $ref: '#/components/responses/Problem' }
+        '503': { $ref: '#/components/responses/Busy' }
     get:
       tags: [roughness]
       operationId: listRoughness

@@ -432,3 +432,48 @@ async fn a_two_axis_study_has_heat_maps_and_a_one_axis_study_has_none() {
     );
     app.stop().await;
 }
+
+/// A point whose track passes the spec's ranges but whose model cannot be built (a sleeper of
+/// 1e-300 kg: the modal basis fails) is a failed point of a study that still has results: the
+/// results are a 200 with that point's runs counted failed and its problem named, and the
+/// other point intact (found by schemathesis: the results were a 500 "track facts").
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_point_whose_track_cannot_be_built_fails_alone() {
+    let app = TestApp::spawn().await;
+    let study = json!({
+        "name": "unbuildable point",
+        "base": {
+            "traffic": [{ "train": "regional", "share": 1.0 }],
+            "iterations": 1,
+            "passes_per_iteration": 1e4
+        },
+        "axes": [{ "path": "track.sleeper_mass_kg", "values": [147.0, 1e-300] }],
+        "seeds": 1
+    });
+    let (code, created) = post_study(&app, &study, None).await;
+    assert_eq!(code, 201, "{created}");
+    let id = created["id"].as_str().expect("id").to_string();
+    let start = std::time::Instant::now();
+    loop {
+        let (_, _, v) = app.get(&format!("/v1/studies/{id}")).await;
+        if ["succeeded", "failed"].contains(&v["status"].as_str().unwrap_or("")) {
+            break;
+        }
+        assert!(start.elapsed() < WAIT, "study {id} did not end: {v}");
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    }
+    let (code, _, results) = app.get(&format!("/v1/studies/{id}/results")).await;
+    assert_eq!(code, 200, "{results}");
+    let rows = results["rows"].as_array().expect("rows");
+    let row = |mass: f64| {
+        rows.iter()
+            .find(|r| r["values"][0].as_f64() == Some(mass) && r["baseline"] == false)
+            .unwrap_or_else(|| panic!("no row of {mass} kg: {results}"))
+    };
+    let (good, bad) = (row(147.0), row(1e-300));
+    assert_eq!(good["succeeded"], 1, "{good}");
+    assert_eq!(bad["succeeded"], 0, "{bad}");
+    assert!(bad["track"]["pinned_pinned_hz"].is_null(), "{bad}");
+    let problems = bad["problems"].to_string();
+    assert!(problems.contains("modal basis"), "{problems}");
+}

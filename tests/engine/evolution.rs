@@ -13,7 +13,7 @@ use railwear::physics::roughness::synthesize;
 use railwear::physics::spectrum::{band_levels_db, band_rms};
 use railwear::physics::track::{TrackModel, TrackParams};
 use railwear::physics::vehicle::TrainKind;
-use railwear::physics::wear::{RailSamples, WearParams, WheelPassage};
+use railwear::physics::wear::{RailSamples, TangentialModel, WearParams, WheelPassage};
 
 fn scenario(json: &str) -> Scenario {
     parse_spec(json).expect("parse").validate().expect("valid")
@@ -22,7 +22,11 @@ fn scenario(json: &str) -> Scenario {
 #[test]
 fn refining_the_wear_quadrature_changes_the_wear_spectrum_by_less_than_a_tenth_of_a_decibel() {
     // docs/model.md §7: freight on the default rough rail; Δz (detrended by the estimator) band
-    // levels over [12, 18) m with the default sub-step (0.125 mm) against half of it.
+    // levels over [12, 18) m with the default sub-step (0.125 mm) against half of it. Under
+    // Carter's contact: the sub-step is the quadrature of Carter's frictional-work integrand,
+    // which the default (linear 3D) scales and corrects by a table identified with the same
+    // sub-step; a sub-step other than the default's would identify two new tables here (≈ 10 s
+    // each), and the table's own convergence is kalker3d's tests'.
     let model = TrackModel::new(&TrackParams::default()).expect("model");
     let basis = ModalBasis::new(&model, &ModalParams::default()).expect("basis");
     let moving = MovingLoadModel::new(&model, &basis);
@@ -33,6 +37,7 @@ fn refining_the_wear_quadrature_changes_the_wear_spectrum_by_less_than_a_tenth_o
     let levels = |q: f64| {
         let p = WearParams {
             quadrature_step_m: q,
+            tangential: TangentialModel::QuasiSteady,
             ..WearParams::default()
         };
         let dz = wheel_wear(

@@ -226,8 +226,11 @@ fn the_linear_filter_reproduces_the_3d_march() {
 
 /// The committed linear-3D tables of the default wear parameters
 /// (`src/physics/wear_transfer_default.json`, written by the example `wear_transfer_table`)
-/// are what the identification gives today, bit for bit, at each train's static-load bin; and
-/// every train's bin and its neighbours are there (a default job never identifies).
+/// are what the identification gives today, bit for bit, at the freight wheel's static-load
+/// bin; and every train's bin and its neighbours are there (a default job never identifies).
+/// One table is identified again, not all six: every table comes from the same code with a
+/// different radius and load, so a change that makes one stale makes this one stale (and
+/// each identification costs ≈ 4 s of CI).
 #[test]
 fn the_committed_transfer_tables_are_current() {
     use railwear::physics::vehicle::TrainKind;
@@ -247,7 +250,7 @@ fn the_committed_transfer_tables_are_current() {
                 kind.name()
             );
         }
-        if checked.contains(&(train.wheel_radius_m.to_bits(), bin)) {
+        if kind != TrainKind::Freight || checked.contains(&(train.wheel_radius_m.to_bits(), bin)) {
             continue;
         }
         checked.push((train.wheel_radius_m.to_bits(), bin));

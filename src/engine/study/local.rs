@@ -46,6 +46,26 @@ pub fn track_facts(
     }
 }
 
+/// The facts of a point whose track model could not be built: its trains and traffic, no
+/// track figure.
+fn unbuilt_track_facts(scenario: &Scenario) -> TrackFacts {
+    TrackFacts {
+        pinned_pinned_hz: None,
+        pinned_pinned_level_db: None,
+        pinned_pinned_depth_db: None,
+        undamped_pinned_pinned_hz: None,
+        trains: scenario
+            .trains
+            .iter()
+            .map(|t| (t.label.clone(), t.train.speed_m_s))
+            .collect(),
+        absorber_natural_frequency_hz: None,
+        decay_rate_500_2000_db_per_m: None,
+        decay_rate_db_per_m: Vec::new(),
+        wheel_passages_per_day: scenario.wheel_passages_per_day,
+    }
+}
+
 /// The track of `scenario` without dampers (same pads, rail and supports).
 pub fn undamped_track(scenario: &Scenario) -> TrackParams {
     let mut t = scenario.track;
@@ -165,12 +185,20 @@ pub fn facts_of(
                 .spec
                 .validate()
                 .map_err(|e| Some(EngineError::BadState(e.to_string())))?;
-            let (ctx, _) = contexts
+            // A track the model cannot be built for (it passed the spec's ranges, yet e.g. a
+            // mass of 1e-300 kg leaves the mass matrix not positive definite) has no facts:
+            // its runs fail with the same error, and the study reports the point as failed
+            // rather than failing as a whole.
+            let built = contexts
                 .get_or_build(&s.track, &s.spec.modal)
-                .map_err(Some)?;
-            let (undamped, _) = contexts
-                .get_or_build(&undamped_track(&s), &s.spec.modal)
-                .map_err(Some)?;
+                .and_then(|(ctx, _)| {
+                    let (undamped, _) =
+                        contexts.get_or_build(&undamped_track(&s), &s.spec.modal)?;
+                    Ok((ctx, undamped))
+                });
+            let Ok((ctx, undamped)) = built else {
+                return Ok(unbuilt_track_facts(&s));
+            };
             // The decay rate of the point's track (its own 60 m decay model); a track it
             // cannot be computed for leaves the metric empty rather than failing the study.
             let decay =
