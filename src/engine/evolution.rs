@@ -9,8 +9,8 @@
 //! combination is done in a fixed order).
 
 use std::ops::Range;
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
 
 use serde::{Deserialize, Serialize};
 
@@ -149,10 +149,9 @@ fn initial_profile(scenario: &Scenario) -> Result<(Profile, Range<usize>), Engin
     {
         return Err(EngineError::UnresolvedRecord(m.record.clone()));
     }
-    let mut initial = synthesize(
+    let mut initial = synthesized(
         &scenario.initial_levels_db,
         scenario.track.rail_length_m(),
-        PROFILE_DX_M,
         scenario.spec.initial_roughness.seed,
     )?;
     let w = &scenario.spec.window;
@@ -184,6 +183,27 @@ fn initial_profile(scenario: &Scenario) -> Result<(Profile, Range<usize>), Engin
         }
     }
     Ok((initial, range))
+}
+
+/// The synthesised rail profile of `levels_db` over `rail_length_m` (m) with `seed`, sampled
+/// every [`PROFILE_DX_M`]: made once per process for each (levels, length, seed) and copied
+/// from there, since the points of a study (and the batches of an optimisation) share their
+/// seeds: of the committed damper-tuning study's 220 runs, 215 synthesised one of five
+/// profiles again (≈ 30 ms each). The copy is the synthesis's bits.
+fn synthesized(
+    levels_db: &[f64; BAND_COUNT],
+    rail_length_m: f64,
+    seed: u64,
+) -> Result<Profile, EngineError> {
+    type Key = ([u64; BAND_COUNT], u64, u64);
+    static CACHE: OnceLock<quick_cache::sync::Cache<Key, Arc<Profile>>> = OnceLock::new();
+    // 16 profiles of a 30 m rail are ≈ 8 MB.
+    let cache = CACHE.get_or_init(|| quick_cache::sync::Cache::new(16));
+    let key = (levels_db.map(f64::to_bits), rail_length_m.to_bits(), seed);
+    let profile = cache.get_or_insert_with(&key, || {
+        synthesize(levels_db, rail_length_m, PROFILE_DX_M, seed).map(Arc::new)
+    })?;
+    Ok(Profile::clone(&profile))
 }
 
 /// Roughness band levels of the initial profile of `scenario` over its result window,

@@ -7,7 +7,6 @@
 
 use core::f64::consts::{PI, TAU};
 
-use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
 
@@ -129,6 +128,29 @@ pub fn contact_filter(profile: &Profile, a0_m: f64) -> Profile {
     contact_filter_upsampled(profile, a0_m, 1)
 }
 
+/// H(k_j a₀) at bins j = 0 … m/2 of an m-point transform of spacing `dx` (m): made once per
+/// process for each (m, dx, a₀) (a job's every iteration filters profiles of one length with
+/// its trains' few a₀; the Bessel function per bin was 4 % of a study's time).
+fn filter_gains(m: usize, dx: f64, a0_m: f64) -> std::sync::Arc<Vec<f64>> {
+    use std::sync::{Arc, OnceLock};
+    type Key = (usize, u64, u64);
+    static CACHE: OnceLock<quick_cache::sync::Cache<Key, Arc<Vec<f64>>>> = OnceLock::new();
+    // One entry is ≈ 0.5 MB for a 30 m rail.
+    let cache = CACHE.get_or_init(|| quick_cache::sync::Cache::new(16));
+    let build = || -> Result<_, std::convert::Infallible> {
+        let dk = TAU / (m as f64 * dx);
+        Ok(Arc::new(
+            (0..=m / 2)
+                .map(|jj| contact_filter_gain(jj as f64 * dk * a0_m))
+                .collect(),
+        ))
+    };
+    match cache.get_or_insert_with(&(m, dx.to_bits(), a0_m.to_bits()), build) {
+        Ok(g) => g,
+        Err(never) => match never {},
+    }
+}
+
 /// [`contact_filter`] returning the filtered profile on a grid `factor` times finer
 /// (dx/factor), by band-limited (spectral, zero-padding) interpolation of the mirrored
 /// extension. The samples at the original positions equal those of [`contact_filter`] (to
@@ -158,15 +180,12 @@ pub fn contact_filter_upsampled(profile: &Profile, a0_m: f64, factor: usize) -> 
             .rev()
             .map(|&h| Complex::new(h, 0.0)),
     );
-    let mut planner = FftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(m);
+    let forward = super::fft::forward(m);
     let mut scratch = vec![Complex::new(0.0, 0.0); forward.get_inplace_scratch_len()];
     forward.process_with_scratch(&mut buffer, &mut scratch);
-    let dk = TAU / (m as f64 * dx);
+    let gains = filter_gains(m, dx, a0_m);
     for (j, value) in buffer.iter_mut().enumerate() {
-        let jj = j.min(m - j);
-        let gain = contact_filter_gain(jj as f64 * dk * a0_m);
-        *value *= gain;
+        *value *= gains[j.min(m - j)];
     }
     let mf = m * factor;
     let mut fine = if factor == 1 {
@@ -182,7 +201,7 @@ pub fn contact_filter_upsampled(profile: &Profile, a0_m: f64, factor: usize) -> 
         fine[mf - half] = buffer[half] * 0.5;
         fine
     };
-    let inverse = planner.plan_fft_inverse(mf);
+    let inverse = super::fft::inverse(mf);
     let mut scratch = vec![Complex::new(0.0, 0.0); inverse.get_inplace_scratch_len()];
     inverse.process_with_scratch(&mut fine, &mut scratch);
     let scale = 1.0 / m as f64;

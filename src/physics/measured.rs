@@ -23,7 +23,6 @@
 //! result. Published comparisons of implementations show each step can move the result by
 //! decibels; the defaults are stated on each params struct.
 
-use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
 
@@ -422,9 +421,8 @@ pub fn high_pass(heights_m: &[f64], dx_m: f64, p: &PreFilterParams) -> (Vec<f64>
     let mut b: Vec<Complex<f64>> = (0..len)
         .map(|i| Complex::new(kernel.get(i).copied().unwrap_or(0.0), 0.0))
         .collect();
-    let mut planner = FftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(len);
-    let inverse = planner.plan_fft_inverse(len);
+    let forward = super::fft::forward(len);
+    let inverse = super::fft::inverse(len);
     forward.process(&mut a);
     forward.process(&mut b);
     for (x, y) in a.iter_mut().zip(&b) {

@@ -18,6 +18,7 @@ pub mod contact;
 pub mod damper;
 pub mod decay;
 pub mod element;
+pub mod fft;
 pub mod interaction;
 pub mod interrupt;
 pub mod kalker3d;

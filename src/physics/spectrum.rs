@@ -44,7 +44,6 @@
 //! Empty bands (no bin inside, e.g. a record shorter than the band's wavelength or a band above the
 //! Nyquist wavenumber) and zero power give rms 0 and the finite level [`LEVEL_FLOOR_DB`].
 
-use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 
 use super::bands::{BAND_COUNT, band_assignment_edges_m, band_index_with_edges};
@@ -125,8 +124,7 @@ pub fn band_mean_square_windowed(samples: &[f64], dx_m: f64, window: Window) -> 
             Complex::new(w * r, 0.0)
         })
         .collect();
-    let mut planner = FftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(n);
+    let fft = super::fft::forward(n);
     fft.process(&mut buffer);
 
     // 4.–5. One-sided, window-power-normalised bin powers summed per band.

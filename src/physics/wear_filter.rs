@@ -35,7 +35,6 @@ use std::f64::consts::{PI, TAU};
 use std::sync::{Arc, OnceLock};
 
 use nalgebra::{DMatrix, DVector};
-use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 
 use super::kalker3d::kalker3d_wheel_wear;
@@ -363,8 +362,7 @@ pub fn linear_3d_wheel_wear(
         .chain(std::iter::repeat(Complex::new(0.0, 0.0)))
         .take(len)
         .collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(len).process(&mut spectrum);
+    super::fft::forward(len).process(&mut spectrum);
     let dk = TAU / (len as f64 * passage.step_m);
     for (j, s) in spectrum.iter_mut().enumerate() {
         // Bin j is e^{+i k_j x} with k_j = j·dk (j ≤ len/2) or −(len − j)·dk.
@@ -375,7 +373,7 @@ pub fn linear_3d_wheel_wear(
         };
         *s *= c;
     }
-    planner.plan_fft_inverse(len).process(&mut spectrum);
+    super::fft::inverse(len).process(&mut spectrum);
     let scale = mean_dz / len as f64;
     let ratio = if positive(table.steady_ratio) {
         table.steady_ratio

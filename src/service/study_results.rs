@@ -10,14 +10,16 @@
 //! computation.
 
 use std::sync::Arc;
+use std::time::Duration;
 
 use super::caches::ProgressKey;
 use super::error::ApiError;
 use super::reports::stored_scenario;
-use super::store::{JobStatus, SpectraRow, StudyRow, StudyRunRow, Wheel};
+use super::store::{JobStatus, SpectraRow, StudyId, StudyRow, StudyRunRow, Wheel};
 use crate::engine::evolution::initial_levels_db;
 use crate::engine::study::{
-    Expanded, IterationLevels, RunOutcome, StudyResults, aggregate, facts_of, parse_study,
+    Expanded, IterationLevels, RunOutcome, StudyResults, TrackFacts, aggregate, facts_of,
+    parse_study,
 };
 use crate::service::state::AppState;
 
@@ -64,6 +66,83 @@ pub fn outcome(run: &StudyRunRow, rows: Vec<SpectraRow>) -> Result<RunOutcome, A
     })
 }
 
+/// How long a request for a study's results waits for the study's track facts before it
+/// answers 503 (below the service's default 30 s request timeout, so the answer is a 503 with
+/// `Retry-After`, not a 408).
+const FACTS_WAIT: Duration = Duration::from_secs(20);
+
+/// The track facts of `study` (a decay rate and a pinned–pinned search per point's track:
+/// ≈ 0.3–0.6 s a point, so tens of seconds for the committed 44-point tuning study): computed
+/// once per study on the compute pool, in a task of its own, so that a request that stops
+/// waiting leaves it running and a later request finds it cached (a computation tied to the
+/// request was abandoned with it, and a study of many tracks never got results: found
+/// measuring the tuning study through the service). A request waits [`FACTS_WAIT`], then
+/// answers 503 with `Retry-After` (the dashboard retries those).
+async fn study_facts(
+    state: &AppState,
+    id: &StudyId,
+    study: &Expanded,
+) -> Result<Arc<Vec<TrackFacts>>, ApiError> {
+    if let Some(f) = state.reports.study_facts.get(id) {
+        return Ok(f);
+    }
+    let task = facts_task(state, id, study);
+    match tokio::time::timeout(FACTS_WAIT, task).await {
+        Ok(Ok(facts)) => facts,
+        Ok(Err(e)) => Err(ApiError::Internal(format!("track facts task: {e}"))),
+        Err(_) => Err(ApiError::Busy {
+            message: format!(
+                "the track facts of the study's {} points are still being computed; retry \
+                 in 10 s",
+                study.points.len()
+            ),
+            retry_after_secs: 10,
+        }),
+    }
+}
+
+/// Starts computing the track facts of a study just queued, beside its jobs, so that its
+/// results are there when its last run ends (`railwear study` computes them after the runs;
+/// on a 2-core machine the committed 44-point tuning study's facts took 30 s after its jobs
+/// when left to the first request). Refused quietly when the compute pool is full (the first
+/// request computes them then).
+pub fn prefetch_study_facts(state: &AppState, row: &StudyRow) {
+    if let Ok(study) = expanded(row) {
+        drop(facts_task(state, &row.id, &study));
+    }
+}
+
+/// The task computing (or finding cached) the facts of `study` into the service's cache.
+fn facts_task(
+    state: &AppState,
+    id: &StudyId,
+    study: &Expanded,
+) -> tokio::task::JoinHandle<Result<Arc<Vec<TrackFacts>>, ApiError>> {
+    {
+        let (state, id, study) = (state.clone(), id.clone(), study.clone());
+        tokio::spawn(async move {
+            let contexts = state.contexts.clone();
+            state
+                .reports
+                .study_facts
+                .get_or_insert_async(&id, async {
+                    match state
+                        .admission
+                        .run(move |interrupt| facts_of(&study, &contexts, interrupt, 1))
+                        .await?
+                    {
+                        Ok(Some(f)) => Ok(Arc::new(f)),
+                        Ok(None) => Err(ApiError::Unavailable(
+                            "the computation was interrupted".to_string(),
+                        )),
+                        Err(e) => Err(ApiError::Internal(format!("track facts: {e}"))),
+                    }
+                })
+                .await
+        })
+    }
+}
+
 /// The results of a stored study (unfinished runs show as problems of their point).
 pub async fn study_results(
     state: &AppState,
@@ -82,25 +161,7 @@ pub async fn study_results(
                 (run, rows)
             })
             .collect();
-        let contexts = state.contexts.clone();
-        let facts_study = study.clone();
-        let facts = state
-            .reports
-            .study_facts
-            .get_or_insert_async(&row.id, async {
-                match state
-                    .admission
-                    .run(move |interrupt| facts_of(&facts_study, &contexts, interrupt, 1))
-                    .await?
-                {
-                    Ok(Some(f)) => Ok(Arc::new(f)),
-                    Ok(None) => Err(ApiError::Unavailable(
-                        "the computation was abandoned: its client left".to_string(),
-                    )),
-                    Err(e) => Err(ApiError::Internal(format!("track facts: {e}"))),
-                }
-            })
-            .await?;
+        let facts = study_facts(state, &row.id, &study).await?;
         let results = state
             .admission
             .run(move |_| {

@@ -29,7 +29,7 @@ use crate::service::store::{
     JobId, JobStatus, NewJob, NewStudy, NewStudyRun, OptimisationId, StudyId, StudyInserted,
     StudyRow, StudyRunRow, rfc3339,
 };
-use crate::service::study_results::study_results;
+use crate::service::study_results::{prefetch_study_facts, study_results};
 
 /// Routes of this resource.
 pub fn routes() -> Router<AppState> {
@@ -281,6 +281,7 @@ async fn submit(
         StudyInserted::Created(row) => {
             tracing::info!(study_id = %row.id, runs = row.runs, "study queued");
             state.hub.job_submitted();
+            prefetch_study_facts(&state, &row);
             (StatusCode::CREATED, row)
         }
         StudyInserted::Existing(row) => (StatusCode::OK, row),
