@@ -119,7 +119,7 @@ fn facts_task(
     study: &Expanded,
 ) -> tokio::task::JoinHandle<Result<Arc<Vec<TrackFacts>>, ApiError>> {
     {
-        let (state, id, study) = (state.clone(), id.clone(), study.clone());
+        let (state, id, study) = (state.clone(), *id, study.clone());
         tokio::spawn(async move {
             let contexts = state.contexts.clone();
             state
