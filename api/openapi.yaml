@@ -4466,6 +4466,7 @@ components:
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.elastomer.maxwell[1].damping_n_s_per_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/maxwell/items/properties/damping_n_s_per_m' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.elastomer.maxwell[1].stiffness_n_per_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/maxwell/items/properties/stiffness_n_per_m' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.elastomer.static_stiffness_n_per_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/static_stiffness_n_per_m' } }, range: { type: 'null' } } }
+        - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.elastomer_temperature_c' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/elastomer_temperature_c' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.elements_per_bay' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/elements_per_bay' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.lumped_mass_kg' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/lumped_mass_kg' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.maxwell_formulation' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/maxwell_formulation' } }, range: { type: 'null' } } }
@@ -4552,6 +4553,7 @@ components:
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.elastomer.maxwell[1].damping_n_s_per_m' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/maxwell/items/properties/damping_n_s_per_m' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/maxwell/items/properties/damping_n_s_per_m' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.elastomer.maxwell[1].stiffness_n_per_m' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/maxwell/items/properties/stiffness_n_per_m' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/maxwell/items/properties/stiffness_n_per_m' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.elastomer.static_stiffness_n_per_m' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/static_stiffness_n_per_m' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer/properties/static_stiffness_n_per_m' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
+        - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.elastomer_temperature_c' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer_temperature_c' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/elastomer_temperature_c' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.lumped_mass_kg' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/lumped_mass_kg' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/lumped_mass_kg' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.rail.area_m2' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/rail/properties/area_m2' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/rail/properties/area_m2' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.rail.density_kg_m3' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/rail/properties/density_kg_m3' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/rail/properties/density_kg_m3' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
@@ -4645,6 +4647,7 @@ components:
         - 'track.elastomer.maxwell[1].damping_n_s_per_m'
         - 'track.elastomer.maxwell[1].stiffness_n_per_m'
         - 'track.elastomer.static_stiffness_n_per_m'
+        - 'track.elastomer_temperature_c'
         - 'track.elements_per_bay'
         - 'track.lumped_mass_kg'
         - 'track.maxwell_formulation'
@@ -4737,6 +4740,7 @@ components:
         - 'track.elastomer.maxwell[1].damping_n_s_per_m'
         - 'track.elastomer.maxwell[1].stiffness_n_per_m'
         - 'track.elastomer.static_stiffness_n_per_m'
+        - 'track.elastomer_temperature_c'
         - 'track.elements_per_bay'
         - 'track.lumped_mass_kg'
         - 'track.rail.area_m2'
@@ -4813,6 +4817,7 @@ components:
         - 'track.elastomer.maxwell[1].damping_n_s_per_m'
         - 'track.elastomer.maxwell[1].stiffness_n_per_m'
         - 'track.elastomer.static_stiffness_n_per_m'
+        - 'track.elastomer_temperature_c'
         - 'track.lumped_mass_kg'
         - 'track.rail.area_m2'
         - 'track.rail.density_kg_m3'
@@ -4909,6 +4914,10 @@ components:
                   path: { enum: ['track.bays'] }
                   min: { minimum: 20, maximum: 400 }
                   max: { minimum: 20, maximum: 400 }
+              - properties:
+                  path: { enum: ['track.elastomer_temperature_c'] }
+                  min: { minimum: -40, maximum: 60 }
+                  max: { minimum: -40, maximum: 60 }
               - properties:
                   path: { enum: ['track.elements_per_bay'] }
                   min: { minimum: 2, maximum: 16 }
@@ -5412,6 +5421,7 @@ components:
         elements_per_bay: { type: integer, minimum: 2, maximum: 16, multipleOf: 2 }
         sleeper_mass_kg: { type: number, exclusiveMinimum: 0 }
         clip_length_m: { type: number, minimum: 0, maximum: 2, default: 0.3, description: 'Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the sleeper spacing and inside the bay; 0 = on one rail node; default 0.3 m, what a clip-on product spans); its mass and elastomer are shared by the rail nodes it covers (docs/model.md §2.2).' }
+        elastomer_temperature_c: { type: number, minimum: -40, maximum: 60, default: 20, description: 'Temperature of the absorber elastomer, °C (−40 to 60; default 20 °C, the reference temperature its constants and `tuning_hz` hold at, where nothing changes). The tuned elastomer is shifted to it by time–temperature superposition: every Maxwell relaxation time × a_T (WLF, log₁₀ a_T = −C₁ (T − 20)/(C₂ + T − 20), C₁ = 8.985, C₂ = 192.15 K, a butyl-type compound from Ferry''s polyisobutylene constants) and the static stiffness × T/T_ref in kelvin (docs/model.md §2.4). Colder is stiffer, warmer softer: the 18 kg lumped absorber is at 1027 Hz at 20 °C, 1143 Hz at 0 °C and 880 Hz at 40 °C, its loss factor 0.35 at 20 °C but 0.11 at 0 °C. Out of range: a 422 naming `track.elastomer_temperature_c`.' }
         ballast: { $ref: '#/components/schemas/SpringDamper' }
         elastomer:
           type: object

@@ -42,6 +42,11 @@ enum Command {
     /// sleeper sound power, the A-weighted pass-by level at 7.5 m of each train, and the
     /// traffic's equivalent level over the day (with trains per day).
     Noise(NoiseArgs),
+    /// The rail damper against the elastomer temperature: each absorber mass's natural
+    /// frequency on a rigid rail and the elastomer's loss factor there, the elastomer tuned at
+    /// its reference temperature (20 °C) and shifted by time–temperature superposition
+    /// (docs/model.md §2.4). A table, or JSON, and an SVG chart.
+    Damper(DamperArgs),
     /// Wheel–rail interaction forces of one train over the default initial roughness.
     Forces(ForcesArgs),
     /// The wear response of the quasi-steady and the non-steady tangential contact to a
@@ -880,6 +885,108 @@ fn run_decay(args: &DecayArgs) -> ExitCode {
 }
 
 #[derive(clap::Args, Debug)]
+struct DamperArgs {
+    #[command(flatten)]
+    track: TrackArgs,
+    /// First elastomer temperature, °C (-40 to 60).
+    #[arg(long, default_value_t = -30.0, allow_negative_numbers = true)]
+    from_c: f64,
+    /// Last elastomer temperature, °C (-40 to 60, at least --from-c).
+    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
+    to_c: f64,
+    /// Temperature step, °C (> 0; at most 1001 temperatures).
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    step_c: f64,
+    /// Print the report as JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Also draw natural frequency and loss factor against temperature into this SVG file.
+    #[arg(long, value_name = "FILE.svg")]
+    chart: Option<std::path::PathBuf>,
+}
+
+/// `railwear damper`: the absorber against temperature, as a table or JSON, and a chart.
+fn run_damper(args: &DamperArgs) -> ExitCode {
+    use crate::engine::absorber::{TemperatureSweep, absorber_temperature_report};
+    let track = match args.track.choose() {
+        Ok(ChosenTrack::Spec(s)) => s.track,
+        Ok(ChosenTrack::Canonical(t)) => match t.params() {
+            Ok(p) => p,
+            Err(e) => {
+                return usage_error(&format!("--{} {}", e.field.replace('_', "-"), e.message));
+            }
+        },
+        Err(code) => return code,
+    };
+    let sweep = TemperatureSweep {
+        from_c: args.from_c,
+        to_c: args.to_c,
+        step_c: args.step_c,
+    };
+    let report = match absorber_temperature_report(&track, &sweep) {
+        Ok(r) => r,
+        Err(e) => return usage_error(&format!("--{} {}", e.field.replace('_', "-"), e.message)),
+    };
+    if let Some(path) = &args.chart {
+        let fig = crate::chart::damper::absorber_temperature_figure(&report);
+        let written = crate::chart::render_svg(&fig, &[], 560, 400)
+            .map_err(|e| e.to_string())
+            .and_then(|svg| std::fs::write(path, svg).map_err(|e| e.to_string()));
+        if let Err(e) = written {
+            return failure(&format!("cannot write {}: {e}", path.display()));
+        }
+    }
+    let mut stdout = std::io::stdout().lock();
+    finish(if args.json {
+        write_json(&mut stdout, &report)
+    } else {
+        write_damper_table(&mut stdout, &report)
+    })
+}
+
+/// The table of `railwear damper`: one row per temperature, a frequency and a loss factor
+/// column per absorber mass.
+fn write_damper_table(
+    out: &mut impl Write,
+    r: &crate::engine::absorber::AbsorberTemperatureReport,
+) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "{} damper; elastomer tuned at {} °C, shifted by {}; static stiffness {}",
+        r.damper.name(),
+        r.shift.reference_temperature_c,
+        r.shift.law,
+        if r.shift.entropic_static_stiffness {
+            "∝ T (entropic)"
+        } else {
+            "constant"
+        }
+    )?;
+    let mut head = format!("{:>8} {:>12} {:>8}", "T (°C)", "a_T", "k_d/k_d0");
+    for a in &r.absorbers {
+        head += &format!(
+            " {:>14} {:>8}",
+            format!("f {:.0} kg (Hz)", a.mass_kg),
+            "loss"
+        );
+    }
+    writeln!(out, "{head}")?;
+    for row in &r.rows {
+        let mut line = format!(
+            "{:>8} {:>12.4e} {:>8.4}",
+            row.temperature_c, row.shift_factor, row.static_stiffness_ratio
+        );
+        for (f, l) in row.natural_frequency_hz.iter().zip(&row.loss_factor) {
+            let f = f.map_or("–".to_string(), |f| format!("{f:.1}"));
+            let l = l.map_or("–".to_string(), |l| format!("{l:.3}"));
+            line += &format!(" {f:>14} {l:>8}");
+        }
+        writeln!(out, "{line}")?;
+    }
+    Ok(())
+}
+
+#[derive(clap::Args, Debug)]
 struct NoiseArgs {
     #[command(flatten)]
     track: TrackArgs,
@@ -1459,6 +1566,7 @@ pub fn main() -> ExitCode {
         Command::Receptance(args) => run_receptance(&args),
         Command::Decay(args) => run_decay(&args),
         Command::Noise(args) => run_noise(&args),
+        Command::Damper(args) => run_damper(&args),
         Command::Contact(args) => run_contact(&args),
         Command::Forces(args) => run_forces(&args),
         Command::Roughness(args) => run_roughness(&args),

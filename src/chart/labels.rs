@@ -49,6 +49,11 @@ const FIELD_LABELS: &[(&str, &str, &str)] = &[
     ("track.elements_per_bay", "Rail elements per bay", ""),
     ("track.clip_length_m", "Rail clip length", "m"),
     (
+        "track.elastomer_temperature_c",
+        "Absorber elastomer temperature",
+        "°C",
+    ),
+    (
         "track.ballast.stiffness_n_per_m",
         "Ballast stiffness",
         "N/m",

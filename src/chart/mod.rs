@@ -5,7 +5,8 @@
 //! ([`render_svg`]) and the helpers every figure shares (colours, band positions, the
 //! wavelength axis); [`job`] draws a job's figures (roughness, growth, force, receptance,
 //! decay), [`study`] a study's results (metric figures and heat maps), [`optimise`] an
-//! optimisation's (convergence and the objective against each variable); the paper report
+//! optimisation's (convergence and the objective against each variable), [`damper`] the
+//! absorber against the elastomer temperature (`railwear damper --chart`); the paper report
 //! builds its figures from these parts (`crate::report`).
 //!
 //! Why server-side SVG rather than a JavaScript chart library: one chart code path for the
@@ -14,6 +15,7 @@
 //! are tested in Rust next to the data they draw. plotters escapes every text it writes, so a
 //! user-chosen label cannot inject markup.
 
+pub mod damper;
 pub mod job;
 pub mod labels;
 pub mod optimise;

@@ -17,6 +17,7 @@ use crate::physics::damper::{
 };
 use crate::physics::interaction::InteractionParams;
 use crate::physics::modal::ModalParams;
+use crate::physics::temperature::{MAX_ELASTOMER_TEMPERATURE_C, MIN_ELASTOMER_TEMPERATURE_C};
 use crate::physics::track::{Pads, RailParams, SpringDamper, TrackError, TrackParams};
 use crate::physics::vehicle::{Train, TrainKind};
 use crate::physics::wear::WearParams;
@@ -83,6 +84,11 @@ pub struct TrackSpec {
     /// spans): its mass and elastomer shared by the rail nodes it covers
     /// ([`DamperParams::clip_length_m`]).
     pub clip_length_m: f64,
+    /// Temperature of the absorber elastomer, °C (−40 to 60; default 20 °C, the reference
+    /// temperature the elastomer's constants and `tuning_hz` hold at, where nothing changes):
+    /// the tuned elastomer is shifted to it by time–temperature superposition (WLF for a
+    /// butyl-type compound, docs/model.md §2.4; [`DamperParams::elastomer_temperature_c`]).
+    pub elastomer_temperature_c: f64,
 }
 
 impl Default for TrackSpec {
@@ -107,6 +113,7 @@ impl Default for TrackSpec {
             two_frequency: d.two_frequency,
             maxwell_formulation: d.formulation,
             clip_length_m: d.clip_length_m,
+            elastomer_temperature_c: d.elastomer_temperature_c,
         }
     }
 }
@@ -132,6 +139,7 @@ impl TrackSpec {
                 two_frequency: self.two_frequency,
                 formulation: self.maxwell_formulation,
                 clip_length_m: self.clip_length_m,
+                elastomer_temperature_c: self.elastomer_temperature_c,
                 ..DamperParams::default()
             },
             clamped_ends: true,
@@ -572,7 +580,7 @@ pub struct TrackLimit {
 /// other range of a track — positive stiffnesses and masses, the mesh, the damper tunings
 /// and masses — is the physics' own, checked once by
 /// [`TrackParams::validate`](crate::physics::track::TrackParams::validate)).
-pub const TRACK_LIMITS: [TrackLimit; 6] = [
+pub const TRACK_LIMITS: [TrackLimit; 7] = [
     TrackLimit {
         field: "track.rail.poisson",
         min: 0.0,
@@ -622,6 +630,14 @@ pub const TRACK_LIMITS: [TrackLimit; 6] = [
             "kg",
         ),
         why: "a small internal mass only regularises the Maxwell element",
+    },
+    TrackLimit {
+        field: "track.elastomer_temperature_c",
+        min: MIN_ELASTOMER_TEMPERATURE_C,
+        max: MAX_ELASTOMER_TEMPERATURE_C,
+        value: LimitValue::Real(|t| Some(t.elastomer_temperature_c), "°C"),
+        why: "a rail's temperature over a European year, inside the range where the default \
+              compound's WLF shift holds (its glass transition is −68 °C)",
     },
 ];
 
@@ -680,11 +696,15 @@ fn track_field(model_field: &str) -> Option<String> {
         "bays",
         "elements_per_bay",
     ];
-    const NOT_IN_A_JOB: [&str; 4] = [
+    const NOT_IN_A_JOB: [&str; 8] = [
         "damper.two_frequency.position_m",
         "damper.lumped_position_m",
         "damper.discrete_beam_length_m",
         "damper.discrete_beam_start_m",
+        "damper.elastomer_shift.reference_temperature_c",
+        "damper.elastomer_shift.law.c1",
+        "damper.elastomer_shift.law.c2_k",
+        "damper.elastomer_shift.law.activation_energy_j_per_mol",
     ];
     if NOT_IN_A_JOB.contains(&model_field) {
         return None;

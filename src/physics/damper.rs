@@ -17,6 +17,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use super::element::BeamSection;
+use super::temperature::TemperatureShift;
 
 /// One Maxwell element: spring `stiffness_n_per_m` in series with dashpot `damping_n_s_per_m`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -85,6 +86,25 @@ impl Elastomer {
     /// The paper's equivalent loss factor Im k*/k_d (dimensionless).
     pub fn loss_factor(&self, omega: f64) -> f64 {
         self.complex_stiffness(omega).im / self.static_stiffness_n_per_m
+    }
+
+    /// The elastomer at `temperature_c`, °C, its constants being those at the shift's
+    /// reference temperature (time–temperature superposition, `temperature.rs`): every
+    /// relaxation time τ_i = c_i/k_i multiplied by the shift factor a_T (c_i → a_T c_i, k_i
+    /// unchanged) and k_d multiplied by [`TemperatureShift::static_stiffness_ratio`] (T/T_ref
+    /// in kelvin with entropic elasticity). At the reference temperature it is `self`, bit for
+    /// bit. Unchecked: [`TemperatureShift::check`] first.
+    pub fn at_temperature(&self, shift: &TemperatureShift, temperature_c: f64) -> Self {
+        if temperature_c == shift.reference_temperature_c {
+            return *self;
+        }
+        let a_t = shift.shift_factor(temperature_c);
+        let mut out = *self;
+        out.static_stiffness_n_per_m *= shift.static_stiffness_ratio(temperature_c);
+        for m in &mut out.maxwell {
+            m.damping_n_s_per_m *= a_t;
+        }
+        out
     }
 
     /// Every constant multiplied by `factor` (the relaxation times stay the same).
@@ -299,6 +319,13 @@ pub struct DamperParams {
     /// (a rigid block rocking on its elastomer) is not modelled. From 0 to the sleeper
     /// spacing, inside the bay (docs/model.md §2.2).
     pub clip_length_m: f64,
+    /// Temperature of the elastomer, °C (default the reference temperature, 20 °C, where
+    /// `elastomer` and every tuning hold as given): the tuned elastomer is shifted to it
+    /// ([`DamperParams::tuned_elastomer`], [`Elastomer::at_temperature`]).
+    pub elastomer_temperature_c: f64,
+    /// The elastomer's temperature dependence (WLF about 20 °C for a butyl-type compound
+    /// and entropic static stiffness by default, [`TemperatureShift`]).
+    pub elastomer_shift: TemperatureShift,
 }
 
 impl Default for DamperParams {
@@ -326,6 +353,8 @@ impl Default for DamperParams {
             two_frequency: TwoFrequencyParams::default(),
             formulation: MaxwellFormulation::FirstOrder {},
             clip_length_m: DEFAULT_CLIP_LENGTH_M,
+            elastomer_temperature_c: crate::physics::temperature::DEFAULT_REFERENCE_TEMPERATURE_C,
+            elastomer_shift: TemperatureShift::default(),
         }
     }
 }
@@ -370,10 +399,11 @@ impl DamperParams {
         }
     }
 
-    /// The per-bay elastomer after tuning, on bays of `bay_length_m`. With `tuning_hz` = f_t
-    /// every elastomer constant (k_d, k_i, c_i) is scaled by s, which keeps the relaxation
-    /// times and so scales k*(ω) by s, with s chosen so that the absorber mass m of one bay
-    /// on the scaled elastomer, on a rigid rail, resonates at f_t:
+    /// The per-bay elastomer after tuning, on bays of `bay_length_m`, at the elastomer's
+    /// temperature. With `tuning_hz` = f_t every elastomer constant (k_d, k_i, c_i) is scaled
+    /// by s, which keeps the relaxation times and so scales k*(ω) by s, with s chosen so that
+    /// the absorber mass m of one bay on the scaled elastomer, on a rigid rail, resonates at
+    /// f_t:
     ///
     /// s · Re k*(2π f_t) = m (2π f_t)²
     ///
@@ -381,8 +411,17 @@ impl DamperParams {
     /// 100 Hz and 2.02 k_d at 3 kHz), so the requested tuning is the absorber's natural
     /// frequency exactly, where a plain (f_t/1050 Hz)² scaling lands a few per cent off.
     /// Without `tuning_hz` the canonical constants are kept (18 kg on them resonates at
-    /// [`DamperParams::natural_frequency_hz`] ≈ 1027 Hz).
+    /// [`DamperParams::natural_frequency_hz`] ≈ 1027 Hz). The tuning holds at the shift's
+    /// reference temperature (a designer tunes at 20 °C); the tuned elastomer is then moved to
+    /// `elastomer_temperature_c` ([`Elastomer::at_temperature`]; unchanged at the reference).
     pub fn tuned_elastomer(&self, bay_length_m: f64) -> Elastomer {
+        self.reference_tuned_elastomer(bay_length_m)
+            .at_temperature(&self.elastomer_shift, self.elastomer_temperature_c)
+    }
+
+    /// The per-bay elastomer after tuning at the reference temperature (the
+    /// [`DamperParams::tuned_elastomer`] before its temperature shift).
+    pub fn reference_tuned_elastomer(&self, bay_length_m: f64) -> Elastomer {
         match (self.tuning_hz, self.absorber_mass_per_bay_kg(bay_length_m)) {
             (Some(f), Some(m)) => {
                 let w = 2.0 * std::f64::consts::PI * f;
@@ -393,32 +432,38 @@ impl DamperParams {
         }
     }
 
-    /// The natural frequency of one bay's absorber mass on its tuned elastomer on a rigid rail,
-    /// Hz: the root of Re k*(2πf) = m (2πf)², found by bisection on 10 Hz–20 kHz (the
+    /// The natural frequency of one bay's absorber mass on its tuned elastomer (at the
+    /// elastomer's temperature) on a rigid rail, Hz: the root of Re k*(2πf) = m (2πf)², found by bisection on 10 Hz–20 kHz (the
     /// actual tuning a study shows beside the requested one). `None` without a single absorber
     /// mass or when the range holds no root.
     pub fn natural_frequency_hz(&self, bay_length_m: f64) -> Option<f64> {
         let m = self.absorber_mass_per_bay_kg(bay_length_m)?;
-        let e = self.tuned_elastomer(bay_length_m);
-        let g = |f: f64| {
-            let w = 2.0 * std::f64::consts::PI * f;
-            e.complex_stiffness(w).re - m * w * w
-        };
-        let (mut lo, mut hi) = (10.0f64, 20_000.0f64);
-        if !(g(lo) > 0.0 && g(hi) < 0.0) {
-            return None;
-        }
-        // Re k* grows slower than ω², so g has one sign change; 60 halvings reach rounding.
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if g(mid) > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        Some(0.5 * (lo + hi))
+        rigid_rail_resonance_hz(&self.tuned_elastomer(bay_length_m), m)
     }
+}
+
+/// The natural frequency of a mass `mass_kg` on `elastomer` on a rigid rail, Hz: the root of
+/// Re k*(2πf) = m (2πf)², found by bisection on 10 Hz–20 kHz. `None` when the range holds no
+/// root.
+pub fn rigid_rail_resonance_hz(elastomer: &Elastomer, mass_kg: f64) -> Option<f64> {
+    let g = |f: f64| {
+        let w = 2.0 * std::f64::consts::PI * f;
+        elastomer.complex_stiffness(w).re - mass_kg * w * w
+    };
+    let (mut lo, mut hi) = (10.0f64, 20_000.0f64);
+    if !(g(lo) > 0.0 && g(hi) < 0.0) {
+        return None;
+    }
+    // Re k* grows slower than ω², so g has one sign change; 60 halvings reach rounding.
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
 }
 
 /// A body of a damper layout.

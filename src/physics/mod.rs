@@ -32,6 +32,7 @@ pub mod rail_loss;
 pub mod receptance;
 pub mod roughness;
 pub mod spectrum;
+pub mod temperature;
 pub mod track;
 pub mod transient;
 pub mod vehicle;

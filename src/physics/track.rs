@@ -15,6 +15,7 @@ use super::damper::{
 };
 use super::element::{BeamSection, displacement_shape};
 use super::rail_loss::RailLossModel;
+use super::temperature::{ShiftError, ShiftField};
 
 /// The rail's material and section (UIC60, docs/model.md §1).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -384,6 +385,34 @@ fn check_non_negative(field: &'static str, value: f64) -> Result<(), TrackError>
     }
 }
 
+/// Checks the elastomer's temperature and its shift's parameters, errors named by the
+/// track-model field.
+fn check_elastomer_shift(d: &DamperParams) -> Result<(), TrackError> {
+    d.elastomer_shift
+        .check(d.elastomer_temperature_c)
+        .map_err(|e| match e {
+            ShiftError::OutOfRange {
+                field,
+                value,
+                allowed,
+            } => TrackError::OutOfRange {
+                field: match field {
+                    ShiftField::Temperature => "damper.elastomer_temperature_c",
+                    ShiftField::ReferenceTemperature => {
+                        "damper.elastomer_shift.reference_temperature_c"
+                    }
+                    ShiftField::C1 => "damper.elastomer_shift.law.c1",
+                    ShiftField::C2 => "damper.elastomer_shift.law.c2_k",
+                    ShiftField::ActivationEnergy => {
+                        "damper.elastomer_shift.law.activation_energy_j_per_mol"
+                    }
+                },
+                value,
+                allowed,
+            },
+        })
+}
+
 impl TrackParams {
     /// Checks every physical parameter (positive stiffness and mass, sensible mesh).
     pub fn validate(&self) -> Result<(), TrackError> {
@@ -446,6 +475,7 @@ impl TrackParams {
             check_positive(stiffness, m.stiffness_n_per_m)?;
             check_positive(damping, m.damping_n_s_per_m)?;
         }
+        check_elastomer_shift(d)?;
         if let Some(f) = d.tuning_hz {
             if !(MIN_TUNING_HZ..=MAX_TUNING_HZ).contains(&f) {
                 return Err(TrackError::OutOfRange {

@@ -3,11 +3,13 @@
 //! the command line through the real binary. One test binary per layer; run in release mode
 //! (`cargo test --release --test engine`).
 
+mod absorber;
 mod chart;
 mod chart_job;
 mod chart_optimise;
 mod chart_study;
 mod cli;
+mod cli_damper;
 mod cli_noise;
 mod codec;
 mod contact_passage;

@@ -195,3 +195,46 @@ fn measured_roughness_is_checked_and_gives_the_initial_levels() {
         "initial_roughness.measured.data.profile_m"
     );
 }
+
+/// `track.elastomer_temperature_c`: outside −40…60 °C a 422 names the field and the range; a
+/// spec without it (a job stored before the field existed) reads as 20 °C, the reference
+/// temperature, and describes the very same track as one that sets 20 °C.
+#[test]
+fn the_elastomer_temperature_is_checked_and_defaults_to_the_reference() {
+    for t in ["-40.5", "60.01", "-300", "1e9"] {
+        let e = parse_spec(&format!(
+            r#"{{"track": {{"damper": "lumped_mass", "elastomer_temperature_c": {t}}}}}"#
+        ))
+        .expect("parse")
+        .validate()
+        .expect_err("out of range");
+        assert_eq!(e.field, "track.elastomer_temperature_c", "{t}");
+        assert!(
+            e.message.contains("-40") && e.message.contains("60") && e.message.contains("°C"),
+            "{t}: {}",
+            e.message
+        );
+    }
+    assert_eq!(
+        field_of(r#"{"track": {"elastomer_temperature_c": "warm"}}"#),
+        "track.elastomer_temperature_c"
+    );
+    for t in ["-40", "60", "-12.5"] {
+        assert_eq!(
+            field_of(&format!(
+                r#"{{"track": {{"damper": "two_frequency", "elastomer_temperature_c": {t}}}}}"#
+            )),
+            "ok"
+        );
+    }
+    let old = parse_spec(r#"{"track": {"damper": "lumped_mass"}}"#).expect("parse");
+    let explicit =
+        parse_spec(r#"{"track": {"damper": "lumped_mass", "elastomer_temperature_c": 20}}"#)
+            .expect("parse");
+    assert_eq!(old.track.elastomer_temperature_c, 20.0);
+    assert_eq!(old, explicit);
+    assert_eq!(
+        old.validate().expect("valid").track,
+        explicit.validate().expect("valid").track
+    );
+}

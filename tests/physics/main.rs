@@ -19,6 +19,7 @@ mod profile;
 mod rail_loss;
 mod roughness;
 mod spectrum;
+mod temperature;
 mod track;
 mod track_model;
 mod wear;

@@ -331,6 +331,11 @@ async function loadDefaults() {
   document.getElementById("f-iterations").value = d.iterations;
   document.getElementById("f-passes").value = d.passes_per_iteration;
   document.getElementById("f-tuning").value = isNum(d.track.tuning_hz) ? d.track.tuning_hz : "";
+  // Empty is the default (the reference temperature, shown as the placeholder).
+  document.getElementById("f-temperature").value = "";
+  if (isNum(d.track.elastomer_temperature_c)) {
+    document.getElementById("f-temperature").placeholder = String(d.track.elastomer_temperature_c);
+  }
   showTuning();
 }
 
@@ -341,7 +346,10 @@ function tunedDamper(damper) {
 }
 
 function showTuning() {
-  document.getElementById("tuning-field").hidden = !tunedDamper(document.getElementById("f-damper").value);
+  const damper = document.getElementById("f-damper").value;
+  document.getElementById("tuning-field").hidden = !tunedDamper(damper);
+  // Every damper has an elastomer whose temperature matters; no damper, none.
+  document.getElementById("temperature-field").hidden = damper === "none";
 }
 
 function numberOf(id) {
@@ -374,6 +382,9 @@ function buildSpec() {
   // An empty tuning keeps the damper's own; a tuning of no damper is not sent.
   const tuning = numberOf("f-tuning");
   if (tunedDamper(spec.track.damper) && tuning !== null) spec.track.tuning_hz = tuning;
+  // An empty temperature keeps the reference (20 °C); without a damper it is not sent.
+  const temperature = numberOf("f-temperature");
+  if (spec.track.damper !== "none" && temperature !== null) spec.track.elastomer_temperature_c = temperature;
   return spec;
 }
 
@@ -617,6 +628,11 @@ function showSpec(spec) {
       : "the damper's own (canonical constants)"]);
   } else if (track.damper === "two_frequency" && track.two_frequency && Array.isArray(track.two_frequency.tunings_hz)) {
     rows.push(["Absorber tunings (Hz)", track.two_frequency.tunings_hz.map((f) => fmt.num(f, 5)).join(" and ")]);
+  }
+  if (track.damper !== "none") {
+    // A job stored before the field existed ran at the reference temperature, 20 °C.
+    rows.push([fieldHead("track.elastomer_temperature_c"), isNum(track.elastomer_temperature_c)
+      ? fmt.num(track.elastomer_temperature_c, 4) : "20 (the reference)"]);
   }
   rows.push(
     [fieldInfo("traffic").label, traffic],
