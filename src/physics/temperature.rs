@@ -97,8 +97,9 @@ impl Default for ShiftLaw {
 /// `entropic_static_stiffness`, k_d → k_d · T/T_ref (absolute temperatures: the equilibrium
 /// modulus of a rubber network is proportional to its absolute temperature, G = n k_B T;
 /// Treloar, *The Physics of Rubber Elasticity*, 1975). **Choice**: the Maxwell springs k_i
-/// keep their value (Ferry's vertical shift ρT/ρ_ref T_ref on them is within ±7 % over
-/// −40…60 °C and is usually neglected beside a_T's decades).
+/// keep their value (Ferry's vertical shift ρT/ρ_ref T_ref, −20 % to +14 % over −40…60 °C,
+/// is left off them, small beside a_T's decades; the static spring carries it as its
+/// entropic factor).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TemperatureShift {
