@@ -903,12 +903,78 @@ struct DamperArgs {
     /// Also draw natural frequency and loss factor against temperature into this SVG file.
     #[arg(long, value_name = "FILE.svg")]
     chart: Option<std::path::PathBuf>,
+    /// The temperature the elastomer's constants and tuning hold at, °C [default: 20].
+    #[arg(long, allow_negative_numbers = true)]
+    reference_temperature_c: Option<f64>,
+    /// WLF C1 about the reference temperature (> 0) [default: 8.985, butyl-type].
+    #[arg(long, allow_negative_numbers = true, requires = "wlf_c2_k")]
+    wlf_c1: Option<f64>,
+    /// WLF C2 about the reference temperature, K (> 0) [default: 192.15].
+    #[arg(long, allow_negative_numbers = true, requires = "wlf_c1")]
+    wlf_c2_k: Option<f64>,
+    /// Shift by Arrhenius with this activation energy, kJ/mol (> 0), instead of WLF.
+    #[arg(long, allow_negative_numbers = true, conflicts_with_all = ["wlf_c1", "wlf_c2_k"])]
+    activation_energy_kj_per_mol: Option<f64>,
+    /// Keep the static stiffness constant (default: k_d ∝ T, entropic elasticity).
+    #[arg(long)]
+    constant_static_stiffness: bool,
+}
+
+impl DamperArgs {
+    /// The elastomer's temperature dependence these options give on top of `shift`; an
+    /// option out of range is a usage error naming it.
+    fn shift(
+        &self,
+        shift: crate::physics::temperature::TemperatureShift,
+    ) -> Result<crate::physics::temperature::TemperatureShift, ExitCode> {
+        use crate::physics::temperature::{ShiftError, ShiftField, ShiftLaw};
+        let mut out = shift;
+        if let Some(t) = self.reference_temperature_c {
+            out.reference_temperature_c = t;
+        }
+        if let (Some(c1), Some(c2_k)) = (self.wlf_c1, self.wlf_c2_k) {
+            out.law = ShiftLaw::Wlf { c1, c2_k };
+        }
+        if let Some(e) = self.activation_energy_kj_per_mol {
+            out.law = ShiftLaw::Arrhenius {
+                activation_energy_j_per_mol: e * 1e3,
+            };
+        }
+        if self.constant_static_stiffness {
+            out.entropic_static_stiffness = false;
+        }
+        let ShiftError::OutOfRange {
+            field,
+            value,
+            allowed,
+        } = match out.check(out.reference_temperature_c) {
+            Ok(()) => return Ok(out),
+            Err(e) => e,
+        };
+        let flag = match field {
+            ShiftField::Temperature | ShiftField::ReferenceTemperature => {
+                "--reference-temperature-c"
+            }
+            ShiftField::C1 => "--wlf-c1",
+            ShiftField::C2 => "--wlf-c2-k",
+            ShiftField::ActivationEnergy => "--activation-energy-kj-per-mol",
+        };
+        let shown = if field == ShiftField::ActivationEnergy {
+            value / 1e3
+        } else {
+            value
+        };
+        Err(usage_error(&format!(
+            "{flag} must be {} (got {shown})",
+            allowed.replace(" J/mol", " kJ/mol")
+        )))
+    }
 }
 
 /// `railwear damper`: the absorber against temperature, as a table or JSON, and a chart.
 fn run_damper(args: &DamperArgs) -> ExitCode {
     use crate::engine::absorber::{TemperatureSweep, absorber_temperature_report};
-    let track = match args.track.choose() {
+    let mut track = match args.track.choose() {
         Ok(ChosenTrack::Spec(s)) => s.track,
         Ok(ChosenTrack::Canonical(t)) => match t.params() {
             Ok(p) => p,
@@ -916,6 +982,10 @@ fn run_damper(args: &DamperArgs) -> ExitCode {
                 return usage_error(&format!("--{} {}", e.field.replace('_', "-"), e.message));
             }
         },
+        Err(code) => return code,
+    };
+    track.damper.elastomer_shift = match args.shift(track.damper.elastomer_shift) {
+        Ok(s) => s,
         Err(code) => return code,
     };
     let sweep = TemperatureSweep {

@@ -433,9 +433,10 @@ impl DamperParams {
     }
 
     /// The natural frequency of one bay's absorber mass on its tuned elastomer (at the
-    /// elastomer's temperature) on a rigid rail, Hz: the root of Re k*(2πf) = m (2πf)², found by bisection on 10 Hz–20 kHz (the
-    /// actual tuning a study shows beside the requested one). `None` without a single absorber
-    /// mass or when the range holds no root.
+    /// elastomer's temperature) on a rigid rail, Hz: the root of Re k*(2πf) = m (2πf)², found
+    /// by bisection on 10 Hz–20 kHz ([`rigid_rail_resonance_hz`]; the actual tuning a study
+    /// shows beside the requested one). `None` without a single absorber mass or when the
+    /// range holds no root.
     pub fn natural_frequency_hz(&self, bay_length_m: f64) -> Option<f64> {
         let m = self.absorber_mass_per_bay_kg(bay_length_m)?;
         rigid_rail_resonance_hz(&self.tuned_elastomer(bay_length_m), m)

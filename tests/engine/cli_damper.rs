@@ -152,3 +152,63 @@ fn bad_damper_options_name_the_flag_and_exit_2() {
         assert!(err.contains(flag), "{args:?}: {err}");
     }
 }
+
+/// The material options: the "universal" WLF constants shift further than the default
+/// compound's, Arrhenius is taken in kJ/mol, a constant static stiffness leaves k_d alone, and
+/// each bad value names its flag.
+#[test]
+fn damper_takes_the_elastomer_s_shift_from_options() {
+    let row_at = |args: &[&str], t: f64| {
+        let mut all = vec![
+            "damper",
+            "--damper",
+            "lumped_mass",
+            "--from-c",
+            "-20",
+            "--to-c",
+            "40",
+            "--step-c",
+            "20",
+            "--json",
+        ];
+        all.extend_from_slice(args);
+        let v = json(&railwear(&all));
+        let rows = v["rows"].as_array().expect("rows").clone();
+        rows.into_iter()
+            .find(|r| r["temperature_c"] == t)
+            .expect("the row")
+    };
+    let default = row_at(&[], -20.0);
+    let universal = row_at(&["--wlf-c1", "8.86", "--wlf-c2-k", "101.6"], -20.0);
+    let want = 10f64.powf(8.86 * 40.0 / (101.6 - 40.0));
+    assert!((num(&universal["shift_factor"]) / want - 1.0).abs() < 1e-12);
+    assert!(num(&universal["shift_factor"]) > num(&default["shift_factor"]));
+    let arrhenius = row_at(&["--activation-energy-kj-per-mol", "120"], 0.0);
+    let want = (120e3 / 8.314_462_618 * (1.0 / 273.15 - 1.0 / 293.15f64)).exp();
+    assert!((num(&arrhenius["shift_factor"]) / want - 1.0).abs() < 1e-12);
+    let constant = row_at(&["--constant-static-stiffness"], -20.0);
+    assert_eq!(constant["static_stiffness_ratio"], 1.0);
+    let shifted_ref = row_at(&["--reference-temperature-c", "0"], 0.0);
+    assert_eq!(shifted_ref["shift_factor"], 1.0);
+    for (args, flag) in [
+        (&["--wlf-c1", "-1", "--wlf-c2-k", "100"][..], "--wlf-c1"),
+        (&["--wlf-c1", "9", "--wlf-c2-k", "0"], "--wlf-c2-k"),
+        (&["--wlf-c1", "9"], "--wlf-c2-k"),
+        (
+            &["--activation-energy-kj-per-mol", "-3"],
+            "--activation-energy-kj-per-mol",
+        ),
+        (
+            &["--reference-temperature-c", "-300"],
+            "--reference-temperature-c",
+        ),
+    ] {
+        let mut all = vec!["damper", "--damper", "lumped_mass"];
+        all.extend_from_slice(args);
+        let out = railwear(&all);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+    }
+}
