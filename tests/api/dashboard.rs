@@ -744,11 +744,47 @@ fn dashboard_in_a_real_browser() {
         page.take_expected(|t| t.contains("422") && t.contains("/v1/jobs")),
         2
     );
+    // The absorber's elastomer temperature, shown with a damper, is refused out of range next
+    // to its own field, with the range; hidden without a damper.
+    assert_eq!(
+        page.eval("document.getElementById('temperature-field').checkVisibility()")
+            .expect("visible?"),
+        Value::Bool(true),
+        "the temperature field with a damper"
+    );
     page.eval(
-        "const d = document.getElementById('f-damper');
+        "document.getElementById('f-tuning').value = '';
+         document.getElementById('f-temperature').value = '75';
+         document.getElementById('submit').click(); 'ok'",
+    )
+    .expect("submit");
+    page.wait_true(
+        "document.getElementById('f-temperature').getAttribute('aria-invalid') === 'true'",
+        "the temperature field error",
+    );
+    let message = page.eval_string(
+        "document.querySelector('[data-error-for=\"track.elastomer_temperature_c\"]').textContent",
+    );
+    assert!(
+        message.starts_with("must be ") && message.contains("-40") && message.contains("60"),
+        "names the allowed range: {message}"
+    );
+    assert_eq!(
+        page.take_expected(|t| t.contains("422") && t.contains("/v1/jobs")),
+        1
+    );
+    page.eval(
+        "document.getElementById('f-temperature').value = '';
+         const d = document.getElementById('f-damper');
          d.value = 'none'; d.dispatchEvent(new Event('change')); 'ok'",
     )
     .expect("no damper");
+    assert_eq!(
+        page.eval("document.getElementById('temperature-field').checkVisibility()")
+            .expect("visible?"),
+        Value::Bool(false),
+        "no temperature field without a damper"
+    );
 
     // A correct job from the form: regional traffic only, 3 short iterations.
     submit_regional_job(&page, "from the browser", 3);
