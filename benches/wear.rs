@@ -1,5 +1,5 @@
-//! A freight pass with its wear, under both tangential contact models (quasi-steady Carter and
-//! the non-steady strip model), lumped-mass dampers, soft pads: the wear of each wheel over the
+//! A freight pass with its wear, under the tangential contact models (the default linear 3D,
+//! quasi-steady Carter and the paper's non-steady strip model), lumped-mass dampers, soft pads: the wear of each wheel over the
 //! result window [12, 18) m on the 0.5 mm profile grid, as the engine's `train_wear` takes it.
 //! `wear/<model>` is the wear step alone (forces computed once), `pass_with_wear/<model>` the
 //! interaction run and the wear together. Run: `cargo bench --bench wear`.
@@ -70,6 +70,7 @@ fn benches(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(10))
         .warm_up_time(Duration::from_secs(1));
     for (name, tangential) in [
+        ("linear_3d", TangentialModel::Linear3d),
         ("quasi_steady", TangentialModel::QuasiSteady),
         ("non_steady", TangentialModel::NonSteady),
     ] {
