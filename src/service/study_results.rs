@@ -9,8 +9,10 @@
 //! dashboard does on every event — costs one query, and concurrent readers share one
 //! computation.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
+
+use tokio::sync::Semaphore;
 
 use super::caches::ProgressKey;
 use super::error::ApiError;
@@ -21,6 +23,7 @@ use crate::engine::study::{
     Expanded, IterationLevels, RunOutcome, StudyResults, TrackFacts, aggregate, facts_of,
     parse_study,
 };
+use crate::physics::interrupt::Interrupt;
 use crate::service::state::AppState;
 
 /// The study's expansion again from its stored spec (deterministic: the same points).
@@ -104,12 +107,43 @@ async fn study_facts(
 /// Starts computing the track facts of a study just queued, beside its jobs, so that its
 /// results are there when its last run ends (`railwear study` computes them after the runs;
 /// on a 2-core machine the committed 44-point tuning study's facts took 30 s after its jobs
-/// when left to the first request). Refused quietly when the compute pool is full (the first
-/// request computes them then).
+/// when left to the first request). One study's at a time, on a blocking thread of its own
+/// rather than the on-demand pool (which answers interactive requests: a prefetch holding its
+/// slot for 30 s made them 503); a study queued while another's facts are being prefetched
+/// leaves its facts to its first results request.
 pub fn prefetch_study_facts(state: &AppState, row: &StudyRow) {
-    if let Ok(study) = expanded(row) {
-        drop(facts_task(state, &row.id, &study));
-    }
+    static ONE_AT_A_TIME: OnceLock<Arc<Semaphore>> = OnceLock::new();
+    let gate = ONE_AT_A_TIME.get_or_init(|| Arc::new(Semaphore::new(1)));
+    let Ok(permit) = gate.clone().try_acquire_owned() else {
+        return;
+    };
+    let Ok(study) = expanded(row) else {
+        return;
+    };
+    let (state, id) = (state.clone(), row.id);
+    tokio::spawn(async move {
+        let _permit = permit;
+        let contexts = state.contexts.clone();
+        // The outcome is cached on success; a failure is left to the first request, which
+        // computes (and reports) it again.
+        let _ = state
+            .reports
+            .study_facts
+            .get_or_insert_async(&id, async {
+                let interrupt = Interrupt::new();
+                match tokio::task::spawn_blocking(move || {
+                    facts_of(&study, &contexts, &interrupt, 1)
+                })
+                .await
+                {
+                    Ok(Ok(Some(f))) => Ok(Arc::new(f)),
+                    Ok(Ok(None)) => Err(ApiError::Unavailable("interrupted".to_string())),
+                    Ok(Err(e)) => Err(ApiError::Internal(format!("track facts: {e}"))),
+                    Err(e) => Err(ApiError::Internal(format!("track facts task: {e}"))),
+                }
+            })
+            .await;
+    });
 }
 
 /// The task computing (or finding cached) the facts of `study` into the service's cache.

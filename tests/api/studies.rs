@@ -453,15 +453,8 @@ async fn a_point_whose_track_cannot_be_built_fails_alone() {
     let (code, created) = post_study(&app, &study, None).await;
     assert_eq!(code, 201, "{created}");
     let id = created["id"].as_str().expect("id").to_string();
-    let start = std::time::Instant::now();
-    loop {
-        let (_, _, v) = app.get(&format!("/v1/studies/{id}")).await;
-        if ["succeeded", "failed"].contains(&v["status"].as_str().unwrap_or("")) {
-            break;
-        }
-        assert!(start.elapsed() < WAIT, "study {id} did not end: {v}");
-        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
-    }
+    // A study with a failed run ends failed.
+    wait_study(&app, &id, "failed").await;
     let (code, _, results) = app.get(&format!("/v1/studies/{id}/results")).await;
     assert_eq!(code, 200, "{results}");
     let rows = results["rows"].as_array().expect("rows");
