@@ -131,16 +131,10 @@ pub fn prefetch_study_facts(state: &AppState, row: &StudyRow) {
             .study_facts
             .get_or_insert_async(&id, async {
                 let interrupt = Interrupt::new();
-                match tokio::task::spawn_blocking(move || {
-                    facts_of(&study, &contexts, &interrupt, 1)
-                })
-                .await
-                {
-                    Ok(Ok(Some(f))) => Ok(Arc::new(f)),
-                    Ok(Ok(None)) => Err(ApiError::Unavailable("interrupted".to_string())),
-                    Ok(Err(e)) => Err(ApiError::Internal(format!("track facts: {e}"))),
-                    Err(e) => Err(ApiError::Internal(format!("track facts task: {e}"))),
-                }
+                tokio::task::spawn_blocking(move || facts_of(&study, &contexts, &interrupt, 1))
+                    .await
+                    .map_err(|e| ApiError::Internal(format!("track facts task: {e}")))
+                    .and_then(facts_answer)
             })
             .await;
     });
@@ -152,28 +146,33 @@ fn facts_task(
     id: &StudyId,
     study: &Expanded,
 ) -> tokio::task::JoinHandle<Result<Arc<Vec<TrackFacts>>, ApiError>> {
-    {
-        let (state, id, study) = (state.clone(), *id, study.clone());
-        tokio::spawn(async move {
-            let contexts = state.contexts.clone();
-            state
-                .reports
-                .study_facts
-                .get_or_insert_async(&id, async {
-                    match state
-                        .admission
-                        .run(move |interrupt| facts_of(&study, &contexts, interrupt, 1))
-                        .await?
-                    {
-                        Ok(Some(f)) => Ok(Arc::new(f)),
-                        Ok(None) => Err(ApiError::Unavailable(
-                            "the computation was interrupted".to_string(),
-                        )),
-                        Err(e) => Err(ApiError::Internal(format!("track facts: {e}"))),
-                    }
-                })
-                .await
-        })
+    let (state, id, study) = (state.clone(), *id, study.clone());
+    tokio::spawn(async move {
+        let contexts = state.contexts.clone();
+        state
+            .reports
+            .study_facts
+            .get_or_insert_async(&id, async {
+                let computed = state
+                    .admission
+                    .run(move |interrupt| facts_of(&study, &contexts, interrupt, 1))
+                    .await?;
+                facts_answer(computed)
+            })
+            .await
+    })
+}
+
+/// What [`facts_of`] gave, as the cache holds it: the facts, or why there are none.
+fn facts_answer(
+    computed: Result<Option<Vec<TrackFacts>>, crate::engine::error::EngineError>,
+) -> Result<Arc<Vec<TrackFacts>>, ApiError> {
+    match computed {
+        Ok(Some(f)) => Ok(Arc::new(f)),
+        Ok(None) => Err(ApiError::Unavailable(
+            "the computation was interrupted".to_string(),
+        )),
+        Err(e) => Err(ApiError::Internal(format!("track facts: {e}"))),
     }
 }
 
