@@ -1731,6 +1731,7 @@ fn run_study(args: &StudyArgs) -> ExitCode {
     let contexts = ContextCache::new(64);
     let outcomes = run_local(&expanded, args.threads.get(), &contexts, &|| bar.inc(1));
     bar.finish_and_clear();
+    let runs_s = start.elapsed().as_secs_f64();
     // Nothing sets this interrupt: the command line computes to the end.
     let facts = match facts_of(&expanded, &contexts, &Interrupt::new(), MAX_DECAY_THREADS) {
         Ok(Some(f)) => f,
@@ -1738,11 +1739,12 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         Err(e) => return failure(&format!("track facts: {e}")),
     };
     let results = aggregate(&expanded, &facts, &outcomes);
+    let total_s = start.elapsed().as_secs_f64();
     eprintln!(
-        "{} runs of {} points in {:.1} s; {} track contexts built",
+        "{} runs of {} points in {total_s:.1} s (runs {runs_s:.1} s, track facts {:.1} s); {} track contexts built",
         expanded.runs.len(),
         expanded.points.len(),
-        start.elapsed().as_secs_f64(),
+        total_s - runs_s,
         contexts.builds()
     );
     write_results(

@@ -149,6 +149,24 @@ fn blame(e: SpecError, overrides: &[(&str, &Value, String)]) -> SpecError {
     )
 }
 
+impl Expanded {
+    /// The indices of the runs in the order to compute them on `threads` workers that share
+    /// track contexts (one process): `threads` points at a time, seed by seed within them, so
+    /// the workers start on different points and build their contexts side by side. In run
+    /// order (point by point) every worker but one would wait for the build of the context
+    /// they all need, about a second per point with a clipped absorber. The order changes
+    /// when a run is computed, never what it computes.
+    pub fn computation_order(&self, threads: usize) -> Vec<usize> {
+        let group = threads.max(1);
+        let mut order: Vec<usize> = (0..self.runs.len()).collect();
+        order.sort_by_key(|&i| {
+            let r = &self.runs[i];
+            (r.point / group, r.seed_index, r.point)
+        });
+        order
+    }
+}
+
 impl StudySpec {
     /// The values of each axis, each axis checked: a known path, not twice, not the seed,
     /// exactly one of `values` (1 to [`MAX_AXIS_VALUES`]) and `range` (a numeric field).

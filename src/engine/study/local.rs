@@ -87,9 +87,14 @@ pub fn run_local(
     contexts: &ContextCache,
     on_iteration: &(dyn Fn() + Sync),
 ) -> Vec<RunOutcome> {
+    // Distinct runs (by key), taken in the computation order ([`Expanded::computation_order`]);
+    // the outcomes are returned in run order.
     let mut distinct: Vec<usize> = Vec::new();
-    for (i, r) in study.runs.iter().enumerate() {
-        if !distinct.iter().any(|&d| study.runs[d].key == r.key) {
+    for i in study.computation_order(threads) {
+        if !distinct
+            .iter()
+            .any(|&d| study.runs[d].key == study.runs[i].key)
+        {
             distinct.push(i);
         }
     }

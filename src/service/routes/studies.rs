@@ -250,8 +250,11 @@ pub async fn prepare_study(
             baseline_point: p.baseline_point,
         })
         .collect();
+    // Queued in the order this process's workers compute best (they share track contexts);
+    // each run row keeps its point and seed, so the order is only the queue's.
     let mut runs = Vec::with_capacity(study.runs.len());
-    for run in &study.runs {
+    for i in study.computation_order(state.config.workers as usize) {
+        let run = &study.runs[i];
         runs.push(NewStudyRun {
             point: run.point,
             seed_index: run.seed_index,
