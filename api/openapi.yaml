@@ -4449,6 +4449,7 @@ components:
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.ballast.stiffness_n_per_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/SpringDamper/properties/stiffness_n_per_m' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.bays' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/bays' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.clip_length_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/clip_length_m' } }, range: { type: 'null' } } }
+        - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.clip_model' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/clip_model' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.continuous_beam' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/continuous_beam' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.continuous_beam.bending_stiffness_n_m2' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/DamperBeam/properties/bending_stiffness_n_m2' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.continuous_beam.mass_per_length_kg_m' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/DamperBeam/properties/mass_per_length_kg_m' } }, range: { type: 'null' } } }
@@ -4630,6 +4631,7 @@ components:
         - 'track.ballast.stiffness_n_per_m'
         - 'track.bays'
         - 'track.clip_length_m'
+        - 'track.clip_model'
         - 'track.continuous_beam'
         - 'track.continuous_beam.bending_stiffness_n_m2'
         - 'track.continuous_beam.mass_per_length_kg_m'
@@ -5424,6 +5426,7 @@ components:
         elements_per_bay: { type: integer, minimum: 2, maximum: 16, multipleOf: 2 }
         sleeper_mass_kg: { type: number, exclusiveMinimum: 0 }
         clip_length_m: { type: number, minimum: 0, maximum: 2, default: 0.3, description: 'Length of rail a lumped or two-frequency absorber is clipped over, m (0 to the sleeper spacing and inside the bay; 0 = on one rail node; default 0.3 m, what a clip-on product spans); its mass and elastomer are shared by the rail nodes it covers (docs/model.md §2.2).' }
+        clip_model: { type: string, enum: [rigid_block, shares], default: shares, description: 'How a clipped absorber moves on its clip (docs/model.md §2.2): `rigid_block`, one rigid block per absorber mass heaving and pitching on its elastomer spread along the clip, or `shares`, the mass and elastomer shared among the rail nodes the clip covers, each share on its own.' }
         elastomer_temperature_c: { type: number, minimum: -40, maximum: 60, default: 20, description: 'Temperature of the absorber elastomer, °C (−40 to 60; default 20 °C, the reference temperature its constants and `tuning_hz` hold at, where nothing changes). The tuned elastomer is shifted to it by time–temperature superposition: every Maxwell relaxation time × a_T (WLF, log₁₀ a_T = −C₁ (T − 20)/(C₂ + T − 20), C₁ = 8.985, C₂ = 192.15 K, a butyl-type compound from Ferry''s polyisobutylene constants) and the static stiffness × T/T_ref in kelvin (docs/model.md §2.4). Colder is stiffer, warmer softer: the 18 kg lumped absorber is at 1027 Hz at 20 °C, 1143 Hz at 0 °C and 880 Hz at 40 °C, its loss factor 0.35 at 20 °C but 0.11 at 0 °C. Out of range: a 422 naming `track.elastomer_temperature_c`.' }
         ballast: { $ref: '#/components/schemas/SpringDamper' }
         elastomer:

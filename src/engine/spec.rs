@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::physics::bands::{BAND_COUNT, default_initial_spectrum_db};
 use crate::physics::contact::{ContactKind, PAPER_CONTACT_STIFFNESS_N_PER_M};
 use crate::physics::damper::{
-    DamperBeam, DamperDesign, DamperParams, Elastomer, LayoutError, MaxwellFormulation,
+    ClipModel, DamperBeam, DamperDesign, DamperParams, Elastomer, LayoutError, MaxwellFormulation,
     TwoFrequencyParams,
 };
 use crate::physics::interaction::InteractionParams;
@@ -84,6 +84,11 @@ pub struct TrackSpec {
     /// spans): its mass and elastomer shared by the rail nodes it covers
     /// ([`DamperParams::clip_length_m`]).
     pub clip_length_m: f64,
+    /// How a clipped absorber moves on its clip: `rigid_block` (one rigid block per absorber
+    /// mass, heave and pitch on its elastomer spread along the clip) or `shares` (the mass and
+    /// elastomer shared among the covered rail nodes, each share on its own; the model before
+    /// 2026-12-25), docs/model.md §2.2 ([`DamperParams::clip_model`]).
+    pub clip_model: ClipModel,
     /// Temperature of the absorber elastomer, °C (−40 to 60; default 20 °C, the reference
     /// temperature the elastomer's constants and `tuning_hz` hold at, where nothing changes):
     /// the tuned elastomer is shifted to it by time–temperature superposition (WLF for a
@@ -113,6 +118,7 @@ impl Default for TrackSpec {
             two_frequency: d.two_frequency,
             maxwell_formulation: d.formulation,
             clip_length_m: d.clip_length_m,
+            clip_model: d.clip_model,
             elastomer_temperature_c: d.elastomer_temperature_c,
         }
     }
@@ -139,6 +145,7 @@ impl TrackSpec {
                 two_frequency: self.two_frequency,
                 formulation: self.maxwell_formulation,
                 clip_length_m: self.clip_length_m,
+                clip_model: self.clip_model,
                 elastomer_temperature_c: self.elastomer_temperature_c,
                 ..DamperParams::default()
             },

@@ -315,10 +315,15 @@ pub struct DamperParams {
     /// position: its mass and elastomer are shared among the rail nodes the clip covers, each
     /// node's share its tributary length inside the clip over the clip length, every share
     /// tuned alike (the same mass-to-stiffness ratio, so the rigid-rail tuning is unchanged).
-    /// 0 puts the absorber on one rail node. The shares move independently: the clip's pitch
-    /// (a rigid block rocking on its elastomer) is not modelled. From 0 to the sleeper
-    /// spacing, inside the bay (docs/model.md §2.2).
+    /// 0 puts the absorber on one rail node. How the clipped mass moves is `clip_model`: the
+    /// shares each on their own (default) or one rigid block heaving and pitching. From 0 to
+    /// the sleeper spacing, inside the bay (docs/model.md §2.2).
     pub clip_length_m: f64,
+    /// How a clipped absorber (`clip_length_m` > 0) moves on its clip: the independent shares
+    /// (default, what every committed result was computed with) or one rigid block per
+    /// absorber mass, heave and pitch ([`ClipModel`], docs/model.md §2.2, where the two are
+    /// compared).
+    pub clip_model: ClipModel,
     /// Temperature of the elastomer, °C (default the reference temperature, 20 °C, where
     /// `elastomer` and every tuning hold as given): the tuned elastomer is shifted to it
     /// ([`DamperParams::tuned_elastomer`], [`Elastomer::at_temperature`]).
@@ -353,8 +358,37 @@ impl Default for DamperParams {
             two_frequency: TwoFrequencyParams::default(),
             formulation: MaxwellFormulation::FirstOrder {},
             clip_length_m: DEFAULT_CLIP_LENGTH_M,
+            clip_model: ClipModel::default(),
             elastomer_temperature_c: crate::physics::temperature::DEFAULT_REFERENCE_TEMPERATURE_C,
             elastomer_shift: TemperatureShift::default(),
+        }
+    }
+}
+
+/// How a lumped or two-frequency absorber clipped over a length of rail
+/// ([`DamperParams::clip_length_m`] > 0) is modelled (docs/model.md §2.2, where the two are
+/// compared).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ClipModel {
+    /// What a clip-on absorber is: each absorber mass one rigid block as long as the clip,
+    /// heaving and pitching (inertia m ℓ²/12) on its elastomer spread uniformly along the
+    /// clip ([`DamperBody::Block`]). Two bodies' worth of DOFs per mass and two elastomer
+    /// joints (heave, pitch), whatever the mesh.
+    RigidBlock,
+    /// The absorber's mass and elastomer shared among the rail nodes the clip covers, each
+    /// node's share moving on its own (railwear's clip since 2026-12-18, the default): one
+    /// mass and one elastomer per covered node, so its cost grows with the mesh.
+    #[default]
+    Shares,
+}
+
+impl ClipModel {
+    /// The snake_case name used in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            ClipModel::RigidBlock => "rigid_block",
+            ClipModel::Shares => "shares",
         }
     }
 }
@@ -477,6 +511,26 @@ pub enum DamperBody {
         /// Mass, kg.
         mass_kg: f64,
     },
+    /// A rigid clip-on block ([`ClipModel::RigidBlock`]): heave w and pitch θ about its centre,
+    /// mass `mass_kg` and pitch inertia m ℓ²/12 (a uniform block as long as its clip), on the
+    /// absorber's elastomer spread uniformly over the clip [c − ℓ/2, c + ℓ/2] and scaled by
+    /// `elastomer_scale`. The elastomer acts on the block's motion relative to the rail's
+    /// mean displacement over the clip (heave, stiffness scale 1) and the rail's mean slope
+    /// over it (pitch, scale ℓ²/12 m²), the rigid-body part of the relative displacement
+    /// field (the track assembles both, [`crate::physics::track::TrackModel::new`]).
+    Block {
+        /// Rail node nearest the centre (for DOF ordering).
+        node: usize,
+        /// Centre of the clip, m from the rail's first node.
+        centre_m: f64,
+        /// Clip (and block) length ℓ, m.
+        length_m: f64,
+        /// Mass, kg.
+        mass_kg: f64,
+        /// Scale of the per-bay elastomer the block sits on (1 for the lumped mass, s_i of
+        /// [`TwoFrequencyParams::elastomer_scales`] for a two-frequency mass).
+        elastomer_scale: f64,
+    },
     /// A Timoshenko beam whose nodes lie above consecutive rail nodes `first_node..=last_node`
     /// (one element per rail element).
     Beam {
@@ -580,6 +634,27 @@ fn clip_shares(
         .collect())
 }
 
+/// The node offset (0 … elements_per_bay) nearest a clip of `clip_m` centred at `position_m`,
+/// after checking that the clip stays inside its bay.
+fn clip_node(
+    what: &'static str,
+    position_m: f64,
+    clip_m: f64,
+    element_m: f64,
+    elements_per_bay: usize,
+) -> Result<usize, LayoutError> {
+    let bay_m = element_m * elements_per_bay as f64;
+    if position_m - 0.5 * clip_m < -1e-9 || position_m + 0.5 * clip_m > bay_m + 1e-9 {
+        return Err(LayoutError::ClipOutsideBay {
+            what,
+            position_m,
+            clip_m,
+            bay_m,
+        });
+    }
+    Ok(((position_m / element_m).round().max(0.0) as usize).min(elements_per_bay))
+}
+
 fn node_offset(
     what: &'static str,
     position_m: f64,
@@ -598,6 +673,94 @@ fn node_offset(
 }
 
 impl DamperParams {
+    /// Whether the absorber masses are rigid clip blocks: a clip longer than 0 under
+    /// [`ClipModel::RigidBlock`].
+    fn rigid_clip(&self) -> bool {
+        self.clip_length_m > 0.0 && self.clip_model == ClipModel::RigidBlock
+    }
+
+    /// The rigid block of one absorber mass in the bay starting at rail node `first_node`,
+    /// centred `position_m` from its sleeper (nearest node `first_node + at`).
+    fn block(
+        &self,
+        first_node: usize,
+        at: usize,
+        element_m: f64,
+        position_m: f64,
+        mass_kg: f64,
+        elastomer_scale: f64,
+    ) -> DamperBody {
+        DamperBody::Block {
+            node: first_node + at,
+            centre_m: first_node as f64 * element_m + position_m,
+            length_m: self.clip_length_m,
+            mass_kg,
+            elastomer_scale,
+        }
+    }
+
+    /// Lays out absorber masses `masses` (mass in kg, elastomer scale) clipped at `position_m`
+    /// from each bay's start (`what` names them in errors): one rigid block per mass and bay
+    /// under [`ClipModel::RigidBlock`] with a clip, otherwise the masses shared among the clip's
+    /// nodes, each share on its own (a point mass when the clip is shorter than an element).
+    fn clipped_masses(
+        &self,
+        layout: &mut DamperLayout,
+        bays: usize,
+        elements_per_bay: usize,
+        element_m: f64,
+        (what, position_m): (&'static str, f64),
+        masses: &[(f64, f64)],
+    ) -> Result<(), LayoutError> {
+        if self.rigid_clip() {
+            let at = clip_node(
+                what,
+                position_m,
+                self.clip_length_m,
+                element_m,
+                elements_per_bay,
+            )?;
+            for bay in 0..bays {
+                for &(mass_kg, scale) in masses {
+                    layout.bodies.push(self.block(
+                        bay * elements_per_bay,
+                        at,
+                        element_m,
+                        position_m,
+                        mass_kg,
+                        scale,
+                    ));
+                }
+            }
+            return Ok(());
+        }
+        let shares = clip_shares(
+            what,
+            position_m,
+            self.clip_length_m,
+            element_m,
+            elements_per_bay,
+        )?;
+        for bay in 0..bays {
+            for &(off, share) in &shares {
+                let node = bay * elements_per_bay + off;
+                for &(mass_kg, scale) in masses {
+                    layout.attachments.push(Attachment {
+                        rail_node: node,
+                        body: layout.bodies.len(),
+                        body_node: node,
+                        fraction: scale * share,
+                    });
+                    layout.bodies.push(DamperBody::Mass {
+                        node,
+                        mass_kg: mass_kg * share,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// The layout of this design on a rail of `bays` bays with `elements_per_bay` elements each
     /// (rail nodes 0 … bays·elements_per_bay, a sleeper every `elements_per_bay` nodes).
     pub fn layout(
@@ -609,30 +772,14 @@ impl DamperParams {
         let mut layout = DamperLayout::default();
         match self.design {
             DamperDesign::None => {}
-            DamperDesign::LumpedMass => {
-                let shares = clip_shares(
-                    "lumped mass",
-                    self.lumped_position_m,
-                    self.clip_length_m,
-                    element_m,
-                    elements_per_bay,
-                )?;
-                for bay in 0..bays {
-                    for &(off, share) in &shares {
-                        let node = bay * elements_per_bay + off;
-                        layout.attachments.push(Attachment {
-                            rail_node: node,
-                            body: layout.bodies.len(),
-                            body_node: node,
-                            fraction: share,
-                        });
-                        layout.bodies.push(DamperBody::Mass {
-                            node,
-                            mass_kg: self.lumped_mass_kg * share,
-                        });
-                    }
-                }
-            }
+            DamperDesign::LumpedMass => self.clipped_masses(
+                &mut layout,
+                bays,
+                elements_per_bay,
+                element_m,
+                ("lumped mass", self.lumped_position_m),
+                &[(self.lumped_mass_kg, 1.0)],
+            )?,
             DamperDesign::DiscreteBeam => {
                 let start = node_offset(
                     "discrete beam start",
@@ -667,31 +814,16 @@ impl DamperParams {
             }
             DamperDesign::TwoFrequency => {
                 let tf = &self.two_frequency;
-                let shares = clip_shares(
-                    "two-frequency masses",
-                    tf.position_m,
-                    self.clip_length_m,
-                    element_m,
-                    elements_per_bay,
-                )?;
                 let scales = tf.elastomer_scales(&self.elastomer);
-                for bay in 0..bays {
-                    for &(off, share) in &shares {
-                        let node = bay * elements_per_bay + off;
-                        for (&mass_kg, &fraction) in tf.masses_kg.iter().zip(&scales) {
-                            layout.attachments.push(Attachment {
-                                rail_node: node,
-                                body: layout.bodies.len(),
-                                body_node: node,
-                                fraction: fraction * share,
-                            });
-                            layout.bodies.push(DamperBody::Mass {
-                                node,
-                                mass_kg: mass_kg * share,
-                            });
-                        }
-                    }
-                }
+                let masses: Vec<(f64, f64)> = tf.masses_kg.iter().copied().zip(scales).collect();
+                self.clipped_masses(
+                    &mut layout,
+                    bays,
+                    elements_per_bay,
+                    element_m,
+                    ("two-frequency masses", tf.position_m),
+                    &masses,
+                )?;
             }
             DamperDesign::ContinuousBeam => {
                 let last = bays * elements_per_bay;

@@ -73,13 +73,7 @@ pub fn harmonic_rail_loss_factor(
     let g: Vec<Vec<f64>> = model
         .branches
         .iter()
-        .map(|b| {
-            (0..nm)
-                .map(|i| {
-                    modes.phi[(b.damper_dof, i)] - b.rail_dof.map_or(0.0, |r| modes.phi[(r, i)])
-                })
-                .collect()
-        })
+        .map(|b| (0..nm).map(|i| b.relative(|j| modes.phi[(j, i)])).collect())
         .collect();
     let rhs = Mat::<c64>::from_fn(nm, force_dofs.len(), |i, k| {
         c64::new(modes.phi[(force_dofs[k], i)], 0.0)

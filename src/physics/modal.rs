@@ -141,11 +141,10 @@ impl RealModes {
         let mut kqq = model.stiffness.to_dense();
         for b in &model.branches {
             let k = b.stiffness_n_per_m;
-            kqq[(b.damper_dof, b.damper_dof)] += k;
-            if let Some(r) = b.rail_dof {
-                kqq[(r, r)] += k;
-                kqq[(r, b.damper_dof)] -= k;
-                kqq[(b.damper_dof, r)] -= k;
+            for &(i, ai) in &b.coords {
+                for &(j, aj) in &b.coords {
+                    kqq[(i, j)] += k * ai * aj;
+                }
             }
         }
         let llt = m
@@ -261,7 +260,7 @@ impl ModalBasis {
             let sk = k.sqrt();
             s[(o_y + bi, o_y + bi)] = -rate;
             for i in 0..nm {
-                let bphi = phi[(b.damper_dof, i)] - b.rail_dof.map_or(0.0, |r| phi[(r, i)]);
+                let bphi = b.relative(|j| phi[(j, i)]);
                 s[(o_y + bi, i)] = rate * sk * bphi / omega[i];
                 s[(o_v + i, o_y + bi)] = sk * bphi;
             }

@@ -130,12 +130,10 @@ impl DirectSolver {
         let mut pattern: BTreeMap<(usize, usize), usize> = BTreeMap::new();
         let mut branch_entries = Vec::new();
         for (bi, b) in model.branches.iter().enumerate() {
-            let d = b.damper_dof;
-            branch_entries.push((d, d, 1.0, bi));
-            if let Some(r) = b.rail_dof {
-                branch_entries.push((r, r, 1.0, bi));
-                branch_entries.push((r, d, -1.0, bi));
-                branch_entries.push((d, r, -1.0, bi));
+            for &(i, ai) in &b.coords {
+                for &(j, aj) in &b.coords {
+                    branch_entries.push((i, j, ai * aj, bi));
+                }
             }
         }
         // Column-major key (col, row) so that the BTreeMap order is CSC order.

@@ -10,8 +10,8 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::damper::{
-    DamperBody, DamperDesign, DamperLayout, DamperParams, LayoutError, MAX_ABSORBER_MASS_KG,
-    MAX_TUNING_HZ, MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
+    DamperBody, DamperDesign, DamperLayout, DamperParams, Elastomer, LayoutError,
+    MAX_ABSORBER_MASS_KG, MAX_TUNING_HZ, MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
 };
 use super::element::{BeamSection, displacement_shape};
 use super::rail_loss::RailLossModel;
@@ -241,6 +241,16 @@ impl SymTriplets {
         }
     }
 
+    /// Adds v·a aᵀ for the relative coordinate g = Σ a_j q_j of `coords` (a spring of
+    /// stiffness v on g).
+    fn add_combination(&mut self, coords: &[(usize, f64)], v: f64) {
+        for &(i, ai) in coords {
+            for &(j, aj) in coords {
+                self.add(i, j, v * ai * aj);
+            }
+        }
+    }
+
     /// Adds a two-point spring-like term v·(e_a − e_b)(e_a − e_b)ᵀ; `None` is the ground.
     fn add_link(&mut self, a: Option<usize>, b: Option<usize>, v: f64) {
         if let Some(a) = a {
@@ -294,17 +304,25 @@ impl SymTriplets {
 }
 
 /// A Maxwell element in first-order form: a spring `stiffness` in series with a dashpot
-/// `damping` between a rail DOF (`None` = a clamped rail node) and a damper DOF.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// `damping` on the relative coordinate g = Σ a_j q_j of `coords` (the damper side minus the
+/// rail side: for a point joint g = q_damper − q_rail, coefficients +1 and −1, the rail term
+/// left out at a clamped node; for a rigid clip block the block's heave or pitch minus the
+/// rail's mean displacement or slope over the clip, [`DamperBody::Block`]).
+#[derive(Clone, Debug, PartialEq)]
 pub struct MaxwellBranch {
-    /// Rail side DOF.
-    pub rail_dof: Option<usize>,
-    /// Damper side DOF.
-    pub damper_dof: usize,
+    /// (DOF, coefficient a_j) of the relative coordinate, the damper side first.
+    pub coords: Vec<(usize, f64)>,
     /// Spring k_i, N/m.
     pub stiffness_n_per_m: f64,
     /// Dashpot c_i, N s/m.
     pub damping_n_s_per_m: f64,
+}
+
+impl MaxwellBranch {
+    /// The relative coordinate of the displacement field `q`: Σ a_j q(j).
+    pub fn relative(&self, q: impl Fn(usize) -> f64) -> f64 {
+        self.coords.iter().fold(0.0, |s, &(j, a)| s + a * q(j))
+    }
 }
 
 /// Why a track model cannot be built.
@@ -601,6 +619,8 @@ struct Numbering {
     body_dofs: BTreeMap<(usize, usize), (usize, Option<usize>)>,
     /// (attachment, branch) → internal DOF (second-order formulation).
     internal: BTreeMap<(usize, usize), usize>,
+    /// (block body, joint 0 heave / 1 pitch, branch) → internal DOF (second-order formulation).
+    block_internal: BTreeMap<(usize, usize, usize), usize>,
 }
 
 impl Numbering {
@@ -618,6 +638,7 @@ impl Numbering {
         let mut body_dofs: BTreeMap<(usize, usize), (usize, Option<usize>)> = BTreeMap::new();
         // (attachment, branch) → internal DOF (second-order formulation)
         let mut internal: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+        let mut block_internal: BTreeMap<(usize, usize, usize), usize> = BTreeMap::new();
         for node in 0..=n_el {
             let clamped = params.clamped_ends && (node == 0 || node == n_el);
             if !clamped {
@@ -631,6 +652,21 @@ impl Numbering {
                 match *body {
                     DamperBody::Mass { node: at, .. } if at == node => {
                         body_dofs.insert((b, node), (alloc.next(DofKind::DamperW(node)), None));
+                    }
+                    DamperBody::Block { node: at, .. } if at == node => {
+                        let w = alloc.next(DofKind::DamperW(node));
+                        let t = alloc.next(DofKind::DamperTheta(node));
+                        body_dofs.insert((b, node), (w, Some(t)));
+                        if matches!(formulation, MaxwellFormulation::InternalMass { .. }) {
+                            for joint in 0..2 {
+                                for branch in 0..branches {
+                                    block_internal.insert(
+                                        (b, joint, branch),
+                                        alloc.next(DofKind::MaxwellInternal(node)),
+                                    );
+                                }
+                            }
+                        }
                     }
                     DamperBody::Beam {
                         first_node,
@@ -662,6 +698,7 @@ impl Numbering {
             sleeper,
             body_dofs,
             internal,
+            block_internal,
         }
     }
 }
@@ -684,6 +721,184 @@ impl TrackParams {
     }
 }
 
+/// The two elastomer joints of a rigid clip block: (relative coordinate, stiffness scale) of
+/// heave and of pitch, each coordinate listing the block DOF first (coefficient +1) and then
+/// the rail DOFs.
+type ClipJoints = [(Vec<(usize, f64)>, f64); 2];
+
+/// The relative coordinates of a rigid block on an elastomer spread uniformly over the clip
+/// [c − ℓ/2, c + ℓ/2] (`centre_m` c, `length_m` ℓ): the rigid-body part of the relative
+/// displacement field g(x) = w_b + (x − c) θ_b − w_r(x), projected on 1 and on (x − c),
+///
+/// g_h = w_b − (1/ℓ) ∫ w_r dx,  g_p = θ_b − (12/ℓ³) ∫ (x − c) w_r dx,
+///
+/// with w_r the rail's displacement interpolation (the Timoshenko element's cubic shape
+/// functions on w and θ, [`displacement_shape`]), integrated by three-point Gauss–Legendre on
+/// each element's part of the clip (exact: the integrands are quartic at most). A uniform
+/// elastomer of stiffness k per clip gives k g_h² / 2 + (k ℓ²/12) g_p² / 2 for its rigid-body
+/// strain energy, so the stiffness scales are 1 and ℓ²/12 m². The part of g the projection
+/// leaves out (the rail's curvature under the clip) is neglected: the block is rigid, but the
+/// elastomer's own deformation is taken as what a rigid rail segment would give it.
+#[allow(clippy::too_many_arguments)]
+fn clip_projection(
+    centre_m: f64,
+    length_m: f64,
+    element_m: f64,
+    shear_parameter: f64,
+    rail_w: &[Option<usize>],
+    rail_theta: &[Option<usize>],
+    heave_dof: usize,
+    pitch_dof: usize,
+) -> ClipJoints {
+    const GAUSS: [(f64, f64); 3] = [
+        (-0.774_596_669_241_483_4, 5.0 / 9.0),
+        (0.0, 8.0 / 9.0),
+        (0.774_596_669_241_483_4, 5.0 / 9.0),
+    ];
+    let (a, b) = (centre_m - 0.5 * length_m, centre_m + 0.5 * length_m);
+    let n_el = rail_w.len() - 1;
+    let mut heave: BTreeMap<usize, f64> = BTreeMap::new();
+    let mut pitch: BTreeMap<usize, f64> = BTreeMap::new();
+    let first = ((a / element_m).floor().max(0.0) as usize).min(n_el - 1);
+    for e in first..n_el {
+        let x0 = e as f64 * element_m;
+        let (lo, hi) = (a.max(x0), b.min(x0 + element_m));
+        if x0 >= b {
+            break;
+        }
+        if hi <= lo {
+            continue;
+        }
+        let dofs = [rail_w[e], rail_theta[e], rail_w[e + 1], rail_theta[e + 1]];
+        for (xi, wt) in GAUSS {
+            let x = 0.5 * (lo + hi) + 0.5 * (hi - lo) * xi;
+            let dx = 0.5 * (hi - lo) * wt;
+            let n = displacement_shape(shear_parameter, element_m, (x - x0) / element_m);
+            for (k, dof) in dofs.iter().enumerate() {
+                if let Some(d) = *dof {
+                    *heave.entry(d).or_default() -= n[k] * dx / length_m;
+                    *pitch.entry(d).or_default() -=
+                        12.0 * (x - centre_m) * n[k] * dx / length_m.powi(3);
+                }
+            }
+        }
+    }
+    let joint = |body: usize, rail: BTreeMap<usize, f64>| {
+        std::iter::once((body, 1.0)).chain(rail).collect::<Vec<_>>()
+    };
+    [
+        (joint(heave_dof, heave), 1.0),
+        (joint(pitch_dof, pitch), length_m * length_m / 12.0),
+    ]
+}
+
+/// A rigid clip block to assemble ([`DamperBody::Block`]).
+struct BlockJoints {
+    heave_dof: usize,
+    pitch_dof: usize,
+    mass_kg: f64,
+    length_m: f64,
+    joints: ClipJoints,
+    /// Scale of the per-bay elastomer.
+    scale: f64,
+}
+
+/// The matrices a rigid clip block adds to.
+struct JointAssembly<'a> {
+    mass: &'a mut SymTriplets,
+    damping: &'a mut SymTriplets,
+    stiffness: &'a mut SymTriplets,
+    branches: &'a mut Vec<MaxwellBranch>,
+    total_mass_kg: &'a mut f64,
+}
+
+impl JointAssembly<'_> {
+    /// Adds the elastomer of one point attachment `(d, r, f)` between body DOF `d` and rail
+    /// DOF `r` (`None` for a clamped end), scaled by the attachment's fraction `f`: the static
+    /// spring, and each Maxwell element as a first-order branch on d − r or, under the
+    /// second-order formulation, through its internal node `internal(i)` of mass f·m_i.
+    fn add_attachment(
+        &mut self,
+        (d, r, f): (usize, Option<usize>, f64),
+        elastomer: &Elastomer,
+        formulation: MaxwellFormulation,
+        internal: impl Fn(usize) -> usize,
+    ) {
+        self.stiffness
+            .add_link(r, Some(d), f * elastomer.static_stiffness_n_per_m);
+        for (i, m) in elastomer.maxwell.iter().enumerate() {
+            let k = f * m.stiffness_n_per_m;
+            let c = f * m.damping_n_s_per_m;
+            match formulation {
+                MaxwellFormulation::FirstOrder {} => self.branches.push(MaxwellBranch {
+                    coords: std::iter::once((d, 1.0))
+                        .chain(r.map(|r| (r, -1.0)))
+                        .collect(),
+                    stiffness_n_per_m: k,
+                    damping_n_s_per_m: c,
+                }),
+                MaxwellFormulation::InternalMass { mass_per_bay_kg } => {
+                    let z = internal(i);
+                    self.mass.add(z, z, f * mass_per_bay_kg);
+                    *self.total_mass_kg += f * mass_per_bay_kg;
+                    self.stiffness.add_link(r, Some(z), k);
+                    self.damping.add_link(Some(z), Some(d), c);
+                }
+            }
+        }
+    }
+
+    /// Adds the block's mass and pitch inertia m ℓ²/12 and its elastomer on both joints: the
+    /// static spring and each Maxwell element on the joint's relative coordinate, scaled by the
+    /// joint's scale (1, ℓ²/12) times the block's elastomer scale. Under the second-order
+    /// formulation each Maxwell element gets an internal node of its own per joint (`internal`
+    /// (joint, branch) → DOF), with the internal mass scaled the same way: spring between the
+    /// rail side and the node, dashpot between the node and the block.
+    fn add(
+        &mut self,
+        block: &BlockJoints,
+        elastomer: &Elastomer,
+        formulation: MaxwellFormulation,
+        internal: impl Fn(usize, usize) -> usize,
+    ) {
+        let inertia = block.mass_kg * block.length_m * block.length_m / 12.0;
+        self.mass
+            .add(block.heave_dof, block.heave_dof, block.mass_kg);
+        self.mass.add(block.pitch_dof, block.pitch_dof, inertia);
+        *self.total_mass_kg += block.mass_kg;
+        for (j, (coords, joint_scale)) in block.joints.iter().enumerate() {
+            let f = block.scale * joint_scale;
+            self.stiffness
+                .add_combination(coords, f * elastomer.static_stiffness_n_per_m);
+            for (i, m) in elastomer.maxwell.iter().enumerate() {
+                let k = f * m.stiffness_n_per_m;
+                let c = f * m.damping_n_s_per_m;
+                match formulation {
+                    MaxwellFormulation::FirstOrder {} => self.branches.push(MaxwellBranch {
+                        coords: coords.clone(),
+                        stiffness_n_per_m: k,
+                        damping_n_s_per_m: c,
+                    }),
+                    MaxwellFormulation::InternalMass { mass_per_bay_kg } => {
+                        let z = internal(j, i);
+                        self.mass.add(z, z, f * mass_per_bay_kg);
+                        if j == 0 {
+                            *self.total_mass_kg += block.scale * mass_per_bay_kg;
+                        }
+                        // Spring on z minus the rail side (the coordinate with the body
+                        // replaced by z), dashpot on the body minus z.
+                        let mut spring = coords.clone();
+                        spring[0].0 = z;
+                        self.stiffness.add_combination(&spring, k);
+                        self.damping
+                            .add_combination(&[(coords[0].0, 1.0), (z, -1.0)], c);
+                    }
+                }
+            }
+        }
+    }
+}
+
 impl TrackModel {
     /// Assembles the model. Fails on out-of-range parameters or a damper layout off the mesh.
     pub fn new(params: &TrackParams) -> Result<Self, TrackError> {
@@ -702,6 +917,7 @@ impl TrackModel {
             sleeper,
             body_dofs,
             internal,
+            block_internal,
         } = Numbering::of(params, &layout, elastomer.maxwell.len());
         let n = kinds.len();
         let mut mass = SymTriplets::new(n);
@@ -763,35 +979,58 @@ impl TrackModel {
                     total_mass +=
                         section.mass_per_length_kg_m * le * (last_node - first_node) as f64;
                 }
+                DamperBody::Block { .. } => {}
             }
         }
 
         // --- Elastomer joints.
         let mut branches = Vec::new();
+        let mut blocks = JointAssembly {
+            mass: &mut mass,
+            damping: &mut damping,
+            stiffness: &mut stiffness,
+            branches: &mut branches,
+            total_mass_kg: &mut total_mass,
+        };
+        let shear = rail.shear_parameter(le);
+        for (b, body) in layout.bodies.iter().enumerate() {
+            if let DamperBody::Block {
+                node,
+                centre_m,
+                length_m,
+                mass_kg,
+                elastomer_scale,
+            } = *body
+            {
+                let (w, t) = body_dofs[&(b, node)];
+                let t = t.expect("a block has a pitch DOF");
+                let joints =
+                    clip_projection(centre_m, length_m, le, shear, &rail_w, &rail_theta, w, t);
+                let block_z = |joint: usize, branch: usize| block_internal[&(b, joint, branch)];
+                blocks.add(
+                    &BlockJoints {
+                        heave_dof: w,
+                        pitch_dof: t,
+                        mass_kg,
+                        length_m,
+                        joints,
+                        scale: elastomer_scale,
+                    },
+                    &elastomer,
+                    formulation,
+                    block_z,
+                );
+            }
+        }
         for (a, att) in layout.attachments.iter().enumerate() {
             let (d, _) = body_dofs[&(att.body, att.body_node)];
-            let r = rail_w[att.rail_node];
-            let f = att.fraction;
-            stiffness.add_link(r, Some(d), f * elastomer.static_stiffness_n_per_m);
-            for (i, m) in elastomer.maxwell.iter().enumerate() {
-                let k = f * m.stiffness_n_per_m;
-                let c = f * m.damping_n_s_per_m;
-                match formulation {
-                    MaxwellFormulation::FirstOrder {} => branches.push(MaxwellBranch {
-                        rail_dof: r,
-                        damper_dof: d,
-                        stiffness_n_per_m: k,
-                        damping_n_s_per_m: c,
-                    }),
-                    MaxwellFormulation::InternalMass { mass_per_bay_kg } => {
-                        let z = internal[&(a, i)];
-                        mass.add(z, z, f * mass_per_bay_kg);
-                        total_mass += f * mass_per_bay_kg;
-                        stiffness.add_link(r, Some(z), k);
-                        damping.add_link(Some(z), Some(d), c);
-                    }
-                }
-            }
+            let internal_z = |i: usize| internal[&(a, i)];
+            blocks.add_attachment(
+                (d, rail_w[att.rail_node], att.fraction),
+                &elastomer,
+                formulation,
+                internal_z,
+            );
         }
 
         Ok(Self {

@@ -2,15 +2,22 @@
 //! by the rail nodes the clip covers.
 
 use railwear::engine::decay::{DecayOptions, track_decay};
-use railwear::physics::damper::{DamperBody, DamperDesign};
+use railwear::physics::damper::{ClipModel, DamperBody, DamperDesign};
 use railwear::physics::receptance::{
-    DirectSolver, Route, find_pinned_pinned, pinned_pinned_grid, point_receptances,
+    DirectSolver, Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid, point_receptances,
 };
 use railwear::physics::track::{Pads, TrackModel, TrackParams};
 
 fn clipped(pads: Pads, design: DamperDesign, clip_m: f64) -> TrackParams {
     let mut p = TrackParams::canonical(pads, design);
     p.damper.clip_length_m = clip_m;
+    p.damper.clip_model = ClipModel::Shares;
+    p
+}
+
+fn modelled(pads: Pads, design: DamperDesign, clip_m: f64, model: ClipModel) -> TrackParams {
+    let mut p = clipped(pads, design, clip_m);
+    p.damper.clip_model = model;
     p
 }
 
@@ -36,6 +43,7 @@ fn a_clip_shares_the_mass_and_keeps_the_tuning() {
                 .iter()
                 .map(|b| match b {
                     DamperBody::Mass { mass_kg, .. } => *mass_kg,
+                    DamperBody::Block { mass_kg, .. } => *mass_kg,
                     DamperBody::Beam { .. } => 0.0,
                 })
                 .sum()
@@ -51,6 +59,7 @@ fn a_clip_shares_the_mass_and_keeps_the_tuning() {
             .iter()
             .map(|b| match b {
                 DamperBody::Mass { mass_kg, .. } => *mass_kg,
+                DamperBody::Block { mass_kg, .. } => *mass_kg,
                 DamperBody::Beam { .. } => 0.0,
             })
             .collect();
@@ -61,7 +70,7 @@ fn a_clip_shares_the_mass_and_keeps_the_tuning() {
         assert_eq!(shares_per_absorber, 3);
         let ratio = |a: &railwear::physics::damper::Attachment, b: &DamperBody| match b {
             DamperBody::Mass { mass_kg, .. } => a.fraction / mass_kg,
-            DamperBody::Beam { .. } => f64::NAN,
+            DamperBody::Block { .. } | DamperBody::Beam { .. } => f64::NAN,
         };
         let per_point_bay = lp.attachments.len() / point.bays;
         for (i, (a, b)) in lc.attachments.iter().zip(&lc.bodies).enumerate() {
@@ -95,8 +104,16 @@ fn the_clip_length_on_decay_and_pinned_pinned() {
     // elements per bay), for clips of 0, 0.15, 0.3 and 0.45 m.
     for pads in [Pads::Soft, Pads::Stiff] {
         for design in [DamperDesign::LumpedMass, DamperDesign::TwoFrequency] {
-            for clip in [0.0, 0.15, 0.3, 0.45] {
-                let p = clipped(pads, design, clip);
+            for (clip, clip_model) in [
+                (0.0, ClipModel::Shares),
+                (0.15, ClipModel::Shares),
+                (0.3, ClipModel::Shares),
+                (0.45, ClipModel::Shares),
+                (0.15, ClipModel::RigidBlock),
+                (0.3, ClipModel::RigidBlock),
+                (0.45, ClipModel::RigidBlock),
+            ] {
+                let p = modelled(pads, design, clip, clip_model);
                 let d = track_decay(&p, &DecayOptions::default()).expect("decay");
                 let band = |f: f64| {
                     d.band_centre_hz
@@ -121,7 +138,8 @@ fn the_clip_length_on_decay_and_pinned_pinned() {
                     })
                     .collect();
                 println!(
-                    "{pads:?} {design:?} clip {clip:.2} m: decay 1000 {:.2} 1250 {:.2} 1600 {:.2} mean {:.2} dB/m; pp sleeper {} mid-span {}",
+                    "{pads:?} {design:?} clip {clip:.2} m {}: decay 1000 {:.2} 1250 {:.2} 1600 {:.2} mean {:.2} dB/m; pp sleeper {} mid-span {}",
+                    clip_model.name(),
                     band(1000.0),
                     band(1250.0),
                     band(1600.0),
@@ -132,4 +150,133 @@ fn the_clip_length_on_decay_and_pinned_pinned() {
             }
         }
     }
+}
+
+/// The rigid clip blocks' elastomer branches of `p`: (branch, its body DOF) for every branch.
+fn rigid(p: &TrackParams) -> TrackModel {
+    let mut p = *p;
+    p.damper.clip_model = ClipModel::RigidBlock;
+    TrackModel::new(&p).expect("model")
+}
+
+#[test]
+fn a_rigid_clip_block_sees_a_rigid_rail_motion_exactly() {
+    // The block's elastomer acts on its heave minus the rail's mean displacement over the clip
+    // and its pitch minus the rail's mean slope (docs/model.md §2.2). The rail's interpolation
+    // reproduces a rigid-body motion (w = u + φ(x − c), θ = φ) exactly, and so must the
+    // projection: with the block at rest every heave branch reads −u and every pitch branch −φ,
+    // to rounding (1e-12 relative). Checked on the pass mesh (0.15 m elements: the 0.3 m clip's
+    // ends on element midpoints) and on a clip whose ends fall inside elements (0.25 m on
+    // 0.075 m elements), for both clipped designs.
+    let (u, phi) = (1.3e-4, -2.1e-4);
+    for (design, clip, epb) in [
+        (DamperDesign::LumpedMass, 0.3, 4),
+        (DamperDesign::LumpedMass, 0.25, 8),
+        (DamperDesign::TwoFrequency, 0.3, 4),
+    ] {
+        let mut p = clipped(Pads::Soft, design, clip);
+        p.elements_per_bay = epb;
+        let model = rigid(&p);
+        let le = model.element_length_m;
+        let centres: Vec<f64> = (0..p.bays)
+            .map(|b| b as f64 * p.sleeper_spacing_m + 0.3)
+            .collect();
+        let mut q = vec![0.0; model.ndof()];
+        let field = |c: f64, q: &mut [f64]| {
+            for node in 0..model.rail_nodes() {
+                if let Some(w) = model.rail_w[node] {
+                    q[w] = u + phi * (node as f64 * le - c);
+                }
+                if let Some(t) = model.rail_theta[node] {
+                    q[t] = phi;
+                }
+            }
+        };
+        // Two-frequency: two blocks per bay, each with 2 joints × 2 Maxwell elements.
+        let per_bay = model.branches.len() / p.bays;
+        assert_eq!(per_bay % 4, 0, "{design:?}: {per_bay} branches per bay");
+        for (b, c) in centres.iter().enumerate().skip(1).take(p.bays - 2) {
+            field(*c, &mut q);
+            for (i, br) in model.branches[b * per_bay..(b + 1) * per_bay]
+                .iter()
+                .enumerate()
+            {
+                let g = br.relative(|j| q[j]);
+                let want = if (i / 2) % 2 == 0 { -u } else { -phi };
+                assert!(
+                    (g - want).abs() <= 1e-12 * want.abs(),
+                    "{design:?} clip {clip} bay {b} branch {i}: {g} against {want}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_rigid_clip_block_keeps_the_tuning_and_pitches_at_it() {
+    // A uniform block on a uniform elastomer: heave stiffness k and mass m, pitch stiffness
+    // k ℓ²/12 and inertia m ℓ²/12, so on a rigid rail the block pitches at the frequency it
+    // heaves at, the rigid-rail tuning of the point absorber (exact ratios, 1e-12).
+    let p = clipped(Pads::Soft, DamperDesign::LumpedMass, 0.3);
+    let model = rigid(&p);
+    let per_bay = model.branches.len() / p.bays;
+    assert_eq!(per_bay, 4);
+    let point = TrackModel::new(&clipped(Pads::Soft, DamperDesign::LumpedMass, 0.0)).expect("m");
+    let l2 = 0.3f64 * 0.3 / 12.0;
+    for i in 0..2 {
+        let heave = &model.branches[i];
+        let pitch = &model.branches[2 + i];
+        let k0 = point.branches[i].stiffness_n_per_m;
+        assert!((heave.stiffness_n_per_m / k0 - 1.0).abs() < 1e-12);
+        assert!((pitch.stiffness_n_per_m / (k0 * l2) - 1.0).abs() < 1e-12);
+        assert!((pitch.damping_n_s_per_m / (heave.damping_n_s_per_m * l2) - 1.0).abs() < 1e-12);
+    }
+    let diag = |dof: usize| -> f64 {
+        model
+            .mass
+            .entries
+            .iter()
+            .filter(|&&(i, j, _)| i == dof && j == dof)
+            .map(|e| e.2)
+            .sum()
+    };
+    let (w, t) = (model.branches[0].coords[0].0, model.branches[2].coords[0].0);
+    assert!((diag(w) - 18.0).abs() < 1e-12);
+    assert!((diag(t) / (18.0 * l2) - 1.0).abs() < 1e-12);
+    assert!((model.total_mass_kg - point.total_mass_kg).abs() < 1e-9);
+}
+
+#[test]
+fn a_rigid_clip_block_converges_under_mesh_refinement() {
+    // The shares model spreads the absorber over the nodes its clip covers, so it depends on
+    // the mesh (a 0.15 m clip on 0.15 m elements is the point absorber); the rigid block
+    // integrates the rail's interpolation over the clip and converges. Mid-span receptance of
+    // the soft-pad lumped absorber, 800–1600 Hz (the pinned–pinned region the clip changes):
+    // the 4-element mesh of the pass against 16 elements within 1 dB, and 8 closer than 4.
+    let freqs = log_frequencies(800.0, 1600.0, 60);
+    let curve = |epb: usize| {
+        let mut p = clipped(Pads::Soft, DamperDesign::LumpedMass, 0.3);
+        p.elements_per_bay = epb;
+        let model = rigid(&p);
+        let solver = DirectSolver::new(&model).expect("solver");
+        let node = model.nearest_node(15.3);
+        point_receptances(&model, Route::Direct(&solver), &[node], &freqs)
+            .expect("h")
+            .curves[0]
+            .iter()
+            .map(|h| 20.0 * h.norm().log10())
+            .collect::<Vec<f64>>()
+    };
+    let (c4, c8, c16) = (curve(4), curve(8), curve(16));
+    let worst = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    let (e4, e8) = (worst(&c4, &c16), worst(&c8, &c16));
+    println!(
+        "rigid block, mid-span 800-1600 Hz against 16 elements: 4 el {e4:.3} dB, 8 el {e8:.3} dB"
+    );
+    assert!(e4 < 1.0 && e8 < e4, "{e4} {e8}");
 }

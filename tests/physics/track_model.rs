@@ -5,7 +5,7 @@
 
 use faer::Side;
 use faer::prelude::*;
-use railwear::physics::damper::{DamperDesign, MaxwellFormulation};
+use railwear::physics::damper::{ClipModel, DamperDesign, MaxwellFormulation};
 use railwear::physics::modal::{ModalBasis, ModalParams};
 use railwear::physics::rail_loss::RailLossModel;
 use railwear::physics::receptance::{
@@ -103,6 +103,19 @@ fn modal_matches_direct_for_every_design_on_stiff_pads() {
     modal_matches_direct_for_every_design(Pads::Stiff);
 }
 
+/// Every design, the clipped ones (lumped mass, two-frequency) under both clip models.
+fn designs_and_clip_models() -> Vec<(DamperDesign, ClipModel)> {
+    DamperDesign::ALL
+        .into_iter()
+        .flat_map(|d| match d {
+            DamperDesign::LumpedMass | DamperDesign::TwoFrequency => {
+                vec![(d, ClipModel::Shares), (d, ClipModel::RigidBlock)]
+            }
+            _ => vec![(d, ClipModel::default())],
+        })
+        .collect()
+}
+
 /// One pad stiffness of the check (two tests, so that the two halves run side by side).
 fn modal_matches_direct_for_every_design(pads: Pads) {
     // docs/model.md §3: within 1 dB from 50 Hz to 2.5 kHz, dip included, above a sleeper and at
@@ -114,8 +127,9 @@ fn modal_matches_direct_for_every_design(pads: Pads) {
     let mut freqs_all = freqs.clone();
     freqs_all.extend(pinned_pinned_grid());
     {
-        for design in DamperDesign::ALL {
+        for (design, clip_model) in designs_and_clip_models() {
             let mut p = TrackParams::canonical(pads, design);
+            p.damper.clip_model = clip_model;
             p.rail.loss_model = RailLossModel::StiffnessProportional;
             let model = TrackModel::new(&p).expect("model");
             let nodes = [model.nearest_node(15.0), model.nearest_node(15.3)];
@@ -134,7 +148,7 @@ fn modal_matches_direct_for_every_design(pads: Pads) {
                 }
             }
             println!(
-                "{pads:?} {design:?}: {} roots, {} states, worst {:.3} dB at {:.0} Hz",
+                "{pads:?} {design:?} ({clip_model:?}): {} roots, {} states, worst {:.3} dB at {:.0} Hz",
                 basis.modes(),
                 basis.states,
                 worst.0,
@@ -198,13 +212,12 @@ fn first_order_and_internal_mass_maxwell_agree() {
     // 2.5 kHz. With the paper's 0.2 kg (≈ 5.8 kHz) the inertia shifts the sharp absorber dip
     // slightly: measured worst 0.95 dB (lumped mass, at the 664 Hz dip), asserted < 1.5 dB.
     let freqs = log_frequencies(50.0, 2500.0, 200);
-    for design in [
-        DamperDesign::LumpedMass,
-        DamperDesign::DiscreteBeam,
-        DamperDesign::ContinuousBeam,
-        DamperDesign::TwoFrequency,
-    ] {
-        let p1 = TrackParams::canonical(Pads::Soft, design);
+    for (design, clip_model) in designs_and_clip_models() {
+        if design == DamperDesign::None {
+            continue;
+        }
+        let mut p1 = TrackParams::canonical(Pads::Soft, design);
+        p1.damper.clip_model = clip_model;
         let m1 = TrackModel::new(&p1).expect("model");
         let node = m1.nearest_node(15.0);
         let s1 = DirectSolver::new(&m1).expect("s");
@@ -224,7 +237,9 @@ fn first_order_and_internal_mass_maxwell_agree() {
                 .zip(&h2.curves[0])
                 .map(|(a, b)| (db(*a) - db(*b)).abs())
                 .fold(0.0, f64::max);
-            println!("{design:?}: first-order vs internal mass {mass} kg, worst {worst:.3} dB");
+            println!(
+                "{design:?} ({clip_model:?}): first-order vs internal mass {mass} kg, worst {worst:.3} dB"
+            );
             assert!(worst < tol, "{design:?} {mass}: {worst}");
         }
     }
