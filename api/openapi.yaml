@@ -4415,6 +4415,130 @@ components:
                   type: object
                   description: Fields of the base spec to override for the baseline, by path.
                   propertyNames: { $ref: '#/components/schemas/StudyPath' }
+        robust: { $ref: '#/components/schemas/RobustSpec' }
+    RobustSpec:
+      type: [object, 'null']
+      additionalProperties: false
+      description: |
+        Judge every design over the conditions of its site (docs/studies.md, "Robust
+        designs"): each site temperature × each tolerance sample is one condition, and every
+        design runs every condition on every seed (the same conditions and seeds for every
+        design, so comparisons stay paired). A row's `metrics` are then the nominal design's
+        (20 °C, the nominal part) and its `robust` cells the statistic over the conditions.
+        Every bad value is a 422 naming its field (`robust.temperatures[1].weight`, …).
+      properties:
+        temperatures:
+          type: [array, 'null']
+          minItems: 1
+          maxItems: 24
+          description: 'The site''s elastomer temperatures with their weights (default: the reference 20 °C alone), e.g. the monthly means of a year weighted by their days. Each condition sets `track.elastomer_temperature_c`, which an axis, the base or a baseline''s `set` may then not set (a 422). Weights ≥ 0, normalised to sum to 1 (their sum must be > 0).'
+          items:
+            type: object
+            additionalProperties: false
+            required: [temperature_c, weight]
+            properties:
+              temperature_c: { type: number, minimum: -40, maximum: 60, description: 'Elastomer temperature, °C.' }
+              weight: { type: number, minimum: 0, description: 'Relative weight (e.g. days, or share of the traffic).' }
+        tolerances:
+          type: object
+          additionalProperties: false
+          description: 'Relative manufacturing tolerances of the absorber (each optional). With any, every condition freezes the absorber at its nominal 20 °C tuning (the tuned elastomer, `tuning_hz` cleared) and then multiplies the elastomer''s constants by the stiffness factor and the absorber mass (lumped mass or beam mass per length) by the mass factor, so that the absorber detunes. Not for the `two_frequency` damper (a 422). A track without a damper is the same at every condition.'
+          properties:
+            elastomer_stiffness: { $ref: '#/components/schemas/ToleranceDistribution' }
+            absorber_mass: { $ref: '#/components/schemas/ToleranceDistribution' }
+        samples:
+          type: [integer, 'null']
+          minimum: 1
+          maximum: 64
+          description: 'Tolerance samples N (default 8 with tolerances; without them it must be 1 or absent). Sample j''s factors are drawn from `seed` and j alone (ChaCha20), the same for every design. Temperatures × samples at most 256.'
+        seed: { type: integer, minimum: 0, maximum: 18446744073709551615, description: 'Seed of the tolerance draws (default 1).' }
+        statistic:
+          description: 'The statistic over the conditions of each seed''s values (default `expected`): `expected` the weighted mean; `worst` the largest value of a lower-is-better metric, the smallest of a higher-is-better one; `{"quantile": p}` the weighted p-quantile (0 ≤ p ≤ 1) of the values as they are (0.9 of a growth rate is its bad tail), the smallest value whose cumulative weight reaches p.'
+          oneOf:
+            - { type: string, enum: [expected, worst] }
+            - type: object
+              additionalProperties: false
+              required: [quantile]
+              properties: { quantile: { type: number, minimum: 0, maximum: 1 } }
+        spread:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: { type: number, minimum: 0, maximum: 1 }
+          description: 'The lower and upper weighted quantiles of the spread of the conditions'' means (default [0.05, 0.95]; lower ≤ upper).'
+    ToleranceDistribution:
+      description: 'A relative tolerance (a factor of mean 1 on the parameter): `{"uniform": {"plus_minus": a}}` uniform on [1 − a, 1 + a] (0 ≤ a ≤ 0.9), or `{"normal": {"sd": s}}` 1 + s·z with z standard normal truncated at ±3 (0 ≤ s ≤ 0.25).'
+      oneOf:
+        - { type: 'null' }
+        - type: object
+          additionalProperties: false
+          required: [uniform]
+          properties:
+            uniform:
+              type: object
+              additionalProperties: false
+              required: [plus_minus]
+              properties: { plus_minus: { type: number, minimum: 0, maximum: 0.9 } }
+        - type: object
+          additionalProperties: false
+          required: [normal]
+          properties:
+            normal:
+              type: object
+              additionalProperties: false
+              required: [sd]
+              properties: { sd: { type: number, minimum: 0, maximum: 0.25 } }
+    RobustCell:
+      type: [object, 'null']
+      description: One metric's robust value at one design, every value in the column's unit; null for a band column.
+      required: [by_seed, stat, by_condition, spread, difference, paired]
+      properties:
+        by_seed:
+          type: array
+          description: 'Each seed''s statistic over the conditions, in `seeds` order; null where some condition of that seed gave no value.'
+          items: { type: [number, 'null'] }
+        stat: { $ref: '#/components/schemas/Stat' }
+        by_condition:
+          type: array
+          description: 'Each condition''s mean over the seeds, in `robust.conditions` order.'
+          items: { type: [number, 'null'] }
+        spread:
+          type: [object, 'null']
+          description: 'The spread of the conditions'' means: min, max and the weighted quantiles `spread` of the input (low, high); null if some condition has no value.'
+          required: [min, max, low, high]
+          properties:
+            min: { type: number }
+            max: { type: number }
+            low: { type: number }
+            high: { type: number }
+        difference: { type: [number, 'null'], description: 'Robust mean minus the baseline''s robust mean; null for a baseline row.' }
+        paired:
+          description: 'The paired comparison of the robust values with the baseline''s, seed by seed (the conditions being the same); null for a baseline row or a deterministic metric.'
+          $ref: '#/components/schemas/StudyResults/properties/rows/items/properties/metrics/items/properties/paired'
+    RobustResults:
+      type: object
+      description: The conditions of a robust study, its statistic and the best design by the robust values.
+      required: [conditions, statistic, spread, best]
+      properties:
+        conditions:
+          type: array
+          items:
+            type: object
+            required: [temperature, temperature_c, sample, factors, weight]
+            properties:
+              temperature: { type: integer, minimum: 0, description: Index into `robust.temperatures`. }
+              temperature_c: { type: number, description: 'Elastomer temperature, °C.' }
+              sample: { type: [integer, 'null'], minimum: 0, description: The tolerance sample (null without tolerances). }
+              factors:
+                type: object
+                required: [elastomer_stiffness, absorber_mass]
+                properties:
+                  elastomer_stiffness: { type: number, exclusiveMinimum: 0 }
+                  absorber_mass: { type: number, exclusiveMinimum: 0 }
+              weight: { type: number, minimum: 0, description: The normalised weight (all conditions sum to 1). }
+        statistic: { $ref: '#/components/schemas/RobustSpec/properties/statistic' }
+        spread: { type: array, items: { type: number } }
+        best: { $ref: '#/components/schemas/StudyResults/properties/best' }
     StudyAxis:
       description: |
         One axis of a study: a job-spec field by its path and either the values it takes
@@ -4498,6 +4622,7 @@ components:
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.two_frequency.tunings_hz[0]' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/tunings_hz/items' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'track.two_frequency.tunings_hz[1]' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/tunings_hz/items' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'traffic' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/traffic' } }, range: { type: 'null' } } }
+        - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'traffic.freight_share' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/FreightShare' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'traffic[0]' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/traffic/items' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'traffic[0].axles_per_train' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/axles_per_train' } }, range: { type: 'null' } } }
         - { type: object, additionalProperties: false, required: [path, values], properties: { path: { const: 'traffic[0].share' }, values: { type: array, minItems: 1, maxItems: 1000, items: { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/share' } }, range: { type: 'null' } } }
@@ -4574,6 +4699,7 @@ components:
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.two_frequency.position_m' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/position_m' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/position_m' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.two_frequency.tunings_hz[0]' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/tunings_hz/items' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/tunings_hz/items' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'track.two_frequency.tunings_hz[1]' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/tunings_hz/items' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/TrackSpec/properties/two_frequency/properties/tunings_hz/items' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
+        - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'traffic.freight_share' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/FreightShare' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/FreightShare' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'traffic[0].share' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/share' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/share' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'traffic[0].trains_per_day' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/trains_per_day' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/trains_per_day' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
         - { type: object, additionalProperties: false, required: [path, range], properties: { path: { const: 'traffic[1].share' }, values: { type: 'null' }, range: { type: object, additionalProperties: false, required: [start, stop, steps], properties: { start: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/share' }, { type: number } ] }, stop: { allOf: [ { $ref: '#/components/schemas/JobSpec/properties/traffic/items/properties/share' }, { type: number } ] }, steps: { $ref: '#/components/schemas/RangeSteps' }, scale: { type: string, enum: [linear, log] } } } } }
@@ -4600,12 +4726,27 @@ components:
       type: integer
       minimum: 1
       maximum: 1000
+    FreightShare:
+      type: number
+      minimum: 0
+      maximum: 1
+      description: |
+        The freight share of the traffic's wheel passages, 0 to 1 (the path
+        `traffic.freight_share` of a study axis, a baseline's `set` or an optimisation
+        variable). Setting it to f gives the freight entries (trains named `freight`) f between
+        them, in their own ratios, and scales every other entry so that they keep their ratios
+        and sum to 1 − f: the default mix freight 0.44 / regional 0.22 / ICE 0.34 at f = 0.64 is
+        0.64 / 0.141429 / 0.218571. A 422 naming the axis value and `traffic.freight_share` for
+        a value outside 0 to 1, a traffic without a freight entry, a traffic given by trains per
+        day (its shares are derived), or other trains whose shares are all 0 when f < 1.
     StudyPath:
       type: string
       description: |
         A field of the job spec by its JSON path (`track.tuning_hz`, `traffic[0].share`): the
         fields of the default spec and of its optional parts (a measured record, trains per
         day, a wear calibration). `initial_roughness.seed` is varied by `seeds`, not by an axis.
+        `traffic.freight_share` is no field but the traffic mix as a whole (`FreightShare`):
+        the freight entries get that share and the other trains keep their ratios.
       enum:
         - 'contact'
         - 'contact_stiffness_n_per_m'
@@ -4679,6 +4820,7 @@ components:
         - 'track.two_frequency.tunings_hz[0]'
         - 'track.two_frequency.tunings_hz[1]'
         - 'traffic'
+        - 'traffic.freight_share'
         - 'traffic[0]'
         - 'traffic[0].axles_per_train'
         - 'traffic[0].share'
@@ -4762,6 +4904,7 @@ components:
         - 'track.two_frequency.position_m'
         - 'track.two_frequency.tunings_hz[0]'
         - 'track.two_frequency.tunings_hz[1]'
+        - 'traffic.freight_share'
         - 'traffic[0].axles_per_train'
         - 'traffic[0].share'
         - 'traffic[0].trains_per_day'
@@ -4838,6 +4981,7 @@ components:
         - 'track.two_frequency.position_m'
         - 'track.two_frequency.tunings_hz[0]'
         - 'track.two_frequency.tunings_hz[1]'
+        - 'traffic.freight_share'
         - 'traffic[0].share'
         - 'traffic[0].trains_per_day'
         - 'traffic[1].share'
@@ -4926,7 +5070,7 @@ components:
                   min: { minimum: 2, maximum: 16 }
                   max: { minimum: 2, maximum: 16 }
               - properties:
-                  path: { enum: ['track.rail.loss_factor', 'traffic[0].share', 'traffic[1].share', 'traffic[2].share'] }
+                  path: { enum: ['track.rail.loss_factor', 'traffic.freight_share', 'traffic[0].share', 'traffic[1].share', 'traffic[2].share'] }
                   min: { minimum: 0, maximum: 1 }
                   max: { minimum: 0, maximum: 1 }
               - properties:
@@ -5046,6 +5190,9 @@ components:
               description: Fields of the optimum's spec to override for the baseline, by path.
               propertyNames: { $ref: '#/components/schemas/StudyPath' }
         reference_grid: { type: boolean }
+        robust:
+          description: 'As a study''s `robust`: every evaluation runs each condition on each seed, and the objective and the metric constraints are the statistic over the conditions, seed by seed, then the mean over the seeds. Budget × seeds × (1 + conditions) at most `--max-study-runs`.'
+          allOf: [ { $ref: '#/components/schemas/RobustSpec' } ]
     OptimisationMetric:
       description: A study results column (docs/optimise.md) of the base spec's traffic; a per-train column names a train's label (`pp_band_growth_per_pass.freight` with the default traffic); `days_to_limit` needs trains per day.
       anyOf:
@@ -5174,6 +5321,13 @@ components:
               values: { type: array, items: {} }
               baseline: { type: boolean }
               baseline_point: { type: [integer, 'null'], minimum: 0 }
+              condition:
+                type: object
+                description: In a robust study, a point that runs one condition of a design (the design's index and the condition's in the results' `robust.conditions`).
+                required: [design, condition]
+                properties:
+                  design: { type: integer, minimum: 0 }
+                  condition: { type: integer, minimum: 0 }
         created_at: { type: string }
         links:
           type: object
@@ -5291,6 +5445,11 @@ components:
                           items: { type: number }
                         called: { type: boolean, description: Whether the interval excludes zero. }
                     extrapolated: { type: [integer, 'null'], minimum: 0, description: 'For passages and days to the limit, how many of the seeds with a value are extrapolated; null for other metrics.' }
+              robust:
+                type: array
+                description: In a robust study, each column's robust value over the conditions, in column order (`metrics` are then the nominal design's, 20 °C and the nominal part).
+                items: { $ref: '#/components/schemas/RobustCell' }
+        robust: { $ref: '#/components/schemas/RobustResults' }
         best:
           type: array
           description: The best non-baseline point of every ranked metric (band metrics are not ranked), in column order.

@@ -48,8 +48,15 @@ def follow(doc, pointer):
     return [(pointer, node)]
 
 
+# Paths that are no field of `JobSpec` but a change of the spec as a whole, each with its own
+# schema (the freight share scales every entry of the traffic).
+VIRTUAL = {"traffic.freight_share": "#/components/schemas/FreightShare"}
+
+
 def field_pointers(doc, path):
     """The schemas of one field: one, or one per branch of a `oneOf` the path passes through."""
+    if path in VIRTUAL:
+        return [VIRTUAL[path]]
     pointers = ["#/components/schemas/JobSpec"]
     for name, index in re.findall(r"([a-z_0-9]+)(?:\[(\d+)\])?", path):
         step = []

@@ -48,6 +48,7 @@ const FIELD_LABELS: &[(&str, &str, &str)] = &[
     ("track.bays", "Track length", "bays"),
     ("track.elements_per_bay", "Rail elements per bay", ""),
     ("track.clip_length_m", "Rail clip length", "m"),
+    ("traffic.freight_share", "Freight share of the traffic", ""),
     (
         "track.elastomer_temperature_c",
         "Absorber elastomer temperature",

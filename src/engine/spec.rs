@@ -33,6 +33,12 @@ pub struct SpecError {
 }
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
+    spec_error(field, message)
+}
+
+/// A validation failure of `field` saying `message` (for the layers that check inputs of
+/// their own against a job spec's conventions: a study's robust input, its tolerances).
+pub fn spec_error(field: impl Into<String>, message: impl Into<String>) -> SpecError {
     SpecError {
         field: field.into(),
         message: message.into(),

@@ -993,6 +993,76 @@ fn dashboard_with_a_token_in_a_real_browser() {
     page.assert_no_problems();
 }
 
+/// The robust fields of the guided forms: site temperatures as "°C:weight" pairs, a stiffness
+/// tolerance, samples and the statistic make the study's (and the optimisation's) `robust`
+/// input; a negative weight is refused beside the temperatures (unfolded) with the service's
+/// message; the freight share is among the fields a study may vary.
+#[test]
+fn the_guided_forms_robust_fields_build_the_robust_input_and_show_its_errors() {
+    let Some(page) = Page::open() else { return };
+    let app = App::start();
+    page.goto(&format!("{}/", app.base));
+    page.wait_true(
+        "document.body.dataset.formsReady === '1'",
+        "the guided forms",
+    );
+    let set = |prefix: &str| {
+        page.eval(&format!(
+            "const set = (id, v) => {{ const e = document.getElementById(id); e.value = v;
+               e.dispatchEvent(new Event('input')); e.dispatchEvent(new Event('change')); }};
+             set('{prefix}-temperatures', '-1:31, 20:31'); set('{prefix}-stiffness-tolerance', '0.1');
+             set('{prefix}-samples', '2'); set('{prefix}-statistic', 'worst'); 'ok'"
+        ))
+        .expect("the robust fields");
+    };
+    let want = json!({
+        "temperatures": [
+            { "temperature_c": -1, "weight": 31 },
+            { "temperature_c": 20, "weight": 31 }
+        ],
+        "tolerances": { "elastomer_stiffness": { "uniform": { "plus_minus": 0.1 } } },
+        "samples": 2,
+        "statistic": "worst"
+    });
+    let sent = |box_id: &str| -> Value {
+        serde_json::from_str(
+            &page.eval_string(&format!("document.getElementById('{box_id}').value")),
+        )
+        .expect("the form's JSON")
+    };
+    assert!(
+        sent("f-study").get("robust").is_none(),
+        "no robust input by default"
+    );
+    set("s");
+    assert_eq!(sent("f-study")["robust"], want);
+    set("o");
+    assert_eq!(sent("f-optimisation")["robust"], want);
+    let axes = page
+        .eval_string("[...document.getElementById('s-axis').options].map(o => o.value).join(' ')");
+    assert!(axes.contains("traffic.freight_share"), "{axes}");
+    page.eval(
+        "const t = document.getElementById('s-temperatures'); t.value = '5:-1';
+         t.dispatchEvent(new Event('input'));
+         document.getElementById('study-form').requestSubmit(); 'ok'",
+    )
+    .expect("a bad weight");
+    page.wait_true(
+        "document.getElementById('s-temperatures').getAttribute('aria-invalid') === 'true'",
+        "the error beside the temperatures",
+    );
+    assert_eq!(
+        page.eval_string("String(document.getElementById('s-robust').open)"),
+        "true"
+    );
+    let message = page.eval_string(
+        "document.querySelector('#study-form [data-error-for=\"robust.temperatures\"]').textContent",
+    );
+    assert!(message.contains("≥ 0"), "{message}");
+    assert_eq!(page.take_expected(|t| t.contains("422")), 1);
+    page.assert_no_problems();
+}
+
 /// The study pages: a bad study in the form shows the service's field error; a study submitted
 /// from the form runs to the end on its page, which shows its progress, the results table (one
 /// row per point) and the metric charts, following the study's event stream; the list on `/`

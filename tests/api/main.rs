@@ -18,6 +18,7 @@ mod ops;
 mod optimisations;
 mod pg;
 mod ratelimit;
+mod robust;
 mod roughness;
 mod routes_jobs;
 mod routes_spectra;

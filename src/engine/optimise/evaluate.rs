@@ -5,7 +5,7 @@
 use super::problem::Problem;
 use crate::engine::context::ContextCache;
 use crate::engine::study::{
-    Expanded, RunOutcome, StudySpec, TrackFacts, columns, facts_of, run_local,
+    Expanded, RunOutcome, StudySpec, TrackFacts, columns, facts_of, robust_values, run_local,
 };
 use crate::physics::decay::MAX_DECAY_THREADS;
 use crate::physics::interrupt::Interrupt;
@@ -99,8 +99,7 @@ pub fn measure_study(
     outcomes: &[RunOutcome],
 ) -> Vec<Measured> {
     study
-        .points
-        .iter()
+        .designs()
         .map(|p| {
             let Some(f) = facts.get(p.index) else {
                 return Measured::failed(problem, format!("no track facts of point {}", p.index));
@@ -124,11 +123,20 @@ pub fn measure_study(
                     o.and_then(|o| o.metrics(f))
                 })
                 .collect();
+            if let Some(why) = failed_condition(problem, study, p.index, outcomes) {
+                failed = Some(why);
+            }
             let values = problem
                 .metrics
                 .iter()
                 .map(|name| {
                     let col = cols.iter().find(|c| &c.name == name);
+                    // A robust optimisation reads each seed's statistic over the conditions.
+                    if let Some(robust) =
+                        col.and_then(|c| robust_values(study, facts, outcomes, p.index, c))
+                    {
+                        return robust;
+                    }
                     per_seed
                         .iter()
                         .map(|m| col?.value(m.as_ref()?, f))
@@ -141,6 +149,35 @@ pub fn measure_study(
             }
         })
         .collect()
+}
+
+/// Why a condition of the design point `design` of a robust study did not measure (a run
+/// missing or failed), if one did not: the point is then failed as for its own runs.
+fn failed_condition(
+    problem: &Problem,
+    study: &Expanded,
+    design: usize,
+    outcomes: &[RunOutcome],
+) -> Option<String> {
+    let conditions = study.robust.as_ref()?;
+    for k in 0..conditions.conditions.len() {
+        let Some(point) = study.condition_point(design, k) else {
+            return Some(format!("condition {k}: not expanded"));
+        };
+        for seed in &problem.seeds {
+            match outcomes
+                .iter()
+                .find(|o| o.point == point && o.seed == *seed)
+            {
+                None => return Some(format!("condition {k}, seed {seed}: not run")),
+                Some(RunOutcome {
+                    problem: Some(e), ..
+                }) => return Some(format!("condition {k}, seed {seed}: {e}")),
+                Some(_) => {}
+            }
+        }
+    }
+    None
 }
 
 impl Evaluate for EngineEvaluator<'_> {

@@ -8,8 +8,11 @@ use serde_json::Value;
 use super::spec::{
     Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, OptimiseSpec, Scale, Variable,
 };
+use crate::engine::spec::TrafficEntry;
 use crate::engine::spec::{SpecError, parse_spec};
-use crate::engine::study::path::{check_path, get_path, set_path};
+use crate::engine::study::expand::point_spec;
+use crate::engine::study::path::{check_path, get_path};
+use crate::engine::study::traffic_share::{freight_share, is_freight_share};
 use crate::engine::study::{Axis, Baseline, Better, Combine, Seeds, StudySpec, columns};
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> SpecError {
@@ -157,6 +160,7 @@ impl Problem {
             combine: Combine::Zip,
             seeds: Some(Seeds::List(self.seeds.clone())),
             baseline: Some(Baseline::Point { point: 0 }),
+            robust: self.spec.robust.clone(),
         }
     }
 
@@ -205,12 +209,25 @@ impl Problem {
     }
 
     /// The normalised job spec (JSON, defaults filled) of the point with values `x`.
+    /// Built by the study's own point editor, so a variable that is no JSON field (the
+    /// freight share of the traffic) sets what a study sets.
     pub fn point_document(&self, x: &[f64]) -> Result<Value, String> {
-        let mut doc = self.spec.base.clone();
-        for (v, x) in self.spec.variables.iter().zip(x) {
-            set_path(&mut doc, &v.path, v.json(*x))?;
-        }
-        let spec = parse_spec(&doc.to_string()).map_err(|e| e.to_string())?;
+        let values: Vec<Value> = self
+            .spec
+            .variables
+            .iter()
+            .zip(x)
+            .map(|(v, x)| v.json(*x))
+            .collect();
+        let overrides: Vec<(&str, &Value, String)> = self
+            .spec
+            .variables
+            .iter()
+            .zip(&values)
+            .enumerate()
+            .map(|(i, (v, value))| (v.path.as_str(), value, format!("variables[{i}]")))
+            .collect();
+        let spec = point_spec(&self.spec.base, &overrides).map_err(|e| e.to_string())?;
         serde_json::to_value(spec).map_err(|e| e.to_string())
     }
 
@@ -223,7 +240,13 @@ impl Problem {
             .iter()
             .map(|c| {
                 let field = c.field.as_deref()?;
-                get_path(doc.as_ref()?, field)?.as_f64()
+                let doc = doc.as_ref()?;
+                if is_freight_share(field) {
+                    let traffic: Vec<TrafficEntry> =
+                        serde_json::from_value(doc.get("traffic")?.clone()).ok()?;
+                    return freight_share(&traffic);
+                }
+                get_path(doc, field)?.as_f64()
             })
             .collect()
     }
@@ -302,14 +325,19 @@ impl OptimiseSpec {
                 .map(|spec| spec.initial_roughness.seed)
                 .map_err(|e| base_err(&e))
         })?;
-        let max_budget = MAX_BUDGET.min(max_jobs / seeds.len());
+        // A robust evaluation runs its nominal and every condition on every seed.
+        let per_seed = match &self.robust {
+            Some(r) => 1 + r.conditions("robust")?.conditions.len(),
+            None => 1,
+        };
+        let jobs_per_evaluation = seeds.len() * per_seed;
+        let max_budget = MAX_BUDGET.min(max_jobs / jobs_per_evaluation);
         if !(1..=max_budget).contains(&self.budget) {
             return Err(err(
                 "budget",
                 format!(
-                    "must be from 1 to {max_budget} evaluations ({} seeds each; at most \
-                     {max_jobs} jobs and {MAX_BUDGET} evaluations; got {})",
-                    seeds.len(),
+                    "must be from 1 to {max_budget} evaluations ({jobs_per_evaluation} jobs \
+                     each; at most {max_jobs} jobs and {MAX_BUDGET} evaluations; got {})",
                     self.budget
                 ),
             ));

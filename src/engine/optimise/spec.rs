@@ -6,7 +6,7 @@ use serde_json::Value;
 
 use crate::engine::spec::{SpecError, parse_with_path};
 pub use crate::engine::study::Scale;
-use crate::engine::study::{Baseline, Seeds};
+use crate::engine::study::{Baseline, RobustSpec, Seeds};
 
 /// Most variables of one optimisation.
 pub const MAX_VARIABLES: usize = 4;
@@ -160,6 +160,12 @@ pub struct OptimiseSpec {
     /// up to the budget again. Default: false.
     #[serde(default)]
     pub reference_grid: bool,
+    /// The site's temperatures, the absorber's tolerances and the statistic over them, as a
+    /// study's `robust` (docs/optimise.md): every evaluation then runs each condition on each
+    /// seed, and the objective and the metric constraints are read as the statistic over the
+    /// conditions, seed by seed, before the mean over the seeds. Default none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustSpec>,
 }
 
 fn empty_object() -> Value {

@@ -9,6 +9,9 @@ use serde_json::Value;
 use super::expand::Expanded;
 use super::metrics::{Better, Column, Kind, RunMetrics, RunOutcome, TrackFacts, columns};
 use super::paired::Paired;
+use super::point_runs::{PointRuns, point_runs};
+use super::robust::{Condition, Statistic};
+use super::robust_aggregate::{RobustCell, compare, robust_cells};
 use crate::engine::stat::{Mode, Stat};
 
 /// A metric's statistics at one point and its comparison with the point's baseline; every
@@ -57,8 +60,13 @@ pub struct ResultRow {
     pub extrapolated_seeds: usize,
     /// The track's facts.
     pub track: TrackFacts,
-    /// Metrics in column order ([`StudyResults::columns`]).
+    /// Metrics in column order ([`StudyResults::columns`]). In a robust study these are the
+    /// nominal design's (the reference 20 °C, the nominal part).
     pub metrics: Vec<MetricCell>,
+    /// In a robust study: each column's robust value over the conditions, in column order
+    /// (`None` for a band column, which is not averaged); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robust: Option<Vec<Option<RobustCell>>>,
 }
 
 /// The best point of one metric, and the points that cannot be told apart from it.
@@ -93,6 +101,10 @@ pub struct StudyResults {
     /// The best non-baseline point per ranked metric (by mean; band metrics are not
     /// ranked), in column order.
     pub best: Vec<Best>,
+    /// A robust study's conditions, statistic and best designs by their robust values;
+    /// absent without a robust input.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustResults>,
 }
 
 impl StudyResults {
@@ -102,43 +114,6 @@ impl StudyResults {
     }
 }
 
-/// The runs of one point by seed index, and its problems.
-struct PointRuns {
-    runs: Vec<Option<RunMetrics>>,
-    problems: Vec<String>,
-}
-
-fn point_runs(
-    study: &Expanded,
-    point: usize,
-    f: &TrackFacts,
-    outcomes: &[RunOutcome],
-) -> PointRuns {
-    let mut mine: Vec<(usize, &RunOutcome)> = outcomes
-        .iter()
-        .filter(|o| o.point == point)
-        .filter_map(|o| {
-            study
-                .seeds
-                .iter()
-                .position(|s| *s == o.seed)
-                .map(|i| (i, o))
-        })
-        .collect();
-    mine.sort_by_key(|(i, _)| *i);
-    let mut runs: Vec<Option<RunMetrics>> = vec![None; study.seeds.len()];
-    let mut problems = Vec::new();
-    for (i, o) in mine {
-        if let Some(e) = &o.problem {
-            problems.push(format!("seed {}: {e}", o.seed));
-        }
-        if runs[i].is_none() {
-            runs[i] = o.metrics(f);
-        }
-    }
-    PointRuns { runs, problems }
-}
-
 /// Aggregates the outcomes of every run (any order) into the results table; `facts[p]` are the
 /// track facts of point `p`. Outcomes of seeds that are not the study's are ignored.
 pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]) -> StudyResults {
@@ -146,7 +121,12 @@ pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]
     let with_days = facts.iter().any(|f| f.wheel_passages_per_day.is_some());
     let columns = columns(&trains, with_days);
     let mut rows = Vec::with_capacity(study.points.len());
-    for (p, f) in study.points.iter().zip(facts) {
+    for (p, f) in study
+        .points
+        .iter()
+        .zip(facts)
+        .filter(|(p, _)| p.condition.is_none())
+    {
         let PointRuns { runs, problems } = point_runs(study, p.index, f, outcomes);
         let metrics = columns
             .iter()
@@ -193,6 +173,7 @@ pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]
             extrapolated_seeds,
             track: f.clone(),
             metrics,
+            robust: None,
         });
     }
     for i in 0..rows.len() {
@@ -218,7 +199,7 @@ pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]
         }
     }
     let candidates: Vec<usize> = {
-        let ranked_alone = !study.points.iter().any(|p| !p.baseline) || rows.len() <= 1;
+        let ranked_alone = !study.designs().any(|p| !p.baseline) || rows.len() <= 1;
         (0..rows.len())
             .filter(|&i| ranked_alone || !rows[i].baseline)
             .collect()
@@ -229,12 +210,14 @@ pub fn aggregate(study: &Expanded, facts: &[TrackFacts], outcomes: &[RunOutcome]
         .filter(|(_, column)| column.kind() != Kind::Band)
         .map(|(c, column)| best_of(&rows, &candidates, c, column))
         .collect();
+    let robust = robust_results(study, facts, outcomes, &columns, &candidates, &mut rows);
     StudyResults {
         axes: study.axis_paths.clone(),
         seeds: study.seeds.clone(),
         columns,
         rows,
         best,
+        robust,
     }
 }
 
@@ -280,4 +263,89 @@ fn best_of(rows: &[ResultRow], candidates: &[usize], c: usize, column: &Column) 
         mean: pick.map(|(_, m)| m),
         tied,
     }
+}
+
+/// The robust part of a study's results.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RobustResults {
+    /// The conditions, in the order of every [`RobustCell::by_condition`].
+    pub conditions: Vec<Condition>,
+    /// The statistic of the robust values.
+    pub statistic: Statistic,
+    /// The spread's quantiles.
+    pub spread: [f64; 2],
+    /// The best design per ranked metric by its robust mean (as [`StudyResults::best`] by the
+    /// nominal one), in column order.
+    pub best: Vec<Best>,
+}
+
+/// Fills every row's robust cells, compares each with its baseline's, and returns the robust
+/// part of the results (`None` without a robust input); `candidates` are the rows ranked, as
+/// for the nominal best.
+fn robust_results(
+    study: &Expanded,
+    facts: &[TrackFacts],
+    outcomes: &[RunOutcome],
+    columns: &[Column],
+    candidates: &[usize],
+    rows: &mut [ResultRow],
+) -> Option<RobustResults> {
+    let conditions = study.robust.as_ref()?;
+    for row in rows.iter_mut() {
+        row.robust = robust_cells(study, facts, outcomes, columns, row.point);
+    }
+    for i in 0..rows.len() {
+        let Some(b) = rows[i]
+            .baseline_point
+            .and_then(|b| rows.iter().position(|r| r.point == b))
+        else {
+            continue;
+        };
+        let base = rows[b].robust.clone().unwrap_or_default();
+        if let Some(cells) = rows[i].robust.as_mut() {
+            for ((cell, base), column) in cells.iter_mut().zip(&base).zip(columns) {
+                if let (Some(cell), Some(base)) = (cell.as_mut(), base.as_ref()) {
+                    compare(cell, base, column.kind());
+                }
+            }
+        }
+    }
+    // The best by the robust values: the rows with their robust cells in place of the
+    // nominal ones, ranked as the nominal best is.
+    let robust_rows: Vec<ResultRow> = rows
+        .iter()
+        .map(|r| ResultRow {
+            metrics: r
+                .metrics
+                .iter()
+                .enumerate()
+                .map(
+                    |(c, m)| match r.robust.as_ref().and_then(|x| x[c].as_ref()) {
+                        Some(x) => MetricCell {
+                            stat: x.stat,
+                            mode: None,
+                            by_seed: x.by_seed.clone(),
+                            difference: x.difference,
+                            paired: x.paired,
+                            extrapolated: None,
+                        },
+                        None => m.clone(),
+                    },
+                )
+                .collect(),
+            ..r.clone()
+        })
+        .collect();
+    let best = columns
+        .iter()
+        .enumerate()
+        .filter(|(_, column)| column.kind() != Kind::Band)
+        .map(|(c, column)| best_of(&robust_rows, candidates, c, column))
+        .collect();
+    Some(RobustResults {
+        conditions: conditions.conditions.clone(),
+        statistic: conditions.statistic,
+        spread: conditions.spread,
+        best,
+    })
 }

@@ -5,8 +5,10 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
-use super::path::{check_path, is_numeric_path, set_path};
+use super::path::{check_path, get_path, is_numeric_path, set_path};
+use super::robust::{Conditions, TEMPERATURE_PATH};
 use super::spec::{AxisRange, Baseline, Combine, MAX_AXIS_VALUES, Scale, Seeds, StudySpec, err};
+use super::traffic_share::{is_freight_share, set_freight_share};
 use crate::engine::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec};
 
 /// One point of an expanded study.
@@ -22,6 +24,20 @@ pub struct Point {
     pub baseline_point: Option<usize>,
     /// The point's normalised job spec without its seed (the seed is set per run).
     pub spec: JobSpec,
+    /// For a point of a robust study that is one condition of a design: which design and
+    /// which condition (`None` for the designs and baselines themselves, which are their
+    /// nominal runs and the rows of the results).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub condition: Option<PointCondition>,
+}
+
+/// The design and condition a condition point runs ([`Point::condition`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PointCondition {
+    /// Index of the design point (a grid point or a baseline).
+    pub design: usize,
+    /// Index of the condition in [`Conditions::conditions`].
+    pub condition: usize,
 }
 
 impl Point {
@@ -33,6 +49,7 @@ impl Point {
             baseline: true,
             baseline_point: None,
             spec,
+            condition: None,
         }
     }
 }
@@ -65,6 +82,23 @@ pub struct Expanded {
     pub seeds: Vec<u64>,
     /// Runs, point-major then seed.
     pub runs: Vec<Run>,
+    /// The conditions of a robust study (`None` without a robust input); then the points
+    /// after the designs are each design's conditions ([`Point::condition`]), design-major.
+    pub robust: Option<Conditions>,
+}
+
+impl Expanded {
+    /// The points that are rows of the results: every point but the conditions of a robust
+    /// study.
+    pub fn designs(&self) -> impl Iterator<Item = &Point> {
+        self.points.iter().filter(|p| p.condition.is_none())
+    }
+
+    /// The index of the point that runs `condition` of `design`, if any.
+    pub fn condition_point(&self, design: usize, condition: usize) -> Option<usize> {
+        let want = PointCondition { design, condition };
+        self.points.iter().position(|p| p.condition == Some(want))
+    }
 }
 
 /// The values of a numeric range axis (`field` names it in errors).
@@ -116,13 +150,28 @@ pub fn spec_key(spec: &JobSpec) -> String {
 }
 
 /// Builds the point spec from the base with `overrides` (path, value, field to blame).
-fn point_spec(base: &Value, overrides: &[(&str, &Value, String)]) -> Result<JobSpec, SpecError> {
+///
+/// The freight share ([`traffic.freight_share`](super::traffic_share::FREIGHT_SHARE_PATH)) is no JSON field: it is set on the parsed
+/// spec's traffic after every other override, so that it scales the traffic the point ends
+/// up with (an axis on `traffic[1].share` beside it is overruled by it).
+pub(crate) fn point_spec(
+    base: &Value,
+    overrides: &[(&str, &Value, String)],
+) -> Result<JobSpec, SpecError> {
     let mut doc = base.clone();
+    let mut freight = None;
     for (path, value, field) in overrides {
+        if is_freight_share(path) {
+            freight = Some(*value);
+            continue;
+        }
         set_path(&mut doc, path, (*value).clone()).map_err(|m| err(field.clone(), m))?;
     }
     let text = doc.to_string();
-    let spec = parse_spec(&text).map_err(|e| blame(e, overrides))?;
+    let mut spec = parse_spec(&text).map_err(|e| blame(e, overrides))?;
+    if let Some(value) = freight {
+        set_freight_share(&mut spec.traffic, value).map_err(|e| blame(e, overrides))?;
+    }
     spec.validate().map_err(|e| blame(e, overrides))?;
     Ok(spec)
 }
@@ -328,6 +377,55 @@ impl StudySpec {
         Ok(())
     }
 
+    /// With a robust input, adds each design's conditions as points of their own after the
+    /// designs (design-major, then condition) and returns the conditions. The temperatures set
+    /// `track.elastomer_temperature_c`, so an axis, the base or a baseline's `set` that sets it
+    /// too is refused (it would be overruled silently).
+    fn add_conditions(&self, points: &mut Vec<Point>) -> Result<Option<Conditions>, SpecError> {
+        let Some(robust) = &self.robust else {
+            return Ok(None);
+        };
+        if let Some(a) = self.axes.iter().position(|a| a.path == TEMPERATURE_PATH) {
+            return Err(err(
+                format!("axes[{a}].path"),
+                format!("{TEMPERATURE_PATH} is set by robust.temperatures in a robust study"),
+            ));
+        }
+        if get_path(&self.base, TEMPERATURE_PATH).is_some() {
+            return Err(err(
+                format!("base.{TEMPERATURE_PATH}"),
+                "is set by robust.temperatures in a robust study: leave it out",
+            ));
+        }
+        if let Some(Baseline::Set { set }) = &self.baseline
+            && set.contains_key(TEMPERATURE_PATH)
+        {
+            return Err(err(
+                format!("baseline.set.{TEMPERATURE_PATH}"),
+                "is set by robust.temperatures in a robust study",
+            ));
+        }
+        let conditions = robust.conditions("robust")?;
+        let designs = points.len();
+        for d in 0..designs {
+            for (k, c) in conditions.conditions.iter().enumerate() {
+                let spec = conditions.apply(&points[d].spec, c, "robust")?;
+                points.push(Point {
+                    index: points.len(),
+                    values: points[d].values.clone(),
+                    baseline: false,
+                    baseline_point: None,
+                    spec,
+                    condition: Some(PointCondition {
+                        design: d,
+                        condition: k,
+                    }),
+                });
+            }
+        }
+        Ok(Some(conditions))
+    }
+
     /// Checks the study and expands it into points and runs; `max_jobs` caps points × seeds.
     pub fn expand(&self, max_jobs: usize) -> Result<Expanded, SpecError> {
         if self.name.chars().count() > 200 {
@@ -347,13 +445,26 @@ impl StudySpec {
         })?;
         // The combinations: indices into each axis's values.
         let combos = self.combinations(&axis_values, max_jobs)?;
-        let jobs_at_least = combos.len().saturating_mul(seeds.len());
+        // Each design runs its nominal and every condition of a robust input.
+        let per_design = match &self.robust {
+            Some(r) => 1 + r.conditions("robust")?.conditions.len(),
+            None => 1,
+        };
+        let jobs_at_least = combos
+            .len()
+            .saturating_mul(seeds.len())
+            .saturating_mul(per_design);
         if jobs_at_least > max_jobs {
+            let conditions = if per_design > 1 {
+                format!(" × {per_design} nominal and conditions")
+            } else {
+                String::new()
+            };
             return Err(err(
                 "axes",
                 format!(
-                    "the study has at least {jobs_at_least} runs (points × {} seeds); this \
-                     service accepts 1 to {max_jobs}",
+                    "the study has at least {jobs_at_least} runs (points × {} seeds{conditions}); \
+                     this service accepts 1 to {max_jobs}",
                     seeds.len()
                 ),
             ));
@@ -378,9 +489,11 @@ impl StudySpec {
                 baseline: false,
                 baseline_point: None,
                 spec,
+                condition: None,
             });
         }
         self.add_baselines(&mut points, &combos, &axis_values)?;
+        let robust = self.add_conditions(&mut points)?;
         let total = points.len() * seeds.len();
         if total > max_jobs {
             return Err(err(
@@ -426,6 +539,7 @@ impl StudySpec {
             points,
             seeds,
             runs,
+            robust,
         })
     }
 }

@@ -5,6 +5,7 @@
 use serde_json::Value;
 
 use super::spec::{empty_object, err};
+use super::traffic_share::FREIGHT_SHARE_PATH;
 use crate::engine::spec::{JobSpec, MeasuredMode, MeasuredRoughness, SpecError, WearCalibration};
 
 /// Every leaf and inner path of the default job spec's JSON (`track`, `track.tuning_hz`,
@@ -15,12 +16,13 @@ pub fn valid_paths() -> Vec<String> {
     if let Some(v) = full_spec() {
         collect_paths(&v, String::new(), &mut out);
     }
+    out.push(FREIGHT_SHARE_PATH.to_string());
     out
 }
 
 /// The paths of [`valid_paths`] that hold a number, which a `range` axis may span: the numeric
-/// leaves of the full spec, and `track.tuning_hz`, the one numeric field whose default is
-/// null. The API document lists them (`NumericStudyPath`), checked equal by a contract test.
+/// leaves of the full spec, `track.tuning_hz`, the one numeric field whose default is
+/// null, and the freight share of the traffic ([`FREIGHT_SHARE_PATH`]). The API document lists them (`NumericStudyPath`), checked equal by a contract test.
 pub fn numeric_paths() -> Vec<String> {
     let mut all = Vec::new();
     let Some(v) = full_spec() else {
@@ -32,6 +34,7 @@ pub fn numeric_paths() -> Vec<String> {
         .filter(|p| get_path(&v, p).is_some_and(Value::is_number))
         .collect();
     out.push("track.tuning_hz".to_string());
+    out.push(FREIGHT_SHARE_PATH.to_string());
     out
 }
 

@@ -9,6 +9,25 @@ use super::aggregate::{MetricCell, ResultRow, StudyResults};
 use super::metrics::{Column, Kind};
 use crate::physics::bands::CORRUGATION_RANGE_M;
 
+/// The CSV fields of each non-band column of a robust study, after every nominal field: the
+/// robust value's mean and sd over the seeds, its difference from the baseline's and the
+/// paired comparison, the spread of the conditions' means, and the standing by the robust
+/// mean.
+pub const ROBUST_CSV_FIELDS: [&str; 12] = [
+    "robust_mean",
+    "robust_sd",
+    "robust_difference",
+    "robust_paired_mean",
+    "robust_paired_low",
+    "robust_paired_high",
+    "robust_called",
+    "robust_spread_min",
+    "robust_spread_max",
+    "robust_spread_low",
+    "robust_spread_high",
+    "robust_best",
+];
+
 /// Where a point stands in a ranked column.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Standing {
@@ -50,6 +69,8 @@ impl StudyResults {
     /// - band: `mode` (the band most seeds have, m), `mode_seeds` (how many) and `seeds` (with
     ///   a value).
     ///
+    /// A robust study adds [`ROBUST_CSV_FIELDS`] for each non-band column after them.
+    ///
     /// Numbers are written in full precision (`{:e}`); empty where there is none.
     pub fn to_csv(&self) -> String {
         let mut out = String::from("point,baseline,baseline_point");
@@ -61,6 +82,13 @@ impl StudyResults {
         for c in &self.columns {
             for s in csv_fields(c) {
                 out.push_str(&format!(",{}.{s}", c.name));
+            }
+        }
+        if self.robust.is_some() {
+            for c in self.columns.iter().filter(|c| c.kind() != Kind::Band) {
+                for s in ROBUST_CSV_FIELDS {
+                    out.push_str(&format!(",{}.{s}", c.name));
+                }
             }
         }
         out.push('\n');
@@ -90,7 +118,54 @@ impl StudyResults {
                     out.push_str(&v);
                 }
             }
+            for v in self.robust_csv_cells(r) {
+                out.push(',');
+                out.push_str(&v);
+            }
             out.push('\n');
+        }
+        out
+    }
+
+    /// The robust cells of row `r` for a robust study ([`ROBUST_CSV_FIELDS`] per column that
+    /// is not a band, in column order); none otherwise.
+    fn robust_csv_cells(&self, r: &ResultRow) -> Vec<String> {
+        let Some(robust) = &self.robust else {
+            return vec![];
+        };
+        let mut out = Vec::new();
+        for (i, c) in self.columns.iter().enumerate() {
+            if c.kind() == Kind::Band {
+                continue;
+            }
+            let cell = r
+                .robust
+                .as_ref()
+                .and_then(|x| x.get(i))
+                .and_then(Option::as_ref);
+            let s = cell.and_then(|x| x.stat);
+            let p = cell.and_then(|x| x.paired);
+            let interval = p.and_then(|p| p.interval);
+            let spread = cell.and_then(|x| x.spread);
+            let standing = match robust.best.iter().find(|b| b.metric == c.name) {
+                Some(b) if b.point == Some(r.point) => Standing::Best,
+                Some(b) if b.tied.contains(&r.point) => Standing::Tied,
+                _ => Standing::Other,
+            };
+            out.extend([
+                num(s.map(|s| s.mean)),
+                num(s.map(|s| s.sd)),
+                num(cell.and_then(|x| x.difference)),
+                num(p.map(|p| p.mean)),
+                num(interval.map(|i| i[0])),
+                num(interval.map(|i| i[1])),
+                p.map(|p| p.called.to_string()).unwrap_or_default(),
+                num(spread.map(|x| x.min)),
+                num(spread.map(|x| x.max)),
+                num(spread.map(|x| x.low)),
+                num(spread.map(|x| x.high)),
+                standing.word().to_string(),
+            ]);
         }
         out
     }

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
+use super::robust::RobustSpec;
 use crate::engine::spec::{SpecError, parse_with_path};
 
 /// Default cap on the jobs (points × seeds, baselines included) of one study.
@@ -205,6 +206,10 @@ pub struct StudySpec {
     /// Baseline of the differences (default: the base spec).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub baseline: Option<Baseline>,
+    /// The site's temperatures, the absorber's tolerances and the statistic to judge the
+    /// designs by over them (default none: each point runs once per seed, as it always did).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustSpec>,
 }
 
 pub(super) fn empty_object() -> Value {

@@ -18,7 +18,7 @@ use serde_json::value::RawValue;
 use super::jobs::check_service_caps;
 use super::watch::{Step, Watch, deleted, json_event, respond};
 use crate::engine::context::TrackKey;
-use crate::engine::study::{Expanded, parse_study};
+use crate::engine::study::{Expanded, PointCondition, parse_study};
 use crate::service::error::ApiError;
 use crate::service::extract::{
     ApiQuery, Format, FormatQuery, IdPath, IdempotencyKey, JsonBody, Listed, PageQuery,
@@ -56,6 +56,9 @@ pub struct PointSummary {
     pub baseline: bool,
     /// The point it is compared with.
     pub baseline_point: Option<usize>,
+    /// In a robust study, the design and condition this point runs (absent for the designs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub condition: Option<PointCondition>,
 }
 
 /// Progress of a study over all its runs.
@@ -248,6 +251,7 @@ pub async fn prepare_study(
             values: p.values.clone(),
             baseline: p.baseline,
             baseline_point: p.baseline_point,
+            condition: p.condition,
         })
         .collect();
     let mut runs = Vec::with_capacity(study.runs.len());

@@ -910,6 +910,35 @@ function listOf(id) {
   return valueOf(id).split(/[,;\s]+/).filter((t) => t !== "").map((t) => (Number.isFinite(Number(t)) ? Number(t) : t));
 }
 
+/**
+ * The robust input of the guided form with id prefix `x` ("s" or "o"), or null when none of its
+ * fields is filled in. Temperatures are "T:w" pairs (a bare "T" weighs 1); a pair that is not
+ * two numbers is sent as typed, so the service names it.
+ */
+function robustOf(x) {
+  const temps = valueOf(x + "-temperatures").split(/[,;]+/).map((t) => t.trim()).filter((t) => t !== "");
+  const stiffness = numberOf(x + "-stiffness-tolerance");
+  const mass = numberOf(x + "-mass-tolerance");
+  const samples = numberOf(x + "-samples");
+  if (temps.length === 0 && stiffness === null && mass === null && samples === null) return null;
+  const robust = {};
+  if (temps.length > 0) {
+    robust.temperatures = temps.map((t) => {
+      const [a, b] = t.split(":").map((v) => v.trim());
+      const num = (v) => (v !== undefined && v !== "" && Number.isFinite(Number(v)) ? Number(v) : v);
+      return { temperature_c: num(a), weight: b === undefined ? 1 : num(b) };
+    });
+  }
+  const tolerances = {};
+  if (stiffness !== null) tolerances.elastomer_stiffness = { uniform: { plus_minus: stiffness } };
+  if (mass !== null) tolerances.absorber_mass = { uniform: { plus_minus: mass } };
+  if (Object.keys(tolerances).length > 0) robust.tolerances = tolerances;
+  if (samples !== null) robust.samples = samples;
+  const statistic = valueOf(x + "-statistic");
+  robust.statistic = statistic === "q90" ? { quantile: 0.9 } : statistic;
+  return robust;
+}
+
 function buildStudy() {
   const study = {
     name: valueOf("s-name"),
@@ -924,6 +953,8 @@ function buildStudy() {
   const baseline = valueOf("s-baseline");
   if (baseline === "undamped") study.baseline = { set: { "track.damper": "none", "track.tuning_hz": null } };
   else if (baseline === "first") study.baseline = { point: 0 };
+  const robust = robustOf("s");
+  if (robust) study.robust = robust;
   return study;
 }
 
@@ -951,6 +982,8 @@ function buildOptimisation() {
   if (document.getElementById("o-baseline").checked) {
     o.baseline = { set: { "track.damper": "none", "track.tuning_hz": null } };
   }
+  const robust = robustOf("o");
+  if (robust) o.robust = robust;
   return o;
 }
 
@@ -1011,6 +1044,9 @@ function showFormError(form, field, message, jsonKey, edited) {
     (best ? "" : (field ? field + ": " : "")) + shown;
   if (best) {
     best.setAttribute("aria-invalid", "true");
+    // A field in a folded part of the form (the robust inputs) is unfolded to be seen.
+    const folded = best.closest("details");
+    if (folded) folded.open = true;
     best.focus();
   } else {
     document.getElementById(guided[form.id].box).closest("details").open = true;
