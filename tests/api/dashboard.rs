@@ -1060,6 +1060,30 @@ fn the_guided_forms_robust_fields_build_the_robust_input_and_show_its_errors() {
     );
     assert!(message.contains("≥ 0"), "{message}");
     assert_eq!(page.take_expected(|t| t.contains("422")), 1);
+    // A small robust study from the JSON box: its page shows each cell's robust line.
+    let study = json!({
+        "name": "robust browser study",
+        "base": {
+            "track": { "damper": "lumped_mass", "clip_length_m": 0 },
+            "traffic": [{ "train": "freight", "share": 1.0 }],
+            "iterations": 1,
+            "passes_per_iteration": 1000
+        },
+        "axes": [{ "path": "track.tuning_hz", "values": [900] }],
+        "seeds": [1, 2],
+        "baseline": { "set": { "track.damper": "none", "track.tuning_hz": null } },
+        "robust": { "temperatures": [{ "temperature_c": 0, "weight": 1 }, { "temperature_c": 30, "weight": 1 }] }
+    });
+    page.eval(&format!(
+        "document.getElementById('f-study').value = {}; \
+         document.getElementById('study-form').requestSubmit(); 'ok'",
+        json!(study.to_string())
+    ))
+    .expect("submit the robust study");
+    page.wait_true(
+        "[...document.querySelectorAll('#results-table td .robust')].some(s => s.textContent.includes('robust (expected, 2 conditions): ') && s.textContent.includes('conditions '))",
+        "the robust lines of the results",
+    );
     page.assert_no_problems();
 }
 

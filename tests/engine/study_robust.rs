@@ -355,6 +355,30 @@ fn robust_cells_are_the_weighted_statistic_per_seed_paired_with_the_baseline() {
     // By the nominal means 800 Hz (4) is best.
     let nominal = r.best_of("peak_growth_per_pass").expect("best");
     assert_eq!(nominal.point, Some(0));
+    // The Markdown's robust table (growth in 10⁻⁶ per passage) and the CSV's robust columns.
+    let md = r.to_markdown();
+    assert!(
+        md.contains("**Robust values** (expected value over 2 conditions"),
+        "{md}"
+    );
+    assert!(md.contains("| 1 | 4250000.000 ± "), "{md}");
+    assert!(
+        md.contains("Δ -2000000.000 [-2000000.000, -2000000.000] * [4000000.000…6000000.000]"),
+        "{md}"
+    );
+    let csv = r.to_csv();
+    let header: Vec<&str> = csv.lines().next().expect("header").split(',').collect();
+    let at = header
+        .iter()
+        .position(|h| *h == "peak_growth_per_pass.robust_mean")
+        .expect("a robust column");
+    let row1: Vec<&str> = csv.lines().nth(2).expect("row 1").split(',').collect();
+    assert_eq!(row1[at].parse::<f64>().ok(), Some(4.25));
+    let best_at = header
+        .iter()
+        .position(|h| *h == "peak_growth_per_pass.robust_best")
+        .expect("a robust best column");
+    assert_eq!(row1[best_at], "best");
 }
 
 #[test]
@@ -419,6 +443,12 @@ fn without_a_robust_input_the_results_are_as_before() {
     assert_eq!(r.best, with.best);
     let text = serde_json::to_string(&r).expect("json");
     assert!(!text.contains("robust\""), "{text}");
+    assert!(!r.to_csv().contains("robust") && !r.to_markdown().contains("Robust"));
+    // Nor does the study as stored gain a field.
+    let spec = serde_json::to_string(&plain.spec).expect("json");
+    assert!(!spec.contains("\"robust\":"), "{spec}");
+    let points = serde_json::to_string(&plain.points).expect("json");
+    assert!(!points.contains("condition"), "{points}");
     // The runs of the designs are the runs they were (same keys).
     for (a, b) in plain.runs.iter().zip(&robust.runs) {
         assert_eq!(a.key, b.key);

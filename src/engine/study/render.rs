@@ -7,6 +7,7 @@ use serde_json::Value;
 
 use super::aggregate::{MetricCell, ResultRow, StudyResults};
 use super::metrics::{Column, Kind};
+use super::robust::Statistic;
 use crate::physics::bands::CORRUGATION_RANGE_M;
 
 /// The CSV fields of each non-band column of a robust study, after every nominal field: the
@@ -277,6 +278,82 @@ impl StudyResults {
         }
         out.push('\n');
         out.push_str(&legend(self.seeds.len()));
+        out.push_str(&self.robust_markdown(&picks));
+        out
+    }
+
+    /// For a robust study, a second table of the key metrics' robust values: per cell the
+    /// statistic over the conditions (mean ± sd over the seeds), the paired difference from
+    /// the baseline's robust value with its 95 % interval (`*` where called), the spread of
+    /// the conditions' means as `[min…max]`, and the best by the robust mean. Empty otherwise.
+    fn robust_markdown(&self, picks: &[(&str, Option<usize>, f64)]) -> String {
+        let Some(robust) = &self.robust else {
+            return String::new();
+        };
+        let statistic = match robust.statistic {
+            Statistic::Expected => "expected value".to_string(),
+            Statistic::Quantile(p) => format!("weighted {p} quantile"),
+            Statistic::Worst => "worst condition".to_string(),
+        };
+        let mut out = format!(
+            "\n**Robust values** ({statistic} over {} conditions: site temperatures × tolerance \
+             samples; each cell the mean ± sd over the seeds, Δ the paired difference from the \
+             baseline's robust value with its 95 % interval, `*` where called, [min…max] the \
+             conditions' means):\n\n| point |",
+            robust.conditions.len()
+        );
+        let shown: Vec<&(&str, Option<usize>, f64)> = picks
+            .iter()
+            .filter(|(_, c, _)| {
+                c.and_then(|c| self.columns.get(c))
+                    .is_some_and(|c| c.kind() != Kind::Band)
+            })
+            .collect();
+        for (h, _, _) in &shown {
+            out.push_str(&format!(" {h} |"));
+        }
+        out.push('\n');
+        out.push_str(&"|---".repeat(1 + shown.len()));
+        out.push_str("|\n");
+        for r in &self.rows {
+            out.push_str(&format!("| {} |", r.point));
+            for (_, c, scale) in &shown {
+                let cell = c.and_then(|c| r.robust.as_ref()?.get(c)?.as_ref());
+                let text = match (cell, cell.and_then(|x| x.stat)) {
+                    (Some(x), Some(st)) => {
+                        let mut t = format!("{:.3} ± {:.3}", st.mean * scale, st.sd * scale);
+                        if let Some(p) = x.paired {
+                            t.push_str(&format!(" Δ {:.3}", p.mean * scale));
+                            if let Some([lo, hi]) = p.interval {
+                                t.push_str(&format!(" [{:.3}, {:.3}]", lo * scale, hi * scale));
+                            }
+                            if p.called {
+                                t.push_str(" *");
+                            }
+                        } else if let Some(d) = x.difference {
+                            t.push_str(&format!(" (Δ {:.3})", d * scale));
+                        }
+                        if let Some(sp) = x.spread {
+                            t.push_str(&format!(" [{:.3}…{:.3}]", sp.min * scale, sp.max * scale));
+                        }
+                        let name = c.and_then(|c| self.columns.get(c)).map(|c| c.name.as_str());
+                        if let Some(b) =
+                            robust.best.iter().find(|b| Some(b.metric.as_str()) == name)
+                        {
+                            if b.point == Some(r.point) {
+                                t.push_str(" **best**");
+                            } else if b.tied.contains(&r.point) {
+                                t.push_str(" ≈best");
+                            }
+                        }
+                        t
+                    }
+                    _ => "–".into(),
+                };
+                out.push_str(&format!(" {text} |"));
+            }
+            out.push('\n');
+        }
         out
     }
 

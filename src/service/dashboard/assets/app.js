@@ -1112,7 +1112,10 @@ const study = { id: "", results: null, charted: false, study: null, runsAt: 0 };
 // seeded one its mean ± sd and the paired difference from the baseline with its 95 %
 // interval, `*` where it is called. Passages and days to the limit mark their extrapolated
 // seeds (†k/n); the best point of the column and those tied with it are marked too.
-function resultCell(r, row, m, name, kind) {
+// In a robust study a cell's first lines are the nominal design's, and a last line its
+// robust value: the statistic over the conditions (mean over the seeds), the spread of the
+// conditions' means and the paired difference from the baseline's robust value.
+function resultCell(r, row, m, name, kind, robust) {
   const v = (x) => metricValue(name, x);
   const lines = [];
   let delta = "";
@@ -1139,12 +1142,34 @@ function resultCell(r, row, m, name, kind) {
   if (standing) lines[0] += standing === "best" ? " ★ best" : " ≈ best";
   const children = [el("span", { class: "stat", text: lines[0] })];
   if (delta) children.push(el("span", { class: "delta" + (m.paired && m.paired.called ? " called" : ""), text: delta }));
+  if (robust && r.robust) children.push(robustLine(r, row, robust, name));
   return el("td", {
     "data-kind": kind,
     "data-called": m.paired ? String(m.paired.called) : "",
     "data-standing": standing,
     "data-extrapolated": m.extrapolated ? String(m.extrapolated) : "",
   }, children);
+}
+
+/** The robust line of a results cell (see `resultCell`). */
+function robustLine(r, row, c, name) {
+  const v = (x) => metricValue(name, x);
+  const st = r.robust.statistic;
+  const what = typeof st === "string" ? st : "q" + st.quantile;
+  let text = "robust (" + what + ", " + fmt.plural(r.robust.conditions.length, "condition") + "): "
+    + (c.stat ? v(c.stat.mean) : "–");
+  if (c.spread) text += "; conditions " + v(c.spread.min) + "…" + v(c.spread.max);
+  const p = c.paired;
+  if (p) {
+    text += "; Δ " + v(p.mean) + (p.interval ? " [" + v(p.interval[0]) + ", " + v(p.interval[1]) + "]" : " (no interval)")
+      + (p.called ? " *" : "");
+  } else if (c.difference !== null && c.difference !== undefined) {
+    text += "; Δ " + v(c.difference) + " (exact)";
+  }
+  const best = r.robust.best.find((b) => b.metric === name);
+  if (best && best.point === row.point) text += " ★ robust best";
+  else if (best && best.tied.includes(row.point)) text += " ≈ robust best";
+  return el("span", { class: "delta robust" + (p && p.called ? " called" : ""), text });
 }
 
 /**
@@ -1206,7 +1231,7 @@ function showResults(r, spec) {
       + (row.extrapolated_seeds ? ", " + row.extrapolated_seeds + " extrapolated" : "")
       + (row.problems.length ? " — " + row.problems.join("; ") : "") }),
     el("td", { class: "num", text: isNum(row.track.absorber_natural_frequency_hz) ? fmt.num(row.track.absorber_natural_frequency_hz, 4) : "–" }),
-    ...row.metrics.map((m, i) => resultCell(r, row, m, r.columns[i][0], r.columns[i][3])),
+    ...row.metrics.map((m, i) => resultCell(r, row, m, r.columns[i][0], r.columns[i][3], row.robust ? row.robust[i] : null)),
   ])));
   document.getElementById("results-baseline").textContent = baselineText(r, spec);
 }
