@@ -232,3 +232,81 @@ async fn a_robust_study_runs_in_the_service_with_its_conditions_and_robust_cells
         "the baseline's own row"
     );
 }
+
+/// A robust optimisation: two evaluations of a lumped absorber's tuning judged by the worst of
+/// a cold site and an off-mass part.
+fn robust_optimisation() -> Value {
+    json!({
+        "name": "robust optimisation",
+        "base": robust_study()["base"].clone(),
+        "variables": [{ "path": "track.tuning_hz", "min": 700, "max": 1100 }],
+        "objective": { "metric": "peak_corrugation_growth_per_pass" },
+        "seeds": [5],
+        "budget": 2,
+        "algorithm": "nelder_mead",
+        "robust": {
+            "temperatures": [{ "temperature_c": 0, "weight": 1 }],
+            "tolerances": { "absorber_mass": { "uniform": { "plus_minus": 0.2 } } },
+            "samples": 1,
+            "statistic": "worst"
+        }
+    })
+}
+
+/// `railwear optimise` on `spec`: its result JSON.
+fn cli_optimise(spec: &Value) -> Value {
+    let dir = tempfile::tempdir().expect("dir");
+    let path = dir.path().join("spec.json");
+    std::fs::write(&path, spec.to_string()).expect("spec");
+    let out = dir.path().join("out");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .args(["optimise", "--quiet", "--threads", "2", "--out"])
+        .arg(&out)
+        .arg(&path)
+        .output()
+        .expect("railwear optimise runs");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    serde_json::from_str(&std::fs::read_to_string(out.join("optimisation.json")).expect("json"))
+        .expect("parses")
+}
+
+/// The service's robust optimisation (each batch a robust study of stored jobs) gives the
+/// result `railwear optimise` gives, bit for bit.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_robust_optimisation_in_the_service_equals_the_cli() {
+    let app = TestApp::spawn_with(|c| c.workers = 2).await;
+    let doc = document();
+    let (code, o) = post(&app, "/v1/optimisations", &robust_optimisation()).await;
+    assert_eq!(code, 201, "{o}");
+    check(
+        &doc,
+        "post",
+        "/v1/optimisations",
+        201,
+        "application/json",
+        &o,
+    );
+    let id = o["id"].as_str().expect("id").to_string();
+    let start = Instant::now();
+    loop {
+        let (code, _, v) = app.get(&format!("/v1/optimisations/{id}")).await;
+        assert_eq!(code, 200, "{v}");
+        if v["status"] == "succeeded" {
+            break;
+        }
+        assert!(start.elapsed() < 3 * WAIT, "optimisation {id}: {v}");
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    let (code, ct, got) = app.get(&format!("/v1/optimisations/{id}/result")).await;
+    assert_eq!(code, 200, "{got}");
+    check(&doc, "get", "/v1/optimisations/{id}/result", 200, &ct, &got);
+    let want = tokio::task::spawn_blocking(|| cli_optimise(&robust_optimisation()))
+        .await
+        .expect("the CLI");
+    assert_eq!(got, want, "service and CLI results differ");
+    assert_eq!(got["evaluations"].as_array().map(Vec::len), Some(2));
+}
