@@ -7,7 +7,27 @@ use serde_json::Value;
 
 use super::aggregate::{MetricCell, ResultRow, StudyResults};
 use super::metrics::{Column, Kind};
+use super::robust::Statistic;
 use crate::physics::bands::CORRUGATION_RANGE_M;
+
+/// The CSV fields of each non-band column of a robust study, after every nominal field: the
+/// robust value's mean and sd over the seeds, its difference from the baseline's and the
+/// paired comparison, the spread of the conditions' means, and the standing by the robust
+/// mean.
+pub const ROBUST_CSV_FIELDS: [&str; 12] = [
+    "robust_mean",
+    "robust_sd",
+    "robust_difference",
+    "robust_paired_mean",
+    "robust_paired_low",
+    "robust_paired_high",
+    "robust_called",
+    "robust_spread_min",
+    "robust_spread_max",
+    "robust_spread_low",
+    "robust_spread_high",
+    "robust_best",
+];
 
 /// Where a point stands in a ranked column.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,6 +70,8 @@ impl StudyResults {
     /// - band: `mode` (the band most seeds have, m), `mode_seeds` (how many) and `seeds` (with
     ///   a value).
     ///
+    /// A robust study adds [`ROBUST_CSV_FIELDS`] for each non-band column after them.
+    ///
     /// Numbers are written in full precision (`{:e}`); empty where there is none.
     pub fn to_csv(&self) -> String {
         let mut out = String::from("point,baseline,baseline_point");
@@ -61,6 +83,13 @@ impl StudyResults {
         for c in &self.columns {
             for s in csv_fields(c) {
                 out.push_str(&format!(",{}.{s}", c.name));
+            }
+        }
+        if self.robust.is_some() {
+            for c in self.columns.iter().filter(|c| c.kind() != Kind::Band) {
+                for s in ROBUST_CSV_FIELDS {
+                    out.push_str(&format!(",{}.{s}", c.name));
+                }
             }
         }
         out.push('\n');
@@ -90,7 +119,54 @@ impl StudyResults {
                     out.push_str(&v);
                 }
             }
+            for v in self.robust_csv_cells(r) {
+                out.push(',');
+                out.push_str(&v);
+            }
             out.push('\n');
+        }
+        out
+    }
+
+    /// The robust cells of row `r` for a robust study ([`ROBUST_CSV_FIELDS`] per column that
+    /// is not a band, in column order); none otherwise.
+    fn robust_csv_cells(&self, r: &ResultRow) -> Vec<String> {
+        let Some(robust) = &self.robust else {
+            return vec![];
+        };
+        let mut out = Vec::new();
+        for (i, c) in self.columns.iter().enumerate() {
+            if c.kind() == Kind::Band {
+                continue;
+            }
+            let cell = r
+                .robust
+                .as_ref()
+                .and_then(|x| x.get(i))
+                .and_then(Option::as_ref);
+            let s = cell.and_then(|x| x.stat);
+            let p = cell.and_then(|x| x.paired);
+            let interval = p.and_then(|p| p.interval);
+            let spread = cell.and_then(|x| x.spread);
+            let standing = match robust.best.iter().find(|b| b.metric == c.name) {
+                Some(b) if b.point == Some(r.point) => Standing::Best,
+                Some(b) if b.tied.contains(&r.point) => Standing::Tied,
+                _ => Standing::Other,
+            };
+            out.extend([
+                num(s.map(|s| s.mean)),
+                num(s.map(|s| s.sd)),
+                num(cell.and_then(|x| x.difference)),
+                num(p.map(|p| p.mean)),
+                num(interval.map(|i| i[0])),
+                num(interval.map(|i| i[1])),
+                p.map(|p| p.called.to_string()).unwrap_or_default(),
+                num(spread.map(|x| x.min)),
+                num(spread.map(|x| x.max)),
+                num(spread.map(|x| x.low)),
+                num(spread.map(|x| x.high)),
+                standing.word().to_string(),
+            ]);
         }
         out
     }
@@ -202,6 +278,82 @@ impl StudyResults {
         }
         out.push('\n');
         out.push_str(&legend(self.seeds.len()));
+        out.push_str(&self.robust_markdown(&picks));
+        out
+    }
+
+    /// For a robust study, a second table of the key metrics' robust values: per cell the
+    /// statistic over the conditions (mean ± sd over the seeds), the paired difference from
+    /// the baseline's robust value with its 95 % interval (`*` where called), the spread of
+    /// the conditions' means as `[min…max]`, and the best by the robust mean. Empty otherwise.
+    fn robust_markdown(&self, picks: &[(&str, Option<usize>, f64)]) -> String {
+        let Some(robust) = &self.robust else {
+            return String::new();
+        };
+        let statistic = match robust.statistic {
+            Statistic::Expected => "expected value".to_string(),
+            Statistic::Quantile(p) => format!("weighted {p} quantile"),
+            Statistic::Worst => "worst condition".to_string(),
+        };
+        let mut out = format!(
+            "\n**Robust values** ({statistic} over {} conditions: site temperatures × tolerance \
+             samples; each cell the mean ± sd over the seeds, Δ the paired difference from the \
+             baseline's robust value with its 95 % interval, `*` where called, [min…max] the \
+             conditions' means):\n\n| point |",
+            robust.conditions.len()
+        );
+        let shown: Vec<&(&str, Option<usize>, f64)> = picks
+            .iter()
+            .filter(|(_, c, _)| {
+                c.and_then(|c| self.columns.get(c))
+                    .is_some_and(|c| c.kind() != Kind::Band)
+            })
+            .collect();
+        for (h, _, _) in &shown {
+            out.push_str(&format!(" {h} |"));
+        }
+        out.push('\n');
+        out.push_str(&"|---".repeat(1 + shown.len()));
+        out.push_str("|\n");
+        for r in &self.rows {
+            out.push_str(&format!("| {} |", r.point));
+            for (_, c, scale) in &shown {
+                let cell = c.and_then(|c| r.robust.as_ref()?.get(c)?.as_ref());
+                let text = match (cell, cell.and_then(|x| x.stat)) {
+                    (Some(x), Some(st)) => {
+                        let mut t = format!("{:.3} ± {:.3}", st.mean * scale, st.sd * scale);
+                        if let Some(p) = x.paired {
+                            t.push_str(&format!(" Δ {:.3}", p.mean * scale));
+                            if let Some([lo, hi]) = p.interval {
+                                t.push_str(&format!(" [{:.3}, {:.3}]", lo * scale, hi * scale));
+                            }
+                            if p.called {
+                                t.push_str(" *");
+                            }
+                        } else if let Some(d) = x.difference {
+                            t.push_str(&format!(" (Δ {:.3})", d * scale));
+                        }
+                        if let Some(sp) = x.spread {
+                            t.push_str(&format!(" [{:.3}…{:.3}]", sp.min * scale, sp.max * scale));
+                        }
+                        let name = c.and_then(|c| self.columns.get(c)).map(|c| c.name.as_str());
+                        if let Some(b) =
+                            robust.best.iter().find(|b| Some(b.metric.as_str()) == name)
+                        {
+                            if b.point == Some(r.point) {
+                                t.push_str(" **best**");
+                            } else if b.tied.contains(&r.point) {
+                                t.push_str(" ≈best");
+                            }
+                        }
+                        t
+                    }
+                    _ => "–".into(),
+                };
+                out.push_str(&format!(" {text} |"));
+            }
+            out.push('\n');
+        }
         out
     }
 

@@ -910,6 +910,35 @@ function listOf(id) {
   return valueOf(id).split(/[,;\s]+/).filter((t) => t !== "").map((t) => (Number.isFinite(Number(t)) ? Number(t) : t));
 }
 
+/**
+ * The robust input of the guided form with id prefix `x` ("s" or "o"), or null when none of its
+ * fields is filled in. Temperatures are "T:w" pairs (a bare "T" weighs 1); a pair that is not
+ * two numbers is sent as typed, so the service names it.
+ */
+function robustOf(x) {
+  const temps = valueOf(x + "-temperatures").split(/[,;]+/).map((t) => t.trim()).filter((t) => t !== "");
+  const stiffness = numberOf(x + "-stiffness-tolerance");
+  const mass = numberOf(x + "-mass-tolerance");
+  const samples = numberOf(x + "-samples");
+  if (temps.length === 0 && stiffness === null && mass === null && samples === null) return null;
+  const robust = {};
+  if (temps.length > 0) {
+    robust.temperatures = temps.map((t) => {
+      const [a, b] = t.split(":").map((v) => v.trim());
+      const num = (v) => (v !== undefined && v !== "" && Number.isFinite(Number(v)) ? Number(v) : v);
+      return { temperature_c: num(a), weight: b === undefined ? 1 : num(b) };
+    });
+  }
+  const tolerances = {};
+  if (stiffness !== null) tolerances.elastomer_stiffness = { uniform: { plus_minus: stiffness } };
+  if (mass !== null) tolerances.absorber_mass = { uniform: { plus_minus: mass } };
+  if (Object.keys(tolerances).length > 0) robust.tolerances = tolerances;
+  if (samples !== null) robust.samples = samples;
+  const statistic = valueOf(x + "-statistic");
+  robust.statistic = statistic === "q90" ? { quantile: 0.9 } : statistic;
+  return robust;
+}
+
 function buildStudy() {
   const study = {
     name: valueOf("s-name"),
@@ -924,6 +953,8 @@ function buildStudy() {
   const baseline = valueOf("s-baseline");
   if (baseline === "undamped") study.baseline = { set: { "track.damper": "none", "track.tuning_hz": null } };
   else if (baseline === "first") study.baseline = { point: 0 };
+  const robust = robustOf("s");
+  if (robust) study.robust = robust;
   return study;
 }
 
@@ -951,6 +982,8 @@ function buildOptimisation() {
   if (document.getElementById("o-baseline").checked) {
     o.baseline = { set: { "track.damper": "none", "track.tuning_hz": null } };
   }
+  const robust = robustOf("o");
+  if (robust) o.robust = robust;
   return o;
 }
 
@@ -1011,6 +1044,9 @@ function showFormError(form, field, message, jsonKey, edited) {
     (best ? "" : (field ? field + ": " : "")) + shown;
   if (best) {
     best.setAttribute("aria-invalid", "true");
+    // A field in a folded part of the form (the robust inputs) is unfolded to be seen.
+    const folded = best.closest("details");
+    if (folded) folded.open = true;
     best.focus();
   } else {
     document.getElementById(guided[form.id].box).closest("details").open = true;
@@ -1076,7 +1112,10 @@ const study = { id: "", results: null, charted: false, study: null, runsAt: 0 };
 // seeded one its mean ± sd and the paired difference from the baseline with its 95 %
 // interval, `*` where it is called. Passages and days to the limit mark their extrapolated
 // seeds (†k/n); the best point of the column and those tied with it are marked too.
-function resultCell(r, row, m, name, kind) {
+// In a robust study a cell's first lines are the nominal design's, and a last line its
+// robust value: the statistic over the conditions (mean over the seeds), the spread of the
+// conditions' means and the paired difference from the baseline's robust value.
+function resultCell(r, row, m, name, kind, robust) {
   const v = (x) => metricValue(name, x);
   const lines = [];
   let delta = "";
@@ -1103,12 +1142,34 @@ function resultCell(r, row, m, name, kind) {
   if (standing) lines[0] += standing === "best" ? " ★ best" : " ≈ best";
   const children = [el("span", { class: "stat", text: lines[0] })];
   if (delta) children.push(el("span", { class: "delta" + (m.paired && m.paired.called ? " called" : ""), text: delta }));
+  if (robust && r.robust) children.push(robustLine(r, row, robust, name));
   return el("td", {
     "data-kind": kind,
     "data-called": m.paired ? String(m.paired.called) : "",
     "data-standing": standing,
     "data-extrapolated": m.extrapolated ? String(m.extrapolated) : "",
   }, children);
+}
+
+/** The robust line of a results cell (see `resultCell`). */
+function robustLine(r, row, c, name) {
+  const v = (x) => metricValue(name, x);
+  const st = r.robust.statistic;
+  const what = typeof st === "string" ? st : "q" + st.quantile;
+  let text = "robust (" + what + ", " + fmt.plural(r.robust.conditions.length, "condition") + "): "
+    + (c.stat ? v(c.stat.mean) : "–");
+  if (c.spread) text += "; conditions " + v(c.spread.min) + "…" + v(c.spread.max);
+  const p = c.paired;
+  if (p) {
+    text += "; Δ " + v(p.mean) + (p.interval ? " [" + v(p.interval[0]) + ", " + v(p.interval[1]) + "]" : " (no interval)")
+      + (p.called ? " *" : "");
+  } else if (c.difference !== null && c.difference !== undefined) {
+    text += "; Δ " + v(c.difference) + " (exact)";
+  }
+  const best = r.robust.best.find((b) => b.metric === name);
+  if (best && best.point === row.point) text += " ★ robust best";
+  else if (best && best.tied.includes(row.point)) text += " ≈ robust best";
+  return el("span", { class: "delta robust" + (p && p.called ? " called" : ""), text });
 }
 
 /**
@@ -1170,7 +1231,7 @@ function showResults(r, spec) {
       + (row.extrapolated_seeds ? ", " + row.extrapolated_seeds + " extrapolated" : "")
       + (row.problems.length ? " — " + row.problems.join("; ") : "") }),
     el("td", { class: "num", text: isNum(row.track.absorber_natural_frequency_hz) ? fmt.num(row.track.absorber_natural_frequency_hz, 4) : "–" }),
-    ...row.metrics.map((m, i) => resultCell(r, row, m, r.columns[i][0], r.columns[i][3])),
+    ...row.metrics.map((m, i) => resultCell(r, row, m, r.columns[i][0], r.columns[i][3], row.robust ? row.robust[i] : null)),
   ])));
   document.getElementById("results-baseline").textContent = baselineText(r, spec);
 }
