@@ -1,7 +1,7 @@
 //! The local runner of a study (`railwear study`): its distinct runs on this machine's
 //! threads through the engine's own route, and the track facts of its points.
 
-use super::expand::{Expanded, Run};
+use super::expand::{Expanded, Point, Run};
 use super::metrics::{RunOutcome, TrackFacts};
 use crate::engine::context::{ContextCache, TrackContext};
 use crate::engine::decay::{DecayOptions, DecayReport, DecayReportError, track_decay_until};
@@ -172,53 +172,64 @@ fn run_one(run: &Run, contexts: &ContextCache, on_iteration: &(dyn Fn() + Sync))
 
 /// The track facts of every point of `study`, from contexts shared through `contexts`;
 /// `None` if `interrupt` was set before the last point was done (checked between points and
-/// inside each point's decay rate); each decay rate on at most `max_threads` threads.
+/// inside each point's decay rate). The points are spread over at most `max_threads` threads
+/// (each point's facts are its own, so the result is the same for every thread count); a
+/// one-point study spreads its decay rate's bands over them instead.
 pub fn facts_of(
     study: &Expanded,
     contexts: &ContextCache,
     interrupt: &Interrupt,
     max_threads: usize,
 ) -> Result<Option<Vec<TrackFacts>>, EngineError> {
-    let facts: Result<Vec<TrackFacts>, _> = study
-        .points
-        .iter()
-        .map(|p| {
-            if interrupt.is_set() {
-                return Err(None);
-            }
-            let s = p
-                .spec
-                .validate()
-                .map_err(|e| Some(EngineError::BadState(e.to_string())))?;
-            // A track the model cannot be built for (it passed the spec's ranges, yet e.g. a
-            // mass of 1e-300 kg leaves the mass matrix not positive definite) has no facts:
-            // its runs fail with the same error, and the study reports the point as failed
-            // rather than failing as a whole.
-            let built = contexts
-                .get_or_build(&s.track, &s.spec.modal)
-                .and_then(|(ctx, _)| {
-                    let (undamped, _) =
-                        contexts.get_or_build(&undamped_track(&s), &s.spec.modal)?;
-                    Ok((ctx, undamped))
-                });
-            let Ok((ctx, undamped)) = built else {
-                return Ok(unbuilt_track_facts(&s));
-            };
-            // The decay rate of the point's track (its own 60 m decay model); a track it
-            // cannot be computed for leaves the metric empty rather than failing the study.
-            let decay =
-                match track_decay_until(&s.track, &DecayOptions::default(), interrupt, max_threads)
-                {
-                    Ok(d) => Some(d),
-                    Err(DecayReportError::Interrupted) => return Err(None),
-                    Err(_) => None,
-                };
-            Ok(track_facts(&s, &ctx, &undamped, decay.as_ref()))
-        })
-        .collect();
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = max_threads.clamp(1, cores).min(study.points.len().max(1));
+    let decay_threads = if threads == 1 { max_threads } else { 1 };
+    let facts: Result<Vec<TrackFacts>, _> = map_indexed(study.points.len(), threads, |i| {
+        point_facts(&study.points[i], contexts, interrupt, decay_threads)
+    })
+    .into_iter()
+    .collect();
     match facts {
         Ok(f) => Ok(Some(f)),
         Err(None) => Ok(None),
         Err(Some(e)) => Err(e),
     }
+}
+
+/// The facts of one point (see [`facts_of`]): `Err(None)` when `interrupt` was set.
+fn point_facts(
+    p: &Point,
+    contexts: &ContextCache,
+    interrupt: &Interrupt,
+    decay_threads: usize,
+) -> Result<TrackFacts, Option<EngineError>> {
+    if interrupt.is_set() {
+        return Err(None);
+    }
+    let s = p
+        .spec
+        .validate()
+        .map_err(|e| Some(EngineError::BadState(e.to_string())))?;
+    // A track the model cannot be built for (it passed the spec's ranges, yet e.g. a mass of
+    // 1e-300 kg leaves the mass matrix not positive definite) has no facts: its runs fail with
+    // the same error, and the study reports the point as failed rather than failing as a whole.
+    let built = contexts
+        .get_or_build(&s.track, &s.spec.modal)
+        .and_then(|(ctx, _)| {
+            let (undamped, _) = contexts.get_or_build(&undamped_track(&s), &s.spec.modal)?;
+            Ok((ctx, undamped))
+        });
+    let Ok((ctx, undamped)) = built else {
+        return Ok(unbuilt_track_facts(&s));
+    };
+    // The decay rate of the point's track (its own 60 m decay model, its bands on
+    // `decay_threads`); a track it cannot be computed for leaves the metric empty rather than
+    // failing the study.
+    let decay =
+        match track_decay_until(&s.track, &DecayOptions::default(), interrupt, decay_threads) {
+            Ok(d) => Some(d),
+            Err(DecayReportError::Interrupted) => return Err(None),
+            Err(_) => None,
+        };
+    Ok(track_facts(&s, &ctx, &undamped, decay.as_ref()))
 }
