@@ -434,11 +434,15 @@ impl Page {
 
     fn assert_no_problems(&self) {
         // A chart or the limit line refused for load (503, the on-demand pool full while the
-        // page asks for its charts at once) is retried by the page after its Retry-After, so the browser's log
-        // of the refusal is not a problem: the chart assertions check that it rendered.
+        // page asks for its charts at once), or a study's results asked for before its track
+        // facts are computed (503 with Retry-After, stop 42), is retried by the page after its
+        // Retry-After, so the browser's log of the refusal is not a problem: the assertions
+        // check that what it asked for rendered.
         self.take_expected(|t| {
             t.contains("status of 503")
-                && failed_url(t).is_some_and(|u| u.contains("/charts/") || u.ends_with("/limit"))
+                && failed_url(t).is_some_and(|u| {
+                    u.contains("/charts/") || u.ends_with("/limit") || u.ends_with("/results")
+                })
         });
         let problems = self.problems.borrow().clone();
         assert!(problems.is_empty(), "browser errors: {problems:#?}");
