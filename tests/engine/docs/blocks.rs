@@ -20,6 +20,15 @@
 //!   of its second axis, the best point of each file and its paired difference from the
 //!   baseline in percent of the baseline's mean (with `cell=tied`: its mean and the points
 //!   tied with it); a file of an earlier commit is `FILE@COMMIT`;
+//! - `axis-pair METRIC AXIS=A|B LABEL=DIR…`: per study, every point whose AXIS is A beside the
+//!   point that differs from it only in AXIS = B: each one's paired reduction of METRIC against
+//!   its baseline (percent per seed, with its interval), their paired difference B − A, and
+//!   both points' 500–2000 Hz decay rate and pinned–pinned frequency;
+//! - `robust-summary METRIC LABEL=DIR…`: per robust study and group of its later axes, the
+//!   best design by its nominal mean and the best by its robust mean (first axis value and
+//!   reduction against the baseline, paired per seed, in percent), the nominal best's robust
+//!   loss against the robust best (paired per seed, percent of the robust best) and the
+//!   conditions' spread of both;
 //! - `freight-benefit DIR`: per point of that study, the baseline's and the point's means and
 //!   their paired difference, absolute and per seed relative;
 //! - `decay-undamped FILE`, `decay-means FILE`, `decay-bands FILE`: the decay rates of the
@@ -132,6 +141,8 @@ pub fn render(args: &str) -> Result<String, String> {
         "decay-bands" => decay_bands(&rest),
         "best-reduction" => best_reduction(&rest),
         "freight-benefit" => freight_benefit(&rest),
+        "axis-pair" => axis_pair(&rest),
+        "robust-summary" => robust_summary(&rest),
         "growth-table" => growth_table(&rest),
         "growth-verdict" => growth_verdict(&rest),
         k => Err(format!("unknown block kind {k}")),
@@ -507,31 +518,40 @@ fn setup(dirs: &[&str]) -> Result<String, String> {
 
 /// A study's points of one group (its second axis, if any): (first-axis value, row).
 struct Group<'a> {
-    value: Option<Value>,
+    /// The values of every axis after the first (empty for a one-axis study).
+    values: Vec<Value>,
     points: Vec<(&'a Value, &'a Value)>,
 }
 
 impl Group<'_> {
-    /// ", VALUE" of the group's second-axis value (empty without one), after a study's label.
+    /// The group's values after the first axis, ", "-joined (None for a one-axis study).
+    fn name(&self) -> Option<String> {
+        (!self.values.is_empty())
+            .then(|| self.values.iter().map(plain).collect::<Vec<_>>().join(", "))
+    }
+
+    /// ", VALUES" of the group's values after the first axis (empty without one), after a
+    /// study's label.
     fn suffix(&self) -> String {
-        self.value
-            .as_ref()
-            .map_or(String::new(), |v| format!(", {}", plain(v)))
+        self.name().map_or(String::new(), |n| format!(", {n}"))
     }
 }
 
+/// The points of a study grouped by the values of every axis after the first, each group's
+/// points in the order of the first axis.
 fn groups(results: &Value) -> Vec<Group<'_>> {
     let mut out: Vec<Group> = Vec::new();
     for r in results["rows"].as_array().into_iter().flatten() {
         if r["baseline"] == Value::Bool(true) {
             continue;
         }
-        let g = r["values"].get(1).cloned();
+        let values = r["values"].as_array().map_or(&[][..], |v| &v[..]);
+        let g: Vec<Value> = values.iter().skip(1).cloned().collect();
         let x = &r["values"][0];
-        match out.iter_mut().find(|o| o.value == g) {
+        match out.iter_mut().find(|o| o.values == g) {
             Some(o) => o.points.push((x, r)),
             None => out.push(Group {
-                value: g,
+                values: g,
                 points: vec![(x, r)],
             }),
         }
@@ -559,8 +579,10 @@ fn best_of<'a>(
 ) -> Result<(usize, Vec<bool>), String> {
     let axes = results["axes"].as_array().ok_or("no axes")?;
     let mut group = serde_json::Map::new();
-    if let (Some(v), Some(axis)) = (&g.value, axes.get(1).and_then(Value::as_str)) {
-        group.insert(axis.to_string(), v.clone());
+    for (v, axis) in g.values.iter().zip(axes.iter().skip(1)) {
+        if let Some(axis) = axis.as_str() {
+            group.insert(axis.to_string(), v.clone());
+        }
     }
     let best_row = best_row(results, &Value::Object(group), metric)?;
     let best = g
@@ -601,8 +623,8 @@ fn best_table(args: &[&str]) -> Result<String, String> {
     let mut row_keys: Vec<String> = Vec::new();
     for (label, results) in &studies {
         for g in groups(results) {
-            header.push(match &g.value {
-                Some(v) => format!("{label}, {}", plain(v)),
+            header.push(match g.name() {
+                Some(n) => format!("{label}, {n}"),
                 None => label.to_string(),
             });
             let (best, tied) = best_of(results, &g, metric)?;
@@ -1196,4 +1218,177 @@ pub fn blessed(text: &str) -> Result<String, String> {
     }
     out += &text[from..];
     Ok(out)
+}
+
+/// A seed-paired reduction in percent of the baseline per seed: "r [lo, hi] %".
+fn reduction_cell(point: &[f64], base: &[f64]) -> Result<String, String> {
+    let rel: Vec<f64> = point
+        .iter()
+        .zip(base)
+        .map(|(x, u)| 100.0 * (1.0 - x / u))
+        .collect();
+    let st = Stat::of_any(&rel);
+    let [lo, hi] = st.interval().ok_or("no interval")?;
+    Ok(format!("{:.1} % [{lo:.1}, {hi:.1}]", st.mean))
+}
+
+fn axis_pair(args: &[&str]) -> Result<String, String> {
+    let (kv, words) = keyed(args);
+    let metric = *words.first().ok_or("axis-pair names its metric")?;
+    let (axis, pair) = kv.first().ok_or("axis-pair needs AXIS=A|B")?;
+    let (a, b) = pair.split_once('|').ok_or("axis-pair needs AXIS=A|B")?;
+    let k = GROWTH_DISPLAY_SCALE;
+    let signed = |x: f64| format(&Value::from(x * k), "+−.3");
+    let mut s = format!(
+        "| traffic | point | reduction, {a} | reduction, {b} | {b} − {a} (10⁻⁶/passage), paired | decay 500–2000 Hz (dB/m), {a} / {b} | pinned–pinned (Hz), {a} / {b} |\n|---|---|---|---|---|---|---|\n"
+    );
+    for (label, dir) in &kv[1..] {
+        let results = read_json(&study_file(dir))?;
+        let axes: Vec<&str> = results["axes"]
+            .as_array()
+            .map(|x| x.iter().filter_map(Value::as_str).collect())
+            .unwrap_or_default();
+        let at = axes
+            .iter()
+            .position(|x| x == axis)
+            .ok_or_else(|| format!("{dir} has no axis {axis}"))?;
+        let rows = results["rows"].as_array().ok_or("no rows")?;
+        let others = |r: &Value| -> Vec<Value> {
+            let v = r["values"].as_array().cloned().unwrap_or_default();
+            v.into_iter()
+                .enumerate()
+                .filter(|(i, _)| *i != at)
+                .map(|(_, x)| x)
+                .collect()
+        };
+        let real = |r: &&Value| r["baseline"] != Value::Bool(true);
+        for ra in rows.iter().filter(real).filter(|r| r["values"][at] == *a) {
+            let rb = rows
+                .iter()
+                .filter(real)
+                .find(|r| r["values"][at] == *b && others(r) == others(ra))
+                .ok_or_else(|| format!("{dir}: no {axis} = {b} beside point {}", ra["point"]))?;
+            let seeds = |r: &Value| -> Result<Vec<f64>, String> {
+                Ok(by_seed(study_cell(&results, r, metric)?))
+            };
+            let base = |r: &Value| -> Result<Vec<f64>, String> {
+                let i = r["baseline_point"].as_u64().ok_or("no baseline")? as usize;
+                seeds(&rows[i])
+            };
+            let (xa, xb) = (seeds(ra)?, seeds(rb)?);
+            let diff: Vec<f64> = xb.iter().zip(&xa).map(|(y, x)| y - x).collect();
+            let d = Stat::of_any(&diff);
+            let [lo, hi] = d.interval().ok_or("no interval")?;
+            let fact = |r: &Value, key: &str, p: usize| {
+                r["track"][key]
+                    .as_f64()
+                    .map_or("–".to_string(), |x| format!("{x:.p$}"))
+            };
+            let name: Vec<String> = others(ra).iter().map(plain).collect();
+            s += &format!(
+                "| {label} | {} | {} | {} | {} [{}, {}]{} | {} / {} | {} / {} |\n",
+                name.join(", "),
+                reduction_cell(&xa, &base(ra)?)?,
+                reduction_cell(&xb, &base(rb)?)?,
+                signed(d.mean)?,
+                signed(lo)?,
+                signed(hi)?,
+                if d.called() { ", called" } else { "" },
+                fact(ra, "decay_rate_500_2000_db_per_m", 2),
+                fact(rb, "decay_rate_500_2000_db_per_m", 2),
+                fact(ra, "pinned_pinned_hz", 0),
+                fact(rb, "pinned_pinned_hz", 0),
+            );
+        }
+    }
+    Ok(s)
+}
+
+/// The robust cell of `metric` in `row` of a robust study.
+fn robust_cell<'a>(results: &'a Value, row: &'a Value, metric: &str) -> Result<&'a Value, String> {
+    let i = results["columns"]
+        .as_array()
+        .and_then(|c| c.iter().position(|c| c[0] == metric))
+        .ok_or_else(|| format!("no metric {metric}"))?;
+    let cell = &row["robust"][i];
+    if cell.is_null() {
+        return Err(format!("point {} has no robust {metric}", row["point"]));
+    }
+    Ok(cell)
+}
+
+/// The design of `g` with the lowest mean of `values(row)` (a lower-is-better metric).
+fn lowest<'a>(
+    g: &Group<'a>,
+    values: impl Fn(&Value) -> Result<Vec<f64>, String>,
+) -> Result<(&'a Value, &'a Value), String> {
+    let mut best: Option<((&Value, &Value), f64)> = None;
+    for &(x, r) in &g.points {
+        let m = Stat::of_any(&values(r)?).mean;
+        if best.is_none_or(|(_, b)| m < b) {
+            best = Some(((x, r), m));
+        }
+    }
+    best.map(|(p, _)| p)
+        .ok_or_else(|| "an empty group".to_string())
+}
+
+/// "low–high" of a robust cell's conditions (10⁻⁶/passage).
+fn spread_cell(cell: &Value) -> String {
+    let k = GROWTH_DISPLAY_SCALE;
+    match (
+        cell["spread"]["low"].as_f64(),
+        cell["spread"]["high"].as_f64(),
+    ) {
+        (Some(lo), Some(hi)) => format!("{:.2}–{:.2}", lo * k, hi * k),
+        _ => "–".into(),
+    }
+}
+
+fn robust_summary(args: &[&str]) -> Result<String, String> {
+    let (kv, words) = keyed(args);
+    let metric = *words.first().ok_or("robust-summary names its metric")?;
+    let mut s = String::from(
+        "| traffic, pads | nominal best | its reduction, nominal | robust best | its reduction, robust | nominal best's robust loss | conditions' range, nominal best / robust best (10⁻⁶/passage) |\n|---|---|---|---|---|---|---|\n",
+    );
+    for (label, dir) in &kv {
+        let results = read_json(&study_file(dir))?;
+        let rows = results["rows"].as_array().ok_or("no rows")?;
+        let unit = first_axis_unit(&results);
+        for g in groups(&results) {
+            let nominal = |r: &Value| Ok(by_seed(study_cell(&results, r, metric)?));
+            let robust = |r: &Value| Ok(by_seed(robust_cell(&results, r, metric)?));
+            let base_of = |r: &Value| -> Result<&Value, String> {
+                let b = r["baseline_point"].as_u64().ok_or("no baseline")? as usize;
+                rows.get(b).ok_or_else(|| "no baseline row".to_string())
+            };
+            let (xn, rn) = lowest(&g, nominal)?;
+            let (xr, rr) = lowest(&g, robust)?;
+            let loss: Vec<f64> = robust(rn)?
+                .iter()
+                .zip(&robust(rr)?)
+                .map(|(n, r)| 100.0 * (n / r - 1.0))
+                .collect();
+            let l = Stat::of_any(&loss);
+            let loss_cell = match l.interval() {
+                Some([lo, hi]) if xn != xr => format!(
+                    "+{:.1} % [{lo:.1}, {hi:.1}]{}",
+                    l.mean,
+                    if l.called() { ", called" } else { "" }
+                ),
+                _ => "0 (the same design)".into(),
+            };
+            s += &format!(
+                "| {label}{} | {}{unit} | {} | {}{unit} | {} | {loss_cell} | {} / {} |\n",
+                g.suffix(),
+                plain(xn),
+                reduction_cell(&nominal(rn)?, &nominal(base_of(rn)?)?)?,
+                plain(xr),
+                reduction_cell(&robust(rr)?, &robust(base_of(rr)?)?)?,
+                spread_cell(robust_cell(&results, rn, metric)?),
+                spread_cell(robust_cell(&results, rr, metric)?),
+            );
+        }
+    }
+    Ok(s)
 }
