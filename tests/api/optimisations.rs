@@ -37,29 +37,32 @@ pub(crate) fn tiny_optimisation() -> Value {
     })
 }
 
+/// `railwear optimise` on `spec` through the real binary: (result JSON, evaluations CSV).
+pub(crate) fn cli_optimise(spec: &Value) -> (Value, String) {
+    let dir = tempfile::tempdir().expect("dir");
+    let path = dir.path().join("spec.json");
+    std::fs::write(&path, spec.to_string()).expect("spec");
+    let out = dir.path().join("out");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_railwear"))
+        .args(["optimise", "--quiet", "--threads", "2", "--out"])
+        .arg(&out)
+        .arg(&path)
+        .output()
+        .expect("railwear optimise runs");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let json = std::fs::read_to_string(out.join("optimisation.json")).expect("json");
+    let csv = std::fs::read_to_string(out.join("evaluations.csv")).expect("csv");
+    (serde_json::from_str(&json).expect("parses"), csv)
+}
+
 /// `railwear optimise` on [`tiny_optimisation`], once per test binary: (result JSON, CSV).
 pub(crate) fn cli_reference() -> &'static (Value, String) {
     static REFERENCE: OnceLock<(Value, String)> = OnceLock::new();
-    REFERENCE.get_or_init(|| {
-        let dir = tempfile::tempdir().expect("dir");
-        let spec = dir.path().join("spec.json");
-        std::fs::write(&spec, tiny_optimisation().to_string()).expect("spec");
-        let out = dir.path().join("out");
-        let run = std::process::Command::new(env!("CARGO_BIN_EXE_railwear"))
-            .args(["optimise", "--quiet", "--threads", "2", "--out"])
-            .arg(&out)
-            .arg(&spec)
-            .output()
-            .expect("railwear optimise runs");
-        assert!(
-            run.status.success(),
-            "{}",
-            String::from_utf8_lossy(&run.stderr)
-        );
-        let json = std::fs::read_to_string(out.join("optimisation.json")).expect("json");
-        let csv = std::fs::read_to_string(out.join("evaluations.csv")).expect("csv");
-        (serde_json::from_str(&json).expect("parses"), csv)
-    })
+    REFERENCE.get_or_init(|| cli_optimise(&tiny_optimisation()))
 }
 
 /// The CLI reference computed on a blocking thread (it runs the binary).

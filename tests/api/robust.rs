@@ -9,6 +9,7 @@ use serde_json::{Value, json};
 
 use crate::contract::{check, document};
 use crate::helpers::{TestApp, WAIT};
+use crate::optimisations::cli_optimise;
 
 /// A one-design study of a lumped absorber on one rail node (cheap), freight only, one
 /// iteration of 1000 passages, two seeds, the undamped track as baseline, two site
@@ -253,27 +254,6 @@ fn robust_optimisation() -> Value {
     })
 }
 
-/// `railwear optimise` on `spec`: its result JSON.
-fn cli_optimise(spec: &Value) -> Value {
-    let dir = tempfile::tempdir().expect("dir");
-    let path = dir.path().join("spec.json");
-    std::fs::write(&path, spec.to_string()).expect("spec");
-    let out = dir.path().join("out");
-    let run = std::process::Command::new(env!("CARGO_BIN_EXE_railwear"))
-        .args(["optimise", "--quiet", "--threads", "2", "--out"])
-        .arg(&out)
-        .arg(&path)
-        .output()
-        .expect("railwear optimise runs");
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    serde_json::from_str(&std::fs::read_to_string(out.join("optimisation.json")).expect("json"))
-        .expect("parses")
-}
-
 /// The service's robust optimisation (each batch a robust study of stored jobs) gives the
 /// result `railwear optimise` gives, bit for bit.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -304,7 +284,7 @@ async fn a_robust_optimisation_in_the_service_equals_the_cli() {
     let (code, ct, got) = app.get(&format!("/v1/optimisations/{id}/result")).await;
     assert_eq!(code, 200, "{got}");
     check(&doc, "get", "/v1/optimisations/{id}/result", 200, &ct, &got);
-    let want = tokio::task::spawn_blocking(|| cli_optimise(&robust_optimisation()))
+    let want = tokio::task::spawn_blocking(|| cli_optimise(&robust_optimisation()).0)
         .await
         .expect("the CLI");
     assert_eq!(got, want, "service and CLI results differ");
