@@ -95,7 +95,7 @@ async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_reques
     );
     assert!(during_attack, "the timed job ran while the attack lasted");
     // The job's guarantee is the CPU: under attack it may wait for one at most a quarter of
-    // the time it computes, and its wall time per second of its own work grows at most
+    // the time it computes more than it waited undisturbed, and its wall time per second of its own work grows at most
     // 1.25×. Its raw wall time is not asserted: on a shared VM the CPU time of the same
     // iterations varies by ±25 % from run to run, undisturbed, and rises further when the
     // other core computes, through the caches and memory the cores share (measured on this
@@ -106,10 +106,13 @@ async fn sixteen_anonymous_clients_cannot_starve_the_job_or_outlive_their_reques
         cpu_disturbed > 0.0 && cpu_undisturbed > 0.0,
         "the scheduler accounted the job's iterations"
     );
+    // The waiting the attack adds: on a machine some other process keeps busy the job waits
+    // for a CPU undisturbed too (measured 8.2 s in 2.0 s of computing at a load of 7), and
+    // that waiting is not the attack's.
     assert!(
-        wait_disturbed <= 0.25 * cpu_disturbed,
+        wait_disturbed <= wait_undisturbed + 0.25 * cpu_disturbed,
         "under attack the job waited {wait_disturbed:.2} s for a CPU in {cpu_disturbed:.2} s \
-         of computing"
+         of computing ({wait_undisturbed:.2} s undisturbed)"
     );
     assert!(
         stretch_disturbed <= 1.25 * stretch_undisturbed,

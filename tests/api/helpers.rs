@@ -96,6 +96,20 @@ impl TestApp {
         split(r).await
     }
 
+    /// GET, asked again while the answer is the documented 503 "busy" (a study's results
+    /// before its track facts are computed: the service says to retry), bounded.
+    pub async fn get_when_ready(&self, path: &str) -> (u16, String, Value) {
+        let start = Instant::now();
+        loop {
+            let (s, ct, v) = self.get(path).await;
+            if s != 503 || v["type"] != "urn:railwear:problem:busy" {
+                return (s, ct, v);
+            }
+            assert!(start.elapsed() < WAIT, "{path} still busy: {v}");
+            tokio::time::sleep(Duration::from_millis(200)).await;
+        }
+    }
+
     /// POST a JSON job.
     pub async fn submit(&self, body: &Value) -> (u16, String, Value) {
         let r = self
@@ -606,6 +620,20 @@ impl Remote {
             .expect("GET");
         let (s, _, v) = split(r).await;
         (s, v)
+    }
+
+    /// GET JSON, asked again while the answer is the documented 503 "busy" (a study's
+    /// results before its track facts are computed: the service says to retry), bounded.
+    pub async fn get_when_ready(&self, path: &str) -> (u16, Value) {
+        let start = Instant::now();
+        loop {
+            let (s, v) = self.get(path).await;
+            if s != 503 || v["type"] != "urn:railwear:problem:busy" {
+                return (s, v);
+            }
+            assert!(start.elapsed() < WAIT, "{path} still busy: {v}");
+            tokio::time::sleep(Duration::from_millis(200)).await;
+        }
     }
 
     /// Submits a job, returns its id.

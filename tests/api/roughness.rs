@@ -509,7 +509,9 @@ async fn calibrate_job_days_and_study(app: &TestApp) {
         assert!(start.elapsed() < std::time::Duration::from_secs(300), "{v}");
         tokio::time::sleep(std::time::Duration::from_millis(100)).await;
     }
-    let (status, ct, results) = app.get(&format!("/v1/studies/{sid}/results")).await;
+    let (status, ct, results) = app
+        .get_when_ready(&format!("/v1/studies/{sid}/results"))
+        .await;
     assert_eq!(status, 200, "{results}");
     crate::contract::check(&doc, "get", "/v1/studies/{id}/results", 200, &ct, &results);
     let columns: Vec<&str> = results["columns"]

@@ -209,7 +209,9 @@ async fn a_study_on_postgres_has_the_results_of_the_same_study_on_sqlite() {
             assert!(start.elapsed() < WAIT, "{name}: {v}");
             tokio::time::sleep(Duration::from_millis(50)).await;
         }
-        let (code, _, res) = app.get(&format!("/v1/studies/{id}/results")).await;
+        let (code, _, res) = app
+            .get_when_ready(&format!("/v1/studies/{id}/results"))
+            .await;
         assert_eq!(code, 200, "{res}");
         assert!(
             res["rows"].as_array().is_some_and(|r| r.len() == 3),

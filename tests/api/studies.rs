@@ -116,7 +116,9 @@ async fn a_study_runs_its_points_and_its_results_match_hand_statistics_and_the_c
         "application/json",
         &done,
     );
-    let (code, ct, results) = app.get(&format!("/v1/studies/{id}/results")).await;
+    let (code, ct, results) = app
+        .get_when_ready(&format!("/v1/studies/{id}/results"))
+        .await;
     assert_eq!(code, 200, "{results}");
     check(&doc, "get", "/v1/studies/{id}/results", 200, &ct, &results);
     let (code, ct, page) = app.get("/v1/studies").await;
@@ -311,7 +313,9 @@ async fn an_unfinished_run_shows_in_its_row_and_cancel_reaches_every_job() {
     assert!(r.status().is_success());
     let done = wait_study(&app, &id, "cancelled").await;
     assert_eq!(done["progress"]["by_status"]["succeeded"], 3, "{done}");
-    let (_, _, results) = app.get(&format!("/v1/studies/{id}/results")).await;
+    let (_, _, results) = app
+        .get_when_ready(&format!("/v1/studies/{id}/results"))
+        .await;
     let stiff = &results["rows"][1];
     assert_eq!(
         (stiff["succeeded"].as_u64(), stiff["runs"].as_u64()),
@@ -455,7 +459,9 @@ async fn a_point_whose_track_cannot_be_built_fails_alone() {
     let id = created["id"].as_str().expect("id").to_string();
     // A study with a failed run ends failed.
     wait_study(&app, &id, "failed").await;
-    let (code, _, results) = app.get(&format!("/v1/studies/{id}/results")).await;
+    let (code, _, results) = app
+        .get_when_ready(&format!("/v1/studies/{id}/results"))
+        .await;
     assert_eq!(code, 200, "{results}");
     let rows = results["rows"].as_array().expect("rows");
     let row = |mass: f64| {

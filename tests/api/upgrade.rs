@@ -242,7 +242,7 @@ async fn upgrade_and_compare(db: &str, log: &Path, store: &str) -> String {
     let remote = Remote::of(&bin);
     remote.wait_job(&queued, |j| status(j) == "succeeded").await;
     for (path, was) in &old {
-        let (code, now) = remote.get(path).await;
+        let (code, now) = remote.get_when_ready(path).await;
         assert_eq!(code, 200, "{path}: {now}");
         if path.starts_with("/v1/jobs?") {
             // The list now also holds the queued job, finished: newest first.

@@ -218,16 +218,8 @@ fn bad_decay_options_name_the_field_and_range() {
 #[test]
 fn two_frequency_dampers_run_forces_and_growth() {
     // The two-frequency design goes through the modal basis, the moving-load interaction and
-    // the wear step like the others: forces of one train, and one growth iteration of a job.
-    let v = json(&railwear(&["forces", "--damper", "two_frequency"]));
-    assert_eq!(v["damper"], "two_frequency");
-    let levels = v["force_level_db"]["leading"].as_array().expect("levels");
-    assert_eq!(levels.len(), 20);
-    assert!(
-        levels
-            .iter()
-            .all(|l| l.as_f64().is_some_and(f64::is_finite))
-    );
+    // the wear step like the others: one growth iteration of a job, its forces and growth.
+    // (One process: its modal basis is the costliest of the designs, ≈ 10 CPU-s.)
     let dir = std::env::temp_dir().join(format!("railwear-cli-tf-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("tmp");
     let job = dir.join("job.json");
@@ -239,6 +231,15 @@ fn two_frequency_dampers_run_forces_and_growth() {
     .expect("write job");
     let out = json(&railwear(&["run", job.to_str().expect("utf8"), "--quiet"]));
     assert_eq!(out["spec"]["track"]["damper"], "two_frequency");
+    let levels = out["iterations"][0]["trains"][0]["force_level_db"]["leading"]
+        .as_array()
+        .expect("levels");
+    assert_eq!(levels.len(), 20);
+    assert!(
+        levels
+            .iter()
+            .all(|l| l.as_f64().is_some_and(f64::is_finite))
+    );
     let growth = out["iterations"][0]["growth_rate_per_pass"]
         .as_array()
         .expect("growth");

@@ -219,6 +219,55 @@ fn reference_length_default_and_sensitivity() {
     assert!((gains[0] - gains[3]).abs() > 1e-3);
 }
 
+/// The committed reference-length sweep (`docs/contact-model/reference-length.json`, written
+/// by `examples/reference_length.rs`, quoted in docs/model.md §7.6) is what the 2D march
+/// computes today: its best L's row and its default-L row at 63 and 16 mm, recomputed here,
+/// to 1e-12 (the same route and inputs, so the same bits but for the JSON's decimal round
+/// trip). A change to the 2D march fails here until the sweep is rerun.
+#[test]
+fn the_committed_reference_length_sweep_is_current() {
+    use railwear::physics::wear_response::{HarmonicLoad, harmonic_wear_response_at};
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/contact-model/reference-length.json"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).expect("sweep")).expect("json");
+    let best_l = v["best"]["reference_length_m"].as_f64().expect("best L");
+    for (l, rows) in [
+        (Some(best_l), &v["best"]["rows"]),
+        (None, &v["non_steady_2d_default_l"]["rows"]),
+    ] {
+        for i in [0, 6] {
+            let row = &rows[i];
+            let wavelength_m = row["wavelength_m"].as_f64().expect("wavelength");
+            let w = WearParams {
+                reference_length_m: l,
+                ..WearParams::default()
+            };
+            let r = harmonic_wear_response_at(
+                &w,
+                TangentialModel::NonSteady,
+                &HarmonicLoad {
+                    speed_m_s: 22.2,
+                    radius_m: 0.46,
+                    mean_load_n: 75e3,
+                    wavelength_m,
+                    load_fluctuation: 0.05,
+                },
+            );
+            let gain = row["gain"].as_f64().expect("gain");
+            let phase = row["phase_deg"].as_f64().expect("phase");
+            assert!(
+                (r.gain - gain).abs() < 1e-12 && (r.phase_deg - phase).abs() < 1e-9,
+                "L {l:?}, {wavelength_m} m: now {} / {}°, committed {gain} / {phase}°; rerun the example reference_length",
+                r.gain,
+                r.phase_deg
+            );
+        }
+    }
+}
+
 /// Unit checks of `railwear::physics::contact` (moved from the module itself).
 mod unit {
     use core::f64::consts::TAU;

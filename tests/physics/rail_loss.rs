@@ -165,25 +165,31 @@ fn modal_constant_loss_follows_the_exact_hysteretic_receptance() {
             let exact = DirectSolver::new(&model).expect("solver");
             let vdirect = DirectSolver::new(&viscous).expect("solver");
             let base = model.nearest_node(15.0);
-            for node in [base, base + model.params.elements_per_bay / 2] {
-                let dof = model.rail_w[node].expect("free");
-                let k = basis.index_of(dof).expect("kept");
-                let (mut worst, mut worst_f, mut control) = (0.0_f64, 0.0, 0.0_f64);
-                let mut f = 100.0;
-                while f <= 4000.0 {
-                    let w = 2.0 * std::f64::consts::PI * f;
-                    let db = |a: c64, b: c64| 20.0 * (a.norm() / b.norm()).log10();
-                    let he = exact.receptance_matrix(w, &[dof]).expect("direct")[(0, 0)];
-                    let hv = vdirect.receptance_matrix(w, &[dof]).expect("direct")[(0, 0)];
-                    let approximation = db(basis.receptance_at(w, k, k), he);
-                    let truncation = db(vbasis.receptance_at(w, k, k), hv);
+            let nodes = [base, base + model.params.elements_per_bay / 2];
+            let dofs = nodes.map(|n| model.rail_w[n].expect("free"));
+            let modes = dofs.map(|d| basis.index_of(d).expect("kept"));
+            // Per node: (worst, its frequency, control). Both nodes from one factorisation a
+            // frequency (the solves' columns), the same numbers as one solve per node.
+            let mut per_node = [(0.0_f64, 0.0, 0.0_f64); 2];
+            let mut f = 100.0;
+            while f <= 4000.0 {
+                let w = 2.0 * std::f64::consts::PI * f;
+                let db = |a: c64, b: c64| 20.0 * (a.norm() / b.norm()).log10();
+                let he = exact.receptance_matrix(w, &dofs).expect("direct");
+                let hv = vdirect.receptance_matrix(w, &dofs).expect("direct");
+                for (i, (worst, worst_f, control)) in per_node.iter_mut().enumerate() {
+                    let k = modes[i];
+                    let approximation = db(basis.receptance_at(w, k, k), he[(i, i)]);
+                    let truncation = db(vbasis.receptance_at(w, k, k), hv[(i, i)]);
                     let d = approximation - truncation;
-                    if d.abs() > worst {
-                        (worst, worst_f) = (d.abs(), f);
+                    if d.abs() > *worst {
+                        (*worst, *worst_f) = (d.abs(), f);
                     }
-                    control = control.max(db(hv, he).abs());
-                    f *= 1.02;
+                    *control = control.max(db(hv[(i, i)], he[(i, i)]).abs());
                 }
+                f *= 1.02;
+            }
+            for (node, (worst, worst_f, control)) in nodes.into_iter().zip(per_node) {
                 println!(
                     "{pads:?} {damper:?} node {node}: per-mode vs exact (truncation removed) worst {worst:.3} dB at {worst_f:.0} Hz; stiffness-proportional vs exact {control:.2} dB"
                 );

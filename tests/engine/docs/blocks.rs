@@ -42,6 +42,8 @@ use railwear::engine::stat::{GROWTH_DISPLAY_SCALE, Stat};
 use railwear::provenance::MadeWith;
 use serde_json::Value;
 
+use std::sync::Arc;
+
 use super::eval::{UNAVAILABLE, best_row, format, read_json, study_cell, study_file};
 
 /// One generated block of a document: its arguments, the byte range of its content and the
@@ -611,7 +613,7 @@ fn best_table(args: &[&str]) -> Result<String, String> {
     let metric = *plain_words.first().ok_or("best-table names its metric")?;
     let title = get(&kv, "rows")?;
     let baseline_label = get(&kv, "baseline")?;
-    let studies: Vec<(&str, Value)> = kv
+    let studies: Vec<(&str, Arc<Value>)> = kv
         .iter()
         .filter(|(k, _)| !matches!(*k, "rows" | "baseline"))
         .map(|(k, d)| read_json(&study_file(d)).map(|r| (*k, r)))
@@ -970,7 +972,7 @@ fn best_reduction(args: &[&str]) -> Result<String, String> {
         "---|".repeat(columns.len())
     );
     for (label, files) in kv.iter().filter(|(k, _)| *k != "columns") {
-        let studies: Vec<Value> = files
+        let studies: Vec<Arc<Value>> = files
             .split(',')
             .map(|f| read_json(&study_file(f)))
             .collect::<Result<_, _>>()?;
@@ -1066,7 +1068,7 @@ fn freight_benefit(args: &[&str]) -> Result<String, String> {
 }
 
 /// The runs of a growth file: key "train/pads/damper/option/seed" → band → growth per pass.
-fn growth_runs(file: &str) -> Result<(Value, Vec<u64>), String> {
+fn growth_runs(file: &str) -> Result<(Arc<Value>, Vec<u64>), String> {
     let g = read_json(file)?;
     let mut seeds: Vec<u64> = g["runs"]
         .as_object()

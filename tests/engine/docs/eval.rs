@@ -39,7 +39,9 @@
 //! `[*field=value]` for every matching one), giving a list; a selector value `@P` is the value
 //! at P of the same file (`evaluations[index=@best]`).
 
+use std::collections::HashMap;
 use std::path::PathBuf;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use railwear::engine::stat::Stat;
 use serde_json::Value;
@@ -54,8 +56,23 @@ pub fn root() -> PathBuf {
 pub const UNAVAILABLE: &str = "unavailable: ";
 
 /// A committed file: `FILE` in the working tree, or `FILE@COMMIT` as it was at that commit
-/// (`git show`), for the figures a document quotes from an earlier version.
-pub fn read(file: &str) -> Result<String, String> {
+/// (`git show`), for the figures a document quotes from an earlier version. Read once per test
+/// process: the registry quotes the same few result files hundreds of times.
+pub fn read(file: &str) -> Result<Arc<str>, String> {
+    static TEXTS: OnceLock<Mutex<HashMap<String, Result<Arc<str>, String>>>> = OnceLock::new();
+    let texts = TEXTS.get_or_init(Default::default);
+    if let Some(hit) = texts.lock().unwrap_or_else(|p| p.into_inner()).get(file) {
+        return hit.clone();
+    }
+    let got = read_uncached(file).map(Arc::from);
+    texts
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+        .insert(file.to_string(), got.clone());
+    got
+}
+
+fn read_uncached(file: &str) -> Result<String, String> {
     if let Some((path, commit)) = file.rsplit_once('@') {
         let out = std::process::Command::new("git")
             .arg("-C")
@@ -73,8 +90,20 @@ pub fn read(file: &str) -> Result<String, String> {
     std::fs::read_to_string(root().join(file)).map_err(|e| format!("{file}: {e}"))
 }
 
-pub fn read_json(file: &str) -> Result<Value, String> {
-    serde_json::from_str(&read(file)?).map_err(|e| format!("{file}: {e}"))
+/// A committed JSON file ([`read`]), parsed once per test process.
+pub fn read_json(file: &str) -> Result<Arc<Value>, String> {
+    static PARSED: OnceLock<Mutex<HashMap<String, Arc<Value>>>> = OnceLock::new();
+    let parsed = PARSED.get_or_init(Default::default);
+    if let Some(hit) = parsed.lock().unwrap_or_else(|p| p.into_inner()).get(file) {
+        return Ok(hit.clone());
+    }
+    let v: Arc<Value> =
+        Arc::new(serde_json::from_str(&read(file)?).map_err(|e| format!("{file}: {e}"))?);
+    parsed
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+        .insert(file.to_string(), v.clone());
+    Ok(v)
 }
 
 /// The segments of a path: (key, selector).
