@@ -2104,7 +2104,32 @@ async function optimisationPage() {
   tick();
 }
 
+/**
+ * The robust inputs, written once in index.html as `<template id="robust-fieldset">` with ids
+ * `P-…`: each `<div data-robust-fieldset="x" data-robust-what="…">` becomes a copy whose ids and
+ * label targets carry the prefix `x` ("s" the study form, "o" the optimisation form) and whose
+ * summary names the form's kind.
+ */
+function robustFieldsets() {
+  const template = document.getElementById("robust-fieldset");
+  if (!template) return;
+  for (const slot of document.querySelectorAll("[data-robust-fieldset]")) {
+    const prefix = slot.dataset.robustFieldset;
+    const copy = template.content.cloneNode(true);
+    for (const node of copy.querySelectorAll("[id], label[for]")) {
+      if (node.id && node.id.startsWith("P-")) node.id = prefix + node.id.slice(1);
+      const target = node.getAttribute("for");
+      if (target && target.startsWith("P-")) node.setAttribute("for", prefix + target.slice(1));
+    }
+    for (const what of copy.querySelectorAll("[data-robust-what]")) {
+      what.replaceWith(document.createTextNode(slot.dataset.robustWhat || ""));
+    }
+    slot.replaceWith(copy);
+  }
+}
+
 document.addEventListener("DOMContentLoaded", async () => {
+  robustFieldsets();
   await loadNames();
   if (document.body.dataset.page === "jobs") {
     jobsPage();
