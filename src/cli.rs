@@ -86,6 +86,8 @@ enum Command {
     Restore(RestoreArgs),
 }
 
+use crate::engine::context::ContextCache;
+
 /// `--threads`: the one definition of how much of the machine a command may use.
 #[derive(clap::Args, Debug, Clone, Copy)]
 struct ThreadsArg {
@@ -99,6 +101,25 @@ struct ThreadsArg {
 impl ThreadsArg {
     fn get(self) -> usize {
         usize::from(self.count)
+    }
+}
+
+/// `--context-cache-mb`: how much memory a study or an optimisation keeps its track contexts
+/// in (FE model, modal basis, moving-load data: 5–40 MB each, `TrackContext::heap_bytes`).
+/// **Choice**, default 2048 MiB: the 220-run tuning study's 22 contexts fit many times over, and
+/// a 260-point robust study held 3.3 GB with 64 contexts kept; past the budget the cache drops
+/// contexts (quick_cache's eviction) and rebuilds one if a point needs it again.
+#[derive(clap::Args, Debug, Clone, Copy)]
+struct ContextCacheArg {
+    /// Memory for cached track contexts, MiB (16 to 1048576)
+    #[arg(long = "context-cache-mb", default_value_t = 2048,
+          value_parser = clap::value_parser!(u32).range(16..=1_048_576))]
+    mib: u32,
+}
+
+impl ContextCacheArg {
+    fn cache(self) -> ContextCache {
+        ContextCache::with_budget_bytes(u64::from(self.mib) << 20)
     }
 }
 
@@ -1670,6 +1691,8 @@ struct StudyArgs {
     out: Option<std::path::PathBuf>,
     #[command(flatten)]
     threads: ThreadsArg,
+    #[command(flatten)]
+    context_cache: ContextCacheArg,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -1710,7 +1733,6 @@ fn read_spec<T>(
 /// Runs a study through the engine's own route (`engine::study::run_local`) and aggregates
 /// it with the function the service uses.
 fn run_study(args: &StudyArgs) -> ExitCode {
-    use crate::engine::context::ContextCache;
     use crate::engine::study::{aggregate, facts_of, parse_study, run_local};
     let expanded = match read_spec(&args.study, |t| parse_study(t)?.expand(100_000)) {
         Ok(e) => e,
@@ -1728,7 +1750,7 @@ fn run_study(args: &StudyArgs) -> ExitCode {
         total,
         "{spinner} study iterations {pos}/{len} [{bar:30}] elapsed {elapsed_precise} eta {eta_precise}",
     );
-    let contexts = ContextCache::new(64);
+    let contexts = args.context_cache.cache();
     let outcomes = run_local(&expanded, args.threads.get(), &contexts, &|| bar.inc(1));
     bar.finish_and_clear();
     let runs_s = start.elapsed().as_secs_f64();
@@ -1848,6 +1870,8 @@ struct OptimiseArgs {
     out: Option<std::path::PathBuf>,
     #[command(flatten)]
     threads: ThreadsArg,
+    #[command(flatten)]
+    context_cache: ContextCacheArg,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -1856,7 +1880,6 @@ struct OptimiseArgs {
 /// Runs an optimisation: argmin's particle swarm (`engine::optimise::optimise`), each
 /// generation's points run as one study through the engine's own route.
 fn run_optimise(args: &OptimiseArgs) -> ExitCode {
-    use crate::engine::context::ContextCache;
     use crate::engine::optimise::{EngineEvaluator, optimise, parse_optimisation};
     let problem = match read_spec(&args.spec, |t| parse_optimisation(t)?.check(100_000)) {
         Ok(p) => p,
@@ -1881,7 +1904,7 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
     );
     let evaluator = EngineEvaluator {
         threads: args.threads.get(),
-        contexts: ContextCache::new(64),
+        contexts: args.context_cache.cache(),
         on_iteration: &|| bar.inc(1),
     };
     let evaluated = std::sync::atomic::AtomicUsize::new(0);

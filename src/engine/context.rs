@@ -73,6 +73,7 @@ pub struct TrackContext {
     basis: ModalBasis,
     moving: MovingLoadModel,
     build_s: f64,
+    heap_bytes: usize,
 }
 
 impl std::fmt::Debug for TrackContext {
@@ -94,6 +95,11 @@ impl TrackContext {
         let model = TrackModel::new(track)?;
         let basis = ModalBasis::new(&model, modal)?;
         let moving = MovingLoadModel::new(&model, &basis);
+        let heap_bytes = basis.heap_bytes()
+            + moving.heap_bytes()
+            + model.mass.heap_bytes()
+            + model.damping.heap_bytes()
+            + model.stiffness.heap_bytes();
         Ok(Self {
             key: TrackKey::of(track, modal),
             params: *track,
@@ -102,7 +108,14 @@ impl TrackContext {
             basis,
             moving,
             build_s: t0.elapsed().as_secs_f64(),
+            heap_bytes,
         })
+    }
+
+    /// Heap memory the context holds, bytes: its modal basis, the moving-load model and the
+    /// FE matrices (the rest is small). What [`ContextCache::with_budget_bytes`] weighs.
+    pub fn heap_bytes(&self) -> usize {
+        self.heap_bytes
     }
 
     /// The canonical key.
@@ -163,9 +176,26 @@ impl TrackContext {
 
 /// A bounded, thread-safe cache of track contexts with a build counter.
 pub struct ContextCache {
-    cache: quick_cache::sync::Cache<TrackKey, Arc<TrackContext>>,
+    cache: quick_cache::sync::Cache<TrackKey, Arc<TrackContext>, Weight>,
     builds: AtomicU64,
     hits: AtomicU64,
+}
+
+/// What one cached context weighs: 1 (a cache bounded in contexts) or its heap bytes (a cache
+/// bounded in memory).
+#[derive(Clone, Copy, Debug)]
+struct Weight {
+    by_bytes: bool,
+}
+
+impl quick_cache::Weighter<TrackKey, Arc<TrackContext>> for Weight {
+    fn weight(&self, _: &TrackKey, ctx: &Arc<TrackContext>) -> u64 {
+        if self.by_bytes {
+            (ctx.heap_bytes() as u64).max(1)
+        } else {
+            1
+        }
+    }
 }
 
 /// Where a context came from.
@@ -191,8 +221,37 @@ impl ContextCache {
     /// A cache holding about `capacity` contexts (at least 1). A context of the canonical
     /// track takes 5–40 MB (the modal shapes), so the service default is 16.
     pub fn new(capacity: usize) -> Self {
+        let capacity = capacity.max(1);
+        Self::weighted(capacity, capacity as u64, Weight { by_bytes: false })
+    }
+
+    /// A cache holding contexts up to `budget_bytes` of their [`TrackContext::heap_bytes`]
+    /// (past it, quick_cache's scan-resistant eviction chooses what goes); a context larger
+    /// than the whole budget is built and returned but not kept.
+    pub fn with_budget_bytes(budget_bytes: u64) -> Self {
+        Self::weighted(16, budget_bytes.max(1), Weight { by_bytes: true })
+    }
+
+    fn weighted(estimated_items: usize, capacity: u64, weight: Weight) -> Self {
+        // One shard: quick_cache splits its capacity between shards, and a shard smaller than
+        // one context would keep none; the builds take seconds, so the lock is never the cost.
+        let options = quick_cache::OptionsBuilder::new()
+            .estimated_items_capacity(estimated_items)
+            .weight_capacity(capacity)
+            .shards(1)
+            .build();
+        let cache = match options {
+            Ok(o) => quick_cache::sync::Cache::with_options(
+                o,
+                weight,
+                Default::default(),
+                Default::default(),
+            ),
+            // The options above are always valid (capacity ≥ 1, one shard).
+            Err(_) => quick_cache::sync::Cache::with_weighter(estimated_items, capacity, weight),
+        };
         Self {
-            cache: quick_cache::sync::Cache::new(capacity.max(1)),
+            cache,
             builds: AtomicU64::new(0),
             hits: AtomicU64::new(0),
         }

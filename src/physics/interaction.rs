@@ -135,6 +135,13 @@ pub struct MovingLoadModel {
 }
 
 impl MovingLoadModel {
+    /// Heap memory held, bytes (its mode shapes, roots and residual).
+    pub fn heap_bytes(&self) -> usize {
+        (self.lambda.len() + self.scale.len()) * std::mem::size_of::<c64>()
+            + (self.weight.len() + self.residual.len()) * std::mem::size_of::<f64>()
+            + self.shapes.len() * std::mem::size_of::<super::modal_step::ShapeBlock>()
+    }
+
     /// Lays out `basis` of `model`.
     pub fn new(model: &TrackModel, basis: &ModalBasis) -> Self {
         let mut keep = Vec::new();

@@ -223,6 +223,19 @@ impl RealModes {
 }
 
 impl ModalBasis {
+    /// Heap memory held, bytes (its matrices and vectors; what a cache of bases weighs).
+    pub fn heap_bytes(&self) -> usize {
+        let c = std::mem::size_of::<c64>();
+        let f = std::mem::size_of::<f64>();
+        let u = std::mem::size_of::<usize>();
+        (self.eigenvalues.len() + self.input_scale.len()) * c
+            + (self.output_shapes.nrows() * self.output_shapes.ncols()
+                + self.input_shapes.nrows() * self.input_shapes.ncols())
+                * c
+            + self.residual.nrows() * self.residual.ncols() * f
+            + (self.dofs.len() + self.index_of_dof.len()) * u
+    }
+
     /// Builds the basis for `model`.
     pub fn new(model: &TrackModel, params: &ModalParams) -> Result<Self, ModalError> {
         if !(params.cutoff_hz.is_finite()

@@ -228,6 +228,11 @@ pub struct SymTriplets {
 }
 
 impl SymTriplets {
+    /// Heap memory held by the entries, bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.entries.len() * std::mem::size_of::<(usize, usize, f64)>()
+    }
+
     fn new(n: usize) -> Self {
         Self {
             n,

@@ -59,7 +59,8 @@ pub const UNAVAILABLE: &str = "unavailable: ";
 /// (`git show`), for the figures a document quotes from an earlier version. Read once per test
 /// process: the registry quotes the same few result files hundreds of times.
 pub fn read(file: &str) -> Result<Arc<str>, String> {
-    static TEXTS: OnceLock<Mutex<HashMap<String, Result<Arc<str>, String>>>> = OnceLock::new();
+    type Texts = Mutex<HashMap<String, Result<Arc<str>, String>>>;
+    static TEXTS: OnceLock<Texts> = OnceLock::new();
     let texts = TEXTS.get_or_init(Default::default);
     if let Some(hit) = texts.lock().unwrap_or_else(|p| p.into_inner()).get(file) {
         return hit.clone();
