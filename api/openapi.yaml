@@ -584,10 +584,10 @@ paths:
       - name: chart
         in: path
         required: true
-        description: A results column name with `.svg` (the line chart, e.g. `peak_growth_per_pass.svg`), with `.difference.svg` (the paired difference from the baseline, e.g. `peak_growth_per_pass.difference.svg`; 404 for a deterministic or band metric) or with `.heatmap.svg` (the heat map over the first two axes, e.g. `peak_growth_per_pass.heatmap.svg`; 404 for a study of one axis). A per-train column is named with the train's label (`pp_band_force_db.freight`); `days_to_limit` exists only for traffic given in trains per day.
+        description: A results column name with `.svg` (the line chart, e.g. `peak_growth_per_pass.svg`), with `.difference.svg` (the paired difference from the baseline, e.g. `peak_growth_per_pass.difference.svg`; 404 for a deterministic or band metric) or with `.heatmap.svg` (the heat map over the first two axes, e.g. `peak_growth_per_pass.heatmap.svg`; 404 for a study of one axis). A per-train column is named with the train's label (`pp_band_force_db.freight`); `days_to_limit`, `noise_day_at_fitting_dba`, `noise_day_after_dba` and `days_to_noise_plus_3_db` exist only for traffic given in trains per day.
         schema:
           type: string
-          pattern: '^(peak_growth_per_pass|peak_growth_band_m|peak_corrugation_growth_per_pass|final_exceedance_db|passes_to_limit|days_to_limit|decay_rate_500_2000_db_per_m|(pp_band_growth_per_pass|pp_band_force_db)\.(freight|regional|ice|[^/]{1,50}))(\.difference|\.heatmap)?\.svg$'
+          pattern: '^(peak_growth_per_pass|peak_growth_band_m|peak_corrugation_growth_per_pass|final_exceedance_db|passes_to_limit|days_to_limit|decay_rate_500_2000_db_per_m|noise_day_at_fitting_dba|noise_day_after_dba|days_to_noise_plus_3_db|(pp_band_growth_per_pass|pp_band_force_db|noise_passby_at_fitting_dba|noise_passby_after_dba)\.(freight|regional|ice|[^/]{1,50}))(\.difference|\.heatmap)?\.svg$'
     get:
       tags: [studies]
       operationId: getStudyChart
@@ -5196,11 +5196,11 @@ components:
           description: 'As a study''s `robust`: every evaluation runs each condition on each seed, and the objective and the metric constraints are the statistic over the conditions, seed by seed, then the mean over the seeds. Budget × seeds × (1 + conditions) at most `--max-study-runs`.'
           allOf: [ { $ref: '#/components/schemas/RobustSpec' } ]
     OptimisationMetric:
-      description: A study results column (docs/optimise.md) of the base spec's traffic; a per-train column names a train's label (`pp_band_growth_per_pass.freight` with the default traffic); `days_to_limit` needs trains per day.
+      description: A study results column (docs/optimise.md) of the base spec's traffic; a per-train column names a train's label (`pp_band_growth_per_pass.freight`, `noise_passby_at_fitting_dba.freight` with the default traffic); `days_to_limit`, `noise_day_at_fitting_dba`, `noise_day_after_dba` and `days_to_noise_plus_3_db` need trains per day.
       anyOf:
         - type: string
-          enum: [peak_growth_per_pass, peak_growth_band_m, peak_corrugation_growth_per_pass, final_exceedance_db, passes_to_limit, days_to_limit, decay_rate_500_2000_db_per_m, pp_band_growth_per_pass.freight, pp_band_growth_per_pass.regional, pp_band_growth_per_pass.ice, pp_band_force_db.freight, pp_band_force_db.regional, pp_band_force_db.ice]
-        - { type: string, pattern: '^(pp_band_growth_per_pass|pp_band_force_db)\.[\s\S]{1,50}$' }
+          enum: [peak_growth_per_pass, peak_growth_band_m, peak_corrugation_growth_per_pass, final_exceedance_db, passes_to_limit, days_to_limit, decay_rate_500_2000_db_per_m, noise_day_at_fitting_dba, noise_day_after_dba, days_to_noise_plus_3_db, pp_band_growth_per_pass.freight, pp_band_growth_per_pass.regional, pp_band_growth_per_pass.ice, pp_band_force_db.freight, pp_band_force_db.regional, pp_band_force_db.ice, noise_passby_at_fitting_dba.freight, noise_passby_at_fitting_dba.regional, noise_passby_at_fitting_dba.ice, noise_passby_after_dba.freight, noise_passby_after_dba.regional, noise_passby_after_dba.ice]
+        - { type: string, pattern: '^(pp_band_growth_per_pass|pp_band_force_db|noise_passby_at_fitting_dba|noise_passby_after_dba)\.[\s\S]{1,50}$' }
     Evaluation:
       type: object
       required: [index, generation, variables, objective, objective_per_seed, constraints, violation, feasible, cost]

@@ -32,6 +32,17 @@ const METRIC_LABELS: &[(&str, &str)] = &[
         "decay_rate_500_2000_db_per_m",
         "Track decay rate, 500–2000 Hz",
     ),
+    (
+        "noise_passby_at_fitting_dba",
+        "Pass-by noise at 7.5 m at fitting",
+    ),
+    (
+        "noise_passby_after_dba",
+        "Pass-by noise at 7.5 m after the run",
+    ),
+    ("noise_day_at_fitting_dba", "Day noise level at fitting"),
+    ("noise_day_after_dba", "Day noise level after the run"),
+    ("days_to_noise_plus_3_db", "Days until the noise rises 3 dB"),
 ];
 
 /// Job-spec fields (study axes, optimisation variables, form fields): (path, label, unit).

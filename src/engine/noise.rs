@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::engine::decay::{DecayOptions, DecayReportError, track_decay_until};
+use crate::engine::decay::{DecayOptions, DecayReport, DecayReportError, track_decay_until};
 use crate::engine::limit::IterationLevels;
 use crate::engine::spec::{Scenario, default_axles_per_train};
 use crate::physics::bands::FrequencyBand;
@@ -92,6 +92,18 @@ pub fn noise_track(
     max_threads: usize,
 ) -> Result<NoiseTrack, NoiseReportError> {
     let decay = track_decay_until(params, options, interrupt, max_threads)?;
+    noise_track_with_decay(params, options, &decay, interrupt, max_threads)
+}
+
+/// [`noise_track`] for a track whose decay report `decay` (of the same `params` and
+/// `options`) is at hand: only the contact response is computed.
+pub fn noise_track_with_decay(
+    params: &TrackParams,
+    options: &DecayOptions,
+    decay: &DecayReport,
+    interrupt: &Interrupt,
+    max_threads: usize,
+) -> Result<NoiseTrack, NoiseReportError> {
     let mut track = *params;
     track.bays = options.bays;
     track.elements_per_bay = options.elements_per_bay;
@@ -107,8 +119,8 @@ pub fn noise_track(
         max_threads,
     )?;
     Ok(NoiseTrack {
-        band_centre_hz: decay.band_centre_hz,
-        decay_rate_db_per_m: decay.decay_rate_db_per_m,
+        band_centre_hz: decay.band_centre_hz.clone(),
+        decay_rate_db_per_m: decay.decay_rate_db_per_m.clone(),
         response,
     })
 }
@@ -295,6 +307,22 @@ fn floored(l: f64) -> f64 {
     if l.is_finite() { l } else { SILENT_DB }
 }
 
+/// The train of `t` as the noise model sees it, with the contact of `contact`.
+fn noise_train(t: &NoiseTraffic, contact: &ContactSpec) -> NoiseTrain {
+    NoiseTrain {
+        speed_m_s: t.train.speed_m_s,
+        unsprung_mass_kg: t.train.unsprung_mass_kg,
+        contact_semi_length_m: hertz_line_contact_semi_length_m(
+            t.train.static_load_n,
+            contact.width_m,
+            t.train.wheel_radius_m,
+            contact.youngs_modulus_pa,
+            contact.poisson,
+        ),
+        contact_stiffness_n_per_m: contact.stiffness_n_per_m,
+    }
+}
+
 /// The noise of `traffic` on `track` for the rail roughness `rail_roughness_db` (20 bands,
 /// dB re 1 µm).
 pub fn noise_report(
@@ -315,18 +343,7 @@ pub fn noise_report(
     // Day exposures, Pa² s: rail, sleepers.
     let mut day = [0.0, 0.0];
     for t in traffic {
-        let nt = NoiseTrain {
-            speed_m_s: t.train.speed_m_s,
-            unsprung_mass_kg: t.train.unsprung_mass_kg,
-            contact_semi_length_m: hertz_line_contact_semi_length_m(
-                t.train.static_load_n,
-                contact.width_m,
-                t.train.wheel_radius_m,
-                contact.youngs_modulus_pa,
-                contact.poisson,
-            ),
-            contact_stiffness_n_per_m: contact.stiffness_n_per_m,
-        };
+        let nt = noise_train(t, contact);
         let bands = train_noise(
             &track.response,
             &track.decay_rate_db_per_m,
@@ -436,25 +453,147 @@ pub fn noise_rise(
         Some(h) if h.noise.day_level_dba.is_some() => "day_level_dba",
         _ => "passby_dba",
     };
-    let mut passes = None;
-    if let Some(first) = history.first() {
-        let target = followed(&first.noise) + margin_db;
-        for w in history.windows(2) {
-            let (l0, l1) = (followed(&w[0].noise), followed(&w[1].noise));
-            if l1 >= target && l1 > l0 {
-                let t = ((target - l0) / (l1 - l0)).clamp(0.0, 1.0);
-                let (n0, n1) = (w[0].cumulative_passes, w[1].cumulative_passes);
-                passes = Some(n0 + t * (n1 - n0));
-                break;
-            }
-        }
-    }
+    let levels: Vec<(f64, f64)> = history
+        .iter()
+        .map(|h| (h.cumulative_passes, followed(&h.noise)))
+        .collect();
+    let passes = passes_to_rise(&levels, margin_db);
     NoiseRise {
         margin_db,
         level: level.to_string(),
         passes,
         wheel_passages_per_day,
         days: crate::engine::limit::days(passes, wheel_passages_per_day),
+    }
+}
+
+/// Wheel passages until a followed level first rises `margin_db` (dB) above its first value,
+/// from `(wheel passages, level dB)` in order (the first: the initial roughness): interpolated
+/// linearly in dB between entries, not extrapolated (`None`: not reached). The logic of
+/// [`noise_rise`], also used by the study metric `days_to_noise_plus_3_db`.
+pub fn passes_to_rise(levels: &[(f64, f64)], margin_db: f64) -> Option<f64> {
+    let (_, first) = *levels.first()?;
+    let target = first + margin_db;
+    levels.windows(2).find_map(|w| {
+        let ((n0, l0), (n1, l1)) = (w[0], w[1]);
+        (l1 >= target && l1 > l0).then(|| {
+            let t = ((target - l0) / (l1 - l0)).clamp(0.0, 1.0);
+            n0 + t * (n1 - n0)
+        })
+    })
+}
+
+/// The track-dependent part of a traffic's noise on one track, computed once (receptances,
+/// contact filter, decay rate and radiation: [`physics::noise::NoiseTransfer`] per train), so
+/// that the noise of any roughness is a cheap combination ([`TrafficTransfer::levels`]) equal
+/// to [`noise_report`]'s levels for it (to rounding: the powers are linear in the band
+/// roughness power). The study metrics keep one per point in their track facts.
+///
+/// [`physics::noise::NoiseTransfer`]: crate::physics::noise::NoiseTransfer
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrafficTransfer {
+    /// Exact band centres of the track response, Hz (the A-weighting's frequencies).
+    centre_hz: Vec<f64>,
+    /// Per train: its traffic entry and its noise per unit roughness.
+    trains: Vec<(NoiseTraffic, crate::physics::noise::NoiseTransfer)>,
+    /// The noise parameters (wheel roughness, receiver, period).
+    params: NoiseParams,
+}
+
+/// The one-number levels of a traffic's noise for one roughness ([`TrafficTransfer::levels`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoiseLevels {
+    /// Per train, in traffic order: the pass-by level L_pAeq,Tp at the receiver (7.5 m by
+    /// default), rail + sleepers, dB(A) ([`TrainNoiseReport::passby_dba`]).
+    pub passby_dba: Vec<f64>,
+    /// The mix's equivalent level over the period (L_Aeq,24h), rail + sleepers, dB(A)
+    /// ([`NoiseReport::day_level_dba`]; `None` unless every train gives trains per day).
+    pub day_level_dba: Option<f64>,
+}
+
+impl NoiseLevels {
+    /// The level a rise is followed on ([`noise_rise`]): the day's level where known, else the
+    /// first train's pass-by level, dB(A).
+    pub fn followed_dba(&self) -> f64 {
+        self.day_level_dba
+            .or_else(|| self.passby_dba.first().copied())
+            .unwrap_or(f64::NAN)
+    }
+}
+
+/// The transfer of `traffic` on `track` with `contact` and `params` ([`TrafficTransfer`]).
+pub fn traffic_transfer(
+    track: &NoiseTrack,
+    traffic: &[NoiseTraffic],
+    contact: &ContactSpec,
+    params: &NoiseParams,
+) -> Result<TrafficTransfer, NoiseReportError> {
+    let trains = traffic
+        .iter()
+        .map(|t| {
+            crate::physics::noise::train_noise_transfer(
+                &track.response,
+                &track.decay_rate_db_per_m,
+                &noise_train(t, contact),
+                params,
+            )
+            .map(|x| (t.clone(), x))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(TrafficTransfer {
+        centre_hz: track
+            .response
+            .bands
+            .iter()
+            .map(|b| b.band.centre_hz)
+            .collect(),
+        trains,
+        params: params.clone(),
+    })
+}
+
+impl TrafficTransfer {
+    /// The levels of the rail roughness `rail_roughness_db` (20 bands, dB re 1 µm): the same
+    /// chain as [`noise_report`] from the band powers on.
+    pub fn levels(&self, rail_roughness_db: &[f64]) -> Result<NoiseLevels, NoiseReportError> {
+        if rail_roughness_db.len() != crate::physics::bands::BAND_COUNT {
+            return Err(NoiseReportError::Invalid {
+                field: "rail_roughness_db".into(),
+                message: format!(
+                    "must be 20 band levels, 0.25 m to 0.00315 m (got {})",
+                    rail_roughness_db.len()
+                ),
+            });
+        }
+        let total = crate::physics::noise::combined_roughness_db(
+            rail_roughness_db,
+            &self.params.wheel_roughness_db,
+        );
+        let p = &self.params;
+        let mut passby_dba = Vec::with_capacity(self.trains.len());
+        let mut day = 0.0;
+        for (t, x) in &self.trains {
+            let powers = x.band_powers_w(&total);
+            let rail: Vec<f64> = powers.iter().map(|w| w.0).collect();
+            let sleeper: Vec<f64> = powers.iter().map(|w| w.1).collect();
+            let a = a_weighted_power_w(&self.centre_hz, &rail)
+                + a_weighted_power_w(&self.centre_hz, &sleeper);
+            passby_dba.push(floored(passby_level_db(a, p)));
+            if let Some(n) = t.trains_per_day {
+                day += n * passage_exposure_pa2_s(a, t.axles_per_train, t.train.speed_m_s, p);
+            }
+        }
+        let every_day =
+            !self.trains.is_empty() && self.trains.iter().all(|(t, _)| t.trains_per_day.is_some());
+        Ok(NoiseLevels {
+            passby_dba,
+            day_level_dba: every_day.then(|| floored(equivalent_level_db(day, p))),
+        })
+    }
+
+    /// The trains of the traffic, in order.
+    pub fn traffic(&self) -> impl Iterator<Item = &NoiseTraffic> {
+        self.trains.iter().map(|(t, _)| t)
     }
 }
 

@@ -161,3 +161,120 @@ fn no_sound_is_the_silent_level_not_null() {
     let v = serde_json::to_value(&r).expect("json");
     assert_eq!(v["trains"][0]["day_level_dba"], -300.0);
 }
+
+/// The noise metrics of a study (each run's roughness combined with its point's noise
+/// transfer, computed once in the track facts) against the noise route itself
+/// ([`noise_history`] on [`noise_track`], as `railwear noise` and the API use it) for the same
+/// track, traffic and roughness: the levels to 1e-9 dB, the days to +3 dB to 1e-9 relative.
+#[test]
+fn noise_study_metrics_equal_the_noise_route_for_the_same_roughness_and_track() {
+    use railwear::engine::context::ContextCache;
+    use railwear::engine::study::{RunOutcome, columns, facts_of, parse_study};
+    let study = parse_study(
+        r#"{"name": "noise metrics", "base": {
+              "traffic": [{"train": "freight", "trains_per_day": 30},
+                          {"train": "ice", "trains_per_day": 40}],
+              "iterations": 2, "passes_per_iteration": 1e5},
+            "axes": [{"path": "track.damper", "values": ["none", "lumped_mass"]}],
+            "seeds": 1}"#,
+    )
+    .and_then(|s| s.expand(100))
+    .expect("expands");
+    let facts = facts_of(&study, &ContextCache::new(4), &Interrupt::new(), 2)
+        .expect("facts")
+        .expect("not interrupted");
+    let mut checked = 0;
+    for (point, f) in study.points.iter().zip(&facts) {
+        assert!(
+            f.noise.is_some(),
+            "point {} has a noise transfer",
+            point.index
+        );
+        let scenario = point.spec.validate().expect("valid");
+        let track = noise_track(
+            &scenario.track,
+            &DecayOptions::default(),
+            &Interrupt::new(),
+            2,
+        )
+        .expect("track");
+        let initial = scenario.initial_levels_db.to_vec();
+        // +1 dB everywhere, then +12 dB from 0.1 m down and +2 dB above: a change of shape,
+        // and the day's level rises by more than 3 dB in between.
+        let shifted = |passes: f64, short: f64, long: f64| IterationLevels {
+            cumulative_passes: passes,
+            roughness_db: initial
+                .iter()
+                .enumerate()
+                .map(|(b, l)| l + if b >= 4 { short } else { long })
+                .collect(),
+            growth_per_pass: vec![0.0; BAND_COUNT],
+        };
+        let iterations = [shifted(1e5, 1.0, 1.0), shifted(2e5, 12.0, 2.0)];
+        let outcome = RunOutcome {
+            point: point.index,
+            seed: 1,
+            problem: None,
+            initial_db: initial.clone(),
+            iterations: iterations.to_vec(),
+            force_leading_db: vec![],
+        };
+        let m = outcome.metrics(f).expect("metrics");
+        let h = noise_history(
+            &track,
+            &scenario,
+            &initial,
+            &iterations,
+            &NoiseParams::default(),
+        )
+        .expect("history");
+        let value = |name: &str| {
+            columns(&f.trains, true)
+                .iter()
+                .find(|c| c.name == name)
+                .and_then(|c| c.value(&m, f))
+                .unwrap_or_else(|| panic!("{name} has a value"))
+        };
+        let close = |name: &str, route: f64| {
+            let got = value(name);
+            assert!(
+                (got - route).abs() < 1e-9,
+                "point {}: {name} {got} vs the noise route's {route}",
+                point.index
+            );
+        };
+        for (t, label) in ["freight", "ice"].iter().enumerate() {
+            close(
+                &format!("noise_passby_at_fitting_dba.{label}"),
+                h[0].noise.trains[t].passby_dba,
+            );
+            close(
+                &format!("noise_passby_after_dba.{label}"),
+                h[2].noise.trains[t].passby_dba,
+            );
+        }
+        close(
+            "noise_day_at_fitting_dba",
+            h[0].noise.day_level_dba.expect("day"),
+        );
+        close(
+            "noise_day_after_dba",
+            h[2].noise.day_level_dba.expect("day"),
+        );
+        let rise = noise_rise(&h, 3.0, scenario.wheel_passages_per_day);
+        let route_days = rise.days.expect("the day level rises 3 dB within the run");
+        let days = value("days_to_noise_plus_3_db");
+        assert!(
+            (days - route_days).abs() < 1e-9 * route_days,
+            "days to +3 dB {days} vs noise_rise's {route_days}"
+        );
+        // Between the two iterations, as the route interpolates it.
+        assert!(route_days > 1e5 / 4280.0 && route_days < 2e5 / 4280.0);
+        checked += 1;
+    }
+    // The two designs and the base spec's baseline.
+    assert_eq!(checked, study.points.len());
+    assert!(checked >= 2);
+    // The damper changes the track's part of the noise.
+    assert!(facts.iter().any(|f| f.noise != facts[0].noise));
+}

@@ -48,6 +48,7 @@ pub(crate) fn facts(decay: f64) -> TrackFacts {
         decay_rate_500_2000_db_per_m: Some(decay),
         decay_rate_db_per_m: vec![],
         wheel_passages_per_day: None,
+        noise: None,
     }
 }
 

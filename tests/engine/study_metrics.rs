@@ -1,6 +1,7 @@
 //! Unit checks of `railwear::engine::study::metrics` (moved from the module itself: one test binary per
 //! layer, no second compile of the library for its own tests).
 
+use railwear::engine::noise::NoiseLevels;
 use railwear::engine::study::metrics::*;
 
 #[test]
@@ -23,6 +24,13 @@ fn the_columns_keep_their_order_units_and_directions() {
         ("pp_band_force_db.freight", "dB re 1 N", l),
         ("pp_band_force_db.ice", "dB re 1 N", l),
         ("decay_rate_500_2000_db_per_m", "dB/m", h),
+        ("noise_passby_at_fitting_dba.freight", "dB(A)", l),
+        ("noise_passby_at_fitting_dba.ice", "dB(A)", l),
+        ("noise_passby_after_dba.freight", "dB(A)", l),
+        ("noise_passby_after_dba.ice", "dB(A)", l),
+        ("noise_day_at_fitting_dba", "dB(A)", l),
+        ("noise_day_after_dba", "dB(A)", l),
+        ("days_to_noise_plus_3_db", "days", h),
     ];
     let want: Vec<(String, &str, Better)> = want
         .iter()
@@ -30,8 +38,16 @@ fn the_columns_keep_their_order_units_and_directions() {
         .collect();
     assert_eq!(got, want);
     let without_days = columns(&trains, false);
-    assert_eq!(without_days.len(), want.len() - 1);
-    assert!(without_days.iter().all(|c| c.name != "days_to_limit"));
+    // Without trains per day: no days to the limit, no day levels, no days to +3 dB.
+    assert_eq!(without_days.len(), want.len() - 4);
+    for gone in [
+        "days_to_limit",
+        "noise_day_at_fitting_dba",
+        "noise_day_after_dba",
+        "days_to_noise_plus_3_db",
+    ] {
+        assert!(without_days.iter().all(|c| c.name != gone), "{gone}");
+    }
     let json = serde_json::to_string(&columns(&trains, false)[0]).expect("json");
     assert_eq!(
         json,
@@ -65,6 +81,15 @@ fn each_column_reads_its_own_value() {
         passes_to_limit: Some(1e6),
         passes_to_limit_extrapolated: false,
         pp_band_force_db: vec![Some(80.0), Some(81.0)],
+        noise_at_fitting: Some(NoiseLevels {
+            passby_dba: vec![85.0, 90.0],
+            day_level_dba: Some(70.0),
+        }),
+        noise_after: Some(NoiseLevels {
+            passby_dba: vec![86.0, 91.5],
+            day_level_dba: Some(71.0),
+        }),
+        passes_to_noise_plus_3_db: Some(3e6),
     };
     let facts = TrackFacts {
         pinned_pinned_hz: None,
@@ -76,6 +101,7 @@ fn each_column_reads_its_own_value() {
         decay_rate_500_2000_db_per_m: Some(3.5),
         decay_rate_db_per_m: vec![],
         wheel_passages_per_day: Some(1e4),
+        noise: None,
     };
     let values: Vec<Option<f64>> = columns(&facts.trains, true)
         .iter()
@@ -94,7 +120,14 @@ fn each_column_reads_its_own_value() {
             Some(100.0),
             Some(80.0),
             Some(81.0),
-            Some(3.5)
+            Some(3.5),
+            Some(85.0),
+            Some(90.0),
+            Some(86.0),
+            Some(91.5),
+            Some(70.0),
+            Some(71.0),
+            Some(300.0)
         ]
     );
 }

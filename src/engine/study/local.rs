@@ -1,6 +1,8 @@
 //! The local runner of a study (`railwear study`): its distinct runs on this machine's
 //! threads through the engine's own route, and the track facts of its points.
 
+use std::sync::Arc;
+
 use super::expand::{Expanded, Point, Run};
 use super::metrics::{RunOutcome, TrackFacts};
 use crate::engine::context::{ContextCache, TrackContext};
@@ -8,9 +10,14 @@ use crate::engine::decay::{DecayOptions, DecayReport, DecayReportError, track_de
 use crate::engine::error::EngineError;
 use crate::engine::evolution::Engine;
 use crate::engine::limit::IterationLevels;
+use crate::engine::noise::{
+    ContactSpec, NoiseReportError, TrafficTransfer, noise_track_with_decay, scenario_traffic,
+    traffic_transfer,
+};
 use crate::engine::spec::Scenario;
 use crate::physics::damper::{DamperDesign, DamperParams};
 use crate::physics::interrupt::Interrupt;
+use crate::physics::noise::NoiseParams;
 use crate::physics::parallel::map_indexed;
 use crate::physics::track::TrackParams;
 
@@ -43,6 +50,7 @@ pub fn track_facts(
             .map(|d| d.decay_rate_db_per_m.clone())
             .unwrap_or_default(),
         wheel_passages_per_day: scenario.wheel_passages_per_day,
+        noise: None,
     }
 }
 
@@ -63,6 +71,7 @@ fn unbuilt_track_facts(scenario: &Scenario) -> TrackFacts {
         decay_rate_500_2000_db_per_m: None,
         decay_rate_db_per_m: Vec::new(),
         wheel_passages_per_day: scenario.wheel_passages_per_day,
+        noise: None,
     }
 }
 
@@ -231,5 +240,41 @@ fn point_facts(
             Err(DecayReportError::Interrupted) => return Err(None),
             Err(_) => None,
         };
-    Ok(track_facts(&s, &ctx, &undamped, decay.as_ref()))
+    let noise = match decay
+        .as_ref()
+        .map(|d| point_noise(&s, d, interrupt, decay_threads))
+    {
+        Some(Err(NoiseReportError::Interrupted)) => return Err(None),
+        Some(Ok(t)) => Some(Arc::new(t)),
+        Some(Err(_)) | None => None,
+    };
+    Ok(TrackFacts {
+        noise,
+        ..track_facts(&s, &ctx, &undamped, decay.as_ref())
+    })
+}
+
+/// The track-dependent part of a point's rolling noise ([`TrafficTransfer`]): the contact
+/// response of its decay track (whose decay rate `decay` is at hand), its traffic and
+/// contact, the default noise parameters — the route of `railwear noise`
+/// ([`crate::engine::noise`]).
+fn point_noise(
+    s: &Scenario,
+    decay: &DecayReport,
+    interrupt: &Interrupt,
+    threads: usize,
+) -> Result<TrafficTransfer, NoiseReportError> {
+    let track = noise_track_with_decay(
+        &s.track,
+        &DecayOptions::default(),
+        decay,
+        interrupt,
+        threads,
+    )?;
+    traffic_transfer(
+        &track,
+        &scenario_traffic(s),
+        &ContactSpec::of_scenario(s),
+        &NoiseParams::default(),
+    )
 }

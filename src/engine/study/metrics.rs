@@ -5,8 +5,12 @@
 //! ([`Kind`]): seeded (mean, compared paired), deterministic (no interval) or a band (the
 //! mode); and whether a run's value may be extrapolated.
 
+use std::sync::Arc;
+
 use serde::Serialize;
 use serde::ser::SerializeTuple;
+
+use crate::engine::noise::{NoiseLevels, TrafficTransfer, passes_to_rise};
 
 use crate::engine::limit::{IterationLevels, days, passes_to_limit};
 use crate::physics::bands::{
@@ -57,6 +61,13 @@ pub struct TrackFacts {
     /// (then the results have a `days_to_limit` column).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub wheel_passages_per_day: Option<f64>,
+    /// The track-dependent part of the point's rolling noise under its traffic and contact
+    /// with the default noise parameters (docs/noise.md), computed once per point through
+    /// [`crate::engine::noise`]: each run's noise metrics are its cheap combination with the
+    /// run's roughness (`None`: the decay rate or the contact response could not be computed;
+    /// the noise metrics are then empty). Not serialised.
+    #[serde(skip)]
+    pub noise: Option<Arc<TrafficTransfer>>,
 }
 
 /// The metrics of one successful run.
@@ -79,6 +90,42 @@ pub struct RunMetrics {
     pub passes_to_limit_extrapolated: bool,
     /// Leading-wheel force level in each train's undamped pinned–pinned band, dB re 1 N.
     pub pp_band_force_db: Vec<Option<f64>>,
+    /// The rolling noise (track component) of the initial roughness, the day the track is
+    /// fitted (`None`: the point has no noise transfer).
+    pub noise_at_fitting: Option<NoiseLevels>,
+    /// The rolling noise of the roughness after the last stored iteration.
+    pub noise_after: Option<NoiseLevels>,
+    /// Wheel passages until the followed noise level (the day's level where the traffic gives
+    /// trains per day) first rises 3 dB above its value at fitting, interpolated in dB between
+    /// iterations, not extrapolated ([`passes_to_rise`]; `None`: not reached in the run).
+    pub passes_to_noise_plus_3_db: Option<f64>,
+}
+
+/// The rise of the noise the study metrics follow, dB.
+pub const NOISE_RISE_DB: f64 = 3.0;
+
+/// The noise metrics of a run with initial levels `initial_db` and `iterations` on a track
+/// whose noise transfer is `transfer`: at fitting, after the last iteration, and the passages
+/// until the followed level rises by [`NOISE_RISE_DB`].
+fn noise_metrics(
+    transfer: &TrafficTransfer,
+    initial_db: &[f64],
+    iterations: &[IterationLevels],
+) -> (Option<NoiseLevels>, Option<NoiseLevels>, Option<f64>) {
+    let Ok(at_fitting) = transfer.levels(initial_db) else {
+        return (None, None, None);
+    };
+    let mut levels = vec![(0.0, at_fitting.followed_dba())];
+    let mut after = None;
+    for it in iterations {
+        let Ok(l) = transfer.levels(&it.roughness_db) else {
+            return (Some(at_fitting), None, None);
+        };
+        levels.push((it.cumulative_passes, l.followed_dba()));
+        after = Some(l);
+    }
+    let rise = passes_to_rise(&levels, NOISE_RISE_DB);
+    (Some(at_fitting), after, rise)
 }
 
 impl RunOutcome {
@@ -108,6 +155,11 @@ impl RunOutcome {
             .map(|(l, lim)| l - lim)
             .fold(f64::NEG_INFINITY, f64::max);
         let (passes, extrapolated) = passes_to_limit(&self.initial_db, &self.iterations);
+        let (noise_at_fitting, noise_after, passes_to_noise_plus_3_db) =
+            match facts.noise.as_deref() {
+                Some(t) => noise_metrics(t, &self.initial_db, &self.iterations),
+                None => (None, None, None),
+            };
         Some(RunMetrics {
             peak_growth_per_pass: peak,
             peak_growth_band_m: nominal_centres_m()[peak_band],
@@ -126,6 +178,9 @@ impl RunOutcome {
                     b.and_then(|b| self.force_leading_db.get(t).and_then(|f| f.get(b).copied()))
                 })
                 .collect(),
+            noise_at_fitting,
+            noise_after,
+            passes_to_noise_plus_3_db,
         })
     }
 }
@@ -242,8 +297,15 @@ const fn per_train(
 /// Unit of a growth rate.
 const PER_PASS: &str = "1/wheel passage";
 
+/// Unit of the noise levels.
+const DBA: &str = "dB(A)";
+
+fn passby(n: Option<&NoiseLevels>, t: usize) -> Option<f64> {
+    n.and_then(|n| n.passby_dba.get(t).copied())
+}
+
 /// The metrics of a study, in column order: the one table every output of the results reads.
-pub const METRICS: [Metric; 9] = [
+pub const METRICS: [Metric; 14] = [
     run("peak_growth_per_pass", PER_PASS, Better::Lower, |m, _| {
         Some(m.peak_growth_per_pass)
     }),
@@ -295,6 +357,30 @@ pub const METRICS: [Metric; 9] = [
             Better::Higher,
             |_, f| f.decay_rate_500_2000_db_per_m,
         )
+    },
+    per_train("noise_passby_at_fitting_dba", DBA, Better::Lower, |m, t| {
+        passby(m.noise_at_fitting.as_ref(), t)
+    }),
+    per_train("noise_passby_after_dba", DBA, Better::Lower, |m, t| {
+        passby(m.noise_after.as_ref(), t)
+    }),
+    Metric {
+        needs_days: true,
+        ..run("noise_day_at_fitting_dba", DBA, Better::Lower, |m, _| {
+            m.noise_at_fitting.as_ref().and_then(|n| n.day_level_dba)
+        })
+    },
+    Metric {
+        needs_days: true,
+        ..run("noise_day_after_dba", DBA, Better::Lower, |m, _| {
+            m.noise_after.as_ref().and_then(|n| n.day_level_dba)
+        })
+    },
+    Metric {
+        needs_days: true,
+        ..run("days_to_noise_plus_3_db", "days", Better::Higher, |m, f| {
+            days(m.passes_to_noise_plus_3_db, f.wheel_passages_per_day)
+        })
     },
 ];
 

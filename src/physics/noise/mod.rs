@@ -250,9 +250,34 @@ fn band_noise(
     train: &NoiseTrain,
     params: &NoiseParams,
 ) -> BandNoise {
+    let r2_band = roughness_db.map_or(0.0, roughness_power_m2);
+    band_noise_of_power(
+        response,
+        decay_rate_db_per_m,
+        roughness_db,
+        r2_band,
+        train,
+        params,
+    )
+}
+
+/// The roughness power r² of a band level `level_db` (dB re 1 µm), m².
+pub fn roughness_power_m2(level_db: f64) -> f64 {
+    1e-12 * libm::pow(10.0, level_db / 10.0)
+}
+
+/// [`band_noise`] for the band roughness power `r2_band` (m²; `roughness_db` is only
+/// reported).
+fn band_noise_of_power(
+    response: &BandResponse,
+    decay_rate_db_per_m: f64,
+    roughness_db: Option<f64>,
+    r2_band: f64,
+    train: &NoiseTrain,
+    params: &NoiseParams,
+) -> BandNoise {
     let band = &response.band;
     let bandwidth = band.upper_hz - band.lower_hz;
-    let r2_band = roughness_db.map_or(0.0, |l| 1e-12 * libm::pow(10.0, l / 10.0));
     let rho_c = params.air_density_kg_m3 * params.sound_speed_m_s;
     let length = 2.0 * TEN_LOG10_E / decay_rate_db_per_m;
     let (mut v_r2, mut v_w2, mut w_r, mut w_s, mut filter) = (0.0, 0.0, 0.0, 0.0, 0.0);
@@ -314,19 +339,113 @@ pub fn train_noise(
     train: &NoiseTrain,
     params: &NoiseParams,
 ) -> Result<Vec<BandNoise>, NoiseError> {
+    check_train_inputs(response, decay_rate_db_per_m, train, params)?;
+    if rail_roughness_db.len() != BAND_COUNT {
+        return Err(NoiseError::OutOfRange {
+            field: "rail_roughness_db".into(),
+            value: rail_roughness_db.len() as f64,
+            allowed: "20 band levels, 0.25 m to 0.00315 m",
+        });
+    }
+    let total = combined_roughness_db(rail_roughness_db, &params.wheel_roughness_db);
+    Ok(response
+        .bands
+        .iter()
+        .zip(decay_rate_db_per_m)
+        .map(|(b, d)| {
+            let lambda = train.speed_m_s / b.band.centre_hz;
+            band_noise(b, *d, level_at_wavelength(&total, lambda), train, params)
+        })
+        .collect())
+}
+
+/// The combined roughness: rail and wheel band levels (dB re 1 µm, same bands) added as
+/// energies.
+pub fn combined_roughness_db(rail_roughness_db: &[f64], wheel_roughness_db: &[f64]) -> Vec<f64> {
+    rail_roughness_db
+        .iter()
+        .zip(wheel_roughness_db)
+        .map(|(r, w)| add_levels_db(*r, *w))
+        .collect()
+}
+
+/// One band of a train's noise per unit roughness: the sound powers per contact that
+/// [`train_noise`] gives for a combined band roughness power r² of 1 m² at the band's
+/// wavelength. Every power is linear in r² (the vibration is linear in the roughness), so a
+/// band's power for any roughness is this times r² ([`NoiseTransfer::band_powers_w`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BandTransfer {
+    /// Wavelength V/f_c of the band's exact centre, m.
+    pub wavelength_m: f64,
+    /// Rail sound power per contact per unit roughness power, W/m².
+    pub rail_w_per_m2: f64,
+    /// Sleeper sound power per contact per unit roughness power, W/m².
+    pub sleeper_w_per_m2: f64,
+}
+
+/// The track- and train-dependent part of one train's noise on one track (receptances,
+/// contact filter, decay rate, radiation): per band, [`BandTransfer`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoiseTransfer {
+    /// Per band of the track response, in its order.
+    pub bands: Vec<BandTransfer>,
+}
+
+/// The noise of one train per unit roughness on a track ([`NoiseTransfer`]), with the same
+/// inputs and checks as [`train_noise`] but no roughness.
+pub fn train_noise_transfer(
+    response: &TrackResponse,
+    decay_rate_db_per_m: &[f64],
+    train: &NoiseTrain,
+    params: &NoiseParams,
+) -> Result<NoiseTransfer, NoiseError> {
+    check_train_inputs(response, decay_rate_db_per_m, train, params)?;
+    Ok(NoiseTransfer {
+        bands: response
+            .bands
+            .iter()
+            .zip(decay_rate_db_per_m)
+            .map(|(b, d)| {
+                let n = band_noise_of_power(b, *d, None, 1.0, train, params);
+                BandTransfer {
+                    wavelength_m: n.wavelength_m,
+                    rail_w_per_m2: n.rail_power_w,
+                    sleeper_w_per_m2: n.sleeper_power_w,
+                }
+            })
+            .collect(),
+    })
+}
+
+impl NoiseTransfer {
+    /// Rail and sleeper sound power per contact of each band, W, for the combined roughness
+    /// `combined_db` (20 wavelength bands, dB re 1 µm; [`combined_roughness_db`]) read at each
+    /// band's wavelength ([`level_at_wavelength`]); 0 where the spectrum does not cover it.
+    pub fn band_powers_w(&self, combined_db: &[f64]) -> Vec<(f64, f64)> {
+        self.bands
+            .iter()
+            .map(|b| {
+                let r2 = level_at_wavelength(combined_db, b.wavelength_m)
+                    .map_or(0.0, roughness_power_m2);
+                (b.rail_w_per_m2 * r2, b.sleeper_w_per_m2 * r2)
+            })
+            .collect()
+    }
+}
+
+/// The checks of [`train_noise`] on everything but the roughness.
+fn check_train_inputs(
+    response: &TrackResponse,
+    decay_rate_db_per_m: &[f64],
+    train: &NoiseTrain,
+    params: &NoiseParams,
+) -> Result<(), NoiseError> {
     params.validate()?;
     if decay_rate_db_per_m.len() != response.bands.len() {
         return Err(NoiseError::OutOfRange {
             field: "decay_rate_db_per_m".into(),
             value: decay_rate_db_per_m.len() as f64,
             allowed: "one decay rate per band of the track response",
-        });
-    }
-    if rail_roughness_db.len() != BAND_COUNT {
-        return Err(NoiseError::OutOfRange {
-            field: "rail_roughness_db".into(),
-            value: rail_roughness_db.len() as f64,
-            allowed: "20 band levels, 0.25 m to 0.00315 m",
         });
     }
     for (i, d) in decay_rate_db_per_m.iter().enumerate() {
@@ -346,18 +465,5 @@ pub fn train_noise(
     ] {
         check(field, value, 1e-9, 1e12, "finite and > 0")?;
     }
-    let total: Vec<f64> = rail_roughness_db
-        .iter()
-        .zip(&params.wheel_roughness_db)
-        .map(|(r, w)| add_levels_db(*r, *w))
-        .collect();
-    Ok(response
-        .bands
-        .iter()
-        .zip(decay_rate_db_per_m)
-        .map(|(b, d)| {
-            let lambda = train.speed_m_s / b.band.centre_hz;
-            band_noise(b, *d, level_at_wavelength(&total, lambda), train, params)
-        })
-        .collect())
+    Ok(())
 }
