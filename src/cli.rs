@@ -71,6 +71,10 @@ enum Command {
     /// every evaluation, the best feasible point and the convergence, as JSON, CSV and SVG
     /// charts.
     Optimise(OptimiseArgs),
+    /// The trade-off of an optimisation's objective against one of its metric constraints
+    /// (e.g. corrugation growth against the noise at fitting) over the points it evaluated: the
+    /// Pareto front as an ε-constraint sweep, as JSON and an SVG chart (docs/optimise.md).
+    Tradeoff(TradeoffArgs),
     /// Reproduce the seed paper: figures (SVG), data (JSON) and a claim-by-claim REPORT.md.
     Paper(crate::report::PaperArgs),
     /// Run the HTTP job service (REST API under /v1, live progress; SQLite file or shared
@@ -1645,6 +1649,7 @@ pub fn main() -> ExitCode {
         Command::Spec(args) => run_spec(&args),
         Command::Study(args) => run_study(&args),
         Command::Optimise(args) => run_optimise(&args),
+        Command::Tradeoff(args) => run_tradeoff(&args),
         Command::Paper(args) => crate::report::run(args),
         Command::Serve(args) => crate::service::run(args),
         Command::Worker(args) => crate::service::run_worker(args),
@@ -1960,6 +1965,60 @@ fn run_optimise(args: &OptimiseArgs) -> ExitCode {
                 write(&format!("variable-{i}.svg"), svg.as_bytes())?;
             }
             Ok(())
+        },
+    )
+}
+
+#[derive(clap::Args, Debug)]
+struct TradeoffArgs {
+    /// An optimisation's result (`optimisation.json` of `railwear optimise --out`, or the
+    /// service's `GET /v1/optimisations/{id}/result`).
+    result: std::path::PathBuf,
+    /// The traded metric: one of the optimisation's metric constraints
+    /// (`noise_passby_at_fitting_dba.freight`, `noise_day_at_fitting_dba`, …).
+    #[arg(long)]
+    metric: String,
+    /// Write tradeoff.json and tradeoff.svg here (created if missing); without it the JSON
+    /// goes to standard output.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+}
+
+/// The trade-off of a stored optimisation result ([`crate::engine::optimise::trade_off`]):
+/// nothing is run.
+fn run_tradeoff(args: &TradeoffArgs) -> ExitCode {
+    use crate::engine::optimise::{OptimisationResult, TradeOffError, trade_off};
+    let text = match std::fs::read_to_string(&args.result) {
+        Ok(t) => t,
+        Err(e) => return usage_error(&format!("cannot read {}: {e}", args.result.display())),
+    };
+    let result: OptimisationResult = match serde_json::from_str(&text) {
+        Ok(r) => r,
+        Err(e) => {
+            return usage_error(&format!(
+                "{}: not an optimisation result ({e})",
+                args.result.display()
+            ));
+        }
+    };
+    let t = match trade_off(&result, &args.metric) {
+        Ok(t) => t,
+        Err(TradeOffError::UnknownMetric(why)) => return usage_error(&format!("--metric {why}")),
+    };
+    let spec = serde_json::json!({
+        "result": args.result.display().to_string(),
+        "metric": args.metric,
+    });
+    let provenance = provenance("tradeoff", &spec, &serde_json::Value::Null);
+    write_results(
+        args.out.as_deref(),
+        &t,
+        "tradeoff.json",
+        &provenance,
+        |write| {
+            let fig = crate::chart::optimise::tradeoff_figure(&t);
+            let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
+            write("tradeoff.svg", svg.as_bytes())
         },
     )
 }

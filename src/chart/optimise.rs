@@ -17,6 +17,7 @@
 
 use super::labels::{field_desc, metric, metric_desc};
 use super::{Dot, Figure, LegendCorner, Marker, Overlay, Panel, Series, XAxis, display_scale};
+use crate::engine::optimise::tradeoff::TradeOff;
 use crate::engine::optimise::{Direction, Evaluation, OptimisationResult};
 use crate::engine::study::Scale;
 
@@ -338,4 +339,94 @@ pub fn variable_figure(
             },
         }],
     })
+}
+
+/// The trade-off of an optimisation ([`TradeOff`]): every evaluated point's objective against
+/// the traded metric (blue the search's, green the grid's; hollow where another constraint is
+/// not met), the Pareto front as a red step line through its points (the ε-constraint sweep:
+/// for a bound ε on the metric, the best objective within it holds until the next point), both
+/// in their display units.
+pub fn tradeoff_figure(t: &TradeOff) -> Figure {
+    let (scale, _) = display_scale(&t.objective_unit);
+    let (x_scale, _) = display_scale(&t.metric_unit);
+    let mut dots: Vec<Dot> = t
+        .points
+        .iter()
+        .filter(|p| !p.on_front)
+        .map(|p| Dot {
+            x: p.metric * x_scale,
+            y: p.objective * scale,
+            hollow: !p.feasible,
+            colour: if p.source == "grid" { GRID } else { SEARCH },
+        })
+        .collect();
+    dots.extend(t.front.iter().map(|s| Dot {
+        x: s.epsilon * x_scale,
+        y: s.objective * scale,
+        hollow: false,
+        colour: OPTIMUM,
+    }));
+    // The sweep as a step: each front objective holds from its ε to the next point's.
+    let mut steps: Vec<(f64, f64)> = Vec::new();
+    for (i, s) in t.front.iter().enumerate() {
+        steps.push((s.epsilon * x_scale, s.objective * scale));
+        if let Some(next) = t.front.get(i + 1) {
+            steps.push((next.epsilon * x_scale, s.objective * scale));
+        }
+    }
+    let series = if steps.is_empty() {
+        Vec::new()
+    } else {
+        vec![Series {
+            label: format!(
+                "Pareto front, ε-constraint sweep ({} points)",
+                t.front.len()
+            ),
+            points: steps,
+            colour: OPTIMUM,
+        }]
+    };
+    let note = match t.unmeasured {
+        0 => String::new(),
+        n => format!("; {n} unmeasured"),
+    };
+    let verb = match t.direction {
+        Direction::Minimise => "Minimise",
+        Direction::Maximise => "Maximise",
+    };
+    Figure {
+        name: "tradeoff".to_string(),
+        title: format!(
+            "{verb} {} against {}",
+            lower_first(&metric(&t.objective)),
+            lower_first(&metric(&t.metric))
+        ),
+        panels: vec![Panel {
+            caption: format!(
+                "{} evaluated points: blue search, green grid, hollow another constraint \
+                 unmet, red the front{note}",
+                t.points.len()
+            ),
+            x_axis: XAxis::Linear,
+            x_desc: metric_desc(&t.metric, &t.metric_unit),
+            y_desc: metric_desc(&t.objective, &t.objective_unit),
+            series,
+            markers: vec![],
+            y_floor: None,
+            legend: LegendCorner::UpperRight,
+            overlay: Overlay {
+                dots,
+                y_lines: vec![],
+            },
+        }],
+    }
+}
+
+/// `text` with its first letter in lower case (a label inside a sentence).
+fn lower_first(text: &str) -> String {
+    let mut c = text.chars();
+    match c.next() {
+        Some(f) => f.to_lowercase().chain(c).collect(),
+        None => String::new(),
+    }
 }

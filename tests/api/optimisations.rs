@@ -179,6 +179,27 @@ async fn an_optimisation_runs_as_studies_equals_the_cli_and_refuses_bad_input() 
             &problem,
         );
     }
+    // A noise constraint (the ε of minimising growth under a noise bound) outside 0–200 dB(A),
+    // or a day level without trains per day: a 422 naming the bound or the metric.
+    for (constraint, field, says) in [
+        (
+            json!({ "metric": "noise_passby_at_fitting_dba.regional", "max": 250 }),
+            "constraints[0].max",
+            "0 to 200 dB(A)",
+        ),
+        (
+            json!({ "metric": "noise_day_at_fitting_dba", "max": 70 }),
+            "constraints[0].metric",
+            "noise_passby_at_fitting_dba.regional",
+        ),
+    ] {
+        let mut bad = tiny_optimisation();
+        bad["constraints"] = json!([constraint]);
+        let (code, problem) = post(&client, &base, &bad, None).await;
+        assert_eq!(code, 422, "{field}: {problem}");
+        assert_eq!(problem["field"], field, "{problem}");
+        assert!(problem.to_string().contains(says), "{problem}");
+    }
     let (code, page) = get(&client, &base, "/v1/optimisations").await;
     assert_eq!(
         (code, page["items"].as_array().map(Vec::len)),

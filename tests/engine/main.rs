@@ -21,6 +21,7 @@ mod noise;
 mod optimise;
 mod optimise_robust;
 mod optimise_rule;
+mod optimise_tradeoff;
 mod paper;
 mod parallel;
 mod record;

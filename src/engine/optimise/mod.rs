@@ -9,7 +9,9 @@
 //! feasibility-first constraint rule), [`search`] (the swarm loop, the cache and the budget),
 //! [`score`] (a measured point as an evaluation; the best of several), [`compare`] (running
 //! the optimum's comparisons: the baseline and an equal-budget grid) and [`result`] (every
-//! evaluation, the best feasible point, the convergence, the comparisons; JSON and CSV).
+//! evaluation, the best feasible point, the convergence, the comparisons; JSON and CSV) and
+//! [`tradeoff`] (the objective against a metric constraint over the evaluated points: the
+//! Pareto front as an ε-constraint sweep).
 
 pub mod compare;
 pub mod evaluate;
@@ -19,6 +21,7 @@ pub mod rule;
 pub mod score;
 pub mod search;
 pub mod spec;
+pub mod tradeoff;
 
 pub use evaluate::{
     EngineEvaluator, Evaluate, Measured, baseline_point, batch_points, measure_study,
@@ -33,3 +36,4 @@ pub use spec::{
     Algorithm, Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, Objective,
     OptimiseSpec, Variable, parse_optimisation,
 };
+pub use tradeoff::{EpsilonStep, TradeOff, TradeOffError, TradeOffPoint, trade_off};

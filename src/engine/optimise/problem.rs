@@ -366,7 +366,8 @@ impl OptimiseSpec {
             let field = format!("constraints[{i}]");
             check_constraint(&field, c)?;
             if let Some(m) = &c.metric {
-                check_metric(&format!("{field}.metric"), m, &known)?;
+                let k = check_metric(&format!("{field}.metric"), m, &known)?;
+                check_noise_bounds(&field, c, known[k].1)?;
                 metrics.push(m.clone());
             }
         }
@@ -452,6 +453,30 @@ fn check_constraint(field: &str, c: &Constraint) -> Result<(), SpecError> {
         )),
         _ => Ok(()),
     }
+}
+
+/// Bounds of a noise level (a metric in dB(A)), dB(A): from the threshold of hearing to far
+/// above any rolling noise; a bound outside them is a slip (a level in dB re 1 pW, or a
+/// growth rate's bound on the wrong metric).
+pub const NOISE_BOUNDS_DBA: (f64, f64) = (0.0, 200.0);
+
+/// A constraint on a noise metric (unit dB(A)) must bound it within [`NOISE_BOUNDS_DBA`].
+fn check_noise_bounds(field: &str, c: &Constraint, unit: &str) -> Result<(), SpecError> {
+    if unit != "dB(A)" {
+        return Ok(());
+    }
+    let (lo, hi) = NOISE_BOUNDS_DBA;
+    for (name, b) in [("min", c.min), ("max", c.max)] {
+        if let Some(b) = b
+            && !(lo..=hi).contains(&b)
+        {
+            return Err(err(
+                format!("{field}.{name}"),
+                format!("a noise level must be from {lo} to {hi} dB(A) (got {b})"),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A field constraint no point of the box can meet is bad input: a field that is not a
