@@ -29,6 +29,9 @@
 //!   reduction against the baseline, paired per seed, in percent), the nominal best's robust
 //!   loss against the robust best (paired per seed, percent of the robust best) and the
 //!   conditions' spread of both;
+//! - `noise-designs DIR`: per point of a noise study (axes pads, damper, tuning), the mean
+//!   day level at fitting and after the run, and the days until it rises 3 dB, each with its
+//!   paired difference from the point's baseline (95 % interval, over the seeds both have);
 //! - `freight-benefit DIR`: per point of that study, the baseline's and the point's means and
 //!   their paired difference, absolute and per seed relative;
 //! - `decay-undamped FILE`, `decay-means FILE`, `decay-bands FILE`: the decay rates of the
@@ -141,6 +144,7 @@ pub fn render(args: &str) -> Result<String, String> {
         "decay-bands" => decay_bands(&rest),
         "best-reduction" => best_reduction(&rest),
         "freight-benefit" => freight_benefit(&rest),
+        "noise-designs" => noise_designs(&rest),
         "axis-pair" => axis_pair(&rest),
         "robust-summary" => robust_summary(&rest),
         "growth-table" => growth_table(&rest),
@@ -1389,6 +1393,93 @@ fn robust_summary(args: &[&str]) -> Result<String, String> {
                 spread_cell(robust_cell(&results, rr, metric)?),
             );
         }
+    }
+    Ok(s)
+}
+
+/// A design of a noise study by its damper and tuning: `undamped`, `lumped mass, 1100 Hz`,
+/// `continuous beam`.
+fn design_name(damper: &Value, tuning: &Value) -> String {
+    let d = plain(damper).replace('_', " ");
+    match (d.as_str(), tuning.as_f64()) {
+        ("none", _) => "undamped".to_string(),
+        (_, Some(f)) => format!("{d}, {} Hz", count(f)),
+        _ => d,
+    }
+}
+
+/// The mean of `point`'s values and their paired difference from `base`'s over the seeds
+/// both have (finite), as "MEAN | DIFF [LO, HI]" with `p` decimals (the difference "—" for a
+/// baseline row, "n/a" with fewer than two pairs); the seeds with a value are counted where
+/// some have none.
+fn paired_cells(point: &[f64], base: Option<&[f64]>, p: usize) -> Result<String, String> {
+    let values: Vec<f64> = point.iter().copied().filter(|x| x.is_finite()).collect();
+    let mut mean = if values.is_empty() {
+        "not reached".to_string()
+    } else {
+        format!("{:.p$}", Stat::of_any(&values).mean)
+    };
+    if values.len() < point.len() {
+        mean += &format!(" ({}/{} seeds)", values.len(), point.len());
+    }
+    let Some(base) = base else {
+        return Ok(format!("{mean} | —"));
+    };
+    let d: Vec<f64> = point
+        .iter()
+        .zip(base)
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .map(|(x, y)| x - y)
+        .collect();
+    if d.len() < 2 {
+        return Ok(format!("{mean} | n/a"));
+    }
+    let st = Stat::of_any(&d);
+    let [lo, hi] = st.interval().ok_or("no interval")?;
+    let signed = |x: f64| format(&Value::from(x), &format!("+−.{p}"));
+    Ok(format!(
+        "{mean} | {} [{}, {}]{}",
+        signed(st.mean)?,
+        signed(lo)?,
+        signed(hi)?,
+        if st.called() { "" } else { " (n.s.)" }
+    ))
+}
+
+fn noise_designs(args: &[&str]) -> Result<String, String> {
+    let dir = *args.first().ok_or("noise-designs names its study")?;
+    let results = read_json(&study_file(dir))?;
+    let rows = results["rows"].as_array().ok_or("no rows")?;
+    let mut s = String::from(
+        "| pads | design | day level at fitting, dB(A) | − undamped, dB, paired | day level after the run, dB(A) | − undamped, dB, paired | days until +3 dB | − undamped, days, paired |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        if r["baseline"] == Value::Bool(true) {
+            continue;
+        }
+        let base_row = r["baseline_point"]
+            .as_u64()
+            .and_then(|b| rows.iter().find(|x| x["point"].as_u64() == Some(b)))
+            .filter(|b| b["point"] != r["point"] && r["values"][1] != "none");
+        let mut cells = Vec::new();
+        for (metric, p) in [
+            ("noise_day_at_fitting_dba", 1),
+            ("noise_day_after_dba", 1),
+            ("days_to_noise_plus_3_db", 0),
+        ] {
+            let point = by_seed(study_cell(&results, r, metric)?);
+            let base = match base_row {
+                Some(b) => Some(by_seed(study_cell(&results, b, metric)?)),
+                None => None,
+            };
+            cells.push(paired_cells(&point, base.as_deref(), p)?);
+        }
+        s += &format!(
+            "| {} | {} | {} |\n",
+            plain(&r["values"][0]),
+            design_name(&r["values"][1], &r["values"][2]),
+            cells.join(" | ")
+        );
     }
     Ok(s)
 }
