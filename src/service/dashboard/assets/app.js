@@ -1287,7 +1287,8 @@ async function loadStudyChart(figure, chart) {
 
 async function showStudyCharts(r) {
   const box = document.getElementById("study-charts");
-  const metrics = ["peak_growth_per_pass", "final_exceedance_db", "passes_to_limit", "decay_rate_500_2000_db_per_m"]
+  // The day's noise level at fitting is there when the traffic gives trains per day.
+  const metrics = ["peak_growth_per_pass", "final_exceedance_db", "passes_to_limit", "decay_rate_500_2000_db_per_m", "noise_day_at_fitting_dba"]
     .filter((m) => r.columns.some((c) => c[0] === m));
   // A line chart per metric, the paired difference from the baseline for a metric that
   // varies with the seed, and with two or more axes the heat map over the first two.
