@@ -1978,8 +1978,9 @@ struct TradeoffArgs {
     /// (`noise_passby_at_fitting_dba.freight`, `noise_day_at_fitting_dba`, …).
     #[arg(long)]
     metric: String,
-    /// Write tradeoff.json and tradeoff.svg here (created if missing); without it the JSON
-    /// goes to standard output.
+    /// Write tradeoff.json, tradeoff.svg and tradeoff-provenance.json here (created if
+    /// missing; the optimisation's own directory is fine); without it the JSON goes to
+    /// standard output.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
 }
@@ -2009,16 +2010,18 @@ fn run_tradeoff(args: &TradeoffArgs) -> ExitCode {
         "result": args.result.display().to_string(),
         "metric": args.metric,
     });
+    let Some(dir) = args.out.as_deref() else {
+        return finish(write_json(&mut std::io::stdout().lock(), &t));
+    };
+    // Its own provenance file: the directory may be the optimisation's own, whose
+    // provenance.json it must not replace.
     let provenance = provenance("tradeoff", &spec, &serde_json::Value::Null);
-    write_results(
-        args.out.as_deref(),
-        &t,
-        "tradeoff.json",
-        &provenance,
-        |write| {
-            let fig = crate::chart::optimise::tradeoff_figure(&t);
-            let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
-            write("tradeoff.svg", svg.as_bytes())
-        },
-    )
+    write_outputs(dir, |write| {
+        let json = serde_json::to_vec_pretty(&t).map_err(|e| e.to_string())?;
+        write("tradeoff.json", &json)?;
+        write("tradeoff-provenance.json", &provenance)?;
+        let fig = crate::chart::optimise::tradeoff_figure(&t);
+        let svg = crate::chart::render_svg(&fig, &[], 720, 440)?;
+        write("tradeoff.svg", svg.as_bytes())
+    })
 }

@@ -182,7 +182,13 @@ fn tradeoff_command_writes_json_and_svg_and_bad_metric_exits_2() {
     assert_eq!(v["metric_unit"], "dB(A)");
     let svg = std::fs::read_to_string(out_dir.join("tradeoff.svg")).expect("svg");
     assert!(svg.starts_with("<svg") && svg.contains("Pareto front"));
-    assert!(out_dir.join("provenance.json").exists());
+    // Its own provenance, beside an optimisation's provenance.json, which it leaves alone.
+    let provenance: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out_dir.join("tradeoff-provenance.json")).expect("provenance"),
+    )
+    .expect("parses");
+    assert_eq!(provenance["command"], "tradeoff");
+    assert!(!out_dir.join("provenance.json").exists());
     // The same bytes again.
     let again = crate::cli::railwear(&[
         "tradeoff",
