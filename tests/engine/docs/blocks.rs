@@ -32,6 +32,9 @@
 //! - `noise-designs DIR`: per point of a noise study (axes pads, damper, tuning), the mean
 //!   day level at fitting and after the run, and the days until it rises 3 dB, each with its
 //!   paired difference from the point's baseline (95 % interval, over the seeds both have);
+//! - `tradeoff-front FILE`: the Pareto front of a `railwear tradeoff` result (its
+//!   `tradeoff.json`): per step of the ε-constraint sweep, the point's variables, where it
+//!   was evaluated, the traded metric (the bound ε it is best from) and the objective;
 //! - `freight-benefit DIR`: per point of that study, the baseline's and the point's means and
 //!   their paired difference, absolute and per seed relative;
 //! - `decay-undamped FILE`, `decay-means FILE`, `decay-bands FILE`: the decay rates of the
@@ -145,6 +148,7 @@ pub fn render(args: &str) -> Result<String, String> {
         "best-reduction" => best_reduction(&rest),
         "freight-benefit" => freight_benefit(&rest),
         "noise-designs" => noise_designs(&rest),
+        "tradeoff-front" => tradeoff_front(&rest),
         "axis-pair" => axis_pair(&rest),
         "robust-summary" => robust_summary(&rest),
         "growth-table" => growth_table(&rest),
@@ -1479,6 +1483,63 @@ fn noise_designs(args: &[&str]) -> Result<String, String> {
             plain(&r["values"][0]),
             design_name(&r["values"][1], &r["values"][2]),
             cells.join(" | ")
+        );
+    }
+    Ok(s)
+}
+
+fn tradeoff_front(args: &[&str]) -> Result<String, String> {
+    let file = *args
+        .first()
+        .ok_or("tradeoff-front names its tradeoff.json")?;
+    let t = read_json(file)?;
+    let variables: Vec<String> = t["variables"]
+        .as_array()
+        .ok_or("no variables")?
+        .iter()
+        .map(plain)
+        .collect();
+    let k = if t["objective_unit"] == "1/wheel passage" {
+        GROWTH_DISPLAY_SCALE
+    } else {
+        1.0
+    };
+    let unit = |u: &Value| {
+        if k == 1.0 {
+            plain(u)
+        } else {
+            "10⁻⁶/passage".to_string()
+        }
+    };
+    let mut s = format!(
+        "| {} | evaluated by | {} ({}): ε from | {} ({}) |\n|{}---|---|---|\n",
+        variables
+            .iter()
+            .map(|v| format!("`{v}`"))
+            .collect::<Vec<_>>()
+            .join(" | "),
+        plain(&t["metric"]),
+        plain(&t["metric_unit"]),
+        plain(&t["objective"]),
+        unit(&t["objective_unit"]),
+        "---|".repeat(variables.len())
+    );
+    let points = t["points"].as_array().ok_or("no points")?;
+    for step in t["front"].as_array().ok_or("no front")? {
+        let i = step["point"].as_u64().ok_or("a step names its point")? as usize;
+        let p = points.get(i).ok_or("no such point")?;
+        let x: Vec<String> = p["variables"]
+            .as_array()
+            .ok_or("no variables")?
+            .iter()
+            .map(|v| format!("{:.1}", v.as_f64().unwrap_or(f64::NAN)))
+            .collect();
+        s += &format!(
+            "| {} | {} | {:.2} | {:.3} |\n",
+            x.join(" | "),
+            plain(&p["source"]),
+            step["epsilon"].as_f64().ok_or("no epsilon")?,
+            step["objective"].as_f64().ok_or("no objective")? * k
         );
     }
     Ok(s)
