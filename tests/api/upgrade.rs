@@ -93,8 +93,14 @@ async fn answers(remote: &Remote) -> serde_json::Map<String, Value> {
     out
 }
 
+/// The arrays of a study's results indexed by its columns (`columns`, each row's `metrics`
+/// and `robust`, `best`): a release may add a results column (a new metric of
+/// `engine::study::METRICS`, appended after the old ones), so they may grow at the end.
+const COLUMN_ARRAYS: [&str; 4] = [".columns", ".metrics", ".robust", ".best"];
+
 /// `old` is contained in `new`: every key of an object with a contained value, arrays of the
-/// same length element by element, everything else equal.
+/// same length element by element (a results column array may grow at its end), everything
+/// else equal.
 fn assert_contained(old: &Value, new: &Value, at: &str) {
     match (old, new) {
         (Value::Object(o), Value::Object(n)) => {
@@ -106,7 +112,11 @@ fn assert_contained(old: &Value, new: &Value, at: &str) {
             }
         }
         (Value::Array(o), Value::Array(n)) => {
-            assert_eq!(o.len(), n.len(), "{at}: length changed");
+            if COLUMN_ARRAYS.iter().any(|a| at.ends_with(a)) && at.contains("/results") {
+                assert!(o.len() <= n.len(), "{at}: columns dropped");
+            } else {
+                assert_eq!(o.len(), n.len(), "{at}: length changed");
+            }
             for (i, (v, w)) in o.iter().zip(n).enumerate() {
                 assert_contained(v, w, &format!("{at}[{i}]"));
             }
