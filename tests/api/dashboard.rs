@@ -1351,6 +1351,17 @@ fn optimisation_page_in_a_real_browser() {
         page.eval_string("document.getElementById('o-cmin-label').textContent"),
         "at least (dB/m)"
     );
+    // A train's pass-by noise is offered as a constraint (the ε-constraint of docs/noise.md),
+    // by its name, train and unit.
+    let noise = page.eval_string(
+        "const n = Array.from(document.getElementById('o-constraint').options) \
+           .find((o) => o.value === 'noise_passby_at_fitting_dba.freight'); \
+         n ? n.textContent : 'missing'",
+    );
+    assert!(
+        noise.contains("freight") && noise.contains("dB(A)"),
+        "{noise}"
+    );
     let objective =
         page.eval_string("document.getElementById('o-objective').selectedOptions[0].textContent");
     assert_eq!(

@@ -1001,11 +1001,23 @@ function numericFields() {
     .sort((a, b) => a[1].localeCompare(b[1]));
 }
 
-/** The metrics an objective or a constraint may name without more (not per train, no days). */
-function plainMetrics() {
-  return Object.entries(names.metrics)
-    .filter(([, m]) => !m.per_train && !m.needs_days)
-    .map(([n]) => [n, metricHead(n)]);
+/**
+ * The metrics the guided optimisation form's objective or constraint may name: every metric
+ * of one value, and each per-train one (a train's pass-by noise, its pinned–pinned band) for
+ * every train of the form's traffic, the default mix (`name.train`). The day-level ones need
+ * trains per day, which that traffic does not give: the JSON editor below takes them.
+ */
+function guidedMetrics() {
+  const out = [];
+  for (const [n, m] of Object.entries(names.metrics)) {
+    if (m.needs_days) continue;
+    if (m.per_train) {
+      for (const t of TRAINS) out.push([n + "." + t, metricHead(n + "." + t)]);
+    } else {
+      out.push([n, metricHead(n)]);
+    }
+  }
+  return out;
 }
 
 /** The unit labels of the guided fields follow the field or metric chosen. */
@@ -1096,7 +1108,7 @@ function setupGuidedForms() {
   const fields = numericFields();
   fillSelect(document.getElementById("s-axis"), fields, "track.tuning_hz");
   fillSelect(document.getElementById("o-variable"), fields, "track.tuning_hz");
-  const metrics = plainMetrics();
+  const metrics = guidedMetrics();
   fillSelect(document.getElementById("o-objective"), metrics, "peak_corrugation_growth_per_pass");
   fillSelect(document.getElementById("o-constraint"), [["", "none"], ...metrics], "");
   showGuidedUnits();
