@@ -44,17 +44,7 @@ fn main() {
                 lateral_elements: lateral,
                 ..WearParams::default()
             };
-            let r = harmonic_wear_response_at(
-                &w,
-                model,
-                &HarmonicLoad {
-                    speed_m_s: 22.2,
-                    radius_m: 0.46,
-                    mean_load_n: 75e3,
-                    wavelength_m: l,
-                    load_fluctuation: eps,
-                },
-            );
+            let r = harmonic_wear_response_at(&w, model, &HarmonicLoad::documented_case(l, eps));
             line += &format!("  h={:.4}: {:.3} {:6.1}°", h * 1e3, r.gain, r.phase_deg);
         }
         println!("{line}");

@@ -52,13 +52,7 @@ fn response(
     let r = harmonic_wear_response_at(
         &w,
         model,
-        &HarmonicLoad {
-            speed_m_s: 22.2,
-            radius_m: 0.46,
-            mean_load_n: 75e3,
-            wavelength_m,
-            load_fluctuation: 0.05,
-        },
+        &HarmonicLoad::documented_case(wavelength_m, 0.05),
     );
     Complex64::from_polar(r.gain, r.phase_deg.to_radians())
 }

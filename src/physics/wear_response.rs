@@ -76,6 +76,21 @@ pub struct HarmonicLoad {
     pub load_fluctuation: f64,
 }
 
+impl HarmonicLoad {
+    /// The case the convergence and 3D comparisons of docs/model.md §7.5–7.6 are measured on
+    /// (the and the independent transient check's): 75 kN on a 0.46 m wheel at
+    /// 22.2 m/s, at `wavelength_m` (m) and relative fluctuation `load_fluctuation`.
+    pub fn documented_case(wavelength_m: f64, load_fluctuation: f64) -> Self {
+        Self {
+            speed_m_s: 22.2,
+            radius_m: 0.46,
+            mean_load_n: 75e3,
+            wavelength_m,
+            load_fluctuation,
+        }
+    }
+}
+
 /// The wear response of `model` to the harmonic `load` (see the module docs).
 pub fn harmonic_wear_response_at(
     wear: &WearParams,

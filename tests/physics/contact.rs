@@ -248,13 +248,7 @@ fn the_committed_reference_length_sweep_is_current() {
             let r = harmonic_wear_response_at(
                 &w,
                 TangentialModel::NonSteady,
-                &HarmonicLoad {
-                    speed_m_s: 22.2,
-                    radius_m: 0.46,
-                    mean_load_n: 75e3,
-                    wavelength_m,
-                    load_fluctuation: 0.05,
-                },
+                &HarmonicLoad::documented_case(wavelength_m, 0.05),
             );
             let gain = row["gain"].as_f64().expect("gain");
             let phase = row["phase_deg"].as_f64().expect("phase");
