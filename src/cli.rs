@@ -51,7 +51,7 @@ enum Command {
     Forces(ForcesArgs),
     /// The wear response of the quasi-steady and the non-steady tangential contact to a
     /// harmonic normal load (gain and phase per wavelength), over the corrugation bands or at
-    /// one wavelength (docs/model.md §7a).
+    /// one wavelength (docs/model.md §7.5–7.7).
     Contact(ContactArgs),
     /// Process a measured roughness record (CSV/TSV: distance and displacement with units in
     /// the header) by the EN 15610 chain: its one-third-octave spectrum against ISO 3095.

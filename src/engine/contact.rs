@@ -1,4 +1,4 @@
-//! The contact diagnostic (`railwear contact`, docs/model.md §7a): the wear response of the
+//! The contact diagnostic (`railwear contact`, docs/model.md §7.5): the wear response of the
 //! quasi-steady and the non-steady tangential contact to a harmonic normal load, side by side,
 //! at one wavelength or over the corrugation bands.
 

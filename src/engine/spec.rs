@@ -90,10 +90,10 @@ pub struct TrackSpec {
     /// spans): its mass and elastomer shared by the rail nodes it covers
     /// ([`DamperParams::clip_length_m`]).
     pub clip_length_m: f64,
-    /// How a clipped absorber moves on its clip: `rigid_block` (one rigid block per absorber
-    /// mass, heave and pitch on its elastomer spread along the clip) or `shares` (the mass and
-    /// elastomer shared among the covered rail nodes, each share on its own; the model before
-    /// 2026-12-25), docs/model.md §2.2 ([`DamperParams::clip_model`]).
+    /// How a clipped absorber moves on its clip: `rigid_block` (default: one rigid block per
+    /// absorber mass, heave and pitch on its elastomer spread along the clip) or `shares` (the
+    /// mass and elastomer shared among the covered rail nodes, each share on its own; the
+    /// default before 2026-12-25), docs/model.md §2.2 ([`DamperParams::clip_model`]).
     pub clip_model: ClipModel,
     /// Temperature of the absorber elastomer, °C (−40 to 60; default 20 °C, the reference
     /// temperature the elastomer's constants and `tuning_hz` hold at, where nothing changes):

@@ -315,14 +315,13 @@ pub struct DamperParams {
     /// position: its mass and elastomer are shared among the rail nodes the clip covers, each
     /// node's share its tributary length inside the clip over the clip length, every share
     /// tuned alike (the same mass-to-stiffness ratio, so the rigid-rail tuning is unchanged).
-    /// 0 puts the absorber on one rail node. How the clipped mass moves is `clip_model`: the
-    /// shares each on their own (default) or one rigid block heaving and pitching. From 0 to
+    /// 0 puts the absorber on one rail node. How the clipped mass moves is `clip_model`: one
+    /// rigid block heaving and pitching (default) or the shares each on their own. From 0 to
     /// the sleeper spacing, inside the bay (docs/model.md §2.2).
     pub clip_length_m: f64,
-    /// How a clipped absorber (`clip_length_m` > 0) moves on its clip: the independent shares
-    /// (default, what every committed result was computed with) or one rigid block per
-    /// absorber mass, heave and pitch ([`ClipModel`], docs/model.md §2.2, where the two are
-    /// compared).
+    /// How a clipped absorber (`clip_length_m` > 0) moves on its clip: one rigid block per
+    /// absorber mass, heave and pitch (default) or the independent shares ([`ClipModel`],
+    /// docs/model.md §2.2, where the two are compared).
     pub clip_model: ClipModel,
     /// Temperature of the elastomer, °C (default the reference temperature, 20 °C, where
     /// `elastomer` and every tuning hold as given): the tuned elastomer is shifted to it
@@ -371,15 +370,18 @@ impl Default for DamperParams {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum ClipModel {
-    /// What a clip-on absorber is: each absorber mass one rigid block as long as the clip,
-    /// heaving and pitching (inertia m ℓ²/12) on its elastomer spread uniformly along the
-    /// clip ([`DamperBody::Block`]). Two bodies' worth of DOFs per mass and two elastomer
-    /// joints (heave, pitch), whatever the mesh.
+    /// What a clip-on absorber is (the default since 2026-12-25): each absorber mass one rigid
+    /// block as long as the clip, heaving and pitching (inertia m ℓ²/12) on its elastomer
+    /// spread uniformly along the clip ([`DamperBody::Block`]): two DOFs per mass and two
+    /// elastomer joints, heave (the Maxwell elastomer) and pitch (a Kelvin–Voigt element with
+    /// the elastomer's complex stiffness at the block's tuning,
+    /// `physics::track::pitch_kelvin_voigt`), whatever the mesh.
+    #[default]
     RigidBlock,
     /// The absorber's mass and elastomer shared among the rail nodes the clip covers, each
-    /// node's share moving on its own (railwear's clip since 2026-12-18, the default): one
-    /// mass and one elastomer per covered node, so its cost grows with the mesh.
-    #[default]
+    /// node's share moving on its own (railwear's clip from 2026-12-18 to 2026-12-25, the
+    /// default then): one mass and one elastomer per covered node, so its cost grows with the
+    /// mesh.
     Shares,
 }
 

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::damper::{
     DamperBody, DamperDesign, DamperLayout, DamperParams, Elastomer, LayoutError,
     MAX_ABSORBER_MASS_KG, MAX_TUNING_HZ, MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
+    rigid_rail_resonance_hz,
 };
 use super::element::{BeamSection, displacement_shape};
 use super::rail_loss::RailLossModel;
@@ -662,8 +663,10 @@ impl Numbering {
                         let w = alloc.next(DofKind::DamperW(node));
                         let t = alloc.next(DofKind::DamperTheta(node));
                         body_dofs.insert((b, node), (w, Some(t)));
+                        // Internal nodes for the heave joint's Maxwell elements only: the
+                        // pitch joint is a Kelvin–Voigt element ([`pitch_kelvin_voigt`]).
                         if matches!(formulation, MaxwellFormulation::InternalMass { .. }) {
-                            for joint in 0..2 {
+                            for joint in 0..1 {
                                 for branch in 0..branches {
                                     block_internal.insert(
                                         (b, joint, branch),
@@ -797,6 +800,35 @@ fn clip_projection(
     ]
 }
 
+/// The pitch joint's elastomer of a rigid clip block of mass `mass_kg` (kg) on the per-bay
+/// `elastomer` scaled by `scale`, per unit joint scale: a spring k′ = Re k*(ω_p) (N/m) and a
+/// dashpot c′ = Im k*(ω_p)/ω_p (N s/m) of the unscaled elastomer, the complex stiffness of
+/// paper Eq. 1–2 held at ω_p, the block's rigid-rail resonance
+/// ([`super::damper::rigid_rail_resonance_hz`]; clamped to its 10 Hz–20 kHz search range when
+/// the range holds no root).
+///
+/// **Choice** (2026-12-25, docs/model.md §2.2). The block's pitch on a rigid rail resonates
+/// where its heave does (stiffness and inertia both carry ℓ²/12), so the pitch joint matters
+/// near the tuning, where this element has the elastomer's stiffness and loss exactly. Away
+/// from it the frequency dependence of the loss is lost, and with it the two first-order
+/// states per block that the Maxwell elements would add to the modal basis: the pass of a
+/// rigid-block absorber costs ≈ 1.1 × the point absorber's instead of 1.2 ×.
+pub(crate) fn pitch_kelvin_voigt(elastomer: &Elastomer, scale: f64, mass_kg: f64) -> (f64, f64) {
+    let (lo_hz, hi_hz) = (10.0, 20_000.0);
+    let scaled = elastomer.scaled(scale);
+    let f = rigid_rail_resonance_hz(&scaled, mass_kg).unwrap_or_else(|| {
+        let w = 2.0 * std::f64::consts::PI * lo_hz;
+        if scaled.complex_stiffness(w).re <= mass_kg * w * w {
+            lo_hz
+        } else {
+            hi_hz
+        }
+    });
+    let w = 2.0 * std::f64::consts::PI * f;
+    let k = elastomer.complex_stiffness(w);
+    (k.re, k.im / w)
+}
+
 /// A rigid clip block to assemble ([`DamperBody::Block`]).
 struct BlockJoints {
     heave_dof: usize,
@@ -853,12 +885,13 @@ impl JointAssembly<'_> {
         }
     }
 
-    /// Adds the block's mass and pitch inertia m ℓ²/12 and its elastomer on both joints: the
-    /// static spring and each Maxwell element on the joint's relative coordinate, scaled by the
-    /// joint's scale (1, ℓ²/12) times the block's elastomer scale. Under the second-order
-    /// formulation each Maxwell element gets an internal node of its own per joint (`internal`
-    /// (joint, branch) → DOF), with the internal mass scaled the same way: spring between the
-    /// rail side and the node, dashpot between the node and the block.
+    /// Adds the block's mass and pitch inertia m ℓ²/12 and its elastomer on both joints, each
+    /// scaled by the joint's scale (1, ℓ²/12) times the block's elastomer scale: on the heave
+    /// joint the static spring and each Maxwell element on the joint's relative coordinate
+    /// (under the second-order formulation each Maxwell element with an internal node of its
+    /// own, `internal(0, branch)` → DOF, its mass scaled the same way: spring between the rail
+    /// side and the node, dashpot between the node and the block); on the pitch joint the
+    /// Kelvin–Voigt element of [`pitch_kelvin_voigt`], in both formulations.
     fn add(
         &mut self,
         block: &BlockJoints,
@@ -873,6 +906,12 @@ impl JointAssembly<'_> {
         *self.total_mass_kg += block.mass_kg;
         for (j, (coords, joint_scale)) in block.joints.iter().enumerate() {
             let f = block.scale * joint_scale;
+            if j == 1 {
+                let (k, c) = pitch_kelvin_voigt(elastomer, block.scale, block.mass_kg);
+                self.stiffness.add_combination(coords, f * k);
+                self.damping.add_combination(coords, f * c);
+                continue;
+            }
             self.stiffness
                 .add_combination(coords, f * elastomer.static_stiffness_n_per_m);
             for (i, m) in elastomer.maxwell.iter().enumerate() {

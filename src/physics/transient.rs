@@ -1,4 +1,4 @@
-//! Non-steady two-dimensional tangential rolling contact (docs/model.md §7a): the paper's
+//! Non-steady two-dimensional tangential rolling contact (docs/model.md §7.5–7.7): the paper's
 //! "simple two dimensional non-steady Hertzian model", Kalker's transient rolling contact
 //! reduced to a line contact of constant width.
 //!
@@ -29,7 +29,7 @@
 //! the 2D kernel equals the 3D (Cerruti) displacement of a uniform line load spread over the
 //! contact width 2b, averaged over that width, close to the load (|x| ≪ b):
 //! u₃D ≈ (2(1−ν²)/(πE))·q′·[ln(4b/(e|x|)) + ν/(1−ν)], so L = (4b/e)·exp(ν/(1−ν)) — 9.0 mm for
-//! 2b = 8 mm and ν = 0.3. The sensitivity to L is measured (docs/model.md §7a).
+//! 2b = 8 mm and ν = 0.3. The sensitivity to L is measured (docs/model.md §7.5–7.7).
 //!
 //! **Slip and friction.** Slip distance of element i in step t (rail surface relative to the
 //! wheel, forward positive): S_i = −ξ_c h + u_i(t) − u_{i+1}(t − 1), where u_{i+1}(t − 1) is the

@@ -40,10 +40,16 @@ use rustfft::num_complex::Complex;
 use super::kalker3d::kalker3d_wheel_wear;
 use super::wear::{RailSamples, WearParams, WheelPassage, quasi_steady_wheel_wear};
 
-/// Wavelengths of the table: 16, log-spaced from 8 mm to 160 mm (a factor 1.22 apart).
-pub const TABLE_WAVELENGTHS: usize = 16;
-const SHORTEST_M: f64 = 0.008;
-const LONGEST_M: f64 = 0.16;
+/// Wavelengths of the table: 27, one-sixth of an octave apart (10^(−j/20) m, j = 16 … 42:
+/// 158 mm down to 7.9 mm), so every one-third-octave band centre 10^(−n/10) of the growth
+/// spectra (docs/model.md §5.1) and the geometric middle between two centres is a table point.
+/// **Choice** (2026-12-25; before: 16 log-spaced from 8 to 160 mm, a factor 1.22 apart): the
+/// correction H_3D − H_Carter turns fast with λ near the contact length (Carter's phase moves
+/// by ≈ 50° between 16 and 20 mm), and interpolating it across a factor 1.22 put the filter
+/// 7.7 % above the 3D march at 16 mm; at the band centres the table is now exact, and between
+/// them the factor is 1.12.
+pub const TABLE_WAVELENGTHS: usize = 27;
+const FIRST_TABLE_EXPONENT: i32 = 16;
 
 /// Element along the rail of the identification's 3D march, m.
 pub const IDENTIFICATION_ELEMENT_M: f64 = 0.25e-3;
@@ -100,14 +106,20 @@ impl WearTransfer {
     }
 }
 
-/// The wavelengths of the table, m, shortest first.
+/// The wavelengths of the table, m, shortest first: 10^(−j/20) for j = 42 down to 16
+/// ([`TABLE_WAVELENGTHS`]), evaluated with the portable `libm::pow`.
 pub fn table_wavelengths_m() -> Vec<f64> {
-    (0..TABLE_WAVELENGTHS)
-        .map(|i| {
-            SHORTEST_M * (LONGEST_M / SHORTEST_M).powf(i as f64 / (TABLE_WAVELENGTHS - 1) as f64)
-        })
+    (0..TABLE_WAVELENGTHS as i32)
+        .rev()
+        .map(|i| libm::pow(10.0, -f64::from(FIRST_TABLE_EXPONENT + i) / 20.0))
         .collect()
 }
+
+/// Length of the identification's fit window in longest tabulated wavelengths. **Choice**:
+/// 8 (1.27 m). The two longest table wavelengths, a factor 1.12 apart, then beat about once
+/// over the window, as the 16-point table's did over 4; with 27 components over 4 the 63 mm
+/// and 40 mm responses came out 2 % and 4 % lower than over 8 (75 kN, 0.46 m).
+pub const FIT_LONGEST_WAVELENGTHS: f64 = 8.0;
 
 /// Sample spacing of the identification, m (the job's profile spacing).
 const DX_M: f64 = 0.5e-3;
@@ -115,7 +127,7 @@ const DX_M: f64 = 0.5e-3;
 /// Identifies the complex wear response of the route `wear_of` at `wavelengths` (m) for
 /// mean load `mean_load_n` (N) on a wheel of radius `radius_m` (m): one march under
 /// F₀(1 + Σ ε sin(k_i x + θ_i)), θ_i Schroeder phases, Σ rms [`IDENTIFICATION_RMS`], and a
-/// least-squares fit of m + Σ (a_i cos k_i x + b_i sin k_i x) over 4 of the longest
+/// least-squares fit of m + Σ (a_i cos k_i x + b_i sin k_i x) over [`FIT_LONGEST_WAVELENGTHS`] of the longest
 /// wavelengths after a 0.1 m lead-in; H_i = (b_i + i a_i)/(m ε)·e^{−iθ_i}. Returns the mean
 /// wear m (m) and the H_i.
 pub fn identify_response(
@@ -124,13 +136,31 @@ pub fn identify_response(
     mean_load_n: f64,
     wavelengths: &[f64],
 ) -> (f64, Vec<Complex<f64>>) {
+    let longest = wavelengths.iter().copied().fold(0.0, f64::max);
+    identify_response_over(
+        wear_of,
+        radius_m,
+        mean_load_n,
+        wavelengths,
+        FIT_LONGEST_WAVELENGTHS * longest,
+    )
+}
+
+/// [`identify_response`] with the fit over `fit_len_m` (m) instead of
+/// [`FIT_LONGEST_WAVELENGTHS`] of the longest wavelength.
+pub fn identify_response_over(
+    wear_of: &dyn Fn(&WheelPassage<'_>, RailSamples) -> Vec<f64>,
+    radius_m: f64,
+    mean_load_n: f64,
+    wavelengths: &[f64],
+    fit_len_m: f64,
+) -> (f64, Vec<Complex<f64>>) {
     let n = wavelengths.len();
     let eps = IDENTIFICATION_RMS * (2.0 / n as f64).sqrt();
     let theta: Vec<f64> = (0..n)
         .map(|i| -PI * (i * (i + 1)) as f64 / n as f64)
         .collect();
-    let longest = wavelengths.iter().copied().fold(0.0, f64::max);
-    let fit_len = 4.0 * longest;
+    let fit_len = fit_len_m;
     let x0 = 0.1;
     let count = (fit_len / DX_M).floor() as usize + 1;
     let step = 0.125e-3;

@@ -1,5 +1,5 @@
 //! The wear response of a tangential contact model to a harmonic normal load (docs/model.md
-//! §7a): the diagnostic that tells the quasi-steady and the non-steady model apart at
+//! §7.5): the diagnostic that tells the quasi-steady and the non-steady model apart at
 //! corrugation wavelengths, in the form the rolling-contact literature uses (amplitude and
 //! phase of the wear fluctuation per unit load fluctuation).
 //!

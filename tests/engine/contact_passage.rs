@@ -54,6 +54,13 @@ fn the_default_contact_follows_the_3d_march_in_a_freight_passage() {
         window,
     );
     let (worst, peak) = worst_over_peak(&default, &march);
+    for i in corrugation_bands() {
+        eprintln!(
+            "band {i}: default {:.3e}, 3D march {:.3e}",
+            default[i], march[i]
+        );
+    }
+    eprintln!("worst {:.2} % of the peak {peak:.3e}", 100.0 * worst);
     assert!(
         worst < 0.05,
         "default against the 3D march: {:.1} % of the peak {peak:e}",

@@ -6,7 +6,7 @@ use railwear::physics::damper::{ClipModel, DamperBody, DamperDesign};
 use railwear::physics::receptance::{
     DirectSolver, Route, find_pinned_pinned, log_frequencies, pinned_pinned_grid, point_receptances,
 };
-use railwear::physics::track::{Pads, TrackModel, TrackParams};
+use railwear::physics::track::{DofKind, Pads, SymTriplets, TrackModel, TrackParams};
 
 fn clipped(pads: Pads, design: DamperDesign, clip_m: f64) -> TrackParams {
     let mut p = TrackParams::canonical(pads, design);
@@ -159,15 +159,35 @@ fn rigid(p: &TrackParams) -> TrackModel {
     TrackModel::new(&p).expect("model")
 }
 
+/// The diagonal entry (dof, dof) of an assembled matrix.
+fn diagonal(m: &SymTriplets, dof: usize) -> f64 {
+    m.entries
+        .iter()
+        .filter(|&&(i, j, _)| i == dof && j == dof)
+        .map(|e| e.2)
+        .sum()
+}
+
+/// The pitch DOFs of the rigid blocks (a lumped or two-frequency layout has no beam, so every
+/// damper rotation is a block's pitch).
+fn block_pitch_dofs(model: &TrackModel) -> Vec<usize> {
+    (0..model.ndof())
+        .filter(|&d| matches!(model.kinds[d], DofKind::DamperTheta(_)))
+        .collect()
+}
+
 #[test]
 fn a_rigid_clip_block_sees_a_rigid_rail_motion_exactly() {
     // The block's elastomer acts on its heave minus the rail's mean displacement over the clip
-    // and its pitch minus the rail's mean slope (docs/model.md §2.2). The rail's interpolation
+    // (Maxwell branches) and its pitch minus the rail's mean slope (a Kelvin–Voigt element in
+    // the stiffness and damping matrices; docs/model.md §2.2). The rail's interpolation
     // reproduces a rigid-body motion (w = u + φ(x − c), θ = φ) exactly, and so must the
-    // projection: with the block at rest every heave branch reads −u and every pitch branch −φ,
-    // to rounding (1e-12 relative). Checked on the pass mesh (0.15 m elements: the 0.3 m clip's
-    // ends on element midpoints) and on a clip whose ends fall inside elements (0.25 m on
-    // 0.075 m elements), for both clipped designs.
+    // projection: with the block at rest every heave branch reads −u, and the pitch joint's
+    // force on the block's pitch DOF t is (K q)_t = K_tt·(0 − φ) (the pitch DOF enters no
+    // other term), likewise for the damping, to rounding (1e-12 relative for a branch, 1e-11
+    // for the pitch: a sum over the row's rail terms). Checked on the pass
+    // mesh (0.15 m elements: the 0.3 m clip's ends on element midpoints) and on a clip whose
+    // ends fall inside elements (0.25 m on 0.075 m elements), for both clipped designs.
     let (u, phi) = (1.3e-4, -2.1e-4);
     for (design, clip, epb) in [
         (DamperDesign::LumpedMass, 0.3, 4),
@@ -192,9 +212,9 @@ fn a_rigid_clip_block_sees_a_rigid_rail_motion_exactly() {
                 }
             }
         };
-        // Two-frequency: two blocks per bay, each with 2 joints × 2 Maxwell elements.
+        // Two-frequency: two blocks per bay, each with 2 Maxwell elements on its heave.
         let per_bay = model.branches.len() / p.bays;
-        assert_eq!(per_bay % 4, 0, "{design:?}: {per_bay} branches per bay");
+        assert_eq!(per_bay % 2, 0, "{design:?}: {per_bay} branches per bay");
         for (b, c) in centres.iter().enumerate().skip(1).take(p.bays - 2) {
             field(*c, &mut q);
             for (i, br) in model.branches[b * per_bay..(b + 1) * per_bay]
@@ -202,10 +222,30 @@ fn a_rigid_clip_block_sees_a_rigid_rail_motion_exactly() {
                 .enumerate()
             {
                 let g = br.relative(|j| q[j]);
-                let want = if (i / 2) % 2 == 0 { -u } else { -phi };
                 assert!(
-                    (g - want).abs() <= 1e-12 * want.abs(),
-                    "{design:?} clip {clip} bay {b} branch {i}: {g} against {want}"
+                    (g + u).abs() <= 1e-12 * u.abs(),
+                    "{design:?} clip {clip} bay {b} branch {i}: {g} against {}",
+                    -u
+                );
+            }
+        }
+        let pitch = block_pitch_dofs(&model);
+        assert_eq!(
+            pitch.len(),
+            p.bays * per_bay / 2,
+            "{design:?}: one pitch DOF a block"
+        );
+        let (kq, cq) = (model.stiffness.mul_vec(&q), model.damping.mul_vec(&q));
+        for &t in &pitch {
+            for (what, m, y) in [
+                ("stiffness", &model.stiffness, &kq),
+                ("damping", &model.damping, &cq),
+            ] {
+                let read = y[t] / diagonal(m, t);
+                assert!(
+                    (read + phi).abs() <= 1e-11 * phi.abs(),
+                    "{design:?} clip {clip} pitch DOF {t} ({what}): {read} against {}",
+                    -phi
                 );
             }
         }
@@ -214,36 +254,47 @@ fn a_rigid_clip_block_sees_a_rigid_rail_motion_exactly() {
 
 #[test]
 fn a_rigid_clip_block_keeps_the_tuning_and_pitches_at_it() {
-    // A uniform block on a uniform elastomer: heave stiffness k and mass m, pitch stiffness
-    // k ℓ²/12 and inertia m ℓ²/12, so on a rigid rail the block pitches at the frequency it
-    // heaves at, the rigid-rail tuning of the point absorber (exact ratios, 1e-12).
+    // A uniform block on a uniform elastomer: heave on the point absorber's Maxwell elastomer,
+    // mass m; pitch inertia m ℓ²/12 on a Kelvin–Voigt element ℓ²/12 × (Re k*(ω_t),
+    // Im k*(ω_t)/ω_t) at the rigid-rail tuning ω_t (the root of Re k*(ω) = m ω²). So on a rigid
+    // rail the block pitches at the frequency it heaves at, with the elastomer's loss there
+    // (exact ratios: 1e-12, the tuning's bisection to 1e-12).
     let p = clipped(Pads::Soft, DamperDesign::LumpedMass, 0.3);
     let model = rigid(&p);
     let per_bay = model.branches.len() / p.bays;
-    assert_eq!(per_bay, 4);
+    assert_eq!(per_bay, 2);
     let point = TrackModel::new(&clipped(Pads::Soft, DamperDesign::LumpedMass, 0.0)).expect("m");
     let l2 = 0.3f64 * 0.3 / 12.0;
     for i in 0..2 {
         let heave = &model.branches[i];
-        let pitch = &model.branches[2 + i];
         let k0 = point.branches[i].stiffness_n_per_m;
+        let c0 = point.branches[i].damping_n_s_per_m;
         assert!((heave.stiffness_n_per_m / k0 - 1.0).abs() < 1e-12);
-        assert!((pitch.stiffness_n_per_m / (k0 * l2) - 1.0).abs() < 1e-12);
-        assert!((pitch.damping_n_s_per_m / (heave.damping_n_s_per_m * l2) - 1.0).abs() < 1e-12);
+        assert!((heave.damping_n_s_per_m / c0 - 1.0).abs() < 1e-12);
     }
-    let diag = |dof: usize| -> f64 {
-        model
-            .mass
-            .entries
-            .iter()
-            .filter(|&&(i, j, _)| i == dof && j == dof)
-            .map(|e| e.2)
-            .sum()
-    };
-    let (w, t) = (model.branches[0].coords[0].0, model.branches[2].coords[0].0);
-    assert!((diag(w) - 18.0).abs() < 1e-12);
-    assert!((diag(t) / (18.0 * l2) - 1.0).abs() < 1e-12);
+    let w = model.branches[0].coords[0].0;
+    let t = block_pitch_dofs(&model)[0];
+    assert!((diagonal(&model.mass, w) - 18.0).abs() < 1e-12);
+    let inertia = diagonal(&model.mass, t);
+    assert!((inertia / (18.0 * l2) - 1.0).abs() < 1e-12);
     assert!((model.total_mass_kg - point.total_mass_kg).abs() < 1e-9);
+    let f_t = p
+        .damper
+        .natural_frequency_hz(p.sleeper_spacing_m)
+        .expect("tuning");
+    let w_t = 2.0 * std::f64::consts::PI * f_t;
+    let pitch_stiffness = diagonal(&model.stiffness, t);
+    assert!(
+        (pitch_stiffness / (inertia * w_t * w_t) - 1.0).abs() < 1e-9,
+        "pitch resonance {} Hz against the tuning {f_t} Hz",
+        (pitch_stiffness / inertia).sqrt() / (2.0 * std::f64::consts::PI)
+    );
+    let k = p
+        .damper
+        .tuned_elastomer(p.sleeper_spacing_m)
+        .complex_stiffness(w_t);
+    let pitch_damping = diagonal(&model.damping, t);
+    assert!((pitch_damping / (l2 * k.im / w_t) - 1.0).abs() < 1e-12);
 }
 
 #[test]

@@ -124,9 +124,29 @@ fn layouts_sit_on_nodes_and_share_the_elastomer() {
         lm.layout(50, 8, 0.075).expect("layout").attachments[1].rail_node,
         12
     );
-    // The default 0.3 m clip at mid-span on 0.15 m elements: ¼, ½, ¼ at nodes 1, 2, 3 of each
-    // bay, mass and elastomer alike; both two-frequency masses on the same three nodes.
-    let lm = DamperParams::with_design(DamperDesign::LumpedMass);
+    // The default 0.3 m clip, rigid blocks (the default clip model): one block a mass and bay,
+    // centred at mid-span on its nearest node, its elastomer on the block (no point joint).
+    let block = DamperParams::with_design(DamperDesign::LumpedMass);
+    assert_eq!(block.clip_model, ClipModel::RigidBlock);
+    let l = block.layout(50, 4, 0.15).expect("layout");
+    assert_eq!(l.bodies.len(), 50);
+    assert!(l.attachments.is_empty());
+    assert!(matches!(
+        l.bodies[1],
+        DamperBody::Block { node: 6, centre_m, length_m, mass_kg, .. }
+            if (centre_m - 0.9).abs() < 1e-12 && length_m == 0.3 && mass_kg == 18.0
+    ));
+    let l = DamperParams::with_design(DamperDesign::TwoFrequency)
+        .layout(50, 4, 0.15)
+        .expect("layout");
+    assert_eq!(l.bodies.len(), 100);
+    // The 0.3 m clip as shares at mid-span on 0.15 m elements: ¼, ½, ¼ at nodes 1, 2, 3 of
+    // each bay, mass and elastomer alike; both two-frequency masses on the same three nodes.
+    let shared = |design| DamperParams {
+        clip_model: ClipModel::Shares,
+        ..DamperParams::with_design(design)
+    };
+    let lm = shared(DamperDesign::LumpedMass);
     assert_eq!(lm.clip_length_m, 0.3);
     let l = lm.layout(50, 4, 0.15).expect("layout");
     assert_eq!(l.bodies.len(), 150);
@@ -148,7 +168,7 @@ fn layouts_sit_on_nodes_and_share_the_elastomer() {
         })
         .sum();
     assert!((mass - 50.0 * 18.0).abs() < 1e-9, "{mass}");
-    let tf = DamperParams::with_design(DamperDesign::TwoFrequency);
+    let tf = shared(DamperDesign::TwoFrequency);
     let l = tf.layout(50, 4, 0.15).expect("layout");
     assert_eq!(l.bodies.len(), 300);
     // A clip needs no node at its centre: 0.3 m on 0.2 m elements covers half of each of the

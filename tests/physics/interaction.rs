@@ -3,7 +3,7 @@
 use faer::prelude::*;
 use num_complex::Complex64;
 use railwear::physics::bands::{bands, default_initial_spectrum_db, nominal_centres_m};
-use railwear::physics::damper::DamperDesign;
+use railwear::physics::damper::{ClipModel, DamperDesign};
 use railwear::physics::interaction::{
     InteractionParams, InteractionResult, MovingLoadModel, felt_roughness, run,
 };
@@ -335,7 +335,11 @@ fn freight_pass_and_its_non_steady_wear_keep_the_reference_bits() {
     ];
     let mut mismatches = Vec::new();
     for (design, forces, wear_digests) in reference {
-        let t = track(&TrackParams::canonical(Pads::Soft, design));
+        // The clip as shares, the clip model the digests were taken with (the default since
+        // 2026-12-25 is the rigid block, a different track, not a different loop).
+        let mut params = TrackParams::canonical(Pads::Soft, design);
+        params.damper.clip_model = ClipModel::Shares;
+        let t = track(&params);
         let r = run(&t.moving, &train, &felt, &InteractionParams::default()).expect("run");
         let got = bits_digest(r.force_n.iter().flatten().copied());
         assert_eq!(got, forces, "{} forces: {got:#018x}", design.name());

@@ -154,8 +154,10 @@ fn modal_constant_loss_follows_the_exact_hysteretic_receptance() {
     // lightly damped 3.1 kHz resonance whose height the rail's loss alone sets; 0.4–0.8 dB
     // on the other tracks). Control: the stiffness-proportional rail differs from the exact
     // constant loss by more than 2.5 dB on every track but the clipped absorber's, and by more
-    // than 1.2 dB there (measured 1.59 dB on soft pads: the clip's damping leaves the rail's
-    // loss less of the response to set).
+    // than 0.6 dB there (measured 0.83 dB on soft pads with the default rigid clip block, 1.59
+    // dB with the clip as shares: the block's damping leaves the rail's loss less of the
+    // response to set); and on every track by more than 1.5 × the approximation's own worst
+    // (0.83 against 0.43 dB there).
     for pads in [Pads::Soft, Pads::Stiff] {
         for damper in Damper::ALL {
             let model = track(pads, damper, RailLossModel::Constant);
@@ -198,11 +200,17 @@ fn modal_constant_loss_follows_the_exact_hysteretic_receptance() {
                     "{pads:?} {damper:?} node {node}: {worst} dB at {worst_f} Hz"
                 );
                 let floor = if damper == Damper::ClippedLumped {
-                    1.2
+                    0.6
                 } else {
                     2.5
                 };
                 assert!(control > floor, "{pads:?} {damper:?}: control {control} dB");
+                // The control must stand above the approximation's own error, or the check
+                // could not tell the two rail losses apart on this track.
+                assert!(
+                    control > 1.5 * worst,
+                    "{pads:?} {damper:?} node {node}: control {control} dB, worst {worst} dB"
+                );
             }
         }
     }
