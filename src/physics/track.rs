@@ -812,7 +812,8 @@ fn clip_projection(
 /// near the tuning, where this element has the elastomer's stiffness and loss exactly. Away
 /// from it the frequency dependence of the loss is lost, and with it the two first-order
 /// states per block that the Maxwell elements would add to the modal basis: the pass of a
-/// rigid-block absorber costs ≈ 1.1 × the point absorber's instead of 1.2 ×.
+/// clipped lumped absorber costs 1.06 × the point absorber's (1.21 × with Maxwell pitch), the
+/// two-frequency one 1.17 × (docs/model.md §2.2).
 pub(crate) fn pitch_kelvin_voigt(elastomer: &Elastomer, scale: f64, mass_kg: f64) -> (f64, f64) {
     let (lo_hz, hi_hz) = (10.0, 20_000.0);
     let scaled = elastomer.scaled(scale);
