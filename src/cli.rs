@@ -692,6 +692,8 @@ struct ContactArgs {
     #[arg(long, default_value_t = crate::physics::wear::WearParams::default().non_steady_element_m, allow_negative_numbers = true)]
     element_m: f64,
     /// Shifted grids the 2D model and the 3D march average (1 to 128; docs/model.md §7.6).
+    /// Jobs average 8 (`wear.non_steady_offsets`); the default 1 is the single grid the
+    /// default contact's 3D table is identified with.
     #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
     offsets: i64,
     /// Relative load fluctuation ε of the harmonic load (0.001 to 0.2).
