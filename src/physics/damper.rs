@@ -479,15 +479,18 @@ impl DamperParams {
     }
 }
 
+/// The range [`rigid_rail_resonance_hz`] searches, Hz (low, high).
+pub const RESONANCE_SEARCH_HZ: (f64, f64) = (10.0, 20_000.0);
+
 /// The natural frequency of a mass `mass_kg` on `elastomer` on a rigid rail, Hz: the root of
-/// Re k*(2πf) = m (2πf)², found by bisection on 10 Hz–20 kHz. `None` when the range holds no
-/// root.
+/// Re k*(2πf) = m (2πf)², found by bisection on [`RESONANCE_SEARCH_HZ`] (10 Hz–20 kHz).
+/// `None` when the range holds no root.
 pub fn rigid_rail_resonance_hz(elastomer: &Elastomer, mass_kg: f64) -> Option<f64> {
     let g = |f: f64| {
         let w = 2.0 * std::f64::consts::PI * f;
         elastomer.complex_stiffness(w).re - mass_kg * w * w
     };
-    let (mut lo, mut hi) = (10.0f64, 20_000.0f64);
+    let (mut lo, mut hi) = RESONANCE_SEARCH_HZ;
     if !(g(lo) > 0.0 && g(hi) < 0.0) {
         return None;
     }

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::damper::{
     DamperBody, DamperDesign, DamperLayout, DamperParams, Elastomer, LayoutError,
     MAX_ABSORBER_MASS_KG, MAX_TUNING_HZ, MIN_ABSORBER_MASS_KG, MIN_TUNING_HZ, MaxwellFormulation,
-    rigid_rail_resonance_hz,
+    RESONANCE_SEARCH_HZ, rigid_rail_resonance_hz,
 };
 use super::element::{BeamSection, displacement_shape};
 use super::rail_loss::RailLossModel;
@@ -625,8 +625,9 @@ struct Numbering {
     body_dofs: BTreeMap<(usize, usize), (usize, Option<usize>)>,
     /// (attachment, branch) → internal DOF (second-order formulation).
     internal: BTreeMap<(usize, usize), usize>,
-    /// (block body, joint 0 heave / 1 pitch, branch) → internal DOF (second-order formulation).
-    block_internal: BTreeMap<(usize, usize, usize), usize>,
+    /// (block body, branch) → internal DOF of the block's heave joint (second-order
+    /// formulation; the pitch joint has none, [`pitch_kelvin_voigt`]).
+    block_internal: BTreeMap<(usize, usize), usize>,
 }
 
 impl Numbering {
@@ -644,7 +645,7 @@ impl Numbering {
         let mut body_dofs: BTreeMap<(usize, usize), (usize, Option<usize>)> = BTreeMap::new();
         // (attachment, branch) → internal DOF (second-order formulation)
         let mut internal: BTreeMap<(usize, usize), usize> = BTreeMap::new();
-        let mut block_internal: BTreeMap<(usize, usize, usize), usize> = BTreeMap::new();
+        let mut block_internal: BTreeMap<(usize, usize), usize> = BTreeMap::new();
         for node in 0..=n_el {
             let clamped = params.clamped_ends && (node == 0 || node == n_el);
             if !clamped {
@@ -666,13 +667,11 @@ impl Numbering {
                         // Internal nodes for the heave joint's Maxwell elements only: the
                         // pitch joint is a Kelvin–Voigt element ([`pitch_kelvin_voigt`]).
                         if matches!(formulation, MaxwellFormulation::InternalMass { .. }) {
-                            for joint in 0..1 {
-                                for branch in 0..branches {
-                                    block_internal.insert(
-                                        (b, joint, branch),
-                                        alloc.next(DofKind::MaxwellInternal(node)),
-                                    );
-                                }
+                            for branch in 0..branches {
+                                block_internal.insert(
+                                    (b, branch),
+                                    alloc.next(DofKind::MaxwellInternal(node)),
+                                );
                             }
                         }
                     }
@@ -815,7 +814,7 @@ fn clip_projection(
 /// clipped lumped absorber costs 1.06 × the point absorber's (1.21 × with Maxwell pitch), the
 /// two-frequency one 1.17 × (docs/model.md §2.2).
 pub(crate) fn pitch_kelvin_voigt(elastomer: &Elastomer, scale: f64, mass_kg: f64) -> (f64, f64) {
-    let (lo_hz, hi_hz) = (10.0, 20_000.0);
+    let (lo_hz, hi_hz) = RESONANCE_SEARCH_HZ;
     let scaled = elastomer.scaled(scale);
     let f = rigid_rail_resonance_hz(&scaled, mass_kg).unwrap_or_else(|| {
         let w = 2.0 * std::f64::consts::PI * lo_hz;
@@ -890,7 +889,7 @@ impl JointAssembly<'_> {
     /// scaled by the joint's scale (1, ℓ²/12) times the block's elastomer scale: on the heave
     /// joint the static spring and each Maxwell element on the joint's relative coordinate
     /// (under the second-order formulation each Maxwell element with an internal node of its
-    /// own, `internal(0, branch)` → DOF, its mass scaled the same way: spring between the rail
+    /// own, `internal(branch)` → DOF, its mass scaled the same way: spring between the rail
     /// side and the node, dashpot between the node and the block); on the pitch joint the
     /// Kelvin–Voigt element of [`pitch_kelvin_voigt`], in both formulations.
     fn add(
@@ -898,49 +897,44 @@ impl JointAssembly<'_> {
         block: &BlockJoints,
         elastomer: &Elastomer,
         formulation: MaxwellFormulation,
-        internal: impl Fn(usize, usize) -> usize,
+        internal: impl Fn(usize) -> usize,
     ) {
         let inertia = block.mass_kg * block.length_m * block.length_m / 12.0;
         self.mass
             .add(block.heave_dof, block.heave_dof, block.mass_kg);
         self.mass.add(block.pitch_dof, block.pitch_dof, inertia);
         *self.total_mass_kg += block.mass_kg;
-        for (j, (coords, joint_scale)) in block.joints.iter().enumerate() {
-            let f = block.scale * joint_scale;
-            if j == 1 {
-                let (k, c) = pitch_kelvin_voigt(elastomer, block.scale, block.mass_kg);
-                self.stiffness.add_combination(coords, f * k);
-                self.damping.add_combination(coords, f * c);
-                continue;
-            }
-            self.stiffness
-                .add_combination(coords, f * elastomer.static_stiffness_n_per_m);
-            for (i, m) in elastomer.maxwell.iter().enumerate() {
-                let k = f * m.stiffness_n_per_m;
-                let c = f * m.damping_n_s_per_m;
-                match formulation {
-                    MaxwellFormulation::FirstOrder {} => self.branches.push(MaxwellBranch {
-                        coords: coords.clone(),
-                        stiffness_n_per_m: k,
-                        damping_n_s_per_m: c,
-                    }),
-                    MaxwellFormulation::InternalMass { mass_per_bay_kg } => {
-                        let z = internal(j, i);
-                        self.mass.add(z, z, f * mass_per_bay_kg);
-                        if j == 0 {
-                            *self.total_mass_kg += block.scale * mass_per_bay_kg;
-                        }
-                        // Spring on z minus the rail side (the coordinate with the body
-                        // replaced by z), dashpot on the body minus z.
-                        let mut spring = coords.clone();
-                        spring[0].0 = z;
-                        self.stiffness.add_combination(&spring, k);
-                        self.damping
-                            .add_combination(&[(coords[0].0, 1.0), (z, -1.0)], c);
-                    }
+        let [(heave, heave_scale), (pitch, pitch_scale)] = &block.joints;
+        let f = block.scale * heave_scale;
+        self.stiffness
+            .add_combination(heave, f * elastomer.static_stiffness_n_per_m);
+        for (i, m) in elastomer.maxwell.iter().enumerate() {
+            let k = f * m.stiffness_n_per_m;
+            let c = f * m.damping_n_s_per_m;
+            match formulation {
+                MaxwellFormulation::FirstOrder {} => self.branches.push(MaxwellBranch {
+                    coords: heave.clone(),
+                    stiffness_n_per_m: k,
+                    damping_n_s_per_m: c,
+                }),
+                MaxwellFormulation::InternalMass { mass_per_bay_kg } => {
+                    let z = internal(i);
+                    self.mass.add(z, z, f * mass_per_bay_kg);
+                    *self.total_mass_kg += block.scale * mass_per_bay_kg;
+                    // Spring on z minus the rail side (the coordinate with the body replaced
+                    // by z), dashpot on the body minus z.
+                    let mut spring = heave.clone();
+                    spring[0].0 = z;
+                    self.stiffness.add_combination(&spring, k);
+                    self.damping
+                        .add_combination(&[(heave[0].0, 1.0), (z, -1.0)], c);
                 }
             }
         }
+        let f = block.scale * pitch_scale;
+        let (k, c) = pitch_kelvin_voigt(elastomer, block.scale, block.mass_kg);
+        self.stiffness.add_combination(pitch, f * k);
+        self.damping.add_combination(pitch, f * c);
     }
 }
 
@@ -1051,7 +1045,7 @@ impl TrackModel {
                 let t = t.expect("a block has a pitch DOF");
                 let joints =
                     clip_projection(centre_m, length_m, le, shear, &rail_w, &rail_theta, w, t);
-                let block_z = |joint: usize, branch: usize| block_internal[&(b, joint, branch)];
+                let block_z = |branch: usize| block_internal[&(b, branch)];
                 blocks.add(
                     &BlockJoints {
                         heave_dof: w,

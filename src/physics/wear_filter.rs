@@ -136,31 +136,13 @@ pub fn identify_response(
     mean_load_n: f64,
     wavelengths: &[f64],
 ) -> (f64, Vec<Complex<f64>>) {
-    let longest = wavelengths.iter().copied().fold(0.0, f64::max);
-    identify_response_over(
-        wear_of,
-        radius_m,
-        mean_load_n,
-        wavelengths,
-        FIT_LONGEST_WAVELENGTHS * longest,
-    )
-}
-
-/// [`identify_response`] with the fit over `fit_len_m` (m) instead of
-/// [`FIT_LONGEST_WAVELENGTHS`] of the longest wavelength.
-pub fn identify_response_over(
-    wear_of: &dyn Fn(&WheelPassage<'_>, RailSamples) -> Vec<f64>,
-    radius_m: f64,
-    mean_load_n: f64,
-    wavelengths: &[f64],
-    fit_len_m: f64,
-) -> (f64, Vec<Complex<f64>>) {
     let n = wavelengths.len();
     let eps = IDENTIFICATION_RMS * (2.0 / n as f64).sqrt();
     let theta: Vec<f64> = (0..n)
         .map(|i| -PI * (i * (i + 1)) as f64 / n as f64)
         .collect();
-    let fit_len = fit_len_m;
+    let longest = wavelengths.iter().copied().fold(0.0, f64::max);
+    let fit_len = FIT_LONGEST_WAVELENGTHS * longest;
     let x0 = 0.1;
     let count = (fit_len / DX_M).floor() as usize + 1;
     let step = 0.125e-3;
