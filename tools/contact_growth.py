@@ -7,8 +7,10 @@ time, and writes the per-band growth rates, their means over the seeds and the p
 seed) ratio second option / first option per band (mean and sd over the seeds) to OUT
 (JSON), printing a table. Choices:
 
-- `contact` (default): wear.tangential quasi_steady vs non_steady (§7.5),
-  default OUT docs/contact-model/growth.json;
+- `contact` (default): wear.tangential quasi_steady, non_steady (the paper's 2D march, §7.5)
+  and linear_3d (the default, §7.7), default OUT docs/contact-model/growth.json; the paired
+  ratios are of each later option to the first (`paired_ratio_*` of the second, as before;
+  `paired_ratio_by_model` of every one);
 - `rail_loss`: track.rail.loss_model stiffness_proportional vs constant (§1.4),
   default OUT docs/rail-loss/growth.json.
 
@@ -35,7 +37,7 @@ if ARGS[:1] == ["--choice"]:
     CHOICE, ARGS = ARGS[1], ARGS[2:]
 # choice → (spec section path, field, [first option, second option], default output)
 CHOICES = {
-    "contact": (["wear"], "tangential", ["quasi_steady", "non_steady"],
+    "contact": (["wear"], "tangential", ["quasi_steady", "non_steady", "linear_3d"],
                 "docs/contact-model/growth.json"),
     "rail_loss": (["track", "rail"], "loss_model", ["stiffness_proportional", "constant"],
                   "docs/rail-loss/growth.json"),
@@ -102,6 +104,14 @@ def main():
                           for b in BANDS]
                 row["paired_ratio_mean"] = [statistics.mean(r) for r in ratios]
                 row["paired_ratio_sd"] = [statistics.stdev(r) for r in ratios]
+                row["paired_ratio_by_model"] = {}
+                for m in MODELS[1:]:
+                    rs = [[results[f"{t}/{p}/{d}/{m}/{s}"][str(b)]
+                           / results[f"{t}/{p}/{d}/{MODELS[0]}/{s}"][str(b)] for s in SEEDS]
+                          for b in BANDS]
+                    row["paired_ratio_by_model"][m] = {
+                        "mean": [statistics.mean(r) for r in rs],
+                        "sd": [statistics.stdev(r) for r in rs]}
                 row["peak_band_m"] = {
                     m: BANDS[max(range(len(BANDS)), key=lambda i: row[m + "_mean_per_pass"][i])]
                     for m in MODELS}
@@ -110,8 +120,8 @@ def main():
     with open(OUT, "w") as f:
         json.dump({"runs": results, "summary": summary}, f, indent=1)
     for row in summary:
-        print(f"{row['train']:8} {row['pads']:5} {row['damper']:11} peak "
-              f"{row['peak_band_m'][MODELS[0]]} / {row['peak_band_m'][MODELS[1]]} m")
+        peaks = " / ".join(str(row["peak_band_m"][m]) for m in MODELS)
+        print(f"{row['train']:8} {row['pads']:5} {row['damper']:11} peak {peaks} m")
         for m in MODELS:
             vals = " ".join(f"{v * 1e7:6.2f}" for v in row[m + "_mean_per_pass"])
             print(f"   {m:22} {vals}")

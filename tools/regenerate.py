@@ -55,8 +55,14 @@ def with_carter(spec):
     base = spec.setdefault("base", {})
     base.setdefault("wear", {})["tangential"] = "quasi_steady"
     name = spec.get("name")
+    suffix = " (quasi-steady Carter)"
     if isinstance(name, str) and "quasi-steady Carter" not in name:
-        spec["name"] = name + " (quasi-steady Carter)"
+        # A name holds at most 200 characters (engine::spec) and a study's runs are named
+        # after it with " #POINT seed SEED" (engine::study::expand): a long one is shortened.
+        room = 200 - len(" #9999 seed 4294967295")
+        if len(name) + len(suffix) > room:
+            name = name[: room - len(suffix) - 1].rstrip() + "…"
+        spec["name"] = name + suffix
     return spec
 
 
