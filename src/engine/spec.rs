@@ -365,6 +365,9 @@ impl Default for WindowSpec {
     }
 }
 
+/// The longest name of a job, a study or an optimisation, in characters.
+pub const MAX_NAME_CHARS: usize = 200;
+
 /// A job: track, traffic, iterations and model choices. Every field is optional.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -1089,7 +1092,7 @@ impl JobSpec {
 
     /// Checks every field and builds the [`Scenario`].
     pub fn validate(&self) -> Result<Scenario, SpecError> {
-        if self.name.chars().count() > 200 {
+        if self.name.chars().count() > MAX_NAME_CHARS {
             return Err(err("name", "at most 200 characters"));
         }
         let t = &self.track;

@@ -115,3 +115,38 @@ fn bad_studies_name_the_field_and_the_allowed_range() {
     );
     assert!(!m.contains("not a numeric field"), "{m}");
 }
+
+#[test]
+fn a_study_may_use_its_whole_name_and_its_runs_still_fit_a_job_name() {
+    // A study's runs are named after it with " #POINT seed SEED"; a study named with its
+    // full 200 characters (here 199 'a' and a two-byte 'é') expanded to runs whose names
+    // failed the job's own 200-character limit, reported as a bad `seeds`.
+    let name = format!("{}é", "a".repeat(199));
+    let s = study(&format!(
+        r#"{{"name": "{name}", "axes": [{{"path": "track.pads", "values": ["soft", "stiff"]}}],
+            "seeds": [1, 4000000000]}}"#
+    ));
+    let e = s.expand(100).expect("a 200-character study name expands");
+    for r in &e.runs {
+        let n = &r.scenario.spec.name;
+        assert!(
+            n.chars().count() <= 200,
+            "{} characters: {n}",
+            n.chars().count()
+        );
+        assert!(n.ends_with(&format!(" seed {}", r.seed)), "{n}");
+        assert!(n.starts_with("aaaa") && n.contains('…'), "{n}");
+    }
+    // A short name is kept whole.
+    let short = study(r#"{"name": "pads", "axes": [{"path": "track.pads", "values": ["soft"]}]}"#)
+        .expand(100)
+        .expect("expands");
+    assert_eq!(short.runs[0].scenario.spec.name, "pads #0 seed 1");
+    // 201 characters is still refused, naming the field.
+    let long = study(&format!(
+        r#"{{"name": "{}", "axes": [{{"path": "track.pads", "values": ["soft"]}}]}}"#,
+        "a".repeat(201)
+    ));
+    let e = long.expand(100).expect_err("too long");
+    assert!(e.to_string().contains("name"), "{e}");
+}

@@ -9,7 +9,7 @@ use super::spec::{
     Constraint, Direction, MAX_BUDGET, MAX_SWARM, MAX_VARIABLES, OptimiseSpec, Scale, Variable,
 };
 use crate::engine::spec::TrafficEntry;
-use crate::engine::spec::{SpecError, parse_spec};
+use crate::engine::spec::{MAX_NAME_CHARS, SpecError, parse_spec};
 use crate::engine::study::expand::point_spec;
 use crate::engine::study::path::{check_path, get_path};
 use crate::engine::study::traffic_share::{freight_share, is_freight_share};
@@ -307,7 +307,7 @@ impl OptimiseSpec {
 
     /// Checks the optimisation; `max_jobs` caps budget × seeds (the jobs it may run).
     pub fn check(&self, max_jobs: usize) -> Result<Problem, SpecError> {
-        if self.name.chars().count() > 200 {
+        if self.name.chars().count() > MAX_NAME_CHARS {
             return Err(err("name", "at most 200 characters"));
         }
         if !self.base.is_object() {

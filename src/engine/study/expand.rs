@@ -9,7 +9,7 @@ use super::path::{check_path, get_path, is_numeric_path, set_path};
 use super::robust::{Conditions, TEMPERATURE_PATH};
 use super::spec::{AxisRange, Baseline, Combine, MAX_AXIS_VALUES, Scale, Seeds, StudySpec, err};
 use super::traffic_share::{is_freight_share, set_freight_share};
-use crate::engine::spec::{JobSpec, KeepProfiles, Scenario, SpecError, parse_spec};
+use crate::engine::spec::{JobSpec, KeepProfiles, MAX_NAME_CHARS, Scenario, SpecError, parse_spec};
 
 /// One point of an expanded study.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -446,7 +446,7 @@ impl StudySpec {
 
     /// Checks the study and expands it into points and runs; `max_jobs` caps points × seeds.
     pub fn expand(&self, max_jobs: usize) -> Result<Expanded, SpecError> {
-        if self.name.chars().count() > 200 {
+        if self.name.chars().count() > MAX_NAME_CHARS {
             return Err(err("name", "at most 200 characters"));
         }
         if !self.base.is_object() {
@@ -536,7 +536,7 @@ impl StudySpec {
                     spec.keep_profiles = KeepProfiles::Last;
                 }
                 if spec.name.is_empty() || spec.name == JobSpec::default().name {
-                    spec.name = format!("{} #{} seed {seed}", self.name, p.index);
+                    spec.name = run_name(&self.name, p.index, *seed);
                 }
                 let scenario = spec.validate().map_err(|e| err("seeds", e.to_string()))?;
                 let key = spec_key(&scenario.spec);
@@ -560,4 +560,17 @@ impl StudySpec {
             robust,
         })
     }
+}
+
+/// A study run's job name: the study's name and ` #POINT seed SEED`, the study's part
+/// shortened (with `…`) so that the whole stays within [`MAX_NAME_CHARS`]: a study may use all
+/// of its own 200 characters without its runs failing the job's limit.
+fn run_name(study: &str, point: usize, seed: u64) -> String {
+    let tail = format!(" #{point} seed {seed}");
+    let room = MAX_NAME_CHARS.saturating_sub(tail.chars().count());
+    if study.chars().count() <= room {
+        return format!("{study}{tail}");
+    }
+    let head: String = study.chars().take(room.saturating_sub(1)).collect();
+    format!("{}…{tail}", head.trim_end())
 }
