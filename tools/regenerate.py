@@ -78,6 +78,21 @@ def run(cmd, log, dry):
     return took
 
 
+def run_tradeoff(rel, prov, carter, bin_, log, dry):
+    """The trade-off of `rel` from its optimisation (in `carter/` for the Carter copy)."""
+    spec = prov.get("spec", {})
+    result = spec.get("result")
+    metric = spec.get("metric")
+    if not result or not metric:
+        print(f"skip {rel}: no result or metric", file=sys.stderr)
+        return 0.0
+    src, out = result, rel
+    if carter:
+        src = os.path.join(os.path.dirname(result), "carter", os.path.basename(result))
+        out = os.path.join(rel, "carter")
+    return run([bin_, "tradeoff", src, "--metric", metric, "--out", out], log, dry)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bin", default=os.path.join(ROOT, "target/release/railwear"))
@@ -106,21 +121,16 @@ def main():
                     json.dump(spec, f, indent=2)
                 total += run([a.bin, command, path, "--out", out, "--threads",
                               str(a.threads), "--quiet"], log, a.dry_run)
-        for rel, prov in tradeoffs:
-            spec = prov.get("spec", {})
-            result = spec.get("result")
-            metric = spec.get("metric")
-            if not result or not metric:
-                print(f"skip {rel}: no result or metric", file=sys.stderr)
-                continue
-            for carter in models:
-                src = result
-                out = rel
-                if carter:
-                    src = os.path.join(os.path.dirname(result), "carter", os.path.basename(result))
-                    out = os.path.join(rel, "carter")
-                total += run([a.bin, "tradeoff", src, "--metric", metric, "--out", out],
-                             log, a.dry_run)
+                # A trade-off drawn from this optimisation, at once: a run stopped part way
+                # leaves no optimisation without its trade-off.
+                for trel, tprov in tradeoffs:
+                    if trel == rel:
+                        total += run_tradeoff(trel, tprov, carter, a.bin, log, a.dry_run)
+        # A trade-off kept apart from its optimisation's directory: after every source.
+        for trel, tprov in tradeoffs:
+            if not any(rel == trel for rel, _ in found):
+                for carter in models:
+                    total += run_tradeoff(trel, tprov, carter, a.bin, log, a.dry_run)
         if not a.skip_extras and not a.only:
             total += run([a.bin, "paper", "--out", "docs/paper"], log, a.dry_run)
             total += run([sys.executable, "tools/contact_growth.py", a.bin], log, a.dry_run)
