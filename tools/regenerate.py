@@ -57,9 +57,9 @@ def with_carter(spec):
     name = spec.get("name")
     suffix = " (quasi-steady Carter)"
     if isinstance(name, str) and "quasi-steady Carter" not in name:
-        # A name holds at most 200 characters (engine::spec) and a study's runs are named
-        # after it with " #POINT seed SEED" (engine::study::expand): a long one is shortened.
-        room = 200 - len(" #9999 seed 4294967295")
+        # A name holds at most 200 characters (engine::spec::MAX_NAME_CHARS); the runs'
+        # names are shortened by the engine itself (engine::study::expand::run_name).
+        room = 200
         if len(name) + len(suffix) > room:
             name = name[: room - len(suffix) - 1].rstrip() + "…"
         spec["name"] = name + suffix
